@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(roadtest VERSION 0.1.0 LANGUAGES CXX)
+
+# Options are prefixed ROADTEST_ (spdlog's shape). Tests and benchmarks are on
+# when roadtest is the top-level project.
+option(ROADTEST_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(ROADTEST_BUILD_BENCH "Build the Google Benchmark cases" ${PROJECT_IS_TOP_LEVEL})
+option(ROADTEST_WERROR "Treat warnings in project code as errors" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
+include(RoadtestHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(GeographicLib REQUIRED)
+
+if(ROADTEST_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(ROADTEST_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(evaluator)
+foreach(dir idl vessel_sdk proctor reports)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(tools)
+if(ROADTEST_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(ROADTEST_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

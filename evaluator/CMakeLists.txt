@@ -1,0 +1,9 @@
+# The scoring core: knows nothing of DDS.
+roadtest_library(NAME eval
+  SRCS geometry.cc track.cc config.cc functions.cc explanation.cc safety.cc entry_criteria.cc
+       maneuver.cc rules.cc encounter.cc evaluation.cc
+  PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+  add_subdirectory(io)
+endif()

@@ -1,0 +1,413 @@
+#include "evaluator/config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "evaluator/error.h"
+
+namespace roadtest::eval {
+namespace {
+
+using nlohmann::json;
+
+// The one place that lists every key. Each archive (reader, writer) walks it.
+template <typename Archive>
+void VisitAll(EvalConfig& c, Archive& a) {
+  a.Section("ranges_m", [&] {
+    a.Field("detect", c.ranges_m.detect);
+    a.Field("preferred", c.ranges_m.preferred);
+    a.Field("minimum", c.ranges_m.minimum);
+    a.Field("near_miss", c.ranges_m.near_miss);
+    a.Field("collision", c.ranges_m.collision);
+  });
+  a.Section("encounter", [&] {
+    a.Field("hysteresis_m", c.encounter.hysteresis_m);
+    a.Field("max_gap_s", c.encounter.max_gap_s);
+    a.Field("step_s", c.encounter.step_s);
+    a.Field("stationary_speed_mps", c.encounter.stationary_speed_mps);
+    a.Field("vessel_types", c.encounter.vessel_types);
+  });
+  a.Section("entry", [&] {
+    a.Field("alpha_crit_13_deg", c.entry.alpha_crit_13_deg);
+    a.Field("alpha_crit_14_deg", c.entry.alpha_crit_14_deg);
+    a.Field("alpha_crit_15_deg", c.entry.alpha_crit_15_deg);
+    a.Field("risk_cpa_m", c.entry.risk_cpa_m);
+  });
+  a.Section("safety", [&] {
+    a.Field("function", c.safety.function);
+    a.Field("range_shape", c.safety.range_shape);
+    a.Field("score_collision_pct", c.safety.score_collision_pct);
+    a.Field("score_near_miss_pct", c.safety.score_near_miss_pct);
+    a.Field("score_minimum_pct", c.safety.score_minimum_pct);
+    a.Field("score_preferred_pct", c.safety.score_preferred_pct);
+    a.Field("pose_alpha_cutoff_deg", c.safety.pose_alpha_cutoff_deg);
+    a.Field("pose_beta_cutoff_deg", c.safety.pose_beta_cutoff_deg);
+    a.Field("pose_max_pct", c.safety.pose_max_pct);
+    a.Field("weight_range", c.safety.weight_range);
+    a.Field("pose_range_bonus_m", c.safety.pose_range_bonus_m);
+  });
+  a.Section("maneuver", [&] {
+    a.Field("give_way_min_turn_deg", c.maneuver.give_way_min_turn_deg);
+    a.Field("stand_on_min_turn_deg", c.maneuver.stand_on_min_turn_deg);
+    a.Field("min_speed_change_mps", c.maneuver.min_speed_change_mps);
+    a.Field("apparent_turn_deg", c.maneuver.apparent_turn_deg);
+    a.Field("apparent_slowdown_pct", c.maneuver.apparent_slowdown_pct);
+    a.Field("turn_rate_min_dps", c.maneuver.turn_rate_min_dps);
+    a.Field("turn_settle_s", c.maneuver.turn_settle_s);
+    a.Field("turn_min_step_deg", c.maneuver.turn_min_step_deg);
+  });
+  a.Section("give_way", [&] {
+    a.Field("delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
+    a.Field("delay_shape", c.give_way.delay_shape);
+    a.Field("turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
+    a.Field("speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
+    a.Field("non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
+    a.Field("turn_shape", c.give_way.turn_shape);
+    a.Field("hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
+  });
+  a.Section("stand_on", [&] {
+    a.Field("course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
+    a.Field("course_shape", c.stand_on.course_shape);
+    a.Field("slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
+    a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
+    a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
+    a.Field("compensate_other_obligations", c.stand_on.compensate_other_obligations);
+  });
+  a.Section("overtaking", [&] {
+    a.Field("bow_cross_range_m", c.overtaking.bow_cross_range_m);
+    a.Field("bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
+    a.Field("became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
+  });
+  a.Section("head_on", [&] {
+    a.Field("non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
+    a.Field("pose_function", c.head_on.pose_function);
+    a.Field("pose_steering_deg", c.head_on.pose_steering_deg);
+  });
+  a.Section("crossing", [&] {
+    a.Field("pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg);
+    a.Field("pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg);
+    a.Field("pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
+    a.Field("give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
+  });
+  a.Section("alerts", [&] {
+    a.Field("compliance_threshold_pct", c.alerts.compliance_threshold_pct);
+    a.Field("safety_threshold_pct", c.alerts.safety_threshold_pct);
+    a.Field("max_report_age_diff_s", c.alerts.max_report_age_diff_s);
+  });
+}
+
+std::string Shown(const json& v) { return v.dump(); }
+
+// Strict reader: unknown keys and wrong types are errors naming the key path.
+class Reader {
+ public:
+  Reader(const json& root, std::string source) : node_(&root), source_(std::move(source)) {}
+
+  void Section(const char* name, const std::function<void()>& body) {
+    auto it = node_->find(name);
+    if (it == node_->end()) return;
+    if (!it->is_object()) Fail("config.102", Path(name) + " = " + Shown(*it) + " must be an object");
+    const json* parent = node_;
+    std::string parent_path = path_;
+    std::set<std::string> parent_seen = std::move(seen_);
+    seen_.clear();
+    node_ = &*it;
+    path_ = Path(name);
+    body();
+    CheckUnknown();
+    node_ = parent;
+    path_ = std::move(parent_path);
+    seen_ = std::move(parent_seen);
+    seen_.insert(name);
+  }
+
+  void Field(const char* key, double& out) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_number()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a number");
+    const double d = v->get<double>();
+    if (!std::isfinite(d)) Fail("config.104", Path(key) + " = " + Shown(*v) + " must be finite");
+    out = d;
+  }
+  void Field(const char* key, std::string& out) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_string()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a string");
+    out = v->get<std::string>();
+  }
+  void Field(const char* key, bool& out) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_boolean()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be true or false");
+    out = v->get<bool>();
+  }
+  void Field(const char* key, std::vector<std::string>& out) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_array()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
+    std::vector<std::string> r;
+    for (const auto& e : *v) {
+      if (!e.is_string()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
+      r.push_back(e.get<std::string>());
+    }
+    out = std::move(r);
+  }
+
+  void CheckUnknown() {
+    for (const auto& [k, v] : node_->items()) {
+      if (!seen_.count(k)) Fail("config.101", "unknown key " + Path(k) + " (value " + Shown(v) + ")");
+    }
+  }
+  void See(const std::string& k) { seen_.insert(k); }
+
+ private:
+  const json* Take(const char* key) {
+    seen_.insert(key);
+    auto it = node_->find(key);
+    return it == node_->end() ? nullptr : &*it;
+  }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void Fail(const std::string& id, const std::string& msg) const {
+    throw Error(id, source_ + ": " + msg);
+  }
+
+  const json* node_;
+  std::string source_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+class Writer {
+ public:
+  void Section(const char* name, const std::function<void()>& body) {
+    json* parent = node_;
+    node_ = &(*node_)[name];
+    *node_ = json::object();
+    body();
+    node_ = parent;
+  }
+  template <typename T>
+  void Field(const char* key, T& v) {
+    (*node_)[key] = v;
+  }
+  json result = json::object();
+
+ private:
+  json* node_ = &result;
+};
+
+[[noreturn]] void Invalid(const std::string& source, const std::string& id, const std::string& msg) {
+  throw Error(id, source + ": " + msg);
+}
+
+void CheckOneOf(const std::string& source, const std::string& key, const std::string& value,
+                std::initializer_list<const char*> allowed) {
+  for (const char* a : allowed)
+    if (value == a) return;
+  std::string list;
+  for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
+  Invalid(source, "config.105", key + " = \"" + value + "\" must be one of " + list);
+}
+
+}  // namespace
+
+EvalConfig Preset(const std::string& name) {
+  EvalConfig c;  // in-class defaults are the ship preset
+  if (name == "ship") return c;
+  if (name == "usv") {
+    c.preset = "usv";
+    c.ranges_m = {.detect = 300.0, .preferred = 50.0, .minimum = 25.0, .near_miss = 10.0, .collision = 3.0};
+    c.encounter.hysteresis_m = 30.0;
+    c.encounter.max_gap_s = 10.0;
+    c.encounter.step_s = 0.5;
+    c.encounter.stationary_speed_mps = 0.1;
+    c.safety.pose_range_bonus_m = 10.0;
+    c.stand_on.in_extremis_range_m = 25.0;
+    c.overtaking.bow_cross_range_m = 50.0;
+    c.alerts.max_report_age_diff_s = 2.0;
+    return c;
+  }
+  throw Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
+}
+
+void ApplyConfig(const json& doc, EvalConfig* config, const std::string& source) {
+  if (!doc.is_object()) throw Error("config.102", source + ": the configuration must be a JSON object, got " + doc.dump());
+  Reader r(doc, source);
+  r.See("preset");
+  if (auto it = doc.find("preset"); it != doc.end() && (!it->is_string() || it->get<std::string>() != config->preset))
+    throw Error("config.110", source + ": preset = " + it->dump() + " does not match the preset in use \"" + config->preset + "\"");
+  VisitAll(*config, r);
+  r.CheckUnknown();
+  Validate(*config, source);
+}
+
+EvalConfig LoadConfig(const json& doc, const std::string& source) {
+  std::string preset = "ship";
+  if (doc.is_object()) {
+    if (auto it = doc.find("preset"); it != doc.end()) {
+      if (!it->is_string()) throw Error("config.102", source + ": preset = " + it->dump() + " must be a string");
+      preset = it->get<std::string>();
+    }
+  }
+  EvalConfig c;
+  try {
+    c = Preset(preset);
+  } catch (const Error& e) {
+    throw Error("config.110", source + ": preset = \"" + preset + "\" must be \"ship\" or \"usv\"");
+  }
+  ApplyConfig(doc, &c, source);
+  return c;
+}
+
+EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_override) {
+  std::ifstream in(path);
+  if (!in) throw Error("config.100", path + ": cannot open the configuration file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Translate the byte offset into line and column.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    throw Error("config.100", path + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                                  ": not valid JSON (" + e.what() + ")");
+  }
+  if (!preset_override.empty()) {
+    if (doc.is_object() && doc.contains("preset") && doc["preset"] != preset_override)
+      throw Error("config.110", path + ": preset = " + doc["preset"].dump() + " contradicts --preset " + preset_override);
+    if (doc.is_object()) doc["preset"] = preset_override;
+  }
+  return LoadConfig(doc, path);
+}
+
+json ToJson(const EvalConfig& config) {
+  EvalConfig copy = config;
+  Writer w;
+  w.result["preset"] = copy.preset;
+  VisitAll(copy, w);
+  return w.result;
+}
+
+void Validate(const EvalConfig& c, const std::string& s) {
+  const auto& r = c.ranges_m;
+  auto num = [](double v) { return FormatNumber(v); };
+  if (!(r.collision > 0.0))
+    Invalid(s, "config.103", "ranges_m.collision = " + num(r.collision) + " must be > 0");
+  if (!(r.collision < r.near_miss))
+    Invalid(s, "config.103", "ranges_m.near_miss = " + num(r.near_miss) + " must be > ranges_m.collision = " + num(r.collision));
+  if (!(r.near_miss < r.minimum))
+    Invalid(s, "config.103", "ranges_m.minimum = " + num(r.minimum) + " must be > ranges_m.near_miss = " + num(r.near_miss));
+  if (!(r.minimum < r.preferred))
+    Invalid(s, "config.103", "ranges_m.preferred = " + num(r.preferred) + " must be > ranges_m.minimum = " + num(r.minimum));
+  if (!(r.preferred <= r.detect))
+    Invalid(s, "config.103", "ranges_m.detect = " + num(r.detect) + " must be >= ranges_m.preferred = " + num(r.preferred));
+
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be > 0");
+  };
+  auto non_negative = [&](const char* key, double v) {
+    if (!(v >= 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be >= 0");
+  };
+  auto percent = [&](const char* key, double v) {
+    if (!(v >= 0.0 && v <= 100.0)) Invalid(s, "config.107", std::string(key) + " = " + num(v) + " must be within [0, 100]");
+  };
+  auto angle = [&](const char* key, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      Invalid(s, "config.108", std::string(key) + " = " + num(v) + " must be within [" + num(lo) + ", " + num(hi) + "] deg");
+  };
+
+  non_negative("encounter.hysteresis_m", c.encounter.hysteresis_m);
+  positive("encounter.max_gap_s", c.encounter.max_gap_s);
+  positive("encounter.step_s", c.encounter.step_s);
+  non_negative("encounter.stationary_speed_mps", c.encounter.stationary_speed_mps);
+
+  angle("entry.alpha_crit_13_deg", c.entry.alpha_crit_13_deg, 0, 90);
+  angle("entry.alpha_crit_14_deg", c.entry.alpha_crit_14_deg, 0, 90);
+  angle("entry.alpha_crit_15_deg", c.entry.alpha_crit_15_deg, 0, 112.5);
+  if (c.entry.alpha_crit_15_deg > c.entry.alpha_crit_14_deg)
+    Invalid(s, "config.109", "entry.alpha_crit_15_deg = " + num(c.entry.alpha_crit_15_deg) +
+                                 " must be <= entry.alpha_crit_14_deg = " + num(c.entry.alpha_crit_14_deg) +
+                                 " (otherwise both vessels of one pair can be crossing give-way)");
+  non_negative("entry.risk_cpa_m", c.entry.risk_cpa_m);
+
+  CheckOneOf(s, "safety.function", c.safety.function,
+             {"range-only", "pose-only", "weighted", "multiplicative", "reward", "effective-range"});
+  CheckOneOf(s, "safety.range_shape", c.safety.range_shape, {"piecewise-linear", "step", "quadratic"});
+  percent("safety.score_collision_pct", c.safety.score_collision_pct);
+  percent("safety.score_near_miss_pct", c.safety.score_near_miss_pct);
+  percent("safety.score_minimum_pct", c.safety.score_minimum_pct);
+  percent("safety.score_preferred_pct", c.safety.score_preferred_pct);
+  if (!(c.safety.score_collision_pct <= c.safety.score_near_miss_pct &&
+        c.safety.score_near_miss_pct <= c.safety.score_minimum_pct &&
+        c.safety.score_minimum_pct <= c.safety.score_preferred_pct))
+    Invalid(s, "config.103", "safety scores must not decrease with range: score_collision_pct = " +
+                                 num(c.safety.score_collision_pct) + ", score_near_miss_pct = " +
+                                 num(c.safety.score_near_miss_pct) + ", score_minimum_pct = " +
+                                 num(c.safety.score_minimum_pct) + ", score_preferred_pct = " +
+                                 num(c.safety.score_preferred_pct));
+  angle("safety.pose_alpha_cutoff_deg", c.safety.pose_alpha_cutoff_deg, 1, 180);
+  angle("safety.pose_beta_cutoff_deg", c.safety.pose_beta_cutoff_deg, 1, 180);
+  percent("safety.pose_max_pct", c.safety.pose_max_pct);
+  if (!(c.safety.weight_range >= 0.0 && c.safety.weight_range <= 1.0))
+    Invalid(s, "config.107", "safety.weight_range = " + num(c.safety.weight_range) + " must be within [0, 1]");
+  non_negative("safety.pose_range_bonus_m", c.safety.pose_range_bonus_m);
+
+  angle("maneuver.give_way_min_turn_deg", c.maneuver.give_way_min_turn_deg, 0, 180);
+  angle("maneuver.stand_on_min_turn_deg", c.maneuver.stand_on_min_turn_deg, 0, 180);
+  angle("maneuver.apparent_turn_deg", c.maneuver.apparent_turn_deg, 0, 180);
+  if (!(c.maneuver.apparent_turn_deg > c.maneuver.give_way_min_turn_deg &&
+        c.maneuver.apparent_turn_deg > c.maneuver.stand_on_min_turn_deg))
+    Invalid(s, "config.103", "maneuver.apparent_turn_deg = " + num(c.maneuver.apparent_turn_deg) +
+                                 " must be > give_way_min_turn_deg and stand_on_min_turn_deg");
+  non_negative("maneuver.min_speed_change_mps", c.maneuver.min_speed_change_mps);
+  if (!(c.maneuver.apparent_slowdown_pct > 0.0 && c.maneuver.apparent_slowdown_pct <= 100.0))
+    Invalid(s, "config.107", "maneuver.apparent_slowdown_pct = " + num(c.maneuver.apparent_slowdown_pct) + " must be within (0, 100]");
+  positive("maneuver.turn_rate_min_dps", c.maneuver.turn_rate_min_dps);
+  non_negative("maneuver.turn_settle_s", c.maneuver.turn_settle_s);
+  positive("maneuver.turn_min_step_deg", c.maneuver.turn_min_step_deg);
+
+  percent("give_way.delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
+  CheckOneOf(s, "give_way.delay_shape", c.give_way.delay_shape, {"linear", "quadratic"});
+  percent("give_way.turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
+  percent("give_way.speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
+  percent("give_way.non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
+  CheckOneOf(s, "give_way.turn_shape", c.give_way.turn_shape, {"linear", "quadratic"});
+  percent("give_way.hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
+
+  percent("stand_on.course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
+  CheckOneOf(s, "stand_on.course_shape", c.stand_on.course_shape, {"linear", "quadratic"});
+  percent("stand_on.slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
+  non_negative("stand_on.in_extremis_range_m", c.stand_on.in_extremis_range_m);
+  percent("stand_on.port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
+
+  non_negative("overtaking.bow_cross_range_m", c.overtaking.bow_cross_range_m);
+  percent("overtaking.bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
+  percent("overtaking.became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
+
+  percent("head_on.non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
+  CheckOneOf(s, "head_on.pose_function", c.head_on.pose_function, {"port2", "port4", "sin2", "step", "none"});
+  angle("head_on.pose_steering_deg", c.head_on.pose_steering_deg, -180, 180);
+
+  angle("crossing.pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg, -180, 180);
+  angle("crossing.pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg, -180, 180);
+  if (!(c.crossing.pass_ahead_alpha_min_deg < c.crossing.pass_ahead_alpha_max_deg))
+    Invalid(s, "config.103", "crossing.pass_ahead_alpha_min_deg = " + num(c.crossing.pass_ahead_alpha_min_deg) +
+                                 " must be < crossing.pass_ahead_alpha_max_deg = " + num(c.crossing.pass_ahead_alpha_max_deg));
+  percent("crossing.pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
+  percent("crossing.give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
+
+  percent("alerts.compliance_threshold_pct", c.alerts.compliance_threshold_pct);
+  percent("alerts.safety_threshold_pct", c.alerts.safety_threshold_pct);
+  non_negative("alerts.max_report_age_diff_s", c.alerts.max_report_age_diff_s);
+}
+
+}  // namespace roadtest::eval

@@ -1,0 +1,181 @@
+// Evaluation configuration (paper Sect. 6.2): every threshold, penalty and
+// function shape the scoring core uses, as one plain struct with defaults,
+// units in the field names, and a strict JSON loader.
+//
+// The JSON document may give any subset of keys; the others keep the values of
+// the preset named by "preset" ("ship" by default, or "usv"). Unknown keys,
+// wrong types, NaN/inf, negative ranges and out-of-order thresholds are errors
+// ([roadtest.config.1xx], docs/errors.md) naming the key and the value. Every
+// key, its unit and default is listed in docs/configuration.md.
+//
+// Example:
+//   EvalConfig c = LoadConfig(nlohmann::json::parse(R"({"preset": "usv",
+//                                  "ranges_m": {"minimum": 30}})"));
+//   c.ranges_m.minimum;    // 30
+//   c.ranges_m.preferred;  // 50, from the usv preset
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace roadtest::eval {
+
+/// Range thresholds (paper Table 2). Invariant after validation:
+/// 0 < collision < near_miss < minimum < preferred <= detect.
+struct RangesConfig {
+  double detect = 5556.0;     ///< R_detect: nominal detection range, m
+  double preferred = 1852.0;  ///< R_pref: preferred range at CPA, m
+  double minimum = 926.0;     ///< R_min: minimum acceptable range at CPA, m
+  double near_miss = 185.0;   ///< R_nm: near-miss range, m
+  double collision = 50.0;    ///< R_col: range assumed to be a collision, m
+};
+
+/// Encounter detection and track handling.
+struct EncounterConfig {
+  double hysteresis_m = 500.0;  ///< an encounter ends beyond detect + this, opening, past CPA
+  double max_gap_s = 60.0;      ///< samples further apart than this are a gap
+  double step_s = 1.0;          ///< detection frame period, s
+  double stationary_speed_mps = 0.25;  ///< at or below this a vessel is stationary
+  /// Vessel types to consider (Sect. 6.2); empty = every vessel.
+  std::vector<std::string> vessel_types;
+};
+
+/// Entry criteria (Alg. 3).
+struct EntryConfig {
+  double alpha_crit_13_deg = 45.0;  ///< overtaking tolerance
+  double alpha_crit_14_deg = 13.0;  ///< head-on tolerance (>= alpha_crit_15_deg)
+  double alpha_crit_15_deg = 10.0;  ///< crossing aspect limit
+  /// Risk of collision is assumed when the predicted CPA at detection is at
+  /// most this (Alg. 3 line 2 uses R_detect). Metres; <= 0 means "= R_detect".
+  double risk_cpa_m = 0.0;
+};
+
+/// Safety score (Sect. 3, Eq. 1-11, Table 3).
+struct SafetyConfig {
+  /// "range-only" (Eq. 3), "pose-only" (Eq. 4), "weighted" (Eq. 7),
+  /// "multiplicative" (Eq. 8), "reward" (Eq. 9), "effective-range" (Eq. 10-11).
+  std::string function = "range-only";
+  /// Shape of S_r between thresholds: "piecewise-linear", "step", "quadratic".
+  std::string range_shape = "piecewise-linear";
+  double score_collision_pct = 0.0;   ///< S_r(R_col) and below
+  double score_near_miss_pct = 20.0;  ///< S_r(R_nm)
+  double score_minimum_pct = 70.0;    ///< S_r(R_min)
+  double score_preferred_pct = 100.0;  ///< S_r(R_pref) and beyond
+  double pose_alpha_cutoff_deg = 80.0;  ///< alpha_c (Eq. 5)
+  double pose_beta_cutoff_deg = 80.0;   ///< beta_c (Eq. 6)
+  double pose_max_pct = 100.0;          ///< S_Theta^max (Eq. 4)
+  double weight_range = 0.5;            ///< s_r in Eq. 7; s_Theta = 1 - s_r
+  double pose_range_bonus_m = 185.0;    ///< r_Theta in Eq. 11, m
+};
+
+/// Maneuver measurement (Sect. 4.2-4.3, Alg. 7, 8, 10, 11).
+struct ManeuverConfig {
+  double give_way_min_turn_deg = 0.0;  ///< Delta theta_md for give-way / head-on
+  double stand_on_min_turn_deg = 2.0;  ///< Delta theta_md for stand-on
+  double min_speed_change_mps = 0.2;   ///< Delta v_md
+  double apparent_turn_deg = 30.0;     ///< Delta theta_app
+  double apparent_slowdown_pct = 50.0;  ///< Delta v_app, percent of v0
+  /// Turn segmentation (Rule 8, Sect. 4.5: a series of small turns is not one
+  /// readily apparent maneuver). Heading changing faster than this is turning, deg/s.
+  double turn_rate_min_dps = 0.2;
+  /// Turning periods separated by less than this steady time merge into one turn, s.
+  double turn_settle_s = 10.0;
+  /// Turns smaller than this are noise and not listed, deg.
+  double turn_min_step_deg = 3.0;
+};
+
+/// Give-way penalties (Alg. 4-8).
+struct GiveWayConfig {
+  double delay_max_penalty_pct = 50.0;  ///< Alg. 5 maximum deduction
+  std::string delay_shape = "linear";   ///< "linear" | "quadratic"
+  double turn_max_penalty_pct = 50.0;   ///< Alg. 7 maximum
+  double speed_max_penalty_pct = 50.0;  ///< Alg. 8 maximum
+  double non_apparent_threshold_pct = 30.0;  ///< Alg. 6 "thresh"
+  std::string turn_shape = "linear";    ///< shape of Alg. 7 between md and app
+  double hindrance_penalty_pct = 50.0;  ///< stand-on forced to maneuver (Alg. 4 line 6)
+};
+
+/// Stand-on penalties (Alg. 9-11).
+struct StandOnConfig {
+  double course_max_penalty_pct = 50.0;    ///< Alg. 10 maximum
+  std::string course_shape = "linear";     ///< "linear" | "quadratic" (Fig. 9)
+  double slowdown_max_penalty_pct = 50.0;  ///< Alg. 11 maximum for slowing
+  double in_extremis_range_m = 926.0;      ///< Rule 17(a)(ii)/(b) compensation range, m
+  double port_turn_penalty_pct = 50.0;     ///< Rule 17(c)
+  bool compensate_other_obligations = true;  ///< Alg. 9 line 6, Sect. 4.3
+};
+
+/// Overtaking (Alg. 12).
+struct OvertakingConfig {
+  double bow_cross_range_m = 1852.0;   ///< crossing the overtaken bow closer than this is penalised
+  double bow_cross_penalty_pct = 50.0;
+  /// Overtaking turned into a crossing (ahead of the overtaken beam, still
+  /// closing with risk of collision): a failure of Rule 13(d) (Sect. 4.4).
+  double became_crossing_penalty_pct = 100.0;
+};
+
+/// Head-on (Alg. 14, Eq. 12-13).
+struct HeadOnConfig {
+  double non_starboard_penalty_pct = 50.0;
+  /// Library function (Sect. 6.1) for the pose factor of Eq. 12:
+  /// "port2" (Eq. 16, = Eq. 13), "port4" (Eq. 17), "sin2" (Eq. 14), "step" (Eq. 15), "none".
+  std::string pose_function = "port2";
+  double pose_steering_deg = 0.0;  ///< phi_0 of the library function
+};
+
+/// Crossing give-way (Alg. 15).
+struct CrossingConfig {
+  double pass_ahead_alpha_min_deg = -80.0;  ///< window lower bound (exclusive)
+  double pass_ahead_alpha_max_deg = 165.0;  ///< window upper bound (exclusive)
+  double pass_ahead_penalty_pct = 50.0;
+  /// A crossing give-way vessel turning to port for a contact on her
+  /// starboard side (wrong way: toward crossing ahead), beyond turn_min_step_deg.
+  double give_way_port_turn_penalty_pct = 50.0;
+};
+
+/// Real-time alert thresholds (Sect. 6.2-6.3).
+struct AlertsConfig {
+  double compliance_threshold_pct = 50.0;
+  double safety_threshold_pct = 50.0;
+  double max_report_age_diff_s = 5.0;
+};
+
+struct EvalConfig {
+  std::string preset = "ship";
+  RangesConfig ranges_m;
+  EncounterConfig encounter;
+  EntryConfig entry;
+  SafetyConfig safety;
+  ManeuverConfig maneuver;
+  GiveWayConfig give_way;
+  StandOnConfig stand_on;
+  OvertakingConfig overtaking;
+  HeadOnConfig head_on;
+  CrossingConfig crossing;
+  AlertsConfig alerts;
+
+  /// R_detect unless entry.risk_cpa_m overrides it.
+  double RiskCpaM() const { return entry.risk_cpa_m > 0.0 ? entry.risk_cpa_m : ranges_m.detect; }
+};
+
+/// The named preset: "ship" (default) or "usv". Throws [roadtest.config.110].
+EvalConfig Preset(const std::string& name);
+
+/// Loads a configuration document strictly over its preset and validates it.
+/// `source` names the document in messages (a file name). Throws Error.
+EvalConfig LoadConfig(const nlohmann::json& doc, const std::string& source = "config");
+
+/// Overlays `doc` onto an existing configuration (no preset reset), validates.
+void ApplyConfig(const nlohmann::json& doc, EvalConfig* config, const std::string& source = "config");
+
+/// Reads and loads a JSON file; parse errors name file, line and column.
+EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_override = "");
+
+/// Every key and value (the effective configuration).
+nlohmann::json ToJson(const EvalConfig& config);
+
+/// Checks every invariant; throws Error naming the key and value.
+void Validate(const EvalConfig& config, const std::string& source = "config");
+
+}  // namespace roadtest::eval

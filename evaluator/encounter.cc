@@ -1,0 +1,288 @@
+#include "evaluator/encounter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evaluator/entry_criteria.h"
+#include "evaluator/explanation.h"
+
+namespace roadtest::eval {
+
+struct EncounterEngine::Vessel {
+  Track track;
+  bool filtered = false;
+  bool prev_valid = false;  // state at the previous frame
+  Vec2 prev_pos{0.0, 0.0};
+  bool cur_valid = false;
+  Vec2 cur_pos{0.0, 0.0};
+  struct Obligation {
+    int contact;
+    double t_detect, t_end;
+    Role role;
+  };
+  std::vector<Obligation> obligations;
+};
+
+struct EncounterEngine::Active {
+  int a, b;
+  int meeting;
+  double t_detect;
+  double min_r, t_min;
+  double last_r;
+  bool opening = false;
+};
+
+namespace {
+std::uint64_t PairKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+std::int64_t CellKey(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
+}  // namespace
+
+EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink) : config_(config), sink_(std::move(sink)) {}
+EncounterEngine::~EncounterEngine() = default;
+
+std::vector<VesselInfo> EncounterEngine::vessels() const {
+  std::vector<VesselInfo> out;
+  for (const auto& v : vessels_) out.push_back(v->track.info());
+  return out;
+}
+
+EncounterEngine::AddStatus EncounterEngine::Add(const VesselInfo& info, const State& s) {
+  auto [it, inserted] = index_.try_emplace(info.id, static_cast<int>(vessels_.size()));
+  if (inserted) {
+    auto v = std::make_unique<Vessel>();
+    v->track = Track(info, config_.encounter.max_gap_s);
+    const auto& types = config_.encounter.vessel_types;
+    v->filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
+    vessels_.push_back(std::move(v));
+    stats_.vessels = vessels_.size();
+  }
+  Vessel& v = *vessels_[static_cast<std::size_t>(it->second)];
+  if (!inserted) {
+    VesselInfo& known = v.track.mutable_info();
+    if (known.type.empty() && !info.type.empty()) known.type = info.type;
+    if (!known.length_m && info.length_m) known.length_m = info.length_m;
+    if (known.name.empty() && !info.name.empty()) known.name = info.name;
+  }
+  if (v.filtered) return AddStatus::kFiltered;
+  if (s.t_s <= last_frame_t_) return AddStatus::kTooLate;
+  const bool in_order = v.track.empty() || s.t_s > v.track.back().t_s;
+  if (!v.track.InsertSorted(s)) return AddStatus::kDuplicate;
+  ++held_samples_;
+  stats_.peak_samples = std::max(stats_.peak_samples, held_samples_);
+  if (std::isnan(first_t_) || s.t_s < first_t_) {
+    if (std::isnan(first_t_)) first_t_ = s.t_s;
+    else if (next_frame_ == 0) first_t_ = s.t_s;  // nothing analysed yet: move the origin
+  }
+  max_t_ = std::max(max_t_, s.t_s);
+  return in_order ? AddStatus::kOk : AddStatus::kReordered;
+}
+
+void EncounterEngine::AdvanceTo(double t_s) {
+  if (std::isnan(first_t_)) return;
+  const double target = t_s - config_.encounter.max_gap_s;
+  const double step = config_.encounter.step_s;
+  while (first_t_ + static_cast<double>(next_frame_) * step <= target) {
+    ProcessFrame(first_t_ + static_cast<double>(next_frame_) * step);
+    ++next_frame_;
+    if (next_frame_ % 64 == 0) Trim(last_frame_t_);
+  }
+}
+
+void EncounterEngine::Finish() {
+  if (std::isnan(first_t_)) return;
+  const double step = config_.encounter.step_s;
+  while (first_t_ + static_cast<double>(next_frame_) * step <= max_t_) {
+    ProcessFrame(first_t_ + static_cast<double>(next_frame_) * step);
+    ++next_frame_;
+    if (next_frame_ % 64 == 0) Trim(last_frame_t_);
+  }
+  if (last_frame_t_ < max_t_) ProcessFrame(max_t_);
+  // Close what is still open, in a deterministic order.
+  std::vector<std::uint64_t> keys;
+  for (const auto& [k, a] : active_) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  for (std::uint64_t k : keys) {
+    Active& a = *active_.at(k);
+    Close(k, a, last_frame_t_, false, a.opening ? "end of data, past CPA" : "end of data");
+  }
+  active_.clear();
+}
+
+void EncounterEngine::ProcessFrame(double t) {
+  ++stats_.frames;
+  const double prev_t = last_frame_t_;
+  last_frame_t_ = t;
+  const double r_detect = config_.ranges_m.detect;
+  const double r_end = r_detect + config_.encounter.hysteresis_m;
+
+  for (auto& vp : vessels_) {
+    Vessel& v = *vp;
+    v.prev_valid = v.cur_valid;
+    v.prev_pos = v.cur_pos;
+    v.cur_valid = false;
+    if (v.filtered || v.track.empty() || t < v.track.front().t_s || t > v.track.back().t_s) continue;
+    if (auto s = v.track.At(t)) {
+      v.cur_valid = true;
+      v.cur_pos = s->pos_m;
+    }
+  }
+
+  // 1. Update active encounters; close the finished ones (sorted: deterministic).
+  std::vector<std::uint64_t> done;
+  for (auto& [key, ap] : active_) {
+    Active& a = *ap;
+    const Vessel& va = *vessels_[static_cast<std::size_t>(a.a)];
+    const Vessel& vb = *vessels_[static_cast<std::size_t>(a.b)];
+    if (!va.cur_valid || !vb.cur_valid) {
+      done.push_back(key);
+      continue;
+    }
+    const double r = (vb.cur_pos - va.cur_pos).norm();
+    a.opening = r > a.last_r;
+    a.last_r = r;
+    if (r < a.min_r) {
+      a.min_r = r;
+      a.t_min = t;
+    }
+    if (a.opening && t > a.t_min && r > r_end) done.push_back(key);
+  }
+  std::sort(done.begin(), done.end());
+  for (std::uint64_t key : done) {
+    Active& a = *active_.at(key);
+    const bool gap = !vessels_[static_cast<std::size_t>(a.a)]->cur_valid ||
+                     !vessels_[static_cast<std::size_t>(a.b)]->cur_valid;
+    if (gap)
+      Close(key, a, prev_t, false, a.opening ? "data gap, past CPA" : "data gap");
+    else
+      Close(key, a, t, true, "opened");
+    active_.erase(key);
+  }
+
+  // 2. New encounters: pairs within R_detect found through the grid.
+  const double cell = r_detect;
+  std::unordered_map<std::int64_t, int> head;
+  head.reserve(vessels_.size() * 2);
+  std::vector<int> next(vessels_.size(), -1);
+  std::vector<std::int64_t> cx(vessels_.size()), cy(vessels_.size());
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    const Vessel& v = *vessels_[i];
+    if (!v.cur_valid) continue;
+    cx[i] = static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell));
+    cy[i] = static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell));
+    auto [it, fresh] = head.try_emplace(CellKey(cx[i], cy[i]), static_cast<int>(i));
+    if (!fresh) {
+      next[i] = it->second;
+      it->second = static_cast<int>(i);
+    }
+  }
+  const double r2 = r_detect * r_detect;
+  std::vector<std::pair<int, int>> fresh_pairs;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    const Vessel& vi = *vessels_[i];
+    if (!vi.cur_valid) continue;
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        auto it = head.find(CellKey(cx[i] + dx, cy[i] + dy));
+        if (it == head.end()) continue;
+        for (int j = it->second; j >= 0; j = next[static_cast<std::size_t>(j)]) {
+          if (static_cast<std::size_t>(j) <= i) continue;
+          ++stats_.pair_checks;
+          const Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
+          if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) continue;
+          if (active_.count(PairKey(static_cast<int>(i), j))) continue;
+          fresh_pairs.emplace_back(static_cast<int>(i), j);
+        }
+      }
+    }
+  }
+  std::sort(fresh_pairs.begin(), fresh_pairs.end());
+  for (auto [i, j] : fresh_pairs) {
+    Vessel& vi = *vessels_[static_cast<std::size_t>(i)];
+    Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
+    double t_detect = t;
+    if (vi.prev_valid && vj.prev_valid && std::isfinite(prev_t)) {
+      // Solve |d0 + u (d1 - d0)| = R_detect for the first u in [0, 1].
+      const Vec2 d0 = vj.prev_pos - vi.prev_pos, d1 = vj.cur_pos - vi.cur_pos, w = d1 - d0;
+      const double qa = w.squaredNorm(), qb = 2.0 * d0.dot(w), qc = d0.squaredNorm() - r2;
+      if (qc > 0.0 && qa > 1e-12) {
+        const double disc = qb * qb - 4.0 * qa * qc;
+        if (disc >= 0.0) {
+          const double u = std::clamp((-qb - std::sqrt(disc)) / (2.0 * qa), 0.0, 1.0);
+          const double cand = prev_t + u * (t - prev_t);
+          if (vi.track.At(cand) && vj.track.At(cand)) t_detect = cand;
+        }
+      }
+    }
+    const std::uint64_t key = PairKey(i, j);
+    auto a = std::make_unique<Active>();
+    a->a = i;
+    a->b = j;
+    a->meeting = ++meetings_[key];
+    a->t_detect = t_detect;
+    const double r = (vj.cur_pos - vi.cur_pos).norm();
+    a->min_r = a->last_r = r;
+    a->t_min = t;
+    const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
+    vi.obligations.push_back({j, t_detect, std::numeric_limits<double>::infinity(), ri});
+    vj.obligations.push_back({i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
+    active_.emplace(key, std::move(a));
+    ++stats_.encounters;
+  }
+}
+
+std::string EncounterEngine::OtherObligation(int v, int contact, double t0, double t1) const {
+  for (const auto& ob : vessels_[static_cast<std::size_t>(v)]->obligations) {
+    if (ob.contact == contact) continue;
+    if (!(IsGiveWay(ob.role) || ob.role == Role::kHeadOn)) continue;
+    if (ob.t_detect < t1 && ob.t_end > t0) {
+      return Sentence("%s duty to %s from t=%.0f s", RoleName(ob.role),
+                      vessels_[static_cast<std::size_t>(ob.contact)]->track.info().id.c_str(), ob.t_detect);
+    }
+  }
+  return "";
+}
+
+void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complete, const std::string& reason) {
+  Vessel& va = *vessels_[static_cast<std::size_t>(a.a)];
+  Vessel& vb = *vessels_[static_cast<std::size_t>(a.b)];
+  for (auto& ob : va.obligations)
+    if (ob.contact == a.b && ob.t_detect == a.t_detect) ob.t_end = t_end;
+  for (auto& ob : vb.obligations)
+    if (ob.contact == a.a && ob.t_detect == a.t_detect) ob.t_end = t_end;
+  if (!(t_end > a.t_detect)) t_end = a.t_detect;
+  EncounterWindow w{va.track.info().id, vb.track.info().id, a.meeting, a.t_detect, t_end,
+                    complete || reason.find("past CPA") != std::string::npos, reason};
+  sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end), config_));
+  std::swap(w.vessel_a, w.vessel_b);
+  sink_(EvaluatePerspective(vb.track, va.track, w, OtherObligation(a.b, a.a, a.t_detect, t_end), config_));
+}
+
+void EncounterEngine::Trim(double t) {
+  std::vector<double> keep(vessels_.size(), t);
+  for (const auto& [k, a] : active_) {
+    keep[static_cast<std::size_t>(a->a)] = std::min(keep[static_cast<std::size_t>(a->a)], a->t_detect);
+    keep[static_cast<std::size_t>(a->b)] = std::min(keep[static_cast<std::size_t>(a->b)], a->t_detect);
+  }
+  held_samples_ = 0;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    Vessel& v = *vessels_[i];
+    v.track.TrimBefore(keep[i]);
+    held_samples_ += v.track.size();
+    std::erase_if(v.obligations, [&](const Vessel::Obligation& ob) { return ob.t_end < keep[i]; });
+  }
+}
+
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks, const EvalConfig& config) {
+  std::vector<EncounterResult> out;
+  EvalConfig c = config;
+  // Whole tracks: a gap is whatever the tracks themselves call a gap.
+  EncounterEngine engine(c, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
+  for (const Track& tr : tracks)
+    for (const State& s : tr.samples()) engine.Add(tr.info(), s);
+  engine.Finish();
+  return out;
+}
+
+}  // namespace roadtest::eval

@@ -1,0 +1,106 @@
+// Encounter detection for every pair of vessels, streaming (paper Sect. 3:
+// an encounter runs from first detection until past CPA, opening and no
+// longer a risk). Samples are fed in time order (per vessel strictly; across
+// vessels within `encounter.max_gap_s`); frames every `encounter.step_s`
+// find pairs within R_detect through a uniform spatial grid (cell = R_detect),
+// so cost grows about linearly with the number of vessels at fixed density.
+//
+// An encounter starts at the first time range <= R_detect (refined inside the
+// frame by solving the linear relative motion), and ends when past CPA,
+// opening and beyond R_detect + hysteresis; so it neither flickers nor merges
+// two meetings, and a pair may meet more than once. When it ends, both
+// perspectives are evaluated (evaluation.h) and handed to the sink. Memory is
+// bounded by the active state: track samples older than the frame time and
+// than every active encounter of their vessel are dropped.
+//
+// Example:
+//   std::vector<EncounterResult> out;
+//   EncounterEngine e(cfg, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
+//   e.Add(info_a, state_a0); e.Add(info_b, state_b0); ...
+//   e.Finish();
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/evaluation.h"
+#include "evaluator/track.h"
+
+namespace roadtest::eval {
+
+class EncounterEngine {
+ public:
+  using Sink = std::function<void(EncounterResult&&)>;
+
+  EncounterEngine(const EvalConfig& config, Sink sink);
+  ~EncounterEngine();
+  EncounterEngine(const EncounterEngine&) = delete;
+  EncounterEngine& operator=(const EncounterEngine&) = delete;
+
+  enum class AddStatus {
+    kOk,
+    kReordered,   ///< arrived out of order but inside the open window: inserted in order
+    kDuplicate,   ///< same vessel and time as an earlier sample: dropped
+    kTooLate,     ///< earlier than frames already analysed: rejected
+    kFiltered,    ///< vessel type not in encounter.vessel_types: ignored
+  };
+
+  /// Adds one sample of vessel `info.id`. `info` (type, length, name) is
+  /// recorded the first time the id is seen and updated when fields are new.
+  AddStatus Add(const VesselInfo& info, const State& s);
+
+  /// Analyses every frame up to `t_s - encounter.max_gap_s` (the lag lets
+  /// slightly out-of-order vessels catch up). Call as the input advances.
+  void AdvanceTo(double t_s);
+
+  /// Analyses all remaining frames and closes every active encounter.
+  void Finish();
+
+  /// The latest frame time analysed (-inf before the first).
+  double analysed_until() const { return last_frame_t_; }
+
+  struct Stats {
+    std::uint64_t frames = 0;
+    std::uint64_t pair_checks = 0;
+    std::uint64_t encounters = 0;
+    std::size_t peak_samples = 0;  ///< most track samples held at once
+    std::size_t vessels = 0;
+  };
+  const Stats& stats() const { return stats_; }
+
+  /// Vessels seen so far (including filtered ones), by id.
+  std::vector<VesselInfo> vessels() const;
+
+ private:
+  struct Vessel;
+  struct Active;
+  void ProcessFrame(double t);
+  void Close(std::uint64_t key, Active& a, double t_end, bool complete, const std::string& reason);
+  void Trim(double t);
+  std::string OtherObligation(int v, int contact, double t0, double t1) const;
+
+  EvalConfig config_;
+  Sink sink_;
+  std::vector<std::unique_ptr<Vessel>> vessels_;
+  std::unordered_map<std::string, int> index_;
+  std::unordered_map<std::uint64_t, std::unique_ptr<Active>> active_;
+  std::unordered_map<std::uint64_t, int> meetings_;
+  double first_t_ = std::numeric_limits<double>::quiet_NaN();
+  double max_t_ = -std::numeric_limits<double>::infinity();
+  double last_frame_t_ = -std::numeric_limits<double>::infinity();
+  std::int64_t next_frame_ = 0;
+  std::size_t held_samples_ = 0;
+  Stats stats_;
+};
+
+/// Convenience for whole tracks (tests, AIS, alog): every encounter of every
+/// pair, both perspectives, in the order they ended.
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks, const EvalConfig& config);
+
+}  // namespace roadtest::eval

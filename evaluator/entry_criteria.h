@@ -1,0 +1,48 @@
+// Entry criteria (paper Alg. 3): which rule set applies to ownship for one
+// contact, from the pose at detection and the predicted CPA.
+//
+// Pairing property (tested): seen from the contact, beta' = alpha^360 and
+// alpha' = beta^180, so crossing give-way pairs with crossing stand-on,
+// overtaking with overtaken, head-on with head-on, none with none. It holds
+// whenever alpha_crit_15 <= alpha_crit_14 (enforced by config validation).
+//
+// Example:
+//   Role r = ClassifyEncounter(Pose{.alpha_deg = -45, .beta_deg = 45},
+//                              /*predicted_r_cpa_m=*/100, /*closing=*/true, cfg);
+//   r == Role::kCrossingGiveWay
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "evaluator/config.h"
+#include "evaluator/geometry.h"
+
+namespace roadtest::eval {
+
+enum class Role {
+  kNone,             ///< R^cpa: CPA and safety only
+  kHeadOn,           ///< Rule 14
+  kOvertaking,       ///< Rules 13/16, give-way
+  kOvertaken,        ///< Rules 13/17, stand-on
+  kCrossingGiveWay,  ///< Rules 15/16
+  kCrossingStandOn,  ///< Rules 15/17
+};
+
+/// "none", "head-on", "overtaking", "overtaken", "crossing-give-way", "crossing-stand-on".
+const char* RoleName(Role r);
+std::optional<Role> RoleFromName(const std::string& name);
+/// The role the contact has toward ownship when ownship has `r`.
+Role CounterpartRole(Role r);
+bool IsGiveWay(Role r);   ///< overtaking, crossing give-way
+bool IsStandOn(Role r);   ///< overtaken, crossing stand-on
+
+/// Geometric sector test of Alg. 3 lines 12-23 (risk of collision assumed).
+Role ClassifyPose(const Pose& pose0, const EntryConfig& entry);
+
+/// Full Alg. 3: kNone when there is no risk of collision (predicted CPA beyond
+/// the risk range, or the pair is opening), else ClassifyPose.
+Role ClassifyEncounter(const Pose& pose0, double predicted_r_cpa_m, bool closing,
+                       const EvalConfig& config);
+
+}  // namespace roadtest::eval

@@ -1,0 +1,149 @@
+#include "evaluator/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evaluator/angles.h"
+#include "evaluator/rules.h"
+
+namespace roadtest::eval {
+namespace {
+
+double RangeRate(const State& own, const State& contact) {
+  const Vec2 d = contact.pos_m - own.pos_m;
+  const double r = d.norm();
+  if (r <= 0.0) return 0.0;
+  return d.dot(GroundVelocity(contact) - GroundVelocity(own)) / r;
+}
+
+// Sample times of `own` inside [t0, t1] plus the ends.
+std::vector<double> SampleTimes(const Track& own, double t0, double t1) {
+  std::vector<double> ts{t0};
+  for (auto i = own.IndexAtOrBefore(t0).value_or(0); i < own.size(); ++i) {
+    const double t = own[i].t_s;
+    if (t > t1) break;
+    if (t > t0) ts.push_back(t);
+  }
+  if (ts.back() < t1) ts.push_back(t1);
+  return ts;
+}
+
+}  // namespace
+
+Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, const EvalConfig& c,
+                     double* predicted_r_cpa_m) {
+  const auto so = own.At(t_detect_s), sc = contact.At(t_detect_s);
+  if (!so || !sc) return Role::kNone;
+  const Cpa pred = PredictCpa(*so, *sc);
+  if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
+  const bool closing = RangeRate(*so, *sc) < 0.0;
+  return ClassifyEncounter(PoseOf(*so, *sc), pred.r_m, closing, c);
+}
+
+EncounterResult EvaluatePerspective(const Track& own, const Track& contact, const EncounterWindow& w,
+                                    const std::string& other_obligation, const EvalConfig& c) {
+  EncounterResult r;
+  r.vessel = own.info().id;
+  r.contact = contact.info().id;
+  r.meeting = w.meeting;
+  r.t_detect_s = w.t_detect_s;
+  r.t_end_s = w.t_end_s;
+  r.complete = w.complete;
+  const State so = *own.At(w.t_detect_s), sc = *contact.At(w.t_detect_s);
+  r.r_detect_m = (sc.pos_m - so.pos_m).norm();
+  r.pose0 = PoseOf(so, sc);
+  r.role = RoleAtDetection(own, contact, w.t_detect_s, c, &r.predicted_r_cpa0_m);
+
+  const Cpa cpa = ActualCpa(own, contact, w.t_detect_s, w.t_end_s).value_or(Cpa{w.t_detect_s, r.r_detect_m});
+  r.t_cpa_s = cpa.t_s;
+  r.r_cpa_m = cpa.r_m;
+  const State oc = own.At(cpa.t_s).value_or(so), cc = contact.At(cpa.t_s).value_or(sc);
+  r.pose_cpa = PoseOf(oc, cc);
+  r.safety = SafetyScore(r.r_cpa_m, r.pose_cpa, c.safety, c.ranges_m);
+
+  const double md = IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
+  r.maneuver = MeasureManeuver(own, contact, w.t_detect_s, r.t_cpa_s, md, c);
+
+  EncounterFacts f;
+  f.role = r.role;
+  f.r_detect_m = r.r_detect_m;
+  f.pose0 = r.pose0;
+  f.r_cpa_m = r.r_cpa_m;
+  f.t_cpa_s = r.t_cpa_s;
+  f.pose_cpa = r.pose_cpa;
+  f.safety = r.safety;
+  f.own = r.maneuver;
+  f.other_obligation = IsStandOn(r.role) ? other_obligation : "";
+
+  if (IsGiveWay(r.role)) {
+    // Hindrance: the stand-on contact had to maneuver while risk remained.
+    const ManeuverSummary mc =
+        MeasureManeuver(contact, own, w.t_detect_s, r.t_cpa_s, c.maneuver.stand_on_min_turn_deg, c);
+    if (mc.t_maneuver_s && !mc.stationary) {
+      const auto a = own.At(*mc.t_maneuver_s), b = contact.At(*mc.t_maneuver_s);
+      if (a && b) {
+        const double pred = PredictCpa(*a, *b).r_m;
+        if (pred < c.ranges_m.minimum) {
+          f.hindrance_t_s = *mc.t_maneuver_s;
+          f.hindrance_predicted_cpa_m = pred;
+        }
+      }
+    }
+  }
+  if (IsStandOn(r.role) && r.maneuver.t_maneuver_s) {
+    const auto a = own.At(*r.maneuver.t_maneuver_s), b = contact.At(*r.maneuver.t_maneuver_s);
+    if (a && b) {
+      f.predicted_cpa_at_maneuver_m = PredictCpa(*a, *b).r_m;
+      f.contact_to_port_at_maneuver = RelativeBearingDeg(*a, *b) > 180.0;
+    }
+  }
+  if (r.role == Role::kOvertaking) {
+    bool have_prev = false;
+    double prev_alpha = 0.0;
+    for (double t : SampleTimes(own, w.t_detect_s, w.t_end_s)) {
+      const auto a = own.At(t), b = contact.At(t);
+      if (!a || !b) {
+        have_prev = false;
+        continue;
+      }
+      const double alpha = ContactAngleDeg(*a, *b);  // own's bearing from the overtaken bow
+      const double range = (b->pos_m - a->pos_m).norm();
+      // Crossing the overtaken bow: alpha changes sign through 0 (not through 180).
+      if (have_prev && std::abs(prev_alpha) < 90.0 && std::abs(alpha) < 90.0 &&
+          std::signbit(prev_alpha) != std::signbit(alpha)) {
+        f.bow_cross_range_m = std::min(f.bow_cross_range_m.value_or(range), range);
+      }
+      prev_alpha = alpha;
+      have_prev = true;
+      // Rule 13(d): ahead of the overtaken beam sector, still closing, risk remains.
+      if (!f.became_crossing_t_s && t <= r.t_cpa_s && std::abs(alpha) < 67.5 && RangeRate(*a, *b) < -0.1 &&
+          PredictCpa(*a, *b).r_m < c.ranges_m.minimum) {
+        f.became_crossing_t_s = t;
+      }
+    }
+  }
+
+  const RuleScore score = ScoreRule(f, c);
+  r.compliance_pct = score.compliance_pct;
+  r.penalties = score.penalties;
+
+  if (!w.complete) r.notes.push_back("encounter truncated (" + w.end_reason + ") before it opened beyond R_detect");
+  if (r.r_detect_m < c.ranges_m.detect - 1.0)
+    r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m", c.ranges_m.detect,
+                               r.r_detect_m));
+  if (r.maneuver.stationary) r.notes.push_back("stationary at detection: heading meaningless, no maneuver penalties");
+  if (r.maneuver.turns.size() > 1)
+    r.notes.push_back(Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",
+                               r.maneuver.turns.size()));
+
+  // Measured series, decimated to at most ~60 points, for -vv reports.
+  const std::vector<double> ts = SampleTimes(own, w.t_detect_s, r.t_cpa_s);
+  const std::size_t stride = std::max<std::size_t>(1, ts.size() / 60);
+  for (std::size_t i = 0; i < ts.size(); i += stride) {
+    const auto a = own.At(ts[i]), b = contact.At(ts[i]);
+    if (a && b) r.series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
+  }
+  return r;
+}
+
+}  // namespace roadtest::eval

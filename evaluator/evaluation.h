@@ -1,0 +1,72 @@
+// Scores one encounter of two tracks from one vessel's perspective (paper
+// Alg. 1-2): pose at detection and entry criteria, actual CPA, safety, the
+// maneuver measurement, the derived checks the rules need, and the rule score.
+//
+// Example:
+//   EncounterWindow w{.vessel_a = "own", .vessel_b = "tgt", .t_detect_s = 0, .t_end_s = 900};
+//   EncounterResult r = EvaluatePerspective(own, tgt, w, /*other_obligation=*/"", cfg);
+//   r.role;            // Role::kHeadOn
+//   r.compliance_pct;  // e.g. 96.0
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
+#include "evaluator/explanation.h"
+#include "evaluator/geometry.h"
+#include "evaluator/maneuver.h"
+#include "evaluator/safety.h"
+#include "evaluator/track.h"
+
+namespace roadtest::eval {
+
+/// The time window of one meeting of a pair (from encounter detection).
+struct EncounterWindow {
+  std::string vessel_a, vessel_b;
+  int meeting = 1;           ///< 1 for the pair's first meeting, 2 for the second, ...
+  double t_detect_s = 0.0;   ///< first time range <= R_detect (sub-frame)
+  double t_end_s = 0.0;      ///< past CPA, opening, beyond R_detect + hysteresis
+  bool complete = true;      ///< false: ended by a data gap or the end of a track
+  std::string end_reason;    ///< "opened", "data gap", "end of data"
+};
+
+/// One measured point of the series around the maneuver (-vv reports).
+struct SeriesPoint {
+  double t_s, heading_deg, speed_mps, range_m;
+};
+
+struct EncounterResult {
+  std::string vessel, contact;
+  int meeting = 1;
+  Role role = Role::kNone;
+  double t_detect_s = 0.0, r_detect_m = 0.0;
+  Pose pose0;
+  double predicted_r_cpa0_m = 0.0;  ///< predicted CPA at detection (entry criteria)
+  double t_cpa_s = 0.0, r_cpa_m = 0.0;
+  Pose pose_cpa;
+  double t_end_s = 0.0;
+  bool complete = true;
+  ManeuverSummary maneuver;
+  SafetyResult safety;
+  std::optional<double> compliance_pct;  ///< nullopt for role "none"
+  Penalties penalties;
+  std::vector<std::string> notes;
+  std::vector<SeriesPoint> series;
+};
+
+/// Role of `own` toward `contact` from the states at t_detect_s (Alg. 3).
+/// Also returns the predicted CPA range used.
+Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, const EvalConfig& config,
+                     double* predicted_r_cpa_m = nullptr);
+
+/// Evaluates `own`'s conduct toward `contact` in window `w`.
+/// `other_obligation`: non-empty when own had a give-way or head-on duty to a
+/// third vessel during this window (compensates stand-on penalties).
+/// Precondition: both tracks are defined at w.t_detect_s.
+EncounterResult EvaluatePerspective(const Track& own, const Track& contact, const EncounterWindow& w,
+                                    const std::string& other_obligation, const EvalConfig& config);
+
+}  // namespace roadtest::eval

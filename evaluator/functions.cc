@@ -1,0 +1,56 @@
+#include "evaluator/functions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "evaluator/angles.h"
+
+namespace roadtest::eval {
+
+double SinSquared(double phi_deg, double phi0_deg) {
+  const double s = std::sin(DegToRad(phi_deg + phi0_deg));
+  return s * s;
+}
+
+double PortStep(double phi_deg, double phi0_deg) {
+  return Wrap180(phi_deg + phi0_deg) < 0.0 ? 1.0 : 0.0;
+}
+
+double PortSquared(double phi_deg, double phi0_deg) {
+  const double h = (std::sin(DegToRad(phi_deg + phi0_deg)) - 1.0) / 2.0;
+  return h * h;
+}
+
+double PortFourth(double phi_deg, double phi0_deg) {
+  const double h = PortSquared(phi_deg, phi0_deg);
+  return h * h;
+}
+
+PoseFunction PoseFunctionByName(const std::string& name) {
+  if (name == "sin2") return SinSquared;
+  if (name == "step") return PortStep;
+  if (name == "port2") return PortSquared;
+  if (name == "port4") return PortFourth;
+  if (name == "none") return [](double, double) { return 1.0; };
+  throw std::invalid_argument("unknown pose function \"" + name + "\"");
+}
+
+double LinearRamp(double u) { return std::clamp(u, 0.0, 1.0); }
+double QuadraticRamp(double u) {
+  const double c = std::clamp(u, 0.0, 1.0);
+  return c * c;
+}
+
+Ramp RampByName(const std::string& name) {
+  if (name == "linear") return LinearRamp;
+  if (name == "quadratic") return QuadraticRamp;
+  throw std::invalid_argument("unknown ramp shape \"" + name + "\"");
+}
+
+double Normalize(double x, double x0, double x1) {
+  if (x1 == x0) return x < x1 ? 0.0 : 1.0;
+  return std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
+}
+
+}  // namespace roadtest::eval

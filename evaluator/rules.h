@@ -1,0 +1,77 @@
+// Rule evaluators for Rules 13-17 (paper Sect. 4, Alg. 4-15) built from the
+// penalty functions of Alg. 5-11. They are pure functions of measured facts
+// (EncounterFacts) and the configuration; measuring the facts from tracks is
+// evaluation.h's job. Every deduction or factor is recorded as a Penalty with
+// its sentence. Scores are percent in [0, 100], R^max = 100.
+//
+// Example:
+//   EncounterFacts f = ...;            // role kCrossingGiveWay, measured
+//   RuleScore s = ScoreRule(f, cfg);
+//   s.compliance_pct;                  // e.g. 83.4
+//   s.penalties[0].why;                // "keep well clear: safety 100.0 % ..."
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
+#include "evaluator/explanation.h"
+#include "evaluator/geometry.h"
+#include "evaluator/maneuver.h"
+#include "evaluator/safety.h"
+
+namespace roadtest::eval {
+
+/// What the rule evaluators need about one encounter from one vessel's view.
+struct EncounterFacts {
+  Role role = Role::kNone;
+  double r_detect_m = 0.0;
+  Pose pose0;
+  double r_cpa_m = 0.0;
+  double t_cpa_s = 0.0;
+  Pose pose_cpa;
+  SafetyResult safety;
+  ManeuverSummary own;  ///< measured with the role's minimum detectable turn
+  /// Give-way: the contact (stand-on) altered course/speed before CPA while the
+  /// predicted CPA was below R_min (Alg. 4 line 6 "hindrance", Alg. 15).
+  std::optional<double> hindrance_t_s;
+  std::optional<double> hindrance_predicted_cpa_m;
+  /// Stand-on: predicted CPA at own t_maneuver (for the in-extremis test).
+  std::optional<double> predicted_cpa_at_maneuver_m;
+  /// Stand-on: the contact was on own's port side when own maneuvered.
+  bool contact_to_port_at_maneuver = false;
+  /// Overtaking: closest range while crossing ahead of the overtaken bow.
+  std::optional<double> bow_cross_range_m;
+  /// Overtaking: time the geometry turned into a crossing with risk.
+  std::optional<double> became_crossing_t_s;
+  /// Stand-on: another contact imposed a give-way/head-on duty meanwhile
+  /// (Alg. 9 line 6, Sect. 4.3). Empty when none.
+  std::string other_obligation;
+};
+
+struct RuleScore {
+  std::optional<double> compliance_pct;  ///< nullopt for Role::kNone (CPA and safety only)
+  Penalties penalties;
+};
+
+// --- Penalty functions (fractions in [0, 1]) -------------------------------
+
+/// Alg. 5: delay fraction of the maximum deduction. r_maneuver nullopt = no
+/// maneuver before CPA (full penalty). Normalised over [r_cpa, r_detect].
+double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
+                     const std::string& shape);
+/// Alg. 7: non-apparent course change penalty fraction (0 .. max/100).
+double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg,
+                              double max_pct, const std::string& shape);
+/// Alg. 8: non-apparent speed change penalty fraction (0 .. max/100).
+double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,
+                               double max_pct);
+/// Alg. 10: course change deduction in points (0 .. max_pct).
+double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg,
+                             double max_pct, const std::string& shape);
+
+/// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).
+RuleScore ScoreRule(const EncounterFacts& facts, const EvalConfig& config);
+
+}  // namespace roadtest::eval

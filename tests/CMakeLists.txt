@@ -1,0 +1,13 @@
+# Unit tests of the scoring core, one binary per unit.
+foreach(unit geometry track config functions safety entry_criteria maneuver rules encounter evaluation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/${unit}_test.cc)
+    roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
+  endif()
+endforeach()
+
+set(ROADTEST_TEST_DIRS "io;idl;cli;integration" CACHE STRING "Test folders to build")
+foreach(dir ${ROADTEST_TEST_DIRS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

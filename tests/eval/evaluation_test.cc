@@ -1,0 +1,184 @@
+// End-to-end scoring of synthetic two-vessel tracks for each of the five
+// roles: the assigned rule for both vessels, and the order of scores (a
+// timely, large, correct maneuver beats a late, a small and a wrong-way one).
+#include "evaluator/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "evaluator/encounter.h"
+#include "tests/eval/synthetic.h"
+
+namespace roadtest::eval {
+namespace {
+
+using testing::Order;
+using testing::Script;
+using testing::Simulate;
+
+const EncounterResult& For(const std::vector<EncounterResult>& rs, const std::string& vessel) {
+  for (const auto& r : rs)
+    if (r.vessel == vessel) return r;
+  throw std::runtime_error("no result for " + vessel);
+}
+
+std::vector<EncounterResult> Run(const Script& own, const Script& tgt, double t_end_s) {
+  return EvaluateTracks({Simulate(own, t_end_s), Simulate(tgt, t_end_s)}, EvalConfig{});
+}
+
+// --- Head-on: own north from (0,0), target south from (0,8000), 6 m/s each.
+// Range 8000 - 12 t reaches R_detect 5556 at t = 2444 / 12 = 203.667 s.
+std::vector<EncounterResult> HeadOn(double own_turn_deg, double own_turn_t) {
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script tgt{.id = "tgt", .y_m = 8000, .heading_deg = 180, .speed_mps = 6, .orders = {{210, 220.0, {}}}};
+  return Run(own, tgt, 1500);
+}
+
+TEST(HeadOnTracks, BothVesselsAreHeadOnFromDetection) {
+  const auto rs = HeadOn(40, 210);
+  ASSERT_EQ(rs.size(), 2u);
+  for (const auto& r : rs) {
+    SCOPED_TRACE(r.vessel);
+    EXPECT_EQ(r.role, Role::kHeadOn);
+    EXPECT_NEAR(r.t_detect_s, 203.6666667, 1e-6);  // 2444 / 12
+    EXPECT_NEAR(r.r_detect_m, 5556.0, 1e-6);
+    EXPECT_NEAR(r.pose0.beta_deg, 0.0, 1e-9);
+    EXPECT_NEAR(r.pose0.alpha_deg, 0.0, 1e-9);
+    EXPECT_TRUE(r.complete);
+  }
+}
+
+TEST(HeadOnTracks, TimelyLargeStarboardTurnScoresHighest) {
+  const double good = *For(HeadOn(40, 210), "own").compliance_pct;
+  const double late = *For(HeadOn(40, 560), "own").compliance_pct;   // at ~1850 m
+  const double small = *For(HeadOn(12, 210), "own").compliance_pct;
+  const double wrong = *For(HeadOn(-40, 210), "own").compliance_pct;
+  EXPECT_GT(good, 90.0);
+  EXPECT_GT(good, late);
+  EXPECT_GT(good, small);
+  EXPECT_GT(late, wrong);
+  EXPECT_GT(small, wrong);
+  EXPECT_LT(wrong, 10.0);
+}
+
+TEST(HeadOnTracks, PortTurnRecordsNonStarboardPenalty) {
+  const auto rs = HeadOn(-40, 210);
+  const auto& r = For(rs, "own");
+  bool found = false;
+  for (const auto& p : r.penalties) found |= p.id == "non-starboard-turn";
+  EXPECT_TRUE(found);
+  EXPECT_NEAR(r.maneuver.max_deviation_deg, -40.0, 1e-9);
+}
+
+// --- Crossing: own north from (0,0); target west from (6000,6000), 6 m/s:
+// both reach (0,6000) at t = 1000 s. Range sqrt(2) (6000 - 6 t) = 5556 at
+// t = (6000 - 3928.68) / 6 = 345.22 s; beta0 = 45, alpha0 = -45.
+std::vector<EncounterResult> Crossing(double own_turn_deg, double own_turn_t) {
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script tgt{.id = "tgt", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};
+  return Run(own, tgt, 2500);
+}
+
+TEST(CrossingTracks, GiveWayPairsWithStandOn) {
+  const auto rs = Crossing(60, 350);
+  EXPECT_EQ(For(rs, "own").role, Role::kCrossingGiveWay);
+  EXPECT_EQ(For(rs, "tgt").role, Role::kCrossingStandOn);
+  EXPECT_NEAR(For(rs, "own").pose0.beta_deg, 45.0, 1e-6);
+  EXPECT_NEAR(For(rs, "own").pose0.alpha_deg, -45.0, 1e-6);
+  // sqrt(2) * 6000 = 8485.3 at t=0; detection at (6000 - 5556/sqrt 2)/6
+  EXPECT_NEAR(For(rs, "own").t_detect_s, (6000.0 - 5556.0 / std::sqrt(2.0)) / 6.0, 1e-6);
+}
+
+TEST(CrossingTracks, StarboardTurnAsternBeatsLateSmallAndPort) {
+  // All three faults score below the correct maneuver; the port turn is
+  // recorded as wrong-way and ends crossing ahead of the stand-on vessel.
+  const auto good_rs = Crossing(60, 350);
+  const auto& good = For(good_rs, "own");
+  EXPECT_LT(good.pose_cpa.alpha_deg, -80.0);  // passed astern of the stand-on vessel
+  const double late = *For(Crossing(60, 700), "own").compliance_pct;
+  const double small = *For(Crossing(12, 350), "own").compliance_pct;
+  const double wrong = *For(Crossing(-40, 350), "own").compliance_pct;
+  EXPECT_GT(*good.compliance_pct, 90.0);
+  EXPECT_GT(*good.compliance_pct, late);
+  EXPECT_GT(*good.compliance_pct, small);
+  EXPECT_GT(*good.compliance_pct, wrong);
+  const auto wrong_rs = Crossing(-40, 350);
+  std::set<std::string> ids;
+  for (const auto& p : For(wrong_rs, "own").penalties) ids.insert(p.id);
+  EXPECT_TRUE(ids.count("give-way-port-turn"));
+  EXPECT_TRUE(ids.count("pass-ahead"));
+  // The stand-on target held course and speed: it loses only what safety says.
+  EXPECT_NEAR(*For(good_rs, "tgt").compliance_pct, For(good_rs, "tgt").safety.score_pct, 1e-9);
+}
+
+// --- Overtaking: own north at 9 m/s from (0,0); target north at 5 m/s from
+// (0,7000). Closing 4 m/s: detection at t = (7000 - 5556) / 4 = 361 s.
+std::vector<EncounterResult> Overtake(double own_turn_deg, double own_turn_t, double tgt_turn_deg = 0) {
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 9, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script tgt{.id = "tgt", .y_m = 7000, .heading_deg = 0, .speed_mps = 5, .orders = {{600, tgt_turn_deg, {}}}};
+  return Run(own, tgt, 5000);
+}
+
+TEST(OvertakingTracks, OvertakingPairsWithOvertaken) {
+  const auto rs = Overtake(40, 370);
+  EXPECT_EQ(For(rs, "own").role, Role::kOvertaking);
+  EXPECT_EQ(For(rs, "tgt").role, Role::kOvertaken);
+  EXPECT_NEAR(For(rs, "own").t_detect_s, 361.0, 1e-6);
+  EXPECT_NEAR(For(rs, "own").pose0.alpha_deg, -180.0, 1e-9);  // own dead astern of the target
+}
+
+TEST(OvertakingTracks, OvertakenHoldingCourseLosesNothing) {
+  const auto rs = Overtake(40, 370);
+  const auto& tgt = For(rs, "tgt");
+  EXPECT_NEAR(tgt.safety.score_pct, 100.0, 1e-9);
+  EXPECT_NEAR(*tgt.compliance_pct, 100.0, 1e-9);
+  EXPECT_TRUE(tgt.penalties.empty());
+}
+
+TEST(OvertakingTracks, OvertakenTurningFifteenDegreesLosesAlgorithm10Deduction) {
+  // The overtaken target turns exactly 15 deg at t=600 s (range ~4600 m, far
+  // outside in-extremis): 100 - 50 * (15 - 2) / (30 - 2) = 76.7857143.
+  const auto rs = Overtake(40, 370, 15);
+  const auto& tgt = For(rs, "tgt");
+  EXPECT_NEAR(tgt.safety.score_pct, 100.0, 1e-9);
+  EXPECT_NEAR(tgt.maneuver.max_deviation_deg, 15.0, 1e-9);
+  EXPECT_NEAR(*tgt.compliance_pct, 76.7857143, 1e-6);
+}
+
+TEST(OvertakingTracks, TimelyOvertakerBeatsLateAndSmall) {
+  const double good = *For(Overtake(40, 370), "own").compliance_pct;
+  const double late = *For(Overtake(40, 1200), "own").compliance_pct;
+  const double small = *For(Overtake(10, 370), "own").compliance_pct;
+  EXPECT_GT(good, 90.0);
+  EXPECT_GT(good, late);
+  EXPECT_GT(good, small);
+}
+
+TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
+  // Own north at 6 m/s. A crosses from port (own is stand-on to A, detected
+  // at t = (5000 - 5556/sqrt 2)/6 = 178.5 s); B crosses from starboard
+  // (give-way duty, detected at 345.2 s). Own turns 60 deg to starboard for B
+  // at 350 s: toward A that is a course change, compensated (Alg. 9 line 6).
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
+  Script b{.id = "B", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};
+  Script a{.id = "A", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 6};
+  const auto rs = EvaluateTracks({Simulate(own, 2500), Simulate(b, 2500), Simulate(a, 2500)}, EvalConfig{});
+  bool checked = false;
+  for (const auto& r : rs) {
+    if (r.vessel != "own" || r.contact != "A") continue;
+    EXPECT_EQ(r.role, Role::kCrossingStandOn);
+    bool compensated = false, course = false;
+    for (const auto& p : r.penalties) {
+      compensated |= p.id == "other-obligation";
+      course |= p.id == "course-change";
+    }
+    EXPECT_TRUE(compensated);
+    EXPECT_FALSE(course);
+    checked = true;
+  }
+  EXPECT_TRUE(checked);
+}
+
+}  // namespace
+}  // namespace roadtest::eval
