@@ -130,7 +130,7 @@ class Reader {
     if (!v) return;
     if (!v->is_number()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a number");
     const double d = v->get<double>();
-    if (!std::isfinite(d)) Fail("config.104", Path(key) + " = " + Shown(*v) + " must be finite");
+    if (!std::isfinite(d)) Fail("config.104", Path(key) + " = " + FormatNumber(d) + " must be finite");
     out = d;
   }
   void Field(const char* key, std::string& out) {
