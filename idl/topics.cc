@@ -1,0 +1,196 @@
+#include "idl/topics.h"
+
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "evaluator/error.h"
+#include "idl/roadtestPubSubTypes.h"
+
+namespace roadtest::idl {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+fdds::TypeSupport MakeTypeSupport(Topic topic) {
+  switch (topic) {
+    case Topic::kSessionAnnounce:
+      return fdds::TypeSupport(new msg::SessionAnnouncePubSubType());
+    case Topic::kJoin:
+      return fdds::TypeSupport(new msg::JoinPubSubType());
+    case Topic::kAssignment:
+      return fdds::TypeSupport(new msg::AssignmentPubSubType());
+    case Topic::kClockTick:
+      return fdds::TypeSupport(new msg::ClockTickPubSubType());
+    case Topic::kVesselState:
+      return fdds::TypeSupport(new msg::VesselStatePubSubType());
+    case Topic::kHelmCommand:
+      return fdds::TypeSupport(new msg::HelmCommandPubSubType());
+    case Topic::kContactReport:
+      return fdds::TypeSupport(new msg::ContactReportPubSubType());
+    case Topic::kEvaluatorAlert:
+      return fdds::TypeSupport(new msg::EvaluatorAlertPubSubType());
+    case Topic::kEncounterResult:
+      return fdds::TypeSupport(new msg::EncounterResultPubSubType());
+  }
+  return fdds::TypeSupport();
+}
+
+namespace {
+
+// What one topic's writer offers and its reader requests. All topics are
+// RELIABLE: a road test must not lose a sample to the network, and the
+// proctor's lock-step loop waits for answers rather than guessing.
+struct Profile {
+  fdds::DurabilityQosPolicyKind durability;
+  fdds::HistoryQosPolicyKind history;
+  int32_t depth;          // KEEP_LAST: samples kept per instance
+  int32_t max_instances;  // 1 for unkeyed topics
+  int32_t max_samples;    // KEEP_ALL: samples kept in total
+};
+
+constexpr fdds::DurabilityQosPolicyKind kVolatile = fdds::VOLATILE_DURABILITY_QOS;
+constexpr fdds::DurabilityQosPolicyKind kTransientLocal = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+constexpr fdds::HistoryQosPolicyKind kKeepLast = fdds::KEEP_LAST_HISTORY_QOS;
+constexpr fdds::HistoryQosPolicyKind kKeepAll = fdds::KEEP_ALL_HISTORY_QOS;
+
+Profile ProfileOf(Topic topic) {
+  switch (topic) {
+    // The session's current state. TRANSIENT_LOCAL + KEEP_LAST 1: a vessel
+    // that starts late still receives the state it must act on, and never a
+    // stale one.
+    case Topic::kSessionAnnounce:
+      return {kTransientLocal, kKeepLast, 1, 1, 1};
+    // One Join per vessel (keyed), kept for a proctor that starts after the
+    // vessel. Keying also gives the proctor per-vessel liveliness: when a
+    // vessel's participant goes away its instance becomes NOT_ALIVE.
+    case Topic::kJoin:
+      return {kTransientLocal, kKeepLast, 1, kMaxVessels, kMaxVessels};
+    // Each vessel's current assignment, kept for a vessel that (re)starts
+    // after it was published.
+    case Topic::kAssignment:
+      return {kTransientLocal, kKeepLast, 1, kMaxVessels, kMaxVessels};
+    // Ticks are events: a late joiner must not act on an old tick (VOLATILE).
+    // A small depth keeps reliable delivery without ever blocking the clock.
+    case Topic::kClockTick:
+      return {kVolatile, kKeepLast, kClockTickDepth, 1, kClockTickDepth};
+    // The latest state of every vessel (keyed, depth 1). In lock-step the
+    // proctor does not tick again before every vessel answered, so depth 1
+    // loses nothing; in real time a newer state supersedes an unsent older
+    // one. TRANSIENT_LOCAL lets a reader that matches late start from the
+    // current picture (readers filter by scenario_id).
+    case Topic::kVesselState:
+      return {kTransientLocal, kKeepLast, 1, kMaxVessels, kMaxVessels};
+    // The latest order of each vessel; an order answers one tick only, so a
+    // late joiner must not receive an old one (VOLATILE).
+    case Topic::kHelmCommand:
+      return {kVolatile, kKeepLast, 1, kMaxVessels, kMaxVessels};
+    // The latest perception of each (observer, contact) pair; staleness is
+    // judged from its t_s, so an old report is never replayed (VOLATILE).
+    case Topic::kContactReport:
+      return {kVolatile, kKeepLast, 1, kMaxContactPairs, kMaxContactPairs};
+    // Every alert counts (a collision alert must not be replaced by a later
+    // one): KEEP_ALL. Live only (VOLATILE); the record is EncounterResult.
+    case Topic::kEvaluatorAlert:
+      return {kVolatile, kKeepAll, 0, 1, kMaxPendingAlerts};
+    // Every result counts and a report tool that starts late must still get
+    // the session's results: KEEP_ALL + TRANSIENT_LOCAL.
+    case Topic::kEncounterResult:
+      return {kTransientLocal, kKeepAll, 0, 1, kMaxEncounterResults};
+  }
+  return {kVolatile, kKeepLast, 1, 1, 1};
+}
+
+// Applies `p` to the policies a DataWriterQos and a DataReaderQos share.
+template <typename Qos>
+void Apply(const Profile& p, Qos& qos) {
+  qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = p.durability;
+  qos.history().kind = p.history;
+  fdds::ResourceLimitsQosPolicy& limits = qos.resource_limits();
+  limits.max_instances = p.max_instances;
+  if (p.history == kKeepLast) {
+    qos.history().depth = p.depth;
+    limits.max_samples_per_instance = p.depth;
+    limits.max_samples = p.depth * p.max_instances;
+  } else {
+    limits.max_samples_per_instance = p.max_samples;
+    limits.max_samples = p.max_samples;
+  }
+  // Preallocate no more than can ever be held.
+  limits.allocated_samples = std::min(limits.allocated_samples, limits.max_samples);
+}
+
+}  // namespace
+
+fdds::DataWriterQos WriterQos(Topic topic) {
+  fdds::DataWriterQos qos;
+  Apply(ProfileOf(topic), qos);
+  return qos;
+}
+
+fdds::DataReaderQos ReaderQos(Topic topic) {
+  fdds::DataReaderQos qos;
+  Apply(ProfileOf(topic), qos);
+  return qos;
+}
+
+bool IsValidId(std::string_view id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (char c : id) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string PartitionFor(std::string_view session_id) {
+  if (!IsValidId(session_id)) {
+    throw Error("dds.101", "session_id = '" + std::string(session_id) +
+                               "' must be 1..64 characters of [A-Za-z0-9._-]");
+  }
+  return "roadtest/" + std::string(session_id);
+}
+
+fdds::PublisherQos SessionPublisherQos(std::string_view session_id) {
+  fdds::PublisherQos qos;
+  qos.partition().push_back(PartitionFor(session_id).c_str());
+  return qos;
+}
+
+fdds::SubscriberQos SessionSubscriberQos(std::string_view session_id) {
+  fdds::SubscriberQos qos;
+  qos.partition().push_back(PartitionFor(session_id).c_str());
+  return qos;
+}
+
+fdds::DomainParticipantQos LoopbackParticipantQos(std::string_view participant_name) {
+  fdds::DomainParticipantQos qos;
+  qos.name(std::string(participant_name));
+
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  // Initial peers are tried at the well-known ports of participant ids
+  // 0..31, so 32 participants per domain on one host discover each other.
+  udp->maxInitialPeersRange = 32;
+  qos.transport().use_builtin_transports = false;  // no SHM, no other interfaces
+  qos.transport().user_transports.push_back(udp);
+
+  rtps::Locator_t loopback;
+  loopback.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(loopback, "127.0.0.1");
+  // Port 0: Fast DDS fills in the well-known port of this participant. Giving
+  // unicast locators explicitly also drops the default multicast ones, so
+  // nothing depends on multicast over `lo` (which has no MULTICAST flag in
+  // many containers).
+  rtps::BuiltinAttributes& builtin = qos.wire_protocol().builtin;
+  builtin.initialPeersList.push_back(loopback);
+  builtin.metatrafficUnicastLocatorList.push_back(loopback);
+  qos.wire_protocol().default_unicast_locator_list.push_back(loopback);
+  return qos;
+}
+
+}  // namespace roadtest::idl

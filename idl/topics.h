@@ -1,0 +1,198 @@
+// The one place that names roadtest's DDS topics and sets their QoS
+// (STYLE practice 10). The sample types are generated at build time from
+// idl/roadtest.idl into "idl/roadtest.h" and "idl/roadtestPubSubTypes.h";
+// this header adds what the IDL cannot say: topic names, type support, the
+// reliability / durability / history of each topic, the per-session
+// partition and a loopback-only participant configuration.
+// docs/dds.md explains every choice; the code here is the record.
+//
+// Every service creates its entities the same way:
+//
+//   namespace fdds = eprosima::fastdds::dds;
+//   using roadtest::idl::Topic;
+//   fdds::TypeSupport type = roadtest::idl::MakeTypeSupport(Topic::kVesselState);
+//   type.register_type(participant);
+//   fdds::Topic* topic = participant->create_topic(
+//       std::string(roadtest::idl::TopicName(Topic::kVesselState)), type.get_type_name(),
+//       fdds::TOPIC_QOS_DEFAULT);
+//   fdds::Publisher* pub =
+//       participant->create_publisher(roadtest::idl::SessionPublisherQos(session_id));
+//   fdds::DataWriter* writer =
+//       pub->create_datawriter(topic, roadtest::idl::WriterQos(Topic::kVesselState));
+//
+// Nothing here throws except PartitionFor and the Session*Qos helpers, which
+// validate the session id (a loading boundary, STYLE practice 5).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <string>
+#include <string_view>
+
+#include "idl/roadtest.h"
+
+namespace roadtest::idl {
+
+/// Every roadtest topic. The comment gives direction and key.
+enum class Topic {
+  kSessionAnnounce,  ///< proctor -> all; unkeyed
+  kJoin,             ///< vessel -> proctor; key vessel_id
+  kAssignment,       ///< proctor -> vessel; key vessel_id
+  kClockTick,        ///< proctor -> all; unkeyed
+  kVesselState,      ///< proctor (or self-reporting vessel) -> all; key vessel_id
+  kHelmCommand,      ///< vessel -> proctor; key vessel_id
+  kContactReport,    ///< vessel -> evaluator; key (observer_id, contact_id)
+  kEvaluatorAlert,   ///< evaluator -> all; unkeyed
+  kEncounterResult,  ///< evaluator -> all; unkeyed
+};
+
+inline constexpr std::array<Topic, 9> kAllTopics = {
+    Topic::kSessionAnnounce, Topic::kJoin,           Topic::kAssignment,
+    Topic::kClockTick,       Topic::kVesselState,    Topic::kHelmCommand,
+    Topic::kContactReport,   Topic::kEvaluatorAlert, Topic::kEncounterResult,
+};
+
+/// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
+/// topic "/roadtest/vessel_state" is the DDS topic "rt/roadtest/vessel_state".
+inline constexpr std::string_view kSessionAnnounceTopicName = "rt/roadtest/session_announce";
+inline constexpr std::string_view kJoinTopicName = "rt/roadtest/join";
+inline constexpr std::string_view kAssignmentTopicName = "rt/roadtest/assignment";
+inline constexpr std::string_view kClockTickTopicName = "rt/roadtest/clock_tick";
+inline constexpr std::string_view kVesselStateTopicName = "rt/roadtest/vessel_state";
+inline constexpr std::string_view kHelmCommandTopicName = "rt/roadtest/helm_command";
+inline constexpr std::string_view kContactReportTopicName = "rt/roadtest/contact_report";
+inline constexpr std::string_view kEvaluatorAlertTopicName = "rt/roadtest/evaluator_alert";
+inline constexpr std::string_view kEncounterResultTopicName = "rt/roadtest/encounter_result";
+
+/// The DDS topic name of `topic`.
+constexpr std::string_view TopicName(Topic topic) {
+  switch (topic) {
+    case Topic::kSessionAnnounce:
+      return kSessionAnnounceTopicName;
+    case Topic::kJoin:
+      return kJoinTopicName;
+    case Topic::kAssignment:
+      return kAssignmentTopicName;
+    case Topic::kClockTick:
+      return kClockTickTopicName;
+    case Topic::kVesselState:
+      return kVesselStateTopicName;
+    case Topic::kHelmCommand:
+      return kHelmCommandTopicName;
+    case Topic::kContactReport:
+      return kContactReportTopicName;
+    case Topic::kEvaluatorAlert:
+      return kEvaluatorAlertTopicName;
+    case Topic::kEncounterResult:
+      return kEncounterResultTopicName;
+  }
+  return {};
+}
+
+/// The sample type carried by each topic: `TopicOf<msg::VesselState>::value`
+/// is Topic::kVesselState. Lets typed wrappers pick the right topic and QoS.
+template <typename T>
+struct TopicOf;
+template <>
+struct TopicOf<msg::SessionAnnounce> {
+  static constexpr Topic value = Topic::kSessionAnnounce;
+};
+template <>
+struct TopicOf<msg::Join> {
+  static constexpr Topic value = Topic::kJoin;
+};
+template <>
+struct TopicOf<msg::Assignment> {
+  static constexpr Topic value = Topic::kAssignment;
+};
+template <>
+struct TopicOf<msg::ClockTick> {
+  static constexpr Topic value = Topic::kClockTick;
+};
+template <>
+struct TopicOf<msg::VesselState> {
+  static constexpr Topic value = Topic::kVesselState;
+};
+template <>
+struct TopicOf<msg::HelmCommand> {
+  static constexpr Topic value = Topic::kHelmCommand;
+};
+template <>
+struct TopicOf<msg::ContactReport> {
+  static constexpr Topic value = Topic::kContactReport;
+};
+template <>
+struct TopicOf<msg::EvaluatorAlert> {
+  static constexpr Topic value = Topic::kEvaluatorAlert;
+};
+template <>
+struct TopicOf<msg::EncounterResult> {
+  static constexpr Topic value = Topic::kEncounterResult;
+};
+
+/// A new type support for the sample type of `topic`, registered under the
+/// ROS 2 mangled name, e.g. "roadtest::msg::dds_::VesselState_".
+eprosima::fastdds::dds::TypeSupport MakeTypeSupport(Topic topic);
+
+// ------------------------------------------------------------------ QoS
+//
+// Sizing bounds behind the resource limits below. Fast DDS's default of 10
+// instances per writer/reader would silently cap keyed topics, so every
+// topic sets its limits explicitly.
+
+/// Vessels (under test and simulated contacts) in one session. Bounds the
+/// instances of Join, Assignment, VesselState and HelmCommand.
+inline constexpr int32_t kMaxVessels = 64;
+/// (observer, contact) pairs: bounds the instances of ContactReport.
+inline constexpr int32_t kMaxContactPairs = kMaxVessels * kMaxVessels;
+/// Alerts a reader may hold untaken before the writer blocks (KEEP_ALL).
+inline constexpr int32_t kMaxPendingAlerts = 1000;
+/// Encounter results one evaluator writer keeps for late joiners (KEEP_ALL).
+inline constexpr int32_t kMaxEncounterResults = 5000;
+/// ClockTick history depth: absorbs jitter in real-time mode; vessels act on
+/// the newest tick they hold.
+inline constexpr int32_t kClockTickDepth = 4;
+
+/// The DataWriter QoS of `topic`. Always RELIABLE; durability, history and
+/// resource limits per topic as documented in topics.cc and docs/dds.md.
+eprosima::fastdds::dds::DataWriterQos WriterQos(Topic topic);
+
+/// The DataReader QoS of `topic`: requests exactly what WriterQos(topic)
+/// offers, so every roadtest writer and reader of a topic match.
+eprosima::fastdds::dds::DataReaderQos ReaderQos(Topic topic);
+
+// ----------------------------------------------------------- partitions
+
+/// True when `id` can name a session, scenario or vessel: 1..64 characters,
+/// each one of [A-Za-z0-9._-]. Such ids contain none of the wildcard
+/// characters Fast DDS matches partitions with (* ? [ ] \).
+bool IsValidId(std::string_view id);
+
+/// The DDS partition of a session: "roadtest/<session_id>". Every publisher
+/// and subscriber of a road test lives in it, so several road tests can share
+/// one DDS domain without seeing each other's samples.
+/// Throws roadtest::Error "roadtest.dds.101" when !IsValidId(session_id).
+std::string PartitionFor(std::string_view session_id);
+
+/// Publisher / Subscriber QoS with the partition PartitionFor(session_id).
+/// Throws as PartitionFor.
+eprosima::fastdds::dds::PublisherQos SessionPublisherQos(std::string_view session_id);
+eprosima::fastdds::dds::SubscriberQos SessionSubscriberQos(std::string_view session_id);
+
+// ------------------------------------------------------------ transport
+
+/// Participant QoS that talks over the loopback interface only: the builtin
+/// transports (UDPv4 on every interface + shared memory) are replaced by one
+/// UDPv4 transport restricted to 127.0.0.1, discovery is unicast to the
+/// initial peer 127.0.0.1 (no multicast), and up to 32 participants per
+/// domain on the host find each other. Used by tests and single-host runs.
+eprosima::fastdds::dds::DomainParticipantQos LoopbackParticipantQos(
+    std::string_view participant_name);
+
+}  // namespace roadtest::idl
