@@ -34,6 +34,8 @@ fdds::TypeSupport MakeTypeSupport(Topic topic) {
       return fdds::TypeSupport(new msg::EvaluatorAlertPubSubType());
     case Topic::kEncounterResult:
       return fdds::TypeSupport(new msg::EncounterResultPubSubType());
+    case Topic::kPerception:
+      return fdds::TypeSupport(new msg::PerceptionPubSubType());
   }
   return fdds::TypeSupport();
 }
@@ -99,6 +101,11 @@ Profile ProfileOf(Topic topic) {
     // the session's results: KEEP_ALL + TRANSIENT_LOCAL.
     case Topic::kEncounterResult:
       return {kTransientLocal, kKeepAll, 0, 1, kMaxEncounterResults};
+    // One sample per tick per vessel under test, answered before the next
+    // tick in lock-step: depth 1 per observer loses nothing; a late joiner
+    // must not act on an old tick (VOLATILE).
+    case Topic::kPerception:
+      return {kVolatile, kKeepLast, 1, kMaxVessels, kMaxVessels};
   }
   return {kVolatile, kKeepLast, 1, 1, 1};
 }

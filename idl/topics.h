@@ -50,12 +50,14 @@ enum class Topic {
   kContactReport,    ///< vessel -> evaluator; key (observer_id, contact_id)
   kEvaluatorAlert,   ///< evaluator -> all; unkeyed
   kEncounterResult,  ///< evaluator -> all; unkeyed
+  kPerception,       ///< proctor -> vessel under test; key observer_id
 };
 
-inline constexpr std::array<Topic, 9> kAllTopics = {
+inline constexpr std::array<Topic, 10> kAllTopics = {
     Topic::kSessionAnnounce, Topic::kJoin,           Topic::kAssignment,
     Topic::kClockTick,       Topic::kVesselState,    Topic::kHelmCommand,
     Topic::kContactReport,   Topic::kEvaluatorAlert, Topic::kEncounterResult,
+    Topic::kPerception,
 };
 
 /// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
@@ -69,6 +71,7 @@ inline constexpr std::string_view kHelmCommandTopicName = "rt/roadtest/helm_comm
 inline constexpr std::string_view kContactReportTopicName = "rt/roadtest/contact_report";
 inline constexpr std::string_view kEvaluatorAlertTopicName = "rt/roadtest/evaluator_alert";
 inline constexpr std::string_view kEncounterResultTopicName = "rt/roadtest/encounter_result";
+inline constexpr std::string_view kPerceptionTopicName = "rt/roadtest/perception";
 
 /// The DDS topic name of `topic`.
 constexpr std::string_view TopicName(Topic topic) {
@@ -91,6 +94,8 @@ constexpr std::string_view TopicName(Topic topic) {
       return kEvaluatorAlertTopicName;
     case Topic::kEncounterResult:
       return kEncounterResultTopicName;
+    case Topic::kPerception:
+      return kPerceptionTopicName;
   }
   return {};
 }
@@ -122,6 +127,10 @@ struct TopicOf<msg::VesselState> {
 template <>
 struct TopicOf<msg::HelmCommand> {
   static constexpr Topic value = Topic::kHelmCommand;
+};
+template <>
+struct TopicOf<msg::Perception> {
+  static constexpr Topic value = Topic::kPerception;
 };
 template <>
 struct TopicOf<msg::ContactReport> {

@@ -237,6 +237,7 @@ TEST(Names, TypesUseRos2ManglingAndTopicsTheRtPrefix) {
        "rt/roadtest/evaluator_alert"},
       {Topic::kEncounterResult, "roadtest::msg::dds_::EncounterResult_",
        "rt/roadtest/encounter_result"},
+      {Topic::kPerception, "roadtest::msg::dds_::Perception_", "rt/roadtest/perception"},
   };
   ASSERT_EQ(std::size(cases), kAllTopics.size());
   for (std::size_t i = 0; i < kAllTopics.size(); ++i) {
@@ -264,7 +265,7 @@ TEST(Cdr, EverySampleTypeRoundTripsEveryField) {
 
 TEST(Keys, KeyedTopicsAreExactlyThoseOfTheIdl) {
   const std::set<Topic> keyed = {Topic::kJoin, Topic::kAssignment, Topic::kVesselState,
-                                 Topic::kHelmCommand, Topic::kContactReport};
+                                 Topic::kHelmCommand, Topic::kContactReport, Topic::kPerception};
   for (Topic t : kAllTopics) {
     SCOPED_TRACE(std::string(TopicName(t)));
     EXPECT_EQ(MakeTypeSupport(t)->m_isGetKeyDefined, keyed.count(t) == 1);
