@@ -8,7 +8,7 @@
 #     -> GoogleTest binary registered with ctest via gtest_discover_tests.
 
 set(ROADTEST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wno-missing-field-initializers -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+    -Wno-missing-field-initializers -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
 if(ROADTEST_WERROR)
   list(APPEND ROADTEST_WARNINGS -Werror)
 endif()

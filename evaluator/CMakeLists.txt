@@ -4,6 +4,8 @@ roadtest_library(NAME eval
        maneuver.cc rules.cc encounter.cc evaluation.cc
   PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 
+roadtest_library(NAME report SRCS report.cc PUBLIC_DEPS roadtest::eval)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()

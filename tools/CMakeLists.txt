@@ -1,1 +1,5 @@
-# command-line tools
+# The `roadtest` command: thin main, one library per command.
+roadtest_library(NAME cli SRCS evaluate_command.cc
+  PUBLIC_DEPS roadtest::eval roadtest::report roadtest::io)
+roadtest_executable(NAME roadtest SRCS roadtest_main.cc DEPS roadtest::cli CLI11::CLI11)
+target_compile_definitions(roadtest PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")

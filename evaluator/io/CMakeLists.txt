@@ -1,0 +1,8 @@
+# Log readers for post-mission analysis (track CSV, AIS CSV, MOOS-IvP alog).
+# GeographicLib stays private: readers.h does not expose it.
+roadtest_library(NAME io
+  SRCS readers.h format.cc track_csv.cc ais.cc alog.cc
+       internal/text.h internal/text.cc internal/local_frame.h
+  PUBLIC_DEPS roadtest::eval
+  DEPS ${GeographicLib_LIBRARIES})
+target_include_directories(roadtest_io SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

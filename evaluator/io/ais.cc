@@ -1,0 +1,477 @@
+// AIS CSV (MarineCadastre and Kystverket layouts) and the ship register.
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+#include <unordered_map>
+
+#include "evaluator/error.h"
+#include "evaluator/io/internal/local_frame.h"
+#include "evaluator/io/internal/text.h"
+#include "evaluator/io/readers.h"
+
+namespace roadtest::eval::io {
+
+namespace {
+
+using internal::NumberStatus;
+using internal::Plural;
+using internal::Where;
+
+constexpr double kMpsPerKnot = 1852.0 / 3600.0;  // 0.514444...
+// AIS "not available" values (ITU-R M.1371): SOG 102.3 kn, COG 360 deg,
+// heading 511, latitude 91, longitude 181. Everything outside the valid range
+// is treated the same way: real feeds carry decoding artefacts.
+constexpr double kMaxValidSogKn = 102.2;
+// Below this SOG the COG is noise (a drifting or moored vessel), so it is not
+// used in place of a missing heading.
+constexpr double kMinSogForCogKn = 0.5;
+
+// Checks the file is text (input.201/202/203) before it is read.
+const std::string& Sniffed(const std::string& path) {
+  internal::SniffTextFile(path);
+  return path;
+}
+
+// Reads a ';' or ',' separated file with a header; columns found by name.
+class HeaderCsv {
+ public:
+  explicit HeaderCsv(const std::string& path) : path_(path), reader_(Sniffed(path)) {
+    std::string_view line;
+    do {
+      if (!reader_.Next(&line)) throw Error("input.202", path + ": file is empty (no header line)");
+    } while (internal::IsBlank(line));
+    line = internal::StripBom(line);
+    header_ = std::string(line);
+    delim_ = std::count(line.begin(), line.end(), ';') > std::count(line.begin(), line.end(), ',')
+                 ? ';'
+                 : ',';
+    if (!internal::SplitFields(line, delim_, &fields_, &scratch_)) {
+      throw Error("input.206", Where(path, reader_.line()) + ": header has an unterminated quote");
+    }
+    for (std::string_view f : fields_) names_.push_back(internal::Lower(f));
+    header_line_ = reader_.line();
+  }
+
+  std::optional<std::size_t> Find(std::string_view name) const {
+    for (std::size_t i = 0; i < names_.size(); ++i) {
+      if (names_[i] == name) return i;
+    }
+    return std::nullopt;
+  }
+  std::size_t Require(std::string_view name, std::string_view also = {}) const {
+    if (auto i = Find(name)) return *i;
+    if (!also.empty()) {
+      if (auto i = Find(also)) return *i;
+    }
+    throw Error("input.205", Where(path_, header_line_) + ": header misses required column '" +
+                                 std::string(name) + "'" +
+                                 (also.empty() ? "" : " (or '" + std::string(also) + "')") +
+                                 " (header '" + header_ + "')");
+  }
+
+  // Next non-blank row split into fields(); false at end of file.
+  bool Next() {
+    std::string_view line;
+    while (reader_.Next(&line)) {
+      if (line.empty() || internal::IsBlank(line)) continue;
+      if (!internal::SplitFields(line, delim_, &fields_, &scratch_)) {
+        throw Error("input.207", Where(path_, reader_.line()) + ": unterminated quote");
+      }
+      if (fields_.size() != names_.size()) {
+        throw Error("input.207", Where(path_, reader_.line()) + ": row has " +
+                                     std::to_string(fields_.size()) + " fields, header has " +
+                                     std::to_string(names_.size()) + " ('" + header_ + "')");
+      }
+      return true;
+    }
+    return false;
+  }
+
+  std::string_view field(std::size_t i) const { return fields_[i]; }
+  const std::string& name(std::size_t i) const { return names_[i]; }
+  std::size_t columns() const { return names_.size(); }
+  std::string At(std::size_t i) const { return Where(path_, reader_.line(), i + 1); }
+  std::size_t line() const { return reader_.line(); }
+
+  // Number, or nullopt when the field is empty. Throws 209/210.
+  std::optional<double> Number(std::size_t i) const {
+    double v = 0.0;
+    const NumberStatus st = internal::ParseNumber(fields_[i], &v);
+    if (st == NumberStatus::kEmpty) return std::nullopt;
+    if (st != NumberStatus::kOk) internal::ThrowNumberError(st, At(i), names_[i], fields_[i]);
+    return v;
+  }
+
+ private:
+  std::string path_;
+  internal::LineReader reader_;
+  std::string header_;
+  std::size_t header_line_ = 1;
+  char delim_ = ',';
+  std::vector<std::string> names_;
+  std::vector<std::string_view> fields_;
+  std::vector<std::string> scratch_;
+};
+
+// AIS ship-type code (ITU-R M.1371 "type of ship and cargo") -> category.
+std::string AisTypeName(std::string_view recorded) {
+  double v = 0.0;
+  if (internal::ParseNumber(recorded, &v) != NumberStatus::kOk) {
+    return recorded == "-99" ? "" : std::string(recorded);  // already a word
+  }
+  if (v != std::floor(v) || v <= 0.0 || v > 99.0) return "";
+  const int c = static_cast<int>(v);
+  switch (c) {
+    case 30:
+      return "fishing";
+    case 31:
+    case 32:
+      return "towing";
+    case 33:
+      return "dredging";
+    case 34:
+      return "diving";
+    case 35:
+      return "military";
+    case 36:
+      return "sailing";
+    case 37:
+      return "pleasure-craft";
+    case 50:
+      return "pilot";
+    case 51:
+      return "search-and-rescue";
+    case 52:
+      return "tug";
+    case 53:
+      return "port-tender";
+    case 54:
+      return "anti-pollution";
+    case 55:
+      return "law-enforcement";
+    case 58:
+      return "medical-transport";
+    case 59:
+      return "noncombatant";
+    default:
+      break;
+  }
+  if (c >= 20 && c <= 29) return "wing-in-ground";
+  if (c >= 40 && c <= 49) return "high-speed-craft";
+  if (c >= 60 && c <= 69) return "passenger";
+  if (c >= 70 && c <= 79) return "cargo";
+  if (c >= 80 && c <= 89) return "tanker";
+  if (c >= 90 && c <= 99) return "other";
+  return "ais-" + std::to_string(c);
+}
+
+bool Missing(std::string_view s) { return s.empty() || s == "-99"; }
+
+struct ShipEntry {
+  std::string name, type;
+  std::optional<double> length_m;
+};
+
+// full_shipdata.csv: mmsi;imo;name;callsign;length;width;type;date_min;date_max.
+// Several rows per MMSI: the last non-missing value of each field wins.
+std::unordered_map<std::string, ShipEntry> LoadShips(const std::string& path,
+                                                     const std::set<std::string>& wanted) {
+  HeaderCsv csv(path);
+  const std::size_t c_mmsi = csv.Require("mmsi");
+  const std::size_t c_name = csv.Require("name");
+  const std::size_t c_length = csv.Require("length");
+  const std::size_t c_type = csv.Require("type");
+  std::unordered_map<std::string, ShipEntry> ships;
+  while (csv.Next()) {
+    const std::string mmsi(csv.field(c_mmsi));
+    if (wanted.count(mmsi) == 0) continue;
+    ShipEntry& e = ships[mmsi];
+    if (!Missing(csv.field(c_name))) e.name = std::string(csv.field(c_name));
+    if (!Missing(csv.field(c_type))) {
+      if (std::string t = AisTypeName(csv.field(c_type)); !t.empty()) e.type = t;
+    }
+    if (auto l = csv.Number(c_length); l && *l > 0.0) e.length_m = *l;
+  }
+  return ships;
+}
+
+struct Report {
+  double t_epoch_s = 0.0;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double speed_kn = 0.0;  // SOG, or calc_speed when SOG is not available
+  bool sog_valid = false;
+  std::optional<double> cog_deg, heading_deg;
+};
+
+struct AisVessel {
+  VesselInfo info;
+  std::vector<Report> reports;
+  std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
+};
+
+// Resamples one vessel onto t = k * period inside every gap-free segment;
+// a segment without a grid time keeps its raw samples (counted).
+std::vector<State> Resample(const std::vector<State>& raw, double period_s, double max_gap_s,
+                            std::size_t* off_grid) {
+  std::vector<State> out;
+  const double eps = 1e-9;
+  for (std::size_t s = 0; s < raw.size();) {
+    std::size_t e = s;
+    while (e + 1 < raw.size() && raw[e + 1].t_s - raw[e].t_s <= max_gap_s) ++e;
+    const double k0 = std::ceil(raw[s].t_s / period_s - eps);
+    const double k1 = std::floor(raw[e].t_s / period_s + eps);
+    if (k0 > k1) {
+      out.insert(out.end(), raw.begin() + static_cast<std::ptrdiff_t>(s),
+                 raw.begin() + static_cast<std::ptrdiff_t>(e + 1));
+      *off_grid += e - s + 1;
+    } else {
+      std::size_t j = s;
+      for (double k = k0; k <= k1; k += 1.0) {
+        const double t = k * period_s + 0.0;  // + 0.0: no "-0" from ceil(-eps)
+        while (j < e && raw[j + 1].t_s <= t) ++j;
+        if (raw[j].t_s >= t || j == e) {  // on a report (within rounding)
+          State st = raw[j];
+          st.t_s = t;
+          out.push_back(st);
+        } else {
+          out.push_back(Interpolate(raw[j], raw[j + 1], t));
+        }
+      }
+    }
+    s = e + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
+  internal::CheckOptions(options.resample_period_s, options.max_gap_s);
+  HeaderCsv csv(path);
+  const std::size_t c_mmsi = csv.Require("mmsi");
+  const std::size_t c_time = csv.Require("basedatetime", "date_time_utc");
+  const std::size_t c_lat = csv.Require("lat", "latitude");
+  const std::size_t c_lon = csv.Require("lon", "longitude");
+  const std::size_t c_sog = csv.Require("sog");
+  const std::size_t c_cog = csv.Require("cog");
+  const std::size_t c_heading = csv.Require("heading", "true_heading");
+  const auto c_calc = csv.Find("calc_speed"), c_name = csv.Find("vesselname"),
+             c_type = csv.Find("vesseltype"), c_length = csv.Find("length");
+
+  std::vector<AisVessel> vessels;
+  std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
+  std::size_t last = 0;
+  std::size_t rows = 0;
+  while (csv.Next()) {
+    ++rows;
+    const std::string_view mmsi = csv.field(c_mmsi);
+    if (mmsi.empty()) internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c_mmsi), "mmsi", "");
+    if (!std::all_of(mmsi.begin(), mmsi.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+      internal::ThrowNumberError(NumberStatus::kNotNumber, csv.At(c_mmsi), csv.name(c_mmsi), mmsi);
+    }
+    if (vessels.empty() || vessels[last].info.id != mmsi) {
+      auto it = index.find(mmsi);
+      if (it == index.end()) {
+        it = index.emplace(std::string(mmsi), vessels.size()).first;
+        vessels.emplace_back().info.id = std::string(mmsi);
+      }
+      last = it->second;
+    }
+    AisVessel& v = vessels[last];
+
+    const std::string_view time_text = csv.field(c_time);
+    if (time_text.empty()) {
+      internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c_time), csv.name(c_time), "");
+    }
+    const std::optional<double> t = internal::ParseUtcDateTime(time_text);
+    if (!t) {
+      throw Error("input.212", csv.At(c_time) + ": field '" + csv.name(c_time) +
+                                   "' = " + internal::Quoted(time_text) +
+                                   " is not a UTC date-time (YYYY-MM-DD hh:mm:ss or "
+                                   "YYYY-MM-DDThh:mm:ss)");
+    }
+    Report r;
+    r.t_epoch_s = *t;
+    const std::optional<double> lat = csv.Number(c_lat), lon = csv.Number(c_lon);
+    const std::optional<double> sog = csv.Number(c_sog), cog = csv.Number(c_cog),
+                                heading = csv.Number(c_heading);
+    // calc_speed (Kystverket: speed from positions, kn) is only a fallback for SOG.
+    const double calc = c_calc ? csv.Number(*c_calc).value_or(-1.0) : -1.0;
+    // Static data first: a dropped report still names its vessel.
+    if (c_name && v.info.name.empty() && !Missing(csv.field(*c_name))) {
+      v.info.name = std::string(csv.field(*c_name));
+    }
+    if (c_type && v.info.type.empty() && !Missing(csv.field(*c_type))) {
+      v.info.type = AisTypeName(csv.field(*c_type));
+    }
+    if (c_length) {
+      if (auto l = csv.Number(*c_length); l && *l > 0.0 && !v.info.length_m) v.info.length_m = *l;
+    }
+    if (!lat || !lon || std::abs(*lat) > 90.0 || std::abs(*lon) > 180.0) {
+      ++v.position_dropped;  // includes the not-available values 91 / 181
+      continue;
+    }
+    r.lat_deg = *lat;
+    r.lon_deg = *lon;
+    if (sog && *sog >= 0.0 && *sog <= kMaxValidSogKn) {
+      r.speed_kn = *sog;
+      r.sog_valid = true;
+    } else if (calc >= 0.0 && calc <= kMaxValidSogKn) {
+      ++v.sog_from_calc;
+      r.speed_kn = calc;
+    } else {
+      ++v.no_speed_dropped;
+      continue;
+    }
+    if (cog && *cog >= 0.0 && *cog < 360.0) {
+      r.cog_deg = *cog;
+    } else {
+      ++v.cog_na;
+    }
+    if (heading && *heading >= 0.0 && *heading < 360.0) r.heading_deg = *heading;
+    v.reports.push_back(r);
+  }
+  if (rows == 0) throw Error("input.215", path + ": no data rows after the header");
+
+  // Time 0 and the projection origin: the earliest report (first in file order on ties).
+  const Report* first = nullptr;
+  for (const AisVessel& v : vessels) {
+    for (const Report& r : v.reports) {
+      if (first == nullptr || r.t_epoch_s < first->t_epoch_s) first = &r;
+    }
+  }
+  if (first == nullptr) {
+    throw Error("input.215",
+                path + ": no usable AIS report (every row lacks a valid position or speed)");
+  }
+  const double t0 = first->t_epoch_s;
+  const internal::LocalFrame frame(first->lat_deg, first->lon_deg);
+
+  std::unordered_map<std::string, ShipEntry> ships;
+  if (!options.ships_path.empty()) {
+    std::set<std::string> wanted;
+    for (const AisVessel& v : vessels) wanted.insert(v.info.id);
+    ships = LoadShips(options.ships_path, wanted);
+  }
+
+  LoadedLog log;
+  log.utc_start = internal::FormatUtc(t0);
+  log.origin_lat_lon = std::make_pair(first->lat_deg, first->lon_deg);
+  std::vector<internal::VesselSamples> samples;
+  std::size_t out_of_order = 0;
+  for (AisVessel& v : vessels) {
+    internal::VesselSamples s;
+    s.info = v.info;
+    if (!options.ships_path.empty()) {
+      auto it = ships.find(v.info.id);
+      if (it == ships.end()) {
+        s.notes.push_back("not in the ships register");
+      } else {
+        if (!it->second.name.empty()) s.info.name = it->second.name;
+        if (!it->second.type.empty()) s.info.type = it->second.type;
+        if (it->second.length_m) s.info.length_m = it->second.length_m;
+      }
+    }
+    if (v.position_dropped > 0) {
+      s.notes.push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
+    }
+    if (v.no_speed_dropped > 0) {
+      s.notes.push_back(Plural(v.no_speed_dropped, "report") +
+                        " without SOG or calc_speed dropped");
+    }
+    if (v.sog_from_calc > 0) {
+      s.notes.push_back("SOG not available in " + Plural(v.sog_from_calc, "report") +
+                        ": calc_speed used");
+    }
+    if (v.cog_na > 0) s.notes.push_back("COG not available in " + Plural(v.cog_na, "report"));
+    if (v.reports.empty()) {
+      s.notes.push_back("no usable report: vessel dropped");
+      log.warnings.push_back("vessel " + v.info.id + ": no usable report, dropped");
+      log.vessel_notes[v.info.id] = std::move(s.notes);
+      continue;
+    }
+    // Heading: true heading, else COG when moving, else the nearest known one.
+    const double kUnknown = std::numeric_limits<double>::quiet_NaN();
+    std::size_t from_cog = 0;
+    for (const Report& r : v.reports) {
+      State st;
+      st.t_s = r.t_epoch_s - t0;
+      st.pos_m = frame.ToLocal(r.lat_deg, r.lon_deg);
+      st.speed_mps = r.speed_kn * kMpsPerKnot;
+      if (r.sog_valid) st.sog_mps = st.speed_mps;
+      st.cog_deg = r.cog_deg;
+      if (r.heading_deg) {
+        st.heading_deg = *r.heading_deg;
+      } else if (r.cog_deg && r.speed_kn >= kMinSogForCogKn) {
+        st.heading_deg = *r.cog_deg;
+        ++from_cog;
+      } else {
+        st.heading_deg = kUnknown;
+      }
+      s.states.push_back(st);
+    }
+    const std::size_t reports = s.states.size();
+    out_of_order += internal::SortAndDedupe(&s, "report", "duplicate reception",
+                                            " (same MMSI and time, first kept)");
+    if (from_cog > 0) {
+      s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
+                        Plural(reports, "report"));
+    }
+    std::size_t filled = 0;
+    std::optional<double> previous;
+    for (State& st : s.states) {
+      if (std::isnan(st.heading_deg)) {
+        if (previous) {
+          st.heading_deg = *previous;
+          ++filled;
+        }
+      } else {
+        previous = st.heading_deg;
+      }
+    }
+    std::optional<double> next;
+    for (auto it = s.states.rbegin(); it != s.states.rend(); ++it) {
+      if (std::isnan(it->heading_deg)) {
+        if (next) {
+          it->heading_deg = *next;
+          ++filled;
+        }
+      } else {
+        next = it->heading_deg;
+      }
+    }
+    if (!previous) {
+      for (State& st : s.states) st.heading_deg = 0.0;
+      s.notes.push_back(
+          "no heading and no usable COG (SOG >= 0.5 kn) in any report: heading set "
+          "to 0 deg");
+    } else if (filled > 0) {
+      s.notes.push_back("no heading and no usable COG in " + Plural(filled, "report") +
+                        ": nearest reported heading used");
+    }
+    if (options.resample_period_s > 0.0) {
+      std::size_t off_grid = 0;
+      s.states = Resample(s.states, options.resample_period_s, options.max_gap_s, &off_grid);
+      if (off_grid > 0) {
+        s.notes.push_back(Plural(off_grid, "sample") + " kept off the " +
+                          FormatNumber(options.resample_period_s) +
+                          " s grid (reports between gaps > " + FormatNumber(options.max_gap_s) +
+                          " s spanning no grid time)");
+      }
+    }
+    samples.push_back(std::move(s));
+  }
+  if (out_of_order > 0) {
+    log.warnings.push_back(Plural(out_of_order, "report") +
+                           " out of time order within a vessel, sorted");
+  }
+  internal::LoadedLogParts parts = internal::BuildTracks(std::move(samples), options.max_gap_s);
+  log.tracks = std::move(parts.tracks);
+  for (auto& [id, notes] : parts.vessel_notes) log.vessel_notes[id] = std::move(notes);
+  return log;
+}
+
+}  // namespace roadtest::eval::io

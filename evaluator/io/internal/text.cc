@@ -1,0 +1,388 @@
+#include "evaluator/io/internal/text.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "evaluator/error.h"
+
+namespace roadtest::eval::io::internal {
+
+namespace {
+
+std::string OsError(int err) { return std::strerror(err); }
+
+bool IsTextWhitespace(unsigned char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+}  // namespace
+
+Sniff SniffTextFile(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw Error("input.201", path + ": cannot open file: " + OsError(errno));
+  Sniff s;
+  s.head.resize(kSniffBytes + 1);
+  const std::size_t n = std::fread(s.head.data(), 1, s.head.size(), f.get());
+  if (std::ferror(f.get()))
+    throw Error("input.201", path + ": cannot read file: " + OsError(errno));
+  s.whole_file = n <= kSniffBytes;
+  s.head.resize(std::min(n, kSniffBytes));
+  if (n == 0) throw Error("input.202", path + ": file is empty");
+  for (std::size_t i = 0; i < s.head.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s.head[i]);
+    if ((c < 0x20 && !IsTextWhitespace(c)) || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
+      throw Error("input.203", path + ": binary data (byte " + hex + " at offset " +
+                                   std::to_string(i) + "); expected a text log");
+    }
+  }
+  if (s.whole_file && IsBlank(s.head)) {
+    throw Error("input.202", path + ": file is empty (only whitespace)");
+  }
+  return s;
+}
+
+LineReader::LineReader(const std::string& path)
+    : path_(path), file_(std::fopen(path.c_str(), "rb")) {
+  if (!file_) throw Error("input.201", path + ": cannot open file: " + OsError(errno));
+  buf_.resize(kBlockBytes);
+}
+
+bool LineReader::Next(std::string_view* line) {
+  for (;;) {
+    const char* base = buf_.data();
+    if (begin_ < end_) {
+      const void* nl = std::memchr(base + begin_, '\n', end_ - begin_);
+      if (nl != nullptr) {
+        const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
+        std::size_t len = pos - begin_;
+        if (len > 0 && base[begin_ + len - 1] == '\r') --len;
+        *line = std::string_view(base + begin_, len);
+        begin_ = pos + 1;
+        ++line_;
+        return true;
+      }
+    }
+    if (eof_) {
+      if (begin_ >= end_) return false;
+      std::size_t len = end_ - begin_;
+      if (base[begin_ + len - 1] == '\r') --len;
+      *line = std::string_view(base + begin_, len);
+      begin_ = end_;
+      ++line_;
+      return true;
+    }
+    // Refill: keep the partial line, grow only for lines longer than a block.
+    if (begin_ > 0) {
+      std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+      end_ -= begin_;
+      begin_ = 0;
+    }
+    if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
+    const std::size_t n = std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_.get());
+    if (n == 0) {
+      if (std::ferror(file_.get())) {
+        throw Error("input.201", path_ + ": cannot read file: " + OsError(errno));
+      }
+      eof_ = true;
+    }
+    end_ += n;
+  }
+}
+
+std::string_view StripBom(std::string_view s) {
+  if (s.size() >= 3 && s.substr(0, 3) == "\xEF\xBB\xBF") s.remove_prefix(3);
+  return s;
+}
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+bool IsBlank(std::string_view s) {
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return IsTextWhitespace(static_cast<unsigned char>(c)); });
+}
+
+std::string Lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+bool SplitFields(std::string_view line, char delim, std::vector<std::string_view>* fields,
+                 std::vector<std::string>* scratch) {
+  fields->clear();
+  if (line.find('"') == std::string_view::npos) {
+    // Fast path: no quotes anywhere in the line.
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t pos = line.find(delim, start);
+      if (pos == std::string_view::npos) {
+        fields->push_back(Trim(line.substr(start)));
+        return true;
+      }
+      fields->push_back(Trim(line.substr(start, pos - start)));
+      start = pos + 1;
+    }
+  }
+  // Quoted fields. Reserving one scratch string per possible field up front
+  // keeps views into `scratch` valid (no reallocation while splitting).
+  scratch->clear();
+  scratch->reserve(static_cast<std::size_t>(std::count(line.begin(), line.end(), delim)) + 1);
+  std::size_t i = 0;
+  for (;;) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    if (i < line.size() && line[i] == '"') {
+      std::string unescaped;
+      bool escaped = false;
+      const std::size_t start = ++i;
+      for (;;) {
+        if (i >= line.size()) return false;  // unterminated quote
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            escaped = true;
+            unescaped.push_back('"');
+            i += 2;
+            continue;
+          }
+          break;
+        }
+        unescaped.push_back(line[i++]);
+      }
+      if (escaped) {
+        scratch->push_back(std::move(unescaped));
+        fields->push_back(scratch->back());
+      } else {
+        fields->push_back(line.substr(start, i - start));
+      }
+      ++i;                                              // closing quote
+      while (i < line.size() && line[i] != delim) ++i;  // text after the quote is ignored
+    } else {
+      const std::size_t pos = line.find(delim, i);
+      const std::size_t end = pos == std::string_view::npos ? line.size() : pos;
+      fields->push_back(Trim(line.substr(i, end - i)));
+      i = end;
+    }
+    if (i >= line.size()) return true;
+    ++i;  // delimiter
+    if (i == line.size()) {
+      fields->push_back({});
+      return true;
+    }
+  }
+}
+
+NumberStatus ParseNumber(std::string_view s, double* v) {
+  if (s.empty()) return NumberStatus::kEmpty;
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (*first == '+') ++first;
+  if (first == last) return NumberStatus::kNotNumber;
+  const auto [ptr, ec] = std::from_chars(first, last, *v);
+  if (ptr != last) return NumberStatus::kNotNumber;
+  if (ec == std::errc::result_out_of_range) return NumberStatus::kNotFinite;
+  if (ec != std::errc()) return NumberStatus::kNotNumber;
+  if (!std::isfinite(*v)) return NumberStatus::kNotFinite;
+  return NumberStatus::kOk;
+}
+
+namespace {
+
+bool FixedInt(std::string_view s, std::size_t pos, std::size_t width, int* out) {
+  if (pos + width > s.size()) return false;
+  int v = 0;
+  for (std::size_t i = pos; i < pos + width; ++i) {
+    if (s[i] < '0' || s[i] > '9') return false;
+    v = v * 10 + (s[i] - '0');
+  }
+  *out = v;
+  return true;
+}
+
+}  // namespace
+
+std::optional<double> ParseUtcDateTime(std::string_view s) {
+  // 0123456789012345678
+  // YYYY-MM-DDThh:mm:ss
+  int y = 0, mo = 0, d = 0, h = 0, mi = 0, sec = 0;
+  if (s.size() < 19 || s[4] != '-' || s[7] != '-' || (s[10] != 'T' && s[10] != ' ') ||
+      s[13] != ':' || s[16] != ':') {
+    return std::nullopt;
+  }
+  if (!FixedInt(s, 0, 4, &y) || !FixedInt(s, 5, 2, &mo) || !FixedInt(s, 8, 2, &d) ||
+      !FixedInt(s, 11, 2, &h) || !FixedInt(s, 14, 2, &mi) || !FixedInt(s, 17, 2, &sec)) {
+    return std::nullopt;
+  }
+  if (h > 23 || mi > 59 || sec > 60) return std::nullopt;
+  std::string_view rest = s.substr(19);
+  double frac = 0.0;
+  if (!rest.empty() && rest.front() == '.') {
+    std::size_t n = 1;
+    while (n < rest.size() && rest[n] >= '0' && rest[n] <= '9') ++n;
+    if (n == 1) return std::nullopt;
+    std::string digits = "0";
+    digits.append(rest.substr(0, n));
+    if (ParseNumber(digits, &frac) != NumberStatus::kOk) return std::nullopt;
+    rest.remove_prefix(n);
+  }
+  if (rest == "Z") rest = {};
+  if (!rest.empty()) return std::nullopt;
+  using namespace std::chrono;
+  const year_month_day ymd{year{y}, month{static_cast<unsigned>(mo)},
+                           day{static_cast<unsigned>(d)}};
+  if (!ymd.ok()) return std::nullopt;
+  const auto days = sys_days{ymd}.time_since_epoch().count();
+  return static_cast<double>(days) * 86400.0 + h * 3600.0 + mi * 60.0 + sec + frac;
+}
+
+std::string FormatUtc(double epoch_s) {
+  using namespace std::chrono;
+  const double whole = std::floor(epoch_s);
+  auto ms = static_cast<long long>(std::llround((epoch_s - whole) * 1000.0));
+  auto secs = static_cast<long long>(whole);
+  if (ms == 1000) {
+    ms = 0;
+    ++secs;
+  }
+  const long long day_count = (secs >= 0 ? secs : secs - 86399) / 86400;
+  const long long sod = secs - day_count * 86400;
+  const year_month_day ymd{sys_days{days{day_count}}};
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%04d-%02u-%02uT%02lld:%02lld:%02lld",
+                static_cast<int>(ymd.year()), static_cast<unsigned>(ymd.month()),
+                static_cast<unsigned>(ymd.day()), sod / 3600, sod / 60 % 60, sod % 60);
+  std::string out = buf;
+  if (ms != 0) {
+    std::snprintf(buf, sizeof buf, ".%03lld", ms);
+    out += buf;
+  }
+  return out + "Z";
+}
+
+std::string Where(const std::string& path, std::size_t line) {
+  return path + ":" + std::to_string(line);
+}
+std::string Where(const std::string& path, std::size_t line, std::size_t column) {
+  return Where(path, line) + ":" + std::to_string(column);
+}
+std::string Where(const std::string& path, std::size_t line, std::string_view column) {
+  return Where(path, line) + ":" + std::string(column);
+}
+
+std::string Quoted(std::string_view value) {
+  constexpr std::size_t kMax = 40;
+  std::string out = "'";
+  const bool shorten = value.size() > kMax;
+  for (char c : shorten ? value.substr(0, kMax - 3) : value) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(u));
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  if (shorten) out += "...";
+  return out + "'";
+}
+
+void ThrowNumberError(NumberStatus status, const std::string& where, std::string_view name,
+                      std::string_view value) {
+  const std::string head = where + ": field '" + std::string(name) + "'";
+  switch (status) {
+    case NumberStatus::kEmpty:
+      throw Error("input.208", head + " is empty");
+    case NumberStatus::kNotFinite:
+      throw Error("input.210", head + " = " + Quoted(value) + " is not finite");
+    case NumberStatus::kNotNumber:
+    case NumberStatus::kOk:
+      break;
+  }
+  throw Error("input.209", head + " = " + Quoted(value) + " is not a number");
+}
+
+std::string Plural(std::size_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
+OrderStats SortAndDedupe(std::vector<State>* states) {
+  std::vector<State>& s = *states;
+  OrderStats stats;
+  for (std::size_t i = 1, max_i = 0; i < s.size(); ++i) {
+    if (s[i].t_s < s[max_i].t_s) {
+      ++stats.out_of_order;
+    } else {
+      max_i = i;
+    }
+  }
+  if (stats.out_of_order > 0) {
+    std::stable_sort(s.begin(), s.end(),
+                     [](const State& a, const State& b) { return a.t_s < b.t_s; });
+  }
+  const auto last = std::unique(s.begin(), s.end(),
+                                [](const State& a, const State& b) { return a.t_s == b.t_s; });
+  stats.duplicates = static_cast<std::size_t>(s.end() - last);
+  s.erase(last, s.end());
+  return stats;
+}
+
+void AddOrderNotes(const OrderStats& stats, std::string_view unit, std::string_view duplicate,
+                   std::string_view duplicate_why, std::vector<std::string>* notes) {
+  if (stats.out_of_order > 0) {
+    notes->push_back(Plural(stats.out_of_order, unit) + " out of time order, sorted");
+  }
+  if (stats.duplicates > 0) {
+    notes->push_back(Plural(stats.duplicates, duplicate) + " dropped" + std::string(duplicate_why));
+  }
+}
+
+std::size_t SortAndDedupe(VesselSamples* v, std::string_view unit, std::string_view duplicate,
+                          std::string_view duplicate_why) {
+  const OrderStats stats = SortAndDedupe(&v->states);
+  AddOrderNotes(stats, unit, duplicate, duplicate_why, &v->notes);
+  return stats.out_of_order;
+}
+
+LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s) {
+  LoadedLogParts out;
+  out.tracks.reserve(vessels.size());
+  for (VesselSamples& v : vessels) {
+    Track t(std::move(v.info), max_gap_s);
+    for (const State& s : v.states) t.Append(s);
+    if (t.size() == 1) v.notes.push_back("one sample: not evaluated");
+    if (!v.notes.empty()) out.vessel_notes[t.info().id] = std::move(v.notes);
+    out.tracks.push_back(std::move(t));
+  }
+  return out;
+}
+
+void CheckOptions(double resample_period_s, double max_gap_s) {
+  if (!std::isfinite(max_gap_s) || max_gap_s <= 0.0) {
+    throw Error("input.216",
+                "load options: max_gap_s = " + FormatNumber(max_gap_s) + " must be > 0");
+  }
+  if (!std::isfinite(resample_period_s) || resample_period_s < 0.0) {
+    throw Error("input.216",
+                "load options: resample_period_s = " + FormatNumber(resample_period_s) +
+                    " must be >= 0 (0 = no resampling)");
+  }
+  if (resample_period_s > max_gap_s) {
+    throw Error("input.216",
+                "load options: resample_period_s = " + FormatNumber(resample_period_s) +
+                    " must be <= max_gap_s = " + FormatNumber(max_gap_s) +
+                    " (else every resampled step is a gap)");
+  }
+}
+
+}  // namespace roadtest::eval::io::internal

@@ -1,0 +1,130 @@
+// Internal to roadtest::io: the text plumbing every reader shares (block line
+// reader, sniffing, field splitting, strict number and time parsing, error
+// texts, and turning per-vessel samples into Tracks). Not part of the public
+// API; include only from evaluator/io/*.cc.
+#pragma once
+
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "evaluator/track.h"
+
+namespace roadtest::eval::io::internal {
+
+/// First bytes of a file, checked to be text. Throws input.201 (unreadable),
+/// input.202 (empty or only whitespace), input.203 (binary).
+struct Sniff {
+  std::string head;         ///< up to kSniffBytes bytes from the start
+  bool whole_file = false;  ///< head is the entire file
+};
+inline constexpr std::size_t kSniffBytes = 4096;
+Sniff SniffTextFile(const std::string& path);
+
+/// Reads a file in large blocks and hands out lines without their "\n" or
+/// "\r\n". A returned view is valid until the next call. Throws input.201.
+class LineReader {
+ public:
+  static constexpr std::size_t kBlockBytes = std::size_t{1} << 20;  // 1 MiB
+  explicit LineReader(const std::string& path);
+  bool Next(std::string_view* line);
+  std::size_t line() const { return line_; }  ///< 1-based number of the last line returned
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Closer {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::string path_;
+  std::unique_ptr<std::FILE, Closer> file_;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0, end_ = 0;
+  bool eof_ = false;
+  std::size_t line_ = 0;
+};
+
+/// Hash for unordered maps keyed by std::string that are searched with a
+/// std::string_view (heterogeneous lookup: no temporary string per lookup).
+struct StringHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+
+/// Removes a UTF-8 byte-order mark.
+std::string_view StripBom(std::string_view s);
+std::string_view Trim(std::string_view s);  ///< spaces and tabs
+bool IsBlank(std::string_view s);
+std::string Lower(std::string_view s);
+
+/// Splits one CSV line on `delim` into `fields` (views into `line` or into
+/// `scratch` for quoted fields with "" escapes). Fields are trimmed; RFC 4180
+/// quotes are honoured. Returns false on an unterminated quote.
+bool SplitFields(std::string_view line, char delim, std::vector<std::string_view>* fields,
+                 std::vector<std::string>* scratch);
+
+enum class NumberStatus { kOk, kEmpty, kNotNumber, kNotFinite };
+/// Strict decimal parse of the whole of `s` (std::from_chars; a leading '+'
+/// is accepted). NaN, infinities and overflow are kNotFinite.
+NumberStatus ParseNumber(std::string_view s, double* v);
+
+/// Parses "YYYY-MM-DD[T| ]hh:mm:ss[.fff][Z]" (UTC) to seconds since the Unix
+/// epoch. nullopt when malformed or out of range.
+std::optional<double> ParseUtcDateTime(std::string_view s);
+/// ISO-8601 UTC, "2020-01-01T04:19:48Z" (milliseconds shown when non-zero).
+std::string FormatUtc(double epoch_s);
+
+/// Error text helpers: "FILE:LINE:COL: field 'NAME' = 'VALUE' WHAT".
+std::string Where(const std::string& path, std::size_t line);
+std::string Where(const std::string& path, std::size_t line, std::size_t column);
+std::string Where(const std::string& path, std::size_t line, std::string_view column);
+std::string Quoted(std::string_view value);  ///< 'value', shortened when long
+[[noreturn]] void ThrowNumberError(NumberStatus status, const std::string& where,
+                                   std::string_view name, std::string_view value);
+
+/// Samples of one vessel in file order, before ordering.
+struct VesselSamples {
+  VesselInfo info;
+  std::vector<State> states;
+  std::vector<std::string> notes;
+};
+
+/// "1 row", "3 rows".
+std::string Plural(std::size_t n, std::string_view noun);
+
+/// Counts of SortAndDedupe.
+struct OrderStats {
+  std::size_t out_of_order = 0;  ///< samples that came after a later one
+  std::size_t duplicates = 0;    ///< samples dropped for repeating a time
+};
+/// Stable-sorts by time (only when needed) and drops exact duplicate times,
+/// keeping the first in file order.
+OrderStats SortAndDedupe(std::vector<State>* states);
+/// Adds "N <unit>s out of time order, sorted" and "N <duplicate>s
+/// dropped<duplicate_why>" for the non-zero counts.
+void AddOrderNotes(const OrderStats& stats, std::string_view unit, std::string_view duplicate,
+                   std::string_view duplicate_why, std::vector<std::string>* notes);
+
+/// Stable-sorts `v->states` by time and drops exact duplicate times (first in
+/// file order kept), adding the notes "N <unit>s out of time order, sorted"
+/// and "N <duplicate>s dropped<duplicate_why>". Returns how many samples were
+/// out of order (appeared after a later one).
+std::size_t SortAndDedupe(VesselSamples* v, std::string_view unit, std::string_view duplicate,
+                          std::string_view duplicate_why);
+
+/// Builds the final tracks (in the given order) and per-vessel notes; adds the
+/// "one sample: not evaluated" note.
+struct LoadedLogParts {
+  std::vector<Track> tracks;
+  std::map<std::string, std::vector<std::string>> vessel_notes;
+};
+LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s);
+
+/// Throws input.216 unless the load options are usable (see readers.h).
+void CheckOptions(double resample_period_s, double max_gap_s);
+
+}  // namespace roadtest::eval::io::internal

@@ -1,0 +1,197 @@
+#include "tools/evaluate_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include "evaluator/config.h"
+#include "evaluator/encounter.h"
+#include "evaluator/error.h"
+#include "evaluator/io/readers.h"
+#include "evaluator/report.h"
+
+namespace roadtest::cli {
+namespace {
+
+using eval::EncounterEngine;
+using eval::EncounterResult;
+using eval::EvalConfig;
+using eval::EvaluationRun;
+
+EvalConfig EffectiveConfig(const EvaluateOptions& o) {
+  if (!o.preset.empty() && o.preset != "ship" && o.preset != "usv")
+    throw Error("usage.401", "--preset " + o.preset + " must be ship or usv");
+  if (!o.config_path.empty()) return eval::LoadConfigFile(o.config_path, o.preset);
+  return eval::Preset(o.preset.empty() ? "ship" : o.preset);
+}
+
+// Streams one track CSV through the engine; false when the file is out of
+// time order beyond the engine's window (the caller then loads it whole).
+bool StreamTrackCsv(const std::string& path, const EvalConfig& config, EvaluationRun* run) {
+  eval::io::TrackCsvReader reader(path);
+  std::vector<EncounterResult> results;
+  EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
+  std::map<std::string, std::size_t> samples, duplicates;
+  std::size_t reordered = 0, n = 0;
+  eval::io::Row row;
+  eval::VesselInfo info;
+  while (reader.Next(&row)) {
+    if (info.id != row.vessel_id) {
+      info = reader.vessels().at(row.vessel_id);
+    }
+    switch (engine.Add(info, row.state)) {
+      case EncounterEngine::AddStatus::kTooLate:
+        return false;
+      case EncounterEngine::AddStatus::kDuplicate:
+        ++duplicates[row.vessel_id];
+        break;
+      case EncounterEngine::AddStatus::kReordered:
+        ++reordered;
+        [[fallthrough]];
+      default:
+        ++samples[row.vessel_id];
+    }
+    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
+  }
+  engine.Finish();
+  if (reordered)
+    run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
+  for (const auto& [id, vi] : reader.vessels()) {
+    eval::VesselReport v{vi, {}};
+    if (auto it = duplicates.find(id); it != duplicates.end())
+      v.notes.push_back(std::to_string(it->second) + (it->second == 1 ? " duplicate timestamp" : " duplicate timestamps") +
+                        " dropped (first kept)");
+    if (samples[id] == 1) v.notes.push_back("one sample: not evaluated");
+    run->vessels.push_back(std::move(v));
+  }
+  run->encounters = std::move(results);
+  return true;
+}
+
+void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& files, const EvaluateOptions& o,
+               const EvalConfig& config, EvaluationRun* run) {
+  eval::io::LoadOptions lo;
+  lo.max_gap_s = config.encounter.max_gap_s;
+  lo.resample_period_s = o.resample_s;
+  lo.ships_path = o.ships_path;
+  std::vector<eval::Track> tracks;
+  std::set<std::string> ids;
+  for (const auto& [path, fmt] : files) {
+    eval::io::LoadedLog log = eval::io::Load(path, fmt, lo);
+    // Each AIS/alog file has its own time zero and map origin: merging several
+    // would silently put vessels in different frames.
+    if (files.size() > 1 && (log.utc_start || log.origin_lat_lon))
+      throw Error("input.231", path + ": has its own time base or lat/lon origin; evaluate AIS, alog and lat/lon "
+                                      "files one at a time");
+    for (auto& w : log.warnings) run->warnings.push_back(path + ": " + w);
+    if (log.utc_start && !run->utc_start) run->utc_start = log.utc_start;
+    for (auto& t : log.tracks) {
+      if (!ids.insert(t.info().id).second)
+        throw Error("input.230", path + ": vessel id '" + t.info().id + "' also appears in an earlier input file");
+      eval::VesselReport v{t.info(), {}};
+      if (auto it = log.vessel_notes.find(t.info().id); it != log.vessel_notes.end()) v.notes = it->second;
+      run->vessels.push_back(std::move(v));
+      tracks.push_back(std::move(t));
+    }
+  }
+  run->encounters = eval::EvaluateTracks(tracks, config);
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw Error("output.301", path + ": cannot write the output file");
+    f << content;
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw Error("output.301", path + ": cannot write the output file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw Error("output.301", path + ": cannot write the output file (" + ec.message() + ")");
+  }
+}
+
+int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const EvalConfig config = EffectiveConfig(o);
+    if (o.print_config) {
+      out << eval::ToJson(config).dump(2) << "\n";
+      return 0;
+    }
+    if (o.files.empty()) throw Error("usage.402", "evaluate needs at least one FILE (or --print-config)");
+    const auto forced = eval::io::FormatFromName(o.format);
+    if (!forced) throw Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
+    if (!(o.resample_s >= 0.0 && o.resample_s <= config.encounter.max_gap_s))
+      throw Error("usage.404", "--resample-s " + FormatNumber(o.resample_s) + " must be within [0, encounter.max_gap_s = " +
+                                   FormatNumber(config.encounter.max_gap_s) + "]");
+    std::vector<std::pair<std::string, eval::io::Format>> files;
+    for (const auto& f : o.files)
+      files.emplace_back(f, *forced == eval::io::Format::kAuto ? eval::io::DetectFormat(f) : *forced);
+
+    EvaluationRun run;
+    run.config = config;
+    for (const auto& [path, fmt] : files) run.inputs.push_back({path, eval::io::FormatName(fmt)});
+    bool streamed = false;
+    if (files.size() == 1 && files[0].second == eval::io::Format::kTrackCsv) {
+      streamed = StreamTrackCsv(files[0].first, config, &run);
+      if (!streamed) {
+        run = EvaluationRun{};
+        run.config = config;
+        run.inputs.push_back({files[0].first, "csv"});
+        run.warnings.push_back(files[0].first + ": rows more than encounter.max_gap_s out of time order; loaded whole");
+      }
+    }
+    if (!streamed) LoadWhole(files, o, config, &run);
+
+    // Stationary vessels: say so once per vessel.
+    std::map<std::string, int> stationary;
+    for (const auto& r : run.encounters)
+      if (r.maneuver.stationary) ++stationary[r.vessel];
+    for (auto& v : run.vessels)
+      if (auto it = stationary.find(v.info.id); it != stationary.end())
+        v.notes.push_back("stationary in " + std::to_string(it->second) +
+                          " encounter(s): heading meaningless, no maneuver penalties attributed");
+
+    const bool any = !run.encounters.empty();
+    if (!o.vessels.empty()) {
+      const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
+      std::erase_if(run.encounters, [&](const EncounterResult& r) { return !keep.count(r.vessel); });
+      std::erase_if(run.vessels, [&](const eval::VesselReport& v) { return !keep.count(v.info.id); });
+    }
+    eval::SortEncounters(&run.encounters);
+
+    eval::WriteText(run, o.verbosity, out);
+    if (!o.csv_path.empty()) {
+      std::ostringstream csv;
+      eval::WriteCsv(run, csv);
+      WriteFileAtomically(o.csv_path, csv.str());
+    }
+    if (!o.json_path.empty()) WriteFileAtomically(o.json_path, eval::ToJson(run).dump(2) + "\n");
+    if (!any || run.encounters.empty()) {
+      err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";
+      return 3;
+    }
+    return 0;
+  } catch (const Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "[roadtest.internal.900] " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace roadtest::cli

@@ -1,0 +1,35 @@
+// `roadtest evaluate`: post-mission analysis of recorded logs (paper Sect. 6.4).
+// Reads track CSV, AIS or MOOS-IvP alog files, evaluates every pair with the
+// scoring core, prints the text report and writes the CSV/JSON reports.
+//
+// Exit codes: 0 evaluated; 2 bad input or usage (nothing written); 3 no
+// encounter found (nothing to judge is not a pass).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace roadtest::cli {
+
+struct EvaluateOptions {
+  std::vector<std::string> files;
+  std::string format = "auto";      ///< auto | csv | ais | alog
+  std::string config_path;          ///< optional eval.json
+  std::string preset;               ///< optional: ship | usv
+  std::string ships_path;           ///< optional full_shipdata.csv
+  std::string json_path, csv_path;  ///< optional outputs
+  int verbosity = 0;
+  std::vector<std::string> vessels;  ///< report only these (all pairs are still evaluated)
+  double resample_s = 10.0;          ///< AIS resampling grid
+  bool print_config = false;
+};
+
+/// Runs the command; returns the exit code. Messages go to `err`.
+int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
+
+/// Writes `content` to `path` atomically (temporary file, then rename), so a
+/// failure never leaves a partial output file. Throws Error("output.301").
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace roadtest::cli
