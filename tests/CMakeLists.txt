@@ -11,3 +11,6 @@ foreach(dir ${ROADTEST_TEST_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Generator of the bundled demo log (scenarios/data/canonical-encounters.csv).
+roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_log.cc DEPS roadtest::eval)
