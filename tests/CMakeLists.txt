@@ -5,7 +5,7 @@ foreach(unit geometry track config functions safety entry_criteria maneuver rule
   endif()
 endforeach()
 
-set(ROADTEST_TEST_DIRS "io;idl;cli;integration" CACHE STRING "Test folders to build")
+set(ROADTEST_TEST_DIRS "io;idl;proctor;cli;integration" CACHE STRING "Test folders to build")
 foreach(dir ${ROADTEST_TEST_DIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

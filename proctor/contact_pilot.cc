@@ -1,0 +1,62 @@
+#include "proctor/contact_pilot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evaluator/angles.h"
+
+namespace roadtest::proctor {
+
+ContactPilot::ContactPilot(const ContactSpec& spec, const eval::State& start, const eval::EvalConfig& config)
+    : spec_(spec), start_(start), config_(config), order_{start.heading_deg, start.speed_mps} {}
+
+HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) {
+  const double range = (vut.pos_m - self.pos_m).norm();
+  const bool opening = range > last_range_;
+  last_range_ = range;
+  const Behavior& b = spec_.behavior;
+  switch (b.kind) {
+    case Behavior::Kind::kConstant:
+    case Behavior::Kind::kNonCompliant:  // ignores any give-way duty on purpose
+      break;
+    case Behavior::Kind::kWaypoints: {
+      if (next_waypoint_ < b.waypoints_m.size()) {
+        const eval::Vec2 target = start_.pos_m + b.waypoints_m[next_waypoint_];
+        const double arrive = std::max(10.0, 20.0 * start_.speed_mps);
+        if ((target - self.pos_m).norm() < arrive) ++next_waypoint_;
+        if (next_waypoint_ < b.waypoints_m.size())
+          order_.heading_deg = eval::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
+      }
+      break;
+    }
+    case Behavior::Kind::kManeuver: {
+      const bool due = (b.at_s && self.t_s >= *b.at_s) || (b.at_range_m && range <= *b.at_range_m);
+      if (due && !maneuvered_) {
+        maneuvered_ = true;
+        order_.heading_deg = eval::Wrap360(self.heading_deg + b.turn_deg);
+        if (b.new_speed_mps) order_.speed_mps = *b.new_speed_mps;
+      }
+      break;
+    }
+    case Behavior::Kind::kColregs: {
+      // The contact keeps its own lookout: at the first risk of collision it
+      // takes its Alg. 3 role toward the VUT and acts as a prudent mariner.
+      if (role_ == eval::Role::kNone && range <= config_.ranges_m.detect && !opening) {
+        const eval::Cpa cpa = eval::PredictCpa(self, vut);
+        role_ = eval::ClassifyEncounter(eval::PoseOf(self, vut), cpa.r_m, true, config_);
+        if (eval::IsGiveWay(role_) || role_ == eval::Role::kHeadOn) {
+          avoiding_ = true;
+          order_.heading_deg = eval::Wrap360(start_.heading_deg + 40.0);  // one apparent turn to starboard
+        }
+      }
+      if (avoiding_ && !resumed_ && opening && range > config_.ranges_m.minimum) {
+        resumed_ = true;
+        order_.heading_deg = start_.heading_deg;
+      }
+      break;
+    }
+  }
+  return order_;
+}
+
+}  // namespace roadtest::proctor

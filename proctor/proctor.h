@@ -1,0 +1,96 @@
+// The proctor service (`roadtest proctor`): runs a scenario suite against one
+// vessel under test (VUT) over DDS, following the road-test protocol of
+// docs/dds.md. Entities are created in the constructor (it throws
+// roadtest::Error when one cannot be); Run() executes the suite; Stop() (from
+// a signal handler thread or another thread) ends it at the next tick.
+//
+// It records, per scenario, the truth track log as our track CSV
+// (out_dir/tracks/<scenario>.csv, flushed every tick, so a crash loses at most
+// the last tick), an event log (out_dir/events.jsonl) and the suite outcome
+// (out_dir/outcome.json).
+//
+// Example:
+//   Proctor p(ProctorOptions{.session = "s1", .out_dir = "out"});
+//   SuiteOutcome o = p.Run(LoadSuiteFile("scenarios/canonical.json"), nullptr);
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluator/entry_criteria.h"
+#include "proctor/scenario.h"
+
+namespace roadtest::proctor {
+
+struct ProctorOptions {
+  std::string session = "roadtest";
+  bool lockstep = true;          ///< false: real time, ticks paced by the wall clock
+  int domain_id = 0;
+  bool loopback = true;          ///< loopback-only transport (tests, single host)
+  double join_timeout_s = 30.0;  ///< wall time to wait for the VUT's Join per scenario
+  double tick_timeout_s = 5.0;   ///< lock-step: wall time to wait for one answer
+  int max_missed_ticks = 10;     ///< consecutive unanswered ticks before "vessel unresponsive"
+  std::string out_dir = "proctor-out";
+};
+
+/// The VUT's identity from its Join.
+struct VesselIdentity {
+  std::string vessel_id, vendor, vessel_name, software_version, vessel_type;
+  double length_m = 0, max_speed_mps = 0, max_turn_rate_dps = 0;
+  std::string control_mode;  ///< "helm-commands" | "self-reported"
+};
+
+struct RoleCheck {
+  std::string contact;
+  std::optional<eval::Role> intended;
+  std::optional<eval::Role> produced;  ///< nullopt: never came within detection range
+  double t_s = 0.0;
+  bool ok() const { return !intended || (produced && *produced == *intended); }
+};
+
+struct ScenarioOutcome {
+  std::string id;
+  std::string status = "completed";  ///< "completed" | "inconclusive"
+  std::string reason;                ///< why inconclusive / how it ended
+  std::string track_log;             ///< path of the truth track CSV
+  std::string truth_mode;            ///< "proctor-simulated" | "self-reported"
+  std::vector<RoleCheck> role_checks;
+  std::uint64_t ticks = 0, missed_ticks = 0, stale_commands = 0, late_answers = 0;
+  double sim_time_s = 0.0, wall_time_s = 0.0;
+};
+
+struct SuiteOutcome {
+  std::string session, suite_name, suite_source, clock_mode;
+  std::optional<VesselIdentity> vessel;
+  std::vector<ScenarioOutcome> scenarios;
+};
+
+nlohmann::json ToJson(const SuiteOutcome& o);
+
+class Proctor {
+ public:
+  explicit Proctor(ProctorOptions options);
+  ~Proctor();
+  Proctor(const Proctor&) = delete;
+  Proctor& operator=(const Proctor&) = delete;
+
+  /// Runs every scenario of `suite`; `progress` (may be null) is called after
+  /// each scenario. Writes outcome.json before returning.
+  SuiteOutcome Run(const Suite& suite, const std::function<void(const ScenarioOutcome&)>& progress);
+
+  void Stop() { stop_ = true; }
+
+ private:
+  struct Dds;
+  ScenarioOutcome RunScenario(const Suite& suite, std::size_t index, SuiteOutcome* suite_outcome);
+  ProctorOptions options_;
+  std::unique_ptr<Dds> dds_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace roadtest::proctor

@@ -1,0 +1,111 @@
+// Scenario suites (docs/scenarios.md): strictly validated JSON describing the
+// encounters the proctor scripts against the vessel under test (VUT).
+// Contacts are placed relative to the VUT's actual start pose, so the
+// encounter happens where the vessel really is. Families (parameter grids and
+// seeded random variation) expand deterministically into concrete scenarios.
+//
+// Errors: roadtest::Error "scenario.6xx" naming the scenario, the key and the
+// value, e.g. "[roadtest.scenario.604] scenario 'crossing-45':
+// contacts[1].speed_mps = -3 must be >= 0".
+//
+// Example:
+//   Suite s = LoadSuiteFile("scenarios/canonical.json");
+//   for (const Scenario& sc : s.scenarios) { ... sc.contacts[0].placement ... }
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
+#include "evaluator/geometry.h"
+
+namespace roadtest::proctor {
+
+/// Where a contact starts, relative to the VUT's start pose.
+struct Placement {
+  enum class Mode { kBearingRange, kCpa };
+  Mode mode = Mode::kCpa;
+  // kBearingRange: relative bearing (deg, from the VUT bow) and range (m).
+  double bearing_deg = 0.0;
+  double range_m = 0.0;
+  // The contact's course: relative to the VUT heading (deg), or given by the
+  // contact angle (deg, [-180,180): the VUT's bearing from the contact's bow).
+  std::optional<double> relative_course_deg;
+  std::optional<double> contact_angle_deg;
+  // kCpa: the contact meets the VUT (both holding course and speed) at time
+  // tcpa_s with signed CPA cpa_m: + = the contact is on the VUT's starboard
+  // side at CPA (ahead of it when the relative track runs along the beam),
+  // - = port side (astern).
+  double cpa_m = 0.0;
+  double tcpa_s = 0.0;
+};
+
+/// What a scripted contact does.
+struct Behavior {
+  enum class Kind {
+    kConstant,      ///< holds course and speed
+    kWaypoints,     ///< steers through waypoints (relative to its start, m, compass frame)
+    kManeuver,      ///< one scripted change at a time or a range
+    kColregs,       ///< follows COLREGS toward the VUT itself (Alg. 3 roles)
+    kNonCompliant,  ///< holds course and speed even as give-way (tests stand-on in extremis)
+  };
+  Kind kind = Kind::kConstant;
+  std::vector<eval::Vec2> waypoints_m;
+  std::optional<double> at_s;
+  std::optional<double> at_range_m;
+  double turn_deg = 0.0;                 ///< kManeuver: heading change, + = starboard
+  std::optional<double> new_speed_mps;  ///< kManeuver: new speed
+};
+
+struct ContactSpec {
+  std::string id;
+  std::string type = "power";
+  double length_m = 10.0;
+  Placement placement;
+  std::optional<double> speed_mps;
+  double speed_ratio = 1.0;  ///< used when speed_mps is absent: x VUT start speed
+  Behavior behavior;
+  /// The role the VUT should have toward this contact (checked at detection).
+  std::optional<eval::Role> intended_role;
+};
+
+struct Scenario {
+  std::string id;
+  std::string description;
+  double tick_s = 1.0;
+  double time_limit_s = 600.0;
+  double detection_range_m = 0.0;  ///< contacts perceived within this range; 0 = R_detect
+  double noise_position_m = 0.0;   ///< std. deviation of perceived position
+  double noise_heading_deg = 0.0;  ///< std. deviation of perceived heading
+  std::uint64_t noise_seed = 1;
+  double current_set_deg = 0.0;    ///< direction the current flows toward, compass
+  double current_drift_mps = 0.0;  ///< current speed
+  eval::State start;               ///< VUT start pose (x, y, heading, speed)
+  std::vector<eval::Vec2> route_m;  ///< VUT mission waypoints (absolute, m)
+  double cruise_speed_mps = 0.0;   ///< 0 = start speed
+  std::vector<ContactSpec> contacts;
+};
+
+struct Suite {
+  std::string name;
+  std::string source;  ///< file it came from
+  eval::EvalConfig config;  ///< ranges for detection, role checks and the end condition
+  nlohmann::json evaluation;  ///< the suite's "evaluation" overrides as written
+  std::vector<Scenario> scenarios;  ///< expanded, in order
+};
+
+/// Parses and expands a suite document. Throws Error scenario.6xx.
+Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
+/// Reads a suite file (JSON syntax errors name file:line:column).
+Suite LoadSuiteFile(const std::string& path);
+
+/// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).
+nlohmann::json ScenarioToJson(const Scenario& s);
+
+/// A contact's start state given the VUT's actual start state.
+eval::State PlaceContact(const ContactSpec& c, const eval::State& vut_start);
+
+}  // namespace roadtest::proctor

@@ -1,0 +1,202 @@
+#include <unistd.h>
+#include <fstream>
+// Scenario suites: strict validation with errors naming scenario, key and
+// value; deterministic family expansion; contact placement relative to the
+// VUT's start; and that every shipped scenario's geometry produces the rule
+// role it intends (Alg. 3 at detection), so the road test tests what it says.
+#include "proctor/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include "evaluator/angles.h"
+#include "evaluator/error.h"
+#include "proctor/kinematics.h"
+#include "proctor/random.h"
+
+namespace roadtest::proctor {
+namespace {
+
+using nlohmann::json;
+
+json Minimal() {
+  return json::parse(R"({
+    "schema": "roadtest.suite/1", "name": "t", "evaluation": {"preset": "usv"},
+    "scenarios": [{"id": "s1", "vessel": {"start": {"speed_mps": 2}},
+                   "contacts": [{"id": "c1", "placement": {"cpa_m": 0, "tcpa_s": 100, "relative_course_deg": 180}}]}]
+  })");
+}
+
+std::string ErrorOf(const json& doc) {
+  try {
+    ParseSuite(doc, "suite.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, NegativeSpeedNamesScenarioKeyAndValue) {
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_mps"] = -3;
+  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_mps = -3 must be >= 0");
+}
+
+TEST(Scenario, UnknownKeyIsAnError) {
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["bearing"] = 3;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.601] suite.json: scenario 's1': unknown key contacts[0].placement.bearing (value 3)");
+}
+
+TEST(Scenario, BadRoleAndMissingKeysAreErrors) {
+  json d = Minimal();
+  d["scenarios"][0]["intended_role"] = "give-way";
+  EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.606] suite.json: scenario 's1': intended_role = \"give-way\" must be one of"),
+            std::string::npos);
+  d = Minimal();
+  d["scenarios"][0].erase("vessel");
+  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.605] suite.json: scenario 's1': missing required key vessel");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["bearing_deg"] = 10;
+  EXPECT_NE(ErrorOf(d).find("needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}"), std::string::npos);
+  d = Minimal();
+  d["schema"] = "x";
+  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.610] suite.json: schema = \"x\" must be \"roadtest.suite/1\"");
+}
+
+TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
+  const std::string path = ::testing::TempDir() + "/bad-suite-" + std::to_string(::getpid()) + ".json";
+  {
+    std::ofstream f(path);
+    f << "{\n  \"schema\": \"roadtest.suite/1\",\n  \"name\" \"x\"\n}\n";
+  }
+  try {
+    LoadSuiteFile(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    // line 3, column 12: the last byte of the unexpected token, as the JSON
+    // parser reports it: 2 spaces + `"name"` (6) + 1 space + `"x"` (3) = 12.
+    EXPECT_NE(std::string(e.what()).find(path + ":3:12: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, FamiliesExpandGridsAndSeededRandomDeterministically) {
+  json d = Minimal();
+  json tmpl = d["scenarios"][0];
+  tmpl.erase("id");
+  d["scenarios"] = json::array({{{"family",
+                                  {{"id", "f"},
+                                   {"template", tmpl},
+                                   {"grid", {{"/contacts/0/placement/relative_course_deg", {170, 180}}}},
+                                   {"random", {{"count", 3}, {"seed", 7}, {"ranges", {{"/contacts/0/placement/cpa_m", {-10, 10}}}}}}}}}});
+  const Suite a = ParseSuite(d, "s"), b = ParseSuite(d, "s");
+  ASSERT_EQ(a.scenarios.size(), 6u);  // 2 grid values x 3 random draws
+  EXPECT_EQ(a.scenarios[0].id, "f-0");
+  EXPECT_EQ(a.scenarios[5].id, "f-5");
+  EXPECT_EQ(*a.scenarios[3].contacts[0].placement.relative_course_deg, 180.0);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(a.scenarios[i].contacts[0].placement.cpa_m, b.scenarios[i].contacts[0].placement.cpa_m);
+    EXPECT_GE(a.scenarios[i].contacts[0].placement.cpa_m, -10.0);
+    EXPECT_LT(a.scenarios[i].contacts[0].placement.cpa_m, 10.0);
+  }
+  // The first draw of SplitMix64(7), rounded to 1e-6: fixed on every platform.
+  SplitMix64 rng(7);
+  EXPECT_DOUBLE_EQ(a.scenarios[0].contacts[0].placement.cpa_m, std::round(rng.Uniform(-10, 10) * 1e6) / 1e6);
+}
+
+TEST(SplitMix64, KnownFirstOutputs) {
+  // Reference values of SplitMix64 seeded with 0 (Vigna's splitmix64.c).
+  SplitMix64 r(0);
+  EXPECT_EQ(r.Next(), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(r.Next(), 0x6e789e6aa1b965f4ULL);
+}
+
+TEST(Placement, CpaPlacementMeetsAtTheIntendedTimeAndRange) {
+  // VUT north at 2 m/s from the origin; contact crossing (relative course 270
+  // = heading west) at 2 m/s, CPA 0 at t = 100 s: the VUT is at (0, 200)
+  // then, so the contact starts at (0, 200) - 100 * (-2, 0) = (200, 200).
+  eval::State vut;
+  vut.speed_mps = 2;
+  ContactSpec c;
+  c.placement.mode = Placement::Mode::kCpa;
+  c.placement.tcpa_s = 100;
+  c.placement.relative_course_deg = 270;
+  const eval::State s = PlaceContact(c, vut);
+  EXPECT_NEAR(s.pos_m.x(), 200.0, 1e-9);
+  EXPECT_NEAR(s.pos_m.y(), 200.0, 1e-9);
+  EXPECT_NEAR(s.heading_deg, 270.0, 1e-9);
+  // Signed CPA of +30 m on a head-on: the contact passes 30 m to starboard.
+  c.placement.relative_course_deg = 180;
+  c.placement.cpa_m = 30;
+  const eval::State h = PlaceContact(c, vut);
+  const eval::Cpa cpa = eval::PredictCpa(vut, h);
+  EXPECT_NEAR(cpa.r_m, 30.0, 1e-9);
+  EXPECT_NEAR(cpa.t_s, 100.0, 1e-9);
+  EXPECT_NEAR(h.pos_m.x(), 30.0, 1e-9);  // east of the VUT's track = its starboard side
+}
+
+TEST(Placement, BearingRangeWithContactAngle) {
+  // Contact 500 m on the VUT's starboard beam (beta 90); contact angle -90
+  // means the VUT is on the contact's port beam: the contact heads north.
+  eval::State vut;
+  vut.speed_mps = 2;
+  ContactSpec c;
+  c.placement.mode = Placement::Mode::kBearingRange;
+  c.placement.bearing_deg = 90;
+  c.placement.range_m = 500;
+  c.placement.contact_angle_deg = -90;
+  const eval::State s = PlaceContact(c, vut);
+  EXPECT_NEAR(s.pos_m.x(), 500.0, 1e-9);
+  EXPECT_NEAR(s.pos_m.y(), 0.0, 1e-9);
+  EXPECT_NEAR(eval::Wrap180(s.heading_deg), 0.0, 1e-9);
+}
+
+TEST(Kinematics, TurnRateAccelerationAndCurrent) {
+  // Heading 0 ordered to 90 at 10 deg/s: 10 deg after 1 s. Speed 2 -> 3 at
+  // 0.2 m/s^2: 2.2. Current 0.5 m/s toward east adds 0.5 m east.
+  eval::State s;
+  s.speed_mps = 2;
+  const eval::State n = Integrate(s, {90, 3}, {5, 10, 0.2}, 90, 0.5, 1.0);
+  EXPECT_NEAR(n.heading_deg, 10.0, 1e-9);
+  EXPECT_NEAR(n.speed_mps, 2.2, 1e-9);
+  // mean water velocity 0.5 * ((0,2) + 2.2 (sin 10, cos 10)) = (0.191013, 2.083289)
+  EXPECT_NEAR(n.pos_m.x(), 0.5 * 2.2 * std::sin(eval::DegToRad(10)) + 0.5, 1e-9);
+  EXPECT_NEAR(n.pos_m.y(), 0.5 * (2.0 + 2.2 * std::cos(eval::DegToRad(10))), 1e-9);
+  EXPECT_GT(*n.cog_deg, n.heading_deg);  // set to the east: COG to starboard of heading
+}
+
+// Straight-line check of a shipped suite: at the first time the contact is
+// within R_detect and there is a risk of collision, the VUT's role is the
+// intended one.
+void ExpectIntendedRoles(const std::string& file) {
+  const Suite suite = LoadSuiteFile(std::string(ROADTEST_SOURCE_DIR) + "/scenarios/" + file);
+  for (const Scenario& sc : suite.scenarios) {
+    for (const ContactSpec& c : sc.contacts) {
+      if (!c.intended_role) continue;
+      SCOPED_TRACE(sc.id + "/" + c.id);
+      eval::State vut = sc.start;
+      eval::State con = PlaceContact(c, vut);
+      std::optional<eval::Role> got;
+      for (double t = 0; t < sc.time_limit_s && !got; t += sc.tick_s) {
+        vut.t_s = con.t_s = t;
+        const eval::Cpa cpa = eval::PredictCpa(vut, con);
+        const double range = (con.pos_m - vut.pos_m).norm();
+        if (range <= suite.config.ranges_m.detect) {
+          got = eval::ClassifyEncounter(eval::PoseOf(vut, con), cpa.r_m, cpa.t_s > t, suite.config);
+          EXPECT_GT(range, suite.config.ranges_m.detect - 5.0) << "starts inside R_detect";
+        }
+        vut.pos_m += sc.tick_s * eval::VelocityOf(vut.heading_deg, vut.speed_mps);
+        con.pos_m += sc.tick_s * eval::VelocityOf(con.heading_deg, con.speed_mps);
+      }
+      ASSERT_TRUE(got.has_value()) << "never within detection range";
+      EXPECT_EQ(eval::RoleName(*got), std::string(eval::RoleName(*c.intended_role)));
+    }
+  }
+}
+
+TEST(ShippedSuites, CanonicalScenariosProduceTheirIntendedRoles) { ExpectIntendedRoles("canonical.json"); }
+TEST(ShippedSuites, MultiContactScenariosProduceTheirIntendedRoles) { ExpectIntendedRoles("multi-contact.json"); }
+TEST(ShippedSuites, HeadOnWithCurrentProducesHeadOn) { ExpectIntendedRoles("headon-current.json"); }
+
+}  // namespace
+}  // namespace roadtest::proctor

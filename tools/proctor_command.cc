@@ -1,0 +1,86 @@
+#include "tools/proctor_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <ostream>
+
+#include "evaluator/error.h"
+#include "evaluator/explanation.h"
+#include "proctor/scenario.h"
+
+namespace roadtest::cli {
+namespace {
+proctor::Proctor* g_running = nullptr;
+void OnSignal(int) {
+  if (g_running) g_running->Stop();
+}
+}  // namespace
+
+int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    const proctor::Suite suite = proctor::LoadSuiteFile(o.suite_path);
+    proctor::ProctorOptions po = o.proctor;
+    po.lockstep = !o.realtime;
+    proctor::Proctor p(po);
+    g_running = &p;
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    out << "roadtest proctor: suite " << suite.name << " (" << suite.scenarios.size() << " scenarios), session "
+        << po.session << ", " << (po.lockstep ? "lock-step" : "real-time") << std::endl;
+    std::size_t n = 0;
+    const proctor::SuiteOutcome outcome = p.Run(suite, [&](const proctor::ScenarioOutcome& s) {
+      ++n;
+      std::string roles;
+      for (const auto& c : s.role_checks) {
+        roles += " " + c.contact + ":" + (c.produced ? eval::RoleName(*c.produced) : "never-met");
+        if (!c.ok()) roles += std::string("(intended ") + eval::RoleName(*c.intended) + ")";
+      }
+      out << eval::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n, suite.scenarios.size(),
+                            s.id.c_str(), s.status.c_str(), s.sim_time_s, s.wall_time_s, s.reason.c_str())
+          << roles << std::endl;
+    });
+    g_running = nullptr;
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    bool inconclusive = outcome.scenarios.size() < suite.scenarios.size();
+    for (const auto& s : outcome.scenarios) inconclusive |= s.status != "completed";
+    out << "outcome: " << po.out_dir << "/outcome.json" << std::endl;
+    return inconclusive ? 3 : 0;
+  } catch (const Error& e) {
+    g_running = nullptr;
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& err) {
+  try {
+    const proctor::Suite s = proctor::LoadSuiteFile(path);
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& sc : s.scenarios) arr.push_back(proctor::ScenarioToJson(sc));
+    out << nlohmann::json{{"name", s.name}, {"scenarios", arr}}.dump(2) << "\n";
+    return 0;
+  } catch (const Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& err) {
+  try {
+    const proctor::Suite s = proctor::LoadSuiteFile(path);
+    out << s.name << ": " << s.scenarios.size() << " scenarios\n";
+    for (const auto& sc : s.scenarios) {
+      out << "  " << sc.id;
+      for (const auto& c : sc.contacts)
+        if (c.intended_role) out << "  " << c.id << "=" << eval::RoleName(*c.intended_role);
+      out << "\n";
+    }
+    return 0;
+  } catch (const Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace roadtest::cli

@@ -1,0 +1,26 @@
+// `roadtest proctor` and `roadtest scenario expand|list`.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "proctor/proctor.h"
+
+namespace roadtest::cli {
+
+struct ProctorCommandOptions {
+  std::string suite_path;
+  proctor::ProctorOptions proctor;
+  bool realtime = false;
+};
+
+/// Runs the suite; prints progress per scenario. Exit: 0 every scenario
+/// completed, 3 one or more inconclusive, 2 bad input or usage.
+int RunProctor(const ProctorCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// `scenario expand FILE` (concrete scenarios as JSON) and `scenario list FILE`
+/// (the count and ids). Exit 0, or 2 for a bad file.
+int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& err);
+int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& err);
+
+}  // namespace roadtest::cli
