@@ -272,6 +272,8 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
   json doc;
   try {
     doc = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    throw Error("config.100", path + ": not valid JSON (" + e.what() + ")");
   } catch (const json::parse_error& e) {
     // Translate the byte offset into line and column.
     std::size_t line = 1, col = 1;

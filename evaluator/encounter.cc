@@ -30,6 +30,8 @@ struct EncounterEngine::Active {
   double min_r, t_min;
   double last_r;
   bool opening = false;
+  Role role_a = Role::kNone;  // a's role toward b (b has the counterpart)
+  double t_entry;
 };
 
 namespace {
@@ -146,7 +148,17 @@ void EncounterEngine::ProcessFrame(double t) {
       a.min_r = r;
       a.t_min = t;
     }
-    if (a.opening && t > a.t_min && r > r_end) done.push_back(key);
+    if (a.opening && t > a.t_min && r > r_end) {
+      done.push_back(key);
+    } else if (a.role_a == Role::kNone && !a.opening) {
+      // Alg. 3: keep tracking and evaluate subsequent rule entry.
+      a.role_a = RoleAtDetection(va.track, vb.track, t, config_);
+      if (a.role_a != Role::kNone) {
+        a.t_entry = t;
+        SetObligation(a.a, a.b, a.t_detect, a.role_a);
+        SetObligation(a.b, a.a, a.t_detect, CounterpartRole(a.role_a));
+      }
+    }
   }
   std::sort(done.begin(), done.end());
   for (std::uint64_t key : done) {
@@ -225,11 +237,18 @@ void EncounterEngine::ProcessFrame(double t) {
     a->min_r = a->last_r = r;
     a->t_min = t;
     const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
+    a->role_a = ri;
+    a->t_entry = t_detect;
     vi.obligations.push_back({j, t_detect, std::numeric_limits<double>::infinity(), ri});
     vj.obligations.push_back({i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
     active_.emplace(key, std::move(a));
     ++stats_.encounters;
   }
+}
+
+void EncounterEngine::SetObligation(int v, int contact, double t_detect, Role role) {
+  for (auto& ob : vessels_[static_cast<std::size_t>(v)]->obligations)
+    if (ob.contact == contact && ob.t_detect == t_detect) ob.role = role;
 }
 
 std::string EncounterEngine::OtherObligation(int v, int contact, double t0, double t1) const {
@@ -252,7 +271,7 @@ void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complet
   for (auto& ob : vb.obligations)
     if (ob.contact == a.a && ob.t_detect == a.t_detect) ob.t_end = t_end;
   if (!(t_end > a.t_detect)) t_end = a.t_detect;
-  EncounterWindow w{va.track.info().id, vb.track.info().id, a.meeting, a.t_detect, t_end,
+  EncounterWindow w{va.track.info().id, vb.track.info().id, a.meeting, a.t_detect, a.t_entry, t_end,
                     complete || reason.find("past CPA") != std::string::npos, reason};
   sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end), config_));
   std::swap(w.vessel_a, w.vessel_b);
@@ -277,7 +296,8 @@ void EncounterEngine::Trim(double t) {
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks, const EvalConfig& config) {
   std::vector<EncounterResult> out;
   EvalConfig c = config;
-  // Whole tracks: a gap is whatever the tracks themselves call a gap.
+  // The engine re-buffers the samples with encounter.max_gap_s as the gap
+  // limit; the input tracks' own limit is not used.
   EncounterEngine engine(c, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
   for (const Track& tr : tracks)
     for (const State& s : tr.samples()) engine.Add(tr.info(), s);

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
 #include "evaluator/evaluation.h"
 #include "evaluator/track.h"
 
@@ -84,6 +85,7 @@ class EncounterEngine {
   void Close(std::uint64_t key, Active& a, double t_end, bool complete, const std::string& reason);
   void Trim(double t);
   std::string OtherObligation(int v, int contact, double t0, double t1) const;
+  void SetObligation(int v, int contact, double t_detect, Role role);
 
   EvalConfig config_;
   Sink sink_;

@@ -49,12 +49,19 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   r.t_detect_s = w.t_detect_s;
   r.t_end_s = w.t_end_s;
   r.complete = w.complete;
-  const State so = *own.At(w.t_detect_s), sc = *contact.At(w.t_detect_s);
-  r.r_detect_m = (sc.pos_m - so.pos_m).norm();
+  const State sd = *own.At(w.t_detect_s), cd = *contact.At(w.t_detect_s);
+  r.r_detect_m = (cd.pos_m - sd.pos_m).norm();
+  double t_ref = std::isnan(w.t_entry_s) ? w.t_detect_s : w.t_entry_s;
+  if (!own.At(t_ref) || !contact.At(t_ref)) t_ref = w.t_detect_s;
+  const State so = *own.At(t_ref), sc = *contact.At(t_ref);
+  r.t_entry_s = t_ref;
+  r.r_entry_m = (sc.pos_m - so.pos_m).norm();
   r.pose0 = PoseOf(so, sc);
-  r.role = RoleAtDetection(own, contact, w.t_detect_s, c, &r.predicted_r_cpa0_m);
+  r.role = RoleAtDetection(own, contact, t_ref, c, &r.predicted_r_cpa0_m);
 
-  const Cpa cpa = ActualCpa(own, contact, w.t_detect_s, w.t_end_s).value_or(Cpa{w.t_detect_s, r.r_detect_m});
+  // The encounter judged is the one from rule entry on: its CPA is the closest
+  // approach after the risk of collision began (never before it).
+  const Cpa cpa = ActualCpa(own, contact, t_ref, w.t_end_s).value_or(Cpa{t_ref, r.r_entry_m});
   r.t_cpa_s = cpa.t_s;
   r.r_cpa_m = cpa.r_m;
   const State oc = own.At(cpa.t_s).value_or(so), cc = contact.At(cpa.t_s).value_or(sc);
@@ -62,11 +69,11 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   r.safety = SafetyScore(r.r_cpa_m, r.pose_cpa, c.safety, c.ranges_m);
 
   const double md = IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
-  r.maneuver = MeasureManeuver(own, contact, w.t_detect_s, r.t_cpa_s, md, c);
+  r.maneuver = MeasureManeuver(own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
 
   EncounterFacts f;
   f.role = r.role;
-  f.r_detect_m = r.r_detect_m;
+  f.r_detect_m = r.r_entry_m;  // Alg. 5: range when the risk was first assessed
   f.pose0 = r.pose0;
   f.r_cpa_m = r.r_cpa_m;
   f.t_cpa_s = r.t_cpa_s;
@@ -78,21 +85,34 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   if (IsGiveWay(r.role)) {
     // Hindrance: the stand-on contact had to maneuver while risk remained.
     const ManeuverSummary mc =
-        MeasureManeuver(contact, own, w.t_detect_s, r.t_cpa_s, c.maneuver.stand_on_min_turn_deg, c);
-    if (mc.t_maneuver_s && !mc.stationary) {
-      const auto a = own.At(*mc.t_maneuver_s), b = contact.At(*mc.t_maneuver_s);
+        MeasureManeuver(contact, own, t_ref, std::max(r.t_cpa_s, t_ref), c.maneuver.stand_on_min_turn_deg, c);
+    // The stand-on's evasive action: its first turn when it turned, else its
+    // first detectable change.
+    const std::optional<double> t_act = !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
+    if (t_act && !mc.stationary) {
+      const auto a = own.At(*t_act), b = contact.At(*t_act);
       if (a && b) {
         const double pred = PredictCpa(*a, *b).r_m;
         if (pred < c.ranges_m.minimum) {
-          f.hindrance_t_s = *mc.t_maneuver_s;
+          f.hindrance_t_s = *t_act;
           f.hindrance_predicted_cpa_m = pred;
         }
       }
     }
   }
   if (IsStandOn(r.role) && r.maneuver.t_maneuver_s) {
-    const auto a = own.At(*r.maneuver.t_maneuver_s), b = contact.At(*r.maneuver.t_maneuver_s);
+    // In extremis is judged where the stand-on vessel made its largest turn
+    // (its evasive action), else at its first detectable change.
+    double t_act = *r.maneuver.t_maneuver_s;
+    double best = 0.0;
+    for (const Turn& tn : r.maneuver.turns)
+      if (std::abs(tn.change_deg) > best) {
+        best = std::abs(tn.change_deg);
+        t_act = tn.t_start_s;
+      }
+    const auto a = own.At(t_act), b = contact.At(t_act);
     if (a && b) {
+      f.evasive_range_m = (b->pos_m - a->pos_m).norm();
       f.predicted_cpa_at_maneuver_m = PredictCpa(*a, *b).r_m;
       f.contact_to_port_at_maneuver = RelativeBearingDeg(*a, *b) > 180.0;
     }
@@ -100,7 +120,7 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   if (r.role == Role::kOvertaking) {
     bool have_prev = false;
     double prev_alpha = 0.0;
-    for (double t : SampleTimes(own, w.t_detect_s, w.t_end_s)) {
+    for (double t : SampleTimes(own, t_ref, w.t_end_s)) {
       const auto a = own.At(t), b = contact.At(t);
       if (!a || !b) {
         have_prev = false;
@@ -128,6 +148,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   r.penalties = score.penalties;
 
   if (!w.complete) r.notes.push_back("encounter truncated (" + w.end_reason + ") before it opened beyond R_detect");
+  if (t_ref > w.t_detect_s)
+    r.notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m", t_ref, r.r_entry_m));
   if (r.r_detect_m < c.ranges_m.detect - 1.0)
     r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m", c.ranges_m.detect,
                                r.r_detect_m));

@@ -9,6 +9,7 @@
 //   r.compliance_pct;  // e.g. 96.0
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,8 +29,15 @@ struct EncounterWindow {
   std::string vessel_a, vessel_b;
   int meeting = 1;           ///< 1 for the pair's first meeting, 2 for the second, ...
   double t_detect_s = 0.0;   ///< first time range <= R_detect (sub-frame)
+  /// Rule entry (Alg. 3): when a risk of collision first existed. Equals
+  /// t_detect_s unless the pair had no risk at detection and one developed
+  /// later ("continue tracking ... and evaluate subsequent rule entry").
+  /// NaN = t_detect_s.
+  double t_entry_s = std::numeric_limits<double>::quiet_NaN();
   double t_end_s = 0.0;      ///< past CPA, opening, beyond R_detect + hysteresis
-  bool complete = true;      ///< false: ended by a data gap or the end of a track
+  /// false: ended by a data gap or the end of a track before the pair was
+  /// past CPA and opening (a cut after CPA still judges a complete passage).
+  bool complete = true;
   std::string end_reason;    ///< "opened", "data gap", "end of data"
 };
 
@@ -42,9 +50,10 @@ struct EncounterResult {
   std::string vessel, contact;
   int meeting = 1;
   Role role = Role::kNone;
-  double t_detect_s = 0.0, r_detect_m = 0.0;
-  Pose pose0;
-  double predicted_r_cpa0_m = 0.0;  ///< predicted CPA at detection (entry criteria)
+  double t_detect_s = 0.0, r_detect_m = 0.0;  ///< encounter start
+  double t_entry_s = 0.0, r_entry_m = 0.0;    ///< rule entry (= detection unless later)
+  Pose pose0;                                 ///< pose at rule entry (determines the rule)
+  double predicted_r_cpa0_m = 0.0;            ///< predicted CPA at rule entry
   double t_cpa_s = 0.0, r_cpa_m = 0.0;
   Pose pose_cpa;
   double t_end_s = 0.0;

@@ -108,6 +108,13 @@ namespace roadtest::eval {
 double JudgedTurnDeg(const ManeuverSummary& m) {
   if (m.turns.size() <= 1)
     return std::abs(m.max_deviation_deg) >= m.largest_turn_deg ? m.max_deviation_deg : m.largest_turn_signed_deg;
-  return m.largest_turn_signed_deg;
+  // Several turns: the largest one in the direction of the first, so a
+  // decisive turn after a hesitant start counts, and a turn back toward the
+  // route does not replace the avoiding turn.
+  const bool starboard = m.turns.front().change_deg > 0.0;
+  double judged = 0.0;
+  for (const Turn& t : m.turns)
+    if ((t.change_deg > 0.0) == starboard && std::abs(t.change_deg) > std::abs(judged)) judged = t.change_deg;
+  return judged;
 }
 }  // namespace roadtest::eval

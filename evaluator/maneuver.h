@@ -58,7 +58,8 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
 namespace roadtest::eval {
 /// The turn that Rule 8 judges (Alg. 7's |Delta theta|): the maximum course
 /// deviation when the vessel made at most one turn, else the largest single
-/// turn of the series, so that several small turns are not one apparent turn.
-/// Signed: + = starboard.
+/// turn in the direction of the first turn, so that several small turns are
+/// not one apparent turn and a later turn back does not count as the
+/// maneuver. Signed: + = starboard.
 double JudgedTurnDeg(const ManeuverSummary& m);
 }  // namespace roadtest::eval

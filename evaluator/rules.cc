@@ -138,7 +138,7 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     s->Note("other-obligation", "course and speed penalties compensated: " + f.other_obligation);
     compensated = true;
   }
-  const double r_man = f.own.r_maneuver_m.value_or(f.r_cpa_m);
+  const double r_man = f.evasive_range_m.value_or(f.own.r_maneuver_m.value_or(f.r_cpa_m));
   if (!compensated && r_man <= c.stand_on.in_extremis_range_m && f.predicted_cpa_at_maneuver_m &&
       *f.predicted_cpa_at_maneuver_m < c.ranges_m.minimum) {
     s->Note("in-extremis",
@@ -253,7 +253,7 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
                           f.pose_cpa.alpha_deg, c.crossing.pass_ahead_alpha_min_deg,
                           c.crossing.pass_ahead_alpha_max_deg, c.crossing.pass_ahead_penalty_pct));
       }
-      if (!f.own.stationary && JudgedTurnDeg(f.own) <= -c.maneuver.turn_min_step_deg) {
+      if (!f.own.stationary && !f.own.turns.empty() && JudgedTurnDeg(f.own) <= -c.maneuver.turn_min_step_deg) {
         s.Factor("give-way-port-turn", c.crossing.give_way_port_turn_penalty_pct / 100.0,
                  Sentence("%s for a contact on the starboard side (wrong way: toward her bow): penalty %.1f %%",
                           TurnWords(f, JudgedTurnDeg(f.own)).c_str(), c.crossing.give_way_port_turn_penalty_pct));

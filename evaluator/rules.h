@@ -37,8 +37,11 @@ struct EncounterFacts {
   /// predicted CPA was below R_min (Alg. 4 line 6 "hindrance", Alg. 15).
   std::optional<double> hindrance_t_s;
   std::optional<double> hindrance_predicted_cpa_m;
-  /// Stand-on: predicted CPA at own t_maneuver (for the in-extremis test).
+  /// Stand-on: predicted CPA and range where own took its evasive action
+  /// (start of its largest turn, else its first detectable change), for the
+  /// in-extremis test.
   std::optional<double> predicted_cpa_at_maneuver_m;
+  std::optional<double> evasive_range_m;
   /// Stand-on: the contact was on own's port side when own maneuvered.
   bool contact_to_port_at_maneuver = false;
   /// Overtaking: closest range while crossing ahead of the overtaken bow.

@@ -36,6 +36,8 @@ fdds::TypeSupport MakeTypeSupport(Topic topic) {
       return fdds::TypeSupport(new msg::EncounterResultPubSubType());
     case Topic::kPerception:
       return fdds::TypeSupport(new msg::PerceptionPubSubType());
+    case Topic::kTruthFrame:
+      return fdds::TypeSupport(new msg::TruthFramePubSubType());
   }
   return fdds::TypeSupport();
 }
@@ -106,6 +108,11 @@ Profile ProfileOf(Topic topic) {
     // must not act on an old tick (VOLATILE).
     case Topic::kPerception:
       return {kVolatile, kKeepLast, 1, kMaxVessels, kMaxVessels};
+    // Every frame counts for the neutral observer: KEEP_ALL, and a bounded
+    // history so that a slow evaluator throttles the proctor instead of
+    // losing ticks. Live only (VOLATILE).
+    case Topic::kTruthFrame:
+      return {kVolatile, kKeepAll, 0, 1, kMaxPendingTruthFrames};
   }
   return {kVolatile, kKeepLast, 1, 1, 1};
 }

@@ -51,13 +51,14 @@ enum class Topic {
   kEvaluatorAlert,   ///< evaluator -> all; unkeyed
   kEncounterResult,  ///< evaluator -> all; unkeyed
   kPerception,       ///< proctor -> vessel under test; key observer_id
+  kTruthFrame,       ///< proctor -> evaluators; unkeyed, KEEP_ALL
 };
 
-inline constexpr std::array<Topic, 10> kAllTopics = {
+inline constexpr std::array<Topic, 11> kAllTopics = {
     Topic::kSessionAnnounce, Topic::kJoin,           Topic::kAssignment,
     Topic::kClockTick,       Topic::kVesselState,    Topic::kHelmCommand,
     Topic::kContactReport,   Topic::kEvaluatorAlert, Topic::kEncounterResult,
-    Topic::kPerception,
+    Topic::kPerception,      Topic::kTruthFrame,
 };
 
 /// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
@@ -72,6 +73,7 @@ inline constexpr std::string_view kContactReportTopicName = "rt/roadtest/contact
 inline constexpr std::string_view kEvaluatorAlertTopicName = "rt/roadtest/evaluator_alert";
 inline constexpr std::string_view kEncounterResultTopicName = "rt/roadtest/encounter_result";
 inline constexpr std::string_view kPerceptionTopicName = "rt/roadtest/perception";
+inline constexpr std::string_view kTruthFrameTopicName = "rt/roadtest/truth_frame";
 
 /// The DDS topic name of `topic`.
 constexpr std::string_view TopicName(Topic topic) {
@@ -96,6 +98,8 @@ constexpr std::string_view TopicName(Topic topic) {
       return kEncounterResultTopicName;
     case Topic::kPerception:
       return kPerceptionTopicName;
+    case Topic::kTruthFrame:
+      return kTruthFrameTopicName;
   }
   return {};
 }
@@ -127,6 +131,10 @@ struct TopicOf<msg::VesselState> {
 template <>
 struct TopicOf<msg::HelmCommand> {
   static constexpr Topic value = Topic::kHelmCommand;
+};
+template <>
+struct TopicOf<msg::TruthFrame> {
+  static constexpr Topic value = Topic::kTruthFrame;
 };
 template <>
 struct TopicOf<msg::Perception> {
@@ -167,6 +175,8 @@ inline constexpr int32_t kMaxEncounterResults = 5000;
 /// ClockTick history depth: absorbs jitter in real-time mode; vessels act on
 /// the newest tick they hold.
 inline constexpr int32_t kClockTickDepth = 4;
+/// TruthFrames a writer holds unacknowledged before write() blocks.
+inline constexpr int32_t kMaxPendingTruthFrames = 256;
 
 /// The DataWriter QoS of `topic`. Always RELIABLE; durability, history and
 /// resource limits per topic as documented in topics.cc and docs/dds.md.

@@ -37,7 +37,7 @@ struct Proctor::Dds {
   fdds::Subscriber* subscriber = nullptr;
   std::map<Topic, fdds::Topic*> topics;
   fdds::DataWriter *announce = nullptr, *assignment = nullptr, *tick = nullptr, *state = nullptr,
-                   *perception = nullptr;
+                   *perception = nullptr, *truth = nullptr;
   fdds::DataReader *join = nullptr, *helm = nullptr, *state_in = nullptr;
 
   ~Dds() {
@@ -212,6 +212,14 @@ Proctor::Proctor(ProctorOptions options) : options_(std::move(options)), dds_(st
   dds_->tick = writer(Topic::kClockTick);
   dds_->state = writer(Topic::kVesselState);
   dds_->perception = writer(Topic::kPerception);
+  {
+    // A slow evaluator throttles the proctor (write blocks) rather than
+    // losing frames; see docs/dds.md.
+    fdds::DataWriterQos q = idl::WriterQos(Topic::kTruthFrame);
+    q.reliability().max_blocking_time = DurationOf(1.0);
+    dds_->truth = dds_->publisher->create_datawriter(dds_->topics[Topic::kTruthFrame], q);
+    Dds::Check(dds_->truth, "writer");
+  }
   dds_->join = reader(Topic::kJoin);
   dds_->helm = reader(Topic::kHelmCommand);
   dds_->state_in = reader(Topic::kVesselState);
@@ -255,6 +263,15 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     a.clock_mode(options_.lockstep ? msg::CLOCK_MODE_LOCK_STEP : msg::CLOCK_MODE_REAL_TIME);
     a.tick_period_s(sc.tick_s);
     a.time_limit_s(sc.time_limit_s);
+    a.suite_name(suite.name);
+    a.suite_sha256(suite.sha256);
+    if (so->vessel) a.vessel_id(so->vessel->vessel_id);
+    for (const auto& c : sc.contacts)
+      if (c.intended_role) a.intended_roles().push_back(c.id + "=" + eval::RoleName(*c.intended_role));
+    if (st == msg::SESSION_STATE_FINISHED) {
+      a.outcome(out.status);
+      a.outcome_reason(out.reason);
+    }
     dds_->announce->write(&a);
     events.Write({{"event", "announce"}, {"scenario", sc.id}, {"state", static_cast<int>(st)}});
   };
@@ -498,6 +515,19 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       all_done = all_done && c.done;
     }
     tracks.Flush();
+    {
+      msg::TruthFrame f;
+      f.session_id(session);
+      f.scenario_id(sc.id);
+      f.tick(k);
+      f.t_s(t);
+      f.vessels().push_back(ToMsg(session, sc.id, vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
+      for (const auto& c : contacts)
+        f.vessels().push_back(ToMsg(session, sc.id, c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
+      // Blocks (1 s per try) while an evaluator is behind; never forever.
+      for (int attempt = 0; attempt < 30 && !stop_; ++attempt)
+        if (dds_->truth->write(&f)) break;
+    }
     if (all_done && k > 0) {
       end_reason = "every encounter passed and opened";
       break;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <openssl/evp.h>
 #include <set>
 #include <sstream>
 
@@ -316,6 +317,19 @@ Suite ParseSuite(const json& doc, const std::string& source) {
   return suite;
 }
 
+std::string Sha256Hex(const std::string& bytes) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int n = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), md, &n, EVP_sha256(), nullptr) != 1) return {};
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < n; ++i) {
+    out += hex[md[i] >> 4];
+    out += hex[md[i] & 15];
+  }
+  return out;
+}
+
 Suite LoadSuiteFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error("scenario.600", path + ": cannot open the suite file");
@@ -323,7 +337,9 @@ Suite LoadSuiteFile(const std::string& path) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   try {
-    return ParseSuite(json::parse(text), path);
+    Suite s = ParseSuite(json::parse(text), path);
+    s.sha256 = Sha256Hex(text);
+    return s;
   } catch (const json::parse_error& e) {
     std::size_t line = 1, col = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {

@@ -92,6 +92,7 @@ struct Scenario {
 struct Suite {
   std::string name;
   std::string source;  ///< file it came from
+  std::string sha256;  ///< SHA-256 (hex) of the file's bytes; empty when parsed from memory
   eval::EvalConfig config;  ///< ranges for detection, role checks and the end condition
   nlohmann::json evaluation;  ///< the suite's "evaluation" overrides as written
   std::vector<Scenario> scenarios;  ///< expanded, in order
@@ -101,6 +102,9 @@ struct Suite {
 Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
 /// Reads a suite file (JSON syntax errors name file:line:column).
 Suite LoadSuiteFile(const std::string& path);
+
+/// SHA-256 of `bytes` as lower-case hex.
+std::string Sha256Hex(const std::string& bytes);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).
 nlohmann::json ScenarioToJson(const Scenario& s);

@@ -59,6 +59,7 @@ bool StreamTrackCsv(const std::string& path, const EvalConfig& config, Evaluatio
     if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
   }
   engine.Finish();
+  if (n == 0) throw Error("input.215", path + ": no data rows after the header");
   if (reordered)
     run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
@@ -173,13 +174,25 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     }
     eval::SortEncounters(&run.encounters);
 
-    eval::WriteText(run, o.verbosity, out);
+    // Both files are complete in memory before either is written; a failure
+    // writing the second removes the first, so no partial output is left.
+    std::string csv_text, json_text;
     if (!o.csv_path.empty()) {
       std::ostringstream csv;
       eval::WriteCsv(run, csv);
-      WriteFileAtomically(o.csv_path, csv.str());
+      csv_text = csv.str();
     }
-    if (!o.json_path.empty()) WriteFileAtomically(o.json_path, eval::ToJson(run).dump(2) + "\n");
+    if (!o.json_path.empty()) json_text = eval::ToJson(run).dump(2) + "\n";
+    if (!o.csv_path.empty()) WriteFileAtomically(o.csv_path, csv_text);
+    if (!o.json_path.empty()) {
+      try {
+        WriteFileAtomically(o.json_path, json_text);
+      } catch (const Error&) {
+        if (!o.csv_path.empty()) std::remove(o.csv_path.c_str());
+        throw;
+      }
+    }
+    eval::WriteText(run, o.verbosity, out);
     if (!any || run.encounters.empty()) {
       err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";
       return 3;

@@ -238,6 +238,7 @@ TEST(Names, TypesUseRos2ManglingAndTopicsTheRtPrefix) {
       {Topic::kEncounterResult, "roadtest::msg::dds_::EncounterResult_",
        "rt/roadtest/encounter_result"},
       {Topic::kPerception, "roadtest::msg::dds_::Perception_", "rt/roadtest/perception"},
+      {Topic::kTruthFrame, "roadtest::msg::dds_::TruthFrame_", "rt/roadtest/truth_frame"},
   };
   ASSERT_EQ(std::size(cases), kAllTopics.size());
   for (std::size_t i = 0; i < kAllTopics.size(); ++i) {
