@@ -62,11 +62,14 @@ constexpr fdds::HistoryQosPolicyKind kKeepAll = fdds::KEEP_ALL_HISTORY_QOS;
 
 Profile ProfileOf(Topic topic) {
   switch (topic) {
-    // The session's current state. TRANSIENT_LOCAL + KEEP_LAST 1: a vessel
-    // that starts late still receives the state it must act on, and never a
-    // stale one.
+    // The session's state changes. TRANSIENT_LOCAL: a vessel that starts
+    // late still receives the state it must act on (the newest sample; older
+    // ones come first and are superseded). KEEP_LAST 8 rather than 1: the
+    // proctor announces INITIAL, READY, RUNNING and FINISHED in quick
+    // succession, and an observer must not miss a FINISHED (with its outcome)
+    // because the next scenario's INITIAL replaced it.
     case Topic::kSessionAnnounce:
-      return {kTransientLocal, kKeepLast, 1, 1, 1};
+      return {kTransientLocal, kKeepLast, kSessionAnnounceDepth, 1, kSessionAnnounceDepth};
     // One Join per vessel (keyed), kept for a proctor that starts after the
     // vessel. Keying also gives the proctor per-vessel liveliness: when a
     // vessel's participant goes away its instance becomes NOT_ALIVE.

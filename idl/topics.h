@@ -175,6 +175,9 @@ inline constexpr int32_t kMaxEncounterResults = 5000;
 /// ClockTick history depth: absorbs jitter in real-time mode; vessels act on
 /// the newest tick they hold.
 inline constexpr int32_t kClockTickDepth = 4;
+/// SessionAnnounce history: enough state changes that none is lost between
+/// two takes of a busy reader (a scenario announces four).
+inline constexpr int32_t kSessionAnnounceDepth = 8;
 /// TruthFrames a writer holds unacknowledged before write() blocks.
 inline constexpr int32_t kMaxPendingTruthFrames = 256;
 

@@ -46,10 +46,16 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
         role_ = eval::ClassifyEncounter(eval::PoseOf(self, vut), cpa.r_m, true, config_);
         if (eval::IsGiveWay(role_) || role_ == eval::Role::kHeadOn) {
           avoiding_ = true;
-          order_.heading_deg = eval::Wrap360(start_.heading_deg + 40.0);  // one apparent turn to starboard
+          // One apparent turn: to starboard (Rules 14, 15); an overtaking
+          // vessel may pass either side and turns away from the other.
+          double turn = 40.0;
+          if (role_ == eval::Role::kOvertaking && eval::RelativeBearingDeg(self, vut) < 180.0) turn = -40.0;
+          order_.heading_deg = eval::Wrap360(start_.heading_deg + turn);
         }
       }
-      if (avoiding_ && !resumed_ && opening && range > config_.ranges_m.minimum) {
+      // Resume only when past and clear: opening, and the VUT abaft our beam.
+      const double rb = eval::RelativeBearingDeg(self, vut);
+      if (avoiding_ && !resumed_ && opening && rb > 90.0 && rb < 270.0 && range > config_.ranges_m.minimum) {
         resumed_ = true;
         order_.heading_deg = start_.heading_deg;
       }

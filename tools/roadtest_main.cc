@@ -5,6 +5,9 @@
 
 #include "tools/evaluate_command.h"
 #include "tools/proctor_command.h"
+#include "tools/run_command.h"
+#include "reports/commands.h"
+#include <filesystem>
 
 int main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
@@ -50,6 +53,46 @@ int main(int argc, char** argv) {
   CLI::App* list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
   list->add_option("FILE", scenario_file, "Suite JSON")->required();
 
+  roadtest::service::EvaluatorOptions es;
+  CLI::App* evaluator = app.add_subcommand("evaluator", "Observe a session on DDS, score it live and write the dossier");
+  evaluator->add_option("--session", es.session, "Session name (DDS partition)")->required();
+  evaluator->add_option("--profile", es.profile_path, "Certification profile (reports/profiles/)")->required();
+  evaluator->add_option("--out", es.out_dir, "Output folder (observed logs, dossier)")->required();
+  evaluator->add_option("--key", es.key_path, "Ed25519 private key (PEM) to sign the dossier");
+  evaluator->add_option("--config", es.config_path, "Base evaluation configuration JSON (the profile overrides it)");
+  evaluator->add_option("--preset", es.preset, "Base preset when no --config: ship (default) | usv");
+  evaluator->add_option("--domain", es.domain_id, "DDS domain id")->capture_default_str();
+  evaluator->add_flag("!--network", es.loopback, "Use all network interfaces (default: loopback only)");
+  evaluator->add_option("--idle-timeout-s", es.idle_timeout_s, "Conclude after this long without session activity")
+      ->capture_default_str();
+  evaluator->add_flag("--quiet", es.quiet, "Print only the tally, not every alert");
+
+  roadtest::cli::RunOptions ro;
+  CLI::App* run = app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
+  run->add_option("--suite", ro.suite_path, "Scenario suite JSON")->required();
+  run->add_option("--vessel", ro.vessel_command, "Shell command that starts the vessel under test")->required();
+  run->add_option("--out", ro.out_dir, "Output folder")->required();
+  run->add_option("--profile", ro.profile_path, "Certification profile")->capture_default_str();
+  run->add_option("--key", ro.key_path, "Ed25519 private key (PEM); generated when absent");
+  run->add_option("--session", ro.session, "Session name (default run-<pid>)");
+  run->add_option("--domain", ro.domain_id, "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
+  run->add_flag("--realtime", ro.realtime, "Real-time clock instead of lock-step");
+  run->add_option("--join-timeout-s", ro.join_timeout_s, "Wall time to wait for the vessel to join")->capture_default_str();
+  run->add_option("--tick-timeout-s", ro.tick_timeout_s, "Lock-step answer timeout")->capture_default_str();
+  run->add_option("--max-missed-ticks", ro.max_missed_ticks, "Unanswered ticks before 'vessel unresponsive'")
+      ->capture_default_str();
+
+  std::string keygen_out;
+  CLI::App* keygen = app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
+  keygen->add_option("--out", keygen_out, "Private key path; the public key goes to PATH.pub")->required();
+
+  std::string verify_envelope, verify_key;
+  bool verify_rescore = false;
+  CLI::App* verify = app.add_subcommand("verify", "Verify a signed dossier (exit 0 valid, 1 invalid)");
+  verify->add_option("DOSSIER", verify_envelope, "dossier.json.dsse")->required();
+  verify->add_option("--key", verify_key, "Public key PEM")->required();
+  verify->add_flag("--rescore", verify_rescore, "Also recompute every score from the recorded track logs");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,5 +103,12 @@ int main(int argc, char** argv) {
   if (proctor->parsed()) return roadtest::cli::RunProctor(pr, std::cout, std::cerr);
   if (expand->parsed()) return roadtest::cli::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return roadtest::cli::RunScenarioList(scenario_file, std::cout, std::cerr);
+  if (evaluator->parsed()) return roadtest::cli::RunEvaluatorService(es, std::cout, std::cerr);
+  if (run->parsed()) {
+    const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+    return roadtest::cli::RunRoadTest(ro, self, std::cout, std::cerr);
+  }
+  if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
+  if (verify->parsed()) return roadtest::cli::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout, std::cerr);
   return 2;
 }

@@ -551,13 +551,18 @@ TEST_F(Loopback, SessionAnnounceReachesALateJoiner) {
   ASSERT_TRUE(w->write(&first));
   ASSERT_TRUE(w->write(&current));
 
-  // The reader is created after both writes: TRANSIENT_LOCAL + KEEP_LAST 1
-  // hands it the current state only.
+  // The reader is created after both writes: TRANSIENT_LOCAL + KEEP_LAST 8
+  // hands it the recent state changes in order, the current one last.
   fdds::DataReader* r = Reader(Topic::kSessionAnnounce, session);
   ASSERT_NE(r, nullptr);
-  const auto got = TakeUntil<msg::SessionAnnounce>(r, [](const auto&) { return true; });
-  ASSERT_TRUE(got.has_value()) << "late joiner got nothing in 5 s";
-  EXPECT_EQ(*got, current);
+  std::vector<msg::SessionAnnounce> got;
+  WaitUntil([&] {
+    for (auto& a : TakeFor<msg::SessionAnnounce>(r, std::chrono::milliseconds(20))) got.push_back(a);
+    return got.size() >= 2;
+  });
+  ASSERT_EQ(got.size(), 2u) << "late joiner did not get both state changes in 5 s";
+  EXPECT_EQ(got.front(), first);
+  EXPECT_EQ(got.back(), current);
 }
 
 TEST_F(Loopback, KeyedVesselStateKeepsTheLatestOfEveryVessel) {

@@ -1,0 +1,59 @@
+// The evaluator service (`roadtest evaluator --session NAME --profile FILE
+// --out DIR`): a neutral observer in its own process. Per scenario it
+// records every vessel's truth from the TruthFrame topic into its own track
+// log (out/observed/<scenario>.csv), raises real-time alerts (Sect. 6.3,
+// Fig. 16-17: range below R_min green, R_nm yellow, R_col red; compliance or
+// safety below threshold blue; stale reports) on DDS and the console with a
+// running tally, and when the session ends scores the observed logs with the
+// same code path as `roadtest evaluate`, judges them against the profile and
+// writes the dossier (signed when a key is given).
+//
+// Example:
+//   EvaluatorService e({.session = "s1", .profile_path = "reports/profiles/development.json", .out_dir = "out"});
+//   int exit_code = e.Run();  // 0 pass, 1 fail, 3 inconclusive
+#pragma once
+
+#include <atomic>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+namespace roadtest::service {
+
+struct EvaluatorOptions {
+  std::string session = "roadtest";
+  std::string profile_path;  ///< certification profile JSON (reports/profiles/)
+  std::string out_dir = "evaluator-out";
+  std::string key_path;      ///< Ed25519 private key PEM; empty = unsigned dossier
+  /// Base evaluation configuration (as `roadtest evaluate --config`), e.g. the
+  /// suite's "evaluation" block; the profile's "evaluation" overrides it.
+  std::string config_path;
+  std::string preset;  ///< base preset when no config_path: ship (default) | usv
+  int domain_id = 0;
+  bool loopback = true;
+  /// Wall time without any session activity after which the service stops
+  /// and writes what it has (the proctor died or never came).
+  double idle_timeout_s = 60.0;
+  bool quiet = false;  ///< no per-alert console lines (tally only)
+};
+
+class EvaluatorService {
+ public:
+  EvaluatorService(EvaluatorOptions options, std::ostream& out, std::ostream& err);
+  ~EvaluatorService();
+  EvaluatorService(const EvaluatorService&) = delete;
+  EvaluatorService& operator=(const EvaluatorService&) = delete;
+
+  /// Observes the session until its last scenario finished (or idle timeout
+  /// or Stop()), writes the dossier; returns 0 every evaluated category
+  /// passed, 1 one failed, 3 one inconclusive, 2 a usage/input error.
+  int Run();
+  void Stop() { stop_ = true; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace roadtest::service

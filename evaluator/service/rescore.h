@@ -1,0 +1,37 @@
+// Scoring of the evaluator's observed track logs, shared by the evaluator
+// service (when it writes the dossier) and `roadtest verify --rescore` (which
+// recomputes every score from the recorded logs): one code path, so a
+// difference means the log or the dossier was altered, or the scoring changed.
+//
+// Example:
+//   ScenarioScore s = ScoreObservedLog("out/observed/head-on-0.csv", "vut", cfg);
+//   std::vector<std::string> diffs = Rescore(dossier_json, "out");  // empty = same
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/evaluation.h"
+#include "reports/dossier.h"
+
+namespace roadtest::service {
+
+struct ScenarioScore {
+  std::vector<eval::EncounterResult> encounters;  ///< the vessel under test's perspective, sorted
+  reports::TrackSet tracks;                       ///< decimated tracks for plots
+  std::string sha256;                             ///< of the log file
+};
+
+/// Scores one observed log (our track CSV). A missing file scores nothing.
+/// Throws roadtest::Error for an unreadable or malformed log.
+ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id, const eval::EvalConfig& config);
+
+/// Recomputes every encounter of `dossier` (schema roadtest.dossier/1) from
+/// the logs listed in its track_log manifest under `dir`; returns one sentence
+/// per difference (hash mismatch, missing log, changed score), empty when all
+/// scores are reproduced exactly.
+std::vector<std::string> Rescore(const nlohmann::json& dossier, const std::string& dir);
+
+}  // namespace roadtest::service

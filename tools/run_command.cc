@@ -1,0 +1,199 @@
+#include "tools/run_command.h"
+
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include "evaluator/error.h"
+#include "evaluator/service/rescore.h"
+#include "reports/commands.h"
+#include "reports/signing.h"
+
+extern char** environ;
+
+namespace roadtest::cli {
+namespace {
+
+service::EvaluatorService* g_service = nullptr;
+void OnSignal(int) {
+  if (g_service) g_service->Stop();
+}
+
+// Starts argv[0] with argv, stdout/stderr to `log` (empty = inherit).
+pid_t Spawn(const std::vector<std::string>& args, const std::string& log, const std::vector<std::string>& env_extra) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  if (!log.empty()) {
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  }
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<std::string> env_store;
+  for (char** e = environ; *e; ++e) env_store.emplace_back(*e);
+  for (const auto& e : env_extra) env_store.push_back(e);
+  std::vector<char*> envp;
+  for (auto& e : env_store) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw Error("usage.405", "cannot start " + args[0] + ": " + std::strerror(rc));
+  return pid;
+}
+
+int WaitExit(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// Ends a process group politely, then firmly.
+void Terminate(pid_t pid) {
+  if (pid <= 0) return;
+  ::kill(pid, SIGTERM);
+  for (int i = 0; i < 50; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ::kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+}
+
+}  // namespace
+
+int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    service::EvaluatorService s(options, out, err);
+    g_service = &s;
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    const int rc = s.Run();
+    g_service = nullptr;
+    return rc;
+  } catch (const Error& e) {
+    g_service = nullptr;
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out, std::ostream& err) {
+  try {
+    if (o.suite_path.empty() || o.vessel_command.empty() || o.out_dir.empty())
+      throw Error("usage.406", "run needs --suite, --vessel and --out");
+    if (!std::filesystem::exists(o.suite_path)) throw Error("usage.406", "--suite " + o.suite_path + ": no such file");
+    if (!std::filesystem::exists(o.profile_path)) throw Error("usage.406", "--profile " + o.profile_path + ": no such file");
+    std::filesystem::create_directories(o.out_dir);
+    const std::string session = o.session.empty() ? "run-" + std::to_string(::getpid()) : o.session;
+    int domain = o.domain_id;
+    if (domain < 0) {
+      const char* env = std::getenv("ROADTEST_DOMAIN");
+      domain = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % 200);
+    }
+    std::string key = o.key_path;
+    if (key.empty()) {
+      key = o.out_dir + "/signing-key.pem";
+      const reports::PrivateKey k = reports::GenerateKey();
+      reports::WriteKeyFiles(k, key, key + ".pub");
+      out << "signing key generated: " << key << " (public half " << key << ".pub)\n";
+    }
+    const std::string dom = std::to_string(domain);
+    out << "roadtest run: suite " << o.suite_path << ", session " << session << ", DDS domain " << dom << ", out "
+        << o.out_dir << std::endl;
+
+    // The suite's "evaluation" block is the base configuration; the
+    // certification profile overrides it.
+    const std::string base_config = o.out_dir + "/suite-evaluation.json";
+    {
+      std::ifstream sf(o.suite_path);
+      nlohmann::json suite;
+      try {
+        suite = nlohmann::json::parse(sf);
+      } catch (const nlohmann::json::exception& e) {
+        throw Error("scenario.600", o.suite_path + ": not valid JSON (" + e.what() + ")");
+      }
+      std::ofstream cf(base_config);
+      cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"] : nlohmann::json::object()).dump(2)
+         << "\n";
+    }
+    const pid_t evaluator =
+        Spawn({self, "evaluator", "--session", session, "--profile", o.profile_path, "--out", o.out_dir, "--key", key,
+               "--domain", dom, "--config", base_config, "--quiet"},
+              o.out_dir + "/evaluator.log", {});
+    const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
+                               {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom});
+    std::vector<std::string> pargs = {self, "proctor", "--suite", o.suite_path, "--session", session, "--out",
+                                      o.out_dir + "/proctor", "--domain", dom, "--join-timeout-s",
+                                      std::to_string(o.join_timeout_s), "--tick-timeout-s",
+                                      std::to_string(o.tick_timeout_s), "--max-missed-ticks",
+                                      std::to_string(o.max_missed_ticks)};
+    if (o.realtime) pargs.push_back("--realtime");
+    const pid_t proctor = Spawn(pargs, "", {});  // its progress lines go to our stdout
+    const int proctor_rc = WaitExit(proctor);
+    // The evaluator concludes when the last scenario finished.
+    const int eval_rc = WaitExit(evaluator);
+    Terminate(vessel);
+    if (proctor_rc == 2) err << "roadtest run: the proctor failed (see above)\n";
+
+    // Verdict table from the evaluator's log (its last lines).
+    std::ifstream log(o.out_dir + "/evaluator.log");
+    std::string line;
+    bool table = false;
+    while (std::getline(log, line)) {
+      if (line.rfind("verdict per Table 1 category", 0) == 0) table = true;
+      if (table) out << line << "\n";
+    }
+    if (!table) {
+      err << "roadtest run: the evaluator wrote no verdict (exit " << eval_rc << "); see " << o.out_dir
+          << "/evaluator.log\n";
+      return 2;
+    }
+    out << "verify with: roadtest verify " << o.out_dir << "/dossier.json.dsse --key " << key << ".pub --rescore"
+        << std::endl;
+    return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
+  } catch (const Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore, std::ostream& out,
+                     std::ostream& err) {
+  const int rc = reports::RunVerify(envelope, pub, out, err);
+  if (rc != 0 || !rescore) return rc;
+  try {
+    const reports::VerifyResult v = reports::Verify(reports::ReadFileBytes(envelope), reports::LoadPublicKey(pub));
+    const nlohmann::json dossier = nlohmann::json::parse(v.payload);
+    const std::string dir = std::filesystem::path(envelope).parent_path().string();
+    const auto diffs = service::Rescore(dossier, dir.empty() ? "." : dir);
+    if (!diffs.empty()) {
+      for (const auto& d : diffs) err << "rescore: " << d << "\n";
+      err << "invalid: " << envelope << ": " << diffs.size() << " difference(s) when rescoring the recorded logs\n";
+      return 1;
+    }
+    std::size_t n = 0;
+    for (const auto& s : dossier.at("scenarios")) n += s.at("encounters").size();
+    out << "rescore: " << n << " encounters in " << dossier.at("scenarios").size()
+        << " scenarios reproduced exactly from the recorded track logs\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "invalid: " << envelope << ": cannot rescore (" << e.what() << ")\n";
+    return 1;
+  }
+}
+
+}  // namespace roadtest::cli
