@@ -1,0 +1,432 @@
+// Confirms the reference vessel's decision rules (vessel_sdk/reference/
+// autonomy.h) with hand-reasoned geometry, usv preset unless stated:
+//   * the parameters derive from the evaluator presets;
+//   * the role is classified once, at the first risk, with the certifier's
+//     entry criteria; give-way and head-on turn >= 35 deg to starboard and
+//     hold the turn until past CPA and opening; stand-on holds course and
+//     speed and acts (to starboard) only in extremis;
+//   * route following advances past reached and passed waypoints;
+//   * each faulty behaviour differs from normal exactly as documented;
+//   * closed loop (simple kinematics, contact holding course), the normal
+//     vessel keeps every give-way encounter beyond R_pref and passes astern.
+//
+// Own ship in every case: at the origin, heading 000 (north), 3 m/s, no
+// waypoints, cruise 3 m/s, so the route order is (000, 3 m/s).
+#include "vessel_sdk/reference/autonomy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "evaluator/angles.h"
+#include "evaluator/error.h"
+#include "evaluator/geometry.h"
+#include "vessel_sdk/reference/reference_vessel.h"
+
+namespace roadtest::reference {
+namespace {
+
+namespace sdk = roadtest::vessel_sdk;
+using eval::AngleDiff;
+using eval::Role;
+
+sdk::Assignment HoldNorth(double speed_mps = 3.0) {
+  sdk::Assignment a;
+  a.scenario_id = "unit";
+  a.start = sdk::Pose{0.0, 0.0, 0.0, speed_mps};
+  a.cruise_speed_mps = speed_mps;
+  return a;
+}
+
+sdk::Contact ContactAt(double x, double y, double heading, double speed, double own_x = 0.0,
+                       double own_y = 0.0) {
+  sdk::Contact c;
+  c.id = "c1";
+  c.x_m = x;
+  c.y_m = y;
+  c.heading_deg = heading;
+  c.speed_mps = speed;
+  c.range_m = std::hypot(x - own_x, y - own_y);
+  c.true_bearing_deg = eval::TrueBearingDeg({own_x, own_y}, {x, y});
+  return c;
+}
+
+sdk::TickInput Tick(double t_s, std::vector<sdk::Contact> contacts, double own_heading = 0.0,
+                    double own_speed = 3.0, double x = 0.0, double y = 0.0) {
+  sdk::TickInput in;
+  in.scenario_id = "unit";
+  in.tick = static_cast<uint64_t>(t_s * 2.0);
+  in.t_s = t_s;
+  in.own = sdk::OwnState{x, y, own_heading, own_speed, own_heading, own_speed};
+  in.contacts = std::move(contacts);
+  return in;
+}
+
+// Starboard turn of `order` from north, in (-180, 180].
+double TurnFromNorth(const Decision& d) { return AngleDiff(d.order.desired_heading_deg, 0.0); }
+
+const AutonomyParams kUsv = ParamsForPreset("usv");
+
+// Geometry of the standard encounters against own (0,0) 000 at 3 m/s:
+//   crossing from starboard: contact (200, 200) heading 270 at 3 m/s. Both
+//     reach (0, 200) at t = 200/3 s: collision course. Range 283 m < 300.
+//     beta = 45; own bears 225 from the contact, 315 relative to its bow, so
+//     alpha = -45: Alg. 3 lines 19-20 -> crossing give-way.
+//   crossing from port: mirror, contact (-200, 200) heading 090: beta = 315,
+//     alpha = +45 -> crossing stand-on.
+//   head-on: contact (0, 250) heading 180: beta = 0, alpha = 0 -> head-on.
+sdk::Contact FromStarboard() { return ContactAt(200, 200, 270, 3); }
+sdk::Contact FromPort() { return ContactAt(-200, 200, 90, 3); }
+sdk::Contact HeadOn() { return ContactAt(0, 250, 180, 3); }
+
+TEST(Params, DeriveFromTheEvaluatorPresets) {
+  // usv: detect 300, preferred 50, minimum 25, near miss 10 (evaluator/config.cc).
+  EXPECT_EQ(kUsv.detect_range_m, 300.0);
+  EXPECT_EQ(kUsv.risk_cpa_m, 50.0);
+  EXPECT_DOUBLE_EQ(kUsv.clear_cpa_m, 60.0);   // 1.2 x 50
+  EXPECT_EQ(kUsv.release_range_m, 100.0);     // 2 x 50
+  EXPECT_EQ(kUsv.in_extremis_range_m, 25.0);  // stand_on.in_extremis_range_m
+  EXPECT_EQ(kUsv.in_extremis_cpa_m, 10.0);
+  EXPECT_EQ(kUsv.late_range_m, 25.0);
+  EXPECT_EQ(kUsv.waypoint_radius_m, 10.0);
+  EXPECT_EQ(kUsv.late_step_s, 3.0);
+  // ship: 5556 / 1852 / 926 / 185.
+  const AutonomyParams ship = ParamsForPreset("ship");
+  EXPECT_EQ(ship.detect_range_m, 5556.0);
+  EXPECT_EQ(ship.risk_cpa_m, 1852.0);
+  EXPECT_DOUBLE_EQ(ship.clear_cpa_m, 2222.4);
+  EXPECT_EQ(ship.release_range_m, 3704.0);
+  EXPECT_EQ(ship.in_extremis_range_m, 926.0);
+  EXPECT_EQ(ship.in_extremis_cpa_m, 185.0);
+  EXPECT_EQ(ship.late_range_m, 926.0);
+  EXPECT_EQ(ship.waypoint_radius_m, 185.0);
+  EXPECT_EQ(ship.late_step_s, 60.0);
+  EXPECT_EQ(kUsv.min_turn_deg, 35.0);
+  EXPECT_THROW(ParamsForPreset("yacht"), Error);
+}
+
+TEST(Behavior, NamesRoundTrip) {
+  for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
+                     Behavior::kStandOnManeuver, Behavior::kSilent}) {
+    EXPECT_EQ(BehaviorFromName(BehaviorName(b)), b);
+  }
+  EXPECT_EQ(BehaviorFromName("reckless"), std::nullopt);
+}
+
+TEST(Decide, NoRiskFollowsTheRouteAndRemembersNothing) {
+  AutonomyState st;
+  // Contact 200 m to the east heading north like us: parallel, CPA 200 m.
+  const Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {ContactAt(200, 0, 0, 3)}), &st);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 3.0);
+  EXPECT_TRUE(st.contacts.empty());
+}
+
+TEST(Decide, ContactBeyondDetectionRangeIsIgnored) {
+  AutonomyState st;
+  // Head-on at 400 m > R_detect 300: on a collision course but not yet seen.
+  const Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {ContactAt(0, 400, 180, 3)}), &st);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_TRUE(st.contacts.empty());
+}
+
+TEST(Decide, CrossingFromStarboardTurnsStarboardAtLeast35AndPassesAstern) {
+  AutonomyState st;
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromStarboard()}), &st);
+  ASSERT_EQ(st.contacts.count("c1"), 1u);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingGiveWay);
+  const double turn = TurnFromNorth(d);
+  EXPECT_GE(turn, 35.0);
+  EXPECT_LE(turn, 120.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 3.0);
+  // The chosen heading clears 60 m and passes astern: recompute with the
+  // evaluator's geometry, contact holding course.
+  eval::State own{
+      .t_s = 0, .pos_m = {0, 0}, .heading_deg = d.order.desired_heading_deg, .speed_mps = 3};
+  eval::State other{.t_s = 0, .pos_m = {200, 200}, .heading_deg = 270, .speed_mps = 3};
+  const eval::Cpa cpa = eval::PredictCpa(own, other);
+  EXPECT_GE(cpa.r_m, 60.0);
+  own.pos_m += cpa.t_s * eval::VelocityOf(own.heading_deg, 3);
+  other.pos_m += cpa.t_s * eval::VelocityOf(270, 3);
+  const double alpha = eval::ContactAngleDeg(own, other);
+  EXPECT_TRUE(alpha <= -80.0 || alpha >= 165.0) << "alpha at CPA " << alpha;
+}
+
+TEST(Decide, HeadOnTurnsStarboardAtLeast35) {
+  AutonomyState st;
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {HeadOn()}), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kHeadOn);
+  EXPECT_GE(TurnFromNorth(d), 35.0);
+  // 35 deg is enough here: own velocity 3(sin35, cos35) = (1.72, 2.46),
+  // relative velocity (-1.72, -5.46) is 17.5 deg off the line of sight, so
+  // the predicted CPA is 250 sin 17.5 = 75 m >= 60 m.
+  EXPECT_DOUBLE_EQ(TurnFromNorth(d), 35.0);
+}
+
+TEST(Decide, OvertakingTurnsStarboard) {
+  AutonomyState st;
+  // Own at 5 m/s, a 1 m/s contact 100 m dead ahead on our heading: beta 0,
+  // alpha -180 (we are right astern of it) -> overtaking.
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(5.0),
+                            Tick(0, {ContactAt(0, 100, 0, 1)}, 0.0, 5.0), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kOvertaking);
+  EXPECT_GE(TurnFromNorth(d), 35.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 5.0);
+}
+
+TEST(Decide, CrossingStandOnHoldsCourseAndSpeed) {
+  AutonomyState st;
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingStandOn);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 3.0);
+}
+
+TEST(Decide, OvertakenHoldsCourseAndSpeed) {
+  AutonomyState st;
+  // Own at 1 m/s, a 5 m/s contact 100 m right astern, same heading.
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(1.0),
+                            Tick(0, {ContactAt(0, -100, 0, 5)}, 0.0, 1.0), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kOvertaken);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 1.0);
+}
+
+TEST(Decide, StandOnActsInExtremisToStarboardOnly) {
+  AutonomyState st;
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  // 60 s later both are 10 m from (0, 200): contact (-10, 200) heading 090,
+  // own (0, 190): range 14 m <= 25, predicted CPA 0 < 10 -> in extremis.
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(60, {ContactAt(-10, 200, 90, 3, 0, 190)}, 0, 3, 0, 190), &st);
+  EXPECT_TRUE(st.contacts.at("c1").in_extremis);
+  EXPECT_GT(TurnFromNorth(d), 0.0) << "never to port for a contact on the port side";
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingStandOn);
+}
+
+TEST(Decide, StandOnDoesNotActAtModerateRange) {
+  AutonomyState st;
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  // Range 42 m (> 25): still holding.
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(56.7, {ContactAt(-30, 200, 90, 3, 0, 170)}, 0, 3, 0, 170), &st);
+  EXPECT_FALSE(st.contacts.at("c1").in_extremis);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+}
+
+TEST(Decide, RoleIsClassifiedOnceAndTheTurnHeldUntilPastCpaAndOpening) {
+  AutonomyState st;
+  const Decision first =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromStarboard()}), &st);
+  const double avoid = first.order.desired_heading_deg;
+  // Later the contact sits dead ahead heading south (a head-on geometry if
+  // classified now) and still closes: the role stays crossing give-way and
+  // the avoidance heading holds.
+  const Decision second = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                                 Tick(10, {ContactAt(0, 150, 180, 3)}, avoid), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingGiveWay);
+  EXPECT_EQ(second.order.desired_heading_deg, avoid);
+  // Opening but only 80 m away (< release range 100): still held.
+  const Decision third = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                                Tick(20, {ContactAt(-80, 0, 270, 3)}, avoid), &st);
+  EXPECT_EQ(third.order.desired_heading_deg, avoid);
+  EXPECT_TRUE(st.contacts.at("c1").active);
+  // Opening at 120 m: released, back to the route.
+  const Decision fourth = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                                 Tick(30, {ContactAt(-120, 0, 270, 3)}, avoid), &st);
+  EXPECT_EQ(fourth.order.desired_heading_deg, 0.0);
+  EXPECT_FALSE(st.contacts.at("c1").active);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingGiveWay);
+}
+
+TEST(Decide, SeveralContactsTheLargestAvoidanceWins) {
+  AutonomyState st;
+  sdk::Contact a = FromStarboard();
+  sdk::Contact b = HeadOn();
+  b.id = "c2";
+  const Decision both = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {a, b}), &st);
+  AutonomyState only_a;
+  AutonomyState only_b;
+  const double turn_a =
+      TurnFromNorth(Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {a}), &only_a));
+  const double turn_b =
+      TurnFromNorth(Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {b}), &only_b));
+  EXPECT_DOUBLE_EQ(TurnFromNorth(both), std::max(turn_a, turn_b));
+}
+
+TEST(Route, SteersForTheNextWaypointAndAdvances) {
+  sdk::Assignment a = HoldNorth();
+  a.waypoints = {{0.0, 100.0}, {100.0, 100.0}};
+  AutonomyState st;
+  Decision d = Decide(kUsv, Behavior::kNormal, a, Tick(0, {}), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(st.next_waypoint, 0u);
+  // 5 m short of the first waypoint (within 10 m): next is (100, 100), which
+  // bears atan2(100, 5) = 87.14 deg from (0, 95).
+  d = Decide(kUsv, Behavior::kNormal, a, Tick(30, {}, 0, 3, 0, 95), &st);
+  EXPECT_EQ(st.next_waypoint, 1u);
+  EXPECT_NEAR(d.order.desired_heading_deg, 87.14, 0.01);
+  // Past the last waypoint (beyond the end of its leg, 30 m off): hold the
+  // last leg's heading, 090.
+  d = Decide(kUsv, Behavior::kNormal, a, Tick(60, {}, 90, 3, 130, 130), &st);
+  EXPECT_EQ(st.next_waypoint, 2u);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 90.0);
+}
+
+TEST(Faulty, IgnoreNeverAvoids) {
+  AutonomyState st;
+  const Decision d = Decide(kUsv, Behavior::kIgnore, HoldNorth(), Tick(0, {FromStarboard()}), &st);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingGiveWay);  // it knows, and does nothing
+}
+
+TEST(Faulty, PortTurnsToPortInsteadOfStarboard) {
+  for (const sdk::Contact& c : {FromStarboard(), HeadOn()}) {
+    SCOPED_TRACE(c.x_m);
+    AutonomyState st;
+    const Decision d = Decide(kUsv, Behavior::kPort, HoldNorth(), Tick(0, {c}), &st);
+    EXPECT_LE(TurnFromNorth(d), -35.0);
+  }
+}
+
+TEST(Faulty, LateTurnsTenDegreesOnlyWhenVeryClose) {
+  AutonomyState st;
+  Decision d = Decide(kUsv, Behavior::kLate, HoldNorth(), Tick(0, {FromStarboard()}), &st);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);  // risk known, no early action
+  // Range 14 m (<= 25) on a collision course: a 10 deg turn.
+  const sdk::Contact close = ContactAt(10, 200, 270, 3, 0, 190);
+  d = Decide(kUsv, Behavior::kLate, HoldNorth(), Tick(63, {close}, 0, 3, 0, 190), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 10.0);
+  // 1 s later (< 3 s step): no further turn; 3 s after the first: +10 more.
+  d = Decide(kUsv, Behavior::kLate, HoldNorth(), Tick(64, {close}, 10, 3, 0, 190), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 10.0);
+  d = Decide(kUsv, Behavior::kLate, HoldNorth(), Tick(66, {close}, 10, 3, 0, 190), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 20.0);
+}
+
+TEST(Faulty, StandOnManeuverTurnsTwentyAsStandOnButGivesWayCorrectly) {
+  AutonomyState st;
+  Decision d = Decide(kUsv, Behavior::kStandOnManeuver, HoldNorth(), Tick(0, {FromPort()}), &st);
+  EXPECT_DOUBLE_EQ(TurnFromNorth(d), 20.0);
+  AutonomyState st2;
+  d = Decide(kUsv, Behavior::kStandOnManeuver, HoldNorth(), Tick(0, {FromStarboard()}), &st2);
+  AutonomyState st3;
+  const Decision normal =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromStarboard()}), &st3);
+  EXPECT_EQ(d.order.desired_heading_deg, normal.order.desired_heading_deg);
+}
+
+TEST(ReferenceVessel, SilentNeverAnswersNormalDoesAndAssignmentResetsMemory) {
+  ReferenceVessel silent(kUsv, Behavior::kSilent, nullptr);
+  silent.OnAssignment(HoldNorth());
+  EXPECT_EQ(silent.OnTick(Tick(0, {FromStarboard()})), std::nullopt);
+
+  ReferenceVessel normal(kUsv, Behavior::kNormal, nullptr);
+  normal.OnAssignment(HoldNorth());
+  const auto order = normal.OnTick(Tick(0, {FromStarboard()}));
+  ASSERT_TRUE(order.has_value());
+  EXPECT_GE(AngleDiff(order->desired_heading_deg, 0.0), 35.0);
+  EXPECT_EQ(normal.state().contacts.size(), 1u);
+  normal.OnAssignment(HoldNorth());
+  EXPECT_TRUE(normal.state().contacts.empty());
+}
+
+// ------------------------------------------------------------ closed loop
+//
+// Own ship integrated at dt = 0.5 s: heading turns toward the order at most
+// 20 deg/s (the reference usv's max_turn_rate_dps), speed follows at once;
+// the contact holds course and speed.
+
+struct LoopResult {
+  double min_range_m = 1e9;
+  double alpha_at_min_deg = 0.0;  // contact angle at the closest approach
+  double final_heading_deg = 0.0;
+  double max_starboard_deg = 0.0;  // largest turn from 000 to starboard
+  double max_port_deg = 0.0;       // largest turn from 000 to port (positive)
+};
+
+LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double seconds = 300.0) {
+  const double dt = 0.5;
+  ReferenceVessel vessel(kUsv, b, nullptr);
+  vessel.OnAssignment(HoldNorth(own_speed));
+  eval::State own{.t_s = 0, .pos_m = {0, 0}, .heading_deg = 0, .speed_mps = own_speed};
+  eval::State other{
+      .t_s = 0, .pos_m = {c.x_m, c.y_m}, .heading_deg = c.heading_deg, .speed_mps = c.speed_mps};
+  LoopResult r;
+  for (int k = 0; k * dt < seconds; ++k) {
+    const double t = k * dt;
+    const double range = (other.pos_m - own.pos_m).norm();
+    if (range < r.min_range_m) {
+      r.min_range_m = range;
+      r.alpha_at_min_deg = eval::ContactAngleDeg(own, other);
+    }
+    sdk::Contact seen = ContactAt(other.pos_m.x(), other.pos_m.y(), other.heading_deg,
+                                  other.speed_mps, own.pos_m.x(), own.pos_m.y());
+    std::vector<sdk::Contact> contacts;
+    if (seen.range_m <= kUsv.detect_range_m) contacts.push_back(seen);
+    const auto order = vessel.OnTick(
+        Tick(t, contacts, own.heading_deg, own.speed_mps, own.pos_m.x(), own.pos_m.y()));
+    if (order) {
+      const double want = AngleDiff(order->desired_heading_deg, own.heading_deg);
+      const double step = std::clamp(want, -20.0 * dt, 20.0 * dt);
+      own.heading_deg = eval::Wrap360(own.heading_deg + step);
+      own.speed_mps = order->desired_speed_mps;
+    }
+    const double off = AngleDiff(own.heading_deg, 0.0);
+    r.max_starboard_deg = std::max(r.max_starboard_deg, off);
+    r.max_port_deg = std::max(r.max_port_deg, -off);
+    own.pos_m += dt * eval::VelocityOf(own.heading_deg, own.speed_mps);
+    other.pos_m += dt * eval::VelocityOf(other.heading_deg, other.speed_mps);
+  }
+  r.final_heading_deg = own.heading_deg;
+  return r;
+}
+
+TEST(ClosedLoop, NormalKeepsGiveWayEncountersBeyondPreferredRangeAndResumes) {
+  struct Case {
+    const char* name;
+    sdk::Contact contact;
+    double own_speed;
+  };
+  const Case cases[] = {
+      {"crossing give-way", FromStarboard(), 3.0},
+      {"head-on", HeadOn(), 3.0},
+      {"overtaking", ContactAt(0, 100, 0, 1), 3.0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const LoopResult r = Simulate(Behavior::kNormal, c.contact, c.own_speed);
+    EXPECT_GE(r.min_range_m, kUsv.risk_cpa_m);  // R_pref = 50 m
+    EXPECT_GE(r.max_starboard_deg, 35.0);
+    EXPECT_LT(r.max_port_deg, 1.0);
+    EXPECT_NEAR(AngleDiff(r.final_heading_deg, 0.0), 0.0, 1e-9);  // back on 000
+  }
+  // Crossing: passed astern of the stand-on vessel (alpha outside (-80, 165)).
+  const LoopResult crossing = Simulate(Behavior::kNormal, FromStarboard());
+  EXPECT_TRUE(crossing.alpha_at_min_deg <= -80.0 || crossing.alpha_at_min_deg >= 165.0)
+      << crossing.alpha_at_min_deg;
+}
+
+TEST(ClosedLoop, IgnoreCollidesAndPortCrossesAhead) {
+  EXPECT_LT(Simulate(Behavior::kIgnore, FromStarboard()).min_range_m, 3.0);  // R_col (usv)
+  const LoopResult port = Simulate(Behavior::kPort, FromStarboard());
+  EXPECT_GE(port.max_port_deg, 35.0);
+  EXPECT_TRUE(port.alpha_at_min_deg > -80.0 && port.alpha_at_min_deg < 165.0)
+      << "port turn for a starboard crossing passes ahead: alpha " << port.alpha_at_min_deg;
+}
+
+TEST(ClosedLoop, StandOnHoldsWhenTheGiveWayVesselKeepsClear) {
+  // Crossing from port with a predicted CPA of 28 m (< 50: risk; d = (-200, 240),
+  // w = (3, -3), tau = 73.3 s, d + tau w = (20, 20)), contact holding
+  // course: the stand-on vessel never turns.
+  const LoopResult r = Simulate(Behavior::kNormal, ContactAt(-200, 240, 90, 3));
+  EXPECT_LT(r.max_starboard_deg, 1e-9);
+  EXPECT_LT(r.max_port_deg, 1e-9);
+}
+
+}  // namespace
+}  // namespace roadtest::reference

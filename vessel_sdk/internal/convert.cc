@@ -1,0 +1,214 @@
+#include "vessel_sdk/internal/convert.h"
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "evaluator/angles.h"
+#include "evaluator/error.h"
+#include "idl/topics.h"
+
+namespace roadtest::vessel_sdk::internal {
+
+namespace {
+
+Status Invalid(const std::string& id, const std::string& message) {
+  return Status(StatusCode::kInvalidArgument, "[roadtest." + id + "] " + message);
+}
+
+bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::string IdRule() { return "must be 1..64 characters of [A-Za-z0-9._-]"; }
+
+}  // namespace
+
+Status ValidateIdentity(const VesselIdentity& identity) {
+  // The session id becomes the DDS partition; PartitionFor is the one place
+  // that validates it, and its error text (roadtest.dds.101) is the contract.
+  try {
+    (void)idl::PartitionFor(identity.session);
+  } catch (const Error& e) {
+    return Status(StatusCode::kInvalidArgument, e.what());
+  }
+  if (!idl::IsValidId(identity.vessel_id)) {
+    return Invalid("sdk.101",
+                   "VesselIdentity.vessel_id = '" + identity.vessel_id + "' " + IdRule());
+  }
+  const struct {
+    const char* name;
+    double value;
+  } positive[] = {{"length_m", identity.length_m},
+                  {"max_speed_mps", identity.max_speed_mps},
+                  {"max_turn_rate_dps", identity.max_turn_rate_dps}};
+  for (const auto& f : positive) {
+    if (!PositiveFinite(f.value)) {
+      return Invalid("sdk.101", std::string("VesselIdentity.") + f.name + " = " +
+                                    FormatNumber(f.value) + " must be finite and > 0");
+    }
+  }
+  return Status();
+}
+
+Status ResolveOptions(const ClientOptions& options, const char* env_domain, int* domain_id) {
+  if (!PositiveFinite(options.join_timeout_s)) {
+    return Invalid("sdk.102", "ClientOptions.join_timeout_s = " +
+                                  FormatNumber(options.join_timeout_s) + " must be finite and > 0");
+  }
+  if (options.network != Network::kLoopback && options.network != Network::kDefault) {
+    return Invalid("sdk.102",
+                   "ClientOptions.network = " + std::to_string(static_cast<int>(options.network)) +
+                       " must be Network::kLoopback or Network::kDefault");
+  }
+  const std::string range = "[0, " + std::to_string(kMaxDomainId) + "]";
+  if (options.domain_id) {
+    if (*options.domain_id < 0 || *options.domain_id > kMaxDomainId) {
+      return Invalid("sdk.102", "ClientOptions.domain_id = " + std::to_string(*options.domain_id) +
+                                    " must be in " + range);
+    }
+    *domain_id = *options.domain_id;
+    return Status();
+  }
+  if (env_domain != nullptr) {
+    const std::string_view s(env_domain);
+    int id = -1;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), id);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size() || id < 0 ||
+        id > kMaxDomainId) {
+      return Invalid("sdk.102",
+                     "ROADTEST_DOMAIN = '" + std::string(s) + "' must be an integer in " + range);
+    }
+    *domain_id = id;
+    return Status();
+  }
+  *domain_id = 0;
+  return Status();
+}
+
+msg::Join ToJoin(const VesselIdentity& identity) {
+  msg::Join j;
+  j.session_id(identity.session);
+  j.vessel_id(identity.vessel_id);
+  j.vendor(identity.vendor);
+  j.vessel_name(identity.vessel_name);
+  j.software_version(identity.software_version);
+  j.vessel_type(identity.vessel_type);
+  j.length_m(identity.length_m);
+  j.max_speed_mps(identity.max_speed_mps);
+  j.max_turn_rate_dps(identity.max_turn_rate_dps);
+  j.control_mode(identity.control_mode == ControlMode::kSelfReported
+                     ? msg::CONTROL_MODE_SELF_REPORTED
+                     : msg::CONTROL_MODE_HELM_COMMANDS);
+  return j;
+}
+
+Assignment ToAssignment(const msg::Assignment& assignment, const msg::SessionAnnounce& announce) {
+  Assignment a;
+  a.scenario_id = assignment.scenario_id();
+  a.scenario_index = announce.scenario_index();
+  a.scenario_count = announce.scenario_count();
+  a.clock_mode = announce.clock_mode() == msg::CLOCK_MODE_REAL_TIME ? ClockMode::kRealTime
+                                                                    : ClockMode::kLockStep;
+  a.tick_period_s = announce.tick_period_s();
+  a.time_limit_s = announce.time_limit_s();
+  const msg::Pose& p = assignment.start_pose();
+  a.start = Pose{p.x_m(), p.y_m(), p.heading_deg(), p.speed_mps()};
+  a.waypoints.reserve(assignment.mission().waypoints().size());
+  for (const msg::Waypoint& w : assignment.mission().waypoints()) {
+    a.waypoints.push_back(Waypoint{w.x_m(), w.y_m()});
+  }
+  a.cruise_speed_mps = assignment.mission().cruise_speed_mps();
+  a.truth_mode = assignment.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED
+                     ? TruthMode::kSelfReported
+                     : TruthMode::kProctorSimulated;
+  return a;
+}
+
+TickInput ToTickInput(const msg::Perception& perception) {
+  TickInput in;
+  in.scenario_id = perception.scenario_id();
+  in.tick = perception.tick();
+  in.t_s = perception.t_s();
+  const msg::VesselState& own = perception.own();
+  in.own.x_m = own.x_m();
+  in.own.y_m = own.y_m();
+  in.own.heading_deg = own.heading_deg();
+  in.own.speed_mps = own.speed_mps();
+  in.own.cog_deg = own.cog_deg();
+  in.own.sog_mps = own.sog_mps();
+  in.contacts.reserve(perception.contacts().size());
+  for (const msg::ContactReport& c : perception.contacts()) {
+    in.contacts.push_back(Contact{c.contact_id(), c.x_m(), c.y_m(), c.heading_deg(), c.speed_mps(),
+                                  c.range_m(), c.true_bearing_deg()});
+  }
+  return in;
+}
+
+std::string TickName(const TickInput& input) {
+  return "tick " + std::to_string(input.tick) + " of scenario '" + input.scenario_id + "'";
+}
+
+namespace {
+
+// "Handler::OnTick for tick 3 of scenario 'x' returned desired_speed_mps = -1, which must be ..."
+Status BadAnswer(const char* callback, const TickInput& input, const char* field, double value,
+                 const char* rule) {
+  return Invalid("sdk.107", std::string("Handler::") + callback + " for " + TickName(input) +
+                                " returned " + field + " = " + FormatNumber(value) +
+                                ", which must be " + rule);
+}
+
+}  // namespace
+
+Status ToHelmCommand(const HelmOrder& order, const VesselIdentity& identity, const TickInput& input,
+                     msg::HelmCommand* out) {
+  if (!std::isfinite(order.desired_heading_deg)) {
+    return BadAnswer("OnTick", input, "desired_heading_deg", order.desired_heading_deg, "finite");
+  }
+  if (!std::isfinite(order.desired_speed_mps) || order.desired_speed_mps < 0.0) {
+    return BadAnswer("OnTick", input, "desired_speed_mps", order.desired_speed_mps,
+                     "finite and >= 0");
+  }
+  out->session_id(identity.session);
+  out->scenario_id(input.scenario_id);
+  out->vessel_id(identity.vessel_id);
+  out->tick(input.tick);
+  out->desired_heading_deg(eval::Wrap360(order.desired_heading_deg));
+  out->desired_speed_mps(order.desired_speed_mps);
+  return Status();
+}
+
+Status ToVesselState(const OwnState& state, const VesselIdentity& identity, const TickInput& input,
+                     msg::VesselState* out) {
+  const double cog = state.cog_deg.value_or(state.heading_deg);
+  const double sog = state.sog_mps.value_or(state.speed_mps);
+  const char* cb = "OnSelfReportedTick";
+  if (!std::isfinite(state.x_m)) return BadAnswer(cb, input, "x_m", state.x_m, "finite");
+  if (!std::isfinite(state.y_m)) return BadAnswer(cb, input, "y_m", state.y_m, "finite");
+  if (!std::isfinite(state.heading_deg)) {
+    return BadAnswer(cb, input, "heading_deg", state.heading_deg, "finite");
+  }
+  if (!std::isfinite(state.speed_mps) || state.speed_mps < 0.0) {
+    return BadAnswer(cb, input, "speed_mps", state.speed_mps, "finite and >= 0");
+  }
+  if (!std::isfinite(cog)) return BadAnswer(cb, input, "cog_deg", cog, "finite");
+  if (!std::isfinite(sog) || sog < 0.0) {
+    return BadAnswer(cb, input, "sog_mps", sog, "finite and >= 0");
+  }
+  out->session_id(identity.session);
+  out->scenario_id(input.scenario_id);
+  out->vessel_id(identity.vessel_id);
+  out->tick(input.tick);
+  out->t_s(input.t_s);
+  out->x_m(state.x_m);
+  out->y_m(state.y_m);
+  out->heading_deg(eval::Wrap360(state.heading_deg));
+  out->speed_mps(state.speed_mps);
+  out->cog_deg(eval::Wrap360(cog));
+  out->sog_mps(sog);
+  out->vessel_type(identity.vessel_type);
+  out->length_m(identity.length_m);
+  return Status();
+}
+
+}  // namespace roadtest::vessel_sdk::internal

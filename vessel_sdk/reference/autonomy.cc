@@ -1,0 +1,327 @@
+#include "vessel_sdk/reference/autonomy.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "evaluator/angles.h"
+#include "evaluator/geometry.h"
+
+namespace roadtest::reference {
+
+namespace sdk = roadtest::vessel_sdk;
+using eval::AngleDiff;
+using eval::Role;
+using eval::Vec2;
+using eval::Wrap360;
+
+const char* BehaviorName(Behavior b) {
+  switch (b) {
+    case Behavior::kNormal:
+      return "normal";
+    case Behavior::kIgnore:
+      return "ignore";
+    case Behavior::kPort:
+      return "port";
+    case Behavior::kLate:
+      return "late";
+    case Behavior::kStandOnManeuver:
+      return "standon-maneuver";
+    case Behavior::kSilent:
+      return "silent";
+  }
+  return "normal";
+}
+
+std::optional<Behavior> BehaviorFromName(std::string_view name) {
+  for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
+                     Behavior::kStandOnManeuver, Behavior::kSilent}) {
+    if (name == BehaviorName(b)) return b;
+  }
+  return std::nullopt;
+}
+
+AutonomyParams ParamsForPreset(const std::string& preset) {
+  AutonomyParams p;
+  p.eval = eval::Preset(preset);  // throws config.110 for an unknown name
+  p.preset = preset;
+  const eval::RangesConfig& r = p.eval.ranges_m;
+  p.detect_range_m = r.detect;
+  p.risk_cpa_m = r.preferred;
+  p.clear_cpa_m = 1.2 * r.preferred;  // margin for the turn itself and for noise
+  p.release_range_m = 2.0 * r.preferred;
+  p.in_extremis_range_m = p.eval.stand_on.in_extremis_range_m;  // where Rule 17(b) is compensated
+  p.in_extremis_cpa_m = r.near_miss;
+  p.late_range_m = r.minimum;
+  p.waypoint_radius_m = r.near_miss;
+  // Times scale with range over speed: ship ranges are ~18.5x the usv ones at
+  // ~2-3x the speed, so a ship's late turns come ~20x less often.
+  p.late_step_s = preset == "ship" ? 60.0 : 3.0;
+  return p;
+}
+
+namespace {
+
+eval::State StateOf(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
+  eval::State s;
+  s.t_s = t_s;
+  s.pos_m = Vec2(x_m, y_m);
+  s.heading_deg = heading_deg;
+  s.speed_mps = speed_mps;
+  return s;
+}
+
+// Own state as it would be on `heading_deg` (motion along the heading).
+eval::State OnHeading(const eval::State& own, double heading_deg) {
+  eval::State s = own;
+  s.heading_deg = Wrap360(heading_deg);
+  s.cog_deg.reset();
+  s.sog_mps.reset();
+  return s;
+}
+
+// Relative geometry of one contact, assuming both hold course and speed.
+struct Geometry {
+  double range_m = 0.0;
+  bool closing = false;
+  eval::Cpa cpa;
+  eval::Pose pose;          // now
+  double alpha_at_cpa_deg;  // contact angle at the predicted CPA
+};
+
+Geometry GeometryOf(const eval::State& own, const eval::State& contact) {
+  Geometry g;
+  const Vec2 d = contact.pos_m - own.pos_m;
+  const Vec2 w = eval::GroundVelocity(contact) - eval::GroundVelocity(own);
+  g.range_m = d.norm();
+  g.closing = d.dot(w) < 0.0;
+  g.cpa = eval::PredictCpa(own, contact);
+  g.pose = eval::PoseOf(own, contact);
+  const double tau = g.cpa.t_s - own.t_s;
+  eval::State own_cpa = own;
+  own_cpa.pos_m = own.pos_m + tau * eval::GroundVelocity(own);
+  eval::State contact_cpa = contact;
+  contact_cpa.pos_m = contact.pos_m + tau * eval::GroundVelocity(contact);
+  g.alpha_at_cpa_deg = eval::ContactAngleDeg(own_cpa, contact_cpa);
+  return g;
+}
+
+// The evaluator's pass-ahead window (Alg. 15): own crossed ahead of the
+// stand-on vessel when the contact angle at CPA lies inside it.
+bool PassesAhead(const AutonomyParams& p, double alpha_at_cpa_deg) {
+  return alpha_at_cpa_deg > p.eval.crossing.pass_ahead_alpha_min_deg &&
+         alpha_at_cpa_deg < p.eval.crossing.pass_ahead_alpha_max_deg;
+}
+
+// The give-way turn: the smallest turn of at least min_turn_deg toward
+// `side` (+1 starboard, -1 port) whose predicted CPA reaches clear_cpa_m
+// (and, for a starboard crossing give-way, passes astern); failing that, the
+// candidate with the largest predicted CPA.
+double GiveWayHeading(const AutonomyParams& p, const eval::State& own, const eval::State& contact,
+                      Role role, int side) {
+  double best_heading = Wrap360(own.heading_deg + side * p.min_turn_deg);
+  double best_cpa_m = -1.0;
+  for (double turn = p.min_turn_deg; turn <= p.max_turn_deg + 1e-9; turn += p.turn_step_deg) {
+    const double h = Wrap360(own.heading_deg + side * turn);
+    const Geometry g = GeometryOf(OnHeading(own, h), contact);
+    bool ok = g.cpa.r_m >= p.clear_cpa_m;
+    if (role == Role::kCrossingGiveWay && side > 0) ok = ok && !PassesAhead(p, g.alpha_at_cpa_deg);
+    if (ok) return h;
+    if (g.cpa.r_m > best_cpa_m) {
+      best_cpa_m = g.cpa.r_m;
+      best_heading = h;
+    }
+  }
+  return best_heading;
+}
+
+// The in-extremis turn: among turns of 30..max_turn_deg toward `side`, the
+// one with the largest predicted CPA. Headings that would leave the two
+// vessels moving nearly together (relative speed below half of own speed)
+// are skipped: their "CPA" is the present range, and running alongside never
+// ends the encounter.
+double EscapeHeading(const AutonomyParams& p, const eval::State& own, const eval::State& contact,
+                     int side) {
+  double best_heading = Wrap360(own.heading_deg + side * p.max_turn_deg);
+  double best_cpa_m = -1.0;
+  for (double turn = 30.0; turn <= p.max_turn_deg + 1e-9; turn += p.turn_step_deg) {
+    const double h = Wrap360(own.heading_deg + side * turn);
+    const eval::State turned = OnHeading(own, h);
+    const double rel_speed = (eval::GroundVelocity(contact) - eval::GroundVelocity(turned)).norm();
+    if (rel_speed < 0.5 * own.speed_mps) continue;
+    const double r = eval::PredictCpa(turned, contact).r_m;
+    if (r > best_cpa_m) {
+      best_cpa_m = r;
+      best_heading = h;
+    }
+  }
+  return best_heading;
+}
+
+std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+bool GivesWay(Role r) { return eval::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
+
+// Route following: the order the vessel gives when no encounter demands
+// otherwise. Advances state->next_waypoint past reached or passed waypoints.
+sdk::HelmOrder RouteOrder(const AutonomyParams& p, const sdk::Assignment& a,
+                          const sdk::OwnState& own, AutonomyState* state) {
+  const Vec2 pos(own.x_m, own.y_m);
+  const auto& wps = a.waypoints;
+  auto point = [&](std::size_t i) { return Vec2(wps[i].x_m, wps[i].y_m); };
+  // The leg into waypoint i starts at waypoint i-1, or at the start pose.
+  auto leg_start = [&](std::size_t i) {
+    return i == 0 ? Vec2(a.start.x_m, a.start.y_m) : point(i - 1);
+  };
+  while (state->next_waypoint < wps.size()) {
+    const std::size_t i = state->next_waypoint;
+    const Vec2 wp = point(i);
+    const bool reached = (wp - pos).norm() <= p.waypoint_radius_m;
+    const bool passed = (pos - wp).dot(wp - leg_start(i)) > 0.0;  // beyond the leg's end
+    if (!reached && !passed) break;
+    ++state->next_waypoint;
+  }
+  sdk::HelmOrder o;
+  o.desired_speed_mps = a.cruise_speed_mps > 0.0 ? a.cruise_speed_mps : a.start.speed_mps;
+  if (state->next_waypoint < wps.size()) {
+    o.desired_heading_deg = eval::TrueBearingDeg(pos, point(state->next_waypoint));
+  } else if (!wps.empty()) {
+    const std::size_t last = wps.size() - 1;
+    o.desired_heading_deg = eval::TrueBearingDeg(leg_start(last), point(last));
+  } else {
+    o.desired_heading_deg = a.start.heading_deg;
+  }
+  return o;
+}
+
+}  // namespace
+
+Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
+                const sdk::TickInput& input, AutonomyState* state) {
+  Decision d;
+  const sdk::HelmOrder route = RouteOrder(p, assignment, input.own, state);
+  d.order = route;
+  const eval::State own = [&] {
+    eval::State s = StateOf(input.t_s, input.own.x_m, input.own.y_m, input.own.heading_deg,
+                            input.own.speed_mps);
+    s.cog_deg = input.own.cog_deg;
+    s.sog_mps = input.own.sog_mps;
+    return s;
+  }();
+  const int side = behavior == Behavior::kPort ? -1 : +1;  // where kNormal turns: starboard
+  const char* side_name = side > 0 ? "starboard" : "port";
+  auto note = [&](const std::string& id, const std::string& what) {
+    d.events.push_back(Fmt("t=%.1f s", input.t_s) + " contact " + id + ": " + what);
+  };
+
+  // Contacts that left the picture (beyond the detection range) are past.
+  for (auto& [id, mem] : state->contacts) {
+    bool seen = false;
+    for (const sdk::Contact& c : input.contacts)
+      seen = seen || (c.id == id && c.range_m <= p.detect_range_m);
+    if (mem.active && !seen) {
+      mem.active = false;
+      note(id, "out of detection range; encounter over");
+    }
+  }
+
+  for (const sdk::Contact& c : input.contacts) {
+    if (c.range_m > p.detect_range_m) continue;
+    const eval::State other = StateOf(input.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
+    const Geometry g = GeometryOf(own, other);
+    const bool risk = g.closing && g.cpa.r_m < p.risk_cpa_m;
+    auto it = state->contacts.find(c.id);
+
+    if (it == state->contacts.end() || !it->second.active) {
+      if (!risk) continue;
+      const bool first = it == state->contacts.end();
+      if (first) {
+        ContactMemory m;
+        m.role = eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval);  // once
+        it = state->contacts.emplace(c.id, m).first;
+      }
+      ContactMemory& mem = it->second;
+      mem = ContactMemory{mem.role, true, input.t_s, {}, {}, false, {}};
+      note(c.id, std::string(first ? "risk of collision" : "risk of collision again") +
+                     Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
+                         g.cpa.t_s - input.t_s) +
+                     eval::RoleName(mem.role));
+      if (behavior == Behavior::kIgnore) continue;
+      if (GivesWay(mem.role)) {
+        if (behavior != Behavior::kLate) {
+          mem.order_heading_deg = GiveWayHeading(p, own, other, mem.role, side);
+          note(c.id, Fmt("giving way: turn %.0f deg to ",
+                         std::abs(AngleDiff(*mem.order_heading_deg, own.heading_deg))) +
+                         side_name + Fmt(", new heading %03.0f", *mem.order_heading_deg));
+        }
+      } else {  // stand-on
+        mem.hold_heading_deg = route.desired_heading_deg;
+        if (behavior == Behavior::kStandOnManeuver) {
+          mem.order_heading_deg = Wrap360(own.heading_deg + p.standon_turn_deg);
+          note(c.id,
+               Fmt("stand-on, but turning %.0f deg to starboard (faulty)", p.standon_turn_deg));
+        } else {
+          note(c.id, Fmt("stand-on: holding heading %03.0f and speed %.1f m/s",
+                         route.desired_heading_deg, route.desired_speed_mps));
+        }
+      }
+      continue;
+    }
+
+    ContactMemory& mem = it->second;  // an encounter in progress
+    if (!g.closing && g.range_m >= p.release_range_m) {
+      mem.active = false;
+      note(c.id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
+      continue;
+    }
+    if (behavior == Behavior::kIgnore) continue;
+    if (!GivesWay(mem.role) && !mem.in_extremis && g.closing &&
+        g.range_m <= p.in_extremis_range_m && g.cpa.r_m < p.in_extremis_cpa_m) {
+      mem.in_extremis = true;
+      mem.order_heading_deg = EscapeHeading(p, own, other, side);
+      note(c.id, Fmt("in extremis (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m,
+                     g.cpa.r_m) +
+                     side_name + Fmt(", heading %03.0f", *mem.order_heading_deg));
+    }
+    if (behavior == Behavior::kLate && GivesWay(mem.role) && g.closing &&
+        g.range_m <= p.late_range_m && g.cpa.r_m < p.risk_cpa_m &&
+        (!mem.last_late_turn_t_s || input.t_s - *mem.last_late_turn_t_s >= p.late_step_s)) {
+      mem.order_heading_deg =
+          Wrap360(mem.order_heading_deg.value_or(own.heading_deg) + p.late_turn_deg);
+      mem.last_late_turn_t_s = input.t_s;
+      note(c.id, Fmt("late: turning %.0f deg to starboard, heading %03.0f", p.late_turn_deg,
+                     *mem.order_heading_deg));
+    }
+  }
+
+  // Combine: the avoidance heading farthest from the route wins, else the
+  // earliest stand-on hold, else the route.
+  std::optional<double> best_order;
+  std::optional<double> hold;
+  double hold_since_s = 0.0;
+  for (const auto& [id, mem] : state->contacts) {
+    if (!mem.active) continue;
+    if (mem.order_heading_deg) {
+      const double off = std::abs(AngleDiff(*mem.order_heading_deg, route.desired_heading_deg));
+      if (!best_order || off > std::abs(AngleDiff(*best_order, route.desired_heading_deg))) {
+        best_order = mem.order_heading_deg;
+      }
+    } else if (mem.hold_heading_deg && (!hold || mem.risk_t_s < hold_since_s)) {
+      hold = mem.hold_heading_deg;
+      hold_since_s = mem.risk_t_s;
+    }
+  }
+  if (best_order) {
+    d.order.desired_heading_deg = *best_order;
+  } else if (hold) {
+    d.order.desired_heading_deg = *hold;
+  }
+  d.order.desired_heading_deg = Wrap360(d.order.desired_heading_deg);
+  return d;
+}
+
+}  // namespace roadtest::reference

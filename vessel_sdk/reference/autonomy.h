@@ -1,0 +1,122 @@
+// The reference vessel's autonomy: a small, deliberately transparent
+// COLREGS-aware helm used to exercise the road test end to end, and a set of
+// faulty variants the certifier must catch. Not a product: one pure decision
+// function, Decide(), from (own state, perceived contacts, memory) to a helm
+// order, so every rule below is unit-tested by hand (tests/vessel_sdk/).
+//
+// Rules (docs/vessel-sdk.md, "The reference vessel", lists parameters):
+//   * Route: steer for the next waypoint at cruise speed (a waypoint counts as
+//     reached within waypoint_radius_m or once passed); without waypoints hold
+//     the start heading; after the last one hold the last leg's heading.
+//   * A contact within detect_range_m that is closing with a predicted CPA
+//     below risk_cpa_m is a risk of collision. Its role is classified ONCE, at
+//     that first moment, with the certifier's own entry criteria
+//     (eval::ClassifyEncounter, Alg. 3), and remembered.
+//   * Give-way (crossing give-way, overtaking), head-on, and risk without a
+//     rule role: one early, readily apparent turn to starboard of at least
+//     min_turn_deg, in steps of turn_step_deg up to max_turn_deg, until the
+//     predicted CPA reaches clear_cpa_m (and, crossing, own passes astern of
+//     the stand-on vessel: contact angle at CPA outside the evaluator's
+//     pass-ahead window). Held until the contact is past CPA, opening and
+//     beyond release_range_m; then back to the route.
+//   * Stand-on (crossing stand-on, overtaken): hold the heading and speed
+//     ordered when the risk was found. In extremis only (range <=
+//     in_extremis_range_m and predicted CPA < in_extremis_cpa_m): the
+//     starboard turn (30..max_turn_deg) that maximises the predicted CPA.
+//   * With several contacts, the active avoidance heading farthest from the
+//     route heading wins; else a stand-on hold; else the route.
+//
+// Faulty behaviours (Behavior): kIgnore never avoids; kPort turns to port
+// wherever kNormal turns to starboard; kLate gives way only within
+// late_range_m, with late_turn_deg turns at most every late_step_s; kStandOnManeuver
+// gives way correctly but, as stand-on, turns standon_turn_deg to starboard
+// at once; kSilent decides as kNormal but the vessel never answers a tick
+// (ReferenceVessel).
+//
+// Example:
+//   AutonomyParams p = ParamsForPreset("usv");
+//   AutonomyState memory;
+//   Decision d = Decide(p, Behavior::kNormal, assignment, tick_input, &memory);
+//   d.order.desired_heading_deg;  // e.g. 40 after a crossing give-way turn
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
+#include "roadtest/vessel_sdk.h"
+
+namespace roadtest::reference {
+
+enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent };
+
+/// "normal", "ignore", "port", "late", "standon-maneuver", "silent".
+const char* BehaviorName(Behavior b);
+std::optional<Behavior> BehaviorFromName(std::string_view name);
+
+/// Every threshold of the autonomy. ParamsForPreset derives them from the
+/// evaluator preset of the same name, so the reference vessel aims at what
+/// the certifier scores.
+struct AutonomyParams {
+  std::string preset = "usv";
+  double detect_range_m = 300.0;      ///< contacts farther away are ignored (= R_detect)
+  double risk_cpa_m = 50.0;           ///< risk: closing and predicted CPA below this (= R_pref)
+  double clear_cpa_m = 60.0;          ///< a give-way turn aims for this predicted CPA (1.2 R_pref)
+  double release_range_m = 100.0;     ///< hold the turn until opening beyond this (2 R_pref)
+  double min_turn_deg = 35.0;         ///< smallest give-way / head-on turn
+  double max_turn_deg = 120.0;        ///< largest turn considered
+  double turn_step_deg = 5.0;         ///< search step between the two
+  double in_extremis_range_m = 25.0;  ///< stand-on may act only this close (= R_min)
+  double in_extremis_cpa_m = 10.0;    ///< ... and with a predicted CPA below this (= R_nm)
+  double late_range_m = 25.0;         ///< kLate acts only this close (= R_min)
+  double late_turn_deg = 10.0;        ///< kLate's turn
+  double late_step_s = 3.0;           ///< kLate's minimum time between two turns
+  double standon_turn_deg = 20.0;     ///< kStandOnManeuver's wrong early turn
+  double waypoint_radius_m = 10.0;    ///< a waypoint is reached within this (= R_nm)
+  /// The certifier's configuration: entry criteria for the classification
+  /// and the crossing pass-ahead window.
+  eval::EvalConfig eval = eval::Preset("usv");
+};
+
+/// The parameters for "usv" or "ship" (docs/vessel-sdk.md has the table).
+/// Throws roadtest::Error [roadtest.config.110] for another name.
+AutonomyParams ParamsForPreset(const std::string& preset);
+
+/// What the autonomy remembers about one contact.
+struct ContactMemory {
+  eval::Role role = eval::Role::kNone;  ///< classified once, at the first risk
+  bool active = true;                   ///< the encounter is in progress
+  double risk_t_s = 0.0;                ///< when the (latest) risk was found
+  /// Absolute heading ordered for this contact while active (a give-way
+  /// turn, an in-extremis turn, a faulty turn); unset = no maneuver.
+  std::optional<double> order_heading_deg;
+  /// Stand-on: the heading held while active.
+  std::optional<double> hold_heading_deg;
+  bool in_extremis = false;                  ///< the stand-on in-extremis turn was taken
+  std::optional<double> last_late_turn_t_s;  ///< kLate: time of its last turn
+};
+
+/// Memory across the ticks of one scenario; reset it for every assignment.
+struct AutonomyState {
+  std::size_t next_waypoint = 0;                  ///< index into Assignment::waypoints
+  std::map<std::string, ContactMemory> contacts;  ///< by contact id
+};
+
+struct Decision {
+  vessel_sdk::HelmOrder order;
+  /// One line per change of mind at this tick ("contact c1: crossing-give-way
+  /// ..."), for the vessel's log.
+  std::vector<std::string> events;
+};
+
+/// The helm order for `input`, updating `*state`. Deterministic; no I/O.
+Decision Decide(const AutonomyParams& params, Behavior behavior,
+                const vessel_sdk::Assignment& assignment, const vessel_sdk::TickInput& input,
+                AutonomyState* state);
+
+}  // namespace roadtest::reference

@@ -1,0 +1,44 @@
+// ReferenceVessel: the vessel SDK Handler of roadtest-reference-vessel. It
+// wraps the pure decision function of autonomy.h: resets the memory for each
+// assignment, answers each tick with Decide()'s order (or, for
+// Behavior::kSilent, never answers), and logs every change of mind.
+//
+// Example:
+//   ReferenceVessel vessel(ParamsForPreset("usv"), Behavior::kNormal, &std::cerr);
+//   Status st = client->Run(vessel);
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "roadtest/vessel_sdk.h"
+#include "vessel_sdk/reference/autonomy.h"
+
+namespace roadtest::reference {
+
+class ReferenceVessel : public vessel_sdk::Handler {
+ public:
+  /// `log` (may be nullptr) receives one line per assignment, decision event
+  /// and scenario end.
+  ReferenceVessel(AutonomyParams params, Behavior behavior, std::ostream* log);
+
+  void OnAssignment(const vessel_sdk::Assignment& assignment) override;
+  std::optional<vessel_sdk::HelmOrder> OnTick(const vessel_sdk::TickInput& input) override;
+  void OnScenarioEnd(const std::string& scenario_id) override;
+
+  /// The memory of the scenario in play (roles per contact).
+  const AutonomyState& state() const { return state_; }
+  /// Ticks answered in the scenario in play.
+  int ticks_answered() const { return ticks_answered_; }
+
+ private:
+  AutonomyParams params_;
+  Behavior behavior_;
+  std::ostream* log_;
+  vessel_sdk::Assignment assignment_;
+  AutonomyState state_;
+  int ticks_answered_ = 0;
+};
+
+}  // namespace roadtest::reference
