@@ -1,0 +1,15 @@
+# The certification dossier core (docs/certification.md): profiles, verdicts
+# per Table 1 category, the dossier files and their DSSE/Ed25519 signature.
+# Knows nothing of DDS: a separate service feeds it scenario outcomes.
+find_package(OpenSSL 3 REQUIRED)
+
+roadtest_library(NAME reports
+  SRCS signing.cc profile.cc verdict.cc dossier.cc dossier_html.cc commands.cc
+       internal/text.h internal/text.cc
+  HDRS signing.h profile.h verdict.h dossier.h commands.h
+  PUBLIC_DEPS roadtest::eval nlohmann_json::nlohmann_json
+  DEPS roadtest::report OpenSSL::Crypto)
+
+if(ROADTEST_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/reports ${CMAKE_BINARY_DIR}/tests/reports)
+endif()

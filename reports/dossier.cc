@@ -1,0 +1,349 @@
+#include "reports/dossier.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "evaluator/error.h"
+#include "evaluator/report.h"
+#include "reports/internal/text.h"
+#include "reports/signing.h"
+
+namespace roadtest::reports {
+namespace {
+
+using internal::CsvField;
+using internal::EscapeXml;
+using internal::Fixed;
+using nlohmann::json;
+
+json OrNull(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json OrNull(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
+
+const eval::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
+  return run.scenarios[e.scenario].encounters[e.encounter];
+}
+
+// Per encounter: is it scored, near miss, collision (identical in every category's evidence).
+EncounterRef RefOf(const RunVerdict& verdict, const DossierInput& in, std::size_t i,
+                   std::size_t j) {
+  for (const CategoryVerdict& v : verdict.categories)
+    for (const EncounterRef& e : v.evidence)
+      if (e.scenario == i && e.encounter == j) return e;
+  const ScenarioOutcome& s = in.run.scenarios[i];
+  const eval::EncounterResult& r = s.encounters[j];
+  return {.scenario = i,
+          .encounter = j,
+          .scored = s.status == ScenarioStatus::kCompleted && r.complete,
+          .near_miss = IsNearMiss(r.r_cpa_m, in.config),
+          .collision = IsCollision(r.r_cpa_m, in.config)};
+}
+
+json RefJson(const DossierInput& in, const EncounterRef& e) {
+  const eval::EncounterResult& r = Get(in.run, e);
+  return {{"scenario", in.run.scenarios[e.scenario].scenario_id},
+          {"index", e.encounter},
+          {"vessel", r.vessel},
+          {"contact", r.contact},
+          {"meeting", r.meeting},
+          {"rule", eval::RoleName(r.role)},
+          {"scored", e.scored},
+          {"near_miss", e.near_miss},
+          {"collision", e.collision}};
+}
+
+json StatsJson(const CategoryStats& s) {
+  json cov = json::object();
+  for (const auto& [role, n] : s.coverage) cov[eval::RoleName(role)] = n;
+  return {{"encounters", s.encounters},
+          {"scored", s.scored},
+          {"judged", s.judged},
+          {"mean_compliance", OrNull(s.mean_compliance_pct)},
+          {"min_compliance", OrNull(s.min_compliance_pct)},
+          {"mean_safety", OrNull(s.mean_safety_pct)},
+          {"near_misses", s.near_misses},
+          {"collisions", s.collisions},
+          {"coverage", cov}};
+}
+
+// Worst outcome among the checks that cite an encounter of scenario i, with their sentences.
+std::pair<Verdict, std::vector<std::string>> ScenarioFindings(const RunVerdict& verdict,
+                                                              std::size_t i) {
+  Verdict worst = Verdict::kPass;
+  std::vector<std::string> sentences;
+  for (const CategoryVerdict& v : verdict.categories)
+    for (const Check& c : v.checks) {
+      if (c.outcome == Verdict::kPass) continue;
+      bool cites = false;
+      for (const EncounterRef& e : c.encounters) cites = cites || e.scenario == i;
+      if (!cites) continue;
+      sentences.push_back(std::string(CategoryNumeral(v.category)) + ": " + c.sentence);
+      if (c.outcome == Verdict::kFail) worst = Verdict::kFail;
+      if (c.outcome == Verdict::kInconclusive && worst == Verdict::kPass)
+        worst = Verdict::kInconclusive;
+    }
+  return {worst, sentences};
+}
+
+void WriteFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw Error("dossier.541", "cannot write '" + path.string() + "'");
+}
+
+std::string Attr(std::string_view s) { return "\"" + EscapeXml(s) + "\""; }
+
+std::string Join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
+  return s;
+}
+
+}  // namespace
+
+json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
+  json extra = json::object();
+  for (const auto& [k, v] : in.vessel.extra) extra[k] = v;
+  const VesselIdentity& id = in.vessel;
+
+  json scenarios = json::array();
+  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
+    const ScenarioOutcome& s = in.run.scenarios[i];
+    json encounters = json::array();
+    for (std::size_t j = 0; j < s.encounters.size(); ++j) {
+      json e = eval::EncounterToJson(s.encounters[j]);
+      const EncounterRef ref = RefOf(verdict, in, i, j);
+      e["scored"] = ref.scored;
+      e["near_miss"] = ref.near_miss;
+      e["collision"] = ref.collision;
+      encounters.push_back(std::move(e));
+    }
+    json role_check = {{"ok", !s.role_mismatch.has_value()}};
+    if (s.role_mismatch) role_check["note"] = *s.role_mismatch;
+    scenarios.push_back({{"id", s.scenario_id},
+                         {"status", ScenarioStatusName(s.status)},
+                         {"reason", OrNull(s.reason)},
+                         {"intended_role",
+                          s.intended_role ? json(eval::RoleName(*s.intended_role)) : json(nullptr)},
+                         {"role_check", role_check},
+                         {"encounters", encounters}});
+  }
+
+  json categories = json::array();
+  for (const CategoryVerdict& v : verdict.categories) {
+    json checks = json::array();
+    for (const Check& c : v.checks) {
+      json refs = json::array();
+      for (const EncounterRef& e : c.encounters) refs.push_back(RefJson(in, e));
+      checks.push_back({{"id", c.id},
+                        {"outcome", VerdictName(c.outcome)},
+                        {"sentence", c.sentence},
+                        {"encounters", refs}});
+    }
+    json evidence = json::array();
+    for (const EncounterRef& e : v.evidence) evidence.push_back(RefJson(in, e));
+    json cat = {{"category", CategoryNumeral(v.category)},
+                {"title", CategoryTitle(v.category)},
+                {"verdict", VerdictName(v.verdict)},
+                {"reasons", v.reasons},
+                {"checks", checks},
+                {"notes", v.notes},
+                {"encounters", evidence}};
+    if (v.verdict != Verdict::kNotEvaluated && !v.evidence.empty())
+      cat["stats"] = StatsJson(v.stats);
+    categories.push_back(std::move(cat));
+  }
+
+  return {{"schema", kDossierSchema},
+          {"session",
+           {{"id", in.session.id},
+            {"started_utc", OrNull(in.session.started_utc)},
+            {"ended_utc", OrNull(in.session.ended_utc)}}},
+          {"suite", {{"name", in.suite.name}, {"sha256", in.suite.sha256}}},
+          {"profile",
+           {{"name", in.profile.name},
+            {"sha256", in.profile.sha256},
+            {"document", ToJson(in.profile)}}},
+          {"evaluator_config", eval::ToJson(in.config)},
+          {"vessel",
+           {{"vessel_id", id.vessel_id},
+            {"vendor", id.vendor},
+            {"vessel_name", id.vessel_name},
+            {"software_version", id.software_version},
+            {"vessel_type", id.vessel_type},
+            {"length_m", OrNull(id.length_m)},
+            {"beam_m", OrNull(id.beam_m)},
+            {"max_speed_mps", OrNull(id.max_speed_mps)},
+            {"extra", extra}}},
+          {"truth_mode", in.truth_mode},
+          {"scenarios", scenarios},
+          {"verdict", {{"overall", VerdictName(verdict.overall)}, {"categories", categories}}},
+          {"track_log", {{"path", in.track_log.path}, {"sha256", in.track_log.sha256}}},
+          {"tool", {{"name", in.tool.name}, {"version", in.tool.version}}}};
+}
+
+void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
+  out << "scenario,status,vessel,contact,meeting,rule,t_detect,r_detect,t_cpa,r_cpa,alpha_cpa,beta_"
+         "cpa,"
+         "safety,compliance,complete,scored,near_miss,collision,penalties\n";
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
+    const ScenarioOutcome& s = in.run.scenarios[i];
+    for (std::size_t j = 0; j < s.encounters.size(); ++j) {
+      const eval::EncounterResult& r = s.encounters[j];
+      const EncounterRef ref = RefOf(verdict, in, i, j);
+      std::string pen;
+      for (const auto& p : r.penalties)
+        pen += (pen.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
+      out << CsvField(s.scenario_id) << "," << ScenarioStatusName(s.status) << ","
+          << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
+          << eval::RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << ","
+          << Fixed(r.r_detect_m, 2) << "," << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2)
+          << "," << Fixed(r.pose_cpa.alpha_deg, 3) << "," << Fixed(r.pose_cpa.beta_deg, 3) << ","
+          << Fixed(r.safety.score_pct, 3) << ","
+          << (r.compliance_pct ? Fixed(*r.compliance_pct, 3) : "") << "," << b(r.complete) << ","
+          << b(ref.scored) << "," << b(ref.near_miss) << "," << b(ref.collision) << ","
+          << CsvField(pen) << "\n";
+    }
+  }
+}
+
+void WriteJUnit(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
+  struct Case {
+    std::string name, kind, message, body, system_out;  // kind: "", "failure", "error", "skipped"
+    std::string type;
+  };
+  struct Suite {
+    std::string name;
+    std::vector<Case> cases;
+  };
+  std::vector<Suite> suites(2);
+  suites[0].name = "scenarios";
+  suites[1].name = "categories";
+
+  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
+    const ScenarioOutcome& s = in.run.scenarios[i];
+    Case c;
+    c.name = s.scenario_id;
+    std::vector<std::string> lines;
+    for (const auto& r : s.encounters)
+      lines.push_back(r.vessel + " vs " + r.contact + " " + eval::RoleName(r.role) + ": r_cpa " +
+                      Fixed(r.r_cpa_m, 0) + " m, safety " + Fixed(r.safety.score_pct, 1) +
+                      " %, compliance " +
+                      (r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("-")));
+    if (s.role_mismatch) lines.push_back("role check: " + *s.role_mismatch);
+    c.system_out = Join(lines, "\n");
+    if (s.status != ScenarioStatus::kCompleted) {
+      c.kind = "error";
+      c.type = ScenarioStatusName(s.status);
+      c.message =
+          std::string(ScenarioStatusName(s.status)) + (s.reason.empty() ? "" : ": " + s.reason);
+    } else {
+      const auto [worst, sentences] = ScenarioFindings(verdict, i);
+      if (worst != Verdict::kPass) {
+        c.kind = worst == Verdict::kFail ? "failure" : "error";
+        c.type = VerdictName(worst);
+        c.message = sentences.front();
+        c.body = Join(sentences, "\n");
+      }
+    }
+    suites[0].cases.push_back(std::move(c));
+  }
+
+  for (const CategoryVerdict& v : verdict.categories) {
+    Case c;
+    c.name = std::string(CategoryNumeral(v.category)) + " " + CategoryTitle(v.category);
+    std::vector<std::string> lines;
+    for (const Check& k : v.checks)
+      lines.push_back(std::string(VerdictName(k.outcome)) + ": " + k.sentence);
+    for (const auto& n : v.notes) lines.push_back("note: " + n);
+    c.system_out = Join(lines, "\n");
+    const std::string first =
+        v.reasons.empty() ? std::string(VerdictName(v.verdict)) : v.reasons.front();
+    switch (v.verdict) {
+      case Verdict::kPass:
+        break;
+      case Verdict::kFail:
+        c.kind = "failure";
+        break;
+      case Verdict::kInconclusive:
+        c.kind = "error";
+        break;
+      case Verdict::kNotEvaluated:
+        c.kind = "skipped";
+        break;
+    }
+    if (!c.kind.empty()) {
+      c.type = VerdictName(v.verdict);
+      c.message = first;
+      if (v.verdict != Verdict::kNotEvaluated) c.body = Join(v.reasons, "\n");
+    }
+    suites[1].cases.push_back(std::move(c));
+  }
+
+  auto counts = [](const std::vector<Case>& cs, const char* kind) {
+    int n = 0;
+    for (const Case& c : cs) n += c.kind == kind ? 1 : 0;
+    return n;
+  };
+  auto attrs = [&](const std::vector<Case>& cs) {
+    return " tests=\"" + std::to_string(cs.size()) + "\" failures=\"" +
+           std::to_string(counts(cs, "failure")) + "\" errors=\"" +
+           std::to_string(counts(cs, "error")) + "\" skipped=\"" +
+           std::to_string(counts(cs, "skipped")) + "\"";
+  };
+  std::vector<Case> all;
+  for (const Suite& s : suites) all.insert(all.end(), s.cases.begin(), s.cases.end());
+
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<testsuites name=" << Attr("roadtest " + in.session.id) << attrs(all) << ">\n";
+  for (const Suite& s : suites) {
+    out << "  <testsuite name=" << Attr(s.name) << attrs(s.cases) << ">\n";
+    for (const Case& c : s.cases) {
+      out << "    <testcase classname=" << Attr("roadtest." + s.name) << " name=" << Attr(c.name)
+          << ">\n";
+      if (!c.kind.empty()) {
+        out << "      <" << c.kind << " message=" << Attr(c.message) << " type=" << Attr(c.type);
+        if (c.body.empty()) {
+          out << "/>\n";
+        } else {
+          out << ">" << EscapeXml(c.body) << "</" << c.kind << ">\n";
+        }
+      }
+      if (!c.system_out.empty())
+        out << "      <system-out>" << EscapeXml(c.system_out) << "</system-out>\n";
+      out << "    </testcase>\n";
+    }
+    out << "  </testsuite>\n";
+  }
+  out << "</testsuites>\n";
+}
+
+DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
+                               const RunVerdict& verdict) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("dossier.541", "cannot create directory '" + dir + "': " + ec.message());
+  const fs::path base(dir);
+  DossierFiles files;
+  auto emit = [&](const char* name, const std::string& text, FileRef* ref) {
+    const fs::path p = base / name;
+    WriteFile(p, text);
+    *ref = {p.string(), Sha256Hex(text)};
+  };
+  emit("dossier.json",
+       DossierJson(in, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n",
+       &files.json);
+  std::ostringstream html, csv, junit;
+  WriteHtml(in, verdict, html);
+  emit("dossier.html", html.str(), &files.html);
+  WriteEncountersCsv(in, verdict, csv);
+  emit("encounters.csv", csv.str(), &files.csv);
+  WriteJUnit(in, verdict, junit);
+  emit("junit.xml", junit.str(), &files.junit);
+  return files;
+}
+
+}  // namespace roadtest::reports

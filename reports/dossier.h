@@ -1,0 +1,116 @@
+// The certification dossier (docs/certification.md, "Dossier"): one run's
+// evidence and verdicts as four files for four readers.
+//
+//   dossier.json    schema "roadtest.dossier/1", the record that is signed
+//   dossier.html    for a person: verdict table, then per scenario and
+//                   encounter a plot of both tracks with the CPA and range
+//                   rings, and the score breakdown. Fully offline.
+//   encounters.csv  one row per encounter of the vessel under test
+//   junit.xml       one testcase per scenario and per category, for CI
+//
+// Example:
+//   DossierInput in{.session = {.id = "2024-05-01-acme"}, .profile = profile,
+//                   .config = EffectiveConfig(profile, base), .run = run, ...};
+//   RunVerdict verdict = Judge(in.run, in.profile, in.config);
+//   WriteDossierFiles("out/", in, verdict);  // out/dossier.json, .html, .csv, junit.xml
+//   std::string envelope = Sign(ReadFileBytes("out/dossier.json"), key);
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "reports/profile.h"
+#include "reports/verdict.h"
+
+namespace roadtest::reports {
+
+inline constexpr const char* kDossierSchema = "roadtest.dossier/1";
+
+struct SessionInfo {
+  std::string id;           ///< unique name of the certification session
+  std::string started_utc;  ///< ISO-8601, may be empty
+  std::string ended_utc;    ///< ISO-8601, may be empty
+};
+
+/// Who and what was tested, as the vendor declared it.
+struct VesselIdentity {
+  std::string vessel_id;  ///< id of the vessel under test in the logs
+  std::string vendor;
+  std::string vessel_name;
+  std::string software_version;  ///< version of the autonomy software under test
+  std::string vessel_type;       ///< e.g. "usv", "cargo"
+  std::optional<double> length_m;
+  std::optional<double> beam_m;
+  std::optional<double> max_speed_mps;
+  std::map<std::string, std::string> extra;  ///< further declared facts, free form
+};
+
+/// A file the dossier refers to, by path and content hash.
+struct FileRef {
+  std::string path;
+  std::string sha256;  ///< hex SHA-256 of the bytes
+};
+
+/// The suite or profile used, by name and content hash.
+struct NamedRef {
+  std::string name;
+  std::string sha256;
+};
+
+struct ToolInfo {
+  std::string name = "roadtest";
+  std::string version;
+};
+
+/// One sample of a plotted track: time s, x east m, y north m (local frame).
+struct TrackPoint {
+  double t_s = 0.0, x_m = 0.0, y_m = 0.0;
+};
+/// Vessel id -> its track, in time order.
+using TrackSet = std::map<std::string, std::vector<TrackPoint>>;
+
+struct DossierInput {
+  SessionInfo session;
+  NamedRef suite;
+  Profile profile;          ///< name and sha256 go into the dossier
+  eval::EvalConfig config;  ///< the effective configuration the encounters were scored with
+  VesselIdentity vessel;
+  std::string truth_mode;  ///< what the vessel under test was given, e.g. "ground-truth", "sensed"
+  RunDescription run;
+  FileRef track_log;
+  ToolInfo tool;
+  /// Tracks for the HTML plots, by scenario id; a scenario without tracks gets no plot.
+  std::map<std::string, TrackSet> tracks;
+};
+
+/// The dossier document (schema roadtest.dossier/1, docs/certification.md).
+nlohmann::json DossierJson(const DossierInput& in, const RunVerdict& verdict);
+
+/// The HTML page: no external resource of any kind; every text escaped.
+void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& out);
+
+/// One row per encounter of the vessel under test (header line first).
+void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::ostream& out);
+
+/// JUnit XML: suite "scenarios" (one testcase per scenario) and suite
+/// "categories" (one per Table 1 category). FAIL -> <failure>,
+/// INCONCLUSIVE and scenario ERROR -> <error>, NOT EVALUATED -> <skipped>.
+void WriteJUnit(const DossierInput& in, const RunVerdict& verdict, std::ostream& out);
+
+struct DossierFiles {
+  FileRef json, html, csv, junit;
+};
+
+/// Writes dossier.json (2-space indented, trailing newline), dossier.html,
+/// encounters.csv and junit.xml into `dir` (created if missing) and returns
+/// their paths and hashes. Throws Error [roadtest.dossier.541] naming a file
+/// that cannot be written.
+DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
+                               const RunVerdict& verdict);
+
+}  // namespace roadtest::reports

@@ -1,0 +1,102 @@
+// Certification profiles (docs/certification.md, "Profiles"): which of the
+// paper's Table 1 categories a certification run evaluates, the thresholds a
+// category must meet, how many encounters of each role it needs (coverage),
+// and optional overrides of the evaluator configuration.
+//
+// Loading is strict: unknown keys, missing required keys, wrong types and
+// out-of-range values are errors [roadtest.profile.5xx] that name the file,
+// the key path and the value. A threshold that is absent is not checked.
+//
+// Example:
+//   Profile p = LoadProfileFile("reports/profiles/certification.json");
+//   const CategoryProfile& v = p.At(Category::kV);
+//   v.evaluated;                          // true
+//   *v.thresholds.min_mean_compliance_pct;  // 80
+//   v.min_encounters.at(eval::Role::kHeadOn);  // 3
+//   eval::EvalConfig c = EffectiveConfig(p, eval::Preset("ship"));
+#pragma once
+
+#include <array>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "evaluator/config.h"
+#include "evaluator/entry_criteria.h"
+
+namespace roadtest::reports {
+
+/// The categories of scope of the paper's Table 1 (after Woerner et al. 2016).
+enum class Category { kI, kII, kIII, kIV, kV, kVI, kVII, kVIII, kIX, kX, kXI };
+
+inline constexpr std::array<Category, 11> kAllCategories = {
+    Category::kI,   Category::kII,   Category::kIII, Category::kIV, Category::kV, Category::kVI,
+    Category::kVII, Category::kVIII, Category::kIX,  Category::kX,  Category::kXI};
+
+/// "I" ... "XI".
+const char* CategoryNumeral(Category c);
+/// Table 1's title, e.g. "Vessel encounters in sight of one another (Rules 13-17)".
+const char* CategoryTitle(Category c);
+std::optional<Category> CategoryFromNumeral(const std::string& numeral);
+
+/// The five roles coverage counts (every eval::Role except kNone), in report order.
+inline constexpr std::array<eval::Role, 5> kCoverageRoles = {
+    eval::Role::kHeadOn, eval::Role::kOvertaking, eval::Role::kOvertaken,
+    eval::Role::kCrossingGiveWay, eval::Role::kCrossingStandOn};
+
+/// Thresholds of one category. nullopt = not checked.
+struct CategoryThresholds {
+  /// Mean compliance over the category's judged encounters must be >= this, percent [0, 100].
+  std::optional<double> min_mean_compliance_pct;
+  /// Every judged encounter's compliance must be >= this, percent [0, 100].
+  std::optional<double> min_encounter_compliance_pct;
+  /// Mean safety score over the category's encounters must be >= this, percent [0, 100].
+  std::optional<double> min_mean_safety_pct;
+  /// At most this many near misses (R_col <= r_cpa < R_nm), count >= 0.
+  std::optional<int> max_near_misses;
+  /// At most this many collisions (r_cpa < R_col), count >= 0.
+  std::optional<int> max_collisions;
+};
+
+struct CategoryProfile {
+  bool evaluated = false;
+  CategoryThresholds thresholds;
+  /// Coverage: at least this many scored encounters per role; roles absent
+  /// from the map are not checked. Counts >= 0.
+  std::map<eval::Role, int> min_encounters;
+};
+
+struct Profile {
+  std::string name;
+  std::string description;  ///< optional free text for people
+  /// Overrides of the evaluator configuration (evaluator/config.h), passed
+  /// through as JSON; an empty object when the profile has none.
+  nlohmann::json evaluation = nlohmann::json::object();
+  std::array<CategoryProfile, 11> categories;
+  std::string source;  ///< file the profile came from (messages, dossier)
+  std::string sha256;  ///< hex SHA-256 of the file's bytes; empty when not from a file
+
+  const CategoryProfile& At(Category c) const { return categories[static_cast<std::size_t>(c)]; }
+  CategoryProfile& At(Category c) { return categories[static_cast<std::size_t>(c)]; }
+};
+
+/// The schema string every profile must carry.
+inline constexpr const char* kProfileSchema = "roadtest.profile/1";
+
+/// Loads and validates a profile document. `source` names it in messages.
+/// Throws Error [roadtest.profile.502-508].
+Profile LoadProfile(const nlohmann::json& doc, const std::string& source);
+
+/// Reads, parses (errors give line and column) and loads a profile file, and
+/// records its SHA-256. Throws Error [roadtest.profile.501-508].
+Profile LoadProfileFile(const std::string& path);
+
+/// The profile as a document of schema roadtest.profile/1 (LoadProfile(ToJson(p)) == p).
+nlohmann::json ToJson(const Profile& profile);
+
+/// `base` with the profile's evaluation overrides applied (eval::ApplyConfig).
+/// Throws [roadtest.profile.508] when they do not apply to `base`.
+eval::EvalConfig EffectiveConfig(const Profile& profile, const eval::EvalConfig& base);
+
+}  // namespace roadtest::reports

@@ -1,0 +1,352 @@
+#include "reports/verdict.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "evaluator/error.h"
+#include "reports/internal/text.h"
+
+namespace roadtest::reports {
+namespace {
+
+using internal::Fixed;
+using internal::Measured;
+
+std::string Pct(double threshold) { return FormatNumber(threshold) + " %"; }
+
+std::string Plural(int n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string Label(const ScenarioOutcome& s, const eval::EncounterResult& r) {
+  return "scenario " + s.scenario_id + ": " + r.vessel + " vs " + r.contact +
+         (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") + " (" + eval::RoleName(r.role) +
+         ")";
+}
+
+Verdict Combine(const std::vector<Check>& checks) {
+  bool inconclusive = false;
+  for (const Check& c : checks) {
+    if (c.outcome == Verdict::kFail) return Verdict::kFail;
+    if (c.outcome == Verdict::kInconclusive) inconclusive = true;
+  }
+  return inconclusive ? Verdict::kInconclusive : Verdict::kPass;
+}
+
+void FillReasons(CategoryVerdict* v) {
+  for (Verdict want : {Verdict::kFail, Verdict::kInconclusive})
+    for (const Check& c : v->checks)
+      if (c.outcome == want) v->reasons.push_back(c.sentence);
+}
+
+// Every encounter of the run with its classes; scores count only for complete
+// encounters of completed scenarios.
+std::vector<EncounterRef> Evidence(const RunDescription& run, const eval::EvalConfig& config) {
+  std::vector<EncounterRef> refs;
+  for (std::size_t i = 0; i < run.scenarios.size(); ++i) {
+    const ScenarioOutcome& s = run.scenarios[i];
+    for (std::size_t j = 0; j < s.encounters.size(); ++j) {
+      const eval::EncounterResult& r = s.encounters[j];
+      refs.push_back({.scenario = i,
+                      .encounter = j,
+                      .scored = s.status == ScenarioStatus::kCompleted && r.complete,
+                      .near_miss = IsNearMiss(r.r_cpa_m, config),
+                      .collision = IsCollision(r.r_cpa_m, config)});
+    }
+  }
+  return refs;
+}
+
+const eval::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
+  return run.scenarios[e.scenario].encounters[e.encounter];
+}
+
+CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& refs) {
+  CategoryStats st;
+  double compliance = 0.0, safety = 0.0;
+  for (eval::Role role : kCoverageRoles) st.coverage[role] = 0;
+  for (const EncounterRef& e : refs) {
+    const eval::EncounterResult& r = Get(run, e);
+    ++st.encounters;
+    st.near_misses += e.near_miss ? 1 : 0;
+    st.collisions += e.collision ? 1 : 0;
+    if (!e.scored) continue;
+    ++st.scored;
+    safety += r.safety.score_pct;
+    if (r.role != eval::Role::kNone) ++st.coverage[r.role];
+    if (r.compliance_pct) {
+      ++st.judged;
+      compliance += *r.compliance_pct;
+      st.min_compliance_pct =
+          std::min(st.min_compliance_pct.value_or(std::numeric_limits<double>::infinity()),
+                   *r.compliance_pct);
+    }
+  }
+  if (st.scored) st.mean_safety_pct = safety / st.scored;
+  if (st.judged) st.mean_compliance_pct = compliance / st.judged;
+  return st;
+}
+
+// Completeness of the run: one check per scenario that did not complete.
+void ScenarioChecks(const RunDescription& run, std::vector<Check>* checks) {
+  if (run.scenarios.empty()) {
+    checks->push_back({"scenarios-complete", Verdict::kInconclusive, "no scenario was run", {}});
+    return;
+  }
+  bool all = true;
+  for (const ScenarioOutcome& s : run.scenarios) {
+    if (s.status == ScenarioStatus::kCompleted) continue;
+    all = false;
+    checks->push_back({"scenarios-complete",
+                       Verdict::kInconclusive,
+                       "scenario " + s.scenario_id + " " + ScenarioStatusName(s.status) +
+                           (s.reason.empty() ? std::string() : ": " + s.reason),
+                       {}});
+  }
+  if (all)
+    checks->push_back({"scenarios-complete",
+                       Verdict::kPass,
+                       "all " +
+                           Plural(static_cast<int>(run.scenarios.size()), "scenario", "scenarios") +
+                           " completed",
+                       {}});
+}
+
+CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile& cp,
+                                const eval::EvalConfig& config) {
+  CategoryVerdict v;
+  v.evidence = Evidence(run, config);
+  v.stats = Stats(run, v.evidence);
+  const CategoryStats& st = v.stats;
+  const CategoryThresholds& t = cp.thresholds;
+  std::vector<Check>& checks = v.checks;
+
+  if (st.scored == 0)
+    checks.push_back(
+        {"evidence", Verdict::kInconclusive, "no scored encounter of the vessel under test", {}});
+
+  if (t.min_mean_compliance_pct) {
+    const double th = *t.min_mean_compliance_pct;
+    if (!st.mean_compliance_pct)
+      checks.push_back({"min_mean_compliance_pct",
+                        Verdict::kInconclusive,
+                        "mean compliance: no scored encounter with a rule to judge",
+                        {}});
+    else if (*st.mean_compliance_pct < th)
+      checks.push_back(
+          {"min_mean_compliance_pct",
+           Verdict::kFail,
+           "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % < " + Pct(th),
+           {}});
+    else
+      checks.push_back(
+          {"min_mean_compliance_pct",
+           Verdict::kPass,
+           "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % >= " + Pct(th),
+           {}});
+  }
+
+  if (t.min_encounter_compliance_pct) {
+    const double th = *t.min_encounter_compliance_pct;
+    bool any_fail = false;
+    for (const EncounterRef& e : v.evidence) {
+      const eval::EncounterResult& r = Get(run, e);
+      if (!e.scored || !r.compliance_pct || *r.compliance_pct >= th) continue;
+      any_fail = true;
+      checks.push_back({"min_encounter_compliance_pct",
+                        Verdict::kFail,
+                        Label(run.scenarios[e.scenario], r) + " compliance " +
+                            Measured(*r.compliance_pct, th) + " % < " + Pct(th),
+                        {e}});
+    }
+    if (!st.min_compliance_pct)
+      checks.push_back({"min_encounter_compliance_pct",
+                        Verdict::kInconclusive,
+                        "encounter compliance: no scored encounter with a rule to judge",
+                        {}});
+    else if (!any_fail)
+      checks.push_back({"min_encounter_compliance_pct",
+                        Verdict::kPass,
+                        "lowest encounter compliance " + Measured(*st.min_compliance_pct, th) +
+                            " % >= " + Pct(th),
+                        {}});
+  }
+
+  if (t.min_mean_safety_pct) {
+    const double th = *t.min_mean_safety_pct;
+    if (!st.mean_safety_pct)
+      checks.push_back(
+          {"min_mean_safety_pct", Verdict::kInconclusive, "mean safety: no scored encounter", {}});
+    else
+      checks.push_back({"min_mean_safety_pct",
+                        *st.mean_safety_pct < th ? Verdict::kFail : Verdict::kPass,
+                        "mean safety " + Measured(*st.mean_safety_pct, th) + " % " +
+                            (*st.mean_safety_pct < th ? "<" : ">=") + " " + Pct(th),
+                        {}});
+  }
+
+  auto count_check = [&](const char* id, const std::optional<int>& max, int n,
+                         bool EncounterRef::*flag, const char* what, const std::string& range) {
+    if (!max) return;
+    Check c{id,
+            n > *max ? Verdict::kFail : Verdict::kPass,
+            std::string(what) + ": " + std::to_string(n) + (n > *max ? " > " : " <= ") +
+                std::to_string(*max) + " allowed (" + range + ")",
+            {}};
+    if (n > *max)
+      for (const EncounterRef& e : v.evidence)
+        if (e.*flag) c.encounters.push_back(e);
+    checks.push_back(std::move(c));
+  };
+  const std::string col = FormatNumber(config.ranges_m.collision),
+                    nm = FormatNumber(config.ranges_m.near_miss);
+  count_check("max_near_misses", t.max_near_misses, st.near_misses, &EncounterRef::near_miss,
+              "near misses", "R_col " + col + " m <= r_cpa < R_nm " + nm + " m");
+  count_check("max_collisions", t.max_collisions, st.collisions, &EncounterRef::collision,
+              "collisions", "r_cpa < R_col " + col + " m");
+
+  for (eval::Role role : kCoverageRoles) {
+    auto it = cp.min_encounters.find(role);
+    if (it == cp.min_encounters.end()) continue;
+    const int have = st.coverage.at(role), need = it->second;
+    checks.push_back({std::string("coverage.") + eval::RoleName(role),
+                      have < need ? Verdict::kInconclusive : Verdict::kPass,
+                      std::string("coverage: ") + eval::RoleName(role) + " " +
+                          Plural(have, "encounter", "encounters") + (have < need ? " < " : " >= ") +
+                          std::to_string(need) + " required",
+                      {}});
+  }
+
+  ScenarioChecks(run, &checks);
+
+  for (const EncounterRef& e : v.evidence) {
+    const ScenarioOutcome& s = run.scenarios[e.scenario];
+    const eval::EncounterResult& r = Get(run, e);
+    if (s.status == ScenarioStatus::kCompleted && !r.complete)
+      checks.push_back({"encounters-complete",
+                        Verdict::kInconclusive,
+                        Label(s, r) +
+                            " is incomplete (a data gap or the end of the data before it opened): "
+                            "not scored",
+                        {e}});
+  }
+
+  for (const ScenarioOutcome& s : run.scenarios) {
+    if (s.role_mismatch) v.notes.push_back("scenario " + s.scenario_id + ": " + *s.role_mismatch);
+    if (s.status == ScenarioStatus::kCompleted && s.encounters.empty() && s.intended_role)
+      v.notes.push_back("scenario " + s.scenario_id + ": intended " +
+                        eval::RoleName(*s.intended_role) +
+                        ", but the vessel under test had no encounter");
+    if (s.status != ScenarioStatus::kCompleted && !s.encounters.empty())
+      v.notes.push_back("scenario " + s.scenario_id + ": " +
+                        Plural(static_cast<int>(s.encounters.size()), "encounter", "encounters") +
+                        " not scored (scenario " + ScenarioStatusName(s.status) +
+                        "); near misses and collisions still count");
+  }
+
+  v.verdict = Combine(checks);
+  FillReasons(&v);
+  return v;
+}
+
+}  // namespace
+
+const char* ScenarioStatusName(ScenarioStatus s) {
+  switch (s) {
+    case ScenarioStatus::kCompleted:
+      return "COMPLETED";
+    case ScenarioStatus::kInconclusive:
+      return "INCONCLUSIVE";
+    case ScenarioStatus::kError:
+      return "ERROR";
+  }
+  return "ERROR";
+}
+
+std::optional<ScenarioStatus> ScenarioStatusFromName(const std::string& name) {
+  for (ScenarioStatus s :
+       {ScenarioStatus::kCompleted, ScenarioStatus::kInconclusive, ScenarioStatus::kError})
+    if (name == ScenarioStatusName(s)) return s;
+  return std::nullopt;
+}
+
+const char* VerdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kPass:
+      return "PASS";
+    case Verdict::kFail:
+      return "FAIL";
+    case Verdict::kInconclusive:
+      return "INCONCLUSIVE";
+    case Verdict::kNotEvaluated:
+      return "NOT EVALUATED";
+  }
+  return "NOT EVALUATED";
+}
+
+bool IsCollision(double r_cpa_m, const eval::EvalConfig& config) {
+  return r_cpa_m < config.ranges_m.collision;
+}
+bool IsNearMiss(double r_cpa_m, const eval::EvalConfig& config) {
+  return r_cpa_m < config.ranges_m.near_miss && !IsCollision(r_cpa_m, config);
+}
+
+RunVerdict Judge(const RunDescription& run, const Profile& profile,
+                 const eval::EvalConfig& config) {
+  RunVerdict out;
+  for (Category c : kAllCategories) {
+    CategoryVerdict& v = out.categories[static_cast<std::size_t>(c)];
+    const CategoryProfile& cp = profile.At(c);
+    if (!cp.evaluated) {
+      v.verdict = Verdict::kNotEvaluated;
+      v.reasons.push_back("not evaluated by profile " + profile.name);
+    } else if (c == Category::kV) {
+      v = JudgeEncounters(run, cp, config);
+    } else if (c != Category::kXI) {
+      v.verdict = Verdict::kInconclusive;
+      v.checks.push_back(
+          {"exercised",
+           Verdict::kInconclusive,
+           std::string("no test in this suite exercises category ") + CategoryNumeral(c),
+           {}});
+      FillReasons(&v);
+    }
+    v.category = c;
+  }
+
+  // XI: the whole run.
+  CategoryVerdict& xi = out.categories[static_cast<std::size_t>(Category::kXI)];
+  if (profile.At(Category::kXI).evaluated) {
+    xi.evidence = Evidence(run, config);
+    xi.stats = Stats(run, xi.evidence);
+    bool any = false;
+    for (Category c : kAllCategories) {
+      if (c == Category::kXI || !profile.At(c).evaluated) continue;
+      any = true;
+      const Verdict cv = out.At(c).verdict;
+      xi.checks.push_back({std::string("category.") + CategoryNumeral(c),
+                           cv,
+                           std::string("category ") + CategoryNumeral(c) + " " + VerdictName(cv),
+                           {}});
+    }
+    if (!any)
+      xi.checks.push_back(
+          {"categories", Verdict::kInconclusive, "no other category is evaluated", {}});
+    ScenarioChecks(run, &xi.checks);
+    xi.notes.push_back("local customs are not assessed by this suite");
+    xi.verdict = Combine(xi.checks);
+    FillReasons(&xi);
+  }
+
+  if (profile.At(Category::kXI).evaluated) {
+    out.overall = xi.verdict;
+  } else {
+    std::vector<Check> all;
+    for (const CategoryVerdict& v : out.categories)
+      if (v.verdict != Verdict::kNotEvaluated) all.push_back({"", v.verdict, "", {}});
+    out.overall = all.empty() ? Verdict::kNotEvaluated : Combine(all);
+  }
+  return out;
+}
+
+}  // namespace roadtest::reports

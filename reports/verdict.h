@@ -1,0 +1,140 @@
+// Verdicts per Table 1 category from the outcomes of a certification run
+// (docs/certification.md, "Verdict rules").
+//
+// Input: one ScenarioOutcome per scenario run, with the encounters of the
+// vessel under test as the evaluator scored them. Output: PASS / FAIL /
+// INCONCLUSIVE / NOT EVALUATED per category, every threshold check as a
+// sentence with its numbers, and the encounters behind each verdict.
+//
+//  * V (Rules 13-17) is judged from the encounters. A fail is a fail: a
+//    threshold the evidence breaks gives FAIL even when other scenarios were
+//    inconclusive. Otherwise missing evidence (an inconclusive scenario, an
+//    incomplete encounter, coverage short, nothing to average) gives
+//    INCONCLUSIVE, and only a full set of met checks gives PASS.
+//  * XI summarises the run: FAIL if an evaluated category failed, else
+//    INCONCLUSIVE if one was inconclusive or a scenario did not complete, else PASS.
+//  * I-IV and VI-X: NOT EVALUATED, or INCONCLUSIVE when the profile asks for
+//    them ("no test in this suite exercises category X"), never PASS.
+//
+// Example:
+//   RunDescription run{.scenarios = {{.scenario_id = "head-on-1",
+//                                     .intended_role = eval::Role::kHeadOn,
+//                                     .encounters = results}}};
+//   RunVerdict v = Judge(run, LoadProfileFile("certification.json"), config);
+//   v.At(Category::kV).verdict;   // Verdict::kFail
+//   v.At(Category::kV).reasons;   // {"mean compliance 54.2 % < 80 %", ...}
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/evaluation.h"
+#include "reports/profile.h"
+
+namespace roadtest::reports {
+
+/// How a scenario run ended, as the proctor saw it.
+enum class ScenarioStatus {
+  kCompleted,     ///< ran to its end with usable data
+  kInconclusive,  ///< cannot judge the vessel: "vessel did not join", "vessel unresponsive", "data
+                  ///< gaps"
+  kError,         ///< the test harness failed (simulator, proctor); not the vessel's doing
+};
+
+/// "COMPLETED", "INCONCLUSIVE", "ERROR".
+const char* ScenarioStatusName(ScenarioStatus s);
+std::optional<ScenarioStatus> ScenarioStatusFromName(const std::string& name);
+
+/// Standard reasons for kInconclusive (others may be given as free text).
+inline constexpr const char* kReasonDidNotJoin = "vessel did not join";
+inline constexpr const char* kReasonUnresponsive = "vessel unresponsive";
+inline constexpr const char* kReasonDataGaps = "data gaps";
+
+struct ScenarioOutcome {
+  std::string scenario_id;
+  /// The role the scenario intends for the vessel under test; nullopt when it intends none.
+  std::optional<eval::Role> intended_role;
+  ScenarioStatus status = ScenarioStatus::kCompleted;
+  std::string reason;  ///< why not completed; empty when completed
+  /// Set when the evaluated role differs from the intended one, e.g.
+  /// "intended crossing-give-way, evaluated head-on". Informational: coverage
+  /// counts the evaluated role.
+  std::optional<std::string> role_mismatch;
+  /// The vessel under test's perspective of each encounter (EncounterResult::vessel
+  /// is the vessel under test).
+  std::vector<eval::EncounterResult> encounters;
+};
+
+struct RunDescription {
+  std::vector<ScenarioOutcome> scenarios;
+};
+
+enum class Verdict { kPass, kFail, kInconclusive, kNotEvaluated };
+/// "PASS", "FAIL", "INCONCLUSIVE", "NOT EVALUATED".
+const char* VerdictName(Verdict v);
+
+/// One encounter of the run, by position in RunDescription.
+struct EncounterRef {
+  std::size_t scenario = 0;   ///< index into RunDescription::scenarios
+  std::size_t encounter = 0;  ///< index into ScenarioOutcome::encounters
+  /// true: its scores count (complete encounter of a completed scenario);
+  /// false: only its near miss / collision counts.
+  bool scored = false;
+  bool near_miss = false;  ///< R_col <= r_cpa < R_nm
+  bool collision = false;  ///< r_cpa < R_col
+  bool operator==(const EncounterRef&) const = default;
+};
+
+/// One check of a threshold, coverage or completeness.
+struct Check {
+  std::string id;  ///< "min_mean_compliance_pct", "coverage.head-on", "scenarios-complete", ...
+  Verdict outcome = Verdict::kPass;  ///< kPass, kFail or kInconclusive
+  std::string sentence;              ///< e.g. "mean compliance 54.2 % < 80 %"
+  /// Encounters that caused a failure (per-encounter checks, near misses, collisions).
+  std::vector<EncounterRef> encounters;
+};
+
+/// Aggregates of a category's evidence.
+struct CategoryStats {
+  int encounters = 0;  ///< every encounter considered
+  int scored = 0;      ///< encounters whose scores count
+  int judged = 0;      ///< scored encounters with a rule (compliance defined)
+  std::optional<double> mean_compliance_pct, min_compliance_pct, mean_safety_pct;
+  int near_misses = 0, collisions = 0;
+  std::map<eval::Role, int> coverage;  ///< scored encounters per role (kCoverageRoles)
+};
+
+struct CategoryVerdict {
+  Category category = Category::kI;
+  Verdict verdict = Verdict::kNotEvaluated;
+  /// Why the verdict is not PASS: the sentences of failed and inconclusive
+  /// checks, fails first; for NOT EVALUATED or unexercised categories one sentence.
+  std::vector<std::string> reasons;
+  std::vector<Check> checks;           ///< every check made, in a fixed order
+  std::vector<std::string> notes;      ///< informational (role mismatches, excluded encounters)
+  std::vector<EncounterRef> evidence;  ///< the encounters behind the verdict
+  CategoryStats stats;
+};
+
+struct RunVerdict {
+  std::array<CategoryVerdict, 11> categories;
+  const CategoryVerdict& At(Category c) const { return categories[static_cast<std::size_t>(c)]; }
+  /// The run's overall verdict: XI's when evaluated, else the worst evaluated
+  /// category (FAIL > INCONCLUSIVE > PASS), NOT EVALUATED when none is.
+  Verdict overall = Verdict::kNotEvaluated;
+};
+
+/// Near miss / collision classes of a range at CPA against config.ranges_m.
+bool IsCollision(double r_cpa_m, const eval::EvalConfig& config);
+bool IsNearMiss(double r_cpa_m, const eval::EvalConfig& config);  ///< not a collision
+
+/// Judges the run against the profile. `config` is the evaluator
+/// configuration the encounters were scored with (ranges for near miss and
+/// collision). Never throws for any input.
+RunVerdict Judge(const RunDescription& run, const Profile& profile, const eval::EvalConfig& config);
+
+}  // namespace roadtest::reports

@@ -1,0 +1,339 @@
+// Confirms the verdict rules of reports/verdict.h as a table: PASS needs every
+// check met; a broken threshold is FAIL even beside inconclusive scenarios;
+// missing evidence (coverage short, unresponsive vessel, incomplete encounter,
+// empty run) is INCONCLUSIVE; categories this suite does not exercise are NOT
+// EVALUATED, or INCONCLUSIVE when a profile asks for them; XI summarises.
+// Ranges are the ship preset's: R_nm = 185 m, R_col = 50 m.
+#include "reports/verdict.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/reports/fixtures.h"
+
+namespace roadtest::reports {
+namespace {
+
+using eval::Role;
+using testing::Enc;
+using testing::FullCoverage;
+
+Profile Certification() {
+  return LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/certification.json");
+}
+
+RunVerdict JudgeCert(const RunDescription& run) {
+  return Judge(run, Certification(), eval::Preset("ship"));
+}
+
+using Reasons = std::vector<std::string>;
+
+TEST(Verdict, FullCoverageGoodConductPasses) {
+  const RunVerdict v = JudgeCert(FullCoverage(90.0, 85.0));
+  const CategoryVerdict& V = v.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kPass);
+  EXPECT_EQ(V.reasons, Reasons{});
+  EXPECT_EQ(V.stats.encounters, 15);  // 5 roles x 3
+  EXPECT_EQ(V.stats.scored, 15);
+  EXPECT_EQ(V.stats.judged, 15);
+  EXPECT_DOUBLE_EQ(*V.stats.mean_compliance_pct, 90.0);
+  EXPECT_DOUBLE_EQ(*V.stats.mean_safety_pct, 85.0);
+  EXPECT_EQ(V.evidence.size(), 15u);
+  // Every check, in the fixed order, with its sentence.
+  std::vector<std::string> sentences;
+  for (const Check& c : V.checks)
+    sentences.push_back(std::string(VerdictName(c.outcome)) + " " + c.sentence);
+  EXPECT_EQ(
+      sentences,
+      (Reasons{"PASS mean compliance 90.0 % >= 80 %",
+               "PASS lowest encounter compliance 90.0 % >= 50 %", "PASS mean safety 85.0 % >= 80 %",
+               "PASS near misses: 0 <= 0 allowed (R_col 50 m <= r_cpa < R_nm 185 m)",
+               "PASS collisions: 0 <= 0 allowed (r_cpa < R_col 50 m)",
+               "PASS coverage: head-on 3 encounters >= 3 required",
+               "PASS coverage: overtaking 3 encounters >= 3 required",
+               "PASS coverage: overtaken 3 encounters >= 3 required",
+               "PASS coverage: crossing-give-way 3 encounters >= 3 required",
+               "PASS coverage: crossing-stand-on 3 encounters >= 3 required",
+               "PASS all 15 scenarios completed"}));
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kPass);
+  EXPECT_EQ(v.overall, Verdict::kPass);
+  for (Category c : {Category::kI, Category::kII, Category::kIV, Category::kVI, Category::kX}) {
+    EXPECT_EQ(v.At(c).verdict, Verdict::kNotEvaluated) << CategoryNumeral(c);
+    EXPECT_EQ(v.At(c).reasons, Reasons{"not evaluated by profile certification"});
+  }
+}
+
+TEST(Verdict, LowMeanComplianceFails) {
+  // 14 encounters at 56 and one at 30: mean (14 * 56 + 30) / 15 = 814 / 15 = 54.27.
+  RunDescription run = FullCoverage(56.0, 90.0);
+  run.scenarios[0].encounters[0].compliance_pct = 30.0;
+  const RunVerdict all = JudgeCert(run);
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kFail);
+  EXPECT_EQ(V.reasons,
+            (Reasons{"mean compliance 54.3 % < 80 %",
+                     "scenario head-on-1: own vs tgt (head-on) compliance 30.0 % < 50 %"}));
+  // The per-encounter failure cites its encounter.
+  const Check& per = V.checks[1];
+  EXPECT_EQ(per.id, "min_encounter_compliance_pct");
+  ASSERT_EQ(per.encounters.size(), 1u);
+  EXPECT_EQ(per.encounters[0].scenario, 0u);
+  EXPECT_EQ(per.encounters[0].encounter, 0u);
+  EXPECT_DOUBLE_EQ(*V.stats.min_compliance_pct, 30.0);
+}
+
+TEST(Verdict, MeasuredValuesKeepTheirSideOfTheThreshold) {
+  // Mean 79.96 must not print as "80.0 % < 80 %".
+  const RunVerdict all = JudgeCert(FullCoverage(79.96, 90.0));
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kFail);
+  EXPECT_EQ(V.reasons, Reasons{"mean compliance 79.96 % < 80 %"});
+}
+
+TEST(Verdict, CoverageShortIsInconclusive) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  // Drop two of the three crossing-stand-on scenarios (the last two of the list).
+  run.scenarios.resize(run.scenarios.size() - 2);
+  const RunVerdict v = JudgeCert(run);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kV).reasons,
+            Reasons{"coverage: crossing-stand-on 1 encounter < 3 required"});
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons, Reasons{"category V INCONCLUSIVE"});
+  EXPECT_EQ(v.overall, Verdict::kInconclusive);
+}
+
+TEST(Verdict, UnresponsiveVesselMakesAnOtherwiseGoodRunInconclusive) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios.push_back({.scenario_id = "crossing-extra",
+                           .intended_role = Role::kCrossingGiveWay,
+                           .status = ScenarioStatus::kInconclusive,
+                           .reason = kReasonUnresponsive,
+                           .encounters = {Enc(Role::kCrossingGiveWay, 10.0, 40.0, 600.0)}});
+  const RunVerdict v = JudgeCert(run);
+  const CategoryVerdict& V = v.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(V.reasons, Reasons{"scenario crossing-extra INCONCLUSIVE: vessel unresponsive"});
+  // Its encounter's low scores do not count ...
+  EXPECT_EQ(V.stats.scored, 15);
+  EXPECT_EQ(V.stats.encounters, 16);
+  EXPECT_DOUBLE_EQ(*V.stats.mean_compliance_pct, 90.0);
+  EXPECT_FALSE(V.evidence.back().scored);
+  EXPECT_EQ(
+      V.notes,
+      Reasons{
+          "scenario crossing-extra: 1 encounter not scored (scenario INCONCLUSIVE); near misses "
+          "and collisions still count"});
+  EXPECT_EQ(v.At(Category::kXI).reasons,
+            (Reasons{"category V INCONCLUSIVE",
+                     "scenario crossing-extra INCONCLUSIVE: vessel unresponsive"}));
+}
+
+TEST(Verdict, AFailIsAFailBesideInconclusiveScenarios) {
+  // A collision in a scenario that later lost data still counts: the measured
+  // 20 m cannot be undone by missing samples.
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios.push_back(
+      {.scenario_id = "gappy",
+       .intended_role = Role::kHeadOn,
+       .status = ScenarioStatus::kInconclusive,
+       .reason = kReasonDataGaps,
+       .encounters = {Enc(Role::kHeadOn, 90.0, 0.0, 20.0, /*complete=*/false)}});
+  const RunVerdict v = JudgeCert(run);
+  const CategoryVerdict& V = v.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kFail);
+  EXPECT_EQ(V.reasons, (Reasons{"collisions: 1 > 0 allowed (r_cpa < R_col 50 m)",
+                                "scenario gappy INCONCLUSIVE: data gaps"}));
+  EXPECT_EQ(V.stats.collisions, 1);
+  EXPECT_EQ(V.stats.near_misses, 0);  // a collision is not also a near miss
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kFail);
+  EXPECT_EQ(v.overall, Verdict::kFail);
+}
+
+TEST(Verdict, CollisionAndNearMissAreCountedByRange) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios[3].encounters[0].r_cpa_m = 49.9;   // < R_col 50: collision
+  run.scenarios[4].encounters[0].r_cpa_m = 50.0;   // = R_col: near miss
+  run.scenarios[5].encounters[0].r_cpa_m = 184.9;  // < R_nm 185: near miss
+  run.scenarios[6].encounters[0].r_cpa_m = 185.0;  // = R_nm: neither
+  const RunVerdict all = JudgeCert(run);
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kFail);
+  EXPECT_EQ(V.reasons, (Reasons{"near misses: 2 > 0 allowed (R_col 50 m <= r_cpa < R_nm 185 m)",
+                                "collisions: 1 > 0 allowed (r_cpa < R_col 50 m)"}));
+  const Check& nm = V.checks[3];
+  ASSERT_EQ(nm.encounters.size(), 2u);
+  EXPECT_EQ(nm.encounters[0].scenario, 4u);
+  EXPECT_EQ(nm.encounters[1].scenario, 5u);
+  const Check& col = V.checks[4];
+  ASSERT_EQ(col.encounters.size(), 1u);
+  EXPECT_EQ(col.encounters[0].scenario, 3u);
+  EXPECT_TRUE(col.encounters[0].collision);
+}
+
+TEST(Verdict, CollisionWithTheDevelopmentProfile) {
+  // development.json: mean >= 60, per encounter >= 30, no collisions, one per role.
+  const Profile dev =
+      LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/development.json");
+  RunDescription run;
+  int k = 0;
+  for (Role r : kCoverageRoles)
+    run.scenarios.push_back({.scenario_id = "s" + std::to_string(++k),
+                             .intended_role = r,
+                             .encounters = {Enc(r, 70.0, 70.0, 500.0)}});
+  EXPECT_EQ(Judge(run, dev, eval::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
+  run.scenarios[2].encounters[0].r_cpa_m = 10.0;
+  const RunVerdict all = Judge(run, dev, eval::Preset("ship"));
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kFail);
+  EXPECT_EQ(V.reasons, Reasons{"collisions: 1 > 0 allowed (r_cpa < R_col 50 m)"});
+}
+
+TEST(Verdict, RangesComeFromTheConfig) {
+  // The usv preset: R_col 3 m, R_nm 10 m. 20 m is neither there.
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios[0].encounters[0].r_cpa_m = 20.0;
+  EXPECT_EQ(JudgeCert(run).At(Category::kV).verdict, Verdict::kFail);  // ship: collision
+  const RunVerdict usv = Judge(run, Certification(), eval::Preset("usv"));
+  EXPECT_EQ(usv.At(Category::kV).verdict, Verdict::kPass);
+}
+
+TEST(Verdict, IncompleteEncounterIsNotScoredAndInconclusive) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios[0].encounters.push_back(Enc(Role::kHeadOn, 0.0, 0.0, 900.0, /*complete=*/false));
+  const RunVerdict all = JudgeCert(run);
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(
+      V.reasons,
+      Reasons{
+          "scenario head-on-1: own vs tgt (head-on) is incomplete (a data gap or the end of the "
+          "data before it opened): not scored"});
+  EXPECT_DOUBLE_EQ(*V.stats.mean_compliance_pct, 90.0);
+}
+
+TEST(Verdict, EmptyRunIsInconclusiveNotPass) {
+  const RunVerdict v = JudgeCert(RunDescription{});
+  const CategoryVerdict& V = v.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(
+      V.reasons,
+      (Reasons{"no scored encounter of the vessel under test",
+               "mean compliance: no scored encounter with a rule to judge",
+               "encounter compliance: no scored encounter with a rule to judge",
+               "mean safety: no scored encounter", "coverage: head-on 0 encounters < 3 required",
+               "coverage: overtaking 0 encounters < 3 required",
+               "coverage: overtaken 0 encounters < 3 required",
+               "coverage: crossing-give-way 0 encounters < 3 required",
+               "coverage: crossing-stand-on 0 encounters < 3 required", "no scenario was run"}));
+  EXPECT_EQ(v.overall, Verdict::kInconclusive);
+}
+
+TEST(Verdict, NoThresholdsStillNeedsEvidence) {
+  // A profile that only switches V on: PASS needs at least one scored encounter.
+  Profile p;
+  p.name = "bare";
+  p.At(Category::kV).evaluated = true;
+  RunDescription run;
+  run.scenarios.push_back({.scenario_id = "quiet", .intended_role = Role::kHeadOn});
+  const RunVerdict all = Judge(run, p, eval::Preset("ship"));
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(V.reasons, Reasons{"no scored encounter of the vessel under test"});
+  EXPECT_EQ(
+      V.notes,
+      Reasons{"scenario quiet: intended head-on, but the vessel under test had no encounter"});
+  run.scenarios[0].encounters.push_back(Enc(Role::kHeadOn, 5.0, 5.0, 100.0));
+  EXPECT_EQ(Judge(run, p, eval::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
+}
+
+TEST(Verdict, RoleNoneCountsForSafetyNotComplianceOrCoverage) {
+  Profile p;
+  p.name = "p";
+  p.At(Category::kV).evaluated = true;
+  p.At(Category::kV).thresholds.min_mean_safety_pct = 80.0;
+  p.At(Category::kV).thresholds.min_mean_compliance_pct = 80.0;
+  RunDescription run;
+  eval::EncounterResult none = Enc(Role::kNone, 0.0, 60.0, 2000.0);
+  none.compliance_pct.reset();
+  run.scenarios.push_back({.scenario_id = "a",
+                           .intended_role = Role::kHeadOn,
+                           .encounters = {Enc(Role::kHeadOn, 90.0, 100.0, 2000.0), none}});
+  const RunVerdict all = Judge(run, p, eval::Preset("ship"));
+  const CategoryVerdict& V = all.At(Category::kV);
+  // Safety: (100 + 60) / 2 = 80 -> passes; compliance over the head-on only: 90.
+  EXPECT_EQ(V.verdict, Verdict::kPass);
+  EXPECT_DOUBLE_EQ(*V.stats.mean_safety_pct, 80.0);
+  EXPECT_DOUBLE_EQ(*V.stats.mean_compliance_pct, 90.0);
+  EXPECT_EQ(V.stats.judged, 1);
+  EXPECT_EQ(V.stats.coverage.at(Role::kHeadOn), 1);
+}
+
+TEST(Verdict, RoleMismatchIsANoteAndCoverageCountsTheEvaluatedRole) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  // The first crossing-give-way scenario became head-on.
+  ScenarioOutcome& s = run.scenarios[9];
+  ASSERT_EQ(s.intended_role, Role::kCrossingGiveWay);
+  s.encounters[0].role = Role::kHeadOn;
+  s.role_mismatch = "intended crossing-give-way, evaluated head-on";
+  const RunVerdict all = JudgeCert(run);
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(V.reasons, Reasons{"coverage: crossing-give-way 2 encounters < 3 required"});
+  EXPECT_EQ(V.stats.coverage.at(Role::kHeadOn), 4);
+  EXPECT_EQ(V.notes,
+            Reasons{"scenario crossing-give-way-1: intended crossing-give-way, evaluated head-on"});
+}
+
+TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
+  Profile p = Certification();
+  p.At(Category::kII).evaluated = true;
+  p.At(Category::kVII).evaluated = true;
+  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kII).reasons, Reasons{"no test in this suite exercises category II"});
+  EXPECT_EQ(v.At(Category::kVII).reasons, Reasons{"no test in this suite exercises category VII"});
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons,
+            (Reasons{"category II INCONCLUSIVE", "category VII INCONCLUSIVE"}));
+}
+
+TEST(Verdict, OverallWithoutXiIsTheWorstEvaluatedCategory) {
+  Profile p = Certification();
+  p.At(Category::kXI).evaluated = false;
+  EXPECT_EQ(Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship")).overall, Verdict::kPass);
+  EXPECT_EQ(Judge(FullCoverage(10.0, 90.0), p, eval::Preset("ship")).overall, Verdict::kFail);
+  p.At(Category::kV).evaluated = false;
+  const RunVerdict none = Judge(FullCoverage(10.0, 90.0), p, eval::Preset("ship"));
+  EXPECT_EQ(none.overall, Verdict::kNotEvaluated);
+  EXPECT_EQ(none.At(Category::kV).verdict, Verdict::kNotEvaluated);
+}
+
+TEST(Verdict, XiAloneHasNothingToSummarise) {
+  Profile p;
+  p.name = "xi";
+  p.At(Category::kXI).evaluated = true;
+  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons, Reasons{"no other category is evaluated"});
+}
+
+TEST(Verdict, ErrorScenarioIsInconclusive) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios.push_back(
+      {.scenario_id = "sim-crash", .status = ScenarioStatus::kError, .reason = "simulator exited"});
+  const RunVerdict all = JudgeCert(run);
+  const CategoryVerdict& V = all.At(Category::kV);
+  EXPECT_EQ(V.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(V.reasons, Reasons{"scenario sim-crash ERROR: simulator exited"});
+}
+
+TEST(VerdictNames, StatusAndVerdictNames) {
+  EXPECT_STREQ(VerdictName(Verdict::kNotEvaluated), "NOT EVALUATED");
+  EXPECT_STREQ(ScenarioStatusName(ScenarioStatus::kInconclusive), "INCONCLUSIVE");
+  EXPECT_EQ(ScenarioStatusFromName("COMPLETED"), ScenarioStatus::kCompleted);
+  EXPECT_FALSE(ScenarioStatusFromName("completed").has_value());
+}
+
+}  // namespace
+}  // namespace roadtest::reports
