@@ -1,0 +1,199 @@
+// roadtest-bench: throughput and scaling of post-mission evaluation
+// (docs/performance.md has the figures and the commands behind them).
+//
+//   BM_EndToEndCsv/R    TrackCsvReader -> EncounterEngine, the same loop as
+//                       `roadtest evaluate` (tools/evaluate_command.cc,
+//                       StreamTrackCsv), on generated files of R rows (1000
+//                       vessels, seed 1); items_per_second = rows/s.
+//   BM_EngineScaling/N  engine only, N vessels at 0.04 vessels/km^2 for 600
+//                       ticks fed from memory: time per run should grow about
+//                       linearly with N (spatial grid, no all-pairs loop).
+//   BM_ParseCsv/R       TrackCsvReader alone; items_per_second = rows/s.
+//
+// Generated inputs go to $ROADTEST_BENCH_DIR (default /tmp) as rt-1e6.csv and
+// rt-1e7.csv, created once when missing (same bytes as
+// `roadtest-gen-traffic --vessels 1000 --rows R --seed 1`).
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench/traffic.h"
+#include "evaluator/config.h"
+#include "evaluator/encounter.h"
+#include "evaluator/io/readers.h"
+
+namespace {
+
+using roadtest::bench::TrafficGenerator;
+using roadtest::bench::TrafficOptions;
+using roadtest::bench::TrafficRow;
+using roadtest::eval::EncounterEngine;
+using roadtest::eval::EncounterResult;
+using roadtest::eval::EvalConfig;
+using roadtest::eval::State;
+using roadtest::eval::VesselInfo;
+
+constexpr std::int64_t kFileVessels = 1000;
+constexpr double kDensityPerKm2 = 0.04;
+constexpr std::int64_t kScalingTicks = 600;
+
+std::string RowsName(std::int64_t rows) {
+  int exp = 0;
+  std::int64_t r = rows;
+  while (r >= 10 && r % 10 == 0) {
+    r /= 10;
+    ++exp;
+  }
+  return r == 1 ? "1e" + std::to_string(exp) : std::to_string(rows);
+}
+
+// Path of the generated file of `rows` rows, written (atomically) if missing.
+std::string TrafficFile(std::int64_t rows) {
+  const char* dir = std::getenv("ROADTEST_BENCH_DIR");
+  const std::string path =
+      std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/rt-" + RowsName(rows) + ".csv";
+  if (std::filesystem::exists(path)) return path;
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error(tmp + ": cannot open for writing");
+  const bool ok =
+      roadtest::bench::WriteTrafficCsv({.vessels = kFileVessels, .rows = rows, .seed = 1}, f);
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(tmp + ": write error");
+  }
+  std::filesystem::rename(tmp, path);
+  return path;
+}
+
+struct RunCounts {
+  std::size_t rows = 0, results = 0, peak_samples = 0;
+  std::uint64_t pair_checks = 0;
+};
+
+// The loop of StreamTrackCsv in tools/evaluate_command.cc, kept in step with it.
+RunCounts EvaluateCsv(const std::string& path, const EvalConfig& config) {
+  roadtest::eval::io::TrackCsvReader reader(path);
+  std::vector<EncounterResult> results;
+  EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
+  std::map<std::string, std::size_t> samples, duplicates;
+  std::size_t reordered = 0, n = 0;
+  roadtest::eval::io::Row row;
+  VesselInfo info;
+  while (reader.Next(&row)) {
+    if (info.id != row.vessel_id) info = reader.vessels().at(row.vessel_id);
+    switch (engine.Add(info, row.state)) {
+      case EncounterEngine::AddStatus::kTooLate:
+        throw std::runtime_error(path + ": out of order");
+      case EncounterEngine::AddStatus::kDuplicate:
+        ++duplicates[row.vessel_id];
+        break;
+      case EncounterEngine::AddStatus::kReordered:
+        ++reordered;
+        [[fallthrough]];
+      default:
+        ++samples[row.vessel_id];
+    }
+    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
+  }
+  engine.Finish();
+  benchmark::DoNotOptimize(reordered);
+  return {n, results.size(), engine.stats().peak_samples, engine.stats().pair_checks};
+}
+
+void BM_EndToEndCsv(benchmark::State& state) {
+  const std::string path = TrafficFile(state.range(0));
+  const EvalConfig config = roadtest::eval::Preset("ship");
+  RunCounts c;
+  for (auto _ : state) {
+    c = EvaluateCsv(path, config);
+    benchmark::DoNotOptimize(c);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(c.rows) * state.iterations());
+  state.counters["results"] = static_cast<double>(c.results);
+  state.counters["peak_samples"] = static_cast<double>(c.peak_samples);
+}
+BENCHMARK(BM_EndToEndCsv)->Arg(1'000'000)->Arg(10'000'000)->Iterations(1)->Unit(benchmark::kSecond);
+
+// In-memory traffic for the scaling case, generated once per vessel count.
+struct Traffic {
+  std::vector<VesselInfo> infos;
+  std::vector<TrafficRow> rows;
+};
+const Traffic& ScalingTraffic(std::int64_t vessels) {
+  static std::map<std::int64_t, Traffic> cache;
+  auto [it, fresh] = cache.try_emplace(vessels);
+  if (fresh) {
+    TrafficGenerator gen(
+        {.vessels = vessels, .rows = vessels * kScalingTicks, .density_per_km2 = kDensityPerKm2});
+    for (std::int32_t i = 0; i < vessels; ++i)
+      it->second.infos.push_back(VesselInfo{.id = gen.id(i)});
+    it->second.rows.reserve(static_cast<std::size_t>(vessels * kScalingTicks));
+    TrafficRow r;
+    while (gen.Next(&r)) it->second.rows.push_back(r);
+  }
+  return it->second;
+}
+
+void BM_EngineScaling(benchmark::State& state) {
+  const Traffic& traffic = ScalingTraffic(state.range(0));
+  const EvalConfig config = roadtest::eval::Preset("ship");
+  EncounterEngine::Stats stats;
+  std::size_t results = 0;
+  for (auto _ : state) {
+    results = 0;
+    EncounterEngine engine(config, [&](EncounterResult&& r) {
+      benchmark::DoNotOptimize(r);
+      ++results;
+    });
+    std::size_t n = 0;
+    for (const TrafficRow& r : traffic.rows) {
+      const State s{.t_s = static_cast<double>(r.t_s),
+                    .pos_m = {r.x_m(), r.y_m()},
+                    .heading_deg = r.heading_deg(),
+                    .speed_mps = r.speed_mps()};
+      engine.Add(traffic.infos[static_cast<std::size_t>(r.vessel)], s);
+      if ((++n & 1023) == 0) engine.AdvanceTo(s.t_s);
+    }
+    engine.Finish();
+    stats = engine.stats();
+  }
+  const auto vessel_ticks = static_cast<double>(traffic.rows.size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(traffic.rows.size()) * state.iterations());
+  state.counters["vessels"] = static_cast<double>(state.range(0));
+  state.counters["results"] = static_cast<double>(results);
+  state.counters["pair_checks"] = static_cast<double>(stats.pair_checks);
+  state.counters["peak_samples"] = static_cast<double>(stats.peak_samples);
+  // Seconds per vessel-tick: flat when the cost is linear in the vessel count.
+  state.counters["t_per_vessel_tick"] =
+      benchmark::Counter(vessel_ticks * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EngineScaling)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void BM_ParseCsv(benchmark::State& state) {
+  const std::string path = TrafficFile(state.range(0));
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    roadtest::eval::io::TrackCsvReader reader(path);
+    roadtest::eval::io::Row row;
+    rows = 0;
+    while (reader.Next(&row)) {
+      benchmark::DoNotOptimize(row.state);
+      ++rows;
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(rows) * state.iterations());
+}
+BENCHMARK(BM_ParseCsv)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

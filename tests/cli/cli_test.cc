@@ -1,0 +1,519 @@
+// Tests of the real `roadtest` binary (tools/roadtest_main.cc,
+// tools/evaluate_command.h): each test runs $ROADTEST_BIN/roadtest in a child
+// process and confirms its exit code (0 evaluated, 2 bad input or usage, 3 no
+// encounter), what it prints on stdout and stderr, and which output files it
+// leaves behind.
+//
+// Fixtures are in tests/data/cli/ (make_fixtures.py writes the CSVs; the
+// numbers of the head-on meeting are worked out there). Golden files pin the
+// text report a certifier reads; regenerate them after an intended change with
+//   ROADTEST_UPDATE_GOLDEN=1 ctest -R CliGolden
+// and review the diff. The shared Kystverket AIS samples
+// (../shared/data/ais/kystverket/) are skipped when absent.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/encounter.h"
+#include "evaluator/io/readers.h"
+
+extern char** environ;
+
+namespace roadtest::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string DataDir() { return std::string(ROADTEST_SOURCE_DIR) + "/tests/data/cli"; }
+std::string DataPath(const std::string& name) { return DataDir() + "/" + name; }
+std::string KystverketDir() {
+  return std::string(ROADTEST_SOURCE_DIR) + "/../shared/data/ais/kystverket";
+}
+
+std::string RoadtestBinary() {
+  const char* dir = std::getenv("ROADTEST_BIN");  // set by roadtest_test (RoadtestHelpers.cmake)
+  return std::string(dir != nullptr && *dir != '\0' ? dir : ROADTEST_BINARY_DIR "/bin") +
+         "/roadtest";
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteFile(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+bool Contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+  long max_rss_kib = 0;  ///< the child's peak resident set size
+};
+
+// A fresh directory per test, removed afterwards; the pid keeps concurrent
+// test processes (ctest -j, two build trees) apart.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / ("roadtest_cli_" + std::to_string(::getpid()) + "_" +
+                                             info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string Temp(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs `roadtest ARGS...` with stdout/stderr captured in files of the test
+  // directory (no pipes: nothing can dead-lock on a full pipe).
+  Result Roadtest(const std::vector<std::string>& args) const {
+    const std::string bin = RoadtestBinary();
+    const std::string out_path = (dir_ / ".stdout").string(),
+                      err_path = (dir_ / ".stderr").string();
+    std::vector<std::string> argv_s{bin};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    pid_t pid = 0;
+    Result run;
+    const int rc = posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+      ADD_FAILURE() << "cannot start " << bin << ": " << std::strerror(rc);
+      return run;
+    }
+    int status = 0;
+    rusage usage{};
+    if (::wait4(pid, &status, 0, &usage) != pid) {
+      ADD_FAILURE() << "wait4 failed for " << bin;
+      return run;
+    }
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    run.max_rss_kib = usage.ru_maxrss;
+    run.out = ReadFile(out_path);
+    run.err = ReadFile(err_path);
+    fs::remove(out_path);
+    fs::remove(err_path);
+    return run;
+  }
+
+  // Files in the test directory (outputs and leftovers such as *.tmp.*).
+  std::vector<std::string> Listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+// ---------------------------------------------------------------- happy paths
+
+TEST_F(CliTest, HeadOnFixtureExitsZeroAndReportsTheMeeting) {
+  // head_on.csv: one meeting, both perspectives Rule 14 (make_fixtures.py).
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(Contains(r.out, "2 vessels, 1 encounters (2 perspectives, 2 with a rule)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "vs bravo  head-on  detect 203.7 s at 5556 m")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "vs alpha  head-on  detect 203.7 s at 5556 m")) << r.out;
+}
+
+TEST_F(CliTest, NoEncounterExitsThree) {
+  // far_apart.csv: 50 km apart on parallel courses, never within R_detect = 5556 m.
+  const Result r = Roadtest({"evaluate", DataPath("far_apart.csv")});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n");
+  EXPECT_TRUE(Contains(r.out, "2 vessels, 0 encounters")) << r.out;
+}
+
+TEST_F(CliTest, HelpExitsZeroAndMentionsEveryOption) {
+  const Result r = Roadtest({"evaluate", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* option :
+       {"FILE", "--help", "--format", "--config", "--preset", "--ships", "--json", "--csv", "-v",
+        "--vessel", "--resample-s", "--print-config"}) {
+    SCOPED_TRACE(option);
+    EXPECT_TRUE(Contains(r.out, option)) << r.out;
+  }
+  const Result top = Roadtest({"--help"});
+  EXPECT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_TRUE(Contains(top.out, "evaluate")) << top.out;
+  EXPECT_TRUE(Contains(top.out, "--version")) << top.out;
+}
+
+TEST_F(CliTest, PrintConfigPrintsJsonWithEverySection) {
+  const Result r = Roadtest({"evaluate", "--print-config"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("preset"), "ship");
+  for (const char* section : {"ranges_m", "encounter", "entry", "safety", "maneuver", "give_way",
+                              "stand_on", "overtaking", "head_on", "crossing", "alerts"}) {
+    SCOPED_TRACE(section);
+    ASSERT_TRUE(j.contains(section));
+    EXPECT_TRUE(j.at(section).is_object());
+    EXPECT_FALSE(j.at(section).empty());
+  }
+  EXPECT_EQ(j.at("ranges_m").at("detect"), 5556.0);  // the ship preset's R_detect
+  const Result usv = Roadtest({"evaluate", "--print-config", "--preset", "usv"});
+  ASSERT_EQ(usv.exit_code, 0) << usv.err;
+  EXPECT_EQ(nlohmann::json::parse(usv.out).at("preset"), "usv");
+}
+
+TEST_F(CliTest, VerbosePrintsPenaltySentences) {
+  // Both vessels turned at 5312 m, after detection at 5556 m: a delayed-action
+  // penalty with its sentence, printed only with -v.
+  const Result quiet = Roadtest({"evaluate", DataPath("head_on.csv")});
+  const Result verbose = Roadtest({"evaluate", "-v", DataPath("head_on.csv")});
+  ASSERT_EQ(verbose.exit_code, 0) << verbose.err;
+  const std::string sentence =
+      "- delayed-action 5.6: first maneuvered at 5312 m (detected at 5556 m, CPA 3365 m): "
+      "delayed-action penalty 5.6 %";
+  EXPECT_TRUE(Contains(verbose.out, sentence)) << verbose.out;
+  EXPECT_TRUE(Contains(verbose.out, "- head-on-pose")) << verbose.out;
+  EXPECT_FALSE(Contains(quiet.out, "delayed-action")) << quiet.out;
+}
+
+TEST_F(CliTest, CsvHasHeaderAndOneRowPerEncounterAndPerspective) {
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--csv", Temp("out.csv")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> lines = Lines(ReadFile(Temp("out.csv")));
+  ASSERT_EQ(lines.size(), 3u);  // header + 1 encounter x 2 perspectives
+  EXPECT_EQ(
+      lines[0],
+      "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_cpa,"
+      "t_maneuver,"
+      "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties");
+  EXPECT_EQ(lines[1].rfind("alpha,bravo,1,head-on,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("bravo,alpha,1,head-on,", 0), 0u) << lines[2];
+  EXPECT_EQ(Listing(), std::vector<std::string>{"out.csv"});  // no temporary file left
+}
+
+TEST_F(CliTest, JsonHasSchemaAndRequiredKeysPerEncounter) {
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--json", Temp("out.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile(Temp("out.json")));
+  EXPECT_EQ(j.at("schema"), "roadtest.evaluation/1");
+  ASSERT_EQ(j.at("encounters").size(), 2u);
+  for (const auto& e : j.at("encounters")) {
+    for (const char* key : {"vessel",     "contact",
+                            "rule",       "t_detect",
+                            "r_detect",   "alpha_0",
+                            "beta_0",     "t_cpa",
+                            "r_cpa",      "alpha_cpa",
+                            "beta_cpa",   "t_maneuver",
+                            "r_maneuver", "course_change_deg",
+                            "v0",         "v_min",
+                            "v_max",      "safety",
+                            "compliance", "penalties"}) {
+      SCOPED_TRACE(key);
+      EXPECT_TRUE(e.contains(key)) << e.dump(1);
+    }
+    EXPECT_EQ(e.at("rule"), "head-on");
+    EXPECT_TRUE(e.at("penalties").is_array());
+  }
+}
+
+TEST_F(CliTest, SharedKystverketSamplesEvaluate) {
+  // The three real AIS extracts: each has at least one encounter, so exit 0;
+  // every encounter line of the report reads "vs <mmsi>".
+  if (!fs::is_directory(KystverketDir())) GTEST_SKIP() << KystverketDir() << " absent";
+  int samples = 0;
+  for (const auto& e : fs::directory_iterator(KystverketDir())) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".csv" || name == "full_shipdata.csv")
+      continue;  // the register is not a log
+    SCOPED_TRACE(name);
+    ++samples;
+    const Result r = Roadtest({"evaluate", e.path().string(), "--csv", Temp("out.csv")});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(Contains(r.out, "\n  vs ")) << r.out;
+    EXPECT_TRUE(Contains(r.out, "time 0 = 20")) << r.out;  // AIS carries absolute time
+    // "N encounters (M perspectives": M CSV rows after the header.
+    const auto at = r.out.find(" encounters (");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    int perspectives = 0;
+    std::from_chars(r.out.data() + at + 13, r.out.data() + r.out.size(), perspectives);
+    EXPECT_GT(perspectives, 0);
+    EXPECT_EQ(Lines(ReadFile(Temp("out.csv"))).size(), static_cast<std::size_t>(perspectives) + 1);
+  }
+  if (samples == 0) GTEST_SKIP() << "no AIS samples in " << KystverketDir();
+  EXPECT_EQ(samples, 3);
+}
+
+// ------------------------------------------------------------------ bad input
+
+TEST_F(CliTest, MalformedRowNamesFileLineAndColumn) {
+  WriteFile(Temp("bad.csv"),
+            "time,id,x,y,heading,speed\n0,a,0,0,0,5\n0,b,0,1000,180,5\n1,a,0,5,0,abc\n");
+  const Result r = Roadtest({"evaluate", Temp("bad.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  // Line 4, column 6 = the 'speed' field.
+  EXPECT_EQ(r.err, "[roadtest.input.209] " + Temp("bad.csv") +
+                       ":4:6: field 'speed' = 'abc' is not a number\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(CliTest, EmptyFileExitsTwo) {
+  WriteFile(Temp("empty.csv"), "");
+  const Result r = Roadtest({"evaluate", Temp("empty.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.input.202] " + Temp("empty.csv") + ": file is empty\n");
+}
+
+TEST_F(CliTest, BinaryFileExitsTwo) {
+  WriteFile(Temp("data.bin"), std::string("time,id\0\x01\x02\xff", 11));
+  const Result r = Roadtest({"evaluate", Temp("data.bin")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.input.203] " + Temp("data.bin") +
+                       ": binary data (byte 0x00 at offset 7); expected a text log\n");
+}
+
+TEST_F(CliTest, UnknownFormatExitsTwo) {
+  const Result r = Roadtest({"evaluate", "--format", "xml", DataPath("head_on.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.usage.403] --format xml must be auto, csv, ais or alog\n");
+}
+
+TEST_F(CliTest, UnknownConfigKeyIsNamed) {
+  WriteFile(Temp("eval.json"), R"({"encounter": {"step_s": 1, "bogus_key": 3}})");
+  const Result r = Roadtest({"evaluate", "--config", Temp("eval.json"), DataPath("head_on.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.config.101] " + Temp("eval.json") +
+                       ": unknown key encounter.bogus_key (value 3)\n");
+}
+
+TEST_F(CliTest, UnknownOptionAndMissingFileAreUsageErrors) {
+  EXPECT_EQ(Roadtest({"evaluate", "--bogus", "x"}).exit_code, 2);
+  const Result none = Roadtest({"evaluate"});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.err,
+            "[roadtest.usage.402] evaluate needs at least one FILE (or --print-config)\n");
+  const Result missing = Roadtest({"evaluate", Temp("missing.csv")});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(Contains(missing.err, "[roadtest.input.201] " + Temp("missing.csv"))) << missing.err;
+}
+
+TEST_F(CliTest, FailingRunsLeaveNoOutputFiles) {
+  // Every failure, early (usage, config, sniffing) or late (a bad row after
+  // 2000 good ones, mid-stream): exit 2, and neither --json nor --csv path
+  // exists afterwards, nor any temporary file beside them.
+  std::string late = "time,id,x,y,heading,speed\n";
+  for (int t = 0; t < 1000; ++t)
+    late += std::to_string(t) + ",a,0," + std::to_string(5 * t) + ",0,5\n" + std::to_string(t) +
+            ",b,0," + std::to_string(8000 - 5 * t) + ",180,5\n";
+  late += "1000,a,0,5000,0,-5\n";
+  WriteFile(Temp("late.csv"), late);
+  WriteFile(Temp("empty.csv"), "");
+  WriteFile(Temp("data.bin"), std::string("\0\0\0\0", 4));
+  WriteFile(Temp("eval.json"), R"({"bogus": 1})");
+  struct Case {
+    const char* name;
+    std::vector<std::string> args;
+  };
+  const std::vector<Case> cases = {
+      {"late bad row", {Temp("late.csv")}},
+      {"empty file", {Temp("empty.csv")}},
+      {"binary file", {Temp("data.bin")}},
+      {"unknown format", {"--format", "xml", DataPath("head_on.csv")}},
+      {"unknown config key", {"--config", Temp("eval.json"), DataPath("head_on.csv")}},
+      {"missing input", {Temp("missing.csv")}},
+  };
+  const std::vector<std::string> inputs = {"data.bin", "empty.csv", "eval.json", "late.csv"};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::vector<std::string> args{"evaluate"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    args.insert(args.end(), {"--json", Temp("out.json"), "--csv", Temp("out.csv")});
+    const Result r = Roadtest(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(Listing(), inputs);
+  }
+  EXPECT_TRUE(Contains(Roadtest({"evaluate", Temp("late.csv")}).err,
+                       "late.csv:2002:6: field 'speed' = '-5'"));
+}
+
+// A run that fails writing its second output (the JSON, into a missing
+// directory) after the first (the CSV) was written: exit 2, the CSV is
+// removed again, and the text report is not printed either.
+TEST_F(CliTest, FailedSecondOutputLeavesNoFirstOutput) {
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--csv", Temp("out.csv"),
+                             "--json", Temp("no/such/dir/out.json")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "[roadtest.output.301]")) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(Listing().empty()) << "left behind: " << Listing().front();
+}
+
+// Disabled: WriteFileAtomically writes PATH.tmp.PID and renames it over PATH,
+// so an output path that is not a regular file is replaced by one. As root,
+// `--csv /dev/null` replaces the /dev/null device with a regular file (it
+// happened while measuring docs/performance.md); as another user it fails with
+// output.301. Tested on a FIFO in the test directory, never on /dev/null.
+// Enable once special files are written in place (docs/performance.md,
+// "Findings").
+TEST_F(CliTest, CsvToSpecialFileWritesThroughIt) {
+  const std::string fifo = Temp("out.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  // Reader first, non-blocking: the child's open for writing then succeeds and
+  // its few hundred bytes fit in the pipe buffer, so nothing can hang.
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0) << std::strerror(errno);
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--csv", fifo});
+  std::string got(4096, '\0');
+  const ssize_t n = ::read(fd, got.data(), got.size());
+  ::close(fd);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO was replaced by a regular file";
+  got.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+  EXPECT_EQ(got.rfind("vessel,contact,meeting,rule,", 0), 0u) << got;
+}
+
+// ------------------------------------------------------------------- golden
+
+// The text report as a certifier reads it, pinned byte for byte.
+void ExpectGolden(const std::string& actual, const std::string& golden_name) {
+  const std::string path = DataPath(golden_name);
+  const char* update = std::getenv("ROADTEST_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    WriteFile(path, actual);
+    std::cout << "updated " << path << "\n";
+    return;
+  }
+  ASSERT_TRUE(fs::exists(path)) << path
+                                << " missing; run with ROADTEST_UPDATE_GOLDEN=1 to create it";
+  EXPECT_EQ(actual, ReadFile(path))
+      << "text report differs from " << path
+      << "; if intended, rerun with ROADTEST_UPDATE_GOLDEN=1 and review the diff";
+}
+
+TEST_F(CliTest, GoldenTextReportHeadOn) {
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectGolden(r.out, "head_on.txt");
+}
+
+TEST_F(CliTest, GoldenTextReportHeadOnVerbose) {
+  const Result r = Roadtest({"evaluate", "-v", DataPath("head_on.csv")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectGolden(r.out, "head_on_v.txt");
+}
+
+// ---------------------------------------------------------------- streaming
+
+// 200 vessels for `ticks` s at 1 s, in pairs 20 km apart: in each pair one
+// vessel heads north from y = 0, the other south from y = 40 km, 1 km to the
+// east, both at 5 m/s, so each pair meets once (CPA 1 km at t = 4000 s) and
+// pairs never see each other. Rows sorted by time, then id.
+std::string WriteLanes(const std::string& path, int ticks) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  std::string buf = "time,id,x,y,heading,speed\n";
+  char num[32];
+  auto append = [&](long v) { buf.append(num, std::to_chars(num, num + sizeof num, v).ptr); };
+  for (int t = 0; t < ticks; ++t) {
+    for (int i = 0; i < 200; ++i) {
+      const long lane_x = 20000L * (i / 2);
+      const bool north = i % 2 == 0;
+      append(t);
+      buf += ",v";
+      append(1000 + i);
+      buf += ',';
+      append(north ? lane_x : lane_x + 1000);
+      buf += ',';
+      append(north ? 5L * t : 40000L - 5L * t);
+      buf += north ? ",0,5\n" : ",180,5\n";
+    }
+    if (buf.size() > (1u << 20)) {
+      out << buf;
+      buf.clear();
+    }
+  }
+  out << buf;
+  return path;
+}
+
+TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
+  // The "2 GB file" case without a 2 GB file: 2e6 rows (~45 MB) stream
+  // through TrackCsvReader -> EncounterEngine. Holding them all would take
+  // > 2e6 x sizeof(State) = 144 MB; the engine holds per vessel only the
+  // samples since the older of (analysed frame - 64 s trim period - 60 s
+  // max_gap lag) and its active encounter's t_detect. Each pair's encounter
+  // lasts from range 5556 m (t = 3445 s) until past CPA and beyond 6056 m
+  // (t = 4596 s), so about 200 x (1151 + 130) = 256200 samples are held at most (measured:
+  // 243288).
+  const std::string path = WriteLanes(Temp("lanes.csv"), 10000);
+
+  // Library: the engine's own count of held samples.
+  eval::io::TrackCsvReader reader(path);
+  std::size_t results = 0;
+  eval::EncounterEngine engine(eval::Preset("ship"), [&](eval::EncounterResult&&) { ++results; });
+  eval::io::Row row;
+  std::size_t n = 0;
+  while (reader.Next(&row)) {
+    engine.Add(eval::VesselInfo{.id = row.vessel_id}, row.state);
+    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
+  }
+  engine.Finish();
+  EXPECT_EQ(n, 2'000'000u);
+  EXPECT_EQ(results, 200u);  // 100 meetings x 2 perspectives
+  EXPECT_LE(engine.stats().peak_samples,
+            400'000u);  // the estimate with 50 % slack, 20 % of the rows
+  RecordProperty("peak_samples", std::to_string(engine.stats().peak_samples));
+
+  // The binary: peak RSS of the child, far below what loading whole would need.
+  const Result r = Roadtest({"evaluate", path, "--csv", Temp("out.csv")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Lines(ReadFile(Temp("out.csv"))).size(), 201u);
+  EXPECT_LT(r.max_rss_kib, 96 * 1024) << "peak RSS " << r.max_rss_kib << " KiB";
+  RecordProperty("peak_rss_kib", std::to_string(r.max_rss_kib));
+}
+
+}  // namespace
+}  // namespace roadtest::cli
