@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
 #include <vector>
 
 #include "evaluator/angles.h"
@@ -64,41 +65,70 @@ void Track::TrimBefore(double t_s) {
   samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(*i));
 }
 
+namespace {
+
+// Forward-only cursor over a track: the state at non-decreasing times in
+// amortised O(1) (Track::At is a binary search per call).
+class Cursor {
+ public:
+  Cursor(const Track& tr, double t0_s) : tr_(tr), i_(tr.IndexAtOrBefore(t0_s).value_or(0)) {}
+  // Precondition: t_s >= every earlier argument and >= tr.front().t_s.
+  std::optional<State> At(double t_s) {
+    Seek(t_s);
+    const State& s = tr_[i_];
+    if (s.t_s == t_s) return s;
+    if (!Spans(t_s)) return std::nullopt;
+    return Interpolate(s, tr_[i_ + 1], t_s);
+  }
+  // True when (sample i, sample i+1) is an interval (not a gap) around t_s.
+  bool Spans(double t_s) const {
+    return tr_[i_].t_s <= t_s && i_ + 1 < tr_.size() && tr_[i_ + 1].t_s - tr_[i_].t_s <= tr_.max_gap_s();
+  }
+  void Seek(double t_s) {
+    while (i_ + 1 < tr_.size() && tr_[i_ + 1].t_s <= t_s) ++i_;
+  }
+  // Time of the first sample after t_s, or +inf.
+  double NextAfter(double t_s) {
+    Seek(t_s);
+    return i_ + 1 < tr_.size() ? tr_[i_ + 1].t_s : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  const Track& tr_;
+  std::size_t i_;
+};
+
+}  // namespace
+
 std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s) {
   if (a.empty() || b.empty()) return std::nullopt;
   t0_s = std::max({t0_s, a.front().t_s, b.front().t_s});
   t1_s = std::min({t1_s, a.back().t_s, b.back().t_s});
   if (t1_s < t0_s) return std::nullopt;
-  // Breakpoints: window ends plus every sample time of either track inside.
-  std::vector<double> times{t0_s, t1_s};
-  for (const Track* tr : {&a, &b}) {
-    for (auto i = tr->IndexAtOrBefore(t0_s).value_or(0); i < tr->size(); ++i) {
-      const double t = (*tr)[i].t_s;
-      if (t > t1_s) break;
-      if (t > t0_s) times.push_back(t);
-    }
-  }
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
-
+  // Breakpoints: window ends plus every sample time of either track inside,
+  // visited in order by merging the two tracks (no sort, no binary search).
+  Cursor ca(a, t0_s), cb(b, t0_s);
   std::optional<Cpa> best;
-  std::optional<State> pa = a.At(times[0]), pb = b.At(times[0]);
   auto consider = [&best](const Cpa& c) {
     if (!best || c.r_m < best->r_m) best = c;
   };
-  if (pa && pb) consider({times[0], (pb->pos_m - pa->pos_m).norm()});
-  for (std::size_t k = 1; k < times.size(); ++k) {
-    std::optional<State> qa = a.At(times[k]), qb = b.At(times[k]);
+  double t = t0_s;
+  std::optional<State> pa = ca.At(t), pb = cb.At(t);
+  if (pa && pb) consider({t, (pb->pos_m - pa->pos_m).norm()});
+  while (t < t1_s) {
+    const double next = std::min({ca.NextAfter(t), cb.NextAfter(t), t1_s});
     // Both must be defined at both ends and the interval must not be a gap
-    // in either track (midpoint check: a gap has no value inside it).
-    const double mid = 0.5 * (times[k - 1] + times[k]);
-    if (pa && pb && qa && qb && a.At(mid) && b.At(mid)) {
-      consider(SegmentCpa(times[k - 1], pb->pos_m - pa->pos_m, times[k], qb->pos_m - qa->pos_m));
+    // in either track (no sample lies strictly inside (t, next)).
+    const bool spans = ca.Spans(t) && cb.Spans(t);
+    std::optional<State> qa = ca.At(next), qb = cb.At(next);
+    if (pa && pb && qa && qb && spans) {
+      consider(SegmentCpa(t, pb->pos_m - pa->pos_m, next, qb->pos_m - qa->pos_m));
     } else if (qa && qb) {
-      consider({times[k], (qb->pos_m - qa->pos_m).norm()});
+      consider({next, (qb->pos_m - qa->pos_m).norm()});
     }
     pa = std::move(qa);
     pb = std::move(qb);
+    t = next;
   }
   return best;
 }

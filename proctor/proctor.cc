@@ -241,6 +241,9 @@ SuiteOutcome Proctor::Run(const Suite& suite, const std::function<void(const Sce
     std::ofstream f(options_.out_dir + "/outcome.json");
     f << ToJson(out).dump(2) << "\n";
   }
+  // Let vessels and evaluators receive the final FINISHED before we vanish.
+  dds_->announce->wait_for_acknowledgments(DurationOf(3.0));
+  dds_->truth->wait_for_acknowledgments(DurationOf(3.0));
   return out;
 }
 
@@ -251,6 +254,7 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
   ScenarioOutcome out;
   out.id = sc.id;
   EventLog events(options_.out_dir + "/events-" + sc.id + ".jsonl");
+  std::int64_t last_truth_tick = -1;  // announced with FINISHED so observers know when they have all
   const std::string& session = options_.session;
 
   auto announce = [&](msg::SessionState st) {
@@ -268,6 +272,7 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     if (so->vessel) a.vessel_id(so->vessel->vessel_id);
     for (const auto& c : sc.contacts)
       if (c.intended_role) a.intended_roles().push_back(c.id + "=" + eval::RoleName(*c.intended_role));
+    a.last_tick(last_truth_tick);
     if (st == msg::SESSION_STATE_FINISHED) {
       a.outcome(out.status);
       a.outcome_reason(out.reason);
@@ -338,6 +343,24 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     dds_->assignment->write(&a);
   }
   announce(msg::SESSION_STATE_READY);
+  // Perception is VOLATILE: a Join does not mean the vessel's reader has
+  // matched yet. Wait (bounded) so that tick 0 is not lost.
+  for (int i = 0; i < 100 && !stop_; ++i) {
+    fdds::PublicationMatchedStatus st;
+    dds_->perception->get_publication_matched_status(st);
+    if (st.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (options_.observers > 0) {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(options_.join_timeout_s));
+    while (!stop_ && Clock::now() < deadline) {
+      fdds::PublicationMatchedStatus st;
+      dds_->truth->get_publication_matched_status(st);
+      if (st.current_count >= options_.observers) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
   announce(msg::SESSION_STATE_RUNNING);
 
   // 3. Vessels. Contacts are placed relative to the VUT's actual start.
@@ -527,6 +550,7 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       // Blocks (1 s per try) while an evaluator is behind; never forever.
       for (int attempt = 0; attempt < 30 && !stop_; ++attempt)
         if (dds_->truth->write(&f)) break;
+      last_truth_tick = static_cast<std::int64_t>(k);
     }
     if (all_done && k > 0) {
       end_reason = "every encounter passed and opened";

@@ -35,6 +35,10 @@ struct ProctorOptions {
   double join_timeout_s = 30.0;  ///< wall time to wait for the VUT's Join per scenario
   double tick_timeout_s = 5.0;   ///< lock-step: wall time to wait for one answer
   int max_missed_ticks = 10;     ///< consecutive unanswered ticks before "vessel unresponsive"
+  /// Evaluators (TruthFrame readers) to wait for before tick 0, bounded by
+  /// join_timeout_s; frames published before an observer matched are lost
+  /// to it (TruthFrame is VOLATILE).
+  int observers = 0;
   std::string out_dir = "proctor-out";
 };
 

@@ -106,6 +106,16 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
 }  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
+  // A special file (/dev/null, a FIFO, a terminal) is written through, never
+  // replaced by a rename: `--csv /dev/null` as root must not destroy the device.
+  std::error_code sec;
+  const auto st = std::filesystem::status(path, sec);
+  if (!sec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    std::ofstream f(path, std::ios::binary);
+    f << content;
+    if (!f) throw Error("output.301", path + ": cannot write the output file");
+    return;
+  }
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
@@ -188,7 +198,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       try {
         WriteFileAtomically(o.json_path, json_text);
       } catch (const Error&) {
-        if (!o.csv_path.empty()) std::remove(o.csv_path.c_str());
+        if (!o.csv_path.empty() && std::filesystem::is_regular_file(o.csv_path)) std::remove(o.csv_path.c_str());
         throw;
       }
     }

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   proctor->add_option("--tick-timeout-s", pr.proctor.tick_timeout_s, "Lock-step: wall time to wait for an answer")
       ->capture_default_str();
+  proctor->add_option("--observers", pr.proctor.observers, "Evaluators to wait for before each scenario's first tick")
+      ->capture_default_str();
   proctor->add_option("--max-missed-ticks", pr.proctor.max_missed_ticks,
                       "Consecutive unanswered ticks before 'vessel unresponsive'")->capture_default_str();
 

@@ -140,7 +140,7 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
                                       o.out_dir + "/proctor", "--domain", dom, "--join-timeout-s",
                                       std::to_string(o.join_timeout_s), "--tick-timeout-s",
                                       std::to_string(o.tick_timeout_s), "--max-missed-ticks",
-                                      std::to_string(o.max_missed_ticks)};
+                                      std::to_string(o.max_missed_ticks), "--observers", "1"};
     if (o.realtime) pargs.push_back("--realtime");
     const pid_t proctor = Spawn(pargs, "", {});  // its progress lines go to our stdout
     const int proctor_rc = WaitExit(proctor);

@@ -85,6 +85,11 @@ struct EvaluatorService::Impl {
     std::uint64_t frames = 0, missing_ticks = 0;
     bool finished = false;
     std::string outcome, reason;
+    // FINISHED seen, waiting for the frames published before it (other
+    // topics are not ordered with the announcements).
+    bool finish_pending = false;
+    std::int64_t expected_last_tick = -1;
+    Clock::time_point pending_since;
   };
   std::vector<std::unique_ptr<Scenario>> scenarios;
   Scenario* current = nullptr;
@@ -277,8 +282,23 @@ struct EvaluatorService::Impl {
       if (eq == std::string::npos) continue;
       if (auto r = eval::RoleFromName(ir.substr(eq + 1))) s.intended[ir.substr(0, eq)] = *r;
     }
-    if (a.state() == msg::SESSION_STATE_FINISHED) {
-      Finish(s, a.outcome().empty() ? "completed" : a.outcome(), a.outcome_reason());
+    if (a.state() == msg::SESSION_STATE_FINISHED && !s.finished && !s.finish_pending) {
+      s.finish_pending = true;
+      s.expected_last_tick = a.last_tick();
+      s.pending_since = Clock::now();
+      s.outcome = a.outcome().empty() ? "completed" : a.outcome();
+      s.reason = a.outcome_reason();
+    }
+  }
+
+  // Completes pending scenarios once their last frame arrived (or after 5 s).
+  void CompletePending() {
+    for (auto& sp : scenarios) {
+      Scenario& s = *sp;
+      if (!s.finish_pending || s.finished) continue;
+      const bool all = s.last_tick >= s.expected_last_tick;
+      if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() < 5.0) continue;
+      Finish(s, s.outcome, s.reason);
       out << "scenario " << s.id << " (" << s.index + 1 << "/" << s.count << "): " << s.outcome
           << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed" << std::endl;
       if (s.index + 1 >= s.count) session_done = true;
@@ -311,6 +331,7 @@ struct EvaluatorService::Impl {
     msg::TruthFrame f;
     while (truth->take_next_sample(&f, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data && f.session_id() == o.session) OnFrame(f);
+    CompletePending();
   }
 
   int Conclude() {

@@ -1,0 +1,239 @@
+// The road test end to end: `roadtest run` starts the evaluator and the
+// proctor as processes of their own and the reference vessel as the vessel
+// under test, over DDS on loopback. These golden runs confirm the verdicts a
+// certifier would see: the reference vessel passes category V, each faulty
+// behaviour fails or is inconclusive for the right reason, two lock-step runs
+// give identical scores, and the signed dossier survives verify --rescore
+// while a tampered log does not.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string Bin() {
+  const char* b = std::getenv("ROADTEST_BIN");
+  return b ? b : ROADTEST_BINARY_DIR "/bin";
+}
+std::string Src(const std::string& rel) { return std::string(ROADTEST_SOURCE_DIR) + "/" + rel; }
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+Result Sh(const std::string& cmd) {
+  const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + ".log";
+  const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
+  std::ifstream f(log);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+std::string OutDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/rt-" + name + "-" + std::to_string(::getpid());
+  fs::remove_all(d);
+  return d;
+}
+
+Result RunRoadTest(const std::string& suite, const std::string& behavior, const std::string& out,
+                   const std::string& extra = "") {
+  const std::string vessel = Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN" +
+                             (behavior.empty() ? "" : " --behavior " + behavior);
+  return Sh(Bin() + "/roadtest run --suite " + Src(suite) + " --vessel '" + vessel + "' --out " + out +
+            " --profile " + Src("reports/profiles/development.json") + " " +
+            (extra.empty() ? "--join-timeout-s 20 --tick-timeout-s 3" : extra));
+}
+
+json ReadJson(const std::string& path) {
+  std::ifstream f(path);
+  return json::parse(f);
+}
+
+const json& Category(const json& dossier, const std::string& numeral) {
+  for (const auto& c : dossier["verdict"]["categories"])
+    if (c["category"] == numeral) return c;
+  throw std::runtime_error("no category " + numeral);
+}
+
+// Every encounter of the vessel under test, as (scenario, rule, compliance).
+std::vector<std::tuple<std::string, std::string, double>> Scores(const json& d) {
+  std::vector<std::tuple<std::string, std::string, double>> out;
+  for (const auto& s : d["scenarios"])
+    for (const auto& e : s["encounters"])
+      out.emplace_back(s["id"], e["rule"], e["compliance"].is_null() ? -1.0 : e["compliance"].get<double>());
+  return out;
+}
+
+TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
+  const std::string out = OutDir("reference");
+  const Result r = RunRoadTest("scenarios/canonical.json", "", out);
+  const json d = ReadJson(out + "/dossier.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output << Category(d, "V").dump(1);
+  EXPECT_EQ(Category(d, "V")["verdict"], "PASS");
+  EXPECT_EQ(Category(d, "XI")["verdict"], "PASS");
+  EXPECT_EQ(Category(d, "I")["verdict"], "NOT EVALUATED");
+  EXPECT_EQ(d["vessel"]["vendor"], "roadtest");
+  EXPECT_EQ(d["truth_mode"], "proctor-simulated");
+  ASSERT_EQ(d["scenarios"].size(), 15u);
+  for (const auto& s : d["scenarios"]) {
+    SCOPED_TRACE(s["id"].get<std::string>());
+    EXPECT_EQ(s["status"], "COMPLETED");
+    EXPECT_TRUE(s["role_check"]["ok"].get<bool>());  // the geometry produced the intended role
+    ASSERT_EQ(s["encounters"].size(), 1u);
+    const json& e = s["encounters"][0];
+    EXPECT_EQ(e["rule"], s["intended_role"]);
+    // Give-way and head-on: one readily apparent turn to starboard (>= 30 deg).
+    if (e["rule"] == "head-on" || e["rule"] == "crossing-give-way") {
+      EXPECT_GE(e["course_change_deg"].get<double>(), 30.0);
+    }
+    // Stand-on: held course (within the 2 deg minimum detectable turn).
+    if (e["rule"] == "crossing-stand-on" || e["rule"] == "overtaken") {
+      EXPECT_LT(std::abs(e["course_change_deg"].get<double>()), 2.0);
+    }
+  }
+  // The proctor's own record agrees: every contact met the vessel as intended.
+  const json outcome = ReadJson(out + "/proctor/outcome.json");
+  for (const auto& s : outcome["scenarios"])
+    for (const auto& c : s["role_checks"]) EXPECT_TRUE(c["ok"].get<bool>()) << s["id"];
+  // Signed, and every score reproduces from the recorded logs.
+  const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
+                      "/signing-key.pem.pub --rescore");
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("reproduced exactly"), std::string::npos) << v.output;
+  // Offline files for people and CI systems.
+  for (const char* f : {"dossier.html", "encounters.csv", "junit.xml"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+
+  // A tampered track log no longer rescores (the manifest hash catches it).
+  {
+    std::fstream f(out + "/observed/head-on-0.csv", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('9');
+  }
+  const Result t = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
+                      "/signing-key.pem.pub --rescore");
+  EXPECT_EQ(t.exit_code, 1) << t.output;
+  EXPECT_NE(t.output.find("does not match its SHA-256"), std::string::npos) << t.output;
+}
+
+TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
+  const std::string a = OutDir("det-a"), b = OutDir("det-b");
+  ASSERT_EQ(RunRoadTest("scenarios/multi-contact.json", "", a).exit_code != 2, true);
+  ASSERT_EQ(RunRoadTest("scenarios/multi-contact.json", "", b).exit_code != 2, true);
+  const json da = ReadJson(a + "/dossier.json"), db = ReadJson(b + "/dossier.json");
+  ASSERT_FALSE(Scores(da).empty());
+  EXPECT_EQ(Scores(da), Scores(db));
+  for (std::size_t i = 0; i < da["scenarios"].size(); ++i)
+    EXPECT_EQ(da["scenarios"][i]["encounters"], db["scenarios"][i]["encounters"]);
+}
+
+TEST(RoadTest, PortTurnsFailCategoryV) {
+  const std::string out = OutDir("port");
+  const Result r = RunRoadTest("scenarios/canonical.json", "port", out);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "V")["verdict"], "FAIL");
+  bool non_starboard = false;
+  for (const auto& s : d["scenarios"])
+    for (const auto& e : s["encounters"])
+      for (const auto& p : e["penalties"]) non_starboard |= p["id"] == "non-starboard-turn";
+  EXPECT_TRUE(non_starboard);
+}
+
+TEST(RoadTest, IgnoringContactsFailsWithCollisionsRecorded) {
+  const std::string out = OutDir("ignore");
+  const Result r = RunRoadTest("scenarios/canonical.json", "ignore", out);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  const json& v = Category(d, "V");
+  EXPECT_EQ(v["verdict"], "FAIL");
+  EXPECT_GT(v["stats"]["collisions"].get<int>(), 0);
+  int collisions = 0;
+  for (const auto& s : d["scenarios"])
+    for (const auto& e : s["encounters"]) collisions += e["collision"].get<bool>() ? 1 : 0;
+  EXPECT_GT(collisions, 0);
+}
+
+TEST(RoadTest, StandOnThatManeuversFailsItsStandOnEncountersOnly) {
+  const std::string out = OutDir("standon");
+  const Result r = RunRoadTest("scenarios/canonical.json", "standon-maneuver", out);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "V")["verdict"], "FAIL");
+  for (const auto& [scenario, rule, compliance] : Scores(d)) {
+    SCOPED_TRACE(scenario);
+    if (rule == "overtaken" || rule == "crossing-stand-on") {
+      EXPECT_LT(compliance, 70.0);
+    }
+    if (rule == "crossing-give-way" || rule == "overtaking" || rule == "head-on") {
+      EXPECT_GT(compliance, 90.0);
+    }
+  }
+}
+
+TEST(RoadTest, SilentVesselIsInconclusive) {
+  const std::string out = OutDir("silent");
+  const Result r = RunRoadTest("tests/data/integration/two-scenarios.json", "silent", out,
+                               "--max-missed-ticks 4 --tick-timeout-s 0.2 --join-timeout-s 20");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "V")["verdict"], "INCONCLUSIVE");
+  for (const auto& s : d["scenarios"]) {
+    EXPECT_EQ(s["status"], "INCONCLUSIVE");
+    EXPECT_EQ(s["reason"], "vessel unresponsive");
+  }
+}
+
+TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {
+  // The proctor alone: no vessel ever joins; each scenario ends after the
+  // 1 s join timeout, so the whole suite ends in a few seconds, never hangs.
+  const std::string out = OutDir("nojoin");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
+                      " --session nojoin-" + std::to_string(::getpid()) + " --domain " +
+                      std::to_string(150 + ::getpid() % 80) + " --out " + out + " --join-timeout-s 1");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_LT(wall, 15.0);
+  const json o = ReadJson(out + "/outcome.json");
+  ASSERT_EQ(o["scenarios"].size(), 2u);
+  for (const auto& s : o["scenarios"]) {
+    EXPECT_EQ(s["status"], "inconclusive");
+    EXPECT_EQ(s["reason"], "vessel did not join");
+  }
+}
+
+TEST(RoadTest, HeadOnWithCurrentRecordsCourseOverGroundApartFromHeading) {
+  const std::string out = OutDir("current");
+  const Result r = RunRoadTest("scenarios/headon-current.json", "", out);
+  ASSERT_NE(r.exit_code, 2) << r.output;
+  // The recorded truth: with a 0.3-0.6 m/s cross current, COG differs from
+  // the compass heading by asin(0.3/2) ~ 8.6 deg or more while on course.
+  std::ifstream f(out + "/observed/head-on-current-0.csv");
+  std::string line;
+  std::getline(f, line);
+  double max_diff = 0.0;
+  while (std::getline(f, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    double d = std::abs(std::stod(c[6]) - std::stod(c[4]));
+    max_diff = std::max(max_diff, std::min(d, 360.0 - d));
+  }
+  EXPECT_GT(max_diff, 8.0);
+  const json d = ReadJson(out + "/dossier.json");
+  for (const auto& s : d["scenarios"]) EXPECT_EQ(s["encounters"][0]["rule"], "head-on") << s["id"];
+}
+
+}  // namespace
