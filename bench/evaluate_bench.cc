@@ -27,6 +27,7 @@
 #include "bench/traffic.h"
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
+#include "tools/evaluate_command.h"
 #include "evaluator/io/readers.h"
 
 namespace {
@@ -78,34 +79,12 @@ struct RunCounts {
   std::uint64_t pair_checks = 0;
 };
 
-// The loop of StreamTrackCsv in tools/evaluate_command.cc, kept in step with it.
+// Exactly the streaming path of `roadtest evaluate` (tools/evaluate_command.h).
 RunCounts EvaluateCsv(const std::string& path, const EvalConfig& config) {
-  roadtest::eval::io::TrackCsvReader reader(path);
-  std::vector<EncounterResult> results;
-  EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
-  std::map<std::string, std::size_t> samples, duplicates;
-  std::size_t reordered = 0, n = 0;
-  roadtest::eval::io::Row row;
-  VesselInfo info;
-  while (reader.Next(&row)) {
-    if (info.id != row.vessel_id) info = reader.vessels().at(row.vessel_id);
-    switch (engine.Add(info, row.state)) {
-      case EncounterEngine::AddStatus::kTooLate:
-        throw std::runtime_error(path + ": out of order");
-      case EncounterEngine::AddStatus::kDuplicate:
-        ++duplicates[row.vessel_id];
-        break;
-      case EncounterEngine::AddStatus::kReordered:
-        ++reordered;
-        [[fallthrough]];
-      default:
-        ++samples[row.vessel_id];
-    }
-    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
-  }
-  engine.Finish();
-  benchmark::DoNotOptimize(reordered);
-  return {n, results.size(), engine.stats().peak_samples, engine.stats().pair_checks};
+  roadtest::eval::EvaluationRun run;
+  const auto st = roadtest::cli::StreamTrackCsv(path, config, &run);
+  if (!st) throw std::runtime_error(path + ": out of order");
+  return {st->rows, run.encounters.size(), st->peak_samples, st->pair_checks};
 }
 
 void BM_EndToEndCsv(benchmark::State& state) {

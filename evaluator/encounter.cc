@@ -15,6 +15,7 @@ struct EncounterEngine::Vessel {
   Vec2 prev_pos{0.0, 0.0};
   bool cur_valid = false;
   Vec2 cur_pos{0.0, 0.0};
+  std::size_t cursor = 0;  // last sample at or before the latest frame (frames only move forward)
   struct Obligation {
     int contact;
     double t_detect, t_end;
@@ -124,10 +125,20 @@ void EncounterEngine::ProcessFrame(double t) {
     v.prev_valid = v.cur_valid;
     v.prev_pos = v.cur_pos;
     v.cur_valid = false;
-    if (v.filtered || v.track.empty() || t < v.track.front().t_s || t > v.track.back().t_s) continue;
-    if (auto s = v.track.At(t)) {
+    const Track& tr = v.track;
+    if (v.filtered || tr.empty() || t < tr.front().t_s || t > tr.back().t_s) continue;
+    // Forward cursor instead of a binary search per vessel and frame; samples
+    // are only ever inserted after it (Add rejects times already analysed).
+    if (v.cursor >= tr.size()) v.cursor = tr.size() - 1;
+    while (v.cursor + 1 < tr.size() && tr[v.cursor + 1].t_s <= t) ++v.cursor;
+    const State& a = tr[v.cursor];
+    if (a.t_s == t) {
       v.cur_valid = true;
-      v.cur_pos = s->pos_m;
+      v.cur_pos = a.pos_m;
+    } else if (a.t_s < t && v.cursor + 1 < tr.size() && tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
+      const State& b = tr[v.cursor + 1];
+      v.cur_valid = true;
+      v.cur_pos = a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
     }
   }
 
@@ -174,10 +185,15 @@ void EncounterEngine::ProcessFrame(double t) {
 
   // 2. New encounters: pairs within R_detect found through the grid.
   const double cell = r_detect;
-  std::unordered_map<std::int64_t, int> head;
-  head.reserve(vessels_.size() * 2);
-  std::vector<int> next(vessels_.size(), -1);
-  std::vector<std::int64_t> cx(vessels_.size()), cy(vessels_.size());
+  // Grid buffers are members: reused frame after frame without reallocating.
+  auto& head = grid_head_;
+  auto& next = grid_next_;
+  auto& cx = grid_cx_;
+  auto& cy = grid_cy_;
+  head.clear();
+  next.assign(vessels_.size(), -1);
+  cx.resize(vessels_.size());
+  cy.resize(vessels_.size());
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     const Vessel& v = *vessels_[i];
     if (!v.cur_valid) continue;
@@ -287,7 +303,10 @@ void EncounterEngine::Trim(double t) {
   held_samples_ = 0;
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     Vessel& v = *vessels_[i];
+    const std::size_t before = v.track.size();
     v.track.TrimBefore(keep[i]);
+    const std::size_t removed = before - v.track.size();
+    v.cursor = v.cursor > removed ? v.cursor - removed : 0;
     held_samples_ += v.track.size();
     std::erase_if(v.obligations, [&](const Vessel::Obligation& ob) { return ob.t_end < keep[i]; });
   }

@@ -98,6 +98,9 @@ class EncounterEngine {
   double last_frame_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_frame_ = 0;
   std::size_t held_samples_ = 0;
+  std::unordered_map<std::int64_t, int> grid_head_;
+  std::vector<int> grid_next_;
+  std::vector<std::int64_t> grid_cx_, grid_cy_;
   Stats stats_;
 };
 

@@ -82,7 +82,7 @@ void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool cour
   const std::string speed_words =
       f.own.v_min_mps < f.own.v0_mps - c.maneuver.min_speed_change_mps
           ? Sentence("slowed from %.1f to %.1f m/s (%.0f %%)", f.own.v0_mps, f.own.v_min_mps, slow_pct)
-          : Sentence("held speed (%.1f m/s)", f.own.v0_mps);
+          : Sentence("did not slow down (%.1f m/s at rule entry)", f.own.v0_mps);
   const std::string speed_why = Sentence("%s; %.0f %% slow-down is readily apparent: non-apparent speed penalty %.1f %%",
                                          speed_words.c_str(), m.apparent_slowdown_pct, 100.0 * p_speed);
   if (course_only) {  // Rule 14 asks for a course alteration (Alg. 14 line 7 -> Alg. 7)

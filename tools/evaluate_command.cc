@@ -30,9 +30,9 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
   return eval::Preset(o.preset.empty() ? "ship" : o.preset);
 }
 
-// Streams one track CSV through the engine; false when the file is out of
-// time order beyond the engine's window (the caller then loads it whole).
-bool StreamTrackCsv(const std::string& path, const EvalConfig& config, EvaluationRun* run) {
+}  // namespace
+
+std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config, EvaluationRun* run) {
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
   EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
@@ -46,7 +46,7 @@ bool StreamTrackCsv(const std::string& path, const EvalConfig& config, Evaluatio
     }
     switch (engine.Add(info, row.state)) {
       case EncounterEngine::AddStatus::kTooLate:
-        return false;
+        return std::nullopt;
       case EncounterEngine::AddStatus::kDuplicate:
         ++duplicates[row.vessel_id];
         break;
@@ -71,8 +71,10 @@ bool StreamTrackCsv(const std::string& path, const EvalConfig& config, Evaluatio
     run->vessels.push_back(std::move(v));
   }
   run->encounters = std::move(results);
-  return true;
+  return StreamStats{n, engine.stats().peak_samples, engine.stats().pair_checks};
 }
+
+namespace {
 
 void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& files, const EvaluateOptions& o,
                const EvalConfig& config, EvaluationRun* run) {
@@ -157,7 +159,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     for (const auto& [path, fmt] : files) run.inputs.push_back({path, eval::io::FormatName(fmt)});
     bool streamed = false;
     if (files.size() == 1 && files[0].second == eval::io::Format::kTrackCsv) {
-      streamed = StreamTrackCsv(files[0].first, config, &run);
+      streamed = StreamTrackCsv(files[0].first, config, &run).has_value();
       if (!streamed) {
         run = EvaluationRun{};
         run.config = config;

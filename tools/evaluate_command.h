@@ -6,9 +6,14 @@
 // encounter found (nothing to judge is not a pass).
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "evaluator/config.h"
+#include "evaluator/report.h"
 
 namespace roadtest::cli {
 
@@ -24,6 +29,20 @@ struct EvaluateOptions {
   double resample_s = 10.0;          ///< AIS resampling grid
   bool print_config = false;
 };
+
+struct StreamStats {
+  std::size_t rows = 0;
+  std::size_t peak_samples = 0;
+  std::uint64_t pair_checks = 0;
+};
+
+/// The streaming path of `roadtest evaluate` for one track CSV (also what
+/// bench/ measures): rows through the encounter engine, memory bounded by the
+/// active state. Fills run->vessels, warnings and encounters. nullopt when the
+/// file is out of time order beyond encounter.max_gap_s (the caller then loads
+/// it whole). Throws Error for bad input.
+std::optional<StreamStats> StreamTrackCsv(const std::string& path, const eval::EvalConfig& config,
+                                          eval::EvaluationRun* run);
 
 /// Runs the command; returns the exit code. Messages go to `err`.
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);

@@ -214,6 +214,23 @@ TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {
   }
 }
 
+TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
+  // A 4 s scenario at 0.5 s per tick in real time: ticks 0..8 = 9 ticks, and
+  // the run cannot take less than ~4 s of wall time (lock-step takes < 1 s).
+  const std::string out = OutDir("realtime");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = RunRoadTest("tests/data/integration/realtime-short.json", "", out, "--realtime --join-timeout-s 20");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_NE(r.exit_code, 2) << r.output;
+  const json o = ReadJson(out + "/proctor/outcome.json");
+  EXPECT_EQ(o["clock_mode"], "real-time");
+  ASSERT_EQ(o["scenarios"].size(), 1u);
+  EXPECT_EQ(o["scenarios"][0]["status"], "completed");
+  EXPECT_EQ(o["scenarios"][0]["ticks"].get<int>(), 9);
+  EXPECT_GE(o["scenarios"][0]["wall_time_s"].get<double>(), 4.0);
+  EXPECT_GE(wall, 4.0);
+}
+
 TEST(RoadTest, HeadOnWithCurrentRecordsCourseOverGroundApartFromHeading) {
   const std::string out = OutDir("current");
   const Result r = RunRoadTest("scenarios/headon-current.json", "", out);
