@@ -110,7 +110,8 @@ class Reader {
   void Section(const char* name, const std::function<void()>& body) {
     auto it = node_->find(name);
     if (it == node_->end()) return;
-    if (!it->is_object()) Fail("config.102", Path(name) + " = " + Shown(*it) + " must be an object");
+    if (!it->is_object())
+      Fail("config.102", Path(name) + " = " + Shown(*it) + " must be an object");
     const json* parent = node_;
     std::string parent_path = path_;
     std::set<std::string> parent_seen = std::move(seen_);
@@ -130,7 +131,8 @@ class Reader {
     if (!v) return;
     if (!v->is_number()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a number");
     const double d = v->get<double>();
-    if (!std::isfinite(d)) Fail("config.104", Path(key) + " = " + FormatNumber(d) + " must be finite");
+    if (!std::isfinite(d))
+      Fail("config.104", Path(key) + " = " + FormatNumber(d) + " must be finite");
     out = d;
   }
   void Field(const char* key, std::string& out) {
@@ -142,16 +144,19 @@ class Reader {
   void Field(const char* key, bool& out) {
     const json* v = Take(key);
     if (!v) return;
-    if (!v->is_boolean()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be true or false");
+    if (!v->is_boolean())
+      Fail("config.102", Path(key) + " = " + Shown(*v) + " must be true or false");
     out = v->get<bool>();
   }
   void Field(const char* key, std::vector<std::string>& out) {
     const json* v = Take(key);
     if (!v) return;
-    if (!v->is_array()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
+    if (!v->is_array())
+      Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
     std::vector<std::string> r;
     for (const auto& e : *v) {
-      if (!e.is_string()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
+      if (!e.is_string())
+        Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a list of strings");
       r.push_back(e.get<std::string>());
     }
     out = std::move(r);
@@ -159,7 +164,8 @@ class Reader {
 
   void CheckUnknown() {
     for (const auto& [k, v] : node_->items()) {
-      if (!seen_.count(k)) Fail("config.101", "unknown key " + Path(k) + " (value " + Shown(v) + ")");
+      if (!seen_.count(k))
+        Fail("config.101", "unknown key " + Path(k) + " (value " + Shown(v) + ")");
     }
   }
   void See(const std::string& k) { seen_.insert(k); }
@@ -200,7 +206,8 @@ class Writer {
   json* node_ = &result;
 };
 
-[[noreturn]] void Invalid(const std::string& source, const std::string& id, const std::string& msg) {
+[[noreturn]] void Invalid(const std::string& source, const std::string& id,
+                          const std::string& msg) {
   throw Error(id, source + ": " + msg);
 }
 
@@ -220,7 +227,8 @@ EvalConfig Preset(const std::string& name) {
   if (name == "ship") return c;
   if (name == "usv") {
     c.preset = "usv";
-    c.ranges_m = {.detect = 300.0, .preferred = 50.0, .minimum = 25.0, .near_miss = 10.0, .collision = 3.0};
+    c.ranges_m = {
+        .detect = 300.0, .preferred = 50.0, .minimum = 25.0, .near_miss = 10.0, .collision = 3.0};
     c.encounter.hysteresis_m = 30.0;
     c.encounter.max_gap_s = 10.0;
     c.encounter.step_s = 0.5;
@@ -235,11 +243,15 @@ EvalConfig Preset(const std::string& name) {
 }
 
 void ApplyConfig(const json& doc, EvalConfig* config, const std::string& source) {
-  if (!doc.is_object()) throw Error("config.102", source + ": the configuration must be a JSON object, got " + doc.dump());
+  if (!doc.is_object())
+    throw Error("config.102",
+                source + ": the configuration must be a JSON object, got " + doc.dump());
   Reader r(doc, source);
   r.See("preset");
-  if (auto it = doc.find("preset"); it != doc.end() && (!it->is_string() || it->get<std::string>() != config->preset))
-    throw Error("config.110", source + ": preset = " + it->dump() + " does not match the preset in use \"" + config->preset + "\"");
+  if (auto it = doc.find("preset");
+      it != doc.end() && (!it->is_string() || it->get<std::string>() != config->preset))
+    throw Error("config.110", source + ": preset = " + it->dump() +
+                                  " does not match the preset in use \"" + config->preset + "\"");
   VisitAll(*config, r);
   r.CheckUnknown();
   Validate(*config, source);
@@ -249,7 +261,8 @@ EvalConfig LoadConfig(const json& doc, const std::string& source) {
   std::string preset = "ship";
   if (doc.is_object()) {
     if (auto it = doc.find("preset"); it != doc.end()) {
-      if (!it->is_string()) throw Error("config.102", source + ": preset = " + it->dump() + " must be a string");
+      if (!it->is_string())
+        throw Error("config.102", source + ": preset = " + it->dump() + " must be a string");
       preset = it->get<std::string>();
     }
   }
@@ -278,14 +291,20 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
     // Translate the byte offset into line and column.
     std::size_t line = 1, col = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
     }
     throw Error("config.100", path + ":" + std::to_string(line) + ":" + std::to_string(col) +
                                   ": not valid JSON (" + e.what() + ")");
   }
   if (!preset_override.empty()) {
     if (doc.is_object() && doc.contains("preset") && doc["preset"] != preset_override)
-      throw Error("config.110", path + ": preset = " + doc["preset"].dump() + " contradicts --preset " + preset_override);
+      throw Error("config.110", path + ": preset = " + doc["preset"].dump() +
+                                    " contradicts --preset " + preset_override);
     if (doc.is_object()) doc["preset"] = preset_override;
   }
   return LoadConfig(doc, path);
@@ -305,13 +324,21 @@ void Validate(const EvalConfig& c, const std::string& s) {
   if (!(r.collision > 0.0))
     Invalid(s, "config.103", "ranges_m.collision = " + num(r.collision) + " must be > 0");
   if (!(r.collision < r.near_miss))
-    Invalid(s, "config.103", "ranges_m.near_miss = " + num(r.near_miss) + " must be > ranges_m.collision = " + num(r.collision));
+    Invalid(s, "config.103",
+            "ranges_m.near_miss = " + num(r.near_miss) +
+                " must be > ranges_m.collision = " + num(r.collision));
   if (!(r.near_miss < r.minimum))
-    Invalid(s, "config.103", "ranges_m.minimum = " + num(r.minimum) + " must be > ranges_m.near_miss = " + num(r.near_miss));
+    Invalid(s, "config.103",
+            "ranges_m.minimum = " + num(r.minimum) +
+                " must be > ranges_m.near_miss = " + num(r.near_miss));
   if (!(r.minimum < r.preferred))
-    Invalid(s, "config.103", "ranges_m.preferred = " + num(r.preferred) + " must be > ranges_m.minimum = " + num(r.minimum));
+    Invalid(s, "config.103",
+            "ranges_m.preferred = " + num(r.preferred) +
+                " must be > ranges_m.minimum = " + num(r.minimum));
   if (!(r.preferred <= r.detect))
-    Invalid(s, "config.103", "ranges_m.detect = " + num(r.detect) + " must be >= ranges_m.preferred = " + num(r.preferred));
+    Invalid(s, "config.103",
+            "ranges_m.detect = " + num(r.detect) +
+                " must be >= ranges_m.preferred = " + num(r.preferred));
 
   auto positive = [&](const char* key, double v) {
     if (!(v > 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be > 0");
@@ -320,11 +347,14 @@ void Validate(const EvalConfig& c, const std::string& s) {
     if (!(v >= 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be >= 0");
   };
   auto percent = [&](const char* key, double v) {
-    if (!(v >= 0.0 && v <= 100.0)) Invalid(s, "config.107", std::string(key) + " = " + num(v) + " must be within [0, 100]");
+    if (!(v >= 0.0 && v <= 100.0))
+      Invalid(s, "config.107", std::string(key) + " = " + num(v) + " must be within [0, 100]");
   };
   auto angle = [&](const char* key, double v, double lo, double hi) {
     if (!(v >= lo && v <= hi))
-      Invalid(s, "config.108", std::string(key) + " = " + num(v) + " must be within [" + num(lo) + ", " + num(hi) + "] deg");
+      Invalid(s, "config.108",
+              std::string(key) + " = " + num(v) + " must be within [" + num(lo) + ", " + num(hi) +
+                  "] deg");
   };
 
   non_negative("encounter.hysteresis_m", c.encounter.hysteresis_m);
@@ -336,14 +366,17 @@ void Validate(const EvalConfig& c, const std::string& s) {
   angle("entry.alpha_crit_14_deg", c.entry.alpha_crit_14_deg, 0, 90);
   angle("entry.alpha_crit_15_deg", c.entry.alpha_crit_15_deg, 0, 112.5);
   if (c.entry.alpha_crit_15_deg > c.entry.alpha_crit_14_deg)
-    Invalid(s, "config.109", "entry.alpha_crit_15_deg = " + num(c.entry.alpha_crit_15_deg) +
-                                 " must be <= entry.alpha_crit_14_deg = " + num(c.entry.alpha_crit_14_deg) +
-                                 " (otherwise both vessels of one pair can be crossing give-way)");
+    Invalid(s, "config.109",
+            "entry.alpha_crit_15_deg = " + num(c.entry.alpha_crit_15_deg) +
+                " must be <= entry.alpha_crit_14_deg = " + num(c.entry.alpha_crit_14_deg) +
+                " (otherwise both vessels of one pair can be crossing give-way)");
   non_negative("entry.risk_cpa_m", c.entry.risk_cpa_m);
 
-  CheckOneOf(s, "safety.function", c.safety.function,
-             {"range-only", "pose-only", "weighted", "multiplicative", "reward", "effective-range"});
-  CheckOneOf(s, "safety.range_shape", c.safety.range_shape, {"piecewise-linear", "step", "quadratic"});
+  CheckOneOf(
+      s, "safety.function", c.safety.function,
+      {"range-only", "pose-only", "weighted", "multiplicative", "reward", "effective-range"});
+  CheckOneOf(s, "safety.range_shape", c.safety.range_shape,
+             {"piecewise-linear", "step", "quadratic"});
   percent("safety.score_collision_pct", c.safety.score_collision_pct);
   percent("safety.score_near_miss_pct", c.safety.score_near_miss_pct);
   percent("safety.score_minimum_pct", c.safety.score_minimum_pct);
@@ -351,16 +384,18 @@ void Validate(const EvalConfig& c, const std::string& s) {
   if (!(c.safety.score_collision_pct <= c.safety.score_near_miss_pct &&
         c.safety.score_near_miss_pct <= c.safety.score_minimum_pct &&
         c.safety.score_minimum_pct <= c.safety.score_preferred_pct))
-    Invalid(s, "config.103", "safety scores must not decrease with range: score_collision_pct = " +
-                                 num(c.safety.score_collision_pct) + ", score_near_miss_pct = " +
-                                 num(c.safety.score_near_miss_pct) + ", score_minimum_pct = " +
-                                 num(c.safety.score_minimum_pct) + ", score_preferred_pct = " +
-                                 num(c.safety.score_preferred_pct));
+    Invalid(s, "config.103",
+            "safety scores must not decrease with range: score_collision_pct = " +
+                num(c.safety.score_collision_pct) +
+                ", score_near_miss_pct = " + num(c.safety.score_near_miss_pct) +
+                ", score_minimum_pct = " + num(c.safety.score_minimum_pct) +
+                ", score_preferred_pct = " + num(c.safety.score_preferred_pct));
   angle("safety.pose_alpha_cutoff_deg", c.safety.pose_alpha_cutoff_deg, 1, 180);
   angle("safety.pose_beta_cutoff_deg", c.safety.pose_beta_cutoff_deg, 1, 180);
   percent("safety.pose_max_pct", c.safety.pose_max_pct);
   if (!(c.safety.weight_range >= 0.0 && c.safety.weight_range <= 1.0))
-    Invalid(s, "config.107", "safety.weight_range = " + num(c.safety.weight_range) + " must be within [0, 1]");
+    Invalid(s, "config.107",
+            "safety.weight_range = " + num(c.safety.weight_range) + " must be within [0, 1]");
   non_negative("safety.pose_range_bonus_m", c.safety.pose_range_bonus_m);
 
   angle("maneuver.give_way_min_turn_deg", c.maneuver.give_way_min_turn_deg, 0, 180);
@@ -368,11 +403,14 @@ void Validate(const EvalConfig& c, const std::string& s) {
   angle("maneuver.apparent_turn_deg", c.maneuver.apparent_turn_deg, 0, 180);
   if (!(c.maneuver.apparent_turn_deg > c.maneuver.give_way_min_turn_deg &&
         c.maneuver.apparent_turn_deg > c.maneuver.stand_on_min_turn_deg))
-    Invalid(s, "config.103", "maneuver.apparent_turn_deg = " + num(c.maneuver.apparent_turn_deg) +
-                                 " must be > give_way_min_turn_deg and stand_on_min_turn_deg");
+    Invalid(s, "config.103",
+            "maneuver.apparent_turn_deg = " + num(c.maneuver.apparent_turn_deg) +
+                " must be > give_way_min_turn_deg and stand_on_min_turn_deg");
   non_negative("maneuver.min_speed_change_mps", c.maneuver.min_speed_change_mps);
   if (!(c.maneuver.apparent_slowdown_pct > 0.0 && c.maneuver.apparent_slowdown_pct <= 100.0))
-    Invalid(s, "config.107", "maneuver.apparent_slowdown_pct = " + num(c.maneuver.apparent_slowdown_pct) + " must be within (0, 100]");
+    Invalid(s, "config.107",
+            "maneuver.apparent_slowdown_pct = " + num(c.maneuver.apparent_slowdown_pct) +
+                " must be within (0, 100]");
   positive("maneuver.turn_rate_min_dps", c.maneuver.turn_rate_min_dps);
   non_negative("maneuver.turn_settle_s", c.maneuver.turn_settle_s);
   positive("maneuver.turn_min_step_deg", c.maneuver.turn_min_step_deg);
@@ -396,14 +434,17 @@ void Validate(const EvalConfig& c, const std::string& s) {
   percent("overtaking.became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
 
   percent("head_on.non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
-  CheckOneOf(s, "head_on.pose_function", c.head_on.pose_function, {"port2", "port4", "sin2", "step", "none"});
+  CheckOneOf(s, "head_on.pose_function", c.head_on.pose_function,
+             {"port2", "port4", "sin2", "step", "none"});
   angle("head_on.pose_steering_deg", c.head_on.pose_steering_deg, -180, 180);
 
   angle("crossing.pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg, -180, 180);
   angle("crossing.pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg, -180, 180);
   if (!(c.crossing.pass_ahead_alpha_min_deg < c.crossing.pass_ahead_alpha_max_deg))
-    Invalid(s, "config.103", "crossing.pass_ahead_alpha_min_deg = " + num(c.crossing.pass_ahead_alpha_min_deg) +
-                                 " must be < crossing.pass_ahead_alpha_max_deg = " + num(c.crossing.pass_ahead_alpha_max_deg));
+    Invalid(s, "config.103",
+            "crossing.pass_ahead_alpha_min_deg = " + num(c.crossing.pass_ahead_alpha_min_deg) +
+                " must be < crossing.pass_ahead_alpha_max_deg = " +
+                num(c.crossing.pass_ahead_alpha_max_deg));
   percent("crossing.pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
   percent("crossing.give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
 

@@ -58,10 +58,10 @@ struct SafetyConfig {
   std::string function = "range-only";
   /// Shape of S_r between thresholds: "piecewise-linear", "step", "quadratic".
   std::string range_shape = "piecewise-linear";
-  double score_collision_pct = 0.0;   ///< S_r(R_col) and below
-  double score_near_miss_pct = 20.0;  ///< S_r(R_nm)
-  double score_minimum_pct = 70.0;    ///< S_r(R_min)
-  double score_preferred_pct = 100.0;  ///< S_r(R_pref) and beyond
+  double score_collision_pct = 0.0;     ///< S_r(R_col) and below
+  double score_near_miss_pct = 20.0;    ///< S_r(R_nm)
+  double score_minimum_pct = 70.0;      ///< S_r(R_min)
+  double score_preferred_pct = 100.0;   ///< S_r(R_pref) and beyond
   double pose_alpha_cutoff_deg = 80.0;  ///< alpha_c (Eq. 5)
   double pose_beta_cutoff_deg = 80.0;   ///< beta_c (Eq. 6)
   double pose_max_pct = 100.0;          ///< S_Theta^max (Eq. 4)
@@ -71,10 +71,10 @@ struct SafetyConfig {
 
 /// Maneuver measurement (Sect. 4.2-4.3, Alg. 7, 8, 10, 11).
 struct ManeuverConfig {
-  double give_way_min_turn_deg = 0.0;  ///< Delta theta_md for give-way / head-on
-  double stand_on_min_turn_deg = 2.0;  ///< Delta theta_md for stand-on
-  double min_speed_change_mps = 0.2;   ///< Delta v_md
-  double apparent_turn_deg = 30.0;     ///< Delta theta_app
+  double give_way_min_turn_deg = 0.0;   ///< Delta theta_md for give-way / head-on
+  double stand_on_min_turn_deg = 2.0;   ///< Delta theta_md for stand-on
+  double min_speed_change_mps = 0.2;    ///< Delta v_md
+  double apparent_turn_deg = 30.0;      ///< Delta theta_app
   double apparent_slowdown_pct = 50.0;  ///< Delta v_app, percent of v0
   /// Turn segmentation (Rule 8, Sect. 4.5: a series of small turns is not one
   /// readily apparent maneuver). Heading changing faster than this is turning, deg/s.
@@ -87,28 +87,28 @@ struct ManeuverConfig {
 
 /// Give-way penalties (Alg. 4-8).
 struct GiveWayConfig {
-  double delay_max_penalty_pct = 50.0;  ///< Alg. 5 maximum deduction
-  std::string delay_shape = "linear";   ///< "linear" | "quadratic"
-  double turn_max_penalty_pct = 50.0;   ///< Alg. 7 maximum
-  double speed_max_penalty_pct = 50.0;  ///< Alg. 8 maximum
+  double delay_max_penalty_pct = 50.0;       ///< Alg. 5 maximum deduction
+  std::string delay_shape = "linear";        ///< "linear" | "quadratic"
+  double turn_max_penalty_pct = 50.0;        ///< Alg. 7 maximum
+  double speed_max_penalty_pct = 50.0;       ///< Alg. 8 maximum
   double non_apparent_threshold_pct = 30.0;  ///< Alg. 6 "thresh"
-  std::string turn_shape = "linear";    ///< shape of Alg. 7 between md and app
-  double hindrance_penalty_pct = 50.0;  ///< stand-on forced to maneuver (Alg. 4 line 6)
+  std::string turn_shape = "linear";         ///< shape of Alg. 7 between md and app
+  double hindrance_penalty_pct = 50.0;       ///< stand-on forced to maneuver (Alg. 4 line 6)
 };
 
 /// Stand-on penalties (Alg. 9-11).
 struct StandOnConfig {
-  double course_max_penalty_pct = 50.0;    ///< Alg. 10 maximum
-  std::string course_shape = "linear";     ///< "linear" | "quadratic" (Fig. 9)
-  double slowdown_max_penalty_pct = 50.0;  ///< Alg. 11 maximum for slowing
-  double in_extremis_range_m = 926.0;      ///< Rule 17(a)(ii)/(b) compensation range, m
-  double port_turn_penalty_pct = 50.0;     ///< Rule 17(c)
+  double course_max_penalty_pct = 50.0;      ///< Alg. 10 maximum
+  std::string course_shape = "linear";       ///< "linear" | "quadratic" (Fig. 9)
+  double slowdown_max_penalty_pct = 50.0;    ///< Alg. 11 maximum for slowing
+  double in_extremis_range_m = 926.0;        ///< Rule 17(a)(ii)/(b) compensation range, m
+  double port_turn_penalty_pct = 50.0;       ///< Rule 17(c)
   bool compensate_other_obligations = true;  ///< Alg. 9 line 6, Sect. 4.3
 };
 
 /// Overtaking (Alg. 12).
 struct OvertakingConfig {
-  double bow_cross_range_m = 1852.0;   ///< crossing the overtaken bow closer than this is penalised
+  double bow_cross_range_m = 1852.0;  ///< crossing the overtaken bow closer than this is penalised
   double bow_cross_penalty_pct = 50.0;
   /// Overtaking turned into a crossing (ahead of the overtaken beam, still
   /// closing with risk of collision): a failure of Rule 13(d) (Sect. 4.4).
@@ -167,7 +167,8 @@ EvalConfig Preset(const std::string& name);
 EvalConfig LoadConfig(const nlohmann::json& doc, const std::string& source = "config");
 
 /// Overlays `doc` onto an existing configuration (no preset reset), validates.
-void ApplyConfig(const nlohmann::json& doc, EvalConfig* config, const std::string& source = "config");
+void ApplyConfig(const nlohmann::json& doc, EvalConfig* config,
+                 const std::string& source = "config");
 
 /// Reads and loads a JSON file; parse errors name file, line and column.
 EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_override = "");

@@ -37,12 +37,14 @@ struct EncounterEngine::Active {
 
 namespace {
 std::uint64_t PairKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
 }
 std::int64_t CellKey(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
 }  // namespace
 
-EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink) : config_(config), sink_(std::move(sink)) {}
+EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink)
+    : config_(config), sink_(std::move(sink)) {}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -75,8 +77,10 @@ EncounterEngine::AddStatus EncounterEngine::Add(const VesselInfo& info, const St
   ++held_samples_;
   stats_.peak_samples = std::max(stats_.peak_samples, held_samples_);
   if (std::isnan(first_t_) || s.t_s < first_t_) {
-    if (std::isnan(first_t_)) first_t_ = s.t_s;
-    else if (next_frame_ == 0) first_t_ = s.t_s;  // nothing analysed yet: move the origin
+    if (std::isnan(first_t_))
+      first_t_ = s.t_s;
+    else if (next_frame_ == 0)
+      first_t_ = s.t_s;  // nothing analysed yet: move the origin
   }
   max_t_ = std::max(max_t_, s.t_s);
   return in_order ? AddStatus::kOk : AddStatus::kReordered;
@@ -135,10 +139,12 @@ void EncounterEngine::ProcessFrame(double t) {
     if (a.t_s == t) {
       v.cur_valid = true;
       v.cur_pos = a.pos_m;
-    } else if (a.t_s < t && v.cursor + 1 < tr.size() && tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
+    } else if (a.t_s < t && v.cursor + 1 < tr.size() &&
+               tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
       const State& b = tr[v.cursor + 1];
       v.cur_valid = true;
-      v.cur_pos = a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
+      v.cur_pos =
+          a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
     }
   }
 
@@ -256,7 +262,8 @@ void EncounterEngine::ProcessFrame(double t) {
     a->role_a = ri;
     a->t_entry = t_detect;
     vi.obligations.push_back({j, t_detect, std::numeric_limits<double>::infinity(), ri});
-    vj.obligations.push_back({i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
+    vj.obligations.push_back(
+        {i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
     active_.emplace(key, std::move(a));
     ++stats_.encounters;
   }
@@ -273,13 +280,15 @@ std::string EncounterEngine::OtherObligation(int v, int contact, double t0, doub
     if (!(IsGiveWay(ob.role) || ob.role == Role::kHeadOn)) continue;
     if (ob.t_detect < t1 && ob.t_end > t0) {
       return Sentence("%s duty to %s from t=%.0f s", RoleName(ob.role),
-                      vessels_[static_cast<std::size_t>(ob.contact)]->track.info().id.c_str(), ob.t_detect);
+                      vessels_[static_cast<std::size_t>(ob.contact)]->track.info().id.c_str(),
+                      ob.t_detect);
     }
   }
   return "";
 }
 
-void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complete, const std::string& reason) {
+void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complete,
+                            const std::string& reason) {
   Vessel& va = *vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = *vessels_[static_cast<std::size_t>(a.b)];
   for (auto& ob : va.obligations)
@@ -287,18 +296,28 @@ void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complet
   for (auto& ob : vb.obligations)
     if (ob.contact == a.a && ob.t_detect == a.t_detect) ob.t_end = t_end;
   if (!(t_end > a.t_detect)) t_end = a.t_detect;
-  EncounterWindow w{va.track.info().id, vb.track.info().id, a.meeting, a.t_detect, a.t_entry, t_end,
-                    complete || reason.find("past CPA") != std::string::npos, reason};
-  sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end), config_));
+  EncounterWindow w{va.track.info().id,
+                    vb.track.info().id,
+                    a.meeting,
+                    a.t_detect,
+                    a.t_entry,
+                    t_end,
+                    complete || reason.find("past CPA") != std::string::npos,
+                    reason};
+  sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end),
+                            config_));
   std::swap(w.vessel_a, w.vessel_b);
-  sink_(EvaluatePerspective(vb.track, va.track, w, OtherObligation(a.b, a.a, a.t_detect, t_end), config_));
+  sink_(EvaluatePerspective(vb.track, va.track, w, OtherObligation(a.b, a.a, a.t_detect, t_end),
+                            config_));
 }
 
 void EncounterEngine::Trim(double t) {
   std::vector<double> keep(vessels_.size(), t);
   for (const auto& [k, a] : active_) {
-    keep[static_cast<std::size_t>(a->a)] = std::min(keep[static_cast<std::size_t>(a->a)], a->t_detect);
-    keep[static_cast<std::size_t>(a->b)] = std::min(keep[static_cast<std::size_t>(a->b)], a->t_detect);
+    keep[static_cast<std::size_t>(a->a)] =
+        std::min(keep[static_cast<std::size_t>(a->a)], a->t_detect);
+    keep[static_cast<std::size_t>(a->b)] =
+        std::min(keep[static_cast<std::size_t>(a->b)], a->t_detect);
   }
   held_samples_ = 0;
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
@@ -312,7 +331,8 @@ void EncounterEngine::Trim(double t) {
   }
 }
 
-std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks, const EvalConfig& config) {
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
+                                            const EvalConfig& config) {
   std::vector<EncounterResult> out;
   EvalConfig c = config;
   // The engine re-buffers the samples with encounter.max_gap_s as the gap

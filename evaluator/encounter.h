@@ -46,10 +46,10 @@ class EncounterEngine {
 
   enum class AddStatus {
     kOk,
-    kReordered,   ///< arrived out of order but inside the open window: inserted in order
-    kDuplicate,   ///< same vessel and time as an earlier sample: dropped
-    kTooLate,     ///< earlier than frames already analysed: rejected
-    kFiltered,    ///< vessel type not in encounter.vessel_types: ignored
+    kReordered,  ///< arrived out of order but inside the open window: inserted in order
+    kDuplicate,  ///< same vessel and time as an earlier sample: dropped
+    kTooLate,    ///< earlier than frames already analysed: rejected
+    kFiltered,   ///< vessel type not in encounter.vessel_types: ignored
   };
 
   /// Adds one sample of vessel `info.id`. `info` (type, length, name) is
@@ -106,6 +106,7 @@ class EncounterEngine {
 
 /// Convenience for whole tracks (tests, AIS, alog): every encounter of every
 /// pair, both perspectives, in the order they ended.
-std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks, const EvalConfig& config);
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
+                                            const EvalConfig& config);
 
 }  // namespace roadtest::eval

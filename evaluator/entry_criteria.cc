@@ -8,12 +8,18 @@ namespace roadtest::eval {
 
 const char* RoleName(Role r) {
   switch (r) {
-    case Role::kNone: return "none";
-    case Role::kHeadOn: return "head-on";
-    case Role::kOvertaking: return "overtaking";
-    case Role::kOvertaken: return "overtaken";
-    case Role::kCrossingGiveWay: return "crossing-give-way";
-    case Role::kCrossingStandOn: return "crossing-stand-on";
+    case Role::kNone:
+      return "none";
+    case Role::kHeadOn:
+      return "head-on";
+    case Role::kOvertaking:
+      return "overtaking";
+    case Role::kOvertaken:
+      return "overtaken";
+    case Role::kCrossingGiveWay:
+      return "crossing-give-way";
+    case Role::kCrossingStandOn:
+      return "crossing-stand-on";
   }
   return "none";
 }
@@ -28,11 +34,16 @@ std::optional<Role> RoleFromName(const std::string& name) {
 
 Role CounterpartRole(Role r) {
   switch (r) {
-    case Role::kOvertaking: return Role::kOvertaken;
-    case Role::kOvertaken: return Role::kOvertaking;
-    case Role::kCrossingGiveWay: return Role::kCrossingStandOn;
-    case Role::kCrossingStandOn: return Role::kCrossingGiveWay;
-    default: return r;
+    case Role::kOvertaking:
+      return Role::kOvertaken;
+    case Role::kOvertaken:
+      return Role::kOvertaking;
+    case Role::kCrossingGiveWay:
+      return Role::kCrossingStandOn;
+    case Role::kCrossingStandOn:
+      return Role::kCrossingGiveWay;
+    default:
+      return r;
   }
 }
 
@@ -47,9 +58,11 @@ Role ClassifyPose(const Pose& p, const EntryConfig& e) {
   // Alg. 3 lines 12-13: contact abaft our beam and pointing at us.
   if (b > 112.5 && b < 247.5 && std::abs(a) < e.alpha_crit_13_deg) return Role::kOvertaken;
   // Lines 14-16: we are abaft the contact's beam, contact near our bow.
-  if (a360 > 112.5 && a360 < 247.5 && std::abs(b180) < e.alpha_crit_13_deg) return Role::kOvertaking;
+  if (a360 > 112.5 && a360 < 247.5 && std::abs(b180) < e.alpha_crit_13_deg)
+    return Role::kOvertaking;
   // Lines 17-18.
-  if (std::abs(b180) < e.alpha_crit_14_deg && std::abs(a) < e.alpha_crit_14_deg) return Role::kHeadOn;
+  if (std::abs(b180) < e.alpha_crit_14_deg && std::abs(a) < e.alpha_crit_14_deg)
+    return Role::kHeadOn;
   // Lines 19-20: contact on our starboard side, we are on its port side.
   if (b > 0.0 && b < 112.5 && a > -112.5 && a < e.alpha_crit_15_deg) return Role::kCrossingGiveWay;
   // Lines 21-23: mirror image.

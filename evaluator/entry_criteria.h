@@ -34,8 +34,8 @@ const char* RoleName(Role r);
 std::optional<Role> RoleFromName(const std::string& name);
 /// The role the contact has toward ownship when ownship has `r`.
 Role CounterpartRole(Role r);
-bool IsGiveWay(Role r);   ///< overtaking, crossing give-way
-bool IsStandOn(Role r);   ///< overtaken, crossing stand-on
+bool IsGiveWay(Role r);  ///< overtaking, crossing give-way
+bool IsStandOn(Role r);  ///< overtaken, crossing stand-on
 
 /// Geometric sector test of Alg. 3 lines 12-23 (risk of collision assumed).
 Role ClassifyPose(const Pose& pose0, const EntryConfig& entry);

@@ -40,8 +40,9 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, 
   return ClassifyEncounter(PoseOf(*so, *sc), pred.r_m, closing, c);
 }
 
-EncounterResult EvaluatePerspective(const Track& own, const Track& contact, const EncounterWindow& w,
-                                    const std::string& other_obligation, const EvalConfig& c) {
+EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
+                                    const EncounterWindow& w, const std::string& other_obligation,
+                                    const EvalConfig& c) {
   EncounterResult r;
   r.vessel = own.info().id;
   r.contact = contact.info().id;
@@ -68,7 +69,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   r.pose_cpa = PoseOf(oc, cc);
   r.safety = SafetyScore(r.r_cpa_m, r.pose_cpa, c.safety, c.ranges_m);
 
-  const double md = IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
+  const double md =
+      IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
   r.maneuver = MeasureManeuver(own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
 
   EncounterFacts f;
@@ -84,11 +86,12 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
 
   if (IsGiveWay(r.role)) {
     // Hindrance: the stand-on contact had to maneuver while risk remained.
-    const ManeuverSummary mc =
-        MeasureManeuver(contact, own, t_ref, std::max(r.t_cpa_s, t_ref), c.maneuver.stand_on_min_turn_deg, c);
+    const ManeuverSummary mc = MeasureManeuver(contact, own, t_ref, std::max(r.t_cpa_s, t_ref),
+                                               c.maneuver.stand_on_min_turn_deg, c);
     // The stand-on's evasive action: its first turn when it turned, else its
     // first detectable change.
-    const std::optional<double> t_act = !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
+    const std::optional<double> t_act =
+        !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
     if (t_act && !mc.stationary) {
       const auto a = own.At(*t_act), b = contact.At(*t_act);
       if (a && b) {
@@ -136,8 +139,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
       prev_alpha = alpha;
       have_prev = true;
       // Rule 13(d): ahead of the overtaken beam sector, still closing, risk remains.
-      if (!f.became_crossing_t_s && t <= r.t_cpa_s && std::abs(alpha) < 67.5 && RangeRate(*a, *b) < -0.1 &&
-          PredictCpa(*a, *b).r_m < c.ranges_m.minimum) {
+      if (!f.became_crossing_t_s && t <= r.t_cpa_s && std::abs(alpha) < 67.5 &&
+          RangeRate(*a, *b) < -0.1 && PredictCpa(*a, *b).r_m < c.ranges_m.minimum) {
         f.became_crossing_t_s = t;
       }
     }
@@ -147,23 +150,29 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact, cons
   r.compliance_pct = score.compliance_pct;
   r.penalties = score.penalties;
 
-  if (!w.complete) r.notes.push_back("encounter truncated (" + w.end_reason + ") before it opened beyond R_detect");
+  if (!w.complete)
+    r.notes.push_back("encounter truncated (" + w.end_reason +
+                      ") before it opened beyond R_detect");
   if (t_ref > w.t_detect_s)
-    r.notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m", t_ref, r.r_entry_m));
+    r.notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m",
+                               t_ref, r.r_entry_m));
   if (r.r_detect_m < c.ranges_m.detect - 1.0)
-    r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m", c.ranges_m.detect,
-                               r.r_detect_m));
-  if (r.maneuver.stationary) r.notes.push_back("stationary at detection: heading meaningless, no maneuver penalties");
+    r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
+                               c.ranges_m.detect, r.r_detect_m));
+  if (r.maneuver.stationary)
+    r.notes.push_back("stationary at detection: heading meaningless, no maneuver penalties");
   if (r.maneuver.turns.size() > 1)
-    r.notes.push_back(Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",
-                               r.maneuver.turns.size()));
+    r.notes.push_back(
+        Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",
+                 r.maneuver.turns.size()));
 
   // Measured series, decimated to at most ~60 points, for -vv reports.
   const std::vector<double> ts = SampleTimes(own, w.t_detect_s, r.t_cpa_s);
   const std::size_t stride = std::max<std::size_t>(1, ts.size() / 60);
   for (std::size_t i = 0; i < ts.size(); i += stride) {
     const auto a = own.At(ts[i]), b = contact.At(ts[i]);
-    if (a && b) r.series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
+    if (a && b)
+      r.series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
   }
   return r;
 }

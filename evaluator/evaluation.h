@@ -27,18 +27,18 @@ namespace roadtest::eval {
 /// The time window of one meeting of a pair (from encounter detection).
 struct EncounterWindow {
   std::string vessel_a, vessel_b;
-  int meeting = 1;           ///< 1 for the pair's first meeting, 2 for the second, ...
-  double t_detect_s = 0.0;   ///< first time range <= R_detect (sub-frame)
+  int meeting = 1;          ///< 1 for the pair's first meeting, 2 for the second, ...
+  double t_detect_s = 0.0;  ///< first time range <= R_detect (sub-frame)
   /// Rule entry (Alg. 3): when a risk of collision first existed. Equals
   /// t_detect_s unless the pair had no risk at detection and one developed
   /// later ("continue tracking ... and evaluate subsequent rule entry").
   /// NaN = t_detect_s.
   double t_entry_s = std::numeric_limits<double>::quiet_NaN();
-  double t_end_s = 0.0;      ///< past CPA, opening, beyond R_detect + hysteresis
+  double t_end_s = 0.0;  ///< past CPA, opening, beyond R_detect + hysteresis
   /// false: ended by a data gap or the end of a track before the pair was
   /// past CPA and opening (a cut after CPA still judges a complete passage).
   bool complete = true;
-  std::string end_reason;    ///< "opened", "data gap", "end of data"
+  std::string end_reason;  ///< "opened", "data gap", "end of data"
 };
 
 /// One measured point of the series around the maneuver (-vv reports).
@@ -68,14 +68,15 @@ struct EncounterResult {
 
 /// Role of `own` toward `contact` from the states at t_detect_s (Alg. 3).
 /// Also returns the predicted CPA range used.
-Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, const EvalConfig& config,
-                     double* predicted_r_cpa_m = nullptr);
+Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s,
+                     const EvalConfig& config, double* predicted_r_cpa_m = nullptr);
 
 /// Evaluates `own`'s conduct toward `contact` in window `w`.
 /// `other_obligation`: non-empty when own had a give-way or head-on duty to a
 /// third vessel during this window (compensates stand-on penalties).
 /// Precondition: both tracks are defined at w.t_detect_s.
-EncounterResult EvaluatePerspective(const Track& own, const Track& contact, const EncounterWindow& w,
-                                    const std::string& other_obligation, const EvalConfig& config);
+EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
+                                    const EncounterWindow& w, const std::string& other_obligation,
+                                    const EvalConfig& config);
 
 }  // namespace roadtest::eval

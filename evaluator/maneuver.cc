@@ -62,8 +62,11 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
       const bool sped = std::abs(dv) > mc.min_speed_change_mps;
       if (turned || sped) {
         // Sub-sample: where the linear change between samples crosses the limit.
-        const double t_turn = turned ? CrossingTime(pts[k - 1].t_s, prev_dev, s.t_s, dev, min_turn_deg) : s.t_s;
-        const double t_speed = sped ? CrossingTime(pts[k - 1].t_s, prev_dv, s.t_s, dv, mc.min_speed_change_mps) : s.t_s;
+        const double t_turn =
+            turned ? CrossingTime(pts[k - 1].t_s, prev_dev, s.t_s, dev, min_turn_deg) : s.t_s;
+        const double t_speed =
+            sped ? CrossingTime(pts[k - 1].t_s, prev_dv, s.t_s, dv, mc.min_speed_change_mps)
+                 : s.t_s;
         m.maneuver_is_turn = turned && (!sped || t_turn <= t_speed);
         m.t_maneuver_s = m.maneuver_is_turn ? t_turn : t_speed;
         m.r_maneuver_m = RangeAt(own, contact, *m.t_maneuver_s);
@@ -75,7 +78,9 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
 
   // Turn segmentation: runs of heading rate above turn_rate_min_dps, merged
   // across steady pauses shorter than turn_settle_s.
-  struct Run { std::size_t i0, i1; };
+  struct Run {
+    std::size_t i0, i1;
+  };
   std::vector<Run> runs;
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const double dt = pts[k].t_s - pts[k - 1].t_s;
@@ -84,7 +89,8 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
     if (rate < mc.turn_rate_min_dps) continue;
     if (!runs.empty() && pts[k - 1].t_s - pts[runs.back().i1].t_s < mc.turn_settle_s &&
         std::signbit(AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) ==
-            std::signbit(AngleDiff(pts[runs.back().i1].heading_deg, pts[runs.back().i0].heading_deg))) {
+            std::signbit(
+                AngleDiff(pts[runs.back().i1].heading_deg, pts[runs.back().i0].heading_deg))) {
       runs.back().i1 = k;
     } else {
       runs.push_back({k - 1, k});
@@ -107,14 +113,16 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
 namespace roadtest::eval {
 double JudgedTurnDeg(const ManeuverSummary& m) {
   if (m.turns.size() <= 1)
-    return std::abs(m.max_deviation_deg) >= m.largest_turn_deg ? m.max_deviation_deg : m.largest_turn_signed_deg;
+    return std::abs(m.max_deviation_deg) >= m.largest_turn_deg ? m.max_deviation_deg
+                                                               : m.largest_turn_signed_deg;
   // Several turns: the largest one in the direction of the first, so a
   // decisive turn after a hesitant start counts, and a turn back toward the
   // route does not replace the avoiding turn.
   const bool starboard = m.turns.front().change_deg > 0.0;
   double judged = 0.0;
   for (const Turn& t : m.turns)
-    if ((t.change_deg > 0.0) == starboard && std::abs(t.change_deg) > std::abs(judged)) judged = t.change_deg;
+    if ((t.change_deg > 0.0) == starboard && std::abs(t.change_deg) > std::abs(judged))
+      judged = t.change_deg;
   return judged;
 }
 }  // namespace roadtest::eval

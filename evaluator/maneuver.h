@@ -23,7 +23,7 @@ namespace roadtest::eval {
 struct Turn {
   double t_start_s = 0.0;
   double t_end_s = 0.0;
-  double change_deg = 0.0;  ///< signed, + = starboard
+  double change_deg = 0.0;     ///< signed, + = starboard
   double range_start_m = 0.0;  ///< range to the contact when the turn began
 };
 
@@ -39,8 +39,8 @@ struct ManeuverSummary {
   /// Signed deviation from course0 with the largest magnitude before CPA.
   double max_deviation_deg = 0.0;
   std::optional<double> t_max_deviation_s;
-  double v_min_mps = 0.0;  ///< before CPA
-  double v_max_mps = 0.0;  ///< before CPA
+  double v_min_mps = 0.0;   ///< before CPA
+  double v_max_mps = 0.0;   ///< before CPA
   std::vector<Turn> turns;  ///< turns before CPA, in time order
   /// Largest single turn magnitude (deg); the "one readily apparent maneuver".
   double largest_turn_deg = 0.0;

@@ -67,8 +67,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
   std::size_t judged = 0;
   for (const auto& r : run.encounters) judged += r.compliance_pct ? 1 : 0;
   out << "roadtest evaluate: " << run.vessels.size() << " vessels, " << run.encounters.size() / 2
-      << " encounters (" << run.encounters.size() << " perspectives, " << judged << " with a rule), preset "
-      << run.config.preset << "\n";
+      << " encounters (" << run.encounters.size() << " perspectives, " << judged
+      << " with a rule), preset " << run.config.preset << "\n";
   if (run.utc_start) out << "time 0 = " << *run.utc_start << " UTC\n";
   for (const auto& w : run.warnings) out << "warning: " << w << "\n";
 
@@ -84,70 +84,85 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
     for (const auto& n : v.notes) out << "  note: " << n << "\n";
     for (const EncounterResult* r : mine) {
       all.push_back(r);
-      out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "") << "  "
-          << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at " << Fixed(r->r_detect_m, 0)
-          << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s " << Fixed(r->r_cpa_m, 0) << " m  pose alpha "
-          << Fixed(r->pose_cpa.alpha_deg, 1) << " beta " << Fixed(r->pose_cpa.beta_deg, 1) << "  safety "
+      out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "")
+          << "  " << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at "
+          << Fixed(r->r_detect_m, 0) << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s "
+          << Fixed(r->r_cpa_m, 0) << " m  pose alpha " << Fixed(r->pose_cpa.alpha_deg, 1)
+          << " beta " << Fixed(r->pose_cpa.beta_deg, 1) << "  safety "
           << Fixed(r->safety.score_pct, 1) << "  compliance " << FixedOr(r->compliance_pct, 1, "-")
           << (r->complete ? "" : "  (incomplete)") << "\n";
       if (verbosity >= 1) {
-        out << "      maneuver: " << (r->maneuver.t_maneuver_s
-                                          ? "first at " + Fixed(*r->maneuver.t_maneuver_s, 1) + " s, " +
-                                                Fixed(r->maneuver.r_maneuver_m.value_or(0), 0) + " m"
-                                          : std::string("none before CPA"))
+        out << "      maneuver: "
+            << (r->maneuver.t_maneuver_s
+                    ? "first at " + Fixed(*r->maneuver.t_maneuver_s, 1) + " s, " +
+                          Fixed(r->maneuver.r_maneuver_m.value_or(0), 0) + " m"
+                    : std::string("none before CPA"))
             << "; max course change " << Fixed(r->maneuver.max_deviation_deg, 1) << " deg; speed "
-            << Fixed(r->maneuver.v0_mps, 2) << " (min " << Fixed(r->maneuver.v_min_mps, 2) << ", max "
-            << Fixed(r->maneuver.v_max_mps, 2) << ") m/s; " << r->maneuver.turns.size() << " turn(s)\n";
+            << Fixed(r->maneuver.v0_mps, 2) << " (min " << Fixed(r->maneuver.v_min_mps, 2)
+            << ", max " << Fixed(r->maneuver.v_max_mps, 2) << ") m/s; " << r->maneuver.turns.size()
+            << " turn(s)\n";
         out << "      safety: " << r->safety.why << "\n";
-        for (const auto& p : r->penalties) out << "      - " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
+        for (const auto& p : r->penalties)
+          out << "      - " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
         for (const auto& n : r->notes) out << "      note: " << n << "\n";
       }
       if (verbosity >= 2) {
         for (const auto& t : r->maneuver.turns)
-          out << "      turn " << Fixed(t.t_start_s, 1) << "-" << Fixed(t.t_end_s, 1) << " s: "
-              << Fixed(t.change_deg, 1) << " deg from " << Fixed(t.range_start_m, 0) << " m\n";
+          out << "      turn " << Fixed(t.t_start_s, 1) << "-" << Fixed(t.t_end_s, 1)
+              << " s: " << Fixed(t.change_deg, 1) << " deg from " << Fixed(t.range_start_m, 0)
+              << " m\n";
         out << "      series (t s, heading deg, speed m/s, range m):\n";
         for (const auto& p : r->series)
-          out << "        " << Fixed(p.t_s, 1) << " " << Fixed(p.heading_deg, 1) << " " << Fixed(p.speed_mps, 2) << " "
-              << Fixed(p.range_m, 0) << "\n";
+          out << "        " << Fixed(p.t_s, 1) << " " << Fixed(p.heading_deg, 1) << " "
+              << Fixed(p.speed_mps, 2) << " " << Fixed(p.range_m, 0) << "\n";
       }
     }
     const VesselSummary s = Summarize(mine);
-    out << "  summary " << v.info.id << ": " << s.encounters << " encounters, " << s.judged << " with a rule, mean safety "
-        << Fixed(s.mean_safety_pct, 1) << ", mean compliance " << FixedOr(s.mean_compliance_pct, 1, "-")
-        << ", min compliance " << FixedOr(s.min_compliance_pct, 1, "-") << "\n";
+    out << "  summary " << v.info.id << ": " << s.encounters << " encounters, " << s.judged
+        << " with a rule, mean safety " << Fixed(s.mean_safety_pct, 1) << ", mean compliance "
+        << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
+        << FixedOr(s.min_compliance_pct, 1, "-") << "\n";
   }
   const VesselSummary s = Summarize(all);
-  out << "\noverall: " << s.encounters << " perspectives, " << s.judged << " with a rule, mean safety "
-      << Fixed(s.mean_safety_pct, 1) << ", mean compliance " << FixedOr(s.mean_compliance_pct, 1, "-")
-      << ", min compliance " << FixedOr(s.min_compliance_pct, 1, "-") << ", closest CPA " << Fixed(s.min_r_cpa_m, 0)
+  out << "\noverall: " << s.encounters << " perspectives, " << s.judged
+      << " with a rule, mean safety " << Fixed(s.mean_safety_pct, 1) << ", mean compliance "
+      << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
+      << FixedOr(s.min_compliance_pct, 1, "-") << ", closest CPA " << Fixed(s.min_r_cpa_m, 0)
       << " m\n";
 }
 
 void WriteCsv(const EvaluationRun& run, std::ostream& out) {
-  out << "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_cpa,t_maneuver,"
+  out << "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_"
+         "cpa,t_maneuver,"
          "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties\n";
   for (const auto& r : run.encounters) {
     std::string ids;
-    for (const auto& p : r.penalties) ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
-    out << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << "," << RoleName(r.role) << ","
-        << Fixed(r.t_detect_s, 3) << "," << Fixed(r.r_detect_m, 2) << "," << Fixed(r.pose0.alpha_deg, 3) << ","
-        << Fixed(r.pose0.beta_deg, 3) << "," << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2) << ","
+    for (const auto& p : r.penalties)
+      ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
+    out << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
+        << RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << "," << Fixed(r.r_detect_m, 2) << ","
+        << Fixed(r.pose0.alpha_deg, 3) << "," << Fixed(r.pose0.beta_deg, 3) << ","
+        << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2) << ","
         << Fixed(r.pose_cpa.alpha_deg, 3) << "," << Fixed(r.pose_cpa.beta_deg, 3) << ","
-        << FixedOr(r.maneuver.t_maneuver_s, 3, "") << "," << FixedOr(r.maneuver.r_maneuver_m, 2, "") << ","
-        << Fixed(r.maneuver.max_deviation_deg, 3) << "," << Fixed(r.maneuver.v0_mps, 3) << ","
-        << Fixed(r.maneuver.v_min_mps, 3) << "," << Fixed(r.maneuver.v_max_mps, 3) << "," << r.maneuver.turns.size()
-        << "," << Fixed(r.safety.score_pct, 3) << "," << FixedOr(r.compliance_pct, 3, "") << ","
-        << (r.complete ? "true" : "false") << "," << CsvField(ids) << "\n";
+        << FixedOr(r.maneuver.t_maneuver_s, 3, "") << "," << FixedOr(r.maneuver.r_maneuver_m, 2, "")
+        << "," << Fixed(r.maneuver.max_deviation_deg, 3) << "," << Fixed(r.maneuver.v0_mps, 3)
+        << "," << Fixed(r.maneuver.v_min_mps, 3) << "," << Fixed(r.maneuver.v_max_mps, 3) << ","
+        << r.maneuver.turns.size() << "," << Fixed(r.safety.score_pct, 3) << ","
+        << FixedOr(r.compliance_pct, 3, "") << "," << (r.complete ? "true" : "false") << ","
+        << CsvField(ids) << "\n";
   }
 }
 
 json EncounterToJson(const EncounterResult& r) {
   json pen = json::array();
-  for (const auto& p : r.penalties) pen.push_back({{"id", p.id}, {"value", p.value}, {"why", p.why}});
+  for (const auto& p : r.penalties)
+    pen.push_back({{"id", p.id}, {"value", p.value}, {"why", p.why}});
   json turns = json::array();
   for (const auto& t : r.maneuver.turns)
-    turns.push_back({{"t_start", t.t_start_s}, {"t_end", t.t_end_s}, {"change_deg", t.change_deg}, {"r_start", t.range_start_m}});
+    turns.push_back({{"t_start", t.t_start_s},
+                     {"t_end", t.t_end_s},
+                     {"change_deg", t.change_deg},
+                     {"r_start", t.range_start_m}});
   return {
       {"vessel", r.vessel},
       {"contact", r.contact},
@@ -173,7 +188,11 @@ json EncounterToJson(const EncounterResult& r) {
       {"turns", turns},
       {"stationary", r.maneuver.stationary},
       {"safety", r.safety.score_pct},
-      {"safety_detail", {{"range", r.safety.range_pct}, {"pose", r.safety.pose_pct}, {"r_eff", r.safety.r_eff_m}, {"why", r.safety.why}}},
+      {"safety_detail",
+       {{"range", r.safety.range_pct},
+        {"pose", r.safety.pose_pct},
+        {"r_eff", r.safety.r_eff_m},
+        {"why", r.safety.why}}},
       {"compliance", OrNull(r.compliance_pct)},
       {"penalties", pen},
       {"t_end", r.t_end_s},

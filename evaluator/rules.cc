@@ -38,20 +38,24 @@ const char* Side(double signed_deg) { return signed_deg >= 0.0 ? "starboard" : "
 void FoldSafety(const EncounterFacts& f, Score* s) {
   const double p = 1.0 - f.safety.score_pct / 100.0;
   if (p > 0.0)
-    s->Factor("safety", p, Sentence("keep well clear: %s; compliance x %.3f", f.safety.why.c_str(), 1.0 - p));
+    s->Factor("safety", p,
+              Sentence("keep well clear: %s; compliance x %.3f", f.safety.why.c_str(), 1.0 - p));
 }
 
 // Alg. 5.
 void PenalizeDelay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
-  const double frac = DelayFraction(f.r_detect_m, f.own.r_maneuver_m, f.r_cpa_m, c.give_way.delay_shape);
+  const double frac =
+      DelayFraction(f.r_detect_m, f.own.r_maneuver_m, f.r_cpa_m, c.give_way.delay_shape);
   const double p = c.give_way.delay_max_penalty_pct / 100.0 * frac;
   if (!f.own.r_maneuver_m) {
     s->Factor("delayed-action", p,
-              Sentence("no maneuver before CPA (detected at %.0f m, CPA %.0f m): delayed-action penalty %.1f %%",
+              Sentence("no maneuver before CPA (detected at %.0f m, CPA %.0f m): delayed-action "
+                       "penalty %.1f %%",
                        f.r_detect_m, f.r_cpa_m, 100.0 * p));
   } else if (p > 0.0) {
     s->Factor("delayed-action", p,
-              Sentence("first maneuvered at %.0f m (detected at %.0f m, CPA %.0f m): delayed-action penalty %.1f %%",
+              Sentence("first maneuvered at %.0f m (detected at %.0f m, CPA %.0f m): "
+                       "delayed-action penalty %.1f %%",
                        *f.own.r_maneuver_m, f.r_detect_m, f.r_cpa_m, 100.0 * p));
   }
 }
@@ -59,8 +63,8 @@ void PenalizeDelay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
 std::string TurnWords(const EncounterFacts& f, double judged) {
   const double r = f.own.r_maneuver_m.value_or(f.r_cpa_m);
   if (f.own.turns.size() > 1)
-    return Sentence("largest of %zu turns was %.1f deg to %s (series of small turns)", f.own.turns.size(),
-                    std::abs(judged), Side(judged));
+    return Sentence("largest of %zu turns was %.1f deg to %s (series of small turns)",
+                    f.own.turns.size(), std::abs(judged), Side(judged));
   if (std::abs(judged) < 1e-9) return "held course";
   return Sentence("turned %.1f deg to %s at %.0f m", std::abs(judged), Side(judged), r);
 }
@@ -70,21 +74,25 @@ std::string TurnWords(const EncounterFacts& f, double judged) {
 void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool course_only, Score* s) {
   const ManeuverConfig& m = c.maneuver;
   const double judged = JudgedTurnDeg(f.own);
-  const double p_turn = NonApparentTurnPenalty(std::abs(judged), m.apparent_turn_deg, m.give_way_min_turn_deg,
-                                               c.give_way.turn_max_penalty_pct, c.give_way.turn_shape);
-  const double p_speed = NonApparentSpeedPenalty(f.own.v0_mps, f.own.v_min_mps, m.apparent_slowdown_pct,
-                                                 c.give_way.speed_max_penalty_pct);
+  const double p_turn =
+      NonApparentTurnPenalty(std::abs(judged), m.apparent_turn_deg, m.give_way_min_turn_deg,
+                             c.give_way.turn_max_penalty_pct, c.give_way.turn_shape);
+  const double p_speed = NonApparentSpeedPenalty(
+      f.own.v0_mps, f.own.v_min_mps, m.apparent_slowdown_pct, c.give_way.speed_max_penalty_pct);
   const double thresh = c.give_way.non_apparent_threshold_pct / 100.0;
   const std::string turn_why =
-      Sentence("%s; %.0f deg is readily apparent: non-apparent turn penalty %.1f %%", TurnWords(f, judged).c_str(),
-               m.apparent_turn_deg, 100.0 * p_turn);
-  const double slow_pct = f.own.v0_mps > 0.0 ? 100.0 * (f.own.v0_mps - f.own.v_min_mps) / f.own.v0_mps : 0.0;
+      Sentence("%s; %.0f deg is readily apparent: non-apparent turn penalty %.1f %%",
+               TurnWords(f, judged).c_str(), m.apparent_turn_deg, 100.0 * p_turn);
+  const double slow_pct =
+      f.own.v0_mps > 0.0 ? 100.0 * (f.own.v0_mps - f.own.v_min_mps) / f.own.v0_mps : 0.0;
   const std::string speed_words =
       f.own.v_min_mps < f.own.v0_mps - c.maneuver.min_speed_change_mps
-          ? Sentence("slowed from %.1f to %.1f m/s (%.0f %%)", f.own.v0_mps, f.own.v_min_mps, slow_pct)
+          ? Sentence("slowed from %.1f to %.1f m/s (%.0f %%)", f.own.v0_mps, f.own.v_min_mps,
+                     slow_pct)
           : Sentence("did not slow down (%.1f m/s at rule entry)", f.own.v0_mps);
-  const std::string speed_why = Sentence("%s; %.0f %% slow-down is readily apparent: non-apparent speed penalty %.1f %%",
-                                         speed_words.c_str(), m.apparent_slowdown_pct, 100.0 * p_speed);
+  const std::string speed_why =
+      Sentence("%s; %.0f %% slow-down is readily apparent: non-apparent speed penalty %.1f %%",
+               speed_words.c_str(), m.apparent_slowdown_pct, 100.0 * p_speed);
   if (course_only) {  // Rule 14 asks for a course alteration (Alg. 14 line 7 -> Alg. 7)
     if (p_turn > 0.0) s->Factor("non-apparent-turn", p_turn, turn_why);
     return;
@@ -101,19 +109,21 @@ void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool cour
 
 void PenalizeHindrance(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   if (!f.hindrance_t_s) return;
-  s->Factor("hindrance", c.give_way.hindrance_penalty_pct / 100.0,
-            Sentence("the stand-on vessel had to maneuver at t=%.0f s while the predicted CPA was %.0f m "
-                     "(< R_min %.0f m): hindrance penalty %.1f %%",
-                     *f.hindrance_t_s, f.hindrance_predicted_cpa_m.value_or(0.0), c.ranges_m.minimum,
-                     c.give_way.hindrance_penalty_pct));
+  s->Factor(
+      "hindrance", c.give_way.hindrance_penalty_pct / 100.0,
+      Sentence("the stand-on vessel had to maneuver at t=%.0f s while the predicted CPA was %.0f m "
+               "(< R_min %.0f m): hindrance penalty %.1f %%",
+               *f.hindrance_t_s, f.hindrance_predicted_cpa_m.value_or(0.0), c.ranges_m.minimum,
+               c.give_way.hindrance_penalty_pct));
 }
 
 // Alg. 4.
 void GiveWay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   FoldSafety(f, s);
   if (f.own.stationary) {
-    s->Note("stationary", Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                                   f.own.v0_mps));
+    s->Note("stationary",
+            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
+                     f.own.v0_mps));
   } else {
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/false, s);
@@ -125,8 +135,9 @@ void GiveWay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
 void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   FoldSafety(f, s);
   if (f.own.stationary) {
-    s->Note("stationary", Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                                   f.own.v0_mps));
+    s->Note("stationary",
+            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
+                     f.own.v0_mps));
     return;
   }
   if (!f.own.t_maneuver_s) return;  // held course and speed (Alg. 10, 11 lines 2-4)
@@ -142,17 +153,20 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   if (!compensated && r_man <= c.stand_on.in_extremis_range_m && f.predicted_cpa_at_maneuver_m &&
       *f.predicted_cpa_at_maneuver_m < c.ranges_m.minimum) {
     s->Note("in-extremis",
-            Sentence("maneuvered at %.0f m (<= in-extremis range %.0f m) with predicted CPA %.0f m: course and "
+            Sentence("maneuvered at %.0f m (<= in-extremis range %.0f m) with predicted CPA %.0f "
+                     "m: course and "
                      "speed penalties compensated (Rule 17(a)(ii)/(b))",
                      r_man, c.stand_on.in_extremis_range_m, *f.predicted_cpa_at_maneuver_m));
     compensated = true;
   }
   if (!compensated) {
-    const double d = CourseChangeDeduction(std::abs(max_dev), md, c.maneuver.apparent_turn_deg,
-                                           c.stand_on.course_max_penalty_pct, c.stand_on.course_shape);
+    const double d =
+        CourseChangeDeduction(std::abs(max_dev), md, c.maneuver.apparent_turn_deg,
+                              c.stand_on.course_max_penalty_pct, c.stand_on.course_shape);
     if (d > 0.0)
       s->Deduct("course-change", d,
-                Sentence("stand-on changed course by up to %.1f deg to %s (detectable above %.0f deg, full penalty "
+                Sentence("stand-on changed course by up to %.1f deg to %s (detectable above %.0f "
+                         "deg, full penalty "
                          "at %.0f deg): course-change deduction %.1f points",
                          std::abs(max_dev), Side(max_dev), md, c.maneuver.apparent_turn_deg, d));
     const double v0 = f.own.v0_mps;
@@ -161,36 +175,42 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     if (fast >= vmd && f.own.v_max_mps > 0.0) {
       const double k = (v0 / f.own.v_max_mps) * (v0 / f.own.v_max_mps);
       s->Factor("speed-up", 1.0 - k,
-                Sentence("stand-on sped up from %.2f to %.2f m/s: compliance x (v0/v_max)^2 = %.3f", v0,
-                         f.own.v_max_mps, k));
+                Sentence("stand-on sped up from %.2f to %.2f m/s: compliance x (v0/v_max)^2 = %.3f",
+                         v0, f.own.v_max_mps, k));
     }
     if (slow >= vmd && v0 > 0.0) {
       const double d2 = c.stand_on.slowdown_max_penalty_pct * slow / v0;
-      s->Deduct("slow-down", d2,
-                Sentence("stand-on slowed from %.2f to %.2f m/s (%.0f %%): slow-down deduction %.1f points", v0,
-                         f.own.v_min_mps, 100.0 * slow / v0, d2));
+      s->Deduct(
+          "slow-down", d2,
+          Sentence(
+              "stand-on slowed from %.2f to %.2f m/s (%.0f %%): slow-down deduction %.1f points",
+              v0, f.own.v_min_mps, 100.0 * slow / v0, d2));
     }
   }
   // Rule 17(c): a power-driven crossing stand-on must not turn to port for a
   // vessel on her own port side (Alg. 9 lines 9-10).
   if (f.role == Role::kCrossingStandOn && max_dev < -md && f.contact_to_port_at_maneuver) {
-    s->Factor("port-turn-17c", c.stand_on.port_turn_penalty_pct / 100.0,
-              Sentence("turned %.1f deg to port for a contact on the port side (Rule 17(c)): penalty %.1f %%",
-                       std::abs(max_dev), c.stand_on.port_turn_penalty_pct));
+    s->Factor(
+        "port-turn-17c", c.stand_on.port_turn_penalty_pct / 100.0,
+        Sentence(
+            "turned %.1f deg to port for a contact on the port side (Rule 17(c)): penalty %.1f %%",
+            std::abs(max_dev), c.stand_on.port_turn_penalty_pct));
   }
 }
 
 // Alg. 14, Eq. 12-13.
 void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   if (f.own.stationary) {
-    s->Note("stationary", Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                                   f.own.v0_mps));
+    s->Note("stationary",
+            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
+                     f.own.v0_mps));
   } else {
     const double judged = JudgedTurnDeg(f.own);
     if (judged <= c.maneuver.give_way_min_turn_deg) {
-      s->Factor("non-starboard-turn", c.head_on.non_starboard_penalty_pct / 100.0,
-                Sentence("%s: Rule 14 requires an alteration to starboard: non-starboard penalty %.1f %%",
-                         TurnWords(f, judged).c_str(), c.head_on.non_starboard_penalty_pct));
+      s->Factor(
+          "non-starboard-turn", c.head_on.non_starboard_penalty_pct / 100.0,
+          Sentence("%s: Rule 14 requires an alteration to starboard: non-starboard penalty %.1f %%",
+                   TurnWords(f, judged).c_str(), c.head_on.non_starboard_penalty_pct));
     }
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/true, s);
@@ -201,9 +221,11 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   const double factor = fa * fb;  // Eq. 12 / 13 divided by R^max
   if (factor < 1.0)
     s->Factor("head-on-pose", 1.0 - factor,
-              Sentence("passed at alpha %.1f deg, beta %.1f deg (port-to-port is -90/270): pose factor %.3f x %.3f "
+              Sentence("passed at alpha %.1f deg, beta %.1f deg (port-to-port is -90/270): pose "
+                       "factor %.3f x %.3f "
                        "= %.3f (%s)",
-                       f.pose_cpa.alpha_deg, f.pose_cpa.beta_deg, fa, fb, factor, c.head_on.pose_function.c_str()));
+                       f.pose_cpa.alpha_deg, f.pose_cpa.beta_deg, fa, fb, factor,
+                       c.head_on.pose_function.c_str()));
 }
 
 }  // namespace
@@ -217,13 +239,15 @@ double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, doub
   return RampByName(shape)((r_detect_m - r_man) / span);
 }
 
-double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg, double max_pct,
-                              const std::string& shape) {
+double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg,
+                              double max_pct, const std::string& shape) {
   if (abs_turn_deg > apparent_deg) return 0.0;  // Alg. 7 lines 7-8
-  return max_pct / 100.0 * RampByName(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
+  return max_pct / 100.0 *
+         RampByName(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
 }
 
-double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct, double max_pct) {
+double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,
+                               double max_pct) {
   if (v0_mps <= 0.0) return max_pct / 100.0;
   const double dv = (v0_mps - v_min_mps) / v0_mps;  // Alg. 8 line 7
   const double app = apparent_pct / 100.0;
@@ -233,7 +257,7 @@ double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_
 
 double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
                              const std::string& shape) {
-  if (abs_dev_deg < md_deg) return 0.0;           // Alg. 10 lines 9-10
+  if (abs_dev_deg < md_deg) return 0.0;            // Alg. 10 lines 9-10
   if (abs_dev_deg > apparent_deg) return max_pct;  // lines 11-12
   return max_pct * RampByName(shape)((abs_dev_deg - md_deg) / (apparent_deg - md_deg));  // line 14
 }
@@ -248,28 +272,36 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
       if (f.pose_cpa.alpha_deg > c.crossing.pass_ahead_alpha_min_deg &&
           f.pose_cpa.alpha_deg < c.crossing.pass_ahead_alpha_max_deg) {
         s.Factor("pass-ahead", c.crossing.pass_ahead_penalty_pct / 100.0,
-                 Sentence("crossed ahead of the stand-on vessel: contact angle at CPA %.1f deg is inside (%.0f, %.0f) "
+                 Sentence("crossed ahead of the stand-on vessel: contact angle at CPA %.1f deg is "
+                          "inside (%.0f, %.0f) "
                           "deg: pass-ahead penalty %.1f %%",
                           f.pose_cpa.alpha_deg, c.crossing.pass_ahead_alpha_min_deg,
                           c.crossing.pass_ahead_alpha_max_deg, c.crossing.pass_ahead_penalty_pct));
       }
-      if (!f.own.stationary && !f.own.turns.empty() && JudgedTurnDeg(f.own) <= -c.maneuver.turn_min_step_deg) {
+      if (!f.own.stationary && !f.own.turns.empty() &&
+          JudgedTurnDeg(f.own) <= -c.maneuver.turn_min_step_deg) {
         s.Factor("give-way-port-turn", c.crossing.give_way_port_turn_penalty_pct / 100.0,
-                 Sentence("%s for a contact on the starboard side (wrong way: toward her bow): penalty %.1f %%",
-                          TurnWords(f, JudgedTurnDeg(f.own)).c_str(), c.crossing.give_way_port_turn_penalty_pct));
+                 Sentence("%s for a contact on the starboard side (wrong way: toward her bow): "
+                          "penalty %.1f %%",
+                          TurnWords(f, JudgedTurnDeg(f.own)).c_str(),
+                          c.crossing.give_way_port_turn_penalty_pct));
       }
       break;
     case Role::kOvertaking:  // Alg. 12 = Alg. 4 plus Sect. 4.4
       GiveWay(f, c, &s);
       if (f.bow_cross_range_m && *f.bow_cross_range_m < c.overtaking.bow_cross_range_m) {
         s.Factor("bow-cross", c.overtaking.bow_cross_penalty_pct / 100.0,
-                 Sentence("crossed the overtaken vessel's bow at %.0f m (< %.0f m): bow-crossing penalty %.1f %%",
-                          *f.bow_cross_range_m, c.overtaking.bow_cross_range_m, c.overtaking.bow_cross_penalty_pct));
+                 Sentence("crossed the overtaken vessel's bow at %.0f m (< %.0f m): bow-crossing "
+                          "penalty %.1f %%",
+                          *f.bow_cross_range_m, c.overtaking.bow_cross_range_m,
+                          c.overtaking.bow_cross_penalty_pct));
       }
       if (f.became_crossing_t_s) {
         s.Factor("became-crossing", c.overtaking.became_crossing_penalty_pct / 100.0,
-                 Sentence("at t=%.0f s the overtaking vessel was ahead of the overtaken vessel's beam and still closing "
-                          "with risk of collision: overtaking turned into crossing (Rule 13(d)), penalty %.1f %%",
+                 Sentence("at t=%.0f s the overtaking vessel was ahead of the overtaken vessel's "
+                          "beam and still closing "
+                          "with risk of collision: overtaking turned into crossing (Rule 13(d)), "
+                          "penalty %.1f %%",
                           *f.became_crossing_t_s, c.overtaking.became_crossing_penalty_pct));
       }
       break;

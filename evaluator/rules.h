@@ -71,8 +71,8 @@ double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double m
 double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,
                                double max_pct);
 /// Alg. 10: course change deduction in points (0 .. max_pct).
-double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg,
-                             double max_pct, const std::string& shape);
+double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
+                             const std::string& shape);
 
 /// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).
 RuleScore ScoreRule(const EncounterFacts& facts, const EvalConfig& config);

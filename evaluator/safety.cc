@@ -61,8 +61,8 @@ SafetyResult SafetyScore(double r_cpa_m, const Pose& pose, const SafetyConfig& s
     out.range_pct = RangeScorePct(r_cpa_m, s, g);
     out.pose_pct = PoseScorePct(pose, s, 100.0);
     out.score_pct = out.range_pct * out.pose_pct / 100.0;
-    out.why = Sentence("range score %.1f %% (%.0f m) x pose score %.1f %%", out.range_pct,
-                       r_cpa_m, out.pose_pct);
+    out.why = Sentence("range score %.1f %% (%.0f m) x pose score %.1f %%", out.range_pct, r_cpa_m,
+                       out.pose_pct);
   } else if (f == "reward") {  // Eq. 9: the printed max() caps at 100 %
     out.range_pct = RangeScorePct(r_cpa_m, s, g);
     out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
@@ -74,8 +74,9 @@ SafetyResult SafetyScore(double r_cpa_m, const Pose& pose, const SafetyConfig& s
     out.r_eff_m = r_cpa_m + out.pose_pct / 100.0 * s.pose_range_bonus_m;
     out.range_pct = RangeScorePct(out.r_eff_m, s, g);
     out.score_pct = out.range_pct;
-    out.why = Sentence("effective range %.0f m = %.0f m + pose %.1f %% x %.0f m: range score %.1f %%",
-                       out.r_eff_m, r_cpa_m, out.pose_pct, s.pose_range_bonus_m, out.range_pct);
+    out.why =
+        Sentence("effective range %.0f m = %.0f m + pose %.1f %% x %.0f m: range score %.1f %%",
+                 out.r_eff_m, r_cpa_m, out.pose_pct, s.pose_range_bonus_m, out.range_pct);
   }
   out.score_pct = std::clamp(out.score_pct, 0.0, 100.0);
   return out;

@@ -43,7 +43,8 @@ State Interpolate(const State& a, const State& b, double t_s) {
   s.pos_m = a.pos_m + u * (b.pos_m - a.pos_m);
   s.heading_deg = Wrap360(a.heading_deg + u * AngleDiff(b.heading_deg, a.heading_deg));
   s.speed_mps = a.speed_mps + u * (b.speed_mps - a.speed_mps);
-  if (a.cog_deg && b.cog_deg) s.cog_deg = Wrap360(*a.cog_deg + u * AngleDiff(*b.cog_deg, *a.cog_deg));
+  if (a.cog_deg && b.cog_deg)
+    s.cog_deg = Wrap360(*a.cog_deg + u * AngleDiff(*b.cog_deg, *a.cog_deg));
   if (a.sog_mps && b.sog_mps) s.sog_mps = *a.sog_mps + u * (*b.sog_mps - *a.sog_mps);
   return s;
 }
@@ -82,7 +83,8 @@ class Cursor {
   }
   // True when (sample i, sample i+1) is an interval (not a gap) around t_s.
   bool Spans(double t_s) const {
-    return tr_[i_].t_s <= t_s && i_ + 1 < tr_.size() && tr_[i_ + 1].t_s - tr_[i_].t_s <= tr_.max_gap_s();
+    return tr_[i_].t_s <= t_s && i_ + 1 < tr_.size() &&
+           tr_[i_ + 1].t_s - tr_[i_].t_s <= tr_.max_gap_s();
   }
   void Seek(double t_s) {
     while (i_ + 1 < tr_.size() && tr_[i_ + 1].t_s <= t_s) ++i_;

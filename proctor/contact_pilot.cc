@@ -7,7 +7,8 @@
 
 namespace roadtest::proctor {
 
-ContactPilot::ContactPilot(const ContactSpec& spec, const eval::State& start, const eval::EvalConfig& config)
+ContactPilot::ContactPilot(const ContactSpec& spec, const eval::State& start,
+                           const eval::EvalConfig& config)
     : spec_(spec), start_(start), config_(config), order_{start.heading_deg, start.speed_mps} {}
 
 HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) {
@@ -25,7 +26,8 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
         const double arrive = std::max(10.0, 20.0 * start_.speed_mps);
         if ((target - self.pos_m).norm() < arrive) ++next_waypoint_;
         if (next_waypoint_ < b.waypoints_m.size())
-          order_.heading_deg = eval::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
+          order_.heading_deg =
+              eval::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
       }
       break;
     }
@@ -49,13 +51,15 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
           // One apparent turn: to starboard (Rules 14, 15); an overtaking
           // vessel may pass either side and turns away from the other.
           double turn = 40.0;
-          if (role_ == eval::Role::kOvertaking && eval::RelativeBearingDeg(self, vut) < 180.0) turn = -40.0;
+          if (role_ == eval::Role::kOvertaking && eval::RelativeBearingDeg(self, vut) < 180.0)
+            turn = -40.0;
           order_.heading_deg = eval::Wrap360(start_.heading_deg + turn);
         }
       }
       // Resume only when past and clear: opening, and the VUT abaft our beam.
       const double rb = eval::RelativeBearingDeg(self, vut);
-      if (avoiding_ && !resumed_ && opening && rb > 90.0 && rb < 270.0 && range > config_.ranges_m.minimum) {
+      if (avoiding_ && !resumed_ && opening && rb > 90.0 && rb < 270.0 &&
+          range > config_.ranges_m.minimum) {
         resumed_ = true;
         order_.heading_deg = start_.heading_deg;
       }

@@ -30,7 +30,7 @@ struct KinematicLimits {
 };
 
 /// One step of dt_s from `s` under `order`. Result time = s.t_s + dt_s.
-eval::State Integrate(const eval::State& s, const HelmOrder& order, const KinematicLimits& limits, double set_deg,
-                      double drift_mps, double dt_s);
+eval::State Integrate(const eval::State& s, const HelmOrder& order, const KinematicLimits& limits,
+                      double set_deg, double drift_mps, double dt_s);
 
 }  // namespace roadtest::proctor

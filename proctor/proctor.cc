@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -11,6 +10,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <thread>
@@ -62,8 +62,9 @@ eprosima::fastrtps::Duration_t DurationOf(double s) {
   return eprosima::fastrtps::Duration_t(sec, static_cast<uint32_t>((s - sec) * 1e9));
 }
 
-msg::VesselState ToMsg(const std::string& session, const std::string& scenario, const std::string& id,
-                       std::uint64_t tick, const eval::State& s, const std::string& type, double length) {
+msg::VesselState ToMsg(const std::string& session, const std::string& scenario,
+                       const std::string& id, std::uint64_t tick, const eval::State& s,
+                       const std::string& type, double length) {
   msg::VesselState m;
   m.session_id(session);
   m.scenario_id(scenario);
@@ -123,9 +124,10 @@ class TrackLog {
     if (f_) std::fclose(f_);
   }
   void Row(const std::string& id, const eval::State& s, const std::string& type, double length) {
-    std::fprintf(f_, "%.3f,%s,%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%s,%.2f\n", s.t_s, id.c_str(), s.pos_m.x(), s.pos_m.y(),
-                 s.heading_deg, s.speed_mps, s.cog_deg.value_or(s.heading_deg), s.sog_mps.value_or(s.speed_mps),
-                 type.c_str(), length);
+    std::fprintf(f_, "%.3f,%s,%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%s,%.2f\n", s.t_s, id.c_str(),
+                 s.pos_m.x(), s.pos_m.y(), s.heading_deg, s.speed_mps,
+                 s.cog_deg.value_or(s.heading_deg), s.sog_mps.value_or(s.speed_mps), type.c_str(),
+                 length);
   }
   void Flush() { std::fflush(f_); }
 
@@ -133,7 +135,9 @@ class TrackLog {
   std::FILE* f_;
 };
 
-const char* RoleOrNull(const std::optional<eval::Role>& r) { return r ? eval::RoleName(*r) : nullptr; }
+const char* RoleOrNull(const std::optional<eval::Role>& r) {
+  return r ? eval::RoleName(*r) : nullptr;
+}
 
 }  // namespace
 
@@ -143,8 +147,10 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
     nlohmann::json checks = nlohmann::json::array();
     for (const auto& c : s.role_checks) {
       checks.push_back({{"contact", c.contact},
-                        {"intended_role", c.intended ? nlohmann::json(eval::RoleName(*c.intended)) : nlohmann::json()},
-                        {"produced_role", c.produced ? nlohmann::json(eval::RoleName(*c.produced)) : nlohmann::json()},
+                        {"intended_role", c.intended ? nlohmann::json(eval::RoleName(*c.intended))
+                                                     : nlohmann::json()},
+                        {"produced_role", c.produced ? nlohmann::json(eval::RoleName(*c.produced))
+                                                     : nlohmann::json()},
                         {"t_s", c.t_s},
                         {"ok", c.ok()}});
     }
@@ -178,24 +184,29 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
           {"scenarios", scen}};
 }
 
-Proctor::Proctor(ProctorOptions options) : options_(std::move(options)), dds_(std::make_unique<Dds>()) {
-  const auto part = idl::SessionPublisherQos(options_.session);  // validates the session id (dds.101)
+Proctor::Proctor(ProctorOptions options)
+    : options_(std::move(options)), dds_(std::make_unique<Dds>()) {
+  const auto part =
+      idl::SessionPublisherQos(options_.session);  // validates the session id (dds.101)
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos pqos =
-      options_.loopback ? idl::LoopbackParticipantQos("roadtest-proctor") : fdds::PARTICIPANT_QOS_DEFAULT;
-  dds_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(options_.domain_id), pqos);
+  fdds::DomainParticipantQos pqos = options_.loopback
+                                        ? idl::LoopbackParticipantQos("roadtest-proctor")
+                                        : fdds::PARTICIPANT_QOS_DEFAULT;
+  dds_->participant =
+      factory->create_participant(static_cast<fdds::DomainId_t>(options_.domain_id), pqos);
   Dds::Check(dds_->participant, "participant");
   for (Topic t : idl::kAllTopics) {
     fdds::TypeSupport ts = idl::MakeTypeSupport(t);
     ts.register_type(dds_->participant);
-    auto* topic = dds_->participant->create_topic(std::string(idl::TopicName(t)), ts.get_type_name(),
-                                                  fdds::TOPIC_QOS_DEFAULT);
+    auto* topic = dds_->participant->create_topic(std::string(idl::TopicName(t)),
+                                                  ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     Dds::Check(topic, "topic");
     dds_->topics[t] = topic;
   }
   dds_->publisher = dds_->participant->create_publisher(part);
   Dds::Check(dds_->publisher, "publisher");
-  dds_->subscriber = dds_->participant->create_subscriber(idl::SessionSubscriberQos(options_.session));
+  dds_->subscriber =
+      dds_->participant->create_subscriber(idl::SessionSubscriberQos(options_.session));
   Dds::Check(dds_->subscriber, "subscriber");
   auto writer = [&](Topic t) {
     auto* w = dds_->publisher->create_datawriter(dds_->topics[t], idl::WriterQos(t));
@@ -228,7 +239,8 @@ Proctor::Proctor(ProctorOptions options) : options_(std::move(options)), dds_(st
 
 Proctor::~Proctor() = default;
 
-SuiteOutcome Proctor::Run(const Suite& suite, const std::function<void(const ScenarioOutcome&)>& progress) {
+SuiteOutcome Proctor::Run(const Suite& suite,
+                          const std::function<void(const ScenarioOutcome&)>& progress) {
   SuiteOutcome out;
   out.session = options_.session;
   out.suite_name = suite.name;
@@ -254,7 +266,8 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
   ScenarioOutcome out;
   out.id = sc.id;
   EventLog events(options_.out_dir + "/events-" + sc.id + ".jsonl");
-  std::int64_t last_truth_tick = -1;  // announced with FINISHED so observers know when they have all
+  std::int64_t last_truth_tick =
+      -1;  // announced with FINISHED so observers know when they have all
   const std::string& session = options_.session;
 
   auto announce = [&](msg::SessionState st) {
@@ -271,7 +284,8 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     a.suite_sha256(suite.sha256);
     if (so->vessel) a.vessel_id(so->vessel->vessel_id);
     for (const auto& c : sc.contacts)
-      if (c.intended_role) a.intended_roles().push_back(c.id + "=" + eval::RoleName(*c.intended_role));
+      if (c.intended_role)
+        a.intended_roles().push_back(c.id + "=" + eval::RoleName(*c.intended_role));
     a.last_tick(last_truth_tick);
     if (st == msg::SESSION_STATE_FINISHED) {
       a.outcome(out.status);
@@ -299,10 +313,16 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     fdds::SampleInfo info;
     while (dds_->join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || j.session_id() != session || !idl::IsValidId(j.vessel_id())) continue;
-      so->vessel = VesselIdentity{j.vessel_id(),     j.vendor(),        j.vessel_name(),      j.software_version(),
-                                  j.vessel_type(),   j.length_m(),      j.max_speed_mps(),    j.max_turn_rate_dps(),
-                                  j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported"
-                                                                                      : "helm-commands"};
+      so->vessel = VesselIdentity{
+          j.vessel_id(),
+          j.vendor(),
+          j.vessel_name(),
+          j.software_version(),
+          j.vessel_type(),
+          j.length_m(),
+          j.max_speed_mps(),
+          j.max_turn_rate_dps(),
+          j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands"};
       events.Write({{"event", "join"}, {"vessel", j.vessel_id()}, {"vendor", j.vendor()}});
       break;
     }
@@ -314,9 +334,10 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
   const VesselIdentity& vut = *so->vessel;
   const bool self_reported = vut.control_mode == "self-reported";
   out.truth_mode = self_reported ? "self-reported" : "proctor-simulated";
-  const KinematicLimits vut_limits{vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0,
-                                   vut.max_turn_rate_dps > 0 ? vut.max_turn_rate_dps : 5.0,
-                                   std::max(0.05, (vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0) / 20.0)};
+  const KinematicLimits vut_limits{
+      vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0,
+      vut.max_turn_rate_dps > 0 ? vut.max_turn_rate_dps : 5.0,
+      std::max(0.05, (vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0) / 20.0)};
 
   // 2. Assignment.
   {
@@ -352,8 +373,9 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   if (options_.observers > 0) {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(options_.join_timeout_s));
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(options_.join_timeout_s));
     while (!stop_ && Clock::now() < deadline) {
       fdds::PublicationMatchedStatus st;
       dds_->truth->get_publication_matched_status(st);
@@ -457,13 +479,15 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
         options_.lockstep
             ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(options_.tick_timeout_s))
-            : run0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(static_cast<double>(k + 1) * sc.tick_s));
+            : run0 + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(static_cast<double>(k + 1) * sc.tick_s));
     while (!stop_) {
       if (self_reported) {
         msg::VesselState m;
         fdds::SampleInfo info;
         while (dds_->state_in->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-          if (!info.valid_data || m.vessel_id() != vut.vessel_id || m.scenario_id() != sc.id) continue;
+          if (!info.valid_data || m.vessel_id() != vut.vessel_id || m.scenario_id() != sc.id)
+            continue;
           if (m.tick() == k) {
             vut_state = FromMsg(m);
             vut_state.t_s = t;
@@ -476,12 +500,15 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
         msg::HelmCommand cmd;
         fdds::SampleInfo info;
         while (dds_->helm->take_next_sample(&cmd, &info) == ReturnCode_t::RETCODE_OK) {
-          if (!info.valid_data || cmd.vessel_id() != vut.vessel_id || cmd.scenario_id() != sc.id) continue;
+          if (!info.valid_data || cmd.vessel_id() != vut.vessel_id || cmd.scenario_id() != sc.id)
+            continue;
           if (cmd.tick() == k) {
-            vut_order = {eval::Wrap360(cmd.desired_heading_deg()), std::max(0.0, cmd.desired_speed_mps())};
+            vut_order = {eval::Wrap360(cmd.desired_heading_deg()),
+                         std::max(0.0, cmd.desired_speed_mps())};
             answered = true;
           } else if (!options_.lockstep && cmd.tick() + 1 == k) {
-            vut_order = {eval::Wrap360(cmd.desired_heading_deg()), std::max(0.0, cmd.desired_speed_mps())};
+            vut_order = {eval::Wrap360(cmd.desired_heading_deg()),
+                         std::max(0.0, cmd.desired_speed_mps())};
             ++out.late_answers;  // answered the previous tick after this one was published
           } else {
             ++out.stale_commands;
@@ -503,8 +530,9 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       events.Write({{"event", "tick_missed"}, {"tick", k}});
       if (static_cast<int>(consecutive_missed) > options_.max_missed_ticks) {
         tracks.Flush();
-        return finish("inconclusive", eval::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
-                                               static_cast<unsigned long long>(consecutive_missed)));
+        return finish("inconclusive",
+                      eval::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
+                                     static_cast<unsigned long long>(consecutive_missed)));
       }
       if (self_reported && k == 0) continue;  // nothing placed yet
     }
@@ -522,15 +550,19 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       if (range <= cfg.ranges_m.detect) c.met = true;
       if (c.met && !c.checked && !opening) {
         // The geometry the scenario produced, judged like the evaluator (Alg. 3).
-        const eval::Role r = eval::ClassifyEncounter(eval::PoseOf(vut_now, c.state),
-                                                     eval::PredictCpa(vut_now, c.state).r_m, true, cfg);
+        const eval::Role r = eval::ClassifyEncounter(
+            eval::PoseOf(vut_now, c.state), eval::PredictCpa(vut_now, c.state).r_m, true, cfg);
         if (r != eval::Role::kNone || range <= cfg.ranges_m.minimum) {
           c.checked = true;
           c.produced = r;
           out.role_checks.push_back({c.spec->id, c.spec->intended_role, r, t});
-          events.Write({{"event", "role_check"}, {"contact", c.spec->id}, {"produced", eval::RoleName(r)},
-                        {"intended", RoleOrNull(c.spec->intended_role) ? RoleOrNull(c.spec->intended_role) : ""},
-                        {"t_s", t}});
+          events.Write(
+              {{"event", "role_check"},
+               {"contact", c.spec->id},
+               {"produced", eval::RoleName(r)},
+               {"intended",
+                RoleOrNull(c.spec->intended_role) ? RoleOrNull(c.spec->intended_role) : ""},
+               {"t_s", t}});
         }
       }
       if (opening && range > r_end && (c.met || k > 0)) c.done = true;
@@ -544,9 +576,11 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       f.scenario_id(sc.id);
       f.tick(k);
       f.t_s(t);
-      f.vessels().push_back(ToMsg(session, sc.id, vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
+      f.vessels().push_back(
+          ToMsg(session, sc.id, vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
       for (const auto& c : contacts)
-        f.vessels().push_back(ToMsg(session, sc.id, c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
+        f.vessels().push_back(
+            ToMsg(session, sc.id, c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
       // Blocks (1 s per try) while an evaluator is behind; never forever.
       for (int attempt = 0; attempt < 30 && !stop_; ++attempt)
         if (dds_->truth->write(&f)) break;
@@ -558,7 +592,9 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     }
 
     // Integrate one tick.
-    if (!self_reported) vut_state = Integrate(vut_now, vut_order, vut_limits, sc.current_set_deg, sc.current_drift_mps, sc.tick_s);
+    if (!self_reported)
+      vut_state = Integrate(vut_now, vut_order, vut_limits, sc.current_set_deg,
+                            sc.current_drift_mps, sc.tick_s);
     for (auto& c : contacts) {
       const HelmOrder o = c.pilot->Decide(c.state, vut_now);
       const KinematicLimits lim{std::max(c.state.speed_mps, 1.0) * 2.0, 10.0, 0.5};
@@ -566,7 +602,8 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     }
   }
   for (const auto& c : contacts)
-    if (!c.checked) out.role_checks.push_back({c.spec->id, c.spec->intended_role, std::nullopt, 0.0});
+    if (!c.checked)
+      out.role_checks.push_back({c.spec->id, c.spec->intended_role, std::nullopt, 0.0});
   if (stop_) return finish("inconclusive", "stopped");
   return finish("completed", end_reason);
 }

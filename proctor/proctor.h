@@ -29,7 +29,7 @@ namespace roadtest::proctor {
 
 struct ProctorOptions {
   std::string session = "roadtest";
-  bool lockstep = true;          ///< false: real time, ticks paced by the wall clock
+  bool lockstep = true;  ///< false: real time, ticks paced by the wall clock
   int domain_id = 0;
   bool loopback = true;          ///< loopback-only transport (tests, single host)
   double join_timeout_s = 30.0;  ///< wall time to wait for the VUT's Join per scenario

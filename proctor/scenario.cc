@@ -1,9 +1,10 @@
 #include "proctor/scenario.h"
 
+#include <openssl/evp.h>
+
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <openssl/evp.h>
 #include <set>
 #include <sstream>
 
@@ -20,13 +21,17 @@ using nlohmann::json;
 // errors name the scenario, the key path and the value.
 class Obj {
  public:
-  Obj(const json& j, std::string where, std::string path) : j_(j), where_(std::move(where)), path_(std::move(path)) {
-    if (!j_.is_object()) Fail("scenario.602", (path_.empty() ? std::string("the value") : path_) + " = " + j_.dump() + " must be an object");
+  Obj(const json& j, std::string where, std::string path)
+      : j_(j), where_(std::move(where)), path_(std::move(path)) {
+    if (!j_.is_object())
+      Fail("scenario.602", (path_.empty() ? std::string("the value") : path_) + " = " + j_.dump() +
+                               " must be an object");
   }
   ~Obj() noexcept(false) {
     if (std::uncaught_exceptions()) return;
     for (const auto& [k, v] : j_.items())
-      if (!used_.count(k)) Fail("scenario.601", "unknown key " + Key(k) + " (value " + v.dump() + ")");
+      if (!used_.count(k))
+        Fail("scenario.601", "unknown key " + Key(k) + " (value " + v.dump() + ")");
   }
   bool Has(const std::string& k) const { return j_.contains(k); }
   const json* Raw(const std::string& k) {
@@ -39,7 +44,8 @@ class Obj {
     if (!v) return std::nullopt;
     if (!v->is_number()) Fail("scenario.602", Key(k) + " = " + v->dump() + " must be a number");
     const double d = v->get<double>();
-    if (!std::isfinite(d)) Fail("scenario.603", Key(k) + " = " + FormatNumber(d) + " must be finite");
+    if (!std::isfinite(d))
+      Fail("scenario.603", Key(k) + " = " + FormatNumber(d) + " must be finite");
     return d;
   }
   double Num(const std::string& k, double def) { return Num(k).value_or(def); }
@@ -50,7 +56,8 @@ class Obj {
   }
   double Min(const std::string& k, double v, double lo, bool strict) {
     if (strict ? !(v > lo) : !(v >= lo))
-      Fail("scenario.604", Key(k) + " = " + FormatNumber(v) + " must be " + (strict ? "> " : ">= ") + FormatNumber(lo));
+      Fail("scenario.604", Key(k) + " = " + FormatNumber(v) + " must be " +
+                               (strict ? "> " : ">= ") + FormatNumber(lo));
     return v;
   }
   std::optional<std::string> Str(const std::string& k) {
@@ -61,7 +68,9 @@ class Obj {
   }
   std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
   const std::string& where() const { return where_; }
-  [[noreturn]] void Fail(const std::string& id, const std::string& msg) const { throw Error(id, where_ + ": " + msg); }
+  [[noreturn]] void Fail(const std::string& id, const std::string& msg) const {
+    throw Error(id, where_ + ": " + msg);
+  }
 
  private:
   const json& j_;
@@ -72,7 +81,8 @@ class Obj {
 bool ValidId(const std::string& id) {
   if (id.empty() || id.size() > 64) return false;
   for (char c : id)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+      return false;
   return true;
 }
 
@@ -80,7 +90,8 @@ std::vector<eval::Vec2> Points(Obj& o, const std::string& key) {
   std::vector<eval::Vec2> pts;
   const json* v = o.Raw(key);
   if (!v) return pts;
-  if (!v->is_array()) o.Fail("scenario.602", o.Key(key) + " = " + v->dump() + " must be a list of {x_m, y_m}");
+  if (!v->is_array())
+    o.Fail("scenario.602", o.Key(key) + " = " + v->dump() + " must be a list of {x_m, y_m}");
   for (std::size_t i = 0; i < v->size(); ++i) {
     Obj p((*v)[i], o.where(), o.Key(key) + "[" + std::to_string(i) + "]");
     pts.emplace_back(p.NumReq("x_m"), p.NumReq("y_m"));
@@ -92,7 +103,8 @@ eval::Role RoleOf(Obj& o, const std::string& key, const std::string& name) {
   auto r = eval::RoleFromName(name);
   if (!r)
     o.Fail("scenario.606", o.Key(key) + " = \"" + name +
-                               "\" must be one of head-on, overtaking, overtaken, crossing-give-way, crossing-stand-on, none");
+                               "\" must be one of head-on, overtaking, overtaken, "
+                               "crossing-give-way, crossing-stand-on, none");
   return *r;
 }
 
@@ -100,14 +112,17 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
   Obj o(j, where, path);
   Behavior b;
   const std::string kind = o.Str("kind").value_or("constant");
-  static const std::map<std::string, Behavior::Kind> kinds = {{"constant", Behavior::Kind::kConstant},
-                                                              {"waypoints", Behavior::Kind::kWaypoints},
-                                                              {"maneuver", Behavior::Kind::kManeuver},
-                                                              {"colregs", Behavior::Kind::kColregs},
-                                                              {"non-compliant", Behavior::Kind::kNonCompliant}};
+  static const std::map<std::string, Behavior::Kind> kinds = {
+      {"constant", Behavior::Kind::kConstant},
+      {"waypoints", Behavior::Kind::kWaypoints},
+      {"maneuver", Behavior::Kind::kManeuver},
+      {"colregs", Behavior::Kind::kColregs},
+      {"non-compliant", Behavior::Kind::kNonCompliant}};
   auto it = kinds.find(kind);
   if (it == kinds.end())
-    o.Fail("scenario.606", o.Key("kind") + " = \"" + kind + "\" must be one of constant, waypoints, maneuver, colregs, non-compliant");
+    o.Fail("scenario.606",
+           o.Key("kind") + " = \"" + kind +
+               "\" must be one of constant, waypoints, maneuver, colregs, non-compliant");
   b.kind = it->second;
   if (b.kind == Behavior::Kind::kWaypoints) {
     b.waypoints_m = Points(o, "waypoints");
@@ -116,7 +131,9 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
   if (b.kind == Behavior::Kind::kManeuver) {
     b.at_s = o.Num("at_s");
     b.at_range_m = o.Num("at_range_m");
-    if (!b.at_s == !b.at_range_m) o.Fail("scenario.607", o.Key("kind") + " = \"maneuver\" needs exactly one of at_s, at_range_m");
+    if (!b.at_s == !b.at_range_m)
+      o.Fail("scenario.607",
+             o.Key("kind") + " = \"maneuver\" needs exactly one of at_s, at_range_m");
     if (b.at_s) o.Min("at_s", *b.at_s, 0.0, false);
     if (b.at_range_m) o.Min("at_range_m", *b.at_range_m, 0.0, true);
     b.turn_deg = o.Num("turn_deg", 0.0);
@@ -131,15 +148,19 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
   Placement p;
   const bool cpa = o.Has("cpa_m") || o.Has("tcpa_s");
   const bool br = o.Has("bearing_deg") || o.Has("range_m");
-  if (cpa == br) o.Fail("scenario.607", path + " needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}");
+  if (cpa == br)
+    o.Fail("scenario.607", path + " needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}");
   p.relative_course_deg = o.Num("relative_course_deg");
   p.contact_angle_deg = o.Num("contact_angle_deg");
   if (cpa) {
     p.mode = Placement::Mode::kCpa;
     p.cpa_m = o.NumReq("cpa_m");
     p.tcpa_s = o.Min("tcpa_s", o.NumReq("tcpa_s"), 0.0, true);
-    if (!p.relative_course_deg) o.Fail("scenario.605", "missing required key " + o.Key("relative_course_deg"));
-    if (p.contact_angle_deg) o.Fail("scenario.607", o.Key("contact_angle_deg") + " cannot be used with cpa_m (give relative_course_deg)");
+    if (!p.relative_course_deg)
+      o.Fail("scenario.605", "missing required key " + o.Key("relative_course_deg"));
+    if (p.contact_angle_deg)
+      o.Fail("scenario.607",
+             o.Key("contact_angle_deg") + " cannot be used with cpa_m (give relative_course_deg)");
   } else {
     p.mode = Placement::Mode::kBearingRange;
     p.bearing_deg = o.NumReq("bearing_deg");
@@ -151,17 +172,21 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
 }
 
 Scenario ParseScenario(const json& j, const std::string& source) {
-  std::string id = j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : "";
+  std::string id =
+      j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : "";
   const std::string where = source + ": scenario '" + id + "'";
   Obj o(j, where, "");
   Scenario s;
   s.id = o.Str("id").value_or("");
-  if (!ValidId(s.id)) o.Fail("scenario.608", "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+  if (!ValidId(s.id))
+    o.Fail("scenario.608", "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
   s.description = o.Str("description").value_or("");
   s.tick_s = o.Min("tick_s", o.Num("tick_s", 1.0), 0.0, true);
-  if (s.tick_s > 10.0) o.Fail("scenario.604", "tick_s = " + FormatNumber(s.tick_s) + " must be <= 10");
+  if (s.tick_s > 10.0)
+    o.Fail("scenario.604", "tick_s = " + FormatNumber(s.tick_s) + " must be <= 10");
   s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
-  if (s.time_limit_s / s.tick_s > 1e6) o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
+  if (s.time_limit_s / s.tick_s > 1e6)
+    o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
   s.detection_range_m = o.Min("detection_range_m", o.Num("detection_range_m", 0.0), 0.0, false);
   if (const json* n = o.Raw("noise")) {
     Obj no(*n, where, "noise");
@@ -192,16 +217,20 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   if (auto r = o.Str("intended_role")) scenario_role = RoleOf(o, "intended_role", *r);
   const json* cs = o.Raw("contacts");
   if (!cs || !cs->is_array() || cs->empty())
-    o.Fail("scenario.605", "contacts must be a non-empty list (got " + (cs ? cs->dump() : std::string("nothing")) + ")");
+    o.Fail("scenario.605", "contacts must be a non-empty list (got " +
+                               (cs ? cs->dump() : std::string("nothing")) + ")");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < cs->size(); ++i) {
     const std::string path = "contacts[" + std::to_string(i) + "]";
     Obj co((*cs)[i], where, path);
     ContactSpec c;
     c.id = co.Str("id").value_or("");
-    if (!ValidId(c.id)) co.Fail("scenario.608", co.Key("id") + " = \"" + c.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+    if (!ValidId(c.id))
+      co.Fail("scenario.608",
+              co.Key("id") + " = \"" + c.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
     if (!ids.insert(c.id).second || c.id == "vut")
-      co.Fail("scenario.608", co.Key("id") + " = \"" + c.id + "\" is not unique in the scenario (\"vut\" is reserved)");
+      co.Fail("scenario.608", co.Key("id") + " = \"" + c.id +
+                                  "\" is not unique in the scenario (\"vut\" is reserved)");
     c.type = co.Str("type").value_or("power");
     c.length_m = co.Min("length_m", co.Num("length_m", 10.0), 0.0, true);
     const json* pl = co.Raw("placement");
@@ -210,7 +239,8 @@ Scenario ParseScenario(const json& j, const std::string& source) {
     c.speed_mps = co.Num("speed_mps");
     if (c.speed_mps) co.Min("speed_mps", *c.speed_mps, 0.0, false);
     c.speed_ratio = co.Min("speed_ratio", co.Num("speed_ratio", 1.0), 0.0, false);
-    if (const json* b = co.Raw("behavior")) c.behavior = ParseBehavior(*b, where, path + ".behavior");
+    if (const json* b = co.Raw("behavior"))
+      c.behavior = ParseBehavior(*b, where, path + ".behavior");
     if (auto r = co.Str("intended_role")) c.intended_role = RoleOf(co, "intended_role", *r);
     if (i == 0 && !c.intended_role) c.intended_role = scenario_role;
     s.contacts.push_back(std::move(c));
@@ -220,19 +250,26 @@ Scenario ParseScenario(const json& j, const std::string& source) {
 
 // Expands one family into concrete scenario documents.
 std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
-  const std::string fid = fam.is_object() && fam.contains("id") && fam["id"].is_string() ? fam["id"].get<std::string>() : "";
+  const std::string fid = fam.is_object() && fam.contains("id") && fam["id"].is_string()
+                              ? fam["id"].get<std::string>()
+                              : "";
   const std::string where = source + ": family '" + fid + "'";
   Obj o(fam, where, "family");
   o.Str("id");
-  if (!ValidId(fid)) o.Fail("scenario.608", "family.id = \"" + fid + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+  if (!ValidId(fid))
+    o.Fail("scenario.608", "family.id = \"" + fid + "\" must be 1-64 characters of [A-Za-z0-9._-]");
   const json* tmpl = o.Raw("template");
-  if (!tmpl || !tmpl->is_object()) o.Fail("scenario.605", "missing required key family.template (an object)");
+  if (!tmpl || !tmpl->is_object())
+    o.Fail("scenario.605", "missing required key family.template (an object)");
   std::vector<json> combos{*tmpl};
   if (const json* grid = o.Raw("grid")) {
-    if (!grid->is_object()) o.Fail("scenario.602", "family.grid = " + grid->dump() + " must be an object of JSON pointers to lists");
+    if (!grid->is_object())
+      o.Fail("scenario.602",
+             "family.grid = " + grid->dump() + " must be an object of JSON pointers to lists");
     for (const auto& [ptr, values] : grid->items()) {
       if (!values.is_array() || values.empty())
-        o.Fail("scenario.602", "family.grid[\"" + ptr + "\"] = " + values.dump() + " must be a non-empty list");
+        o.Fail("scenario.602",
+               "family.grid[\"" + ptr + "\"] = " + values.dump() + " must be a non-empty list");
       std::vector<json> next;
       for (const json& base : combos)
         for (const json& v : values) {
@@ -240,7 +277,8 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
           try {
             c[json::json_pointer(ptr)] = v;
           } catch (const json::exception& e) {
-            o.Fail("scenario.609", "family.grid key \"" + ptr + "\" is not a usable JSON pointer (" + e.what() + ")");
+            o.Fail("scenario.609", "family.grid key \"" + ptr +
+                                       "\" is not a usable JSON pointer (" + e.what() + ")");
           }
           next.push_back(std::move(c));
         }
@@ -250,22 +288,27 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
   if (const json* rnd = o.Raw("random")) {
     Obj ro(*rnd, where, "family.random");
     const double count = ro.Min("count", ro.NumReq("count"), 1.0, false);
-    if (count > 10000) ro.Fail("scenario.604", "family.random.count = " + FormatNumber(count) + " must be <= 10000");
+    if (count > 10000)
+      ro.Fail("scenario.604", "family.random.count = " + FormatNumber(count) + " must be <= 10000");
     SplitMix64 rng(static_cast<std::uint64_t>(ro.Min("seed", ro.NumReq("seed"), 0.0, false)));
     const json* ranges = ro.Raw("ranges");
-    if (!ranges || !ranges->is_object()) ro.Fail("scenario.605", "missing required key family.random.ranges (pointer -> [lo, hi])");
+    if (!ranges || !ranges->is_object())
+      ro.Fail("scenario.605", "missing required key family.random.ranges (pointer -> [lo, hi])");
     std::vector<json> next;
     for (const json& base : combos)
       for (int k = 0; k < static_cast<int>(count); ++k) {
         json c = base;
         for (const auto& [ptr, lohi] : ranges->items()) {
           if (!lohi.is_array() || lohi.size() != 2 || !lohi[0].is_number() || !lohi[1].is_number())
-            ro.Fail("scenario.602", "family.random.ranges[\"" + ptr + "\"] = " + lohi.dump() + " must be [lo, hi]");
+            ro.Fail("scenario.602",
+                    "family.random.ranges[\"" + ptr + "\"] = " + lohi.dump() + " must be [lo, hi]");
           const double v = rng.Uniform(lohi[0].get<double>(), lohi[1].get<double>());
           try {
-            c[json::json_pointer(ptr)] = std::round(v * 1e6) / 1e6;  // printable, still deterministic
+            c[json::json_pointer(ptr)] =
+                std::round(v * 1e6) / 1e6;  // printable, still deterministic
           } catch (const json::exception& e) {
-            ro.Fail("scenario.609", "family.random key \"" + ptr + "\" is not a usable JSON pointer (" + e.what() + ")");
+            ro.Fail("scenario.609", "family.random key \"" + ptr +
+                                        "\" is not a usable JSON pointer (" + e.what() + ")");
           }
         }
         next.push_back(std::move(c));
@@ -283,9 +326,12 @@ Suite ParseSuite(const json& doc, const std::string& source) {
   Suite suite;
   suite.source = source;
   const std::string schema = o.Str("schema").value_or("");
-  if (schema != "roadtest.suite/1") o.Fail("scenario.610", "schema = \"" + schema + "\" must be \"roadtest.suite/1\"");
+  if (schema != "roadtest.suite/1")
+    o.Fail("scenario.610", "schema = \"" + schema + "\" must be \"roadtest.suite/1\"");
   suite.name = o.Str("name").value_or("");
-  if (!ValidId(suite.name)) o.Fail("scenario.608", "name = \"" + suite.name + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+  if (!ValidId(suite.name))
+    o.Fail("scenario.608",
+           "name = \"" + suite.name + "\" must be 1-64 characters of [A-Za-z0-9._-]");
   suite.evaluation = json::object();
   if (const json* ev = o.Raw("evaluation")) suite.evaluation = *ev;
   suite.config = eval::LoadConfig(suite.evaluation, source + ": evaluation");
@@ -295,12 +341,15 @@ Suite ParseSuite(const json& doc, const std::string& source) {
     defaults = *d;
   }
   const json* list = o.Raw("scenarios");
-  if (!list || !list->is_array() || list->empty()) o.Fail("scenario.605", "scenarios must be a non-empty list");
+  if (!list || !list->is_array() || list->empty())
+    o.Fail("scenario.605", "scenarios must be a non-empty list");
   std::set<std::string> ids;
   for (const json& entry : *list) {
     std::vector<json> docs;
     if (entry.is_object() && entry.contains("family")) {
-      if (entry.size() != 1) o.Fail("scenario.601", "a family entry holds only the key \"family\", got " + entry.dump().substr(0, 120));
+      if (entry.size() != 1)
+        o.Fail("scenario.601",
+               "a family entry holds only the key \"family\", got " + entry.dump().substr(0, 120));
       docs = ExpandFamily(entry["family"], source);
     } else {
       docs.push_back(entry);
@@ -309,7 +358,8 @@ Suite ParseSuite(const json& doc, const std::string& source) {
       json merged = defaults;
       merged.merge_patch(d);
       Scenario s = ParseScenario(merged, source);
-      if (!ids.insert(s.id).second) throw Error("scenario.608", source + ": scenario id '" + s.id + "' appears twice");
+      if (!ids.insert(s.id).second)
+        throw Error("scenario.608", source + ": scenario id '" + s.id + "' appears twice");
       if (s.detection_range_m == 0.0) s.detection_range_m = suite.config.ranges_m.detect;
       suite.scenarios.push_back(std::move(s));
     }
@@ -350,8 +400,8 @@ Suite LoadSuiteFile(const std::string& path) {
         ++col;
       }
     }
-    throw Error("scenario.600", path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": not valid JSON (" +
-                                    e.what() + ")");
+    throw Error("scenario.600", path + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                                    ": not valid JSON (" + e.what() + ")");
   }
 }
 
@@ -364,20 +414,29 @@ json ScenarioToJson(const Scenario& s) {
     } else {
       pl = {{"bearing_deg", c.placement.bearing_deg}, {"range_m", c.placement.range_m}};
     }
-    if (c.placement.relative_course_deg) pl["relative_course_deg"] = *c.placement.relative_course_deg;
+    if (c.placement.relative_course_deg)
+      pl["relative_course_deg"] = *c.placement.relative_course_deg;
     if (c.placement.contact_angle_deg) pl["contact_angle_deg"] = *c.placement.contact_angle_deg;
     static const char* kinds[] = {"constant", "waypoints", "maneuver", "colregs", "non-compliant"};
     json b = {{"kind", kinds[static_cast<int>(c.behavior.kind)]}};
     if (!c.behavior.waypoints_m.empty()) {
       b["waypoints"] = json::array();
-      for (const auto& w : c.behavior.waypoints_m) b["waypoints"].push_back({{"x_m", w.x()}, {"y_m", w.y()}});
+      for (const auto& w : c.behavior.waypoints_m)
+        b["waypoints"].push_back({{"x_m", w.x()}, {"y_m", w.y()}});
     }
     if (c.behavior.at_s) b["at_s"] = *c.behavior.at_s;
     if (c.behavior.at_range_m) b["at_range_m"] = *c.behavior.at_range_m;
     if (c.behavior.kind == Behavior::Kind::kManeuver) b["turn_deg"] = c.behavior.turn_deg;
     if (c.behavior.new_speed_mps) b["speed_mps"] = *c.behavior.new_speed_mps;
-    json cj = {{"id", c.id}, {"type", c.type}, {"length_m", c.length_m}, {"placement", pl}, {"behavior", b}};
-    if (c.speed_mps) cj["speed_mps"] = *c.speed_mps; else cj["speed_ratio"] = c.speed_ratio;
+    json cj = {{"id", c.id},
+               {"type", c.type},
+               {"length_m", c.length_m},
+               {"placement", pl},
+               {"behavior", b}};
+    if (c.speed_mps)
+      cj["speed_mps"] = *c.speed_mps;
+    else
+      cj["speed_ratio"] = c.speed_ratio;
     if (c.intended_role) cj["intended_role"] = eval::RoleName(*c.intended_role);
     contacts.push_back(cj);
   }
@@ -388,11 +447,17 @@ json ScenarioToJson(const Scenario& s) {
           {"tick_s", s.tick_s},
           {"time_limit_s", s.time_limit_s},
           {"detection_range_m", s.detection_range_m},
-          {"noise", {{"position_m", s.noise_position_m}, {"heading_deg", s.noise_heading_deg}, {"seed", s.noise_seed}}},
+          {"noise",
+           {{"position_m", s.noise_position_m},
+            {"heading_deg", s.noise_heading_deg},
+            {"seed", s.noise_seed}}},
           {"current", {{"set_deg", s.current_set_deg}, {"drift_mps", s.current_drift_mps}}},
           {"vessel",
-           {{"start", {{"x_m", s.start.pos_m.x()}, {"y_m", s.start.pos_m.y()}, {"heading_deg", s.start.heading_deg},
-                       {"speed_mps", s.start.speed_mps}}},
+           {{"start",
+             {{"x_m", s.start.pos_m.x()},
+              {"y_m", s.start.pos_m.y()},
+              {"heading_deg", s.start.heading_deg},
+              {"speed_mps", s.start.speed_mps}}},
             {"route", route},
             {"cruise_speed_mps", s.cruise_speed_mps}}},
           {"contacts", contacts}};

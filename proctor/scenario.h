@@ -56,7 +56,7 @@ struct Behavior {
   std::vector<eval::Vec2> waypoints_m;
   std::optional<double> at_s;
   std::optional<double> at_range_m;
-  double turn_deg = 0.0;                 ///< kManeuver: heading change, + = starboard
+  double turn_deg = 0.0;                ///< kManeuver: heading change, + = starboard
   std::optional<double> new_speed_mps;  ///< kManeuver: new speed
 };
 
@@ -81,19 +81,19 @@ struct Scenario {
   double noise_position_m = 0.0;   ///< std. deviation of perceived position
   double noise_heading_deg = 0.0;  ///< std. deviation of perceived heading
   std::uint64_t noise_seed = 1;
-  double current_set_deg = 0.0;    ///< direction the current flows toward, compass
-  double current_drift_mps = 0.0;  ///< current speed
-  eval::State start;               ///< VUT start pose (x, y, heading, speed)
+  double current_set_deg = 0.0;     ///< direction the current flows toward, compass
+  double current_drift_mps = 0.0;   ///< current speed
+  eval::State start;                ///< VUT start pose (x, y, heading, speed)
   std::vector<eval::Vec2> route_m;  ///< VUT mission waypoints (absolute, m)
-  double cruise_speed_mps = 0.0;   ///< 0 = start speed
+  double cruise_speed_mps = 0.0;    ///< 0 = start speed
   std::vector<ContactSpec> contacts;
 };
 
 struct Suite {
   std::string name;
-  std::string source;  ///< file it came from
-  std::string sha256;  ///< SHA-256 (hex) of the file's bytes; empty when parsed from memory
-  eval::EvalConfig config;  ///< ranges for detection, role checks and the end condition
+  std::string source;         ///< file it came from
+  std::string sha256;         ///< SHA-256 (hex) of the file's bytes; empty when parsed from memory
+  eval::EvalConfig config;    ///< ranges for detection, role checks and the end condition
   nlohmann::json evaluation;  ///< the suite's "evaluation" overrides as written
   std::vector<Scenario> scenarios;  ///< expanded, in order
 };

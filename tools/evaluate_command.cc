@@ -1,5 +1,7 @@
 #include "tools/evaluate_command.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,7 +9,6 @@
 #include <ostream>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
@@ -32,7 +33,8 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 
 }  // namespace
 
-std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config, EvaluationRun* run) {
+std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
+                                          EvaluationRun* run) {
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
   EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
@@ -61,11 +63,13 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
   engine.Finish();
   if (n == 0) throw Error("input.215", path + ": no data rows after the header");
   if (reordered)
-    run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
+    run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") +
+                            " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
     eval::VesselReport v{vi, {}};
     if (auto it = duplicates.find(id); it != duplicates.end())
-      v.notes.push_back(std::to_string(it->second) + (it->second == 1 ? " duplicate timestamp" : " duplicate timestamps") +
+      v.notes.push_back(std::to_string(it->second) +
+                        (it->second == 1 ? " duplicate timestamp" : " duplicate timestamps") +
                         " dropped (first kept)");
     if (samples[id] == 1) v.notes.push_back("one sample: not evaluated");
     run->vessels.push_back(std::move(v));
@@ -76,8 +80,8 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
 
 namespace {
 
-void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& files, const EvaluateOptions& o,
-               const EvalConfig& config, EvaluationRun* run) {
+void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& files,
+               const EvaluateOptions& o, const EvalConfig& config, EvaluationRun* run) {
   eval::io::LoadOptions lo;
   lo.max_gap_s = config.encounter.max_gap_s;
   lo.resample_period_s = o.resample_s;
@@ -89,15 +93,19 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
     // Each AIS/alog file has its own time zero and map origin: merging several
     // would silently put vessels in different frames.
     if (files.size() > 1 && (log.utc_start || log.origin_lat_lon))
-      throw Error("input.231", path + ": has its own time base or lat/lon origin; evaluate AIS, alog and lat/lon "
-                                      "files one at a time");
+      throw Error("input.231",
+                  path +
+                      ": has its own time base or lat/lon origin; evaluate AIS, alog and lat/lon "
+                      "files one at a time");
     for (auto& w : log.warnings) run->warnings.push_back(path + ": " + w);
     if (log.utc_start && !run->utc_start) run->utc_start = log.utc_start;
     for (auto& t : log.tracks) {
       if (!ids.insert(t.info().id).second)
-        throw Error("input.230", path + ": vessel id '" + t.info().id + "' also appears in an earlier input file");
+        throw Error("input.230", path + ": vessel id '" + t.info().id +
+                                     "' also appears in an earlier input file");
       eval::VesselReport v{t.info(), {}};
-      if (auto it = log.vessel_notes.find(t.info().id); it != log.vessel_notes.end()) v.notes = it->second;
+      if (auto it = log.vessel_notes.find(t.info().id); it != log.vessel_notes.end())
+        v.notes = it->second;
       run->vessels.push_back(std::move(v));
       tracks.push_back(std::move(t));
     }
@@ -144,15 +152,19 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       out << eval::ToJson(config).dump(2) << "\n";
       return 0;
     }
-    if (o.files.empty()) throw Error("usage.402", "evaluate needs at least one FILE (or --print-config)");
+    if (o.files.empty())
+      throw Error("usage.402", "evaluate needs at least one FILE (or --print-config)");
     const auto forced = eval::io::FormatFromName(o.format);
-    if (!forced) throw Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
+    if (!forced)
+      throw Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
     if (!(o.resample_s >= 0.0 && o.resample_s <= config.encounter.max_gap_s))
-      throw Error("usage.404", "--resample-s " + FormatNumber(o.resample_s) + " must be within [0, encounter.max_gap_s = " +
+      throw Error("usage.404", "--resample-s " + FormatNumber(o.resample_s) +
+                                   " must be within [0, encounter.max_gap_s = " +
                                    FormatNumber(config.encounter.max_gap_s) + "]");
     std::vector<std::pair<std::string, eval::io::Format>> files;
     for (const auto& f : o.files)
-      files.emplace_back(f, *forced == eval::io::Format::kAuto ? eval::io::DetectFormat(f) : *forced);
+      files.emplace_back(f,
+                         *forced == eval::io::Format::kAuto ? eval::io::DetectFormat(f) : *forced);
 
     EvaluationRun run;
     run.config = config;
@@ -164,7 +176,9 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
         run = EvaluationRun{};
         run.config = config;
         run.inputs.push_back({files[0].first, "csv"});
-        run.warnings.push_back(files[0].first + ": rows more than encounter.max_gap_s out of time order; loaded whole");
+        run.warnings.push_back(
+            files[0].first +
+            ": rows more than encounter.max_gap_s out of time order; loaded whole");
       }
     }
     if (!streamed) LoadWhole(files, o, config, &run);
@@ -181,8 +195,10 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     const bool any = !run.encounters.empty();
     if (!o.vessels.empty()) {
       const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
-      std::erase_if(run.encounters, [&](const EncounterResult& r) { return !keep.count(r.vessel); });
-      std::erase_if(run.vessels, [&](const eval::VesselReport& v) { return !keep.count(v.info.id); });
+      std::erase_if(run.encounters,
+                    [&](const EncounterResult& r) { return !keep.count(r.vessel); });
+      std::erase_if(run.vessels,
+                    [&](const eval::VesselReport& v) { return !keep.count(v.info.id); });
     }
     eval::SortEncounters(&run.encounters);
 
@@ -200,7 +216,8 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       try {
         WriteFileAtomically(o.json_path, json_text);
       } catch (const Error&) {
-        if (!o.csv_path.empty() && std::filesystem::is_regular_file(o.csv_path)) std::remove(o.csv_path.c_str());
+        if (!o.csv_path.empty() && std::filesystem::is_regular_file(o.csv_path))
+          std::remove(o.csv_path.c_str());
         throw;
       }
     }

@@ -25,8 +25,9 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
     g_running = &p;
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
-    out << "roadtest proctor: suite " << suite.name << " (" << suite.scenarios.size() << " scenarios), session "
-        << po.session << ", " << (po.lockstep ? "lock-step" : "real-time") << std::endl;
+    out << "roadtest proctor: suite " << suite.name << " (" << suite.scenarios.size()
+        << " scenarios), session " << po.session << ", "
+        << (po.lockstep ? "lock-step" : "real-time") << std::endl;
     std::size_t n = 0;
     const proctor::SuiteOutcome outcome = p.Run(suite, [&](const proctor::ScenarioOutcome& s) {
       ++n;
@@ -35,8 +36,9 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
         roles += " " + c.contact + ":" + (c.produced ? eval::RoleName(*c.produced) : "never-met");
         if (!c.ok()) roles += std::string("(intended ") + eval::RoleName(*c.intended) + ")";
       }
-      out << eval::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n, suite.scenarios.size(),
-                            s.id.c_str(), s.status.c_str(), s.sim_time_s, s.wall_time_s, s.reason.c_str())
+      out << eval::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n,
+                            suite.scenarios.size(), s.id.c_str(), s.status.c_str(), s.sim_time_s,
+                            s.wall_time_s, s.reason.c_str())
           << roles << std::endl;
     });
     g_running = nullptr;

@@ -1,13 +1,13 @@
 // roadtest: the command-line entry point. Parses options, runs one command,
 // maps failures to exit codes (2 = usage or bad input).
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
+#include "reports/commands.h"
 #include "tools/evaluate_command.h"
 #include "tools/proctor_command.h"
 #include "tools/run_command.h"
-#include "reports/commands.h"
-#include <filesystem>
 
 int main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
@@ -15,85 +15,124 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(ROADTEST_VERSION));
 
   roadtest::cli::EvaluateOptions ev;
-  CLI::App* evaluate = app.add_subcommand("evaluate", "Score recorded logs (track CSV, AIS, MOOS-IvP alog)");
-  evaluate->add_option("FILE", ev.files, "Log files; all vessels of all files are evaluated together");
+  CLI::App* evaluate =
+      app.add_subcommand("evaluate", "Score recorded logs (track CSV, AIS, MOOS-IvP alog)");
+  evaluate->add_option("FILE", ev.files,
+                       "Log files; all vessels of all files are evaluated together");
   evaluate->add_option("--format", ev.format, "auto | csv | ais | alog")->capture_default_str();
-  evaluate->add_option("--config", ev.config_path, "Evaluation configuration JSON (docs/configuration.md)");
+  evaluate->add_option("--config", ev.config_path,
+                       "Evaluation configuration JSON (docs/configuration.md)");
   evaluate->add_option("--preset", ev.preset, "ship (default) | usv");
   evaluate->add_option("--ships", ev.ships_path, "AIS ship register (full_shipdata.csv layout)");
   evaluate->add_option("--json", ev.json_path, "Write the roadtest.evaluation/1 JSON report here");
-  evaluate->add_option("--csv", ev.csv_path, "Write one CSV row per encounter and perspective here");
-  evaluate->add_flag("-v", ev.verbosity, "-v: every penalty with its sentence; -vv: also the measured series");
+  evaluate->add_option("--csv", ev.csv_path,
+                       "Write one CSV row per encounter and perspective here");
+  evaluate->add_flag("-v", ev.verbosity,
+                     "-v: every penalty with its sentence; -vv: also the measured series");
   evaluate->add_option("--vessel", ev.vessels, "Report only this vessel id (repeatable)");
-  evaluate->add_option("--resample-s", ev.resample_s, "AIS resampling grid, s")->capture_default_str();
-  evaluate->add_flag("--print-config", ev.print_config, "Print the effective configuration (every key) and exit");
+  evaluate->add_option("--resample-s", ev.resample_s, "AIS resampling grid, s")
+      ->capture_default_str();
+  evaluate->add_flag("--print-config", ev.print_config,
+                     "Print the effective configuration (every key) and exit");
 
   roadtest::cli::ProctorCommandOptions pr;
-  CLI::App* proctor = app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
-  proctor->add_option("--suite", pr.suite_path, "Scenario suite JSON (docs/scenarios.md)")->required();
-  proctor->add_option("--session", pr.proctor.session, "Session name (DDS partition)")->capture_default_str();
+  CLI::App* proctor =
+      app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
+  proctor->add_option("--suite", pr.suite_path, "Scenario suite JSON (docs/scenarios.md)")
+      ->required();
+  proctor->add_option("--session", pr.proctor.session, "Session name (DDS partition)")
+      ->capture_default_str();
   bool lockstep_flag = false;
-  auto* lock = proctor->add_flag("--lockstep", lockstep_flag, "Next tick only after the vessel answered (default)");
+  auto* lock = proctor->add_flag("--lockstep", lockstep_flag,
+                                 "Next tick only after the vessel answered (default)");
   proctor->add_flag("--realtime", pr.realtime, "Ticks paced by the wall clock")->excludes(lock);
-  proctor->add_option("--out", pr.proctor.out_dir, "Output folder (tracks, events, outcome.json)")->capture_default_str();
+  proctor->add_option("--out", pr.proctor.out_dir, "Output folder (tracks, events, outcome.json)")
+      ->capture_default_str();
   proctor->add_option("--domain", pr.proctor.domain_id, "DDS domain id")->capture_default_str();
-  proctor->add_flag("!--network", pr.proctor.loopback, "Use all network interfaces (default: loopback only)");
-  proctor->add_option("--join-timeout-s", pr.proctor.join_timeout_s, "Wall time to wait for the vessel to join")
+  proctor->add_flag("!--network", pr.proctor.loopback,
+                    "Use all network interfaces (default: loopback only)");
+  proctor
+      ->add_option("--join-timeout-s", pr.proctor.join_timeout_s,
+                   "Wall time to wait for the vessel to join")
       ->capture_default_str();
-  proctor->add_option("--tick-timeout-s", pr.proctor.tick_timeout_s, "Lock-step: wall time to wait for an answer")
+  proctor
+      ->add_option("--tick-timeout-s", pr.proctor.tick_timeout_s,
+                   "Lock-step: wall time to wait for an answer")
       ->capture_default_str();
-  proctor->add_option("--observers", pr.proctor.observers, "Evaluators to wait for before each scenario's first tick")
+  proctor
+      ->add_option("--observers", pr.proctor.observers,
+                   "Evaluators to wait for before each scenario's first tick")
       ->capture_default_str();
-  proctor->add_option("--max-missed-ticks", pr.proctor.max_missed_ticks,
-                      "Consecutive unanswered ticks before 'vessel unresponsive'")->capture_default_str();
+  proctor
+      ->add_option("--max-missed-ticks", pr.proctor.max_missed_ticks,
+                   "Consecutive unanswered ticks before 'vessel unresponsive'")
+      ->capture_default_str();
 
   std::string scenario_file;
   CLI::App* scenario = app.add_subcommand("scenario", "Inspect scenario suites");
   scenario->require_subcommand(1);
-  CLI::App* expand = scenario->add_subcommand("expand", "Print the concrete scenarios of a suite as JSON");
+  CLI::App* expand =
+      scenario->add_subcommand("expand", "Print the concrete scenarios of a suite as JSON");
   expand->add_option("FILE", scenario_file, "Suite JSON")->required();
   CLI::App* list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
   list->add_option("FILE", scenario_file, "Suite JSON")->required();
 
   roadtest::service::EvaluatorOptions es;
-  CLI::App* evaluator = app.add_subcommand("evaluator", "Observe a session on DDS, score it live and write the dossier");
+  CLI::App* evaluator = app.add_subcommand(
+      "evaluator", "Observe a session on DDS, score it live and write the dossier");
   evaluator->add_option("--session", es.session, "Session name (DDS partition)")->required();
-  evaluator->add_option("--profile", es.profile_path, "Certification profile (reports/profiles/)")->required();
+  evaluator->add_option("--profile", es.profile_path, "Certification profile (reports/profiles/)")
+      ->required();
   evaluator->add_option("--out", es.out_dir, "Output folder (observed logs, dossier)")->required();
   evaluator->add_option("--key", es.key_path, "Ed25519 private key (PEM) to sign the dossier");
-  evaluator->add_option("--config", es.config_path, "Base evaluation configuration JSON (the profile overrides it)");
-  evaluator->add_option("--preset", es.preset, "Base preset when no --config: ship (default) | usv");
+  evaluator->add_option("--config", es.config_path,
+                        "Base evaluation configuration JSON (the profile overrides it)");
+  evaluator->add_option("--preset", es.preset,
+                        "Base preset when no --config: ship (default) | usv");
   evaluator->add_option("--domain", es.domain_id, "DDS domain id")->capture_default_str();
-  evaluator->add_flag("!--network", es.loopback, "Use all network interfaces (default: loopback only)");
-  evaluator->add_option("--idle-timeout-s", es.idle_timeout_s, "Conclude after this long without session activity")
+  evaluator->add_flag("!--network", es.loopback,
+                      "Use all network interfaces (default: loopback only)");
+  evaluator
+      ->add_option("--idle-timeout-s", es.idle_timeout_s,
+                   "Conclude after this long without session activity")
       ->capture_default_str();
   evaluator->add_flag("--quiet", es.quiet, "Print only the tally, not every alert");
 
   roadtest::cli::RunOptions ro;
-  CLI::App* run = app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
+  CLI::App* run =
+      app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
   run->add_option("--suite", ro.suite_path, "Scenario suite JSON")->required();
-  run->add_option("--vessel", ro.vessel_command, "Shell command that starts the vessel under test")->required();
+  run->add_option("--vessel", ro.vessel_command, "Shell command that starts the vessel under test")
+      ->required();
   run->add_option("--out", ro.out_dir, "Output folder")->required();
   run->add_option("--profile", ro.profile_path, "Certification profile")->capture_default_str();
   run->add_option("--key", ro.key_path, "Ed25519 private key (PEM); generated when absent");
   run->add_option("--session", ro.session, "Session name (default run-<pid>)");
-  run->add_option("--domain", ro.domain_id, "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
+  run->add_option("--domain", ro.domain_id,
+                  "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
   run->add_flag("--realtime", ro.realtime, "Real-time clock instead of lock-step");
-  run->add_option("--join-timeout-s", ro.join_timeout_s, "Wall time to wait for the vessel to join")->capture_default_str();
-  run->add_option("--tick-timeout-s", ro.tick_timeout_s, "Lock-step answer timeout")->capture_default_str();
-  run->add_option("--max-missed-ticks", ro.max_missed_ticks, "Unanswered ticks before 'vessel unresponsive'")
+  run->add_option("--join-timeout-s", ro.join_timeout_s, "Wall time to wait for the vessel to join")
+      ->capture_default_str();
+  run->add_option("--tick-timeout-s", ro.tick_timeout_s, "Lock-step answer timeout")
+      ->capture_default_str();
+  run->add_option("--max-missed-ticks", ro.max_missed_ticks,
+                  "Unanswered ticks before 'vessel unresponsive'")
       ->capture_default_str();
 
   std::string keygen_out;
-  CLI::App* keygen = app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
-  keygen->add_option("--out", keygen_out, "Private key path; the public key goes to PATH.pub")->required();
+  CLI::App* keygen =
+      app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
+  keygen->add_option("--out", keygen_out, "Private key path; the public key goes to PATH.pub")
+      ->required();
 
   std::string verify_envelope, verify_key;
   bool verify_rescore = false;
-  CLI::App* verify = app.add_subcommand("verify", "Verify a signed dossier (exit 0 valid, 1 invalid)");
+  CLI::App* verify =
+      app.add_subcommand("verify", "Verify a signed dossier (exit 0 valid, 1 invalid)");
   verify->add_option("DOSSIER", verify_envelope, "dossier.json.dsse")->required();
   verify->add_option("--key", verify_key, "Public key PEM")->required();
-  verify->add_flag("--rescore", verify_rescore, "Also recompute every score from the recorded track logs");
+  verify->add_flag("--rescore", verify_rescore,
+                   "Also recompute every score from the recorded track logs");
 
   try {
     app.parse(argc, argv);
@@ -103,7 +142,8 @@ int main(int argc, char** argv) {
   }
   if (evaluate->parsed()) return roadtest::cli::RunEvaluate(ev, std::cout, std::cerr);
   if (proctor->parsed()) return roadtest::cli::RunProctor(pr, std::cout, std::cerr);
-  if (expand->parsed()) return roadtest::cli::RunScenarioExpand(scenario_file, std::cout, std::cerr);
+  if (expand->parsed())
+    return roadtest::cli::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return roadtest::cli::RunScenarioList(scenario_file, std::cout, std::cerr);
   if (evaluator->parsed()) return roadtest::cli::RunEvaluatorService(es, std::cout, std::cerr);
   if (run->parsed()) {
@@ -111,6 +151,8 @@ int main(int argc, char** argv) {
     return roadtest::cli::RunRoadTest(ro, self, std::cout, std::cerr);
   }
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
-  if (verify->parsed()) return roadtest::cli::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout, std::cerr);
+  if (verify->parsed())
+    return roadtest::cli::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
+                                           std::cerr);
   return 2;
 }

@@ -1,17 +1,18 @@
 #include "tools/run_command.h"
 
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "evaluator/error.h"
@@ -30,7 +31,8 @@ void OnSignal(int) {
 }
 
 // Starts argv[0] with argv, stdout/stderr to `log` (empty = inherit).
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log, const std::vector<std::string>& env_extra) {
+pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
+            const std::vector<std::string>& env_extra) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   if (!log.empty()) {
@@ -75,7 +77,8 @@ void Terminate(pid_t pid) {
 
 }  // namespace
 
-int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out, std::ostream& err) {
+int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out,
+                        std::ostream& err) {
   try {
     service::EvaluatorService s(options, out, err);
     g_service = &s;
@@ -91,12 +94,15 @@ int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& 
   }
 }
 
-int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out, std::ostream& err) {
+int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
+                std::ostream& err) {
   try {
     if (o.suite_path.empty() || o.vessel_command.empty() || o.out_dir.empty())
       throw Error("usage.406", "run needs --suite, --vessel and --out");
-    if (!std::filesystem::exists(o.suite_path)) throw Error("usage.406", "--suite " + o.suite_path + ": no such file");
-    if (!std::filesystem::exists(o.profile_path)) throw Error("usage.406", "--profile " + o.profile_path + ": no such file");
+    if (!std::filesystem::exists(o.suite_path))
+      throw Error("usage.406", "--suite " + o.suite_path + ": no such file");
+    if (!std::filesystem::exists(o.profile_path))
+      throw Error("usage.406", "--profile " + o.profile_path + ": no such file");
     std::filesystem::create_directories(o.out_dir);
     const std::string session = o.session.empty() ? "run-" + std::to_string(::getpid()) : o.session;
     int domain = o.domain_id;
@@ -112,8 +118,8 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
       out << "signing key generated: " << key << " (public half " << key << ".pub)\n";
     }
     const std::string dom = std::to_string(domain);
-    out << "roadtest run: suite " << o.suite_path << ", session " << session << ", DDS domain " << dom << ", out "
-        << o.out_dir << std::endl;
+    out << "roadtest run: suite " << o.suite_path << ", session " << session << ", DDS domain "
+        << dom << ", out " << o.out_dir << std::endl;
 
     // The suite's "evaluation" block is the base configuration; the
     // certification profile overrides it.
@@ -127,20 +133,35 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
         throw Error("scenario.600", o.suite_path + ": not valid JSON (" + e.what() + ")");
       }
       std::ofstream cf(base_config);
-      cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"] : nlohmann::json::object()).dump(2)
+      cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"]
+                                                               : nlohmann::json::object())
+                .dump(2)
          << "\n";
     }
     const pid_t evaluator =
-        Spawn({self, "evaluator", "--session", session, "--profile", o.profile_path, "--out", o.out_dir, "--key", key,
-               "--domain", dom, "--config", base_config, "--quiet"},
+        Spawn({self, "evaluator", "--session", session, "--profile", o.profile_path, "--out",
+               o.out_dir, "--key", key, "--domain", dom, "--config", base_config, "--quiet"},
               o.out_dir + "/evaluator.log", {});
     const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
                                {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom});
-    std::vector<std::string> pargs = {self, "proctor", "--suite", o.suite_path, "--session", session, "--out",
-                                      o.out_dir + "/proctor", "--domain", dom, "--join-timeout-s",
-                                      std::to_string(o.join_timeout_s), "--tick-timeout-s",
-                                      std::to_string(o.tick_timeout_s), "--max-missed-ticks",
-                                      std::to_string(o.max_missed_ticks), "--observers", "1"};
+    std::vector<std::string> pargs = {self,
+                                      "proctor",
+                                      "--suite",
+                                      o.suite_path,
+                                      "--session",
+                                      session,
+                                      "--out",
+                                      o.out_dir + "/proctor",
+                                      "--domain",
+                                      dom,
+                                      "--join-timeout-s",
+                                      std::to_string(o.join_timeout_s),
+                                      "--tick-timeout-s",
+                                      std::to_string(o.tick_timeout_s),
+                                      "--max-missed-ticks",
+                                      std::to_string(o.max_missed_ticks),
+                                      "--observers",
+                                      "1"};
     if (o.realtime) pargs.push_back("--realtime");
     const pid_t proctor = Spawn(pargs, "", {});  // its progress lines go to our stdout
     const int proctor_rc = WaitExit(proctor);
@@ -158,12 +179,12 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
       if (table) out << line << "\n";
     }
     if (!table) {
-      err << "roadtest run: the evaluator wrote no verdict (exit " << eval_rc << "); see " << o.out_dir
-          << "/evaluator.log\n";
+      err << "roadtest run: the evaluator wrote no verdict (exit " << eval_rc << "); see "
+          << o.out_dir << "/evaluator.log\n";
       return 2;
     }
-    out << "verify with: roadtest verify " << o.out_dir << "/dossier.json.dsse --key " << key << ".pub --rescore"
-        << std::endl;
+    out << "verify with: roadtest verify " << o.out_dir << "/dossier.json.dsse --key " << key
+        << ".pub --rescore" << std::endl;
     return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
   } catch (const Error& e) {
     err << e.what() << "\n";
@@ -171,18 +192,20 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
   }
 }
 
-int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore, std::ostream& out,
-                     std::ostream& err) {
+int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore,
+                     std::ostream& out, std::ostream& err) {
   const int rc = reports::RunVerify(envelope, pub, out, err);
   if (rc != 0 || !rescore) return rc;
   try {
-    const reports::VerifyResult v = reports::Verify(reports::ReadFileBytes(envelope), reports::LoadPublicKey(pub));
+    const reports::VerifyResult v =
+        reports::Verify(reports::ReadFileBytes(envelope), reports::LoadPublicKey(pub));
     const nlohmann::json dossier = nlohmann::json::parse(v.payload);
     const std::string dir = std::filesystem::path(envelope).parent_path().string();
     const auto diffs = service::Rescore(dossier, dir.empty() ? "." : dir);
     if (!diffs.empty()) {
       for (const auto& d : diffs) err << "rescore: " << d << "\n";
-      err << "invalid: " << envelope << ": " << diffs.size() << " difference(s) when rescoring the recorded logs\n";
+      err << "invalid: " << envelope << ": " << diffs.size()
+          << " difference(s) when rescoring the recorded logs\n";
       return 1;
     }
     std::size_t n = 0;

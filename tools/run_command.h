@@ -10,11 +10,13 @@
 namespace roadtest::cli {
 
 /// `roadtest evaluator`: exit 0 pass, 1 fail, 3 inconclusive, 2 usage/input.
-int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out, std::ostream& err);
+int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out,
+                        std::ostream& err);
 
 struct RunOptions {
   std::string suite_path;
-  std::string vessel_command;  ///< shell command; ROADTEST_SESSION / ROADTEST_DOMAIN in its environment
+  std::string
+      vessel_command;  ///< shell command; ROADTEST_SESSION / ROADTEST_DOMAIN in its environment
   std::string out_dir;
   std::string profile_path = "reports/profiles/development.json";
   std::string key_path;  ///< empty: generate OUT/signing-key.pem (+ .pub beside it)
@@ -31,12 +33,13 @@ struct RunOptions {
 /// writes the signed dossier and prints the verdict table. Exit 0 when every
 /// evaluated category passed, 1 when one failed, 3 when one is inconclusive,
 /// 2 for usage errors.
-int RunRoadTest(const RunOptions& options, const std::string& self_exe, std::ostream& out, std::ostream& err);
+int RunRoadTest(const RunOptions& options, const std::string& self_exe, std::ostream& out,
+                std::ostream& err);
 
 /// `roadtest verify ENVELOPE --key PUB [--rescore]`: 0 valid (and, with
 /// --rescore, every score reproduced from the recorded logs), 1 invalid with
 /// the reason, 2 usage or unreadable files.
-int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore, std::ostream& out,
-                     std::ostream& err);
+int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore,
+                     std::ostream& out, std::ostream& err);
 
 }  // namespace roadtest::cli

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <filesystem>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -12,6 +11,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -49,12 +49,18 @@ enum Level { kNoAlert = 0, kGreen = 1, kYellow = 2, kRed = 3 };
 
 const char* AlertKindName(msg::AlertKind k) {
   switch (k) {
-    case msg::ALERT_KIND_RANGE_MINIMUM: return "green (range < R_min)";
-    case msg::ALERT_KIND_NEAR_MISS: return "yellow (range < R_nm)";
-    case msg::ALERT_KIND_COLLISION: return "red (range < R_col)";
-    case msg::ALERT_KIND_COMPLIANCE_LOW: return "blue (compliance low)";
-    case msg::ALERT_KIND_SAFETY_LOW: return "blue (safety low)";
-    case msg::ALERT_KIND_STALE_REPORT: return "stale report";
+    case msg::ALERT_KIND_RANGE_MINIMUM:
+      return "green (range < R_min)";
+    case msg::ALERT_KIND_NEAR_MISS:
+      return "yellow (range < R_nm)";
+    case msg::ALERT_KIND_COLLISION:
+      return "red (range < R_col)";
+    case msg::ALERT_KIND_COMPLIANCE_LOW:
+      return "blue (compliance low)";
+    case msg::ALERT_KIND_SAFETY_LOW:
+      return "blue (safety low)";
+    case msg::ALERT_KIND_STALE_REPORT:
+      return "stale report";
   }
   return "?";
 }
@@ -99,7 +105,8 @@ struct EvaluatorService::Impl {
   std::string started_utc;
   bool session_done = false;
 
-  Impl(EvaluatorOptions opts, std::ostream& o_, std::ostream& e_) : o(std::move(opts)), out(o_), err(e_) {}
+  Impl(EvaluatorOptions opts, std::ostream& o_, std::ostream& e_)
+      : o(std::move(opts)), out(o_), err(e_) {}
 
   ~Impl() {
     for (auto& s : scenarios)
@@ -112,35 +119,41 @@ struct EvaluatorService::Impl {
 
   void Setup() {
     profile = reports::LoadProfileFile(o.profile_path);
-    const eval::EvalConfig base = !o.config_path.empty() ? eval::LoadConfigFile(o.config_path, o.preset)
-                                                         : eval::Preset(o.preset.empty() ? "ship" : o.preset);
+    const eval::EvalConfig base = !o.config_path.empty()
+                                      ? eval::LoadConfigFile(o.config_path, o.preset)
+                                      : eval::Preset(o.preset.empty() ? "ship" : o.preset);
     config = reports::EffectiveConfig(profile, base);
     std::filesystem::create_directories(o.out_dir + "/observed");
     const auto pub_qos = idl::SessionPublisherQos(o.session);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant = factory->create_participant(
-        static_cast<fdds::DomainId_t>(o.domain_id),
-        o.loopback ? idl::LoopbackParticipantQos("roadtest-evaluator") : fdds::PARTICIPANT_QOS_DEFAULT);
+    participant =
+        factory->create_participant(static_cast<fdds::DomainId_t>(o.domain_id),
+                                    o.loopback ? idl::LoopbackParticipantQos("roadtest-evaluator")
+                                               : fdds::PARTICIPANT_QOS_DEFAULT);
     if (!participant) throw Error("dds.102", "cannot create the DDS participant");
     std::map<Topic, fdds::Topic*> topics;
     for (Topic t : {Topic::kSessionAnnounce, Topic::kJoin, Topic::kAssignment, Topic::kTruthFrame,
                     Topic::kEvaluatorAlert, Topic::kEncounterResult}) {
       fdds::TypeSupport ts = idl::MakeTypeSupport(t);
       ts.register_type(participant);
-      topics[t] = participant->create_topic(std::string(idl::TopicName(t)), ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-      if (!topics[t]) throw Error("dds.102", "cannot create the DDS topic " + std::string(idl::TopicName(t)));
+      topics[t] = participant->create_topic(std::string(idl::TopicName(t)), ts.get_type_name(),
+                                            fdds::TOPIC_QOS_DEFAULT);
+      if (!topics[t])
+        throw Error("dds.102", "cannot create the DDS topic " + std::string(idl::TopicName(t)));
     }
     auto* sub = participant->create_subscriber(idl::SessionSubscriberQos(o.session));
     auto* pub = participant->create_publisher(pub_qos);
     if (!sub || !pub) throw Error("dds.102", "cannot create the DDS publisher/subscriber");
     auto reader = [&](Topic t) {
       auto* r = sub->create_datareader(topics[t], idl::ReaderQos(t));
-      if (!r) throw Error("dds.102", "cannot create the DDS reader " + std::string(idl::TopicName(t)));
+      if (!r)
+        throw Error("dds.102", "cannot create the DDS reader " + std::string(idl::TopicName(t)));
       return r;
     };
     auto writer = [&](Topic t) {
       auto* w = pub->create_datawriter(topics[t], idl::WriterQos(t));
-      if (!w) throw Error("dds.102", "cannot create the DDS writer " + std::string(idl::TopicName(t)));
+      if (!w)
+        throw Error("dds.102", "cannot create the DDS writer " + std::string(idl::TopicName(t)));
       return w;
     };
     {
@@ -150,7 +163,8 @@ struct EvaluatorService::Impl {
       q.resource_limits().max_samples = 4096;
       q.resource_limits().max_samples_per_instance = 4096;
       announce = sub->create_datareader(topics[Topic::kSessionAnnounce], q);
-      if (!announce) throw Error("dds.102", "cannot create the DDS reader for session announcements");
+      if (!announce)
+        throw Error("dds.102", "cannot create the DDS reader for session announcements");
     }
     join = reader(Topic::kJoin);
     assignment = reader(Topic::kAssignment);
@@ -160,8 +174,8 @@ struct EvaluatorService::Impl {
     started_utc = UtcNow();
   }
 
-  void Alert(const std::string& scenario, const std::string& vessel_id, const std::string& contact, msg::AlertKind kind,
-             double t, double value, const std::string& message) {
+  void Alert(const std::string& scenario, const std::string& vessel_id, const std::string& contact,
+             msg::AlertKind kind, double t, double value, const std::string& message) {
     msg::EvaluatorAlert a;
     a.session_id(o.session);
     a.scenario_id(scenario);
@@ -174,8 +188,8 @@ struct EvaluatorService::Impl {
     alert->write(&a);
     ++tally[AlertKindName(kind)];
     if (!o.quiet) {
-      out << "ALERT " << AlertKindName(kind) << " [" << scenario << " t=" << eval::Sentence("%.1f", t) << "] "
-          << message << "  tally:";
+      out << "ALERT " << AlertKindName(kind) << " [" << scenario
+          << " t=" << eval::Sentence("%.1f", t) << "] " << message << "  tally:";
       for (const auto& [k, n] : tally) out << " " << k.substr(0, k.find(' ')) << "=" << n;
       out << std::endl;
     }
@@ -191,17 +205,21 @@ struct EvaluatorService::Impl {
     if (!s->log) throw Error("output.302", s->path + ": cannot write the observed track log");
     std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", s->log);
     Scenario* raw = s.get();
-    s->live = std::make_unique<eval::EncounterEngine>(config, [this, raw](eval::EncounterResult&& r) {
-      if (!vut_id.empty() && r.vessel != vut_id) return;
-      if (r.compliance_pct && *r.compliance_pct < config.alerts.compliance_threshold_pct)
-        Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s, *r.compliance_pct,
-              eval::Sentence("%s toward %s: compliance %.1f %% < %.0f %%", eval::RoleName(r.role), r.contact.c_str(),
-                             *r.compliance_pct, config.alerts.compliance_threshold_pct));
-      if (r.safety.score_pct < config.alerts.safety_threshold_pct)
-        Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_SAFETY_LOW, r.t_cpa_s, r.safety.score_pct,
-              eval::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)", r.safety.score_pct,
-                             config.alerts.safety_threshold_pct, r.r_cpa_m, r.contact.c_str()));
-    });
+    s->live =
+        std::make_unique<eval::EncounterEngine>(config, [this, raw](eval::EncounterResult&& r) {
+          if (!vut_id.empty() && r.vessel != vut_id) return;
+          if (r.compliance_pct && *r.compliance_pct < config.alerts.compliance_threshold_pct)
+            Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s,
+                  *r.compliance_pct,
+                  eval::Sentence("%s toward %s: compliance %.1f %% < %.0f %%",
+                                 eval::RoleName(r.role), r.contact.c_str(), *r.compliance_pct,
+                                 config.alerts.compliance_threshold_pct));
+          if (r.safety.score_pct < config.alerts.safety_threshold_pct)
+            Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_SAFETY_LOW, r.t_cpa_s,
+                  r.safety.score_pct,
+                  eval::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)", r.safety.score_pct,
+                                 config.alerts.safety_threshold_pct, r.r_cpa_m, r.contact.c_str()));
+        });
     scenarios.push_back(std::move(s));
     return *scenarios.back();
   }
@@ -212,7 +230,8 @@ struct EvaluatorService::Impl {
     current = &s;
     ++s.frames;
     const auto tick = static_cast<std::int64_t>(f.tick());
-    if (tick > s.last_tick + 1) s.missing_ticks += static_cast<std::uint64_t>(tick - s.last_tick - 1);
+    if (tick > s.last_tick + 1)
+      s.missing_ticks += static_cast<std::uint64_t>(tick - s.last_tick - 1);
     s.last_tick = std::max(s.last_tick, tick);
     std::vector<std::pair<std::string, eval::State>> states;
     for (const auto& v : f.vessels()) {
@@ -224,16 +243,18 @@ struct EvaluatorService::Impl {
       st.cog_deg = eval::Wrap360(v.cog_deg());
       st.sog_mps = v.sog_mps();
       // Full precision, so that rescoring the log reproduces every score.
-      std::fprintf(s.log, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", st.t_s, v.vessel_id().c_str(),
-                   st.pos_m.x(), st.pos_m.y(), st.heading_deg, st.speed_mps, *st.cog_deg, *st.sog_mps,
-                   v.vessel_type().c_str(), v.length_m());
+      std::fprintf(s.log, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", st.t_s,
+                   v.vessel_id().c_str(), st.pos_m.x(), st.pos_m.y(), st.heading_deg, st.speed_mps,
+                   *st.cog_deg, *st.sog_mps, v.vessel_type().c_str(), v.length_m());
       s.live->Add({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st);
       states.emplace_back(v.vessel_id(), st);
       // Stale: a vessel's report older than the frame by more than the limit.
-      if (f.t_s() - st.t_s > config.alerts.max_report_age_diff_s && !s.stale.count({v.vessel_id(), ""})) {
+      if (f.t_s() - st.t_s > config.alerts.max_report_age_diff_s &&
+          !s.stale.count({v.vessel_id(), ""})) {
         s.stale.insert({v.vessel_id(), ""});
         Alert(s.id, v.vessel_id(), "", msg::ALERT_KIND_STALE_REPORT, f.t_s(), f.t_s() - st.t_s,
-              eval::Sentence("report of %s is %.1f s older than the frame", v.vessel_id().c_str(), f.t_s() - st.t_s));
+              eval::Sentence("report of %s is %.1f s older than the frame", v.vessel_id().c_str(),
+                             f.t_s() - st.t_s));
       }
     }
     std::fflush(s.log);
@@ -242,7 +263,10 @@ struct EvaluatorService::Impl {
     for (std::size_t i = 0; i < states.size(); ++i)
       for (std::size_t j = i + 1; j < states.size(); ++j) {
         const double r = (states[j].second.pos_m - states[i].second.pos_m).norm();
-        const int lvl = r < g.collision ? kRed : r < g.near_miss ? kYellow : r < g.minimum ? kGreen : kNoAlert;
+        const int lvl = r < g.collision   ? kRed
+                        : r < g.near_miss ? kYellow
+                        : r < g.minimum   ? kGreen
+                                          : kNoAlert;
         int& seen = s.level[{states[i].first, states[j].first}];
         if (lvl > seen) {
           seen = lvl;
@@ -251,8 +275,8 @@ struct EvaluatorService::Impl {
                                                        : msg::ALERT_KIND_RANGE_MINIMUM;
           const double limit = lvl == kRed ? g.collision : lvl == kYellow ? g.near_miss : g.minimum;
           Alert(s.id, states[i].first, states[j].first, kind, f.t_s(), r,
-                eval::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(), states[j].first.c_str(), r,
-                               limit));
+                eval::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(),
+                               states[j].first.c_str(), r, limit));
         }
       }
     s.live->AdvanceTo(f.t_s());
@@ -297,10 +321,12 @@ struct EvaluatorService::Impl {
       Scenario& s = *sp;
       if (!s.finish_pending || s.finished) continue;
       const bool all = s.last_tick >= s.expected_last_tick;
-      if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() < 5.0) continue;
+      if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() < 5.0)
+        continue;
       Finish(s, s.outcome, s.reason);
       out << "scenario " << s.id << " (" << s.index + 1 << "/" << s.count << "): " << s.outcome
-          << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed" << std::endl;
+          << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed"
+          << std::endl;
       if (s.index + 1 >= s.count) session_done = true;
     }
   }
@@ -321,13 +347,15 @@ struct EvaluatorService::Impl {
                                        .length_m = j.length_m(),
                                        .max_speed_mps = j.max_speed_mps()};
       vessel->extra["max_turn_rate_dps"] = eval::Sentence("%g", j.max_turn_rate_dps());
-      vessel->extra["control_mode"] = j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands";
+      vessel->extra["control_mode"] =
+          j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands";
       if (vut_id.empty()) vut_id = j.vessel_id();
     }
     msg::Assignment as;
     while (assignment->take_next_sample(&as, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data && as.session_id() == o.session)
-        truth_mode = as.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED ? "self-reported" : "proctor-simulated";
+        truth_mode = as.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED ? "self-reported"
+                                                                      : "proctor-simulated";
     msg::TruthFrame f;
     while (truth->take_next_sample(&f, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data && f.session_id() == o.session) OnFrame(f);
@@ -355,14 +383,19 @@ struct EvaluatorService::Impl {
         if (!so.intended_role) so.intended_role = role;
         for (const auto& e : sc.encounters)
           if (e.contact == contact && e.role != role) {
-            const std::string m = "intended " + std::string(eval::RoleName(role)) + " toward " + contact + ", evaluated " +
-                                  eval::RoleName(e.role);
+            const std::string m = "intended " + std::string(eval::RoleName(role)) + " toward " +
+                                  contact + ", evaluated " + eval::RoleName(e.role);
             so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
           }
       }
-      so.status = s->outcome == "completed" ? reports::ScenarioStatus::kCompleted : reports::ScenarioStatus::kInconclusive;
-      so.reason = s->outcome == "completed" ? "" : (s->reason.rfind("vessel unresponsive", 0) == 0 ? reports::kReasonUnresponsive : s->reason);
-      if (so.status == reports::ScenarioStatus::kCompleted && (s->missing_ticks > 0 || s->frames == 0)) {
+      so.status = s->outcome == "completed" ? reports::ScenarioStatus::kCompleted
+                                            : reports::ScenarioStatus::kInconclusive;
+      so.reason = s->outcome == "completed" ? ""
+                                            : (s->reason.rfind("vessel unresponsive", 0) == 0
+                                                   ? reports::kReasonUnresponsive
+                                                   : s->reason);
+      if (so.status == reports::ScenarioStatus::kCompleted &&
+          (s->missing_ticks > 0 || s->frames == 0)) {
         so.status = reports::ScenarioStatus::kInconclusive;
         so.reason = reports::kReasonDataGaps;
       }
@@ -378,8 +411,8 @@ struct EvaluatorService::Impl {
         m.r_cpa_m(e.r_cpa_m);
         m.safety_pct(e.safety.score_pct);
         m.compliance_pct(e.compliance_pct.value_or(-1.0));
-        m.summary(eval::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%", eval::RoleName(e.role), e.contact.c_str(),
-                                 e.r_cpa_m, e.safety.score_pct));
+        m.summary(eval::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%", eval::RoleName(e.role),
+                                 e.contact.c_str(), e.r_cpa_m, e.safety.score_pct));
         result->write(&m);
       }
       in.run.scenarios.push_back(std::move(so));
@@ -403,8 +436,8 @@ struct EvaluatorService::Impl {
     bool fail = false, inconclusive = false;
     for (reports::Category c : reports::kAllCategories) {
       const auto& cv = verdict.At(c);
-      out << eval::Sentence("  %-5s %-14s %s", reports::CategoryNumeral(c), reports::VerdictName(cv.verdict),
-                            reports::CategoryTitle(c));
+      out << eval::Sentence("  %-5s %-14s %s", reports::CategoryNumeral(c),
+                            reports::VerdictName(cv.verdict), reports::CategoryTitle(c));
       if (!cv.reasons.empty()) out << "  - " << cv.reasons.front();
       out << "\n";
       fail |= cv.verdict == reports::Verdict::kFail;
@@ -413,8 +446,8 @@ struct EvaluatorService::Impl {
     out << "alerts:";
     for (const auto& [k, n] : tally) out << " " << k << "=" << n;
     out << (tally.empty() ? " none" : "") << "\n";
-    out << "dossier: " << o.out_dir << "/dossier.json" << (o.key_path.empty() ? " (unsigned)" : " (signed: dossier.json.dsse)")
-        << std::endl;
+    out << "dossier: " << o.out_dir << "/dossier.json"
+        << (o.key_path.empty() ? " (unsigned)" : " (signed: dossier.json.dsse)") << std::endl;
     return fail ? 1 : inconclusive ? 3 : 0;
   }
 };
@@ -438,8 +471,10 @@ int EvaluatorService::Run() {
       if (now_seen != seen) last_activity = Clock::now();
       seen = now_seen;
     }
-    if (std::chrono::duration<double>(Clock::now() - last_activity).count() > impl_->o.idle_timeout_s) {
-      impl_->out << "evaluator: no session activity for " << impl_->o.idle_timeout_s << " s; concluding" << std::endl;
+    if (std::chrono::duration<double>(Clock::now() - last_activity).count() >
+        impl_->o.idle_timeout_s) {
+      impl_->out << "evaluator: no session activity for " << impl_->o.idle_timeout_s
+                 << " s; concluding" << std::endl;
       break;
     }
   }

@@ -9,8 +9,8 @@
 // writes the dossier (signed when a key is given).
 //
 // Example:
-//   EvaluatorService e({.session = "s1", .profile_path = "reports/profiles/development.json", .out_dir = "out"});
-//   int exit_code = e.Run();  // 0 pass, 1 fail, 3 inconclusive
+//   EvaluatorService e({.session = "s1", .profile_path = "reports/profiles/development.json",
+//   .out_dir = "out"}); int exit_code = e.Run();  // 0 pass, 1 fail, 3 inconclusive
 #pragma once
 
 #include <atomic>
@@ -24,7 +24,7 @@ struct EvaluatorOptions {
   std::string session = "roadtest";
   std::string profile_path;  ///< certification profile JSON (reports/profiles/)
   std::string out_dir = "evaluator-out";
-  std::string key_path;      ///< Ed25519 private key PEM; empty = unsigned dossier
+  std::string key_path;  ///< Ed25519 private key PEM; empty = unsigned dossier
   /// Base evaluation configuration (as `roadtest evaluate --config`), e.g. the
   /// suite's "evaluation" block; the profile's "evaluation" overrides it.
   std::string config_path;

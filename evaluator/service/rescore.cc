@@ -13,7 +13,8 @@
 
 namespace roadtest::service {
 
-ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id, const eval::EvalConfig& config) {
+ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
+                               const eval::EvalConfig& config) {
   ScenarioScore out;
   if (!std::filesystem::exists(path)) return out;
   out.sha256 = reports::Sha256HexOfFile(path);
@@ -31,7 +32,8 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   for (const auto& t : log.tracks) {
     auto& pts = out.tracks[t.info().id];
     const std::size_t stride = std::max<std::size_t>(1, t.size() / 400);
-    for (std::size_t i = 0; i < t.size(); i += stride) pts.push_back({t[i].t_s, t[i].pos_m.x(), t[i].pos_m.y()});
+    for (std::size_t i = 0; i < t.size(); i += stride)
+      pts.push_back({t[i].t_s, t[i].pos_m.x(), t[i].pos_m.y()});
     if (!t.empty()) pts.push_back({t.back().t_s, t.back().pos_m.x(), t.back().pos_m.y()});
   }
   return out;
@@ -40,12 +42,14 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
 std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir) {
   std::vector<std::string> diffs;
   try {
-    const eval::EvalConfig config = eval::LoadConfig(d.at("evaluator_config"), "dossier evaluator_config");
+    const eval::EvalConfig config =
+        eval::LoadConfig(d.at("evaluator_config"), "dossier evaluator_config");
     const std::string vut = d.at("vessel").at("vessel_id").get<std::string>();
     const std::string manifest_path = dir + "/" + d.at("track_log").at("path").get<std::string>();
     const std::string manifest = reports::ReadFileBytes(manifest_path);
     if (reports::Sha256Hex(manifest) != d.at("track_log").at("sha256").get<std::string>())
-      diffs.push_back("track log manifest " + manifest_path + " does not match the dossier's SHA-256");
+      diffs.push_back("track log manifest " + manifest_path +
+                      " does not match the dossier's SHA-256");
     std::map<std::string, std::string> sha_of;  // relative path -> sha
     std::istringstream ms(manifest);
     for (std::string line; std::getline(ms, line);) {
@@ -61,23 +65,26 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
         continue;
       }
       if (std::filesystem::exists(path) && reports::Sha256HexOfFile(path) != sha_of[rel]) {
-        diffs.push_back("scenario " + id + ": " + rel + " does not match its SHA-256 in the manifest");
+        diffs.push_back("scenario " + id + ": " + rel +
+                        " does not match its SHA-256 in the manifest");
         continue;
       }
       const ScenarioScore s = ScoreObservedLog(path, vut, config);
       const auto& enc = sj.at("encounters");
       if (enc.size() != s.encounters.size()) {
-        diffs.push_back("scenario " + id + ": dossier has " + std::to_string(enc.size()) + " encounters, rescoring gives " +
-                        std::to_string(s.encounters.size()));
+        diffs.push_back("scenario " + id + ": dossier has " + std::to_string(enc.size()) +
+                        " encounters, rescoring gives " + std::to_string(s.encounters.size()));
         continue;
       }
       for (std::size_t i = 0; i < enc.size(); ++i) {
         const nlohmann::json mine = eval::EncounterToJson(s.encounters[i]);
-        for (const char* key : {"contact", "rule", "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
+        for (const char* key :
+             {"contact", "rule", "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
           if (enc[i].at(key) != mine.at(key))
             diffs.push_back("scenario " + id + ", encounter " + std::to_string(i + 1) + " (" +
-                            mine.at("contact").get<std::string>() + "): " + key + " is " + enc[i].at(key).dump() +
-                            " in the dossier, " + mine.at(key).dump() + " when rescored");
+                            mine.at("contact").get<std::string>() + "): " + key + " is " +
+                            enc[i].at(key).dump() + " in the dossier, " + mine.at(key).dump() +
+                            " when rescored");
         }
       }
     }

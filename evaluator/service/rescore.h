@@ -26,7 +26,8 @@ struct ScenarioScore {
 
 /// Scores one observed log (our track CSV). A missing file scores nothing.
 /// Throws roadtest::Error for an unreadable or malformed log.
-ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id, const eval::EvalConfig& config);
+ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
+                               const eval::EvalConfig& config);
 
 /// Recomputes every encounter of `dossier` (schema roadtest.dossier/1) from
 /// the logs listed in its track_log manifest under `dir`; returns one sentence

@@ -23,8 +23,12 @@ TEST(EncounterEngine, RepeatedMeetingsAreSeparateEncounters) {
   // B passes A northbound at 10 m/s from y = -8000, turns back at t = 1600 s
   // (y = 8000), passes again southbound. Two meetings, numbered 1 and 2.
   Script a{.id = "A", .x_m = 100, .heading_deg = 0, .speed_mps = 0};
-  Script b{.id = "B", .y_m = -8000, .heading_deg = 0, .speed_mps = 10,
-           .orders = {{1600, 180.0, {}}}, .turn_rate_dps = 180};
+  Script b{.id = "B",
+           .y_m = -8000,
+           .heading_deg = 0,
+           .speed_mps = 10,
+           .orders = {{1600, 180.0, {}}},
+           .turn_rate_dps = 180};
   const auto rs = EvaluateTracks({Simulate(a, 3300), Simulate(b, 3300)}, EvalConfig{});
   ASSERT_EQ(rs.size(), 4u);  // two meetings x two perspectives
   EXPECT_EQ(rs[0].meeting, 1);
@@ -44,8 +48,12 @@ TEST(EncounterEngine, RangeHoveringAtDetectionDoesNotFlicker) {
   // B approaches to 5400 m, backs off to 5900 m (< 5556 + 500) and comes in
   // again: one encounter, not two.
   Script a{.id = "A", .heading_deg = 0, .speed_mps = 0};
-  Script b{.id = "B", .y_m = 6000, .heading_deg = 180, .speed_mps = 5,
-           .orders = {{120, 0.0, {}}, {220, 180.0, {}}}, .turn_rate_dps = 180};
+  Script b{.id = "B",
+           .y_m = 6000,
+           .heading_deg = 180,
+           .speed_mps = 5,
+           .orders = {{120, 0.0, {}}, {220, 180.0, {}}},
+           .turn_rate_dps = 180};
   const auto rs = EvaluateTracks({Simulate(a, 3000), Simulate(b, 3000)}, EvalConfig{});
   int meetings = 0;
   for (const auto& r : rs) meetings = std::max(meetings, r.meeting);

@@ -30,8 +30,10 @@ std::vector<EncounterResult> Run(const Script& own, const Script& tgt, double t_
 // --- Head-on: own north from (0,0), target south from (0,8000), 6 m/s each.
 // Range 8000 - 12 t reaches R_detect 5556 at t = 2444 / 12 = 203.667 s.
 std::vector<EncounterResult> HeadOn(double own_turn_deg, double own_turn_t) {
-  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
-  Script tgt{.id = "tgt", .y_m = 8000, .heading_deg = 180, .speed_mps = 6, .orders = {{210, 220.0, {}}}};
+  Script own{
+      .id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script tgt{
+      .id = "tgt", .y_m = 8000, .heading_deg = 180, .speed_mps = 6, .orders = {{210, 220.0, {}}}};
   return Run(own, tgt, 1500);
 }
 
@@ -51,7 +53,7 @@ TEST(HeadOnTracks, BothVesselsAreHeadOnFromDetection) {
 
 TEST(HeadOnTracks, TimelyLargeStarboardTurnScoresHighest) {
   const double good = *For(HeadOn(40, 210), "own").compliance_pct;
-  const double late = *For(HeadOn(40, 560), "own").compliance_pct;   // at ~1850 m
+  const double late = *For(HeadOn(40, 560), "own").compliance_pct;  // at ~1850 m
   const double small = *For(HeadOn(12, 210), "own").compliance_pct;
   const double wrong = *For(HeadOn(-40, 210), "own").compliance_pct;
   EXPECT_GT(good, 90.0);
@@ -75,7 +77,8 @@ TEST(HeadOnTracks, PortTurnRecordsNonStarboardPenalty) {
 // both reach (0,6000) at t = 1000 s. Range sqrt(2) (6000 - 6 t) = 5556 at
 // t = (6000 - 3928.68) / 6 = 345.22 s; beta0 = 45, alpha0 = -45.
 std::vector<EncounterResult> Crossing(double own_turn_deg, double own_turn_t) {
-  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script own{
+      .id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{own_turn_t, own_turn_deg, {}}}};
   Script tgt{.id = "tgt", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};
   return Run(own, tgt, 2500);
 }
@@ -114,9 +117,15 @@ TEST(CrossingTracks, StarboardTurnAsternBeatsLateSmallAndPort) {
 
 // --- Overtaking: own north at 9 m/s from (0,0); target north at 5 m/s from
 // (0,7000). Closing 4 m/s: detection at t = (7000 - 5556) / 4 = 361 s.
-std::vector<EncounterResult> Overtake(double own_turn_deg, double own_turn_t, double tgt_turn_deg = 0) {
-  Script own{.id = "own", .heading_deg = 0, .speed_mps = 9, .orders = {{own_turn_t, own_turn_deg, {}}}};
-  Script tgt{.id = "tgt", .y_m = 7000, .heading_deg = 0, .speed_mps = 5, .orders = {{600, tgt_turn_deg, {}}}};
+std::vector<EncounterResult> Overtake(double own_turn_deg, double own_turn_t,
+                                      double tgt_turn_deg = 0) {
+  Script own{
+      .id = "own", .heading_deg = 0, .speed_mps = 9, .orders = {{own_turn_t, own_turn_deg, {}}}};
+  Script tgt{.id = "tgt",
+             .y_m = 7000,
+             .heading_deg = 0,
+             .speed_mps = 5,
+             .orders = {{600, tgt_turn_deg, {}}}};
   return Run(own, tgt, 5000);
 }
 
@@ -163,7 +172,8 @@ TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
   Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
   Script b{.id = "B", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};
   Script a{.id = "A", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 6};
-  const auto rs = EvaluateTracks({Simulate(own, 2500), Simulate(b, 2500), Simulate(a, 2500)}, EvalConfig{});
+  const auto rs =
+      EvaluateTracks({Simulate(own, 2500), Simulate(b, 2500), Simulate(a, 2500)}, EvalConfig{});
   bool checked = false;
   for (const auto& r : rs) {
     if (r.vessel != "own" || r.contact != "A") continue;

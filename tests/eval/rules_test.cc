@@ -96,7 +96,8 @@ TEST(StandOn, FifteenDegreeTurnLosesWhatAlgorithm10Says) {
   const Penalty* p = Find(s, "course-change");
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->why,
-            "stand-on changed course by up to 15.0 deg to starboard (detectable above 2 deg, full penalty at 30 deg): "
+            "stand-on changed course by up to 15.0 deg to starboard (detectable above 2 deg, full "
+            "penalty at 30 deg): "
             "course-change deduction 23.2 points");
 }
 
@@ -169,7 +170,8 @@ TEST(GiveWay, TwelveDegreeTurnIsNotReadilyApparent) {
   EXPECT_NEAR(*s.compliance_pct, 35.0, kTol);
   ASSERT_NE(Find(s, "non-apparent-turn"), nullptr);
   EXPECT_EQ(Find(s, "non-apparent-turn")->why,
-            "turned 12.0 deg to starboard at 5556 m; 30 deg is readily apparent: non-apparent turn penalty 30.0 %");
+            "turned 12.0 deg to starboard at 5556 m; 30 deg is readily apparent: non-apparent turn "
+            "penalty 30.0 %");
   // 13 deg: p_turn = 0.5 * 17 / 30 = 0.2833333 < 0.3: only the turn counts:
   // 100 * (1 - 0.2833333) = 71.6666667.
   Turned(&f, 13.0, 5556.0);
@@ -264,7 +266,8 @@ TEST(HeadOn, PortTurnIsNonStarboard) {
   const RuleScore s = ScoreRule(f, EvalConfig{});
   EXPECT_NEAR(*s.compliance_pct, 50.0, kTol);
   EXPECT_EQ(Find(s, "non-starboard-turn")->why,
-            "turned 40.0 deg to port at 5556 m: Rule 14 requires an alteration to starboard: non-starboard penalty "
+            "turned 40.0 deg to port at 5556 m: Rule 14 requires an alteration to starboard: "
+            "non-starboard penalty "
             "50.0 %");
 }
 

@@ -15,7 +15,7 @@
 namespace roadtest::eval::testing {
 
 struct Order {
-  double t_s;                      ///< when the order is given
+  double t_s;  ///< when the order is given
   std::optional<double> heading_deg;
   std::optional<double> speed_mps;
 };
@@ -43,7 +43,8 @@ inline Track Simulate(const Script& s, double t_end_s, double dt_s = 1.0, double
       ++next;
     }
     tr.Append(State{.t_s = t, .pos_m = {x, y}, .heading_deg = h, .speed_mps = v});
-    const double dh = std::clamp(AngleDiff(want_h, h), -s.turn_rate_dps * dt_s, s.turn_rate_dps * dt_s);
+    const double dh =
+        std::clamp(AngleDiff(want_h, h), -s.turn_rate_dps * dt_s, s.turn_rate_dps * dt_s);
     h = Wrap360(h + dh);
     v += std::clamp(want_v - v, -s.accel_mps2 * dt_s, s.accel_mps2 * dt_s);
     x += v * std::sin(DegToRad(h)) * dt_s;

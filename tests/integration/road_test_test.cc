@@ -49,10 +49,11 @@ std::string OutDir(const std::string& name) {
 
 Result RunRoadTest(const std::string& suite, const std::string& behavior, const std::string& out,
                    const std::string& extra = "") {
-  const std::string vessel = Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN" +
-                             (behavior.empty() ? "" : " --behavior " + behavior);
-  return Sh(Bin() + "/roadtest run --suite " + Src(suite) + " --vessel '" + vessel + "' --out " + out +
-            " --profile " + Src("reports/profiles/development.json") + " " +
+  const std::string vessel =
+      Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN" +
+      (behavior.empty() ? "" : " --behavior " + behavior);
+  return Sh(Bin() + "/roadtest run --suite " + Src(suite) + " --vessel '" + vessel + "' --out " +
+            out + " --profile " + Src("reports/profiles/development.json") + " " +
             (extra.empty() ? "--join-timeout-s 20 --tick-timeout-s 3" : extra));
 }
 
@@ -72,7 +73,8 @@ std::vector<std::tuple<std::string, std::string, double>> Scores(const json& d) 
   std::vector<std::tuple<std::string, std::string, double>> out;
   for (const auto& s : d["scenarios"])
     for (const auto& e : s["encounters"])
-      out.emplace_back(s["id"], e["rule"], e["compliance"].is_null() ? -1.0 : e["compliance"].get<double>());
+      out.emplace_back(s["id"], e["rule"],
+                       e["compliance"].is_null() ? -1.0 : e["compliance"].get<double>());
   return out;
 }
 
@@ -113,11 +115,13 @@ TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
   EXPECT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NE(v.output.find("reproduced exactly"), std::string::npos) << v.output;
   // Offline files for people and CI systems.
-  for (const char* f : {"dossier.html", "encounters.csv", "junit.xml"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  for (const char* f : {"dossier.html", "encounters.csv", "junit.xml"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
 
   // A tampered track log no longer rescores (the manifest hash catches it).
   {
-    std::fstream f(out + "/observed/head-on-0.csv", std::ios::in | std::ios::out | std::ios::binary);
+    std::fstream f(out + "/observed/head-on-0.csv",
+                   std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(200);
     f.put('9');
   }
@@ -200,9 +204,10 @@ TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {
   // 1 s join timeout, so the whole suite ends in a few seconds, never hangs.
   const std::string out = OutDir("nojoin");
   const auto t0 = std::chrono::steady_clock::now();
-  const Result r = Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
-                      " --session nojoin-" + std::to_string(::getpid()) + " --domain " +
-                      std::to_string(150 + ::getpid() % 80) + " --out " + out + " --join-timeout-s 1");
+  const Result r =
+      Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
+         " --session nojoin-" + std::to_string(::getpid()) + " --domain " +
+         std::to_string(150 + ::getpid() % 80) + " --out " + out + " --join-timeout-s 1");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_LT(wall, 15.0);
@@ -219,7 +224,8 @@ TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
   // the run cannot take less than ~4 s of wall time (lock-step takes < 1 s).
   const std::string out = OutDir("realtime");
   const auto t0 = std::chrono::steady_clock::now();
-  const Result r = RunRoadTest("tests/data/integration/realtime-short.json", "", out, "--realtime --join-timeout-s 20");
+  const Result r = RunRoadTest("tests/data/integration/realtime-short.json", "", out,
+                               "--realtime --join-timeout-s 20");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_NE(r.exit_code, 2) << r.output;
   const json o = ReadJson(out + "/proctor/outcome.json");

@@ -1,17 +1,17 @@
 #include <unistd.h>
+
 #include <fstream>
 // Scenario suites: strict validation with errors naming scenario, key and
 // value; deterministic family expansion; contact placement relative to the
 // VUT's start; and that every shipped scenario's geometry produces the rule
 // role it intends (Alg. 3 at detection), so the road test tests what it says.
-#include "proctor/scenario.h"
-
 #include <gtest/gtest.h>
 
 #include "evaluator/angles.h"
 #include "evaluator/error.h"
 #include "proctor/kinematics.h"
 #include "proctor/random.h"
+#include "proctor/scenario.h"
 
 namespace roadtest::proctor {
 namespace {
@@ -38,34 +38,42 @@ std::string ErrorOf(const json& doc) {
 TEST(Scenario, NegativeSpeedNamesScenarioKeyAndValue) {
   json d = Minimal();
   d["scenarios"][0]["contacts"][0]["speed_mps"] = -3;
-  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_mps = -3 must be >= 0");
+  EXPECT_EQ(
+      ErrorOf(d),
+      "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_mps = -3 must be >= 0");
 }
 
 TEST(Scenario, UnknownKeyIsAnError) {
   json d = Minimal();
   d["scenarios"][0]["contacts"][0]["placement"]["bearing"] = 3;
   EXPECT_EQ(ErrorOf(d),
-            "[roadtest.scenario.601] suite.json: scenario 's1': unknown key contacts[0].placement.bearing (value 3)");
+            "[roadtest.scenario.601] suite.json: scenario 's1': unknown key "
+            "contacts[0].placement.bearing (value 3)");
 }
 
 TEST(Scenario, BadRoleAndMissingKeysAreErrors) {
   json d = Minimal();
   d["scenarios"][0]["intended_role"] = "give-way";
-  EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.606] suite.json: scenario 's1': intended_role = \"give-way\" must be one of"),
+  EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.606] suite.json: scenario 's1': intended_role = "
+                            "\"give-way\" must be one of"),
             std::string::npos);
   d = Minimal();
   d["scenarios"][0].erase("vessel");
-  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.605] suite.json: scenario 's1': missing required key vessel");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key vessel");
   d = Minimal();
   d["scenarios"][0]["contacts"][0]["placement"]["bearing_deg"] = 10;
-  EXPECT_NE(ErrorOf(d).find("needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}"), std::string::npos);
+  EXPECT_NE(ErrorOf(d).find("needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}"),
+            std::string::npos);
   d = Minimal();
   d["schema"] = "x";
-  EXPECT_EQ(ErrorOf(d), "[roadtest.scenario.610] suite.json: schema = \"x\" must be \"roadtest.suite/1\"");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.610] suite.json: schema = \"x\" must be \"roadtest.suite/1\"");
 }
 
 TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
-  const std::string path = ::testing::TempDir() + "/bad-suite-" + std::to_string(::getpid()) + ".json";
+  const std::string path =
+      ::testing::TempDir() + "/bad-suite-" + std::to_string(::getpid()) + ".json";
   {
     std::ofstream f(path);
     f << "{\n  \"schema\": \"roadtest.suite/1\",\n  \"name\" \"x\"\n}\n";
@@ -76,7 +84,8 @@ TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
   } catch (const Error& e) {
     // line 3, column 12: the last byte of the unexpected token, as the JSON
     // parser reports it: 2 spaces + `"name"` (6) + 1 space + `"x"` (3) = 12.
-    EXPECT_NE(std::string(e.what()).find(path + ":3:12: not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ":3:12: not valid JSON"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -84,24 +93,30 @@ TEST(Scenario, FamiliesExpandGridsAndSeededRandomDeterministically) {
   json d = Minimal();
   json tmpl = d["scenarios"][0];
   tmpl.erase("id");
-  d["scenarios"] = json::array({{{"family",
-                                  {{"id", "f"},
-                                   {"template", tmpl},
-                                   {"grid", {{"/contacts/0/placement/relative_course_deg", {170, 180}}}},
-                                   {"random", {{"count", 3}, {"seed", 7}, {"ranges", {{"/contacts/0/placement/cpa_m", {-10, 10}}}}}}}}}});
+  d["scenarios"] =
+      json::array({{{"family",
+                     {{"id", "f"},
+                      {"template", tmpl},
+                      {"grid", {{"/contacts/0/placement/relative_course_deg", {170, 180}}}},
+                      {"random",
+                       {{"count", 3},
+                        {"seed", 7},
+                        {"ranges", {{"/contacts/0/placement/cpa_m", {-10, 10}}}}}}}}}});
   const Suite a = ParseSuite(d, "s"), b = ParseSuite(d, "s");
   ASSERT_EQ(a.scenarios.size(), 6u);  // 2 grid values x 3 random draws
   EXPECT_EQ(a.scenarios[0].id, "f-0");
   EXPECT_EQ(a.scenarios[5].id, "f-5");
   EXPECT_EQ(*a.scenarios[3].contacts[0].placement.relative_course_deg, 180.0);
   for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_EQ(a.scenarios[i].contacts[0].placement.cpa_m, b.scenarios[i].contacts[0].placement.cpa_m);
+    EXPECT_EQ(a.scenarios[i].contacts[0].placement.cpa_m,
+              b.scenarios[i].contacts[0].placement.cpa_m);
     EXPECT_GE(a.scenarios[i].contacts[0].placement.cpa_m, -10.0);
     EXPECT_LT(a.scenarios[i].contacts[0].placement.cpa_m, 10.0);
   }
   // The first draw of SplitMix64(7), rounded to 1e-6: fixed on every platform.
   SplitMix64 rng(7);
-  EXPECT_DOUBLE_EQ(a.scenarios[0].contacts[0].placement.cpa_m, std::round(rng.Uniform(-10, 10) * 1e6) / 1e6);
+  EXPECT_DOUBLE_EQ(a.scenarios[0].contacts[0].placement.cpa_m,
+                   std::round(rng.Uniform(-10, 10) * 1e6) / 1e6);
 }
 
 TEST(SplitMix64, KnownFirstOutputs) {
@@ -194,8 +209,12 @@ void ExpectIntendedRoles(const std::string& file) {
   }
 }
 
-TEST(ShippedSuites, CanonicalScenariosProduceTheirIntendedRoles) { ExpectIntendedRoles("canonical.json"); }
-TEST(ShippedSuites, MultiContactScenariosProduceTheirIntendedRoles) { ExpectIntendedRoles("multi-contact.json"); }
+TEST(ShippedSuites, CanonicalScenariosProduceTheirIntendedRoles) {
+  ExpectIntendedRoles("canonical.json");
+}
+TEST(ShippedSuites, MultiContactScenariosProduceTheirIntendedRoles) {
+  ExpectIntendedRoles("multi-contact.json");
+}
 TEST(ShippedSuites, HeadOnWithCurrentProducesHeadOn) { ExpectIntendedRoles("headon-current.json"); }
 
 }  // namespace
