@@ -213,22 +213,28 @@ void EncounterEngine::ProcessFrame(double t) {
   }
   const double r2 = r_detect * r_detect;
   std::vector<std::pair<int, int>> fresh_pairs;
-  for (std::size_t i = 0; i < vessels_.size(); ++i) {
-    const Vessel& vi = *vessels_[i];
-    if (!vi.cur_valid) continue;
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = head.find(CellKey(cx[i] + dx, cy[i] + dy));
-        if (it == head.end()) continue;
-        for (int j = it->second; j >= 0; j = next[static_cast<std::size_t>(j)]) {
-          if (static_cast<std::size_t>(j) <= i) continue;
-          ++stats_.pair_checks;
-          const Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
-          if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) continue;
-          if (active_.count(PairKey(static_cast<int>(i), j))) continue;
-          fresh_pairs.emplace_back(static_cast<int>(i), j);
-        }
-      }
+  auto consider = [&](int a, int b) {
+    const int i = std::min(a, b), j = std::max(a, b);
+    ++stats_.pair_checks;
+    const Vessel& vi = *vessels_[static_cast<std::size_t>(i)];
+    const Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
+    if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) return;
+    if (active_.count(PairKey(i, j))) return;
+    fresh_pairs.emplace_back(i, j);
+  };
+  // Half stencil: every pair of neighbouring cells is visited once, from the
+  // cell with the smaller (dx, dy) offset, so 4 lookups per occupied cell
+  // instead of 9 per vessel.
+  static constexpr std::int64_t kHalf[4][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}};
+  for (const auto& [key, first] : head) {
+    const std::size_t f = static_cast<std::size_t>(first);
+    for (int i = first; i >= 0; i = next[static_cast<std::size_t>(i)])
+      for (int j = next[static_cast<std::size_t>(i)]; j >= 0; j = next[static_cast<std::size_t>(j)]) consider(i, j);
+    for (const auto& d : kHalf) {
+      auto it = head.find(CellKey(cx[f] + d[0], cy[f] + d[1]));
+      if (it == head.end()) continue;
+      for (int i = first; i >= 0; i = next[static_cast<std::size_t>(i)])
+        for (int j = it->second; j >= 0; j = next[static_cast<std::size_t>(j)]) consider(i, j);
     }
   }
   std::sort(fresh_pairs.begin(), fresh_pairs.end());

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
@@ -38,25 +39,24 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
   EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
-  std::map<std::string, std::size_t> samples, duplicates;
+  // Counters keyed by the reader's interned vessel record: no string
+  // lookup or copy per row.
+  std::unordered_map<const eval::VesselInfo*, std::size_t> samples, duplicates;
   std::size_t reordered = 0, n = 0;
   eval::io::Row row;
-  eval::VesselInfo info;
   while (reader.Next(&row)) {
-    if (info.id != row.vessel_id) {
-      info = reader.vessels().at(row.vessel_id);
-    }
-    switch (engine.Add(info, row.state)) {
+    const eval::VesselInfo* info = row.info;
+    switch (engine.Add(*info, row.state)) {
       case EncounterEngine::AddStatus::kTooLate:
         return std::nullopt;
       case EncounterEngine::AddStatus::kDuplicate:
-        ++duplicates[row.vessel_id];
+        ++duplicates[info];
         break;
       case EncounterEngine::AddStatus::kReordered:
         ++reordered;
         [[fallthrough]];
       default:
-        ++samples[row.vessel_id];
+        ++samples[info];
     }
     if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
   }
@@ -67,11 +67,11 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
                             " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
     eval::VesselReport v{vi, {}};
-    if (auto it = duplicates.find(id); it != duplicates.end())
+    if (auto it = duplicates.find(&vi); it != duplicates.end())
       v.notes.push_back(std::to_string(it->second) +
                         (it->second == 1 ? " duplicate timestamp" : " duplicate timestamps") +
                         " dropped (first kept)");
-    if (samples[id] == 1) v.notes.push_back("one sample: not evaluated");
+    if (samples[&vi] == 1) v.notes.push_back("one sample: not evaluated");
     run->vessels.push_back(std::move(v));
   }
   run->encounters = std::move(results);

@@ -70,6 +70,10 @@ Format DetectFormat(const std::string& path);
 /// One observation as read, before per-vessel ordering.
 struct Row {
   std::string vessel_id;
+  /// TrackCsvReader only: the reader's interned record of this vessel
+  /// (vessels().at(vessel_id)); valid while the reader lives. Saves callers a
+  /// lookup per row.
+  const VesselInfo* info = nullptr;
   State state;           ///< t_s, pos_m, heading_deg, speed_mps, optional cog/sog
   std::size_t line = 0;  ///< 1-based line number in the file
 };

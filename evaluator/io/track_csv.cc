@@ -254,6 +254,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
     s.pos_m = frame->ToLocal(lat, lon);
   }
   row->vessel_id.assign(v->id);
+  row->info = v;
 }
 
 TrackCsvReader::TrackCsvReader(const std::string& path) {
