@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -108,7 +109,7 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     int domain = o.domain_id;
     if (domain < 0) {
       const char* env = std::getenv("ROADTEST_DOMAIN");
-      domain = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % 200);
+      domain = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % 100);  // <= 101: well-known ports below the ephemeral range
     }
     std::string key = o.key_path;
     if (key.empty()) {
@@ -140,7 +141,10 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     }
     const pid_t evaluator =
         Spawn({self, "evaluator", "--session", session, "--profile", o.profile_path, "--out",
-               o.out_dir, "--key", key, "--domain", dom, "--config", base_config, "--quiet"},
+               o.out_dir, "--key", key, "--domain", dom, "--config", base_config, "--quiet",
+               "--idle-timeout-s",
+               std::to_string(std::max(60.0, o.join_timeout_s +
+                                                 o.tick_timeout_s * o.max_missed_ticks + 10.0))},
               o.out_dir + "/evaluator.log", {});
     const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
                                {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom});
@@ -164,11 +168,34 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
                                       "1"};
     if (o.realtime) pargs.push_back("--realtime");
     const pid_t proctor = Spawn(pargs, "", {});  // its progress lines go to our stdout
-    const int proctor_rc = WaitExit(proctor);
-    // The evaluator concludes when the last scenario finished.
+    // Wait for the proctor; a vessel command that exits early ends the run
+    // (otherwise every scenario would wait out its join timeout).
+    int proctor_rc = -1;
+    bool vessel_gone = false;
+    for (;;) {
+      int st = 0;
+      if (waitpid(proctor, &st, WNOHANG) == proctor) {
+        proctor_rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+        break;
+      }
+      if (!vessel_gone && waitpid(vessel, &st, WNOHANG) == vessel) {
+        vessel_gone = true;
+        err << "roadtest run: the vessel command exited (status "
+            << (WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0))
+            << ") before the suite ended; see " << o.out_dir << "/vessel.log" << std::endl;
+        ::kill(proctor, SIGTERM);  // the proctor stops; remaining scenarios are INCONCLUSIVE
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    const bool proctor_ok = proctor_rc == 0 || proctor_rc == 3;
+    if (!proctor_ok || vessel_gone) ::kill(evaluator, SIGTERM);  // it concludes with what it has
+    // Otherwise the evaluator concludes when the last scenario finished.
     const int eval_rc = WaitExit(evaluator);
-    Terminate(vessel);
-    if (proctor_rc == 2) err << "roadtest run: the proctor failed (see above)\n";
+    if (!vessel_gone) Terminate(vessel);
+    if (!proctor_ok) {
+      err << "roadtest run: the proctor failed (exit " << proctor_rc << ")" << std::endl;
+      return 2;
+    }
 
     // Verdict table from the evaluator's log (its last lines).
     std::ifstream log(o.out_dir + "/evaluator.log");

@@ -104,6 +104,8 @@ struct EvaluatorService::Impl {
   std::map<std::string, int> tally;
   std::string started_utc;
   bool session_done = false;
+  bool last_finished = false;
+  std::uint64_t announcements = 0;  // counts as session activity
 
   Impl(EvaluatorOptions opts, std::ostream& o_, std::ostream& e_)
       : o(std::move(opts)), out(o_), err(e_) {}
@@ -295,6 +297,7 @@ struct EvaluatorService::Impl {
   }
 
   void OnAnnounce(const msg::SessionAnnounce& a) {
+    ++announcements;
     if (!a.suite_name().empty()) suite_name = a.suite_name();
     if (!a.suite_sha256().empty()) suite_sha = a.suite_sha256();
     if (!a.vessel_id().empty()) vut_id = a.vessel_id();
@@ -323,12 +326,19 @@ struct EvaluatorService::Impl {
       const bool all = s.last_tick >= s.expected_last_tick;
       if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() < 5.0)
         continue;
+      // Frames announced but never received are missing data too.
+      if (s.expected_last_tick > s.last_tick)
+        s.missing_ticks += static_cast<std::uint64_t>(s.expected_last_tick - s.last_tick);
       Finish(s, s.outcome, s.reason);
       out << "scenario " << s.id << " (" << s.index + 1 << "/" << s.count << "): " << s.outcome
           << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed"
           << std::endl;
-      if (s.index + 1 >= s.count) session_done = true;
+      if (s.index + 1 >= s.count) last_finished = true;
     }
+    // Done when the last scenario finished and none is still waiting for frames.
+    bool pending = false;
+    for (const auto& sp : scenarios) pending |= sp->finish_pending && !sp->finished;
+    if (last_finished && !pending) session_done = true;
   }
 
   void Drain() {
@@ -363,8 +373,16 @@ struct EvaluatorService::Impl {
   }
 
   int Conclude() {
-    for (auto& s : scenarios)
-      if (!s->finished) Finish(*s, "inconclusive", "session ended before the scenario finished");
+    for (auto& s : scenarios) {
+      if (s->finished) continue;
+      if (s->finish_pending) {  // its FINISHED arrived: keep the announced outcome
+        if (s->expected_last_tick > s->last_tick)
+          s->missing_ticks += static_cast<std::uint64_t>(s->expected_last_tick - s->last_tick);
+        Finish(*s, s->outcome, s->reason);
+      } else {
+        Finish(*s, "inconclusive", "session ended before the scenario finished");
+      }
+    }
     reports::DossierInput in;
     in.session = {o.session, started_utc, UtcNow()};
     in.suite = {suite_name, suite_sha};
@@ -467,6 +485,7 @@ int EvaluatorService::Run() {
     impl_->Drain();
     std::uint64_t now_seen = 0;
     for (const auto& s : impl_->scenarios) now_seen += s->frames + (s->finished ? 1 : 0);
+    now_seen += impl_->announcements;
     if (now_seen != seen || impl_->scenarios.empty()) {
       if (now_seen != seen) last_activity = Clock::now();
       seen = now_seen;

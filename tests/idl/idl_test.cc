@@ -12,7 +12,7 @@
 //     keeps one sample per vessel.
 //
 // Every wait is bounded (kTimeout, 5 s). The domain id comes from
-// ROADTEST_DOMAIN when set, else 100 + pid % 100, so concurrent test
+// ROADTEST_DOMAIN when set, else 1 + pid % 100 (ids above ~101 put the well-known ports in the ephemeral range), so concurrent test
 // processes rarely share a domain; assertions check sample contents (each
 // sample's session_id equals its partition's session), so a process sharing
 // the domain cannot make a test pass or fail.
@@ -354,7 +354,7 @@ int DomainId() {
     if (ec == std::errc() && end == s.data() + s.size() && id >= 0 && id <= 232) return id;
     ADD_FAILURE() << "ROADTEST_DOMAIN = '" << s << "' must be an integer in [0, 232]";
   }
-  return 100 + static_cast<int>(getpid() % 100);
+  return 1 + static_cast<int>(getpid() % 100);
 }
 
 struct ParticipantDeleter {

@@ -57,15 +57,29 @@ Result RunRoadTest(const std::string& suite, const std::string& behavior, const 
             (extra.empty() ? "--join-timeout-s 20 --tick-timeout-s 3" : extra));
 }
 
+// A missing or broken file is a test failure, not a crash that hides the
+// command's output.
 json ReadJson(const std::string& path) {
   std::ifstream f(path);
-  return json::parse(f);
+  if (!f) {
+    ADD_FAILURE() << path << " was not written";
+    return json::object();
+  }
+  try {
+    return json::parse(f);
+  } catch (const json::exception& e) {
+    ADD_FAILURE() << path << ": " << e.what();
+    return json::object();
+  }
 }
 
 const json& Category(const json& dossier, const std::string& numeral) {
-  for (const auto& c : dossier["verdict"]["categories"])
-    if (c["category"] == numeral) return c;
-  throw std::runtime_error("no category " + numeral);
+  static const json kMissing = json::object();
+  if (dossier.contains("verdict"))
+    for (const auto& c : dossier["verdict"]["categories"])
+      if (c["category"] == numeral) return c;
+  ADD_FAILURE() << "no category " << numeral << " in the dossier";
+  return kMissing;
 }
 
 // Every encounter of the vessel under test, as (scenario, rule, compliance).
@@ -207,7 +221,7 @@ TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {
   const Result r =
       Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
          " --session nojoin-" + std::to_string(::getpid()) + " --domain " +
-         std::to_string(150 + ::getpid() % 80) + " --out " + out + " --join-timeout-s 1");
+         std::to_string(1 + ::getpid() % 100) + " --out " + out + " --join-timeout-s 1");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_LT(wall, 15.0);

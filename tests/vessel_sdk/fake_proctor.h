@@ -35,7 +35,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 inline constexpr std::chrono::milliseconds kWait{5000};
 
-/// ROADTEST_DOMAIN when it is a valid domain id, else 100 + pid % 100 (as
+/// ROADTEST_DOMAIN when it is a valid domain id, else 1 + pid % 100 (ids above ~101 put the well-known ports in the ephemeral range) (as
 /// tests/idl), so concurrent test processes rarely share a domain.
 inline int TestDomain() {
   if (const char* env = std::getenv("ROADTEST_DOMAIN")) {
@@ -44,7 +44,7 @@ inline int TestDomain() {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), id);
     if (ec == std::errc() && end == s.data() + s.size() && id >= 0 && id <= 232) return id;
   }
-  return 100 + static_cast<int>(getpid() % 100);
+  return 1 + static_cast<int>(getpid() % 100);
 }
 
 /// A session id private to this process: "<base>-<pid>".
