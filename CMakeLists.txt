@@ -24,7 +24,6 @@ include(RoadtestHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GeographicLib REQUIRED)
 
