@@ -171,7 +171,7 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     // Wait for the proctor; a vessel command that exits early ends the run
     // (otherwise every scenario would wait out its join timeout).
     int proctor_rc = -1;
-    bool vessel_gone = false;
+    bool vessel_gone = false, stopped_proctor = false;
     for (;;) {
       int st = 0;
       if (waitpid(proctor, &st, WNOHANG) == proctor) {
@@ -180,15 +180,23 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
       }
       if (!vessel_gone && waitpid(vessel, &st, WNOHANG) == vessel) {
         vessel_gone = true;
-        err << "roadtest run: the vessel command exited (status "
-            << (WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0))
-            << ") before the suite ended; see " << o.out_dir << "/vessel.log" << std::endl;
-        ::kill(proctor, SIGTERM);  // the proctor stops; remaining scenarios are INCONCLUSIVE
+        const int vrc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+        // Exit 0: the vessel saw the session end (the proctor is finishing).
+        // Anything else: it failed; stop the proctor rather than let every
+        // remaining scenario wait out its join timeout.
+        if (vrc != 0) {
+          err << "roadtest run: the vessel command exited (status " << vrc
+              << ") before the suite ended; see " << o.out_dir << "/vessel.log" << std::endl;
+          ::kill(proctor, SIGTERM);  // remaining scenarios are INCONCLUSIVE
+          stopped_proctor = true;
+        }
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    const bool proctor_ok = proctor_rc == 0 || proctor_rc == 3;
-    if (!proctor_ok || vessel_gone) ::kill(evaluator, SIGTERM);  // it concludes with what it has
+    // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
+    const bool proctor_ok =
+        proctor_rc == 0 || proctor_rc == 3 || (stopped_proctor && proctor_rc == 128 + SIGTERM);
+    if (!proctor_ok || stopped_proctor) ::kill(evaluator, SIGTERM);  // it concludes with what it has
     // Otherwise the evaluator concludes when the last scenario finished.
     const int eval_rc = WaitExit(evaluator);
     if (!vessel_gone) Terminate(vessel);
