@@ -31,9 +31,15 @@ void OnSignal(int) {
   if (g_service) g_service->Stop();
 }
 
-// Starts argv[0] with argv, stdout/stderr to `log` (empty = inherit).
+// roadtest run: SIGINT/SIGTERM ask the run to stop its children and finish.
+volatile std::sig_atomic_t g_interrupted = 0;
+void OnRunSignal(int) { g_interrupted = 1; }
+
+// Starts argv[0] with argv, stdout/stderr to `log` (empty = inherit). With
+// `own_group` the child leads a process group of its own, so that everything
+// a shell command starts can be ended together (Terminate).
 pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
-            const std::vector<std::string>& env_extra) {
+            const std::vector<std::string>& env_extra, bool own_group = false) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   if (!log.empty()) {
@@ -49,8 +55,15 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
   std::vector<char*> envp;
   for (auto& e : env_store) envp.push_back(e.data());
   envp.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  if (own_group) {
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
+  }
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
+  const int rc = posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw Error("usage.405", "cannot start " + args[0] + ": " + std::strerror(rc));
   return pid;
@@ -63,17 +76,18 @@ int WaitExit(pid_t pid) {
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-// Ends a process group politely, then firmly.
-void Terminate(pid_t pid) {
+// Ends a process group led by `pid` (Spawn with own_group) politely, then
+// firmly; `reaped` says the leader was already waited for.
+void TerminateGroup(pid_t pid, bool reaped) {
   if (pid <= 0) return;
-  ::kill(pid, SIGTERM);
-  for (int i = 0; i < 50; ++i) {
+  ::kill(-pid, SIGTERM);
+  for (int i = 0; i < 50 && !reaped; ++i) {
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (waitpid(pid, &status, WNOHANG) == pid) reaped = true;
+    else std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ::kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  ::kill(-pid, SIGKILL);  // whatever of the group is left (a shell's children)
+  if (!reaped) waitpid(pid, nullptr, 0);
 }
 
 }  // namespace
@@ -147,7 +161,11 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
                                                  o.tick_timeout_s * o.max_missed_ticks + 10.0))},
               o.out_dir + "/evaluator.log", {});
     const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
-                               {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom});
+                               {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom},
+                               /*own_group=*/true);
+    g_interrupted = 0;
+    auto old_int = std::signal(SIGINT, OnRunSignal);
+    auto old_term = std::signal(SIGTERM, OnRunSignal);
     std::vector<std::string> pargs = {self,
                                       "proctor",
                                       "--suite",
@@ -191,6 +209,11 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
           stopped_proctor = true;
         }
       }
+      if (g_interrupted && !stopped_proctor) {
+        err << "roadtest run: interrupted; stopping" << std::endl;
+        ::kill(proctor, SIGTERM);
+        stopped_proctor = true;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
@@ -199,7 +222,9 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     if (!proctor_ok || stopped_proctor) ::kill(evaluator, SIGTERM);  // it concludes with what it has
     // Otherwise the evaluator concludes when the last scenario finished.
     const int eval_rc = WaitExit(evaluator);
-    if (!vessel_gone) Terminate(vessel);
+    TerminateGroup(vessel, vessel_gone);
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
     if (!proctor_ok) {
       err << "roadtest run: the proctor failed (exit " << proctor_rc << ")" << std::endl;
       return 2;
