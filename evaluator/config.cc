@@ -288,18 +288,10 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
   } catch (const json::out_of_range& e) {
     throw Error("config.100", path + ": not valid JSON (" + e.what() + ")");
   } catch (const json::parse_error& e) {
-    // Translate the byte offset into line and column.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    throw Error("config.100", path + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                                  ": not valid JSON (" + e.what() + ")");
+    const TextPosition pos = PositionBefore(text, e.byte);
+    throw Error("config.100", path + ":" + std::to_string(pos.line) + ":" +
+                                  std::to_string(pos.column) + ": not valid JSON (" + e.what() +
+                                  ")");
   }
   if (!preset_override.empty()) {
     if (doc.is_object() && doc.contains("preset") && doc["preset"] != preset_override)

@@ -25,6 +25,25 @@ class Error : public std::runtime_error {
   std::string id_;
 };
 
+/// 1-based line and column of the byte *before* `byte` in `text` (the
+/// position nlohmann::json::parse_error::byte points just past), so that
+/// messages about JSON files can say FILE:LINE:COLUMN.
+struct TextPosition {
+  std::size_t line = 1, column = 1;
+};
+inline TextPosition PositionBefore(const std::string& text, std::size_t byte) {
+  TextPosition p;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++p.line;
+      p.column = 1;
+    } else {
+      ++p.column;
+    }
+  }
+  return p;
+}
+
 /// Formats a double the way error messages and reports print it: shortest
 /// round-trip form ("3", "0.2", "nan").
 inline std::string FormatNumber(double v) {

@@ -391,17 +391,12 @@ Suite LoadSuiteFile(const std::string& path) {
     s.sha256 = Sha256Hex(text);
     return s;
   } catch (const json::parse_error& e) {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    throw Error("scenario.600", path + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                                    ": not valid JSON (" + e.what() + ")");
+    const TextPosition pos = PositionBefore(text, e.byte);
+    throw Error("scenario.600", path + ":" + std::to_string(pos.line) + ":" +
+                                    std::to_string(pos.column) + ": not valid JSON (" + e.what() +
+                                    ")");
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    throw Error("scenario.600", path + ": not valid JSON (" + e.what() + ")");
   }
 }
 

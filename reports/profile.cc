@@ -224,17 +224,12 @@ Profile LoadProfileFile(const std::string& path) {
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        line = line + 1;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
+    const TextPosition pos = PositionBefore(text, e.byte);
     throw Error("profile.501", "profile '" + path + "': not valid JSON at line " +
-                                   std::to_string(line) + ", column " + std::to_string(col));
+                                   std::to_string(pos.line) + ", column " +
+                                   std::to_string(pos.column));
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    throw Error("profile.501", "profile '" + path + "': not valid JSON (" + e.what() + ")");
   }
   Profile p = LoadProfile(doc, path);
   p.sha256 = Sha256Hex(text);

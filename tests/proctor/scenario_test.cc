@@ -89,6 +89,24 @@ TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
   }
 }
 
+TEST(Scenario, NumberTooLargeForADoubleIsAnErrorNotACrash) {
+  const std::string path =
+      ::testing::TempDir() + "/huge-suite-" + std::to_string(::getpid()) + ".json";
+  {
+    std::ofstream f(path);
+    f << "{\"schema\": 1e999}\n";
+  }
+  try {
+    LoadSuiteFile(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("[roadtest.scenario.600] " + path + ": not valid JSON (", 0),
+        0u)
+        << e.what();
+  }
+}
+
 TEST(Scenario, FamiliesExpandGridsAndSeededRandomDeterministically) {
   json d = Minimal();
   json tmpl = d["scenarios"][0];
