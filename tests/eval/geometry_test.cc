@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/eval/synthetic.h"
+
 #include "evaluator/angles.h"
 
 namespace roadtest::eval {
@@ -17,14 +19,7 @@ namespace {
 constexpr double kAngleTol = 1e-9;  // deg
 constexpr double kLenTol = 1e-9;    // m, m/s, s
 
-State At(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
-  State s;
-  s.t_s = t_s;
-  s.pos_m = Vec2(x_m, y_m);
-  s.heading_deg = heading_deg;
-  s.speed_mps = speed_mps;
-  return s;
-}
+using testing::At;
 
 struct AngleCase {
   double in_deg;

@@ -14,6 +14,16 @@
 
 namespace roadtest::eval::testing {
 
+/// A state at time t_s, position (x_m, y_m), heading and speed (no COG/SOG).
+inline State At(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
+  State s;
+  s.t_s = t_s;
+  s.pos_m = Vec2(x_m, y_m);
+  s.heading_deg = heading_deg;
+  s.speed_mps = speed_mps;
+  return s;
+}
+
 struct Order {
   double t_s;  ///< when the order is given
   std::optional<double> heading_deg;

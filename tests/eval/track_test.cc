@@ -9,19 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/eval/synthetic.h"
+
 namespace roadtest::eval {
 namespace {
 
 constexpr double kTol = 1e-9;
 
-State At(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
-  State s;
-  s.t_s = t_s;
-  s.pos_m = Vec2(x_m, y_m);
-  s.heading_deg = heading_deg;
-  s.speed_mps = speed_mps;
-  return s;
-}
+using testing::At;
 
 // Vessel A: north at 10 m/s from (0, -1000) at t = 0: pos(t) = (0, -1000 + 10 t).
 State NorthBound(double t_s) { return At(t_s, 0.0, -1000.0 + 10.0 * t_s, 0.0, 10.0); }

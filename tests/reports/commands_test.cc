@@ -18,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::path(ROADTEST_BINARY_DIR) / "tests" / "reports" / "tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::TempDir;
 
 struct Ran {
   int rc;

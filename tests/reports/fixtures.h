@@ -2,6 +2,7 @@
 // role, scores and CPA range, and runs covering every role.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "evaluator/evaluation.h"
@@ -9,6 +10,15 @@
 #include "reports/verdict.h"
 
 namespace roadtest::reports::testing {
+
+/// A fresh, empty folder for one test under build/tests/reports/tmp/NAME.
+inline std::filesystem::path TempDir(const std::string& name) {
+  const std::filesystem::path d =
+      std::filesystem::path(ROADTEST_BINARY_DIR) / "tests" / "reports" / "tmp" / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
 
 /// own vs tgt, detected at 100 s / 5556 m, CPA at 500 s, ended at 900 s.
 inline eval::EncounterResult Enc(eval::Role role, double compliance_pct, double safety_pct,

@@ -14,18 +14,14 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluator/error.h"
+#include "tests/reports/fixtures.h"
 
 namespace roadtest::reports {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::path(ROADTEST_BINARY_DIR) / "tests" / "reports" / "tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::TempDir;
 
 void WriteText(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
