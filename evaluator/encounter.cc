@@ -15,22 +15,34 @@ struct EncounterEngine::Vessel {
   Vec2 prev_pos{0.0, 0.0};
   bool cur_valid = false;
   Vec2 cur_pos{0.0, 0.0};
+  bool in_grid = false;    // has an entry in grid_
   std::size_t cursor = 0;  // last sample at or before the latest frame (frames only move forward)
+  std::vector<int> partners;  // vessels this one has an active encounter with
   struct Obligation {
     int contact;
     double t_detect, t_end;
     Role role;
   };
   std::vector<Obligation> obligations;
+
+  // Track::At(t) at the latest frame time t, from the cursor instead of a
+  // binary search. Precondition: cur_valid at frame time t.
+  State AtFrame(double t) const {
+    const State& a = track[cursor];
+    if (a.t_s == t) return a;
+    return Interpolate(a, track[cursor + 1], t);
+  }
 };
 
 struct EncounterEngine::Active {
+  std::uint64_t key;
   int a, b;
   int meeting;
   double t_detect;
   double min_r, t_min;
   double last_r;
   bool opening = false;
+  bool done = false;
   Role role_a = Role::kNone;  // a's role toward b (b has the counterpart)
   double t_entry;
 };
@@ -40,7 +52,6 @@ std::uint64_t PairKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
          static_cast<std::uint32_t>(b);
 }
-std::int64_t CellKey(std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
 }  // namespace
 
 EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink)
@@ -49,27 +60,29 @@ EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
   std::vector<VesselInfo> out;
-  for (const auto& v : vessels_) out.push_back(v->track.info());
+  for (const auto& v : vessels_) out.push_back(v.track.info());
   return out;
 }
 
-EncounterEngine::AddStatus EncounterEngine::Add(const VesselInfo& info, const State& s) {
+int EncounterEngine::Handle(const VesselInfo& info) {
   auto [it, inserted] = index_.try_emplace(info.id, static_cast<int>(vessels_.size()));
   if (inserted) {
-    auto v = std::make_unique<Vessel>();
-    v->track = Track(info, config_.encounter.max_gap_s);
+    Vessel& v = vessels_.emplace_back();
+    v.track = Track(info, config_.encounter.max_gap_s);
     const auto& types = config_.encounter.vessel_types;
-    v->filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
-    vessels_.push_back(std::move(v));
+    v.filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
     stats_.vessels = vessels_.size();
   }
-  Vessel& v = *vessels_[static_cast<std::size_t>(it->second)];
-  if (!inserted) {
-    VesselInfo& known = v.track.mutable_info();
-    if (known.type.empty() && !info.type.empty()) known.type = info.type;
-    if (!known.length_m && info.length_m) known.length_m = info.length_m;
-    if (known.name.empty() && !info.name.empty()) known.name = info.name;
-  }
+  return it->second;
+}
+
+EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& info,
+                                                const State& s) {
+  Vessel& v = vessels_[static_cast<std::size_t>(handle)];
+  VesselInfo& known = v.track.mutable_info();
+  if (known.type.empty() && !info.type.empty()) known.type = info.type;
+  if (!known.length_m && info.length_m) known.length_m = info.length_m;
+  if (known.name.empty() && !info.name.empty()) known.name = info.name;
   if (v.filtered) return AddStatus::kFiltered;
   if (s.t_s <= last_frame_t_) return AddStatus::kTooLate;
   const bool in_order = v.track.empty() || s.t_s > v.track.back().t_s;
@@ -107,13 +120,10 @@ void EncounterEngine::Finish() {
   }
   if (last_frame_t_ < max_t_) ProcessFrame(max_t_);
   // Close what is still open, in a deterministic order.
-  std::vector<std::uint64_t> keys;
-  for (const auto& [k, a] : active_) keys.push_back(k);
-  std::sort(keys.begin(), keys.end());
-  for (std::uint64_t k : keys) {
-    Active& a = *active_.at(k);
-    Close(k, a, last_frame_t_, false, a.opening ? "end of data, past CPA" : "end of data");
-  }
+  std::sort(active_.begin(), active_.end(),
+            [](const Active& x, const Active& y) { return x.key < y.key; });
+  for (Active& a : active_)
+    Close(a, last_frame_t_, false, a.opening ? "end of data, past CPA" : "end of data");
   active_.clear();
 }
 
@@ -124,8 +134,7 @@ void EncounterEngine::ProcessFrame(double t) {
   const double r_detect = config_.ranges_m.detect;
   const double r_end = r_detect + config_.encounter.hysteresis_m;
 
-  for (auto& vp : vessels_) {
-    Vessel& v = *vp;
+  for (Vessel& v : vessels_) {
     v.prev_valid = v.cur_valid;
     v.prev_pos = v.cur_pos;
     v.cur_valid = false;
@@ -149,13 +158,12 @@ void EncounterEngine::ProcessFrame(double t) {
   }
 
   // 1. Update active encounters; close the finished ones (sorted: deterministic).
-  std::vector<std::uint64_t> done;
-  for (auto& [key, ap] : active_) {
-    Active& a = *ap;
-    const Vessel& va = *vessels_[static_cast<std::size_t>(a.a)];
-    const Vessel& vb = *vessels_[static_cast<std::size_t>(a.b)];
+  std::vector<Active*> done;
+  for (Active& a : active_) {
+    const Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+    const Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
     if (!va.cur_valid || !vb.cur_valid) {
-      done.push_back(key);
+      done.push_back(&a);
       continue;
     }
     const double r = (vb.cur_pos - va.cur_pos).norm();
@@ -166,10 +174,10 @@ void EncounterEngine::ProcessFrame(double t) {
       a.t_min = t;
     }
     if (a.opening && t > a.t_min && r > r_end) {
-      done.push_back(key);
+      done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleAtDetection(va.track, vb.track, t, config_);
+      a.role_a = RoleFromStates(va.AtFrame(t), vb.AtFrame(t), config_);
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a);
@@ -177,70 +185,29 @@ void EncounterEngine::ProcessFrame(double t) {
       }
     }
   }
-  std::sort(done.begin(), done.end());
-  for (std::uint64_t key : done) {
-    Active& a = *active_.at(key);
-    const bool gap = !vessels_[static_cast<std::size_t>(a.a)]->cur_valid ||
-                     !vessels_[static_cast<std::size_t>(a.b)]->cur_valid;
-    if (gap)
-      Close(key, a, prev_t, false, a.opening ? "data gap, past CPA" : "data gap");
-    else
-      Close(key, a, t, true, "opened");
-    active_.erase(key);
+  if (!done.empty()) {
+    std::sort(done.begin(), done.end(),
+              [](const Active* x, const Active* y) { return x->key < y->key; });
+    for (Active* a : done) {
+      const bool gap = !vessels_[static_cast<std::size_t>(a->a)].cur_valid ||
+                       !vessels_[static_cast<std::size_t>(a->b)].cur_valid;
+      if (gap)
+        Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
+      else
+        Close(*a, t, true, "opened");
+      a->done = true;
+    }
+    std::erase_if(active_, [](const Active& a) { return a.done; });
   }
 
   // 2. New encounters: pairs within R_detect found through the grid.
-  const double cell = r_detect;
-  // Grid buffers are members: reused frame after frame without reallocating.
-  auto& head = grid_head_;
-  auto& next = grid_next_;
-  auto& cx = grid_cx_;
-  auto& cy = grid_cy_;
-  head.clear();
-  next.assign(vessels_.size(), -1);
-  cx.resize(vessels_.size());
-  cy.resize(vessels_.size());
-  for (std::size_t i = 0; i < vessels_.size(); ++i) {
-    const Vessel& v = *vessels_[i];
-    if (!v.cur_valid) continue;
-    cx[i] = static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell));
-    cy[i] = static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell));
-    auto [it, fresh] = head.try_emplace(CellKey(cx[i], cy[i]), static_cast<int>(i));
-    if (!fresh) {
-      next[i] = it->second;
-      it->second = static_cast<int>(i);
-    }
-  }
-  const double r2 = r_detect * r_detect;
   std::vector<std::pair<int, int>> fresh_pairs;
-  auto consider = [&](int a, int b) {
-    const int i = std::min(a, b), j = std::max(a, b);
-    ++stats_.pair_checks;
-    const Vessel& vi = *vessels_[static_cast<std::size_t>(i)];
-    const Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
-    if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) return;
-    if (active_.count(PairKey(i, j))) return;
-    fresh_pairs.emplace_back(i, j);
-  };
-  // Half stencil: every pair of neighbouring cells is visited once, from the
-  // cell with the smaller (dx, dy) offset, so 4 lookups per occupied cell
-  // instead of 9 per vessel.
-  static constexpr std::int64_t kHalf[4][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}};
-  for (const auto& [key, first] : head) {
-    const std::size_t f = static_cast<std::size_t>(first);
-    for (int i = first; i >= 0; i = next[static_cast<std::size_t>(i)])
-      for (int j = next[static_cast<std::size_t>(i)]; j >= 0; j = next[static_cast<std::size_t>(j)]) consider(i, j);
-    for (const auto& d : kHalf) {
-      auto it = head.find(CellKey(cx[f] + d[0], cy[f] + d[1]));
-      if (it == head.end()) continue;
-      for (int i = first; i >= 0; i = next[static_cast<std::size_t>(i)])
-        for (int j = it->second; j >= 0; j = next[static_cast<std::size_t>(j)]) consider(i, j);
-    }
-  }
+  FindNewPairs(&fresh_pairs);
+  const double r2 = r_detect * r_detect;
   std::sort(fresh_pairs.begin(), fresh_pairs.end());
   for (auto [i, j] : fresh_pairs) {
-    Vessel& vi = *vessels_[static_cast<std::size_t>(i)];
-    Vessel& vj = *vessels_[static_cast<std::size_t>(j)];
+    Vessel& vi = vessels_[static_cast<std::size_t>(i)];
+    Vessel& vj = vessels_[static_cast<std::size_t>(j)];
     double t_detect = t;
     if (vi.prev_valid && vj.prev_valid && std::isfinite(prev_t)) {
       // Solve |d0 + u (d1 - d0)| = R_detect for the first u in [0, 1].
@@ -256,47 +223,122 @@ void EncounterEngine::ProcessFrame(double t) {
       }
     }
     const std::uint64_t key = PairKey(i, j);
-    auto a = std::make_unique<Active>();
-    a->a = i;
-    a->b = j;
-    a->meeting = ++meetings_[key];
-    a->t_detect = t_detect;
+    Active& a = active_.emplace_back();
+    a.key = key;
+    a.a = i;
+    a.b = j;
+    a.meeting = ++meetings_[key];
+    a.t_detect = t_detect;
     const double r = (vj.cur_pos - vi.cur_pos).norm();
-    a->min_r = a->last_r = r;
-    a->t_min = t;
+    a.min_r = a.last_r = r;
+    a.t_min = t;
     const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
-    a->role_a = ri;
-    a->t_entry = t_detect;
+    a.role_a = ri;
+    a.t_entry = t_detect;
     vi.obligations.push_back({j, t_detect, std::numeric_limits<double>::infinity(), ri});
     vj.obligations.push_back(
         {i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
-    active_.emplace(key, std::move(a));
+    vi.partners.push_back(j);
+    vj.partners.push_back(i);
     ++stats_.encounters;
   }
 }
 
+void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
+  const double cell = config_.ranges_m.detect;
+  const double r2 = cell * cell;
+  // Bring the grid up to date: drop vessels without a position, re-cell the
+  // others, add the newly valid ones, then restore the (cx, cy, v) order.
+  std::erase_if(grid_, [&](const GridEntry& g) {
+    Vessel& v = vessels_[static_cast<std::size_t>(g.v)];
+    if (v.cur_valid) return false;
+    v.in_grid = false;
+    return true;
+  });
+  for (GridEntry& g : grid_) {
+    const Vessel& v = vessels_[static_cast<std::size_t>(g.v)];
+    g.cx = static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell));
+    g.cy = static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell));
+  }
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    Vessel& v = vessels_[i];
+    if (!v.cur_valid || v.in_grid) continue;
+    v.in_grid = true;
+    grid_.push_back({static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell)),
+                     static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell)),
+                     static_cast<int>(i)});
+  }
+  auto less = [](const GridEntry& x, const GridEntry& y) {
+    if (x.cx != y.cx) return x.cx < y.cx;
+    if (x.cy != y.cy) return x.cy < y.cy;
+    return x.v < y.v;
+  };
+  // Insertion sort: almost sorted from the previous frame (few vessels change
+  // cell per frame), so O(n + moves).
+  for (std::size_t i = 1; i < grid_.size(); ++i) {
+    if (!less(grid_[i], grid_[i - 1])) continue;
+    const GridEntry g = grid_[i];
+    std::size_t k = i;
+    for (; k > 0 && less(g, grid_[k - 1]); --k) grid_[k] = grid_[k - 1];
+    grid_[k] = g;
+  }
+
+  auto consider = [&](int a, int b) {
+    const int i = std::min(a, b), j = std::max(a, b);
+    ++stats_.pair_checks;
+    const Vessel& vi = vessels_[static_cast<std::size_t>(i)];
+    const Vessel& vj = vessels_[static_cast<std::size_t>(j)];
+    if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) return;
+    if (std::find(vi.partners.begin(), vi.partners.end(), j) != vi.partners.end()) return;
+    fresh->emplace_back(i, j);
+  };
+  // Half stencil: every pair of neighbouring cells is visited once, from the
+  // cell with the smaller (dx, dy) offset: (0, +1) and (+1, -1..+1). In the
+  // sorted grid, (0, +1) is the next run and the three (+1, *) cells are one
+  // contiguous range found by a pointer that only moves forward.
+  const std::size_t n = grid_.size();
+  auto before = [](const GridEntry& g, std::int64_t cx, std::int64_t cy) {
+    return g.cx < cx || (g.cx == cx && g.cy < cy);
+  };
+  std::size_t right = 0;  // first entry at or after (cx + 1, cy - 1)
+  for (std::size_t r0 = 0; r0 < n;) {
+    const std::int64_t cx = grid_[r0].cx, cy = grid_[r0].cy;
+    std::size_t r1 = r0 + 1;
+    while (r1 < n && grid_[r1].cx == cx && grid_[r1].cy == cy) ++r1;
+    for (std::size_t i = r0; i < r1; ++i)
+      for (std::size_t j = i + 1; j < r1; ++j) consider(grid_[i].v, grid_[j].v);
+    for (std::size_t j = r1; j < n && grid_[j].cx == cx && grid_[j].cy == cy + 1; ++j)
+      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i].v, grid_[j].v);
+    while (right < n && before(grid_[right], cx + 1, cy - 1)) ++right;
+    for (std::size_t j = right; j < n && grid_[j].cx == cx + 1 && grid_[j].cy <= cy + 1; ++j)
+      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i].v, grid_[j].v);
+    r0 = r1;
+  }
+}
+
 void EncounterEngine::SetObligation(int v, int contact, double t_detect, Role role) {
-  for (auto& ob : vessels_[static_cast<std::size_t>(v)]->obligations)
+  for (auto& ob : vessels_[static_cast<std::size_t>(v)].obligations)
     if (ob.contact == contact && ob.t_detect == t_detect) ob.role = role;
 }
 
 std::string EncounterEngine::OtherObligation(int v, int contact, double t0, double t1) const {
-  for (const auto& ob : vessels_[static_cast<std::size_t>(v)]->obligations) {
+  for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations) {
     if (ob.contact == contact) continue;
     if (!(IsGiveWay(ob.role) || ob.role == Role::kHeadOn)) continue;
     if (ob.t_detect < t1 && ob.t_end > t0) {
       return Sentence("%s duty to %s from t=%.0f s", RoleName(ob.role),
-                      vessels_[static_cast<std::size_t>(ob.contact)]->track.info().id.c_str(),
+                      vessels_[static_cast<std::size_t>(ob.contact)].track.info().id.c_str(),
                       ob.t_detect);
     }
   }
   return "";
 }
 
-void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complete,
-                            const std::string& reason) {
-  Vessel& va = *vessels_[static_cast<std::size_t>(a.a)];
-  Vessel& vb = *vessels_[static_cast<std::size_t>(a.b)];
+void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason) {
+  Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+  Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
+  std::erase(va.partners, a.b);
+  std::erase(vb.partners, a.a);
   for (auto& ob : va.obligations)
     if (ob.contact == a.b && ob.t_detect == a.t_detect) ob.t_end = t_end;
   for (auto& ob : vb.obligations)
@@ -319,15 +361,13 @@ void EncounterEngine::Close(std::uint64_t, Active& a, double t_end, bool complet
 
 void EncounterEngine::Trim(double t) {
   std::vector<double> keep(vessels_.size(), t);
-  for (const auto& [k, a] : active_) {
-    keep[static_cast<std::size_t>(a->a)] =
-        std::min(keep[static_cast<std::size_t>(a->a)], a->t_detect);
-    keep[static_cast<std::size_t>(a->b)] =
-        std::min(keep[static_cast<std::size_t>(a->b)], a->t_detect);
+  for (const Active& a : active_) {
+    keep[static_cast<std::size_t>(a.a)] = std::min(keep[static_cast<std::size_t>(a.a)], a.t_detect);
+    keep[static_cast<std::size_t>(a.b)] = std::min(keep[static_cast<std::size_t>(a.b)], a.t_detect);
   }
   held_samples_ = 0;
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
-    Vessel& v = *vessels_[i];
+    Vessel& v = vessels_[i];
     const std::size_t before = v.track.size();
     v.track.TrimBefore(keep[i]);
     const std::size_t removed = before - v.track.size();

@@ -23,7 +23,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -54,7 +53,16 @@ class EncounterEngine {
 
   /// Adds one sample of vessel `info.id`. `info` (type, length, name) is
   /// recorded the first time the id is seen and updated when fields are new.
-  AddStatus Add(const VesselInfo& info, const State& s);
+  AddStatus Add(const VesselInfo& info, const State& s) { return Add(Handle(info), info, s); }
+
+  /// The engine's handle for vessel `info.id`, registering it on first use.
+  /// Handles are dense (0, 1, 2, ... in order of first appearance), so a
+  /// caller that streams rows can keep them in a vector and skip the id
+  /// lookup of Add(info, s) on every row.
+  int Handle(const VesselInfo& info);
+
+  /// Add(info, s) for a handle from Handle(info) (same vessel id).
+  AddStatus Add(int handle, const VesselInfo& info, const State& s);
 
   /// Analyses every frame up to `t_s - encounter.max_gap_s` (the lag lets
   /// slightly out-of-order vessels catch up). Call as the input advances.
@@ -82,25 +90,32 @@ class EncounterEngine {
   struct Vessel;
   struct Active;
   void ProcessFrame(double t);
-  void Close(std::uint64_t key, Active& a, double t_end, bool complete, const std::string& reason);
+  void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
+  void Close(Active& a, double t_end, bool complete, const std::string& reason);
   void Trim(double t);
   std::string OtherObligation(int v, int contact, double t0, double t1) const;
   void SetObligation(int v, int contact, double t_detect, Role role);
 
   EvalConfig config_;
   Sink sink_;
-  std::vector<std::unique_ptr<Vessel>> vessels_;
+  // Contiguous, indexed by handle: the frame loop walks them every frame.
+  std::vector<Vessel> vessels_;
   std::unordered_map<std::string, int> index_;
-  std::unordered_map<std::uint64_t, std::unique_ptr<Active>> active_;
+  std::vector<Active> active_;  // unordered; sorted by pair key where order matters
   std::unordered_map<std::uint64_t, int> meetings_;
   double first_t_ = std::numeric_limits<double>::quiet_NaN();
   double max_t_ = -std::numeric_limits<double>::infinity();
   double last_frame_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_frame_ = 0;
   std::size_t held_samples_ = 0;
-  std::unordered_map<std::int64_t, int> grid_head_;
-  std::vector<int> grid_next_;
-  std::vector<std::int64_t> grid_cx_, grid_cy_;
+  // Spatial grid: one entry per valid vessel, sorted by cell. Kept from frame
+  // to frame, so re-sorting is an insertion sort over the few vessels that
+  // changed cell.
+  struct GridEntry {
+    std::int64_t cx, cy;
+    int v;
+  };
+  std::vector<GridEntry> grid_;
   Stats stats_;
 };
 

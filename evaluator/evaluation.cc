@@ -34,10 +34,15 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, 
                      double* predicted_r_cpa_m) {
   const auto so = own.At(t_detect_s), sc = contact.At(t_detect_s);
   if (!so || !sc) return Role::kNone;
-  const Cpa pred = PredictCpa(*so, *sc);
+  return RoleFromStates(*so, *sc, c, predicted_r_cpa_m);
+}
+
+Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
+                    double* predicted_r_cpa_m) {
+  const Cpa pred = PredictCpa(so, sc);
   if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
-  const bool closing = RangeRate(*so, *sc) < 0.0;
-  return ClassifyEncounter(PoseOf(*so, *sc), pred.r_m, closing, c);
+  const bool closing = RangeRate(so, sc) < 0.0;
+  return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
 }
 
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
@@ -123,8 +128,9 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   if (r.role == Role::kOvertaking) {
     bool have_prev = false;
     double prev_alpha = 0.0;
+    TrackCursor own_at(own, t_ref), contact_at(contact, t_ref);
     for (double t : SampleTimes(own, t_ref, w.t_end_s)) {
-      const auto a = own.At(t), b = contact.At(t);
+      const auto a = own_at.At(t), b = contact_at.At(t);
       if (!a || !b) {
         have_prev = false;
         continue;
@@ -169,8 +175,9 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   // Measured series, decimated to at most ~60 points, for -vv reports.
   const std::vector<double> ts = SampleTimes(own, w.t_detect_s, r.t_cpa_s);
   const std::size_t stride = std::max<std::size_t>(1, ts.size() / 60);
+  TrackCursor own_at(own, w.t_detect_s), contact_at(contact, w.t_detect_s);
   for (std::size_t i = 0; i < ts.size(); i += stride) {
-    const auto a = own.At(ts[i]), b = contact.At(ts[i]);
+    const auto a = own_at.At(ts[i]), b = contact_at.At(ts[i]);
     if (a && b)
       r.series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
   }

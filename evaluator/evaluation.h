@@ -71,6 +71,10 @@ struct EncounterResult {
 Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s,
                      const EvalConfig& config, double* predicted_r_cpa_m = nullptr);
 
+/// The same from the two states at one time (both at the same t_s).
+Role RoleFromStates(const State& own, const State& contact, const EvalConfig& config,
+                    double* predicted_r_cpa_m = nullptr);
+
 /// Evaluates `own`'s conduct toward `contact` in window `w`.
 /// `other_obligation`: non-empty when own had a give-way or head-on duty to a
 /// third vessel during this window (compensates stand-on penalties).

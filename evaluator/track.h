@@ -13,9 +13,10 @@
 //   t.At(5)->heading_deg;  // 0: interpolated through north, not through 180
 #pragma once
 
-#include <deque>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "evaluator/geometry.h"
 
@@ -45,12 +46,14 @@ class Track {
   /// sample with the same time exists.
   bool InsertSorted(const State& s);
 
-  bool empty() const { return samples_.empty(); }
-  std::size_t size() const { return samples_.size(); }
-  const State& operator[](std::size_t i) const { return samples_[i]; }
-  const State& front() const { return samples_.front(); }
+  bool empty() const { return size() == 0; }
+  std::size_t size() const { return samples_.size() - head_; }
+  const State& operator[](std::size_t i) const { return samples_[head_ + i]; }
+  const State& front() const { return samples_[head_]; }
   const State& back() const { return samples_.back(); }
-  const std::deque<State>& samples() const { return samples_; }
+  /// The samples in time order (contiguous; invalidated by Append,
+  /// InsertSorted and TrimBefore).
+  std::span<const State> samples() const { return {samples_.data() + head_, size()}; }
 
   /// State at time t (interpolated), or nullopt outside the track or in a gap.
   std::optional<State> At(double t_s) const;
@@ -65,12 +68,41 @@ class Track {
  private:
   VesselInfo info_;
   double max_gap_s_;
-  std::deque<State> samples_;
+  // samples_[head_..] are the track; the dropped prefix is compacted away
+  // once it is at least half the buffer (amortised O(1) per sample, and the
+  // buffer is reused instead of freed and reallocated as a deque would).
+  std::vector<State> samples_;
+  std::size_t head_ = 0;
 };
 
 /// Interpolates between two states at t (a.t_s <= t <= b.t_s); headings and
 /// COG the short way round.
 State Interpolate(const State& a, const State& b, double t_s);
+
+/// Forward-only reader of a track: the values of Track::At at non-decreasing
+/// times in amortised O(1) instead of a binary search per call. Valid while
+/// the track is not modified.
+class TrackCursor {
+ public:
+  /// Starts at the sample at or before t0_s (or the first).
+  TrackCursor(const Track& tr, double t0_s);
+
+  /// Track::At(t_s). Precondition: t_s >= every earlier argument to At,
+  /// PosAt, Seek and NextAfter.
+  std::optional<State> At(double t_s);
+  /// The position of Track::At(t_s) only (cheaper); false where At is nullopt.
+  bool PosAt(double t_s, Vec2* pos_m);
+  /// True when the current sample and the next bracket t_s without a gap.
+  bool Spans(double t_s) const;
+  /// Moves to the last sample at or before t_s.
+  void Seek(double t_s);
+  /// Time of the first sample after t_s, or +inf.
+  double NextAfter(double t_s);
+
+ private:
+  const Track& tr_;
+  std::size_t i_;
+};
 
 /// Actual closest approach of two tracks over [t0_s, t1_s]: the minimum range
 /// over every interval between consecutive sample times of either track where

@@ -39,24 +39,30 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
   EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
-  // Counters keyed by the reader's interned vessel record: no string
-  // lookup or copy per row.
-  std::unordered_map<const eval::VesselInfo*, std::size_t> samples, duplicates;
+  // Per vessel, indexed by the reader's dense vessel index: the engine handle
+  // and counters, with no string or hash lookup per row.
+  struct PerVessel {
+    int handle = -1;
+    std::size_t samples = 0, duplicates = 0;
+  };
+  std::vector<PerVessel> per;
   std::size_t reordered = 0, n = 0;
   eval::io::Row row;
   while (reader.Next(&row)) {
-    const eval::VesselInfo* info = row.info;
-    switch (engine.Add(*info, row.state)) {
+    if (row.vessel_index >= per.size()) per.resize(row.vessel_index + 1);
+    PerVessel& pv = per[row.vessel_index];
+    if (pv.handle < 0) pv.handle = engine.Handle(*row.info);
+    switch (engine.Add(pv.handle, *row.info, row.state)) {
       case EncounterEngine::AddStatus::kTooLate:
         return std::nullopt;
       case EncounterEngine::AddStatus::kDuplicate:
-        ++duplicates[info];
+        ++pv.duplicates;
         break;
       case EncounterEngine::AddStatus::kReordered:
         ++reordered;
         [[fallthrough]];
       default:
-        ++samples[info];
+        ++pv.samples;
     }
     if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
   }
@@ -67,11 +73,12 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
                             " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
     eval::VesselReport v{vi, {}};
-    if (auto it = duplicates.find(&vi); it != duplicates.end())
-      v.notes.push_back(std::to_string(it->second) +
-                        (it->second == 1 ? " duplicate timestamp" : " duplicate timestamps") +
+    const PerVessel& pv = per.at(reader.vessel_index(id));
+    if (pv.duplicates)
+      v.notes.push_back(std::to_string(pv.duplicates) +
+                        (pv.duplicates == 1 ? " duplicate timestamp" : " duplicate timestamps") +
                         " dropped (first kept)");
-    if (samples[&vi] == 1) v.notes.push_back("one sample: not evaluated");
+    if (pv.samples == 1) v.notes.push_back("one sample: not evaluated");
     run->vessels.push_back(std::move(v));
   }
   run->encounters = std::move(results);

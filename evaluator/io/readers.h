@@ -74,6 +74,8 @@ struct Row {
   /// (vessels().at(vessel_id)); valid while the reader lives. Saves callers a
   /// lookup per row.
   const VesselInfo* info = nullptr;
+  /// TrackCsvReader only: 0, 1, 2, ... in order of the vessel's first row.
+  std::size_t vessel_index = 0;
   State state;           ///< t_s, pos_m, heading_deg, speed_mps, optional cog/sog
   std::size_t line = 0;  ///< 1-based line number in the file
 };
@@ -113,6 +115,10 @@ class TrackCsvReader {
   /// Every vessel seen so far, by id; type/length/name are the first
   /// non-empty values seen for that vessel.
   const std::map<std::string, VesselInfo>& vessels() const;
+
+  /// Row::vessel_index of a vessel in vessels(). Throws std::out_of_range
+  /// for an id not seen.
+  std::size_t vessel_index(const std::string& id) const;
 
   /// 1-based number of the last line read (the header line after the constructor).
   std::size_t line() const;

@@ -67,8 +67,12 @@ struct TrackCsvReader::Impl {
   std::vector<std::string_view> fields;
   std::vector<std::string> scratch;
   std::map<std::string, VesselInfo> vessels;
-  std::unordered_map<std::string, VesselInfo*, internal::StringHash, std::equal_to<>> index;
-  VesselInfo* last = nullptr;
+  struct Interned {
+    VesselInfo* info;
+    std::size_t index;  // order of first appearance
+  };
+  std::unordered_map<std::string, Interned, internal::StringHash, std::equal_to<>> index;
+  Interned last{nullptr, 0};
   bool geodetic = false;    // lat/lon columns instead of x/y
   bool has_static = false;  // type, name or length columns
   std::optional<internal::LocalFrame> frame;
@@ -76,14 +80,28 @@ struct TrackCsvReader::Impl {
   void ReadHeader();
   void ParseRow(std::string_view line, Row* row);
 
-  VesselInfo* Intern(std::string_view id) {
-    if (last != nullptr && last->id == id) return last;
+  // In a file sorted by time the ids repeat in the same order every time
+  // step, so the vessel that followed `last` the previous time is tried
+  // before the hash lookup.
+  std::vector<Interned> by_index;
+  std::vector<std::size_t> successor;  // by index; npos = none yet
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+  Interned Intern(std::string_view id) {
+    if (last.info != nullptr) {
+      if (last.info->id == id) return last;
+      const std::size_t guess = successor[last.index];
+      if (guess != kNone && by_index[guess].info->id == id) return last = by_index[guess];
+    }
     auto it = index.find(id);
     if (it == index.end()) {
       auto [mit, inserted] = vessels.try_emplace(std::string(id));
       mit->second.id = mit->first;
-      it = index.emplace(mit->first, &mit->second).first;
+      it = index.emplace(mit->first, Interned{&mit->second, index.size()}).first;
+      by_index.push_back(it->second);
+      successor.push_back(kNone);
     }
+    if (last.info != nullptr) successor[last.index] = it->second.index;
     last = it->second;
     return last;
   }
@@ -195,7 +213,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   State& s = row->state;
   s = State{};
   row->line = reader.line();
-  VesselInfo* v = nullptr;
+  Interned interned{nullptr, 0};
   double lat = 0.0, lon = 0.0;
   for (std::size_t i = 0; i < roles.size(); ++i) {
     switch (roles[i]) {
@@ -204,7 +222,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
         break;
       case Col::kId:
         if (fields[i].empty()) internal::ThrowNumberError(NumberStatus::kEmpty, At(i), "id", "");
-        v = Intern(fields[i]);
+        interned = Intern(fields[i]);
         break;
       case Col::kX:
         s.pos_m.x() = Number(i);
@@ -243,6 +261,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
     }
   }
   // Static info after the id is known (columns may come before the id).
+  VesselInfo* v = interned.info;
   for (std::size_t i = 0; has_static && i < roles.size(); ++i) {
     if (fields[i].empty()) continue;
     if (roles[i] == Col::kType && v->type.empty()) v->type = std::string(fields[i]);
@@ -255,6 +274,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   }
   row->vessel_id.assign(v->id);
   row->info = v;
+  row->vessel_index = interned.index;
 }
 
 TrackCsvReader::TrackCsvReader(const std::string& path) {
@@ -276,6 +296,12 @@ bool TrackCsvReader::Next(Row* row) {
 }
 
 const std::map<std::string, VesselInfo>& TrackCsvReader::vessels() const { return impl_->vessels; }
+
+std::size_t TrackCsvReader::vessel_index(const std::string& id) const {
+  auto it = impl_->index.find(id);
+  if (it == impl_->index.end()) throw std::out_of_range("vessel_index: unknown id " + id);
+  return it->second.index;
+}
 
 std::size_t TrackCsvReader::line() const { return impl_->reader.line(); }
 
