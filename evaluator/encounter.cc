@@ -11,11 +11,6 @@ namespace roadtest::eval {
 struct EncounterEngine::Vessel {
   Track track;
   bool filtered = false;
-  bool prev_valid = false;  // state at the previous frame
-  Vec2 prev_pos{0.0, 0.0};
-  bool cur_valid = false;
-  Vec2 cur_pos{0.0, 0.0};
-  bool in_grid = false;    // has an entry in grid_
   std::size_t cursor = 0;  // last sample at or before the latest frame (frames only move forward)
   std::vector<int> partners;  // vessels this one has an active encounter with
   struct Obligation {
@@ -54,8 +49,8 @@ std::uint64_t PairKey(int a, int b) {
 }
 }  // namespace
 
-EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink)
-    : config_(config), sink_(std::move(sink)) {}
+EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink, Options options)
+    : config_(config), sink_(std::move(sink)), options_(options) {}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -68,6 +63,7 @@ int EncounterEngine::Handle(const VesselInfo& info) {
   auto [it, inserted] = index_.try_emplace(info.id, static_cast<int>(vessels_.size()));
   if (inserted) {
     Vessel& v = vessels_.emplace_back();
+    frame_.emplace_back();
     v.track = Track(info, config_.encounter.max_gap_s);
     const auto& types = config_.encounter.vessel_types;
     v.filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
@@ -134,10 +130,12 @@ void EncounterEngine::ProcessFrame(double t) {
   const double r_detect = config_.ranges_m.detect;
   const double r_end = r_detect + config_.encounter.hysteresis_m;
 
-  for (Vessel& v : vessels_) {
-    v.prev_valid = v.cur_valid;
-    v.prev_pos = v.cur_pos;
-    v.cur_valid = false;
+  for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    Vessel& v = vessels_[i];
+    FramePos& f = frame_[i];
+    f.prev_valid = f.cur_valid;
+    f.prev = f.cur;
+    f.cur_valid = false;
     const Track& tr = v.track;
     if (v.filtered || tr.empty() || t < tr.front().t_s || t > tr.back().t_s) continue;
     // Forward cursor instead of a binary search per vessel and frame; samples
@@ -146,27 +144,26 @@ void EncounterEngine::ProcessFrame(double t) {
     while (v.cursor + 1 < tr.size() && tr[v.cursor + 1].t_s <= t) ++v.cursor;
     const State& a = tr[v.cursor];
     if (a.t_s == t) {
-      v.cur_valid = true;
-      v.cur_pos = a.pos_m;
+      f.cur_valid = true;
+      f.cur = a.pos_m;
     } else if (a.t_s < t && v.cursor + 1 < tr.size() &&
                tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
       const State& b = tr[v.cursor + 1];
-      v.cur_valid = true;
-      v.cur_pos =
-          a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
+      f.cur_valid = true;
+      f.cur = a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
     }
   }
 
   // 1. Update active encounters; close the finished ones (sorted: deterministic).
   std::vector<Active*> done;
   for (Active& a : active_) {
-    const Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
-    const Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
-    if (!va.cur_valid || !vb.cur_valid) {
+    const FramePos& fa = frame_[static_cast<std::size_t>(a.a)];
+    const FramePos& fb = frame_[static_cast<std::size_t>(a.b)];
+    if (!fa.cur_valid || !fb.cur_valid) {
       done.push_back(&a);
       continue;
     }
-    const double r = (vb.cur_pos - va.cur_pos).norm();
+    const double r = (fb.cur - fa.cur).norm();
     a.opening = r > a.last_r;
     a.last_r = r;
     if (r < a.min_r) {
@@ -177,7 +174,8 @@ void EncounterEngine::ProcessFrame(double t) {
       done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleFromStates(va.AtFrame(t), vb.AtFrame(t), config_);
+      a.role_a = RoleFromStates(vessels_[static_cast<std::size_t>(a.a)].AtFrame(t),
+                                vessels_[static_cast<std::size_t>(a.b)].AtFrame(t), config_);
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a);
@@ -189,8 +187,8 @@ void EncounterEngine::ProcessFrame(double t) {
     std::sort(done.begin(), done.end(),
               [](const Active* x, const Active* y) { return x->key < y->key; });
     for (Active* a : done) {
-      const bool gap = !vessels_[static_cast<std::size_t>(a->a)].cur_valid ||
-                       !vessels_[static_cast<std::size_t>(a->b)].cur_valid;
+      const bool gap = !frame_[static_cast<std::size_t>(a->a)].cur_valid ||
+                       !frame_[static_cast<std::size_t>(a->b)].cur_valid;
       if (gap)
         Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
       else
@@ -208,10 +206,12 @@ void EncounterEngine::ProcessFrame(double t) {
   for (auto [i, j] : fresh_pairs) {
     Vessel& vi = vessels_[static_cast<std::size_t>(i)];
     Vessel& vj = vessels_[static_cast<std::size_t>(j)];
+    const FramePos& fi = frame_[static_cast<std::size_t>(i)];
+    const FramePos& fj = frame_[static_cast<std::size_t>(j)];
     double t_detect = t;
-    if (vi.prev_valid && vj.prev_valid && std::isfinite(prev_t)) {
+    if (fi.prev_valid && fj.prev_valid && std::isfinite(prev_t)) {
       // Solve |d0 + u (d1 - d0)| = R_detect for the first u in [0, 1].
-      const Vec2 d0 = vj.prev_pos - vi.prev_pos, d1 = vj.cur_pos - vi.cur_pos, w = d1 - d0;
+      const Vec2 d0 = fj.prev - fi.prev, d1 = fj.cur - fi.cur, w = d1 - d0;
       const double qa = w.squaredNorm(), qb = 2.0 * d0.dot(w), qc = d0.squaredNorm() - r2;
       if (qc > 0.0 && qa > 1e-12) {
         const double disc = qb * qb - 4.0 * qa * qc;
@@ -229,7 +229,7 @@ void EncounterEngine::ProcessFrame(double t) {
     a.b = j;
     a.meeting = ++meetings_[key];
     a.t_detect = t_detect;
-    const double r = (vj.cur_pos - vi.cur_pos).norm();
+    const double r = (fj.cur - fi.cur).norm();
     a.min_r = a.last_r = r;
     a.t_min = t;
     const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
@@ -250,23 +250,23 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   // Bring the grid up to date: drop vessels without a position, re-cell the
   // others, add the newly valid ones, then restore the (cx, cy, v) order.
   std::erase_if(grid_, [&](const GridEntry& g) {
-    Vessel& v = vessels_[static_cast<std::size_t>(g.v)];
-    if (v.cur_valid) return false;
-    v.in_grid = false;
+    FramePos& f = frame_[static_cast<std::size_t>(g.v)];
+    if (f.cur_valid) return false;
+    f.in_grid = false;
     return true;
   });
   for (GridEntry& g : grid_) {
-    const Vessel& v = vessels_[static_cast<std::size_t>(g.v)];
-    g.cx = static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell));
-    g.cy = static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell));
+    g.pos = frame_[static_cast<std::size_t>(g.v)].cur;
+    g.cx = static_cast<std::int64_t>(std::floor(g.pos.x() / cell));
+    g.cy = static_cast<std::int64_t>(std::floor(g.pos.y() / cell));
   }
-  for (std::size_t i = 0; i < vessels_.size(); ++i) {
-    Vessel& v = vessels_[i];
-    if (!v.cur_valid || v.in_grid) continue;
-    v.in_grid = true;
-    grid_.push_back({static_cast<std::int64_t>(std::floor(v.cur_pos.x() / cell)),
-                     static_cast<std::int64_t>(std::floor(v.cur_pos.y() / cell)),
-                     static_cast<int>(i)});
+  for (std::size_t i = 0; i < frame_.size(); ++i) {
+    FramePos& f = frame_[i];
+    if (!f.cur_valid || f.in_grid) continue;
+    f.in_grid = true;
+    grid_.push_back({static_cast<std::int64_t>(std::floor(f.cur.x() / cell)),
+                     static_cast<std::int64_t>(std::floor(f.cur.y() / cell)), static_cast<int>(i),
+                     f.cur});
   }
   auto less = [](const GridEntry& x, const GridEntry& y) {
     if (x.cx != y.cx) return x.cx < y.cx;
@@ -283,12 +283,11 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
     grid_[k] = g;
   }
 
-  auto consider = [&](int a, int b) {
-    const int i = std::min(a, b), j = std::max(a, b);
+  auto consider = [&](const GridEntry& ga, const GridEntry& gb) {
     ++stats_.pair_checks;
+    if ((gb.pos - ga.pos).squaredNorm() > r2) return;
+    const int i = std::min(ga.v, gb.v), j = std::max(ga.v, gb.v);
     const Vessel& vi = vessels_[static_cast<std::size_t>(i)];
-    const Vessel& vj = vessels_[static_cast<std::size_t>(j)];
-    if ((vj.cur_pos - vi.cur_pos).squaredNorm() > r2) return;
     if (std::find(vi.partners.begin(), vi.partners.end(), j) != vi.partners.end()) return;
     fresh->emplace_back(i, j);
   };
@@ -306,12 +305,12 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
     std::size_t r1 = r0 + 1;
     while (r1 < n && grid_[r1].cx == cx && grid_[r1].cy == cy) ++r1;
     for (std::size_t i = r0; i < r1; ++i)
-      for (std::size_t j = i + 1; j < r1; ++j) consider(grid_[i].v, grid_[j].v);
+      for (std::size_t j = i + 1; j < r1; ++j) consider(grid_[i], grid_[j]);
     for (std::size_t j = r1; j < n && grid_[j].cx == cx && grid_[j].cy == cy + 1; ++j)
-      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i].v, grid_[j].v);
+      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i], grid_[j]);
     while (right < n && before(grid_[right], cx + 1, cy - 1)) ++right;
     for (std::size_t j = right; j < n && grid_[j].cx == cx + 1 && grid_[j].cy <= cy + 1; ++j)
-      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i].v, grid_[j].v);
+      for (std::size_t i = r0; i < r1; ++i) consider(grid_[i], grid_[j]);
     r0 = r1;
   }
 }
@@ -352,11 +351,13 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     t_end,
                     complete || reason.find("past CPA") != std::string::npos,
                     reason};
+  SharedEvaluation shared;
+  shared.series = options_.series;
   sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end),
-                            config_));
+                            config_, &shared));
   std::swap(w.vessel_a, w.vessel_b);
   sink_(EvaluatePerspective(vb.track, va.track, w, OtherObligation(a.b, a.a, a.t_detect, t_end),
-                            config_));
+                            config_, &shared));
 }
 
 void EncounterEngine::Trim(double t) {

@@ -38,7 +38,13 @@ class EncounterEngine {
  public:
   using Sink = std::function<void(EncounterResult&&)>;
 
-  EncounterEngine(const EvalConfig& config, Sink sink);
+  struct Options {
+    /// Fill EncounterResult::series (only the -vv text report prints it;
+    /// keeping it for every encounter of a large file costs memory).
+    bool series = true;
+  };
+  EncounterEngine(const EvalConfig& config, Sink sink, Options options);
+  EncounterEngine(const EvalConfig& config, Sink sink) : EncounterEngine(config, sink, Options{}) {}
   ~EncounterEngine();
   EncounterEngine(const EncounterEngine&) = delete;
   EncounterEngine& operator=(const EncounterEngine&) = delete;
@@ -98,6 +104,7 @@ class EncounterEngine {
 
   EvalConfig config_;
   Sink sink_;
+  Options options_;
   // Contiguous, indexed by handle: the frame loop walks them every frame.
   std::vector<Vessel> vessels_;
   std::unordered_map<std::string, int> index_;
@@ -114,8 +121,17 @@ class EncounterEngine {
   struct GridEntry {
     std::int64_t cx, cy;
     int v;
+    Vec2 pos;  // copy of the vessel's frame position: pair checks stay in the grid
   };
   std::vector<GridEntry> grid_;
+  // Per vessel (same index as vessels_), the interpolated position at the
+  // latest and the previous frame: small and contiguous, as the frame loops
+  // read it for every vessel and every active pair.
+  struct FramePos {
+    Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
+    bool cur_valid = false, prev_valid = false, in_grid = false;
+  };
+  std::vector<FramePos> frame_;
   Stats stats_;
 };
 

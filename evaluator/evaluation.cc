@@ -16,17 +16,33 @@ double RangeRate(const State& own, const State& contact) {
   return d.dot(GroundVelocity(contact) - GroundVelocity(own)) / r;
 }
 
-// Sample times of `own` inside [t0, t1] plus the ends.
-std::vector<double> SampleTimes(const Track& own, double t0, double t1) {
-  std::vector<double> ts{t0};
-  for (auto i = own.IndexAtOrBefore(t0).value_or(0); i < own.size(); ++i) {
-    const double t = own[i].t_s;
-    if (t > t1) break;
-    if (t > t0) ts.push_back(t);
+// Sample times of `own` inside [t0, t1] plus the ends, as a view (no
+// allocation): t0, then every sample time in (t0, t1], then t1 when it is
+// not a sample time. Just {t0} when t1 <= t0.
+class SampleTimes {
+ public:
+  SampleTimes(const Track& own, double t0, double t1) : own_(own), t0_(t0), t1_(t1) {
+    i_in_ = own.IndexAtOrBefore(t0).value_or(0);
+    while (i_in_ < own.size() && own[i_in_].t_s <= t0) ++i_in_;
+    std::size_t i_end = i_in_;
+    while (i_end < own.size() && own[i_end].t_s <= t1) ++i_end;
+    n_in_ = i_end - i_in_;
+    const double last = n_in_ > 0 ? own[i_end - 1].t_s : t0;
+    has_end_ = last < t1;
   }
-  if (ts.back() < t1) ts.push_back(t1);
-  return ts;
-}
+  std::size_t size() const { return 1 + n_in_ + (has_end_ ? 1 : 0); }
+  double operator[](std::size_t k) const {
+    if (k == 0) return t0_;
+    if (k <= n_in_) return own_[i_in_ + k - 1].t_s;
+    return t1_;
+  }
+
+ private:
+  const Track& own_;
+  double t0_, t1_;
+  std::size_t i_in_ = 0, n_in_ = 0;
+  bool has_end_ = false;
+};
 
 }  // namespace
 
@@ -47,7 +63,21 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
 
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
                                     const EncounterWindow& w, const std::string& other_obligation,
-                                    const EvalConfig& c) {
+                                    const EvalConfig& c, SharedEvaluation* shared) {
+  SharedEvaluation local;
+  if (shared == nullptr) shared = &local;
+  // MeasureManeuver over [t0, t1], reused from the other perspective when it
+  // measured the same vessel with the same threshold (same window: both
+  // perspectives share rule entry and CPA).
+  auto measure = [&](const Track& who, const Track& other, double t0, double t1,
+                     double min_turn) -> const ManeuverSummary& {
+    for (const auto& m : shared->maneuvers)
+      if (m.own == &who && m.t0_s == t0 && m.t1_s == t1 && m.min_turn_deg == min_turn)
+        return m.summary;
+    shared->maneuvers.push_back(
+        {&who, t0, t1, min_turn, MeasureManeuver(who, other, t0, t1, min_turn, c)});
+    return shared->maneuvers.back().summary;
+  };
   EncounterResult r;
   r.vessel = own.info().id;
   r.contact = contact.info().id;
@@ -67,7 +97,11 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   // The encounter judged is the one from rule entry on: its CPA is the closest
   // approach after the risk of collision began (never before it).
-  const Cpa cpa = ActualCpa(own, contact, t_ref, w.t_end_s).value_or(Cpa{t_ref, r.r_entry_m});
+  if (!shared->have_cpa) {
+    shared->cpa = ActualCpa(own, contact, t_ref, w.t_end_s);  // symmetric in own and contact
+    shared->have_cpa = true;
+  }
+  const Cpa cpa = shared->cpa.value_or(Cpa{t_ref, r.r_entry_m});
   r.t_cpa_s = cpa.t_s;
   r.r_cpa_m = cpa.r_m;
   const State oc = own.At(cpa.t_s).value_or(so), cc = contact.At(cpa.t_s).value_or(sc);
@@ -76,7 +110,7 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   const double md =
       IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
-  r.maneuver = MeasureManeuver(own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
+  r.maneuver = measure(own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md);
 
   EncounterFacts f;
   f.role = r.role;
@@ -91,8 +125,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   if (IsGiveWay(r.role)) {
     // Hindrance: the stand-on contact had to maneuver while risk remained.
-    const ManeuverSummary mc = MeasureManeuver(contact, own, t_ref, std::max(r.t_cpa_s, t_ref),
-                                               c.maneuver.stand_on_min_turn_deg, c);
+    const ManeuverSummary& mc =
+        measure(contact, own, t_ref, std::max(r.t_cpa_s, t_ref), c.maneuver.stand_on_min_turn_deg);
     // The stand-on's evasive action: its first turn when it turned, else its
     // first detectable change.
     const std::optional<double> t_act =
@@ -129,7 +163,9 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
     bool have_prev = false;
     double prev_alpha = 0.0;
     TrackCursor own_at(own, t_ref), contact_at(contact, t_ref);
-    for (double t : SampleTimes(own, t_ref, w.t_end_s)) {
+    const SampleTimes times(own, t_ref, w.t_end_s);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const double t = times[k];
       const auto a = own_at.At(t), b = contact_at.At(t);
       if (!a || !b) {
         have_prev = false;
@@ -173,8 +209,10 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
                  r.maneuver.turns.size()));
 
   // Measured series, decimated to at most ~60 points, for -vv reports.
-  const std::vector<double> ts = SampleTimes(own, w.t_detect_s, r.t_cpa_s);
+  if (!shared->series) return r;
+  const SampleTimes ts(own, w.t_detect_s, r.t_cpa_s);
   const std::size_t stride = std::max<std::size_t>(1, ts.size() / 60);
+  r.series.reserve((ts.size() + stride - 1) / stride);
   TrackCursor own_at(own, w.t_detect_s), contact_at(contact, w.t_detect_s);
   for (std::size_t i = 0; i < ts.size(); i += stride) {
     const auto a = own_at.At(ts[i]), b = contact_at.At(ts[i]);

@@ -9,6 +9,7 @@
 //   r.compliance_pct;  // e.g. 96.0
 #pragma once
 
+#include <deque>
 #include <limits>
 #include <optional>
 #include <string>
@@ -75,12 +76,30 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s,
 Role RoleFromStates(const State& own, const State& contact, const EvalConfig& config,
                     double* predicted_r_cpa_m = nullptr);
 
+/// Work both perspectives of one encounter share: the actual CPA over the
+/// same window, and each vessel's maneuver measured with the same threshold
+/// (the give-way side measures the stand-on vessel's for hindrance). Pass
+/// the same object to both EvaluatePerspective calls of a window; it is
+/// filled on first use. Results are identical with or without it.
+struct SharedEvaluation {
+  bool series = true;  ///< fill EncounterResult::series (false: left empty)
+  std::optional<Cpa> cpa;
+  bool have_cpa = false;
+  struct Measured {
+    const Track* own;
+    double t0_s, t1_s, min_turn_deg;
+    ManeuverSummary summary;
+  };
+  std::deque<Measured> maneuvers;  // a deque: references stay valid as it grows
+};
+
 /// Evaluates `own`'s conduct toward `contact` in window `w`.
 /// `other_obligation`: non-empty when own had a give-way or head-on duty to a
 /// third vessel during this window (compensates stand-on penalties).
+/// `shared`: optional, see SharedEvaluation.
 /// Precondition: both tracks are defined at w.t_detect_s.
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
                                     const EncounterWindow& w, const std::string& other_obligation,
-                                    const EvalConfig& config);
+                                    const EvalConfig& config, SharedEvaluation* shared = nullptr);
 
 }  // namespace roadtest::eval

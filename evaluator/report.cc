@@ -1,6 +1,7 @@
 #include "evaluator/report.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <limits>
 
@@ -13,9 +14,15 @@ using nlohmann::json;
 
 json OrNull(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
+// printf's "%.*f" (both round exactly), through std::to_chars because the
+// reports of a large file format millions of numbers.
 std::string Fixed(double v, int decimals) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  const auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  if (ec == std::errc()) return std::string(buf, end);
+  std::snprintf(buf, sizeof buf, "%.*f", decimals,
+                v);  // huge values: printf's truncation as before
   return buf;
 }
 std::string FixedOr(const std::optional<double>& v, int decimals, const char* none) {

@@ -2,38 +2,166 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <new>
+#include <type_traits>
 #include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #include "evaluator/angles.h"
 
 namespace roadtest::eval {
 
+namespace {
+
+// Chunks are raw storage: slots are constructed when pushed and never destroyed.
+static_assert(std::is_trivially_destructible_v<State>);
+
+// Process-wide free list of sample chunks, carved from large slabs that are
+// advised as transparent huge pages (one page fault per 2 MiB instead of per
+// 4 KiB). Slabs are never returned to the system; chunks are reused.
+class ChunkPool {
+ public:
+  static constexpr std::size_t kChunkBytes = sizeof(State) << 6;  // Track::kChunk samples
+  State* Get() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (free_.empty()) Refill();
+    State* c = free_.back();
+    free_.pop_back();
+    return c;
+  }
+  void Put(State* c) {
+    std::lock_guard<std::mutex> lock(mu_);
+    free_.push_back(c);
+  }
+
+ private:
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+  static constexpr std::size_t kSlab = std::size_t{8} << 20;
+  void Refill() {
+    std::byte* base = nullptr;
+#ifdef __linux__
+    void* p =
+        ::mmap(nullptr, kSlab + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    const auto aligned = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+    base = reinterpret_cast<std::byte*>(aligned);
+    (void)::madvise(base, kSlab, MADV_HUGEPAGE);  // best effort: THP may be off
+#else
+    base = static_cast<std::byte*>(::operator new(kSlab));
+#endif
+    for (std::size_t off = 0; off + kChunkBytes <= kSlab; off += kChunkBytes)
+      free_.push_back(reinterpret_cast<State*>(base + off));
+    std::reverse(free_.begin(), free_.end());  // hand out in address order
+  }
+  std::mutex mu_;
+  std::vector<State*> free_;
+};
+
+ChunkPool& Pool() {
+  static ChunkPool* pool = new ChunkPool;  // never destroyed: tracks may outlive statics
+  return *pool;
+}
+
+}  // namespace
+
 Track::Track(VesselInfo info, double max_gap_s) : info_(std::move(info)), max_gap_s_(max_gap_s) {}
 
+Track::~Track() { Release(); }
+
+void Track::Release() {
+  for (State* c : chunks_) Pool().Put(c);
+  chunks_.clear();
+  head_ = size_ = 0;
+}
+
+Track::Track(const Track& other) : info_(other.info_), max_gap_s_(other.max_gap_s_) {
+  for (const State& s : other) PushSlot(s);
+}
+
+Track& Track::operator=(const Track& other) {
+  if (this == &other) return *this;
+  Release();
+  info_ = other.info_;
+  max_gap_s_ = other.max_gap_s_;
+  for (const State& s : other) PushSlot(s);
+  return *this;
+}
+
+Track::Track(Track&& other) noexcept
+    : info_(std::move(other.info_)),
+      max_gap_s_(other.max_gap_s_),
+      chunks_(std::move(other.chunks_)),
+      head_(other.head_),
+      size_(other.size_) {
+  other.chunks_.clear();
+  other.head_ = other.size_ = 0;
+}
+
+Track& Track::operator=(Track&& other) noexcept {
+  if (this == &other) return *this;
+  Release();
+  info_ = std::move(other.info_);
+  max_gap_s_ = other.max_gap_s_;
+  chunks_ = std::move(other.chunks_);
+  head_ = other.head_;
+  size_ = other.size_;
+  other.chunks_.clear();
+  other.head_ = other.size_ = 0;
+  return *this;
+}
+
+void Track::PushSlot(const State& s) {
+  if (head_ + size_ == chunks_.size() * kChunk) chunks_.push_back(Pool().Get());
+  const std::size_t k = head_ + size_;
+  std::construct_at(&chunks_[k >> kChunkBits][k & (kChunk - 1)], s);
+  ++size_;
+}
+
 void Track::Append(const State& s) {
-  assert(samples_.empty() || s.t_s > samples_.back().t_s);
-  samples_.push_back(s);
+  assert(empty() || s.t_s > back().t_s);
+  PushSlot(s);
 }
 
 bool Track::InsertSorted(const State& s) {
-  if (empty() || s.t_s > samples_.back().t_s) {
-    samples_.push_back(s);
+  if (empty() || s.t_s > back().t_s) {
+    PushSlot(s);
     return true;
   }
-  auto it = std::lower_bound(samples_.begin() + static_cast<std::ptrdiff_t>(head_), samples_.end(),
-                             s.t_s, [](const State& a, double t) { return a.t_s < t; });
-  if (it != samples_.end() && it->t_s == s.t_s) return false;
-  samples_.insert(it, s);
+  // First sample with t >= s.t_s (binary search over indices).
+  std::size_t lo = 0, hi = size_;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if ((*this)[mid].t_s < s.t_s)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if ((*this)[lo].t_s == s.t_s) return false;
+  PushSlot(back());
+  for (std::size_t j = size_ - 2; j > lo; --j) Slot(j) = Slot(j - 1);
+  Slot(lo) = s;
   return true;
 }
 
 std::optional<std::size_t> Track::IndexAtOrBefore(double t_s) const {
-  const auto first = samples_.begin() + static_cast<std::ptrdiff_t>(head_);
-  auto it = std::upper_bound(first, samples_.end(), t_s,
-                             [](double t, const State& s) { return t < s.t_s; });
-  if (it == first) return std::nullopt;
-  return static_cast<std::size_t>(std::distance(first, it) - 1);
+  // Number of samples with t <= t_s (upper bound over indices).
+  std::size_t lo = 0, hi = size_;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (t_s < (*this)[mid].t_s)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  if (lo == 0) return std::nullopt;
+  return lo - 1;
 }
 
 State Interpolate(const State& a, const State& b, double t_s) {
@@ -65,10 +193,12 @@ void Track::TrimBefore(double t_s) {
   const auto i = IndexAtOrBefore(t_s);
   if (!i || *i == 0) return;
   head_ += *i;
-  if (head_ >= 32 && head_ * 2 >= samples_.size()) {
-    samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(head_));
-    head_ = 0;
-  }
+  size_ -= *i;
+  std::size_t drop = head_ >> kChunkBits;
+  if (drop == 0) return;
+  for (std::size_t c = 0; c < drop; ++c) Pool().Put(chunks_[c]);
+  chunks_.erase(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(drop));
+  head_ &= kChunk - 1;
 }
 
 TrackCursor::TrackCursor(const Track& tr, double t0_s)

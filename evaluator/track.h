@@ -13,8 +13,9 @@
 //   t.At(5)->heading_deg;  // 0: interpolated through north, not through 180
 #pragma once
 
+#include <cstddef>
+#include <iterator>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ class Track {
  public:
   /// `max_gap_s`: samples further apart than this are a gap (> 0).
   explicit Track(VesselInfo info = {}, double max_gap_s = 60.0);
+  ~Track();
+  Track(const Track& other);
+  Track& operator=(const Track& other);
+  Track(Track&& other) noexcept;
+  Track& operator=(Track&& other) noexcept;
 
   const VesselInfo& info() const { return info_; }
   VesselInfo& mutable_info() { return info_; }
@@ -46,14 +52,47 @@ class Track {
   /// sample with the same time exists.
   bool InsertSorted(const State& s);
 
-  bool empty() const { return size() == 0; }
-  std::size_t size() const { return samples_.size() - head_; }
-  const State& operator[](std::size_t i) const { return samples_[head_ + i]; }
-  const State& front() const { return samples_[head_]; }
-  const State& back() const { return samples_.back(); }
-  /// The samples in time order (contiguous; invalidated by Append,
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  const State& operator[](std::size_t i) const {
+    const std::size_t k = head_ + i;
+    return chunks_[k >> kChunkBits][k & (kChunk - 1)];
+  }
+  const State& front() const { return (*this)[0]; }
+  const State& back() const { return (*this)[size_ - 1]; }
+
+  /// Forward iterator over the samples in time order (invalidated by Append,
   /// InsertSorted and TrimBefore).
-  std::span<const State> samples() const { return {samples_.data() + head_, size()}; }
+  class const_iterator {
+   public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = State;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const State*;
+    using reference = const State&;
+    const_iterator() = default;
+    const_iterator(const Track* t, std::size_t i) : t_(t), i_(i) {}
+    reference operator*() const { return (*t_)[i_]; }
+    pointer operator->() const { return &(*t_)[i_]; }
+    const_iterator& operator++() {
+      ++i_;
+      return *this;
+    }
+    const_iterator operator++(int) {
+      const_iterator c = *this;
+      ++i_;
+      return c;
+    }
+    bool operator==(const const_iterator& o) const { return i_ == o.i_; }
+
+   private:
+    const Track* t_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  const_iterator begin() const { return {this, 0}; }
+  const_iterator end() const { return {this, size_}; }
+  /// The samples in time order, for `for (const State& s : t.samples())`.
+  const Track& samples() const { return *this; }
 
   /// State at time t (interpolated), or nullopt outside the track or in a gap.
   std::optional<State> At(double t_s) const;
@@ -66,13 +105,25 @@ class Track {
   void TrimBefore(double t_s);
 
  private:
+  // Samples live in fixed chunks of kChunk from a process-wide pool
+  // (track.cc): appending never copies earlier samples, trimming hands whole
+  // chunks back for reuse, and the pool backs them with transparent huge
+  // pages where the kernel allows, because first-touch page faults were the
+  // largest single cost of streaming a large file (docs/performance.md).
+  static constexpr std::size_t kChunkBits = 6;
+  static constexpr std::size_t kChunk = std::size_t{1} << kChunkBits;
+  State& Slot(std::size_t i) {
+    const std::size_t k = head_ + i;
+    return chunks_[k >> kChunkBits][k & (kChunk - 1)];
+  }
+  void PushSlot(const State& s);  // appends without checks
+  void Release();
+
   VesselInfo info_;
   double max_gap_s_;
-  // samples_[head_..] are the track; the dropped prefix is compacted away
-  // once it is at least half the buffer (amortised O(1) per sample, and the
-  // buffer is reused instead of freed and reallocated as a deque would).
-  std::vector<State> samples_;
-  std::size_t head_ = 0;
+  std::vector<State*> chunks_;
+  std::size_t head_ = 0;  // index of the first sample in chunks_[0]
+  std::size_t size_ = 0;
 };
 
 /// Interpolates between two states at t (a.t_s <= t <= b.t_s); headings and

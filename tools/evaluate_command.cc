@@ -35,10 +35,12 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 }  // namespace
 
 std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
-                                          EvaluationRun* run) {
+                                          EvaluationRun* run, bool series) {
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
-  EncounterEngine engine(config, [&](EncounterResult&& r) { results.push_back(std::move(r)); });
+  EncounterEngine engine(
+      config, [&](EncounterResult&& r) { results.push_back(std::move(r)); },
+      EncounterEngine::Options{.series = series});
   // Per vessel, indexed by the reader's dense vessel index: the engine handle
   // and counters, with no string or hash lookup per row.
   struct PerVessel {
@@ -178,7 +180,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     for (const auto& [path, fmt] : files) run.inputs.push_back({path, eval::io::FormatName(fmt)});
     bool streamed = false;
     if (files.size() == 1 && files[0].second == eval::io::Format::kTrackCsv) {
-      streamed = StreamTrackCsv(files[0].first, config, &run).has_value();
+      streamed = StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2).has_value();
       if (!streamed) {
         run = EvaluationRun{};
         run.config = config;

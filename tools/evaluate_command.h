@@ -40,9 +40,10 @@ struct StreamStats {
 /// bench/ measures): rows through the encounter engine, memory bounded by the
 /// active state. Fills run->vessels, warnings and encounters. nullopt when the
 /// file is out of time order beyond encounter.max_gap_s (the caller then loads
-/// it whole). Throws Error for bad input.
+/// it whole). Throws Error for bad input. `series`: fill each result's
+/// measured series (only the -vv text report prints it).
 std::optional<StreamStats> StreamTrackCsv(const std::string& path, const eval::EvalConfig& config,
-                                          eval::EvaluationRun* run);
+                                          eval::EvaluationRun* run, bool series = true);
 
 /// Runs the command; returns the exit code. Messages go to `err`.
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
