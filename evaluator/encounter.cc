@@ -12,6 +12,7 @@ struct EncounterEngine::Vessel {
   Track track;
   bool filtered = false;
   std::size_t cursor = 0;  // last sample at or before the latest frame (frames only move forward)
+  double last_t = -std::numeric_limits<double>::infinity();  // = track.back().t_s when not empty
   std::vector<int> partners;  // vessels this one has an active encounter with
   struct Obligation {
     int contact;
@@ -81,8 +82,14 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
   if (known.name.empty() && !info.name.empty()) known.name = info.name;
   if (v.filtered) return AddStatus::kFiltered;
   if (s.t_s <= last_frame_t_) return AddStatus::kTooLate;
-  const bool in_order = v.track.empty() || s.t_s > v.track.back().t_s;
-  if (!v.track.InsertSorted(s)) return AddStatus::kDuplicate;
+  // last_t instead of track.back(): the back sample is usually out of cache.
+  const bool in_order = s.t_s > v.last_t;
+  if (in_order) {
+    v.track.Append(s);
+    v.last_t = s.t_s;
+  } else if (!v.track.InsertSorted(s)) {
+    return AddStatus::kDuplicate;
+  }
   ++held_samples_;
   stats_.peak_samples = std::max(stats_.peak_samples, held_samples_);
   if (std::isnan(first_t_) || s.t_s < first_t_) {
@@ -130,7 +137,12 @@ void EncounterEngine::ProcessFrame(double t) {
   const double r_detect = config_.ranges_m.detect;
   const double r_end = r_detect + config_.encounter.hysteresis_m;
 
+  constexpr std::size_t kPrefetch = 8;  // vessels ahead: their frame samples are cold
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    if (i + kPrefetch < vessels_.size()) {
+      const Vessel& p = vessels_[i + kPrefetch];
+      if (p.cursor + 1 < p.track.size()) __builtin_prefetch(&p.track[p.cursor + 1]);
+    }
     Vessel& v = vessels_[i];
     FramePos& f = frame_[i];
     f.prev_valid = f.cur_valid;
@@ -256,7 +268,10 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
     return true;
   });
   for (GridEntry& g : grid_) {
-    g.pos = frame_[static_cast<std::size_t>(g.v)].cur;
+    const FramePos& f = frame_[static_cast<std::size_t>(g.v)];
+    g.pos = f.cur;
+    g.prev = f.prev;
+    g.prev_valid = f.prev_valid;
     g.cx = static_cast<std::int64_t>(std::floor(g.pos.x() / cell));
     g.cy = static_cast<std::int64_t>(std::floor(g.pos.y() / cell));
   }
@@ -266,7 +281,7 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
     f.in_grid = true;
     grid_.push_back({static_cast<std::int64_t>(std::floor(f.cur.x() / cell)),
                      static_cast<std::int64_t>(std::floor(f.cur.y() / cell)), static_cast<int>(i),
-                     f.cur});
+                     f.cur, f.prev, f.prev_valid});
   }
   auto less = [](const GridEntry& x, const GridEntry& y) {
     if (x.cx != y.cx) return x.cx < y.cx;
@@ -286,6 +301,11 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   auto consider = [&](const GridEntry& ga, const GridEntry& gb) {
     ++stats_.pair_checks;
     if ((gb.pos - ga.pos).squaredNorm() > r2) return;
+    // Within range at the previous frame too: the pair became active then
+    // (every pair found within range does) and cannot have closed since
+    // (closing needs a gap or a range beyond R_detect + hysteresis), so the
+    // partner lookup below, a cache miss per pair, is not needed.
+    if (ga.prev_valid && gb.prev_valid && (gb.prev - ga.prev).squaredNorm() <= r2) return;
     const int i = std::min(ga.v, gb.v), j = std::max(ga.v, gb.v);
     const Vessel& vi = vessels_[static_cast<std::size_t>(i)];
     if (std::find(vi.partners.begin(), vi.partners.end(), j) != vi.partners.end()) return;

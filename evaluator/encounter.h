@@ -121,7 +121,9 @@ class EncounterEngine {
   struct GridEntry {
     std::int64_t cx, cy;
     int v;
-    Vec2 pos;  // copy of the vessel's frame position: pair checks stay in the grid
+    Vec2 pos;   // copy of the vessel's frame position: pair checks stay in the grid
+    Vec2 prev;  // and of its previous frame position
+    bool prev_valid;
   };
   std::vector<GridEntry> grid_;
   // Per vessel (same index as vessels_), the interpolated position at the

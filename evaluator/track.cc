@@ -78,6 +78,7 @@ Track::~Track() { Release(); }
 void Track::Release() {
   for (State* c : chunks_) Pool().Put(c);
   chunks_.clear();
+  tail_ = nullptr;
   head_ = size_ = 0;
 }
 
@@ -98,9 +99,11 @@ Track::Track(Track&& other) noexcept
     : info_(std::move(other.info_)),
       max_gap_s_(other.max_gap_s_),
       chunks_(std::move(other.chunks_)),
+      tail_(other.tail_),
       head_(other.head_),
       size_(other.size_) {
   other.chunks_.clear();
+  other.tail_ = nullptr;
   other.head_ = other.size_ = 0;
 }
 
@@ -110,17 +113,21 @@ Track& Track::operator=(Track&& other) noexcept {
   info_ = std::move(other.info_);
   max_gap_s_ = other.max_gap_s_;
   chunks_ = std::move(other.chunks_);
+  tail_ = other.tail_;
   head_ = other.head_;
   size_ = other.size_;
   other.chunks_.clear();
+  other.tail_ = nullptr;
   other.head_ = other.size_ = 0;
   return *this;
 }
 
 void Track::PushSlot(const State& s) {
-  if (head_ + size_ == chunks_.size() * kChunk) chunks_.push_back(Pool().Get());
   const std::size_t k = head_ + size_;
-  std::construct_at(&chunks_[k >> kChunkBits][k & (kChunk - 1)], s);
+  if (k == chunks_.size() * kChunk) chunks_.push_back(tail_ = Pool().Get());
+  // Into the last chunk through tail_: no load from chunks_ (often a cache
+  // miss when rows of many vessels interleave).
+  std::construct_at(tail_ + (k & (kChunk - 1)), s);
   ++size_;
 }
 

@@ -122,7 +122,8 @@ class Track {
   VesselInfo info_;
   double max_gap_s_;
   std::vector<State*> chunks_;
-  std::size_t head_ = 0;  // index of the first sample in chunks_[0]
+  State* tail_ = nullptr;  // chunks_.back()
+  std::size_t head_ = 0;   // index of the first sample in chunks_[0]
   std::size_t size_ = 0;
 };
 

@@ -87,11 +87,19 @@ struct TrackCsvReader::Impl {
   std::vector<std::size_t> successor;  // by index; npos = none yet
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
+  // Short ids compared inline: a memcmp call per row was visible in profiles.
+  static bool SameId(const std::string& a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      if (a[i] != b[i]) return false;
+    return true;
+  }
+
   Interned Intern(std::string_view id) {
     if (last.info != nullptr) {
-      if (last.info->id == id) return last;
+      if (SameId(last.info->id, id)) return last;
       const std::size_t guess = successor[last.index];
-      if (guess != kNone && by_index[guess].info->id == id) return last = by_index[guess];
+      if (guess != kNone && SameId(by_index[guess].info->id, id)) return last = by_index[guess];
     }
     auto it = index.find(id);
     if (it == index.end()) {

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "evaluator/error.h"
@@ -182,12 +183,48 @@ bool SplitFields(std::string_view line, char delim, std::vector<std::string_view
   }
 }
 
+namespace {
+
+// Clinger's fast path for the common plain decimal ("-123.45"): with at most
+// 15 significant digits the integer m and 10^k are exact doubles, so m / 10^k
+// is one correctly rounded division, the same value std::from_chars returns.
+// Anything else (more digits, exponents, "inf", malformed) returns false and
+// goes to std::from_chars.
+bool ParsePlainDecimal(const char* p, const char* end, double* v) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  int digits = 0, fraction = 0;
+  bool dot = false;
+  for (; p < end; ++p) {
+    const char c = *p;
+    if (c >= '0' && c <= '9') {
+      if (++digits > 15) return false;
+      m = m * 10 + static_cast<std::uint64_t>(c - '0');
+      fraction += dot ? 1 : 0;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;
+    }
+  }
+  if (digits == 0) return false;
+  const double r = static_cast<double>(m) / kPow10[fraction];
+  *v = negative ? -r : r;
+  return true;
+}
+
+}  // namespace
+
 NumberStatus ParseNumber(std::string_view s, double* v) {
   if (s.empty()) return NumberStatus::kEmpty;
   const char* first = s.data();
   const char* last = s.data() + s.size();
   if (*first == '+') ++first;
   if (first == last) return NumberStatus::kNotNumber;
+  if (ParsePlainDecimal(first, last, v)) return NumberStatus::kOk;
   const auto [ptr, ec] = std::from_chars(first, last, *v);
   if (ptr != last) return NumberStatus::kNotNumber;
   if (ec == std::errc::result_out_of_range) return NumberStatus::kNotFinite;
