@@ -27,8 +27,8 @@
 #include "bench/traffic.h"
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
-#include "tools/evaluate_command.h"
 #include "evaluator/io/readers.h"
+#include "tools/evaluate_command.h"
 
 namespace {
 
@@ -79,10 +79,11 @@ struct RunCounts {
   std::uint64_t pair_checks = 0;
 };
 
-// Exactly the streaming path of `roadtest evaluate` (tools/evaluate_command.h).
+// Exactly the streaming path of `roadtest evaluate` without -vv
+// (tools/evaluate_command.h): no measured series kept.
 RunCounts EvaluateCsv(const std::string& path, const EvalConfig& config) {
   roadtest::eval::EvaluationRun run;
-  const auto st = roadtest::cli::StreamTrackCsv(path, config, &run);
+  const auto st = roadtest::cli::StreamTrackCsv(path, config, &run, /*series=*/false);
   if (!st) throw std::runtime_error(path + ": out of order");
   return {st->rows, run.encounters.size(), st->peak_samples, st->pair_checks};
 }
@@ -128,17 +129,24 @@ void BM_EngineScaling(benchmark::State& state) {
   std::size_t results = 0;
   for (auto _ : state) {
     results = 0;
-    EncounterEngine engine(config, [&](EncounterResult&& r) {
-      benchmark::DoNotOptimize(r);
-      ++results;
-    });
+    EncounterEngine engine(
+        config,
+        [&](EncounterResult&& r) {
+          benchmark::DoNotOptimize(r);
+          ++results;
+        },
+        EncounterEngine::Options{.series = false});
+    // Handles, as the CLI's streaming loop uses them: no id lookup per row.
+    std::vector<int> handles;
+    for (const VesselInfo& info : traffic.infos) handles.push_back(engine.Handle(info));
     std::size_t n = 0;
     for (const TrafficRow& r : traffic.rows) {
       const State s{.t_s = static_cast<double>(r.t_s),
                     .pos_m = {r.x_m(), r.y_m()},
                     .heading_deg = r.heading_deg(),
                     .speed_mps = r.speed_mps()};
-      engine.Add(traffic.infos[static_cast<std::size_t>(r.vessel)], s);
+      const auto v = static_cast<std::size_t>(r.vessel);
+      engine.Add(handles[v], traffic.infos[v], s);
       if ((++n & 1023) == 0) engine.AdvanceTo(s.t_s);
     }
     engine.Finish();

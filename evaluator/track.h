@@ -144,7 +144,9 @@ class TrackCursor {
   std::optional<State> At(double t_s);
   /// The position of Track::At(t_s) only (cheaper); false where At is nullopt.
   bool PosAt(double t_s, Vec2* pos_m);
-  /// True when the current sample and the next bracket t_s without a gap.
+  /// True when the current sample (where the last At, PosAt, Seek or
+  /// NextAfter left the cursor; Spans itself does not move it) and the next
+  /// one bracket t_s without a gap.
   bool Spans(double t_s) const;
   /// Moves to the last sample at or before t_s.
   void Seek(double t_s);

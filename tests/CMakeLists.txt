@@ -1,5 +1,6 @@
 # Unit tests of the scoring core, one binary per unit.
-foreach(unit geometry track config functions safety entry_criteria maneuver rules encounter evaluation)
+foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules encounter
+             engine_options evaluation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/${unit}_test.cc)
     roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
   endif()

@@ -83,8 +83,10 @@ void TerminateGroup(pid_t pid, bool reaped) {
   ::kill(-pid, SIGTERM);
   for (int i = 0; i < 50 && !reaped; ++i) {
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) reaped = true;
-    else std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (waitpid(pid, &status, WNOHANG) == pid)
+      reaped = true;
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   ::kill(-pid, SIGKILL);  // whatever of the group is left (a shell's children)
   if (!reaped) waitpid(pid, nullptr, 0);
@@ -109,9 +111,33 @@ int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& 
   }
 }
 
-int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
+namespace {
+
+// The default profile path is relative to the repository root (where the
+// docs run commands from). Run from elsewhere, the profile is looked up next
+// to the build tree of this binary (build/bin/roadtest -> reports/profiles/)
+// before giving up; a --profile given by the user is taken as written.
+std::string ResolveProfile(const std::string& given, const std::string& self) {
+  namespace fs = std::filesystem;
+  if (fs::exists(given) || given != RunOptions{}.profile_path) return given;
+  std::error_code ec;
+  const fs::path exe = fs::weakly_canonical(fs::path(self), ec);
+  if (!ec) {
+    const fs::path beside = exe.parent_path().parent_path().parent_path() / given;
+    if (fs::exists(beside)) return beside.string();
+  }
+  throw Error("usage.406", "--profile " + given +
+                               ": no such file (the default is relative to the repository root; "
+                               "run from there or pass --profile PATH)");
+}
+
+}  // namespace
+
+int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream& out,
                 std::ostream& err) {
   try {
+    RunOptions o = options;
+    o.profile_path = ResolveProfile(o.profile_path, self);
     if (o.suite_path.empty() || o.vessel_command.empty() || o.out_dir.empty())
       throw Error("usage.406", "run needs --suite, --vessel and --out");
     if (!std::filesystem::exists(o.suite_path))
@@ -123,7 +149,10 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     int domain = o.domain_id;
     if (domain < 0) {
       const char* env = std::getenv("ROADTEST_DOMAIN");
-      domain = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % 100);  // <= 101: well-known ports below the ephemeral range
+      domain =
+          env ? std::atoi(env)
+              : 1 + static_cast<int>(::getpid() %
+                                     100);  // <= 101: well-known ports below the ephemeral range
     }
     std::string key = o.key_path;
     if (key.empty()) {
@@ -153,13 +182,12 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
                 .dump(2)
          << "\n";
     }
-    const pid_t evaluator =
-        Spawn({self, "evaluator", "--session", session, "--profile", o.profile_path, "--out",
-               o.out_dir, "--key", key, "--domain", dom, "--config", base_config, "--quiet",
-               "--idle-timeout-s",
-               std::to_string(std::max(60.0, o.join_timeout_s +
-                                                 o.tick_timeout_s * o.max_missed_ticks + 10.0))},
-              o.out_dir + "/evaluator.log", {});
+    const pid_t evaluator = Spawn(
+        {self, "evaluator", "--session", session, "--profile", o.profile_path, "--out", o.out_dir,
+         "--key", key, "--domain", dom, "--config", base_config, "--quiet", "--idle-timeout-s",
+         std::to_string(
+             std::max(60.0, o.join_timeout_s + o.tick_timeout_s * o.max_missed_ticks + 10.0))},
+        o.out_dir + "/evaluator.log", {});
     const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
                                {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom},
                                /*own_group=*/true);
@@ -198,7 +226,8 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
       }
       if (!vessel_gone && waitpid(vessel, &st, WNOHANG) == vessel) {
         vessel_gone = true;
-        const int vrc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+        const int vrc =
+            WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
         // Exit 0: the vessel saw the session end (the proctor is finishing).
         // Anything else: it failed; stop the proctor rather than let every
         // remaining scenario wait out its join timeout.
@@ -219,7 +248,8 @@ int RunRoadTest(const RunOptions& o, const std::string& self, std::ostream& out,
     // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
     const bool proctor_ok =
         proctor_rc == 0 || proctor_rc == 3 || (stopped_proctor && proctor_rc == 128 + SIGTERM);
-    if (!proctor_ok || stopped_proctor) ::kill(evaluator, SIGTERM);  // it concludes with what it has
+    if (!proctor_ok || stopped_proctor)
+      ::kill(evaluator, SIGTERM);  // it concludes with what it has
     // Otherwise the evaluator concludes when the last scenario finished.
     const int eval_rc = WaitExit(evaluator);
     TerminateGroup(vessel, vessel_gone);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -35,15 +36,35 @@ struct Result {
 Result Sh(const std::string& cmd) {
   const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + ".log";
   const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
-  std::ifstream f(log);
   std::stringstream ss;
-  ss << f.rdbuf();
+  {
+    std::ifstream f(log);
+    ss << f.rdbuf();
+  }
+  fs::remove(log);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
 }
+
+// Output folders of the runs; removed at the end unless a test failed (then
+// they are the evidence).
+std::vector<std::string>& OutDirs() {
+  static std::vector<std::string> dirs;
+  return dirs;
+}
+class RemoveOutDirs : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Failed()) return;
+    for (const auto& d : OutDirs()) fs::remove_all(d);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRemoveOutDirs =
+    ::testing::AddGlobalTestEnvironment(new RemoveOutDirs);
 
 std::string OutDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/rt-" + name + "-" + std::to_string(::getpid());
   fs::remove_all(d);
+  OutDirs().push_back(d);
   return d;
 }
 
@@ -211,6 +232,22 @@ TEST(RoadTest, SilentVesselIsInconclusive) {
     EXPECT_EQ(s["status"], "INCONCLUSIVE");
     EXPECT_EQ(s["reason"], "vessel unresponsive");
   }
+}
+
+TEST(RoadTest, DefaultProfileIsFoundFromAnyWorkingDirectory) {
+  // No --profile, run from a folder that has no reports/profiles/: the
+  // default development profile is found next to the build tree.
+  const std::string out = OutDir("default-profile");
+  const std::string elsewhere = OutDir("elsewhere");
+  fs::create_directories(elsewhere);
+  const std::string vessel =
+      Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN";
+  const Result r = Sh("cd " + elsewhere + " && " + Bin() + "/roadtest run --suite " +
+                      Src("tests/data/integration/two-scenarios.json") + " --vessel '" + vessel +
+                      "' --out " + out + " --join-timeout-s 20 --tick-timeout-s 3");
+  EXPECT_EQ(r.output.find("usage.406"), std::string::npos) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(d.value(json::json_pointer("/profile/name"), std::string()), "development") << r.output;
 }
 
 TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {

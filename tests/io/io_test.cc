@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -42,11 +43,24 @@ std::string KystverketPath(const std::string& name) {
 
 // Writes `content` (binary-exact) to a fresh file in the test temp dir; the
 // process id keeps concurrent test processes (ctest -j, two build trees) apart.
+// Files written by WriteTemp, removed when the process ends.
+struct TempFiles {
+  std::vector<std::string> paths;
+  ~TempFiles() {
+    for (const auto& p : paths) std::remove(p.c_str());
+  }
+};
+TempFiles& Written() {
+  static TempFiles files;
+  return files;
+}
+
 std::string WriteTemp(const std::string& name, const std::string& content) {
   const std::string path =
       ::testing::TempDir() + "roadtest_io_" + std::to_string(::getpid()) + "_" + name;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << content;
+  Written().paths.push_back(path);
   return path;
 }
 

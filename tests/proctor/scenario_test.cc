@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 // Scenario suites: strict validation with errors naming scenario, key and
 // value; deterministic family expansion; contact placement relative to the
@@ -87,6 +88,7 @@ TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
     EXPECT_NE(std::string(e.what()).find(path + ":3:12: not valid JSON"), std::string::npos)
         << e.what();
   }
+  std::remove(path.c_str());
 }
 
 TEST(Scenario, NumberTooLargeForADoubleIsAnErrorNotACrash) {
@@ -105,6 +107,7 @@ TEST(Scenario, NumberTooLargeForADoubleIsAnErrorNotACrash) {
         0u)
         << e.what();
   }
+  std::remove(path.c_str());
 }
 
 TEST(Scenario, FamiliesExpandGridsAndSeededRandomDeterministically) {

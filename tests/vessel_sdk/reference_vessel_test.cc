@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -64,6 +65,8 @@ class Child {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
+    // The log stays behind only when it can explain a failure.
+    if (!::testing::Test::HasFailure()) std::remove(log_path_.c_str());
   }
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;

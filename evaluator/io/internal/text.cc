@@ -222,7 +222,10 @@ NumberStatus ParseNumber(std::string_view s, double* v) {
   if (s.empty()) return NumberStatus::kEmpty;
   const char* first = s.data();
   const char* last = s.data() + s.size();
-  if (*first == '+') ++first;
+  if (*first == '+') {
+    ++first;
+    if (first != last && *first == '-') return NumberStatus::kNotNumber;  // "+-5"
+  }
   if (first == last) return NumberStatus::kNotNumber;
   if (ParsePlainDecimal(first, last, v)) return NumberStatus::kOk;
   const auto [ptr, ec] = std::from_chars(first, last, *v);

@@ -1,0 +1,256 @@
+// Unit tests of EncounterEngine's streaming interface (encounter.h): dense
+// vessel handles, Add(handle, info, s) equal to Add(info, s), and
+// Options::series (false: no series, every other field unchanged).
+// Every expectation is computed by hand; the arithmetic is in the comment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "evaluator/encounter.h"
+#include "tests/eval/synthetic.h"
+
+namespace roadtest::eval {
+namespace {
+
+using testing::Script;
+using testing::Simulate;
+
+// Head-on on straight lines, sampled at 1 s for 2000 s:
+//   A from (0, -5000) north at 5 m/s: A(t) = (0, -5000 + 5 t)
+//   B from (100, 5000) south at 5 m/s: B(t) = (100, 5000 - 5 t)
+// d(t) = B - A = (100, 10000 - 10 t): CPA at t = 1000 s, r = 100 m.
+std::vector<Track> HeadOn() {
+  const Script a{.id = "A", .x_m = 0, .y_m = -5000, .heading_deg = 0, .speed_mps = 5};
+  const Script b{.id = "B", .x_m = 100, .y_m = 5000, .heading_deg = 180, .speed_mps = 5};
+  return {Simulate(a, 2000), Simulate(b, 2000)};
+}
+
+// Crossing with a give-way turn: "own" north at 6 m/s turns to 060 at t = 350 s; "tgt"
+// comes from (6000, 6000) west at 6 m/s (on own's starboard bow).
+std::vector<Track> Crossing() {
+  const Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
+  const Script tgt{.id = "tgt", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};
+  return {Simulate(own, 2500), Simulate(tgt, 2500)};
+}
+
+enum class Feed { kById, kByHandle };
+
+// Streams equally sampled tracks through an engine, interleaved by time as a log is.
+std::vector<EncounterResult> Stream(const std::vector<Track>& tracks, Feed feed, bool series) {
+  std::vector<EncounterResult> out;
+  EncounterEngine e(
+      EvalConfig{}, [&out](EncounterResult&& r) { out.push_back(std::move(r)); },
+      EncounterEngine::Options{.series = series});
+  std::vector<int> handles;
+  if (feed == Feed::kByHandle)
+    for (const Track& tr : tracks) handles.push_back(e.Handle(tr.info()));
+  for (std::size_t i = 0; i < tracks.front().size(); ++i) {
+    for (std::size_t v = 0; v < tracks.size(); ++v) {
+      const Track& tr = tracks[v];
+      const auto status =
+          feed == Feed::kByHandle ? e.Add(handles[v], tr.info(), tr[i]) : e.Add(tr.info(), tr[i]);
+      EXPECT_EQ(status, EncounterEngine::AddStatus::kOk);
+    }
+    e.AdvanceTo(tracks.front()[i].t_s);
+  }
+  e.Finish();
+  return out;
+}
+
+// Every field of two results is identical (exact: the same arithmetic ran),
+// the series too when `with_series`.
+void ExpectSameResult(const EncounterResult& x, const EncounterResult& y, bool with_series) {
+  EXPECT_EQ(x.vessel, y.vessel);
+  EXPECT_EQ(x.contact, y.contact);
+  EXPECT_EQ(x.meeting, y.meeting);
+  EXPECT_EQ(x.role, y.role);
+  EXPECT_EQ(x.t_detect_s, y.t_detect_s);
+  EXPECT_EQ(x.r_detect_m, y.r_detect_m);
+  EXPECT_EQ(x.t_entry_s, y.t_entry_s);
+  EXPECT_EQ(x.r_entry_m, y.r_entry_m);
+  EXPECT_EQ(x.pose0.alpha_deg, y.pose0.alpha_deg);
+  EXPECT_EQ(x.pose0.beta_deg, y.pose0.beta_deg);
+  EXPECT_EQ(x.predicted_r_cpa0_m, y.predicted_r_cpa0_m);
+  EXPECT_EQ(x.t_cpa_s, y.t_cpa_s);
+  EXPECT_EQ(x.r_cpa_m, y.r_cpa_m);
+  EXPECT_EQ(x.pose_cpa.alpha_deg, y.pose_cpa.alpha_deg);
+  EXPECT_EQ(x.pose_cpa.beta_deg, y.pose_cpa.beta_deg);
+  EXPECT_EQ(x.t_end_s, y.t_end_s);
+  EXPECT_EQ(x.complete, y.complete);
+
+  const ManeuverSummary& m = x.maneuver;
+  const ManeuverSummary& n = y.maneuver;
+  EXPECT_EQ(m.course0_deg, n.course0_deg);
+  EXPECT_EQ(m.v0_mps, n.v0_mps);
+  EXPECT_EQ(m.stationary, n.stationary);
+  EXPECT_EQ(m.t_maneuver_s, n.t_maneuver_s);
+  EXPECT_EQ(m.r_maneuver_m, n.r_maneuver_m);
+  EXPECT_EQ(m.maneuver_is_turn, n.maneuver_is_turn);
+  EXPECT_EQ(m.max_deviation_deg, n.max_deviation_deg);
+  EXPECT_EQ(m.t_max_deviation_s, n.t_max_deviation_s);
+  EXPECT_EQ(m.v_min_mps, n.v_min_mps);
+  EXPECT_EQ(m.v_max_mps, n.v_max_mps);
+  EXPECT_EQ(m.largest_turn_deg, n.largest_turn_deg);
+  EXPECT_EQ(m.largest_turn_signed_deg, n.largest_turn_signed_deg);
+  ASSERT_EQ(m.turns.size(), n.turns.size());
+  for (std::size_t i = 0; i < m.turns.size(); ++i) {
+    EXPECT_EQ(m.turns[i].t_start_s, n.turns[i].t_start_s);
+    EXPECT_EQ(m.turns[i].t_end_s, n.turns[i].t_end_s);
+    EXPECT_EQ(m.turns[i].change_deg, n.turns[i].change_deg);
+    EXPECT_EQ(m.turns[i].range_start_m, n.turns[i].range_start_m);
+  }
+
+  EXPECT_EQ(x.safety.score_pct, y.safety.score_pct);
+  EXPECT_EQ(x.safety.range_pct, y.safety.range_pct);
+  EXPECT_EQ(x.safety.pose_pct, y.safety.pose_pct);
+  EXPECT_EQ(x.safety.r_eff_m, y.safety.r_eff_m);
+  EXPECT_EQ(x.safety.why, y.safety.why);
+  EXPECT_EQ(x.compliance_pct, y.compliance_pct);
+  ASSERT_EQ(x.penalties.size(), y.penalties.size());
+  for (std::size_t i = 0; i < x.penalties.size(); ++i) {
+    EXPECT_EQ(x.penalties[i].id, y.penalties[i].id);
+    EXPECT_EQ(x.penalties[i].value, y.penalties[i].value);
+    EXPECT_EQ(x.penalties[i].why, y.penalties[i].why);
+  }
+  EXPECT_EQ(x.notes, y.notes);
+
+  if (!with_series) return;
+  ASSERT_EQ(x.series.size(), y.series.size());
+  for (std::size_t i = 0; i < x.series.size(); ++i) {
+    EXPECT_EQ(x.series[i].t_s, y.series[i].t_s);
+    EXPECT_EQ(x.series[i].heading_deg, y.series[i].heading_deg);
+    EXPECT_EQ(x.series[i].speed_mps, y.series[i].speed_mps);
+    EXPECT_EQ(x.series[i].range_m, y.series[i].range_m);
+  }
+}
+
+void ExpectSameResults(const std::vector<EncounterResult>& x, const std::vector<EncounterResult>& y,
+                       bool with_series) {
+  ASSERT_EQ(x.size(), y.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    SCOPED_TRACE("result " + std::to_string(i) + " (" + x[i].vessel + " vs " + x[i].contact + ")");
+    ExpectSameResult(x[i], y[i], with_series);
+  }
+}
+
+TEST(EngineHandle, DenseInOrderOfFirstAppearance) {
+  // Confirms Handle() gives 0, 1, 0 for ids a, b, a, the next new id 2, and that the
+  // other VesselInfo fields do not make a new vessel.
+  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {});
+  EXPECT_EQ(e.Handle({.id = "a"}), 0);
+  EXPECT_EQ(e.Handle({.id = "b"}), 1);
+  EXPECT_EQ(e.Handle({.id = "a"}), 0);
+  EXPECT_EQ(e.Handle({.id = "a", .name = "Alpha", .type = "cargo", .length_m = 120.0}), 0);
+  EXPECT_EQ(e.Handle({.id = "c"}), 2);
+  EXPECT_EQ(e.Handle({.id = "b"}), 1);
+  EXPECT_EQ(e.stats().vessels, 3u);
+
+  // Add(info, s) for a registered id uses its handle: still three vessels.
+  EXPECT_EQ(e.Add({.id = "b"}, State{.t_s = 1.0}), EncounterEngine::AddStatus::kOk);
+  EXPECT_EQ(e.Add(e.Handle({.id = "b"}), {.id = "b"}, State{.t_s = 2.0}),
+            EncounterEngine::AddStatus::kOk);
+  // The same time through the other entry point is the same vessel's duplicate.
+  EXPECT_EQ(e.Add(1, {.id = "b"}, State{.t_s = 1.0}), EncounterEngine::AddStatus::kDuplicate);
+  EXPECT_EQ(e.Add({.id = "d"}, State{.t_s = 1.0}), EncounterEngine::AddStatus::kOk);
+  EXPECT_EQ(e.Handle({.id = "d"}), 3);
+  EXPECT_EQ(e.stats().vessels, 4u);
+
+  // Add by handle records the fields that were still empty for that vessel.
+  EXPECT_EQ(e.Add(2, {.id = "c", .name = "Charlie"}, State{.t_s = 1.0}),
+            EncounterEngine::AddStatus::kOk);
+
+  const std::vector<VesselInfo> vs = e.vessels();
+  ASSERT_EQ(vs.size(), 4u);
+  EXPECT_EQ(vs[0].id, "a");
+  EXPECT_EQ(vs[1].id, "b");
+  EXPECT_EQ(vs[2].id, "c");
+  EXPECT_EQ(vs[3].id, "d");
+  EXPECT_EQ(vs[2].name, "Charlie");
+}
+
+TEST(EngineHandle, AddByHandleEqualsAddByIdForAHeadOn) {
+  // Confirms Add(Handle(info), info, s) gives exactly the results of Add(info, s).
+  const std::vector<Track> tracks = HeadOn();
+  const auto by_id = Stream(tracks, Feed::kById, true);
+  const auto by_handle = Stream(tracks, Feed::kByHandle, true);
+  ASSERT_EQ(by_id.size(), 2u);  // one meeting, two perspectives
+  ExpectSameResults(by_id, by_handle, true);
+
+  // The geometry by hand (HeadOn): CPA at t = 1000 s, r = 100 m, both head-on.
+  for (const EncounterResult& r : by_handle) {
+    SCOPED_TRACE(r.vessel);
+    EXPECT_EQ(r.role, Role::kHeadOn);
+    EXPECT_NEAR(r.t_cpa_s, 1000.0, 1e-6);
+    EXPECT_NEAR(r.r_cpa_m, 100.0, 1e-6);
+    // Detection at |d| = 5556: 10000 - 10 t = sqrt(5556^2 - 100^2) = 5555.1 -> t = 444.49 s.
+    EXPECT_NEAR(r.t_detect_s, (10000.0 - std::sqrt(5556.0 * 5556.0 - 100.0 * 100.0)) / 10.0, 1e-6);
+    ASSERT_TRUE(r.compliance_pct.has_value());
+  }
+  EXPECT_EQ(by_handle[0].vessel, "A");
+  EXPECT_EQ(by_handle[0].contact, "B");
+  EXPECT_EQ(by_handle[1].vessel, "B");
+  EXPECT_EQ(by_handle[1].contact, "A");
+}
+
+TEST(EngineHandle, AddByHandleEqualsAddByIdForACrossing) {
+  // Confirms the equality for a crossing with a give-way turn (roles, maneuver, penalties).
+  const std::vector<Track> tracks = Crossing();
+  const auto by_id = Stream(tracks, Feed::kById, true);
+  const auto by_handle = Stream(tracks, Feed::kByHandle, true);
+  ASSERT_EQ(by_id.size(), 2u);
+  ExpectSameResults(by_id, by_handle, true);
+  // tgt is on own's starboard bow (relative bearing 45 deg at t = 0): own gives way.
+  EXPECT_EQ(by_handle[0].vessel, "own");
+  EXPECT_EQ(by_handle[0].role, Role::kCrossingGiveWay);
+  EXPECT_EQ(by_handle[1].role, Role::kCrossingStandOn);
+  // Own turned from 000 to 060 at 3 deg/s: one turn of +60 deg (starboard).
+  ASSERT_FALSE(by_handle[0].maneuver.turns.empty());
+  EXPECT_NEAR(by_handle[0].maneuver.largest_turn_signed_deg, 60.0, 1e-6);
+}
+
+TEST(EngineOptions, SeriesFalseLeavesSeriesEmptyAndEverythingElseEqual) {
+  // Confirms Options{.series = false} empties every series and changes nothing else.
+  for (const auto& [name, tracks] :
+       {std::pair{"head-on", HeadOn()}, std::pair{"crossing", Crossing()}}) {
+    SCOPED_TRACE(name);
+    const auto with = Stream(tracks, Feed::kByHandle, true);
+    const auto without = Stream(tracks, Feed::kByHandle, false);
+    ASSERT_EQ(with.size(), 2u);
+    ExpectSameResults(with, without, false);
+    for (const EncounterResult& r : without) EXPECT_TRUE(r.series.empty()) << r.vessel;
+    for (const EncounterResult& r : with) EXPECT_FALSE(r.series.empty()) << r.vessel;
+  }
+}
+
+TEST(EngineOptions, SeriesOfAStraightHeadOnIsTheGeometry) {
+  // Confirms the series points of A in the head-on: A keeps 000 at 5 m/s, and the range is
+  // |d(t)| = sqrt(100^2 + (10000 - 10 t)^2), inside [t_detect, t_cpa] = [444.49, 1000].
+  const auto rs = Stream(HeadOn(), Feed::kById, true);
+  ASSERT_EQ(rs.size(), 2u);
+  const EncounterResult& a = rs[0];
+  ASSERT_EQ(a.vessel, "A");
+  ASSERT_FALSE(a.series.empty());
+  // Times: t_detect = 444.49, A's samples 445 .. 1000 (556), plus t_cpa when it is not
+  // exactly the sample 1000: 557 or 558 times. Decimated with stride 557 / 60 = 9 (or
+  // 558 / 60 = 9): ceil(557 / 9) = ceil(558 / 9) = 62 points, the first at t_detect.
+  EXPECT_EQ(a.series.size(), 62u);
+  EXPECT_EQ(a.series.front().t_s, a.t_detect_s);
+  EXPECT_NEAR(a.series.front().range_m, 5556.0, 1e-6);  // R_detect at detection
+  EXPECT_NEAR(a.series[1].t_s, 445.0 + 8.0, 1e-9);      // index 9 of the times: sample 453
+  for (const SeriesPoint& p : a.series) {
+    SCOPED_TRACE("t = " + std::to_string(p.t_s));
+    EXPECT_GE(p.t_s, a.t_detect_s - 1e-9);
+    EXPECT_LE(p.t_s, a.t_cpa_s + 1e-9);
+    EXPECT_NEAR(p.heading_deg, 0.0, 1e-9);
+    EXPECT_NEAR(p.speed_mps, 5.0, 1e-9);
+    const double dy = 10000.0 - 10.0 * p.t_s;
+    EXPECT_NEAR(p.range_m, std::sqrt(100.0 * 100.0 + dy * dy), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace roadtest::eval
