@@ -137,8 +137,12 @@ void EncounterEngine::ProcessFrame(double t) {
   const double r_detect = config_.ranges_m.detect;
   const double r_end = r_detect + config_.encounter.hysteresis_m;
 
-  constexpr std::size_t kPrefetch = 8;  // vessels ahead: their frame samples are cold
+  // Prefetch in two stages: the vessel record 16 ahead, then (its record now
+  // cached) the frame sample of the vessel 8 ahead. Both are usually cold:
+  // the frame lags the newest rows by encounter.max_gap_s.
+  constexpr std::size_t kPrefetch = 8;
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
+    if (i + 2 * kPrefetch < vessels_.size()) __builtin_prefetch(&vessels_[i + 2 * kPrefetch]);
     if (i + kPrefetch < vessels_.size()) {
       const Vessel& p = vessels_[i + kPrefetch];
       if (p.cursor + 1 < p.track.size()) __builtin_prefetch(&p.track[p.cursor + 1]);
@@ -149,7 +153,9 @@ void EncounterEngine::ProcessFrame(double t) {
     f.prev = f.cur;
     f.cur_valid = false;
     const Track& tr = v.track;
-    if (v.filtered || tr.empty() || t < tr.front().t_s || t > tr.back().t_s) continue;
+    // (t before the first sample or after the last is caught below without
+    // reading the first sample, which is cold.)
+    if (v.filtered || tr.empty()) continue;
     // Forward cursor instead of a binary search per vessel and frame; samples
     // are only ever inserted after it (Add rejects times already analysed).
     if (v.cursor >= tr.size()) v.cursor = tr.size() - 1;

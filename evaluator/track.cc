@@ -209,44 +209,30 @@ void Track::TrimBefore(double t_s) {
 }
 
 TrackCursor::TrackCursor(const Track& tr, double t0_s)
-    : tr_(tr), i_(tr.IndexAtOrBefore(t0_s).value_or(0)) {}
+    : tr_(tr), i_(tr.IndexAtOrBefore(t0_s).value_or(0)) {
+  if (!tr_.empty()) cur_ = &tr_[i_];
+  if (i_ + 1 < tr_.size()) next_ = &tr_[i_ + 1];
+}
 
 std::optional<State> TrackCursor::At(double t_s) {
-  if (tr_.empty()) return std::nullopt;
+  if (cur_ == nullptr) return std::nullopt;
   Seek(t_s);
-  const State& s = tr_[i_];
-  if (s.t_s == t_s) return s;
+  if (cur_->t_s == t_s) return *cur_;
   if (!Spans(t_s)) return std::nullopt;
-  return Interpolate(s, tr_[i_ + 1], t_s);
+  return Interpolate(*cur_, *next_, t_s);
 }
 
 bool TrackCursor::PosAt(double t_s, Vec2* p) {
-  if (tr_.empty()) return false;
+  if (cur_ == nullptr) return false;
   Seek(t_s);
-  const State& s = tr_[i_];
-  if (s.t_s == t_s) {
-    *p = s.pos_m;
+  if (cur_->t_s == t_s) {
+    *p = cur_->pos_m;
     return true;
   }
   if (!Spans(t_s)) return false;
-  const State& b = tr_[i_ + 1];
-  const double u = (t_s - s.t_s) / (b.t_s - s.t_s);  // as Interpolate()
-  *p = s.pos_m + u * (b.pos_m - s.pos_m);
+  const double u = (t_s - cur_->t_s) / (next_->t_s - cur_->t_s);  // as Interpolate()
+  *p = cur_->pos_m + u * (next_->pos_m - cur_->pos_m);
   return true;
-}
-
-bool TrackCursor::Spans(double t_s) const {
-  return !tr_.empty() && tr_[i_].t_s <= t_s && i_ + 1 < tr_.size() &&
-         tr_[i_ + 1].t_s - tr_[i_].t_s <= tr_.max_gap_s();
-}
-
-void TrackCursor::Seek(double t_s) {
-  while (i_ + 1 < tr_.size() && tr_[i_ + 1].t_s <= t_s) ++i_;
-}
-
-double TrackCursor::NextAfter(double t_s) {
-  Seek(t_s);
-  return i_ + 1 < tr_.size() ? tr_[i_ + 1].t_s : std::numeric_limits<double>::infinity();
 }
 
 std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s) {

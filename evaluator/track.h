@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -147,15 +148,32 @@ class TrackCursor {
   /// True when the current sample (where the last At, PosAt, Seek or
   /// NextAfter left the cursor; Spans itself does not move it) and the next
   /// one bracket t_s without a gap.
-  bool Spans(double t_s) const;
+  bool Spans(double t_s) const {
+    return cur_ != nullptr && cur_->t_s <= t_s && next_ != nullptr &&
+           next_->t_s - cur_->t_s <= tr_.max_gap_s();
+  }
   /// Moves to the last sample at or before t_s.
-  void Seek(double t_s);
+  void Seek(double t_s) {
+    while (next_ != nullptr && next_->t_s <= t_s) Step();
+  }
   /// Time of the first sample after t_s, or +inf.
-  double NextAfter(double t_s);
+  double NextAfter(double t_s) {
+    Seek(t_s);
+    return next_ != nullptr ? next_->t_s : std::numeric_limits<double>::infinity();
+  }
 
  private:
+  void Step() {
+    ++i_;
+    cur_ = next_;
+    next_ = i_ + 1 < tr_.size() ? &tr_[i_ + 1] : nullptr;
+  }
   const Track& tr_;
   std::size_t i_;
+  // &tr_[i_] and &tr_[i_ + 1] (nullptr past the end): samples do not move
+  // while the track is unchanged, so they are looked up once per step.
+  const State* cur_ = nullptr;
+  const State* next_ = nullptr;
 };
 
 /// Actual closest approach of two tracks over [t0_s, t1_s]: the minimum range

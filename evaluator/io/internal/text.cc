@@ -195,22 +195,22 @@ bool ParsePlainDecimal(const char* p, const char* end, double* v) {
                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const bool negative = p < end && *p == '-';
   if (negative) ++p;
+  // Integer digits, then optionally '.' and fraction digits, in two tight
+  // loops. m wraps on more than 19 digits, but such text is rejected below.
   std::uint64_t m = 0;
-  int digits = 0, fraction = 0;
-  bool dot = false;
-  for (; p < end; ++p) {
-    const char c = *p;
-    if (c >= '0' && c <= '9') {
-      if (++digits > 15) return false;
-      m = m * 10 + static_cast<std::uint64_t>(c - '0');
-      fraction += dot ? 1 : 0;
-    } else if (c == '.' && !dot) {
-      dot = true;
-    } else {
-      return false;
-    }
+  const char* const int_start = p;
+  for (; p < end && static_cast<unsigned>(*p - '0') <= 9; ++p)
+    m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+  const auto int_digits = p - int_start;
+  std::ptrdiff_t fraction = 0;
+  if (p < end && *p == '.') {
+    const char* const frac_start = ++p;
+    for (; p < end && static_cast<unsigned>(*p - '0') <= 9; ++p)
+      m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+    fraction = p - frac_start;
   }
-  if (digits == 0) return false;
+  const auto digits = int_digits + fraction;
+  if (p != end || digits == 0 || digits > 15) return false;
   const double r = static_cast<double>(m) / kPow10[fraction];
   *v = negative ? -r : r;
   return true;
