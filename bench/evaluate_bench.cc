@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -100,7 +101,18 @@ void BM_EndToEndCsv(benchmark::State& state) {
   state.counters["results"] = static_cast<double>(c.results);
   state.counters["peak_samples"] = static_cast<double>(c.peak_samples);
 }
-BENCHMARK(BM_EndToEndCsv)->Arg(1'000'000)->Arg(10'000'000)->Iterations(1)->Unit(benchmark::kSecond);
+// Like the CLI, each repetition starts from a cold track pool only in the
+// first run of the process; "min" of three is the warm figure.
+BENCHMARK(BM_EndToEndCsv)
+    ->Arg(1'000'000)
+    ->Arg(10'000'000)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ComputeStatistics("min",
+                        [](const std::vector<double>& v) {
+                          return *std::min_element(v.begin(), v.end());
+                        })
+    ->Unit(benchmark::kSecond);
 
 // In-memory traffic for the scaling case, generated once per vessel count.
 struct Traffic {
@@ -163,7 +175,22 @@ void BM_EngineScaling(benchmark::State& state) {
       benchmark::Counter(vessel_ticks * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_EngineScaling)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+// One iteration per repetition, three repetitions: the first pays the page
+// faults of fresh memory (the track pool keeps its memory for the process),
+// the others run on warm memory; "min" is the warm cost. Run each size in its
+// own process (docs/performance.md) so a smaller case does not warm the pool
+// for a larger one.
+BENCHMARK(BM_EngineScaling)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ComputeStatistics("min",
+                        [](const std::vector<double>& v) {
+                          return *std::min_element(v.begin(), v.end());
+                        })
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ParseCsv(benchmark::State& state) {
   const std::string path = TrafficFile(state.range(0));
