@@ -75,6 +75,9 @@ std::string TrafficFile(std::int64_t rows) {
   return path;
 }
 
+// "min" statistic over repetitions (the warm figure on a noisy machine).
+double MinOf(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
 struct RunCounts {
   std::size_t rows = 0, results = 0, peak_samples = 0;
   std::uint64_t pair_checks = 0;
@@ -108,10 +111,7 @@ BENCHMARK(BM_EndToEndCsv)
     ->Arg(10'000'000)
     ->Iterations(1)
     ->Repetitions(3)
-    ->ComputeStatistics("min",
-                        [](const std::vector<double>& v) {
-                          return *std::min_element(v.begin(), v.end());
-                        })
+    ->ComputeStatistics("min", MinOf)
     ->Unit(benchmark::kSecond);
 
 // In-memory traffic for the scaling case, generated once per vessel count.
@@ -186,10 +186,7 @@ BENCHMARK(BM_EngineScaling)
     ->Arg(10000)
     ->Iterations(1)
     ->Repetitions(3)
-    ->ComputeStatistics("min",
-                        [](const std::vector<double>& v) {
-                          return *std::min_element(v.begin(), v.end());
-                        })
+    ->ComputeStatistics("min", MinOf)
     ->Unit(benchmark::kMillisecond);
 
 void BM_ParseCsv(benchmark::State& state) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "evaluator/entry_criteria.h"
 #include "evaluator/explanation.h"
@@ -75,6 +77,9 @@ int EncounterEngine::Handle(const VesselInfo& info) {
 
 EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& info,
                                                 const State& s) {
+  if (handle < 0 || static_cast<std::size_t>(handle) >= vessels_.size())
+    throw std::out_of_range("EncounterEngine::Add: handle " + std::to_string(handle) +
+                            " was not returned by Handle()");
   Vessel& v = vessels_[static_cast<std::size_t>(handle)];
   VesselInfo& known = v.track.mutable_info();
   if (known.type.empty() && !info.type.empty()) known.type = info.type;

@@ -67,7 +67,8 @@ class EncounterEngine {
   /// lookup of Add(info, s) on every row.
   int Handle(const VesselInfo& info);
 
-  /// Add(info, s) for a handle from Handle(info) (same vessel id).
+  /// Add(info, s) for a handle from Handle(info) (same vessel id). Throws
+  /// std::out_of_range for a handle Handle() never returned.
   AddStatus Add(int handle, const VesselInfo& info, const State& s);
 
   /// Analyses every frame up to `t_s - encounter.max_gap_s` (the lag lets

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -135,6 +136,14 @@ void ExpectSameResults(const std::vector<EncounterResult>& x, const std::vector<
     SCOPED_TRACE("result " + std::to_string(i) + " (" + x[i].vessel + " vs " + x[i].contact + ")");
     ExpectSameResult(x[i], y[i], with_series);
   }
+}
+
+TEST(EngineHandle, UnknownHandleThrowsInsteadOfCorruptingMemory) {
+  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {});
+  EXPECT_EQ(e.Handle({.id = "a"}), 0);
+  EXPECT_THROW(e.Add(1, {.id = "b"}, State{.t_s = 1.0}), std::out_of_range);
+  EXPECT_THROW(e.Add(-1, {.id = "a"}, State{.t_s = 1.0}), std::out_of_range);
+  EXPECT_EQ(e.Add(0, {.id = "a"}, State{.t_s = 1.0}), EncounterEngine::AddStatus::kOk);
 }
 
 TEST(EngineHandle, DenseInOrderOfFirstAppearance) {
