@@ -272,12 +272,8 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   const double r2 = cell * cell;
   // Bring the grid up to date: drop vessels without a position, re-cell the
   // others, add the newly valid ones, then restore the (cx, cy, v) order.
-  std::erase_if(grid_, [&](const GridEntry& g) {
-    FramePos& f = frame_[static_cast<std::size_t>(g.v)];
-    if (f.cur_valid) return false;
-    f.in_grid = false;
-    return true;
-  });
+  std::erase_if(
+      grid_, [&](const GridEntry& g) { return !frame_[static_cast<std::size_t>(g.v)].cur_valid; });
   for (GridEntry& g : grid_) {
     const FramePos& f = frame_[static_cast<std::size_t>(g.v)];
     g.pos = f.cur;
@@ -287,9 +283,8 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
     g.cy = static_cast<std::int64_t>(std::floor(g.pos.y() / cell));
   }
   for (std::size_t i = 0; i < frame_.size(); ++i) {
-    FramePos& f = frame_[i];
-    if (!f.cur_valid || f.in_grid) continue;
-    f.in_grid = true;
+    const FramePos& f = frame_[i];
+    if (!f.cur_valid || f.prev_valid) continue;  // invalid, or already in the grid
     grid_.push_back({static_cast<std::int64_t>(std::floor(f.cur.x() / cell)),
                      static_cast<std::int64_t>(std::floor(f.cur.y() / cell)), static_cast<int>(i),
                      f.cur, f.prev, f.prev_valid});

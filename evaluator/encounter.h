@@ -129,10 +129,11 @@ class EncounterEngine {
   std::vector<GridEntry> grid_;
   // Per vessel (same index as vessels_), the interpolated position at the
   // latest and the previous frame: small and contiguous, as the frame loops
-  // read it for every vessel and every active pair.
+  // read it for every vessel and every active pair. grid_ holds exactly the
+  // vessels with prev_valid when FindNewPairs starts.
   struct FramePos {
     Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
-    bool cur_valid = false, prev_valid = false, in_grid = false;
+    bool cur_valid = false, prev_valid = false;
   };
   std::vector<FramePos> frame_;
   Stats stats_;

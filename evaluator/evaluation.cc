@@ -21,26 +21,21 @@ double RangeRate(const State& own, const State& contact) {
 // not a sample time. Just {t0} when t1 <= t0.
 class SampleTimes {
  public:
-  SampleTimes(const Track& own, double t0, double t1) : own_(own), t0_(t0), t1_(t1) {
-    i_in_ = own.IndexAtOrBefore(t0).value_or(0);
-    while (i_in_ < own.size() && own[i_in_].t_s <= t0) ++i_in_;
-    std::size_t i_end = i_in_;
-    while (i_end < own.size() && own[i_end].t_s <= t1) ++i_end;
-    n_in_ = i_end - i_in_;
-    const double last = n_in_ > 0 ? own[i_end - 1].t_s : t0;
-    has_end_ = last < t1;
+  SampleTimes(const Track& own, double t0, double t1)
+      : own_(own), t0_(t0), t1_(t1), in_(own.SamplesIn(t0, t1)) {
+    has_end_ = (in_.size() > 0 ? own[in_.end - 1].t_s : t0) < t1;
   }
-  std::size_t size() const { return 1 + n_in_ + (has_end_ ? 1 : 0); }
+  std::size_t size() const { return 1 + in_.size() + (has_end_ ? 1 : 0); }
   double operator[](std::size_t k) const {
     if (k == 0) return t0_;
-    if (k <= n_in_) return own_[i_in_ + k - 1].t_s;
+    if (k <= in_.size()) return own_[in_.first + k - 1].t_s;
     return t1_;
   }
 
  private:
   const Track& own_;
   double t0_, t1_;
-  std::size_t i_in_ = 0, n_in_ = 0;
+  Track::Range in_;
   bool has_end_ = false;
 };
 

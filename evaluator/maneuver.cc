@@ -37,28 +37,24 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   m.stationary = s0->speed_mps <= config.encounter.stationary_speed_mps;
 
   // The samples inside the window plus the interpolated end points, as a
-  // view (no copy): point 0 is s0, points 1..n_in are own[i_in + k - 1], and
-  // the last is the interpolated end when it is not a sample.
-  std::size_t i_in = own.IndexAtOrBefore(t_detect_s).value_or(0);
-  while (i_in < own.size() && own[i_in].t_s <= t_detect_s) ++i_in;
-  std::size_t i_end = i_in;
-  while (i_end < own.size() && own[i_end].t_s <= t_cpa_s) ++i_end;
-  const std::size_t n_in = i_end - i_in;
-  const double last_t = n_in > 0 ? own[i_end - 1].t_s : s0->t_s;
+  // view (no copy): s0, the samples in (t_detect, t_cpa], then the
+  // interpolated end when t_cpa is not a sample time.
+  const Track::Range in = own.SamplesIn(t_detect_s, t_cpa_s);
+  const double last_t = in.size() > 0 ? own[in.end - 1].t_s : s0->t_s;
   std::optional<State> end;
   if (last_t < t_cpa_s) end = own.At(t_cpa_s);
-  const std::size_t n_pts = 1 + n_in + (end ? 1 : 0);
-  auto point = [&](std::size_t k) -> const State& {
-    if (k == 0) return *s0;
-    if (k <= n_in) return own[i_in + k - 1];
-    return *end;
-  };
   struct Points {
-    decltype(point)& at;
-    std::size_t n;
-    const State& operator[](std::size_t k) const { return at(k); }
-    std::size_t size() const { return n; }
-  } pts{point, n_pts};
+    const State& first;
+    const Track& own;
+    Track::Range in;
+    const std::optional<State>& last;
+    std::size_t size() const { return 1 + in.size() + (last ? 1 : 0); }
+    const State& operator[](std::size_t k) const {
+      if (k == 0) return first;
+      if (k <= in.size()) return own[in.first + k - 1];
+      return *last;
+    }
+  } const pts{*s0, own, in, end};
 
   double prev_dev = 0.0, prev_dv = 0.0;
   for (std::size_t k = 1; k < pts.size(); ++k) {

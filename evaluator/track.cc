@@ -185,6 +185,14 @@ State Interpolate(const State& a, const State& b, double t_s) {
   return s;
 }
 
+Track::Range Track::SamplesIn(double after_s, double up_to_s) const {
+  // Samples after `after_s` start just past the last one at or before it;
+  // those up to `up_to_s` end just past the last one at or before that.
+  const auto a = IndexAtOrBefore(after_s), b = IndexAtOrBefore(up_to_s);
+  const std::size_t first = a ? *a + 1 : 0;
+  return {first, std::max(first, b ? *b + 1 : 0)};
+}
+
 std::optional<State> Track::At(double t_s) const {
   const auto i = IndexAtOrBefore(t_s);
   if (!i) return std::nullopt;

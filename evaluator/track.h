@@ -101,6 +101,14 @@ class Track {
   /// Index of the last sample with time <= t_s, or nullopt when t_s < front.
   std::optional<std::size_t> IndexAtOrBefore(double t_s) const;
 
+  /// Indices [first, end) of the samples with after_s < t <= up_to_s (empty
+  /// when up_to_s <= after_s).
+  struct Range {
+    std::size_t first = 0, end = 0;
+    std::size_t size() const { return end - first; }
+  };
+  Range SamplesIn(double after_s, double up_to_s) const;
+
   /// Drops samples that are no longer needed to interpolate at times >= t_s
   /// (keeps the last sample at or before t_s). Used to bound streaming memory.
   void TrimBefore(double t_s);

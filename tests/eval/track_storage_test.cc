@@ -94,6 +94,22 @@ TEST(TrackStorage, ReadsBackThroughIndexIteratorAndSamplesAcrossChunks) {
   EXPECT_EQ(it->t_s, 10.0);
 }
 
+TEST(TrackStorage, SamplesInIsTheHalfOpenTimeWindow) {
+  // Samples at t = 0, 10, 20, 30 (indices 0-3); the range holds after < t <= up_to.
+  Track t({.id = "w"}, 60.0);
+  for (double ts : {0.0, 10.0, 20.0, 30.0}) t.Append(State{.t_s = ts});
+  auto range = [&](double a, double b) {
+    const Track::Range r = t.SamplesIn(a, b);
+    return std::pair<std::size_t, std::size_t>{r.first, r.end};
+  };
+  EXPECT_EQ(range(10.0, 30.0), (std::pair<std::size_t, std::size_t>{2, 4}));  // 20, 30
+  EXPECT_EQ(range(5.0, 25.0), (std::pair<std::size_t, std::size_t>{1, 3}));   // 10, 20
+  EXPECT_EQ(range(-5.0, 0.0), (std::pair<std::size_t, std::size_t>{0, 1}));   // 0
+  EXPECT_EQ(range(30.0, 99.0), (std::pair<std::size_t, std::size_t>{4, 4}));  // none after 30
+  EXPECT_EQ(t.SamplesIn(25.0, 5.0).size(), 0u);                               // reversed window
+  EXPECT_EQ(Track().SamplesIn(0.0, 10.0).size(), 0u);                         // empty track
+}
+
 TEST(TrackStorage, EmptyTrackHasNoSamples) {
   // Confirms an empty track iterates over nothing and has no value anywhere.
   const Track tr;
