@@ -270,38 +270,52 @@ void EncounterEngine::ProcessFrame(double t) {
 void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   const double cell = config_.ranges_m.detect;
   const double r2 = cell * cell;
-  // Bring the grid up to date: drop vessels without a position, re-cell the
-  // others, add the newly valid ones, then restore the (cx, cy, v) order.
-  std::erase_if(
-      grid_, [&](const GridEntry& g) { return !frame_[static_cast<std::size_t>(g.v)].cur_valid; });
-  for (GridEntry& g : grid_) {
-    const FramePos& f = frame_[static_cast<std::size_t>(g.v)];
-    g.pos = f.cur;
-    g.prev = f.prev;
-    g.prev_valid = f.prev_valid;
-    g.cx = static_cast<std::int64_t>(std::floor(g.pos.x() / cell));
-    g.cy = static_cast<std::int64_t>(std::floor(g.pos.y() / cell));
-  }
+  // Rebuild the grid from the frame positions, in vessel order, then order it
+  // by (cx, cy, v). Where the occupied cells' bounding box is not much larger
+  // than the number of vessels (traffic at any useful density), a counting
+  // sort over the box does it in O(n + cells): stable, so equal cells keep
+  // vessel order. A sparse box (a few vessels spread far apart) uses
+  // std::sort. Either way the order, and so every pair check, is the same.
+  cells_.clear();
+  std::int64_t min_cx = std::numeric_limits<std::int64_t>::max(), max_cx = 0;
+  std::int64_t min_cy = 0, max_cy = 0;
   for (std::size_t i = 0; i < frame_.size(); ++i) {
     const FramePos& f = frame_[i];
-    if (!f.cur_valid || f.prev_valid) continue;  // invalid, or already in the grid
-    grid_.push_back({static_cast<std::int64_t>(std::floor(f.cur.x() / cell)),
-                     static_cast<std::int64_t>(std::floor(f.cur.y() / cell)), static_cast<int>(i),
-                     f.cur, f.prev, f.prev_valid});
+    if (!f.cur_valid) continue;
+    const auto cx = static_cast<std::int64_t>(std::floor(f.cur.x() / cell));
+    const auto cy = static_cast<std::int64_t>(std::floor(f.cur.y() / cell));
+    if (cells_.empty()) {
+      min_cx = max_cx = cx;
+      min_cy = max_cy = cy;
+    } else {
+      min_cx = std::min(min_cx, cx);
+      max_cx = std::max(max_cx, cx);
+      min_cy = std::min(min_cy, cy);
+      max_cy = std::max(max_cy, cy);
+    }
+    cells_.push_back({cx, cy, static_cast<int>(i), f.cur, f.prev, f.prev_valid});
   }
-  auto less = [](const GridEntry& x, const GridEntry& y) {
-    if (x.cx != y.cx) return x.cx < y.cx;
-    if (x.cy != y.cy) return x.cy < y.cy;
-    return x.v < y.v;
-  };
-  // Insertion sort: almost sorted from the previous frame (few vessels change
-  // cell per frame), so O(n + moves).
-  for (std::size_t i = 1; i < grid_.size(); ++i) {
-    if (!less(grid_[i], grid_[i - 1])) continue;
-    const GridEntry g = grid_[i];
-    std::size_t k = i;
-    for (; k > 0 && less(g, grid_[k - 1]); --k) grid_[k] = grid_[k - 1];
-    grid_[k] = g;
+  const std::size_t n = cells_.size();
+  // Box size in double: the int64 product could overflow.
+  const double box = (static_cast<double>(max_cx) - static_cast<double>(min_cx) + 1.0) *
+                     (static_cast<double>(max_cy) - static_cast<double>(min_cy) + 1.0);
+  if (n > 0 && box <= 4.0 * static_cast<double>(n) + 1024.0) {
+    const auto rows = static_cast<std::size_t>(max_cy - min_cy + 1);
+    auto slot = [&](const GridEntry& g) {
+      return static_cast<std::size_t>(g.cx - min_cx) * rows + static_cast<std::size_t>(g.cy - min_cy);
+    };
+    cell_start_.assign(static_cast<std::size_t>(box) + 1, 0);
+    for (const GridEntry& g : cells_) ++cell_start_[slot(g) + 1];
+    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+    grid_.resize(n);
+    for (const GridEntry& g : cells_) grid_[cell_start_[slot(g)]++] = g;
+  } else {
+    std::sort(cells_.begin(), cells_.end(), [](const GridEntry& x, const GridEntry& y) {
+      if (x.cx != y.cx) return x.cx < y.cx;
+      if (x.cy != y.cy) return x.cy < y.cy;
+      return x.v < y.v;
+    });
+    grid_.swap(cells_);
   }
 
   auto consider = [&](const GridEntry& ga, const GridEntry& gb) {
@@ -321,7 +335,6 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   // cell with the smaller (dx, dy) offset: (0, +1) and (+1, -1..+1). In the
   // sorted grid, (0, +1) is the next run and the three (+1, *) cells are one
   // contiguous range found by a pointer that only moves forward.
-  const std::size_t n = grid_.size();
   auto before = [](const GridEntry& g, std::int64_t cx, std::int64_t cy) {
     return g.cx < cx || (g.cx == cx && g.cy < cy);
   };

@@ -116,9 +116,8 @@ class EncounterEngine {
   double last_frame_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_frame_ = 0;
   std::size_t held_samples_ = 0;
-  // Spatial grid: one entry per valid vessel, sorted by cell. Kept from frame
-  // to frame, so re-sorting is an insertion sort over the few vessels that
-  // changed cell.
+  // Spatial grid: one entry per vessel with a frame position, sorted by cell
+  // (then vessel), rebuilt every frame (FindNewPairs).
   struct GridEntry {
     std::int64_t cx, cy;
     int v;
@@ -127,10 +126,11 @@ class EncounterEngine {
     bool prev_valid;
   };
   std::vector<GridEntry> grid_;
+  std::vector<GridEntry> cells_;          // unsorted entries of the frame being built
+  std::vector<std::size_t> cell_start_;  // counting sort: first grid_ index per cell
   // Per vessel (same index as vessels_), the interpolated position at the
   // latest and the previous frame: small and contiguous, as the frame loops
-  // read it for every vessel and every active pair. grid_ holds exactly the
-  // vessels with prev_valid when FindNewPairs starts.
+  // read it for every vessel and every active pair.
   struct FramePos {
     Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
     bool cur_valid = false, prev_valid = false;

@@ -1,11 +1,13 @@
 // Unit tests of EncounterEngine's streaming interface (encounter.h): dense
 // vessel handles, Add(handle, info, s) equal to Add(info, s), and
-// Options::series (false: no series, every other field unchanged).
+// Options::series (false: no series, every other field unchanged), and the
+// spatial grid's two sorting paths (counting sort, std::sort) agreeing.
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -259,6 +261,83 @@ TEST(EngineOptions, SeriesOfAStraightHeadOnIsTheGeometry) {
     const double dy = 10000.0 - 10.0 * p.t_s;
     EXPECT_NEAR(p.range_m, std::sqrt(100.0 * 100.0 + dy * dy), 1e-6);
   }
+}
+
+// Three head-on pairs like HeadOn(), pair k shifted by (dx_k, dy_k), with the two
+// vessels of each pair in different grid cells (cell = R_detect = 5556 m):
+//   pair 0 at x = -50 / +50: cells cx = -1 and 0;
+//   pair 1 shifted by (40000, 5556): A at x = 39950 (cx = 7), B at 40050 (cx = 7),
+//     y crosses the cell rows 5556 k on the way;
+//   pair 2 shifted by (-40000, -2778).
+// Pairs are >= 40 km apart, so each vessel meets only its partner.
+std::vector<Track> ThreeHeadOns() {
+  std::vector<Track> out;
+  const double dx[3] = {0.0, 40000.0, -40000.0}, dy[3] = {0.0, 5556.0, -2778.0};
+  for (int k = 0; k < 3; ++k) {
+    const std::string n = std::to_string(k);
+    const Script a{
+        .id = "A" + n, .x_m = dx[k] - 50, .y_m = dy[k] - 5000, .heading_deg = 0, .speed_mps = 5};
+    const Script b{
+        .id = "B" + n, .x_m = dx[k] + 50, .y_m = dy[k] + 5000, .heading_deg = 180, .speed_mps = 5};
+    out.push_back(Simulate(a, 2000));
+    out.push_back(Simulate(b, 2000));
+  }
+  return out;
+}
+
+TEST(EngineGrid, SparseBoxSortPathGivesTheCountingSortResults) {
+  // Confirms that the grid finds the same pairs at the same times whichever way it is
+  // sorted. Without the far vessel the occupied cells span about 90 km x 10 km: 17 x 3
+  // cells <= 4 n + 1024, counting sort. A seventh vessel 10^8 m east makes the box
+  // 18000 cells wide (> 4 * 7 + 1024): std::sort. It meets nobody.
+  const std::vector<Track> dense = ThreeHeadOns();
+  std::vector<Track> sparse = dense;
+  sparse.push_back(Simulate(
+      Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 2000));
+  const auto counting = Stream(dense, Feed::kByHandle, false);
+  const auto sorted = Stream(sparse, Feed::kByHandle, false);
+  ASSERT_EQ(counting.size(), 6u);  // three meetings, two perspectives each
+  ExpectSameResults(counting, sorted, false);
+  // Every pair as HeadOn() computes it by hand: CPA 100 m at t = 1000 s, detection at
+  // (10000 - sqrt(5556^2 - 100^2)) / 10 = 444.49 s.
+  for (const EncounterResult& r : counting) {
+    SCOPED_TRACE(r.vessel + " vs " + r.contact);
+    EXPECT_EQ(r.vessel.substr(1), r.contact.substr(1));  // partner of the same pair
+    EXPECT_EQ(r.role, Role::kHeadOn);
+    EXPECT_NEAR(r.r_cpa_m, 100.0, 1e-6);
+    EXPECT_NEAR(r.t_cpa_s, 1000.0, 1e-6);
+    EXPECT_NEAR(r.t_detect_s, (10000.0 - std::sqrt(5556.0 * 5556.0 - 100.0 * 100.0)) / 10.0, 1e-6);
+  }
+}
+
+TEST(EngineGrid, BothSortPathsAgreeOnRandomTraffic) {
+  // Confirms the same on 60 vessels at random positions in a 40 km square (7 x 7 to 8 x 8
+  // cells, about one vessel per cell), random headings and speeds 2-8 m/s, 1500 s:
+  // dozens of meetings across cell edges. The reference is the std::sort path (a far
+  // vessel widens the box); the counting sort must give the same results, in order.
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed](double lo, double hi) {  // SplitMix64, [lo, hi)
+    std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<double>(z >> 11) / 9007199254740992.0;
+  };
+  std::vector<Track> dense;
+  for (int i = 0; i < 60; ++i)
+    dense.push_back(Simulate(Script{.id = "v" + std::to_string(i),
+                                    .x_m = uniform(-20000, 20000),
+                                    .y_m = uniform(-20000, 20000),
+                                    .heading_deg = uniform(0, 360),
+                                    .speed_mps = uniform(2, 8)},
+                             1500));
+  std::vector<Track> sparse = dense;
+  sparse.push_back(Simulate(
+      Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 1500));
+  const auto counting = Stream(dense, Feed::kByHandle, false);
+  const auto sorted = Stream(sparse, Feed::kByHandle, false);
+  EXPECT_GE(counting.size(), 20u);
+  ExpectSameResults(counting, sorted, false);
 }
 
 }  // namespace
