@@ -147,7 +147,7 @@ void BM_EngineScaling(benchmark::State& state) {
           benchmark::DoNotOptimize(r);
           ++results;
         },
-        EncounterEngine::Options{.series = false});
+        EncounterEngine::Options{.series = false, .time_ordered = true});
     // Handles, as the CLI's streaming loop uses them: no id lookup per row.
     std::vector<int> handles;
     for (const VesselInfo& info : traffic.infos) handles.push_back(engine.Handle(info));

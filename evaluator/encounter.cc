@@ -22,14 +22,6 @@ struct EncounterEngine::Vessel {
     Role role;
   };
   std::vector<Obligation> obligations;
-
-  // Track::At(t) at the latest frame time t, from the cursor instead of a
-  // binary search. Precondition: cur_valid at frame time t.
-  State AtFrame(double t) const {
-    const State& a = track[cursor];
-    if (a.t_s == t) return a;
-    return Interpolate(a, track[cursor + 1], t);
-  }
 };
 
 struct EncounterEngine::Active {
@@ -53,7 +45,7 @@ std::uint64_t PairKey(int a, int b) {
 }  // namespace
 
 EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink, Options options)
-    : config_(config), sink_(std::move(sink)), options_(options) {}
+    : config_(config), sink_(std::move(sink)), options_(options), ordered_(options.time_ordered) {}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -86,12 +78,19 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
   if (!known.length_m && info.length_m) known.length_m = info.length_m;
   if (known.name.empty() && !info.name.empty()) known.name = info.name;
   if (v.filtered) return AddStatus::kFiltered;
-  if (s.t_s <= last_frame_t_) return AddStatus::kTooLate;
+  if (s.t_s <= last_frame_t_ || s.t_s < promised_) return AddStatus::kTooLate;
+  if (ordered_ && s.t_s < max_t_) {
+    // Out of order, though not before the promised time: the frames analysed
+    // so far stand (no sample earlier than the promise arrived), the rest lag.
+    ordered_ = false;
+    arrivals_.clear();
+  }
   // last_t instead of track.back(): the back sample is usually out of cache.
   const bool in_order = s.t_s > v.last_t;
   if (in_order) {
     v.track.Append(s);
     v.last_t = s.t_s;
+    if (ordered_) arrivals_.push_back({s.t_s, handle});
   } else if (!v.track.InsertSorted(s)) {
     return AddStatus::kDuplicate;
   }
@@ -109,10 +108,39 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
 
 void EncounterEngine::AdvanceTo(double t_s) {
   if (std::isnan(first_t_)) return;
-  const double target = t_s - config_.encounter.max_gap_s;
+  const double max_gap = config_.encounter.max_gap_s;
+  if (ordered_ && t_s < max_t_) {
+    ordered_ = false;  // out of order: the lag from now on
+    arrivals_.clear();
+  }
+  if (!ordered_) {
+    ProcessFramesUpTo(t_s - max_gap, false);
+    return;
+  }
+  // Every later sample is at or after t_s, and every earlier one is at or
+  // before it. A frame T < t_s is fixed when each vessel either has a sample
+  // at or after T (its bracket of T is complete: a later sample cannot fall
+  // inside it) or reported last more than max_gap before t_s (any later
+  // sample leaves a gap, as Track::At and the frame loop test it). The oldest
+  // latest sample of the vessels still reporting is the first arrival that
+  // is still its vessel's latest and not that old.
+  promised_ = std::max(promised_, t_s);
+  while (!arrivals_.empty()) {
+    const Arrival& a = arrivals_.front();
+    if (vessels_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
+    arrivals_.pop_front();
+  }
+  const double fixed_until =
+      arrivals_.empty() ? std::numeric_limits<double>::infinity() : arrivals_.front().t;
+  ProcessFramesUpTo(std::min(fixed_until, t_s), fixed_until >= t_s);
+}
+
+void EncounterEngine::ProcessFramesUpTo(double target, bool strictly_before) {
   const double step = config_.encounter.step_s;
-  while (first_t_ + static_cast<double>(next_frame_) * step <= target) {
-    ProcessFrame(first_t_ + static_cast<double>(next_frame_) * step);
+  for (;;) {
+    const double t = first_t_ + static_cast<double>(next_frame_) * step;
+    if (strictly_before ? !(t < target) : !(t <= target)) break;
+    ProcessFrame(t);
     ++next_frame_;
     if (next_frame_ % 64 == 0) Trim(last_frame_t_);
   }
@@ -120,12 +148,8 @@ void EncounterEngine::AdvanceTo(double t_s) {
 
 void EncounterEngine::Finish() {
   if (std::isnan(first_t_)) return;
-  const double step = config_.encounter.step_s;
-  while (first_t_ + static_cast<double>(next_frame_) * step <= max_t_) {
-    ProcessFrame(first_t_ + static_cast<double>(next_frame_) * step);
-    ++next_frame_;
-    if (next_frame_ % 64 == 0) Trim(last_frame_t_);
-  }
+  ProcessFramesUpTo(max_t_, false);
+  arrivals_.clear();
   if (last_frame_t_ < max_t_) ProcessFrame(max_t_);
   // Close what is still open, in a deterministic order.
   std::sort(active_.begin(), active_.end(),
@@ -169,11 +193,15 @@ void EncounterEngine::ProcessFrame(double t) {
     if (a.t_s == t) {
       f.cur_valid = true;
       f.cur = a.pos_m;
+      f.sa = &a;
+      f.sb = nullptr;
     } else if (a.t_s < t && v.cursor + 1 < tr.size() &&
                tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
       const State& b = tr[v.cursor + 1];
       f.cur_valid = true;
       f.cur = a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
+      f.sa = &a;
+      f.sb = &b;
     }
   }
 
@@ -197,8 +225,7 @@ void EncounterEngine::ProcessFrame(double t) {
       done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleFromStates(vessels_[static_cast<std::size_t>(a.a)].AtFrame(t),
-                                vessels_[static_cast<std::size_t>(a.b)].AtFrame(t), config_);
+      a.role_a = RoleFromStates(fa.At(t), fb.At(t), config_);
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a);

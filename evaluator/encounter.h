@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <string>
@@ -42,6 +43,17 @@ class EncounterEngine {
     /// Fill EncounterResult::series (only the -vv text report prints it;
     /// keeping it for every encounter of a large file costs memory).
     bool series = true;
+    /// The caller adds samples in time order (non-decreasing across all
+    /// vessels, as a time-sorted log) and passes AdvanceTo the time of the
+    /// latest sample. Frames are then analysed as soon as no later sample can
+    /// change them, instead of encounter.max_gap_s behind, so the frame loop
+    /// reads samples still in cache. The frames and so the results are the
+    /// same either way. Once the input is out of order (a sample earlier
+    /// than one already added, or AdvanceTo(t) with t below one), the engine
+    /// falls back to the lag for good; an Add earlier than a time already
+    /// passed to AdvanceTo is kTooLate (a caller can then start again with
+    /// time_ordered false, as `roadtest evaluate` does).
+    bool time_ordered = false;
   };
   EncounterEngine(const EvalConfig& config, Sink sink, Options options);
   EncounterEngine(const EvalConfig& config, Sink sink) : EncounterEngine(config, sink, Options{}) {}
@@ -73,6 +85,10 @@ class EncounterEngine {
 
   /// Analyses every frame up to `t_s - encounter.max_gap_s` (the lag lets
   /// slightly out-of-order vessels catch up). Call as the input advances.
+  /// With Options::time_ordered, `t_s` is also a promise that no later Add
+  /// is earlier than it, and the frames analysed are those before `t_s` at
+  /// which every vessel that reported within encounter.max_gap_s of `t_s`
+  /// already has a sample at or after the frame.
   void AdvanceTo(double t_s);
 
   /// Analyses all remaining frames and closes every active encounter.
@@ -97,6 +113,7 @@ class EncounterEngine {
   struct Vessel;
   struct Active;
   void ProcessFrame(double t);
+  void ProcessFramesUpTo(double target, bool strictly_before);
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
   void Close(Active& a, double t_end, bool complete, const std::string& reason);
   void Trim(double t);
@@ -116,6 +133,16 @@ class EncounterEngine {
   double last_frame_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_frame_ = 0;
   std::size_t held_samples_ = 0;
+  // Options::time_ordered: still in order, the promised time, and the
+  // (time, vessel) of every sample in arrival (= time) order, from which the
+  // oldest latest sample of the vessels still reporting is read.
+  bool ordered_ = false;
+  double promised_ = -std::numeric_limits<double>::infinity();
+  struct Arrival {
+    double t;
+    int v;
+  };
+  std::deque<Arrival> arrivals_;
   // Spatial grid: one entry per vessel with a frame position, sorted by cell
   // (then vessel), rebuilt every frame (FindNewPairs).
   struct GridEntry {
@@ -134,6 +161,12 @@ class EncounterEngine {
   struct FramePos {
     Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
     bool cur_valid = false, prev_valid = false;
+    // The samples bracketing the latest frame time (sb null when sa is at
+    // it). Valid only inside the ProcessFrame that set them: Add may move
+    // samples.
+    const State* sa = nullptr;
+    const State* sb = nullptr;
+    State At(double t) const { return sb == nullptr ? *sa : Interpolate(*sa, *sb, t); }
   };
   std::vector<FramePos> frame_;
   Stats stats_;

@@ -34,13 +34,17 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 
 }  // namespace
 
-std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
-                                          EvaluationRun* run, bool series) {
+namespace {
+
+// One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
+// (Options::time_ordered); nullopt when a row comes too late for them.
+std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig& config,
+                                      EvaluationRun* run, bool series, bool time_ordered) {
   eval::io::TrackCsvReader reader(path);
   std::vector<EncounterResult> results;
   EncounterEngine engine(
       config, [&](EncounterResult&& r) { results.push_back(std::move(r)); },
-      EncounterEngine::Options{.series = series});
+      EncounterEngine::Options{.series = series, .time_ordered = time_ordered});
   // Per vessel, indexed by the reader's dense vessel index: the engine handle
   // and counters, with no string or hash lookup per row.
   struct PerVessel {
@@ -85,6 +89,20 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
   }
   run->encounters = std::move(results);
   return StreamStats{n, engine.stats().peak_samples, engine.stats().pair_checks};
+}
+
+}  // namespace
+
+std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
+                                          EvaluationRun* run, bool series) {
+  // A time-sorted file (the usual case: our own recordings) streams with
+  // prompt frames. A file a little out of order is read again with frames
+  // encounter.max_gap_s behind, which lets such rows catch up: the same
+  // results, at the cost of reading it twice.
+  const EvaluationRun start = *run;
+  if (auto st = StreamPass(path, config, run, series, /*time_ordered=*/true)) return st;
+  *run = start;
+  return StreamPass(path, config, run, series, /*time_ordered=*/false);
 }
 
 namespace {

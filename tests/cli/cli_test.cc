@@ -479,6 +479,50 @@ std::string WriteLanes(const std::string& path, int ticks) {
   return path;
 }
 
+// Head-on of A (0, -5000 + 5 t) north and B (100, 5000 - 5 t) south at 1 Hz for
+// t = 0..1999 s (4000 rows, A then B at each time): CPA 100 m at t = 1000 s. With
+// `delay_b`, B's row of t = 509 is written after A's row of t = 515.
+std::string WriteHeadOnRows(const std::string& path, bool delay_b) {
+  std::vector<std::pair<double, std::string>> rows;  // (sort time, line)
+  for (int t = 0; t < 2000; ++t) {
+    rows.emplace_back(t, std::to_string(t) + ",A,0," + std::to_string(-5000 + 5 * t) + ",0,5");
+    const double at = delay_b && t == 509 ? 515.5 : t + 0.1;
+    rows.emplace_back(at, std::to_string(t) + ",B,100," + std::to_string(5000 - 5 * t) + ",180,5");
+  }
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << "time,id,x,y,heading,speed\n";
+  for (const auto& r : rows) out << r.second << '\n';
+  return path;
+}
+
+TEST_F(CliTest, RowsLateAcrossVesselsStreamWithTheSameResults) {
+  // Confirms the two streaming passes: a time-sorted file streams with prompt frames.
+  // In the other file the first pass advances at its 1024th row, A's row of t = 512
+  // (rows 1..1018 are t = 0..508, then A509 A510 B510 A511 B511 A512), promising that
+  // nothing earlier follows; B's row of 509 comes after A515 and breaks the promise, so
+  // the file is streamed again with frames max_gap_s behind, where that row is only one
+  // out of order for B. Both give the same encounters, field for field, and neither is
+  // loaded whole. By hand: CPA at t = 1000 s, r_cpa = 100 m.
+  const Result sorted = Roadtest({"evaluate", WriteHeadOnRows(Temp("sorted.csv"), false), "--json",
+                                  Temp("sorted.json")});
+  const Result late = Roadtest({"evaluate", WriteHeadOnRows(Temp("late.csv"), true), "--json",
+                                Temp("late.json")});
+  ASSERT_EQ(sorted.exit_code, 0) << sorted.err;
+  ASSERT_EQ(late.exit_code, 0) << late.err;
+  const nlohmann::json a = nlohmann::json::parse(ReadFile(Temp("sorted.json")));
+  const nlohmann::json b = nlohmann::json::parse(ReadFile(Temp("late.json")));
+  ASSERT_EQ(a.at("encounters").size(), 2u);
+  EXPECT_EQ(a.at("encounters"), b.at("encounters"));
+  EXPECT_NEAR(a.at("encounters")[0].at("t_cpa").get<double>(), 1000.0, 1e-6);
+  EXPECT_NEAR(a.at("encounters")[0].at("r_cpa").get<double>(), 100.0, 1e-6);
+  EXPECT_EQ(late.out.find("loaded whole"), std::string::npos) << late.out;
+  EXPECT_EQ(late.err.find("loaded whole"), std::string::npos) << late.err;
+  EXPECT_EQ(a.at("warnings"), nlohmann::json::array());
+  EXPECT_EQ(b.at("warnings"), nlohmann::json::array({"1 row out of time order, sorted"}));
+}
+
 TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
   // The "2 GB file" case without a 2 GB file: 2e6 rows (~45 MB) stream
   // through TrackCsvReader -> EncounterEngine. Holding them all would take

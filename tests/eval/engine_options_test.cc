@@ -1,10 +1,12 @@
 // Unit tests of EncounterEngine's streaming interface (encounter.h): dense
 // vessel handles, Add(handle, info, s) equal to Add(info, s), and
 // Options::series (false: no series, every other field unchanged), and the
-// spatial grid's two sorting paths (counting sort, std::sort) agreeing.
+// spatial grid's two sorting paths (counting sort, std::sort) agreeing, and
+// Options::time_ordered (prompt frames, the same results as the lag).
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -338,6 +340,131 @@ TEST(EngineGrid, BothSortPathsAgreeOnRandomTraffic) {
   const auto sorted = Stream(sparse, Feed::kByHandle, false);
   EXPECT_GE(counting.size(), 20u);
   ExpectSameResults(counting, sorted, false);
+}
+
+// Every sample of `tracks` merged in time order (ties by track), as a sorted log.
+struct Row {
+  std::size_t v;
+  State s;
+};
+std::vector<Row> Merge(const std::vector<Track>& tracks) {
+  std::vector<Row> rows;
+  for (std::size_t v = 0; v < tracks.size(); ++v)
+    for (const State& s : tracks[v].samples()) rows.push_back({v, s});
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& x, const Row& y) { return x.s.t_s < y.s.t_s; });
+  return rows;
+}
+
+// Streams merged rows, AdvanceTo(row time) every `every` rows, as the CLI does.
+std::vector<EncounterResult> StreamMerged(const std::vector<Track>& tracks, bool time_ordered,
+                                          std::size_t every) {
+  std::vector<EncounterResult> out;
+  EncounterEngine e(
+      EvalConfig{}, [&out](EncounterResult&& r) { out.push_back(std::move(r)); },
+      EncounterEngine::Options{.series = true, .time_ordered = time_ordered});
+  std::size_t n = 0;
+  for (const Row& r : Merge(tracks)) {
+    EXPECT_EQ(e.Add(tracks[r.v].info(), r.s), EncounterEngine::AddStatus::kOk);
+    if (++n % every == 0) e.AdvanceTo(r.s.t_s);
+  }
+  e.Finish();
+  return out;
+}
+
+// Keeps every `k`-th sample of a track, and none in [gap_from, gap_to).
+Track Thin(const Track& tr, std::size_t k, double gap_from = 1e300, double gap_to = 1e300) {
+  Track out(tr.info(), tr.max_gap_s());
+  for (std::size_t i = 0; i < tr.size(); i += k)
+    if (!(tr[i].t_s >= gap_from && tr[i].t_s < gap_to)) out.Append(tr[i]);
+  return out;
+}
+
+TEST(EngineTimeOrdered, SameResultsAsTheLagWithMixedReportIntervalsAndGaps) {
+  // Confirms Options::time_ordered changes when frames run, not what they find: 40
+  // random vessels (as BothSortPathsAgreeOnRandomTraffic) reporting every 1, 2, 5, 10
+  // or 30 s, and every fifth of them silent for 90 s (> max_gap_s = 60: a gap) from
+  // t = 400 s. Every field of every result is identical, series included, whether the
+  // engine is advanced every row or every 7 rows.
+  std::uint64_t seed = 777;
+  auto uniform = [&seed](double lo, double hi) {  // SplitMix64, [lo, hi)
+    std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<double>(z >> 11) / 9007199254740992.0;
+  };
+  const std::size_t every_k[5] = {1, 2, 5, 10, 30};
+  std::vector<Track> tracks;
+  for (int i = 0; i < 40; ++i) {
+    const Track full = Simulate(Script{.id = "v" + std::to_string(i),
+                                       .x_m = uniform(-15000, 15000),
+                                       .y_m = uniform(-15000, 15000),
+                                       .heading_deg = uniform(0, 360),
+                                       .speed_mps = uniform(2, 8)},
+                                1500);
+    tracks.push_back(i % 5 == 4 ? Thin(full, 1, 400.0, 490.0) : Thin(full, every_k[i % 5]));
+  }
+  for (std::size_t every : {std::size_t{1}, std::size_t{7}}) {
+    SCOPED_TRACE("AdvanceTo every " + std::to_string(every) + " rows");
+    const auto lag = StreamMerged(tracks, false, every);
+    const auto prompt = StreamMerged(tracks, true, every);
+    EXPECT_GE(lag.size(), 20u);
+    ExpectSameResults(lag, prompt, true);
+  }
+}
+
+TEST(EngineTimeOrdered, FramesRunAsSoonAsEveryReportingVesselHasReachedThem) {
+  // A reports every 1 s, B every 10 s, from t = 0; step_s = 1, max_gap_s = 60.
+  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {},
+                    EncounterEngine::Options{.time_ordered = true});
+  auto add = [&e](const char* id, double t) {
+    return e.Add({.id = id}, State{.t_s = t, .pos_m = {0.0, 0.0}});
+  };
+  for (int t = 0; t <= 95; ++t) {
+    EXPECT_EQ(add("A", t), EncounterEngine::AddStatus::kOk);
+    if (t % 10 == 0) {
+      EXPECT_EQ(add("B", t), EncounterEngine::AddStatus::kOk);
+    }
+  }
+  // Promise 95: B's latest is 90 and it reported within 60 s, so frame 91 could still
+  // change (its next report may come at 95..150): frames 0..90 run. The lag would stop
+  // at 95 - 60 = 35.
+  e.AdvanceTo(95);
+  EXPECT_EQ(e.analysed_until(), 90.0);
+  EXPECT_EQ(add("A", 94.5), EncounterEngine::AddStatus::kTooLate);  // before the promise
+  // B falls silent. At promise 150, 150 - 90 = 60 is not more than max_gap_s: B's next
+  // report could still bracket frame 91 without a gap, so nothing moves.
+  for (int t = 96; t <= 150; ++t) add("A", t);
+  e.AdvanceTo(150);
+  EXPECT_EQ(e.analysed_until(), 90.0);
+  // At 151, 151 - 90 = 61 > 60: any later report of B leaves a gap. Only A counts,
+  // whose latest is 151, so frames strictly before the promise run: up to 150.
+  add("A", 151);
+  e.AdvanceTo(151);
+  EXPECT_EQ(e.analysed_until(), 150.0);
+}
+
+TEST(EngineTimeOrdered, OutOfOrderInputFallsBackToTheLag) {
+  // Confirms a sample earlier than another vessel's latest (but not before the
+  // promise) is taken, and from then on frames lag max_gap_s = 60 s behind.
+  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {},
+                    EncounterEngine::Options{.time_ordered = true});
+  for (int t = 0; t <= 100; ++t) {
+    e.Add({.id = "A"}, State{.t_s = static_cast<double>(t)});
+    e.Add({.id = "B"}, State{.t_s = static_cast<double>(t)});
+  }
+  e.AdvanceTo(100);
+  EXPECT_EQ(e.analysed_until(), 99.0);  // both at 100: every frame before the promise
+  EXPECT_EQ(e.Add({.id = "A"}, State{.t_s = 105}), EncounterEngine::AddStatus::kOk);
+  // B at 102 < A's 105: out of order, yet after the promise (100): accepted.
+  EXPECT_EQ(e.Add({.id = "B"}, State{.t_s = 102}), EncounterEngine::AddStatus::kOk);
+  // Lag from now on: AdvanceTo(140) would analyse up to 140 - 60 = 80 < 99: nothing new.
+  e.AdvanceTo(140);
+  EXPECT_EQ(e.analysed_until(), 99.0);
+  for (int t = 106; t <= 200; ++t) e.Add({.id = "A"}, State{.t_s = static_cast<double>(t)});
+  e.AdvanceTo(200);
+  EXPECT_EQ(e.analysed_until(), 140.0);  // 200 - 60
 }
 
 }  // namespace
