@@ -13,8 +13,6 @@ namespace roadtest::eval {
 struct EncounterEngine::Vessel {
   Track track;
   bool filtered = false;
-  std::size_t cursor = 0;  // last sample at or before the latest frame (frames only move forward)
-  double last_t = -std::numeric_limits<double>::infinity();  // = track.back().t_s when not empty
   std::vector<int> partners;  // vessels this one has an active encounter with
   struct Obligation {
     int contact;
@@ -38,6 +36,13 @@ struct EncounterEngine::Active {
 };
 
 namespace {
+// Grid cell of a coordinate, clamped so that the cast is defined for any
+// finite position: vessels beyond +-1e9 cells share the edge cells, where the
+// exact range check still tells them apart.
+std::int32_t CellIndex(double coord_m, double cell_m) {
+  return static_cast<std::int32_t>(std::clamp(std::floor(coord_m / cell_m), -1e9, 1e9));
+}
+
 std::uint64_t PairKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
          static_cast<std::uint32_t>(b);
@@ -59,6 +64,7 @@ int EncounterEngine::Handle(const VesselInfo& info) {
   if (inserted) {
     Vessel& v = vessels_.emplace_back();
     frame_.emplace_back();
+    cursors_.emplace_back();
     v.track = Track(info, config_.encounter.max_gap_s);
     const auto& types = config_.encounter.vessel_types;
     v.filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
@@ -73,6 +79,7 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
     throw std::out_of_range("EncounterEngine::Add: handle " + std::to_string(handle) +
                             " was not returned by Handle()");
   Vessel& v = vessels_[static_cast<std::size_t>(handle)];
+  FrameCursor& c = cursors_[static_cast<std::size_t>(handle)];
   VesselInfo& known = v.track.mutable_info();
   if (known.type.empty() && !info.type.empty()) known.type = info.type;
   if (!known.length_m && info.length_m) known.length_m = info.length_m;
@@ -86,13 +93,17 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
     arrivals_.clear();
   }
   // last_t instead of track.back(): the back sample is usually out of cache.
-  const bool in_order = s.t_s > v.last_t;
+  const bool in_order = s.t_s > c.last_t;
   if (in_order) {
     v.track.Append(s);
-    v.last_t = s.t_s;
+    c.last_t = s.t_s;
     if (ordered_) arrivals_.push_back({s.t_s, handle});
   } else if (!v.track.InsertSorted(s)) {
     return AddStatus::kDuplicate;
+  }
+  if (c.cur == nullptr) {  // the first sample (index 0)
+    c.cur = &v.track[0];
+    c.slot = v.track.ChunkSlot(0);
   }
   ++held_samples_;
   stats_.peak_samples = std::max(stats_.peak_samples, held_samples_);
@@ -127,7 +138,7 @@ void EncounterEngine::AdvanceTo(double t_s) {
   promised_ = std::max(promised_, t_s);
   while (!arrivals_.empty()) {
     const Arrival& a = arrivals_.front();
-    if (vessels_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
+    if (cursors_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
     arrivals_.pop_front();
   }
   const double fixed_until =
@@ -166,43 +177,61 @@ void EncounterEngine::ProcessFrame(double t) {
   const double r_detect = config_.ranges_m.detect;
   const double r_end = r_detect + config_.encounter.hysteresis_m;
 
-  // Prefetch in two stages: the vessel record 16 ahead, then (its record now
-  // cached) the frame sample of the vessel 8 ahead. Both are usually cold:
-  // the frame lags the newest rows by encounter.max_gap_s.
+  // The loop reads only the compact cursors_ and frame_ and the samples they
+  // point to; the next sample of the vessel 8 ahead is prefetched.
+  const double cell = r_detect;
+  const double max_gap = config_.encounter.max_gap_s;
+  cells_.clear();
+  box_ = {};
   constexpr std::size_t kPrefetch = 8;
-  for (std::size_t i = 0; i < vessels_.size(); ++i) {
-    if (i + 2 * kPrefetch < vessels_.size()) __builtin_prefetch(&vessels_[i + 2 * kPrefetch]);
-    if (i + kPrefetch < vessels_.size()) {
-      const Vessel& p = vessels_[i + kPrefetch];
-      if (p.cursor + 1 < p.track.size()) __builtin_prefetch(&p.track[p.cursor + 1]);
-    }
-    Vessel& v = vessels_[i];
+  const std::size_t n = vessels_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kPrefetch < n && cursors_[i + kPrefetch].cur != nullptr)
+      __builtin_prefetch(cursors_[i + kPrefetch].cur + 1);
+    FrameCursor& c = cursors_[i];
     FramePos& f = frame_[i];
     f.prev_valid = f.cur_valid;
     f.prev = f.cur;
     f.cur_valid = false;
-    const Track& tr = v.track;
-    // (t before the first sample or after the last is caught below without
-    // reading the first sample, which is cold.)
-    if (v.filtered || tr.empty()) continue;
+    if (c.cur == nullptr) continue;  // no sample yet (or filtered)
     // Forward cursor instead of a binary search per vessel and frame; samples
     // are only ever inserted after it (Add rejects times already analysed).
-    if (v.cursor >= tr.size()) v.cursor = tr.size() - 1;
-    while (v.cursor + 1 < tr.size() && tr[v.cursor + 1].t_s <= t) ++v.cursor;
-    const State& a = tr[v.cursor];
+    // A next sample exists while the current one is not the last.
+    constexpr std::size_t kLastSlot = Track::kSamplesPerChunk - 1;
+    auto next = [&]() -> const State* {
+      return c.slot != kLastSlot ? c.cur + 1 : &vessels_[i].track[c.index + 1];
+    };
+    const State* b = c.cur->t_s < c.last_t ? next() : nullptr;
+    while (b != nullptr && b->t_s <= t) {
+      c.cur = b;
+      ++c.index;
+      c.slot = (c.slot + 1) & kLastSlot;
+      b = c.cur->t_s < c.last_t ? next() : nullptr;
+    }
+    const State& a = *c.cur;
     if (a.t_s == t) {
       f.cur_valid = true;
       f.cur = a.pos_m;
       f.sa = &a;
       f.sb = nullptr;
-    } else if (a.t_s < t && v.cursor + 1 < tr.size() &&
-               tr[v.cursor + 1].t_s - a.t_s <= tr.max_gap_s()) {
-      const State& b = tr[v.cursor + 1];
+    } else if (a.t_s < t && b != nullptr && b->t_s - a.t_s <= max_gap) {
       f.cur_valid = true;
-      f.cur = a.pos_m + (t - a.t_s) / (b.t_s - a.t_s) * (b.pos_m - a.pos_m);  // as Interpolate()
+      f.cur = a.pos_m + (t - a.t_s) / (b->t_s - a.t_s) * (b->pos_m - a.pos_m);  // as Interpolate()
       f.sa = &a;
-      f.sb = &b;
+      f.sb = b;
     }
+    if (!f.cur_valid) continue;
+    // The grid entry (FindNewPairs sorts them), in vessel order.
+    const std::int32_t cx = CellIndex(f.cur.x(), cell), cy = CellIndex(f.cur.y(), cell);
+    if (cells_.empty()) {
+      box_ = {cx, cx, cy, cy};
+    } else {
+      box_.min_cx = std::min(box_.min_cx, cx);
+      box_.max_cx = std::max(box_.max_cx, cx);
+      box_.min_cy = std::min(box_.min_cy, cy);
+      box_.max_cy = std::max(box_.max_cy, cy);
+    }
+    cells_.push_back({cx, cy, static_cast<int>(i), f.prev_valid, f.cur, f.prev});
   }
 
   // 1. Update active encounters; close the finished ones (sorted: deterministic).
@@ -297,31 +326,15 @@ void EncounterEngine::ProcessFrame(double t) {
 void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   const double cell = config_.ranges_m.detect;
   const double r2 = cell * cell;
-  // Rebuild the grid from the frame positions, in vessel order, then order it
-  // by (cx, cy, v). Where the occupied cells' bounding box is not much larger
-  // than the number of vessels (traffic at any useful density), a counting
-  // sort over the box does it in O(n + cells): stable, so equal cells keep
-  // vessel order. A sparse box (a few vessels spread far apart) uses
-  // std::sort. Either way the order, and so every pair check, is the same.
-  cells_.clear();
-  std::int64_t min_cx = std::numeric_limits<std::int64_t>::max(), max_cx = 0;
-  std::int64_t min_cy = 0, max_cy = 0;
-  for (std::size_t i = 0; i < frame_.size(); ++i) {
-    const FramePos& f = frame_[i];
-    if (!f.cur_valid) continue;
-    const auto cx = static_cast<std::int64_t>(std::floor(f.cur.x() / cell));
-    const auto cy = static_cast<std::int64_t>(std::floor(f.cur.y() / cell));
-    if (cells_.empty()) {
-      min_cx = max_cx = cx;
-      min_cy = max_cy = cy;
-    } else {
-      min_cx = std::min(min_cx, cx);
-      max_cx = std::max(max_cx, cx);
-      min_cy = std::min(min_cy, cy);
-      max_cy = std::max(max_cy, cy);
-    }
-    cells_.push_back({cx, cy, static_cast<int>(i), f.cur, f.prev, f.prev_valid});
-  }
+  // cells_ holds this frame's vessels in vessel order (the frame loop built
+  // it); order it by (cx, cy, v). Where the occupied cells' bounding box is
+  // not much larger than the number of vessels (traffic at any useful
+  // density), a counting sort over the box does it in O(n + cells): stable,
+  // so equal cells keep vessel order. A sparse box (a few vessels spread far
+  // apart) uses std::sort. Either way the order, and so every pair check, is
+  // the same.
+  const std::int64_t min_cx = box_.min_cx, max_cx = box_.max_cx;
+  const std::int64_t min_cy = box_.min_cy, max_cy = box_.max_cy;
   const std::size_t n = cells_.size();
   // Box size in double: the int64 product could overflow.
   const double box = (static_cast<double>(max_cx) - static_cast<double>(min_cx) + 1.0) *
@@ -329,7 +342,8 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   if (n > 0 && box <= 4.0 * static_cast<double>(n) + 1024.0) {
     const auto rows = static_cast<std::size_t>(max_cy - min_cy + 1);
     auto slot = [&](const GridEntry& g) {
-      return static_cast<std::size_t>(g.cx - min_cx) * rows + static_cast<std::size_t>(g.cy - min_cy);
+      return static_cast<std::size_t>(g.cx - min_cx) * rows +
+             static_cast<std::size_t>(g.cy - min_cy);
     };
     cell_start_.assign(static_cast<std::size_t>(box) + 1, 0);
     for (const GridEntry& g : cells_) ++cell_start_[slot(g) + 1];
@@ -438,7 +452,14 @@ void EncounterEngine::Trim(double t) {
     const std::size_t before = v.track.size();
     v.track.TrimBefore(keep[i]);
     const std::size_t removed = before - v.track.size();
-    v.cursor = v.cursor > removed ? v.cursor - removed : 0;
+    FrameCursor& c = cursors_[i];
+    if (c.index >= removed) {
+      c.index -= removed;  // the sample itself did not move
+    } else if (!v.track.empty()) {
+      c.index = 0;  // (not reached: the trim keeps the cursor's sample)
+      c.cur = &v.track[0];
+      c.slot = v.track.ChunkSlot(0);
+    }
     held_samples_ += v.track.size();
     std::erase_if(v.obligations, [&](const Vessel::Obligation& ob) { return ob.t_end < keep[i]; });
   }

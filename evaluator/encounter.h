@@ -146,14 +146,17 @@ class EncounterEngine {
   // Spatial grid: one entry per vessel with a frame position, sorted by cell
   // (then vessel), rebuilt every frame (FindNewPairs).
   struct GridEntry {
-    std::int64_t cx, cy;
+    std::int32_t cx, cy;
     int v;
+    bool prev_valid;
     Vec2 pos;   // copy of the vessel's frame position: pair checks stay in the grid
     Vec2 prev;  // and of its previous frame position
-    bool prev_valid;
   };
   std::vector<GridEntry> grid_;
-  std::vector<GridEntry> cells_;          // unsorted entries of the frame being built
+  std::vector<GridEntry> cells_;  // this frame's entries in vessel order (the frame loop)
+  struct CellBox {
+    std::int32_t min_cx = 0, max_cx = 0, min_cy = 0, max_cy = 0;
+  } box_;  // bounding box of cells_
   std::vector<std::size_t> cell_start_;  // counting sort: first grid_ index per cell
   // Per vessel (same index as vessels_), the interpolated position at the
   // latest and the previous frame: small and contiguous, as the frame loops
@@ -169,6 +172,17 @@ class EncounterEngine {
     State At(double t) const { return sb == nullptr ? *sa : Interpolate(*sa, *sb, t); }
   };
   std::vector<FramePos> frame_;
+  // Per vessel, the frame loop's view of its track: the last sample at or
+  // before the latest frame (frames only move forward) by pointer and index,
+  // and the time of the last sample. Kept apart from Vessel so the loop reads
+  // 32 contiguous bytes per vessel instead of the record and its chunk table.
+  struct FrameCursor {
+    const State* cur = nullptr;  // &track[index]; null until the first sample
+    std::size_t index = 0;
+    double last_t = -std::numeric_limits<double>::infinity();  // track.back().t_s
+    std::size_t slot = 0;  // track.ChunkSlot(index)
+  };
+  std::vector<FrameCursor> cursors_;
   Stats stats_;
 };
 

@@ -53,12 +53,20 @@ class Track {
   /// sample with the same time exists.
   bool InsertSorted(const State& s);
 
+  static constexpr std::size_t kSamplesPerChunk = std::size_t{1} << 6;
+
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   const State& operator[](std::size_t i) const {
     const std::size_t k = head_ + i;
     return chunks_[k >> kChunkBits][k & (kChunk - 1)];
   }
+  /// Samples are stored in chunks of kSamplesPerChunk. ChunkSlot(i) is the
+  /// place of sample i in its chunk: sample i + 1 is at &(*this)[i] + 1 unless
+  /// ChunkSlot(i) == kSamplesPerChunk - 1, so a reader stepping by pointer
+  /// needs operator[] once per chunk. A sample's slot never changes (Append
+  /// and InsertSorted do not move storage, TrimBefore renumbers indices only).
+  std::size_t ChunkSlot(std::size_t i) const { return (head_ + i) & (kChunk - 1); }
   const State& front() const { return (*this)[0]; }
   const State& back() const { return (*this)[size_ - 1]; }
 
@@ -121,6 +129,7 @@ class Track {
   // largest single cost of streaming a large file (docs/performance.md).
   static constexpr std::size_t kChunkBits = 6;
   static constexpr std::size_t kChunk = std::size_t{1} << kChunkBits;
+  static_assert(kChunk == kSamplesPerChunk);
   State& Slot(std::size_t i) {
     const std::size_t k = head_ + i;
     return chunks_[k >> kChunkBits][k & (kChunk - 1)];

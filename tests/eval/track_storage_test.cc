@@ -248,6 +248,47 @@ TEST(TrackStorage, TrimBeforeAcrossChunkBoundaries) {
   ExpectSamples(tr, 100, 10.0, 3290.0);
 }
 
+TEST(TrackStorage, ChunkSlotTellsWhereTheNextSampleIsAdjacent) {
+  // Confirms &tr[i] + 1 == &tr[i + 1] wherever ChunkSlot(i) < 63 (chunks of 64),
+  // and that a sample keeps its address and its slot through TrimBefore and
+  // InsertSorted (what EncounterEngine's frame cursor relies on).
+  ASSERT_EQ(Track::kSamplesPerChunk, 64u);
+  Track tr = MakeTrack(200);  // t = 0, 10, ..., 1990: slots 0..63, 0..63, 0..63, 0..7
+  auto check_adjacency = [&tr]() {
+    for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
+      SCOPED_TRACE("i = " + std::to_string(i));
+      // (At slot 63 the next chunk may happen to follow in memory too.)
+      if (tr.ChunkSlot(i) != 63) {
+        EXPECT_EQ(&tr[i] + 1, &tr[i + 1]);
+      }
+      EXPECT_EQ(tr.ChunkSlot(i + 1), (tr.ChunkSlot(i) + 1) % 64);
+    }
+  };
+  EXPECT_EQ(tr.ChunkSlot(0), 0u);
+  EXPECT_EQ(tr.ChunkSlot(63), 63u);
+  EXPECT_EQ(tr.ChunkSlot(64), 0u);
+  EXPECT_EQ(tr.ChunkSlot(199), 199u - 3 * 64);  // 7
+  check_adjacency();
+
+  // The sample at t = 700 (index 70, slot 70 - 64 = 6) before and after a trim at
+  // 655 (keeps index 65 on: 700 becomes index 5).
+  const State* at700 = &tr[70];
+  tr.TrimBefore(655.0);
+  EXPECT_EQ(&tr[5], at700);
+  EXPECT_EQ(tr[5].t_s, 700.0);
+  EXPECT_EQ(tr.ChunkSlot(5), 6u);
+  check_adjacency();
+
+  // InsertSorted shifts the later samples by one slot, but index 5 keeps its
+  // address (now holding t = 695) and its slot.
+  ASSERT_TRUE(tr.InsertSorted(Sample(695.0)));
+  EXPECT_EQ(&tr[5], at700);
+  EXPECT_EQ(tr[5].t_s, 695.0);
+  EXPECT_EQ(tr[6].t_s, 700.0);
+  EXPECT_EQ(tr.ChunkSlot(5), 6u);
+  check_adjacency();
+}
+
 TEST(TrackStorage, InsertSortedIntoTheMiddleAcrossAChunkBoundary) {
   // Confirms a middle insert shifts the later samples across chunks in order and a duplicate
   // time is rejected without changing anything.
