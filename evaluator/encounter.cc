@@ -64,6 +64,7 @@ int EncounterEngine::Handle(const VesselInfo& info) {
   if (inserted) {
     Vessel& v = vessels_.emplace_back();
     frame_.emplace_back();
+    brackets_.emplace_back();
     cursors_.emplace_back();
     v.track = Track(info, config_.encounter.max_gap_s);
     const auto& types = config_.encounter.vessel_types;
@@ -212,13 +213,11 @@ void EncounterEngine::ProcessFrame(double t) {
     if (a.t_s == t) {
       f.cur_valid = true;
       f.cur = a.pos_m;
-      f.sa = &a;
-      f.sb = nullptr;
+      brackets_[i] = {&a, nullptr};
     } else if (a.t_s < t && b != nullptr && b->t_s - a.t_s <= max_gap) {
       f.cur_valid = true;
       f.cur = a.pos_m + (t - a.t_s) / (b->t_s - a.t_s) * (b->pos_m - a.pos_m);  // as Interpolate()
-      f.sa = &a;
-      f.sb = b;
+      brackets_[i] = {&a, b};
     }
     if (!f.cur_valid) continue;
     // The grid entry (FindNewPairs sorts them), in vessel order.
@@ -254,7 +253,8 @@ void EncounterEngine::ProcessFrame(double t) {
       done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleFromStates(fa.At(t), fb.At(t), config_);
+      a.role_a = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
+                                brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a);

@@ -164,14 +164,17 @@ class EncounterEngine {
   struct FramePos {
     Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
     bool cur_valid = false, prev_valid = false;
-    // The samples bracketing the latest frame time (sb null when sa is at
-    // it). Valid only inside the ProcessFrame that set them: Add may move
-    // samples.
-    const State* sa = nullptr;
-    const State* sb = nullptr;
-    State At(double t) const { return sb == nullptr ? *sa : Interpolate(*sa, *sb, t); }
   };
   std::vector<FramePos> frame_;
+  // Per vessel with cur_valid, the samples bracketing the latest frame time
+  // (b null when a is at it). Valid only inside the ProcessFrame that set
+  // them: Add may move samples.
+  struct Bracket {
+    const State* a = nullptr;
+    const State* b = nullptr;
+    State At(double t) const { return b == nullptr ? *a : Interpolate(*a, *b, t); }
+  };
+  std::vector<Bracket> brackets_;
   // Per vessel, the frame loop's view of its track: the last sample at or
   // before the latest frame (frames only move forward) by pointer and index,
   // and the time of the last sample. Kept apart from Vessel so the loop reads
