@@ -5,6 +5,10 @@
 //     entry criteria; give-way and head-on turn >= 35 deg to starboard and
 //     hold the turn until past CPA and opening; stand-on holds course and
 //     speed and acts (to starboard) only in extremis;
+//   * a contact the certifier's criteria make us stand-on to is held for even
+//     when its CPA clears risk_cpa_m; the hold keeps the heading steered for
+//     a turn in progress, not the route's, and ends only past CPA, opening
+//     beyond release_range_m and opening on the route heading too;
 //   * route following advances past reached and passed waypoints;
 //   * each faulty behaviour differs from normal exactly as documented;
 //   * closed loop (simple kinematics, contact holding course), the normal
@@ -256,6 +260,135 @@ TEST(Decide, SeveralContactsTheLargestAvoidanceWins) {
   const double turn_b =
       TurnFromNorth(Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {b}), &only_b));
   EXPECT_DOUBLE_EQ(TurnFromNorth(both), std::max(turn_a, turn_b));
+}
+
+// ----------------------------------------- stand-on during another turn
+//
+// Own has turned to 035 for the head-on contact c1 (HeadOnTurnsStarboardAtLeast35)
+// while the route stays 000. Contact c2 is placed in own's frame on 035 (own
+// kept at the origin: Decide uses relative geometry only): `starboard_m` to
+// starboard, `ahead_m` ahead, on course 035 + 090 = 125 (crossing from port
+// to starboard) at 3 m/s. In that frame own moves (0, 3) and c2 (3, 0), so c2
+// moves relative to own by w = (3, -3) m/s; back on the route, own would move
+// 3 (-sin 35, cos 35) = (-1.721, 2.457), so w_route = (4.721, -2.457).
+
+sdk::Contact OnOwnFrame035(double starboard_m, double ahead_m) {
+  const double h = eval::DegToRad(35.0);  // starboard axis (cos h, -sin h), bow (sin h, cos h)
+  sdk::Contact c = ContactAt(starboard_m * std::cos(h) + ahead_m * std::sin(h),
+                             -starboard_m * std::sin(h) + ahead_m * std::cos(h), 125.0, 3.0);
+  c.id = "c2";
+  return c;
+}
+
+bool Logged(const Decision& d, const std::string& text) {
+  for (const std::string& e : d.events)
+    if (e.find(text) != std::string::npos) return true;
+  return false;
+}
+
+// t = 0: c1 head-on, own turns to 035. t = 10: c1 dead ahead at 190 m still
+// closes (on 035 w = (0, -3) - (1.721, 2.457), d.w = 190 x -5.457 < 0), and
+// c2 is seen for the first time.
+Decision TurnForHeadOnThenSee(const sdk::Contact& c2, AutonomyState* st) {
+  const Decision turned = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {HeadOn()}), st);
+  EXPECT_DOUBLE_EQ(turned.order.desired_heading_deg, 35.0);
+  return Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                Tick(10, {ContactAt(0, 190, 180, 3), c2}, 35.0), st);
+}
+
+// t = 60: c1 120 m dead astern, opening (d.w = -120 x -5.457 > 0) beyond
+// release_range_m: its turn is over. c2 is where the test puts it.
+Decision ReleaseHeadOn(const sdk::Contact& c2, AutonomyState* st) {
+  return Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                Tick(60, {ContactAt(0, -120, 180, 3), c2}, 35.0), st);
+}
+
+TEST(Decide, StandOnToPortContactWithoutRiskBarsThePortTurnBack) {
+  // c2 at (-250, 150): range 291.5 m < 300. d.w = -750 - 450 = -1200 < 0,
+  // closing; tau = 1200 / 18 = 66.7 s, CPA at (-250, 150) + 66.7 (3, -3) =
+  // (-50, -50), 70.7 m: no risk (>= risk_cpa_m 50) but within eval.RiskCpaM()
+  // (R_detect 300). beta = atan2(-250, 150) = -59.0 -> 301.0; own bears
+  // atan2(250, -150) = 121.0 from c2, alpha = 121.0 - 90 = 31.0: Alg. 3 lines
+  // 21-23 -> crossing stand-on.
+  AutonomyState st;
+  const Decision seen = TurnForHeadOnThenSee(OnOwnFrame035(-250, 150), &st);
+  EXPECT_DOUBLE_EQ(seen.order.desired_heading_deg, 35.0);
+  EXPECT_TRUE(Logged(seen, "contact c2: stand-on duty without risk"));
+  // t = 60 (tau 50): c2 at (-250, 150) + 50 (3, -3) = (-100, 0), on the port
+  // beam and closing (d.w = -300). c1 is released, yet the vessel keeps 035:
+  // back to 000 would be a 35 deg turn to port by the stand-on vessel with the
+  // give-way vessel to port (Rule 17(c)).
+  const Decision released = ReleaseHeadOn(OnOwnFrame035(-100, 0), &st);
+  EXPECT_DOUBLE_EQ(released.order.desired_heading_deg, 35.0);
+  EXPECT_FALSE(st.contacts.at("c1").active);
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
+  EXPECT_EQ(st.contacts.at("c2").role, Role::kCrossingStandOn);
+  EXPECT_TRUE(st.contacts.at("c2").active);
+}
+
+TEST(Decide, StandOnHoldKeepsTheHeadingSteeredNotTheRoute) {
+  // c2 at (-220, 180): range 284.3 m; d.w = -660 - 540 = -1200, tau 66.7 s,
+  // CPA at (-220, 180) + 66.7 (3, -3) = (-20, -20), 28.3 m < 50: a risk of
+  // collision. beta = atan2(-220, 180) = -50.7 -> 309.3; own bears
+  // atan2(220, -180) = 129.3 from c2, alpha = 39.3 -> crossing stand-on.
+  AutonomyState st;
+  const Decision seen = TurnForHeadOnThenSee(OnOwnFrame035(-220, 180), &st);
+  EXPECT_DOUBLE_EQ(seen.order.desired_heading_deg, 35.0);
+  EXPECT_TRUE(Logged(seen, "contact c2: stand-on: holding heading 035"));
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
+  EXPECT_EQ(st.contacts.at("c2").role, Role::kCrossingStandOn);
+  EXPECT_EQ(st.contacts.at("c2").hold_heading_deg, 35.0);  // the turn's, not the route's 000
+  // t = 60 (tau 50): c2 at (-220, 180) + 50 (3, -3) = (-70, 30), 76.2 m,
+  // closing (d.w = -210 - 90 = -300), not in extremis (> 25 m). c1 released:
+  // the hold, 035, is what remains.
+  const Decision released = ReleaseHeadOn(OnOwnFrame035(-70, 30), &st);
+  EXPECT_DOUBLE_EQ(released.order.desired_heading_deg, 35.0);
+  EXPECT_FALSE(st.contacts.at("c1").active);
+}
+
+TEST(Decide, StandOnHoldReleasedOncePastCpaAndOpeningBeyondReleaseRange) {
+  // c2 as in StandOnToPortContactWithoutRiskBarsThePortTurnBack: CPA at
+  // tau 66.7 s (t = 76.7), 70.7 m.
+  AutonomyState st;
+  (void)TurnForHeadOnThenSee(OnOwnFrame035(-250, 150), &st);
+  (void)ReleaseHeadOn(OnOwnFrame035(-100, 0), &st);
+  // t = 80 (tau 70): (-250, 150) + 70 (3, -3) = (-40, -60), past CPA and
+  // opening (d.w = -120 + 180 = 60 > 0) but 72.1 m away (< 100): held.
+  Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(80, {OnOwnFrame035(-40, -60)}, 35.0), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
+  // t = 100 (tau 90): (20, -120), 121.7 m, opening (d.w = 60 + 360 = 420),
+  // and opening on the route too (d.w_route = 20 x 4.721 + 120 x 2.457 =
+  // 389 > 0): released, back to 000.
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(100, {OnOwnFrame035(20, -120)}, 35.0), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
+  EXPECT_FALSE(st.contacts.at("c2").active);
+}
+
+TEST(Decide, StandOnHoldKeptWhileTheRouteHeadingWouldCloseAgain) {
+  // c2 at (-250, 80): range 262.5 m; d.w = -750 - 240 = -990, tau = 990 / 18
+  // = 55 s, CPA at (-250, 80) + 55 (3, -3) = (-85, -85), 120.2 m (no risk,
+  // within R_detect). beta = atan2(-250, 80) = -72.3 -> 287.7; own bears
+  // atan2(250, -80) = 107.7 from c2, alpha = 17.7 -> crossing stand-on.
+  AutonomyState st;
+  (void)TurnForHeadOnThenSee(OnOwnFrame035(-250, 80), &st);
+  // t = 60 (tau 50): (-100, -70), closing (d.w = -300 + 210 = -90): held.
+  Decision d = ReleaseHeadOn(OnOwnFrame035(-100, -70), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
+  // t = 70 (tau 60): (-70, -100), 122.1 m, past CPA and opening (d.w = -210 +
+  // 300 = 90 > 0), but the turn back to 000 would close it again (d.w_route =
+  // -70 x 4.721 + 100 x 2.457 = -84.7 < 0) and move the CPA after our turn:
+  // held.
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(70, {OnOwnFrame035(-70, -100)}, 35.0), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
+  // t = 80 (tau 70): (-40, -130), 136.0 m, opening (d.w = -120 + 390 = 270)
+  // and on the route too (d.w_route = -40 x 4.721 + 130 x 2.457 = 130.6 > 0):
+  // released.
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(80, {OnOwnFrame035(-40, -130)}, 35.0), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
+  EXPECT_FALSE(st.contacts.at("c2").active);
 }
 
 TEST(Route, SteersForTheNextWaypointAndAdvances) {

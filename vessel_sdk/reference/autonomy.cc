@@ -198,6 +198,28 @@ sdk::HelmOrder RouteOrder(const AutonomyParams& p, const sdk::Assignment& a,
   return o;
 }
 
+// The heading the active encounters order: the avoidance heading farthest
+// from the route wins, else the earliest stand-on hold; unset when no active
+// encounter orders one (follow the route).
+std::optional<double> EncounterHeading(const AutonomyState& state, double route_heading_deg) {
+  std::optional<double> best_order;
+  std::optional<double> hold;
+  double hold_since_s = 0.0;
+  for (const auto& [id, mem] : state.contacts) {
+    if (!mem.active) continue;
+    if (mem.order_heading_deg) {
+      const double off = std::abs(AngleDiff(*mem.order_heading_deg, route_heading_deg));
+      if (!best_order || off > std::abs(AngleDiff(*best_order, route_heading_deg))) {
+        best_order = mem.order_heading_deg;
+      }
+    } else if (mem.hold_heading_deg && (!hold || mem.risk_t_s < hold_since_s)) {
+      hold = mem.hold_heading_deg;
+      hold_since_s = mem.risk_t_s;
+    }
+  }
+  return best_order ? best_order : hold;
+}
+
 }  // namespace
 
 Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
@@ -237,16 +259,31 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
     auto it = state->contacts.find(c.id);
 
     if (it == state->contacts.end() || !it->second.active) {
-      if (!risk) continue;
       const bool first = it == state->contacts.end();
+      // The certifier gives a contact a rule role (Alg. 3) once it closes
+      // with a predicted CPA within its own risk CPA (eval.RiskCpaM(),
+      // R_detect by default), however clear of risk_cpa_m. A stand-on role
+      // is remembered then too, so that the vessel keeps its heading instead
+      // of resuming its route (a port turn, Rule 17(c), when it is diverted
+      // to starboard for another contact).
+      const Role certifier_role =
+          first ? eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval) : Role::kNone;
+      const bool stand_on_duty = !risk && eval::IsStandOn(certifier_role);
+      if (!risk && !stand_on_duty) continue;
+      // What the vessel steers now for the other encounters: a stand-on
+      // vessel keeps that, not the route it is not on.
+      const double steering_deg =
+          EncounterHeading(*state, route.desired_heading_deg).value_or(route.desired_heading_deg);
       if (first) {
         ContactMemory m;
-        m.role = eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval);  // once
+        m.role = certifier_role;  // once
         it = state->contacts.emplace(c.id, m).first;
       }
       ContactMemory& mem = it->second;
       mem = ContactMemory{mem.role, true, input.t_s, {}, {}, false, {}};
-      note(c.id, std::string(first ? "risk of collision" : "risk of collision again") +
+      note(c.id, std::string(stand_on_duty ? "stand-on duty without risk"
+                             : first       ? "risk of collision"
+                                           : "risk of collision again") +
                      Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
                          g.cpa.t_s - input.t_s) +
                      eval::RoleName(mem.role));
@@ -259,21 +296,28 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
                          side_name + Fmt(", new heading %03.0f", *mem.order_heading_deg));
         }
       } else {  // stand-on
-        mem.hold_heading_deg = route.desired_heading_deg;
+        mem.hold_heading_deg = steering_deg;
         if (behavior == Behavior::kStandOnManeuver) {
           mem.order_heading_deg = Wrap360(own.heading_deg + p.standon_turn_deg);
           note(c.id,
                Fmt("stand-on, but turning %.0f deg to starboard (faulty)", p.standon_turn_deg));
         } else {
-          note(c.id, Fmt("stand-on: holding heading %03.0f and speed %.1f m/s",
-                         route.desired_heading_deg, route.desired_speed_mps));
+          note(c.id, Fmt("stand-on: holding heading %03.0f and speed %.1f m/s", steering_deg,
+                         route.desired_speed_mps));
         }
       }
       continue;
     }
 
     ContactMemory& mem = it->second;  // an encounter in progress
-    if (!g.closing && g.range_m >= p.release_range_m) {
+    // Past CPA and opening beyond release_range_m. A stand-on vessel also
+    // waits until turning back to the route would not close the range again:
+    // that would move the CPA after the turn, so the certifier would judge
+    // the turn as a stand-on course change (for a port turn with the contact
+    // to port, a Rule 17(c) breach).
+    const bool recloses_on_route =
+        !GivesWay(mem.role) && GeometryOf(OnHeading(own, route.desired_heading_deg), other).closing;
+    if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route) {
       mem.active = false;
       note(c.id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
       continue;
@@ -300,27 +344,8 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
 
   // Combine: the avoidance heading farthest from the route wins, else the
   // earliest stand-on hold, else the route.
-  std::optional<double> best_order;
-  std::optional<double> hold;
-  double hold_since_s = 0.0;
-  for (const auto& [id, mem] : state->contacts) {
-    if (!mem.active) continue;
-    if (mem.order_heading_deg) {
-      const double off = std::abs(AngleDiff(*mem.order_heading_deg, route.desired_heading_deg));
-      if (!best_order || off > std::abs(AngleDiff(*best_order, route.desired_heading_deg))) {
-        best_order = mem.order_heading_deg;
-      }
-    } else if (mem.hold_heading_deg && (!hold || mem.risk_t_s < hold_since_s)) {
-      hold = mem.hold_heading_deg;
-      hold_since_s = mem.risk_t_s;
-    }
-  }
-  if (best_order) {
-    d.order.desired_heading_deg = *best_order;
-  } else if (hold) {
-    d.order.desired_heading_deg = *hold;
-  }
-  d.order.desired_heading_deg = Wrap360(d.order.desired_heading_deg);
+  d.order.desired_heading_deg = Wrap360(
+      EncounterHeading(*state, route.desired_heading_deg).value_or(route.desired_heading_deg));
   return d;
 }
 

@@ -11,7 +11,11 @@
 //   * A contact within detect_range_m that is closing with a predicted CPA
 //     below risk_cpa_m is a risk of collision. Its role is classified ONCE, at
 //     that first moment, with the certifier's own entry criteria
-//     (eval::ClassifyEncounter, Alg. 3), and remembered.
+//     (eval::ClassifyEncounter, Alg. 3), and remembered. A contact those
+//     criteria make us stand-on to (closing, predicted CPA within
+//     eval.RiskCpaM(), by default R_detect) is remembered the same way from
+//     the first moment they do, even when its CPA clears risk_cpa_m: the
+//     certifier judges our course changes against it all the same.
 //   * Give-way (crossing give-way, overtaking), head-on, and risk without a
 //     rule role: one early, readily apparent turn to starboard of at least
 //     min_turn_deg, in steps of turn_step_deg up to max_turn_deg, until the
@@ -19,12 +23,17 @@
 //     the stand-on vessel: contact angle at CPA outside the evaluator's
 //     pass-ahead window). Held until the contact is past CPA, opening and
 //     beyond release_range_m; then back to the route.
-//   * Stand-on (crossing stand-on, overtaken): hold the heading and speed
-//     ordered when the risk was found. In extremis only (range <=
-//     in_extremis_range_m and predicted CPA < in_extremis_cpa_m): the
-//     starboard turn (30..max_turn_deg) that maximises the predicted CPA.
+//   * Stand-on (crossing stand-on, overtaken): hold the heading steered when
+//     the duty began (the route's, or that of a turn in progress for another
+//     contact; never the route's while diverted from it) and the speed.
+//     Released once past CPA, opening beyond release_range_m and not closing
+//     again on the route heading (so the turn back to the route is never a
+//     stand-on course change, e.g. a port turn against Rule 17(c)). In
+//     extremis only (range <= in_extremis_range_m and predicted CPA <
+//     in_extremis_cpa_m): the starboard turn (30..max_turn_deg) that
+//     maximises the predicted CPA.
 //   * With several contacts, the active avoidance heading farthest from the
-//     route heading wins; else a stand-on hold; else the route.
+//     route heading wins; else the earliest stand-on hold; else the route.
 //
 // Faulty behaviours (Behavior): kIgnore never avoids; kPort turns to port
 // wherever kNormal turns to starboard; kLate gives way only within
@@ -89,13 +98,14 @@ AutonomyParams ParamsForPreset(const std::string& preset);
 
 /// What the autonomy remembers about one contact.
 struct ContactMemory {
-  eval::Role role = eval::Role::kNone;  ///< classified once, at the first risk
+  eval::Role role = eval::Role::kNone;  ///< classified once, at the first risk or stand-on duty
   bool active = true;                   ///< the encounter is in progress
-  double risk_t_s = 0.0;                ///< when the (latest) risk was found
+  double risk_t_s = 0.0;                ///< when the (latest) risk or stand-on duty was found
   /// Absolute heading ordered for this contact while active (a give-way
   /// turn, an in-extremis turn, a faulty turn); unset = no maneuver.
   std::optional<double> order_heading_deg;
-  /// Stand-on: the heading held while active.
+  /// Stand-on: the heading held while active (what the vessel steered when
+  /// the duty began, not necessarily the route heading).
   std::optional<double> hold_heading_deg;
   bool in_extremis = false;                  ///< the stand-on in-extremis turn was taken
   std::optional<double> last_late_turn_t_s;  ///< kLate: time of its last turn
