@@ -175,6 +175,18 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
   EXPECT_EQ(Scores(da), Scores(db));
   for (std::size_t i = 0; i < da["scenarios"].size(); ++i)
     EXPECT_EQ(da["scenarios"][i]["encounters"], db["scenarios"][i]["encounters"]);
+
+  // Closed loop, not only the straight-line geometry of the scenario unit test: in
+  // the real run every contact met the vessel in its intended role (the proctor's
+  // role checks; overtaking-with-oncoming once met its oncoming vessel as "none"),
+  // and the reference vessel never turned to port with a stand-on contact to port.
+  const json outcome = ReadJson(a + "/proctor/outcome.json");
+  ASSERT_EQ(outcome["scenarios"].size(), 5u);
+  for (const auto& s : outcome["scenarios"])
+    for (const auto& c : s["role_checks"]) EXPECT_TRUE(c["ok"].get<bool>()) << s["id"] << c.dump();
+  for (const auto& s : da["scenarios"])
+    for (const auto& e : s["encounters"])
+      for (const auto& p : e["penalties"]) EXPECT_NE(p["id"], "port-turn-17c") << s["id"];
 }
 
 TEST(RoadTest, PortTurnsFailCategoryV) {
