@@ -142,8 +142,14 @@ void EncounterEngine::AdvanceTo(double t_s) {
     if (cursors_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
     arrivals_.pop_front();
   }
-  const double fixed_until =
-      arrivals_.empty() ? std::numeric_limits<double>::infinity() : arrivals_.front().t;
+  if (arrivals_.empty()) {
+    // No vessel is still reporting: every later frame is fixed, but the lag
+    // does not analyse past t_s - max_gap (nor does Finish past the last
+    // sample), and the frames must stay the lag's.
+    ProcessFramesUpTo(t_s - max_gap, false);
+    return;
+  }
+  const double fixed_until = arrivals_.front().t;
   ProcessFramesUpTo(std::min(fixed_until, t_s), fixed_until >= t_s);
 }
 
@@ -196,7 +202,9 @@ void EncounterEngine::ProcessFrame(double t) {
     f.cur_valid = false;
     if (c.cur == nullptr) continue;  // no sample yet (or filtered)
     // Forward cursor instead of a binary search per vessel and frame; samples
-    // are only ever inserted after it (Add rejects times already analysed).
+    // are only ever inserted after it (Add rejects times already analysed),
+    // or at index 0 before a first sample no frame has reached yet (the
+    // cursor is a position, index 0, so it then holds the new first sample).
     // A next sample exists while the current one is not the last.
     constexpr std::size_t kLastSlot = Track::kSamplesPerChunk - 1;
     auto next = [&]() -> const State* {

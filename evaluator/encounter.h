@@ -45,9 +45,10 @@ class EncounterEngine {
     bool series = true;
     /// The caller adds samples in time order (non-decreasing across all
     /// vessels, as a time-sorted log) and passes AdvanceTo the time of the
-    /// latest sample. Frames are then analysed as soon as no later sample can
-    /// change them, instead of encounter.max_gap_s behind, so the frame loop
-    /// reads samples still in cache. The frames and so the results are the
+    /// latest row it has read (a filtered vessel's rows included). Frames
+    /// are then analysed as soon as no later sample can change them, instead
+    /// of encounter.max_gap_s behind, so the frame loop reads samples still
+    /// in cache. The frames and so the results are the
     /// same either way. Once the input is out of order (a sample earlier
     /// than one already added, or AdvanceTo(t) with t below one), the engine
     /// falls back to the lag for good; an Add earlier than a time already
@@ -156,7 +157,7 @@ class EncounterEngine {
   std::vector<GridEntry> cells_;  // this frame's entries in vessel order (the frame loop)
   struct CellBox {
     std::int32_t min_cx = 0, max_cx = 0, min_cy = 0, max_cy = 0;
-  } box_;  // bounding box of cells_
+  } box_;                                // bounding box of cells_
   std::vector<std::size_t> cell_start_;  // counting sort: first grid_ index per cell
   // Per vessel (same index as vessels_), the interpolated position at the
   // latest and the previous frame: small and contiguous, as the frame loops
@@ -183,7 +184,7 @@ class EncounterEngine {
     const State* cur = nullptr;  // &track[index]; null until the first sample
     std::size_t index = 0;
     double last_t = -std::numeric_limits<double>::infinity();  // track.back().t_s
-    std::size_t slot = 0;  // track.ChunkSlot(index)
+    std::size_t slot = 0;                                      // track.ChunkSlot(index)
   };
   std::vector<FrameCursor> cursors_;
   Stats stats_;

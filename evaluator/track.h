@@ -64,8 +64,10 @@ class Track {
   /// Samples are stored in chunks of kSamplesPerChunk. ChunkSlot(i) is the
   /// place of sample i in its chunk: sample i + 1 is at &(*this)[i] + 1 unless
   /// ChunkSlot(i) == kSamplesPerChunk - 1, so a reader stepping by pointer
-  /// needs operator[] once per chunk. A sample's slot never changes (Append
-  /// and InsertSorted do not move storage, TrimBefore renumbers indices only).
+  /// needs operator[] once per chunk. The address and slot of a position stay
+  /// fixed: Append adds after the last, InsertSorted shifts the later samples
+  /// by one position within the same storage, TrimBefore drops whole chunks
+  /// and renumbers (index i becomes i - dropped, at the same address).
   std::size_t ChunkSlot(std::size_t i) const { return (head_ + i) & (kChunk - 1); }
   const State& front() const { return (*this)[0]; }
   const State& back() const { return (*this)[size_ - 1]; }

@@ -505,10 +505,10 @@ TEST_F(CliTest, RowsLateAcrossVesselsStreamWithTheSameResults) {
   // the file is streamed again with frames max_gap_s behind, where that row is only one
   // out of order for B. Both give the same encounters, field for field, and neither is
   // loaded whole. By hand: CPA at t = 1000 s, r_cpa = 100 m.
-  const Result sorted = Roadtest({"evaluate", WriteHeadOnRows(Temp("sorted.csv"), false), "--json",
-                                  Temp("sorted.json")});
-  const Result late = Roadtest({"evaluate", WriteHeadOnRows(Temp("late.csv"), true), "--json",
-                                Temp("late.json")});
+  const Result sorted = Roadtest(
+      {"evaluate", WriteHeadOnRows(Temp("sorted.csv"), false), "--json", Temp("sorted.json")});
+  const Result late =
+      Roadtest({"evaluate", WriteHeadOnRows(Temp("late.csv"), true), "--json", Temp("late.json")});
   ASSERT_EQ(sorted.exit_code, 0) << sorted.err;
   ASSERT_EQ(late.exit_code, 0) << late.err;
   const nlohmann::json a = nlohmann::json::parse(ReadFile(Temp("sorted.json")));

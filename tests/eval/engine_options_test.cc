@@ -294,8 +294,8 @@ TEST(EngineGrid, SparseBoxSortPathGivesTheCountingSortResults) {
   // 18000 cells wide (> 4 * 7 + 1024): std::sort. It meets nobody.
   const std::vector<Track> dense = ThreeHeadOns();
   std::vector<Track> sparse = dense;
-  sparse.push_back(Simulate(
-      Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 2000));
+  sparse.push_back(
+      Simulate(Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 2000));
   const auto counting = Stream(dense, Feed::kByHandle, false);
   const auto sorted = Stream(sparse, Feed::kByHandle, false);
   ASSERT_EQ(counting.size(), 6u);  // three meetings, two perspectives each
@@ -312,12 +312,10 @@ TEST(EngineGrid, SparseBoxSortPathGivesTheCountingSortResults) {
   }
 }
 
-TEST(EngineGrid, BothSortPathsAgreeOnRandomTraffic) {
-  // Confirms the same on 60 vessels at random positions in a 40 km square (7 x 7 to 8 x 8
-  // cells, about one vessel per cell), random headings and speeds 2-8 m/s, 1500 s:
-  // dozens of meetings across cell edges. The reference is the std::sort path (a far
-  // vessel widens the box); the counting sort must give the same results, in order.
-  std::uint64_t seed = 12345;
+// `n` straight-running vessels "v0", "v1", ... at uniformly random positions in the
+// square [-half_m, half_m]^2, random headings, speeds 2-8 m/s, sampled at 1 s for
+// `duration_s`. SplitMix64 from `seed`: the same tracks on every platform.
+std::vector<Track> RandomTraffic(int n, double half_m, std::uint64_t seed, int duration_s) {
   auto uniform = [&seed](double lo, double hi) {  // SplitMix64, [lo, hi)
     std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -325,17 +323,26 @@ TEST(EngineGrid, BothSortPathsAgreeOnRandomTraffic) {
     z ^= z >> 31;
     return lo + (hi - lo) * static_cast<double>(z >> 11) / 9007199254740992.0;
   };
-  std::vector<Track> dense;
-  for (int i = 0; i < 60; ++i)
-    dense.push_back(Simulate(Script{.id = "v" + std::to_string(i),
-                                    .x_m = uniform(-20000, 20000),
-                                    .y_m = uniform(-20000, 20000),
-                                    .heading_deg = uniform(0, 360),
-                                    .speed_mps = uniform(2, 8)},
-                             1500));
+  std::vector<Track> out;
+  for (int i = 0; i < n; ++i)
+    out.push_back(Simulate(Script{.id = "v" + std::to_string(i),
+                                  .x_m = uniform(-half_m, half_m),
+                                  .y_m = uniform(-half_m, half_m),
+                                  .heading_deg = uniform(0, 360),
+                                  .speed_mps = uniform(2, 8)},
+                           duration_s));
+  return out;
+}
+
+TEST(EngineGrid, BothSortPathsAgreeOnRandomTraffic) {
+  // Confirms the same on 60 vessels at random positions in a 40 km square (7 x 7 to 8 x 8
+  // cells, about one vessel per cell), random headings and speeds 2-8 m/s, 1500 s:
+  // dozens of meetings across cell edges. The reference is the std::sort path (a far
+  // vessel widens the box); the counting sort must give the same results, in order.
+  const std::vector<Track> dense = RandomTraffic(60, 20000, 12345, 1500);
   std::vector<Track> sparse = dense;
-  sparse.push_back(Simulate(
-      Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 1500));
+  sparse.push_back(
+      Simulate(Script{.id = "far", .x_m = 1e8, .y_m = 0, .heading_deg = 90, .speed_mps = 5}, 1500));
   const auto counting = Stream(dense, Feed::kByHandle, false);
   const auto sorted = Stream(sparse, Feed::kByHandle, false);
   EXPECT_GE(counting.size(), 20u);
@@ -386,25 +393,11 @@ TEST(EngineTimeOrdered, SameResultsAsTheLagWithMixedReportIntervalsAndGaps) {
   // or 30 s, and every fifth of them silent for 90 s (> max_gap_s = 60: a gap) from
   // t = 400 s. Every field of every result is identical, series included, whether the
   // engine is advanced every row or every 7 rows.
-  std::uint64_t seed = 777;
-  auto uniform = [&seed](double lo, double hi) {  // SplitMix64, [lo, hi)
-    std::uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<double>(z >> 11) / 9007199254740992.0;
-  };
   const std::size_t every_k[5] = {1, 2, 5, 10, 30};
   std::vector<Track> tracks;
-  for (int i = 0; i < 40; ++i) {
-    const Track full = Simulate(Script{.id = "v" + std::to_string(i),
-                                       .x_m = uniform(-15000, 15000),
-                                       .y_m = uniform(-15000, 15000),
-                                       .heading_deg = uniform(0, 360),
-                                       .speed_mps = uniform(2, 8)},
-                                1500);
-    tracks.push_back(i % 5 == 4 ? Thin(full, 1, 400.0, 490.0) : Thin(full, every_k[i % 5]));
-  }
+  const std::vector<Track> full = RandomTraffic(40, 15000, 777, 1500);
+  for (std::size_t i = 0; i < full.size(); ++i)
+    tracks.push_back(i % 5 == 4 ? Thin(full[i], 1, 400.0, 490.0) : Thin(full[i], every_k[i % 5]));
   for (std::size_t every : {std::size_t{1}, std::size_t{7}}) {
     SCOPED_TRACE("AdvanceTo every " + std::to_string(every) + " rows");
     const auto lag = StreamMerged(tracks, false, every);
@@ -416,8 +409,8 @@ TEST(EngineTimeOrdered, SameResultsAsTheLagWithMixedReportIntervalsAndGaps) {
 
 TEST(EngineTimeOrdered, FramesRunAsSoonAsEveryReportingVesselHasReachedThem) {
   // A reports every 1 s, B every 10 s, from t = 0; step_s = 1, max_gap_s = 60.
-  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {},
-                    EncounterEngine::Options{.time_ordered = true});
+  EncounterEngine e(
+      EvalConfig{}, [](EncounterResult&&) {}, EncounterEngine::Options{.time_ordered = true});
   auto add = [&e](const char* id, double t) {
     return e.Add({.id = id}, State{.t_s = t, .pos_m = {0.0, 0.0}});
   };
@@ -445,11 +438,57 @@ TEST(EngineTimeOrdered, FramesRunAsSoonAsEveryReportingVesselHasReachedThem) {
   EXPECT_EQ(e.analysed_until(), 150.0);
 }
 
+TEST(EngineTimeOrdered, RowsOfFilteredVesselsAfterTheLastKeptSampleAnalyseNoMore) {
+  // Confirms the lag's frames when only filtered vessels keep reporting (the CLI
+  // advances on their rows too). encounter.vessel_types = {cargo}: A and B (cargo,
+  // HeadOn() cut at t = 900 s, encounter open, CPA still ahead) stop; a tug reports on
+  // up to t = 960.5. There no kept vessel is reporting any more (960.5 - 900 > 60), so
+  // every later frame is fixed; but the lag analyses up to 960.5 - 60 = 900.5 only,
+  // and Finish stops at the last kept sample (900), closing the encounter as "end of
+  // data" at 900. Analysing every frame before 960.5 would have closed it as a "data
+  // gap" at frame 901.
+  EvalConfig config;
+  config.encounter.vessel_types = {"cargo"};
+  std::vector<Track> tracks;
+  for (const Track& full : HeadOn()) {
+    VesselInfo info = full.info();
+    info.type = "cargo";
+    Track cut(info, full.max_gap_s());
+    for (const State& st : full.samples())
+      if (st.t_s <= 900.0) cut.Append(st);
+    tracks.push_back(cut);
+  }
+  Track tug({.id = "tug", .type = "tug"}, 60.0);
+  for (int t = 0; t <= 960; ++t) tug.Append(State{.t_s = static_cast<double>(t)});
+  tug.Append(State{.t_s = 960.5});
+  tracks.push_back(tug);
+
+  std::vector<EncounterResult> results[2];
+  for (const bool ordered : {false, true}) {
+    EncounterEngine e(
+        config, [&](EncounterResult&& r) { results[ordered].push_back(std::move(r)); },
+        EncounterEngine::Options{.time_ordered = ordered});
+    for (const Row& r : Merge(tracks)) {
+      e.Add(tracks[r.v].info(), r.s);
+      e.AdvanceTo(r.s.t_s);
+    }
+    e.Finish();
+  }
+  ASSERT_EQ(results[false].size(), 2u);
+  ExpectSameResults(results[false], results[true], true);
+  for (const EncounterResult& r : results[true]) {
+    EXPECT_EQ(r.t_end_s, 900.0);
+    EXPECT_FALSE(r.complete);
+    ASSERT_FALSE(r.notes.empty());
+    EXPECT_NE(r.notes[0].find("end of data"), std::string::npos) << r.notes[0];
+  }
+}
+
 TEST(EngineTimeOrdered, OutOfOrderInputFallsBackToTheLag) {
   // Confirms a sample earlier than another vessel's latest (but not before the
   // promise) is taken, and from then on frames lag max_gap_s = 60 s behind.
-  EncounterEngine e(EvalConfig{}, [](EncounterResult&&) {},
-                    EncounterEngine::Options{.time_ordered = true});
+  EncounterEngine e(
+      EvalConfig{}, [](EncounterResult&&) {}, EncounterEngine::Options{.time_ordered = true});
   for (int t = 0; t <= 100; ++t) {
     e.Add({.id = "A"}, State{.t_s = static_cast<double>(t)});
     e.Add({.id = "B"}, State{.t_s = static_cast<double>(t)});
