@@ -87,12 +87,9 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
   if (known.name.empty() && !info.name.empty()) known.name = info.name;
   if (v.filtered) return AddStatus::kFiltered;
   if (s.t_s <= last_frame_t_ || s.t_s < promised_) return AddStatus::kTooLate;
-  if (ordered_ && s.t_s < max_t_) {
-    // Out of order, though not before the promised time: the frames analysed
-    // so far stand (no sample earlier than the promise arrived), the rest lag.
-    ordered_ = false;
-    arrivals_.clear();
-  }
+  // Out of order, though not before the promised time: the frames analysed
+  // so far stand (no sample earlier than the promise arrived), the rest lag.
+  if (ordered_ && s.t_s < max_t_) StopTimeOrdered();
   // last_t instead of track.back(): the back sample is usually out of cache.
   const bool in_order = s.t_s > c.last_t;
   if (in_order) {
@@ -121,36 +118,36 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
 void EncounterEngine::AdvanceTo(double t_s) {
   if (std::isnan(first_t_)) return;
   const double max_gap = config_.encounter.max_gap_s;
-  if (ordered_ && t_s < max_t_) {
-    ordered_ = false;  // out of order: the lag from now on
-    arrivals_.clear();
-  }
-  if (!ordered_) {
-    ProcessFramesUpTo(t_s - max_gap, false);
-    return;
-  }
-  // Every later sample is at or after t_s, and every earlier one is at or
-  // before it. A frame T < t_s is fixed when each vessel either has a sample
-  // at or after T (its bracket of T is complete: a later sample cannot fall
-  // inside it) or reported last more than max_gap before t_s (any later
-  // sample leaves a gap, as Track::At and the frame loop test it). The oldest
-  // latest sample of the vessels still reporting is the first arrival that
-  // is still its vessel's latest and not that old.
-  promised_ = std::max(promised_, t_s);
-  while (!arrivals_.empty()) {
-    const Arrival& a = arrivals_.front();
-    if (cursors_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
-    arrivals_.pop_front();
-  }
-  if (arrivals_.empty()) {
+  if (ordered_ && t_s < max_t_) StopTimeOrdered();  // out of order: the lag from now on
+  if (ordered_) {
+    // Every later sample is at or after t_s, and every earlier one is at or
+    // before it. A frame T < t_s is fixed when each vessel either has a sample
+    // at or after T (its bracket of T is complete: a later sample cannot fall
+    // inside it) or reported last more than max_gap before t_s (any later
+    // sample leaves a gap, as Track::At and the frame loop test it). The oldest
+    // latest sample of the vessels still reporting is the first arrival that
+    // is still its vessel's latest and not that old.
+    promised_ = std::max(promised_, t_s);
+    while (!arrivals_.empty()) {
+      const Arrival& a = arrivals_.front();
+      if (cursors_[static_cast<std::size_t>(a.v)].last_t == a.t && !(t_s - a.t > max_gap)) break;
+      arrivals_.pop_front();
+    }
+    if (!arrivals_.empty()) {
+      const double fixed_until = arrivals_.front().t;
+      ProcessFramesUpTo(std::min(fixed_until, t_s), fixed_until >= t_s);
+      return;
+    }
     // No vessel is still reporting: every later frame is fixed, but the lag
     // does not analyse past t_s - max_gap (nor does Finish past the last
     // sample), and the frames must stay the lag's.
-    ProcessFramesUpTo(t_s - max_gap, false);
-    return;
   }
-  const double fixed_until = arrivals_.front().t;
-  ProcessFramesUpTo(std::min(fixed_until, t_s), fixed_until >= t_s);
+  ProcessFramesUpTo(t_s - max_gap, false);
+}
+
+void EncounterEngine::StopTimeOrdered() {
+  ordered_ = false;
+  arrivals_.clear();
 }
 
 void EncounterEngine::ProcessFramesUpTo(double target, bool strictly_before) {
@@ -224,20 +221,16 @@ void EncounterEngine::ProcessFrame(double t) {
       brackets_[i] = {&a, nullptr};
     } else if (a.t_s < t && b != nullptr && b->t_s - a.t_s <= max_gap) {
       f.cur_valid = true;
-      f.cur = a.pos_m + (t - a.t_s) / (b->t_s - a.t_s) * (b->pos_m - a.pos_m);  // as Interpolate()
+      f.cur = InterpolatePos(a, *b, t);
       brackets_[i] = {&a, b};
     }
     if (!f.cur_valid) continue;
     // The grid entry (FindNewPairs sorts them), in vessel order.
     const std::int32_t cx = CellIndex(f.cur.x(), cell), cy = CellIndex(f.cur.y(), cell);
-    if (cells_.empty()) {
-      box_ = {cx, cx, cy, cy};
-    } else {
-      box_.min_cx = std::min(box_.min_cx, cx);
-      box_.max_cx = std::max(box_.max_cx, cx);
-      box_.min_cy = std::min(box_.min_cy, cy);
-      box_.max_cy = std::max(box_.max_cy, cy);
-    }
+    box_.min_cx = std::min(box_.min_cx, cx);
+    box_.max_cx = std::max(box_.max_cx, cx);
+    box_.min_cy = std::min(box_.min_cy, cy);
+    box_.max_cy = std::max(box_.max_cy, cy);
     cells_.push_back({cx, cy, static_cast<int>(i), f.prev_valid, f.cur, f.prev});
   }
 

@@ -115,6 +115,7 @@ class EncounterEngine {
   struct Active;
   void ProcessFrame(double t);
   void ProcessFramesUpTo(double target, bool strictly_before);
+  void StopTimeOrdered();  // Options::time_ordered no longer holds: back to the lag
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
   void Close(Active& a, double t_end, bool complete, const std::string& reason);
   void Trim(double t);
@@ -155,9 +156,12 @@ class EncounterEngine {
   };
   std::vector<GridEntry> grid_;
   std::vector<GridEntry> cells_;  // this frame's entries in vessel order (the frame loop)
-  struct CellBox {
-    std::int32_t min_cx = 0, max_cx = 0, min_cy = 0, max_cy = 0;
-  } box_;                                // bounding box of cells_
+  struct CellBox {                // bounding box of cells_; empty (min > max) until the first
+    std::int32_t min_cx = std::numeric_limits<std::int32_t>::max();
+    std::int32_t max_cx = std::numeric_limits<std::int32_t>::min();
+    std::int32_t min_cy = std::numeric_limits<std::int32_t>::max();
+    std::int32_t max_cy = std::numeric_limits<std::int32_t>::min();
+  } box_;
   std::vector<std::size_t> cell_start_;  // counting sort: first grid_ index per cell
   // Per vessel (same index as vessels_), the interpolated position at the
   // latest and the previous frame: small and contiguous, as the frame loops

@@ -176,7 +176,7 @@ State Interpolate(const State& a, const State& b, double t_s) {
   const double u = span > 0.0 ? (t_s - a.t_s) / span : 0.0;
   State s;
   s.t_s = t_s;
-  s.pos_m = a.pos_m + u * (b.pos_m - a.pos_m);
+  s.pos_m = InterpolatePos(a, b, t_s);
   s.heading_deg = Wrap360(a.heading_deg + u * AngleDiff(b.heading_deg, a.heading_deg));
   s.speed_mps = a.speed_mps + u * (b.speed_mps - a.speed_mps);
   if (a.cog_deg && b.cog_deg)
@@ -238,8 +238,7 @@ bool TrackCursor::PosAt(double t_s, Vec2* p) {
     return true;
   }
   if (!Spans(t_s)) return false;
-  const double u = (t_s - cur_->t_s) / (next_->t_s - cur_->t_s);  // as Interpolate()
-  *p = cur_->pos_m + u * (next_->pos_m - cur_->pos_m);
+  *p = InterpolatePos(*cur_, *next_, t_s);
   return true;
 }
 

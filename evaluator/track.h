@@ -151,6 +151,13 @@ class Track {
 /// COG the short way round.
 State Interpolate(const State& a, const State& b, double t_s);
 
+/// Interpolate(a, b, t_s).pos_m alone, for the loops that need only positions.
+inline Vec2 InterpolatePos(const State& a, const State& b, double t_s) {
+  const double span = b.t_s - a.t_s;
+  const double u = span > 0.0 ? (t_s - a.t_s) / span : 0.0;
+  return a.pos_m + u * (b.pos_m - a.pos_m);
+}
+
 /// Forward-only reader of a track: the values of Track::At at non-decreasing
 /// times in amortised O(1) instead of a binary search per call. Valid while
 /// the track is not modified.

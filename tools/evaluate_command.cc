@@ -98,10 +98,9 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
   // A time-sorted file (the usual case: our own recordings) streams with
   // prompt frames. A file a little out of order is read again with frames
   // encounter.max_gap_s behind, which lets such rows catch up: the same
-  // results, at the cost of reading it twice.
-  const EvaluationRun start = *run;
+  // results, at the cost of reading it twice. (StreamPass fills *run only
+  // when it succeeds.)
   if (auto st = StreamPass(path, config, run, series, /*time_ordered=*/true)) return st;
-  *run = start;
   return StreamPass(path, config, run, series, /*time_ordered=*/false);
 }
 
