@@ -52,6 +52,10 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
                     double* predicted_r_cpa_m) {
   const Cpa pred = PredictCpa(so, sc);
   if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
+  // A stationary vessel has no course to cross, meet or overtake on: no Rule
+  // 13-17 role for either vessel (docs/scoring.md, "Stationary vessels"); Alg.
+  // 3 keeps re-assessing, so a role follows once both are under way.
+  if (IsStationary(so, c) || IsStationary(sc, c)) return Role::kNone;
   const bool closing = RangeRate(so, sc) < 0.0;
   return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
 }
@@ -196,8 +200,16 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   if (r.r_detect_m < c.ranges_m.detect - 1.0)
     r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
                                c.ranges_m.detect, r.r_detect_m));
-  if (r.maneuver.stationary)
-    r.notes.push_back("stationary at detection: heading meaningless, no maneuver penalties");
+  // (so, sc: the states when the role was assessed, from which the maneuver
+  // is also measured: r.maneuver.stationary == IsStationary(so, c).)
+  if (IsStationary(so, c))
+    r.notes.push_back(Sentence(
+        "stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, no rule, no "
+        "maneuver penalties",
+        so.speed_mps, c.encounter.stationary_speed_mps));
+  else if (IsStationary(sc, c))
+    r.notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: no rule",
+                               sc.speed_mps, c.encounter.stationary_speed_mps));
   if (r.maneuver.turns.size() > 1)
     r.notes.push_back(
         Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/eval/synthetic.h"
 
 namespace roadtest::eval {
@@ -70,7 +72,11 @@ TEST(EncounterEngine, DataGapTruncatesTheEncounter) {
   const auto rs = EvaluateTracks({a, b}, EvalConfig{});
   ASSERT_FALSE(rs.empty());
   EXPECT_FALSE(rs[0].complete);
-  EXPECT_EQ(rs[0].notes[0], "encounter truncated (data gap) before it opened beyond R_detect");
+  // A lies still (speed 0): its perspective also notes that no rule applies.
+  const auto& notes = rs[0].notes;
+  EXPECT_NE(std::find(notes.begin(), notes.end(),
+                      "encounter truncated (data gap) before it opened beyond R_detect"),
+            notes.end());
 }
 
 TEST(EncounterEngine, StreamingGivesTheSameResultsAsWholeTracks) {

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "evaluator/encounter.h"
+#include "evaluator/explanation.h"
 #include "tests/eval/synthetic.h"
 
 namespace roadtest::eval {
@@ -188,6 +190,70 @@ TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
     checked = true;
   }
   EXPECT_TRUE(checked);
+}
+
+// --- Stationary vessels (docs/scoring.md 6.2): no rule while either is stopped.
+TEST(Stationary, EitherVesselStoppedGivesNoRule) {
+  // The crossing of Crossing() at detection: own north at 6 m/s, the target
+  // 45 deg on the starboard bow heading west: own is the give-way vessel.
+  const State own{.t_s = 0, .pos_m = {0, 0}, .heading_deg = 0, .speed_mps = 6};
+  const State tgt{.t_s = 0, .pos_m = {3928.7, 3928.7}, .heading_deg = 270, .speed_mps = 6};
+  const EvalConfig c;  // stationary_speed_mps 0.25
+  EXPECT_EQ(RoleFromStates(own, tgt, c), Role::kCrossingGiveWay);
+  State stopped = tgt;
+  stopped.speed_mps = 0.25;  // at the limit: stationary
+  EXPECT_EQ(RoleFromStates(own, stopped, c), Role::kNone);
+  EXPECT_EQ(RoleFromStates(stopped, own, c), Role::kNone);
+  State drifting = own;
+  drifting.speed_mps = 0.1;
+  EXPECT_EQ(RoleFromStates(drifting, tgt, c), Role::kNone);
+}
+
+TEST(Stationary, StoppedContactGetsARuleOnceUnderWay) {
+  // Own north at 6 m/s from (0,0); the target lies stopped at (4000,6000)
+  // heading west. Range sqrt(4000^2 + (6000 - 6t)^2) = 5556 at
+  // 6000 - 6t = sqrt(5556^2 - 4000^2) = 3856.05, t = 357.3 s: detected, but no
+  // rule while the target is stopped. At t = 400 it is ordered to 6 m/s and
+  // gains 0.1 m/s per 1 s step: 0.3 m/s > 0.25 at t = 403, the first frame at
+  // which the role is assessed as crossing (target 48 deg on the bow:
+  // atan2(4000, 6000 - 6*403 = 3582)).
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6};
+  Script tgt{.id = "tgt",
+             .x_m = 4000,
+             .y_m = 6000,
+             .heading_deg = 270,
+             .speed_mps = 0,
+             .orders = {{400, {}, 6.0}}};
+  const auto rs = EvaluateTracks({Simulate(own, 2500), Simulate(tgt, 2500)}, EvalConfig{});
+  const EncounterResult& r = For(rs, "own");
+  EXPECT_NEAR(r.t_detect_s, 357.3, 0.1);
+  EXPECT_EQ(r.role, Role::kCrossingGiveWay);
+  EXPECT_DOUBLE_EQ(r.t_entry_s, 403.0);
+  EXPECT_EQ(For(rs, "tgt").role, Role::kCrossingStandOn);
+}
+
+TEST(Stationary, MooredPairIsScoredForSafetyOnly) {
+  // a drifts east at 0.1 m/s toward b, which lies still 200 m east of it,
+  // for 600 s: an encounter (inside R_detect) that closes to
+  // 200 - 0.1 x 600 = 140 m at the end of the data. Both are stationary
+  // (<= 0.25 m/s): no rule for either (a heading-based reading would make a
+  // overtake b), compliance null, safety still scored.
+  Script a{.id = "a", .heading_deg = 90, .speed_mps = 0.1};
+  Script b{.id = "b", .x_m = 200, .heading_deg = 90, .speed_mps = 0};
+  const auto rs = EvaluateTracks({Simulate(a, 600), Simulate(b, 600)}, EvalConfig{});
+  ASSERT_EQ(rs.size(), 2u);
+  for (const auto& r : rs) {
+    EXPECT_EQ(r.role, Role::kNone) << r.vessel;
+    EXPECT_FALSE(r.compliance_pct.has_value());
+    EXPECT_NEAR(r.r_cpa_m, 140.0, 1e-6);
+    EXPECT_GT(r.safety.score_pct, 0.0);
+    EXPECT_TRUE(r.maneuver.stationary);
+    const std::string note = Sentence(
+        "stationary (%.2f m/s <= 0.25 m/s) when assessed: heading meaningless, no rule, no "
+        "maneuver penalties",
+        r.vessel == "a" ? 0.1 : 0.0);
+    EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), note), r.notes.end()) << r.vessel;
+  }
 }
 
 }  // namespace
