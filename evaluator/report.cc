@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cstdio>
 #include <limits>
+#include <set>
+#include <tuple>
 
 #include "evaluator/explanation.h"
 
@@ -28,6 +30,18 @@ std::string Fixed(double v, int decimals) {
 std::string FixedOr(const std::optional<double>& v, int decimals, const char* none) {
   return v ? Fixed(*v, decimals) : none;
 }
+
+// An angle in [lo, lo + 360) printed with `decimals`, wrapped after rounding:
+// beta 359.99996 reads "0.0" (not "360.0") and alpha 179.96 reads "-180.0",
+// so that the printed value stays in the documented range.
+std::string FixedAngle(double deg, int decimals, double lo) {
+  std::string s = Fixed(deg, decimals);
+  const std::string hi = Fixed(lo + 360.0, decimals);
+  if (s == hi) s = Fixed(lo, decimals);
+  return s;
+}
+std::string Alpha(double deg, int decimals) { return FixedAngle(deg, decimals, -180.0); }
+std::string Beta(double deg, int decimals) { return FixedAngle(deg, decimals, 0.0); }
 
 // RFC 4180 quoting where needed.
 std::string CsvField(const std::string& s) {
@@ -70,13 +84,25 @@ void SortEncounters(std::vector<EncounterResult>* rs) {
   });
 }
 
+std::size_t CountEncounters(const std::vector<EncounterResult>& rs) {
+  std::set<std::tuple<std::string, std::string, int>> seen;
+  for (const auto& r : rs)
+    seen.emplace(std::min(r.vessel, r.contact), std::max(r.vessel, r.contact), r.meeting);
+  return seen.size();
+}
+
 void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
   std::size_t judged = 0;
   for (const auto& r : run.encounters) judged += r.compliance_pct ? 1 : 0;
-  out << "roadtest evaluate: " << run.vessels.size() << " vessels, " << run.encounters.size() / 2
-      << " encounters (" << run.encounters.size() << " perspectives, " << judged
-      << " with a rule), preset " << run.config.preset << "\n";
+  out << "roadtest evaluate: " << run.vessels.size() << " vessels, "
+      << CountEncounters(run.encounters) << " encounters (" << run.encounters.size()
+      << " perspectives, " << judged << " with a rule), preset " << run.config.preset << "\n";
   if (run.utc_start) out << "time 0 = " << *run.utc_start << " UTC\n";
+  if (run.ais_resample_s)
+    out << (*run.ais_resample_s > 0.0
+                ? "AIS reports resampled every " + Fixed(*run.ais_resample_s, 1) + " s"
+                : std::string("AIS reports not resampled"))
+        << (run.ships_path ? ", ship register " + *run.ships_path : std::string()) << "\n";
   for (const auto& w : run.warnings) out << "warning: " << w << "\n";
 
   std::vector<const EncounterResult*> all;
@@ -94,8 +120,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
       out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "")
           << "  " << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at "
           << Fixed(r->r_detect_m, 0) << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s "
-          << Fixed(r->r_cpa_m, 0) << " m  pose alpha " << Fixed(r->pose_cpa.alpha_deg, 1)
-          << " beta " << Fixed(r->pose_cpa.beta_deg, 1) << "  safety "
+          << Fixed(r->r_cpa_m, 0) << " m  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1)
+          << " beta " << Beta(r->pose_cpa.beta_deg, 1) << "  safety "
           << Fixed(r->safety.score_pct, 1) << "  compliance " << FixedOr(r->compliance_pct, 1, "-")
           << (r->complete ? "" : "  (incomplete)") << "\n";
       if (verbosity >= 1) {
@@ -148,9 +174,9 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
       ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
     out << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
         << RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << "," << Fixed(r.r_detect_m, 2) << ","
-        << Fixed(r.pose0.alpha_deg, 3) << "," << Fixed(r.pose0.beta_deg, 3) << ","
+        << Alpha(r.pose0.alpha_deg, 3) << "," << Beta(r.pose0.beta_deg, 3) << ","
         << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2) << ","
-        << Fixed(r.pose_cpa.alpha_deg, 3) << "," << Fixed(r.pose_cpa.beta_deg, 3) << ","
+        << Alpha(r.pose_cpa.alpha_deg, 3) << "," << Beta(r.pose_cpa.beta_deg, 3) << ","
         << FixedOr(r.maneuver.t_maneuver_s, 3, "") << "," << FixedOr(r.maneuver.r_maneuver_m, 2, "")
         << "," << Fixed(r.maneuver.max_deviation_deg, 3) << "," << Fixed(r.maneuver.v0_mps, 3)
         << "," << Fixed(r.maneuver.v_min_mps, 3) << "," << Fixed(r.maneuver.v_max_mps, 3) << ","
@@ -221,6 +247,7 @@ json ToJson(const EvaluationRun& run) {
                        {"name", v.info.name},
                        {"type", v.info.type.empty() ? json(nullptr) : json(v.info.type)},
                        {"length_m", OrNull(v.info.length_m)},
+                       {"samples", v.samples},
                        {"notes", v.notes},
                        {"summary",
                         {{"encounters", s.encounters},
@@ -239,6 +266,10 @@ json ToJson(const EvaluationRun& run) {
   return {{"schema", "roadtest.evaluation/1"},
           {"inputs", inputs},
           {"utc_start", run.utc_start ? json(*run.utc_start) : json(nullptr)},
+          {"options",
+           {{"ais_resample_s", OrNull(run.ais_resample_s)},
+            {"ships", run.ships_path ? json(*run.ships_path) : json(nullptr)},
+            {"vessels", run.vessel_filter}}},
           {"warnings", run.warnings},
           {"config", ToJson(run.config)},
           {"vessels", vessels},

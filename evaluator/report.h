@@ -29,13 +29,22 @@ struct InputFile {
 struct VesselReport {
   VesselInfo info;
   std::vector<std::string> notes;  ///< data-quality notes
+  /// Samples evaluated (after duplicates are dropped; AIS: after resampling).
+  /// A vessel with fewer than 2 is not evaluated: its encounters are dropped.
+  std::size_t samples = 0;
 };
 
 struct EvaluationRun {
   EvalConfig config;
   std::vector<InputFile> inputs;
   std::optional<std::string> utc_start;  ///< ISO-8601 UTC of time 0 (AIS)
-  std::vector<std::string> warnings;     ///< file-level warnings
+  /// Options of the run that change its results besides `config`: the AIS
+  /// resampling grid (s; nullopt when no input is AIS), the ship register
+  /// (AIS), and the vessels the report is limited to (empty: all).
+  std::optional<double> ais_resample_s;
+  std::optional<std::string> ships_path;
+  std::vector<std::string> vessel_filter;
+  std::vector<std::string> warnings;  ///< file-level warnings
   std::vector<VesselReport> vessels;
   std::vector<EncounterResult> encounters;
 };
@@ -53,6 +62,10 @@ VesselSummary Summarize(const std::vector<const EncounterResult*>& rs);
 
 /// Orders encounters by vessel, then t_detect, then contact (stable output).
 void SortEncounters(std::vector<EncounterResult>* rs);
+
+/// Distinct encounters (pair and meeting) among `rs`: each has up to two
+/// perspectives, one when a --vessel filter kept only one side.
+std::size_t CountEncounters(const std::vector<EncounterResult>& rs);
 
 /// verbosity 0: one line per encounter and summaries; 1 (-v): plus every
 /// penalty with its sentence; 2 (-vv): plus the measured series.

@@ -13,5 +13,7 @@ foreach(dir ${ROADTEST_TEST_DIRS})
   endif()
 endforeach()
 
+roadtest_test(NAME report_test SRCS eval/report_test.cc DEPS roadtest::report LABELS unit)
+
 # Generator of the bundled demo log (scenarios/data/canonical-encounters.csv).
 roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_log.cc DEPS roadtest::eval)

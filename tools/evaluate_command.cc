@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,8 +79,8 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
     run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") +
                             " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
-    eval::VesselReport v{vi, {}};
     const PerVessel& pv = per.at(reader.vessel_index(id));
+    eval::VesselReport v{vi, {}, pv.samples};
     if (pv.duplicates)
       v.notes.push_back(std::to_string(pv.duplicates) +
                         (pv.duplicates == 1 ? " duplicate timestamp" : " duplicate timestamps") +
@@ -129,7 +130,7 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
       if (!ids.insert(t.info().id).second)
         throw Error("input.230", path + ": vessel id '" + t.info().id +
                                      "' also appears in an earlier input file");
-      eval::VesselReport v{t.info(), {}};
+      eval::VesselReport v{t.info(), {}, t.size()};
       if (auto it = log.vessel_notes.find(t.info().id); it != log.vessel_notes.end())
         v.notes = it->second;
       run->vessels.push_back(std::move(v));
@@ -192,22 +193,46 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       files.emplace_back(f,
                          *forced == eval::io::Format::kAuto ? eval::io::DetectFormat(f) : *forced);
 
+    const bool any_ais = std::any_of(files.begin(), files.end(), [](const auto& f) {
+      return f.second == eval::io::Format::kAis;
+    });
+    if (!o.ships_path.empty() && !any_ais)
+      throw Error("usage.405", "--ships " + o.ships_path +
+                                   ": a ship register applies to AIS input only, and no input "
+                                   "file is AIS");
+    // What the run records besides the configuration (JSON "options").
+    auto start_run = [&](EvaluationRun* r) {
+      *r = EvaluationRun{};
+      r->config = config;
+      for (const auto& [path, fmt] : files) r->inputs.push_back({path, eval::io::FormatName(fmt)});
+      if (any_ais) r->ais_resample_s = o.resample_s;
+      if (!o.ships_path.empty()) r->ships_path = o.ships_path;
+      r->vessel_filter = o.vessels;
+    };
     EvaluationRun run;
-    run.config = config;
-    for (const auto& [path, fmt] : files) run.inputs.push_back({path, eval::io::FormatName(fmt)});
+    start_run(&run);
     bool streamed = false;
     if (files.size() == 1 && files[0].second == eval::io::Format::kTrackCsv) {
       streamed = StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2).has_value();
       if (!streamed) {
-        run = EvaluationRun{};
-        run.config = config;
-        run.inputs.push_back({files[0].first, "csv"});
+        start_run(&run);
         run.warnings.push_back(
             files[0].first +
             ": rows more than encounter.max_gap_s out of time order; loaded whole");
       }
     }
     if (!streamed) LoadWhole(files, o, config, &run);
+
+    // A vessel with a single sample has no motion to judge (its note says
+    // "one sample: not evaluated"): the engine met it at that one frame, and
+    // those encounters are dropped here, from both perspectives.
+    std::set<std::string> lone;
+    for (const auto& v : run.vessels)
+      if (v.samples < 2) lone.insert(v.info.id);
+    if (!lone.empty())
+      std::erase_if(run.encounters, [&](const EncounterResult& r) {
+        return lone.count(r.vessel) || lone.count(r.contact);
+      });
 
     // Stationary vessels: say so once per vessel.
     std::map<std::string, int> stationary;

@@ -189,8 +189,12 @@ std::unordered_map<std::string, ShipEntry> LoadShips(const std::string& path,
     const std::string mmsi(csv.field(c_mmsi));
     if (wanted.count(mmsi) == 0) continue;
     ShipEntry& e = ships[mmsi];
-    if (!Missing(csv.field(c_name))) e.name = std::string(csv.field(c_name));
+    if (!Missing(csv.field(c_name))) {
+      internal::CheckText(csv.field(c_name), csv.At(c_name), csv.name(c_name));
+      e.name = std::string(csv.field(c_name));
+    }
     if (!Missing(csv.field(c_type))) {
+      internal::CheckText(csv.field(c_type), csv.At(c_type), csv.name(c_type));
       if (std::string t = AisTypeName(csv.field(c_type)); !t.empty()) e.type = t;
     }
     if (auto l = csv.Number(c_length); l && *l > 0.0) e.length_m = *l;
@@ -302,9 +306,11 @@ LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
     const double calc = c_calc ? csv.Number(*c_calc).value_or(-1.0) : -1.0;
     // Static data first: a dropped report still names its vessel.
     if (c_name && v.info.name.empty() && !Missing(csv.field(*c_name))) {
+      internal::CheckText(csv.field(*c_name), csv.At(*c_name), csv.name(*c_name));
       v.info.name = std::string(csv.field(*c_name));
     }
     if (c_type && v.info.type.empty() && !Missing(csv.field(*c_type))) {
+      internal::CheckText(csv.field(*c_type), csv.At(*c_type), csv.name(*c_type));
       v.info.type = AisTypeName(csv.field(*c_type));
     }
     if (c_length) {

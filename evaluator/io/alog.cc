@@ -82,6 +82,7 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
                                    "' = " + internal::Quoted(text) + " " + std::string(rule));
     };
     if (key == "NAME") {
+      internal::CheckText(text, Where(path, line, key), key);
       r.name = std::string(text);
     } else if (key == "X") {
       r.x = number();
@@ -101,6 +102,7 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
     } else if (key == "TIME") {
       r.time_s = number();
     } else if (key == "TYPE") {
+      internal::CheckText(text, Where(path, line, key), key);
       r.type = std::string(text);
     } else if (key == "LENGTH") {
       r.length_m = number();

@@ -95,7 +95,7 @@ struct TrackCsvReader::Impl {
     return true;
   }
 
-  Interned Intern(std::string_view id) {
+  Interned Intern(std::string_view id, std::size_t field) {
     if (last.info != nullptr) {
       if (SameId(last.info->id, id)) return last;
       const std::size_t guess = successor[last.index];
@@ -103,6 +103,7 @@ struct TrackCsvReader::Impl {
     }
     auto it = index.find(id);
     if (it == index.end()) {
+      internal::CheckText(id, At(field), names[field]);  // once per vessel
       auto [mit, inserted] = vessels.try_emplace(std::string(id));
       mit->second.id = mit->first;
       it = index.emplace(mit->first, Interned{&mit->second, index.size()}).first;
@@ -230,7 +231,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
         break;
       case Col::kId:
         if (fields[i].empty()) internal::ThrowNumberError(NumberStatus::kEmpty, At(i), "id", "");
-        interned = Intern(fields[i]);
+        interned = Intern(fields[i], i);
         break;
       case Col::kX:
         s.pos_m.x() = Number(i);
@@ -272,8 +273,14 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   VesselInfo* v = interned.info;
   for (std::size_t i = 0; has_static && i < roles.size(); ++i) {
     if (fields[i].empty()) continue;
-    if (roles[i] == Col::kType && v->type.empty()) v->type = std::string(fields[i]);
-    if (roles[i] == Col::kName && v->name.empty()) v->name = std::string(fields[i]);
+    if (roles[i] == Col::kType && v->type.empty()) {
+      internal::CheckText(fields[i], At(i), names[i]);
+      v->type = std::string(fields[i]);
+    }
+    if (roles[i] == Col::kName && v->name.empty()) {
+      internal::CheckText(fields[i], At(i), names[i]);
+      v->name = std::string(fields[i]);
+    }
     if (roles[i] == Col::kLength && !v->length_m) v->length_m = Number(i);
   }
   if (geodetic) {

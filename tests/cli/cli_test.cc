@@ -316,6 +316,82 @@ TEST_F(CliTest, BinaryFileExitsTwo) {
                        ": binary data (byte 0x00 at offset 7); expected a text log\n");
 }
 
+TEST_F(CliTest, ControlByteInAVesselIdPastTheSniffedHeadIsAnError) {
+  // 300 clean rows (~5 KiB, past the 4 KiB binary sniff), then an id with a
+  // NUL: input.217 naming line 302 (header = line 1), column 2 ('id').
+  std::string text = "time,id,x,y,heading,speed\n";
+  for (int t = 0; t < 300; ++t)
+    text += std::to_string(t) + ",alpha,0," + std::to_string(5 * t) + ",0,5\n";
+  text += std::string("0,o\0wn,100,0,0,5\n", 17);
+  WriteFile(Temp("nul.csv"), text);
+  const Result r = Roadtest({"evaluate", Temp("nul.csv"), "--csv", Temp("out.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.input.217] " + Temp("nul.csv") +
+                       ":302:2: field 'id' contains control byte 0x00; expected text (binary "
+                       "data in the file?)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(Temp("out.csv")));
+}
+
+TEST_F(CliTest, ShipRegisterWithoutAisInputIsAUsageError) {
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--ships", Temp("ships.csv"),
+                             "--json", Temp("out.json")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "[roadtest.usage.405] --ships " + Temp("ships.csv") +
+                       ": a ship register applies to AIS input only, and no input file is AIS\n");
+  EXPECT_FALSE(fs::exists(Temp("out.json")));
+}
+
+TEST_F(CliTest, OneSampleVesselIsNotEvaluated) {
+  // b reports once, 100 m east of a: the engine meets the pair at t = 0, but
+  // a vessel with one sample has no motion to judge. Its note says so, no
+  // encounter is reported, and with nothing else to judge the exit code is 3.
+  std::string text = "time,id,x,y,heading,speed\n0,b,100,0,0,5\n";
+  for (int t = 0; t <= 100; ++t)
+    text += std::to_string(t) + ",a,0," + std::to_string(5 * t) + ",0,5\n";
+  WriteFile(Temp("lone.csv"), text);
+  const Result r = Roadtest({"evaluate", Temp("lone.csv"), "--json", Temp("out.json")});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_TRUE(Contains(r.out, "2 vessels, 0 encounters (0 perspectives")) << r.out;
+  EXPECT_TRUE(Contains(r.out,
+                       "vessel b (type unknown, length unknown)\n  note: one sample: not "
+                       "evaluated\n"))
+      << r.out;
+  const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
+  EXPECT_TRUE(doc["encounters"].empty());
+  ASSERT_EQ(doc["vessels"].size(), 2u);
+  for (const auto& v : doc["vessels"])
+    EXPECT_EQ(v["samples"], v["id"] == "a" ? 101 : 1) << v.dump();
+}
+
+TEST_F(CliTest, VesselFilterCountsTheEncountersItKeeps) {
+  // head_on.csv has one meeting; --vessel alpha keeps one of its two
+  // perspectives: still 1 encounter (not 1/2 = 0), and the filter is recorded.
+  const Result r = Roadtest(
+      {"evaluate", DataPath("head_on.csv"), "--vessel", "alpha", "--json", Temp("out.json")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "1 vessels, 1 encounters (1 perspectives, 1 with a rule)")) << r.out;
+  const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
+  EXPECT_EQ(doc["options"]["vessels"], nlohmann::json::array({"alpha"}));
+  EXPECT_TRUE(doc["options"]["ais_resample_s"].is_null());  // no AIS input
+  EXPECT_TRUE(doc["options"]["ships"].is_null());
+}
+
+TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
+  // The grid changes the results, so the JSON and the text report say which
+  // one was used (tests/data/ais_marinecadastre.csv: two vessels).
+  const std::string ais = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_marinecadastre.csv";
+  const std::string ships = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_ships.csv";
+  const Result r = Roadtest(
+      {"evaluate", ais, "--resample-s", "5", "--ships", ships, "--json", Temp("out.json")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // 367000001 meets 367000004
+  EXPECT_TRUE(Contains(r.out, "\nAIS reports resampled every 5.0 s, ship register " + ships + "\n"))
+      << r.out;
+  const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
+  EXPECT_EQ(doc["options"]["ais_resample_s"], 5.0);
+  EXPECT_EQ(doc["options"]["ships"], ships);
+}
+
 TEST_F(CliTest, UnknownFormatExitsTwo) {
   const Result r = Roadtest({"evaluate", "--format", "xml", DataPath("head_on.csv")});
   EXPECT_EQ(r.exit_code, 2);

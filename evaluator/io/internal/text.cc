@@ -48,6 +48,17 @@ Sniff SniffTextFile(const std::string& path) {
   return s;
 }
 
+void CheckText(std::string_view value, const std::string& where, std::string_view name) {
+  for (const char ch : value) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) continue;
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
+    throw Error("input.217", where + ": field '" + std::string(name) + "' contains control byte " +
+                                 hex + "; expected text (binary data in the file?)");
+  }
+}
+
 LineReader::LineReader(const std::string& path)
     : path_(path), file_(std::fopen(path.c_str(), "rb")) {
   if (!file_) throw Error("input.201", path + ": cannot open file: " + OsError(errno));

@@ -83,6 +83,12 @@ std::string Where(const std::string& path, std::size_t line);
 std::string Where(const std::string& path, std::size_t line, std::size_t column);
 std::string Where(const std::string& path, std::size_t line, std::string_view column);
 std::string Quoted(std::string_view value);  ///< 'value', shortened when long
+
+/// Throws input.217 ("WHERE: field 'NAME' contains control byte 0x00; ...")
+/// when a text field (vessel id, name, type) holds a byte below 0x20 or 0x7f:
+/// binary data past the sniffed head of a file would otherwise reach the
+/// reports as part of a vessel id.
+void CheckText(std::string_view value, const std::string& where, std::string_view name);
 [[noreturn]] void ThrowNumberError(NumberStatus status, const std::string& where,
                                    std::string_view name, std::string_view value);
 
