@@ -115,15 +115,30 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
   lo.ships_path = o.ships_path;
   std::vector<eval::Track> tracks;
   std::set<std::string> ids;
-  for (const auto& [path, fmt] : files) {
-    eval::io::LoadedLog log = eval::io::Load(path, fmt, lo);
-    // Each AIS/alog file has its own time zero and map origin: merging several
-    // would silently put vessels in different frames.
-    if (files.size() > 1 && (log.utc_start || log.origin_lat_lon))
+  // Several AIS files are one data set: one load, one time base and origin.
+  const bool all_ais = std::all_of(
+      files.begin(), files.end(), [](const auto& f) { return f.second == eval::io::Format::kAis; });
+  std::vector<std::pair<std::string, eval::io::LoadedLog>> logs;
+  if (all_ais && files.size() > 1) {
+    std::vector<std::string> paths;
+    std::string names;
+    for (const auto& f : files) {
+      paths.push_back(f.first);
+      names += (names.empty() ? "" : ", ") + f.first;
+    }
+    logs.emplace_back(names, eval::io::LoadAis(paths, lo));
+  } else {
+    for (const auto& [path, fmt] : files) logs.emplace_back(path, eval::io::Load(path, fmt, lo));
+  }
+  for (auto& [path, log] : logs) {
+    // Each alog or lat/lon file has its own time zero and map origin:
+    // merging them with other files would put vessels in different frames.
+    if (logs.size() > 1 && (log.utc_start || log.origin_lat_lon))
       throw Error("input.231",
                   path +
-                      ": has its own time base or lat/lon origin; evaluate AIS, alog and lat/lon "
-                      "files one at a time");
+                      ": has its own time base or lat/lon origin; evaluate alog and lat/lon "
+                      "files one at a time (several AIS files, and nothing else, are one data "
+                      "set)");
     for (auto& w : log.warnings) run->warnings.push_back(path + ": " + w);
     if (log.utc_start && !run->utc_start) run->utc_start = log.utc_start;
     for (auto& t : log.tracks) {
@@ -197,7 +212,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       return f.second == eval::io::Format::kAis;
     });
     if (!o.ships_path.empty() && !any_ais)
-      throw Error("usage.405", "--ships " + o.ships_path +
+      throw Error("usage.407", "--ships " + o.ships_path +
                                    ": a ship register applies to AIS input only, and no input "
                                    "file is AIS");
     // What the run records besides the configuration (JSON "options").

@@ -250,10 +250,13 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
   return out;
 }
 
-}  // namespace
-
-LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
-  internal::CheckOptions(options.resample_period_s, options.max_gap_s);
+// The reports of one AIS file, appended per MMSI to `parsed` (several files
+// of one data set share it: a vessel in two files is one vessel).
+struct ParsedAis {
+  std::vector<AisVessel> vessels;
+  std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
+};
+void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   HeaderCsv csv(path);
   const std::size_t c_mmsi = csv.Require("mmsi");
   const std::size_t c_time = csv.Require("basedatetime", "date_time_utc");
@@ -265,8 +268,8 @@ LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
   const auto c_calc = csv.Find("calc_speed"), c_name = csv.Find("vesselname"),
              c_type = csv.Find("vesseltype"), c_length = csv.Find("length");
 
-  std::vector<AisVessel> vessels;
-  std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
+  std::vector<AisVessel>& vessels = parsed->vessels;
+  auto& index = parsed->index;
   std::size_t last = 0;
   std::size_t rows = 0;
   while (csv.Next()) {
@@ -341,6 +344,21 @@ LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
     v.reports.push_back(r);
   }
   if (rows == 0) throw Error("input.215", path + ": no data rows after the header");
+}
+
+}  // namespace
+
+LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
+  return LoadAis(std::vector<std::string>{path}, options);
+}
+
+LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& options) {
+  internal::CheckOptions(options.resample_period_s, options.max_gap_s);
+  ParsedAis parsed;
+  for (const std::string& path : paths) ParseAisFile(path, &parsed);
+  std::vector<AisVessel>& vessels = parsed.vessels;
+  std::string path;  // for messages: the file, or every file
+  for (const std::string& p : paths) path += (path.empty() ? "" : ", ") + p;
 
   // Time 0 and the projection origin: the earliest report (first in file order on ties).
   const Report* first = nullptr;

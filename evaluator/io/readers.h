@@ -169,6 +169,14 @@ struct LoadedLog {
 /// docs/formats-input.md; input.216 for invalid options.
 LoadedLog LoadAis(const std::string& path, const LoadOptions& options);
 
+/// Several AIS files as one data set (a day split into hourly files, or the
+/// files of several stations; layouts may differ): reports are merged per
+/// MMSI, so a vessel in two files is one track, and a report received in two
+/// files is a duplicate reception (dropped). Time 0 and the projection origin
+/// are the earliest report of all files. Messages about the whole set name
+/// every file, comma-separated.
+LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& options);
+
 /// MOOS-IvP alog. Vessel id = NODE_REPORT NAME.
 LoadedLog LoadAlog(const std::string& path, const LoadOptions& options);
 

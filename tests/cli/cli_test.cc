@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -337,7 +339,7 @@ TEST_F(CliTest, ShipRegisterWithoutAisInputIsAUsageError) {
   const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--ships", Temp("ships.csv"),
                              "--json", Temp("out.json")});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "[roadtest.usage.405] --ships " + Temp("ships.csv") +
+  EXPECT_EQ(r.err, "[roadtest.usage.407] --ships " + Temp("ships.csv") +
                        ": a ship register applies to AIS input only, and no input file is AIS\n");
   EXPECT_FALSE(fs::exists(Temp("out.json")));
 }
@@ -390,6 +392,49 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
   EXPECT_EQ(doc["options"]["ais_resample_s"], 5.0);
   EXPECT_EQ(doc["options"]["ships"], ships);
+}
+
+TEST_F(CliTest, SeveralAisFilesAreOneDataSet) {
+  // Two vessels crossing at 10 kn (MarineCadastre layout, a report every 10 s
+  // for 1200 s), split by time into two files, with the t = 600 s reports in
+  // both (received twice). Evaluated together they must give exactly the
+  // report of the whole file: one track per MMSI across the files, the same
+  // time 0 and origin (the earliest report), the duplicate receptions dropped.
+  const std::string header =
+      "MMSI,BaseDateTime,LAT,LON,SOG,COG,Heading,VesselName,IMO,CallSign,VesselType,Status,"
+      "Length,Width,Draft,Cargo,TransceiverClass\n";
+  auto row = [](const char* mmsi, int t, double lat, double lon, int course) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "%s,2023-01-01T00:%02d:%02d,%.6f,%.6f,10.0,%d.0,%d,,,,70,0,,,,,A\n", mmsi, t / 60,
+                  t % 60, lat, lon, course, course);
+    return std::string(buf);
+  };
+  // 10 kn for 10 s = 51.44 m: 51.44 / 111320 deg of latitude, and
+  // 51.44 / (111320 cos 40 deg) of longitude at 40 N.
+  const double dlat = 51.44 / 111320.0, dlon = 51.44 / (111320.0 * std::cos(40.0 * M_PI / 180.0));
+  std::string whole = header, first = header, second = header;
+  for (int k = 0; k < 120; ++k) {
+    const int t = 10 * k;
+    const std::string rows = row("367000011", t, 40.0 + k * dlat, -70.0, 0) +
+                             row("367000022", t, 40.04, -69.96 - k * dlon, 270);
+    whole += rows;
+    if (t <= 600) first += rows;
+    if (t >= 600) second += rows;
+  }
+  WriteFile(Temp("whole.csv"), whole);
+  WriteFile(Temp("first.csv"), first);
+  WriteFile(Temp("second.csv"), second);
+  const Result one = Roadtest({"evaluate", Temp("whole.csv"), "--csv", Temp("whole.out.csv")});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  // The second file first: the order of the files does not matter either.
+  const Result two =
+      Roadtest({"evaluate", Temp("second.csv"), Temp("first.csv"), "--csv", Temp("split.out.csv")});
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(ReadFile(Temp("split.out.csv")), ReadFile(Temp("whole.out.csv")));
+  EXPECT_TRUE(Contains(two.out, "time 0 = 2023-01-01T00:00:00Z UTC")) << two.out;
+  EXPECT_TRUE(Contains(two.out, "1 duplicate reception dropped")) << two.out;
+  EXPECT_TRUE(Contains(one.out, "crossing-give-way")) << one.out;
 }
 
 TEST_F(CliTest, UnknownFormatExitsTwo) {
