@@ -8,19 +8,27 @@
 //   BM_EngineScaling/N  engine only, N vessels at 0.04 vessels/km^2 for 600
 //                       ticks fed from memory: time per run should grow about
 //                       linearly with N (spatial grid, no all-pairs loop).
+//   BM_FloorScaling/N   the same rows through the least work any engine that
+//                       keeps raw tracks must do (store each sample, read every
+//                       vessel and every pair in range each frame): how much of
+//                       BM_EngineScaling's growth with N is the memory hierarchy.
 //   BM_ParseCsv/R       TrackCsvReader alone; items_per_second = rows/s.
 //
 // Generated inputs go to $ROADTEST_BENCH_DIR (default /tmp) as rt-1e6.csv and
 // rt-1e7.csv, created once when missing (same bytes as
 // `roadtest-gen-traffic --vessels 1000 --rows R --seed 1`).
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +48,7 @@ using roadtest::eval::EncounterEngine;
 using roadtest::eval::EncounterResult;
 using roadtest::eval::EvalConfig;
 using roadtest::eval::State;
+using roadtest::eval::Vec2;
 using roadtest::eval::VesselInfo;
 
 constexpr std::int64_t kFileVessels = 1000;
@@ -184,6 +193,100 @@ BENCHMARK(BM_EngineScaling)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(10000)
+    // The doubling ladder of docs/performance.md.
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->Arg(16000)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ComputeStatistics("min", MinOf)
+    ->Unit(benchmark::kMillisecond);
+
+// Storage for BM_FloorScaling's tracks: every vessel's 600 samples in a row,
+// kept for the process (like the engine's track pool, so that the warm
+// repetitions pay no page faults) and advised MADV_HUGEPAGE like that pool.
+std::span<State> FloorTracks(std::size_t samples) {
+  static std::map<std::size_t, std::span<State>> cache;
+  auto [it, fresh] = cache.try_emplace(samples);
+  if (fresh) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    const std::size_t bytes = (samples * sizeof(State) + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, bytes);
+    if (p == nullptr) throw std::runtime_error("BM_FloorScaling: out of memory");
+    (void)::madvise(p, bytes, MADV_HUGEPAGE);  // best effort, as the track pool
+    it->second = {static_cast<State*>(p), samples};
+  }
+  return it->second;
+}
+
+// A floor for BM_EngineScaling: the same rows through the least work that an
+// engine keeping every vessel's raw samples (to score an encounter when it
+// ends) and updating every vessel and every pair in range each frame must do.
+// Per row it stores the 80-byte State in its vessel's track; per tick it reads
+// every vessel's new position and the range of every pair within R_detect at
+// t = 0 (2 per vessel at this density; the engine follows the pairs in range
+// now). No grid, no roles, no trimming, no scoring. Its instructions per
+// vessel-tick do not depend on N at all, so whatever its t_per_vessel_tick
+// gains per doubling is what the memory hierarchy adds, not the algorithm.
+void BM_FloorScaling(benchmark::State& state) {
+  const Traffic& traffic = ScalingTraffic(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto ticks = static_cast<std::size_t>(kScalingTicks);
+  std::vector<Vec2> pos(n, Vec2::Zero());
+  for (const TrafficRow& r : traffic.rows) {
+    if (r.t_s != 0) break;
+    pos[static_cast<std::size_t>(r.vessel)] = {r.x_m(), r.y_m()};
+  }
+  const double r_detect = roadtest::eval::Preset("ship").ranges_m.detect;
+  struct Pair {
+    std::uint32_t a, b;
+    double min_r, last_r;
+  };
+  std::vector<Pair> pairs;
+  for (std::uint32_t a = 0; a < n; ++a)  // setup only: all pairs once
+    for (std::uint32_t b = a + 1; b < n; ++b)
+      if ((pos[b] - pos[a]).norm() <= r_detect)
+        pairs.push_back({a, b, std::numeric_limits<double>::infinity(), 0.0});
+  const std::span<State> tracks = FloorTracks(n * ticks);
+  double closest = 0.0;
+  for (auto _ : state) {
+    std::int64_t tick = 0;
+    auto frame = [&](std::size_t t) {
+      for (std::size_t i = 0; i < n; ++i) pos[i] = tracks[i * ticks + t].pos_m;
+      for (Pair& p : pairs) {
+        const double r = (pos[p.b] - pos[p.a]).norm();
+        p.last_r = r;
+        p.min_r = std::min(p.min_r, r);
+      }
+    };
+    for (const TrafficRow& r : traffic.rows) {
+      if (r.t_s != tick) {
+        frame(static_cast<std::size_t>(tick));
+        tick = r.t_s;
+      }
+      tracks[static_cast<std::size_t>(r.vessel) * ticks + static_cast<std::size_t>(r.t_s)] =
+          State{.t_s = static_cast<double>(r.t_s),
+                .pos_m = {r.x_m(), r.y_m()},
+                .heading_deg = r.heading_deg(),
+                .speed_mps = r.speed_mps()};
+    }
+    frame(static_cast<std::size_t>(tick));
+    closest = pairs.empty() ? 0.0 : pairs.front().min_r;
+    benchmark::DoNotOptimize(closest);
+  }
+  state.counters["vessels"] = static_cast<double>(n);
+  state.counters["pairs"] = static_cast<double>(pairs.size());
+  state.counters["t_per_vessel_tick"] = benchmark::Counter(
+      static_cast<double>(traffic.rows.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FloorScaling)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Arg(8000)
+    ->Arg(16000)
     ->Iterations(1)
     ->Repetitions(3)
     ->ComputeStatistics("min", MinOf)
