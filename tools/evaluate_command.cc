@@ -75,9 +75,9 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   }
   engine.Finish();
   if (n == 0) throw Error("input.215", path + ": no data rows after the header");
-  if (reordered)
-    run->warnings.push_back(std::to_string(reordered) + (reordered == 1 ? " row" : " rows") +
-                            " out of time order, sorted");
+  if (reordered)  // prefixed with the file, as LoadWhole's warnings are
+    run->warnings.push_back(path + ": " + std::to_string(reordered) +
+                            (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
   for (const auto& [id, vi] : reader.vessels()) {
     const PerVessel& pv = per.at(reader.vessel_index(id));
     eval::VesselReport v{vi, {}, pv.samples};
@@ -157,34 +157,55 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
 
 }  // namespace
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  // A special file (/dev/null, a FIFO, a terminal) is written through, never
-  // replaced by a rename: `--csv /dev/null` as root must not destroy the device.
+StagedOutput::StagedOutput(std::string path, std::string content) : path_(std::move(path)) {
+  // A special file (/dev/null, a FIFO, a terminal) is written through at
+  // Commit, never replaced by a rename: `--csv /dev/null` as root must not
+  // destroy the device.
   std::error_code sec;
-  const auto st = std::filesystem::status(path, sec);
+  const auto st = std::filesystem::status(path_, sec);
   if (!sec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    std::ofstream f(path, std::ios::binary);
-    f << content;
-    if (!f) throw Error("output.301", path + ": cannot write the output file");
+    content_ = std::move(content);
     return;
   }
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error("output.301", path + ": cannot write the output file");
-    f << content;
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw Error("output.301", path + ": cannot write the output file");
-    }
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  std::ofstream f(tmp_, std::ios::binary | std::ios::trunc);
+  if (!f) {
+    tmp_.clear();
+    throw Error("output.301", path_ + ": cannot write the output file");
+  }
+  f << content;
+  f.close();
+  if (!f) {
+    Discard();
+    throw Error("output.301", path_ + ": cannot write the output file");
+  }
+}
+
+StagedOutput::~StagedOutput() { Discard(); }
+
+void StagedOutput::Discard() {
+  if (!tmp_.empty()) std::remove(tmp_.c_str());
+  tmp_.clear();
+}
+
+void StagedOutput::Commit() {
+  if (tmp_.empty()) {  // a special file
+    std::ofstream f(path_, std::ios::binary);
+    f << content_;
+    if (!f) throw Error("output.301", path_ + ": cannot write the output file");
+    return;
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp_, path_, ec);
   if (ec) {
-    std::remove(tmp.c_str());
-    throw Error("output.301", path + ": cannot write the output file (" + ec.message() + ")");
+    Discard();
+    throw Error("output.301", path_ + ": cannot write the output file (" + ec.message() + ")");
   }
+  tmp_.clear();
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  StagedOutput(path, content).Commit();
 }
 
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) {
@@ -268,25 +289,18 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     }
     eval::SortEncounters(&run.encounters);
 
-    // Both files are complete in memory before either is written; a failure
-    // writing the second removes the first, so no partial output is left.
-    std::string csv_text, json_text;
+    // Both files are staged beside their targets before either replaces
+    // one: a failure while writing either leaves every earlier file at those
+    // paths as it was and no partial output (the staged files are removed).
+    std::optional<StagedOutput> csv_out, json_out;
     if (!o.csv_path.empty()) {
       std::ostringstream csv;
       eval::WriteCsv(run, csv);
-      csv_text = csv.str();
+      csv_out.emplace(o.csv_path, csv.str());
     }
-    if (!o.json_path.empty()) json_text = eval::ToJson(run).dump(2) + "\n";
-    if (!o.csv_path.empty()) WriteFileAtomically(o.csv_path, csv_text);
-    if (!o.json_path.empty()) {
-      try {
-        WriteFileAtomically(o.json_path, json_text);
-      } catch (const Error&) {
-        if (!o.csv_path.empty() && std::filesystem::is_regular_file(o.csv_path))
-          std::remove(o.csv_path.c_str());
-        throw;
-      }
-    }
+    if (!o.json_path.empty()) json_out.emplace(o.json_path, eval::ToJson(run).dump(2) + "\n");
+    if (csv_out) csv_out->Commit();
+    if (json_out) json_out->Commit();
     eval::WriteText(run, o.verbosity, out);
     if (!any || run.encounters.empty()) {
       err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";

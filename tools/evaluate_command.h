@@ -48,7 +48,29 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const eval::E
 /// Runs the command; returns the exit code. Messages go to `err`.
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 
-/// Writes `content` to `path` atomically (temporary file, then rename), so a
+/// An output file written in two steps, so that several outputs replace
+/// their targets only when all of them could be written: the constructor
+/// writes `content` beside `path` (PATH.tmp.PID), Commit() renames it over
+/// `path`. Destroyed uncommitted, it removes the staged file and leaves `path`
+/// as it was. A special file (/dev/null, a FIFO, a terminal) is written
+/// through at Commit() instead, never replaced. Throws Error("output.301")
+/// naming `path`.
+class StagedOutput {
+ public:
+  StagedOutput(std::string path, std::string content);
+  ~StagedOutput();
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+  void Commit();
+
+ private:
+  void Discard();
+  std::string path_;
+  std::string tmp_;      // staged file; empty for a special file or once committed
+  std::string content_;  // a special file's content, written at Commit()
+};
+
+/// Writes `content` to `path` atomically (StagedOutput, then Commit), so a
 /// failure never leaves a partial output file. Throws Error("output.301").
 void WriteFileAtomically(const std::string& path, const std::string& content);
 

@@ -333,6 +333,16 @@ TEST_F(CliTest, ControlByteInAVesselIdPastTheSniffedHeadIsAnError) {
                        "data in the file?)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_FALSE(fs::exists(Temp("out.csv")));
+
+  // The same rows with the NUL in a number instead: not a number (input.209).
+  text.resize(text.size() - 17);
+  text += std::string("0,own,1\0000,0,0,5\n", 16);
+  WriteFile(Temp("nul_number.csv"), text);
+  const Result n = Roadtest({"evaluate", Temp("nul_number.csv")});
+  EXPECT_EQ(n.exit_code, 2);
+  EXPECT_TRUE(
+      Contains(n.err, "[roadtest.input.209] " + Temp("nul_number.csv") + ":302:3: field 'x'"))
+      << n.err;
 }
 
 TEST_F(CliTest, ShipRegisterWithoutAisInputIsAUsageError) {
@@ -513,13 +523,22 @@ TEST_F(CliTest, FailedSecondOutputLeavesNoFirstOutput) {
   EXPECT_TRUE(Listing().empty()) << "left behind: " << Listing().front();
 }
 
-// Disabled: WriteFileAtomically writes PATH.tmp.PID and renames it over PATH,
-// so an output path that is not a regular file is replaced by one. As root,
-// `--csv /dev/null` replaces the /dev/null device with a regular file (it
-// happened while measuring docs/performance.md); as another user it fails with
-// output.301. Tested on a FIFO in the test directory, never on /dev/null.
-// Enable once special files are written in place (docs/performance.md,
-// "Findings").
+TEST_F(CliTest, FailedSecondOutputKeepsTheEarlierFirstOutput) {
+  // out.csv is a previous run's report: the failed JSON write must leave it
+  // as it was (both outputs are staged before either replaces its target).
+  WriteFile(Temp("out.csv"), "previous report\n");
+  const Result r = Roadtest({"evaluate", DataPath("head_on.csv"), "--csv", Temp("out.csv"),
+                             "--json", Temp("no/such/dir/out.json")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(ReadFile(Temp("out.csv")), "previous report\n");
+  EXPECT_EQ(Listing(), std::vector<std::string>{"out.csv"});  // no staged file left
+}
+
+// Outputs are staged as PATH.tmp.PID and renamed over PATH, which would
+// replace a special file by a regular one: as root, `--csv /dev/null` once
+// replaced the /dev/null device (while measuring docs/performance.md). Special
+// files are written through instead. Tested on a FIFO in the test directory,
+// never on /dev/null.
 TEST_F(CliTest, CsvToSpecialFileWritesThroughIt) {
   const std::string fifo = Temp("out.fifo");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
@@ -641,7 +660,8 @@ TEST_F(CliTest, RowsLateAcrossVesselsStreamWithTheSameResults) {
   EXPECT_EQ(late.out.find("loaded whole"), std::string::npos) << late.out;
   EXPECT_EQ(late.err.find("loaded whole"), std::string::npos) << late.err;
   EXPECT_EQ(a.at("warnings"), nlohmann::json::array());
-  EXPECT_EQ(b.at("warnings"), nlohmann::json::array({"1 row out of time order, sorted"}));
+  EXPECT_EQ(b.at("warnings"),
+            nlohmann::json::array({Temp("late.csv") + ": 1 row out of time order, sorted"}));
 }
 
 TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
