@@ -72,14 +72,8 @@ struct EncounterResult {
 Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s,
                      const EvalConfig& config, double* predicted_r_cpa_m = nullptr);
 
-/// True when `s` is at or below encounter.stationary_speed_mps: its heading
-/// says nothing about where it is going.
-inline bool IsStationary(const State& s, const EvalConfig& config) {
-  return s.speed_mps <= config.encounter.stationary_speed_mps;
-}
-
 /// The same from the two states at one time (both at the same t_s); kNone
-/// when either vessel is stationary (IsStationary).
+/// when either vessel is stationary (IsStationary, entry_criteria.h).
 Role RoleFromStates(const State& own, const State& contact, const EvalConfig& config,
                     double* predicted_r_cpa_m = nullptr);
 

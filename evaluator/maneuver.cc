@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "evaluator/angles.h"
+#include "evaluator/entry_criteria.h"
 
 namespace roadtest::eval {
 namespace {
@@ -34,7 +35,7 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   m.course0_deg = s0->heading_deg;
   m.v0_mps = s0->speed_mps;
   m.v_min_mps = m.v_max_mps = s0->speed_mps;
-  m.stationary = s0->speed_mps <= config.encounter.stationary_speed_mps;
+  m.stationary = IsStationary(*s0, config);
 
   // The samples inside the window plus the interpolated end points, as a
   // view (no copy): s0, the samples in (t_detect, t_cpa], then the

@@ -45,7 +45,9 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
       // takes its Alg. 3 role toward the VUT and acts as a prudent mariner.
       if (role_ == eval::Role::kNone && range <= config_.ranges_m.detect && !opening) {
         const eval::Cpa cpa = eval::PredictCpa(self, vut);
-        role_ = eval::ClassifyEncounter(eval::PoseOf(self, vut), cpa.r_m, true, config_);
+        role_ = eval::IsStationary(self, config_) || eval::IsStationary(vut, config_)
+                    ? eval::Role::kNone  // the certifier's rule too (docs/scoring.md 6.2)
+                    : eval::ClassifyEncounter(eval::PoseOf(self, vut), cpa.r_m, true, config_);
         if (eval::IsGiveWay(role_) || role_ == eval::Role::kHeadOn) {
           avoiding_ = true;
           // One apparent turn: to starboard (Rules 14, 15); an overtaking

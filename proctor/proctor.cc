@@ -550,8 +550,11 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       if (range <= cfg.ranges_m.detect) c.met = true;
       if (c.met && !c.checked && !opening) {
         // The geometry the scenario produced, judged like the evaluator (Alg. 3).
-        const eval::Role r = eval::ClassifyEncounter(
-            eval::PoseOf(vut_now, c.state), eval::PredictCpa(vut_now, c.state).r_m, true, cfg);
+        const eval::Role r =
+            eval::IsStationary(vut_now, cfg) || eval::IsStationary(c.state, cfg)
+                ? eval::Role::kNone
+                : eval::ClassifyEncounter(eval::PoseOf(vut_now, c.state),
+                                          eval::PredictCpa(vut_now, c.state).r_m, true, cfg);
         if (r != eval::Role::kNone || range <= cfg.ranges_m.minimum) {
           c.checked = true;
           c.produced = r;

@@ -266,8 +266,11 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
       // is remembered then too, so that the vessel keeps its heading instead
       // of resuming its route (a port turn, Rule 17(c), when it is diverted
       // to starboard for another contact).
+      // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
+      const bool stationary = eval::IsStationary(own, p.eval) || eval::IsStationary(other, p.eval);
       const Role certifier_role =
-          first ? eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval) : Role::kNone;
+          first && !stationary ? eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
+                               : Role::kNone;
       const bool stand_on_duty = !risk && eval::IsStandOn(certifier_role);
       if (!risk && !stand_on_duty) continue;
       // What the vessel steers now for the other encounters: a stand-on
