@@ -419,11 +419,26 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
   std::erase(va.partners, a.b);
   std::erase(vb.partners, a.a);
+  if (!(t_end > a.t_detect)) {
+    // Both vessels were seen together at one instant only (a vessel with a
+    // single sample, or isolated samples between gaps): no motion, no CPA, no
+    // maneuver to judge. Not evaluated, and its duties never compensate
+    // another encounter (OtherObligation).
+    auto this_one = [&](int contact) {
+      return [&, contact](const Vessel::Obligation& ob) {
+        return ob.contact == contact && ob.t_detect == a.t_detect;
+      };
+    };
+    std::erase_if(va.obligations, this_one(a.b));
+    std::erase_if(vb.obligations, this_one(a.a));
+    --meetings_[a.key];  // the pair's next meeting takes this number
+    ++stats_.instants;
+    return;
+  }
   for (auto& ob : va.obligations)
     if (ob.contact == a.b && ob.t_detect == a.t_detect) ob.t_end = t_end;
   for (auto& ob : vb.obligations)
     if (ob.contact == a.a && ob.t_detect == a.t_detect) ob.t_end = t_end;
-  if (!(t_end > a.t_detect)) t_end = a.t_detect;
   EncounterWindow w{va.track.info().id,
                     vb.track.info().id,
                     a.meeting,
@@ -467,7 +482,8 @@ void EncounterEngine::Trim(double t) {
 }
 
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
-                                            const EvalConfig& config) {
+                                            const EvalConfig& config,
+                                            EncounterEngine::Stats* stats) {
   std::vector<EncounterResult> out;
   EvalConfig c = config;
   // The engine re-buffers the samples with encounter.max_gap_s as the gap
@@ -476,6 +492,7 @@ std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
   for (const Track& tr : tracks)
     for (const State& s : tr.samples()) engine.Add(tr.info(), s);
   engine.Finish();
+  if (stats != nullptr) *stats = engine.stats();
   return out;
 }
 

@@ -9,7 +9,9 @@
 // frame by solving the linear relative motion), and ends when past CPA,
 // opening and beyond R_detect + hysteresis; so it neither flickers nor merges
 // two meetings, and a pair may meet more than once. When it ends, both
-// perspectives are evaluated (evaluation.h) and handed to the sink. Memory is
+// perspectives are evaluated (evaluation.h) and handed to the sink; an
+// encounter seen at a single instant (no motion to judge) is dropped and
+// counted (Stats::instants). Memory is
 // bounded by the active state: track samples older than the frame time and
 // than every active encounter of their vessel are dropped.
 //
@@ -101,7 +103,11 @@ class EncounterEngine {
   struct Stats {
     std::uint64_t frames = 0;
     std::uint64_t pair_checks = 0;
-    std::uint64_t encounters = 0;
+    std::uint64_t encounters = 0;  ///< opened, instants included
+    /// Encounters whose two vessels were seen together at one instant only
+    /// (a vessel with one sample, or samples isolated by gaps): dropped,
+    /// not evaluated.
+    std::uint64_t instants = 0;
     std::size_t peak_samples = 0;  ///< most track samples held at once
     std::size_t vessels = 0;
   };
@@ -197,6 +203,7 @@ class EncounterEngine {
 /// Convenience for whole tracks (tests, AIS, alog): every encounter of every
 /// pair, both perspectives, in the order they ended.
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
-                                            const EvalConfig& config);
+                                            const EvalConfig& config,
+                                            EncounterEngine::Stats* stats = nullptr);
 
 }  // namespace roadtest::eval

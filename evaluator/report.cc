@@ -33,11 +33,12 @@ std::string FixedOr(const std::optional<double>& v, int decimals, const char* no
 
 // An angle in [lo, lo + 360) printed with `decimals`, wrapped after rounding:
 // beta 359.99996 reads "0.0" (not "360.0") and alpha 179.96 reads "-180.0",
-// so that the printed value stays in the documented range.
+// so that the printed value stays in the documented range; no "-0.0".
 std::string FixedAngle(double deg, int decimals, double lo) {
   std::string s = Fixed(deg, decimals);
   const std::string hi = Fixed(lo + 360.0, decimals);
   if (s == hi) s = Fixed(lo, decimals);
+  if (s == "-" + Fixed(0.0, decimals)) s.erase(0, 1);  // alpha -0.00001 reads "0.0"
   return s;
 }
 std::string Alpha(double deg, int decimals) { return FixedAngle(deg, decimals, -180.0); }

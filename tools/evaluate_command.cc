@@ -37,6 +37,12 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 
 namespace {
 
+std::string InstantsWarning(std::uint64_t n) {
+  return std::to_string(n) + (n == 1 ? " encounter" : " encounters") +
+         " seen at a single instant only (a vessel with one sample, or samples isolated by gaps "
+         "> encounter.max_gap_s): not evaluated";
+}
+
 // One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
 // (Options::time_ordered); nullopt when a row comes too late for them.
 std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig& config,
@@ -75,6 +81,8 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   }
   engine.Finish();
   if (n == 0) throw Error("input.215", path + ": no data rows after the header");
+  if (const auto n_instants = engine.stats().instants)
+    run->warnings.push_back(path + ": " + InstantsWarning(n_instants));
   if (reordered)  // prefixed with the file, as LoadWhole's warnings are
     run->warnings.push_back(path + ": " + std::to_string(reordered) +
                             (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
@@ -152,7 +160,13 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
       tracks.push_back(std::move(t));
     }
   }
-  run->encounters = eval::EvaluateTracks(tracks, config);
+  EncounterEngine::Stats stats;
+  run->encounters = eval::EvaluateTracks(tracks, config, &stats);
+  if (stats.instants) {
+    std::string names;
+    for (const auto& f : files) names += (names.empty() ? "" : ", ") + f.first;
+    run->warnings.push_back(names + ": " + InstantsWarning(stats.instants));
+  }
 }
 
 }  // namespace
@@ -277,9 +291,9 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     for (auto& v : run.vessels)
       if (auto it = stationary.find(v.info.id); it != stationary.end())
         v.notes.push_back("stationary in " + std::to_string(it->second) +
-                          " encounter(s): heading meaningless, no maneuver penalties attributed");
+                          " encounter(s): heading meaningless, no rule, no maneuver penalties "
+                          "attributed");
 
-    const bool any = !run.encounters.empty();
     if (!o.vessels.empty()) {
       const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
       std::erase_if(run.encounters,
@@ -302,7 +316,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     if (csv_out) csv_out->Commit();
     if (json_out) json_out->Commit();
     eval::WriteText(run, o.verbosity, out);
-    if (!any || run.encounters.empty()) {
+    if (run.encounters.empty()) {
       err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";
       return 3;
     }

@@ -214,6 +214,11 @@ struct AisVessel {
   VesselInfo info;
   std::vector<Report> reports;
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
+  // Reports earlier than an earlier report of this vessel in the same file
+  // (SortAndDedupe's count, per file: several files may come in any order).
+  std::size_t out_of_order = 0;
+  std::size_t file = 0;  // the file `file_max_t_s` is for, 1-based
+  double file_max_t_s = 0.0;
 };
 
 // Resamples one vessel onto t = k * period inside every gap-free segment;
@@ -255,8 +260,10 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
 struct ParsedAis {
   std::vector<AisVessel> vessels;
   std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
+  std::size_t files = 0;
 };
 void ParseAisFile(const std::string& path, ParsedAis* parsed) {
+  const std::size_t file = ++parsed->files;
   HeaderCsv csv(path);
   const std::size_t c_mmsi = csv.Require("mmsi");
   const std::size_t c_time = csv.Require("basedatetime", "date_time_utc");
@@ -341,6 +348,14 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
       ++v.cog_na;
     }
     if (heading && *heading >= 0.0 && *heading < 360.0) r.heading_deg = *heading;
+    if (v.file != file) {
+      v.file = file;
+      v.file_max_t_s = r.t_epoch_s;
+    } else if (r.t_epoch_s < v.file_max_t_s) {
+      ++v.out_of_order;
+    } else {
+      v.file_max_t_s = r.t_epoch_s;
+    }
     v.reports.push_back(r);
   }
   if (rows == 0) throw Error("input.215", path + ": no data rows after the header");
@@ -438,8 +453,16 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
       s.states.push_back(st);
     }
     const std::size_t reports = s.states.size();
-    out_of_order += internal::SortAndDedupe(&s, "report", "duplicate reception",
-                                            " (same MMSI and time, first kept)");
+    // Sorted first, so that only disorder inside a file is reported (its
+    // count is the same as SortAndDedupe's for a single file); a report in two
+    // files is a duplicate reception, the first file's kept.
+    std::stable_sort(s.states.begin(), s.states.end(),
+                     [](const State& a, const State& b) { return a.t_s < b.t_s; });
+    internal::OrderStats order = internal::SortAndDedupe(&s.states);
+    order.out_of_order = v.out_of_order;
+    internal::AddOrderNotes(order, "report", "duplicate reception",
+                            " (same MMSI and time, first kept)", &s.notes);
+    out_of_order += v.out_of_order;
     if (from_cog > 0) {
       s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
                         Plural(reports, "report"));

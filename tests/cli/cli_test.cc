@@ -396,7 +396,14 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   const std::string ships = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_ships.csv";
   const Result r = Roadtest(
       {"evaluate", ais, "--resample-s", "5", "--ships", ships, "--json", Temp("out.json")});
-  EXPECT_EQ(r.exit_code, 0) << r.err;  // 367000001 meets 367000004
+  // 367000001 and 367000004 are seen together at t = 0 only (the next
+  // report is beyond encounter.max_gap_s): nothing to judge, exit 3.
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(Contains(r.out,
+                       ": 2 encounters seen at a single instant only (a vessel with one "
+                       "sample, or samples isolated by gaps > encounter.max_gap_s): not "
+                       "evaluated\n"))
+      << r.out;
   EXPECT_TRUE(Contains(r.out, "\nAIS reports resampled every 5.0 s, ship register " + ships + "\n"))
       << r.out;
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
@@ -444,6 +451,9 @@ TEST_F(CliTest, SeveralAisFilesAreOneDataSet) {
   EXPECT_EQ(ReadFile(Temp("split.out.csv")), ReadFile(Temp("whole.out.csv")));
   EXPECT_TRUE(Contains(two.out, "time 0 = 2023-01-01T00:00:00Z UTC")) << two.out;
   EXPECT_TRUE(Contains(two.out, "1 duplicate reception dropped")) << two.out;
+  // Each file is in time order: the order of the files is not reported as
+  // reports out of time order.
+  EXPECT_FALSE(Contains(two.out, "out of time order")) << two.out;
   EXPECT_TRUE(Contains(one.out, "crossing-give-way")) << one.out;
 }
 

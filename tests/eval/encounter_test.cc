@@ -79,6 +79,28 @@ TEST(EncounterEngine, DataGapTruncatesTheEncounter) {
             notes.end());
 }
 
+TEST(EncounterEngine, PairSeenAtASingleInstantIsNotEvaluated) {
+  // A heads north at 5 m/s from (0,0). B, 1000 m east of A's track, reports at
+  // t = 0 and t = 100 only, more than max_gap_s = 60 s apart: at each of the
+  // two frames the pair is seen together once, and never at the next frame.
+  // Nothing to judge: no result, 2 instants. Then B reports every second
+  // from t = 200 to 600: a real encounter, the pair's meeting 1 (the two
+  // instants give their numbers back).
+  const Track a = Line("A", 0, 0, 5, 600);
+  Track b(VesselInfo{.id = "B"}, 60.0);
+  b.Append(testing::At(0, 1000, 0, 0, 5));
+  b.Append(testing::At(100, 1000, 500, 0, 5));
+  for (int t = 200; t <= 600; ++t) b.Append(testing::At(t, 1000, 5.0 * t, 0, 5));
+  EncounterEngine::Stats stats;
+  const auto rs = EvaluateTracks({a, b}, EvalConfig{}, &stats);
+  EXPECT_EQ(stats.instants, 2u);
+  ASSERT_EQ(rs.size(), 2u);  // the encounter from t = 200 on, both perspectives
+  for (const auto& r : rs) {
+    EXPECT_DOUBLE_EQ(r.t_detect_s, 200.0);
+    EXPECT_EQ(r.meeting, 1);
+  }
+}
+
 TEST(EncounterEngine, StreamingGivesTheSameResultsAsWholeTracks) {
   Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
   Script tgt{.id = "tgt", .x_m = 6000, .y_m = 6000, .heading_deg = 270, .speed_mps = 6};

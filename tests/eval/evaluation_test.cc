@@ -192,6 +192,37 @@ TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
   EXPECT_TRUE(checked);
 }
 
+TEST(MultiContact, ADutySeenAtASingleInstantCompensatesNothing) {
+  // As StandOnPenaltiesCompensatedByGiveWayDuty, but B reports once, at
+  // t = 350, 45 deg on own's starboard bow (own at (0, 2100); B at
+  // (3000, 5100) heading west): at that one frame own would be give-way to B.
+  // An encounter seen at a single instant is not evaluated, and its duty
+  // must not excuse own's 60 deg turn toward A, the stand-on contact.
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
+  Script a{.id = "A", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 6};
+  Track b(VesselInfo{.id = "B"}, 60.0);
+  b.Append(testing::At(350, 3000, 5100, 270, 6));
+  EncounterEngine::Stats stats;
+  const auto rs = EvaluateTracks({Simulate(own, 2500), b, Simulate(a, 2500)}, EvalConfig{}, &stats);
+  EXPECT_EQ(stats.instants, 1u);
+  bool checked = false;
+  for (const auto& r : rs) {
+    EXPECT_NE(r.contact, "B");
+    EXPECT_NE(r.vessel, "B");
+    if (r.vessel != "own" || r.contact != "A") continue;
+    EXPECT_EQ(r.role, Role::kCrossingStandOn);
+    bool compensated = false, course = false;
+    for (const auto& p : r.penalties) {
+      compensated |= p.id == "other-obligation";
+      course |= p.id == "course-change";
+    }
+    EXPECT_FALSE(compensated);
+    EXPECT_TRUE(course);
+    checked = true;
+  }
+  EXPECT_TRUE(checked);
+}
+
 // --- Stationary vessels (docs/scoring.md 6.2): no rule while either is stopped.
 TEST(Stationary, EitherVesselStoppedGivesNoRule) {
   // The crossing of Crossing() at detection: own north at 6 m/s, the target
@@ -207,6 +238,17 @@ TEST(Stationary, EitherVesselStoppedGivesNoRule) {
   State drifting = own;
   drifting.speed_mps = 0.1;
   EXPECT_EQ(RoleFromStates(drifting, tgt, c), Role::kNone);
+  // Over ground when SOG is known: set by a current at 1.5 m/s with no way on
+  // is under way; holding station at 0.4 m/s through the water (SOG 0) is not.
+  State set = tgt;
+  set.speed_mps = 0.0;
+  set.sog_mps = 1.5;
+  EXPECT_FALSE(IsStationary(set, c));
+  State holding = tgt;
+  holding.speed_mps = 0.4;
+  holding.sog_mps = 0.0;
+  EXPECT_TRUE(IsStationary(holding, c));
+  EXPECT_EQ(RoleFromStates(own, holding, c), Role::kNone);
 }
 
 TEST(Stationary, StoppedContactGetsARuleOnceUnderWay) {

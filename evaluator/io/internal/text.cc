@@ -51,7 +51,7 @@ Sniff SniffTextFile(const std::string& path) {
 void CheckText(std::string_view value, const std::string& where, std::string_view name) {
   for (const char ch : value) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) continue;
+    if ((c >= 0x20 && c != 0x7f) || c == '\t') continue;  // a tab in a name is text
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
     throw Error("input.217", where + ": field '" + std::string(name) + "' contains control byte " +

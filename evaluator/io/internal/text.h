@@ -85,7 +85,8 @@ std::string Where(const std::string& path, std::size_t line, std::string_view co
 std::string Quoted(std::string_view value);  ///< 'value', shortened when long
 
 /// Throws input.217 ("WHERE: field 'NAME' contains control byte 0x00; ...")
-/// when a text field (vessel id, name, type) holds a byte below 0x20 or 0x7f:
+/// when a text field (vessel id, name, type) holds a byte below 0x20 other
+/// than tab, or 0x7f:
 /// binary data past the sniffed head of a file would otherwise reach the
 /// reports as part of a vessel id.
 void CheckText(std::string_view value, const std::string& where, std::string_view name);
