@@ -200,6 +200,21 @@ TEST(Decide, OvertakenHoldsCourseAndSpeed) {
   EXPECT_EQ(d.order.desired_speed_mps, 1.0);
 }
 
+TEST(Decide, StoppedContactGetsNoRuleAndIsKeptClearOf) {
+  // FromPort()'s contact lying stopped at (-20, 250), heading 090: own north
+  // at 3 m/s passes it at 20 m (CPA at (0, 250) in 83 s), inside risk_cpa_m
+  // 50: a risk of collision. A moving contact there would make own the
+  // stand-on vessel (port side), holding course into it. Stopped (0 m/s <=
+  // stationary_speed_mps 0.1), it has no rule role for the certifier
+  // (docs/scoring.md 6.2), and the vessel keeps clear of it like a give-way
+  // vessel: a starboard turn of at least min_turn_deg.
+  AutonomyState st;
+  const Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {ContactAt(-20, 250, 90, 0)}), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kNone);
+  EXPECT_GE(TurnFromNorth(d), kUsv.min_turn_deg);
+}
+
 TEST(Decide, StandOnActsInExtremisToStarboardOnly) {
   AutonomyState st;
   (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
