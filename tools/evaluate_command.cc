@@ -37,10 +37,13 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 
 namespace {
 
-std::string InstantsWarning(std::uint64_t n) {
+// Moored vessels reporting every few minutes are seen only at such instants
+// under the default gap limit: the message says which limit bridges them.
+std::string InstantsWarning(std::uint64_t n, double max_gap_s) {
   return std::to_string(n) + (n == 1 ? " encounter" : " encounters") +
          " seen at a single instant only (a vessel with one sample, or samples isolated by gaps "
-         "> encounter.max_gap_s): not evaluated";
+         "> encounter.max_gap_s = " +
+         FormatNumber(max_gap_s) + " s): not evaluated";
 }
 
 // One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
@@ -82,7 +85,7 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   engine.Finish();
   if (n == 0) throw Error("input.215", path + ": no data rows after the header");
   if (const auto n_instants = engine.stats().instants)
-    run->warnings.push_back(path + ": " + InstantsWarning(n_instants));
+    run->warnings.push_back(path + ": " + InstantsWarning(n_instants, config.encounter.max_gap_s));
   if (reordered)  // prefixed with the file, as LoadWhole's warnings are
     run->warnings.push_back(path + ": " + std::to_string(reordered) +
                             (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
@@ -165,7 +168,8 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
   if (stats.instants) {
     std::string names;
     for (const auto& f : files) names += (names.empty() ? "" : ", ") + f.first;
-    run->warnings.push_back(names + ": " + InstantsWarning(stats.instants));
+    run->warnings.push_back(names + ": " +
+                            InstantsWarning(stats.instants, config.encounter.max_gap_s));
   }
 }
 

@@ -401,8 +401,8 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(Contains(r.out,
                        ": 2 encounters seen at a single instant only (a vessel with one "
-                       "sample, or samples isolated by gaps > encounter.max_gap_s): not "
-                       "evaluated\n"))
+                       "sample, or samples isolated by gaps > encounter.max_gap_s = 60 s): "
+                       "not evaluated\n"))
       << r.out;
   EXPECT_TRUE(Contains(r.out, "\nAIS reports resampled every 5.0 s, ship register " + ships + "\n"))
       << r.out;
