@@ -184,24 +184,17 @@ void BM_EngineScaling(benchmark::State& state) {
       benchmark::Counter(vessel_ticks * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-// One iteration per repetition, three repetitions: the first pays the page
-// faults of fresh memory (the track pool keeps its memory for the process),
-// the others run on warm memory; "min" is the warm cost. Run each size in its
-// own process (docs/performance.md) so a smaller case does not warm the pool
-// for a larger one.
-BENCHMARK(BM_EngineScaling)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Arg(10000)
-    // The doubling ladder of docs/performance.md.
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->Arg(16000)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ComputeStatistics("min", MinOf)
-    ->Unit(benchmark::kMillisecond);
+// The doubling ladder of docs/performance.md (2000 to 16000 vessels) and the
+// scaling cases' runs: one iteration per repetition, three repetitions. The
+// first pays the page faults of fresh memory (the track pool keeps its memory
+// for the process), the others run on warm memory; "min" is the warm cost.
+// Run each size in its own process (docs/performance.md) so a smaller case
+// does not warm the pool for a larger one.
+void DoublingLadder(benchmark::internal::Benchmark* b) {
+  b->Arg(2000)->Arg(4000)->Arg(8000)->Arg(16000);
+  b->Iterations(1)->Repetitions(3)->ComputeStatistics("min", MinOf)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_EngineScaling)->Arg(100)->Arg(1000)->Arg(10000)->Apply(DoublingLadder);
 
 // Storage for BM_FloorScaling's tracks: every vessel's 600 samples in a row,
 // kept for the process (like the engine's track pool, so that the warm
@@ -281,16 +274,7 @@ void BM_FloorScaling(benchmark::State& state) {
       static_cast<double>(traffic.rows.size()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_FloorScaling)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(4000)
-    ->Arg(8000)
-    ->Arg(16000)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ComputeStatistics("min", MinOf)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FloorScaling)->Arg(1000)->Apply(DoublingLadder);
 
 void BM_ParseCsv(benchmark::State& state) {
   const std::string path = TrafficFile(state.range(0));

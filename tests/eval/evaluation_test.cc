@@ -19,10 +19,12 @@ using testing::Order;
 using testing::Script;
 using testing::Simulate;
 
-const EncounterResult& For(const std::vector<EncounterResult>& rs, const std::string& vessel) {
+// The first perspective of `vessel` (toward `contact` when given).
+const EncounterResult& For(const std::vector<EncounterResult>& rs, const std::string& vessel,
+                           const std::string& contact = "") {
   for (const auto& r : rs)
-    if (r.vessel == vessel) return r;
-  throw std::runtime_error("no result for " + vessel);
+    if (r.vessel == vessel && (contact.empty() || r.contact == contact)) return r;
+  throw std::runtime_error("no result for " + vessel + " " + contact);
 }
 
 std::vector<EncounterResult> Run(const Script& own, const Script& tgt, double t_end_s) {
@@ -166,6 +168,22 @@ TEST(OvertakingTracks, TimelyOvertakerBeatsLateAndSmall) {
   EXPECT_GT(good, small);
 }
 
+// own's perspective toward A in the multi-contact cases below: stand-on, and
+// whether its course change was compensated or penalised.
+struct StandOnToA {
+  bool compensated = false, course_change = false;
+};
+StandOnToA OwnTowardA(const std::vector<EncounterResult>& rs) {
+  const EncounterResult& r = For(rs, "own", "A");
+  EXPECT_EQ(r.role, Role::kCrossingStandOn);
+  StandOnToA out;
+  for (const auto& p : r.penalties) {
+    out.compensated |= p.id == "other-obligation";
+    out.course_change |= p.id == "course-change";
+  }
+  return out;
+}
+
 TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
   // Own north at 6 m/s. A crosses from port (own is stand-on to A, detected
   // at t = (5000 - 5556/sqrt 2)/6 = 178.5 s); B crosses from starboard
@@ -176,20 +194,9 @@ TEST(MultiContact, StandOnPenaltiesCompensatedByGiveWayDuty) {
   Script a{.id = "A", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 6};
   const auto rs =
       EvaluateTracks({Simulate(own, 2500), Simulate(b, 2500), Simulate(a, 2500)}, EvalConfig{});
-  bool checked = false;
-  for (const auto& r : rs) {
-    if (r.vessel != "own" || r.contact != "A") continue;
-    EXPECT_EQ(r.role, Role::kCrossingStandOn);
-    bool compensated = false, course = false;
-    for (const auto& p : r.penalties) {
-      compensated |= p.id == "other-obligation";
-      course |= p.id == "course-change";
-    }
-    EXPECT_TRUE(compensated);
-    EXPECT_FALSE(course);
-    checked = true;
-  }
-  EXPECT_TRUE(checked);
+  const StandOnToA p = OwnTowardA(rs);
+  EXPECT_TRUE(p.compensated);
+  EXPECT_FALSE(p.course_change);
 }
 
 TEST(MultiContact, ADutySeenAtASingleInstantCompensatesNothing) {
@@ -205,22 +212,13 @@ TEST(MultiContact, ADutySeenAtASingleInstantCompensatesNothing) {
   EncounterEngine::Stats stats;
   const auto rs = EvaluateTracks({Simulate(own, 2500), b, Simulate(a, 2500)}, EvalConfig{}, &stats);
   EXPECT_EQ(stats.instants, 1u);
-  bool checked = false;
   for (const auto& r : rs) {
     EXPECT_NE(r.contact, "B");
     EXPECT_NE(r.vessel, "B");
-    if (r.vessel != "own" || r.contact != "A") continue;
-    EXPECT_EQ(r.role, Role::kCrossingStandOn);
-    bool compensated = false, course = false;
-    for (const auto& p : r.penalties) {
-      compensated |= p.id == "other-obligation";
-      course |= p.id == "course-change";
-    }
-    EXPECT_FALSE(compensated);
-    EXPECT_TRUE(course);
-    checked = true;
   }
-  EXPECT_TRUE(checked);
+  const StandOnToA p = OwnTowardA(rs);
+  EXPECT_FALSE(p.compensated);
+  EXPECT_TRUE(p.course_change);
 }
 
 // --- Stationary vessels (docs/scoring.md 6.2): no rule while either is stopped.
