@@ -214,6 +214,23 @@ TEST(RoadTest, IgnoringContactsFailsWithCollisionsRecorded) {
   for (const auto& s : d["scenarios"])
     for (const auto& e : s["encounters"]) collisions += e["collision"].get<bool>() ? 1 : 0;
   EXPECT_GT(collisions, 0);
+  // The live alerts (Sect. 6.3) agree with the dossier scored from the logs:
+  // one red alert per pair that came within R_col, each after its green
+  // (< R_min) and yellow (< R_nm) alert, as the range closes by at most a few
+  // metres per 0.5 s tick; and low-compliance (blue) alerts for the ignored
+  // give-way duties. The evaluator's tally is the last "alerts:" line of its log.
+  std::ifstream log(out + "/evaluator.log");
+  std::string line, tally;
+  while (std::getline(log, line))
+    if (line.rfind("alerts: ", 0) == 0) tally = line;
+  auto count = [&](const std::string& kind) {
+    const auto at = tally.find(kind + "=");
+    return at == std::string::npos ? 0 : std::stoi(tally.substr(at + kind.size() + 1));
+  };
+  EXPECT_EQ(count("red (range < R_col)"), collisions) << tally;
+  EXPECT_GE(count("yellow (range < R_nm)"), collisions) << tally;
+  EXPECT_GE(count("green (range < R_min)"), collisions) << tally;
+  EXPECT_GT(count("blue (compliance low)"), 0) << tally;
 }
 
 TEST(RoadTest, StandOnThatManeuversFailsItsStandOnEncountersOnly) {
