@@ -21,6 +21,7 @@
 #include "evaluator/encounter.h"
 #include "evaluator/error.h"
 #include "evaluator/explanation.h"
+#include "evaluator/live_feed.h"
 #include "evaluator/service/rescore.h"
 #include "idl/roadtest.h"
 #include "idl/roadtestPubSubTypes.h"
@@ -85,6 +86,10 @@ struct EvaluatorService::Impl {
     std::string path;
     std::FILE* log = nullptr;
     std::unique_ptr<eval::EncounterEngine> live;
+    // Reports to `live` in time order, held alerts.max_report_age_diff_s, so
+    // that its frames (and the alerts of the encounters they close) run that
+    // far behind the live frame instead of encounter.max_gap_s.
+    std::unique_ptr<eval::LiveFeed> feed;
     std::map<std::pair<std::string, std::string>, int> level;
     std::set<std::pair<std::string, std::string>> stale;
     std::int64_t last_tick = -1;
@@ -207,8 +212,9 @@ struct EvaluatorService::Impl {
     if (!s->log) throw Error("output.302", s->path + ": cannot write the observed track log");
     std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", s->log);
     Scenario* raw = s.get();
-    s->live =
-        std::make_unique<eval::EncounterEngine>(config, [this, raw](eval::EncounterResult&& r) {
+    s->live = std::make_unique<eval::EncounterEngine>(
+        config,
+        [this, raw](eval::EncounterResult&& r) {
           if (!vut_id.empty() && r.vessel != vut_id) return;
           if (r.compliance_pct && *r.compliance_pct < config.alerts.compliance_threshold_pct)
             Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s,
@@ -221,7 +227,9 @@ struct EvaluatorService::Impl {
                   r.safety.score_pct,
                   eval::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)", r.safety.score_pct,
                                  config.alerts.safety_threshold_pct, r.r_cpa_m, r.contact.c_str()));
-        });
+        },
+        eval::EncounterEngine::Options{.time_ordered = true});
+    s->feed = std::make_unique<eval::LiveFeed>(s->live.get(), config.alerts.max_report_age_diff_s);
     scenarios.push_back(std::move(s));
     return *scenarios.back();
   }
@@ -248,7 +256,7 @@ struct EvaluatorService::Impl {
       std::fprintf(s.log, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", st.t_s,
                    v.vessel_id().c_str(), st.pos_m.x(), st.pos_m.y(), st.heading_deg, st.speed_mps,
                    *st.cog_deg, *st.sog_mps, v.vessel_type().c_str(), v.length_m());
-      s.live->Add({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st);
+      s.feed->Offer({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st);
       states.emplace_back(v.vessel_id(), st);
       // Stale: a vessel's report older than the frame by more than the limit.
       if (f.t_s() - st.t_s > config.alerts.max_report_age_diff_s &&
@@ -281,7 +289,7 @@ struct EvaluatorService::Impl {
                                states[j].first.c_str(), r, limit));
         }
       }
-    s.live->AdvanceTo(f.t_s());
+    s.feed->FrameDone(f.t_s());
   }
 
   void Finish(Scenario& s, const std::string& outcome, const std::string& reason) {
@@ -293,7 +301,7 @@ struct EvaluatorService::Impl {
       std::fclose(s.log);
       s.log = nullptr;
     }
-    s.live->Finish();
+    s.feed->Finish();
   }
 
   void OnAnnounce(const msg::SessionAnnounce& a) {
@@ -332,6 +340,11 @@ struct EvaluatorService::Impl {
       Finish(s, s.outcome, s.reason);
       out << "scenario " << s.id << " (" << s.index + 1 << "/" << s.count << "): " << s.outcome
           << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed"
+          << (s.feed->late() == 0
+                  ? std::string()
+                  : eval::Sentence(", %zu reports more than %.1f s late left out of the live "
+                                   "analysis (the log has them)",
+                                   s.feed->late(), config.alerts.max_report_age_diff_s))
           << std::endl;
       if (s.index + 1 >= s.count) last_finished = true;
     }

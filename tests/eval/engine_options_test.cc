@@ -1,8 +1,9 @@
 // Unit tests of EncounterEngine's streaming interface (encounter.h): dense
 // vessel handles, Add(handle, info, s) equal to Add(info, s), and
 // Options::series (false: no series, every other field unchanged), and the
-// spatial grid's two sorting paths (counting sort, std::sort) agreeing, and
-// Options::time_ordered (prompt frames, the same results as the lag).
+// spatial grid's two sorting paths (counting sort, std::sort) agreeing,
+// Options::time_ordered (prompt frames, the same results as the lag), and
+// LiveFeed (live frames with repeated and late reports, in time order).
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "evaluator/encounter.h"
+#include "evaluator/live_feed.h"
 #include "tests/eval/synthetic.h"
 
 namespace roadtest::eval {
@@ -504,6 +506,76 @@ TEST(EngineTimeOrdered, OutOfOrderInputFallsBackToTheLag) {
   for (int t = 106; t <= 200; ++t) e.Add({.id = "A"}, State{.t_s = static_cast<double>(t)});
   e.AdvanceTo(200);
   EXPECT_EQ(e.analysed_until(), 140.0);  // 200 - 60
+}
+
+// Live frames of the head-on every 0.5 s, as the evaluator service sees them:
+// each frame carries every vessel's latest report, A's on time (its report of
+// floor(t)) and B's one second late (floor(t) - 1), both repeated at the half
+// seconds. `window_s` 2 covers B's delay.
+struct LiveRun {
+  std::vector<EncounterResult> results;
+  double analysed_at_600 = 0.0;  // analysed_until() after the frame at t = 600
+  std::size_t late = 0;
+};
+LiveRun RunLive(const std::vector<Track>& tracks, double window_s) {
+  LiveRun run;
+  EncounterEngine e(
+      EvalConfig{}, [&run](EncounterResult&& r) { run.results.push_back(std::move(r)); },
+      EncounterEngine::Options{.time_ordered = true});
+  LiveFeed feed(&e, window_s);
+  for (int k = 0; k <= 4000; ++k) {  // frames t = 0, 0.5, ..., 2000
+    const double t = 0.5 * k;
+    const auto a = static_cast<std::size_t>(std::floor(t));
+    feed.Offer(tracks[0].info(), tracks[0][a]);
+    if (a >= 1) feed.Offer(tracks[1].info(), tracks[1][a - 1]);
+    feed.FrameDone(t);
+    if (t == 600.0) run.analysed_at_600 = e.analysed_until();
+  }
+  feed.Finish();
+  run.late = feed.late();
+  return run;
+}
+
+TEST(LiveFeed, RepeatedAndLateReportsGiveTheResultsOfTheWholeTracks) {
+  // B's last report (t = 2000) never comes: the live run sees B up to 1999.
+  std::vector<Track> tracks = HeadOn();
+  Track b(tracks[1].info(), tracks[1].max_gap_s());
+  for (std::size_t i = 0; i + 1 < tracks[1].size(); ++i) b.Append(tracks[1][i]);
+  const auto whole = EvaluateTracks({tracks[0], b}, EvalConfig{});
+  const LiveRun live = RunLive({tracks[0], b}, 2.0);
+  EXPECT_EQ(live.late, 0u);
+  ASSERT_EQ(whole.size(), 2u);
+  ExpectSameResults(whole, live.results, true);
+}
+
+TEST(LiveFeed, FramesRunTheWindowBehindTheLiveFrameNotTheGapLimit) {
+  // At the frame t = 600 the cut is 600 - 2 = 598. A's reports up to 598 and
+  // B's up to 598 (of 599 offered) are in the engine, and AdvanceTo(598)
+  // runs the frames before it: up to 597. The lag would be at
+  // 598 - max_gap_s 60 = 538.
+  const LiveRun live = RunLive(HeadOn(), 2.0);
+  EXPECT_EQ(live.analysed_at_600, 597.0);
+}
+
+TEST(LiveFeed, AReportLaterThanTheWindowIsCountedAndLeftOut) {
+  // C appears at the frame t = 600 (cut 598 after it) with reports of
+  // t = 590 and 591 in the next frames: older than the released 598, so
+  // left out (2 late), and the engine never sees C.
+  std::vector<EncounterResult> out;
+  EncounterEngine e(
+      EvalConfig{}, [&out](EncounterResult&& r) { out.push_back(std::move(r)); },
+      EncounterEngine::Options{.time_ordered = true});
+  LiveFeed feed(&e, 2.0);
+  for (int t = 0; t <= 600; ++t) {
+    feed.Offer({.id = "A"}, State{.t_s = static_cast<double>(t), .pos_m = {0.0, 5.0 * t}});
+    feed.FrameDone(t);
+  }
+  feed.Offer({.id = "C"}, State{.t_s = 590.0, .pos_m = {100.0, 2950.0}});
+  feed.Offer({.id = "C"}, State{.t_s = 591.0, .pos_m = {100.0, 2955.0}});
+  feed.Offer({.id = "C"}, State{.t_s = 591.0, .pos_m = {100.0, 2955.0}});  // a repeat: ignored
+  EXPECT_EQ(feed.late(), 2u);
+  feed.Finish();
+  EXPECT_TRUE(out.empty());  // C, 100 m from A, was never analysed
 }
 
 }  // namespace
