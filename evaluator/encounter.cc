@@ -169,6 +169,7 @@ void EncounterEngine::Finish() {
   // Close what is still open, in a deterministic order.
   std::sort(active_.begin(), active_.end(),
             [](const Active& x, const Active& y) { return x.key < y.key; });
+  std::erase_if(active_, [&](Active& a) { return DropIfInstant(a, last_frame_t_); });
   for (Active& a : active_)
     Close(a, last_frame_t_, false, a.opening ? "end of data, past CPA" : "end of data");
   active_.clear();
@@ -266,10 +267,16 @@ void EncounterEngine::ProcessFrame(double t) {
   if (!done.empty()) {
     std::sort(done.begin(), done.end(),
               [](const Active* x, const Active* y) { return x->key < y->key; });
+    auto gap = [&](const Active* a) {
+      return !frame_[static_cast<std::size_t>(a->a)].cur_valid ||
+             !frame_[static_cast<std::size_t>(a->b)].cur_valid;
+    };
+    // Instants first: their duties must be gone before any encounter of the
+    // batch looks for another obligation (OtherObligation).
+    for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
     for (Active* a : done) {
-      const bool gap = !frame_[static_cast<std::size_t>(a->a)].cur_valid ||
-                       !frame_[static_cast<std::size_t>(a->b)].cur_valid;
-      if (gap)
+      if (a->done) continue;
+      if (gap(a))
         Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
       else
         Close(*a, t, true, "opened");
@@ -414,27 +421,33 @@ std::string EncounterEngine::OtherObligation(int v, int contact, double t0, doub
   return "";
 }
 
+bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
+  if (t_end > a.t_detect) return false;
+  // Both vessels were seen together at one instant only (a vessel with a
+  // single sample, or isolated samples between gaps): no motion, no CPA, no
+  // maneuver to judge. Not evaluated, and its duties never compensate another
+  // encounter (OtherObligation).
+  Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+  Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
+  std::erase(va.partners, a.b);
+  std::erase(vb.partners, a.a);
+  auto this_one = [&](int contact) {
+    return [&, contact](const Vessel::Obligation& ob) {
+      return ob.contact == contact && ob.t_detect == a.t_detect;
+    };
+  };
+  std::erase_if(va.obligations, this_one(a.b));
+  std::erase_if(vb.obligations, this_one(a.a));
+  --meetings_[a.key];  // the pair's next meeting takes this number
+  ++stats_.instants;
+  return true;
+}
+
 void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason) {
   Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
   std::erase(va.partners, a.b);
   std::erase(vb.partners, a.a);
-  if (!(t_end > a.t_detect)) {
-    // Both vessels were seen together at one instant only (a vessel with a
-    // single sample, or isolated samples between gaps): no motion, no CPA, no
-    // maneuver to judge. Not evaluated, and its duties never compensate
-    // another encounter (OtherObligation).
-    auto this_one = [&](int contact) {
-      return [&, contact](const Vessel::Obligation& ob) {
-        return ob.contact == contact && ob.t_detect == a.t_detect;
-      };
-    };
-    std::erase_if(va.obligations, this_one(a.b));
-    std::erase_if(vb.obligations, this_one(a.a));
-    --meetings_[a.key];  // the pair's next meeting takes this number
-    ++stats_.instants;
-    return;
-  }
   for (auto& ob : va.obligations)
     if (ob.contact == a.b && ob.t_detect == a.t_detect) ob.t_end = t_end;
   for (auto& ob : vb.obligations)

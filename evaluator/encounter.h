@@ -124,6 +124,9 @@ class EncounterEngine {
   void StopTimeOrdered();  // Options::time_ordered no longer holds: back to the lag
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
   void Close(Active& a, double t_end, bool complete, const std::string& reason);
+  // An encounter ending at t_end <= its t_detect was seen at one instant:
+  // dropped (Stats::instants) with its obligations. True when dropped.
+  bool DropIfInstant(Active& a, double t_end);
   void Trim(double t);
   std::string OtherObligation(int v, int contact, double t0, double t1) const;
   void SetObligation(int v, int contact, double t_detect, Role role);

@@ -24,8 +24,10 @@ void LiveFeed::Offer(const VesselInfo& info, const State& s) {
     latest_t_s_.resize(i + 1, -std::numeric_limits<double>::infinity());
   }
   infos_[i] = info;
-  if (!(s.t_s > latest_t_s_[i])) return;  // a repeat of the latest report
-  latest_t_s_[i] = s.t_s;
+  if (s.t_s == latest_t_s_[i]) return;  // a repeat of the latest report
+  // (An older report is new when frames come out of order: it is held like
+  // any other, and the engine sorts it in or drops it as a duplicate.)
+  latest_t_s_[i] = std::max(latest_t_s_[i], s.t_s);
   if (s.t_s < released_until_s_) {  // later than the window allows
     ++late_;
     return;

@@ -7,7 +7,11 @@
 // instead of encounter.max_gap_s. The frames, and so the results, are those
 // of the lag as long as no report comes more than `window_s` late; such a
 // report (stale by the same limit) is left out of the live analysis and
-// counted (the recorded log still has it).
+// counted (the recorded log still has it). Leaving out a vessel's first
+// reports can also move the frame grid, which starts at the first report the
+// engine receives. A vessel that stops reporting holds the frames back for up
+// to encounter.max_gap_s, as in the engine (its next report could still
+// bracket them).
 //
 // Example:
 //   EncounterEngine engine(cfg, sink, {.time_ordered = true});
@@ -29,8 +33,9 @@ class LiveFeed {
   /// `window_s` >= 0: how late a report may come, s.
   LiveFeed(EncounterEngine* engine, double window_s);
 
-  /// One vessel's report as seen in the current frame. A report not newer
-  /// than the vessel's latest one offered is a repeat: ignored.
+  /// One vessel's report as seen in the current frame. A report at the time
+  /// of the vessel's latest one offered is a repeat: ignored. An older one
+  /// (frames out of order) is held like a new one.
   void Offer(const VesselInfo& info, const State& s);
 
   /// The frame at `frame_t_s` is complete: the reports up to frame_t_s -
@@ -41,7 +46,9 @@ class LiveFeed {
   /// Hands every held report to the engine and finishes it.
   void Finish();
 
-  /// Reports that came more than window_s late: not analysed live.
+  /// Reports older than the time already handed to the engine (the previous
+  /// frame's cut: about window_s late or more), left out of the live
+  /// analysis. Counts reports of vessel types the engine filters out too.
   std::size_t late() const { return late_; }
 
  private:

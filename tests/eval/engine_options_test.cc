@@ -548,6 +548,32 @@ TEST(LiveFeed, RepeatedAndLateReportsGiveTheResultsOfTheWholeTracks) {
   ExpectSameResults(whole, live.results, true);
 }
 
+TEST(LiveFeed, FramesOutOfOrderWithinTheWindowLoseNothing) {
+  // Frames every 1 s of the head-on, every pair (2k, 2k + 1) delivered
+  // swapped: frame 2k + 1 with both vessels' reports of 2k + 1, then frame 2k
+  // with those of 2k. Window 2 s covers the swap: the older reports are held,
+  // not taken for repeats, and the results are the whole tracks'.
+  const std::vector<Track> tracks = HeadOn();
+  std::vector<EncounterResult> out;
+  EncounterEngine e(
+      EvalConfig{}, [&out](EncounterResult&& r) { out.push_back(std::move(r)); },
+      EncounterEngine::Options{.time_ordered = true});
+  LiveFeed feed(&e, 2.0);
+  for (std::size_t k = 0; k + 1 < tracks[0].size(); k += 2) {
+    for (const std::size_t i : {k + 1, k}) {
+      feed.Offer(tracks[0].info(), tracks[0][i]);
+      feed.Offer(tracks[1].info(), tracks[1][i]);
+      feed.FrameDone(tracks[0][i].t_s);
+    }
+  }
+  feed.Offer(tracks[0].info(), tracks[0][2000]);  // the last, unpaired frame
+  feed.Offer(tracks[1].info(), tracks[1][2000]);
+  feed.FrameDone(2000.0);
+  feed.Finish();
+  EXPECT_EQ(feed.late(), 0u);
+  ExpectSameResults(EvaluateTracks(tracks, EvalConfig{}), out, true);
+}
+
 TEST(LiveFeed, FramesRunTheWindowBehindTheLiveFrameNotTheGapLimit) {
   // At the frame t = 600 the cut is 600 - 2 = 598. A's reports up to 598 and
   // B's up to 598 (of 599 offered) are in the engine, and AdvanceTo(598)

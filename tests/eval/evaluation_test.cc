@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
+#include "evaluator/angles.h"
 #include "evaluator/encounter.h"
 #include "evaluator/explanation.h"
 #include "tests/eval/synthetic.h"
@@ -219,6 +221,39 @@ TEST(MultiContact, ADutySeenAtASingleInstantCompensatesNothing) {
   const StandOnToA p = OwnTowardA(rs);
   EXPECT_FALSE(p.compensated);
   EXPECT_TRUE(p.course_change);
+}
+
+TEST(MultiContact, AnInstantEndingWithTheStandOnEncounterCompensatesNothing) {
+  // own and A as above, without B: own's 60 deg turn at 350 s is a course
+  // change toward A, its stand-on contact. C (handle 2) reports once, at the
+  // frame before own-A ends (t_end - 1): 4000 m on own's starboard bow,
+  // crossing own's course, so that own would be give-way to C there. At the
+  // next frame C has no position: the instant ends in the same batch as
+  // own-A, whose pair key (0, 1) sorts before (0, 2). Its duty must be gone
+  // before own-A looks for another obligation: the same penalties as without C.
+  Script own{.id = "own", .heading_deg = 0, .speed_mps = 6, .orders = {{350, 60.0, {}}}};
+  Script a{.id = "A", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 6};
+  // 6000 s: own-A ends "opened" (beyond R_detect + hysteresis) at t = 3317 s,
+  // inside the data, not at its end.
+  const Track own_tr = Simulate(own, 6000), a_tr = Simulate(a, 6000);
+  const auto base = EvaluateTracks({own_tr, a_tr}, EvalConfig{});
+  const double t_end = For(base, "own", "A").t_end_s;
+  ASSERT_LT(t_end, 6000.0);
+  const State o = *own_tr.At(t_end - 1.0);
+  const double bearing = (o.heading_deg + 45.0) * M_PI / 180.0;
+  Track c(VesselInfo{.id = "C"}, 60.0);
+  c.Append(testing::At(t_end - 1.0, o.pos_m.x() + 4000.0 * std::sin(bearing),
+                       o.pos_m.y() + 4000.0 * std::cos(bearing), Wrap360(o.heading_deg + 270.0),
+                       6.0));
+  EncounterEngine::Stats stats;
+  const auto rs = EvaluateTracks({own_tr, a_tr, c}, EvalConfig{}, &stats);
+  EXPECT_GE(stats.instants, 1u);
+  const StandOnToA without_c = OwnTowardA(base), with_c = OwnTowardA(rs);
+  EXPECT_TRUE(without_c.course_change);
+  EXPECT_FALSE(with_c.compensated);
+  EXPECT_TRUE(with_c.course_change);
+  EXPECT_DOUBLE_EQ(For(rs, "own", "A").compliance_pct.value_or(-1.0),
+                   For(base, "own", "A").compliance_pct.value_or(-2.0));
 }
 
 // --- Stationary vessels (docs/scoring.md 6.2): no rule while either is stopped.
