@@ -40,12 +40,15 @@ bool IsStandOn(Role r);  ///< overtaken, crossing stand-on
 /// Geometric sector test of Alg. 3 lines 12-23 (risk of collision assumed).
 Role ClassifyPose(const Pose& pose0, const EntryConfig& entry);
 
-/// True when `s` moves over ground (sog_mps when known, else speed_mps) at or
-/// below encounter.stationary_speed_mps: its heading says nothing about where
-/// it goes, and it has no course on which to cross, meet or overtake. Every
+/// Speed over ground, m/s: sog_mps when known, else speed_mps.
+inline double GroundSpeedMps(const State& s) { return s.sog_mps.value_or(s.speed_mps); }
+
+/// True when `s` moves over ground (GroundSpeedMps) at or below
+/// encounter.stationary_speed_mps: its heading says nothing about where it
+/// goes, and it has no course on which to cross, meet or overtake. Every
 /// caller of ClassifyEncounter gives such a pair no role (docs/scoring.md 6.2).
 inline bool IsStationary(const State& s, const EvalConfig& config) {
-  return s.sog_mps.value_or(s.speed_mps) <= config.encounter.stationary_speed_mps;
+  return GroundSpeedMps(s) <= config.encounter.stationary_speed_mps;
 }
 
 /// Full Alg. 3: kNone when there is no risk of collision (predicted CPA beyond

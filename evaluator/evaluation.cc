@@ -206,11 +206,10 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
     r.notes.push_back(Sentence(
         "stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, no rule, no "
         "maneuver penalties",
-        so.sog_mps.value_or(so.speed_mps), c.encounter.stationary_speed_mps));
+        GroundSpeedMps(so), c.encounter.stationary_speed_mps));
   else if (IsStationary(sc, c))
     r.notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: no rule",
-                               sc.sog_mps.value_or(sc.speed_mps),
-                               c.encounter.stationary_speed_mps));
+                               GroundSpeedMps(sc), c.encounter.stationary_speed_mps));
   if (r.maneuver.turns.size() > 1)
     r.notes.push_back(
         Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",

@@ -30,7 +30,8 @@ struct VesselReport {
   VesselInfo info;
   std::vector<std::string> notes;  ///< data-quality notes
   /// Samples evaluated (after duplicates are dropped; AIS: after resampling).
-  /// A vessel with fewer than 2 is not evaluated: its encounters are dropped.
+  /// A vessel with fewer than 2 is not evaluated: each of its encounters is
+  /// seen at a single instant, which the engine drops (Stats::instants).
   std::size_t samples = 0;
 };
 

@@ -126,17 +126,15 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
   lo.ships_path = o.ships_path;
   std::vector<eval::Track> tracks;
   std::set<std::string> ids;
+  std::string names;  // every file, for messages about the whole set
+  for (const auto& f : files) names += (names.empty() ? "" : ", ") + f.first;
   // Several AIS files are one data set: one load, one time base and origin.
   const bool all_ais = std::all_of(
       files.begin(), files.end(), [](const auto& f) { return f.second == eval::io::Format::kAis; });
   std::vector<std::pair<std::string, eval::io::LoadedLog>> logs;
   if (all_ais && files.size() > 1) {
     std::vector<std::string> paths;
-    std::string names;
-    for (const auto& f : files) {
-      paths.push_back(f.first);
-      names += (names.empty() ? "" : ", ") + f.first;
-    }
+    for (const auto& f : files) paths.push_back(f.first);
     logs.emplace_back(names, eval::io::LoadAis(paths, lo));
   } else {
     for (const auto& [path, fmt] : files) logs.emplace_back(path, eval::io::Load(path, fmt, lo));
@@ -165,12 +163,9 @@ void LoadWhole(const std::vector<std::pair<std::string, eval::io::Format>>& file
   }
   EncounterEngine::Stats stats;
   run->encounters = eval::EvaluateTracks(tracks, config, &stats);
-  if (stats.instants) {
-    std::string names;
-    for (const auto& f : files) names += (names.empty() ? "" : ", ") + f.first;
+  if (stats.instants)
     run->warnings.push_back(names + ": " +
                             InstantsWarning(stats.instants, config.encounter.max_gap_s));
-  }
 }
 
 }  // namespace
@@ -276,17 +271,6 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       }
     }
     if (!streamed) LoadWhole(files, o, config, &run);
-
-    // A vessel with a single sample has no motion to judge (its note says
-    // "one sample: not evaluated"): the engine met it at that one frame, and
-    // those encounters are dropped here, from both perspectives.
-    std::set<std::string> lone;
-    for (const auto& v : run.vessels)
-      if (v.samples < 2) lone.insert(v.info.id);
-    if (!lone.empty())
-      std::erase_if(run.encounters, [&](const EncounterResult& r) {
-        return lone.count(r.vessel) || lone.count(r.contact);
-      });
 
     // Stationary vessels: say so once per vessel.
     std::map<std::string, int> stationary;
