@@ -36,21 +36,19 @@ if(ROADTEST_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-add_subdirectory(evaluator)
-set(ROADTEST_DIRS "idl;vessel_sdk;proctor;reports" CACHE STRING "Component folders to build")
-foreach(dir ${ROADTEST_DIRS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-# The evaluator service needs the DDS types and the dossier core.
-if(TARGET roadtest::idl AND TARGET roadtest::reports)
-  add_subdirectory(evaluator/service)
-endif()
-add_subdirectory(tools)
+# Layers, lowest first; a folder may use only those above it
+# (docs/architecture.md, checked by tests/architecture).
+add_subdirectory(common)      # error contract, numbers, angles, names, SHA-256, logging
+add_subdirectory(evaluator)   # the scoring core and its log readers: no DDS
+add_subdirectory(reports)     # profiles, verdicts, the signed dossier: no DDS
+add_subdirectory(idl)         # the DDS data model, topics, QoS, participants
+add_subdirectory(vessel_sdk)  # the vessel side of the road test, and the reference vessel
+add_subdirectory(proctor)     # scenarios and the DDS proctor
+add_subdirectory(service)     # the evaluator service: DDS + scoring + dossier
+add_subdirectory(tools)       # the roadtest command
 if(ROADTEST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(ROADTEST_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(ROADTEST_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -5,4 +5,4 @@
 roadtest_library(NAME bench_traffic SRCS traffic.cc HDRS traffic.h)
 roadtest_executable(NAME roadtest-gen-traffic SRCS gen_traffic.cc DEPS roadtest::bench_traffic CLI11::CLI11)
 roadtest_executable(NAME roadtest-bench SRCS evaluate_bench.cc
-  DEPS roadtest::bench_traffic roadtest::io roadtest::eval roadtest::cli benchmark::benchmark)
+  DEPS roadtest::bench_traffic roadtest::io roadtest::eval benchmark::benchmark)

@@ -2,7 +2,7 @@
 // (docs/performance.md has the figures and the commands behind them).
 //
 //   BM_EndToEndCsv/R    TrackCsvReader -> EncounterEngine, the same loop as
-//                       `roadtest evaluate` (tools/evaluate_command.cc,
+//                       `roadtest evaluate` (evaluator/io/driver.h,
 //                       StreamTrackCsv), on generated files of R rows (1000
 //                       vessels, seed 1); items_per_second = rows/s.
 //   BM_EngineScaling/N  engine only, N vessels at 0.04 vessels/km^2 for 600
@@ -36,20 +36,20 @@
 #include "bench/traffic.h"
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
+#include "evaluator/io/driver.h"
 #include "evaluator/io/readers.h"
-#include "tools/evaluate_command.h"
 
 namespace {
 
 using roadtest::bench::TrafficGenerator;
 using roadtest::bench::TrafficOptions;
 using roadtest::bench::TrafficRow;
-using roadtest::eval::EncounterEngine;
-using roadtest::eval::EncounterResult;
-using roadtest::eval::EvalConfig;
-using roadtest::eval::State;
-using roadtest::eval::Vec2;
-using roadtest::eval::VesselInfo;
+using roadtest::evaluator::EncounterEngine;
+using roadtest::evaluator::EncounterResult;
+using roadtest::evaluator::EvalConfig;
+using roadtest::evaluator::State;
+using roadtest::evaluator::Vec2;
+using roadtest::evaluator::VesselInfo;
 
 constexpr std::int64_t kFileVessels = 1000;
 constexpr double kDensityPerKm2 = 0.04;
@@ -93,17 +93,17 @@ struct RunCounts {
 };
 
 // Exactly the streaming path of `roadtest evaluate` without -vv
-// (tools/evaluate_command.h): no measured series kept.
+// (evaluator/io/driver.h): no measured series kept.
 RunCounts EvaluateCsv(const std::string& path, const EvalConfig& config) {
-  roadtest::eval::EvaluationRun run;
-  const auto st = roadtest::cli::StreamTrackCsv(path, config, &run, /*series=*/false);
+  roadtest::evaluator::EvaluationRun run;
+  const auto st = roadtest::evaluator::io::StreamTrackCsv(path, config, &run, /*series=*/false);
   if (!st) throw std::runtime_error(path + ": out of order");
   return {st->rows, run.encounters.size(), st->peak_samples, st->pair_checks};
 }
 
 void BM_EndToEndCsv(benchmark::State& state) {
   const std::string path = TrafficFile(state.range(0));
-  const EvalConfig config = roadtest::eval::Preset("ship");
+  const EvalConfig config = roadtest::evaluator::Preset("ship");
   RunCounts c;
   for (auto _ : state) {
     c = EvaluateCsv(path, config);
@@ -145,7 +145,7 @@ const Traffic& ScalingTraffic(std::int64_t vessels) {
 
 void BM_EngineScaling(benchmark::State& state) {
   const Traffic& traffic = ScalingTraffic(state.range(0));
-  const EvalConfig config = roadtest::eval::Preset("ship");
+  const EvalConfig config = roadtest::evaluator::Preset("ship");
   EncounterEngine::Stats stats;
   std::size_t results = 0;
   for (auto _ : state) {
@@ -231,7 +231,7 @@ void BM_FloorScaling(benchmark::State& state) {
     if (r.t_s != 0) break;
     pos[static_cast<std::size_t>(r.vessel)] = {r.x_m(), r.y_m()};
   }
-  const double r_detect = roadtest::eval::Preset("ship").ranges_m.detect;
+  const double r_detect = roadtest::evaluator::Preset("ship").ranges_m.detect;
   struct Pair {
     std::uint32_t a, b;
     double min_r, last_r;
@@ -280,8 +280,8 @@ void BM_ParseCsv(benchmark::State& state) {
   const std::string path = TrafficFile(state.range(0));
   std::size_t rows = 0;
   for (auto _ : state) {
-    roadtest::eval::io::TrackCsvReader reader(path);
-    roadtest::eval::io::Row row;
+    roadtest::evaluator::io::TrackCsvReader reader(path);
+    roadtest::evaluator::io::Row row;
     rows = 0;
     while (reader.Next(&row)) {
       benchmark::DoNotOptimize(row.state);

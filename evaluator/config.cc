@@ -7,9 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using nlohmann::json;
@@ -132,7 +133,7 @@ class Reader {
     if (!v->is_number()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a number");
     const double d = v->get<double>();
     if (!std::isfinite(d))
-      Fail("config.104", Path(key) + " = " + FormatNumber(d) + " must be finite");
+      Fail("config.104", Path(key) + " = " + common::FormatNumber(d) + " must be finite");
     out = d;
   }
   void Field(const char* key, std::string& out) {
@@ -178,7 +179,7 @@ class Reader {
   }
   std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   [[noreturn]] void Fail(const std::string& id, const std::string& msg) const {
-    throw Error(id, source_ + ": " + msg);
+    throw common::Error(id, source_ + ": " + msg);
   }
 
   const json* node_;
@@ -208,7 +209,7 @@ class Writer {
 
 [[noreturn]] void Invalid(const std::string& source, const std::string& id,
                           const std::string& msg) {
-  throw Error(id, source + ": " + msg);
+  throw common::Error(id, source + ": " + msg);
 }
 
 void CheckOneOf(const std::string& source, const std::string& key, const std::string& value,
@@ -239,19 +240,20 @@ EvalConfig Preset(const std::string& name) {
     c.alerts.max_report_age_diff_s = 2.0;
     return c;
   }
-  throw Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
+  throw common::Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
 }
 
 void ApplyConfig(const json& doc, EvalConfig* config, const std::string& source) {
   if (!doc.is_object())
-    throw Error("config.102",
-                source + ": the configuration must be a JSON object, got " + doc.dump());
+    throw common::Error("config.102",
+                        source + ": the configuration must be a JSON object, got " + doc.dump());
   Reader r(doc, source);
   r.See("preset");
   if (auto it = doc.find("preset");
       it != doc.end() && (!it->is_string() || it->get<std::string>() != config->preset))
-    throw Error("config.110", source + ": preset = " + it->dump() +
-                                  " does not match the preset in use \"" + config->preset + "\"");
+    throw common::Error("config.110", source + ": preset = " + it->dump() +
+                                          " does not match the preset in use \"" + config->preset +
+                                          "\"");
   VisitAll(*config, r);
   r.CheckUnknown();
   Validate(*config, source);
@@ -262,15 +264,17 @@ EvalConfig LoadConfig(const json& doc, const std::string& source) {
   if (doc.is_object()) {
     if (auto it = doc.find("preset"); it != doc.end()) {
       if (!it->is_string())
-        throw Error("config.102", source + ": preset = " + it->dump() + " must be a string");
+        throw common::Error("config.102",
+                            source + ": preset = " + it->dump() + " must be a string");
       preset = it->get<std::string>();
     }
   }
   EvalConfig c;
   try {
     c = Preset(preset);
-  } catch (const Error& e) {
-    throw Error("config.110", source + ": preset = \"" + preset + "\" must be \"ship\" or \"usv\"");
+  } catch (const common::Error& e) {
+    throw common::Error("config.110",
+                        source + ": preset = \"" + preset + "\" must be \"ship\" or \"usv\"");
   }
   ApplyConfig(doc, &c, source);
   return c;
@@ -278,7 +282,7 @@ EvalConfig LoadConfig(const json& doc, const std::string& source) {
 
 EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_override) {
   std::ifstream in(path);
-  if (!in) throw Error("config.100", path + ": cannot open the configuration file");
+  if (!in) throw common::Error("config.100", path + ": cannot open the configuration file");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
@@ -286,17 +290,17 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
   try {
     doc = json::parse(text);
   } catch (const json::out_of_range& e) {
-    throw Error("config.100", path + ": not valid JSON (" + e.what() + ")");
+    throw common::Error("config.100", path + ": not valid JSON (" + e.what() + ")");
   } catch (const json::parse_error& e) {
-    const TextPosition pos = PositionBefore(text, e.byte);
-    throw Error("config.100", path + ":" + std::to_string(pos.line) + ":" +
-                                  std::to_string(pos.column) + ": not valid JSON (" + e.what() +
-                                  ")");
+    const common::TextPosition pos = common::PositionBefore(text, e.byte);
+    throw common::Error("config.100", path + ":" + std::to_string(pos.line) + ":" +
+                                          std::to_string(pos.column) + ": not valid JSON (" +
+                                          e.what() + ")");
   }
   if (!preset_override.empty()) {
     if (doc.is_object() && doc.contains("preset") && doc["preset"] != preset_override)
-      throw Error("config.110", path + ": preset = " + doc["preset"].dump() +
-                                    " contradicts --preset " + preset_override);
+      throw common::Error("config.110", path + ": preset = " + doc["preset"].dump() +
+                                            " contradicts --preset " + preset_override);
     if (doc.is_object()) doc["preset"] = preset_override;
   }
   return LoadConfig(doc, path);
@@ -312,7 +316,7 @@ json ToJson(const EvalConfig& config) {
 
 void Validate(const EvalConfig& c, const std::string& s) {
   const auto& r = c.ranges_m;
-  auto num = [](double v) { return FormatNumber(v); };
+  auto num = [](double v) { return common::FormatNumber(v); };
   if (!(r.collision > 0.0))
     Invalid(s, "config.103", "ranges_m.collision = " + num(r.collision) + " must be > 0");
   if (!(r.collision < r.near_miss))
@@ -445,4 +449,4 @@ void Validate(const EvalConfig& c, const std::string& s) {
   non_negative("alerts.max_report_age_diff_s", c.alerts.max_report_age_diff_s);
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// Range thresholds (paper Table 2). Invariant after validation:
 /// 0 < collision < near_miss < minimum < preferred <= detect.
@@ -163,7 +163,7 @@ struct EvalConfig {
 EvalConfig Preset(const std::string& name);
 
 /// Loads a configuration document strictly over its preset and validates it.
-/// `source` names the document in messages (a file name). Throws Error.
+/// `source` names the document in messages (a file name). Throws common::Error.
 EvalConfig LoadConfig(const nlohmann::json& doc, const std::string& source = "config");
 
 /// Overlays `doc` onto an existing configuration (no preset reset), validates.
@@ -176,7 +176,7 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
 /// Every key and value (the effective configuration).
 nlohmann::json ToJson(const EvalConfig& config);
 
-/// Checks every invariant; throws Error naming the key and value.
+/// Checks every invariant; throws common::Error naming the key and value.
 void Validate(const EvalConfig& config, const std::string& source = "config");
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

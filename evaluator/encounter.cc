@@ -8,7 +8,7 @@
 #include "evaluator/entry_criteria.h"
 #include "evaluator/explanation.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 struct EncounterEngine::Vessel {
   Track track;
@@ -509,4 +509,4 @@ std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
   return out;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -35,7 +35,7 @@
 #include "evaluator/evaluation.h"
 #include "evaluator/track.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 class EncounterEngine {
  public:
@@ -209,4 +209,4 @@ std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
                                             const EvalConfig& config,
                                             EncounterEngine::Stats* stats = nullptr);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 const char* RoleName(Role r) {
   switch (r) {
@@ -51,10 +51,10 @@ bool IsGiveWay(Role r) { return r == Role::kOvertaking || r == Role::kCrossingGi
 bool IsStandOn(Role r) { return r == Role::kOvertaken || r == Role::kCrossingStandOn; }
 
 Role ClassifyPose(const Pose& p, const EntryConfig& e) {
-  const double a = Wrap180(p.alpha_deg);  // alpha_0 in [-180, 180)
-  const double a360 = Wrap360(a);         // alpha_0^360
-  const double b = Wrap360(p.beta_deg);   // beta_0 in [0, 360)
-  const double b180 = Wrap180(b);         // beta_0^180
+  const double a = common::Wrap180(p.alpha_deg);  // alpha_0 in [-180, 180)
+  const double a360 = common::Wrap360(a);         // alpha_0^360
+  const double b = common::Wrap360(p.beta_deg);   // beta_0 in [0, 360)
+  const double b180 = common::Wrap180(b);         // beta_0^180
   // Alg. 3 lines 12-13: contact abaft our beam and pointing at us.
   if (b > 112.5 && b < 247.5 && std::abs(a) < e.alpha_crit_13_deg) return Role::kOvertaken;
   // Lines 14-16: we are abaft the contact's beam, contact near our bow.
@@ -77,4 +77,4 @@ Role ClassifyEncounter(const Pose& pose0, double predicted_r_cpa_m, bool closing
   return ClassifyPose(pose0, config.entry);
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -18,7 +18,7 @@
 #include "evaluator/config.h"
 #include "evaluator/geometry.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 enum class Role {
   kNone,             ///< R^cpa: CPA and safety only
@@ -56,4 +56,4 @@ inline bool IsStationary(const State& s, const EvalConfig& config) {
 Role ClassifyEncounter(const Pose& pose0, double predicted_r_cpa_m, bool closing,
                        const EvalConfig& config);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/rules.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 double RangeRate(const State& own, const State& contact) {
@@ -229,4 +229,4 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   return r;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -23,7 +23,7 @@
 #include "evaluator/safety.h"
 #include "evaluator/track.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// The time window of one meeting of a pair (from encounter detection).
 struct EncounterWindow {
@@ -103,4 +103,4 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
                                     const EncounterWindow& w, const std::string& other_obligation,
                                     const EvalConfig& config, SharedEvaluation* shared = nullptr);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

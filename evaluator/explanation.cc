@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 std::string Sentence(const char* fmt, ...) {
   char buf[512];
@@ -14,4 +14,4 @@ std::string Sentence(const char* fmt, ...) {
   return std::string(buf, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof buf) - 1)));
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

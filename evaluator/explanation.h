@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 struct Penalty {
   std::string id;  ///< stable identifier, e.g. "delayed-action" (docs/scoring.md)
@@ -26,4 +26,4 @@ using Penalties = std::vector<Penalty>;
 /// printf-style formatting for explanation sentences.
 std::string Sentence(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

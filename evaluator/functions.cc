@@ -4,21 +4,21 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 double SinSquared(double phi_deg, double phi0_deg) {
-  const double s = std::sin(DegToRad(phi_deg + phi0_deg));
+  const double s = std::sin(common::DegToRad(phi_deg + phi0_deg));
   return s * s;
 }
 
 double PortStep(double phi_deg, double phi0_deg) {
-  return Wrap180(phi_deg + phi0_deg) < 0.0 ? 1.0 : 0.0;
+  return common::Wrap180(phi_deg + phi0_deg) < 0.0 ? 1.0 : 0.0;
 }
 
 double PortSquared(double phi_deg, double phi0_deg) {
-  const double h = (std::sin(DegToRad(phi_deg + phi0_deg)) - 1.0) / 2.0;
+  const double h = (std::sin(common::DegToRad(phi_deg + phi0_deg)) - 1.0) / 2.0;
   return h * h;
 }
 
@@ -53,4 +53,4 @@ double Normalize(double x, double x0, double x1) {
   return std::clamp((x - x0) / (x1 - x0), 0.0, 1.0);
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

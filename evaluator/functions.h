@@ -16,7 +16,7 @@
 #include <functional>
 #include <string>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// f(phi_deg, phi0_deg) -> [0, 1].
 using PoseFunction = std::function<double(double, double)>;
@@ -48,4 +48,4 @@ Ramp RampByName(const std::string& name);
 /// (0 when x1 == x0 and x < x1, else 1). Used with a Ramp for range/speed.
 double Normalize(double x, double x0, double x1);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 Vec2 VelocityOf(double course_deg, double speed_mps) {
-  const double h = DegToRad(course_deg);
+  const double h = common::DegToRad(course_deg);
   return {speed_mps * std::sin(h), speed_mps * std::cos(h)};
 }
 
@@ -19,15 +19,15 @@ Vec2 GroundVelocity(const State& s) {
 
 double TrueBearingDeg(const Vec2& from, const Vec2& to) {
   const Vec2 d = to - from;
-  return Wrap360(RadToDeg(std::atan2(d.x(), d.y())));
+  return common::Wrap360(common::RadToDeg(std::atan2(d.x(), d.y())));
 }
 
 double RelativeBearingDeg(const State& own, const State& contact) {
-  return Wrap360(TrueBearingDeg(own.pos_m, contact.pos_m) - own.heading_deg);
+  return common::Wrap360(TrueBearingDeg(own.pos_m, contact.pos_m) - own.heading_deg);
 }
 
 double ContactAngleDeg(const State& own, const State& contact) {
-  return Wrap180(TrueBearingDeg(contact.pos_m, own.pos_m) - contact.heading_deg);
+  return common::Wrap180(TrueBearingDeg(contact.pos_m, own.pos_m) - contact.heading_deg);
 }
 
 Pose PoseOf(const State& own, const State& contact) {
@@ -51,4 +51,4 @@ Cpa SegmentCpa(double t0_s, const Vec2& d0, double t1_s, const Vec2& d1) {
   return {t0_s + u * (t1_s - t0_s), (d0 + u * delta).norm()};
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 using Vec2 = Eigen::Vector2d;  ///< (x east, y north) in metres or m/s.
 
@@ -65,4 +65,4 @@ Cpa PredictCpa(const State& own, const State& contact);
 /// relative position d0 at t0 and d1 at t1. Exact on the segment.
 Cpa SegmentCpa(double t0_s, const Vec2& d0, double t1_s, const Vec2& d1);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 // std::push_heap keeps the largest first: "later" is the larger.
 bool Later(const auto& x, const auto& y) {
@@ -58,4 +58,4 @@ void LiveFeed::Finish() {
   engine_->Finish();
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -25,7 +25,7 @@
 
 #include "evaluator/encounter.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 class LiveFeed {
  public:
@@ -69,4 +69,4 @@ class LiveFeed {
   std::size_t arrivals_ = 0, late_ = 0;
 };
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/entry_criteria.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 double RangeAt(const Track& a, const Track& b, double t) {
@@ -60,7 +60,7 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   double prev_dev = 0.0, prev_dv = 0.0;
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const State& s = pts[k];
-    const double dev = AngleDiff(s.heading_deg, m.course0_deg);
+    const double dev = common::AngleDiff(s.heading_deg, m.course0_deg);
     const double dv = s.speed_mps - m.v0_mps;
     m.v_min_mps = std::min(m.v_min_mps, s.speed_mps);
     m.v_max_mps = std::max(m.v_max_mps, s.speed_mps);
@@ -96,19 +96,20 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const double dt = pts[k].t_s - pts[k - 1].t_s;
     if (dt <= 0.0) continue;
-    const double rate = std::abs(AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) / dt;
+    const double rate =
+        std::abs(common::AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) / dt;
     if (rate < mc.turn_rate_min_dps) continue;
     if (!runs.empty() && pts[k - 1].t_s - pts[runs.back().i1].t_s < mc.turn_settle_s &&
-        std::signbit(AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) ==
-            std::signbit(
-                AngleDiff(pts[runs.back().i1].heading_deg, pts[runs.back().i0].heading_deg))) {
+        std::signbit(common::AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) ==
+            std::signbit(common::AngleDiff(pts[runs.back().i1].heading_deg,
+                                           pts[runs.back().i0].heading_deg))) {
       runs.back().i1 = k;
     } else {
       runs.push_back({k - 1, k});
     }
   }
   for (const Run& r : runs) {
-    const double change = AngleDiff(pts[r.i1].heading_deg, pts[r.i0].heading_deg);
+    const double change = common::AngleDiff(pts[r.i1].heading_deg, pts[r.i0].heading_deg);
     if (std::abs(change) < mc.turn_min_step_deg) continue;
     m.turns.push_back({pts[r.i0].t_s, pts[r.i1].t_s, change, RangeAt(own, contact, pts[r.i0].t_s)});
     if (std::abs(change) > m.largest_turn_deg) {
@@ -119,9 +120,9 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   return m;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 double JudgedTurnDeg(const ManeuverSummary& m) {
   if (m.turns.size() <= 1)
     return std::abs(m.max_deviation_deg) >= m.largest_turn_deg ? m.max_deviation_deg
@@ -136,4 +137,4 @@ double JudgedTurnDeg(const ManeuverSummary& m) {
       judged = t.change_deg;
   return judged;
 }
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

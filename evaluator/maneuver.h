@@ -17,7 +17,7 @@
 #include "evaluator/config.h"
 #include "evaluator/track.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// One turn: a period of continuous heading change.
 struct Turn {
@@ -53,13 +53,13 @@ struct ManeuverSummary {
 ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t_detect_s,
                                 double t_cpa_s, double min_turn_deg, const EvalConfig& config);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 /// The turn that Rule 8 judges (Alg. 7's |Delta theta|): the maximum course
 /// deviation when the vessel made at most one turn, else the largest single
 /// turn in the direction of the first turn, so that several small turns are
 /// not one apparent turn and a later turn back does not count as the
 /// maneuver. Signed: + = starboard.
 double JudgedTurnDeg(const ManeuverSummary& m);
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

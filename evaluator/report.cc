@@ -9,7 +9,7 @@
 
 #include "evaluator/explanation.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using nlohmann::json;
@@ -283,4 +283,4 @@ json ToJson(const EvaluationRun& run) {
             {"min_compliance", OrNull(s.min_compliance_pct)}}}};
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

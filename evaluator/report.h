@@ -19,7 +19,7 @@
 #include "evaluator/evaluation.h"
 #include "evaluator/track.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 struct InputFile {
   std::string path;
@@ -75,4 +75,4 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out);
 nlohmann::json EncounterToJson(const EncounterResult& r);
 nlohmann::json ToJson(const EvaluationRun& run);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/functions.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 // Running compliance score R^rule with its explanation list.
@@ -319,4 +319,4 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
   return out;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -21,7 +21,7 @@
 #include "evaluator/maneuver.h"
 #include "evaluator/safety.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// What the rule evaluators need about one encounter from one vessel's view.
 struct EncounterFacts {
@@ -77,4 +77,4 @@ double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_
 /// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).
 RuleScore ScoreRule(const EncounterFacts& facts, const EvalConfig& config);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

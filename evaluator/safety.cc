@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/explanation.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 double RangeScorePct(double r_m, const SafetyConfig& s, const RangesConfig& g) {
   const std::array<double, 4> r{g.collision, g.near_miss, g.minimum, g.preferred};
@@ -26,9 +26,9 @@ double RangeScorePct(double r_m, const SafetyConfig& s, const RangesConfig& g) {
 namespace {
 // Eq. 5 / Eq. 6: (1 - cos x) / (1 - cos x_c) inside the cut-off, 1 beyond.
 double CutoffFactor(double angle_deg, double cutoff_deg) {
-  const double a = std::abs(Wrap180(angle_deg));
+  const double a = std::abs(common::Wrap180(angle_deg));
   if (a >= cutoff_deg) return 1.0;
-  return (1.0 - std::cos(DegToRad(a))) / (1.0 - std::cos(DegToRad(cutoff_deg)));
+  return (1.0 - std::cos(common::DegToRad(a))) / (1.0 - std::cos(common::DegToRad(cutoff_deg)));
 }
 }  // namespace
 
@@ -82,4 +82,4 @@ SafetyResult SafetyScore(double r_cpa_m, const Pose& pose, const SafetyConfig& s
   return out;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

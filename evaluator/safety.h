@@ -13,7 +13,7 @@
 #include "evaluator/config.h"
 #include "evaluator/geometry.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// S_r(r) in percent (Eq. 3) through the thresholds of `ranges` with the scores
 /// and shape of `safety`.
@@ -35,4 +35,4 @@ struct SafetyResult {
 SafetyResult SafetyScore(double r_cpa_m, const Pose& pose_cpa, const SafetyConfig& safety,
                          const RangesConfig& ranges);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -14,9 +14,9 @@
 #include <sys/mman.h>
 #endif
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 namespace {
 
@@ -177,10 +177,11 @@ State Interpolate(const State& a, const State& b, double t_s) {
   State s;
   s.t_s = t_s;
   s.pos_m = InterpolatePos(a, b, t_s);
-  s.heading_deg = Wrap360(a.heading_deg + u * AngleDiff(b.heading_deg, a.heading_deg));
+  s.heading_deg =
+      common::Wrap360(a.heading_deg + u * common::AngleDiff(b.heading_deg, a.heading_deg));
   s.speed_mps = a.speed_mps + u * (b.speed_mps - a.speed_mps);
   if (a.cog_deg && b.cog_deg)
-    s.cog_deg = Wrap360(*a.cog_deg + u * AngleDiff(*b.cog_deg, *a.cog_deg));
+    s.cog_deg = common::Wrap360(*a.cog_deg + u * common::AngleDiff(*b.cog_deg, *a.cog_deg));
   if (a.sog_mps && b.sog_mps) s.sog_mps = *a.sog_mps + u * (*b.sog_mps - *a.sog_mps);
   return s;
 }
@@ -277,4 +278,4 @@ std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double
   return best;
 }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -22,7 +22,7 @@
 
 #include "evaluator/geometry.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 
 /// Static description of a vessel, from the log or a ship register.
 struct VesselInfo {
@@ -208,4 +208,4 @@ class TrackCursor {
 /// there). nullopt when the two tracks never overlap in the window.
 std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s);
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "idl/roadtestPubSubTypes.h"
 
 namespace roadtest::idl {
@@ -166,8 +166,8 @@ bool IsValidId(std::string_view id) {
 
 std::string PartitionFor(std::string_view session_id) {
   if (!IsValidId(session_id)) {
-    throw Error("dds.101", "session_id = '" + std::string(session_id) +
-                               "' must be 1..64 characters of [A-Za-z0-9._-]");
+    throw common::Error("dds.101", "session_id = '" + std::string(session_id) +
+                                       "' must be 1..64 characters of [A-Za-z0-9._-]");
   }
   return "roadtest/" + std::string(session_id);
 }

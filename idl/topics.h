@@ -55,10 +55,9 @@ enum class Topic {
 };
 
 inline constexpr std::array<Topic, 11> kAllTopics = {
-    Topic::kSessionAnnounce, Topic::kJoin,           Topic::kAssignment,
-    Topic::kClockTick,       Topic::kVesselState,    Topic::kHelmCommand,
-    Topic::kContactReport,   Topic::kEvaluatorAlert, Topic::kEncounterResult,
-    Topic::kPerception,      Topic::kTruthFrame,
+    Topic::kSessionAnnounce, Topic::kJoin,        Topic::kAssignment,    Topic::kClockTick,
+    Topic::kVesselState,     Topic::kHelmCommand, Topic::kContactReport, Topic::kEvaluatorAlert,
+    Topic::kEncounterResult, Topic::kPerception,  Topic::kTruthFrame,
 };
 
 /// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
@@ -199,7 +198,7 @@ bool IsValidId(std::string_view id);
 /// The DDS partition of a session: "roadtest/<session_id>". Every publisher
 /// and subscriber of a road test lives in it, so several road tests can share
 /// one DDS domain without seeing each other's samples.
-/// Throws roadtest::Error "roadtest.dds.101" when !IsValidId(session_id).
+/// Throws roadtest::common::Error "roadtest.dds.101" when !IsValidId(session_id).
 std::string PartitionFor(std::string_view session_id);
 
 /// Publisher / Subscriber QoS with the partition PartitionFor(session_id).

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
 namespace roadtest::proctor {
 
-ContactPilot::ContactPilot(const ContactSpec& spec, const eval::State& start,
-                           const eval::EvalConfig& config)
+ContactPilot::ContactPilot(const ContactSpec& spec, const evaluator::State& start,
+                           const evaluator::EvalConfig& config)
     : spec_(spec), start_(start), config_(config), order_{start.heading_deg, start.speed_mps} {}
 
-HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) {
+HelmOrder ContactPilot::Decide(const evaluator::State& self, const evaluator::State& vut) {
   const double range = (vut.pos_m - self.pos_m).norm();
   const bool opening = range > last_range_;
   last_range_ = range;
@@ -22,12 +22,12 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
       break;
     case Behavior::Kind::kWaypoints: {
       if (next_waypoint_ < b.waypoints_m.size()) {
-        const eval::Vec2 target = start_.pos_m + b.waypoints_m[next_waypoint_];
+        const evaluator::Vec2 target = start_.pos_m + b.waypoints_m[next_waypoint_];
         const double arrive = std::max(10.0, 20.0 * start_.speed_mps);
         if ((target - self.pos_m).norm() < arrive) ++next_waypoint_;
         if (next_waypoint_ < b.waypoints_m.size())
           order_.heading_deg =
-              eval::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
+              evaluator::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
       }
       break;
     }
@@ -35,7 +35,7 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
       const bool due = (b.at_s && self.t_s >= *b.at_s) || (b.at_range_m && range <= *b.at_range_m);
       if (due && !maneuvered_) {
         maneuvered_ = true;
-        order_.heading_deg = eval::Wrap360(self.heading_deg + b.turn_deg);
+        order_.heading_deg = common::Wrap360(self.heading_deg + b.turn_deg);
         if (b.new_speed_mps) order_.speed_mps = *b.new_speed_mps;
       }
       break;
@@ -43,23 +43,25 @@ HelmOrder ContactPilot::Decide(const eval::State& self, const eval::State& vut) 
     case Behavior::Kind::kColregs: {
       // The contact keeps its own lookout: at the first risk of collision it
       // takes its Alg. 3 role toward the VUT and acts as a prudent mariner.
-      if (role_ == eval::Role::kNone && range <= config_.ranges_m.detect && !opening) {
-        const eval::Cpa cpa = eval::PredictCpa(self, vut);
-        role_ = eval::IsStationary(self, config_) || eval::IsStationary(vut, config_)
-                    ? eval::Role::kNone  // the certifier's rule too (docs/scoring.md 6.2)
-                    : eval::ClassifyEncounter(eval::PoseOf(self, vut), cpa.r_m, true, config_);
-        if (eval::IsGiveWay(role_) || role_ == eval::Role::kHeadOn) {
+      if (role_ == evaluator::Role::kNone && range <= config_.ranges_m.detect && !opening) {
+        const evaluator::Cpa cpa = evaluator::PredictCpa(self, vut);
+        role_ = evaluator::IsStationary(self, config_) || evaluator::IsStationary(vut, config_)
+                    ? evaluator::Role::kNone  // the certifier's rule too (docs/scoring.md 6.2)
+                    : evaluator::ClassifyEncounter(evaluator::PoseOf(self, vut), cpa.r_m, true,
+                                                   config_);
+        if (evaluator::IsGiveWay(role_) || role_ == evaluator::Role::kHeadOn) {
           avoiding_ = true;
           // One apparent turn: to starboard (Rules 14, 15); an overtaking
           // vessel may pass either side and turns away from the other.
           double turn = 40.0;
-          if (role_ == eval::Role::kOvertaking && eval::RelativeBearingDeg(self, vut) < 180.0)
+          if (role_ == evaluator::Role::kOvertaking &&
+              evaluator::RelativeBearingDeg(self, vut) < 180.0)
             turn = -40.0;
-          order_.heading_deg = eval::Wrap360(start_.heading_deg + turn);
+          order_.heading_deg = common::Wrap360(start_.heading_deg + turn);
         }
       }
       // Resume only when past and clear: opening, and the VUT abaft our beam.
-      const double rb = eval::RelativeBearingDeg(self, vut);
+      const double rb = evaluator::RelativeBearingDeg(self, vut);
       if (avoiding_ && !resumed_ && opening && rb > 90.0 && rb < 270.0 &&
           range > config_.ranges_m.minimum) {
         resumed_ = true;

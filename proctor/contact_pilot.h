@@ -18,20 +18,21 @@ namespace roadtest::proctor {
 
 class ContactPilot {
  public:
-  ContactPilot(const ContactSpec& spec, const eval::State& start, const eval::EvalConfig& config);
+  ContactPilot(const ContactSpec& spec, const evaluator::State& start,
+               const evaluator::EvalConfig& config);
 
-  HelmOrder Decide(const eval::State& self, const eval::State& vut);
+  HelmOrder Decide(const evaluator::State& self, const evaluator::State& vut);
 
   /// kColregs: the role this contact assumed toward the VUT (kNone before).
-  eval::Role role() const { return role_; }
+  evaluator::Role role() const { return role_; }
 
  private:
   ContactSpec spec_;
-  eval::State start_;
-  const eval::EvalConfig& config_;
+  evaluator::State start_;
+  const evaluator::EvalConfig& config_;
   std::size_t next_waypoint_ = 0;
   bool maneuvered_ = false;
-  eval::Role role_ = eval::Role::kNone;
+  evaluator::Role role_ = evaluator::Role::kNone;
   bool avoiding_ = false;
   bool resumed_ = false;
   double last_range_ = 1e300;

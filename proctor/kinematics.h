@@ -30,7 +30,8 @@ struct KinematicLimits {
 };
 
 /// One step of dt_s from `s` under `order`. Result time = s.t_s + dt_s.
-eval::State Integrate(const eval::State& s, const HelmOrder& order, const KinematicLimits& limits,
-                      double set_deg, double drift_mps, double dt_s);
+evaluator::State Integrate(const evaluator::State& s, const HelmOrder& order,
+                           const KinematicLimits& limits, double set_deg, double drift_mps,
+                           double dt_s);
 
 }  // namespace roadtest::proctor

@@ -15,8 +15,8 @@
 #include <map>
 #include <thread>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
 #include "evaluator/explanation.h"
 #include "idl/roadtest.h"
 #include "idl/roadtestPubSubTypes.h"
@@ -48,7 +48,7 @@ struct Proctor::Dds {
   }
   template <typename T>
   static void Check(T* p, const char* what) {
-    if (!p) throw Error("dds.102", std::string("cannot create the DDS ") + what);
+    if (!p) throw common::Error("dds.102", std::string("cannot create the DDS ") + what);
   }
 };
 
@@ -63,7 +63,7 @@ eprosima::fastrtps::Duration_t DurationOf(double s) {
 }
 
 msg::VesselState ToMsg(const std::string& session, const std::string& scenario,
-                       const std::string& id, std::uint64_t tick, const eval::State& s,
+                       const std::string& id, std::uint64_t tick, const evaluator::State& s,
                        const std::string& type, double length) {
   msg::VesselState m;
   m.session_id(session);
@@ -82,13 +82,13 @@ msg::VesselState ToMsg(const std::string& session, const std::string& scenario,
   return m;
 }
 
-eval::State FromMsg(const msg::VesselState& m) {
-  eval::State s;
+evaluator::State FromMsg(const msg::VesselState& m) {
+  evaluator::State s;
   s.t_s = m.t_s();
   s.pos_m = {m.x_m(), m.y_m()};
-  s.heading_deg = eval::Wrap360(m.heading_deg());
+  s.heading_deg = common::Wrap360(m.heading_deg());
   s.speed_mps = m.speed_mps();
-  s.cog_deg = eval::Wrap360(m.cog_deg());
+  s.cog_deg = common::Wrap360(m.cog_deg());
   s.sog_mps = m.sog_mps();
   return s;
 }
@@ -97,7 +97,7 @@ eval::State FromMsg(const msg::VesselState& m) {
 class EventLog {
  public:
   explicit EventLog(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
-    if (!f_) throw Error("output.302", path + ": cannot write the event log");
+    if (!f_) throw common::Error("output.302", path + ": cannot write the event log");
   }
   ~EventLog() {
     if (f_) std::fclose(f_);
@@ -117,13 +117,14 @@ class EventLog {
 class TrackLog {
  public:
   explicit TrackLog(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
-    if (!f_) throw Error("output.302", path + ": cannot write the track log");
+    if (!f_) throw common::Error("output.302", path + ": cannot write the track log");
     std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", f_);
   }
   ~TrackLog() {
     if (f_) std::fclose(f_);
   }
-  void Row(const std::string& id, const eval::State& s, const std::string& type, double length) {
+  void Row(const std::string& id, const evaluator::State& s, const std::string& type,
+           double length) {
     std::fprintf(f_, "%.3f,%s,%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%s,%.2f\n", s.t_s, id.c_str(),
                  s.pos_m.x(), s.pos_m.y(), s.heading_deg, s.speed_mps,
                  s.cog_deg.value_or(s.heading_deg), s.sog_mps.value_or(s.speed_mps), type.c_str(),
@@ -135,8 +136,8 @@ class TrackLog {
   std::FILE* f_;
 };
 
-const char* RoleOrNull(const std::optional<eval::Role>& r) {
-  return r ? eval::RoleName(*r) : nullptr;
+const char* RoleOrNull(const std::optional<evaluator::Role>& r) {
+  return r ? evaluator::RoleName(*r) : nullptr;
 }
 
 }  // namespace
@@ -146,13 +147,14 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
   for (const auto& s : o.scenarios) {
     nlohmann::json checks = nlohmann::json::array();
     for (const auto& c : s.role_checks) {
-      checks.push_back({{"contact", c.contact},
-                        {"intended_role", c.intended ? nlohmann::json(eval::RoleName(*c.intended))
-                                                     : nlohmann::json()},
-                        {"produced_role", c.produced ? nlohmann::json(eval::RoleName(*c.produced))
-                                                     : nlohmann::json()},
-                        {"t_s", c.t_s},
-                        {"ok", c.ok()}});
+      checks.push_back(
+          {{"contact", c.contact},
+           {"intended_role",
+            c.intended ? nlohmann::json(evaluator::RoleName(*c.intended)) : nlohmann::json()},
+           {"produced_role",
+            c.produced ? nlohmann::json(evaluator::RoleName(*c.produced)) : nlohmann::json()},
+           {"t_s", c.t_s},
+           {"ok", c.ok()}});
     }
     scen.push_back({{"id", s.id},
                     {"status", s.status},
@@ -261,7 +263,7 @@ SuiteOutcome Proctor::Run(const Suite& suite,
 
 ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, SuiteOutcome* so) {
   const Scenario& sc = suite.scenarios[index];
-  const eval::EvalConfig& cfg = suite.config;
+  const evaluator::EvalConfig& cfg = suite.config;
   const auto wall0 = Clock::now();
   ScenarioOutcome out;
   out.id = sc.id;
@@ -285,7 +287,7 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
     if (so->vessel) a.vessel_id(so->vessel->vessel_id);
     for (const auto& c : sc.contacts)
       if (c.intended_role)
-        a.intended_roles().push_back(c.id + "=" + eval::RoleName(*c.intended_role));
+        a.intended_roles().push_back(c.id + "=" + evaluator::RoleName(*c.intended_role));
     a.last_tick(last_truth_tick);
     if (st == msg::SESSION_STATE_FINISHED) {
       a.outcome(out.status);
@@ -386,16 +388,16 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
   announce(msg::SESSION_STATE_RUNNING);
 
   // 3. Vessels. Contacts are placed relative to the VUT's actual start.
-  eval::State vut_state = sc.start;
+  evaluator::State vut_state = sc.start;
   vut_state.t_s = 0.0;
   HelmOrder vut_order{sc.start.heading_deg, sc.start.speed_mps};
   struct Sim {
     const ContactSpec* spec;
-    eval::State state;
+    evaluator::State state;
     std::unique_ptr<ContactPilot> pilot;
     double last_range = 1e300;
     bool met = false, done = false;
-    std::optional<eval::Role> produced;
+    std::optional<evaluator::Role> produced;
     bool checked = false;
   };
   std::vector<Sim> contacts;
@@ -437,7 +439,7 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       p.observer_id(vut.vessel_id);
       p.tick(k);
       p.t_s(t);
-      eval::State own = vut_state;
+      evaluator::State own = vut_state;
       own.t_s = t;
       p.own(ToMsg(session, sc.id, vut.vessel_id, k, own, vut.vessel_type, vut.length_m));
       for (auto& c : contacts) {
@@ -453,13 +455,13 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
         const double nx = sc.noise_position_m > 0 ? sc.noise_position_m * noise.Normal() : 0.0;
         const double ny = sc.noise_position_m > 0 ? sc.noise_position_m * noise.Normal() : 0.0;
         const double nh = sc.noise_heading_deg > 0 ? sc.noise_heading_deg * noise.Normal() : 0.0;
-        const eval::Vec2 pos = c.state.pos_m + eval::Vec2{nx, ny};
+        const evaluator::Vec2 pos = c.state.pos_m + evaluator::Vec2{nx, ny};
         r.x_m(pos.x());
         r.y_m(pos.y());
-        r.heading_deg(eval::Wrap360(c.state.heading_deg + nh));
+        r.heading_deg(common::Wrap360(c.state.heading_deg + nh));
         r.speed_mps(c.state.speed_mps);
         r.range_m((pos - vut_state.pos_m).norm());
-        r.true_bearing_deg(eval::TrueBearingDeg(vut_state.pos_m, pos));
+        r.true_bearing_deg(evaluator::TrueBearingDeg(vut_state.pos_m, pos));
         p.contacts().push_back(r);
       }
       dds_->perception->write(&p);
@@ -503,11 +505,11 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
           if (!info.valid_data || cmd.vessel_id() != vut.vessel_id || cmd.scenario_id() != sc.id)
             continue;
           if (cmd.tick() == k) {
-            vut_order = {eval::Wrap360(cmd.desired_heading_deg()),
+            vut_order = {common::Wrap360(cmd.desired_heading_deg()),
                          std::max(0.0, cmd.desired_speed_mps())};
             answered = true;
           } else if (!options_.lockstep && cmd.tick() + 1 == k) {
-            vut_order = {eval::Wrap360(cmd.desired_heading_deg()),
+            vut_order = {common::Wrap360(cmd.desired_heading_deg()),
                          std::max(0.0, cmd.desired_speed_mps())};
             ++out.late_answers;  // answered the previous tick after this one was published
           } else {
@@ -531,14 +533,14 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       if (static_cast<int>(consecutive_missed) > options_.max_missed_ticks) {
         tracks.Flush();
         return finish("inconclusive",
-                      eval::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
-                                     static_cast<unsigned long long>(consecutive_missed)));
+                      evaluator::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
+                                          static_cast<unsigned long long>(consecutive_missed)));
       }
       if (self_reported && k == 0) continue;  // nothing placed yet
     }
 
     // Record truth at t, check roles and the end condition.
-    eval::State vut_now = vut_state;
+    evaluator::State vut_now = vut_state;
     vut_now.t_s = t;
     tracks.Row(vut.vessel_id, vut_now, vut.vessel_type, vut.length_m);
     bool all_done = !contacts.empty();
@@ -550,19 +552,20 @@ ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, Suit
       if (range <= cfg.ranges_m.detect) c.met = true;
       if (c.met && !c.checked && !opening) {
         // The geometry the scenario produced, judged like the evaluator (Alg. 3).
-        const eval::Role r =
-            eval::IsStationary(vut_now, cfg) || eval::IsStationary(c.state, cfg)
-                ? eval::Role::kNone
-                : eval::ClassifyEncounter(eval::PoseOf(vut_now, c.state),
-                                          eval::PredictCpa(vut_now, c.state).r_m, true, cfg);
-        if (r != eval::Role::kNone || range <= cfg.ranges_m.minimum) {
+        const evaluator::Role r =
+            evaluator::IsStationary(vut_now, cfg) || evaluator::IsStationary(c.state, cfg)
+                ? evaluator::Role::kNone
+                : evaluator::ClassifyEncounter(evaluator::PoseOf(vut_now, c.state),
+                                               evaluator::PredictCpa(vut_now, c.state).r_m, true,
+                                               cfg);
+        if (r != evaluator::Role::kNone || range <= cfg.ranges_m.minimum) {
           c.checked = true;
           c.produced = r;
           out.role_checks.push_back({c.spec->id, c.spec->intended_role, r, t});
           events.Write(
               {{"event", "role_check"},
                {"contact", c.spec->id},
-               {"produced", eval::RoleName(r)},
+               {"produced", evaluator::RoleName(r)},
                {"intended",
                 RoleOrNull(c.spec->intended_role) ? RoleOrNull(c.spec->intended_role) : ""},
                {"t_s", t}});

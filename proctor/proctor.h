@@ -1,7 +1,7 @@
 // The proctor service (`roadtest proctor`): runs a scenario suite against one
 // vessel under test (VUT) over DDS, following the road-test protocol of
 // docs/dds.md. Entities are created in the constructor (it throws
-// roadtest::Error when one cannot be); Run() executes the suite; Stop() (from
+// roadtest::common::Error when one cannot be); Run() executes the suite; Stop() (from
 // a signal handler thread or another thread) ends it at the next tick.
 //
 // It records, per scenario, the truth track log as our track CSV
@@ -51,8 +51,8 @@ struct VesselIdentity {
 
 struct RoleCheck {
   std::string contact;
-  std::optional<eval::Role> intended;
-  std::optional<eval::Role> produced;  ///< nullopt: never came within detection range
+  std::optional<evaluator::Role> intended;
+  std::optional<evaluator::Role> produced;  ///< nullopt: never came within detection range
   double t_s = 0.0;
   bool ok() const { return !intended || (produced && *produced == *intended); }
 };

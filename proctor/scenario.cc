@@ -1,15 +1,15 @@
 #include "proctor/scenario.h"
 
-#include <openssl/evp.h>
-
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
+#include "common/number_format.h"
+#include "common/sha256.h"
 #include "proctor/random.h"
 
 namespace roadtest::proctor {
@@ -45,7 +45,7 @@ class Obj {
     if (!v->is_number()) Fail("scenario.602", Key(k) + " = " + v->dump() + " must be a number");
     const double d = v->get<double>();
     if (!std::isfinite(d))
-      Fail("scenario.603", Key(k) + " = " + FormatNumber(d) + " must be finite");
+      Fail("scenario.603", Key(k) + " = " + common::FormatNumber(d) + " must be finite");
     return d;
   }
   double Num(const std::string& k, double def) { return Num(k).value_or(def); }
@@ -56,8 +56,8 @@ class Obj {
   }
   double Min(const std::string& k, double v, double lo, bool strict) {
     if (strict ? !(v > lo) : !(v >= lo))
-      Fail("scenario.604", Key(k) + " = " + FormatNumber(v) + " must be " +
-                               (strict ? "> " : ">= ") + FormatNumber(lo));
+      Fail("scenario.604", Key(k) + " = " + common::FormatNumber(v) + " must be " +
+                               (strict ? "> " : ">= ") + common::FormatNumber(lo));
     return v;
   }
   std::optional<std::string> Str(const std::string& k) {
@@ -69,7 +69,7 @@ class Obj {
   std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
   const std::string& where() const { return where_; }
   [[noreturn]] void Fail(const std::string& id, const std::string& msg) const {
-    throw Error(id, where_ + ": " + msg);
+    throw common::Error(id, where_ + ": " + msg);
   }
 
  private:
@@ -86,8 +86,8 @@ bool ValidId(const std::string& id) {
   return true;
 }
 
-std::vector<eval::Vec2> Points(Obj& o, const std::string& key) {
-  std::vector<eval::Vec2> pts;
+std::vector<evaluator::Vec2> Points(Obj& o, const std::string& key) {
+  std::vector<evaluator::Vec2> pts;
   const json* v = o.Raw(key);
   if (!v) return pts;
   if (!v->is_array())
@@ -99,8 +99,8 @@ std::vector<eval::Vec2> Points(Obj& o, const std::string& key) {
   return pts;
 }
 
-eval::Role RoleOf(Obj& o, const std::string& key, const std::string& name) {
-  auto r = eval::RoleFromName(name);
+evaluator::Role RoleOf(Obj& o, const std::string& key, const std::string& name) {
+  auto r = evaluator::RoleFromName(name);
   if (!r)
     o.Fail("scenario.606", o.Key(key) + " = \"" + name +
                                "\" must be one of head-on, overtaking, overtaken, "
@@ -183,7 +183,7 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   s.description = o.Str("description").value_or("");
   s.tick_s = o.Min("tick_s", o.Num("tick_s", 1.0), 0.0, true);
   if (s.tick_s > 10.0)
-    o.Fail("scenario.604", "tick_s = " + FormatNumber(s.tick_s) + " must be <= 10");
+    o.Fail("scenario.604", "tick_s = " + common::FormatNumber(s.tick_s) + " must be <= 10");
   s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
   if (s.time_limit_s / s.tick_s > 1e6)
     o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
@@ -197,7 +197,7 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   }
   if (const json* c = o.Raw("current")) {
     Obj co(*c, where, "current");
-    s.current_set_deg = eval::Wrap360(co.Num("set_deg", 0.0));
+    s.current_set_deg = common::Wrap360(co.Num("set_deg", 0.0));
     s.current_drift_mps = co.Min("drift_mps", co.Num("drift_mps", 0.0), 0.0, false);
   }
   {
@@ -208,12 +208,12 @@ Scenario ParseScenario(const json& j, const std::string& source) {
     if (!st) vo.Fail("scenario.605", "missing required key vessel.start");
     Obj so(*st, where, "vessel.start");
     s.start.pos_m = {so.Num("x_m", 0.0), so.Num("y_m", 0.0)};
-    s.start.heading_deg = eval::Wrap360(so.Num("heading_deg", 0.0));
+    s.start.heading_deg = common::Wrap360(so.Num("heading_deg", 0.0));
     s.start.speed_mps = so.Min("speed_mps", so.NumReq("speed_mps"), 0.0, false);
     s.route_m = Points(vo, "route");
     s.cruise_speed_mps = vo.Min("cruise_speed_mps", vo.Num("cruise_speed_mps", 0.0), 0.0, false);
   }
-  std::optional<eval::Role> scenario_role;
+  std::optional<evaluator::Role> scenario_role;
   if (auto r = o.Str("intended_role")) scenario_role = RoleOf(o, "intended_role", *r);
   const json* cs = o.Raw("contacts");
   if (!cs || !cs->is_array() || cs->empty())
@@ -289,7 +289,8 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
     Obj ro(*rnd, where, "family.random");
     const double count = ro.Min("count", ro.NumReq("count"), 1.0, false);
     if (count > 10000)
-      ro.Fail("scenario.604", "family.random.count = " + FormatNumber(count) + " must be <= 10000");
+      ro.Fail("scenario.604",
+              "family.random.count = " + common::FormatNumber(count) + " must be <= 10000");
     SplitMix64 rng(static_cast<std::uint64_t>(ro.Min("seed", ro.NumReq("seed"), 0.0, false)));
     const json* ranges = ro.Raw("ranges");
     if (!ranges || !ranges->is_object())
@@ -334,7 +335,7 @@ Suite ParseSuite(const json& doc, const std::string& source) {
            "name = \"" + suite.name + "\" must be 1-64 characters of [A-Za-z0-9._-]");
   suite.evaluation = json::object();
   if (const json* ev = o.Raw("evaluation")) suite.evaluation = *ev;
-  suite.config = eval::LoadConfig(suite.evaluation, source + ": evaluation");
+  suite.config = evaluator::LoadConfig(suite.evaluation, source + ": evaluation");
   json defaults = json::object();
   if (const json* d = o.Raw("defaults")) {
     if (!d->is_object()) o.Fail("scenario.602", "defaults = " + d->dump() + " must be an object");
@@ -359,7 +360,7 @@ Suite ParseSuite(const json& doc, const std::string& source) {
       merged.merge_patch(d);
       Scenario s = ParseScenario(merged, source);
       if (!ids.insert(s.id).second)
-        throw Error("scenario.608", source + ": scenario id '" + s.id + "' appears twice");
+        throw common::Error("scenario.608", source + ": scenario id '" + s.id + "' appears twice");
       if (s.detection_range_m == 0.0) s.detection_range_m = suite.config.ranges_m.detect;
       suite.scenarios.push_back(std::move(s));
     }
@@ -367,36 +368,23 @@ Suite ParseSuite(const json& doc, const std::string& source) {
   return suite;
 }
 
-std::string Sha256Hex(const std::string& bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int n = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), md, &n, EVP_sha256(), nullptr) != 1) return {};
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < n; ++i) {
-    out += hex[md[i] >> 4];
-    out += hex[md[i] & 15];
-  }
-  return out;
-}
-
 Suite LoadSuiteFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error("scenario.600", path + ": cannot open the suite file");
+  if (!in) throw common::Error("scenario.600", path + ": cannot open the suite file");
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
   try {
     Suite s = ParseSuite(json::parse(text), path);
-    s.sha256 = Sha256Hex(text);
+    s.sha256 = common::Sha256Hex(text);
     return s;
   } catch (const json::parse_error& e) {
-    const TextPosition pos = PositionBefore(text, e.byte);
-    throw Error("scenario.600", path + ":" + std::to_string(pos.line) + ":" +
-                                    std::to_string(pos.column) + ": not valid JSON (" + e.what() +
-                                    ")");
+    const common::TextPosition pos = common::PositionBefore(text, e.byte);
+    throw common::Error("scenario.600", path + ":" + std::to_string(pos.line) + ":" +
+                                            std::to_string(pos.column) + ": not valid JSON (" +
+                                            e.what() + ")");
   } catch (const json::exception& e) {  // e.g. a number too large for a double
-    throw Error("scenario.600", path + ": not valid JSON (" + e.what() + ")");
+    throw common::Error("scenario.600", path + ": not valid JSON (" + e.what() + ")");
   }
 }
 
@@ -432,7 +420,7 @@ json ScenarioToJson(const Scenario& s) {
       cj["speed_mps"] = *c.speed_mps;
     else
       cj["speed_ratio"] = c.speed_ratio;
-    if (c.intended_role) cj["intended_role"] = eval::RoleName(*c.intended_role);
+    if (c.intended_role) cj["intended_role"] = evaluator::RoleName(*c.intended_role);
     contacts.push_back(cj);
   }
   json route = json::array();
@@ -458,40 +446,40 @@ json ScenarioToJson(const Scenario& s) {
           {"contacts", contacts}};
 }
 
-eval::State PlaceContact(const ContactSpec& c, const eval::State& vut) {
+evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut) {
   const double speed = c.speed_mps.value_or(c.speed_ratio * vut.speed_mps);
-  eval::State s;
+  evaluator::State s;
   s.t_s = vut.t_s;
   s.speed_mps = speed;
   const Placement& p = c.placement;
   if (p.mode == Placement::Mode::kBearingRange) {
-    s.pos_m = vut.pos_m + p.range_m * eval::VelocityOf(vut.heading_deg + p.bearing_deg, 1.0);
+    s.pos_m = vut.pos_m + p.range_m * evaluator::VelocityOf(vut.heading_deg + p.bearing_deg, 1.0);
     if (p.relative_course_deg) {
-      s.heading_deg = eval::Wrap360(vut.heading_deg + *p.relative_course_deg);
+      s.heading_deg = common::Wrap360(vut.heading_deg + *p.relative_course_deg);
     } else {
       // alpha = bearing(contact -> vut) - contact heading.
-      const double back = eval::TrueBearingDeg(s.pos_m, vut.pos_m);
-      s.heading_deg = eval::Wrap360(back - *p.contact_angle_deg);
+      const double back = evaluator::TrueBearingDeg(s.pos_m, vut.pos_m);
+      s.heading_deg = common::Wrap360(back - *p.contact_angle_deg);
     }
     return s;
   }
   // kCpa: both hold course and speed; at tcpa the relative position is
   // cpa_m * n with n perpendicular to the relative velocity w.
-  s.heading_deg = eval::Wrap360(vut.heading_deg + *p.relative_course_deg);
-  const eval::Vec2 v_own = eval::VelocityOf(vut.heading_deg, vut.speed_mps);
-  const eval::Vec2 v_c = eval::VelocityOf(s.heading_deg, speed);
-  const eval::Vec2 w = v_c - v_own;
-  eval::Vec2 n{0.0, 0.0};
+  s.heading_deg = common::Wrap360(vut.heading_deg + *p.relative_course_deg);
+  const evaluator::Vec2 v_own = evaluator::VelocityOf(vut.heading_deg, vut.speed_mps);
+  const evaluator::Vec2 v_c = evaluator::VelocityOf(s.heading_deg, speed);
+  const evaluator::Vec2 w = v_c - v_own;
+  evaluator::Vec2 n{0.0, 0.0};
   if (w.norm() > 1e-9) {
-    n = eval::Vec2{w.y(), -w.x()} / w.norm();  // perpendicular to w
+    n = evaluator::Vec2{w.y(), -w.x()} / w.norm();  // perpendicular to w
     // Sign: + puts the contact on the VUT's starboard side at CPA (ahead when
     // the relative track runs along the VUT's beam).
-    const eval::Vec2 stbd = eval::VelocityOf(vut.heading_deg + 90.0, 1.0);
-    const eval::Vec2 ahead = eval::VelocityOf(vut.heading_deg, 1.0);
+    const evaluator::Vec2 stbd = evaluator::VelocityOf(vut.heading_deg + 90.0, 1.0);
+    const evaluator::Vec2 ahead = evaluator::VelocityOf(vut.heading_deg, 1.0);
     const double side = n.dot(stbd);
     if (side < -1e-9 || (std::abs(side) <= 1e-9 && n.dot(ahead) < 0.0)) n = -n;
   }
-  const eval::Vec2 own_at_cpa = vut.pos_m + p.tcpa_s * v_own;
+  const evaluator::Vec2 own_at_cpa = vut.pos_m + p.tcpa_s * v_own;
   s.pos_m = own_at_cpa + p.cpa_m * n - p.tcpa_s * v_c;
   return s;
 }

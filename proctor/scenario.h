@@ -4,7 +4,7 @@
 // encounter happens where the vessel really is. Families (parameter grids and
 // seeded random variation) expand deterministically into concrete scenarios.
 //
-// Errors: roadtest::Error "scenario.6xx" naming the scenario, the key and the
+// Errors: roadtest::common::Error "scenario.6xx" naming the scenario, the key and the
 // value, e.g. "[roadtest.scenario.604] scenario 'crossing-45':
 // contacts[1].speed_mps = -3 must be >= 0".
 //
@@ -53,7 +53,7 @@ struct Behavior {
     kNonCompliant,  ///< holds course and speed even as give-way (tests stand-on in extremis)
   };
   Kind kind = Kind::kConstant;
-  std::vector<eval::Vec2> waypoints_m;
+  std::vector<evaluator::Vec2> waypoints_m;
   std::optional<double> at_s;
   std::optional<double> at_range_m;
   double turn_deg = 0.0;                ///< kManeuver: heading change, + = starboard
@@ -69,7 +69,7 @@ struct ContactSpec {
   double speed_ratio = 1.0;  ///< used when speed_mps is absent: x VUT start speed
   Behavior behavior;
   /// The role the VUT should have toward this contact (checked at detection).
-  std::optional<eval::Role> intended_role;
+  std::optional<evaluator::Role> intended_role;
 };
 
 struct Scenario {
@@ -81,35 +81,32 @@ struct Scenario {
   double noise_position_m = 0.0;   ///< std. deviation of perceived position
   double noise_heading_deg = 0.0;  ///< std. deviation of perceived heading
   std::uint64_t noise_seed = 1;
-  double current_set_deg = 0.0;     ///< direction the current flows toward, compass
-  double current_drift_mps = 0.0;   ///< current speed
-  eval::State start;                ///< VUT start pose (x, y, heading, speed)
-  std::vector<eval::Vec2> route_m;  ///< VUT mission waypoints (absolute, m)
-  double cruise_speed_mps = 0.0;    ///< 0 = start speed
+  double current_set_deg = 0.0;          ///< direction the current flows toward, compass
+  double current_drift_mps = 0.0;        ///< current speed
+  evaluator::State start;                ///< VUT start pose (x, y, heading, speed)
+  std::vector<evaluator::Vec2> route_m;  ///< VUT mission waypoints (absolute, m)
+  double cruise_speed_mps = 0.0;         ///< 0 = start speed
   std::vector<ContactSpec> contacts;
 };
 
 struct Suite {
   std::string name;
-  std::string source;         ///< file it came from
-  std::string sha256;         ///< SHA-256 (hex) of the file's bytes; empty when parsed from memory
-  eval::EvalConfig config;    ///< ranges for detection, role checks and the end condition
-  nlohmann::json evaluation;  ///< the suite's "evaluation" overrides as written
+  std::string source;  ///< file it came from
+  std::string sha256;  ///< SHA-256 (hex) of the file's bytes; empty when parsed from memory
+  evaluator::EvalConfig config;     ///< ranges for detection, role checks and the end condition
+  nlohmann::json evaluation;        ///< the suite's "evaluation" overrides as written
   std::vector<Scenario> scenarios;  ///< expanded, in order
 };
 
-/// Parses and expands a suite document. Throws Error scenario.6xx.
+/// Parses and expands a suite document. Throws common::Error scenario.6xx.
 Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
 /// Reads a suite file (JSON syntax errors name file:line:column).
 Suite LoadSuiteFile(const std::string& path);
-
-/// SHA-256 of `bytes` as lower-case hex.
-std::string Sha256Hex(const std::string& bytes);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).
 nlohmann::json ScenarioToJson(const Scenario& s);
 
 /// A contact's start state given the VUT's actual start state.
-eval::State PlaceContact(const ContactSpec& c, const eval::State& vut_start);
+evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut_start);
 
 }  // namespace roadtest::proctor

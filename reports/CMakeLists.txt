@@ -3,13 +3,10 @@
 # Knows nothing of DDS: a separate service feeds it scenario outcomes.
 find_package(OpenSSL 3 REQUIRED)
 
-roadtest_library(NAME reports
+roadtest_library(NAME dossier
   SRCS signing.cc profile.cc verdict.cc dossier.cc dossier_html.cc commands.cc
        internal/text.h internal/text.cc
   HDRS signing.h profile.h verdict.h dossier.h commands.h
   PUBLIC_DEPS roadtest::eval nlohmann_json::nlohmann_json
-  DEPS roadtest::report OpenSSL::Crypto)
+  DEPS roadtest::evaluation_report OpenSSL::Crypto)
 
-if(ROADTEST_BUILD_TESTS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/reports ${CMAKE_BINARY_DIR}/tests/reports)
-endif()

@@ -4,7 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/sha256.h"
 #include "reports/dossier.h"
 #include "reports/signing.h"
 
@@ -53,7 +54,7 @@ int RunKeygen(const std::string& out_path, std::ostream& out, std::ostream& err)
         << "wrote public key " << pub_path << "\n"
         << "keyid " << key.KeyId() << "\n";
     return kExitOk;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     err << "roadtest keygen: " << e.what() << "\n";
     return kExitUsage;
   }
@@ -70,7 +71,7 @@ int RunVerify(const std::string& envelope_path, const std::string& pub_path, std
   try {
     envelope = ReadFileBytes(envelope_path);
     key = LoadPublicKey(pub_path);
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     err << "roadtest verify: " << e.what() << "\n";
     return kExitUsage;
   }
@@ -94,7 +95,8 @@ int RunVerify(const std::string& envelope_path, const std::string& pub_path, std
     return kExitInvalid;
   }
   out << "valid: " << envelope_path << " signed by key " << r.keyid << "\n"
-      << "payload sha256 " << Sha256Hex(r.payload) << " (" << r.payload.size() << " bytes)\n"
+      << "payload sha256 " << common::Sha256Hex(r.payload) << " (" << r.payload.size()
+      << " bytes)\n"
       << Summary(dossier);
 
   // The dossier.json the envelope was made from, when it lies beside it.
@@ -108,13 +110,13 @@ int RunVerify(const std::string& envelope_path, const std::string& pub_path, std
       std::string bytes;
       try {
         bytes = ReadFileBytes(beside);
-      } catch (const Error& e) {
+      } catch (const common::Error& e) {
         err << "roadtest verify: " << e.what() << "\n";
         return kExitUsage;
       }
       if (bytes != r.payload) {
         err << "invalid: " << beside << " differs from the signed payload (sha256 "
-            << Sha256Hex(bytes) << ", signed " << Sha256Hex(r.payload) << ")\n";
+            << common::Sha256Hex(bytes) << ", signed " << common::Sha256Hex(r.payload) << ")\n";
         return kExitInvalid;
       }
       out << beside << " is the signed payload\n";

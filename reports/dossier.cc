@@ -4,7 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/sha256.h"
 #include "evaluator/report.h"
 #include "reports/internal/text.h"
 #include "reports/signing.h"
@@ -20,7 +21,7 @@ using nlohmann::json;
 json OrNull(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json OrNull(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
-const eval::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
+const evaluator::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
   return run.scenarios[e.scenario].encounters[e.encounter];
 }
 
@@ -31,7 +32,7 @@ EncounterRef RefOf(const RunVerdict& verdict, const DossierInput& in, std::size_
     for (const EncounterRef& e : v.evidence)
       if (e.scenario == i && e.encounter == j) return e;
   const ScenarioOutcome& s = in.run.scenarios[i];
-  const eval::EncounterResult& r = s.encounters[j];
+  const evaluator::EncounterResult& r = s.encounters[j];
   return {.scenario = i,
           .encounter = j,
           .scored = s.status == ScenarioStatus::kCompleted && r.complete,
@@ -40,13 +41,13 @@ EncounterRef RefOf(const RunVerdict& verdict, const DossierInput& in, std::size_
 }
 
 json RefJson(const DossierInput& in, const EncounterRef& e) {
-  const eval::EncounterResult& r = Get(in.run, e);
+  const evaluator::EncounterResult& r = Get(in.run, e);
   return {{"scenario", in.run.scenarios[e.scenario].scenario_id},
           {"index", e.encounter},
           {"vessel", r.vessel},
           {"contact", r.contact},
           {"meeting", r.meeting},
-          {"rule", eval::RoleName(r.role)},
+          {"rule", evaluator::RoleName(r.role)},
           {"scored", e.scored},
           {"near_miss", e.near_miss},
           {"collision", e.collision}};
@@ -54,7 +55,7 @@ json RefJson(const DossierInput& in, const EncounterRef& e) {
 
 json StatsJson(const CategoryStats& s) {
   json cov = json::object();
-  for (const auto& [role, n] : s.coverage) cov[eval::RoleName(role)] = n;
+  for (const auto& [role, n] : s.coverage) cov[evaluator::RoleName(role)] = n;
   return {{"encounters", s.encounters},
           {"scored", s.scored},
           {"judged", s.judged},
@@ -89,7 +90,7 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  if (!out) throw Error("dossier.541", "cannot write '" + path.string() + "'");
+  if (!out) throw common::Error("dossier.541", "cannot write '" + path.string() + "'");
 }
 
 std::string Attr(std::string_view s) { return "\"" + EscapeXml(s) + "\""; }
@@ -112,7 +113,7 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
     const ScenarioOutcome& s = in.run.scenarios[i];
     json encounters = json::array();
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
-      json e = eval::EncounterToJson(s.encounters[j]);
+      json e = evaluator::EncounterToJson(s.encounters[j]);
       const EncounterRef ref = RefOf(verdict, in, i, j);
       e["scored"] = ref.scored;
       e["near_miss"] = ref.near_miss;
@@ -121,13 +122,14 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
     }
     json role_check = {{"ok", !s.role_mismatch.has_value()}};
     if (s.role_mismatch) role_check["note"] = *s.role_mismatch;
-    scenarios.push_back({{"id", s.scenario_id},
-                         {"status", ScenarioStatusName(s.status)},
-                         {"reason", OrNull(s.reason)},
-                         {"intended_role",
-                          s.intended_role ? json(eval::RoleName(*s.intended_role)) : json(nullptr)},
-                         {"role_check", role_check},
-                         {"encounters", encounters}});
+    scenarios.push_back(
+        {{"id", s.scenario_id},
+         {"status", ScenarioStatusName(s.status)},
+         {"reason", OrNull(s.reason)},
+         {"intended_role",
+          s.intended_role ? json(evaluator::RoleName(*s.intended_role)) : json(nullptr)},
+         {"role_check", role_check},
+         {"encounters", encounters}});
   }
 
   json categories = json::array();
@@ -165,7 +167,7 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
            {{"name", in.profile.name},
             {"sha256", in.profile.sha256},
             {"document", ToJson(in.profile)}}},
-          {"evaluator_config", eval::ToJson(in.config)},
+          {"evaluator_config", evaluator::ToJson(in.config)},
           {"vessel",
            {{"vessel_id", id.vessel_id},
             {"vendor", id.vendor},
@@ -191,14 +193,14 @@ void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::
   for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = in.run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
-      const eval::EncounterResult& r = s.encounters[j];
+      const evaluator::EncounterResult& r = s.encounters[j];
       const EncounterRef ref = RefOf(verdict, in, i, j);
       std::string pen;
       for (const auto& p : r.penalties)
         pen += (pen.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
       out << CsvField(s.scenario_id) << "," << ScenarioStatusName(s.status) << ","
           << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
-          << eval::RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << ","
+          << evaluator::RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << ","
           << Fixed(r.r_detect_m, 2) << "," << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2)
           << "," << Fixed(r.pose_cpa.alpha_deg, 3) << "," << Fixed(r.pose_cpa.beta_deg, 3) << ","
           << Fixed(r.safety.score_pct, 3) << ","
@@ -228,9 +230,9 @@ void WriteJUnit(const DossierInput& in, const RunVerdict& verdict, std::ostream&
     c.name = s.scenario_id;
     std::vector<std::string> lines;
     for (const auto& r : s.encounters)
-      lines.push_back(r.vessel + " vs " + r.contact + " " + eval::RoleName(r.role) + ": r_cpa " +
-                      Fixed(r.r_cpa_m, 0) + " m, safety " + Fixed(r.safety.score_pct, 1) +
-                      " %, compliance " +
+      lines.push_back(r.vessel + " vs " + r.contact + " " + evaluator::RoleName(r.role) +
+                      ": r_cpa " + Fixed(r.r_cpa_m, 0) + " m, safety " +
+                      Fixed(r.safety.score_pct, 1) + " %, compliance " +
                       (r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("-")));
     if (s.role_mismatch) lines.push_back("role check: " + *s.role_mismatch);
     c.system_out = Join(lines, "\n");
@@ -325,13 +327,14 @@ DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw Error("dossier.541", "cannot create directory '" + dir + "': " + ec.message());
+  if (ec)
+    throw common::Error("dossier.541", "cannot create directory '" + dir + "': " + ec.message());
   const fs::path base(dir);
   DossierFiles files;
   auto emit = [&](const char* name, const std::string& text, FileRef* ref) {
     const fs::path p = base / name;
     WriteFile(p, text);
-    *ref = {p.string(), Sha256Hex(text)};
+    *ref = {p.string(), common::Sha256Hex(text)};
   };
   emit("dossier.json",
        DossierJson(in, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n",

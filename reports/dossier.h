@@ -77,8 +77,8 @@ using TrackSet = std::map<std::string, std::vector<TrackPoint>>;
 struct DossierInput {
   SessionInfo session;
   NamedRef suite;
-  Profile profile;          ///< name and sha256 go into the dossier
-  eval::EvalConfig config;  ///< the effective configuration the encounters were scored with
+  Profile profile;               ///< name and sha256 go into the dossier
+  evaluator::EvalConfig config;  ///< the effective configuration the encounters were scored with
   VesselIdentity vessel;
   std::string truth_mode;  ///< what the vessel under test was given, e.g. "ground-truth", "sensed"
   RunDescription run;
@@ -108,7 +108,7 @@ struct DossierFiles {
 
 /// Writes dossier.json (2-space indented, trailing newline), dossier.html,
 /// encounters.csv and junit.xml into `dir` (created if missing) and returns
-/// their paths and hashes. Throws Error [roadtest.dossier.541] naming a file
+/// their paths and hashes. Throws common::Error [roadtest.dossier.541] naming a file
 /// that cannot be written.
 DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
                                const RunVerdict& verdict);

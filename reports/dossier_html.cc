@@ -6,7 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 #include "reports/dossier.h"
 #include "reports/internal/text.h"
 
@@ -87,11 +88,11 @@ double ScaleBar(double span_m) {
 }
 
 std::string Distance(double m) {
-  return m >= 1000.0 ? FormatNumber(m / 1000.0) + " km" : FormatNumber(m) + " m";
+  return m >= 1000.0 ? common::FormatNumber(m / 1000.0) + " km" : common::FormatNumber(m) + " m";
 }
 
-void WritePlot(const eval::EncounterResult& r, const TrackSet& tracks, const eval::EvalConfig& cfg,
-               std::ostream& out) {
+void WritePlot(const evaluator::EncounterResult& r, const TrackSet& tracks,
+               const evaluator::EvalConfig& cfg, std::ostream& out) {
   auto own_it = tracks.find(r.vessel), other_it = tracks.find(r.contact);
   if (own_it == tracks.end() || other_it == tracks.end() || own_it->second.empty() ||
       other_it->second.empty()) {
@@ -246,9 +247,9 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
   Row(out, "profile",
       H(in.profile.name) + " <span class=\"mono\">sha256 " + H(in.profile.sha256) + "</span>");
   Row(out, "evaluator preset",
-      H(in.config.preset) + "; R_min " + H(FormatNumber(in.config.ranges_m.minimum)) + " m, R_nm " +
-          H(FormatNumber(in.config.ranges_m.near_miss)) + " m, R_col " +
-          H(FormatNumber(in.config.ranges_m.collision)) + " m");
+      H(in.config.preset) + "; R_min " + H(common::FormatNumber(in.config.ranges_m.minimum)) +
+          " m, R_nm " + H(common::FormatNumber(in.config.ranges_m.near_miss)) + " m, R_col " +
+          H(common::FormatNumber(in.config.ranges_m.collision)) + " m");
   Row(out, "track log",
       H(in.track_log.path) + " <span class=\"mono\">sha256 " + H(in.track_log.sha256) + "</span>");
   Row(out, "tool", H(in.tool.name + " " + in.tool.version));
@@ -279,15 +280,15 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
         << "</span></h3>\n<p>";
     if (!s.reason.empty()) out << "Reason: " << H(s.reason) << ". ";
     out << "Intended role of the vessel under test: "
-        << (s.intended_role ? eval::RoleName(*s.intended_role) : "none")
+        << (s.intended_role ? evaluator::RoleName(*s.intended_role) : "none")
         << ". Role check: " << (s.role_mismatch ? H(*s.role_mismatch) : std::string("as intended"))
         << ".</p>\n";
     if (s.encounters.empty()) out << "<p>No encounter of the vessel under test.</p>\n";
     const auto tracks = in.tracks.find(s.scenario_id);
-    for (const eval::EncounterResult& r : s.encounters) {
+    for (const evaluator::EncounterResult& r : s.encounters) {
       out << "<div class=\"encounter\">\n<h4>" << H(r.vessel) << " vs " << H(r.contact)
           << (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") << ": "
-          << eval::RoleName(r.role) << "</h4>\n";
+          << evaluator::RoleName(r.role) << "</h4>\n";
       if (tracks != in.tracks.end())
         WritePlot(r, tracks->second, in.config, out);
       else

@@ -4,7 +4,8 @@
 #include <limits>
 #include <set>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/sha256.h"
 #include "reports/signing.h"
 
 namespace roadtest::reports {
@@ -43,7 +44,7 @@ class Reader {
       : node_(node), source_(std::move(source)), path_(std::move(path)) {}
 
   [[noreturn]] void Fail(const std::string& id, const std::string& msg) const {
-    throw Error(id, "profile '" + source_ + "': " + msg);
+    throw common::Error(id, "profile '" + source_ + "': " + msg);
   }
   std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
@@ -123,16 +124,17 @@ CategoryThresholds ReadThresholds(const json& node, const std::string& source,
   return t;
 }
 
-std::map<eval::Role, int> ReadCoverage(const json& node, const std::string& source,
-                                       const std::string& path) {
+std::map<evaluator::Role, int> ReadCoverage(const json& node, const std::string& source,
+                                            const std::string& path) {
   Reader r(node, source, path);
   const json& min = r.Require("min_encounters");
   r.Object("min_encounters", min);
   r.CheckUnknown();
   Reader m(min, source, path + ".min_encounters");
-  std::map<eval::Role, int> out;
-  for (eval::Role role : kCoverageRoles) {
-    if (const json* v = m.Find(eval::RoleName(role))) out[role] = m.Count(eval::RoleName(role), *v);
+  std::map<evaluator::Role, int> out;
+  for (evaluator::Role role : kCoverageRoles) {
+    if (const json* v = m.Find(evaluator::RoleName(role)))
+      out[role] = m.Count(evaluator::RoleName(role), *v);
   }
   m.CheckUnknown();
   return out;
@@ -193,8 +195,8 @@ Profile LoadProfile(const json& doc, const std::string& source) {
     top.Object("evaluation", *e);
     p.evaluation = *e;
     try {
-      (void)eval::LoadConfig(*e, "evaluation");
-    } catch (const Error& err) {
+      (void)evaluator::LoadConfig(*e, "evaluation");
+    } catch (const common::Error& err) {
       top.Fail("profile.508",
                "evaluation is not a valid evaluator configuration: " + std::string(err.what()));
     }
@@ -217,22 +219,22 @@ Profile LoadProfileFile(const std::string& path) {
   std::string text;
   try {
     text = ReadFileBytes(path);
-  } catch (const Error&) {
-    throw Error("profile.501", "profile '" + path + "': cannot read the file");
+  } catch (const common::Error&) {
+    throw common::Error("profile.501", "profile '" + path + "': cannot read the file");
   }
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    const TextPosition pos = PositionBefore(text, e.byte);
-    throw Error("profile.501", "profile '" + path + "': not valid JSON at line " +
-                                   std::to_string(pos.line) + ", column " +
-                                   std::to_string(pos.column));
+    const common::TextPosition pos = common::PositionBefore(text, e.byte);
+    throw common::Error("profile.501", "profile '" + path + "': not valid JSON at line " +
+                                           std::to_string(pos.line) + ", column " +
+                                           std::to_string(pos.column));
   } catch (const json::exception& e) {  // e.g. a number too large for a double
-    throw Error("profile.501", "profile '" + path + "': not valid JSON (" + e.what() + ")");
+    throw common::Error("profile.501", "profile '" + path + "': not valid JSON (" + e.what() + ")");
   }
   Profile p = LoadProfile(doc, path);
-  p.sha256 = Sha256Hex(text);
+  p.sha256 = common::Sha256Hex(text);
   return p;
 }
 
@@ -252,7 +254,7 @@ json ToJson(const Profile& profile) {
     if (!th.empty()) j["thresholds"] = th;
     if (!cp.min_encounters.empty()) {
       json m = json::object();
-      for (const auto& [role, n] : cp.min_encounters) m[eval::RoleName(role)] = n;
+      for (const auto& [role, n] : cp.min_encounters) m[evaluator::RoleName(role)] = n;
       j["coverage"] = {{"min_encounters", m}};
     }
     cats[CategoryNumeral(c)] = j;
@@ -263,16 +265,16 @@ json ToJson(const Profile& profile) {
   return doc;
 }
 
-eval::EvalConfig EffectiveConfig(const Profile& profile, const eval::EvalConfig& base) {
-  eval::EvalConfig c = base;
+evaluator::EvalConfig EffectiveConfig(const Profile& profile, const evaluator::EvalConfig& base) {
+  evaluator::EvalConfig c = base;
   if (profile.evaluation.empty()) return c;
   try {
-    eval::ApplyConfig(profile.evaluation, &c, "evaluation");
-  } catch (const Error& err) {
-    throw Error("profile.508", "profile '" + profile.source +
-                                   "': evaluation does not apply to the evaluator "
-                                   "configuration in use: " +
-                                   std::string(err.what()));
+    evaluator::ApplyConfig(profile.evaluation, &c, "evaluation");
+  } catch (const common::Error& err) {
+    throw common::Error("profile.508", "profile '" + profile.source +
+                                           "': evaluation does not apply to the evaluator "
+                                           "configuration in use: " +
+                                           std::string(err.what()));
   }
   return c;
 }

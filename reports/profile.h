@@ -12,8 +12,8 @@
 //   const CategoryProfile& v = p.At(Category::kV);
 //   v.evaluated;                          // true
 //   *v.thresholds.min_mean_compliance_pct;  // 80
-//   v.min_encounters.at(eval::Role::kHeadOn);  // 3
-//   eval::EvalConfig c = EffectiveConfig(p, eval::Preset("ship"));
+//   v.min_encounters.at(evaluator::Role::kHeadOn);  // 3
+//   evaluator::EvalConfig c = EffectiveConfig(p, evaluator::Preset("ship"));
 #pragma once
 
 #include <array>
@@ -40,10 +40,10 @@ const char* CategoryNumeral(Category c);
 const char* CategoryTitle(Category c);
 std::optional<Category> CategoryFromNumeral(const std::string& numeral);
 
-/// The five roles coverage counts (every eval::Role except kNone), in report order.
-inline constexpr std::array<eval::Role, 5> kCoverageRoles = {
-    eval::Role::kHeadOn, eval::Role::kOvertaking, eval::Role::kOvertaken,
-    eval::Role::kCrossingGiveWay, eval::Role::kCrossingStandOn};
+/// The five roles coverage counts (every evaluator::Role except kNone), in report order.
+inline constexpr std::array<evaluator::Role, 5> kCoverageRoles = {
+    evaluator::Role::kHeadOn, evaluator::Role::kOvertaking, evaluator::Role::kOvertaken,
+    evaluator::Role::kCrossingGiveWay, evaluator::Role::kCrossingStandOn};
 
 /// Thresholds of one category. nullopt = not checked.
 struct CategoryThresholds {
@@ -64,7 +64,7 @@ struct CategoryProfile {
   CategoryThresholds thresholds;
   /// Coverage: at least this many scored encounters per role; roles absent
   /// from the map are not checked. Counts >= 0.
-  std::map<eval::Role, int> min_encounters;
+  std::map<evaluator::Role, int> min_encounters;
 };
 
 struct Profile {
@@ -85,18 +85,18 @@ struct Profile {
 inline constexpr const char* kProfileSchema = "roadtest.profile/1";
 
 /// Loads and validates a profile document. `source` names it in messages.
-/// Throws Error [roadtest.profile.502-508].
+/// Throws common::Error [roadtest.profile.502-508].
 Profile LoadProfile(const nlohmann::json& doc, const std::string& source);
 
 /// Reads, parses (errors give line and column) and loads a profile file, and
-/// records its SHA-256. Throws Error [roadtest.profile.501-508].
+/// records its SHA-256. Throws common::Error [roadtest.profile.501-508].
 Profile LoadProfileFile(const std::string& path);
 
 /// The profile as a document of schema roadtest.profile/1 (LoadProfile(ToJson(p)) == p).
 nlohmann::json ToJson(const Profile& profile);
 
-/// `base` with the profile's evaluation overrides applied (eval::ApplyConfig).
+/// `base` with the profile's evaluation overrides applied (evaluator::ApplyConfig).
 /// Throws [roadtest.profile.508] when they do not apply to `base`.
-eval::EvalConfig EffectiveConfig(const Profile& profile, const eval::EvalConfig& base);
+evaluator::EvalConfig EffectiveConfig(const Profile& profile, const evaluator::EvalConfig& base);
 
 }  // namespace roadtest::reports

@@ -17,7 +17,8 @@
 #include <sstream>
 #include <vector>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/sha256.h"
 
 namespace roadtest::reports {
 
@@ -62,7 +63,7 @@ std::string OpenSslError() {
 }
 
 [[noreturn]] void CryptoFailure(const std::string& what) {
-  throw Error("signing.524", what + " failed: " + OpenSslError());
+  throw common::Error("signing.524", what + " failed: " + OpenSslError());
 }
 
 struct BioDeleter {
@@ -86,17 +87,6 @@ std::string DrainBio(BIO* bio) {
 // Refuses to prompt for a passphrase: encrypted keys are not supported.
 int NoPassphrase(char* /*buf*/, int /*size*/, int /*rwflag*/, void* /*u*/) { return -1; }
 
-std::string Hex(const unsigned char* p, std::size_t n) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string s;
-  s.reserve(2 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    s += kDigits[p[i] >> 4];
-    s += kDigits[p[i] & 0x0f];
-  }
-  return s;
-}
-
 const unsigned char* Bytes(std::string_view s) {
   return reinterpret_cast<const unsigned char*>(s.data());
 }
@@ -106,10 +96,10 @@ void WriteNewFile(const std::string& path, const std::string& text, mode_t mode,
   if (fd < 0) {
     const int err = errno;
     if (err == EEXIST)
-      throw Error("signing.523",
-                  std::string(what) + " '" + path + "' exists; refusing to overwrite a key file");
-    throw Error("signing.523",
-                "cannot create " + std::string(what) + " '" + path + "': " + std::strerror(err));
+      throw common::Error("signing.523", std::string(what) + " '" + path +
+                                             "' exists; refusing to overwrite a key file");
+    throw common::Error("signing.523", "cannot create " + std::string(what) + " '" + path +
+                                           "': " + std::strerror(err));
   }
   std::size_t done = 0;
   while (done < text.size()) {
@@ -119,16 +109,16 @@ void WriteNewFile(const std::string& path, const std::string& text, mode_t mode,
       const int err = errno;
       ::close(fd);
       ::unlink(path.c_str());
-      throw Error("signing.523",
-                  "cannot write " + std::string(what) + " '" + path + "': " + std::strerror(err));
+      throw common::Error("signing.523", "cannot write " + std::string(what) + " '" + path +
+                                             "': " + std::strerror(err));
     }
     done += static_cast<std::size_t>(n);
   }
   if (::close(fd) != 0) {
     const int err = errno;
     ::unlink(path.c_str());
-    throw Error("signing.523",
-                "cannot write " + std::string(what) + " '" + path + "': " + std::strerror(err));
+    throw common::Error("signing.523", "cannot write " + std::string(what) + " '" + path +
+                                           "': " + std::strerror(err));
   }
 }
 
@@ -153,13 +143,14 @@ std::shared_ptr<const KeyHandle> ReadPemKey(std::string_view pem, const std::str
       hint = " (encrypted private keys are not supported)";
     else if (want_private && pem.find("PUBLIC KEY-----") != std::string_view::npos)
       hint = " (it holds a public key; pass the private key file)";
-    throw Error("signing.522", "key file '" + source + "': not a PEM " + kind + " key" + hint);
+    throw common::Error("signing.522",
+                        "key file '" + source + "': not a PEM " + kind + " key" + hint);
   }
   auto handle = std::make_shared<const KeyHandle>(pkey, want_private);
   if (EVP_PKEY_get_id(pkey) != EVP_PKEY_ED25519)
-    throw Error("signing.522", "key file '" + source + "': the " + kind + " key is " +
-                                   std::string(OBJ_nid2sn(EVP_PKEY_get_id(pkey))) +
-                                   ", expected ED25519");
+    throw common::Error("signing.522", "key file '" + source + "': the " + kind + " key is " +
+                                           std::string(OBJ_nid2sn(EVP_PKEY_get_id(pkey))) +
+                                           ", expected ED25519");
   return handle;
 }
 
@@ -215,7 +206,7 @@ std::string PublicKey::KeyId() const {
   std::string der(static_cast<std::size_t>(n), '\0');
   unsigned char* p = reinterpret_cast<unsigned char*>(der.data());
   if (i2d_PUBKEY(pkey, &p) != n) CryptoFailure("i2d_PUBKEY");
-  return Sha256Hex(der);
+  return common::Sha256Hex(der);
 }
 
 std::string PublicKey::Pem() const {
@@ -256,15 +247,15 @@ PrivateKey GenerateKey() {
 void WriteKeyFiles(const PrivateKey& key, const std::string& private_path,
                    const std::string& public_path) {
   if (private_path == public_path)
-    throw Error("signing.523",
-                "private and public key file are the same path '" + private_path + "'");
+    throw common::Error("signing.523",
+                        "private and public key file are the same path '" + private_path + "'");
   // Check both first so that a refusal leaves nothing behind.
   if (FileExists(private_path))
-    throw Error("signing.523",
-                "private key file '" + private_path + "' exists; refusing to overwrite a key file");
+    throw common::Error("signing.523", "private key file '" + private_path +
+                                           "' exists; refusing to overwrite a key file");
   if (FileExists(public_path))
-    throw Error("signing.523",
-                "public key file '" + public_path + "' exists; refusing to overwrite a key file");
+    throw common::Error("signing.523", "public key file '" + public_path +
+                                           "' exists; refusing to overwrite a key file");
   const std::string private_pem = key.Pem();
   const std::string public_pem = key.Public().Pem();
   WriteNewFile(private_path, private_pem, 0600, "private key file");
@@ -400,15 +391,9 @@ VerifyResult Verify(std::string_view envelope_text, const PublicKey& key,
 
 // --- hashing, base64, files -------------------------------------------------
 
-std::string Sha256Hex(std::string_view bytes) {
-  std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
-  unsigned int n = 0;
-  if (EVP_Digest(bytes.data(), bytes.size(), md.data(), &n, EVP_sha256(), nullptr) != 1)
-    CryptoFailure("SHA-256");
-  return Hex(md.data(), n);
+std::string Sha256HexOfFile(const std::string& path) {
+  return common::Sha256Hex(ReadFileBytes(path));
 }
-
-std::string Sha256HexOfFile(const std::string& path) { return Sha256Hex(ReadFileBytes(path)); }
 
 std::string Base64Encode(std::string_view bytes) {
   static constexpr char kAlphabet[] =
@@ -478,10 +463,11 @@ std::optional<std::string> Base64Decode(std::string_view text) {
 
 std::string ReadFileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("signing.521", "cannot read file '" + path + "': " + std::strerror(errno));
+  if (!in)
+    throw common::Error("signing.521", "cannot read file '" + path + "': " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw Error("signing.521", "cannot read file '" + path + "'");
+  if (in.bad()) throw common::Error("signing.521", "cannot read file '" + path + "'");
   return ss.str();
 }
 

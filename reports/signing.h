@@ -8,7 +8,7 @@
 // where the signature is Ed25519 over PAE(type, body) =
 // "DSSEv1" SP LEN(type) SP type SP LEN(body) SP body (LEN: ASCII decimal byte count).
 //
-// Loading and writing keys throws roadtest::Error ([roadtest.signing.5xx],
+// Loading and writing keys throws roadtest::common::Error ([roadtest.signing.5xx],
 // naming the file); Verify never throws and says why an envelope is rejected.
 //
 // Example:
@@ -104,8 +104,6 @@ struct VerifyResult {
 VerifyResult Verify(std::string_view envelope_text, const PublicKey& key,
                     std::string_view expected_type = kDossierPayloadType);
 
-/// Lower-case hex SHA-256 of `bytes`.
-std::string Sha256Hex(std::string_view bytes);
 /// Lower-case hex SHA-256 of a file's bytes. Throws [roadtest.signing.521].
 std::string Sha256HexOfFile(const std::string& path);
 

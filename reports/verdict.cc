@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 #include "reports/internal/text.h"
 
 namespace roadtest::reports {
@@ -12,16 +13,16 @@ namespace {
 using internal::Fixed;
 using internal::Measured;
 
-std::string Pct(double threshold) { return FormatNumber(threshold) + " %"; }
+std::string Pct(double threshold) { return common::FormatNumber(threshold) + " %"; }
 
 std::string Plural(int n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-std::string Label(const ScenarioOutcome& s, const eval::EncounterResult& r) {
+std::string Label(const ScenarioOutcome& s, const evaluator::EncounterResult& r) {
   return "scenario " + s.scenario_id + ": " + r.vessel + " vs " + r.contact +
-         (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") + " (" + eval::RoleName(r.role) +
-         ")";
+         (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") + " (" +
+         evaluator::RoleName(r.role) + ")";
 }
 
 Verdict Combine(const std::vector<Check>& checks) {
@@ -41,12 +42,12 @@ void FillReasons(CategoryVerdict* v) {
 
 // Every encounter of the run with its classes; scores count only for complete
 // encounters of completed scenarios.
-std::vector<EncounterRef> Evidence(const RunDescription& run, const eval::EvalConfig& config) {
+std::vector<EncounterRef> Evidence(const RunDescription& run, const evaluator::EvalConfig& config) {
   std::vector<EncounterRef> refs;
   for (std::size_t i = 0; i < run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
-      const eval::EncounterResult& r = s.encounters[j];
+      const evaluator::EncounterResult& r = s.encounters[j];
       refs.push_back({.scenario = i,
                       .encounter = j,
                       .scored = s.status == ScenarioStatus::kCompleted && r.complete,
@@ -57,23 +58,23 @@ std::vector<EncounterRef> Evidence(const RunDescription& run, const eval::EvalCo
   return refs;
 }
 
-const eval::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
+const evaluator::EncounterResult& Get(const RunDescription& run, const EncounterRef& e) {
   return run.scenarios[e.scenario].encounters[e.encounter];
 }
 
 CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& refs) {
   CategoryStats st;
   double compliance = 0.0, safety = 0.0;
-  for (eval::Role role : kCoverageRoles) st.coverage[role] = 0;
+  for (evaluator::Role role : kCoverageRoles) st.coverage[role] = 0;
   for (const EncounterRef& e : refs) {
-    const eval::EncounterResult& r = Get(run, e);
+    const evaluator::EncounterResult& r = Get(run, e);
     ++st.encounters;
     st.near_misses += e.near_miss ? 1 : 0;
     st.collisions += e.collision ? 1 : 0;
     if (!e.scored) continue;
     ++st.scored;
     safety += r.safety.score_pct;
-    if (r.role != eval::Role::kNone) ++st.coverage[r.role];
+    if (r.role != evaluator::Role::kNone) ++st.coverage[r.role];
     if (r.compliance_pct) {
       ++st.judged;
       compliance += *r.compliance_pct;
@@ -113,7 +114,7 @@ void ScenarioChecks(const RunDescription& run, std::vector<Check>* checks) {
 }
 
 CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile& cp,
-                                const eval::EvalConfig& config) {
+                                const evaluator::EvalConfig& config) {
   CategoryVerdict v;
   v.evidence = Evidence(run, config);
   v.stats = Stats(run, v.evidence);
@@ -150,7 +151,7 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile
     const double th = *t.min_encounter_compliance_pct;
     bool any_fail = false;
     for (const EncounterRef& e : v.evidence) {
-      const eval::EncounterResult& r = Get(run, e);
+      const evaluator::EncounterResult& r = Get(run, e);
       if (!e.scored || !r.compliance_pct || *r.compliance_pct >= th) continue;
       any_fail = true;
       checks.push_back({"min_encounter_compliance_pct",
@@ -198,20 +199,20 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile
         if (e.*flag) c.encounters.push_back(e);
     checks.push_back(std::move(c));
   };
-  const std::string col = FormatNumber(config.ranges_m.collision),
-                    nm = FormatNumber(config.ranges_m.near_miss);
+  const std::string col = common::FormatNumber(config.ranges_m.collision),
+                    nm = common::FormatNumber(config.ranges_m.near_miss);
   count_check("max_near_misses", t.max_near_misses, st.near_misses, &EncounterRef::near_miss,
               "near misses", "R_col " + col + " m <= r_cpa < R_nm " + nm + " m");
   count_check("max_collisions", t.max_collisions, st.collisions, &EncounterRef::collision,
               "collisions", "r_cpa < R_col " + col + " m");
 
-  for (eval::Role role : kCoverageRoles) {
+  for (evaluator::Role role : kCoverageRoles) {
     auto it = cp.min_encounters.find(role);
     if (it == cp.min_encounters.end()) continue;
     const int have = st.coverage.at(role), need = it->second;
-    checks.push_back({std::string("coverage.") + eval::RoleName(role),
+    checks.push_back({std::string("coverage.") + evaluator::RoleName(role),
                       have < need ? Verdict::kInconclusive : Verdict::kPass,
-                      std::string("coverage: ") + eval::RoleName(role) + " " +
+                      std::string("coverage: ") + evaluator::RoleName(role) + " " +
                           Plural(have, "encounter", "encounters") + (have < need ? " < " : " >= ") +
                           std::to_string(need) + " required",
                       {}});
@@ -221,7 +222,7 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile
 
   for (const EncounterRef& e : v.evidence) {
     const ScenarioOutcome& s = run.scenarios[e.scenario];
-    const eval::EncounterResult& r = Get(run, e);
+    const evaluator::EncounterResult& r = Get(run, e);
     if (s.status == ScenarioStatus::kCompleted && !r.complete)
       checks.push_back({"encounters-complete",
                         Verdict::kInconclusive,
@@ -235,7 +236,7 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile
     if (s.role_mismatch) v.notes.push_back("scenario " + s.scenario_id + ": " + *s.role_mismatch);
     if (s.status == ScenarioStatus::kCompleted && s.encounters.empty() && s.intended_role)
       v.notes.push_back("scenario " + s.scenario_id + ": intended " +
-                        eval::RoleName(*s.intended_role) +
+                        evaluator::RoleName(*s.intended_role) +
                         ", but the vessel under test had no encounter");
     if (s.status != ScenarioStatus::kCompleted && !s.encounters.empty())
       v.notes.push_back("scenario " + s.scenario_id + ": " +
@@ -284,15 +285,15 @@ const char* VerdictName(Verdict v) {
   return "NOT EVALUATED";
 }
 
-bool IsCollision(double r_cpa_m, const eval::EvalConfig& config) {
+bool IsCollision(double r_cpa_m, const evaluator::EvalConfig& config) {
   return r_cpa_m < config.ranges_m.collision;
 }
-bool IsNearMiss(double r_cpa_m, const eval::EvalConfig& config) {
+bool IsNearMiss(double r_cpa_m, const evaluator::EvalConfig& config) {
   return r_cpa_m < config.ranges_m.near_miss && !IsCollision(r_cpa_m, config);
 }
 
 RunVerdict Judge(const RunDescription& run, const Profile& profile,
-                 const eval::EvalConfig& config) {
+                 const evaluator::EvalConfig& config) {
   RunVerdict out;
   for (Category c : kAllCategories) {
     CategoryVerdict& v = out.categories[static_cast<std::size_t>(c)];

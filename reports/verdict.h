@@ -18,7 +18,7 @@
 //
 // Example:
 //   RunDescription run{.scenarios = {{.scenario_id = "head-on-1",
-//                                     .intended_role = eval::Role::kHeadOn,
+//                                     .intended_role = evaluator::Role::kHeadOn,
 //                                     .encounters = results}}};
 //   RunVerdict v = Judge(run, LoadProfileFile("certification.json"), config);
 //   v.At(Category::kV).verdict;   // Verdict::kFail
@@ -57,7 +57,7 @@ inline constexpr const char* kReasonDataGaps = "data gaps";
 struct ScenarioOutcome {
   std::string scenario_id;
   /// The role the scenario intends for the vessel under test; nullopt when it intends none.
-  std::optional<eval::Role> intended_role;
+  std::optional<evaluator::Role> intended_role;
   ScenarioStatus status = ScenarioStatus::kCompleted;
   std::string reason;  ///< why not completed; empty when completed
   /// Set when the evaluated role differs from the intended one, e.g.
@@ -66,7 +66,7 @@ struct ScenarioOutcome {
   std::optional<std::string> role_mismatch;
   /// The vessel under test's perspective of each encounter (EncounterResult::vessel
   /// is the vessel under test).
-  std::vector<eval::EncounterResult> encounters;
+  std::vector<evaluator::EncounterResult> encounters;
 };
 
 struct RunDescription {
@@ -105,7 +105,7 @@ struct CategoryStats {
   int judged = 0;      ///< scored encounters with a rule (compliance defined)
   std::optional<double> mean_compliance_pct, min_compliance_pct, mean_safety_pct;
   int near_misses = 0, collisions = 0;
-  std::map<eval::Role, int> coverage;  ///< scored encounters per role (kCoverageRoles)
+  std::map<evaluator::Role, int> coverage;  ///< scored encounters per role (kCoverageRoles)
 };
 
 struct CategoryVerdict {
@@ -129,12 +129,13 @@ struct RunVerdict {
 };
 
 /// Near miss / collision classes of a range at CPA against config.ranges_m.
-bool IsCollision(double r_cpa_m, const eval::EvalConfig& config);
-bool IsNearMiss(double r_cpa_m, const eval::EvalConfig& config);  ///< not a collision
+bool IsCollision(double r_cpa_m, const evaluator::EvalConfig& config);
+bool IsNearMiss(double r_cpa_m, const evaluator::EvalConfig& config);  ///< not a collision
 
 /// Judges the run against the profile. `config` is the evaluator
 /// configuration the encounters were scored with (ranges for near miss and
 /// collision). Never throws for any input.
-RunVerdict Judge(const RunDescription& run, const Profile& profile, const eval::EvalConfig& config);
+RunVerdict Judge(const RunDescription& run, const Profile& profile,
+                 const evaluator::EvalConfig& config);
 
 }  // namespace roadtest::reports

@@ -1,19 +1,74 @@
-# Unit tests of the scoring core, one binary per unit.
-foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules encounter
-             engine_options evaluation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/eval/${unit}_test.cc)
-    roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
-  endif()
+# Every test of roadtest, registered here and nowhere else. A listed source
+# that is missing fails the configure step (roadtest_test never skips).
+#
+# Labels: unit (no process, no network), cli (the real `roadtest` binary),
+# integration (DDS on loopback, several processes, installs).
+
+# ------------------------------------------------------------ scoring core
+foreach(unit geometry track track_storage config functions safety entry_criteria rules
+             encounter engine_options evaluation)
+  roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()
-
-set(ROADTEST_TEST_DIRS "io;idl;proctor;cli;integration" CACHE STRING "Test folders to build")
-foreach(dir ${ROADTEST_TEST_DIRS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-
-roadtest_test(NAME report_test SRCS eval/report_test.cc DEPS roadtest::report LABELS unit)
-
+roadtest_test(NAME report_test SRCS eval/report_test.cc DEPS roadtest::evaluation_report
+  LABELS unit)
 # Generator of the bundled demo log (scenarios/data/canonical-encounters.csv).
-roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_log.cc DEPS roadtest::eval)
+roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_log.cc
+  DEPS roadtest::eval)
+
+# ------------------------------------------------------------ log readers
+# Fixtures in tests/data/; real AIS samples in ../shared/data/ais/kystverket/
+# (those cases skip, saying so, when the folder is absent).
+roadtest_test(NAME io_test SRCS io/io_test.cc DEPS roadtest::io LABELS unit)
+roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS unit)
+
+# ------------------------------------------------------------ dossier
+# Golden files in tests/reports/golden/.
+foreach(unit signing profile verdict dossier commands)
+  roadtest_test(NAME reports_${unit}_test SRCS reports/${unit}_test.cc
+    DEPS roadtest::dossier roadtest::evaluation_report LABELS unit)
+endforeach()
+
+# ------------------------------------------------------------ scenarios
+roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::scenario LABELS unit)
+
+# ------------------------------------------------------------ DDS data model
+# Generated types, topic names, QoS, partitions and a loopback-only round trip
+# between two participants (needs 127.0.0.1/UDP).
+roadtest_test(NAME idl_test SRCS idl/idl_test.cc DEPS roadtest::idl LABELS integration)
+
+# ------------------------------------------------------------ vessel SDK
+#   convert_test: SDK contract, no DDS; autonomy_test: reference decisions;
+#   vessel_client_test: a fake proctor in-process over loopback UDP;
+#   reference_vessel_test: the binary against a fake proctor.
+roadtest_test(NAME vessel_sdk_convert_test SRCS vessel_sdk/convert_test.cc
+  DEPS roadtest::vessel_sdk roadtest::idl LABELS unit)
+roadtest_test(NAME reference_autonomy_test SRCS vessel_sdk/autonomy_test.cc
+  DEPS roadtest::reference_vessel LABELS unit)
+roadtest_test(NAME vessel_client_test SRCS vessel_sdk/vessel_client_test.cc
+  DEPS roadtest::vessel_sdk roadtest::idl LABELS integration)
+roadtest_test(NAME reference_vessel_test SRCS vessel_sdk/reference_vessel_test.cc
+  DEPS roadtest::idl LABELS integration)
+add_dependencies(reference_vessel_test roadtest-reference-vessel)
+
+# Installs the SDK to a private prefix and builds vessel_sdk/examples against
+# it with find_package(roadtest), then runs the example once.
+add_test(NAME vessel_sdk_install_example
+  COMMAND ${CMAKE_COMMAND}
+    -DROADTEST_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DROADTEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/vessel_sdk/install_example_test.cmake)
+set_tests_properties(vessel_sdk_install_example PROPERTIES LABELS integration TIMEOUT 300)
+
+# ------------------------------------------------------------ the roadtest command
+# The real binary: exit codes, messages, outputs, golden text reports
+# (fixtures and goldens in tests/data/cli/).
+roadtest_test(NAME cli_test SRCS cli/cli_test.cc DEPS roadtest::io roadtest::eval LABELS cli)
+add_dependencies(cli_test roadtest)
+
+# End-to-end road tests: real processes over DDS on loopback.
+roadtest_test(NAME road_test_test SRCS integration/road_test_test.cc
+  DEPS nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(road_test_test roadtest roadtest-reference-vessel)

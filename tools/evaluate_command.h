@@ -15,7 +15,7 @@
 #include "evaluator/config.h"
 #include "evaluator/report.h"
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 
 struct EvaluateOptions {
   std::vector<std::string> files;
@@ -30,21 +30,6 @@ struct EvaluateOptions {
   bool print_config = false;
 };
 
-struct StreamStats {
-  std::size_t rows = 0;
-  std::size_t peak_samples = 0;
-  std::uint64_t pair_checks = 0;
-};
-
-/// The streaming path of `roadtest evaluate` for one track CSV (also what
-/// bench/ measures): rows through the encounter engine, memory bounded by the
-/// active state. Fills run->vessels, warnings and encounters. nullopt when the
-/// file is out of time order beyond encounter.max_gap_s (the caller then loads
-/// it whole). Throws Error for bad input. `series`: fill each result's
-/// measured series (only the -vv text report prints it).
-std::optional<StreamStats> StreamTrackCsv(const std::string& path, const eval::EvalConfig& config,
-                                          eval::EvaluationRun* run, bool series = true);
-
 /// Runs the command; returns the exit code. Messages go to `err`.
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 
@@ -53,7 +38,7 @@ int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream&
 /// writes `content` beside `path` (PATH.tmp.PID), Commit() renames it over
 /// `path`. Destroyed uncommitted, it removes the staged file and leaves `path`
 /// as it was. A special file (/dev/null, a FIFO, a terminal) is written
-/// through at Commit() instead, never replaced. Throws Error("output.301")
+/// through at Commit() instead, never replaced. Throws common::Error("output.301")
 /// naming `path`.
 class StagedOutput {
  public:
@@ -71,7 +56,7 @@ class StagedOutput {
 };
 
 /// Writes `content` to `path` atomically (StagedOutput, then Commit), so a
-/// failure never leaves a partial output file. Throws Error("output.301").
+/// failure never leaves a partial output file. Throws common::Error("output.301").
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

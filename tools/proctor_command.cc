@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <ostream>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "evaluator/explanation.h"
 #include "proctor/scenario.h"
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 namespace {
 proctor::Proctor* g_running = nullptr;
 void OnSignal(int) {
@@ -33,12 +33,13 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
       ++n;
       std::string roles;
       for (const auto& c : s.role_checks) {
-        roles += " " + c.contact + ":" + (c.produced ? eval::RoleName(*c.produced) : "never-met");
-        if (!c.ok()) roles += std::string("(intended ") + eval::RoleName(*c.intended) + ")";
+        roles +=
+            " " + c.contact + ":" + (c.produced ? evaluator::RoleName(*c.produced) : "never-met");
+        if (!c.ok()) roles += std::string("(intended ") + evaluator::RoleName(*c.intended) + ")";
       }
-      out << eval::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n,
-                            suite.scenarios.size(), s.id.c_str(), s.status.c_str(), s.sim_time_s,
-                            s.wall_time_s, s.reason.c_str())
+      out << evaluator::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n,
+                                 suite.scenarios.size(), s.id.c_str(), s.status.c_str(),
+                                 s.sim_time_s, s.wall_time_s, s.reason.c_str())
           << roles << std::endl;
     });
     g_running = nullptr;
@@ -48,7 +49,7 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
     for (const auto& s : outcome.scenarios) inconclusive |= s.status != "completed";
     out << "outcome: " << po.out_dir << "/outcome.json" << std::endl;
     return inconclusive ? 3 : 0;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     g_running = nullptr;
     err << e.what() << "\n";
     return 2;
@@ -62,7 +63,7 @@ int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& 
     for (const auto& sc : s.scenarios) arr.push_back(proctor::ScenarioToJson(sc));
     out << nlohmann::json{{"name", s.name}, {"scenarios", arr}}.dump(2) << "\n";
     return 0;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     err << e.what() << "\n";
     return 2;
   }
@@ -75,14 +76,14 @@ int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& er
     for (const auto& sc : s.scenarios) {
       out << "  " << sc.id;
       for (const auto& c : sc.contacts)
-        if (c.intended_role) out << "  " << c.id << "=" << eval::RoleName(*c.intended_role);
+        if (c.intended_role) out << "  " << c.id << "=" << evaluator::RoleName(*c.intended_role);
       out << "\n";
     }
     return 0;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     err << e.what() << "\n";
     return 2;
   }
 }
 
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

@@ -6,7 +6,7 @@
 
 #include "proctor/proctor.h"
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 
 struct ProctorCommandOptions {
   std::string suite_path;
@@ -23,4 +23,4 @@ int RunProctor(const ProctorCommandOptions& options, std::ostream& out, std::ost
 int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& err);
 int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& err);
 
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

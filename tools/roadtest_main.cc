@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(ROADTEST_VERSION));
 
-  roadtest::cli::EvaluateOptions ev;
+  roadtest::tools::EvaluateOptions ev;
   CLI::App* evaluate =
       app.add_subcommand("evaluate", "Score recorded logs (track CSV, AIS, MOOS-IvP alog)");
   evaluate->add_option("FILE", ev.files,
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   evaluate->add_flag("--print-config", ev.print_config,
                      "Print the effective configuration (every key) and exit");
 
-  roadtest::cli::ProctorCommandOptions pr;
+  roadtest::tools::ProctorCommandOptions pr;
   CLI::App* proctor =
       app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
   proctor->add_option("--suite", pr.suite_path, "Scenario suite JSON (docs/scenarios.md)")
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   evaluator->add_flag("--quiet", es.quiet, "Print only the tally, not every alert");
 
-  roadtest::cli::RunOptions ro;
+  roadtest::tools::RunOptions ro;
   CLI::App* run =
       app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
   run->add_option("--suite", ro.suite_path, "Scenario suite JSON")->required();
@@ -140,19 +140,19 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (evaluate->parsed()) return roadtest::cli::RunEvaluate(ev, std::cout, std::cerr);
-  if (proctor->parsed()) return roadtest::cli::RunProctor(pr, std::cout, std::cerr);
+  if (evaluate->parsed()) return roadtest::tools::RunEvaluate(ev, std::cout, std::cerr);
+  if (proctor->parsed()) return roadtest::tools::RunProctor(pr, std::cout, std::cerr);
   if (expand->parsed())
-    return roadtest::cli::RunScenarioExpand(scenario_file, std::cout, std::cerr);
-  if (list->parsed()) return roadtest::cli::RunScenarioList(scenario_file, std::cout, std::cerr);
-  if (evaluator->parsed()) return roadtest::cli::RunEvaluatorService(es, std::cout, std::cerr);
+    return roadtest::tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
+  if (list->parsed()) return roadtest::tools::RunScenarioList(scenario_file, std::cout, std::cerr);
+  if (evaluator->parsed()) return roadtest::tools::RunEvaluatorService(es, std::cout, std::cerr);
   if (run->parsed()) {
     const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-    return roadtest::cli::RunRoadTest(ro, self, std::cout, std::cerr);
+    return roadtest::tools::RunRoadTest(ro, self, std::cout, std::cerr);
   }
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
   if (verify->parsed())
-    return roadtest::cli::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
-                                           std::cerr);
+    return roadtest::tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
+                                             std::cerr);
   return 2;
 }

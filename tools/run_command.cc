@@ -16,14 +16,14 @@
 #include <thread>
 #include <vector>
 
-#include "evaluator/error.h"
-#include "evaluator/service/rescore.h"
+#include "common/error.h"
 #include "reports/commands.h"
 #include "reports/signing.h"
+#include "service/rescore.h"
 
 extern char** environ;
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 namespace {
 
 service::EvaluatorService* g_service = nullptr;
@@ -65,7 +65,8 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
   const int rc = posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), envp.data());
   posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw Error("usage.405", "cannot start " + args[0] + ": " + std::strerror(rc));
+  if (rc != 0)
+    throw common::Error("usage.405", "cannot start " + args[0] + ": " + std::strerror(rc));
   return pid;
 }
 
@@ -104,7 +105,7 @@ int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& 
     const int rc = s.Run();
     g_service = nullptr;
     return rc;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     g_service = nullptr;
     err << e.what() << "\n";
     return 2;
@@ -126,9 +127,10 @@ std::string ResolveProfile(const std::string& given, const std::string& self) {
     const fs::path beside = exe.parent_path().parent_path().parent_path() / given;
     if (fs::exists(beside)) return beside.string();
   }
-  throw Error("usage.406", "--profile " + given +
-                               ": no such file (the default is relative to the repository root; "
-                               "run from there or pass --profile PATH)");
+  throw common::Error("usage.406",
+                      "--profile " + given +
+                          ": no such file (the default is relative to the repository root; "
+                          "run from there or pass --profile PATH)");
 }
 
 }  // namespace
@@ -139,11 +141,11 @@ int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream
     RunOptions o = options;
     o.profile_path = ResolveProfile(o.profile_path, self);
     if (o.suite_path.empty() || o.vessel_command.empty() || o.out_dir.empty())
-      throw Error("usage.406", "run needs --suite, --vessel and --out");
+      throw common::Error("usage.406", "run needs --suite, --vessel and --out");
     if (!std::filesystem::exists(o.suite_path))
-      throw Error("usage.406", "--suite " + o.suite_path + ": no such file");
+      throw common::Error("usage.406", "--suite " + o.suite_path + ": no such file");
     if (!std::filesystem::exists(o.profile_path))
-      throw Error("usage.406", "--profile " + o.profile_path + ": no such file");
+      throw common::Error("usage.406", "--profile " + o.profile_path + ": no such file");
     std::filesystem::create_directories(o.out_dir);
     const std::string session = o.session.empty() ? "run-" + std::to_string(::getpid()) : o.session;
     int domain = o.domain_id;
@@ -174,7 +176,7 @@ int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream
       try {
         suite = nlohmann::json::parse(sf);
       } catch (const nlohmann::json::exception& e) {
-        throw Error("scenario.600", o.suite_path + ": not valid JSON (" + e.what() + ")");
+        throw common::Error("scenario.600", o.suite_path + ": not valid JSON (" + e.what() + ")");
       }
       std::ofstream cf(base_config);
       cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"]
@@ -276,7 +278,7 @@ int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream
     out << "verify with: roadtest verify " << o.out_dir << "/dossier.json.dsse --key " << key
         << ".pub --rescore" << std::endl;
     return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     err << e.what() << "\n";
     return 2;
   }
@@ -309,4 +311,4 @@ int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool r
   }
 }
 
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

@@ -5,9 +5,9 @@
 #include <iosfwd>
 #include <string>
 
-#include "evaluator/service/evaluator_service.h"
+#include "service/evaluator_service.h"
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 
 /// `roadtest evaluator`: exit 0 pass, 1 fail, 3 inconclusive, 2 usage/input.
 int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out,
@@ -42,4 +42,4 @@ int RunRoadTest(const RunOptions& options, const std::string& self_exe, std::ost
 int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore,
                      std::ostream& out, std::ostream& err);
 
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

@@ -7,10 +7,6 @@
 #   cmake --install build --prefix P --component vessel_sdk
 #   find_package(roadtest REQUIRED)  ->  target roadtest::vessel_sdk
 
-if(NOT TARGET roadtest_idl)
-  message(FATAL_ERROR "vessel_sdk needs the DDS types: keep idl before vessel_sdk in ROADTEST_DIRS")
-endif()
-
 roadtest_library(NAME vessel_sdk
   SRCS status.cc vessel_client.cc internal/convert.cc
   HDRS include/roadtest/vessel_sdk.h internal/convert.h
@@ -38,7 +34,8 @@ set(_rt_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/roadtest)
 # The SDK links the generated types statically, so roadtest_idl ships too
 # (as roadtest::idl, a link dependency only; its headers are not installed).
 set_target_properties(roadtest_idl PROPERTIES EXPORT_NAME idl)
-install(TARGETS roadtest_vessel_sdk roadtest_idl EXPORT roadtestTargets
+set_target_properties(roadtest_common PROPERTIES EXPORT_NAME common)
+install(TARGETS roadtest_vessel_sdk roadtest_idl roadtest_common EXPORT roadtestTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT vessel_sdk)
 install(FILES include/roadtest/vessel_sdk.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roadtest COMPONENT vessel_sdk)
@@ -55,7 +52,3 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/roadtestConfig.cmake
 
 install(TARGETS roadtest-reference-vessel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   COMPONENT reference_vessel)
-
-if(ROADTEST_BUILD_TESTS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/vessel_sdk ${CMAKE_BINARY_DIR}/tests/vessel_sdk)
-endif()

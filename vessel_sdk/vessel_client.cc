@@ -30,7 +30,8 @@
 #include <utility>
 #include <variant>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 #include "idl/roadtest.h"
 #include "idl/topics.h"
 #include "roadtest/vessel_sdk.h"
@@ -239,7 +240,7 @@ Status VesselClient::Impl::SetUp() {
   try {
     pub = participant->create_publisher(idl::SessionPublisherQos(identity.session));
     sub = participant->create_subscriber(idl::SessionSubscriberQos(identity.session));
-  } catch (const Error& e) {  // validated in Create; kept so nothing can escape
+  } catch (const common::Error& e) {  // validated in Create; kept so nothing can escape
     return Status(StatusCode::kInvalidArgument, e.what());
   }
   if (pub == nullptr) return unavailable("Publisher");
@@ -351,7 +352,7 @@ Status VesselClient::Impl::Run(Handler& h) {
       return Status(StatusCode::kDeadlineExceeded,
                     "[roadtest.sdk.104] " + Session() +
                         ": no SessionAnnounce within join_timeout_s = " +
-                        FormatNumber(options.join_timeout_s) + " s on domain " +
+                        common::FormatNumber(options.join_timeout_s) + " s on domain " +
                         std::to_string(domain_id) + " (network " + NetworkName(options.network) +
                         "); is the proctor running this session on this domain?");
     }

@@ -7,12 +7,13 @@
 #include <set>
 #include <unordered_map>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 #include "evaluator/io/internal/local_frame.h"
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 
 namespace {
 
@@ -41,7 +42,8 @@ class HeaderCsv {
   explicit HeaderCsv(const std::string& path) : path_(path), reader_(Sniffed(path)) {
     std::string_view line;
     do {
-      if (!reader_.Next(&line)) throw Error("input.202", path + ": file is empty (no header line)");
+      if (!reader_.Next(&line))
+        throw common::Error("input.202", path + ": file is empty (no header line)");
     } while (internal::IsBlank(line));
     line = internal::StripBom(line);
     header_ = std::string(line);
@@ -49,7 +51,8 @@ class HeaderCsv {
                  ? ';'
                  : ',';
     if (!internal::SplitFields(line, delim_, &fields_, &scratch_)) {
-      throw Error("input.206", Where(path, reader_.line()) + ": header has an unterminated quote");
+      throw common::Error("input.206",
+                          Where(path, reader_.line()) + ": header has an unterminated quote");
     }
     for (std::string_view f : fields_) names_.push_back(internal::Lower(f));
     header_line_ = reader_.line();
@@ -66,10 +69,11 @@ class HeaderCsv {
     if (!also.empty()) {
       if (auto i = Find(also)) return *i;
     }
-    throw Error("input.205", Where(path_, header_line_) + ": header misses required column '" +
-                                 std::string(name) + "'" +
-                                 (also.empty() ? "" : " (or '" + std::string(also) + "')") +
-                                 " (header '" + header_ + "')");
+    throw common::Error("input.205", Where(path_, header_line_) +
+                                         ": header misses required column '" + std::string(name) +
+                                         "'" +
+                                         (also.empty() ? "" : " (or '" + std::string(also) + "')") +
+                                         " (header '" + header_ + "')");
   }
 
   // Next non-blank row split into fields(); false at end of file.
@@ -78,12 +82,13 @@ class HeaderCsv {
     while (reader_.Next(&line)) {
       if (line.empty() || internal::IsBlank(line)) continue;
       if (!internal::SplitFields(line, delim_, &fields_, &scratch_)) {
-        throw Error("input.207", Where(path_, reader_.line()) + ": unterminated quote");
+        throw common::Error("input.207", Where(path_, reader_.line()) + ": unterminated quote");
       }
       if (fields_.size() != names_.size()) {
-        throw Error("input.207", Where(path_, reader_.line()) + ": row has " +
-                                     std::to_string(fields_.size()) + " fields, header has " +
-                                     std::to_string(names_.size()) + " ('" + header_ + "')");
+        throw common::Error("input.207",
+                            Where(path_, reader_.line()) + ": row has " +
+                                std::to_string(fields_.size()) + " fields, header has " +
+                                std::to_string(names_.size()) + " ('" + header_ + "')");
       }
       return true;
     }
@@ -302,10 +307,10 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
     }
     const std::optional<double> t = internal::ParseUtcDateTime(time_text);
     if (!t) {
-      throw Error("input.212", csv.At(c_time) + ": field '" + csv.name(c_time) +
-                                   "' = " + internal::Quoted(time_text) +
-                                   " is not a UTC date-time (YYYY-MM-DD hh:mm:ss or "
-                                   "YYYY-MM-DDThh:mm:ss)");
+      throw common::Error("input.212", csv.At(c_time) + ": field '" + csv.name(c_time) +
+                                           "' = " + internal::Quoted(time_text) +
+                                           " is not a UTC date-time (YYYY-MM-DD hh:mm:ss or "
+                                           "YYYY-MM-DDThh:mm:ss)");
     }
     Report r;
     r.t_epoch_s = *t;
@@ -358,7 +363,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
     }
     v.reports.push_back(r);
   }
-  if (rows == 0) throw Error("input.215", path + ": no data rows after the header");
+  if (rows == 0) throw common::Error("input.215", path + ": no data rows after the header");
 }
 
 }  // namespace
@@ -383,8 +388,8 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
     }
   }
   if (first == nullptr) {
-    throw Error("input.215",
-                path + ": no usable AIS report (every row lacks a valid position or speed)");
+    throw common::Error(
+        "input.215", path + ": no usable AIS report (every row lacks a valid position or speed)");
   }
   const double t0 = first->t_epoch_s;
   const internal::LocalFrame frame(first->lat_deg, first->lon_deg);
@@ -504,9 +509,9 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
       s.states = Resample(s.states, options.resample_period_s, options.max_gap_s, &off_grid);
       if (off_grid > 0) {
         s.notes.push_back(Plural(off_grid, "sample") + " kept off the " +
-                          FormatNumber(options.resample_period_s) +
-                          " s grid (reports between gaps > " + FormatNumber(options.max_gap_s) +
-                          " s spanning no grid time)");
+                          common::FormatNumber(options.resample_period_s) +
+                          " s grid (reports between gaps > " +
+                          common::FormatNumber(options.max_gap_s) + " s spanning no grid time)");
       }
     }
     samples.push_back(std::move(s));
@@ -521,4 +526,4 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   return log;
 }
 
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

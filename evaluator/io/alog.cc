@@ -4,13 +4,13 @@
 #include <optional>
 #include <unordered_map>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
 #include "evaluator/io/internal/local_frame.h"
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 
 namespace {
 
@@ -59,7 +59,7 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
   r.line = line;
   r.log_time_s = log_time;
   const std::string head = Where(path, line) + ": " + std::string(var);
-  if (value.empty()) throw Error("input.213", head + " has no value");
+  if (value.empty()) throw common::Error("input.213", head + " has no value");
   std::optional<double> spd, hdg;
   while (!value.empty()) {
     const std::size_t comma = value.find(',');
@@ -68,7 +68,8 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
     if (part.empty()) continue;
     const std::size_t eq = part.find('=');
     if (eq == std::string_view::npos) {
-      throw Error("input.213", head + " part " + internal::Quoted(part) + " is not KEY=VALUE");
+      throw common::Error("input.213",
+                          head + " part " + internal::Quoted(part) + " is not KEY=VALUE");
     }
     const std::string key = Upper(internal::Trim(part.substr(0, eq)));
     const std::string_view text = internal::Trim(part.substr(eq + 1));
@@ -78,8 +79,8 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
       return NumberOr(st, v, Where(path, line, key), key, text);
     };
     auto out_of_range = [&](std::string_view rule) {
-      throw Error("input.211", Where(path, line, key) + ": field '" + key +
-                                   "' = " + internal::Quoted(text) + " " + std::string(rule));
+      throw common::Error("input.211", Where(path, line, key) + ": field '" + key + "' = " +
+                                           internal::Quoted(text) + " " + std::string(rule));
     };
     if (key == "NAME") {
       internal::CheckText(text, Where(path, line, key), key);
@@ -110,15 +111,15 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
     }
     // Other keys (DEP, MODE, COLOR, INDEX, YAW, ...) are not needed.
   }
-  if (r.name.empty()) throw Error("input.213", head + " has no NAME");
+  if (r.name.empty()) throw common::Error("input.213", head + " has no NAME");
   const std::string who = head + " of '" + r.name + "'";
-  if (!spd) throw Error("input.213", who + " has no SPD");
-  if (!hdg) throw Error("input.213", who + " has no HDG");
+  if (!spd) throw common::Error("input.213", who + " has no SPD");
+  if (!hdg) throw common::Error("input.213", who + " has no HDG");
   if (!(r.x && r.y) && !(r.lat && r.lon)) {
-    throw Error("input.213", who + " has no position (X,Y or LAT,LON)");
+    throw common::Error("input.213", who + " has no position (X,Y or LAT,LON)");
   }
   r.spd_mps = *spd;
-  r.hdg_deg = Wrap360(*hdg);  // MOOS headings are compass degrees, any turn count
+  r.hdg_deg = common::Wrap360(*hdg);  // MOOS headings are compass degrees, any turn count
   return r;
 }
 
@@ -158,7 +159,7 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
     records.push_back(ParseNodeReport(path, reader.line(), log_time, var, internal::Trim(rest)));
   }
   if (records.empty()) {
-    throw Error("input.215", path + ": no NODE_REPORT or NODE_REPORT_LOCAL records");
+    throw common::Error("input.215", path + ": no NODE_REPORT or NODE_REPORT_LOCAL records");
   }
 
   LoadedLog log;
@@ -170,10 +171,10 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
     if (!no_ll && !(r.lat && r.lon)) no_ll = &r;
   }
   if (no_xy && no_ll) {
-    throw Error("input.214", Where(path, no_xy->line) + ": NODE_REPORT of '" + no_xy->name +
-                                 "' has only LAT/LON but line " + std::to_string(no_ll->line) +
-                                 " ('" + no_ll->name +
-                                 "') has only X/Y: the two cannot be placed in one frame");
+    throw common::Error("input.214", Where(path, no_xy->line) + ": NODE_REPORT of '" + no_xy->name +
+                                         "' has only LAT/LON but line " +
+                                         std::to_string(no_ll->line) + " ('" + no_ll->name +
+                                         "') has only X/Y: the two cannot be placed in one frame");
   }
   std::optional<internal::LocalFrame> frame;
   if (no_xy) {
@@ -236,4 +237,4 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
   return log;
 }
 
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

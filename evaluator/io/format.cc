@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cctype>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 
 namespace {
 
@@ -69,7 +69,7 @@ Format DetectFormat(const std::string& path) {
       break;
     }
   }
-  if (first.empty()) throw Error("input.202", path + ": file is empty (only whitespace)");
+  if (first.empty()) throw common::Error("input.202", path + ": file is empty (only whitespace)");
   if (internal::Trim(first).front() == '%' || IsAlogDataLine(first)) return Format::kAlog;
 
   const auto semicolons = std::count(first.begin(), first.end(), ';');
@@ -83,10 +83,10 @@ Format DetectFormat(const std::string& path) {
   };
   if (has("mmsi") && (has("basedatetime") || has("date_time_utc"))) return Format::kAis;
   if (has("time") && has("id")) return Format::kTrackCsv;
-  throw Error("input.204",
-              path + ": unknown input format: first line " + internal::Quoted(first) +
-                  " is neither a track CSV header (time,id,...), an AIS CSV header "
-                  "(MMSI,BaseDateTime,... or mmsi;date_time_utc;...) nor a MOOS alog line");
+  throw common::Error("input.204",
+                      path + ": unknown input format: first line " + internal::Quoted(first) +
+                          " is neither a track CSV header (time,id,...), an AIS CSV header "
+                          "(MMSI,BaseDateTime,... or mmsi;date_time_utc;...) nor a MOOS alog line");
 }
 
 LoadedLog Load(const std::string& path, Format format, const LoadOptions& options) {
@@ -104,4 +104,4 @@ LoadedLog Load(const std::string& path, Format format, const LoadOptions& option
   return LoadTrackCsv(path, options);  // unreachable: kAuto was resolved above
 }
 
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

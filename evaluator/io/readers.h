@@ -19,7 +19,7 @@
 // reported in LoadedLog::origin_lat_lon), heading and course in degrees true
 // in [0, 360), speeds in m/s (AIS knots x 1852/3600).
 //
-// Errors: every problem with the input throws roadtest::Error with an id
+// Errors: every problem with the input throws roadtest::common::Error with an id
 // "input.2xx" (the table is in docs/formats-input.md) and a message that
 // names the file, line, column and offending value, e.g.
 //   [roadtest.input.209] run.csv:7:6: field 'speed' = 'abc' is not a number
@@ -28,7 +28,7 @@
 // per-vessel notes instead.
 //
 // Example:
-//   using namespace roadtest::eval::io;
+//   using namespace roadtest::evaluator::io;
 //   LoadedLog log = Load("mission.csv", Format::kAuto, LoadOptions{});
 //   for (const Track& t : log.tracks) { /* t.info().id, t.At(12.5) ... */ }
 //   for (const std::string& w : log.warnings) std::cerr << w << "\n";
@@ -48,7 +48,7 @@
 
 #include "evaluator/track.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 
 /// Input format of a log. kAuto: decide with DetectFormat.
 enum class Format { kAuto, kTrackCsv, kAis, kAlog };
@@ -63,7 +63,7 @@ const char* FormatName(Format format);
 /// a `TIME VAR SOURCE VALUE` line -> kAlog; a header with MMSI and
 /// BaseDateTime / date_time_utc columns -> kAis; a header with time and id
 /// columns -> kTrackCsv. Never returns kAuto.
-/// Throws Error input.201 (unreadable), input.202 (empty), input.203 (binary),
+/// Throws common::Error input.201 (unreadable), input.202 (empty), input.203 (binary),
 /// input.204 (none of the formats), each naming the file.
 Format DetectFormat(const std::string& path);
 
@@ -96,7 +96,7 @@ struct Row {
 /// is reused). Vessel ids are interned in vessels().
 class TrackCsvReader {
  public:
-  /// Opens the file and reads the header. Throws Error input.201/202/203 for
+  /// Opens the file and reads the header. Throws common::Error input.201/202/203 for
   /// an unreadable, empty or binary file, input.205 for a missing required
   /// column, input.206 for an unknown, duplicate or conflicting column.
   explicit TrackCsvReader(const std::string& path);
@@ -104,7 +104,7 @@ class TrackCsvReader {
   TrackCsvReader(const TrackCsvReader&) = delete;
   TrackCsvReader& operator=(const TrackCsvReader&) = delete;
 
-  /// Reads the next row into *row; false at end of file. Throws Error for a
+  /// Reads the next row into *row; false at end of file. Throws common::Error for a
   /// malformed row: input.207 wrong field count, input.208 empty required
   /// field, input.209 not a number, input.210 NaN/inf, input.211 out of range
   /// (heading/cog outside [0, 360], negative speed/sog, |lat| > 90,
@@ -165,7 +165,7 @@ struct LoadedLog {
 };
 
 /// AIS CSV (MarineCadastre or Kystverket layout, columns found by header
-/// name). Vessel id = MMSI. Throws Error input.2xx as documented in
+/// name). Vessel id = MMSI. Throws common::Error input.2xx as documented in
 /// docs/formats-input.md; input.216 for invalid options.
 LoadedLog LoadAis(const std::string& path, const LoadOptions& options);
 
@@ -188,4 +188,4 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options);
 /// Dispatches on `format` (kAuto: DetectFormat(path)).
 LoadedLog Load(const std::string& path, Format format, const LoadOptions& options);
 
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

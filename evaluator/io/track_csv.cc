@@ -6,12 +6,12 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "evaluator/io/internal/local_frame.h"
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 
 namespace {
 
@@ -128,8 +128,8 @@ struct TrackCsvReader::Impl {
     return Number(i);
   }
   [[noreturn]] void OutOfRange(std::size_t i, std::string_view rule) const {
-    throw Error("input.211", At(i) + ": field '" + names[i] + "' = " + internal::Quoted(fields[i]) +
-                                 " " + std::string(rule));
+    throw common::Error("input.211", At(i) + ": field '" + names[i] + "' = " +
+                                         internal::Quoted(fields[i]) + " " + std::string(rule));
   }
   double Angle(std::size_t i, double v) const {
     if (v < 0.0 || v > 360.0) OutOfRange(i, "must be in [0, 360] deg");
@@ -144,19 +144,21 @@ struct TrackCsvReader::Impl {
 void TrackCsvReader::Impl::ReadHeader() {
   std::string_view line;
   do {
-    if (!reader.Next(&line)) throw Error("input.202", path + ": file is empty (no header line)");
+    if (!reader.Next(&line))
+      throw common::Error("input.202", path + ": file is empty (no header line)");
   } while (internal::IsBlank(line));
   line = internal::StripBom(line);
   header = std::string(line);
   if (!internal::SplitFields(line, ',', &fields, &scratch)) {
-    throw Error("input.206", Where(path, reader.line()) + ": header has an unterminated quote");
+    throw common::Error("input.206",
+                        Where(path, reader.line()) + ": header has an unterminated quote");
   }
   std::optional<std::size_t> seen[std::size(kColumns)];
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const std::string name = internal::Lower(fields[i]);
     const std::string where = Where(path, reader.line(), i + 1);
     if (name.empty())
-      throw Error("input.206", where + ": empty column name in header '" + header + "'");
+      throw common::Error("input.206", where + ": empty column name in header '" + header + "'");
     std::optional<std::size_t> k;
     for (std::size_t c = 0; c < std::size(kColumns); ++c) {
       if (kColumns[c].name == name) k = c;
@@ -164,13 +166,13 @@ void TrackCsvReader::Impl::ReadHeader() {
     if (!k) {
       double ignored = 0.0;
       const bool numeric = internal::ParseNumber(name, &ignored) == NumberStatus::kOk;
-      throw Error("input.206", where + ": unknown column " + internal::Quoted(fields[i]) + " (" +
-                                   std::string(kColumnList) + ")" +
-                                   (numeric ? "; is the header line missing?" : ""));
+      throw common::Error("input.206", where + ": unknown column " + internal::Quoted(fields[i]) +
+                                           " (" + std::string(kColumnList) + ")" +
+                                           (numeric ? "; is the header line missing?" : ""));
     }
     if (seen[*k]) {
-      throw Error("input.206", where + ": duplicate column '" + name + "' (also column " +
-                                   std::to_string(*seen[*k] + 1) + ")");
+      throw common::Error("input.206", where + ": duplicate column '" + name + "' (also column " +
+                                           std::to_string(*seen[*k] + 1) + ")");
     }
     seen[*k] = i;
     roles.push_back(kColumns[*k].col);
@@ -185,10 +187,11 @@ void TrackCsvReader::Impl::ReadHeader() {
   const bool xy = has(Col::kX) || has(Col::kY);
   const bool ll = has(Col::kLat) || has(Col::kLon);
   if (xy && ll) {
-    throw Error("input.206", Where(path, reader.line()) +
-                                 ": header has both x/y and lat/lon columns; give one position "
-                                 "pair (header '" +
-                                 header + "')");
+    throw common::Error("input.206",
+                        Where(path, reader.line()) +
+                            ": header has both x/y and lat/lon columns; give one position "
+                            "pair (header '" +
+                            header + "')");
   }
   geodetic = ll;
   has_static = has(Col::kType) || has(Col::kName) || has(Col::kLength);
@@ -203,21 +206,22 @@ void TrackCsvReader::Impl::ReadHeader() {
     bool found = false;
     for (const std::string& n : names) found = found || n == r;
     if (!found) {
-      throw Error("input.205", Where(path, reader.line()) + ": header misses required column '" +
-                                   std::string(r) + "' (header '" + header + "'; " +
-                                   std::string(kColumnList) + ")");
+      throw common::Error("input.205", Where(path, reader.line()) +
+                                           ": header misses required column '" + std::string(r) +
+                                           "' (header '" + header + "'; " +
+                                           std::string(kColumnList) + ")");
     }
   }
 }
 
 void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   if (!internal::SplitFields(line, ',', &fields, &scratch)) {
-    throw Error("input.207", Where(path, reader.line()) + ": unterminated quote");
+    throw common::Error("input.207", Where(path, reader.line()) + ": unterminated quote");
   }
   if (fields.size() != roles.size()) {
-    throw Error("input.207", Where(path, reader.line()) + ": row has " +
-                                 std::to_string(fields.size()) + " fields, header has " +
-                                 std::to_string(roles.size()) + " ('" + header + "')");
+    throw common::Error("input.207", Where(path, reader.line()) + ": row has " +
+                                         std::to_string(fields.size()) + " fields, header has " +
+                                         std::to_string(roles.size()) + " ('" + header + "')");
   }
   State& s = row->state;
   s = State{};
@@ -363,7 +367,7 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
       b.track = Track(b.track.info(), options.max_gap_s);
     }
   }
-  if (vessels.empty()) throw Error("input.215", path + ": no data rows after the header");
+  if (vessels.empty()) throw common::Error("input.215", path + ": no data rows after the header");
   LoadedLog log;
   std::size_t out_of_order = 0;
   for (Building& b : vessels) {
@@ -390,4 +394,4 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
   return log;
 }
 
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

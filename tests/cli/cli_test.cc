@@ -40,7 +40,7 @@
 
 extern char** environ;
 
-namespace roadtest::cli {
+namespace roadtest::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -686,13 +686,14 @@ TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
   const std::string path = WriteLanes(Temp("lanes.csv"), 10000);
 
   // Library: the engine's own count of held samples.
-  eval::io::TrackCsvReader reader(path);
+  evaluator::io::TrackCsvReader reader(path);
   std::size_t results = 0;
-  eval::EncounterEngine engine(eval::Preset("ship"), [&](eval::EncounterResult&&) { ++results; });
-  eval::io::Row row;
+  evaluator::EncounterEngine engine(evaluator::Preset("ship"),
+                                    [&](evaluator::EncounterResult&&) { ++results; });
+  evaluator::io::Row row;
   std::size_t n = 0;
   while (reader.Next(&row)) {
-    engine.Add(eval::VesselInfo{.id = row.vessel_id}, row.state);
+    engine.Add(evaluator::VesselInfo{.id = row.vessel_id}, row.state);
     if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
   }
   engine.Finish();
@@ -711,4 +712,4 @@ TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
 }
 
 }  // namespace
-}  // namespace roadtest::cli
+}  // namespace roadtest::tools

@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using nlohmann::json;
@@ -24,15 +25,15 @@ struct Caught {
   std::string what;
 };
 
-// Runs `f`, which must throw roadtest::Error; returns its id and message.
+// Runs `f`, which must throw roadtest::common::Error; returns its id and message.
 template <typename F>
 Caught CatchError(F&& f) {
   try {
     f();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     return {e.id(), e.what()};
   }
-  ADD_FAILURE() << "expected a roadtest::Error";
+  ADD_FAILURE() << "expected a roadtest::common::Error";
   return {};
 }
 
@@ -206,7 +207,8 @@ TEST(Config, NonFiniteNumberIsConfig104) {
 
 TEST(Config, NonFiniteNumberMessageShowsTheValue) {
   // Confirms the config.104 message names the value the way error.h prints numbers ("nan").
-  // error.h FormatNumber documents "nan"; nlohmann dump() would print "null", which names no value.
+  // error.h common::FormatNumber documents "nan"; nlohmann dump() would print "null", which names
+  // no value.
   json doc = json::object();
   doc["ranges_m"]["minimum"] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(LoadError(doc).what,
@@ -406,4 +408,4 @@ TEST(Config, LoadConfigFilePresetOverride) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

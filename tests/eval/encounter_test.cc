@@ -9,7 +9,7 @@
 
 #include "tests/eval/synthetic.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using testing::Script;
@@ -161,4 +161,4 @@ TEST(EncounterEngine, VesselTypesFilterIgnoresOtherTypes) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

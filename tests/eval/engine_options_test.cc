@@ -20,7 +20,7 @@
 #include "evaluator/live_feed.h"
 #include "tests/eval/synthetic.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using testing::Script;
@@ -605,4 +605,4 @@ TEST(LiveFeed, AReportLaterThanTheWindowIsCountedAndLeftOut) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 State At(double x_m, double y_m, double heading_deg, double speed_mps) {
@@ -179,9 +179,9 @@ void CheckPairing(const EntryConfig& e) {
   int checked = 0;
   for (double a : angles) {
     for (double b : angles) {
-      const Pose own{Wrap180(a), Wrap360(b)};
+      const Pose own{common::Wrap180(a), common::Wrap360(b)};
       // Seen from the contact: alpha' = beta^180, beta' = alpha^360.
-      const Pose contact{Wrap180(own.beta_deg), Wrap360(own.alpha_deg)};
+      const Pose contact{common::Wrap180(own.beta_deg), common::Wrap360(own.alpha_deg)};
       const Role r_own = ClassifyPose(own, e);
       const Role r_contact = ClassifyPose(contact, e);
       EXPECT_EQ(Name(r_contact), Name(CounterpartRole(r_own)))
@@ -322,4 +322,4 @@ TEST(EntryCriteria, RealStatesCpaValues) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <set>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/encounter.h"
 #include "evaluator/explanation.h"
 #include "tests/eval/synthetic.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 using testing::Order;
@@ -243,8 +243,8 @@ TEST(MultiContact, AnInstantEndingWithTheStandOnEncounterCompensatesNothing) {
   const double bearing = (o.heading_deg + 45.0) * M_PI / 180.0;
   Track c(VesselInfo{.id = "C"}, 60.0);
   c.Append(testing::At(t_end - 1.0, o.pos_m.x() + 4000.0 * std::sin(bearing),
-                       o.pos_m.y() + 4000.0 * std::cos(bearing), Wrap360(o.heading_deg + 270.0),
-                       6.0));
+                       o.pos_m.y() + 4000.0 * std::cos(bearing),
+                       common::Wrap360(o.heading_deg + 270.0), 6.0));
   EncounterEngine::Stats stats;
   const auto rs = EvaluateTracks({own_tr, a_tr, c}, EvalConfig{}, &stats);
   EXPECT_GE(stats.instants, 1u);
@@ -332,4 +332,4 @@ TEST(Stationary, MooredPairIsScoredForSafetyOnly) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 constexpr double kTol = 1e-12;
@@ -152,4 +152,4 @@ TEST(Functions, NormalizeIsClampedPosition) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

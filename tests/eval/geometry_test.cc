@@ -9,11 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "common/angles.h"
 #include "tests/eval/synthetic.h"
 
-#include "evaluator/angles.h"
-
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 constexpr double kAngleTol = 1e-9;  // deg
@@ -27,7 +26,7 @@ struct AngleCase {
 };
 
 TEST(Angles, Wrap360MapsIntoZeroTo360) {
-  // Confirms Wrap360 maps every angle into [0, 360), including -0, 360 and 540.
+  // Confirms common::Wrap360 maps every angle into [0, 360), including -0, 360 and 540.
   const std::vector<AngleCase> cases = {
       {0.0, 0.0},       // already in range
       {-0.0, 0.0},      // negative zero
@@ -43,7 +42,7 @@ TEST(Angles, Wrap360MapsIntoZeroTo360) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE("in = " + std::to_string(c.in_deg));
-    const double w = Wrap360(c.in_deg);
+    const double w = common::Wrap360(c.in_deg);
     EXPECT_NEAR(w, c.want_deg, kAngleTol);
     EXPECT_GE(w, 0.0);
     EXPECT_LT(w, 360.0);
@@ -52,13 +51,13 @@ TEST(Angles, Wrap360MapsIntoZeroTo360) {
 
 TEST(Angles, Wrap360OfTinyNegativeStaysBelow360) {
   // Confirms the fmod rounding case: -1e-15 + 360 rounds to 360.0, which must map to 0, not 360.
-  const double w = Wrap360(-1e-15);
+  const double w = common::Wrap360(-1e-15);
   EXPECT_GE(w, 0.0);
   EXPECT_LT(w, 360.0);
 }
 
 TEST(Angles, Wrap180MapsIntoMinus180To180) {
-  // Confirms Wrap180 maps into [-180, 180): both -180 and +180 give -180.
+  // Confirms common::Wrap180 maps into [-180, 180): both -180 and +180 give -180.
   const std::vector<AngleCase> cases = {
       {0.0, 0.0},        // already in range
       {-0.0, 0.0},       // negative zero
@@ -74,7 +73,7 @@ TEST(Angles, Wrap180MapsIntoMinus180To180) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE("in = " + std::to_string(c.in_deg));
-    const double w = Wrap180(c.in_deg);
+    const double w = common::Wrap180(c.in_deg);
     EXPECT_NEAR(w, c.want_deg, kAngleTol);
     EXPECT_GE(w, -180.0);
     EXPECT_LT(w, 180.0);
@@ -82,7 +81,8 @@ TEST(Angles, Wrap180MapsIntoMinus180To180) {
 }
 
 TEST(Angles, AngleDiffIsSignedShortestRotation) {
-  // Confirms AngleDiff(to, from) is the shortest rotation, positive clockwise, in [-180, 180).
+  // Confirms common::AngleDiff(to, from) is the shortest rotation, positive clockwise, in [-180,
+  // 180).
   struct Case {
     double to_deg, from_deg, want_deg;
   };
@@ -91,21 +91,21 @@ TEST(Angles, AngleDiffIsSignedShortestRotation) {
       {350.0, 10.0, -20.0},   // 10 -> 350 through north: -20
       {90.0, 0.0, 90.0},      // quarter turn to starboard
       {0.0, 90.0, -90.0},     // quarter turn to port
-      {180.0, 0.0, -180.0},   // half turn: Wrap180(180) = -180
-      {0.0, 180.0, -180.0},   // Wrap180(-180) = -180
-      {270.0, 90.0, -180.0},  // Wrap180(180) = -180
+      {180.0, 0.0, -180.0},   // half turn: common::Wrap180(180) = -180
+      {0.0, 180.0, -180.0},   // common::Wrap180(-180) = -180
+      {270.0, 90.0, -180.0},  // common::Wrap180(180) = -180
       {45.0, 45.0, 0.0},      // no turn
   };
   for (const auto& c : cases) {
     SCOPED_TRACE("to = " + std::to_string(c.to_deg) + ", from = " + std::to_string(c.from_deg));
-    EXPECT_NEAR(AngleDiff(c.to_deg, c.from_deg), c.want_deg, kAngleTol);
+    EXPECT_NEAR(common::AngleDiff(c.to_deg, c.from_deg), c.want_deg, kAngleTol);
   }
 }
 
 TEST(Angles, DegRadRoundTrip) {
   // Confirms 180 deg = pi rad and back.
-  EXPECT_NEAR(DegToRad(180.0), std::numbers::pi, 1e-15);
-  EXPECT_NEAR(RadToDeg(std::numbers::pi / 2.0), 90.0, 1e-12);
+  EXPECT_NEAR(common::DegToRad(180.0), std::numbers::pi, 1e-15);
+  EXPECT_NEAR(common::RadToDeg(std::numbers::pi / 2.0), 90.0, 1e-12);
 }
 
 TEST(Geometry, VelocityOfUsesCompassConvention) {
@@ -168,7 +168,7 @@ TEST(Geometry, Fig2aOwnPointingTheContact) {
   const State contact = At(0, 0, 0, /*heading=*/0, 5);
   // beta = bearing own->contact (90) - own heading (90) = 0
   EXPECT_NEAR(RelativeBearingDeg(own, contact), 0.0, kAngleTol);
-  // alpha = bearing contact->own (270) - contact heading (0) = 270 -> Wrap180 = -90
+  // alpha = bearing contact->own (270) - contact heading (0) = 270 -> common::Wrap180 = -90
   EXPECT_NEAR(ContactAngleDeg(own, contact), -90.0, kAngleTol);
   const Pose p = PoseOf(own, contact);
   EXPECT_NEAR(p.alpha_deg, -90.0, kAngleTol);
@@ -191,7 +191,7 @@ TEST(Geometry, RelativeBearingAndContactAngleWrap) {
   const State ahead = At(0, 0, 1000, /*heading=*/0, 5);
   // beta = 0 - 350 = -350 -> 10
   EXPECT_NEAR(RelativeBearingDeg(own, ahead), 10.0, kAngleTol);
-  // own is due south (180) of `ahead`, which heads 0: alpha = 180 -> Wrap180 = -180
+  // own is due south (180) of `ahead`, which heads 0: alpha = 180 -> common::Wrap180 = -180
   EXPECT_NEAR(ContactAngleDeg(own, ahead), -180.0, kAngleTol);
   const State ahead10 = At(0, 0, 1000, /*heading=*/10, 5);
   // alpha = 180 - 10 = 170
@@ -199,8 +199,8 @@ TEST(Geometry, RelativeBearingAndContactAngleWrap) {
 }
 
 TEST(Geometry, PoseSeenFromTheContactSwapsAlphaAndBeta) {
-  // Confirms PoseOf(contact, own) = (alpha' = Wrap180(beta), beta' = Wrap360(alpha)).
-  // (The premise of the entry-criteria pairing property.)
+  // Confirms PoseOf(contact, own) = (alpha' = common::Wrap180(beta), beta' =
+  // common::Wrap360(alpha)). (The premise of the entry-criteria pairing property.)
   const std::vector<std::pair<State, State>> pairs = {
       {At(0, 0, 0, 0, 5), At(0, 2000, 2000, 270, 5)},
       {At(0, 0, 0, 37, 5), At(0, -300, 1200, 201, 3)},
@@ -211,8 +211,8 @@ TEST(Geometry, PoseSeenFromTheContactSwapsAlphaAndBeta) {
     const Pose q = PoseOf(contact, own);
     SCOPED_TRACE("alpha = " + std::to_string(p.alpha_deg) +
                  ", beta = " + std::to_string(p.beta_deg));
-    EXPECT_NEAR(q.alpha_deg, Wrap180(p.beta_deg), kAngleTol);
-    EXPECT_NEAR(q.beta_deg, Wrap360(p.alpha_deg), kAngleTol);
+    EXPECT_NEAR(q.alpha_deg, common::Wrap180(p.beta_deg), kAngleTol);
+    EXPECT_NEAR(q.beta_deg, common::Wrap360(p.alpha_deg), kAngleTol);
   }
   // One by hand: own (0,0) heading 0, contact (2000,2000) heading 270.
   // beta = 45 - 0 = 45; alpha = 225 - 270 = -45. From the contact: beta' = 315, alpha' = 45.
@@ -306,4 +306,4 @@ TEST(Geometry, SegmentCpaClampsToTheSegmentEnds) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

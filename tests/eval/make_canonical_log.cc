@@ -7,8 +7,8 @@
 
 #include "tests/eval/synthetic.h"
 
-using roadtest::eval::testing::Script;
-using roadtest::eval::testing::Simulate;
+using roadtest::evaluator::testing::Script;
+using roadtest::evaluator::testing::Simulate;
 
 int main() {
   const double kSpacing = 40000.0;  // metres between pairs: > 2 x R_detect
@@ -63,7 +63,7 @@ int main() {
                .speed_mps = 5,
                .orders = {{600, 15.0, {}}}});
 
-  std::vector<roadtest::eval::Track> tracks;
+  std::vector<roadtest::evaluator::Track> tracks;
   for (const auto& sc : s) tracks.push_back(Simulate(sc, 2500, 5.0));
   std::printf("time,id,x,y,heading,speed\n");
   for (std::size_t k = 0; k < tracks[0].size(); ++k)

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 EncounterResult Perspective(const std::string& vessel, const std::string& contact, int meeting) {
@@ -62,4 +62,4 @@ TEST(ReportCounts, HeaderCountsEncountersNotHalfThePerspectives) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 constexpr double kTol = 1e-6;
@@ -287,4 +287,4 @@ TEST(NoRule, HasNoComplianceScore) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

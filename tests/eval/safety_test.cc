@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 constexpr double kTol = 1e-9;
@@ -221,4 +221,4 @@ TEST(Safety, ScoresAreWithinZeroTo100) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/track.h"
 
-namespace roadtest::eval::testing {
+namespace roadtest::evaluator::testing {
 
 /// A state at time t_s, position (x_m, y_m), heading and speed (no COG/SOG).
 inline State At(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
@@ -48,19 +48,19 @@ inline Track Simulate(const Script& s, double t_end_s, double dt_s = 1.0, double
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt_s;
     while (next < s.orders.size() && s.orders[next].t_s <= t) {
-      if (s.orders[next].heading_deg) want_h = Wrap360(*s.orders[next].heading_deg);
+      if (s.orders[next].heading_deg) want_h = common::Wrap360(*s.orders[next].heading_deg);
       if (s.orders[next].speed_mps) want_v = *s.orders[next].speed_mps;
       ++next;
     }
     tr.Append(State{.t_s = t, .pos_m = {x, y}, .heading_deg = h, .speed_mps = v});
     const double dh =
-        std::clamp(AngleDiff(want_h, h), -s.turn_rate_dps * dt_s, s.turn_rate_dps * dt_s);
-    h = Wrap360(h + dh);
+        std::clamp(common::AngleDiff(want_h, h), -s.turn_rate_dps * dt_s, s.turn_rate_dps * dt_s);
+    h = common::Wrap360(h + dh);
     v += std::clamp(want_v - v, -s.accel_mps2 * dt_s, s.accel_mps2 * dt_s);
-    x += v * std::sin(DegToRad(h)) * dt_s;
-    y += v * std::cos(DegToRad(h)) * dt_s;
+    x += v * std::sin(common::DegToRad(h)) * dt_s;
+    y += v * std::cos(common::DegToRad(h)) * dt_s;
   }
   return tr;
 }
 
-}  // namespace roadtest::eval::testing
+}  // namespace roadtest::evaluator::testing

@@ -17,7 +17,7 @@
 #include "evaluator/track.h"
 #include "tests/eval/synthetic.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 // The sample a test track holds at time t: every field is a function of t, so
@@ -502,4 +502,4 @@ TEST(TrackCursor, OnAnEmptyTrackHasNoValue) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -11,7 +11,7 @@
 
 #include "tests/eval/synthetic.h"
 
-namespace roadtest::eval {
+namespace roadtest::evaluator {
 namespace {
 
 constexpr double kTol = 1e-9;
@@ -61,7 +61,7 @@ TEST(Track, HeadingInterpolatesTheShortWayRound) {
   struct Case {
     double t_s, want_deg;
   };
-  // heading = 350 + u * AngleDiff(10, 350) = 350 + u * 20, wrapped
+  // heading = 350 + u * common::AngleDiff(10, 350) = 350 + u * 20, wrapped
   const std::vector<Case> cases = {
       {2.5, 355.0},  // 350 + 5
       {5.0, 0.0},    // 350 + 10 = 360 -> 0
@@ -86,7 +86,7 @@ TEST(Track, CogInterpolatesTheShortWayRoundAndNeedsBothEnds) {
   const State m = Interpolate(a, b, 5.0);
   ASSERT_TRUE(m.cog_deg.has_value());
   ASSERT_TRUE(m.sog_mps.has_value());
-  // 20 + 0.5 * AngleDiff(340, 20) = 20 + 0.5 * (-40) = 0; sog 4 + 0.5 * 2 = 5
+  // 20 + 0.5 * common::AngleDiff(340, 20) = 20 + 0.5 * (-40) = 0; sog 4 + 0.5 * 2 = 5
   EXPECT_NEAR(*m.cog_deg, 0.0, kTol);
   EXPECT_NEAR(*m.sog_mps, 5.0, kTol);
 
@@ -255,4 +255,4 @@ TEST(Track, ActualCpaOfTracksThatNeverOverlapIsNullopt) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval
+}  // namespace roadtest::evaluator

@@ -12,10 +12,10 @@
 //     keeps one sample per vessel.
 //
 // Every wait is bounded (kTimeout, 5 s). The domain id comes from
-// ROADTEST_DOMAIN when set, else 1 + pid % 100 (ids above ~101 put the well-known ports in the ephemeral range), so concurrent test
-// processes rarely share a domain; assertions check sample contents (each
-// sample's session_id equals its partition's session), so a process sharing
-// the domain cannot make a test pass or fail.
+// ROADTEST_DOMAIN when set, else 1 + pid % 100 (ids above ~101 put the well-known ports in the
+// ephemeral range), so concurrent test processes rarely share a domain; assertions check sample
+// contents (each sample's session_id equals its partition's session), so a process sharing the
+// domain cannot make a test pass or fail.
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@
 #include <thread>
 #include <vector>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "idl/roadtest.h"
 #include "idl/topics.h"
 
@@ -265,7 +265,7 @@ TEST(Cdr, EverySampleTypeRoundTripsEveryField) {
 }
 
 TEST(Keys, KeyedTopicsAreExactlyThoseOfTheIdl) {
-  const std::set<Topic> keyed = {Topic::kJoin, Topic::kAssignment, Topic::kVesselState,
+  const std::set<Topic> keyed = {Topic::kJoin,        Topic::kAssignment,    Topic::kVesselState,
                                  Topic::kHelmCommand, Topic::kContactReport, Topic::kPerception};
   for (Topic t : kAllTopics) {
     SCOPED_TRACE(std::string(TopicName(t)));
@@ -314,14 +314,14 @@ TEST(Partition, RejectsIdsThatAreEmptyTooLongOrWildcards) {
     try {
       PartitionFor(id);
       ADD_FAILURE() << "no error for '" << id << "'";
-    } catch (const Error& e) {
+    } catch (const common::Error& e) {
       EXPECT_EQ(e.id(), "roadtest.dds.101");
       EXPECT_EQ(std::string(e.what()), "[roadtest.dds.101] session_id = '" + id +
                                            "' must be 1..64 characters of [A-Za-z0-9._-]");
     }
   }
-  EXPECT_THROW(SessionPublisherQos("s*"), Error);
-  EXPECT_THROW(SessionSubscriberQos(""), Error);
+  EXPECT_THROW(SessionPublisherQos("s*"), common::Error);
+  EXPECT_THROW(SessionSubscriberQos(""), common::Error);
 }
 
 TEST(Qos, ReaderRequestsWhatWriterOffersAndLimitsAreConsistent) {
@@ -557,7 +557,8 @@ TEST_F(Loopback, SessionAnnounceReachesALateJoiner) {
   ASSERT_NE(r, nullptr);
   std::vector<msg::SessionAnnounce> got;
   WaitUntil([&] {
-    for (auto& a : TakeFor<msg::SessionAnnounce>(r, std::chrono::milliseconds(20))) got.push_back(a);
+    for (auto& a : TakeFor<msg::SessionAnnounce>(r, std::chrono::milliseconds(20)))
+      got.push_back(a);
     return got.size() >= 2;
   });
   ASSERT_EQ(got.size(), 2u) << "late joiner did not get both state changes in 5 s";

@@ -25,10 +25,10 @@
 #include <utility>
 #include <vector>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 namespace {
 
 constexpr double kKnot = 0.514444;  // m/s per knot, 6 digits (1852/3600 = 0.5144444...)
@@ -64,20 +64,20 @@ std::string WriteTemp(const std::string& name, const std::string& content) {
   return path;
 }
 
-std::optional<Error> Catch(const std::function<void()>& f) {
+std::optional<common::Error> Catch(const std::function<void()>& f) {
   try {
     f();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     return e;
   }
   return std::nullopt;
 }
 
-// Expects f() to throw roadtest::Error `id` with exactly `message` after the id.
+// Expects f() to throw roadtest::common::Error `id` with exactly `message` after the id.
 void ExpectError(const std::function<void()>& f, const std::string& id,
                  const std::string& message) {
-  const std::optional<Error> e = Catch(f);
-  ASSERT_TRUE(e.has_value()) << "no roadtest::Error thrown; expected " << id;
+  const std::optional<common::Error> e = Catch(f);
+  ASSERT_TRUE(e.has_value()) << "no roadtest::common::Error thrown; expected " << id;
   EXPECT_EQ(e->id(), "roadtest." + id);
   EXPECT_EQ(std::string(e->what()), "[roadtest." + id + "] " + message);
 }
@@ -875,4 +875,4 @@ TEST(Alog, RejectsMixedFramesAndLogsWithoutReports) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

@@ -21,7 +21,7 @@
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
 
-namespace roadtest::eval::io {
+namespace roadtest::evaluator::io {
 namespace {
 
 using internal::NumberStatus;
@@ -234,4 +234,4 @@ TEST(TrackCsvReader, VesselIndexFollowsFirstAppearanceWhateverTheRowOrder) {
 }
 
 }  // namespace
-}  // namespace roadtest::eval::io
+}  // namespace roadtest::evaluator::io

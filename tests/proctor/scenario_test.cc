@@ -8,8 +8,8 @@
 // role it intends (Alg. 3 at detection), so the road test tests what it says.
 #include <gtest/gtest.h>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
 #include "proctor/kinematics.h"
 #include "proctor/random.h"
 #include "proctor/scenario.h"
@@ -30,7 +30,7 @@ json Minimal() {
 std::string ErrorOf(const json& doc) {
   try {
     ParseSuite(doc, "suite.json");
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     return e.what();
   }
   return "no error";
@@ -82,7 +82,7 @@ TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
   try {
     LoadSuiteFile(path);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     // line 3, column 12: the last byte of the unexpected token, as the JSON
     // parser reports it: 2 spaces + `"name"` (6) + 1 space + `"x"` (3) = 12.
     EXPECT_NE(std::string(e.what()).find(path + ":3:12: not valid JSON"), std::string::npos)
@@ -101,7 +101,7 @@ TEST(Scenario, NumberTooLargeForADoubleIsAnErrorNotACrash) {
   try {
     LoadSuiteFile(path);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(
         std::string(e.what()).rfind("[roadtest.scenario.600] " + path + ": not valid JSON (", 0),
         0u)
@@ -151,21 +151,21 @@ TEST(Placement, CpaPlacementMeetsAtTheIntendedTimeAndRange) {
   // VUT north at 2 m/s from the origin; contact crossing (relative course 270
   // = heading west) at 2 m/s, CPA 0 at t = 100 s: the VUT is at (0, 200)
   // then, so the contact starts at (0, 200) - 100 * (-2, 0) = (200, 200).
-  eval::State vut;
+  evaluator::State vut;
   vut.speed_mps = 2;
   ContactSpec c;
   c.placement.mode = Placement::Mode::kCpa;
   c.placement.tcpa_s = 100;
   c.placement.relative_course_deg = 270;
-  const eval::State s = PlaceContact(c, vut);
+  const evaluator::State s = PlaceContact(c, vut);
   EXPECT_NEAR(s.pos_m.x(), 200.0, 1e-9);
   EXPECT_NEAR(s.pos_m.y(), 200.0, 1e-9);
   EXPECT_NEAR(s.heading_deg, 270.0, 1e-9);
   // Signed CPA of +30 m on a head-on: the contact passes 30 m to starboard.
   c.placement.relative_course_deg = 180;
   c.placement.cpa_m = 30;
-  const eval::State h = PlaceContact(c, vut);
-  const eval::Cpa cpa = eval::PredictCpa(vut, h);
+  const evaluator::State h = PlaceContact(c, vut);
+  const evaluator::Cpa cpa = evaluator::PredictCpa(vut, h);
   EXPECT_NEAR(cpa.r_m, 30.0, 1e-9);
   EXPECT_NEAR(cpa.t_s, 100.0, 1e-9);
   EXPECT_NEAR(h.pos_m.x(), 30.0, 1e-9);  // east of the VUT's track = its starboard side
@@ -174,30 +174,30 @@ TEST(Placement, CpaPlacementMeetsAtTheIntendedTimeAndRange) {
 TEST(Placement, BearingRangeWithContactAngle) {
   // Contact 500 m on the VUT's starboard beam (beta 90); contact angle -90
   // means the VUT is on the contact's port beam: the contact heads north.
-  eval::State vut;
+  evaluator::State vut;
   vut.speed_mps = 2;
   ContactSpec c;
   c.placement.mode = Placement::Mode::kBearingRange;
   c.placement.bearing_deg = 90;
   c.placement.range_m = 500;
   c.placement.contact_angle_deg = -90;
-  const eval::State s = PlaceContact(c, vut);
+  const evaluator::State s = PlaceContact(c, vut);
   EXPECT_NEAR(s.pos_m.x(), 500.0, 1e-9);
   EXPECT_NEAR(s.pos_m.y(), 0.0, 1e-9);
-  EXPECT_NEAR(eval::Wrap180(s.heading_deg), 0.0, 1e-9);
+  EXPECT_NEAR(common::Wrap180(s.heading_deg), 0.0, 1e-9);
 }
 
 TEST(Kinematics, TurnRateAccelerationAndCurrent) {
   // Heading 0 ordered to 90 at 10 deg/s: 10 deg after 1 s. Speed 2 -> 3 at
   // 0.2 m/s^2: 2.2. Current 0.5 m/s toward east adds 0.5 m east.
-  eval::State s;
+  evaluator::State s;
   s.speed_mps = 2;
-  const eval::State n = Integrate(s, {90, 3}, {5, 10, 0.2}, 90, 0.5, 1.0);
+  const evaluator::State n = Integrate(s, {90, 3}, {5, 10, 0.2}, 90, 0.5, 1.0);
   EXPECT_NEAR(n.heading_deg, 10.0, 1e-9);
   EXPECT_NEAR(n.speed_mps, 2.2, 1e-9);
   // mean water velocity 0.5 * ((0,2) + 2.2 (sin 10, cos 10)) = (0.191013, 2.083289)
-  EXPECT_NEAR(n.pos_m.x(), 0.5 * 2.2 * std::sin(eval::DegToRad(10)) + 0.5, 1e-9);
-  EXPECT_NEAR(n.pos_m.y(), 0.5 * (2.0 + 2.2 * std::cos(eval::DegToRad(10))), 1e-9);
+  EXPECT_NEAR(n.pos_m.x(), 0.5 * 2.2 * std::sin(common::DegToRad(10)) + 0.5, 1e-9);
+  EXPECT_NEAR(n.pos_m.y(), 0.5 * (2.0 + 2.2 * std::cos(common::DegToRad(10))), 1e-9);
   EXPECT_GT(*n.cog_deg, n.heading_deg);  // set to the east: COG to starboard of heading
 }
 
@@ -210,22 +210,23 @@ void ExpectIntendedRoles(const std::string& file) {
     for (const ContactSpec& c : sc.contacts) {
       if (!c.intended_role) continue;
       SCOPED_TRACE(sc.id + "/" + c.id);
-      eval::State vut = sc.start;
-      eval::State con = PlaceContact(c, vut);
-      std::optional<eval::Role> got;
+      evaluator::State vut = sc.start;
+      evaluator::State con = PlaceContact(c, vut);
+      std::optional<evaluator::Role> got;
       for (double t = 0; t < sc.time_limit_s && !got; t += sc.tick_s) {
         vut.t_s = con.t_s = t;
-        const eval::Cpa cpa = eval::PredictCpa(vut, con);
+        const evaluator::Cpa cpa = evaluator::PredictCpa(vut, con);
         const double range = (con.pos_m - vut.pos_m).norm();
         if (range <= suite.config.ranges_m.detect) {
-          got = eval::ClassifyEncounter(eval::PoseOf(vut, con), cpa.r_m, cpa.t_s > t, suite.config);
+          got = evaluator::ClassifyEncounter(evaluator::PoseOf(vut, con), cpa.r_m, cpa.t_s > t,
+                                             suite.config);
           EXPECT_GT(range, suite.config.ranges_m.detect - 5.0) << "starts inside R_detect";
         }
-        vut.pos_m += sc.tick_s * eval::VelocityOf(vut.heading_deg, vut.speed_mps);
-        con.pos_m += sc.tick_s * eval::VelocityOf(con.heading_deg, con.speed_mps);
+        vut.pos_m += sc.tick_s * evaluator::VelocityOf(vut.heading_deg, vut.speed_mps);
+        con.pos_m += sc.tick_s * evaluator::VelocityOf(con.heading_deg, con.speed_mps);
       }
       ASSERT_TRUE(got.has_value()) << "never within detection range";
-      EXPECT_EQ(eval::RoleName(*got), std::string(eval::RoleName(*c.intended_role)));
+      EXPECT_EQ(evaluator::RoleName(*got), std::string(evaluator::RoleName(*c.intended_role)));
     }
   }
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/sha256.h"
 #include "reports/dossier.h"
 #include "reports/signing.h"
 #include "tests/reports/fixtures.h"
@@ -43,7 +44,7 @@ std::string SignedDossier(const fs::path& dir, const std::string& key_path) {
   in.session.id = "s1";
   in.profile =
       LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/certification.json");
-  in.config = eval::Preset("ship");
+  in.config = evaluator::Preset("ship");
   in.vessel = {
       .vessel_id = "own", .vendor = "ACME", .vessel_name = "Trial", .software_version = "2.3.1"};
   in.run = testing::FullCoverage(90.0, 90.0);
@@ -95,8 +96,8 @@ TEST(VerifyCommand, ValidDossierExitsZero) {
   const std::string id = LoadPublicKey(key + ".pub").KeyId();
   const std::string payload = ReadFileBytes((d / "out" / "dossier.json").string());
   EXPECT_EQ(r.out,
-            "valid: " + env + " signed by key " + id + "\npayload sha256 " + Sha256Hex(payload) +
-                " (" + std::to_string(payload.size()) +
+            "valid: " + env + " signed by key " + id + "\npayload sha256 " +
+                common::Sha256Hex(payload) + " (" + std::to_string(payload.size()) +
                 " bytes)\ndossier: session s1, vessel Trial (vendor ACME, software 2.3.1), profile "
                 "certification\nverdict: overall PASS; V PASS; XI PASS\n" +
                 (d / "out" / "dossier.json").string() + " is the signed payload\n");
@@ -127,7 +128,8 @@ TEST(VerifyCommand, InvalidCasesExitOne) {
   r = VerifyCmd(env, key + ".pub");
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(r.err, "invalid: " + dossier + " differs from the signed payload (sha256 " +
-                       Sha256Hex(edited) + ", signed " + Sha256Hex(original) + ")\n");
+                       common::Sha256Hex(edited) + ", signed " + common::Sha256Hex(original) +
+                       ")\n");
   std::ofstream(dossier, std::ios::binary) << original;
   EXPECT_EQ(VerifyCmd(env, key + ".pub").rc, 0);
 

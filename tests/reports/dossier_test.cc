@@ -39,7 +39,7 @@ DossierInput Input() {
   in.suite = {.name = "colregs-v", .sha256 = std::string(64, 'a')};
   in.profile =
       LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/certification.json");
-  in.config = eval::Preset("ship");
+  in.config = evaluator::Preset("ship");
   in.vessel = {.vessel_id = "own",
                .vendor = "ACME <b>Marine</b> & Sons",
                .vessel_name = "Sea \"Trial\"",
@@ -52,13 +52,13 @@ DossierInput Input() {
   in.run.scenarios[1].encounters[0].compliance_pct =
       40.0;  // head-on-2 fails the 50 % per-encounter threshold
   in.run.scenarios.push_back({.scenario_id = "unresponsive, one",
-                              .intended_role = eval::Role::kOvertaking,
+                              .intended_role = evaluator::Role::kOvertaking,
                               .status = ScenarioStatus::kInconclusive,
                               .reason = kReasonUnresponsive});
   in.run.scenarios.push_back({.scenario_id = "crash, starboard",
-                              .intended_role = eval::Role::kCrossingStandOn,
+                              .intended_role = evaluator::Role::kCrossingStandOn,
                               .role_mismatch = "intended crossing-stand-on, evaluated head-on",
-                              .encounters = {Enc(eval::Role::kHeadOn, 95.0, 0.0, 12.0)}});
+                              .encounters = {Enc(evaluator::Role::kHeadOn, 95.0, 0.0, 12.0)}});
   in.track_log = {.path = "logs/tracks.csv", .sha256 = std::string(64, 'b')};
   in.tool = {.name = "roadtest", .version = "0.1.0"};
   in.tracks["head-on-1"] = HeadOnTracks();
@@ -147,7 +147,7 @@ TEST(DossierJson, HasEveryRequiredKey) {
   EXPECT_EQ(d["profile"]["name"], "certification");
   EXPECT_EQ(d["profile"]["sha256"], in.profile.sha256);
   EXPECT_EQ(d["profile"]["document"], ToJson(in.profile));
-  EXPECT_EQ(d["evaluator_config"], eval::ToJson(in.config));
+  EXPECT_EQ(d["evaluator_config"], evaluator::ToJson(in.config));
   for (const char* k :
        {"vessel_id", "vendor", "vessel_name", "software_version", "vessel_type", "length_m"})
     EXPECT_TRUE(d["vessel"].contains(k)) << k;
@@ -166,7 +166,7 @@ TEST(DossierJson, HasEveryRequiredKey) {
   EXPECT_EQ(s0["role_check"], (json{{"ok", true}}));
   const json& e0 = s0["encounters"][0];
   EXPECT_EQ(e0, [&] {  // the evaluator's encounter JSON plus the verdict classes
-    json e = eval::EncounterToJson(in.run.scenarios[0].encounters[0]);
+    json e = evaluator::EncounterToJson(in.run.scenarios[0].encounters[0]);
     e["scored"] = true;
     e["near_miss"] = false;
     e["collision"] = false;

@@ -21,9 +21,9 @@ inline std::filesystem::path TempDir(const std::string& name) {
 }
 
 /// own vs tgt, detected at 100 s / 5556 m, CPA at 500 s, ended at 900 s.
-inline eval::EncounterResult Enc(eval::Role role, double compliance_pct, double safety_pct,
-                                 double r_cpa_m, bool complete = true) {
-  eval::EncounterResult r;
+inline evaluator::EncounterResult Enc(evaluator::Role role, double compliance_pct,
+                                      double safety_pct, double r_cpa_m, bool complete = true) {
+  evaluator::EncounterResult r;
   r.vessel = "own";
   r.contact = "tgt";
   r.role = role;
@@ -39,7 +39,7 @@ inline eval::EncounterResult Enc(eval::Role role, double compliance_pct, double 
   r.safety.score_pct = safety_pct;
   r.safety.range_pct = safety_pct;
   r.safety.why = "r_cpa " + std::to_string(static_cast<int>(r_cpa_m)) + " m";
-  if (role != eval::Role::kNone) r.compliance_pct = compliance_pct;
+  if (role != evaluator::Role::kNone) r.compliance_pct = compliance_pct;
   if (compliance_pct < 100.0)
     r.penalties.push_back(
         {"delayed-action", 100.0 - compliance_pct, "turned late at 1830 m: <late> & \"slow\""});
@@ -50,10 +50,10 @@ inline eval::EncounterResult Enc(eval::Role role, double compliance_pct, double 
 /// each with one encounter of that role at r_cpa 1000 m.
 inline RunDescription FullCoverage(double compliance_pct, double safety_pct) {
   RunDescription run;
-  for (eval::Role role : kCoverageRoles)
+  for (evaluator::Role role : kCoverageRoles)
     for (int k = 1; k <= 3; ++k)
       run.scenarios.push_back(
-          {.scenario_id = std::string(eval::RoleName(role)) + "-" + std::to_string(k),
+          {.scenario_id = std::string(evaluator::RoleName(role)) + "-" + std::to_string(k),
            .intended_role = role,
            .encounters = {Enc(role, compliance_pct, safety_pct, 1000.0)}});
   return run;

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <functional>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "reports/signing.h"
 
 namespace roadtest::reports {
@@ -55,7 +55,8 @@ TEST(ShippedProfiles, CertificationIsStrict) {
   EXPECT_EQ(v.thresholds.max_near_misses, 0);
   EXPECT_EQ(v.thresholds.max_collisions, 0);
   ASSERT_EQ(v.min_encounters.size(), 5u);
-  for (eval::Role r : kCoverageRoles) EXPECT_EQ(v.min_encounters.at(r), 3) << eval::RoleName(r);
+  for (evaluator::Role r : kCoverageRoles)
+    EXPECT_EQ(v.min_encounters.at(r), 3) << evaluator::RoleName(r);
   EXPECT_TRUE(p.At(Category::kXI).evaluated);
   for (Category c : kAllCategories) {
     if (c != Category::kV && c != Category::kXI) {
@@ -73,7 +74,8 @@ TEST(ShippedProfiles, DevelopmentIsLenient) {
   EXPECT_FALSE(v.thresholds.min_mean_safety_pct.has_value());  // not checked
   EXPECT_FALSE(v.thresholds.max_near_misses.has_value());
   EXPECT_EQ(v.thresholds.max_collisions, 0);
-  for (eval::Role r : kCoverageRoles) EXPECT_EQ(v.min_encounters.at(r), 1) << eval::RoleName(r);
+  for (evaluator::Role r : kCoverageRoles)
+    EXPECT_EQ(v.min_encounters.at(r), 1) << evaluator::RoleName(r);
 }
 
 TEST(ProfileJson, RoundTrips) {
@@ -91,14 +93,14 @@ TEST(ProfileEvaluation, OverridesApplyOverTheBaseConfig) {
   json doc = Minimal();
   doc["evaluation"] = {{"ranges_m", {{"near_miss", 200}}}};
   const Profile p = LoadProfile(doc, "p.json");
-  const eval::EvalConfig c = EffectiveConfig(p, eval::Preset("ship"));
+  const evaluator::EvalConfig c = EffectiveConfig(p, evaluator::Preset("ship"));
   EXPECT_EQ(c.ranges_m.near_miss, 200.0);
   EXPECT_EQ(c.ranges_m.collision, 50.0);  // untouched
   // A ship-sized near-miss range does not fit the usv preset's ranges.
   try {
-    EffectiveConfig(p, eval::Preset("usv"));
+    EffectiveConfig(p, evaluator::Preset("usv"));
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(e.id(), "roadtest.profile.508");
     EXPECT_EQ(std::string(e.what()).rfind(
                   "[roadtest.profile.508] profile 'p.json': evaluation does not apply to the "
@@ -236,7 +238,7 @@ TEST(ProfileValidation, ErrorsNameFileKeyAndValue) {
     try {
       LoadProfile(doc, "p.json");
       ADD_FAILURE() << "accepted";
-    } catch (const Error& e) {
+    } catch (const common::Error& e) {
       EXPECT_EQ(std::string(e.what()), c.message);
     }
   }
@@ -251,7 +253,7 @@ TEST(ProfileValidation, FileErrorsGiveLineAndColumn) {
   try {
     LoadProfileFile(bad);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()),
               "[roadtest.profile.501] profile '" + bad + "': not valid JSON at line 3, column 11");
   }
@@ -259,7 +261,7 @@ TEST(ProfileValidation, FileErrorsGiveLineAndColumn) {
   try {
     LoadProfileFile(missing);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()),
               "[roadtest.profile.501] profile '" + missing + "': cannot read the file");
   }

@@ -13,7 +13,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/sha256.h"
 #include "tests/reports/fixtures.h"
 
 namespace roadtest::reports {
@@ -65,15 +66,17 @@ TEST(SigningBase64, DecodesCanonicalTextOnly) {
 }
 
 TEST(SigningSha256, HexOfKnownInputs) {
-  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(common::Sha256Hex(""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(common::Sha256Hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   const fs::path d = TempDir("sha");
   WriteText(d / "abc.txt", "abc");
-  EXPECT_EQ(Sha256HexOfFile((d / "abc.txt").string()), Sha256Hex("abc"));
+  EXPECT_EQ(Sha256HexOfFile((d / "abc.txt").string()), common::Sha256Hex("abc"));
   try {
     Sha256HexOfFile((d / "missing.txt").string());
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(e.id(), "roadtest.signing.521");
     EXPECT_NE(std::string(e.what()).find("missing.txt"), std::string::npos) << e.what();
   }
@@ -101,7 +104,7 @@ TEST(SigningKeys, WriteAndLoadRoundTripKeepsTheKeyId) {
   const auto der = Base64Decode(b64);
   ASSERT_TRUE(der.has_value());
   EXPECT_EQ(der->size(), 44u);  // Ed25519 SPKI: 12-byte header + 32-byte key
-  EXPECT_EQ(Sha256Hex(*der), key.KeyId());
+  EXPECT_EQ(common::Sha256Hex(*der), key.KeyId());
 }
 
 TEST(SigningKeys, RefusesToOverwrite) {
@@ -110,7 +113,7 @@ TEST(SigningKeys, RefusesToOverwrite) {
   try {
     WriteKeyFiles(GenerateKey(), (d / "k").string(), (d / "k.pub").string());
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()), "[roadtest.signing.523] public key file '" +
                                          (d / "k.pub").string() +
                                          "' exists; refusing to overwrite a key file");
@@ -146,7 +149,7 @@ TEST(SigningKeys, LoadErrorsNameTheFile) {
     try {
       c.load();
       ADD_FAILURE() << "no error";
-    } catch (const Error& e) {
+    } catch (const common::Error& e) {
       EXPECT_EQ(std::string(e.what()), c.text);
     }
   }
@@ -161,7 +164,7 @@ TEST(SigningKeys, RejectsKeysOfAnotherAlgorithm) {
   try {
     PublicKeyFromPem(x25519, "x.pub");
     FAIL();
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     EXPECT_EQ(
         std::string(e.what()),
         "[roadtest.signing.522] key file 'x.pub': the public key is X25519, expected ED25519");

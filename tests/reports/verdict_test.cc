@@ -13,7 +13,7 @@
 namespace roadtest::reports {
 namespace {
 
-using eval::Role;
+using evaluator::Role;
 using testing::Enc;
 using testing::FullCoverage;
 
@@ -22,7 +22,7 @@ Profile Certification() {
 }
 
 RunVerdict JudgeCert(const RunDescription& run) {
-  return Judge(run, Certification(), eval::Preset("ship"));
+  return Judge(run, Certification(), evaluator::Preset("ship"));
 }
 
 using Reasons = std::vector<std::string>;
@@ -180,9 +180,9 @@ TEST(Verdict, CollisionWithTheDevelopmentProfile) {
     run.scenarios.push_back({.scenario_id = "s" + std::to_string(++k),
                              .intended_role = r,
                              .encounters = {Enc(r, 70.0, 70.0, 500.0)}});
-  EXPECT_EQ(Judge(run, dev, eval::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(Judge(run, dev, evaluator::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
   run.scenarios[2].encounters[0].r_cpa_m = 10.0;
-  const RunVerdict all = Judge(run, dev, eval::Preset("ship"));
+  const RunVerdict all = Judge(run, dev, evaluator::Preset("ship"));
   const CategoryVerdict& V = all.At(Category::kV);
   EXPECT_EQ(V.verdict, Verdict::kFail);
   EXPECT_EQ(V.reasons, Reasons{"collisions: 1 > 0 allowed (r_cpa < R_col 50 m)"});
@@ -193,7 +193,7 @@ TEST(Verdict, RangesComeFromTheConfig) {
   RunDescription run = FullCoverage(90.0, 90.0);
   run.scenarios[0].encounters[0].r_cpa_m = 20.0;
   EXPECT_EQ(JudgeCert(run).At(Category::kV).verdict, Verdict::kFail);  // ship: collision
-  const RunVerdict usv = Judge(run, Certification(), eval::Preset("usv"));
+  const RunVerdict usv = Judge(run, Certification(), evaluator::Preset("usv"));
   EXPECT_EQ(usv.At(Category::kV).verdict, Verdict::kPass);
 }
 
@@ -235,7 +235,7 @@ TEST(Verdict, NoThresholdsStillNeedsEvidence) {
   p.At(Category::kV).evaluated = true;
   RunDescription run;
   run.scenarios.push_back({.scenario_id = "quiet", .intended_role = Role::kHeadOn});
-  const RunVerdict all = Judge(run, p, eval::Preset("ship"));
+  const RunVerdict all = Judge(run, p, evaluator::Preset("ship"));
   const CategoryVerdict& V = all.At(Category::kV);
   EXPECT_EQ(V.verdict, Verdict::kInconclusive);
   EXPECT_EQ(V.reasons, Reasons{"no scored encounter of the vessel under test"});
@@ -243,7 +243,7 @@ TEST(Verdict, NoThresholdsStillNeedsEvidence) {
       V.notes,
       Reasons{"scenario quiet: intended head-on, but the vessel under test had no encounter"});
   run.scenarios[0].encounters.push_back(Enc(Role::kHeadOn, 5.0, 5.0, 100.0));
-  EXPECT_EQ(Judge(run, p, eval::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(Judge(run, p, evaluator::Preset("ship")).At(Category::kV).verdict, Verdict::kPass);
 }
 
 TEST(Verdict, RoleNoneCountsForSafetyNotComplianceOrCoverage) {
@@ -253,12 +253,12 @@ TEST(Verdict, RoleNoneCountsForSafetyNotComplianceOrCoverage) {
   p.At(Category::kV).thresholds.min_mean_safety_pct = 80.0;
   p.At(Category::kV).thresholds.min_mean_compliance_pct = 80.0;
   RunDescription run;
-  eval::EncounterResult none = Enc(Role::kNone, 0.0, 60.0, 2000.0);
+  evaluator::EncounterResult none = Enc(Role::kNone, 0.0, 60.0, 2000.0);
   none.compliance_pct.reset();
   run.scenarios.push_back({.scenario_id = "a",
                            .intended_role = Role::kHeadOn,
                            .encounters = {Enc(Role::kHeadOn, 90.0, 100.0, 2000.0), none}});
-  const RunVerdict all = Judge(run, p, eval::Preset("ship"));
+  const RunVerdict all = Judge(run, p, evaluator::Preset("ship"));
   const CategoryVerdict& V = all.At(Category::kV);
   // Safety: (100 + 60) / 2 = 80 -> passes; compliance over the head-on only: 90.
   EXPECT_EQ(V.verdict, Verdict::kPass);
@@ -288,7 +288,7 @@ TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   Profile p = Certification();
   p.At(Category::kII).evaluated = true;
   p.At(Category::kVII).evaluated = true;
-  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship"));
+  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kII).reasons, Reasons{"no test in this suite exercises category II"});
   EXPECT_EQ(v.At(Category::kVII).reasons, Reasons{"no test in this suite exercises category VII"});
@@ -301,10 +301,10 @@ TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
 TEST(Verdict, OverallWithoutXiIsTheWorstEvaluatedCategory) {
   Profile p = Certification();
   p.At(Category::kXI).evaluated = false;
-  EXPECT_EQ(Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship")).overall, Verdict::kPass);
-  EXPECT_EQ(Judge(FullCoverage(10.0, 90.0), p, eval::Preset("ship")).overall, Verdict::kFail);
+  EXPECT_EQ(Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship")).overall, Verdict::kPass);
+  EXPECT_EQ(Judge(FullCoverage(10.0, 90.0), p, evaluator::Preset("ship")).overall, Verdict::kFail);
   p.At(Category::kV).evaluated = false;
-  const RunVerdict none = Judge(FullCoverage(10.0, 90.0), p, eval::Preset("ship"));
+  const RunVerdict none = Judge(FullCoverage(10.0, 90.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(none.overall, Verdict::kNotEvaluated);
   EXPECT_EQ(none.At(Category::kV).verdict, Verdict::kNotEvaluated);
 }
@@ -313,7 +313,7 @@ TEST(Verdict, XiAloneHasNothingToSummarise) {
   Profile p;
   p.name = "xi";
   p.At(Category::kXI).evaluated = true;
-  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, eval::Preset("ship"));
+  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kXI).reasons, Reasons{"no other category is evaluated"});
 }

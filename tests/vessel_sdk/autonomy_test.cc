@@ -24,17 +24,17 @@
 #include <string>
 #include <vector>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
 #include "evaluator/geometry.h"
 #include "vessel_sdk/reference/reference_vessel.h"
 
-namespace roadtest::reference {
+namespace roadtest::vessel_sdk::reference {
 namespace {
 
 namespace sdk = roadtest::vessel_sdk;
-using eval::AngleDiff;
-using eval::Role;
+using common::AngleDiff;
+using evaluator::Role;
 
 sdk::Assignment HoldNorth(double speed_mps = 3.0) {
   sdk::Assignment a;
@@ -53,7 +53,7 @@ sdk::Contact ContactAt(double x, double y, double heading, double speed, double 
   c.heading_deg = heading;
   c.speed_mps = speed;
   c.range_m = std::hypot(x - own_x, y - own_y);
-  c.true_bearing_deg = eval::TrueBearingDeg({own_x, own_y}, {x, y});
+  c.true_bearing_deg = evaluator::TrueBearingDeg({own_x, own_y}, {x, y});
   return c;
 }
 
@@ -69,7 +69,9 @@ sdk::TickInput Tick(double t_s, std::vector<sdk::Contact> contacts, double own_h
 }
 
 // Starboard turn of `order` from north, in (-180, 180].
-double TurnFromNorth(const Decision& d) { return AngleDiff(d.order.desired_heading_deg, 0.0); }
+double TurnFromNorth(const Decision& d) {
+  return common::AngleDiff(d.order.desired_heading_deg, 0.0);
+}
 
 const AutonomyParams kUsv = ParamsForPreset("usv");
 
@@ -108,7 +110,7 @@ TEST(Params, DeriveFromTheEvaluatorPresets) {
   EXPECT_EQ(ship.waypoint_radius_m, 185.0);
   EXPECT_EQ(ship.late_step_s, 60.0);
   EXPECT_EQ(kUsv.min_turn_deg, 35.0);
-  EXPECT_THROW(ParamsForPreset("yacht"), Error);
+  EXPECT_THROW(ParamsForPreset("yacht"), common::Error);
 }
 
 TEST(Behavior, NamesRoundTrip) {
@@ -149,14 +151,14 @@ TEST(Decide, CrossingFromStarboardTurnsStarboardAtLeast35AndPassesAstern) {
   EXPECT_EQ(d.order.desired_speed_mps, 3.0);
   // The chosen heading clears 60 m and passes astern: recompute with the
   // evaluator's geometry, contact holding course.
-  eval::State own{
+  evaluator::State own{
       .t_s = 0, .pos_m = {0, 0}, .heading_deg = d.order.desired_heading_deg, .speed_mps = 3};
-  eval::State other{.t_s = 0, .pos_m = {200, 200}, .heading_deg = 270, .speed_mps = 3};
-  const eval::Cpa cpa = eval::PredictCpa(own, other);
+  evaluator::State other{.t_s = 0, .pos_m = {200, 200}, .heading_deg = 270, .speed_mps = 3};
+  const evaluator::Cpa cpa = evaluator::PredictCpa(own, other);
   EXPECT_GE(cpa.r_m, 60.0);
-  own.pos_m += cpa.t_s * eval::VelocityOf(own.heading_deg, 3);
-  other.pos_m += cpa.t_s * eval::VelocityOf(270, 3);
-  const double alpha = eval::ContactAngleDeg(own, other);
+  own.pos_m += cpa.t_s * evaluator::VelocityOf(own.heading_deg, 3);
+  other.pos_m += cpa.t_s * evaluator::VelocityOf(270, 3);
+  const double alpha = evaluator::ContactAngleDeg(own, other);
   EXPECT_TRUE(alpha <= -80.0 || alpha >= 165.0) << "alpha at CPA " << alpha;
 }
 
@@ -288,7 +290,7 @@ TEST(Decide, SeveralContactsTheLargestAvoidanceWins) {
 // 3 (-sin 35, cos 35) = (-1.721, 2.457), so w_route = (4.721, -2.457).
 
 sdk::Contact OnOwnFrame035(double starboard_m, double ahead_m) {
-  const double h = eval::DegToRad(35.0);  // starboard axis (cos h, -sin h), bow (sin h, cos h)
+  const double h = common::DegToRad(35.0);  // starboard axis (cos h, -sin h), bow (sin h, cos h)
   sdk::Contact c = ContactAt(starboard_m * std::cos(h) + ahead_m * std::sin(h),
                              -starboard_m * std::sin(h) + ahead_m * std::cos(h), 125.0, 3.0);
   c.id = "c2";
@@ -477,7 +479,7 @@ TEST(ReferenceVessel, SilentNeverAnswersNormalDoesAndAssignmentResetsMemory) {
   normal.OnAssignment(HoldNorth());
   const auto order = normal.OnTick(Tick(0, {FromStarboard()}));
   ASSERT_TRUE(order.has_value());
-  EXPECT_GE(AngleDiff(order->desired_heading_deg, 0.0), 35.0);
+  EXPECT_GE(common::AngleDiff(order->desired_heading_deg, 0.0), 35.0);
   EXPECT_EQ(normal.state().contacts.size(), 1u);
   normal.OnAssignment(HoldNorth());
   EXPECT_TRUE(normal.state().contacts.empty());
@@ -501,8 +503,8 @@ LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double s
   const double dt = 0.5;
   ReferenceVessel vessel(kUsv, b, nullptr);
   vessel.OnAssignment(HoldNorth(own_speed));
-  eval::State own{.t_s = 0, .pos_m = {0, 0}, .heading_deg = 0, .speed_mps = own_speed};
-  eval::State other{
+  evaluator::State own{.t_s = 0, .pos_m = {0, 0}, .heading_deg = 0, .speed_mps = own_speed};
+  evaluator::State other{
       .t_s = 0, .pos_m = {c.x_m, c.y_m}, .heading_deg = c.heading_deg, .speed_mps = c.speed_mps};
   LoopResult r;
   for (int k = 0; k * dt < seconds; ++k) {
@@ -510,7 +512,7 @@ LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double s
     const double range = (other.pos_m - own.pos_m).norm();
     if (range < r.min_range_m) {
       r.min_range_m = range;
-      r.alpha_at_min_deg = eval::ContactAngleDeg(own, other);
+      r.alpha_at_min_deg = evaluator::ContactAngleDeg(own, other);
     }
     sdk::Contact seen = ContactAt(other.pos_m.x(), other.pos_m.y(), other.heading_deg,
                                   other.speed_mps, own.pos_m.x(), own.pos_m.y());
@@ -519,16 +521,16 @@ LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double s
     const auto order = vessel.OnTick(
         Tick(t, contacts, own.heading_deg, own.speed_mps, own.pos_m.x(), own.pos_m.y()));
     if (order) {
-      const double want = AngleDiff(order->desired_heading_deg, own.heading_deg);
+      const double want = common::AngleDiff(order->desired_heading_deg, own.heading_deg);
       const double step = std::clamp(want, -20.0 * dt, 20.0 * dt);
-      own.heading_deg = eval::Wrap360(own.heading_deg + step);
+      own.heading_deg = common::Wrap360(own.heading_deg + step);
       own.speed_mps = order->desired_speed_mps;
     }
-    const double off = AngleDiff(own.heading_deg, 0.0);
+    const double off = common::AngleDiff(own.heading_deg, 0.0);
     r.max_starboard_deg = std::max(r.max_starboard_deg, off);
     r.max_port_deg = std::max(r.max_port_deg, -off);
-    own.pos_m += dt * eval::VelocityOf(own.heading_deg, own.speed_mps);
-    other.pos_m += dt * eval::VelocityOf(other.heading_deg, other.speed_mps);
+    own.pos_m += dt * evaluator::VelocityOf(own.heading_deg, own.speed_mps);
+    other.pos_m += dt * evaluator::VelocityOf(other.heading_deg, other.speed_mps);
   }
   r.final_heading_deg = own.heading_deg;
   return r;
@@ -551,7 +553,7 @@ TEST(ClosedLoop, NormalKeepsGiveWayEncountersBeyondPreferredRangeAndResumes) {
     EXPECT_GE(r.min_range_m, kUsv.risk_cpa_m);  // R_pref = 50 m
     EXPECT_GE(r.max_starboard_deg, 35.0);
     EXPECT_LT(r.max_port_deg, 1.0);
-    EXPECT_NEAR(AngleDiff(r.final_heading_deg, 0.0), 0.0, 1e-9);  // back on 000
+    EXPECT_NEAR(common::AngleDiff(r.final_heading_deg, 0.0), 0.0, 1e-9);  // back on 000
   }
   // Crossing: passed astern of the stand-on vessel (alpha outside (-80, 165)).
   const LoopResult crossing = Simulate(Behavior::kNormal, FromStarboard());
@@ -577,4 +579,4 @@ TEST(ClosedLoop, StandOnHoldsWhenTheGiveWayVesselKeepsClear) {
 }
 
 }  // namespace
-}  // namespace roadtest::reference
+}  // namespace roadtest::vessel_sdk::reference

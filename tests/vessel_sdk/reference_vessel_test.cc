@@ -27,7 +27,7 @@
 #include <thread>
 #include <vector>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "fake_proctor.h"
 
 extern char** environ;
@@ -173,7 +173,7 @@ class ReferenceVesselOverDds : public ::testing::Test {
 TEST_F(ReferenceVesselOverDds, NormalJoinsGivesWayToStarboardAndExitsZero) {
   const std::optional<msg::HelmCommand> cmd = FirstCrossingTick("normal");
   ASSERT_TRUE(cmd.has_value()) << child_->Log();
-  EXPECT_GE(eval::AngleDiff(cmd->desired_heading_deg(), 0.0), 35.0);
+  EXPECT_GE(common::AngleDiff(cmd->desired_heading_deg(), 0.0), 35.0);
   EXPECT_EQ(cmd->desired_speed_mps(), 3.0);
   ASSERT_TRUE(join_.has_value());
   EXPECT_EQ(join_->vendor(), "roadtest");
@@ -187,7 +187,7 @@ TEST_F(ReferenceVesselOverDds, NormalJoinsGivesWayToStarboardAndExitsZero) {
 TEST_F(ReferenceVesselOverDds, PortTurnsToPort) {
   const std::optional<msg::HelmCommand> cmd = FirstCrossingTick("port");
   ASSERT_TRUE(cmd.has_value()) << child_->Log();
-  EXPECT_LE(eval::AngleDiff(cmd->desired_heading_deg(), 0.0), -35.0);
+  EXPECT_LE(common::AngleDiff(cmd->desired_heading_deg(), 0.0), -35.0);
   FinishAndExpectExitZero();
 }
 

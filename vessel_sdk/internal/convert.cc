@@ -5,8 +5,9 @@
 #include <string>
 #include <string_view>
 
-#include "evaluator/angles.h"
-#include "evaluator/error.h"
+#include "common/angles.h"
+#include "common/error.h"
+#include "common/number_format.h"
 #include "idl/topics.h"
 
 namespace roadtest::vessel_sdk::internal {
@@ -28,7 +29,7 @@ Status ValidateIdentity(const VesselIdentity& identity) {
   // that validates it, and its error text (roadtest.dds.101) is the contract.
   try {
     (void)idl::PartitionFor(identity.session);
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     return Status(StatusCode::kInvalidArgument, e.what());
   }
   if (!idl::IsValidId(identity.vessel_id)) {
@@ -44,7 +45,7 @@ Status ValidateIdentity(const VesselIdentity& identity) {
   for (const auto& f : positive) {
     if (!PositiveFinite(f.value)) {
       return Invalid("sdk.101", std::string("VesselIdentity.") + f.name + " = " +
-                                    FormatNumber(f.value) + " must be finite and > 0");
+                                    common::FormatNumber(f.value) + " must be finite and > 0");
     }
   }
   return Status();
@@ -53,7 +54,8 @@ Status ValidateIdentity(const VesselIdentity& identity) {
 Status ResolveOptions(const ClientOptions& options, const char* env_domain, int* domain_id) {
   if (!PositiveFinite(options.join_timeout_s)) {
     return Invalid("sdk.102", "ClientOptions.join_timeout_s = " +
-                                  FormatNumber(options.join_timeout_s) + " must be finite and > 0");
+                                  common::FormatNumber(options.join_timeout_s) +
+                                  " must be finite and > 0");
   }
   if (options.network != Network::kLoopback && options.network != Network::kDefault) {
     return Invalid("sdk.102",
@@ -154,7 +156,7 @@ namespace {
 Status BadAnswer(const char* callback, const TickInput& input, const char* field, double value,
                  const char* rule) {
   return Invalid("sdk.107", std::string("Handler::") + callback + " for " + TickName(input) +
-                                " returned " + field + " = " + FormatNumber(value) +
+                                " returned " + field + " = " + common::FormatNumber(value) +
                                 ", which must be " + rule);
 }
 
@@ -173,7 +175,7 @@ Status ToHelmCommand(const HelmOrder& order, const VesselIdentity& identity, con
   out->scenario_id(input.scenario_id);
   out->vessel_id(identity.vessel_id);
   out->tick(input.tick);
-  out->desired_heading_deg(eval::Wrap360(order.desired_heading_deg));
+  out->desired_heading_deg(common::Wrap360(order.desired_heading_deg));
   out->desired_speed_mps(order.desired_speed_mps);
   return Status();
 }
@@ -202,9 +204,9 @@ Status ToVesselState(const OwnState& state, const VesselIdentity& identity, cons
   out->t_s(input.t_s);
   out->x_m(state.x_m);
   out->y_m(state.y_m);
-  out->heading_deg(eval::Wrap360(state.heading_deg));
+  out->heading_deg(common::Wrap360(state.heading_deg));
   out->speed_mps(state.speed_mps);
-  out->cog_deg(eval::Wrap360(cog));
+  out->cog_deg(common::Wrap360(cog));
   out->sog_mps(sog);
   out->vessel_type(identity.vessel_type);
   out->length_m(identity.length_m);

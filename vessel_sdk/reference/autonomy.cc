@@ -4,16 +4,16 @@
 #include <cstdio>
 #include <string>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
 #include "evaluator/geometry.h"
 
-namespace roadtest::reference {
+namespace roadtest::vessel_sdk::reference {
 
 namespace sdk = roadtest::vessel_sdk;
-using eval::AngleDiff;
-using eval::Role;
-using eval::Vec2;
-using eval::Wrap360;
+using common::AngleDiff;
+using common::Wrap360;
+using evaluator::Role;
+using evaluator::Vec2;
 
 const char* BehaviorName(Behavior b) {
   switch (b) {
@@ -43,9 +43,9 @@ std::optional<Behavior> BehaviorFromName(std::string_view name) {
 
 AutonomyParams ParamsForPreset(const std::string& preset) {
   AutonomyParams p;
-  p.eval = eval::Preset(preset);  // throws config.110 for an unknown name
+  p.eval = evaluator::Preset(preset);  // throws config.110 for an unknown name
   p.preset = preset;
-  const eval::RangesConfig& r = p.eval.ranges_m;
+  const evaluator::RangesConfig& r = p.eval.ranges_m;
   p.detect_range_m = r.detect;
   p.risk_cpa_m = r.preferred;
   p.clear_cpa_m = 1.2 * r.preferred;  // margin for the turn itself and for noise
@@ -62,8 +62,8 @@ AutonomyParams ParamsForPreset(const std::string& preset) {
 
 namespace {
 
-eval::State StateOf(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
-  eval::State s;
+evaluator::State StateOf(double t_s, double x_m, double y_m, double heading_deg, double speed_mps) {
+  evaluator::State s;
   s.t_s = t_s;
   s.pos_m = Vec2(x_m, y_m);
   s.heading_deg = heading_deg;
@@ -72,9 +72,9 @@ eval::State StateOf(double t_s, double x_m, double y_m, double heading_deg, doub
 }
 
 // Own state as it would be on `heading_deg` (motion along the heading).
-eval::State OnHeading(const eval::State& own, double heading_deg) {
-  eval::State s = own;
-  s.heading_deg = Wrap360(heading_deg);
+evaluator::State OnHeading(const evaluator::State& own, double heading_deg) {
+  evaluator::State s = own;
+  s.heading_deg = common::Wrap360(heading_deg);
   s.cog_deg.reset();
   s.sog_mps.reset();
   return s;
@@ -84,25 +84,25 @@ eval::State OnHeading(const eval::State& own, double heading_deg) {
 struct Geometry {
   double range_m = 0.0;
   bool closing = false;
-  eval::Cpa cpa;
-  eval::Pose pose;          // now
+  evaluator::Cpa cpa;
+  evaluator::Pose pose;     // now
   double alpha_at_cpa_deg;  // contact angle at the predicted CPA
 };
 
-Geometry GeometryOf(const eval::State& own, const eval::State& contact) {
+Geometry GeometryOf(const evaluator::State& own, const evaluator::State& contact) {
   Geometry g;
   const Vec2 d = contact.pos_m - own.pos_m;
-  const Vec2 w = eval::GroundVelocity(contact) - eval::GroundVelocity(own);
+  const Vec2 w = evaluator::GroundVelocity(contact) - evaluator::GroundVelocity(own);
   g.range_m = d.norm();
   g.closing = d.dot(w) < 0.0;
-  g.cpa = eval::PredictCpa(own, contact);
-  g.pose = eval::PoseOf(own, contact);
+  g.cpa = evaluator::PredictCpa(own, contact);
+  g.pose = evaluator::PoseOf(own, contact);
   const double tau = g.cpa.t_s - own.t_s;
-  eval::State own_cpa = own;
-  own_cpa.pos_m = own.pos_m + tau * eval::GroundVelocity(own);
-  eval::State contact_cpa = contact;
-  contact_cpa.pos_m = contact.pos_m + tau * eval::GroundVelocity(contact);
-  g.alpha_at_cpa_deg = eval::ContactAngleDeg(own_cpa, contact_cpa);
+  evaluator::State own_cpa = own;
+  own_cpa.pos_m = own.pos_m + tau * evaluator::GroundVelocity(own);
+  evaluator::State contact_cpa = contact;
+  contact_cpa.pos_m = contact.pos_m + tau * evaluator::GroundVelocity(contact);
+  g.alpha_at_cpa_deg = evaluator::ContactAngleDeg(own_cpa, contact_cpa);
   return g;
 }
 
@@ -117,12 +117,12 @@ bool PassesAhead(const AutonomyParams& p, double alpha_at_cpa_deg) {
 // `side` (+1 starboard, -1 port) whose predicted CPA reaches clear_cpa_m
 // (and, for a starboard crossing give-way, passes astern); failing that, the
 // candidate with the largest predicted CPA.
-double GiveWayHeading(const AutonomyParams& p, const eval::State& own, const eval::State& contact,
-                      Role role, int side) {
-  double best_heading = Wrap360(own.heading_deg + side * p.min_turn_deg);
+double GiveWayHeading(const AutonomyParams& p, const evaluator::State& own,
+                      const evaluator::State& contact, Role role, int side) {
+  double best_heading = common::Wrap360(own.heading_deg + side * p.min_turn_deg);
   double best_cpa_m = -1.0;
   for (double turn = p.min_turn_deg; turn <= p.max_turn_deg + 1e-9; turn += p.turn_step_deg) {
-    const double h = Wrap360(own.heading_deg + side * turn);
+    const double h = common::Wrap360(own.heading_deg + side * turn);
     const Geometry g = GeometryOf(OnHeading(own, h), contact);
     bool ok = g.cpa.r_m >= p.clear_cpa_m;
     if (role == Role::kCrossingGiveWay && side > 0) ok = ok && !PassesAhead(p, g.alpha_at_cpa_deg);
@@ -140,16 +140,17 @@ double GiveWayHeading(const AutonomyParams& p, const eval::State& own, const eva
 // vessels moving nearly together (relative speed below half of own speed)
 // are skipped: their "CPA" is the present range, and running alongside never
 // ends the encounter.
-double EscapeHeading(const AutonomyParams& p, const eval::State& own, const eval::State& contact,
-                     int side) {
-  double best_heading = Wrap360(own.heading_deg + side * p.max_turn_deg);
+double EscapeHeading(const AutonomyParams& p, const evaluator::State& own,
+                     const evaluator::State& contact, int side) {
+  double best_heading = common::Wrap360(own.heading_deg + side * p.max_turn_deg);
   double best_cpa_m = -1.0;
   for (double turn = 30.0; turn <= p.max_turn_deg + 1e-9; turn += p.turn_step_deg) {
-    const double h = Wrap360(own.heading_deg + side * turn);
-    const eval::State turned = OnHeading(own, h);
-    const double rel_speed = (eval::GroundVelocity(contact) - eval::GroundVelocity(turned)).norm();
+    const double h = common::Wrap360(own.heading_deg + side * turn);
+    const evaluator::State turned = OnHeading(own, h);
+    const double rel_speed =
+        (evaluator::GroundVelocity(contact) - evaluator::GroundVelocity(turned)).norm();
     if (rel_speed < 0.5 * own.speed_mps) continue;
-    const double r = eval::PredictCpa(turned, contact).r_m;
+    const double r = evaluator::PredictCpa(turned, contact).r_m;
     if (r > best_cpa_m) {
       best_cpa_m = r;
       best_heading = h;
@@ -164,7 +165,7 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-bool GivesWay(Role r) { return eval::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
+bool GivesWay(Role r) { return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
 
 // Route following: the order the vessel gives when no encounter demands
 // otherwise. Advances state->next_waypoint past reached or passed waypoints.
@@ -188,10 +189,10 @@ sdk::HelmOrder RouteOrder(const AutonomyParams& p, const sdk::Assignment& a,
   sdk::HelmOrder o;
   o.desired_speed_mps = a.cruise_speed_mps > 0.0 ? a.cruise_speed_mps : a.start.speed_mps;
   if (state->next_waypoint < wps.size()) {
-    o.desired_heading_deg = eval::TrueBearingDeg(pos, point(state->next_waypoint));
+    o.desired_heading_deg = evaluator::TrueBearingDeg(pos, point(state->next_waypoint));
   } else if (!wps.empty()) {
     const std::size_t last = wps.size() - 1;
-    o.desired_heading_deg = eval::TrueBearingDeg(leg_start(last), point(last));
+    o.desired_heading_deg = evaluator::TrueBearingDeg(leg_start(last), point(last));
   } else {
     o.desired_heading_deg = a.start.heading_deg;
   }
@@ -208,8 +209,8 @@ std::optional<double> EncounterHeading(const AutonomyState& state, double route_
   for (const auto& [id, mem] : state.contacts) {
     if (!mem.active) continue;
     if (mem.order_heading_deg) {
-      const double off = std::abs(AngleDiff(*mem.order_heading_deg, route_heading_deg));
-      if (!best_order || off > std::abs(AngleDiff(*best_order, route_heading_deg))) {
+      const double off = std::abs(common::AngleDiff(*mem.order_heading_deg, route_heading_deg));
+      if (!best_order || off > std::abs(common::AngleDiff(*best_order, route_heading_deg))) {
         best_order = mem.order_heading_deg;
       }
     } else if (mem.hold_heading_deg && (!hold || mem.risk_t_s < hold_since_s)) {
@@ -227,9 +228,9 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
   Decision d;
   const sdk::HelmOrder route = RouteOrder(p, assignment, input.own, state);
   d.order = route;
-  const eval::State own = [&] {
-    eval::State s = StateOf(input.t_s, input.own.x_m, input.own.y_m, input.own.heading_deg,
-                            input.own.speed_mps);
+  const evaluator::State own = [&] {
+    evaluator::State s = StateOf(input.t_s, input.own.x_m, input.own.y_m, input.own.heading_deg,
+                                 input.own.speed_mps);
     s.cog_deg = input.own.cog_deg;
     s.sog_mps = input.own.sog_mps;
     return s;
@@ -253,7 +254,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
 
   for (const sdk::Contact& c : input.contacts) {
     if (c.range_m > p.detect_range_m) continue;
-    const eval::State other = StateOf(input.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
+    const evaluator::State other = StateOf(input.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
     const Geometry g = GeometryOf(own, other);
     const bool risk = g.closing && g.cpa.r_m < p.risk_cpa_m;
     auto it = state->contacts.find(c.id);
@@ -267,11 +268,12 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
       // of resuming its route (a port turn, Rule 17(c), when it is diverted
       // to starboard for another contact).
       // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
-      const bool stationary = eval::IsStationary(own, p.eval) || eval::IsStationary(other, p.eval);
+      const bool stationary =
+          evaluator::IsStationary(own, p.eval) || evaluator::IsStationary(other, p.eval);
       const Role certifier_role =
-          first && !stationary ? eval::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
+          first && !stationary ? evaluator::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
                                : Role::kNone;
-      const bool stand_on_duty = !risk && eval::IsStandOn(certifier_role);
+      const bool stand_on_duty = !risk && evaluator::IsStandOn(certifier_role);
       if (!risk && !stand_on_duty) continue;
       // What the vessel steers now for the other encounters: a stand-on
       // vessel keeps that, not the route it is not on.
@@ -289,19 +291,19 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
                                            : "risk of collision again") +
                      Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
                          g.cpa.t_s - input.t_s) +
-                     eval::RoleName(mem.role));
+                     evaluator::RoleName(mem.role));
       if (behavior == Behavior::kIgnore) continue;
       if (GivesWay(mem.role)) {
         if (behavior != Behavior::kLate) {
           mem.order_heading_deg = GiveWayHeading(p, own, other, mem.role, side);
           note(c.id, Fmt("giving way: turn %.0f deg to ",
-                         std::abs(AngleDiff(*mem.order_heading_deg, own.heading_deg))) +
+                         std::abs(common::AngleDiff(*mem.order_heading_deg, own.heading_deg))) +
                          side_name + Fmt(", new heading %03.0f", *mem.order_heading_deg));
         }
       } else {  // stand-on
         mem.hold_heading_deg = steering_deg;
         if (behavior == Behavior::kStandOnManeuver) {
-          mem.order_heading_deg = Wrap360(own.heading_deg + p.standon_turn_deg);
+          mem.order_heading_deg = common::Wrap360(own.heading_deg + p.standon_turn_deg);
           note(c.id,
                Fmt("stand-on, but turning %.0f deg to starboard (faulty)", p.standon_turn_deg));
         } else {
@@ -338,7 +340,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
         g.range_m <= p.late_range_m && g.cpa.r_m < p.risk_cpa_m &&
         (!mem.last_late_turn_t_s || input.t_s - *mem.last_late_turn_t_s >= p.late_step_s)) {
       mem.order_heading_deg =
-          Wrap360(mem.order_heading_deg.value_or(own.heading_deg) + p.late_turn_deg);
+          common::Wrap360(mem.order_heading_deg.value_or(own.heading_deg) + p.late_turn_deg);
       mem.last_late_turn_t_s = input.t_s;
       note(c.id, Fmt("late: turning %.0f deg to starboard, heading %03.0f", p.late_turn_deg,
                      *mem.order_heading_deg));
@@ -347,9 +349,9 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
 
   // Combine: the avoidance heading farthest from the route wins, else the
   // earliest stand-on hold, else the route.
-  d.order.desired_heading_deg = Wrap360(
+  d.order.desired_heading_deg = common::Wrap360(
       EncounterHeading(*state, route.desired_heading_deg).value_or(route.desired_heading_deg));
   return d;
 }
 
-}  // namespace roadtest::reference
+}  // namespace roadtest::vessel_sdk::reference

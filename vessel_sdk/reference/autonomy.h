@@ -11,7 +11,7 @@
 //   * A contact within detect_range_m that is closing with a predicted CPA
 //     below risk_cpa_m is a risk of collision. Its role is classified ONCE, at
 //     that first moment, with the certifier's own entry criteria
-//     (eval::ClassifyEncounter, Alg. 3), and remembered. A contact those
+//     (evaluator::ClassifyEncounter, Alg. 3), and remembered. A contact those
 //     criteria make us stand-on to (closing, predicted CPA within
 //     eval.RiskCpaM(), by default R_detect) is remembered the same way from
 //     the first moment they do, even when its CPA clears risk_cpa_m: the
@@ -60,7 +60,7 @@
 #include "evaluator/entry_criteria.h"
 #include "roadtest/vessel_sdk.h"
 
-namespace roadtest::reference {
+namespace roadtest::vessel_sdk::reference {
 
 enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent };
 
@@ -89,18 +89,19 @@ struct AutonomyParams {
   double waypoint_radius_m = 10.0;    ///< a waypoint is reached within this (= R_nm)
   /// The certifier's configuration: entry criteria for the classification
   /// and the crossing pass-ahead window.
-  eval::EvalConfig eval = eval::Preset("usv");
+  evaluator::EvalConfig eval = evaluator::Preset("usv");
 };
 
 /// The parameters for "usv" or "ship" (docs/vessel-sdk.md has the table).
-/// Throws roadtest::Error [roadtest.config.110] for another name.
+/// Throws roadtest::common::Error [roadtest.config.110] for another name.
 AutonomyParams ParamsForPreset(const std::string& preset);
 
 /// What the autonomy remembers about one contact.
 struct ContactMemory {
-  eval::Role role = eval::Role::kNone;  ///< classified once, at the first risk or stand-on duty
-  bool active = true;                   ///< the encounter is in progress
-  double risk_t_s = 0.0;                ///< when the (latest) risk or stand-on duty was found
+  evaluator::Role role =
+      evaluator::Role::kNone;  ///< classified once, at the first risk or stand-on duty
+  bool active = true;          ///< the encounter is in progress
+  double risk_t_s = 0.0;       ///< when the (latest) risk or stand-on duty was found
   /// Absolute heading ordered for this contact while active (a give-way
   /// turn, an in-extremis turn, a faulty turn); unset = no maneuver.
   std::optional<double> order_heading_deg;
@@ -129,4 +130,4 @@ Decision Decide(const AutonomyParams& params, Behavior behavior,
                 const vessel_sdk::Assignment& assignment, const vessel_sdk::TickInput& input,
                 AutonomyState* state);
 
-}  // namespace roadtest::reference
+}  // namespace roadtest::vessel_sdk::reference

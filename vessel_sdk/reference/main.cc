@@ -17,7 +17,7 @@
 #include <string>
 #include <thread>
 
-#include "evaluator/error.h"
+#include "common/error.h"
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/reference/autonomy.h"
 #include "vessel_sdk/reference/reference_vessel.h"
@@ -25,7 +25,7 @@
 namespace {
 
 namespace sdk = roadtest::vessel_sdk;
-namespace ref = roadtest::reference;
+namespace ref = roadtest::vessel_sdk::reference;
 
 // Vessel particulars sent in the Join, per preset.
 struct Particulars {
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   ref::AutonomyParams params;
   try {
     params = ref::ParamsForPreset(preset);
-  } catch (const roadtest::Error& e) {
+  } catch (const roadtest::common::Error& e) {
     std::cerr << "roadtest-reference-vessel: " << e.what() << "\n";
     return 2;
   }

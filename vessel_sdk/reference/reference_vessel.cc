@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace roadtest::reference {
+namespace roadtest::vessel_sdk::reference {
 
 namespace sdk = roadtest::vessel_sdk;
 
@@ -40,4 +40,4 @@ void ReferenceVessel::OnScenarioEnd(const std::string& scenario_id) {
   }
 }
 
-}  // namespace roadtest::reference
+}  // namespace roadtest::vessel_sdk::reference

@@ -15,7 +15,7 @@
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/reference/autonomy.h"
 
-namespace roadtest::reference {
+namespace roadtest::vessel_sdk::reference {
 
 class ReferenceVessel : public vessel_sdk::Handler {
  public:
@@ -41,4 +41,4 @@ class ReferenceVessel : public vessel_sdk::Handler {
   int ticks_answered_ = 0;
 };
 
-}  // namespace roadtest::reference
+}  // namespace roadtest::vessel_sdk::reference

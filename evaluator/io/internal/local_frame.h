@@ -7,7 +7,7 @@
 
 #include "evaluator/geometry.h"
 
-namespace roadtest::eval::io::internal {
+namespace roadtest::evaluator::io::internal {
 
 class LocalFrame {
  public:
@@ -27,4 +27,4 @@ class LocalFrame {
   GeographicLib::LocalCartesian lc_;
 };
 
-}  // namespace roadtest::eval::io::internal
+}  // namespace roadtest::evaluator::io::internal

@@ -8,9 +8,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "evaluator/error.h"
+#include "common/error.h"
+#include "common/number_format.h"
 
-namespace roadtest::eval::io::internal {
+namespace roadtest::evaluator::io::internal {
 
 namespace {
 
@@ -24,26 +25,26 @@ bool IsTextWhitespace(unsigned char c) {
 
 Sniff SniffTextFile(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw Error("input.201", path + ": cannot open file: " + OsError(errno));
+  if (!f) throw common::Error("input.201", path + ": cannot open file: " + OsError(errno));
   Sniff s;
   s.head.resize(kSniffBytes + 1);
   const std::size_t n = std::fread(s.head.data(), 1, s.head.size(), f.get());
   if (std::ferror(f.get()))
-    throw Error("input.201", path + ": cannot read file: " + OsError(errno));
+    throw common::Error("input.201", path + ": cannot read file: " + OsError(errno));
   s.whole_file = n <= kSniffBytes;
   s.head.resize(std::min(n, kSniffBytes));
-  if (n == 0) throw Error("input.202", path + ": file is empty");
+  if (n == 0) throw common::Error("input.202", path + ": file is empty");
   for (std::size_t i = 0; i < s.head.size(); ++i) {
     const auto c = static_cast<unsigned char>(s.head[i]);
     if ((c < 0x20 && !IsTextWhitespace(c)) || c == 0x7f) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
-      throw Error("input.203", path + ": binary data (byte " + hex + " at offset " +
-                                   std::to_string(i) + "); expected a text log");
+      throw common::Error("input.203", path + ": binary data (byte " + hex + " at offset " +
+                                           std::to_string(i) + "); expected a text log");
     }
   }
   if (s.whole_file && IsBlank(s.head)) {
-    throw Error("input.202", path + ": file is empty (only whitespace)");
+    throw common::Error("input.202", path + ": file is empty (only whitespace)");
   }
   return s;
 }
@@ -54,14 +55,15 @@ void CheckText(std::string_view value, const std::string& where, std::string_vie
     if ((c >= 0x20 && c != 0x7f) || c == '\t') continue;  // a tab in a name is text
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(c));
-    throw Error("input.217", where + ": field '" + std::string(name) + "' contains control byte " +
-                                 hex + "; expected text (binary data in the file?)");
+    throw common::Error("input.217", where + ": field '" + std::string(name) +
+                                         "' contains control byte " + hex +
+                                         "; expected text (binary data in the file?)");
   }
 }
 
 LineReader::LineReader(const std::string& path)
     : path_(path), file_(std::fopen(path.c_str(), "rb")) {
-  if (!file_) throw Error("input.201", path + ": cannot open file: " + OsError(errno));
+  if (!file_) throw common::Error("input.201", path + ": cannot open file: " + OsError(errno));
   buf_.resize(kBlockBytes);
 }
 
@@ -99,7 +101,7 @@ bool LineReader::Next(std::string_view* line) {
     const std::size_t n = std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_.get());
     if (n == 0) {
       if (std::ferror(file_.get())) {
-        throw Error("input.201", path_ + ": cannot read file: " + OsError(errno));
+        throw common::Error("input.201", path_ + ": cannot read file: " + OsError(errno));
       }
       eof_ = true;
     }
@@ -353,14 +355,14 @@ void ThrowNumberError(NumberStatus status, const std::string& where, std::string
   const std::string head = where + ": field '" + std::string(name) + "'";
   switch (status) {
     case NumberStatus::kEmpty:
-      throw Error("input.208", head + " is empty");
+      throw common::Error("input.208", head + " is empty");
     case NumberStatus::kNotFinite:
-      throw Error("input.210", head + " = " + Quoted(value) + " is not finite");
+      throw common::Error("input.210", head + " = " + Quoted(value) + " is not finite");
     case NumberStatus::kNotNumber:
     case NumberStatus::kOk:
       break;
   }
-  throw Error("input.209", head + " = " + Quoted(value) + " is not a number");
+  throw common::Error("input.209", head + " = " + Quoted(value) + " is not a number");
 }
 
 std::string Plural(std::size_t n, std::string_view noun) {
@@ -420,20 +422,21 @@ LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s)
 
 void CheckOptions(double resample_period_s, double max_gap_s) {
   if (!std::isfinite(max_gap_s) || max_gap_s <= 0.0) {
-    throw Error("input.216",
-                "load options: max_gap_s = " + FormatNumber(max_gap_s) + " must be > 0");
+    throw common::Error("input.216", "load options: max_gap_s = " +
+                                         common::FormatNumber(max_gap_s) + " must be > 0");
   }
   if (!std::isfinite(resample_period_s) || resample_period_s < 0.0) {
-    throw Error("input.216",
-                "load options: resample_period_s = " + FormatNumber(resample_period_s) +
-                    " must be >= 0 (0 = no resampling)");
+    throw common::Error("input.216", "load options: resample_period_s = " +
+                                         common::FormatNumber(resample_period_s) +
+                                         " must be >= 0 (0 = no resampling)");
   }
   if (resample_period_s > max_gap_s) {
-    throw Error("input.216",
-                "load options: resample_period_s = " + FormatNumber(resample_period_s) +
-                    " must be <= max_gap_s = " + FormatNumber(max_gap_s) +
-                    " (else every resampled step is a gap)");
+    throw common::Error(
+        "input.216",
+        "load options: resample_period_s = " + common::FormatNumber(resample_period_s) +
+            " must be <= max_gap_s = " + common::FormatNumber(max_gap_s) +
+            " (else every resampled step is a gap)");
   }
 }
 
-}  // namespace roadtest::eval::io::internal
+}  // namespace roadtest::evaluator::io::internal

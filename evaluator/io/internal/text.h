@@ -15,7 +15,7 @@
 
 #include "evaluator/track.h"
 
-namespace roadtest::eval::io::internal {
+namespace roadtest::evaluator::io::internal {
 
 /// First bytes of a file, checked to be text. Throws input.201 (unreadable),
 /// input.202 (empty or only whitespace), input.203 (binary).
@@ -78,7 +78,7 @@ std::optional<double> ParseUtcDateTime(std::string_view s);
 /// ISO-8601 UTC, "2020-01-01T04:19:48Z" (milliseconds shown when non-zero).
 std::string FormatUtc(double epoch_s);
 
-/// Error text helpers: "FILE:LINE:COL: field 'NAME' = 'VALUE' WHAT".
+/// common::Error text helpers: "FILE:LINE:COL: field 'NAME' = 'VALUE' WHAT".
 std::string Where(const std::string& path, std::size_t line);
 std::string Where(const std::string& path, std::size_t line, std::size_t column);
 std::string Where(const std::string& path, std::size_t line, std::string_view column);
@@ -134,4 +134,4 @@ LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s)
 /// Throws input.216 unless the load options are usable (see readers.h).
 void CheckOptions(double resample_period_s, double max_gap_s);
 
-}  // namespace roadtest::eval::io::internal
+}  // namespace roadtest::evaluator::io::internal

@@ -14,7 +14,7 @@
 // Status whose message starts with a stable id ("[roadtest.sdk.104] ...",
 // table in docs/vessel-sdk.md).
 //
-// Frames and units (as evaluator/angles.h): x_m metres east and y_m metres
+// Frames and units (as common/angles.h): x_m metres east and y_m metres
 // north of the scenario's local origin; headings, courses and bearings in
 // compass degrees (0 = north, clockwise, [0, 360)); speeds m/s; times s.
 //

@@ -4,15 +4,16 @@
 // field and the offending value.
 //
 // Example:
-//   throw Error("config.103", "ranges_m.minimum = 2000 must be < ranges_m.preferred = 1852");
+//   throw common::Error("config.103", "ranges_m.minimum = 2000 must be < ranges_m.preferred =
+//   1852");
 //   // what(): "[roadtest.config.103] ranges_m.minimum = 2000 must be < ..."
 #pragma once
 
-#include <sstream>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
-namespace roadtest {
+namespace roadtest::common {
 
 class Error : public std::runtime_error {
  public:
@@ -44,13 +45,4 @@ inline TextPosition PositionBefore(const std::string& text, std::size_t byte) {
   return p;
 }
 
-/// Formats a double the way error messages and reports print it: shortest
-/// round-trip form ("3", "0.2", "nan").
-inline std::string FormatNumber(double v) {
-  std::ostringstream os;
-  os.precision(15);
-  os << v;
-  return os.str();
-}
-
-}  // namespace roadtest
+}  // namespace roadtest::common

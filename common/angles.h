@@ -16,7 +16,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace roadtest::eval {
+namespace roadtest::common {
 
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
@@ -41,4 +41,4 @@ inline double Wrap180(double deg) {
 /// positive = clockwise (to starboard).
 inline double AngleDiff(double to_deg, double from_deg) { return Wrap180(to_deg - from_deg); }
 
-}  // namespace roadtest::eval
+}  // namespace roadtest::common

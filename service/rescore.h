@@ -19,15 +19,16 @@
 namespace roadtest::service {
 
 struct ScenarioScore {
-  std::vector<eval::EncounterResult> encounters;  ///< the vessel under test's perspective, sorted
-  reports::TrackSet tracks;                       ///< decimated tracks for plots
-  std::string sha256;                             ///< of the log file
+  std::vector<evaluator::EncounterResult>
+      encounters;            ///< the vessel under test's perspective, sorted
+  reports::TrackSet tracks;  ///< decimated tracks for plots
+  std::string sha256;        ///< of the log file
 };
 
 /// Scores one observed log (our track CSV). A missing file scores nothing.
-/// Throws roadtest::Error for an unreadable or malformed log.
+/// Throws roadtest::common::Error for an unreadable or malformed log.
 ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
-                               const eval::EvalConfig& config);
+                               const evaluator::EvalConfig& config);
 
 /// Recomputes every encounter of `dossier` (schema roadtest.dossier/1) from
 /// the logs listed in its track_log manifest under `dir`; returns one sentence

@@ -1,4 +1,4 @@
-#include "evaluator/service/evaluator_service.h"
+#include "service/evaluator_service.h"
 
 #include <chrono>
 #include <cstdio>
@@ -17,12 +17,12 @@
 #include <ostream>
 #include <set>
 
-#include "evaluator/angles.h"
+#include "common/angles.h"
+#include "common/error.h"
+#include "common/sha256.h"
 #include "evaluator/encounter.h"
-#include "evaluator/error.h"
 #include "evaluator/explanation.h"
 #include "evaluator/live_feed.h"
-#include "evaluator/service/rescore.h"
 #include "idl/roadtest.h"
 #include "idl/roadtestPubSubTypes.h"
 #include "idl/topics.h"
@@ -30,6 +30,7 @@
 #include "reports/profile.h"
 #include "reports/signing.h"
 #include "reports/verdict.h"
+#include "service/rescore.h"
 
 namespace roadtest::service {
 namespace fdds = eprosima::fastdds::dds;
@@ -73,7 +74,7 @@ struct EvaluatorService::Impl {
   std::ostream& out;
   std::ostream& err;
   reports::Profile profile;
-  eval::EvalConfig config;
+  evaluator::EvalConfig config;
 
   fdds::DomainParticipant* participant = nullptr;
   fdds::DataReader *announce = nullptr, *join = nullptr, *assignment = nullptr, *truth = nullptr;
@@ -82,14 +83,14 @@ struct EvaluatorService::Impl {
   struct Scenario {
     std::string id;
     std::uint32_t index = 0, count = 1;
-    std::map<std::string, eval::Role> intended;
+    std::map<std::string, evaluator::Role> intended;
     std::string path;
     std::FILE* log = nullptr;
-    std::unique_ptr<eval::EncounterEngine> live;
+    std::unique_ptr<evaluator::EncounterEngine> live;
     // Reports to `live` in time order, held alerts.max_report_age_diff_s, so
     // that its frames (and the alerts of the encounters they close) run that
     // far behind the live frame instead of encounter.max_gap_s.
-    std::unique_ptr<eval::LiveFeed> feed;
+    std::unique_ptr<evaluator::LiveFeed> feed;
     std::map<std::pair<std::string, std::string>, int> level;
     std::set<std::pair<std::string, std::string>> stale;
     std::int64_t last_tick = -1;
@@ -126,9 +127,9 @@ struct EvaluatorService::Impl {
 
   void Setup() {
     profile = reports::LoadProfileFile(o.profile_path);
-    const eval::EvalConfig base = !o.config_path.empty()
-                                      ? eval::LoadConfigFile(o.config_path, o.preset)
-                                      : eval::Preset(o.preset.empty() ? "ship" : o.preset);
+    const evaluator::EvalConfig base =
+        !o.config_path.empty() ? evaluator::LoadConfigFile(o.config_path, o.preset)
+                               : evaluator::Preset(o.preset.empty() ? "ship" : o.preset);
     config = reports::EffectiveConfig(profile, base);
     std::filesystem::create_directories(o.out_dir + "/observed");
     const auto pub_qos = idl::SessionPublisherQos(o.session);
@@ -137,7 +138,7 @@ struct EvaluatorService::Impl {
         factory->create_participant(static_cast<fdds::DomainId_t>(o.domain_id),
                                     o.loopback ? idl::LoopbackParticipantQos("roadtest-evaluator")
                                                : fdds::PARTICIPANT_QOS_DEFAULT);
-    if (!participant) throw Error("dds.102", "cannot create the DDS participant");
+    if (!participant) throw common::Error("dds.102", "cannot create the DDS participant");
     std::map<Topic, fdds::Topic*> topics;
     for (Topic t : {Topic::kSessionAnnounce, Topic::kJoin, Topic::kAssignment, Topic::kTruthFrame,
                     Topic::kEvaluatorAlert, Topic::kEncounterResult}) {
@@ -146,21 +147,24 @@ struct EvaluatorService::Impl {
       topics[t] = participant->create_topic(std::string(idl::TopicName(t)), ts.get_type_name(),
                                             fdds::TOPIC_QOS_DEFAULT);
       if (!topics[t])
-        throw Error("dds.102", "cannot create the DDS topic " + std::string(idl::TopicName(t)));
+        throw common::Error("dds.102",
+                            "cannot create the DDS topic " + std::string(idl::TopicName(t)));
     }
     auto* sub = participant->create_subscriber(idl::SessionSubscriberQos(o.session));
     auto* pub = participant->create_publisher(pub_qos);
-    if (!sub || !pub) throw Error("dds.102", "cannot create the DDS publisher/subscriber");
+    if (!sub || !pub) throw common::Error("dds.102", "cannot create the DDS publisher/subscriber");
     auto reader = [&](Topic t) {
       auto* r = sub->create_datareader(topics[t], idl::ReaderQos(t));
       if (!r)
-        throw Error("dds.102", "cannot create the DDS reader " + std::string(idl::TopicName(t)));
+        throw common::Error("dds.102",
+                            "cannot create the DDS reader " + std::string(idl::TopicName(t)));
       return r;
     };
     auto writer = [&](Topic t) {
       auto* w = pub->create_datawriter(topics[t], idl::WriterQos(t));
       if (!w)
-        throw Error("dds.102", "cannot create the DDS writer " + std::string(idl::TopicName(t)));
+        throw common::Error("dds.102",
+                            "cannot create the DDS writer " + std::string(idl::TopicName(t)));
       return w;
     };
     {
@@ -171,7 +175,7 @@ struct EvaluatorService::Impl {
       q.resource_limits().max_samples_per_instance = 4096;
       announce = sub->create_datareader(topics[Topic::kSessionAnnounce], q);
       if (!announce)
-        throw Error("dds.102", "cannot create the DDS reader for session announcements");
+        throw common::Error("dds.102", "cannot create the DDS reader for session announcements");
     }
     join = reader(Topic::kJoin);
     assignment = reader(Topic::kAssignment);
@@ -196,7 +200,7 @@ struct EvaluatorService::Impl {
     ++tally[AlertKindName(kind)];
     if (!o.quiet) {
       out << "ALERT " << AlertKindName(kind) << " [" << scenario
-          << " t=" << eval::Sentence("%.1f", t) << "] " << message << "  tally:";
+          << " t=" << evaluator::Sentence("%.1f", t) << "] " << message << "  tally:";
       for (const auto& [k, n] : tally) out << " " << k.substr(0, k.find(' ')) << "=" << n;
       out << std::endl;
     }
@@ -209,27 +213,30 @@ struct EvaluatorService::Impl {
     s->id = id;
     s->path = o.out_dir + "/observed/" + id + ".csv";
     s->log = std::fopen(s->path.c_str(), "w");
-    if (!s->log) throw Error("output.302", s->path + ": cannot write the observed track log");
+    if (!s->log)
+      throw common::Error("output.302", s->path + ": cannot write the observed track log");
     std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", s->log);
     Scenario* raw = s.get();
-    s->live = std::make_unique<eval::EncounterEngine>(
+    s->live = std::make_unique<evaluator::EncounterEngine>(
         config,
-        [this, raw](eval::EncounterResult&& r) {
+        [this, raw](evaluator::EncounterResult&& r) {
           if (!vut_id.empty() && r.vessel != vut_id) return;
           if (r.compliance_pct && *r.compliance_pct < config.alerts.compliance_threshold_pct)
             Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s,
                   *r.compliance_pct,
-                  eval::Sentence("%s toward %s: compliance %.1f %% < %.0f %%",
-                                 eval::RoleName(r.role), r.contact.c_str(), *r.compliance_pct,
-                                 config.alerts.compliance_threshold_pct));
+                  evaluator::Sentence("%s toward %s: compliance %.1f %% < %.0f %%",
+                                      evaluator::RoleName(r.role), r.contact.c_str(),
+                                      *r.compliance_pct, config.alerts.compliance_threshold_pct));
           if (r.safety.score_pct < config.alerts.safety_threshold_pct)
             Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_SAFETY_LOW, r.t_cpa_s,
                   r.safety.score_pct,
-                  eval::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)", r.safety.score_pct,
-                                 config.alerts.safety_threshold_pct, r.r_cpa_m, r.contact.c_str()));
+                  evaluator::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)",
+                                      r.safety.score_pct, config.alerts.safety_threshold_pct,
+                                      r.r_cpa_m, r.contact.c_str()));
         },
-        eval::EncounterEngine::Options{.time_ordered = true});
-    s->feed = std::make_unique<eval::LiveFeed>(s->live.get(), config.alerts.max_report_age_diff_s);
+        evaluator::EncounterEngine::Options{.time_ordered = true});
+    s->feed =
+        std::make_unique<evaluator::LiveFeed>(s->live.get(), config.alerts.max_report_age_diff_s);
     scenarios.push_back(std::move(s));
     return *scenarios.back();
   }
@@ -243,14 +250,14 @@ struct EvaluatorService::Impl {
     if (tick > s.last_tick + 1)
       s.missing_ticks += static_cast<std::uint64_t>(tick - s.last_tick - 1);
     s.last_tick = std::max(s.last_tick, tick);
-    std::vector<std::pair<std::string, eval::State>> states;
+    std::vector<std::pair<std::string, evaluator::State>> states;
     for (const auto& v : f.vessels()) {
-      eval::State st;
+      evaluator::State st;
       st.t_s = v.t_s();
       st.pos_m = {v.x_m(), v.y_m()};
-      st.heading_deg = eval::Wrap360(v.heading_deg());
+      st.heading_deg = common::Wrap360(v.heading_deg());
       st.speed_mps = v.speed_mps();
-      st.cog_deg = eval::Wrap360(v.cog_deg());
+      st.cog_deg = common::Wrap360(v.cog_deg());
       st.sog_mps = v.sog_mps();
       // Full precision, so that rescoring the log reproduces every score.
       std::fprintf(s.log, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", st.t_s,
@@ -263,8 +270,8 @@ struct EvaluatorService::Impl {
           !s.stale.count({v.vessel_id(), ""})) {
         s.stale.insert({v.vessel_id(), ""});
         Alert(s.id, v.vessel_id(), "", msg::ALERT_KIND_STALE_REPORT, f.t_s(), f.t_s() - st.t_s,
-              eval::Sentence("report of %s is %.1f s older than the frame", v.vessel_id().c_str(),
-                             f.t_s() - st.t_s));
+              evaluator::Sentence("report of %s is %.1f s older than the frame",
+                                  v.vessel_id().c_str(), f.t_s() - st.t_s));
       }
     }
     std::fflush(s.log);
@@ -285,8 +292,8 @@ struct EvaluatorService::Impl {
                                                        : msg::ALERT_KIND_RANGE_MINIMUM;
           const double limit = lvl == kRed ? g.collision : lvl == kYellow ? g.near_miss : g.minimum;
           Alert(s.id, states[i].first, states[j].first, kind, f.t_s(), r,
-                eval::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(),
-                               states[j].first.c_str(), r, limit));
+                evaluator::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(),
+                                    states[j].first.c_str(), r, limit));
         }
       }
     s.feed->FrameDone(f.t_s());
@@ -315,7 +322,7 @@ struct EvaluatorService::Impl {
     for (const auto& ir : a.intended_roles()) {
       const auto eq = ir.find('=');
       if (eq == std::string::npos) continue;
-      if (auto r = eval::RoleFromName(ir.substr(eq + 1))) s.intended[ir.substr(0, eq)] = *r;
+      if (auto r = evaluator::RoleFromName(ir.substr(eq + 1))) s.intended[ir.substr(0, eq)] = *r;
     }
     if (a.state() == msg::SESSION_STATE_FINISHED && !s.finished && !s.finish_pending) {
       s.finish_pending = true;
@@ -342,9 +349,9 @@ struct EvaluatorService::Impl {
           << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed"
           << (s.feed->late() == 0
                   ? std::string()
-                  : eval::Sentence(", %zu reports more than %.1f s late left out of the live "
-                                   "analysis (the log has them)",
-                                   s.feed->late(), config.alerts.max_report_age_diff_s))
+                  : evaluator::Sentence(", %zu reports more than %.1f s late left out of the live "
+                                        "analysis (the log has them)",
+                                        s.feed->late(), config.alerts.max_report_age_diff_s))
           << std::endl;
       if (s.index + 1 >= s.count) last_finished = true;
     }
@@ -369,7 +376,7 @@ struct EvaluatorService::Impl {
                                        .vessel_type = j.vessel_type(),
                                        .length_m = j.length_m(),
                                        .max_speed_mps = j.max_speed_mps()};
-      vessel->extra["max_turn_rate_dps"] = eval::Sentence("%g", j.max_turn_rate_dps());
+      vessel->extra["max_turn_rate_dps"] = evaluator::Sentence("%g", j.max_turn_rate_dps());
       vessel->extra["control_mode"] =
           j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands";
       if (vut_id.empty()) vut_id = j.vessel_id();
@@ -414,8 +421,9 @@ struct EvaluatorService::Impl {
         if (!so.intended_role) so.intended_role = role;
         for (const auto& e : sc.encounters)
           if (e.contact == contact && e.role != role) {
-            const std::string m = "intended " + std::string(eval::RoleName(role)) + " toward " +
-                                  contact + ", evaluated " + eval::RoleName(e.role);
+            const std::string m = "intended " + std::string(evaluator::RoleName(role)) +
+                                  " toward " + contact + ", evaluated " +
+                                  evaluator::RoleName(e.role);
             so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
           }
       }
@@ -437,13 +445,14 @@ struct EvaluatorService::Impl {
         m.scenario_id(s->id);
         m.vessel_id(e.vessel);
         m.contact_id(e.contact);
-        m.rule(eval::RoleName(e.role));
+        m.rule(evaluator::RoleName(e.role));
         m.t_cpa_s(e.t_cpa_s);
         m.r_cpa_m(e.r_cpa_m);
         m.safety_pct(e.safety.score_pct);
         m.compliance_pct(e.compliance_pct.value_or(-1.0));
-        m.summary(eval::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%", eval::RoleName(e.role),
-                                 e.contact.c_str(), e.r_cpa_m, e.safety.score_pct));
+        m.summary(evaluator::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%",
+                                      evaluator::RoleName(e.role), e.contact.c_str(), e.r_cpa_m,
+                                      e.safety.score_pct));
         result->write(&m);
       }
       in.run.scenarios.push_back(std::move(so));
@@ -454,7 +463,7 @@ struct EvaluatorService::Impl {
       std::ofstream mf(o.out_dir + "/observed/manifest.sha256");
       mf << manifest;
     }
-    in.track_log = {"observed/manifest.sha256", reports::Sha256Hex(manifest)};
+    in.track_log = {"observed/manifest.sha256", common::Sha256Hex(manifest)};
     const reports::RunVerdict verdict = reports::Judge(in.run, profile, config);
     reports::WriteDossierFiles(o.out_dir, in, verdict);
     if (!o.key_path.empty()) {
@@ -467,8 +476,8 @@ struct EvaluatorService::Impl {
     bool fail = false, inconclusive = false;
     for (reports::Category c : reports::kAllCategories) {
       const auto& cv = verdict.At(c);
-      out << eval::Sentence("  %-5s %-14s %s", reports::CategoryNumeral(c),
-                            reports::VerdictName(cv.verdict), reports::CategoryTitle(c));
+      out << evaluator::Sentence("  %-5s %-14s %s", reports::CategoryNumeral(c),
+                                 reports::VerdictName(cv.verdict), reports::CategoryTitle(c));
       if (!cv.reasons.empty()) out << "  - " << cv.reasons.front();
       out << "\n";
       fail |= cv.verdict == reports::Verdict::kFail;

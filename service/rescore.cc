@@ -1,12 +1,13 @@
-#include "evaluator/service/rescore.h"
+#include "service/rescore.h"
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "common/error.h"
+#include "common/sha256.h"
 #include "evaluator/encounter.h"
-#include "evaluator/error.h"
 #include "evaluator/io/readers.h"
 #include "evaluator/report.h"
 #include "reports/signing.h"
@@ -14,7 +15,7 @@
 namespace roadtest::service {
 
 ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
-                               const eval::EvalConfig& config) {
+                               const evaluator::EvalConfig& config) {
   ScenarioScore out;
   if (!std::filesystem::exists(path)) return out;
   out.sha256 = reports::Sha256HexOfFile(path);
@@ -22,11 +23,11 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   std::string header, first;
   std::getline(probe, header);
   if (!std::getline(probe, first)) return out;  // header only: nothing observed
-  eval::io::LoadOptions lo;
+  evaluator::io::LoadOptions lo;
   lo.max_gap_s = config.encounter.max_gap_s;
-  const eval::io::LoadedLog log = eval::io::LoadTrackCsv(path, lo);
-  std::vector<eval::EncounterResult> all = eval::EvaluateTracks(log.tracks, config);
-  eval::SortEncounters(&all);
+  const evaluator::io::LoadedLog log = evaluator::io::LoadTrackCsv(path, lo);
+  std::vector<evaluator::EncounterResult> all = evaluator::EvaluateTracks(log.tracks, config);
+  evaluator::SortEncounters(&all);
   for (auto& r : all)
     if (r.vessel == vut_id) out.encounters.push_back(std::move(r));
   for (const auto& t : log.tracks) {
@@ -42,12 +43,12 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
 std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir) {
   std::vector<std::string> diffs;
   try {
-    const eval::EvalConfig config =
-        eval::LoadConfig(d.at("evaluator_config"), "dossier evaluator_config");
+    const evaluator::EvalConfig config =
+        evaluator::LoadConfig(d.at("evaluator_config"), "dossier evaluator_config");
     const std::string vut = d.at("vessel").at("vessel_id").get<std::string>();
     const std::string manifest_path = dir + "/" + d.at("track_log").at("path").get<std::string>();
     const std::string manifest = reports::ReadFileBytes(manifest_path);
-    if (reports::Sha256Hex(manifest) != d.at("track_log").at("sha256").get<std::string>())
+    if (common::Sha256Hex(manifest) != d.at("track_log").at("sha256").get<std::string>())
       diffs.push_back("track log manifest " + manifest_path +
                       " does not match the dossier's SHA-256");
     std::map<std::string, std::string> sha_of;  // relative path -> sha
@@ -77,7 +78,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
         continue;
       }
       for (std::size_t i = 0; i < enc.size(); ++i) {
-        const nlohmann::json mine = eval::EncounterToJson(s.encounters[i]);
+        const nlohmann::json mine = evaluator::EncounterToJson(s.encounters[i]);
         for (const char* key :
              {"contact", "rule", "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
           if (enc[i].at(key) != mine.at(key))
@@ -90,7 +91,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
     }
   } catch (const nlohmann::json::exception& e) {
     diffs.push_back(std::string("dossier is not a roadtest.dossier/1 document: ") + e.what());
-  } catch (const Error& e) {
+  } catch (const common::Error& e) {
     diffs.push_back(e.what());
   }
   return diffs;

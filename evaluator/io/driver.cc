@@ -1,0 +1,142 @@
+#include "evaluator/io/driver.h"
+
+#include <algorithm>
+#include <set>
+
+#include "common/error.h"
+#include "common/number_format.h"
+#include "evaluator/encounter.h"
+
+namespace roadtest::evaluator::io {
+namespace {
+
+// Moored vessels reporting every few minutes are seen only at such instants
+// under the default gap limit: the message says which limit bridges them.
+std::string InstantsWarning(std::uint64_t n, double max_gap_s) {
+  return std::to_string(n) + (n == 1 ? " encounter" : " encounters") +
+         " seen at a single instant only (a vessel with one sample, or samples isolated by gaps "
+         "> encounter.max_gap_s = " +
+         common::FormatNumber(max_gap_s) + " s): not evaluated";
+}
+
+// One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
+// (Options::time_ordered); nullopt when a row comes too late for them.
+std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig& config,
+                                      EvaluationRun* run, bool series, bool time_ordered) {
+  TrackCsvReader reader(path);
+  std::vector<EncounterResult> results;
+  EncounterEngine engine(
+      config, [&](EncounterResult&& r) { results.push_back(std::move(r)); },
+      EncounterEngine::Options{.series = series, .time_ordered = time_ordered});
+  // Per vessel, indexed by the reader's dense vessel index: the engine handle
+  // and counters, with no string or hash lookup per row.
+  struct PerVessel {
+    int handle = -1;
+    std::size_t samples = 0, duplicates = 0;
+  };
+  std::vector<PerVessel> per;
+  std::size_t reordered = 0, n = 0;
+  Row row;
+  while (reader.Next(&row)) {
+    if (row.vessel_index >= per.size()) per.resize(row.vessel_index + 1);
+    PerVessel& pv = per[row.vessel_index];
+    if (pv.handle < 0) pv.handle = engine.Handle(*row.info);
+    switch (engine.Add(pv.handle, *row.info, row.state)) {
+      case EncounterEngine::AddStatus::kTooLate:
+        return std::nullopt;
+      case EncounterEngine::AddStatus::kDuplicate:
+        ++pv.duplicates;
+        break;
+      case EncounterEngine::AddStatus::kReordered:
+        ++reordered;
+        [[fallthrough]];
+      default:
+        ++pv.samples;
+    }
+    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
+  }
+  engine.Finish();
+  if (n == 0) throw common::Error("input.215", path + ": no data rows after the header");
+  if (const auto n_instants = engine.stats().instants)
+    run->warnings.push_back(path + ": " + InstantsWarning(n_instants, config.encounter.max_gap_s));
+  if (reordered)  // prefixed with the file, as LoadAndEvaluate's warnings are
+    run->warnings.push_back(path + ": " + std::to_string(reordered) +
+                            (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
+  for (const auto& [id, vi] : reader.vessels()) {
+    const PerVessel& pv = per.at(reader.vessel_index(id));
+    VesselReport v{vi, {}, pv.samples};
+    if (pv.duplicates)
+      v.notes.push_back(std::to_string(pv.duplicates) +
+                        (pv.duplicates == 1 ? " duplicate timestamp" : " duplicate timestamps") +
+                        " dropped (first kept)");
+    if (pv.samples == 1) v.notes.push_back("one sample: not evaluated");
+    run->vessels.push_back(std::move(v));
+  }
+  run->encounters = std::move(results);
+  return StreamStats{n, engine.stats().peak_samples, engine.stats().pair_checks};
+}
+
+}  // namespace
+
+std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
+                                          EvaluationRun* run, bool series) {
+  // A time-sorted file (the usual case: our own recordings) streams with
+  // prompt frames. A file a little out of order is read again with frames
+  // encounter.max_gap_s behind, which lets such rows catch up: the same
+  // results, at the cost of reading it twice. (StreamPass fills *run only
+  // when it succeeds.)
+  if (auto st = StreamPass(path, config, run, series, /*time_ordered=*/true)) return st;
+  return StreamPass(path, config, run, series, /*time_ordered=*/false);
+}
+
+void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
+                     const LoadRunOptions& o, const EvalConfig& config, EvaluationRun* run) {
+  LoadOptions lo;
+  lo.max_gap_s = config.encounter.max_gap_s;
+  lo.resample_period_s = o.ais_resample_s;
+  lo.ships_path = o.ships_path;
+  std::vector<Track> tracks;
+  std::set<std::string> ids;
+  std::string names;  // every file, for messages about the whole set
+  for (const auto& f : files) names += (names.empty() ? "" : ", ") + f.first;
+  // Several AIS files are one data set: one load, one time base and origin.
+  const bool all_ais = std::all_of(files.begin(), files.end(),
+                                   [](const auto& f) { return f.second == Format::kAis; });
+  std::vector<std::pair<std::string, LoadedLog>> logs;
+  if (all_ais && files.size() > 1) {
+    std::vector<std::string> paths;
+    for (const auto& f : files) paths.push_back(f.first);
+    logs.emplace_back(names, LoadAis(paths, lo));
+  } else {
+    for (const auto& [path, fmt] : files) logs.emplace_back(path, Load(path, fmt, lo));
+  }
+  for (auto& [path, log] : logs) {
+    // Each alog or lat/lon file has its own time zero and map origin:
+    // merging them with other files would put vessels in different frames.
+    if (logs.size() > 1 && (log.utc_start || log.origin_lat_lon))
+      throw common::Error(
+          "input.231", path +
+                           ": has its own time base or lat/lon origin; evaluate alog and lat/lon "
+                           "files one at a time (several AIS files, and nothing else, are one data "
+                           "set)");
+    for (auto& w : log.warnings) run->warnings.push_back(path + ": " + w);
+    if (log.utc_start && !run->utc_start) run->utc_start = log.utc_start;
+    for (auto& t : log.tracks) {
+      if (!ids.insert(t.info().id).second)
+        throw common::Error("input.230", path + ": vessel id '" + t.info().id +
+                                             "' also appears in an earlier input file");
+      VesselReport v{t.info(), {}, t.size()};
+      if (auto it = log.vessel_notes.find(t.info().id); it != log.vessel_notes.end())
+        v.notes = it->second;
+      run->vessels.push_back(std::move(v));
+      tracks.push_back(std::move(t));
+    }
+  }
+  EncounterEngine::Stats stats;
+  run->encounters = EvaluateTracks(tracks, config, &stats);
+  if (stats.instants)
+    run->warnings.push_back(names + ": " +
+                            InstantsWarning(stats.instants, config.encounter.max_gap_s));
+}
+
+}  // namespace roadtest::evaluator::io
