@@ -5,7 +5,7 @@
 # integration (DDS on loopback, several processes, installs).
 
 # ------------------------------------------------------------ scoring core
-foreach(unit geometry track track_storage config functions safety entry_criteria rules
+foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules
              encounter engine_options evaluation)
   roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()
