@@ -4,6 +4,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -39,8 +40,8 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("risk_cpa_m", c.entry.risk_cpa_m);
   });
   a.Section("safety", [&] {
-    a.Field("function", c.safety.function);
-    a.Field("range_shape", c.safety.range_shape);
+    a.Field("function", c.safety.function, kSafetyFunctionNames);
+    a.Field("range_shape", c.safety.range_shape, kRangeShapeNames);
     a.Field("score_collision_pct", c.safety.score_collision_pct);
     a.Field("score_near_miss_pct", c.safety.score_near_miss_pct);
     a.Field("score_minimum_pct", c.safety.score_minimum_pct);
@@ -63,16 +64,16 @@ void VisitAll(EvalConfig& c, Archive& a) {
   });
   a.Section("give_way", [&] {
     a.Field("delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
-    a.Field("delay_shape", c.give_way.delay_shape);
+    a.Field("delay_shape", c.give_way.delay_shape, kRampShapeNames);
     a.Field("turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
     a.Field("speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
     a.Field("non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
-    a.Field("turn_shape", c.give_way.turn_shape);
+    a.Field("turn_shape", c.give_way.turn_shape, kRampShapeNames);
     a.Field("hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
   });
   a.Section("stand_on", [&] {
     a.Field("course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
-    a.Field("course_shape", c.stand_on.course_shape);
+    a.Field("course_shape", c.stand_on.course_shape, kRampShapeNames);
     a.Field("slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
     a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
     a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
@@ -85,7 +86,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
   });
   a.Section("head_on", [&] {
     a.Field("non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
-    a.Field("pose_function", c.head_on.pose_function);
+    a.Field("pose_function", c.head_on.pose_function, kPoseFunctionNames);
     a.Field("pose_steering_deg", c.head_on.pose_steering_deg);
   });
   a.Section("crossing", [&] {
@@ -141,6 +142,21 @@ class Reader {
     if (!v) return;
     if (!v->is_string()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a string");
     out = v->get<std::string>();
+  }
+  template <typename E, std::size_t N>
+  void Field(const char* key, E& out, const common::EnumNames<E, N>& names) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_string()) Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a string");
+    const std::string name = v->get<std::string>();
+    const std::optional<E> e = names.FromName(name);
+    if (!e) {
+      std::string list;
+      for (const auto& entry : names.entries())
+        list += std::string(list.empty() ? "" : ", ") + "\"" + entry.name + "\"";
+      Fail("config.105", Path(key) + " = \"" + name + "\" must be one of " + list);
+    }
+    out = *e;
   }
   void Field(const char* key, bool& out) {
     const json* v = Take(key);
@@ -201,6 +217,10 @@ class Writer {
   void Field(const char* key, T& v) {
     (*node_)[key] = v;
   }
+  template <typename E, std::size_t N>
+  void Field(const char* key, E& v, const common::EnumNames<E, N>& names) {
+    (*node_)[key] = names.Name(v);
+  }
   json result = json::object();
 
  private:
@@ -210,15 +230,6 @@ class Writer {
 [[noreturn]] void Invalid(const std::string& source, const std::string& id,
                           const std::string& msg) {
   throw common::Error(id, source + ": " + msg);
-}
-
-void CheckOneOf(const std::string& source, const std::string& key, const std::string& value,
-                std::initializer_list<const char*> allowed) {
-  for (const char* a : allowed)
-    if (value == a) return;
-  std::string list;
-  for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
-  Invalid(source, "config.105", key + " = \"" + value + "\" must be one of " + list);
 }
 
 }  // namespace
@@ -368,11 +379,6 @@ void Validate(const EvalConfig& c, const std::string& s) {
                 " (otherwise both vessels of one pair can be crossing give-way)");
   non_negative("entry.risk_cpa_m", c.entry.risk_cpa_m);
 
-  CheckOneOf(
-      s, "safety.function", c.safety.function,
-      {"range-only", "pose-only", "weighted", "multiplicative", "reward", "effective-range"});
-  CheckOneOf(s, "safety.range_shape", c.safety.range_shape,
-             {"piecewise-linear", "step", "quadratic"});
   percent("safety.score_collision_pct", c.safety.score_collision_pct);
   percent("safety.score_near_miss_pct", c.safety.score_near_miss_pct);
   percent("safety.score_minimum_pct", c.safety.score_minimum_pct);
@@ -412,15 +418,12 @@ void Validate(const EvalConfig& c, const std::string& s) {
   positive("maneuver.turn_min_step_deg", c.maneuver.turn_min_step_deg);
 
   percent("give_way.delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
-  CheckOneOf(s, "give_way.delay_shape", c.give_way.delay_shape, {"linear", "quadratic"});
   percent("give_way.turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
   percent("give_way.speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
   percent("give_way.non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
-  CheckOneOf(s, "give_way.turn_shape", c.give_way.turn_shape, {"linear", "quadratic"});
   percent("give_way.hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
 
   percent("stand_on.course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
-  CheckOneOf(s, "stand_on.course_shape", c.stand_on.course_shape, {"linear", "quadratic"});
   percent("stand_on.slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
   non_negative("stand_on.in_extremis_range_m", c.stand_on.in_extremis_range_m);
   percent("stand_on.port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
@@ -430,8 +433,6 @@ void Validate(const EvalConfig& c, const std::string& s) {
   percent("overtaking.became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
 
   percent("head_on.non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
-  CheckOneOf(s, "head_on.pose_function", c.head_on.pose_function,
-             {"port2", "port4", "sin2", "step", "none"});
   angle("head_on.pose_steering_deg", c.head_on.pose_steering_deg, -180, 180);
 
   angle("crossing.pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg, -180, 180);

@@ -19,7 +19,56 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace roadtest::evaluator {
+
+// ---------------------------------------------------------------- shapes
+// The configuration names functions by strings in JSON; they become these
+// enums when the configuration loads, so no string is compared while scoring.
+
+/// Combination of range and pose in the safety score (Table 3).
+enum class SafetyFunction {
+  kRangeOnly,       ///< Eq. 3
+  kPoseOnly,        ///< Eq. 4
+  kWeighted,        ///< Eq. 7
+  kMultiplicative,  ///< Eq. 8
+  kReward,          ///< Eq. 9
+  kEffectiveRange,  ///< Eq. 10-11
+};
+inline constexpr common::EnumNames<SafetyFunction, 6> kSafetyFunctionNames{{{
+    {SafetyFunction::kRangeOnly, "range-only"},
+    {SafetyFunction::kPoseOnly, "pose-only"},
+    {SafetyFunction::kWeighted, "weighted"},
+    {SafetyFunction::kMultiplicative, "multiplicative"},
+    {SafetyFunction::kReward, "reward"},
+    {SafetyFunction::kEffectiveRange, "effective-range"},
+}}};
+
+/// Shape of S_r between two thresholds (Eq. 3, Fig. 6).
+enum class RangeShape { kPiecewiseLinear, kStep, kQuadratic };
+inline constexpr common::EnumNames<RangeShape, 3> kRangeShapeNames{{{
+    {RangeShape::kPiecewiseLinear, "piecewise-linear"},
+    {RangeShape::kStep, "step"},
+    {RangeShape::kQuadratic, "quadratic"},
+}}};
+
+/// Shape of a penalty between its two ends (Sect. 6.1 "linear and quadratic").
+enum class RampShape { kLinear, kQuadratic };
+inline constexpr common::EnumNames<RampShape, 2> kRampShapeNames{{{
+    {RampShape::kLinear, "linear"},
+    {RampShape::kQuadratic, "quadratic"},
+}}};
+
+/// Library pose function of Sect. 6.1 (Eq. 14-17), or none (constant 1).
+enum class PoseFunctionKind { kPort2, kPort4, kSin2, kStep, kNone };
+inline constexpr common::EnumNames<PoseFunctionKind, 5> kPoseFunctionNames{{{
+    {PoseFunctionKind::kPort2, "port2"},
+    {PoseFunctionKind::kPort4, "port4"},
+    {PoseFunctionKind::kSin2, "sin2"},
+    {PoseFunctionKind::kStep, "step"},
+    {PoseFunctionKind::kNone, "none"},
+}}};
 
 /// Range thresholds (paper Table 2). Invariant after validation:
 /// 0 < collision < near_miss < minimum < preferred <= detect.
@@ -53,11 +102,11 @@ struct EntryConfig {
 
 /// Safety score (Sect. 3, Eq. 1-11, Table 3).
 struct SafetyConfig {
-  /// "range-only" (Eq. 3), "pose-only" (Eq. 4), "weighted" (Eq. 7),
+  /// JSON "range-only" (Eq. 3), "pose-only" (Eq. 4), "weighted" (Eq. 7),
   /// "multiplicative" (Eq. 8), "reward" (Eq. 9), "effective-range" (Eq. 10-11).
-  std::string function = "range-only";
+  SafetyFunction function = SafetyFunction::kRangeOnly;
   /// Shape of S_r between thresholds: "piecewise-linear", "step", "quadratic".
-  std::string range_shape = "piecewise-linear";
+  RangeShape range_shape = RangeShape::kPiecewiseLinear;
   double score_collision_pct = 0.0;     ///< S_r(R_col) and below
   double score_near_miss_pct = 20.0;    ///< S_r(R_nm)
   double score_minimum_pct = 70.0;      ///< S_r(R_min)
@@ -88,18 +137,18 @@ struct ManeuverConfig {
 /// Give-way penalties (Alg. 4-8).
 struct GiveWayConfig {
   double delay_max_penalty_pct = 50.0;       ///< Alg. 5 maximum deduction
-  std::string delay_shape = "linear";        ///< "linear" | "quadratic"
+  RampShape delay_shape = RampShape::kLinear;  ///< "linear" | "quadratic"
   double turn_max_penalty_pct = 50.0;        ///< Alg. 7 maximum
   double speed_max_penalty_pct = 50.0;       ///< Alg. 8 maximum
   double non_apparent_threshold_pct = 30.0;  ///< Alg. 6 "thresh"
-  std::string turn_shape = "linear";         ///< shape of Alg. 7 between md and app
+  RampShape turn_shape = RampShape::kLinear;   ///< shape of Alg. 7 between md and app
   double hindrance_penalty_pct = 50.0;       ///< stand-on forced to maneuver (Alg. 4 line 6)
 };
 
 /// Stand-on penalties (Alg. 9-11).
 struct StandOnConfig {
   double course_max_penalty_pct = 50.0;      ///< Alg. 10 maximum
-  std::string course_shape = "linear";       ///< "linear" | "quadratic" (Fig. 9)
+  RampShape course_shape = RampShape::kLinear;  ///< "linear" | "quadratic" (Fig. 9)
   double slowdown_max_penalty_pct = 50.0;    ///< Alg. 11 maximum for slowing
   double in_extremis_range_m = 926.0;        ///< Rule 17(a)(ii)/(b) compensation range, m
   double port_turn_penalty_pct = 50.0;       ///< Rule 17(c)
@@ -120,7 +169,7 @@ struct HeadOnConfig {
   double non_starboard_penalty_pct = 50.0;
   /// Library function (Sect. 6.1) for the pose factor of Eq. 12:
   /// "port2" (Eq. 16, = Eq. 13), "port4" (Eq. 17), "sin2" (Eq. 14), "step" (Eq. 15), "none".
-  std::string pose_function = "port2";
+  PoseFunctionKind pose_function = PoseFunctionKind::kPort2;
   double pose_steering_deg = 0.0;  ///< phi_0 of the library function
 };
 

@@ -6,32 +6,6 @@
 
 namespace roadtest::evaluator {
 
-const char* RoleName(Role r) {
-  switch (r) {
-    case Role::kNone:
-      return "none";
-    case Role::kHeadOn:
-      return "head-on";
-    case Role::kOvertaking:
-      return "overtaking";
-    case Role::kOvertaken:
-      return "overtaken";
-    case Role::kCrossingGiveWay:
-      return "crossing-give-way";
-    case Role::kCrossingStandOn:
-      return "crossing-stand-on";
-  }
-  return "none";
-}
-
-std::optional<Role> RoleFromName(const std::string& name) {
-  for (Role r : {Role::kNone, Role::kHeadOn, Role::kOvertaking, Role::kOvertaken,
-                 Role::kCrossingGiveWay, Role::kCrossingStandOn}) {
-    if (name == RoleName(r)) return r;
-  }
-  return std::nullopt;
-}
-
 Role CounterpartRole(Role r) {
   switch (r) {
     case Role::kOvertaking:

@@ -14,6 +14,9 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "common/enum_names.h"
 
 #include "evaluator/config.h"
 #include "evaluator/geometry.h"
@@ -29,9 +32,17 @@ enum class Role {
   kCrossingStandOn,  ///< Rules 15/17
 };
 
+inline constexpr common::EnumNames<Role, 6> kRoleNames{{{
+    {Role::kNone, "none"},
+    {Role::kHeadOn, "head-on"},
+    {Role::kOvertaking, "overtaking"},
+    {Role::kOvertaken, "overtaken"},
+    {Role::kCrossingGiveWay, "crossing-give-way"},
+    {Role::kCrossingStandOn, "crossing-stand-on"},
+}}};
 /// "none", "head-on", "overtaking", "overtaken", "crossing-give-way", "crossing-stand-on".
-const char* RoleName(Role r);
-std::optional<Role> RoleFromName(const std::string& name);
+inline const char* RoleName(Role r) { return kRoleNames.Name(r); }
+inline std::optional<Role> RoleFromName(std::string_view name) { return kRoleNames.FromName(name); }
 /// The role the contact has toward ownship when ownship has `r`.
 Role CounterpartRole(Role r);
 bool IsGiveWay(Role r);  ///< overtaking, crossing give-way

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "common/angles.h"
 
@@ -27,13 +26,22 @@ double PortFourth(double phi_deg, double phi0_deg) {
   return h * h;
 }
 
-PoseFunction PoseFunctionByName(const std::string& name) {
-  if (name == "sin2") return SinSquared;
-  if (name == "step") return PortStep;
-  if (name == "port2") return PortSquared;
-  if (name == "port4") return PortFourth;
-  if (name == "none") return [](double, double) { return 1.0; };
-  throw std::invalid_argument("unknown pose function \"" + name + "\"");
+double NoPoseFunction(double /*phi_deg*/, double /*phi0_deg*/) { return 1.0; }
+
+PoseFunction PoseFunctionOf(PoseFunctionKind kind) {
+  switch (kind) {
+    case PoseFunctionKind::kSin2:
+      return SinSquared;
+    case PoseFunctionKind::kStep:
+      return PortStep;
+    case PoseFunctionKind::kPort2:
+      return PortSquared;
+    case PoseFunctionKind::kPort4:
+      return PortFourth;
+    case PoseFunctionKind::kNone:
+      break;
+  }
+  return NoPoseFunction;
 }
 
 double LinearRamp(double u) { return std::clamp(u, 0.0, 1.0); }
@@ -42,10 +50,8 @@ double QuadraticRamp(double u) {
   return c * c;
 }
 
-Ramp RampByName(const std::string& name) {
-  if (name == "linear") return LinearRamp;
-  if (name == "quadratic") return QuadraticRamp;
-  throw std::invalid_argument("unknown ramp shape \"" + name + "\"");
+Ramp RampOf(RampShape shape) {
+  return shape == RampShape::kQuadratic ? QuadraticRamp : LinearRamp;
 }
 
 double Normalize(double x, double x0, double x1) {

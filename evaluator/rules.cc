@@ -215,7 +215,7 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/true, s);
   }
-  const PoseFunction fn = PoseFunctionByName(c.head_on.pose_function);
+  const PoseFunction fn = PoseFunctionOf(c.head_on.pose_function);
   const double fa = fn(f.pose_cpa.alpha_deg, c.head_on.pose_steering_deg);
   const double fb = fn(f.pose_cpa.beta_deg, c.head_on.pose_steering_deg);
   const double factor = fa * fb;  // Eq. 12 / 13 divided by R^max
@@ -225,25 +225,25 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
                        "factor %.3f x %.3f "
                        "= %.3f (%s)",
                        f.pose_cpa.alpha_deg, f.pose_cpa.beta_deg, fa, fb, factor,
-                       c.head_on.pose_function.c_str()));
+                       kPoseFunctionNames.Name(c.head_on.pose_function)));
 }
 
 }  // namespace
 
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
-                     const std::string& shape) {
+                     RampShape shape) {
   if (!r_maneuver_m) return 1.0;
   const double r_man = std::min(*r_maneuver_m, r_detect_m);  // Alg. 5 line 4
   const double span = r_detect_m - r_cpa_m;
   if (span <= 0.0) return 0.0;
-  return RampByName(shape)((r_detect_m - r_man) / span);
+  return RampOf(shape)((r_detect_m - r_man) / span);
 }
 
 double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg,
-                              double max_pct, const std::string& shape) {
+                              double max_pct, RampShape shape) {
   if (abs_turn_deg > apparent_deg) return 0.0;  // Alg. 7 lines 7-8
   return max_pct / 100.0 *
-         RampByName(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
+         RampOf(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
 }
 
 double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,
@@ -256,10 +256,10 @@ double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_
 }
 
 double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
-                             const std::string& shape) {
+                             RampShape shape) {
   if (abs_dev_deg < md_deg) return 0.0;            // Alg. 10 lines 9-10
   if (abs_dev_deg > apparent_deg) return max_pct;  // lines 11-12
-  return max_pct * RampByName(shape)((abs_dev_deg - md_deg) / (apparent_deg - md_deg));  // line 14
+  return max_pct * RampOf(shape)((abs_dev_deg - md_deg) / (apparent_deg - md_deg));  // line 14
 }
 
 RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {

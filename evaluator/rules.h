@@ -63,16 +63,16 @@ struct RuleScore {
 /// Alg. 5: delay fraction of the maximum deduction. r_maneuver nullopt = no
 /// maneuver before CPA (full penalty). Normalised over [r_cpa, r_detect].
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
-                     const std::string& shape);
+                     RampShape shape);
 /// Alg. 7: non-apparent course change penalty fraction (0 .. max/100).
 double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg,
-                              double max_pct, const std::string& shape);
+                              double max_pct, RampShape shape);
 /// Alg. 8: non-apparent speed change penalty fraction (0 .. max/100).
 double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,
                                double max_pct);
 /// Alg. 10: course change deduction in points (0 .. max_pct).
 double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
-                             const std::string& shape);
+                             RampShape shape);
 
 /// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).
 RuleScore ScoreRule(const EncounterFacts& facts, const EvalConfig& config);

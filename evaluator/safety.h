@@ -31,6 +31,15 @@ struct SafetyResult {
   std::string why;         ///< sentence with the numbers
 };
 
+/// The range bands of Table 2 and Fig. 3 / Fig. 17, outermost first, so that
+/// a closer band compares greater: r >= R_min is kClear, R_nm <= r < R_min
+/// kBelowMinimum (the green ring), R_col <= r < R_nm kNearMiss (yellow),
+/// r < R_col kCollision (red).
+enum class RangeBand { kClear, kBelowMinimum, kNearMiss, kCollision };
+
+/// The band of a range `r_m` (at CPA, or at any instant) against `ranges`.
+RangeBand ClassifyRange(double r_m, const RangesConfig& ranges);
+
 /// S(r_cpa, Theta_cpa) by safety.function (Table 3).
 SafetyResult SafetyScore(double r_cpa_m, const Pose& pose_cpa, const SafetyConfig& safety,
                          const RangesConfig& ranges);

@@ -19,19 +19,14 @@ using internal::Fixed;
 
 std::string H(std::string_view s) { return EscapeXml(s); }
 
-const char* VerdictClass(Verdict v) {
-  switch (v) {
-    case Verdict::kPass:
-      return "pass";
-    case Verdict::kFail:
-      return "fail";
-    case Verdict::kInconclusive:
-      return "inconclusive";
-    case Verdict::kNotEvaluated:
-      return "not-evaluated";
-  }
-  return "not-evaluated";
-}
+// CSS class of each verdict in dossier.html.
+constexpr common::EnumNames<Verdict, 4> kVerdictClasses{{{
+    {Verdict::kPass, "pass"},
+    {Verdict::kFail, "fail"},
+    {Verdict::kInconclusive, "inconclusive"},
+    {Verdict::kNotEvaluated, "not-evaluated"},
+}}};
+const char* VerdictClass(Verdict v) { return kVerdictClasses.Name(v); }
 
 // Range ring colours of the paper's Fig. 3 / Fig. 17.
 constexpr const char* kMinColour = "#2e9d3a";        // R_min: green

@@ -1,5 +1,7 @@
 #include "reports/verdict.h"
 
+#include "evaluator/safety.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -252,44 +254,11 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile
 
 }  // namespace
 
-const char* ScenarioStatusName(ScenarioStatus s) {
-  switch (s) {
-    case ScenarioStatus::kCompleted:
-      return "COMPLETED";
-    case ScenarioStatus::kInconclusive:
-      return "INCONCLUSIVE";
-    case ScenarioStatus::kError:
-      return "ERROR";
-  }
-  return "ERROR";
-}
-
-std::optional<ScenarioStatus> ScenarioStatusFromName(const std::string& name) {
-  for (ScenarioStatus s :
-       {ScenarioStatus::kCompleted, ScenarioStatus::kInconclusive, ScenarioStatus::kError})
-    if (name == ScenarioStatusName(s)) return s;
-  return std::nullopt;
-}
-
-const char* VerdictName(Verdict v) {
-  switch (v) {
-    case Verdict::kPass:
-      return "PASS";
-    case Verdict::kFail:
-      return "FAIL";
-    case Verdict::kInconclusive:
-      return "INCONCLUSIVE";
-    case Verdict::kNotEvaluated:
-      return "NOT EVALUATED";
-  }
-  return "NOT EVALUATED";
-}
-
 bool IsCollision(double r_cpa_m, const evaluator::EvalConfig& config) {
-  return r_cpa_m < config.ranges_m.collision;
+  return evaluator::ClassifyRange(r_cpa_m, config.ranges_m) == evaluator::RangeBand::kCollision;
 }
 bool IsNearMiss(double r_cpa_m, const evaluator::EvalConfig& config) {
-  return r_cpa_m < config.ranges_m.near_miss && !IsCollision(r_cpa_m, config);
+  return evaluator::ClassifyRange(r_cpa_m, config.ranges_m) == evaluator::RangeBand::kNearMiss;
 }
 
 RunVerdict Judge(const RunDescription& run, const Profile& profile,

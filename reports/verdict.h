@@ -29,8 +29,10 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "evaluator/config.h"
 #include "evaluator/evaluation.h"
 #include "reports/profile.h"
@@ -45,9 +47,16 @@ enum class ScenarioStatus {
   kError,         ///< the test harness failed (simulator, proctor); not the vessel's doing
 };
 
+inline constexpr common::EnumNames<ScenarioStatus, 3> kScenarioStatusNames{{{
+    {ScenarioStatus::kCompleted, "COMPLETED"},
+    {ScenarioStatus::kInconclusive, "INCONCLUSIVE"},
+    {ScenarioStatus::kError, "ERROR"},
+}}};
 /// "COMPLETED", "INCONCLUSIVE", "ERROR".
-const char* ScenarioStatusName(ScenarioStatus s);
-std::optional<ScenarioStatus> ScenarioStatusFromName(const std::string& name);
+inline const char* ScenarioStatusName(ScenarioStatus s) { return kScenarioStatusNames.Name(s); }
+inline std::optional<ScenarioStatus> ScenarioStatusFromName(std::string_view name) {
+  return kScenarioStatusNames.FromName(name);
+}
 
 /// Standard reasons for kInconclusive (others may be given as free text).
 inline constexpr const char* kReasonDidNotJoin = "vessel did not join";
@@ -74,8 +83,14 @@ struct RunDescription {
 };
 
 enum class Verdict { kPass, kFail, kInconclusive, kNotEvaluated };
+inline constexpr common::EnumNames<Verdict, 4> kVerdictNames{{{
+    {Verdict::kPass, "PASS"},
+    {Verdict::kFail, "FAIL"},
+    {Verdict::kInconclusive, "INCONCLUSIVE"},
+    {Verdict::kNotEvaluated, "NOT EVALUATED"},
+}}};
 /// "PASS", "FAIL", "INCONCLUSIVE", "NOT EVALUATED".
-const char* VerdictName(Verdict v);
+inline const char* VerdictName(Verdict v) { return kVerdictNames.Name(v); }
 
 /// One encounter of the run, by position in RunDescription.
 struct EncounterRef {

@@ -4,6 +4,9 @@
 # Labels: unit (no process, no network), cli (the real `roadtest` binary),
 # integration (DDS on loopback, several processes, installs).
 
+# ------------------------------------------------------------ shared vocabulary
+roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::common LABELS unit)
+
 # ------------------------------------------------------------ scoring core
 foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules
              encounter engine_options evaluation)

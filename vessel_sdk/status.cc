@@ -2,29 +2,31 @@
 #include <string_view>
 #include <utility>
 
+#include "common/enum_names.h"
 #include "roadtest/vessel_sdk.h"
 
 namespace roadtest::vessel_sdk {
 
-const char* StatusCodeName(StatusCode code) {
-  switch (code) {
-    case StatusCode::kOk:
-      return "OK";
-    case StatusCode::kInvalidArgument:
-      return "INVALID_ARGUMENT";
-    case StatusCode::kDeadlineExceeded:
-      return "DEADLINE_EXCEEDED";
-    case StatusCode::kUnavailable:
-      return "UNAVAILABLE";
-    case StatusCode::kCancelled:
-      return "CANCELLED";
-    case StatusCode::kFailedPrecondition:
-      return "FAILED_PRECONDITION";
-    case StatusCode::kInternal:
-      return "INTERNAL";
-  }
-  return "UNKNOWN";
-}
+namespace {
+
+constexpr common::EnumNames<StatusCode, 7> kStatusCodeNames{{{
+    {StatusCode::kOk, "OK"},
+    {StatusCode::kInvalidArgument, "INVALID_ARGUMENT"},
+    {StatusCode::kDeadlineExceeded, "DEADLINE_EXCEEDED"},
+    {StatusCode::kUnavailable, "UNAVAILABLE"},
+    {StatusCode::kCancelled, "CANCELLED"},
+    {StatusCode::kFailedPrecondition, "FAILED_PRECONDITION"},
+    {StatusCode::kInternal, "INTERNAL"},
+}}};
+
+constexpr common::EnumNames<Network, 2> kNetworkNames{{{
+    {Network::kLoopback, "loopback"},
+    {Network::kDefault, "default"},
+}}};
+
+}  // namespace
+
+const char* StatusCodeName(StatusCode code) { return kStatusCodeNames.Name(code); }
 
 Status::Status(StatusCode code, std::string message) : code_(code) {
   if (code != StatusCode::kOk) message_ = std::move(message);
@@ -35,26 +37,16 @@ std::string Status::ToString() const {
   return std::string(StatusCodeName(code_)) + ": " + message_;
 }
 
-const char* NetworkName(Network network) {
-  switch (network) {
-    case Network::kLoopback:
-      return "loopback";
-    case Network::kDefault:
-      return "default";
-  }
-  return "loopback";
-}
+const char* NetworkName(Network network) { return kNetworkNames.Name(network); }
 
 Status ParseNetwork(std::string_view name, Network* network) {
-  if (name == "loopback") {
-    *network = Network::kLoopback;
-  } else if (name == "default") {
-    *network = Network::kDefault;
-  } else {
+  const std::optional<Network> n = kNetworkNames.FromName(name);
+  if (!n) {
     return Status(StatusCode::kInvalidArgument, "[roadtest.sdk.102] network = '" +
                                                     std::string(name) +
                                                     "' must be \"loopback\" or \"default\"");
   }
+  *network = *n;
   return Status();
 }
 

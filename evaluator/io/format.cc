@@ -33,28 +33,6 @@ bool IsAlogDataLine(std::string_view line) {
 
 }  // namespace
 
-std::optional<Format> FormatFromName(const std::string& name) {
-  if (name == "auto") return Format::kAuto;
-  if (name == "csv") return Format::kTrackCsv;
-  if (name == "ais") return Format::kAis;
-  if (name == "alog") return Format::kAlog;
-  return std::nullopt;
-}
-
-const char* FormatName(Format format) {
-  switch (format) {
-    case Format::kAuto:
-      return "auto";
-    case Format::kTrackCsv:
-      return "csv";
-    case Format::kAis:
-      return "ais";
-    case Format::kAlog:
-      return "alog";
-  }
-  return "auto";
-}
-
 Format DetectFormat(const std::string& path) {
   const internal::Sniff sniff = internal::SniffTextFile(path);
   std::string_view head = sniff.head;

@@ -43,9 +43,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "evaluator/track.h"
 
 namespace roadtest::evaluator::io {
@@ -53,11 +55,20 @@ namespace roadtest::evaluator::io {
 /// Input format of a log. kAuto: decide with DetectFormat.
 enum class Format { kAuto, kTrackCsv, kAis, kAlog };
 
+inline constexpr common::EnumNames<Format, 4> kFormatNames{{{
+    {Format::kAuto, "auto"},
+    {Format::kTrackCsv, "csv"},
+    {Format::kAis, "ais"},
+    {Format::kAlog, "alog"},
+}}};
+
 /// "auto", "csv", "ais", "alog" -> Format; nullopt for any other name.
-std::optional<Format> FormatFromName(const std::string& name);
+inline std::optional<Format> FormatFromName(std::string_view name) {
+  return kFormatNames.FromName(name);
+}
 
 /// Name of a format as FormatFromName accepts it ("csv", ...).
-const char* FormatName(Format format);
+inline const char* FormatName(Format format) { return kFormatNames.Name(format); }
 
 /// Decides the format from the first 4 KiB of the file: a '%' header line or
 /// a `TIME VAR SOURCE VALUE` line -> kAlog; a header with MMSI and

@@ -112,8 +112,8 @@ TEST(Config, PartialOverrideKeepsPresetValues) {
   EXPECT_EQ(c.ranges_m.detect, 300.0);
   EXPECT_EQ(c.ranges_m.near_miss, 10.0);
   EXPECT_EQ(c.ranges_m.collision, 3.0);
-  EXPECT_EQ(c.safety.function, "weighted");
-  EXPECT_EQ(c.safety.range_shape, "piecewise-linear");
+  EXPECT_EQ(c.safety.function, SafetyFunction::kWeighted);
+  EXPECT_EQ(c.safety.range_shape, RangeShape::kPiecewiseLinear);
   EXPECT_EQ(c.encounter.hysteresis_m, 30.0);  // usv, untouched section
 
   const EvalConfig s = LoadConfig(json::parse(R"({"entry": {"alpha_crit_13_deg": 30},

@@ -22,7 +22,7 @@ struct PoseCase {
 
 void CheckPoseFunction(const char* name, double (*f)(double, double),
                        const std::vector<PoseCase>& cases) {
-  const PoseFunction by_name = PoseFunctionByName(name);
+  const PoseFunction by_name = PoseFunctionOf(*kPoseFunctionNames.FromName(name));
   for (const auto& c : cases) {
     SCOPED_TRACE(std::string(name) + ": phi = " + std::to_string(c.phi_deg) +
                  ", phi0 = " + std::to_string(c.phi0_deg));
@@ -94,14 +94,15 @@ TEST(Functions, PortFourthIsEq17) {
 
 TEST(Functions, NoneIsConstantOne) {
   // Confirms "none" scores every pose 1.
-  const PoseFunction f = PoseFunctionByName("none");
+  const PoseFunction f = PoseFunctionOf(*kPoseFunctionNames.FromName("none"));
   for (double phi : {-180.0, -90.0, 0.0, 45.0, 179.9}) EXPECT_EQ(f(phi, 0.0), 1.0);
 }
 
-TEST(Functions, UnknownPoseFunctionThrows) {
-  // Confirms an unknown name throws std::invalid_argument.
-  EXPECT_THROW(PoseFunctionByName("port3"), std::invalid_argument);
-  EXPECT_THROW(PoseFunctionByName(""), std::invalid_argument);
+TEST(Functions, UnknownPoseFunctionNameIsRefused) {
+  // Confirms an unknown name is not a pose function (the configuration
+  // loader turns that into config.105, tested in config_test).
+  EXPECT_FALSE(kPoseFunctionNames.FromName("port3"));
+  EXPECT_FALSE(kPoseFunctionNames.FromName(""));
 }
 
 TEST(Functions, RampsClampAndShape) {
@@ -117,8 +118,8 @@ TEST(Functions, RampsClampAndShape) {
       {1.0, 1.0, 1.0},   // 1^2 = 1
       {1.5, 1.0, 1.0},   // clamped to 1
   };
-  const Ramp lin = RampByName("linear");
-  const Ramp quad = RampByName("quadratic");
+  const Ramp lin = RampOf(*kRampShapeNames.FromName("linear"));
+  const Ramp quad = RampOf(*kRampShapeNames.FromName("quadratic"));
   for (const auto& c : cases) {
     SCOPED_TRACE("u = " + std::to_string(c.u));
     EXPECT_NEAR(LinearRamp(c.u), c.linear, kTol);
@@ -126,7 +127,7 @@ TEST(Functions, RampsClampAndShape) {
     EXPECT_NEAR(lin(c.u), c.linear, kTol);
     EXPECT_NEAR(quad(c.u), c.quadratic, kTol);
   }
-  EXPECT_THROW(RampByName("cubic"), std::invalid_argument);
+  EXPECT_FALSE(kRampShapeNames.FromName("cubic"));
 }
 
 TEST(Functions, NormalizeIsClampedPosition) {

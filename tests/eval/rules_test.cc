@@ -42,24 +42,24 @@ const Penalty* Find(const RuleScore& s, const std::string& id) {
 
 TEST(PenaltyFunctions, DelayIsNormalisedBetweenDetectionAndCpa) {
   // Alg. 5: (5556 - 4000) / (5556 - 1852) = 1556 / 3704 = 0.4200864
-  EXPECT_NEAR(DelayFraction(5556, 4000, 1852, "linear"), 0.4200864, 1e-6);
+  EXPECT_NEAR(DelayFraction(5556, 4000, 1852, RampShape::kLinear), 0.4200864, 1e-6);
   // quadratic: 0.4200864^2 = 0.1764726
-  EXPECT_NEAR(DelayFraction(5556, 4000, 1852, "quadratic"), 0.1764726, 1e-6);
+  EXPECT_NEAR(DelayFraction(5556, 4000, 1852, RampShape::kQuadratic), 0.1764726, 1e-6);
   // no maneuver before CPA: full penalty
-  EXPECT_EQ(DelayFraction(5556, std::nullopt, 1852, "linear"), 1.0);
+  EXPECT_EQ(DelayFraction(5556, std::nullopt, 1852, RampShape::kLinear), 1.0);
   // r_maneuver = min(r_maneuver, r_detect) (Alg. 5 line 4): no delay
-  EXPECT_EQ(DelayFraction(5556, 6000, 1852, "linear"), 0.0);
+  EXPECT_EQ(DelayFraction(5556, 6000, 1852, RampShape::kLinear), 0.0);
 }
 
 TEST(PenaltyFunctions, NonApparentTurnIsLinearBelowThirtyDegrees) {
   // Alg. 7: 0.5 * (30 - 12) / (30 - 0) = 0.3
-  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 0, 50, "linear"), 0.3, kTol);
+  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 0, 50, RampShape::kLinear), 0.3, kTol);
   // with md 2: 0.5 * 18 / 28 = 0.3214286
-  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 2, 50, "linear"), 0.3214286, 1e-6);
+  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 2, 50, RampShape::kLinear), 0.3214286, 1e-6);
   // quadratic: 0.5 * (18/30)^2 = 0.18
-  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 0, 50, "quadratic"), 0.18, kTol);
-  EXPECT_EQ(NonApparentTurnPenalty(31, 30, 0, 50, "linear"), 0.0);
-  EXPECT_NEAR(NonApparentTurnPenalty(0, 30, 0, 50, "linear"), 0.5, kTol);
+  EXPECT_NEAR(NonApparentTurnPenalty(12, 30, 0, 50, RampShape::kQuadratic), 0.18, kTol);
+  EXPECT_EQ(NonApparentTurnPenalty(31, 30, 0, 50, RampShape::kLinear), 0.0);
+  EXPECT_NEAR(NonApparentTurnPenalty(0, 30, 0, 50, RampShape::kLinear), 0.5, kTol);
 }
 
 TEST(PenaltyFunctions, NonApparentSpeedIsRelativeToInitialSpeed) {
@@ -71,11 +71,11 @@ TEST(PenaltyFunctions, NonApparentSpeedIsRelativeToInitialSpeed) {
 
 TEST(PenaltyFunctions, StandOnCourseChangeFollowsFigure9) {
   // Alg. 10: 50 * (15 - 2) / (30 - 2) = 50 * 13 / 28 = 23.2142857
-  EXPECT_NEAR(CourseChangeDeduction(15, 2, 30, 50, "linear"), 23.2142857, 1e-6);
+  EXPECT_NEAR(CourseChangeDeduction(15, 2, 30, 50, RampShape::kLinear), 23.2142857, 1e-6);
   // quadratic: 50 * (13/28)^2 = 10.7780612
-  EXPECT_NEAR(CourseChangeDeduction(15, 2, 30, 50, "quadratic"), 10.7780612, 1e-6);
-  EXPECT_EQ(CourseChangeDeduction(1.9, 2, 30, 50, "linear"), 0.0);
-  EXPECT_EQ(CourseChangeDeduction(31, 2, 30, 50, "linear"), 50.0);
+  EXPECT_NEAR(CourseChangeDeduction(15, 2, 30, 50, RampShape::kQuadratic), 10.7780612, 1e-6);
+  EXPECT_EQ(CourseChangeDeduction(1.9, 2, 30, 50, RampShape::kLinear), 0.0);
+  EXPECT_EQ(CourseChangeDeduction(31, 2, 30, 50, RampShape::kLinear), 50.0);
 }
 
 TEST(StandOn, HoldingCourseAndSpeedLosesNothing) {

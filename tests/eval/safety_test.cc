@@ -28,7 +28,7 @@ struct RangeCase {
 void CheckRangeScores(const std::string& shape, const std::vector<RangeCase>& cases) {
   const EvalConfig cfg = Preset("ship");
   SafetyConfig s = cfg.safety;
-  s.range_shape = shape;
+  s.range_shape = *kRangeShapeNames.FromName(shape);
   for (const auto& c : cases) {
     SCOPED_TRACE(shape + ": r = " + std::to_string(c.r_m));
     EXPECT_NEAR(RangeScorePct(c.r_m, s, cfg.ranges_m), c.want_pct, kTol);
@@ -92,6 +92,31 @@ TEST(Safety, UsvPresetRangeScore) {
   EXPECT_NEAR(RangeScorePct(2.0, cfg.safety, cfg.ranges_m), 0.0, kTol);
 }
 
+TEST(Safety, RangeBandsAreHalfOpenAtEachThreshold) {
+  // Confirms Table 2 / Fig. 17 bands with the ship preset's thresholds
+  // R_col/R_nm/R_min = 50/185/926 m: a threshold itself belongs to the band
+  // outside it (r < R is inside), and closer bands compare greater.
+  const RangesConfig g = Preset("ship").ranges_m;
+  struct Case {
+    double r_m;
+    RangeBand want;
+  };
+  for (const Case& c : std::vector<Case>{{0.0, RangeBand::kCollision},
+                                         {49.9, RangeBand::kCollision},
+                                         {50.0, RangeBand::kNearMiss},
+                                         {184.9, RangeBand::kNearMiss},
+                                         {185.0, RangeBand::kBelowMinimum},
+                                         {925.9, RangeBand::kBelowMinimum},
+                                         {926.0, RangeBand::kClear},
+                                         {1e6, RangeBand::kClear}}) {
+    SCOPED_TRACE(c.r_m);
+    EXPECT_EQ(ClassifyRange(c.r_m, g), c.want);
+  }
+  EXPECT_GT(RangeBand::kCollision, RangeBand::kNearMiss);
+  EXPECT_GT(RangeBand::kNearMiss, RangeBand::kBelowMinimum);
+  EXPECT_GT(RangeBand::kBelowMinimum, RangeBand::kClear);
+}
+
 TEST(Safety, PoseScoreEq4To6) {
   // Confirms S_Theta = S_max S_alpha S_beta, each (1 - cos x)/(1 - cos 80) and 1 beyond 80 deg.
   const SafetyConfig s = Preset("ship").safety;
@@ -128,7 +153,7 @@ SafetyResult Score(const std::string& function, double r_m, const Pose& pose,
                    double pose_max_pct = 100.0, double weight_range = 0.5) {
   const EvalConfig cfg = Preset("ship");
   SafetyConfig s = cfg.safety;
-  s.function = function;
+  s.function = *kSafetyFunctionNames.FromName(function);
   s.pose_max_pct = pose_max_pct;
   s.weight_range = weight_range;
   return SafetyScore(r_m, pose, s, cfg.ranges_m);

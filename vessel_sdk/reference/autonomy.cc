@@ -15,32 +15,6 @@ using common::Wrap360;
 using evaluator::Role;
 using evaluator::Vec2;
 
-const char* BehaviorName(Behavior b) {
-  switch (b) {
-    case Behavior::kNormal:
-      return "normal";
-    case Behavior::kIgnore:
-      return "ignore";
-    case Behavior::kPort:
-      return "port";
-    case Behavior::kLate:
-      return "late";
-    case Behavior::kStandOnManeuver:
-      return "standon-maneuver";
-    case Behavior::kSilent:
-      return "silent";
-  }
-  return "normal";
-}
-
-std::optional<Behavior> BehaviorFromName(std::string_view name) {
-  for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
-                     Behavior::kStandOnManeuver, Behavior::kSilent}) {
-    if (name == BehaviorName(b)) return b;
-  }
-  return std::nullopt;
-}
-
 AutonomyParams ParamsForPreset(const std::string& preset) {
   AutonomyParams p;
   p.eval = evaluator::Preset(preset);  // throws config.110 for an unknown name

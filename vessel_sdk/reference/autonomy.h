@@ -56,6 +56,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "evaluator/config.h"
 #include "evaluator/entry_criteria.h"
 #include "roadtest/vessel_sdk.h"
@@ -64,9 +65,19 @@ namespace roadtest::vessel_sdk::reference {
 
 enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent };
 
+inline constexpr common::EnumNames<Behavior, 6> kBehaviorNames{{{
+    {Behavior::kNormal, "normal"},
+    {Behavior::kIgnore, "ignore"},
+    {Behavior::kPort, "port"},
+    {Behavior::kLate, "late"},
+    {Behavior::kStandOnManeuver, "standon-maneuver"},
+    {Behavior::kSilent, "silent"},
+}}};
 /// "normal", "ignore", "port", "late", "standon-maneuver", "silent".
-const char* BehaviorName(Behavior b);
-std::optional<Behavior> BehaviorFromName(std::string_view name);
+inline const char* BehaviorName(Behavior b) { return kBehaviorNames.Name(b); }
+inline std::optional<Behavior> BehaviorFromName(std::string_view name) {
+  return kBehaviorNames.FromName(name);
+}
 
 /// Every threshold of the autonomy. ParamsForPreset derives them from the
 /// evaluator preset of the same name, so the reference vessel aims at what
