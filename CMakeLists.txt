@@ -46,6 +46,21 @@ add_subdirectory(vessel_sdk)  # the vessel side of the road test, and the refere
 add_subdirectory(proctor)     # scenarios and the DDS proctor
 add_subdirectory(service)     # the evaluator service: DDS + scoring + dossier
 add_subdirectory(tools)       # the roadtest command
+
+# The data the CLI ships (profiles, suites), copied into the build tree in
+# the layout of an install (build/share/roadtest/), so that build/bin/roadtest
+# finds them as an installed roadtest does (tools/data_files.h).
+file(GLOB ROADTEST_PROFILE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reports/profiles/*.json)
+file(GLOB ROADTEST_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
+foreach(f ${ROADTEST_PROFILE_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/profiles/${name} COPYONLY)
+endforeach()
+foreach(f ${ROADTEST_SCENARIO_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/${name} COPYONLY)
+endforeach()
+include(RoadtestInstall)
 if(ROADTEST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -3,6 +3,7 @@
 #   roadtest_library(NAME name SRCS a.cc ... [HDRS ...] [DEPS ...] [PUBLIC_DEPS ...])
 #     -> static library roadtest_<name>, alias roadtest::<name>, C++20,
 #        project warnings (errors when ROADTEST_WERROR), include root = repo root.
+#   roadtest_header_library(NAME name HDRS ... [DEPS ...]) -> INTERFACE roadtest::<name>
 #   roadtest_executable(NAME name SRCS ... [DEPS ...])  -> build/bin/<name>
 #   roadtest_test(NAME name SRCS ... [DEPS ...] [LABELS ...])
 #     -> GoogleTest binary registered with ctest via gtest_discover_tests.
@@ -27,6 +28,18 @@ function(roadtest_library)
   target_include_directories(roadtest_${RT_NAME} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
   target_link_libraries(roadtest_${RT_NAME} PUBLIC ${RT_PUBLIC_DEPS} PRIVATE ${RT_DEPS})
+endfunction()
+
+# roadtest_header_library(NAME name HDRS ... [DEPS ...]) -> INTERFACE library
+# roadtest_<name>, alias roadtest::<name>, for headers with no .cc.
+function(roadtest_header_library)
+  cmake_parse_arguments(RT "" "NAME" "HDRS;DEPS" ${ARGN})
+  add_library(roadtest_${RT_NAME} INTERFACE ${RT_HDRS})
+  add_library(roadtest::${RT_NAME} ALIAS roadtest_${RT_NAME})
+  target_compile_features(roadtest_${RT_NAME} INTERFACE cxx_std_20)
+  target_include_directories(roadtest_${RT_NAME} INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(roadtest_${RT_NAME} INTERFACE ${RT_DEPS})
 endfunction()
 
 function(roadtest_executable)

@@ -1,9 +1,16 @@
-# roadtest::common - what every layer shares and nothing else owns: the error
-# contract (error.h), number formatting (number_format.h), angle conventions
-# (angles.h), enum <-> name tables (enum_names.h), SHA-256 (sha256.h) and
-# logging (log.h). Depends on no other roadtest folder (docs/architecture.md).
+# What every layer shares and nothing else owns (docs/architecture.md). No
+# other roadtest folder is used here.
+#   roadtest::common  headers only: the error contract (error.h), number
+#                     formatting (number_format.h), angle conventions
+#                     (angles.h), enum <-> name tables (enum_names.h)
+#   roadtest::sha256  SHA-256 through OpenSSL (sha256.h)
+#   roadtest::log     process logging through spdlog (log.h)
+# Split so that the vessel SDK, which needs only the headers, brings its
+# users neither OpenSSL nor spdlog.
 find_package(OpenSSL 3 REQUIRED)
-roadtest_library(NAME common
-  SRCS sha256.cc
-  HDRS error.h number_format.h angles.h sha256.h
-  DEPS OpenSSL::Crypto)
+find_package(spdlog 1.10 REQUIRED)
+
+roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_names.h)
+roadtest_library(NAME sha256 SRCS sha256.cc HDRS sha256.h
+  PUBLIC_DEPS roadtest::common DEPS OpenSSL::Crypto)
+roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common spdlog::spdlog)

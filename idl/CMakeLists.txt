@@ -29,7 +29,8 @@ add_custom_command(
   COMMENT "fastddsgen: generating C++ types from idl/roadtest.idl"
   VERBATIM)
 
-add_library(roadtest_idl STATIC ${_rt_gen_srcs} ${_rt_gen_hdrs} topics.cc topics.h)
+add_library(roadtest_idl STATIC ${_rt_gen_srcs} ${_rt_gen_hdrs} topics.cc topics.h
+  participant.cc participant.h)
 add_library(roadtest::idl ALIAS roadtest_idl)
 target_compile_features(roadtest_idl PUBLIC cxx_std_20)
 set_target_properties(roadtest_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -41,4 +42,11 @@ set_source_files_properties(${_rt_gen_srcs} PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(roadtest_idl SYSTEM PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_include_directories(roadtest_idl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(roadtest_idl PUBLIC fastrtps fastcdr)
+# roadtest::common is a build-time need only (its headers), so the installed
+# SDK does not carry it.
+target_link_libraries(roadtest_idl PUBLIC fastrtps fastcdr $<BUILD_INTERFACE:roadtest_common>)
+
+# The conversion between msg::VesselState and the scoring core's State, for
+# the proctor and the evaluator service. A target of its own so that the
+# vessel SDK (roadtest::idl only) does not link the scoring core.
+roadtest_library(NAME idl_state SRCS state.cc HDRS state.h PUBLIC_DEPS roadtest::idl roadtest::eval)

@@ -1,25 +1,23 @@
 #include "proctor/proctor.h"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <limits>
 #include <thread>
 
 #include "common/angles.h"
 #include "common/error.h"
+#include "common/log.h"
 #include "evaluator/explanation.h"
+#include "evaluator/io/track_csv_writer.h"
+#include "idl/participant.h"
 #include "idl/roadtest.h"
-#include "idl/roadtestPubSubTypes.h"
+#include "idl/state.h"
 #include "idl/topics.h"
 #include "proctor/contact_pilot.h"
 #include "proctor/kinematics.h"
@@ -30,31 +28,40 @@ namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using idl::Topic;
 
-// All DDS entities of the proctor, created once.
-struct Proctor::Dds {
-  fdds::DomainParticipant* participant = nullptr;
-  fdds::Publisher* publisher = nullptr;
-  fdds::Subscriber* subscriber = nullptr;
-  std::map<Topic, fdds::Topic*> topics;
-  fdds::DataWriter *announce = nullptr, *assignment = nullptr, *tick = nullptr, *state = nullptr,
-                   *perception = nullptr, *truth = nullptr;
-  fdds::DataReader *join = nullptr, *helm = nullptr, *state_in = nullptr;
-
-  ~Dds() {
-    if (participant) {
-      participant->delete_contained_entities();
-      fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
-    }
-  }
-  template <typename T>
-  static void Check(T* p, const char* what) {
-    if (!p) throw common::Error("dds.102", std::string("cannot create the DDS ") + what);
-  }
-};
-
 namespace {
 
+// Perception is VOLATILE: a Join does not mean the vessel's reader has
+// matched yet, so tick 0 waits (bounded) for it.
+constexpr int kPerceptionMatchPolls = 100;
+constexpr std::chrono::milliseconds kPerceptionMatchPoll{50};
+constexpr std::chrono::milliseconds kObserverMatchPoll{20};
+// How often the Join and answer loops wake to check deadlines and Stop().
+constexpr double kPollS = 0.05;
+// A slow evaluator throttles the proctor: TruthFrame writes block up to
+// kTruthBlockS per try (docs/dds.md), and give up after kTruthWriteTries.
+constexpr double kTruthBlockS = 1.0;
+constexpr int kTruthWriteTries = 30;
+// How long Run() lets the final announcement and frames reach their readers.
+constexpr double kFinalAckS = 3.0;
+// Kinematic limits a VUT that declares none is held to, and its acceleration
+// (a twentieth of its top speed per second, at least 0.05 m/s^2).
+constexpr double kDefaultVutMaxSpeedMps = 10.0;
+constexpr double kDefaultVutMaxTurnRateDps = 5.0;
+constexpr double kVutAccelPerSpeed = 1.0 / 20.0;
+constexpr double kMinVutAccelMps2 = 0.05;
+// Scripted contacts: up to twice their speed (at least 2 m/s), 10 deg/s, 0.5 m/s^2.
+constexpr double kContactSpeedFactor = 2.0;
+constexpr double kContactMinSpeedCapMps = 1.0;
+constexpr double kContactMaxTurnRateDps = 10.0;
+constexpr double kContactMaxAccelMps2 = 0.5;
+// The tick count is floor(time_limit / tick + this), so 600 / 0.5 is 1200, not 1199.
+constexpr double kTickCountSlack = 1e-9;
+
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+Clock::duration Wall(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
 
 eprosima::fastrtps::Duration_t DurationOf(double s) {
   if (s < 0) s = 0;
@@ -62,34 +69,11 @@ eprosima::fastrtps::Duration_t DurationOf(double s) {
   return eprosima::fastrtps::Duration_t(sec, static_cast<uint32_t>((s - sec) * 1e9));
 }
 
-msg::VesselState ToMsg(const std::string& session, const std::string& scenario,
-                       const std::string& id, std::uint64_t tick, const evaluator::State& s,
-                       const std::string& type, double length) {
-  msg::VesselState m;
-  m.session_id(session);
-  m.scenario_id(scenario);
-  m.vessel_id(id);
-  m.tick(tick);
-  m.t_s(s.t_s);
-  m.x_m(s.pos_m.x());
-  m.y_m(s.pos_m.y());
-  m.heading_deg(s.heading_deg);
-  m.speed_mps(s.speed_mps);
-  m.cog_deg(s.cog_deg.value_or(s.heading_deg));
-  m.sog_mps(s.sog_mps.value_or(s.speed_mps));
-  m.vessel_type(type);
-  m.length_m(length);
-  return m;
-}
-
-evaluator::State FromMsg(const msg::VesselState& m) {
-  evaluator::State s;
-  s.t_s = m.t_s();
-  s.pos_m = {m.x_m(), m.y_m()};
-  s.heading_deg = common::Wrap360(m.heading_deg());
-  s.speed_mps = m.speed_mps();
-  s.cog_deg = common::Wrap360(m.cog_deg());
-  s.sog_mps = m.sog_mps();
+// The state as the proctor records and publishes it: course and speed over
+// ground are always given (the water values when the model has none).
+evaluator::State WithGroundTrack(evaluator::State s) {
+  if (!s.cog_deg) s.cog_deg = s.heading_deg;
+  if (!s.sog_mps) s.sog_mps = s.speed_mps;
   return s;
 }
 
@@ -102,6 +86,8 @@ class EventLog {
   ~EventLog() {
     if (f_) std::fclose(f_);
   }
+  EventLog(const EventLog&) = delete;
+  EventLog& operator=(const EventLog&) = delete;
   void Write(nlohmann::json e) {
     e["wall_s"] = Seconds(Clock::now() - start_);
     std::fputs((e.dump() + "\n").c_str(), f_);
@@ -113,31 +99,22 @@ class EventLog {
   Clock::time_point start_ = Clock::now();
 };
 
-// Truth track log in the track CSV of `roadtest evaluate`.
-class TrackLog {
- public:
-  explicit TrackLog(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
-    if (!f_) throw common::Error("output.302", path + ": cannot write the track log");
-    std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", f_);
-  }
-  ~TrackLog() {
-    if (f_) std::fclose(f_);
-  }
-  void Row(const std::string& id, const evaluator::State& s, const std::string& type,
-           double length) {
-    std::fprintf(f_, "%.3f,%s,%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%s,%.2f\n", s.t_s, id.c_str(),
-                 s.pos_m.x(), s.pos_m.y(), s.heading_deg, s.speed_mps,
-                 s.cog_deg.value_or(s.heading_deg), s.sog_mps.value_or(s.speed_mps), type.c_str(),
-                 length);
-  }
-  void Flush() { std::fflush(f_); }
-
- private:
-  std::FILE* f_;
-};
-
 const char* RoleOrNull(const std::optional<evaluator::Role>& r) {
   return r ? evaluator::RoleName(*r) : nullptr;
+}
+
+nlohmann::json RoleChecksJson(const std::vector<RoleCheck>& checks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : checks) {
+    out.push_back({{"contact", c.contact},
+                   {"intended_role", c.intended ? nlohmann::json(evaluator::RoleName(*c.intended))
+                                                : nlohmann::json()},
+                   {"produced_role", c.produced ? nlohmann::json(evaluator::RoleName(*c.produced))
+                                                : nlohmann::json()},
+                   {"t_s", c.t_s},
+                   {"ok", c.ok()}});
+  }
+  return out;
 }
 
 }  // namespace
@@ -145,23 +122,12 @@ const char* RoleOrNull(const std::optional<evaluator::Role>& r) {
 nlohmann::json ToJson(const SuiteOutcome& o) {
   nlohmann::json scen = nlohmann::json::array();
   for (const auto& s : o.scenarios) {
-    nlohmann::json checks = nlohmann::json::array();
-    for (const auto& c : s.role_checks) {
-      checks.push_back(
-          {{"contact", c.contact},
-           {"intended_role",
-            c.intended ? nlohmann::json(evaluator::RoleName(*c.intended)) : nlohmann::json()},
-           {"produced_role",
-            c.produced ? nlohmann::json(evaluator::RoleName(*c.produced)) : nlohmann::json()},
-           {"t_s", c.t_s},
-           {"ok", c.ok()}});
-    }
     scen.push_back({{"id", s.id},
                     {"status", s.status},
                     {"reason", s.reason},
                     {"truth_mode", s.truth_mode},
                     {"track_log", s.track_log},
-                    {"role_checks", checks},
+                    {"role_checks", RoleChecksJson(s.role_checks)},
                     {"ticks", s.ticks},
                     {"missed_ticks", s.missed_ticks},
                     {"stale_commands", s.stale_commands},
@@ -186,56 +152,500 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
           {"scenarios", scen}};
 }
 
-Proctor::Proctor(ProctorOptions options)
-    : options_(std::move(options)), dds_(std::make_unique<Dds>()) {
-  const auto part =
-      idl::SessionPublisherQos(options_.session);  // validates the session id (dds.101)
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos pqos = options_.loopback
-                                        ? idl::LoopbackParticipantQos("roadtest-proctor")
-                                        : fdds::PARTICIPANT_QOS_DEFAULT;
-  dds_->participant =
-      factory->create_participant(static_cast<fdds::DomainId_t>(options_.domain_id), pqos);
-  Dds::Check(dds_->participant, "participant");
-  for (Topic t : idl::kAllTopics) {
-    fdds::TypeSupport ts = idl::MakeTypeSupport(t);
-    ts.register_type(dds_->participant);
-    auto* topic = dds_->participant->create_topic(std::string(idl::TopicName(t)),
-                                                  ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    Dds::Check(topic, "topic");
-    dds_->topics[t] = topic;
+// Every DDS entity of the proctor, created once.
+struct Proctor::Dds {
+  explicit Dds(const ProctorOptions& o)
+      : participant({.domain_id = o.domain_id,
+                     .session = o.session,
+                     .name = "roadtest-proctor",
+                     .loopback = o.loopback}) {
+    announce = participant.Writer(Topic::kSessionAnnounce);
+    assignment = participant.Writer(Topic::kAssignment);
+    tick = participant.Writer(Topic::kClockTick);
+    state = participant.Writer(Topic::kVesselState);
+    perception = participant.Writer(Topic::kPerception);
+    fdds::DataWriterQos truth_qos = idl::WriterQos(Topic::kTruthFrame);
+    truth_qos.reliability().max_blocking_time = DurationOf(kTruthBlockS);
+    truth = participant.Writer(Topic::kTruthFrame, truth_qos);
+    join = participant.Reader(Topic::kJoin);
+    helm = participant.Reader(Topic::kHelmCommand);
+    state_in = participant.Reader(Topic::kVesselState);
   }
-  dds_->publisher = dds_->participant->create_publisher(part);
-  Dds::Check(dds_->publisher, "publisher");
-  dds_->subscriber =
-      dds_->participant->create_subscriber(idl::SessionSubscriberQos(options_.session));
-  Dds::Check(dds_->subscriber, "subscriber");
-  auto writer = [&](Topic t) {
-    auto* w = dds_->publisher->create_datawriter(dds_->topics[t], idl::WriterQos(t));
-    Dds::Check(w, "writer");
-    return w;
+
+  idl::Participant participant;
+  fdds::DataWriter *announce, *assignment, *tick, *state, *perception, *truth;
+  fdds::DataReader *join, *helm, *state_in;
+};
+
+// One scenario of the road-test protocol (docs/dds.md), one method per
+// phase: announce, wait for the vessel, assign, then tick by tick publish
+// the picture, wait for the answer, record the truth and integrate.
+class Proctor::ScenarioRun {
+ public:
+  ScenarioRun(Proctor& proctor, const Suite& suite, std::size_t index, SuiteOutcome* suite_outcome)
+      : p_(proctor),
+        dds_(*proctor.dds_),
+        o_(proctor.options_),
+        suite_(suite),
+        sc_(suite.scenarios[index]),
+        cfg_(suite.config),
+        index_(index),
+        so_(*suite_outcome),
+        events_(o_.out_dir + "/events-" + sc_.id + ".jsonl") {
+    out_.id = sc_.id;
+  }
+
+  ScenarioOutcome Run() {
+    Announce(msg::SESSION_STATE_INITIAL);
+    if (!AwaitVessel()) return out_;
+    SendAssignment();
+    Announce(msg::SESSION_STATE_READY);
+    AwaitReaders();
+    Announce(msg::SESSION_STATE_RUNNING);
+    StartVessels();
+    const auto n_ticks =
+        static_cast<std::uint64_t>(std::floor(sc_.time_limit_s / sc_.tick_s + kTickCountSlack));
+    for (std::uint64_t k = 0; k <= n_ticks && !p_.stop_; ++k) {
+      const TickResult r = Tick(k);
+      if (r == TickResult::kEnded) return out_;
+      if (r == TickResult::kAllPassed) {
+        end_reason_ = "every encounter passed and opened";
+        break;
+      }
+    }
+    for (const auto& c : contacts_)
+      if (!c.checked)
+        out_.role_checks.push_back({c.spec->id, c.spec->intended_role, std::nullopt, 0.0});
+    if (p_.stop_) return Finish("inconclusive", "stopped");
+    return Finish("completed", end_reason_);
+  }
+
+ private:
+  enum class TickResult {
+    kNext,       ///< go on with the next tick
+    kAllPassed,  ///< every encounter passed CPA and opened: the scenario is complete
+    kEnded,      ///< the scenario ended inconclusive during the tick (out_ is final)
   };
-  auto reader = [&](Topic t) {
-    auto* r = dds_->subscriber->create_datareader(dds_->topics[t], idl::ReaderQos(t));
-    Dds::Check(r, "reader");
+
+  // A scripted contact as the proctor simulates it.
+  struct Sim {
+    const ContactSpec* spec;
+    evaluator::State state;
+    std::unique_ptr<ContactPilot> pilot;
+    double last_range = std::numeric_limits<double>::infinity();
+    bool met = false, done = false, checked = false;
+  };
+
+  // -------------------------------------------------------------- protocol
+
+  void Announce(msg::SessionState st) {
+    msg::SessionAnnounce a;
+    a.session_id(o_.session);
+    a.scenario_id(sc_.id);
+    a.scenario_index(static_cast<uint32_t>(index_));
+    a.scenario_count(static_cast<uint32_t>(suite_.scenarios.size()));
+    a.state(st);
+    a.clock_mode(o_.lockstep ? msg::CLOCK_MODE_LOCK_STEP : msg::CLOCK_MODE_REAL_TIME);
+    a.tick_period_s(sc_.tick_s);
+    a.time_limit_s(sc_.time_limit_s);
+    a.suite_name(suite_.name);
+    a.suite_sha256(suite_.sha256);
+    if (so_.vessel) a.vessel_id(so_.vessel->vessel_id);
+    for (const auto& c : sc_.contacts)
+      if (c.intended_role)
+        a.intended_roles().push_back(c.id + "=" + evaluator::RoleName(*c.intended_role));
+    // Announced with FINISHED so that observers know when they have every frame.
+    a.last_tick(last_truth_tick_);
+    if (st == msg::SESSION_STATE_FINISHED) {
+      a.outcome(out_.status);
+      a.outcome_reason(out_.reason);
+    }
+    dds_.announce->write(&a);
+    events_.Write({{"event", "announce"}, {"scenario", sc_.id}, {"state", static_cast<int>(st)}});
+  }
+
+  ScenarioOutcome& Finish(const std::string& status, const std::string& reason) {
+    if (tracks_) tracks_->Flush();
+    out_.status = status;
+    out_.reason = reason;
+    out_.wall_time_s = Seconds(Clock::now() - wall0_);
+    Announce(msg::SESSION_STATE_FINISHED);
+    events_.Write({{"event", "end"}, {"status", status}, {"reason", reason}});
+    // The progress line says as much for a completed scenario.
+    if (status == "completed")
+      spdlog::debug("scenario {}: {} ({})", sc_.id, status, reason);
+    else
+      spdlog::warn("scenario {}: {} ({})", sc_.id, status, reason);
+    return out_;
+  }
+
+  // The vessel under test's Join (kept TRANSIENT_LOCAL from earlier scenarios).
+  bool AwaitVessel() {
+    const auto deadline = wall0_ + Wall(o_.join_timeout_s);
+    while (!so_.vessel && !p_.stop_) {
+      msg::Join j;
+      fdds::SampleInfo info;
+      while (!so_.vessel && dds_.join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data || j.session_id() != o_.session || !idl::IsValidId(j.vessel_id()))
+          continue;
+        so_.vessel =
+            VesselIdentity{j.vessel_id(),
+                           j.vendor(),
+                           j.vessel_name(),
+                           j.software_version(),
+                           j.vessel_type(),
+                           j.length_m(),
+                           j.max_speed_mps(),
+                           j.max_turn_rate_dps(),
+                           j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported"
+                                                                               : "helm-commands"};
+        events_.Write({{"event", "join"}, {"vessel", j.vessel_id()}, {"vendor", j.vendor()}});
+        spdlog::info("vessel {} ({}) joined as the vessel under test", j.vessel_id(), j.vendor());
+      }
+      if (so_.vessel) break;
+      if (Clock::now() >= deadline) {
+        Finish("inconclusive", "vessel did not join");
+        return false;
+      }
+      dds_.join->wait_for_unread_message(DurationOf(kPollS));
+    }
+    if (!so_.vessel) {
+      Finish("inconclusive", "stopped");
+      return false;
+    }
+    const VesselIdentity& v = *so_.vessel;
+    self_reported_ = v.control_mode == "self-reported";
+    out_.truth_mode = self_reported_ ? "self-reported" : "proctor-simulated";
+    const double max_speed = v.max_speed_mps > 0 ? v.max_speed_mps : kDefaultVutMaxSpeedMps;
+    vut_limits_ = {max_speed,
+                   v.max_turn_rate_dps > 0 ? v.max_turn_rate_dps : kDefaultVutMaxTurnRateDps,
+                   std::max(kMinVutAccelMps2, max_speed * kVutAccelPerSpeed)};
+    return true;
+  }
+
+  void SendAssignment() {
+    msg::Assignment a;
+    a.session_id(o_.session);
+    a.scenario_id(sc_.id);
+    a.vessel_id(so_.vessel->vessel_id);
+    msg::Pose p;
+    p.x_m(sc_.start.pos_m.x());
+    p.y_m(sc_.start.pos_m.y());
+    p.heading_deg(sc_.start.heading_deg);
+    p.speed_mps(sc_.start.speed_mps);
+    a.start_pose(p);
+    msg::Route r;
+    for (const auto& w : sc_.route_m) {
+      msg::Waypoint wp;
+      wp.x_m(w.x());
+      wp.y_m(w.y());
+      r.waypoints().push_back(wp);
+    }
+    r.cruise_speed_mps(sc_.cruise_speed_mps > 0 ? sc_.cruise_speed_mps : sc_.start.speed_mps);
+    a.mission(r);
+    a.truth_mode(self_reported_ ? msg::TRUTH_MODE_SELF_REPORTED
+                                : msg::TRUTH_MODE_PROCTOR_SIMULATED);
+    dds_.assignment->write(&a);
+  }
+
+  // The vessel's Perception reader, and the evaluators (bounded).
+  void AwaitReaders() {
+    for (int i = 0; i < kPerceptionMatchPolls && !p_.stop_; ++i) {
+      fdds::PublicationMatchedStatus st;
+      dds_.perception->get_publication_matched_status(st);
+      if (st.current_count > 0) break;
+      std::this_thread::sleep_for(kPerceptionMatchPoll);
+    }
+    if (o_.observers <= 0) return;
+    const auto deadline = Clock::now() + Wall(o_.join_timeout_s);
+    while (!p_.stop_ && Clock::now() < deadline) {
+      fdds::PublicationMatchedStatus st;
+      dds_.truth->get_publication_matched_status(st);
+      if (st.current_count >= o_.observers) return;
+      std::this_thread::sleep_for(kObserverMatchPoll);
+    }
+    spdlog::warn("scenario {}: fewer than {} evaluator(s) matched within {} s", sc_.id,
+                 o_.observers, o_.join_timeout_s);
+  }
+
+  // Contacts are placed relative to the VUT's actual start: at once when the
+  // proctor simulates the VUT, after its first self-reported state otherwise.
+  void StartVessels() {
+    vut_state_ = sc_.start;
+    vut_state_.t_s = 0.0;
+    vut_order_ = {sc_.start.heading_deg, sc_.start.speed_mps};
+    if (!self_reported_) PlaceContacts();
+    out_.track_log = o_.out_dir + "/tracks/" + sc_.id + ".csv";
+    tracks_.emplace(out_.track_log);
+    r_end_ = cfg_.ranges_m.detect + cfg_.encounter.hysteresis_m;
+    run0_ = Clock::now();
+  }
+
+  void PlaceContacts() {
+    for (const auto& c : sc_.contacts) {
+      Sim s{&c, PlaceContact(c, vut_state_), nullptr};
+      s.pilot = std::make_unique<ContactPilot>(c, s.state, cfg_);
+      contacts_.push_back(std::move(s));
+    }
+  }
+
+  // ------------------------------------------------------------------ ticks
+
+  TickResult Tick(std::uint64_t k) {
+    const double t = static_cast<double>(k) * sc_.tick_s;
+    out_.ticks = k + 1;
+    out_.sim_time_s = t;
+    PublishPicture(k, t);
+    const bool answered = AwaitAnswer(k, t);
+    if (self_reported_ && k == 0 && answered) PlaceContacts();
+    if (answered) {
+      consecutive_missed_ = 0;
+    } else {
+      ++out_.missed_ticks;
+      ++consecutive_missed_;
+      events_.Write({{"event", "tick_missed"}, {"tick", k}});
+      spdlog::debug("scenario {}: tick {} unanswered", sc_.id, k);
+      if (consecutive_missed_ > static_cast<std::uint64_t>(o_.max_missed_ticks)) {
+        Finish("inconclusive",
+               evaluator::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
+                                   static_cast<unsigned long long>(consecutive_missed_)));
+        return TickResult::kEnded;
+      }
+      if (self_reported_ && k == 0) return TickResult::kNext;  // nothing placed yet
+    }
+    evaluator::State vut_now = vut_state_;
+    vut_now.t_s = t;
+    const bool all_done = RecordTruth(k, vut_now);
+    PublishTruth(k, t, vut_now);
+    if (all_done && k > 0) return TickResult::kAllPassed;
+    Integrate(vut_now);
+    return TickResult::kNext;
+  }
+
+  // Truth of every vessel, the VUT's perception, then the tick.
+  void PublishPicture(std::uint64_t k, double t) {
+    for (auto& c : contacts_) {
+      auto m = StateMsg(c.spec->id, k, c.state, c.spec->type, c.spec->length_m);
+      dds_.state->write(&m);
+    }
+    const VesselIdentity& vut = *so_.vessel;
+    if (!self_reported_) {
+      auto m = StateMsg(vut.vessel_id, k, vut_state_, vut.vessel_type, vut.length_m);
+      dds_.state->write(&m);
+    }
+    msg::Perception p;
+    p.session_id(o_.session);
+    p.scenario_id(sc_.id);
+    p.observer_id(vut.vessel_id);
+    p.tick(k);
+    p.t_s(t);
+    evaluator::State own = vut_state_;
+    own.t_s = t;
+    p.own(StateMsg(vut.vessel_id, k, own, vut.vessel_type, vut.length_m));
+    for (auto& c : contacts_) {
+      const double range = (c.state.pos_m - vut_state_.pos_m).norm();
+      if (range <= sc_.detection_range_m) p.contacts().push_back(Report(c, k, t));
+    }
+    dds_.perception->write(&p);
+    msg::ClockTick ct;
+    ct.session_id(o_.session);
+    ct.scenario_id(sc_.id);
+    ct.tick(k);
+    ct.t_s(t);
+    dds_.tick->write(&ct);
+  }
+
+  // What the VUT perceives of a contact: its truth plus the scenario's noise.
+  msg::ContactReport Report(const Sim& c, std::uint64_t k, double t) {
+    msg::ContactReport r;
+    r.session_id(o_.session);
+    r.scenario_id(sc_.id);
+    r.observer_id(so_.vessel->vessel_id);
+    r.contact_id(c.spec->id);
+    r.tick(k);
+    r.t_s(t);
+    const double nx = sc_.noise_position_m > 0 ? sc_.noise_position_m * noise_.Normal() : 0.0;
+    const double ny = sc_.noise_position_m > 0 ? sc_.noise_position_m * noise_.Normal() : 0.0;
+    const double nh = sc_.noise_heading_deg > 0 ? sc_.noise_heading_deg * noise_.Normal() : 0.0;
+    const evaluator::Vec2 pos = c.state.pos_m + evaluator::Vec2{nx, ny};
+    r.x_m(pos.x());
+    r.y_m(pos.y());
+    r.heading_deg(common::Wrap360(c.state.heading_deg + nh));
+    r.speed_mps(c.state.speed_mps);
+    r.range_m((pos - vut_state_.pos_m).norm());
+    r.true_bearing_deg(evaluator::TrueBearingDeg(vut_state_.pos_m, pos));
     return r;
-  };
-  dds_->announce = writer(Topic::kSessionAnnounce);
-  dds_->assignment = writer(Topic::kAssignment);
-  dds_->tick = writer(Topic::kClockTick);
-  dds_->state = writer(Topic::kVesselState);
-  dds_->perception = writer(Topic::kPerception);
-  {
-    // A slow evaluator throttles the proctor (write blocks) rather than
-    // losing frames; see docs/dds.md.
-    fdds::DataWriterQos q = idl::WriterQos(Topic::kTruthFrame);
-    q.reliability().max_blocking_time = DurationOf(1.0);
-    dds_->truth = dds_->publisher->create_datawriter(dds_->topics[Topic::kTruthFrame], q);
-    Dds::Check(dds_->truth, "writer");
   }
-  dds_->join = reader(Topic::kJoin);
-  dds_->helm = reader(Topic::kHelmCommand);
-  dds_->state_in = reader(Topic::kVesselState);
+
+  // Waits for the answer to tick k (lock-step) or for the next wall-clock
+  // tick (real time); true when tick k was answered.
+  bool AwaitAnswer(std::uint64_t k, double t) {
+    const auto deadline = o_.lockstep ? Clock::now() + Wall(o_.tick_timeout_s)
+                                      : run0_ + Wall(static_cast<double>(k + 1) * sc_.tick_s);
+    fdds::DataReader* reader = self_reported_ ? dds_.state_in : dds_.helm;
+    bool answered = false;
+    while (!p_.stop_) {
+      answered |= self_reported_ ? TakeStates(k, t) : TakeHelmCommands(k);
+      if (answered && o_.lockstep) break;
+      const auto now = Clock::now();
+      if (now >= deadline) break;
+      reader->wait_for_unread_message(DurationOf(std::min(kPollS, Seconds(deadline - now))));
+    }
+    return answered;
+  }
+
+  bool TakeStates(std::uint64_t k, double t) {
+    bool answered = false;
+    msg::VesselState m;
+    fdds::SampleInfo info;
+    while (dds_.state_in->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || m.vessel_id() != so_.vessel->vessel_id || m.scenario_id() != sc_.id)
+        continue;
+      if (m.tick() == k) {
+        vut_state_ = idl::FromVesselStateMsg(m);
+        vut_state_.t_s = t;
+        answered = true;
+      } else if (m.tick() < k) {
+        ++out_.stale_commands;
+      }
+    }
+    return answered;
+  }
+
+  bool TakeHelmCommands(std::uint64_t k) {
+    bool answered = false;
+    msg::HelmCommand cmd;
+    fdds::SampleInfo info;
+    while (dds_.helm->take_next_sample(&cmd, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || cmd.vessel_id() != so_.vessel->vessel_id ||
+          cmd.scenario_id() != sc_.id)
+        continue;
+      const HelmOrder order{common::Wrap360(cmd.desired_heading_deg()),
+                            std::max(0.0, cmd.desired_speed_mps())};
+      if (cmd.tick() == k) {
+        vut_order_ = order;
+        answered = true;
+      } else if (!o_.lockstep && cmd.tick() + 1 == k) {
+        vut_order_ = order;
+        ++out_.late_answers;  // answered the previous tick after this one was published
+      } else {
+        ++out_.stale_commands;
+      }
+    }
+    return answered;
+  }
+
+  // Records truth at t and checks roles (Alg. 3, judged like the evaluator)
+  // and the end condition; true when every encounter has passed and opened.
+  bool RecordTruth(std::uint64_t k, const evaluator::State& vut_now) {
+    const double t = vut_now.t_s;
+    const VesselIdentity& vut = *so_.vessel;
+    tracks_->Row(vut.vessel_id, WithGroundTrack(vut_now), vut.vessel_type, vut.length_m);
+    bool all_done = !contacts_.empty();
+    for (auto& c : contacts_) {
+      c.state.t_s = t;
+      tracks_->Row(c.spec->id, WithGroundTrack(c.state), c.spec->type, c.spec->length_m);
+      const double range = (c.state.pos_m - vut_now.pos_m).norm();
+      const bool opening = range > c.last_range;
+      if (range <= cfg_.ranges_m.detect) c.met = true;
+      if (c.met && !c.checked && !opening) CheckRole(t, vut_now, range, c);
+      if (opening && range > r_end_ && (c.met || k > 0)) c.done = true;
+      c.last_range = range;
+      all_done = all_done && c.done;
+    }
+    tracks_->Flush();
+    return all_done;
+  }
+
+  void CheckRole(double t, const evaluator::State& vut_now, double range, Sim& c) {
+    const evaluator::Role r =
+        evaluator::IsStationary(vut_now, cfg_) || evaluator::IsStationary(c.state, cfg_)
+            ? evaluator::Role::kNone
+            : evaluator::ClassifyEncounter(evaluator::PoseOf(vut_now, c.state),
+                                           evaluator::PredictCpa(vut_now, c.state).r_m, true, cfg_);
+    if (r == evaluator::Role::kNone && range > cfg_.ranges_m.minimum) return;
+    c.checked = true;
+    out_.role_checks.push_back({c.spec->id, c.spec->intended_role, r, t});
+    events_.Write(
+        {{"event", "role_check"},
+         {"contact", c.spec->id},
+         {"produced", evaluator::RoleName(r)},
+         {"intended", RoleOrNull(c.spec->intended_role) ? RoleOrNull(c.spec->intended_role) : ""},
+         {"t_s", t}});
+    if (c.spec->intended_role && *c.spec->intended_role != r)
+      spdlog::warn("scenario {}: contact {} produced {} where the suite intends {}", sc_.id,
+                   c.spec->id, evaluator::RoleName(r), evaluator::RoleName(*c.spec->intended_role));
+  }
+
+  // Blocks (kTruthBlockS per try) while an evaluator is behind; never forever.
+  void PublishTruth(std::uint64_t k, double t, const evaluator::State& vut_now) {
+    const VesselIdentity& vut = *so_.vessel;
+    msg::TruthFrame f;
+    f.session_id(o_.session);
+    f.scenario_id(sc_.id);
+    f.tick(k);
+    f.t_s(t);
+    f.vessels().push_back(StateMsg(vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
+    for (const auto& c : contacts_)
+      f.vessels().push_back(StateMsg(c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
+    bool written = false;
+    for (int attempt = 0; attempt < kTruthWriteTries && !p_.stop_ && !written; ++attempt)
+      written = dds_.truth->write(&f);
+    if (!written) spdlog::warn("scenario {}: truth frame of tick {} not delivered", sc_.id, k);
+    last_truth_tick_ = static_cast<std::int64_t>(k);
+  }
+
+  void Integrate(const evaluator::State& vut_now) {
+    if (!self_reported_)
+      vut_state_ = proctor::Integrate(vut_now, vut_order_, vut_limits_, sc_.current_set_deg,
+                                      sc_.current_drift_mps, sc_.tick_s);
+    for (auto& c : contacts_) {
+      const HelmOrder o = c.pilot->Decide(c.state, vut_now);
+      const KinematicLimits lim{
+          std::max(c.state.speed_mps, kContactMinSpeedCapMps) * kContactSpeedFactor,
+          kContactMaxTurnRateDps, kContactMaxAccelMps2};
+      c.state = proctor::Integrate(c.state, o, lim, sc_.current_set_deg, sc_.current_drift_mps,
+                                   sc_.tick_s);
+    }
+  }
+
+  msg::VesselState StateMsg(const std::string& id, std::uint64_t k, const evaluator::State& s,
+                            const std::string& type, double length_m) const {
+    return idl::ToVesselStateMsg(s, {.session = o_.session,
+                                     .scenario = sc_.id,
+                                     .vessel_id = id,
+                                     .tick = k,
+                                     .vessel_type = type,
+                                     .length_m = length_m});
+  }
+
+  Proctor& p_;
+  Dds& dds_;
+  const ProctorOptions& o_;
+  const Suite& suite_;
+  const Scenario& sc_;
+  const evaluator::EvalConfig& cfg_;
+  const std::size_t index_;
+  SuiteOutcome& so_;
+  const Clock::time_point wall0_ = Clock::now();
+  ScenarioOutcome out_;
+  EventLog events_;
+  std::optional<evaluator::io::TrackCsvWriter> tracks_;
+  std::int64_t last_truth_tick_ = -1;
+  bool self_reported_ = false;
+  KinematicLimits vut_limits_;
+  evaluator::State vut_state_;
+  HelmOrder vut_order_;
+  std::vector<Sim> contacts_;
+  SplitMix64 noise_{sc_.noise_seed};
+  double r_end_ = 0.0;
+  std::uint64_t consecutive_missed_ = 0;
+  Clock::time_point run0_;
+  std::string end_reason_ = "time limit";
+};
+
+Proctor::Proctor(ProctorOptions options)
+    : options_(std::move(options)), dds_(std::make_unique<Dds>(options_)) {
   std::filesystem::create_directories(options_.out_dir + "/tracks");
 }
 
@@ -248,370 +658,18 @@ SuiteOutcome Proctor::Run(const Suite& suite,
   out.suite_name = suite.name;
   out.suite_source = suite.source;
   out.clock_mode = options_.lockstep ? "lock-step" : "real-time";
-  for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
-    if (stop_) break;
-    out.scenarios.push_back(RunScenario(suite, i, &out));
+  for (std::size_t i = 0; i < suite.scenarios.size() && !stop_; ++i) {
+    common::SetLogScenario(suite.scenarios[i].id);
+    out.scenarios.push_back(ScenarioRun(*this, suite, i, &out).Run());
+    common::SetLogScenario("");
     if (progress) progress(out.scenarios.back());
     std::ofstream f(options_.out_dir + "/outcome.json");
     f << ToJson(out).dump(2) << "\n";
   }
   // Let vessels and evaluators receive the final FINISHED before we vanish.
-  dds_->announce->wait_for_acknowledgments(DurationOf(3.0));
-  dds_->truth->wait_for_acknowledgments(DurationOf(3.0));
+  dds_->announce->wait_for_acknowledgments(DurationOf(kFinalAckS));
+  dds_->truth->wait_for_acknowledgments(DurationOf(kFinalAckS));
   return out;
-}
-
-ScenarioOutcome Proctor::RunScenario(const Suite& suite, std::size_t index, SuiteOutcome* so) {
-  const Scenario& sc = suite.scenarios[index];
-  const evaluator::EvalConfig& cfg = suite.config;
-  const auto wall0 = Clock::now();
-  ScenarioOutcome out;
-  out.id = sc.id;
-  EventLog events(options_.out_dir + "/events-" + sc.id + ".jsonl");
-  std::int64_t last_truth_tick =
-      -1;  // announced with FINISHED so observers know when they have all
-  const std::string& session = options_.session;
-
-  auto announce = [&](msg::SessionState st) {
-    msg::SessionAnnounce a;
-    a.session_id(session);
-    a.scenario_id(sc.id);
-    a.scenario_index(static_cast<uint32_t>(index));
-    a.scenario_count(static_cast<uint32_t>(suite.scenarios.size()));
-    a.state(st);
-    a.clock_mode(options_.lockstep ? msg::CLOCK_MODE_LOCK_STEP : msg::CLOCK_MODE_REAL_TIME);
-    a.tick_period_s(sc.tick_s);
-    a.time_limit_s(sc.time_limit_s);
-    a.suite_name(suite.name);
-    a.suite_sha256(suite.sha256);
-    if (so->vessel) a.vessel_id(so->vessel->vessel_id);
-    for (const auto& c : sc.contacts)
-      if (c.intended_role)
-        a.intended_roles().push_back(c.id + "=" + evaluator::RoleName(*c.intended_role));
-    a.last_tick(last_truth_tick);
-    if (st == msg::SESSION_STATE_FINISHED) {
-      a.outcome(out.status);
-      a.outcome_reason(out.reason);
-    }
-    dds_->announce->write(&a);
-    events.Write({{"event", "announce"}, {"scenario", sc.id}, {"state", static_cast<int>(st)}});
-  };
-  auto finish = [&](const std::string& status, const std::string& reason) {
-    out.status = status;
-    out.reason = reason;
-    out.wall_time_s = Seconds(Clock::now() - wall0);
-    announce(msg::SESSION_STATE_FINISHED);
-    events.Write({{"event", "end"}, {"status", status}, {"reason", reason}});
-    return out;
-  };
-
-  announce(msg::SESSION_STATE_INITIAL);
-
-  // 1. Wait for the VUT's Join (kept TRANSIENT_LOCAL from earlier scenarios).
-  const auto join_deadline = wall0 + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(options_.join_timeout_s));
-  while (!so->vessel && !stop_) {
-    msg::Join j;
-    fdds::SampleInfo info;
-    while (dds_->join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || j.session_id() != session || !idl::IsValidId(j.vessel_id())) continue;
-      so->vessel = VesselIdentity{
-          j.vessel_id(),
-          j.vendor(),
-          j.vessel_name(),
-          j.software_version(),
-          j.vessel_type(),
-          j.length_m(),
-          j.max_speed_mps(),
-          j.max_turn_rate_dps(),
-          j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands"};
-      events.Write({{"event", "join"}, {"vessel", j.vessel_id()}, {"vendor", j.vendor()}});
-      break;
-    }
-    if (so->vessel) break;
-    if (Clock::now() >= join_deadline) return finish("inconclusive", "vessel did not join");
-    dds_->join->wait_for_unread_message(DurationOf(0.05));
-  }
-  if (!so->vessel) return finish("inconclusive", "stopped");
-  const VesselIdentity& vut = *so->vessel;
-  const bool self_reported = vut.control_mode == "self-reported";
-  out.truth_mode = self_reported ? "self-reported" : "proctor-simulated";
-  const KinematicLimits vut_limits{
-      vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0,
-      vut.max_turn_rate_dps > 0 ? vut.max_turn_rate_dps : 5.0,
-      std::max(0.05, (vut.max_speed_mps > 0 ? vut.max_speed_mps : 10.0) / 20.0)};
-
-  // 2. Assignment.
-  {
-    msg::Assignment a;
-    a.session_id(session);
-    a.scenario_id(sc.id);
-    a.vessel_id(vut.vessel_id);
-    msg::Pose p;
-    p.x_m(sc.start.pos_m.x());
-    p.y_m(sc.start.pos_m.y());
-    p.heading_deg(sc.start.heading_deg);
-    p.speed_mps(sc.start.speed_mps);
-    a.start_pose(p);
-    msg::Route r;
-    for (const auto& w : sc.route_m) {
-      msg::Waypoint wp;
-      wp.x_m(w.x());
-      wp.y_m(w.y());
-      r.waypoints().push_back(wp);
-    }
-    r.cruise_speed_mps(sc.cruise_speed_mps > 0 ? sc.cruise_speed_mps : sc.start.speed_mps);
-    a.mission(r);
-    a.truth_mode(self_reported ? msg::TRUTH_MODE_SELF_REPORTED : msg::TRUTH_MODE_PROCTOR_SIMULATED);
-    dds_->assignment->write(&a);
-  }
-  announce(msg::SESSION_STATE_READY);
-  // Perception is VOLATILE: a Join does not mean the vessel's reader has
-  // matched yet. Wait (bounded) so that tick 0 is not lost.
-  for (int i = 0; i < 100 && !stop_; ++i) {
-    fdds::PublicationMatchedStatus st;
-    dds_->perception->get_publication_matched_status(st);
-    if (st.current_count > 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (options_.observers > 0) {
-    const auto deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(options_.join_timeout_s));
-    while (!stop_ && Clock::now() < deadline) {
-      fdds::PublicationMatchedStatus st;
-      dds_->truth->get_publication_matched_status(st);
-      if (st.current_count >= options_.observers) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-  announce(msg::SESSION_STATE_RUNNING);
-
-  // 3. Vessels. Contacts are placed relative to the VUT's actual start.
-  evaluator::State vut_state = sc.start;
-  vut_state.t_s = 0.0;
-  HelmOrder vut_order{sc.start.heading_deg, sc.start.speed_mps};
-  struct Sim {
-    const ContactSpec* spec;
-    evaluator::State state;
-    std::unique_ptr<ContactPilot> pilot;
-    double last_range = 1e300;
-    bool met = false, done = false;
-    std::optional<evaluator::Role> produced;
-    bool checked = false;
-  };
-  std::vector<Sim> contacts;
-  auto place = [&]() {
-    for (const auto& c : sc.contacts) {
-      Sim s{&c, PlaceContact(c, vut_state), nullptr};
-      s.pilot = std::make_unique<ContactPilot>(c, s.state, cfg);
-      contacts.push_back(std::move(s));
-    }
-  };
-  if (!self_reported) place();
-
-  out.track_log = options_.out_dir + "/tracks/" + sc.id + ".csv";
-  TrackLog tracks(out.track_log);
-  SplitMix64 noise(sc.noise_seed);
-  const double r_end = cfg.ranges_m.detect + cfg.encounter.hysteresis_m;
-  const auto n_ticks = static_cast<std::uint64_t>(std::floor(sc.time_limit_s / sc.tick_s + 1e-9));
-  std::uint64_t consecutive_missed = 0;
-  const auto run0 = Clock::now();
-  std::string end_reason = "time limit";
-
-  for (std::uint64_t k = 0; k <= n_ticks && !stop_; ++k) {
-    const double t = static_cast<double>(k) * sc.tick_s;
-    out.ticks = k + 1;
-    out.sim_time_s = t;
-    // Publish truth, the VUT's perception, then the tick.
-    for (auto& c : contacts) {
-      auto m = ToMsg(session, sc.id, c.spec->id, k, c.state, c.spec->type, c.spec->length_m);
-      dds_->state->write(&m);
-    }
-    if (!self_reported || k > 0) {
-      auto m = ToMsg(session, sc.id, vut.vessel_id, k, vut_state, vut.vessel_type, vut.length_m);
-      if (!self_reported) dds_->state->write(&m);
-    }
-    {
-      msg::Perception p;
-      p.session_id(session);
-      p.scenario_id(sc.id);
-      p.observer_id(vut.vessel_id);
-      p.tick(k);
-      p.t_s(t);
-      evaluator::State own = vut_state;
-      own.t_s = t;
-      p.own(ToMsg(session, sc.id, vut.vessel_id, k, own, vut.vessel_type, vut.length_m));
-      for (auto& c : contacts) {
-        const double range = (c.state.pos_m - vut_state.pos_m).norm();
-        if (range > sc.detection_range_m) continue;
-        msg::ContactReport r;
-        r.session_id(session);
-        r.scenario_id(sc.id);
-        r.observer_id(vut.vessel_id);
-        r.contact_id(c.spec->id);
-        r.tick(k);
-        r.t_s(t);
-        const double nx = sc.noise_position_m > 0 ? sc.noise_position_m * noise.Normal() : 0.0;
-        const double ny = sc.noise_position_m > 0 ? sc.noise_position_m * noise.Normal() : 0.0;
-        const double nh = sc.noise_heading_deg > 0 ? sc.noise_heading_deg * noise.Normal() : 0.0;
-        const evaluator::Vec2 pos = c.state.pos_m + evaluator::Vec2{nx, ny};
-        r.x_m(pos.x());
-        r.y_m(pos.y());
-        r.heading_deg(common::Wrap360(c.state.heading_deg + nh));
-        r.speed_mps(c.state.speed_mps);
-        r.range_m((pos - vut_state.pos_m).norm());
-        r.true_bearing_deg(evaluator::TrueBearingDeg(vut_state.pos_m, pos));
-        p.contacts().push_back(r);
-      }
-      dds_->perception->write(&p);
-    }
-    {
-      msg::ClockTick ct;
-      ct.session_id(session);
-      ct.scenario_id(sc.id);
-      ct.tick(k);
-      ct.t_s(t);
-      dds_->tick->write(&ct);
-    }
-
-    // Wait for the answer (lock-step) or for the next wall-clock tick.
-    bool answered = false;
-    const auto tick_deadline =
-        options_.lockstep
-            ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(options_.tick_timeout_s))
-            : run0 + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(static_cast<double>(k + 1) * sc.tick_s));
-    while (!stop_) {
-      if (self_reported) {
-        msg::VesselState m;
-        fdds::SampleInfo info;
-        while (dds_->state_in->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-          if (!info.valid_data || m.vessel_id() != vut.vessel_id || m.scenario_id() != sc.id)
-            continue;
-          if (m.tick() == k) {
-            vut_state = FromMsg(m);
-            vut_state.t_s = t;
-            answered = true;
-          } else if (m.tick() < k) {
-            ++out.stale_commands;
-          }
-        }
-      } else {
-        msg::HelmCommand cmd;
-        fdds::SampleInfo info;
-        while (dds_->helm->take_next_sample(&cmd, &info) == ReturnCode_t::RETCODE_OK) {
-          if (!info.valid_data || cmd.vessel_id() != vut.vessel_id || cmd.scenario_id() != sc.id)
-            continue;
-          if (cmd.tick() == k) {
-            vut_order = {common::Wrap360(cmd.desired_heading_deg()),
-                         std::max(0.0, cmd.desired_speed_mps())};
-            answered = true;
-          } else if (!options_.lockstep && cmd.tick() + 1 == k) {
-            vut_order = {common::Wrap360(cmd.desired_heading_deg()),
-                         std::max(0.0, cmd.desired_speed_mps())};
-            ++out.late_answers;  // answered the previous tick after this one was published
-          } else {
-            ++out.stale_commands;
-          }
-        }
-      }
-      if (answered && options_.lockstep) break;
-      const auto now = Clock::now();
-      if (now >= tick_deadline) break;
-      (self_reported ? dds_->state_in : dds_->helm)
-          ->wait_for_unread_message(DurationOf(std::min(0.05, Seconds(tick_deadline - now))));
-    }
-    if (self_reported && k == 0 && answered) place();
-    if (answered) {
-      consecutive_missed = 0;
-    } else {
-      ++out.missed_ticks;
-      ++consecutive_missed;
-      events.Write({{"event", "tick_missed"}, {"tick", k}});
-      if (static_cast<int>(consecutive_missed) > options_.max_missed_ticks) {
-        tracks.Flush();
-        return finish("inconclusive",
-                      evaluator::Sentence("vessel unresponsive: %llu consecutive ticks unanswered",
-                                          static_cast<unsigned long long>(consecutive_missed)));
-      }
-      if (self_reported && k == 0) continue;  // nothing placed yet
-    }
-
-    // Record truth at t, check roles and the end condition.
-    evaluator::State vut_now = vut_state;
-    vut_now.t_s = t;
-    tracks.Row(vut.vessel_id, vut_now, vut.vessel_type, vut.length_m);
-    bool all_done = !contacts.empty();
-    for (auto& c : contacts) {
-      c.state.t_s = t;
-      tracks.Row(c.spec->id, c.state, c.spec->type, c.spec->length_m);
-      const double range = (c.state.pos_m - vut_now.pos_m).norm();
-      const bool opening = range > c.last_range;
-      if (range <= cfg.ranges_m.detect) c.met = true;
-      if (c.met && !c.checked && !opening) {
-        // The geometry the scenario produced, judged like the evaluator (Alg. 3).
-        const evaluator::Role r =
-            evaluator::IsStationary(vut_now, cfg) || evaluator::IsStationary(c.state, cfg)
-                ? evaluator::Role::kNone
-                : evaluator::ClassifyEncounter(evaluator::PoseOf(vut_now, c.state),
-                                               evaluator::PredictCpa(vut_now, c.state).r_m, true,
-                                               cfg);
-        if (r != evaluator::Role::kNone || range <= cfg.ranges_m.minimum) {
-          c.checked = true;
-          c.produced = r;
-          out.role_checks.push_back({c.spec->id, c.spec->intended_role, r, t});
-          events.Write(
-              {{"event", "role_check"},
-               {"contact", c.spec->id},
-               {"produced", evaluator::RoleName(r)},
-               {"intended",
-                RoleOrNull(c.spec->intended_role) ? RoleOrNull(c.spec->intended_role) : ""},
-               {"t_s", t}});
-        }
-      }
-      if (opening && range > r_end && (c.met || k > 0)) c.done = true;
-      c.last_range = range;
-      all_done = all_done && c.done;
-    }
-    tracks.Flush();
-    {
-      msg::TruthFrame f;
-      f.session_id(session);
-      f.scenario_id(sc.id);
-      f.tick(k);
-      f.t_s(t);
-      f.vessels().push_back(
-          ToMsg(session, sc.id, vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
-      for (const auto& c : contacts)
-        f.vessels().push_back(
-            ToMsg(session, sc.id, c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
-      // Blocks (1 s per try) while an evaluator is behind; never forever.
-      for (int attempt = 0; attempt < 30 && !stop_; ++attempt)
-        if (dds_->truth->write(&f)) break;
-      last_truth_tick = static_cast<std::int64_t>(k);
-    }
-    if (all_done && k > 0) {
-      end_reason = "every encounter passed and opened";
-      break;
-    }
-
-    // Integrate one tick.
-    if (!self_reported)
-      vut_state = Integrate(vut_now, vut_order, vut_limits, sc.current_set_deg,
-                            sc.current_drift_mps, sc.tick_s);
-    for (auto& c : contacts) {
-      const HelmOrder o = c.pilot->Decide(c.state, vut_now);
-      const KinematicLimits lim{std::max(c.state.speed_mps, 1.0) * 2.0, 10.0, 0.5};
-      c.state = Integrate(c.state, o, lim, sc.current_set_deg, sc.current_drift_mps, sc.tick_s);
-    }
-  }
-  for (const auto& c : contacts)
-    if (!c.checked)
-      out.role_checks.push_back({c.spec->id, c.spec->intended_role, std::nullopt, 0.0});
-  if (stop_) return finish("inconclusive", "stopped");
-  return finish("completed", end_reason);
 }
 
 }  // namespace roadtest::proctor

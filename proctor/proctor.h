@@ -6,8 +6,10 @@
 //
 // It records, per scenario, the truth track log as our track CSV
 // (out_dir/tracks/<scenario>.csv, flushed every tick, so a crash loses at most
-// the last tick), an event log (out_dir/events.jsonl) and the suite outcome
-// (out_dir/outcome.json).
+// the last tick; a failed write throws [roadtest.output.303]), an event log
+// (out_dir/events-<scenario>.jsonl) and the suite outcome (out_dir/outcome.json).
+// It logs through spdlog (common/log.h): joins, scenario ends, role checks
+// that miss the suite's intent, unanswered ticks (debug).
 //
 // Example:
 //   Proctor p(ProctorOptions{.session = "s1", .out_dir = "out"});
@@ -91,7 +93,8 @@ class Proctor {
 
  private:
   struct Dds;
-  ScenarioOutcome RunScenario(const Suite& suite, std::size_t index, SuiteOutcome* suite_outcome);
+  class ScenarioRun;  // one scenario, one method per protocol phase
+
   ProctorOptions options_;
   std::unique_ptr<Dds> dds_;
   std::atomic<bool> stop_{false};

@@ -1,30 +1,29 @@
 #include "service/evaluator_service.h"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
-#include <cstdio>
 #include <ctime>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 
 #include "common/angles.h"
+#include "common/enum_names.h"
 #include "common/error.h"
+#include "common/log.h"
 #include "common/sha256.h"
 #include "evaluator/encounter.h"
 #include "evaluator/explanation.h"
+#include "evaluator/io/track_csv_writer.h"
 #include "evaluator/live_feed.h"
+#include "evaluator/safety.h"
+#include "idl/participant.h"
 #include "idl/roadtest.h"
-#include "idl/roadtestPubSubTypes.h"
+#include "idl/state.h"
 #include "idl/topics.h"
 #include "reports/dossier.h"
 #include "reports/profile.h"
@@ -39,6 +38,14 @@ using idl::Topic;
 
 namespace {
 
+// A FINISHED announcement waits this long for the frames published before
+// it (topics are not ordered with one another) before the scenario closes.
+constexpr double kPendingFramesGraceS = 5.0;
+// The session-announce reader keeps every state change until taken.
+constexpr int32_t kAnnounceHistory = 4096;
+// Run() wakes at least this often.
+constexpr std::int32_t kWaitNs = 50'000'000;
+
 std::string UtcNow() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -46,65 +53,73 @@ std::string UtcNow() {
   return buf;
 }
 
-// Alert levels of Sect. 6.3 / Fig. 17, by range.
-enum Level { kNoAlert = 0, kGreen = 1, kYellow = 2, kRed = 3 };
+// How each alert is named in the console and the tally (Sect. 6.3, Fig. 17).
+constexpr common::EnumNames<msg::AlertKind, 6> kAlertKindNames{{{
+    {msg::ALERT_KIND_RANGE_MINIMUM, "green (range < R_min)"},
+    {msg::ALERT_KIND_NEAR_MISS, "yellow (range < R_nm)"},
+    {msg::ALERT_KIND_COLLISION, "red (range < R_col)"},
+    {msg::ALERT_KIND_COMPLIANCE_LOW, "blue (compliance low)"},
+    {msg::ALERT_KIND_SAFETY_LOW, "blue (safety low)"},
+    {msg::ALERT_KIND_STALE_REPORT, "stale report"},
+}}};
 
-const char* AlertKindName(msg::AlertKind k) {
-  switch (k) {
-    case msg::ALERT_KIND_RANGE_MINIMUM:
-      return "green (range < R_min)";
-    case msg::ALERT_KIND_NEAR_MISS:
-      return "yellow (range < R_nm)";
-    case msg::ALERT_KIND_COLLISION:
-      return "red (range < R_col)";
-    case msg::ALERT_KIND_COMPLIANCE_LOW:
-      return "blue (compliance low)";
-    case msg::ALERT_KIND_SAFETY_LOW:
-      return "blue (safety low)";
-    case msg::ALERT_KIND_STALE_REPORT:
-      return "stale report";
+// The range alert of each band (none for kClear), and the limit it crossed.
+msg::AlertKind RangeAlertKind(evaluator::RangeBand band) {
+  switch (band) {
+    case evaluator::RangeBand::kCollision:
+      return msg::ALERT_KIND_COLLISION;
+    case evaluator::RangeBand::kNearMiss:
+      return msg::ALERT_KIND_NEAR_MISS;
+    case evaluator::RangeBand::kBelowMinimum:
+    case evaluator::RangeBand::kClear:
+      break;
   }
-  return "?";
+  return msg::ALERT_KIND_RANGE_MINIMUM;
+}
+double BandLimit(evaluator::RangeBand band, const evaluator::RangesConfig& g) {
+  return band == evaluator::RangeBand::kCollision  ? g.collision
+         : band == evaluator::RangeBand::kNearMiss ? g.near_miss
+                                                   : g.minimum;
 }
 
 }  // namespace
 
 struct EvaluatorService::Impl {
-  EvaluatorOptions o;
-  std::ostream& out;
-  std::ostream& err;
-  reports::Profile profile;
-  evaluator::EvalConfig config;
-
-  fdds::DomainParticipant* participant = nullptr;
-  fdds::DataReader *announce = nullptr, *join = nullptr, *assignment = nullptr, *truth = nullptr;
-  fdds::DataWriter *alert = nullptr, *result = nullptr;
-
+  // One scenario as the service observes it.
   struct Scenario {
     std::string id;
     std::uint32_t index = 0, count = 1;
     std::map<std::string, evaluator::Role> intended;
     std::string path;
-    std::FILE* log = nullptr;
+    std::optional<evaluator::io::TrackCsvWriter> log;
     std::unique_ptr<evaluator::EncounterEngine> live;
     // Reports to `live` in time order, held alerts.max_report_age_diff_s, so
     // that its frames (and the alerts of the encounters they close) run that
     // far behind the live frame instead of encounter.max_gap_s.
     std::unique_ptr<evaluator::LiveFeed> feed;
-    std::map<std::pair<std::string, std::string>, int> level;
-    std::set<std::pair<std::string, std::string>> stale;
+    std::map<std::pair<std::string, std::string>, evaluator::RangeBand> band;
+    std::set<std::string> stale;
     std::int64_t last_tick = -1;
     std::uint64_t frames = 0, missing_ticks = 0;
     bool finished = false;
     std::string outcome, reason;
-    // FINISHED seen, waiting for the frames published before it (other
-    // topics are not ordered with the announcements).
+    // FINISHED seen, waiting for the frames published before it.
     bool finish_pending = false;
     std::int64_t expected_last_tick = -1;
     Clock::time_point pending_since;
   };
+
+  EvaluatorOptions o;
+  std::ostream& out;
+  reports::Profile profile;
+  evaluator::EvalConfig config;
+  std::optional<reports::PrivateKey> key;
+
+  std::optional<idl::Participant> dds;
+  fdds::DataReader *announce = nullptr, *join = nullptr, *assignment = nullptr, *truth = nullptr;
+  fdds::DataWriter *alert = nullptr, *result = nullptr;
+
   std::vector<std::unique_ptr<Scenario>> scenarios;
-  Scenario* current = nullptr;
   std::string suite_name, suite_sha, vut_id, truth_mode = "proctor-simulated";
   std::optional<reports::VesselIdentity> vessel;
   std::map<std::string, int> tally;
@@ -113,77 +128,39 @@ struct EvaluatorService::Impl {
   bool last_finished = false;
   std::uint64_t announcements = 0;  // counts as session activity
 
-  Impl(EvaluatorOptions opts, std::ostream& o_, std::ostream& e_)
-      : o(std::move(opts)), out(o_), err(e_) {}
+  Impl(EvaluatorOptions opts, std::ostream& o_) : o(std::move(opts)), out(o_) {}
 
-  ~Impl() {
-    for (auto& s : scenarios)
-      if (s->log) std::fclose(s->log);
-    if (participant) {
-      participant->delete_contained_entities();
-      fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
-    }
-  }
+  // ------------------------------------------------------------------ set-up
 
+  // Everything that can fail is checked here, before the first frame: the
+  // profile, the configuration, the key, the output folder and DDS.
   void Setup() {
     profile = reports::LoadProfileFile(o.profile_path);
     const evaluator::EvalConfig base =
         !o.config_path.empty() ? evaluator::LoadConfigFile(o.config_path, o.preset)
                                : evaluator::Preset(o.preset.empty() ? "ship" : o.preset);
     config = reports::EffectiveConfig(profile, base);
+    if (!o.key_path.empty()) key = reports::LoadPrivateKey(o.key_path);
     std::filesystem::create_directories(o.out_dir + "/observed");
-    const auto pub_qos = idl::SessionPublisherQos(o.session);
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant =
-        factory->create_participant(static_cast<fdds::DomainId_t>(o.domain_id),
-                                    o.loopback ? idl::LoopbackParticipantQos("roadtest-evaluator")
-                                               : fdds::PARTICIPANT_QOS_DEFAULT);
-    if (!participant) throw common::Error("dds.102", "cannot create the DDS participant");
-    std::map<Topic, fdds::Topic*> topics;
-    for (Topic t : {Topic::kSessionAnnounce, Topic::kJoin, Topic::kAssignment, Topic::kTruthFrame,
-                    Topic::kEvaluatorAlert, Topic::kEncounterResult}) {
-      fdds::TypeSupport ts = idl::MakeTypeSupport(t);
-      ts.register_type(participant);
-      topics[t] = participant->create_topic(std::string(idl::TopicName(t)), ts.get_type_name(),
-                                            fdds::TOPIC_QOS_DEFAULT);
-      if (!topics[t])
-        throw common::Error("dds.102",
-                            "cannot create the DDS topic " + std::string(idl::TopicName(t)));
-    }
-    auto* sub = participant->create_subscriber(idl::SessionSubscriberQos(o.session));
-    auto* pub = participant->create_publisher(pub_qos);
-    if (!sub || !pub) throw common::Error("dds.102", "cannot create the DDS publisher/subscriber");
-    auto reader = [&](Topic t) {
-      auto* r = sub->create_datareader(topics[t], idl::ReaderQos(t));
-      if (!r)
-        throw common::Error("dds.102",
-                            "cannot create the DDS reader " + std::string(idl::TopicName(t)));
-      return r;
-    };
-    auto writer = [&](Topic t) {
-      auto* w = pub->create_datawriter(topics[t], idl::WriterQos(t));
-      if (!w)
-        throw common::Error("dds.102",
-                            "cannot create the DDS writer " + std::string(idl::TopicName(t)));
-      return w;
-    };
-    {
-      // Keep every state change until taken: a FINISHED carries the outcome.
-      fdds::DataReaderQos q = idl::ReaderQos(Topic::kSessionAnnounce);
-      q.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-      q.resource_limits().max_samples = 4096;
-      q.resource_limits().max_samples_per_instance = 4096;
-      announce = sub->create_datareader(topics[Topic::kSessionAnnounce], q);
-      if (!announce)
-        throw common::Error("dds.102", "cannot create the DDS reader for session announcements");
-    }
-    join = reader(Topic::kJoin);
-    assignment = reader(Topic::kAssignment);
-    truth = reader(Topic::kTruthFrame);
-    alert = writer(Topic::kEvaluatorAlert);
-    result = writer(Topic::kEncounterResult);
+    dds.emplace(idl::Participant::Options{.domain_id = o.domain_id,
+                                          .session = o.session,
+                                          .name = "roadtest-evaluator",
+                                          .loopback = o.loopback});
+    // Keep every state change until taken: a FINISHED carries the outcome.
+    fdds::DataReaderQos announce_qos = idl::ReaderQos(Topic::kSessionAnnounce);
+    announce_qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+    announce_qos.resource_limits().max_samples = kAnnounceHistory;
+    announce_qos.resource_limits().max_samples_per_instance = kAnnounceHistory;
+    announce = dds->Reader(Topic::kSessionAnnounce, announce_qos, nullptr);
+    join = dds->Reader(Topic::kJoin);
+    assignment = dds->Reader(Topic::kAssignment);
+    truth = dds->Reader(Topic::kTruthFrame);
+    alert = dds->Writer(Topic::kEvaluatorAlert);
+    result = dds->Writer(Topic::kEncounterResult);
     started_utc = UtcNow();
   }
+
+  // ------------------------------------------------------------------ alerts
 
   void Alert(const std::string& scenario, const std::string& vessel_id, const std::string& contact,
              msg::AlertKind kind, double t, double value, const std::string& message) {
@@ -197,14 +174,49 @@ struct EvaluatorService::Impl {
     a.value(value);
     a.message(message);
     alert->write(&a);
-    ++tally[AlertKindName(kind)];
-    if (!o.quiet) {
-      out << "ALERT " << AlertKindName(kind) << " [" << scenario
-          << " t=" << evaluator::Sentence("%.1f", t) << "] " << message << "  tally:";
-      for (const auto& [k, n] : tally) out << " " << k.substr(0, k.find(' ')) << "=" << n;
-      out << std::endl;
-    }
+    ++tally[kAlertKindNames.Name(kind)];
+    std::string counts;
+    for (const auto& [k, n] : tally)
+      counts += " " + k.substr(0, k.find(' ')) + "=" + std::to_string(n);
+    spdlog::log(o.quiet ? spdlog::level::debug : spdlog::level::warn,
+                "ALERT {} [t={}] {}  tally:{}", kAlertKindNames.Name(kind),
+                evaluator::Sentence("%.1f", t), message, counts);
   }
+
+  // Blue alerts (Sect. 6.3) of an encounter the live engine closed.
+  void OnLiveResult(const Scenario& s, const evaluator::EncounterResult& r) {
+    if (!vut_id.empty() && r.vessel != vut_id) return;
+    const auto& a = config.alerts;
+    if (r.compliance_pct && *r.compliance_pct < a.compliance_threshold_pct)
+      Alert(s.id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s, *r.compliance_pct,
+            evaluator::Sentence("%s toward %s: compliance %.1f %% < %.0f %%",
+                                evaluator::RoleName(r.role), r.contact.c_str(), *r.compliance_pct,
+                                a.compliance_threshold_pct));
+    if (r.safety.score_pct < a.safety_threshold_pct)
+      Alert(s.id, r.vessel, r.contact, msg::ALERT_KIND_SAFETY_LOW, r.t_cpa_s, r.safety.score_pct,
+            evaluator::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)", r.safety.score_pct,
+                                a.safety_threshold_pct, r.r_cpa_m, r.contact.c_str()));
+  }
+
+  // Range alerts for every pair: each band at most once per pair, closer first.
+  void RangeAlerts(Scenario& s, double t,
+                   const std::vector<std::pair<std::string, evaluator::State>>& states) {
+    const auto& g = config.ranges_m;
+    for (std::size_t i = 0; i < states.size(); ++i)
+      for (std::size_t j = i + 1; j < states.size(); ++j) {
+        const double r = (states[j].second.pos_m - states[i].second.pos_m).norm();
+        const evaluator::RangeBand band = evaluator::ClassifyRange(r, g);
+        auto [it, fresh] =
+            s.band.try_emplace({states[i].first, states[j].first}, evaluator::RangeBand::kClear);
+        if (band <= it->second) continue;
+        it->second = band;
+        Alert(s.id, states[i].first, states[j].first, RangeAlertKind(band), t, r,
+              evaluator::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(),
+                                  states[j].first.c_str(), r, BandLimit(band, g)));
+      }
+  }
+
+  // --------------------------------------------------------------- scenarios
 
   Scenario& Open(const std::string& id) {
     for (auto& s : scenarios)
@@ -212,28 +224,10 @@ struct EvaluatorService::Impl {
     auto s = std::make_unique<Scenario>();
     s->id = id;
     s->path = o.out_dir + "/observed/" + id + ".csv";
-    s->log = std::fopen(s->path.c_str(), "w");
-    if (!s->log)
-      throw common::Error("output.302", s->path + ": cannot write the observed track log");
-    std::fputs("time,id,x,y,heading,speed,cog,sog,type,length\n", s->log);
+    s->log.emplace(s->path);
     Scenario* raw = s.get();
     s->live = std::make_unique<evaluator::EncounterEngine>(
-        config,
-        [this, raw](evaluator::EncounterResult&& r) {
-          if (!vut_id.empty() && r.vessel != vut_id) return;
-          if (r.compliance_pct && *r.compliance_pct < config.alerts.compliance_threshold_pct)
-            Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s,
-                  *r.compliance_pct,
-                  evaluator::Sentence("%s toward %s: compliance %.1f %% < %.0f %%",
-                                      evaluator::RoleName(r.role), r.contact.c_str(),
-                                      *r.compliance_pct, config.alerts.compliance_threshold_pct));
-          if (r.safety.score_pct < config.alerts.safety_threshold_pct)
-            Alert(raw->id, r.vessel, r.contact, msg::ALERT_KIND_SAFETY_LOW, r.t_cpa_s,
-                  r.safety.score_pct,
-                  evaluator::Sentence("safety %.1f %% < %.0f %% (CPA %.1f m to %s)",
-                                      r.safety.score_pct, config.alerts.safety_threshold_pct,
-                                      r.r_cpa_m, r.contact.c_str()));
-        },
+        config, [this, raw](evaluator::EncounterResult&& r) { OnLiveResult(*raw, r); },
         evaluator::EncounterEngine::Options{.time_ordered = true});
     s->feed =
         std::make_unique<evaluator::LiveFeed>(s->live.get(), config.alerts.max_report_age_diff_s);
@@ -244,7 +238,6 @@ struct EvaluatorService::Impl {
   void OnFrame(const msg::TruthFrame& f) {
     Scenario& s = Open(f.scenario_id());
     if (s.finished) return;
-    current = &s;
     ++s.frames;
     const auto tick = static_cast<std::int64_t>(f.tick());
     if (tick > s.last_tick + 1)
@@ -252,50 +245,20 @@ struct EvaluatorService::Impl {
     s.last_tick = std::max(s.last_tick, tick);
     std::vector<std::pair<std::string, evaluator::State>> states;
     for (const auto& v : f.vessels()) {
-      evaluator::State st;
-      st.t_s = v.t_s();
-      st.pos_m = {v.x_m(), v.y_m()};
-      st.heading_deg = common::Wrap360(v.heading_deg());
-      st.speed_mps = v.speed_mps();
-      st.cog_deg = common::Wrap360(v.cog_deg());
-      st.sog_mps = v.sog_mps();
-      // Full precision, so that rescoring the log reproduces every score.
-      std::fprintf(s.log, "%.17g,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", st.t_s,
-                   v.vessel_id().c_str(), st.pos_m.x(), st.pos_m.y(), st.heading_deg, st.speed_mps,
-                   *st.cog_deg, *st.sog_mps, v.vessel_type().c_str(), v.length_m());
+      const evaluator::State st = idl::FromVesselStateMsg(v);
+      s.log->Row(v.vessel_id(), st, v.vessel_type(),
+                 v.length_m() > 0 ? std::optional<double>(v.length_m()) : std::nullopt);
       s.feed->Offer({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st);
       states.emplace_back(v.vessel_id(), st);
       // Stale: a vessel's report older than the frame by more than the limit.
       if (f.t_s() - st.t_s > config.alerts.max_report_age_diff_s &&
-          !s.stale.count({v.vessel_id(), ""})) {
-        s.stale.insert({v.vessel_id(), ""});
+          s.stale.insert(v.vessel_id()).second)
         Alert(s.id, v.vessel_id(), "", msg::ALERT_KIND_STALE_REPORT, f.t_s(), f.t_s() - st.t_s,
               evaluator::Sentence("report of %s is %.1f s older than the frame",
                                   v.vessel_id().c_str(), f.t_s() - st.t_s));
-      }
     }
-    std::fflush(s.log);
-    // Range alerts for every pair (green < R_min, yellow < R_nm, red < R_col).
-    const auto& g = config.ranges_m;
-    for (std::size_t i = 0; i < states.size(); ++i)
-      for (std::size_t j = i + 1; j < states.size(); ++j) {
-        const double r = (states[j].second.pos_m - states[i].second.pos_m).norm();
-        const int lvl = r < g.collision   ? kRed
-                        : r < g.near_miss ? kYellow
-                        : r < g.minimum   ? kGreen
-                                          : kNoAlert;
-        int& seen = s.level[{states[i].first, states[j].first}];
-        if (lvl > seen) {
-          seen = lvl;
-          const msg::AlertKind kind = lvl == kRed      ? msg::ALERT_KIND_COLLISION
-                                      : lvl == kYellow ? msg::ALERT_KIND_NEAR_MISS
-                                                       : msg::ALERT_KIND_RANGE_MINIMUM;
-          const double limit = lvl == kRed ? g.collision : lvl == kYellow ? g.near_miss : g.minimum;
-          Alert(s.id, states[i].first, states[j].first, kind, f.t_s(), r,
-                evaluator::Sentence("%s and %s at %.1f m (< %.0f m)", states[i].first.c_str(),
-                                    states[j].first.c_str(), r, limit));
-        }
-      }
+    s.log->Flush();
+    RangeAlerts(s, f.t_s(), states);
     s.feed->FrameDone(f.t_s());
   }
 
@@ -305,8 +268,8 @@ struct EvaluatorService::Impl {
     s.outcome = outcome;
     s.reason = reason;
     if (s.log) {
-      std::fclose(s.log);
-      s.log = nullptr;
+      s.log->Close();
+      s.log.reset();
     }
     s.feed->Finish();
   }
@@ -333,26 +296,30 @@ struct EvaluatorService::Impl {
     }
   }
 
-  // Completes pending scenarios once their last frame arrived (or after 5 s).
+  // Frames announced but never received are missing data too.
+  static void CountUnreceived(Scenario& s) {
+    if (s.expected_last_tick > s.last_tick)
+      s.missing_ticks += static_cast<std::uint64_t>(s.expected_last_tick - s.last_tick);
+  }
+
+  // Completes pending scenarios once their last frame arrived (or after the grace).
   void CompletePending() {
     for (auto& sp : scenarios) {
       Scenario& s = *sp;
       if (!s.finish_pending || s.finished) continue;
       const bool all = s.last_tick >= s.expected_last_tick;
-      if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() < 5.0)
+      if (!all && std::chrono::duration<double>(Clock::now() - s.pending_since).count() <
+                      kPendingFramesGraceS)
         continue;
-      // Frames announced but never received are missing data too.
-      if (s.expected_last_tick > s.last_tick)
-        s.missing_ticks += static_cast<std::uint64_t>(s.expected_last_tick - s.last_tick);
+      CountUnreceived(s);
       Finish(s, s.outcome, s.reason);
-      out << "scenario " << s.id << " (" << s.index + 1 << "/" << s.count << "): " << s.outcome
-          << (s.reason.empty() ? "" : " - " + s.reason) << ", " << s.frames << " frames observed"
-          << (s.feed->late() == 0
-                  ? std::string()
-                  : evaluator::Sentence(", %zu reports more than %.1f s late left out of the live "
-                                        "analysis (the log has them)",
-                                        s.feed->late(), config.alerts.max_report_age_diff_s))
-          << std::endl;
+      spdlog::info("scenario {} ({}/{}): {}{}, {} frames observed{}", s.id, s.index + 1, s.count,
+                   s.outcome, s.reason.empty() ? "" : " - " + s.reason, s.frames,
+                   s.feed->late() == 0
+                       ? std::string()
+                       : evaluator::Sentence(", %zu reports more than %.1f s late left out of the "
+                                             "live analysis (the log has them)",
+                                             s.feed->late(), config.alerts.max_report_age_diff_s));
       if (s.index + 1 >= s.count) last_finished = true;
     }
     // Done when the last scenario finished and none is still waiting for frames.
@@ -361,12 +328,9 @@ struct EvaluatorService::Impl {
     if (last_finished && !pending) session_done = true;
   }
 
-  void Drain() {
-    msg::SessionAnnounce a;
-    fdds::SampleInfo info;
-    while (announce->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data && a.session_id() == o.session) OnAnnounce(a);
+  void TakeJoins() {
     msg::Join j;
+    fdds::SampleInfo info;
     while (join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || j.session_id() != o.session) continue;
       vessel = reports::VesselIdentity{.vessel_id = j.vessel_id(),
@@ -381,6 +345,14 @@ struct EvaluatorService::Impl {
           j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands";
       if (vut_id.empty()) vut_id = j.vessel_id();
     }
+  }
+
+  void Drain() {
+    msg::SessionAnnounce a;
+    fdds::SampleInfo info;
+    while (announce->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data && a.session_id() == o.session) OnAnnounce(a);
+    TakeJoins();
     msg::Assignment as;
     while (assignment->take_next_sample(&as, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data && as.session_id() == o.session)
@@ -392,17 +364,57 @@ struct EvaluatorService::Impl {
     CompletePending();
   }
 
-  int Conclude() {
-    for (auto& s : scenarios) {
-      if (s->finished) continue;
-      if (s->finish_pending) {  // its FINISHED arrived: keep the announced outcome
-        if (s->expected_last_tick > s->last_tick)
-          s->missing_ticks += static_cast<std::uint64_t>(s->expected_last_tick - s->last_tick);
-        Finish(*s, s->outcome, s->reason);
-      } else {
-        Finish(*s, "inconclusive", "session ended before the scenario finished");
-      }
+  // --------------------------------------------------------------- the dossier
+
+  // The scenario as the dossier records it: scored from the observed log.
+  reports::ScenarioOutcome Outcome(const Scenario& s, ScenarioScore* score) const {
+    *score = ScoreObservedLog(s.path, vut_id, config);
+    reports::ScenarioOutcome so;
+    so.scenario_id = s.id;
+    for (const auto& [contact, role] : s.intended) {
+      if (!so.intended_role) so.intended_role = role;
+      for (const auto& e : score->encounters)
+        if (e.contact == contact && e.role != role) {
+          const std::string m = "intended " + std::string(evaluator::RoleName(role)) + " toward " +
+                                contact + ", evaluated " + evaluator::RoleName(e.role);
+          so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
+        }
     }
+    const bool completed = s.outcome == "completed";
+    so.status =
+        completed ? reports::ScenarioStatus::kCompleted : reports::ScenarioStatus::kInconclusive;
+    so.reason = completed
+                    ? ""
+                    : (s.reason.rfind("vessel unresponsive", 0) == 0 ? reports::kReasonUnresponsive
+                                                                     : s.reason);
+    if (completed && (s.missing_ticks > 0 || s.frames == 0)) {
+      so.status = reports::ScenarioStatus::kInconclusive;
+      so.reason = reports::kReasonDataGaps;
+    }
+    so.encounters = score->encounters;
+    return so;
+  }
+
+  void PublishResults(const Scenario& s, const std::vector<evaluator::EncounterResult>& rs) {
+    for (const auto& e : rs) {
+      msg::EncounterResult m;
+      m.session_id(o.session);
+      m.scenario_id(s.id);
+      m.vessel_id(e.vessel);
+      m.contact_id(e.contact);
+      m.rule(evaluator::RoleName(e.role));
+      m.t_cpa_s(e.t_cpa_s);
+      m.r_cpa_m(e.r_cpa_m);
+      m.safety_pct(e.safety.score_pct);
+      m.compliance_pct(e.compliance_pct.value_or(-1.0));
+      m.summary(evaluator::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%",
+                                    evaluator::RoleName(e.role), e.contact.c_str(), e.r_cpa_m,
+                                    e.safety.score_pct));
+      result->write(&m);
+    }
+  }
+
+  reports::DossierInput DossierInputOf() {
     reports::DossierInput in;
     in.session = {o.session, started_utc, UtcNow()};
     in.suite = {suite_name, suite_sha};
@@ -412,66 +424,23 @@ struct EvaluatorService::Impl {
     in.truth_mode = truth_mode;
     in.tool = {"roadtest", ROADTEST_VERSION};
     std::string manifest;
-    std::vector<ScenarioScore> scored;
     for (auto& s : scenarios) {
-      ScenarioScore sc = ScoreObservedLog(s->path, vut_id, config);
-      reports::ScenarioOutcome so;
-      so.scenario_id = s->id;
-      for (const auto& [contact, role] : s->intended) {
-        if (!so.intended_role) so.intended_role = role;
-        for (const auto& e : sc.encounters)
-          if (e.contact == contact && e.role != role) {
-            const std::string m = "intended " + std::string(evaluator::RoleName(role)) +
-                                  " toward " + contact + ", evaluated " +
-                                  evaluator::RoleName(e.role);
-            so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
-          }
-      }
-      so.status = s->outcome == "completed" ? reports::ScenarioStatus::kCompleted
-                                            : reports::ScenarioStatus::kInconclusive;
-      so.reason = s->outcome == "completed" ? ""
-                                            : (s->reason.rfind("vessel unresponsive", 0) == 0
-                                                   ? reports::kReasonUnresponsive
-                                                   : s->reason);
-      if (so.status == reports::ScenarioStatus::kCompleted &&
-          (s->missing_ticks > 0 || s->frames == 0)) {
-        so.status = reports::ScenarioStatus::kInconclusive;
-        so.reason = reports::kReasonDataGaps;
-      }
-      so.encounters = sc.encounters;
-      for (const auto& e : so.encounters) {
-        msg::EncounterResult m;
-        m.session_id(o.session);
-        m.scenario_id(s->id);
-        m.vessel_id(e.vessel);
-        m.contact_id(e.contact);
-        m.rule(evaluator::RoleName(e.role));
-        m.t_cpa_s(e.t_cpa_s);
-        m.r_cpa_m(e.r_cpa_m);
-        m.safety_pct(e.safety.score_pct);
-        m.compliance_pct(e.compliance_pct.value_or(-1.0));
-        m.summary(evaluator::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%",
-                                      evaluator::RoleName(e.role), e.contact.c_str(), e.r_cpa_m,
-                                      e.safety.score_pct));
-        result->write(&m);
-      }
-      in.run.scenarios.push_back(std::move(so));
-      in.tracks[s->id] = sc.tracks;
-      manifest += sc.sha256 + "  observed/" + s->id + ".csv\n";
+      ScenarioScore score;
+      in.run.scenarios.push_back(Outcome(*s, &score));
+      PublishResults(*s, score.encounters);
+      in.tracks[s->id] = score.tracks;
+      manifest += score.sha256 + "  observed/" + s->id + ".csv\n";
     }
     {
       std::ofstream mf(o.out_dir + "/observed/manifest.sha256");
       mf << manifest;
     }
     in.track_log = {"observed/manifest.sha256", common::Sha256Hex(manifest)};
-    const reports::RunVerdict verdict = reports::Judge(in.run, profile, config);
-    reports::WriteDossierFiles(o.out_dir, in, verdict);
-    if (!o.key_path.empty()) {
-      const reports::PrivateKey key = reports::LoadPrivateKey(o.key_path);
-      const std::string body = reports::ReadFileBytes(o.out_dir + "/dossier.json");
-      std::ofstream env(o.out_dir + "/dossier.json.dsse");
-      env << reports::Sign(body, key) << "\n";
-    }
+    return in;
+  }
+
+  // The verdict table on stdout; the exit status of the session.
+  int PrintVerdict(const reports::RunVerdict& verdict) {
     out << "\nverdict per Table 1 category (" << profile.name << "):\n";
     bool fail = false, inconclusive = false;
     for (reports::Category c : reports::kAllCategories) {
@@ -487,13 +456,34 @@ struct EvaluatorService::Impl {
     for (const auto& [k, n] : tally) out << " " << k << "=" << n;
     out << (tally.empty() ? " none" : "") << "\n";
     out << "dossier: " << o.out_dir << "/dossier.json"
-        << (o.key_path.empty() ? " (unsigned)" : " (signed: dossier.json.dsse)") << std::endl;
+        << (key ? " (signed: dossier.json.dsse)" : " (unsigned)") << std::endl;
     return fail ? 1 : inconclusive ? 3 : 0;
+  }
+
+  int Conclude() {
+    for (auto& s : scenarios) {
+      if (s->finished) continue;
+      if (s->finish_pending) {  // its FINISHED arrived: keep the announced outcome
+        CountUnreceived(*s);
+        Finish(*s, s->outcome, s->reason);
+      } else {
+        Finish(*s, "inconclusive", "session ended before the scenario finished");
+      }
+    }
+    const reports::DossierInput in = DossierInputOf();
+    const reports::RunVerdict verdict = reports::Judge(in.run, profile, config);
+    reports::WriteDossierFiles(o.out_dir, in, verdict);
+    if (key) {
+      const std::string body = reports::ReadFileBytes(o.out_dir + "/dossier.json");
+      std::ofstream env(o.out_dir + "/dossier.json.dsse");
+      env << reports::Sign(body, *key) << "\n";
+    }
+    return PrintVerdict(verdict);
   }
 };
 
-EvaluatorService::EvaluatorService(EvaluatorOptions options, std::ostream& out, std::ostream& err)
-    : impl_(std::make_unique<Impl>(std::move(options), out, err)) {
+EvaluatorService::EvaluatorService(EvaluatorOptions options, std::ostream& out)
+    : impl_(std::make_unique<Impl>(std::move(options), out)) {
   impl_->Setup();
 }
 
@@ -503,19 +493,17 @@ int EvaluatorService::Run() {
   auto last_activity = Clock::now();
   std::uint64_t seen = 0;
   while (!stop_ && !impl_->session_done) {
-    impl_->truth->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 50'000'000));
+    impl_->truth->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, kWaitNs));
     impl_->Drain();
-    std::uint64_t now_seen = 0;
+    std::uint64_t now_seen = impl_->announcements;
     for (const auto& s : impl_->scenarios) now_seen += s->frames + (s->finished ? 1 : 0);
-    now_seen += impl_->announcements;
-    if (now_seen != seen || impl_->scenarios.empty()) {
-      if (now_seen != seen) last_activity = Clock::now();
+    if (now_seen != seen) {
+      last_activity = Clock::now();
       seen = now_seen;
     }
     if (std::chrono::duration<double>(Clock::now() - last_activity).count() >
         impl_->o.idle_timeout_s) {
-      impl_->out << "evaluator: no session activity for " << impl_->o.idle_timeout_s
-                 << " s; concluding" << std::endl;
+      spdlog::warn("no session activity for {} s; concluding", impl_->o.idle_timeout_s);
       break;
     }
   }

@@ -6,11 +6,16 @@
 // safety below threshold blue; stale reports) on DDS and the console with a
 // running tally, and when the session ends scores the observed logs with the
 // same code path as `roadtest evaluate`, judges them against the profile and
-// writes the dossier (signed when a key is given).
+// writes the dossier (signed when a key is given). The profile, the
+// configuration and the key are loaded, and DDS is set up, in the
+// constructor: a bad one is an error before the session starts, not an
+// unsigned dossier at its end. Alerts and progress are logged through spdlog
+// (common/log.h); the verdict table is written to `out`.
 //
 // Example:
 //   EvaluatorService e({.session = "s1", .profile_path = "reports/profiles/development.json",
-//   .out_dir = "out"}); int exit_code = e.Run();  // 0 pass, 1 fail, 3 inconclusive
+//                       .out_dir = "out"}, std::cout);
+//   int exit_code = e.Run();  // 0 pass, 1 fail, 3 inconclusive
 #pragma once
 
 #include <atomic>
@@ -34,12 +39,15 @@ struct EvaluatorOptions {
   /// Wall time without any session activity after which the service stops
   /// and writes what it has (the proctor died or never came).
   double idle_timeout_s = 60.0;
-  bool quiet = false;  ///< no per-alert console lines (tally only)
+  bool quiet = false;  ///< alerts logged at debug level instead of warn (the tally stays)
 };
 
 class EvaluatorService {
  public:
-  EvaluatorService(EvaluatorOptions options, std::ostream& out, std::ostream& err);
+  /// Throws common::Error for a bad profile, configuration or key
+  /// (profile.5xx, config.1xx, signing.52x), an unwritable output folder, or
+  /// DDS set-up (dds.10x).
+  EvaluatorService(EvaluatorOptions options, std::ostream& out);
   ~EvaluatorService();
   EvaluatorService(const EvaluatorService&) = delete;
   EvaluatorService& operator=(const EvaluatorService&) = delete;

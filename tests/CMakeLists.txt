@@ -5,7 +5,7 @@
 # integration (DDS on loopback, several processes, installs).
 
 # ------------------------------------------------------------ shared vocabulary
-roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::common LABELS unit)
+roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::sha256 roadtest::log LABELS unit)
 
 # ------------------------------------------------------------ scoring core
 foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules
@@ -28,7 +28,7 @@ roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS u
 # Golden files in tests/reports/golden/.
 foreach(unit signing profile verdict dossier commands)
   roadtest_test(NAME reports_${unit}_test SRCS reports/${unit}_test.cc
-    DEPS roadtest::dossier roadtest::evaluation_report LABELS unit)
+    DEPS roadtest::dossier roadtest::evaluation_report roadtest::sha256 LABELS unit)
 endforeach()
 
 # ------------------------------------------------------------ scenarios

@@ -1,5 +1,6 @@
 #include "tools/evaluate_command.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <unordered_map>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "common/number_format.h"
 #include "evaluator/config.h"
 #include "evaluator/encounter.h"
@@ -91,6 +93,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
 
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) {
   try {
+    common::SetUpLogging({.component = "evaluate", .level = o.log_level, .short_console = true});
     const EvalConfig config = EffectiveConfig(o);
     if (o.print_config) {
       out << evaluator::ToJson(config).dump(2) << "\n";
@@ -163,6 +166,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
                     [&](const evaluator::VesselReport& v) { return !keep.count(v.info.id); });
     }
     evaluator::SortEncounters(&run.encounters);
+    for (const auto& w : run.warnings) spdlog::warn("{}", w);
 
     // Both files are staged beside their targets before either replaces
     // one: a failure while writing either leaves every earlier file at those

@@ -28,6 +28,9 @@ struct EvaluateOptions {
   std::vector<std::string> vessels;  ///< report only these (all pairs are still evaluated)
   double resample_s = 10.0;          ///< AIS resampling grid
   bool print_config = false;
+  /// Warnings go to stderr through the log at this level or finer
+  /// (common::kLogLevelNames); the text report lists them whatever it is.
+  std::string log_level = "info";
 };
 
 /// Runs the command; returns the exit code. Messages go to `err`.

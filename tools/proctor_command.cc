@@ -1,10 +1,13 @@
 #include "tools/proctor_command.h"
 
+#include <spdlog/spdlog.h>
+
 #include <csignal>
 #include <cstdio>
 #include <ostream>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "evaluator/explanation.h"
 #include "proctor/scenario.h"
 
@@ -18,6 +21,8 @@ void OnSignal(int) {
 
 int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& err) {
   try {
+    common::SetUpLogging(
+        o.log.For("proctor", o.proctor.session, o.proctor.out_dir + "/proctor.log"));
     const proctor::Suite suite = proctor::LoadSuiteFile(o.suite_path);
     proctor::ProctorOptions po = o.proctor;
     po.lockstep = !o.realtime;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "proctor/proctor.h"
+#include "tools/log_flags.h"
 
 namespace roadtest::tools {
 
@@ -12,6 +13,7 @@ struct ProctorCommandOptions {
   std::string suite_path;
   proctor::ProctorOptions proctor;
   bool realtime = false;
+  LogFlags log;  ///< default log file OUT/proctor.log
 };
 
 /// Runs the suite; prints progress per scenario. Exit: 0 every scenario

@@ -1,13 +1,130 @@
 // roadtest: the command-line entry point. Parses options, runs one command,
-// maps failures to exit codes (2 = usage or bad input).
+// maps failures to exit codes (2 = usage or bad input). Each subcommand's
+// options are declared by one function below; the commands themselves live
+// in tools/*_command.h.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "reports/commands.h"
 #include "tools/evaluate_command.h"
+#include "tools/log_flags.h"
 #include "tools/proctor_command.h"
 #include "tools/run_command.h"
+
+namespace {
+
+using roadtest::tools::LogFlags;
+
+void AddLogFlags(CLI::App* cmd, LogFlags* log, const std::string& default_file) {
+  cmd->add_option("--log-level", log->level, "trace | debug | info | warn | error | off")
+      ->capture_default_str();
+  cmd->add_option("--log-file", log->file,
+                  "Log file besides the console (default " + default_file + "; '' for none)");
+}
+
+CLI::App* AddEvaluate(CLI::App& app, roadtest::tools::EvaluateOptions* ev) {
+  CLI::App* c =
+      app.add_subcommand("evaluate", "Score recorded logs (track CSV, AIS, MOOS-IvP alog)");
+  c->add_option("FILE", ev->files, "Log files; all vessels of all files are evaluated together");
+  c->add_option("--format", ev->format, "auto | csv | ais | alog")->capture_default_str();
+  c->add_option("--config", ev->config_path,
+                "Evaluation configuration JSON (docs/configuration.md)");
+  c->add_option("--preset", ev->preset, "ship (default) | usv");
+  c->add_option("--ships", ev->ships_path, "AIS ship register (full_shipdata.csv layout)");
+  c->add_option("--json", ev->json_path, "Write the roadtest.evaluation/1 JSON report here");
+  c->add_option("--csv", ev->csv_path, "Write one CSV row per encounter and perspective here");
+  c->add_flag("-v", ev->verbosity,
+              "-v: every penalty with its sentence; -vv: also the measured series");
+  c->add_option("--vessel", ev->vessels, "Report only this vessel id (repeatable)");
+  c->add_option("--resample-s", ev->resample_s, "AIS resampling grid, s")->capture_default_str();
+  c->add_flag("--print-config", ev->print_config,
+              "Print the effective configuration (every key) and exit");
+  c->add_option("--log-level", ev->log_level,
+                "Warnings on stderr: trace | debug | info | warn | error | off")
+      ->capture_default_str();
+  return c;
+}
+
+CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) {
+  CLI::App* c =
+      app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
+  c->add_option("--suite", pr->suite_path, "Scenario suite JSON (docs/scenarios.md)")->required();
+  c->add_option("--session", pr->proctor.session, "Session name (DDS partition)")
+      ->capture_default_str();
+  static bool lockstep = false;  // the default; the flag only excludes --realtime
+  auto* lock =
+      c->add_flag("--lockstep", lockstep, "Next tick only after the vessel answered (default)");
+  c->add_flag("--realtime", pr->realtime, "Ticks paced by the wall clock")->excludes(lock);
+  c->add_option("--out", pr->proctor.out_dir, "Output folder (tracks, events, outcome.json)")
+      ->capture_default_str();
+  c->add_option("--domain", pr->proctor.domain_id, "DDS domain id")->capture_default_str();
+  c->add_flag("!--network", pr->proctor.loopback,
+              "Use all network interfaces (default: loopback only)");
+  c->add_option("--join-timeout-s", pr->proctor.join_timeout_s,
+                "Wall time to wait for the vessel to join")
+      ->capture_default_str();
+  c->add_option("--tick-timeout-s", pr->proctor.tick_timeout_s,
+                "Lock-step: wall time to wait for an answer")
+      ->capture_default_str();
+  c->add_option("--observers", pr->proctor.observers,
+                "Evaluators to wait for before each scenario's first tick")
+      ->capture_default_str();
+  c->add_option("--max-missed-ticks", pr->proctor.max_missed_ticks,
+                "Consecutive unanswered ticks before 'vessel unresponsive'")
+      ->capture_default_str();
+  AddLogFlags(c, &pr->log, "OUT/proctor.log");
+  return c;
+}
+
+CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, LogFlags* log) {
+  CLI::App* c = app.add_subcommand("evaluator",
+                                   "Observe a session on DDS, score it live and write the dossier");
+  c->add_option("--session", es->session, "Session name (DDS partition)")->required();
+  c->add_option("--profile", es->profile_path, "Certification profile (reports/profiles/)")
+      ->required();
+  c->add_option("--out", es->out_dir, "Output folder (observed logs, dossier)")->required();
+  c->add_option("--key", es->key_path, "Ed25519 private key (PEM) to sign the dossier");
+  c->add_option("--config", es->config_path,
+                "Base evaluation configuration JSON (the profile overrides it)");
+  c->add_option("--preset", es->preset, "Base preset when no --config: ship (default) | usv");
+  c->add_option("--domain", es->domain_id, "DDS domain id")->capture_default_str();
+  c->add_flag("!--network", es->loopback, "Use all network interfaces (default: loopback only)");
+  c->add_option("--idle-timeout-s", es->idle_timeout_s,
+                "Conclude after this long without session activity")
+      ->capture_default_str();
+  c->add_flag("--quiet", es->quiet, "Log each alert at debug level only (the tally stays)");
+  AddLogFlags(c, log, "OUT/evaluator.log");
+  return c;
+}
+
+CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
+  CLI::App* c =
+      app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
+  c->add_option("--suite", ro->suite_path, "Scenario suite JSON")->required();
+  c->add_option("--vessel", ro->vessel_command, "Shell command that starts the vessel under test")
+      ->required();
+  c->add_option("--out", ro->out_dir, "Output folder")->required();
+  c->add_option("--profile", ro->profile_path,
+                "Certification profile (default: development.json of the installed profiles)");
+  c->add_option("--key", ro->key_path, "Ed25519 private key (PEM); generated when absent");
+  c->add_option("--session", ro->session, "Session name (default run-<pid>)");
+  c->add_option("--domain", ro->domain_id,
+                "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
+  c->add_flag("--realtime", ro->realtime, "Real-time clock instead of lock-step");
+  c->add_option("--join-timeout-s", ro->join_timeout_s, "Wall time to wait for the vessel to join")
+      ->capture_default_str();
+  c->add_option("--tick-timeout-s", ro->tick_timeout_s, "Lock-step answer timeout")
+      ->capture_default_str();
+  c->add_option("--max-missed-ticks", ro->max_missed_ticks,
+                "Unanswered ticks before 'vessel unresponsive'")
+      ->capture_default_str();
+  AddLogFlags(c, &ro->log, "OUT/run.log");
+  return c;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
@@ -15,58 +132,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(ROADTEST_VERSION));
 
   roadtest::tools::EvaluateOptions ev;
-  CLI::App* evaluate =
-      app.add_subcommand("evaluate", "Score recorded logs (track CSV, AIS, MOOS-IvP alog)");
-  evaluate->add_option("FILE", ev.files,
-                       "Log files; all vessels of all files are evaluated together");
-  evaluate->add_option("--format", ev.format, "auto | csv | ais | alog")->capture_default_str();
-  evaluate->add_option("--config", ev.config_path,
-                       "Evaluation configuration JSON (docs/configuration.md)");
-  evaluate->add_option("--preset", ev.preset, "ship (default) | usv");
-  evaluate->add_option("--ships", ev.ships_path, "AIS ship register (full_shipdata.csv layout)");
-  evaluate->add_option("--json", ev.json_path, "Write the roadtest.evaluation/1 JSON report here");
-  evaluate->add_option("--csv", ev.csv_path,
-                       "Write one CSV row per encounter and perspective here");
-  evaluate->add_flag("-v", ev.verbosity,
-                     "-v: every penalty with its sentence; -vv: also the measured series");
-  evaluate->add_option("--vessel", ev.vessels, "Report only this vessel id (repeatable)");
-  evaluate->add_option("--resample-s", ev.resample_s, "AIS resampling grid, s")
-      ->capture_default_str();
-  evaluate->add_flag("--print-config", ev.print_config,
-                     "Print the effective configuration (every key) and exit");
-
+  CLI::App* evaluate = AddEvaluate(app, &ev);
   roadtest::tools::ProctorCommandOptions pr;
-  CLI::App* proctor =
-      app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
-  proctor->add_option("--suite", pr.suite_path, "Scenario suite JSON (docs/scenarios.md)")
-      ->required();
-  proctor->add_option("--session", pr.proctor.session, "Session name (DDS partition)")
-      ->capture_default_str();
-  bool lockstep_flag = false;
-  auto* lock = proctor->add_flag("--lockstep", lockstep_flag,
-                                 "Next tick only after the vessel answered (default)");
-  proctor->add_flag("--realtime", pr.realtime, "Ticks paced by the wall clock")->excludes(lock);
-  proctor->add_option("--out", pr.proctor.out_dir, "Output folder (tracks, events, outcome.json)")
-      ->capture_default_str();
-  proctor->add_option("--domain", pr.proctor.domain_id, "DDS domain id")->capture_default_str();
-  proctor->add_flag("!--network", pr.proctor.loopback,
-                    "Use all network interfaces (default: loopback only)");
-  proctor
-      ->add_option("--join-timeout-s", pr.proctor.join_timeout_s,
-                   "Wall time to wait for the vessel to join")
-      ->capture_default_str();
-  proctor
-      ->add_option("--tick-timeout-s", pr.proctor.tick_timeout_s,
-                   "Lock-step: wall time to wait for an answer")
-      ->capture_default_str();
-  proctor
-      ->add_option("--observers", pr.proctor.observers,
-                   "Evaluators to wait for before each scenario's first tick")
-      ->capture_default_str();
-  proctor
-      ->add_option("--max-missed-ticks", pr.proctor.max_missed_ticks,
-                   "Consecutive unanswered ticks before 'vessel unresponsive'")
-      ->capture_default_str();
+  CLI::App* proctor = AddProctor(app, &pr);
 
   std::string scenario_file;
   CLI::App* scenario = app.add_subcommand("scenario", "Inspect scenario suites");
@@ -78,46 +146,10 @@ int main(int argc, char** argv) {
   list->add_option("FILE", scenario_file, "Suite JSON")->required();
 
   roadtest::service::EvaluatorOptions es;
-  CLI::App* evaluator = app.add_subcommand(
-      "evaluator", "Observe a session on DDS, score it live and write the dossier");
-  evaluator->add_option("--session", es.session, "Session name (DDS partition)")->required();
-  evaluator->add_option("--profile", es.profile_path, "Certification profile (reports/profiles/)")
-      ->required();
-  evaluator->add_option("--out", es.out_dir, "Output folder (observed logs, dossier)")->required();
-  evaluator->add_option("--key", es.key_path, "Ed25519 private key (PEM) to sign the dossier");
-  evaluator->add_option("--config", es.config_path,
-                        "Base evaluation configuration JSON (the profile overrides it)");
-  evaluator->add_option("--preset", es.preset,
-                        "Base preset when no --config: ship (default) | usv");
-  evaluator->add_option("--domain", es.domain_id, "DDS domain id")->capture_default_str();
-  evaluator->add_flag("!--network", es.loopback,
-                      "Use all network interfaces (default: loopback only)");
-  evaluator
-      ->add_option("--idle-timeout-s", es.idle_timeout_s,
-                   "Conclude after this long without session activity")
-      ->capture_default_str();
-  evaluator->add_flag("--quiet", es.quiet, "Print only the tally, not every alert");
-
+  LogFlags es_log;
+  CLI::App* evaluator = AddEvaluator(app, &es, &es_log);
   roadtest::tools::RunOptions ro;
-  CLI::App* run =
-      app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
-  run->add_option("--suite", ro.suite_path, "Scenario suite JSON")->required();
-  run->add_option("--vessel", ro.vessel_command, "Shell command that starts the vessel under test")
-      ->required();
-  run->add_option("--out", ro.out_dir, "Output folder")->required();
-  run->add_option("--profile", ro.profile_path, "Certification profile")->capture_default_str();
-  run->add_option("--key", ro.key_path, "Ed25519 private key (PEM); generated when absent");
-  run->add_option("--session", ro.session, "Session name (default run-<pid>)");
-  run->add_option("--domain", ro.domain_id,
-                  "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
-  run->add_flag("--realtime", ro.realtime, "Real-time clock instead of lock-step");
-  run->add_option("--join-timeout-s", ro.join_timeout_s, "Wall time to wait for the vessel to join")
-      ->capture_default_str();
-  run->add_option("--tick-timeout-s", ro.tick_timeout_s, "Lock-step answer timeout")
-      ->capture_default_str();
-  run->add_option("--max-missed-ticks", ro.max_missed_ticks,
-                  "Unanswered ticks before 'vessel unresponsive'")
-      ->capture_default_str();
+  CLI::App* run = AddRun(app, &ro);
 
   std::string keygen_out;
   CLI::App* keygen =
@@ -140,19 +172,17 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (evaluate->parsed()) return roadtest::tools::RunEvaluate(ev, std::cout, std::cerr);
-  if (proctor->parsed()) return roadtest::tools::RunProctor(pr, std::cout, std::cerr);
-  if (expand->parsed())
-    return roadtest::tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
-  if (list->parsed()) return roadtest::tools::RunScenarioList(scenario_file, std::cout, std::cerr);
-  if (evaluator->parsed()) return roadtest::tools::RunEvaluatorService(es, std::cout, std::cerr);
-  if (run->parsed()) {
-    const std::string self = std::filesystem::canonical("/proc/self/exe").string();
-    return roadtest::tools::RunRoadTest(ro, self, std::cout, std::cerr);
-  }
+  namespace tools = roadtest::tools;
+  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  if (evaluate->parsed()) return tools::RunEvaluate(ev, std::cout, std::cerr);
+  if (proctor->parsed()) return tools::RunProctor(pr, std::cout, std::cerr);
+  if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
+  if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
+  if (evaluator->parsed()) return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
+  if (run->parsed()) return tools::RunRoadTest(ro, self, std::cout, std::cerr);
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
   if (verify->parsed())
-    return roadtest::tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
-                                             std::cerr);
+    return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
+                                   std::cerr);
   return 2;
 }

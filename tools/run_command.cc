@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,14 +18,28 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "reports/commands.h"
 #include "reports/signing.h"
 #include "service/rescore.h"
+#include "tools/data_files.h"
 
 extern char** environ;
 
 namespace roadtest::tools {
 namespace {
+
+// How often `roadtest run` checks on its children.
+constexpr std::chrono::milliseconds kSupervisePoll{100};
+// A vessel process group gets this many polls after SIGTERM before SIGKILL.
+constexpr int kTerminatePolls = 50;
+// The evaluator concludes after this long without session activity: at
+// least a minute, and longer than the longest silence the proctor allows.
+constexpr double kMinIdleTimeoutS = 60.0;
+constexpr double kIdleMarginS = 10.0;
+// Without --domain or ROADTEST_DOMAIN, the domain is 1 + pid % 100: ids up
+// to 101 keep the well-known ports below the ephemeral range.
+constexpr int kDomainsFromPid = 100;
 
 service::EvaluatorService* g_service = nullptr;
 void OnSignal(int) {
@@ -37,7 +52,7 @@ void OnRunSignal(int) { g_interrupted = 1; }
 
 // Starts argv[0] with argv, stdout/stderr to `log` (empty = inherit). With
 // `own_group` the child leads a process group of its own, so that everything
-// a shell command starts can be ended together (Terminate).
+// a shell command starts can be ended together (TerminateGroup).
 pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
             const std::vector<std::string>& env_extra, bool own_group = false) {
   posix_spawn_file_actions_t fa;
@@ -70,11 +85,15 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
   return pid;
 }
 
+int ExitCodeOf(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
 int WaitExit(pid_t pid) {
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) return -1;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return ExitCodeOf(status);
 }
 
 // Ends a process group led by `pid` (Spawn with own_group) politely, then
@@ -82,28 +101,226 @@ int WaitExit(pid_t pid) {
 void TerminateGroup(pid_t pid, bool reaped) {
   if (pid <= 0) return;
   ::kill(-pid, SIGTERM);
-  for (int i = 0; i < 50 && !reaped; ++i) {
+  for (int i = 0; i < kTerminatePolls && !reaped; ++i) {
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid)
       reaped = true;
     else
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      std::this_thread::sleep_for(kSupervisePoll);
   }
   ::kill(-pid, SIGKILL);  // whatever of the group is left (a shell's children)
   if (!reaped) waitpid(pid, nullptr, 0);
 }
 
+// One `roadtest run`: prepare the run folder, start the three processes,
+// supervise them, then report the evaluator's verdict.
+class RoadTest {
+ public:
+  RoadTest(RunOptions options, std::string self, std::ostream& out, std::ostream& err)
+      : o_(std::move(options)), self_(std::move(self)), out_(out), err_(err) {}
+
+  int Run() {
+    Prepare();
+    StartChildren();
+    const bool proctor_ok = Supervise();
+    const int eval_rc = WaitExit(evaluator_);
+    TerminateGroup(vessel_, vessel_gone_);
+    if (!proctor_ok) {
+      err_ << "roadtest run: the proctor failed (exit " << proctor_rc_ << ")" << std::endl;
+      return 2;
+    }
+    return Report(eval_rc);
+  }
+
+ private:
+  void Prepare() {
+    if (o_.suite_path.empty() || o_.vessel_command.empty() || o_.out_dir.empty())
+      throw common::Error("usage.406", "run needs --suite, --vessel and --out");
+    o_.profile_path = o_.profile_path.empty()
+                          ? DataFile(self_, "profiles/development.json", "--profile")
+                          : o_.profile_path;
+    if (!std::filesystem::exists(o_.suite_path))
+      throw common::Error("usage.406", "--suite " + o_.suite_path + ": no such file");
+    if (!std::filesystem::exists(o_.profile_path))
+      throw common::Error("usage.406", "--profile " + o_.profile_path + ": no such file");
+    std::filesystem::create_directories(o_.out_dir);
+    session_ = o_.session.empty() ? "run-" + std::to_string(::getpid()) : o_.session;
+    common::SetUpLogging(o_.log.For("run", session_, o_.out_dir + "/run.log"));
+    domain_ = o_.domain_id;
+    if (domain_ < 0) {
+      const char* env = std::getenv("ROADTEST_DOMAIN");
+      domain_ = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % kDomainsFromPid);
+    }
+    key_ = o_.key_path;
+    if (key_.empty()) {
+      key_ = o_.out_dir + "/signing-key.pem";
+      reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
+      spdlog::info("signing key generated: {} (public half {}.pub)", key_, key_);
+    }
+    spdlog::info("suite {}, session {}, DDS domain {}, out {}", o_.suite_path, session_, domain_,
+                 o_.out_dir);
+    WriteBaseConfig();
+  }
+
+  // The suite's "evaluation" block is the base configuration; the
+  // certification profile overrides it.
+  void WriteBaseConfig() {
+    base_config_ = o_.out_dir + "/suite-evaluation.json";
+    std::ifstream sf(o_.suite_path);
+    nlohmann::json suite;
+    try {
+      suite = nlohmann::json::parse(sf);
+    } catch (const nlohmann::json::exception& e) {
+      throw common::Error("scenario.600", o_.suite_path + ": not valid JSON (" + e.what() + ")");
+    }
+    std::ofstream cf(base_config_);
+    cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"]
+                                                             : nlohmann::json::object())
+              .dump(2)
+       << "\n";
+  }
+
+  void StartChildren() {
+    const std::string dom = std::to_string(domain_);
+    const double idle_s =
+        std::max(kMinIdleTimeoutS,
+                 o_.join_timeout_s + o_.tick_timeout_s * o_.max_missed_ticks + kIdleMarginS);
+    // Its console is OUT/evaluator.log, so it writes no log file of its own.
+    evaluator_ = Spawn({self_,
+                        "evaluator",
+                        "--session",
+                        session_,
+                        "--profile",
+                        o_.profile_path,
+                        "--out",
+                        o_.out_dir,
+                        "--key",
+                        key_,
+                        "--domain",
+                        dom,
+                        "--config",
+                        base_config_,
+                        "--quiet",
+                        "--idle-timeout-s",
+                        std::to_string(idle_s),
+                        "--log-level",
+                        o_.log.level,
+                        "--log-file",
+                        ""},
+                       o_.out_dir + "/evaluator.log", {});
+    vessel_ = Spawn({"/bin/sh", "-c", o_.vessel_command}, o_.out_dir + "/vessel.log",
+                    {"ROADTEST_SESSION=" + session_, "ROADTEST_DOMAIN=" + dom},
+                    /*own_group=*/true);
+    std::vector<std::string> args = {self_,
+                                     "proctor",
+                                     "--suite",
+                                     o_.suite_path,
+                                     "--session",
+                                     session_,
+                                     "--out",
+                                     o_.out_dir + "/proctor",
+                                     "--domain",
+                                     dom,
+                                     "--join-timeout-s",
+                                     std::to_string(o_.join_timeout_s),
+                                     "--tick-timeout-s",
+                                     std::to_string(o_.tick_timeout_s),
+                                     "--max-missed-ticks",
+                                     std::to_string(o_.max_missed_ticks),
+                                     "--observers",
+                                     "1",
+                                     "--log-level",
+                                     o_.log.level};
+    if (o_.realtime) args.push_back("--realtime");
+    proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
+  }
+
+  // Waits for the proctor; a vessel command that fails early ends the run
+  // (otherwise every scenario would wait out its join timeout). True when
+  // the proctor ended as it should.
+  bool Supervise() {
+    g_interrupted = 0;
+    auto old_int = std::signal(SIGINT, OnRunSignal);
+    auto old_term = std::signal(SIGTERM, OnRunSignal);
+    bool stopped_proctor = false;
+    for (;;) {
+      int st = 0;
+      if (waitpid(proctor_, &st, WNOHANG) == proctor_) {
+        proctor_rc_ = ExitCodeOf(st);
+        break;
+      }
+      if (!vessel_gone_ && waitpid(vessel_, &st, WNOHANG) == vessel_) {
+        vessel_gone_ = true;
+        // Exit 0: the vessel saw the session end (the proctor is finishing).
+        // Anything else: it failed; the remaining scenarios are INCONCLUSIVE.
+        if (const int vrc = ExitCodeOf(st); vrc != 0) {
+          spdlog::error("the vessel command exited (status {}) before the suite ended; see {}", vrc,
+                        o_.out_dir + "/vessel.log");
+          ::kill(proctor_, SIGTERM);
+          stopped_proctor = true;
+        }
+      }
+      if (g_interrupted && !stopped_proctor) {
+        spdlog::warn("interrupted; stopping");
+        ::kill(proctor_, SIGTERM);
+        stopped_proctor = true;
+      }
+      std::this_thread::sleep_for(kSupervisePoll);
+    }
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
+    const bool ok =
+        proctor_rc_ == 0 || proctor_rc_ == 3 || (stopped_proctor && proctor_rc_ == 128 + SIGTERM);
+    // The evaluator concludes by itself when the last scenario finished;
+    // otherwise it concludes with what it has.
+    if (!ok || stopped_proctor) ::kill(evaluator_, SIGTERM);
+    return ok;
+  }
+
+  // The verdict table: the last lines the evaluator printed.
+  int Report(int eval_rc) {
+    std::ifstream log(o_.out_dir + "/evaluator.log");
+    std::string line;
+    bool table = false;
+    while (std::getline(log, line)) {
+      if (line.rfind("verdict per Table 1 category", 0) == 0) table = true;
+      if (table) out_ << line << "\n";
+    }
+    if (!table) {
+      err_ << "roadtest run: the evaluator wrote no verdict (exit " << eval_rc << "); see "
+           << o_.out_dir << "/evaluator.log\n";
+      return 2;
+    }
+    out_ << "verify with: roadtest verify " << o_.out_dir << "/dossier.json.dsse --key " << key_
+         << ".pub --rescore" << std::endl;
+    return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
+  }
+
+  RunOptions o_;
+  const std::string self_;
+  std::ostream& out_;
+  std::ostream& err_;
+  std::string session_, key_, base_config_;
+  int domain_ = 0;
+  pid_t evaluator_ = -1, vessel_ = -1, proctor_ = -1;
+  int proctor_rc_ = -1;
+  bool vessel_gone_ = false;
+};
+
 }  // namespace
 
-int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out,
-                        std::ostream& err) {
+int RunEvaluatorService(const service::EvaluatorOptions& options, const LogFlags& log,
+                        std::ostream& out, std::ostream& err) {
   try {
-    service::EvaluatorService s(options, out, err);
+    common::SetUpLogging(log.For("evaluator", options.session, options.out_dir + "/evaluator.log"));
+    service::EvaluatorService s(options, out);
     g_service = &s;
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
     const int rc = s.Run();
     g_service = nullptr;
+    common::FlushLogs();
     return rc;
   } catch (const common::Error& e) {
     g_service = nullptr;
@@ -112,172 +329,10 @@ int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& 
   }
 }
 
-namespace {
-
-// The default profile path is relative to the repository root (where the
-// docs run commands from). Run from elsewhere, the profile is looked up next
-// to the build tree of this binary (build/bin/roadtest -> reports/profiles/)
-// before giving up; a --profile given by the user is taken as written.
-std::string ResolveProfile(const std::string& given, const std::string& self) {
-  namespace fs = std::filesystem;
-  if (fs::exists(given) || given != RunOptions{}.profile_path) return given;
-  std::error_code ec;
-  const fs::path exe = fs::weakly_canonical(fs::path(self), ec);
-  if (!ec) {
-    const fs::path beside = exe.parent_path().parent_path().parent_path() / given;
-    if (fs::exists(beside)) return beside.string();
-  }
-  throw common::Error("usage.406",
-                      "--profile " + given +
-                          ": no such file (the default is relative to the repository root; "
-                          "run from there or pass --profile PATH)");
-}
-
-}  // namespace
-
 int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream& out,
                 std::ostream& err) {
   try {
-    RunOptions o = options;
-    o.profile_path = ResolveProfile(o.profile_path, self);
-    if (o.suite_path.empty() || o.vessel_command.empty() || o.out_dir.empty())
-      throw common::Error("usage.406", "run needs --suite, --vessel and --out");
-    if (!std::filesystem::exists(o.suite_path))
-      throw common::Error("usage.406", "--suite " + o.suite_path + ": no such file");
-    if (!std::filesystem::exists(o.profile_path))
-      throw common::Error("usage.406", "--profile " + o.profile_path + ": no such file");
-    std::filesystem::create_directories(o.out_dir);
-    const std::string session = o.session.empty() ? "run-" + std::to_string(::getpid()) : o.session;
-    int domain = o.domain_id;
-    if (domain < 0) {
-      const char* env = std::getenv("ROADTEST_DOMAIN");
-      domain =
-          env ? std::atoi(env)
-              : 1 + static_cast<int>(::getpid() %
-                                     100);  // <= 101: well-known ports below the ephemeral range
-    }
-    std::string key = o.key_path;
-    if (key.empty()) {
-      key = o.out_dir + "/signing-key.pem";
-      const reports::PrivateKey k = reports::GenerateKey();
-      reports::WriteKeyFiles(k, key, key + ".pub");
-      out << "signing key generated: " << key << " (public half " << key << ".pub)\n";
-    }
-    const std::string dom = std::to_string(domain);
-    out << "roadtest run: suite " << o.suite_path << ", session " << session << ", DDS domain "
-        << dom << ", out " << o.out_dir << std::endl;
-
-    // The suite's "evaluation" block is the base configuration; the
-    // certification profile overrides it.
-    const std::string base_config = o.out_dir + "/suite-evaluation.json";
-    {
-      std::ifstream sf(o.suite_path);
-      nlohmann::json suite;
-      try {
-        suite = nlohmann::json::parse(sf);
-      } catch (const nlohmann::json::exception& e) {
-        throw common::Error("scenario.600", o.suite_path + ": not valid JSON (" + e.what() + ")");
-      }
-      std::ofstream cf(base_config);
-      cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"]
-                                                               : nlohmann::json::object())
-                .dump(2)
-         << "\n";
-    }
-    const pid_t evaluator = Spawn(
-        {self, "evaluator", "--session", session, "--profile", o.profile_path, "--out", o.out_dir,
-         "--key", key, "--domain", dom, "--config", base_config, "--quiet", "--idle-timeout-s",
-         std::to_string(
-             std::max(60.0, o.join_timeout_s + o.tick_timeout_s * o.max_missed_ticks + 10.0))},
-        o.out_dir + "/evaluator.log", {});
-    const pid_t vessel = Spawn({"/bin/sh", "-c", o.vessel_command}, o.out_dir + "/vessel.log",
-                               {"ROADTEST_SESSION=" + session, "ROADTEST_DOMAIN=" + dom},
-                               /*own_group=*/true);
-    g_interrupted = 0;
-    auto old_int = std::signal(SIGINT, OnRunSignal);
-    auto old_term = std::signal(SIGTERM, OnRunSignal);
-    std::vector<std::string> pargs = {self,
-                                      "proctor",
-                                      "--suite",
-                                      o.suite_path,
-                                      "--session",
-                                      session,
-                                      "--out",
-                                      o.out_dir + "/proctor",
-                                      "--domain",
-                                      dom,
-                                      "--join-timeout-s",
-                                      std::to_string(o.join_timeout_s),
-                                      "--tick-timeout-s",
-                                      std::to_string(o.tick_timeout_s),
-                                      "--max-missed-ticks",
-                                      std::to_string(o.max_missed_ticks),
-                                      "--observers",
-                                      "1"};
-    if (o.realtime) pargs.push_back("--realtime");
-    const pid_t proctor = Spawn(pargs, "", {});  // its progress lines go to our stdout
-    // Wait for the proctor; a vessel command that exits early ends the run
-    // (otherwise every scenario would wait out its join timeout).
-    int proctor_rc = -1;
-    bool vessel_gone = false, stopped_proctor = false;
-    for (;;) {
-      int st = 0;
-      if (waitpid(proctor, &st, WNOHANG) == proctor) {
-        proctor_rc = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-        break;
-      }
-      if (!vessel_gone && waitpid(vessel, &st, WNOHANG) == vessel) {
-        vessel_gone = true;
-        const int vrc =
-            WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-        // Exit 0: the vessel saw the session end (the proctor is finishing).
-        // Anything else: it failed; stop the proctor rather than let every
-        // remaining scenario wait out its join timeout.
-        if (vrc != 0) {
-          err << "roadtest run: the vessel command exited (status " << vrc
-              << ") before the suite ended; see " << o.out_dir << "/vessel.log" << std::endl;
-          ::kill(proctor, SIGTERM);  // remaining scenarios are INCONCLUSIVE
-          stopped_proctor = true;
-        }
-      }
-      if (g_interrupted && !stopped_proctor) {
-        err << "roadtest run: interrupted; stopping" << std::endl;
-        ::kill(proctor, SIGTERM);
-        stopped_proctor = true;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
-    const bool proctor_ok =
-        proctor_rc == 0 || proctor_rc == 3 || (stopped_proctor && proctor_rc == 128 + SIGTERM);
-    if (!proctor_ok || stopped_proctor)
-      ::kill(evaluator, SIGTERM);  // it concludes with what it has
-    // Otherwise the evaluator concludes when the last scenario finished.
-    const int eval_rc = WaitExit(evaluator);
-    TerminateGroup(vessel, vessel_gone);
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-    if (!proctor_ok) {
-      err << "roadtest run: the proctor failed (exit " << proctor_rc << ")" << std::endl;
-      return 2;
-    }
-
-    // Verdict table from the evaluator's log (its last lines).
-    std::ifstream log(o.out_dir + "/evaluator.log");
-    std::string line;
-    bool table = false;
-    while (std::getline(log, line)) {
-      if (line.rfind("verdict per Table 1 category", 0) == 0) table = true;
-      if (table) out << line << "\n";
-    }
-    if (!table) {
-      err << "roadtest run: the evaluator wrote no verdict (exit " << eval_rc << "); see "
-          << o.out_dir << "/evaluator.log\n";
-      return 2;
-    }
-    out << "verify with: roadtest verify " << o.out_dir << "/dossier.json.dsse --key " << key
-        << ".pub --rescore" << std::endl;
-    return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
+    return RoadTest(options, self, out, err).Run();
   } catch (const common::Error& e) {
     err << e.what() << "\n";
     return 2;

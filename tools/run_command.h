@@ -6,19 +6,23 @@
 #include <string>
 
 #include "service/evaluator_service.h"
+#include "tools/log_flags.h"
 
 namespace roadtest::tools {
 
 /// `roadtest evaluator`: exit 0 pass, 1 fail, 3 inconclusive, 2 usage/input.
-int RunEvaluatorService(const service::EvaluatorOptions& options, std::ostream& out,
-                        std::ostream& err);
+/// Logs to the console and `log.file` (default OUT/evaluator.log).
+int RunEvaluatorService(const service::EvaluatorOptions& options, const LogFlags& log,
+                        std::ostream& out, std::ostream& err);
 
 struct RunOptions {
   std::string suite_path;
   std::string
       vessel_command;  ///< shell command; ROADTEST_SESSION / ROADTEST_DOMAIN in its environment
   std::string out_dir;
-  std::string profile_path = "reports/profiles/development.json";
+  /// Empty: profiles/development.json of the installed (or build tree's)
+  /// share/roadtest folder (tools/data_files.h).
+  std::string profile_path;
   std::string key_path;  ///< empty: generate OUT/signing-key.pem (+ .pub beside it)
   std::string session;   ///< empty: "run-<pid>"
   int domain_id = -1;    ///< -1: ROADTEST_DOMAIN or derived from the pid
@@ -26,6 +30,7 @@ struct RunOptions {
   double join_timeout_s = 30.0;
   double tick_timeout_s = 5.0;
   int max_missed_ticks = 10;
+  LogFlags log;  ///< run's own log (default OUT/run.log); the level goes to the children too
 };
 
 /// `roadtest run`: starts the evaluator and the proctor as processes of

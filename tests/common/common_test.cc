@@ -4,12 +4,20 @@
 // FIPS 180-4 test vectors.
 #include <gtest/gtest.h>
 
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
 #include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "common/enum_names.h"
+#include "common/error.h"
+#include "common/log.h"
 #include "common/number_format.h"
 #include "common/sha256.h"
 
@@ -89,6 +97,66 @@ TEST(Sha256, KnownVectors) {
   EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(Sha256Hex(std::string("a\0b", 3)).size(), 64u);  // bytes, not a C string
   EXPECT_NE(Sha256Hex(std::string("a\0b", 3)), Sha256Hex("a"));
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(Log, FileLinesCarryComponentSessionScenarioAndLevel) {
+  // Confirms every line names its level, component, session and scenario,
+  // that lines below the level are dropped, and that the file is appended to.
+  const std::string path = ::testing::TempDir() + "/rt-log-" + std::to_string(::getpid()) + "/p.log";
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+  SetUpLogging({.component = "proctor", .level = "info", .file = path, .session = "s1"});
+  spdlog::debug("not shown");
+  spdlog::info("between scenarios");
+  SetLogScenario("head-on-0");
+  spdlog::warn("vessel {} missed tick {}", "vut", 12);
+  SetLogScenario("");
+  FlushLogs();
+  const std::string text = ReadAll(path);
+  EXPECT_EQ(text.find("not shown"), std::string::npos) << text;
+  EXPECT_NE(text.find("] [info] [proctor session=s1] between scenarios\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("] [warning] [proctor session=s1 scenario=head-on-0] vessel vut missed tick "
+                      "12\n"),
+            std::string::npos)
+      << text;
+  // A second set-up appends (a restarted process keeps the earlier lines).
+  SetUpLogging({.component = "proctor", .level = "warn", .file = path, .session = "s1"});
+  spdlog::info("dropped at warn");
+  spdlog::error("kept");
+  FlushLogs();
+  const std::string again = ReadAll(path);
+  EXPECT_EQ(again.rfind(text, 0), 0u);
+  EXPECT_EQ(again.find("dropped at warn"), std::string::npos);
+  EXPECT_NE(again.find("] [error] [proctor session=s1] kept\n"), std::string::npos) << again;
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+TEST(Log, UnknownLevelAndUnwritableFileAreErrors) {
+  // Confirms the two set-up errors name the value and the file.
+  try {
+    SetUpLogging({.component = "x", .level = "verbose"});
+    FAIL() << "no error for level 'verbose'";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "[roadtest.usage.408] --log-level verbose must be one of trace, debug, info, "
+                 "warn, error, off");
+  }
+  try {
+    SetUpLogging({.component = "x", .file = "/proc/roadtest-no-such/x.log"});
+    FAIL() << "no error for an unwritable log file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.id(), "roadtest.output.302");
+    EXPECT_EQ(std::string(e.what()).find("/proc/roadtest-no-such/x.log: cannot write the log file"),
+              std::string("[roadtest.output.302] ").size())
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -471,11 +471,11 @@ TEST(Faulty, StandOnManeuverTurnsTwentyAsStandOnButGivesWayCorrectly) {
 }
 
 TEST(ReferenceVessel, SilentNeverAnswersNormalDoesAndAssignmentResetsMemory) {
-  ReferenceVessel silent(kUsv, Behavior::kSilent, nullptr);
+  ReferenceVessel silent(kUsv, Behavior::kSilent);
   silent.OnAssignment(HoldNorth());
   EXPECT_EQ(silent.OnTick(Tick(0, {FromStarboard()})), std::nullopt);
 
-  ReferenceVessel normal(kUsv, Behavior::kNormal, nullptr);
+  ReferenceVessel normal(kUsv, Behavior::kNormal);
   normal.OnAssignment(HoldNorth());
   const auto order = normal.OnTick(Tick(0, {FromStarboard()}));
   ASSERT_TRUE(order.has_value());
@@ -501,7 +501,7 @@ struct LoopResult {
 
 LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double seconds = 300.0) {
   const double dt = 0.5;
-  ReferenceVessel vessel(kUsv, b, nullptr);
+  ReferenceVessel vessel(kUsv, b);
   vessel.OnAssignment(HoldNorth(own_speed));
   evaluator::State own{.t_s = 0, .pos_m = {0, 0}, .heading_deg = 0, .speed_mps = own_speed};
   evaluator::State other{

@@ -29,7 +29,7 @@ endfunction()
 
 # 1. Install.
 run("install" ${CMAKE_COMMAND} --install ${ROADTEST_BUILD_DIR} --prefix ${prefix}
-    --component vessel_sdk)
+    --component sdk)
 
 # 2. Public headers: exactly one, standard library only.
 file(GLOB_RECURSE headers RELATIVE ${prefix}/include ${prefix}/include/*)

@@ -7,6 +7,7 @@
 //   128+N stopped by signal N (SIGINT, SIGTERM)
 #include <pthread.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -18,6 +19,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/reference/autonomy.h"
 #include "vessel_sdk/reference/reference_vessel.h"
@@ -69,11 +71,25 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"loopback", "default"}));
   app.add_option("--join-timeout", join_timeout_s, "Seconds to wait for the proctor")
       ->capture_default_str();
+  std::string log_level = "info";
+  std::string log_file;
+  app.add_option("--log-level", log_level, "trace | debug | info | warn | error | off")
+      ->capture_default_str();
+  app.add_option("--log-file", log_file, "Log file besides the console (default: none)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  try {
+    roadtest::common::SetUpLogging({.component = "reference-vessel",
+                                    .level = log_level,
+                                    .file = log_file,
+                                    .session = session});
+  } catch (const roadtest::common::Error& e) {
+    std::cerr << "roadtest-reference-vessel: " << e.what() << "\n";
+    return 2;
   }
 
   const ref::Behavior behavior = *ref::BehaviorFromName(behavior_name);
@@ -81,7 +97,7 @@ int main(int argc, char** argv) {
   try {
     params = ref::ParamsForPreset(preset);
   } catch (const roadtest::common::Error& e) {
-    std::cerr << "roadtest-reference-vessel: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   const Particulars particulars = ParticularsFor(preset);
@@ -101,7 +117,7 @@ int main(int argc, char** argv) {
   options.domain_id = domain;
   options.join_timeout_s = join_timeout_s;
   if (sdk::Status st = sdk::ParseNetwork(network_name, &options.network); !st.ok()) {
-    std::cerr << "roadtest-reference-vessel: " << st.ToString() << "\n";
+    spdlog::error("{}", st.ToString());
     return 2;
   }
 
@@ -117,12 +133,11 @@ int main(int argc, char** argv) {
   std::unique_ptr<sdk::VesselClient> client;
   sdk::Status st = sdk::VesselClient::Create(identity, options, &client);
   if (!st.ok()) {
-    std::cerr << "roadtest-reference-vessel: " << st.ToString() << "\n";
+    spdlog::error("{}", st.ToString());
     return st.code() == sdk::StatusCode::kInvalidArgument ? 2 : 1;
   }
-  std::cerr << "roadtest-reference-vessel: vessel '" << vessel_id << "' joining session '"
-            << session << "' on domain " << client->domain_id() << " (" << network_name
-            << "), behaviour " << ref::BehaviorName(behavior) << ", preset " << preset << std::endl;
+  spdlog::info("vessel {} joining on domain {} ({}), behaviour {}, preset {}", vessel_id,
+               client->domain_id(), network_name, ref::BehaviorName(behavior), preset);
 
   std::atomic<bool> done{false};
   std::atomic<int> stopped_by{0};
@@ -138,19 +153,20 @@ int main(int argc, char** argv) {
     }
   });
 
-  ref::ReferenceVessel vessel(params, behavior, &std::cerr);
+  ref::ReferenceVessel vessel(params, behavior);
   st = client->Run(vessel);
   done.store(true);
   watcher.join();
 
   if (stopped_by.load() != 0 && st.code() == sdk::StatusCode::kCancelled) {
-    std::cerr << "roadtest-reference-vessel: stopped by signal " << stopped_by.load() << "\n";
+    spdlog::warn("stopped by signal {}", stopped_by.load());
     return 128 + stopped_by.load();
   }
   if (!st.ok()) {
-    std::cerr << "roadtest-reference-vessel: " << st.ToString() << "\n";
+    spdlog::error("{}", st.ToString());
     return 1;
   }
-  std::cerr << "roadtest-reference-vessel: session '" << session << "' finished" << std::endl;
+  spdlog::info("session finished");
+  roadtest::common::FlushLogs();
   return 0;
 }

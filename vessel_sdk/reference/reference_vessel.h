@@ -1,15 +1,15 @@
 // ReferenceVessel: the vessel SDK Handler of roadtest-reference-vessel. It
 // wraps the pure decision function of autonomy.h: resets the memory for each
 // assignment, answers each tick with Decide()'s order (or, for
-// Behavior::kSilent, never answers), and logs every change of mind.
+// Behavior::kSilent, never answers), and logs every change of mind through
+// spdlog (the program sets the log up, common/log.h), naming the scenario.
 //
 // Example:
-//   ReferenceVessel vessel(ParamsForPreset("usv"), Behavior::kNormal, &std::cerr);
+//   ReferenceVessel vessel(ParamsForPreset("usv"), Behavior::kNormal);
 //   Status st = client->Run(vessel);
 #pragma once
 
 #include <optional>
-#include <ostream>
 #include <string>
 
 #include "roadtest/vessel_sdk.h"
@@ -19,9 +19,8 @@ namespace roadtest::vessel_sdk::reference {
 
 class ReferenceVessel : public vessel_sdk::Handler {
  public:
-  /// `log` (may be nullptr) receives one line per assignment, decision event
-  /// and scenario end.
-  ReferenceVessel(AutonomyParams params, Behavior behavior, std::ostream* log);
+  /// Logs one info line per assignment, decision event and scenario end.
+  ReferenceVessel(AutonomyParams params, Behavior behavior);
 
   void OnAssignment(const vessel_sdk::Assignment& assignment) override;
   std::optional<vessel_sdk::HelmOrder> OnTick(const vessel_sdk::TickInput& input) override;
@@ -35,7 +34,6 @@ class ReferenceVessel : public vessel_sdk::Handler {
  private:
   AutonomyParams params_;
   Behavior behavior_;
-  std::ostream* log_;
   vessel_sdk::Assignment assignment_;
   AutonomyState state_;
   int ticks_answered_ = 0;

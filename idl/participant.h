@@ -1,0 +1,93 @@
+// One DDS participant of a road-test process with the entities it needs in
+// its session's partition: the bundle that the proctor, the evaluator
+// service, the vessel SDK and the tests' fake proctor would otherwise each
+// declare. Topics are created once each, with the type support, QoS and
+// partition of topics.h; every entity is checked when it is created.
+//
+// Example:
+//   idl::Participant dds({.domain_id = 7, .session = "s1", .name = "roadtest-proctor"});
+//   fdds::DataWriter* announce = dds.Writer(idl::Topic::kSessionAnnounce);
+//   fdds::DataReader* join = dds.Reader(idl::Topic::kJoin);
+//
+// Errors (a set-up boundary, so they throw): common::Error [roadtest.dds.101]
+// for an invalid session id; idl::DdsSetupError [roadtest.dds.102] naming
+// the entity that could not be created. Never throws after construction
+// except from Writer()/Reader().
+#pragma once
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "idl/topics.h"
+
+namespace roadtest::idl {
+
+/// [roadtest.dds.102]: a DDS entity could not be created. entity() says which
+/// ("participant", "SessionAnnounce writer", ...), for callers that report
+/// it their own way (the SDK's Status).
+class DdsSetupError : public common::Error {
+ public:
+  explicit DdsSetupError(std::string entity);
+  const std::string& entity() const { return entity_; }
+
+ private:
+  std::string entity_;
+};
+
+class Participant {
+ public:
+  struct Options {
+    int domain_id = 0;
+    std::string session;  ///< its partition holds every publisher and subscriber (dds.101)
+    std::string name;     ///< participant name, e.g. "roadtest-proctor"
+    /// true: LoopbackParticipantQos (127.0.0.1 only). false: the factory's
+    /// default participant QoS, after loading the XML profiles named by
+    /// FASTRTPS_DEFAULT_PROFILES_FILE (every interface otherwise).
+    bool loopback = true;
+  };
+
+  /// Creates the participant, one publisher and one subscriber.
+  explicit Participant(const Options& options);
+  /// Detaches every reader listener, then deletes every entity.
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// A writer of `topic` with WriterQos(topic), or with `qos`.
+  eprosima::fastdds::dds::DataWriter* Writer(Topic topic);
+  eprosima::fastdds::dds::DataWriter* Writer(Topic topic,
+                                             const eprosima::fastdds::dds::DataWriterQos& qos);
+  /// A reader of `topic` with ReaderQos(topic), or with `qos`; `listener`
+  /// (optional, not owned) must outlive this Participant.
+  eprosima::fastdds::dds::DataReader* Reader(
+      Topic topic, eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  eprosima::fastdds::dds::DataReader* Reader(Topic topic,
+                                             const eprosima::fastdds::dds::DataReaderQos& qos,
+                                             eprosima::fastdds::dds::DataReaderListener* listener);
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* TopicFor(Topic topic);
+  void Release();
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<Topic, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<eprosima::fastdds::dds::DataReader*> readers_;
+};
+
+/// The short name of a topic's sample type, for messages: "SessionAnnounce".
+const char* TypeName(Topic topic);
+
+}  // namespace roadtest::idl

@@ -1,0 +1,39 @@
+// The one conversion between the DDS vessel state (msg::VesselState) and the
+// scoring core's evaluator::State, used by the proctor (publishing truth and
+// reading self-reported vessels) and the evaluator service (recording truth
+// frames). Frames and units are the same on both sides (common/angles.h):
+// metres east/north, compass degrees, m/s.
+//
+// Example:
+//   msg::VesselState m = ToVesselStateMsg(state, {.session = "s1", .scenario = "head-on-0",
+//                                                 .vessel_id = "vut", .tick = 12});
+//   evaluator::State back = FromVesselStateMsg(m);  // == state, cog/sog filled
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "evaluator/track.h"
+#include "idl/roadtest.h"
+
+namespace roadtest::idl {
+
+/// What a VesselState carries besides the state itself.
+struct VesselStateHeader {
+  std::string session;
+  std::string scenario;
+  std::string vessel_id;
+  std::uint64_t tick = 0;
+  std::string vessel_type;
+  double length_m = 0.0;  ///< 0 when unknown (the IDL has no optional)
+};
+
+/// The sample for `state`. Unknown course/speed over ground are sent as the
+/// heading and speed through the water (the IDL fields are not optional).
+msg::VesselState ToVesselStateMsg(const evaluator::State& state, const VesselStateHeader& header);
+
+/// The state a sample describes: t_s, position, heading and cog wrapped to
+/// [0, 360), speed, cog and sog (always set).
+evaluator::State FromVesselStateMsg(const msg::VesselState& m);
+
+}  // namespace roadtest::idl
