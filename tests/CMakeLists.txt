@@ -37,7 +37,8 @@ roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::sc
 # ------------------------------------------------------------ DDS data model
 # Generated types, topic names, QoS, partitions and a loopback-only round trip
 # between two participants (needs 127.0.0.1/UDP).
-roadtest_test(NAME idl_test SRCS idl/idl_test.cc DEPS roadtest::idl LABELS integration)
+roadtest_test(NAME idl_test SRCS idl/idl_test.cc DEPS roadtest::idl roadtest::idl_state
+  LABELS integration)
 
 # ------------------------------------------------------------ vessel SDK
 #   convert_test: SDK contract, no DDS; autonomy_test: reference decisions;

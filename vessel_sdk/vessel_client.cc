@@ -12,8 +12,6 @@
 #include <cstdlib>
 #include <deque>
 #include <exception>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -32,6 +30,7 @@
 
 #include "common/error.h"
 #include "common/number_format.h"
+#include "idl/participant.h"
 #include "idl/roadtest.h"
 #include "idl/topics.h"
 #include "roadtest/vessel_sdk.h"
@@ -155,7 +154,9 @@ struct VesselClient::Impl {
   QueueingListener<msg::Assignment> assignment_listener{&inbox, false};
   QueueingListener<msg::Perception> perception_listener{&inbox, false};
 
-  fdds::DomainParticipant* participant = nullptr;
+  // Declared after the listeners it refers to, so it is destroyed (and the
+  // listeners detached) first.
+  std::optional<idl::Participant> dds;
   fdds::DataWriter* join_writer = nullptr;
   fdds::DataWriter* helm_writer = nullptr;
   fdds::DataWriter* state_writer = nullptr;
@@ -175,18 +176,6 @@ struct VesselClient::Impl {
   bool helm_match_waited = false;
   std::optional<Clock::time_point> proctor_gone_since;
 
-  ~Impl() { Teardown(); }
-
-  void Teardown() {
-    if (participant == nullptr) return;
-    for (fdds::DataReader* r : {announce_reader, assignment_reader, perception_reader}) {
-      if (r != nullptr) r->set_listener(nullptr);
-    }
-    participant->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
-    participant = nullptr;
-  }
-
   std::string Session() const { return "session '" + identity.session + "'"; }
 
   Status SetUp();
@@ -205,70 +194,26 @@ struct VesselClient::Impl {
   Status Guard(const std::string& callback, const std::string& context, F&& f);
 };
 
-namespace {
-
-fdds::Topic* MakeTopic(fdds::DomainParticipant* p, Topic t) {
-  fdds::TypeSupport type = idl::MakeTypeSupport(t);
-  if (type.register_type(p) != ReturnCode_t::RETCODE_OK) return nullptr;
-  return p->create_topic(std::string(idl::TopicName(t)), type.get_type_name(),
-                         fdds::TOPIC_QOS_DEFAULT);
-}
-
-}  // namespace
-
 Status VesselClient::Impl::SetUp() {
-  auto unavailable = [&](const std::string& what) {
-    return Status(StatusCode::kUnavailable, "[roadtest.sdk.103] " + Session() +
-                                                ": could not create the " + what + " on domain " +
-                                                std::to_string(domain_id) + " (network " +
-                                                NetworkName(options.network) + ")");
-  };
   const std::string name = "roadtest-vessel/" + identity.vessel_id;
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
-  // The default QoS reflects FASTRTPS_DEFAULT_PROFILES_FILE only once the
-  // XML profiles are loaded, which create_participant would do too late.
-  if (options.network == Network::kDefault) (void)factory->load_profiles();
-  fdds::DomainParticipantQos pqos = options.network == Network::kLoopback
-                                        ? idl::LoopbackParticipantQos(name)
-                                        : factory->get_default_participant_qos();
-  pqos.name(name);
-  participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), pqos);
-  if (participant == nullptr) return unavailable("DomainParticipant");
-
-  fdds::Publisher* pub = nullptr;
-  fdds::Subscriber* sub = nullptr;
   try {
-    pub = participant->create_publisher(idl::SessionPublisherQos(identity.session));
-    sub = participant->create_subscriber(idl::SessionSubscriberQos(identity.session));
-  } catch (const common::Error& e) {  // validated in Create; kept so nothing can escape
+    dds.emplace(idl::Participant::Options{.domain_id = domain_id,
+                                          .session = identity.session,
+                                          .name = name,
+                                          .loopback = options.network == Network::kLoopback});
+    join_writer = dds->Writer(Topic::kJoin);
+    helm_writer = dds->Writer(Topic::kHelmCommand);
+    state_writer = dds->Writer(Topic::kVesselState);
+    announce_reader = dds->Reader(Topic::kSessionAnnounce, &announce_listener);
+    assignment_reader = dds->Reader(Topic::kAssignment, &assignment_listener);
+    perception_reader = dds->Reader(Topic::kPerception, &perception_listener);
+  } catch (const idl::DdsSetupError& e) {
+    return Status(StatusCode::kUnavailable, "[roadtest.sdk.103] " + Session() +
+                                                ": could not create the " + e.entity() +
+                                                " on domain " + std::to_string(domain_id) +
+                                                " (network " + NetworkName(options.network) + ")");
+  } catch (const common::Error& e) {  // the session id, validated in Create already
     return Status(StatusCode::kInvalidArgument, e.what());
-  }
-  if (pub == nullptr) return unavailable("Publisher");
-  if (sub == nullptr) return unavailable("Subscriber");
-
-  auto writer = [&](Topic t) -> fdds::DataWriter* {
-    fdds::Topic* topic = MakeTopic(participant, t);
-    return topic == nullptr ? nullptr : pub->create_datawriter(topic, idl::WriterQos(t));
-  };
-  auto reader = [&](Topic t, fdds::DataReaderListener* l) -> fdds::DataReader* {
-    fdds::Topic* topic = MakeTopic(participant, t);
-    return topic == nullptr ? nullptr : sub->create_datareader(topic, idl::ReaderQos(t), l);
-  };
-  if ((join_writer = writer(Topic::kJoin)) == nullptr) return unavailable("Join writer");
-  if ((helm_writer = writer(Topic::kHelmCommand)) == nullptr) {
-    return unavailable("HelmCommand writer");
-  }
-  if ((state_writer = writer(Topic::kVesselState)) == nullptr) {
-    return unavailable("VesselState writer");
-  }
-  if ((announce_reader = reader(Topic::kSessionAnnounce, &announce_listener)) == nullptr) {
-    return unavailable("SessionAnnounce reader");
-  }
-  if ((assignment_reader = reader(Topic::kAssignment, &assignment_listener)) == nullptr) {
-    return unavailable("Assignment reader");
-  }
-  if ((perception_reader = reader(Topic::kPerception, &perception_listener)) == nullptr) {
-    return unavailable("Perception reader");
   }
   return Status();
 }

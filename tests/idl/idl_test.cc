@@ -9,7 +9,11 @@
 //     topic's writer and reader match and carry a sample, a VesselState
 //     written in partition roadtest/s1 reaches the s1 reader and never the s2
 //     reader, TRANSIENT_LOCAL serves a late joiner, and keyed KEEP_LAST 1
-//     keeps one sample per vessel.
+//     keeps one sample per vessel;
+//   * idl::Participant (the bundle every service uses) puts its endpoints in
+//     its session's partition, creates each topic once, and names what it
+//     could not create;
+//   * idl/state.h converts msg::VesselState to evaluator::State and back.
 //
 // Every wait is bounded (kTimeout, 5 s). The domain id comes from
 // ROADTEST_DOMAIN when set, else 1 + pid % 100 (ids above ~101 put the well-known ports in the
@@ -40,7 +44,9 @@
 #include <vector>
 
 #include "common/error.h"
+#include "idl/participant.h"
 #include "idl/roadtest.h"
+#include "idl/state.h"
 #include "idl/topics.h"
 
 namespace roadtest::idl {
@@ -588,6 +594,87 @@ TEST_F(Loopback, KeyedVesselStateKeepsTheLatestOfEveryVessel) {
     return seen.size() == vessels.size();
   });
   EXPECT_EQ(seen, std::set<std::string>(vessels.begin(), vessels.end()));
+}
+
+TEST_F(Loopback, ParticipantsOfOneSessionTalkAndOthersDoNot) {
+  // Two idl::Participant of session A and one of session B: the sample of
+  // A's writer reaches A's reader and never B's, and each topic is created
+  // once per participant however many endpoints use it.
+  const int domain = DomainId();
+  const std::string a = Private("part-a"), b = Private("part-b");
+  Participant writer_side({.domain_id = domain, .session = a, .name = "pa-w"});
+  Participant reader_side({.domain_id = domain, .session = a, .name = "pa-r"});
+  Participant other({.domain_id = domain, .session = b, .name = "pb-r"});
+  fdds::DataWriter* w = writer_side.Writer(Topic::kVesselState);
+  fdds::DataWriter* w_again = writer_side.Writer(Topic::kVesselState);  // same topic, reused
+  fdds::DataReader* r = reader_side.Reader(Topic::kVesselState);
+  fdds::DataReader* r_other = other.Reader(Topic::kVesselState);
+  EXPECT_NE(w, w_again);
+  EXPECT_EQ(w->get_topic(), w_again->get_topic());
+  ASSERT_TRUE(WaitUntil([&] { return Matched(w) && Matched(r); }));
+  msg::VesselState sample = MakeState(a, "v1");
+  ASSERT_TRUE(w->write(&sample));
+  EXPECT_TRUE(
+      TakeUntil<msg::VesselState>(r, [&](const msg::VesselState& s) { return s == sample; }));
+  for (const msg::VesselState& s :
+       TakeFor<msg::VesselState>(r_other, std::chrono::milliseconds(300)))
+    EXPECT_NE(s.session_id(), a) << "a sample of session A reached session B";
+}
+
+TEST(ParticipantErrors, InvalidSessionIsDds101BeforeAnythingIsCreated) {
+  // Confirms the session id is checked first, with PartitionFor's message.
+  try {
+    Participant p({.domain_id = 0, .session = "s*", .name = "bad"});
+    FAIL() << "no error for session 's*'";
+  } catch (const DdsSetupError&) {
+    FAIL() << "a DDS entity was attempted before the session was checked";
+  } catch (const common::Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "[roadtest.dds.101] session_id = 's*' must be 1..64 characters of "
+                 "[A-Za-z0-9._-]");
+  }
+  const DdsSetupError e("Join writer");
+  EXPECT_EQ(e.entity(), "Join writer");
+  EXPECT_STREQ(e.what(), "[roadtest.dds.102] cannot create the DDS Join writer");
+  EXPECT_STREQ(TypeName(Topic::kTruthFrame), "TruthFrame");
+}
+
+TEST(State, ConversionKeepsEveryFieldAndWrapsAngles) {
+  // A state goes out and comes back with its values; headings of 360 and
+  // -10 come back in [0, 360) (350); unknown cog/sog are sent as the water
+  // values (heading 45, speed 3).
+  evaluator::State s;
+  s.t_s = 12.5;
+  s.pos_m = {-350.125, 1852.0};
+  s.heading_deg = 45.0;
+  s.speed_mps = 3.0;
+  const msg::VesselState m = ToVesselStateMsg(s, {.session = "s1",
+                                                  .scenario = "head-on-0",
+                                                  .vessel_id = "vut",
+                                                  .tick = 25,
+                                                  .vessel_type = "usv",
+                                                  .length_m = 5.0});
+  EXPECT_EQ(m.session_id(), "s1");
+  EXPECT_EQ(m.scenario_id(), "head-on-0");
+  EXPECT_EQ(m.vessel_id(), "vut");
+  EXPECT_EQ(m.tick(), 25u);
+  EXPECT_EQ(m.vessel_type(), "usv");
+  EXPECT_EQ(m.length_m(), 5.0);
+  EXPECT_EQ(m.cog_deg(), 45.0);
+  EXPECT_EQ(m.sog_mps(), 3.0);
+  const evaluator::State back = FromVesselStateMsg(m);
+  EXPECT_EQ(back.t_s, 12.5);
+  EXPECT_EQ(back.pos_m, s.pos_m);
+  EXPECT_EQ(back.heading_deg, 45.0);
+  EXPECT_EQ(back.speed_mps, 3.0);
+  EXPECT_EQ(back.cog_deg, 45.0);
+  EXPECT_EQ(back.sog_mps, 3.0);
+  msg::VesselState odd = m;
+  odd.heading_deg(360.0);
+  odd.cog_deg(-10.0);
+  const evaluator::State wrapped = FromVesselStateMsg(odd);
+  EXPECT_EQ(wrapped.heading_deg, 0.0);
+  EXPECT_EQ(wrapped.cog_deg, 350.0);
 }
 
 }  // namespace

@@ -10,20 +10,17 @@
 #include <charconv>
 #include <chrono>
 #include <cstdlib>
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
 #include <vector>
 
+#include "common/error.h"
+#include "idl/participant.h"
 #include "idl/roadtest.h"
 #include "idl/topics.h"
 
@@ -35,8 +32,9 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 inline constexpr std::chrono::milliseconds kWait{5000};
 
-/// ROADTEST_DOMAIN when it is a valid domain id, else 1 + pid % 100 (ids above ~101 put the well-known ports in the ephemeral range) (as
-/// tests/idl), so concurrent test processes rarely share a domain.
+/// ROADTEST_DOMAIN when it is a valid domain id, else 1 + pid % 100 (ids above ~101 put the
+/// well-known ports in the ephemeral range) (as tests/idl), so concurrent test processes rarely
+/// share a domain.
 inline int TestDomain() {
   if (const char* env = std::getenv("ROADTEST_DOMAIN")) {
     int id = -1;
@@ -74,28 +72,24 @@ bool WaitUntil(Pred done, std::chrono::milliseconds limit = kWait) {
 class FakeProctor {
  public:
   FakeProctor(int domain, std::string session) : session_(std::move(session)) {
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain),
-                                               idl::LoopbackParticipantQos("fake-proctor"));
-    if (participant_ == nullptr) return;
-    pub_ = participant_->create_publisher(idl::SessionPublisherQos(session_));
-    sub_ = participant_->create_subscriber(idl::SessionSubscriberQos(session_));
-    announce_ = Writer(idl::Topic::kSessionAnnounce);
-    assignment_ = Writer(idl::Topic::kAssignment);
-    perception_ = Writer(idl::Topic::kPerception);
-    join_ = Reader(idl::Topic::kJoin);
-    helm_ = Reader(idl::Topic::kHelmCommand);
-    state_ = Reader(idl::Topic::kVesselState);
-  }
-  ~FakeProctor() {
-    if (participant_ == nullptr) return;
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    try {
+      dds_.emplace(idl::Participant::Options{
+          .domain_id = domain, .session = session_, .name = "fake-proctor", .loopback = true});
+      announce_ = dds_->Writer(idl::Topic::kSessionAnnounce);
+      assignment_ = dds_->Writer(idl::Topic::kAssignment);
+      perception_ = dds_->Writer(idl::Topic::kPerception);
+      join_ = dds_->Reader(idl::Topic::kJoin);
+      helm_ = dds_->Reader(idl::Topic::kHelmCommand);
+      state_ = dds_->Reader(idl::Topic::kVesselState);
+    } catch (const common::Error& e) {
+      error_ = e.what();  // ok() is false; tests print error()
+    }
   }
   FakeProctor(const FakeProctor&) = delete;
   FakeProctor& operator=(const FakeProctor&) = delete;
 
   bool ok() const { return announce_ && assignment_ && perception_ && join_ && helm_ && state_; }
+  const std::string& error() const { return error_; }
   const std::string& session() const { return session_; }
 
   // ---------------------------------------------------------- writing
@@ -199,20 +193,6 @@ class FakeProctor {
   }
 
  private:
-  fdds::Topic* TopicFor(idl::Topic t) {
-    fdds::TypeSupport type = idl::MakeTypeSupport(t);
-    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) return nullptr;
-    return participant_->create_topic(std::string(idl::TopicName(t)), type.get_type_name(),
-                                      fdds::TOPIC_QOS_DEFAULT);
-  }
-  fdds::DataWriter* Writer(idl::Topic t) {
-    fdds::Topic* topic = TopicFor(t);
-    return topic && pub_ ? pub_->create_datawriter(topic, idl::WriterQos(t)) : nullptr;
-  }
-  fdds::DataReader* Reader(idl::Topic t) {
-    fdds::Topic* topic = TopicFor(t);
-    return topic && sub_ ? sub_->create_datareader(topic, idl::ReaderQos(t)) : nullptr;
-  }
   static bool Matched(fdds::DataWriter* w) {
     fdds::PublicationMatchedStatus st;
     return w->get_publication_matched_status(st) == ReturnCode_t::RETCODE_OK &&
@@ -234,10 +214,9 @@ class FakeProctor {
   }
 
   std::string session_;
+  std::string error_;
   std::vector<msg::Join> joins_;
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* pub_ = nullptr;
-  fdds::Subscriber* sub_ = nullptr;
+  std::optional<idl::Participant> dds_;
   fdds::DataWriter* announce_ = nullptr;
   fdds::DataWriter* assignment_ = nullptr;
   fdds::DataWriter* perception_ = nullptr;
