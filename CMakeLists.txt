@@ -5,7 +5,22 @@ project(roadtest VERSION 0.1.0 LANGUAGES CXX)
 # when roadtest is the top-level project.
 option(ROADTEST_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(ROADTEST_BUILD_BENCH "Build the Google Benchmark cases" ${PROJECT_IS_TOP_LEVEL})
-option(ROADTEST_WERROR "Treat warnings in project code as errors" ON)
+# Off for users (a newer compiler's new warning must not break their build);
+# scripts/test and CI turn it on.
+option(ROADTEST_WERROR "Treat warnings in project code as errors" OFF)
+# Sanitizers for every project target, e.g. -DROADTEST_SANITIZE=address,undefined
+# (scripts/test builds build-sanitize/ so and runs the unit and cli tests).
+set(ROADTEST_SANITIZE "" CACHE STRING "Sanitizers: empty, or a comma list of address, undefined")
+
+if(ROADTEST_SANITIZE)
+  string(REPLACE "," ";" _rt_sanitizers "${ROADTEST_SANITIZE}")
+  foreach(s ${_rt_sanitizers})
+    if(NOT s MATCHES "^(address|undefined)$")
+      message(FATAL_ERROR "ROADTEST_SANITIZE=${ROADTEST_SANITIZE}: '${s}' is not one of address, "
+                          "undefined")
+    endif()
+  endforeach()
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

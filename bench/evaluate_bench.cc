@@ -68,7 +68,7 @@ std::string RowsName(std::int64_t rows) {
 // Path of the generated file of `rows` rows, written (atomically) if missing.
 std::string TrafficFile(std::int64_t rows) {
   const char* dir = std::getenv("ROADTEST_BENCH_DIR");
-  const std::string path =
+  std::string path =
       std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/rt-" + RowsName(rows) + ".csv";
   if (std::filesystem::exists(path)) return path;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());

@@ -10,7 +10,9 @@
 
 #include "bench/traffic.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   CLI::App app{
       "roadtest-gen-traffic: deterministic synthetic dense traffic as a roadtest track CSV"};
   roadtest::bench::TrafficOptions o;
@@ -54,4 +56,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "roadtest-gen-traffic: " << e.what() << "\n";
+    return 2;
+  }
 }

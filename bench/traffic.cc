@@ -5,6 +5,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/error.h"
+#include "common/number_format.h"
+#include "evaluator/io/track_csv_writer.h"
+
 namespace roadtest::bench {
 namespace {
 
@@ -50,34 +54,8 @@ double Horner(const double (&c)[N], double x2) {
 double SinPoly(double x) { return x * Horner(kSin, x * x); }
 double CosPoly(double x) { return Horner(kCos, x * x); }
 
-// Shortest round-trip text of v, for messages ("0.04", "-1").
-std::string Shortest(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
 // Degrees -> [0, 360). floor and division are exact or correctly rounded.
 double Wrap360(double deg) { return deg - 360.0 * std::floor(deg / 360.0); }
-
-// Appends v / 10^decimals in fixed point ("-12.3"); v is already rounded.
-char* AppendFixed(char* p, std::int64_t v, int decimals) {
-  if (v < 0) {
-    *p++ = '-';
-    v = -v;
-  }
-  std::int64_t scale = 1;
-  for (int i = 0; i < decimals; ++i) scale *= 10;
-  p = std::to_chars(p, p + 24, v / scale).ptr;
-  if (decimals > 0) {
-    *p++ = '.';
-    std::int64_t frac = v % scale;
-    for (std::int64_t s = scale / 10; s > 0; s /= 10) {
-      *p++ = static_cast<char>('0' + frac / s);
-      frac %= s;
-    }
-  }
-  return p;
-}
 
 }  // namespace
 
@@ -126,7 +104,7 @@ TrafficGenerator::TrafficGenerator(const TrafficOptions& options)
     throw std::invalid_argument("--rows " + std::to_string(options.rows) +
                                 " must be >= --vessels " + std::to_string(options.vessels));
   if (!(options.density_per_km2 > 0.0) || !std::isfinite(options.density_per_km2))
-    throw std::invalid_argument("--density " + Shortest(options.density_per_km2) +
+    throw std::invalid_argument("--density " + common::FormatExact(options.density_per_km2) +
                                 " must be > 0 vessels/km^2");
   side_m_ = std::sqrt(static_cast<double>(options.vessels) / options.density_per_km2) * 1000.0;
   ticks_ = (options.rows + options.vessels - 1) / options.vessels;
@@ -200,42 +178,24 @@ bool TrafficGenerator::Next(TrafficRow* row) {
 
 bool WriteTrafficCsv(const TrafficOptions& options, std::FILE* out) {
   TrafficGenerator gen(options);
-  constexpr std::size_t kBuffer = std::size_t{1} << 22;
-  constexpr std::size_t kMaxRow = 128;  // t (19) + id (9) + 4 numbers (< 22 each) + separators
-  std::vector<char> buf(kBuffer);
-  char* const begin = buf.data();
-  char* const flush_at = begin + kBuffer - kMaxRow;
-  char* p = begin;
-  static constexpr char kHeader[] = "time,id,x,y,heading,speed\n";
-  std::memcpy(p, kHeader, sizeof kHeader - 1);
-  p += sizeof kHeader - 1;
+  // The project's one track CSV writer: every value is the shortest decimal
+  // of the row's fixed-point value (0.1 m, 0.1 deg, 0.01 m/s), e.g. "123.4".
+  evaluator::io::TrackCsvWriter csv(out, "traffic", evaluator::io::TrackCsvWriter::Columns::kCore);
   TrafficRow row;
-  while (gen.Next(&row)) {
-    p = std::to_chars(p, p + 20, row.t_s).ptr;
-    *p++ = ',';
-    const std::string& id = gen.id(row.vessel);
-    std::memcpy(p, id.data(), id.size());
-    p += id.size();
-    *p++ = ',';
-    p = AppendFixed(p, row.x_dm, 1);
-    *p++ = ',';
-    p = AppendFixed(p, row.y_dm, 1);
-    *p++ = ',';
-    p = AppendFixed(p, row.heading_ddeg, 1);
-    *p++ = ',';
-    p = AppendFixed(p, row.speed_cmps, 2);
-    *p++ = '\n';
-    if (p >= flush_at) {
-      if (std::fwrite(begin, 1, static_cast<std::size_t>(p - begin), out) !=
-          static_cast<std::size_t>(p - begin))
-        return false;
-      p = begin;
+  try {
+    while (gen.Next(&row)) {
+      evaluator::State s;
+      s.t_s = static_cast<double>(row.t_s);
+      s.pos_m = {row.x_m(), row.y_m()};
+      s.heading_deg = row.heading_deg();
+      s.speed_mps = row.speed_mps();
+      csv.Row(gen.id(row.vessel), s);
     }
-  }
-  if (std::fwrite(begin, 1, static_cast<std::size_t>(p - begin), out) !=
-      static_cast<std::size_t>(p - begin))
+    csv.Close();
+  } catch (const common::Error&) {
     return false;
-  return std::fflush(out) == 0;
+  }
+  return true;
 }
 
 }  // namespace roadtest::bench

@@ -2,7 +2,8 @@
 #
 #   roadtest_library(NAME name SRCS a.cc ... [HDRS ...] [DEPS ...] [PUBLIC_DEPS ...])
 #     -> static library roadtest_<name>, alias roadtest::<name>, C++20,
-#        project warnings (errors when ROADTEST_WERROR), include root = repo root.
+#        project warnings (errors when ROADTEST_WERROR), sanitizers when
+#        ROADTEST_SANITIZE, include root = repo root.
 #   roadtest_header_library(NAME name HDRS ... [DEPS ...]) -> INTERFACE roadtest::<name>
 #   roadtest_executable(NAME name SRCS ... [DEPS ...])  -> build/bin/<name>
 #   roadtest_test(NAME name SRCS ... [DEPS ...] [LABELS ...])
@@ -10,13 +11,31 @@
 
 set(ROADTEST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wno-missing-field-initializers -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+# GCC 12 at -O3 (the Release build type) reports -Wrestrict inside libstdc++'s
+# std::string for ordinary code ("v" + s, s.insert(p, " ")): GCC bugs 105329
+# and 105651, fixed in GCC 13. The warning is off for GCC 12 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND ROADTEST_WARNINGS -Wno-restrict)
+endif()
 if(ROADTEST_WERROR)
   list(APPEND ROADTEST_WARNINGS -Werror)
 endif()
 
+# -fsanitize=... for compile and link when ROADTEST_SANITIZE is set; UB
+# aborts the test (no recovery), frames stay for readable reports.
+set(ROADTEST_SANITIZE_FLAGS "")
+if(ROADTEST_SANITIZE)
+  set(ROADTEST_SANITIZE_FLAGS -fsanitize=${ROADTEST_SANITIZE} -fno-omit-frame-pointer)
+  if(ROADTEST_SANITIZE MATCHES "undefined")
+    list(APPEND ROADTEST_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif()
+endif()
+
 function(_roadtest_shape target)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_compile_options(${target} PRIVATE ${ROADTEST_WARNINGS})
+  target_compile_options(${target} PRIVATE ${ROADTEST_WARNINGS} ${ROADTEST_SANITIZE_FLAGS})
+  target_link_options(${target} PRIVATE ${ROADTEST_SANITIZE_FLAGS})
 endfunction()
 
 function(roadtest_library)
@@ -58,6 +77,9 @@ function(roadtest_test)
   target_link_libraries(${RT_NAME} PRIVATE ${RT_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${RT_NAME} PRIVATE
     ROADTEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROADTEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  foreach(label ${RT_LABELS})
+    set_property(GLOBAL APPEND PROPERTY ROADTEST_TESTS_${label} ${RT_NAME})
+  endforeach()
   gtest_discover_tests(${RT_NAME} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${RT_LABELS}" ENVIRONMENT "ROADTEST_BIN=${PROJECT_BINARY_DIR}/bin"
                TIMEOUT 300)

@@ -36,8 +36,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${_rt_share}/docs COMP
 # Headers keep their project spelling ("evaluator/config.h") under
 # include/roadtest/, so the installed targets add both include/ and
 # include/roadtest/. internal/ folders are never installed.
-foreach(t roadtest_eval roadtest_io roadtest_evaluation_report)
-  target_include_directories(${t} INTERFACE $<INSTALL_INTERFACE:include/roadtest>)
+foreach(name eval io evaluation_report)
+  target_include_directories(roadtest_${name} INTERFACE $<INSTALL_INTERFACE:include/roadtest>)
+  set_target_properties(roadtest_${name} PROPERTIES EXPORT_NAME ${name})
 endforeach()
 set_target_properties(roadtest_common PROPERTIES EXPORT_NAME common)
 set_target_properties(roadtest_idl PROPERTIES EXPORT_NAME idl)

@@ -15,7 +15,7 @@ std::string Sha256Hex(std::string_view bytes) {
     throw Error("signing.524", "SHA-256 failed in OpenSSL");
   static constexpr char kDigits[] = "0123456789abcdef";
   std::string hex;
-  hex.reserve(2 * n);
+  hex.reserve(2 * std::size_t{n});
   for (unsigned int i = 0; i < n; ++i) {
     hex += kDigits[md[i] >> 4];
     hex += kDigits[md[i] & 0x0f];

@@ -325,129 +325,155 @@ json ToJson(const EvalConfig& config) {
   return w.result;
 }
 
-void Validate(const EvalConfig& c, const std::string& s) {
-  const auto& r = c.ranges_m;
-  auto num = [](double v) { return common::FormatNumber(v); };
-  if (!(r.collision > 0.0))
-    Invalid(s, "config.103", "ranges_m.collision = " + num(r.collision) + " must be > 0");
-  if (!(r.collision < r.near_miss))
-    Invalid(s, "config.103",
-            "ranges_m.near_miss = " + num(r.near_miss) +
-                " must be > ranges_m.collision = " + num(r.collision));
-  if (!(r.near_miss < r.minimum))
-    Invalid(s, "config.103",
-            "ranges_m.minimum = " + num(r.minimum) +
-                " must be > ranges_m.near_miss = " + num(r.near_miss));
-  if (!(r.minimum < r.preferred))
-    Invalid(s, "config.103",
-            "ranges_m.preferred = " + num(r.preferred) +
-                " must be > ranges_m.minimum = " + num(r.minimum));
-  if (!(r.preferred <= r.detect))
-    Invalid(s, "config.103",
-            "ranges_m.detect = " + num(r.detect) +
-                " must be >= ranges_m.preferred = " + num(r.preferred));
+namespace {
 
-  auto positive = [&](const char* key, double v) {
-    if (!(v > 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be > 0");
-  };
-  auto non_negative = [&](const char* key, double v) {
-    if (!(v >= 0.0)) Invalid(s, "config.106", std::string(key) + " = " + num(v) + " must be >= 0");
-  };
-  auto percent = [&](const char* key, double v) {
+// The invariants of each section, checked in the order docs/configuration.md
+// lists the keys, so that the first broken one is reported.
+class Checker {
+ public:
+  explicit Checker(const std::string& source) : s_(source) {}
+
+  [[noreturn]] void Fail(const char* id, const std::string& msg) const { Invalid(s_, id, msg); }
+  static std::string Num(double v) { return common::FormatNumber(v); }
+
+  void Positive(const char* key, double v) const {
+    if (!(v > 0.0)) Fail("config.106", std::string(key) + " = " + Num(v) + " must be > 0");
+  }
+  void NonNegative(const char* key, double v) const {
+    if (!(v >= 0.0)) Fail("config.106", std::string(key) + " = " + Num(v) + " must be >= 0");
+  }
+  void Percent(const char* key, double v) const {
     if (!(v >= 0.0 && v <= 100.0))
-      Invalid(s, "config.107", std::string(key) + " = " + num(v) + " must be within [0, 100]");
-  };
-  auto angle = [&](const char* key, double v, double lo, double hi) {
+      Fail("config.107", std::string(key) + " = " + Num(v) + " must be within [0, 100]");
+  }
+  void Angle(const char* key, double v, double lo, double hi) const {
     if (!(v >= lo && v <= hi))
-      Invalid(s, "config.108",
-              std::string(key) + " = " + num(v) + " must be within [" + num(lo) + ", " + num(hi) +
-                  "] deg");
-  };
+      Fail("config.108", std::string(key) + " = " + Num(v) + " must be within [" + Num(lo) + ", " +
+                             Num(hi) + "] deg");
+  }
 
-  non_negative("encounter.hysteresis_m", c.encounter.hysteresis_m);
-  positive("encounter.max_gap_s", c.encounter.max_gap_s);
-  positive("encounter.step_s", c.encounter.step_s);
-  non_negative("encounter.stationary_speed_mps", c.encounter.stationary_speed_mps);
+ private:
+  const std::string& s_;
+};
 
-  angle("entry.alpha_crit_13_deg", c.entry.alpha_crit_13_deg, 0, 90);
-  angle("entry.alpha_crit_14_deg", c.entry.alpha_crit_14_deg, 0, 90);
-  angle("entry.alpha_crit_15_deg", c.entry.alpha_crit_15_deg, 0, 112.5);
+// 0 < R_col < R_nm < R_min < R_pref <= R_detect (Table 2).
+void CheckRanges(const RangesConfig& r, const Checker& k) {
+  if (!(r.collision > 0.0))
+    k.Fail("config.103", "ranges_m.collision = " + k.Num(r.collision) + " must be > 0");
+  if (!(r.collision < r.near_miss))
+    k.Fail("config.103", "ranges_m.near_miss = " + k.Num(r.near_miss) +
+                             " must be > ranges_m.collision = " + k.Num(r.collision));
+  if (!(r.near_miss < r.minimum))
+    k.Fail("config.103", "ranges_m.minimum = " + k.Num(r.minimum) +
+                             " must be > ranges_m.near_miss = " + k.Num(r.near_miss));
+  if (!(r.minimum < r.preferred))
+    k.Fail("config.103", "ranges_m.preferred = " + k.Num(r.preferred) +
+                             " must be > ranges_m.minimum = " + k.Num(r.minimum));
+  if (!(r.preferred <= r.detect))
+    k.Fail("config.103", "ranges_m.detect = " + k.Num(r.detect) +
+                             " must be >= ranges_m.preferred = " + k.Num(r.preferred));
+}
+
+void CheckEncounterAndEntry(const EvalConfig& c, const Checker& k) {
+  k.NonNegative("encounter.hysteresis_m", c.encounter.hysteresis_m);
+  k.Positive("encounter.max_gap_s", c.encounter.max_gap_s);
+  k.Positive("encounter.step_s", c.encounter.step_s);
+  k.NonNegative("encounter.stationary_speed_mps", c.encounter.stationary_speed_mps);
+
+  k.Angle("entry.alpha_crit_13_deg", c.entry.alpha_crit_13_deg, 0, 90);
+  k.Angle("entry.alpha_crit_14_deg", c.entry.alpha_crit_14_deg, 0, 90);
+  k.Angle("entry.alpha_crit_15_deg", c.entry.alpha_crit_15_deg, 0, 112.5);
   if (c.entry.alpha_crit_15_deg > c.entry.alpha_crit_14_deg)
-    Invalid(s, "config.109",
-            "entry.alpha_crit_15_deg = " + num(c.entry.alpha_crit_15_deg) +
-                " must be <= entry.alpha_crit_14_deg = " + num(c.entry.alpha_crit_14_deg) +
-                " (otherwise both vessels of one pair can be crossing give-way)");
-  non_negative("entry.risk_cpa_m", c.entry.risk_cpa_m);
+    k.Fail("config.109",
+           "entry.alpha_crit_15_deg = " + k.Num(c.entry.alpha_crit_15_deg) +
+               " must be <= entry.alpha_crit_14_deg = " + k.Num(c.entry.alpha_crit_14_deg) +
+               " (otherwise both vessels of one pair can be crossing give-way)");
+  k.NonNegative("entry.risk_cpa_m", c.entry.risk_cpa_m);
+}
 
-  percent("safety.score_collision_pct", c.safety.score_collision_pct);
-  percent("safety.score_near_miss_pct", c.safety.score_near_miss_pct);
-  percent("safety.score_minimum_pct", c.safety.score_minimum_pct);
-  percent("safety.score_preferred_pct", c.safety.score_preferred_pct);
-  if (!(c.safety.score_collision_pct <= c.safety.score_near_miss_pct &&
-        c.safety.score_near_miss_pct <= c.safety.score_minimum_pct &&
-        c.safety.score_minimum_pct <= c.safety.score_preferred_pct))
-    Invalid(s, "config.103",
-            "safety scores must not decrease with range: score_collision_pct = " +
-                num(c.safety.score_collision_pct) +
-                ", score_near_miss_pct = " + num(c.safety.score_near_miss_pct) +
-                ", score_minimum_pct = " + num(c.safety.score_minimum_pct) +
-                ", score_preferred_pct = " + num(c.safety.score_preferred_pct));
-  angle("safety.pose_alpha_cutoff_deg", c.safety.pose_alpha_cutoff_deg, 1, 180);
-  angle("safety.pose_beta_cutoff_deg", c.safety.pose_beta_cutoff_deg, 1, 180);
-  percent("safety.pose_max_pct", c.safety.pose_max_pct);
-  if (!(c.safety.weight_range >= 0.0 && c.safety.weight_range <= 1.0))
-    Invalid(s, "config.107",
-            "safety.weight_range = " + num(c.safety.weight_range) + " must be within [0, 1]");
-  non_negative("safety.pose_range_bonus_m", c.safety.pose_range_bonus_m);
+void CheckSafety(const SafetyConfig& s, const Checker& k) {
+  k.Percent("safety.score_collision_pct", s.score_collision_pct);
+  k.Percent("safety.score_near_miss_pct", s.score_near_miss_pct);
+  k.Percent("safety.score_minimum_pct", s.score_minimum_pct);
+  k.Percent("safety.score_preferred_pct", s.score_preferred_pct);
+  if (!(s.score_collision_pct <= s.score_near_miss_pct &&
+        s.score_near_miss_pct <= s.score_minimum_pct &&
+        s.score_minimum_pct <= s.score_preferred_pct))
+    k.Fail("config.103", "safety scores must not decrease with range: score_collision_pct = " +
+                             k.Num(s.score_collision_pct) +
+                             ", score_near_miss_pct = " + k.Num(s.score_near_miss_pct) +
+                             ", score_minimum_pct = " + k.Num(s.score_minimum_pct) +
+                             ", score_preferred_pct = " + k.Num(s.score_preferred_pct));
+  k.Angle("safety.pose_alpha_cutoff_deg", s.pose_alpha_cutoff_deg, 1, 180);
+  k.Angle("safety.pose_beta_cutoff_deg", s.pose_beta_cutoff_deg, 1, 180);
+  k.Percent("safety.pose_max_pct", s.pose_max_pct);
+  if (!(s.weight_range >= 0.0 && s.weight_range <= 1.0))
+    k.Fail("config.107",
+           "safety.weight_range = " + k.Num(s.weight_range) + " must be within [0, 1]");
+  k.NonNegative("safety.pose_range_bonus_m", s.pose_range_bonus_m);
+}
 
-  angle("maneuver.give_way_min_turn_deg", c.maneuver.give_way_min_turn_deg, 0, 180);
-  angle("maneuver.stand_on_min_turn_deg", c.maneuver.stand_on_min_turn_deg, 0, 180);
-  angle("maneuver.apparent_turn_deg", c.maneuver.apparent_turn_deg, 0, 180);
-  if (!(c.maneuver.apparent_turn_deg > c.maneuver.give_way_min_turn_deg &&
-        c.maneuver.apparent_turn_deg > c.maneuver.stand_on_min_turn_deg))
-    Invalid(s, "config.103",
-            "maneuver.apparent_turn_deg = " + num(c.maneuver.apparent_turn_deg) +
-                " must be > give_way_min_turn_deg and stand_on_min_turn_deg");
-  non_negative("maneuver.min_speed_change_mps", c.maneuver.min_speed_change_mps);
-  if (!(c.maneuver.apparent_slowdown_pct > 0.0 && c.maneuver.apparent_slowdown_pct <= 100.0))
-    Invalid(s, "config.107",
-            "maneuver.apparent_slowdown_pct = " + num(c.maneuver.apparent_slowdown_pct) +
-                " must be within (0, 100]");
-  positive("maneuver.turn_rate_min_dps", c.maneuver.turn_rate_min_dps);
-  non_negative("maneuver.turn_settle_s", c.maneuver.turn_settle_s);
-  positive("maneuver.turn_min_step_deg", c.maneuver.turn_min_step_deg);
+void CheckManeuver(const ManeuverConfig& m, const Checker& k) {
+  k.Angle("maneuver.give_way_min_turn_deg", m.give_way_min_turn_deg, 0, 180);
+  k.Angle("maneuver.stand_on_min_turn_deg", m.stand_on_min_turn_deg, 0, 180);
+  k.Angle("maneuver.apparent_turn_deg", m.apparent_turn_deg, 0, 180);
+  if (!(m.apparent_turn_deg > m.give_way_min_turn_deg &&
+        m.apparent_turn_deg > m.stand_on_min_turn_deg))
+    k.Fail("config.103", "maneuver.apparent_turn_deg = " + k.Num(m.apparent_turn_deg) +
+                             " must be > give_way_min_turn_deg and stand_on_min_turn_deg");
+  k.NonNegative("maneuver.min_speed_change_mps", m.min_speed_change_mps);
+  if (!(m.apparent_slowdown_pct > 0.0 && m.apparent_slowdown_pct <= 100.0))
+    k.Fail("config.107", "maneuver.apparent_slowdown_pct = " + k.Num(m.apparent_slowdown_pct) +
+                             " must be within (0, 100]");
+  k.Positive("maneuver.turn_rate_min_dps", m.turn_rate_min_dps);
+  k.NonNegative("maneuver.turn_settle_s", m.turn_settle_s);
+  k.Positive("maneuver.turn_min_step_deg", m.turn_min_step_deg);
+}
 
-  percent("give_way.delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
-  percent("give_way.turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
-  percent("give_way.speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
-  percent("give_way.non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
-  percent("give_way.hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
+// The penalties of the rule algorithms and the alert thresholds.
+void CheckRulesAndAlerts(const EvalConfig& c, const Checker& k) {
+  k.Percent("give_way.delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
+  k.Percent("give_way.turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
+  k.Percent("give_way.speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
+  k.Percent("give_way.non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
+  k.Percent("give_way.hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
 
-  percent("stand_on.course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
-  percent("stand_on.slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
-  non_negative("stand_on.in_extremis_range_m", c.stand_on.in_extremis_range_m);
-  percent("stand_on.port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
+  k.Percent("stand_on.course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
+  k.Percent("stand_on.slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
+  k.NonNegative("stand_on.in_extremis_range_m", c.stand_on.in_extremis_range_m);
+  k.Percent("stand_on.port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
 
-  non_negative("overtaking.bow_cross_range_m", c.overtaking.bow_cross_range_m);
-  percent("overtaking.bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
-  percent("overtaking.became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
+  k.NonNegative("overtaking.bow_cross_range_m", c.overtaking.bow_cross_range_m);
+  k.Percent("overtaking.bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
+  k.Percent("overtaking.became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
 
-  percent("head_on.non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
-  angle("head_on.pose_steering_deg", c.head_on.pose_steering_deg, -180, 180);
+  k.Percent("head_on.non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
+  k.Angle("head_on.pose_steering_deg", c.head_on.pose_steering_deg, -180, 180);
 
-  angle("crossing.pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg, -180, 180);
-  angle("crossing.pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg, -180, 180);
+  k.Angle("crossing.pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg, -180, 180);
+  k.Angle("crossing.pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg, -180, 180);
   if (!(c.crossing.pass_ahead_alpha_min_deg < c.crossing.pass_ahead_alpha_max_deg))
-    Invalid(s, "config.103",
-            "crossing.pass_ahead_alpha_min_deg = " + num(c.crossing.pass_ahead_alpha_min_deg) +
-                " must be < crossing.pass_ahead_alpha_max_deg = " +
-                num(c.crossing.pass_ahead_alpha_max_deg));
-  percent("crossing.pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
-  percent("crossing.give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
+    k.Fail("config.103",
+           "crossing.pass_ahead_alpha_min_deg = " + k.Num(c.crossing.pass_ahead_alpha_min_deg) +
+               " must be < crossing.pass_ahead_alpha_max_deg = " +
+               k.Num(c.crossing.pass_ahead_alpha_max_deg));
+  k.Percent("crossing.pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
+  k.Percent("crossing.give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
 
-  percent("alerts.compliance_threshold_pct", c.alerts.compliance_threshold_pct);
-  percent("alerts.safety_threshold_pct", c.alerts.safety_threshold_pct);
-  non_negative("alerts.max_report_age_diff_s", c.alerts.max_report_age_diff_s);
+  k.Percent("alerts.compliance_threshold_pct", c.alerts.compliance_threshold_pct);
+  k.Percent("alerts.safety_threshold_pct", c.alerts.safety_threshold_pct);
+  k.NonNegative("alerts.max_report_age_diff_s", c.alerts.max_report_age_diff_s);
+}
+
+}  // namespace
+
+void Validate(const EvalConfig& c, const std::string& s) {
+  const Checker k(s);
+  CheckRanges(c.ranges_m, k);
+  CheckEncounterAndEntry(c, k);
+  CheckSafety(c.safety, k);
+  CheckManeuver(c.maneuver, k);
+  CheckRulesAndAlerts(c, k);
 }
 
 }  // namespace roadtest::evaluator

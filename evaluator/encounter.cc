@@ -105,12 +105,9 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
   }
   ++held_samples_;
   stats_.peak_samples = std::max(stats_.peak_samples, held_samples_);
-  if (std::isnan(first_t_) || s.t_s < first_t_) {
-    if (std::isnan(first_t_))
-      first_t_ = s.t_s;
-    else if (next_frame_ == 0)
-      first_t_ = s.t_s;  // nothing analysed yet: move the origin
-  }
+  // The first sample sets the frames' origin; an earlier one moves it while
+  // no frame has been analysed yet.
+  if (std::isnan(first_t_) || (s.t_s < first_t_ && next_frame_ == 0)) first_t_ = s.t_s;
   max_t_ = std::max(max_t_, s.t_s);
   return in_order ? AddStatus::kOk : AddStatus::kReordered;
 }
@@ -179,12 +176,16 @@ void EncounterEngine::ProcessFrame(double t) {
   ++stats_.frames;
   const double prev_t = last_frame_t_;
   last_frame_t_ = t;
-  const double r_detect = config_.ranges_m.detect;
-  const double r_end = r_detect + config_.encounter.hysteresis_m;
+  LocateVessels(t);
+  UpdateActive(t, prev_t);
+  OpenEncounters(t, prev_t);
+}
 
+// Every vessel's position at frame t (frame_, brackets_) and its grid entry (cells_).
+void EncounterEngine::LocateVessels(double t) {
   // The loop reads only the compact cursors_ and frame_ and the samples they
   // point to; the next sample of the vessel 8 ahead is prefetched.
-  const double cell = r_detect;
+  const double cell = config_.ranges_m.detect;
   const double max_gap = config_.encounter.max_gap_s;
   cells_.clear();
   box_ = {};
@@ -234,8 +235,12 @@ void EncounterEngine::ProcessFrame(double t) {
     box_.max_cy = std::max(box_.max_cy, cy);
     cells_.push_back({cx, cy, static_cast<int>(i), f.prev_valid, f.cur, f.prev});
   }
+}
 
-  // 1. Update active encounters; close the finished ones (sorted: deterministic).
+// Updates the active encounters at frame t and closes the finished ones
+// (in pair-key order: deterministic).
+void EncounterEngine::UpdateActive(double t, double prev_t) {
+  const double r_end = config_.ranges_m.detect + config_.encounter.hysteresis_m;
   std::vector<Active*> done;
   for (Active& a : active_) {
     const FramePos& fa = frame_[static_cast<std::size_t>(a.a)];
@@ -264,31 +269,31 @@ void EncounterEngine::ProcessFrame(double t) {
       }
     }
   }
-  if (!done.empty()) {
-    std::sort(done.begin(), done.end(),
-              [](const Active* x, const Active* y) { return x->key < y->key; });
-    auto gap = [&](const Active* a) {
-      return !frame_[static_cast<std::size_t>(a->a)].cur_valid ||
-             !frame_[static_cast<std::size_t>(a->b)].cur_valid;
-    };
-    // Instants first: their duties must be gone before any encounter of the
-    // batch looks for another obligation (OtherObligation).
-    for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
-    for (Active* a : done) {
-      if (a->done) continue;
-      if (gap(a))
-        Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
-      else
-        Close(*a, t, true, "opened");
-      a->done = true;
-    }
-    std::erase_if(active_, [](const Active& a) { return a.done; });
+  if (done.empty()) return;
+  std::sort(done.begin(), done.end(),
+            [](const Active* x, const Active* y) { return x->key < y->key; });
+  auto gap = [&](const Active* a) {
+    return !frame_[static_cast<std::size_t>(a->a)].cur_valid ||
+           !frame_[static_cast<std::size_t>(a->b)].cur_valid;
+  };
+  // Instants first: their duties must be gone before any encounter of the
+  // batch looks for another obligation (OtherObligation).
+  for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
+  for (Active* a : done) {
+    if (a->done) continue;
+    if (gap(a))
+      Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
+    else
+      Close(*a, t, true, "opened");
+    a->done = true;
   }
+  std::erase_if(active_, [](const Active& a) { return a.done; });
+}
 
-  // 2. New encounters: pairs within R_detect found through the grid.
+// New encounters at frame t: pairs within R_detect found through the grid.
+void EncounterEngine::OpenEncounters(double t, double prev_t) {
   std::vector<std::pair<int, int>> fresh_pairs;
   FindNewPairs(&fresh_pairs);
-  const double r2 = r_detect * r_detect;
   std::sort(fresh_pairs.begin(), fresh_pairs.end());
   for (auto [i, j] : fresh_pairs) {
     Vessel& vi = vessels_[static_cast<std::size_t>(i)];
@@ -297,17 +302,8 @@ void EncounterEngine::ProcessFrame(double t) {
     const FramePos& fj = frame_[static_cast<std::size_t>(j)];
     double t_detect = t;
     if (fi.prev_valid && fj.prev_valid && std::isfinite(prev_t)) {
-      // Solve |d0 + u (d1 - d0)| = R_detect for the first u in [0, 1].
-      const Vec2 d0 = fj.prev - fi.prev, d1 = fj.cur - fi.cur, w = d1 - d0;
-      const double qa = w.squaredNorm(), qb = 2.0 * d0.dot(w), qc = d0.squaredNorm() - r2;
-      if (qc > 0.0 && qa > 1e-12) {
-        const double disc = qb * qb - 4.0 * qa * qc;
-        if (disc >= 0.0) {
-          const double u = std::clamp((-qb - std::sqrt(disc)) / (2.0 * qa), 0.0, 1.0);
-          const double cand = prev_t + u * (t - prev_t);
-          if (vi.track.At(cand) && vj.track.At(cand)) t_detect = cand;
-        }
-      }
+      const double cand = DetectionTime(fi, fj, t, prev_t);
+      if (!std::isnan(cand) && vi.track.At(cand) && vj.track.At(cand)) t_detect = cand;
     }
     const std::uint64_t key = PairKey(i, j);
     Active& a = active_.emplace_back();
@@ -329,6 +325,22 @@ void EncounterEngine::ProcessFrame(double t) {
     vj.partners.push_back(i);
     ++stats_.encounters;
   }
+}
+
+// When the range crossed R_detect between frames prev_t and t, moving
+// linearly: the first u in [0, 1] with |d0 + u (d1 - d0)| = R_detect. NaN
+// when it was inside R_detect already at prev_t or did not move.
+double EncounterEngine::DetectionTime(const FramePos& fi, const FramePos& fj, double t,
+                                      double prev_t) const {
+  const double r_detect = config_.ranges_m.detect;
+  const Vec2 d0 = fj.prev - fi.prev, d1 = fj.cur - fi.cur, w = d1 - d0;
+  const double qa = w.squaredNorm(), qb = 2.0 * d0.dot(w),
+               qc = d0.squaredNorm() - r_detect * r_detect;
+  if (!(qc > 0.0 && qa > 1e-12)) return std::numeric_limits<double>::quiet_NaN();
+  const double disc = qb * qb - 4.0 * qa * qc;
+  if (disc < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  const double u = std::clamp((-qb - std::sqrt(disc)) / (2.0 * qa), 0.0, 1.0);
+  return prev_t + u * (t - prev_t);
 }
 
 void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
@@ -498,10 +510,9 @@ std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
                                             const EvalConfig& config,
                                             EncounterEngine::Stats* stats) {
   std::vector<EncounterResult> out;
-  EvalConfig c = config;
   // The engine re-buffers the samples with encounter.max_gap_s as the gap
   // limit; the input tracks' own limit is not used.
-  EncounterEngine engine(c, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
+  EncounterEngine engine(config, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
   for (const Track& tr : tracks)
     for (const State& s : tr.samples()) engine.Add(tr.info(), s);
   engine.Finish();

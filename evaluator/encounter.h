@@ -59,7 +59,8 @@ class EncounterEngine {
     bool time_ordered = false;
   };
   EncounterEngine(const EvalConfig& config, Sink sink, Options options);
-  EncounterEngine(const EvalConfig& config, Sink sink) : EncounterEngine(config, sink, Options{}) {}
+  EncounterEngine(const EvalConfig& config, Sink sink)
+      : EncounterEngine(config, std::move(sink), Options{}) {}
   ~EncounterEngine();
   EncounterEngine(const EncounterEngine&) = delete;
   EncounterEngine& operator=(const EncounterEngine&) = delete;
@@ -120,6 +121,9 @@ class EncounterEngine {
   struct Vessel;
   struct Active;
   void ProcessFrame(double t);
+  void LocateVessels(double t);
+  void UpdateActive(double t, double prev_t);
+  void OpenEncounters(double t, double prev_t);
   void ProcessFramesUpTo(double target, bool strictly_before);
   void StopTimeOrdered();  // Options::time_ordered no longer holds: back to the lag
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
@@ -180,6 +184,7 @@ class EncounterEngine {
     bool cur_valid = false, prev_valid = false;
   };
   std::vector<FramePos> frame_;
+  double DetectionTime(const FramePos& fi, const FramePos& fj, double t, double prev_t) const;
   // Per vessel with cur_valid, the samples bracketing the latest frame time
   // (b null when a is at it). Valid only inside the ProcessFrame that set
   // them: Add may move samples.

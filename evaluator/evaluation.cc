@@ -60,23 +60,157 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
   return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
 }
 
+namespace {
+
+// MeasureManeuver over [t0, t1], reused from the other perspective when it
+// measured the same vessel with the same threshold (same window: both
+// perspectives share rule entry and CPA).
+const ManeuverSummary& Measured(SharedEvaluation* shared, const Track& who, const Track& other,
+                                double t0, double t1, double min_turn, const EvalConfig& c) {
+  for (const auto& m : shared->maneuvers)
+    if (m.own == &who && m.t0_s == t0 && m.t1_s == t1 && m.min_turn_deg == min_turn)
+      return m.summary;
+  shared->maneuvers.push_back(
+      {&who, t0, t1, min_turn, MeasureManeuver(who, other, t0, t1, min_turn, c)});
+  return shared->maneuvers.back().summary;
+}
+
+// Hindrance (Alg. 4 line 6): the stand-on contact had to maneuver while risk remained.
+void FindHindrance(const Track& own, const Track& contact, const EncounterResult& r,
+                   const EvalConfig& c, SharedEvaluation* shared, EncounterFacts* f) {
+  const ManeuverSummary& mc =
+      Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
+               c.maneuver.stand_on_min_turn_deg, c);
+  // The stand-on's evasive action: its first turn when it turned, else its
+  // first detectable change.
+  const std::optional<double> t_act =
+      !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
+  if (!t_act || mc.stationary) return;
+  const auto a = own.At(*t_act), b = contact.At(*t_act);
+  if (!a || !b) return;
+  const double pred = PredictCpa(*a, *b).r_m;
+  if (pred < c.ranges_m.minimum) {
+    f->hindrance_t_s = *t_act;
+    f->hindrance_predicted_cpa_m = pred;
+  }
+}
+
+// In extremis (Rule 17(a)(ii)/(b)) is judged where the stand-on vessel made
+// its largest turn (its evasive action), else at its first detectable change.
+void FindStandOnAction(const Track& own, const Track& contact, const ManeuverSummary& m,
+                       EncounterFacts* f) {
+  double t_act = *m.t_maneuver_s;
+  double best = 0.0;
+  for (const Turn& tn : m.turns)
+    if (std::abs(tn.change_deg) > best) {
+      best = std::abs(tn.change_deg);
+      t_act = tn.t_start_s;
+    }
+  const auto a = own.At(t_act), b = contact.At(t_act);
+  if (!a || !b) return;
+  f->evasive_range_m = (b->pos_m - a->pos_m).norm();
+  f->predicted_cpa_at_maneuver_m = PredictCpa(*a, *b).r_m;
+  f->contact_to_port_at_maneuver = RelativeBearingDeg(*a, *b) > 180.0;
+}
+
+// The overtaking vessel's track relative to the overtaken one (Alg. 12):
+// where it crossed the overtaken bow, and when it became a crossing (Rule 13(d)).
+void FollowOvertaking(const Track& own, const Track& contact, const EncounterWindow& w,
+                      const EncounterResult& r, const EvalConfig& c, EncounterFacts* f) {
+  bool have_prev = false;
+  double prev_alpha = 0.0;
+  TrackCursor own_at(own, r.t_entry_s), contact_at(contact, r.t_entry_s);
+  const SampleTimes times(own, r.t_entry_s, w.t_end_s);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double t = times[k];
+    const auto a = own_at.At(t), b = contact_at.At(t);
+    if (!a || !b) {
+      have_prev = false;
+      continue;
+    }
+    const double alpha = ContactAngleDeg(*a, *b);  // own's bearing from the overtaken bow
+    const double range = (b->pos_m - a->pos_m).norm();
+    // Crossing the overtaken bow: alpha changes sign through 0 (not through 180).
+    if (have_prev && std::abs(prev_alpha) < 90.0 && std::abs(alpha) < 90.0 &&
+        std::signbit(prev_alpha) != std::signbit(alpha)) {
+      f->bow_cross_range_m = std::min(f->bow_cross_range_m.value_or(range), range);
+    }
+    prev_alpha = alpha;
+    have_prev = true;
+    // Rule 13(d): ahead of the overtaken beam sector, still closing, risk remains.
+    if (!f->became_crossing_t_s && t <= r.t_cpa_s && std::abs(alpha) < 67.5 &&
+        RangeRate(*a, *b) < -0.1 && PredictCpa(*a, *b).r_m < c.ranges_m.minimum) {
+      f->became_crossing_t_s = t;
+    }
+  }
+}
+
+// The facts the rule algorithms (rules.h) judge, for the perspective `r`.
+EncounterFacts FactsOf(const EncounterResult& r, const std::string& other_obligation) {
+  EncounterFacts f;
+  f.role = r.role;
+  f.r_detect_m = r.r_entry_m;  // Alg. 5: range when the risk was first assessed
+  f.pose0 = r.pose0;
+  f.r_cpa_m = r.r_cpa_m;
+  f.t_cpa_s = r.t_cpa_s;
+  f.pose_cpa = r.pose_cpa;
+  f.safety = r.safety;
+  f.own = r.maneuver;
+  f.other_obligation = IsStandOn(r.role) ? other_obligation : "";
+  return f;
+}
+
+// Notes that explain the result. `so`, `sc`: the states when the role was
+// assessed, from which the maneuver is also measured
+// (r.maneuver.stationary == IsStationary(so, c)).
+void AddNotes(const EncounterWindow& w, const State& so, const State& sc, const EvalConfig& c,
+              EncounterResult* r) {
+  if (!w.complete)
+    r->notes.push_back("encounter truncated (" + w.end_reason +
+                       ") before it opened beyond R_detect");
+  if (r->t_entry_s > w.t_detect_s)
+    r->notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m",
+                                r->t_entry_s, r->r_entry_m));
+  if (r->r_detect_m < c.ranges_m.detect - 1.0)
+    r->notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
+                                c.ranges_m.detect, r->r_detect_m));
+  if (IsStationary(so, c))
+    r->notes.push_back(Sentence(
+        "stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, no rule, no "
+        "maneuver penalties",
+        GroundSpeedMps(so), c.encounter.stationary_speed_mps));
+  else if (IsStationary(sc, c))
+    r->notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: no rule",
+                                GroundSpeedMps(sc), c.encounter.stationary_speed_mps));
+  if (r->maneuver.turns.size() > 1)
+    r->notes.push_back(
+        Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",
+                 r->maneuver.turns.size()));
+}
+
+// The measured series (heading, speed, range), decimated to at most about
+// kSeriesPoints points, for -vv reports.
+constexpr std::size_t kSeriesPoints = 60;
+void FillSeries(const Track& own, const Track& contact, const EncounterWindow& w,
+                EncounterResult* r) {
+  const SampleTimes ts(own, w.t_detect_s, r->t_cpa_s);
+  const std::size_t stride = std::max<std::size_t>(1, ts.size() / kSeriesPoints);
+  r->series.reserve((ts.size() + stride - 1) / stride);
+  TrackCursor own_at(own, w.t_detect_s), contact_at(contact, w.t_detect_s);
+  for (std::size_t i = 0; i < ts.size(); i += stride) {
+    const auto a = own_at.At(ts[i]), b = contact_at.At(ts[i]);
+    if (a && b)
+      r->series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
+  }
+}
+
+}  // namespace
+
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
                                     const EncounterWindow& w, const std::string& other_obligation,
                                     const EvalConfig& c, SharedEvaluation* shared) {
   SharedEvaluation local;
   if (shared == nullptr) shared = &local;
-  // MeasureManeuver over [t0, t1], reused from the other perspective when it
-  // measured the same vessel with the same threshold (same window: both
-  // perspectives share rule entry and CPA).
-  auto measure = [&](const Track& who, const Track& other, double t0, double t1,
-                     double min_turn) -> const ManeuverSummary& {
-    for (const auto& m : shared->maneuvers)
-      if (m.own == &who && m.t0_s == t0 && m.t1_s == t1 && m.min_turn_deg == min_turn)
-        return m.summary;
-    shared->maneuvers.push_back(
-        {&who, t0, t1, min_turn, MeasureManeuver(who, other, t0, t1, min_turn, c)});
-    return shared->maneuvers.back().summary;
-  };
   EncounterResult r;
   r.vessel = own.info().id;
   r.contact = contact.info().id;
@@ -109,123 +243,18 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   const double md =
       IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
-  r.maneuver = measure(own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md);
+  r.maneuver = Measured(shared, own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
 
-  EncounterFacts f;
-  f.role = r.role;
-  f.r_detect_m = r.r_entry_m;  // Alg. 5: range when the risk was first assessed
-  f.pose0 = r.pose0;
-  f.r_cpa_m = r.r_cpa_m;
-  f.t_cpa_s = r.t_cpa_s;
-  f.pose_cpa = r.pose_cpa;
-  f.safety = r.safety;
-  f.own = r.maneuver;
-  f.other_obligation = IsStandOn(r.role) ? other_obligation : "";
-
-  if (IsGiveWay(r.role)) {
-    // Hindrance: the stand-on contact had to maneuver while risk remained.
-    const ManeuverSummary& mc =
-        measure(contact, own, t_ref, std::max(r.t_cpa_s, t_ref), c.maneuver.stand_on_min_turn_deg);
-    // The stand-on's evasive action: its first turn when it turned, else its
-    // first detectable change.
-    const std::optional<double> t_act =
-        !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
-    if (t_act && !mc.stationary) {
-      const auto a = own.At(*t_act), b = contact.At(*t_act);
-      if (a && b) {
-        const double pred = PredictCpa(*a, *b).r_m;
-        if (pred < c.ranges_m.minimum) {
-          f.hindrance_t_s = *t_act;
-          f.hindrance_predicted_cpa_m = pred;
-        }
-      }
-    }
-  }
-  if (IsStandOn(r.role) && r.maneuver.t_maneuver_s) {
-    // In extremis is judged where the stand-on vessel made its largest turn
-    // (its evasive action), else at its first detectable change.
-    double t_act = *r.maneuver.t_maneuver_s;
-    double best = 0.0;
-    for (const Turn& tn : r.maneuver.turns)
-      if (std::abs(tn.change_deg) > best) {
-        best = std::abs(tn.change_deg);
-        t_act = tn.t_start_s;
-      }
-    const auto a = own.At(t_act), b = contact.At(t_act);
-    if (a && b) {
-      f.evasive_range_m = (b->pos_m - a->pos_m).norm();
-      f.predicted_cpa_at_maneuver_m = PredictCpa(*a, *b).r_m;
-      f.contact_to_port_at_maneuver = RelativeBearingDeg(*a, *b) > 180.0;
-    }
-  }
-  if (r.role == Role::kOvertaking) {
-    bool have_prev = false;
-    double prev_alpha = 0.0;
-    TrackCursor own_at(own, t_ref), contact_at(contact, t_ref);
-    const SampleTimes times(own, t_ref, w.t_end_s);
-    for (std::size_t k = 0; k < times.size(); ++k) {
-      const double t = times[k];
-      const auto a = own_at.At(t), b = contact_at.At(t);
-      if (!a || !b) {
-        have_prev = false;
-        continue;
-      }
-      const double alpha = ContactAngleDeg(*a, *b);  // own's bearing from the overtaken bow
-      const double range = (b->pos_m - a->pos_m).norm();
-      // Crossing the overtaken bow: alpha changes sign through 0 (not through 180).
-      if (have_prev && std::abs(prev_alpha) < 90.0 && std::abs(alpha) < 90.0 &&
-          std::signbit(prev_alpha) != std::signbit(alpha)) {
-        f.bow_cross_range_m = std::min(f.bow_cross_range_m.value_or(range), range);
-      }
-      prev_alpha = alpha;
-      have_prev = true;
-      // Rule 13(d): ahead of the overtaken beam sector, still closing, risk remains.
-      if (!f.became_crossing_t_s && t <= r.t_cpa_s && std::abs(alpha) < 67.5 &&
-          RangeRate(*a, *b) < -0.1 && PredictCpa(*a, *b).r_m < c.ranges_m.minimum) {
-        f.became_crossing_t_s = t;
-      }
-    }
-  }
+  EncounterFacts f = FactsOf(r, other_obligation);
+  if (IsGiveWay(r.role)) FindHindrance(own, contact, r, c, shared, &f);
+  if (IsStandOn(r.role) && r.maneuver.t_maneuver_s) FindStandOnAction(own, contact, r.maneuver, &f);
+  if (r.role == Role::kOvertaking) FollowOvertaking(own, contact, w, r, c, &f);
 
   const RuleScore score = ScoreRule(f, c);
   r.compliance_pct = score.compliance_pct;
   r.penalties = score.penalties;
-
-  if (!w.complete)
-    r.notes.push_back("encounter truncated (" + w.end_reason +
-                      ") before it opened beyond R_detect");
-  if (t_ref > w.t_detect_s)
-    r.notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m",
-                               t_ref, r.r_entry_m));
-  if (r.r_detect_m < c.ranges_m.detect - 1.0)
-    r.notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
-                               c.ranges_m.detect, r.r_detect_m));
-  // (so, sc: the states when the role was assessed, from which the maneuver
-  // is also measured: r.maneuver.stationary == IsStationary(so, c).)
-  if (IsStationary(so, c))
-    r.notes.push_back(Sentence(
-        "stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, no rule, no "
-        "maneuver penalties",
-        GroundSpeedMps(so), c.encounter.stationary_speed_mps));
-  else if (IsStationary(sc, c))
-    r.notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: no rule",
-                               GroundSpeedMps(sc), c.encounter.stationary_speed_mps));
-  if (r.maneuver.turns.size() > 1)
-    r.notes.push_back(
-        Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",
-                 r.maneuver.turns.size()));
-
-  // Measured series, decimated to at most ~60 points, for -vv reports.
-  if (!shared->series) return r;
-  const SampleTimes ts(own, w.t_detect_s, r.t_cpa_s);
-  const std::size_t stride = std::max<std::size_t>(1, ts.size() / 60);
-  r.series.reserve((ts.size() + stride - 1) / stride);
-  TrackCursor own_at(own, w.t_detect_s), contact_at(contact, w.t_detect_s);
-  for (std::size_t i = 0; i < ts.size(); i += stride) {
-    const auto a = own_at.At(ts[i]), b = contact_at.At(ts[i]);
-    if (a && b)
-      r.series.push_back({ts[i], a->heading_deg, a->speed_mps, (b->pos_m - a->pos_m).norm()});
-  }
+  AddNotes(w, so, sc, c, &r);
+  if (shared->series) FillSeries(own, contact, w, &r);
   return r;
 }
 

@@ -38,7 +38,8 @@ std::string FixedAngle(double deg, int decimals, double lo) {
   std::string s = Fixed(deg, decimals);
   const std::string hi = Fixed(lo + 360.0, decimals);
   if (s == hi) s = Fixed(lo, decimals);
-  if (s == "-" + Fixed(0.0, decimals)) s.erase(0, 1);  // alpha -0.00001 reads "0.0"
+  if (s.front() == '-' && s.compare(1, std::string::npos, Fixed(0.0, decimals)) == 0)
+    s.erase(0, 1);  // alpha -0.00001 reads "0.0"
   return s;
 }
 std::string Alpha(double deg, int decimals) { return FixedAngle(deg, decimals, -180.0); }

@@ -51,7 +51,9 @@ class ChunkPool {
         ::mmap(nullptr, kSlab + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
     const auto aligned = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-    base = reinterpret_cast<std::byte*>(aligned);
+    // The huge-page boundary inside the mapping: arithmetic on the address is
+    // the point here, so the cast back is intended.
+    base = reinterpret_cast<std::byte*>(aligned);  // NOLINT(performance-no-int-to-ptr)
     (void)::madvise(base, kSlab, MADV_HUGEPAGE);  // best effort: THP may be off
 #else
     base = static_cast<std::byte*>(::operator new(kSlab));

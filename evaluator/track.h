@@ -127,8 +127,8 @@ class Track {
   // Samples live in fixed chunks of kChunk from a process-wide pool
   // (track.cc): appending never copies earlier samples, trimming hands whole
   // chunks back for reuse, and the pool backs them with transparent huge
-  // pages where the kernel allows, because first-touch page faults were the
-  // largest single cost of streaming a large file (docs/performance.md).
+  // pages where the kernel allows: otherwise first-touch page faults dominate
+  // the cost of streaming a large file (docs/performance.md).
   static constexpr std::size_t kChunkBits = 6;
   static constexpr std::size_t kChunk = std::size_t{1} << kChunkBits;
   static_assert(kChunk == kSamplesPerChunk);

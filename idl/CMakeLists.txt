@@ -37,7 +37,7 @@ set_target_properties(roadtest_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Project warnings for topics.cc; generated code is not ours to fix, so it is
 # compiled with -w (which wins over -Werror) and its headers are SYSTEM for
 # consumers.
-target_compile_options(roadtest_idl PRIVATE ${ROADTEST_WARNINGS})
+target_compile_options(roadtest_idl PRIVATE ${ROADTEST_WARNINGS} ${ROADTEST_SANITIZE_FLAGS})
 set_source_files_properties(${_rt_gen_srcs} PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(roadtest_idl SYSTEM PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)

@@ -73,10 +73,9 @@ Profile ProfileOf(Topic topic) {
     // One Join per vessel (keyed), kept for a proctor that starts after the
     // vessel. Keying also gives the proctor per-vessel liveliness: when a
     // vessel's participant goes away its instance becomes NOT_ALIVE.
+    // Assignment: each vessel's current assignment, kept for a vessel that
+    // (re)starts after it was published.
     case Topic::kJoin:
-      return {kTransientLocal, kKeepLast, 1, kMaxVessels, kMaxVessels};
-    // Each vessel's current assignment, kept for a vessel that (re)starts
-    // after it was published.
     case Topic::kAssignment:
       return {kTransientLocal, kKeepLast, 1, kMaxVessels, kMaxVessels};
     // Ticks are events: a late joiner must not act on an old tick (VOLATILE).

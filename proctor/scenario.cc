@@ -27,7 +27,9 @@ class Obj {
       Fail("scenario.602", (path_.empty() ? std::string("the value") : path_) + " = " + j_.dump() +
                                " must be an object");
   }
-  ~Obj() noexcept(false) {
+  // Throws on purpose: leaving the scope of a fully read object is where an
+  // unknown key is found (never while another exception unwinds).
+  ~Obj() noexcept(false) {  // NOLINT(bugprone-exception-escape)
     if (std::uncaught_exceptions()) return;
     for (const auto& [k, v] : j_.items())
       if (!used_.count(k))
@@ -355,7 +357,7 @@ Suite ParseSuite(const json& doc, const std::string& source) {
     } else {
       docs.push_back(entry);
     }
-    for (json d : docs) {
+    for (const json& d : docs) {
       json merged = defaults;
       merged.merge_patch(d);
       Scenario s = ParseScenario(merged, source);

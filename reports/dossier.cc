@@ -211,112 +211,132 @@ void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::
   }
 }
 
+namespace {
+
+// One JUnit test case: a scenario or a category.
+struct JUnitCase {
+  std::string name, kind, message, body, system_out;  // kind: "", "failure", "error", "skipped"
+  std::string type;
+};
+
+struct JUnitSuite {
+  std::string name;
+  std::vector<JUnitCase> cases;
+};
+
+// Scenario i: an error when it did not complete, else the worst finding citing its encounters;
+// its encounters' figures and role check as system-out.
+JUnitCase ScenarioCase(const DossierInput& in, const RunVerdict& verdict, std::size_t i) {
+  const ScenarioOutcome& s = in.run.scenarios[i];
+  JUnitCase c;
+  c.name = s.scenario_id;
+  std::vector<std::string> lines;
+  for (const auto& r : s.encounters)
+    lines.push_back(r.vessel + " vs " + r.contact + " " + evaluator::RoleName(r.role) + ": r_cpa " +
+                    Fixed(r.r_cpa_m, 0) + " m, safety " + Fixed(r.safety.score_pct, 1) +
+                    " %, compliance " +
+                    (r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("-")));
+  if (s.role_mismatch) lines.push_back("role check: " + *s.role_mismatch);
+  c.system_out = Join(lines, "\n");
+  if (s.status != ScenarioStatus::kCompleted) {
+    c.kind = "error";
+    c.type = ScenarioStatusName(s.status);
+    c.message =
+        std::string(ScenarioStatusName(s.status)) + (s.reason.empty() ? "" : ": " + s.reason);
+  } else {
+    const auto [worst, sentences] = ScenarioFindings(verdict, i);
+    if (worst != Verdict::kPass) {
+      c.kind = worst == Verdict::kFail ? "failure" : "error";
+      c.type = VerdictName(worst);
+      c.message = sentences.front();
+      c.body = Join(sentences, "\n");
+    }
+  }
+  return c;
+}
+
+// A category: FAIL is a failure, INCONCLUSIVE an error, NOT EVALUATED skipped; its checks and
+// notes as system-out.
+JUnitCase CategoryCase(const CategoryVerdict& v) {
+  JUnitCase c;
+  c.name = std::string(CategoryNumeral(v.category)) + " " + CategoryTitle(v.category);
+  std::vector<std::string> lines;
+  for (const Check& k : v.checks)
+    lines.push_back(std::string(VerdictName(k.outcome)) + ": " + k.sentence);
+  for (const auto& n : v.notes) lines.push_back("note: " + n);
+  c.system_out = Join(lines, "\n");
+  const std::string first =
+      v.reasons.empty() ? std::string(VerdictName(v.verdict)) : v.reasons.front();
+  switch (v.verdict) {
+    case Verdict::kPass:
+      break;
+    case Verdict::kFail:
+      c.kind = "failure";
+      break;
+    case Verdict::kInconclusive:
+      c.kind = "error";
+      break;
+    case Verdict::kNotEvaluated:
+      c.kind = "skipped";
+      break;
+  }
+  if (!c.kind.empty()) {
+    c.type = VerdictName(v.verdict);
+    c.message = first;
+    if (v.verdict != Verdict::kNotEvaluated) c.body = Join(v.reasons, "\n");
+  }
+  return c;
+}
+
+int CountKind(const std::vector<JUnitCase>& cs, const char* kind) {
+  int n = 0;
+  for (const JUnitCase& c : cs) n += c.kind == kind ? 1 : 0;
+  return n;
+}
+
+// The tests / failures / errors / skipped attributes of a <testsuite> or <testsuites>.
+std::string CountAttrs(const std::vector<JUnitCase>& cs) {
+  return " tests=\"" + std::to_string(cs.size()) + "\" failures=\"" +
+         std::to_string(CountKind(cs, "failure")) + "\" errors=\"" +
+         std::to_string(CountKind(cs, "error")) + "\" skipped=\"" +
+         std::to_string(CountKind(cs, "skipped")) + "\"";
+}
+
+// One <testcase> of the suite named `suite`.
+void WriteTestCase(const std::string& suite, const JUnitCase& c, std::ostream& out) {
+  out << "    <testcase classname=" << Attr("roadtest." + suite) << " name=" << Attr(c.name)
+      << ">\n";
+  if (!c.kind.empty()) {
+    out << "      <" << c.kind << " message=" << Attr(c.message) << " type=" << Attr(c.type);
+    if (c.body.empty()) {
+      out << "/>\n";
+    } else {
+      out << ">" << EscapeXml(c.body) << "</" << c.kind << ">\n";
+    }
+  }
+  if (!c.system_out.empty())
+    out << "      <system-out>" << EscapeXml(c.system_out) << "</system-out>\n";
+  out << "    </testcase>\n";
+}
+
+}  // namespace
+
 void WriteJUnit(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
-  struct Case {
-    std::string name, kind, message, body, system_out;  // kind: "", "failure", "error", "skipped"
-    std::string type;
-  };
-  struct Suite {
-    std::string name;
-    std::vector<Case> cases;
-  };
-  std::vector<Suite> suites(2);
+  std::vector<JUnitSuite> suites(2);
   suites[0].name = "scenarios";
   suites[1].name = "categories";
+  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i)
+    suites[0].cases.push_back(ScenarioCase(in, verdict, i));
+  for (const CategoryVerdict& v : verdict.categories) suites[1].cases.push_back(CategoryCase(v));
 
-  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
-    const ScenarioOutcome& s = in.run.scenarios[i];
-    Case c;
-    c.name = s.scenario_id;
-    std::vector<std::string> lines;
-    for (const auto& r : s.encounters)
-      lines.push_back(r.vessel + " vs " + r.contact + " " + evaluator::RoleName(r.role) +
-                      ": r_cpa " + Fixed(r.r_cpa_m, 0) + " m, safety " +
-                      Fixed(r.safety.score_pct, 1) + " %, compliance " +
-                      (r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("-")));
-    if (s.role_mismatch) lines.push_back("role check: " + *s.role_mismatch);
-    c.system_out = Join(lines, "\n");
-    if (s.status != ScenarioStatus::kCompleted) {
-      c.kind = "error";
-      c.type = ScenarioStatusName(s.status);
-      c.message =
-          std::string(ScenarioStatusName(s.status)) + (s.reason.empty() ? "" : ": " + s.reason);
-    } else {
-      const auto [worst, sentences] = ScenarioFindings(verdict, i);
-      if (worst != Verdict::kPass) {
-        c.kind = worst == Verdict::kFail ? "failure" : "error";
-        c.type = VerdictName(worst);
-        c.message = sentences.front();
-        c.body = Join(sentences, "\n");
-      }
-    }
-    suites[0].cases.push_back(std::move(c));
-  }
-
-  for (const CategoryVerdict& v : verdict.categories) {
-    Case c;
-    c.name = std::string(CategoryNumeral(v.category)) + " " + CategoryTitle(v.category);
-    std::vector<std::string> lines;
-    for (const Check& k : v.checks)
-      lines.push_back(std::string(VerdictName(k.outcome)) + ": " + k.sentence);
-    for (const auto& n : v.notes) lines.push_back("note: " + n);
-    c.system_out = Join(lines, "\n");
-    const std::string first =
-        v.reasons.empty() ? std::string(VerdictName(v.verdict)) : v.reasons.front();
-    switch (v.verdict) {
-      case Verdict::kPass:
-        break;
-      case Verdict::kFail:
-        c.kind = "failure";
-        break;
-      case Verdict::kInconclusive:
-        c.kind = "error";
-        break;
-      case Verdict::kNotEvaluated:
-        c.kind = "skipped";
-        break;
-    }
-    if (!c.kind.empty()) {
-      c.type = VerdictName(v.verdict);
-      c.message = first;
-      if (v.verdict != Verdict::kNotEvaluated) c.body = Join(v.reasons, "\n");
-    }
-    suites[1].cases.push_back(std::move(c));
-  }
-
-  auto counts = [](const std::vector<Case>& cs, const char* kind) {
-    int n = 0;
-    for (const Case& c : cs) n += c.kind == kind ? 1 : 0;
-    return n;
-  };
-  auto attrs = [&](const std::vector<Case>& cs) {
-    return " tests=\"" + std::to_string(cs.size()) + "\" failures=\"" +
-           std::to_string(counts(cs, "failure")) + "\" errors=\"" +
-           std::to_string(counts(cs, "error")) + "\" skipped=\"" +
-           std::to_string(counts(cs, "skipped")) + "\"";
-  };
-  std::vector<Case> all;
-  for (const Suite& s : suites) all.insert(all.end(), s.cases.begin(), s.cases.end());
+  std::vector<JUnitCase> all;
+  for (const JUnitSuite& s : suites) all.insert(all.end(), s.cases.begin(), s.cases.end());
 
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<testsuites name=" << Attr("roadtest " + in.session.id) << attrs(all) << ">\n";
-  for (const Suite& s : suites) {
-    out << "  <testsuite name=" << Attr(s.name) << attrs(s.cases) << ">\n";
-    for (const Case& c : s.cases) {
-      out << "    <testcase classname=" << Attr("roadtest." + s.name) << " name=" << Attr(c.name)
-          << ">\n";
-      if (!c.kind.empty()) {
-        out << "      <" << c.kind << " message=" << Attr(c.message) << " type=" << Attr(c.type);
-        if (c.body.empty()) {
-          out << "/>\n";
-        } else {
-          out << ">" << EscapeXml(c.body) << "</" << c.kind << ">\n";
-        }
-      }
-      if (!c.system_out.empty())
-        out << "      <system-out>" << EscapeXml(c.system_out) << "</system-out>\n";
-      out << "    </testcase>\n";
-    }
+  out << "<testsuites name=" << Attr("roadtest " + in.session.id) << CountAttrs(all) << ">\n";
+  for (const JUnitSuite& s : suites) {
+    out << "  <testsuite name=" << Attr(s.name) << CountAttrs(s.cases) << ">\n";
+    for (const JUnitCase& c : s.cases) WriteTestCase(s.name, c, out);
     out << "  </testsuite>\n";
   }
   out << "</testsuites>\n";

@@ -196,9 +196,8 @@ std::string Or(const std::optional<double>& v, int d, const char* unit) {
   return v ? Fixed(*v, d) + unit : std::string("-");
 }
 
-}  // namespace
-
-void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
+// The document head and the title with the overall verdict.
+void WriteHead(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>roadtest "
          "dossier "
       << H(in.session.id) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
@@ -207,7 +206,10 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
       << "</h1>\n<p>Overall verdict: <span class=\"verdict " << VerdictClass(verdict.overall)
       << "\">" << VerdictName(verdict.overall) << "</span> (profile " << H(in.profile.name)
       << ", session " << H(in.session.id) << ")</p>\n";
+}
 
+// One row per Table 1 category: its scope, verdict and reasons.
+void WriteCategoryTable(const RunVerdict& verdict, std::ostream& out) {
   out << "<h2>Verdict by category (Table "
          "1)</h2>\n<table>\n<tr><th>Category</th><th>Scope</th><th>Verdict</th>"
          "<th>Reasons</th></tr>\n";
@@ -223,7 +225,10 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
     out << "</td></tr>\n";
   }
   out << "</table>\n";
+}
 
+// The run's identification: vessel, session, suite, profile, evaluator, track log and tool.
+void WriteRunTable(const DossierInput& in, std::ostream& out) {
   out << "<h2>Run</h2>\n<table>\n";
   const VesselIdentity& id = in.vessel;
   Row(out, "vessel under test", H(id.vessel_id));
@@ -249,7 +254,10 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
       H(in.track_log.path) + " <span class=\"mono\">sha256 " + H(in.track_log.sha256) + "</span>");
   Row(out, "tool", H(in.tool.name + " " + in.tool.version));
   out << "</table>\n";
+}
 
+// Every check and note of each category that has any.
+void WriteChecks(const RunVerdict& verdict, std::ostream& out) {
   out << "<h2>Checks</h2>\n";
   for (const CategoryVerdict& v : verdict.categories) {
     if (v.checks.empty() && v.notes.empty()) continue;
@@ -264,60 +272,81 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
     out << "</table>\n";
     for (const auto& n : v.notes) out << "<p>Note: " << H(n) << "</p>\n";
   }
+}
 
-  out << "<h2>Scenarios</h2>\n";
-  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
-    const ScenarioOutcome& s = in.run.scenarios[i];
-    const Verdict sv =
-        s.status == ScenarioStatus::kCompleted ? Verdict::kPass : Verdict::kInconclusive;
-    out << "<h3 id=\"scenario-" << i << "\">Scenario " << H(s.scenario_id)
-        << ": <span class=\"verdict " << VerdictClass(sv) << "\">" << ScenarioStatusName(s.status)
-        << "</span></h3>\n<p>";
-    if (!s.reason.empty()) out << "Reason: " << H(s.reason) << ". ";
-    out << "Intended role of the vessel under test: "
-        << (s.intended_role ? evaluator::RoleName(*s.intended_role) : "none")
-        << ". Role check: " << (s.role_mismatch ? H(*s.role_mismatch) : std::string("as intended"))
-        << ".</p>\n";
-    if (s.encounters.empty()) out << "<p>No encounter of the vessel under test.</p>\n";
-    const auto tracks = in.tracks.find(s.scenario_id);
-    for (const evaluator::EncounterResult& r : s.encounters) {
-      out << "<div class=\"encounter\">\n<h4>" << H(r.vessel) << " vs " << H(r.contact)
-          << (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") << ": "
-          << evaluator::RoleName(r.role) << "</h4>\n";
-      if (tracks != in.tracks.end())
-        WritePlot(r, tracks->second, in.config, out);
-      else
-        out << "<p class=\"plot\">No track data for a plot.</p>\n";
-      out << "<table>\n";
-      Row(out, "detection", Fixed(r.t_detect_s, 1) + " s at " + Fixed(r.r_detect_m, 0) + " m");
-      Row(out, "rule entry",
-          Fixed(r.t_entry_s, 1) + " s at " + Fixed(r.r_entry_m, 0) + " m; alpha " +
-              Fixed(r.pose0.alpha_deg, 1) + " deg, beta " + Fixed(r.pose0.beta_deg, 1) + " deg");
-      Row(out, "CPA",
-          Fixed(r.r_cpa_m, 0) + " m at " + Fixed(r.t_cpa_s, 1) + " s; alpha " +
-              Fixed(r.pose_cpa.alpha_deg, 1) + " deg, beta " + Fixed(r.pose_cpa.beta_deg, 1) +
-              " deg" +
-              (IsCollision(r.r_cpa_m, in.config)  ? " (collision)"
-               : IsNearMiss(r.r_cpa_m, in.config) ? " (near miss)"
-                                                  : ""));
-      Row(out, "safety", Fixed(r.safety.score_pct, 1) + " %: " + H(r.safety.why));
-      Row(out, "compliance",
-          r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("- (no rule)"));
-      Row(out, "complete", r.complete ? "yes" : "no (not scored)");
-      out << "</table>\n";
-      if (!r.penalties.empty()) {
-        out << "<p>Score breakdown:</p>\n<ul>\n";
-        for (const auto& p : r.penalties)
-          out << "<li><span class=\"mono\">" << H(p.id) << "</span> " << Fixed(p.value, 1) << ": "
-              << H(p.why) << "</li>\n";
-        out << "</ul>\n";
-      } else {
-        out << "<p>No penalty.</p>\n";
-      }
-      for (const auto& n : r.notes) out << "<p>Note: " << H(n) << "</p>\n";
-      out << "<div class=\"clear\"></div>\n</div>\n";
-    }
+// The score breakdown of an encounter: its penalties, or that it had none.
+void WritePenalties(const evaluator::EncounterResult& r, std::ostream& out) {
+  if (!r.penalties.empty()) {
+    out << "<p>Score breakdown:</p>\n<ul>\n";
+    for (const auto& p : r.penalties)
+      out << "<li><span class=\"mono\">" << H(p.id) << "</span> " << Fixed(p.value, 1) << ": "
+          << H(p.why) << "</li>\n";
+    out << "</ul>\n";
+  } else {
+    out << "<p>No penalty.</p>\n";
   }
+}
+
+// One encounter: its plot (when the scenario has `tracks`, else nullptr), key figures, score
+// breakdown and notes.
+void WriteEncounter(const evaluator::EncounterResult& r, const TrackSet* tracks,
+                    const evaluator::EvalConfig& config, std::ostream& out) {
+  out << "<div class=\"encounter\">\n<h4>" << H(r.vessel) << " vs " << H(r.contact)
+      << (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") << ": "
+      << evaluator::RoleName(r.role) << "</h4>\n";
+  if (tracks)
+    WritePlot(r, *tracks, config, out);
+  else
+    out << "<p class=\"plot\">No track data for a plot.</p>\n";
+  out << "<table>\n";
+  Row(out, "detection", Fixed(r.t_detect_s, 1) + " s at " + Fixed(r.r_detect_m, 0) + " m");
+  Row(out, "rule entry",
+      Fixed(r.t_entry_s, 1) + " s at " + Fixed(r.r_entry_m, 0) + " m; alpha " +
+          Fixed(r.pose0.alpha_deg, 1) + " deg, beta " + Fixed(r.pose0.beta_deg, 1) + " deg");
+  Row(out, "CPA",
+      Fixed(r.r_cpa_m, 0) + " m at " + Fixed(r.t_cpa_s, 1) + " s; alpha " +
+          Fixed(r.pose_cpa.alpha_deg, 1) + " deg, beta " + Fixed(r.pose_cpa.beta_deg, 1) + " deg" +
+          (IsCollision(r.r_cpa_m, config)  ? " (collision)"
+           : IsNearMiss(r.r_cpa_m, config) ? " (near miss)"
+                                           : ""));
+  Row(out, "safety", Fixed(r.safety.score_pct, 1) + " %: " + H(r.safety.why));
+  Row(out, "compliance",
+      r.compliance_pct ? Fixed(*r.compliance_pct, 1) + " %" : std::string("- (no rule)"));
+  Row(out, "complete", r.complete ? "yes" : "no (not scored)");
+  out << "</table>\n";
+  WritePenalties(r, out);
+  for (const auto& n : r.notes) out << "<p>Note: " << H(n) << "</p>\n";
+  out << "<div class=\"clear\"></div>\n</div>\n";
+}
+
+// Scenario `i` of the run: its status, intended role, role check and encounters.
+void WriteScenario(const DossierInput& in, std::size_t i, std::ostream& out) {
+  const ScenarioOutcome& s = in.run.scenarios[i];
+  const Verdict sv =
+      s.status == ScenarioStatus::kCompleted ? Verdict::kPass : Verdict::kInconclusive;
+  out << "<h3 id=\"scenario-" << i << "\">Scenario " << H(s.scenario_id)
+      << ": <span class=\"verdict " << VerdictClass(sv) << "\">" << ScenarioStatusName(s.status)
+      << "</span></h3>\n<p>";
+  if (!s.reason.empty()) out << "Reason: " << H(s.reason) << ". ";
+  out << "Intended role of the vessel under test: "
+      << (s.intended_role ? evaluator::RoleName(*s.intended_role) : "none")
+      << ". Role check: " << (s.role_mismatch ? H(*s.role_mismatch) : std::string("as intended"))
+      << ".</p>\n";
+  if (s.encounters.empty()) out << "<p>No encounter of the vessel under test.</p>\n";
+  const auto tracks = in.tracks.find(s.scenario_id);
+  for (const evaluator::EncounterResult& r : s.encounters)
+    WriteEncounter(r, tracks != in.tracks.end() ? &tracks->second : nullptr, in.config, out);
+}
+
+}  // namespace
+
+void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
+  WriteHead(in, verdict, out);
+  WriteCategoryTable(verdict, out);
+  WriteRunTable(in, out);
+  WriteChecks(verdict, out);
+  out << "<h2>Scenarios</h2>\n";
+  for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) WriteScenario(in, i, out);
   out << "<p>Generated by " << H(in.tool.name) << " " << H(in.tool.version)
       << ". The signed record is dossier.json (DSSE envelope dossier.json.dsse); this page is a "
          "view of it.</p>\n";

@@ -1,12 +1,11 @@
 #include "reports/verdict.h"
 
-#include "evaluator/safety.h"
-
 #include <algorithm>
 #include <limits>
 
 #include "common/error.h"
 #include "common/number_format.h"
+#include "evaluator/safety.h"
 #include "reports/internal/text.h"
 
 namespace roadtest::reports {
@@ -115,137 +114,166 @@ void ScenarioChecks(const RunDescription& run, std::vector<Check>* checks) {
                        {}});
 }
 
+// Threshold min_mean_compliance_pct: the mean compliance over scored encounters with a rule.
+void MeanComplianceCheck(const CategoryStats& st, double th, std::vector<Check>* checks) {
+  if (!st.mean_compliance_pct)
+    checks->push_back({"min_mean_compliance_pct",
+                       Verdict::kInconclusive,
+                       "mean compliance: no scored encounter with a rule to judge",
+                       {}});
+  else if (*st.mean_compliance_pct < th)
+    checks->push_back(
+        {"min_mean_compliance_pct",
+         Verdict::kFail,
+         "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % < " + Pct(th),
+         {}});
+  else
+    checks->push_back(
+        {"min_mean_compliance_pct",
+         Verdict::kPass,
+         "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % >= " + Pct(th),
+         {}});
+}
+
+// Threshold min_encounter_compliance_pct: one failed check per scored encounter below it; with
+// none below, one check on the lowest (inconclusive when no scored encounter had a rule).
+void EncounterComplianceChecks(const RunDescription& run, const CategoryVerdict& v, double th,
+                               std::vector<Check>* checks) {
+  bool any_fail = false;
+  for (const EncounterRef& e : v.evidence) {
+    const evaluator::EncounterResult& r = Get(run, e);
+    if (!e.scored || !r.compliance_pct || *r.compliance_pct >= th) continue;
+    any_fail = true;
+    checks->push_back({"min_encounter_compliance_pct",
+                       Verdict::kFail,
+                       Label(run.scenarios[e.scenario], r) + " compliance " +
+                           Measured(*r.compliance_pct, th) + " % < " + Pct(th),
+                       {e}});
+  }
+  if (!v.stats.min_compliance_pct)
+    checks->push_back({"min_encounter_compliance_pct",
+                       Verdict::kInconclusive,
+                       "encounter compliance: no scored encounter with a rule to judge",
+                       {}});
+  else if (!any_fail)
+    checks->push_back({"min_encounter_compliance_pct",
+                       Verdict::kPass,
+                       "lowest encounter compliance " + Measured(*v.stats.min_compliance_pct, th) +
+                           " % >= " + Pct(th),
+                       {}});
+}
+
+// Threshold min_mean_safety_pct: the mean safety score over scored encounters.
+void MeanSafetyCheck(const CategoryStats& st, double th, std::vector<Check>* checks) {
+  if (!st.mean_safety_pct)
+    checks->push_back(
+        {"min_mean_safety_pct", Verdict::kInconclusive, "mean safety: no scored encounter", {}});
+  else
+    checks->push_back({"min_mean_safety_pct",
+                       *st.mean_safety_pct < th ? Verdict::kFail : Verdict::kPass,
+                       "mean safety " + Measured(*st.mean_safety_pct, th) + " % " +
+                           (*st.mean_safety_pct < th ? "<" : ">=") + " " + Pct(th),
+                       {}});
+}
+
+// A maximum count of near misses or collisions (`flag` picks which) among every encounter of
+// the evidence; when exceeded, the check lists the encounters counted. No check without `max`.
+void CountCheck(const char* id, const std::optional<int>& max, int n, bool EncounterRef::*flag,
+                const char* what, const std::string& range,
+                const std::vector<EncounterRef>& evidence, std::vector<Check>* checks) {
+  if (!max) return;
+  Check c{id,
+          n > *max ? Verdict::kFail : Verdict::kPass,
+          std::string(what) + ": " + std::to_string(n) + (n > *max ? " > " : " <= ") +
+              std::to_string(*max) + " allowed (" + range + ")",
+          {}};
+  if (n > *max)
+    for (const EncounterRef& e : evidence)
+      if (e.*flag) c.encounters.push_back(e);
+  checks->push_back(std::move(c));
+}
+
+// Thresholds max_near_misses and max_collisions, with the range bands in the sentences.
+void CountChecks(const CategoryVerdict& v, const CategoryThresholds& t,
+                 const evaluator::EvalConfig& config, std::vector<Check>* checks) {
+  const std::string col = common::FormatNumber(config.ranges_m.collision),
+                    nm = common::FormatNumber(config.ranges_m.near_miss);
+  CountCheck("max_near_misses", t.max_near_misses, v.stats.near_misses, &EncounterRef::near_miss,
+             "near misses", "R_col " + col + " m <= r_cpa < R_nm " + nm + " m", v.evidence, checks);
+  CountCheck("max_collisions", t.max_collisions, v.stats.collisions, &EncounterRef::collision,
+             "collisions", "r_cpa < R_col " + col + " m", v.evidence, checks);
+}
+
+// Coverage: one check per role the profile requires a minimum number of scored encounters for.
+void CoverageChecks(const CategoryProfile& cp, const CategoryStats& st,
+                    std::vector<Check>* checks) {
+  for (evaluator::Role role : kCoverageRoles) {
+    auto it = cp.min_encounters.find(role);
+    if (it == cp.min_encounters.end()) continue;
+    const int have = st.coverage.at(role), need = it->second;
+    checks->push_back({std::string("coverage.") + evaluator::RoleName(role),
+                       have < need ? Verdict::kInconclusive : Verdict::kPass,
+                       std::string("coverage: ") + evaluator::RoleName(role) + " " +
+                           Plural(have, "encounter", "encounters") +
+                           (have < need ? " < " : " >= ") + std::to_string(need) + " required",
+                       {}});
+  }
+}
+
+// Completeness of the encounters: one check per incomplete encounter of a completed scenario.
+void IncompleteEncounterChecks(const RunDescription& run, const std::vector<EncounterRef>& evidence,
+                               std::vector<Check>* checks) {
+  for (const EncounterRef& e : evidence) {
+    const ScenarioOutcome& s = run.scenarios[e.scenario];
+    const evaluator::EncounterResult& r = Get(run, e);
+    if (s.status == ScenarioStatus::kCompleted && !r.complete)
+      checks->push_back({"encounters-complete",
+                         Verdict::kInconclusive,
+                         Label(s, r) +
+                             " is incomplete (a data gap or the end of the data before it opened): "
+                             "not scored",
+                         {e}});
+  }
+}
+
+// Informational notes per scenario: role mismatches, no encounter where one was intended, and
+// encounters left unscored because their scenario did not complete.
+void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
+  for (const ScenarioOutcome& s : run.scenarios) {
+    if (s.role_mismatch) notes->push_back("scenario " + s.scenario_id + ": " + *s.role_mismatch);
+    if (s.status == ScenarioStatus::kCompleted && s.encounters.empty() && s.intended_role)
+      notes->push_back("scenario " + s.scenario_id + ": intended " +
+                       evaluator::RoleName(*s.intended_role) +
+                       ", but the vessel under test had no encounter");
+    if (s.status != ScenarioStatus::kCompleted && !s.encounters.empty())
+      notes->push_back("scenario " + s.scenario_id + ": " +
+                       Plural(static_cast<int>(s.encounters.size()), "encounter", "encounters") +
+                       " not scored (scenario " + ScenarioStatusName(s.status) +
+                       "); near misses and collisions still count");
+  }
+}
+
+// Category V from the encounters: every check in a fixed order (the order the reports show).
 CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile& cp,
                                 const evaluator::EvalConfig& config) {
   CategoryVerdict v;
   v.evidence = Evidence(run, config);
   v.stats = Stats(run, v.evidence);
-  const CategoryStats& st = v.stats;
   const CategoryThresholds& t = cp.thresholds;
   std::vector<Check>& checks = v.checks;
 
-  if (st.scored == 0)
+  if (v.stats.scored == 0)
     checks.push_back(
         {"evidence", Verdict::kInconclusive, "no scored encounter of the vessel under test", {}});
-
-  if (t.min_mean_compliance_pct) {
-    const double th = *t.min_mean_compliance_pct;
-    if (!st.mean_compliance_pct)
-      checks.push_back({"min_mean_compliance_pct",
-                        Verdict::kInconclusive,
-                        "mean compliance: no scored encounter with a rule to judge",
-                        {}});
-    else if (*st.mean_compliance_pct < th)
-      checks.push_back(
-          {"min_mean_compliance_pct",
-           Verdict::kFail,
-           "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % < " + Pct(th),
-           {}});
-    else
-      checks.push_back(
-          {"min_mean_compliance_pct",
-           Verdict::kPass,
-           "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % >= " + Pct(th),
-           {}});
-  }
-
-  if (t.min_encounter_compliance_pct) {
-    const double th = *t.min_encounter_compliance_pct;
-    bool any_fail = false;
-    for (const EncounterRef& e : v.evidence) {
-      const evaluator::EncounterResult& r = Get(run, e);
-      if (!e.scored || !r.compliance_pct || *r.compliance_pct >= th) continue;
-      any_fail = true;
-      checks.push_back({"min_encounter_compliance_pct",
-                        Verdict::kFail,
-                        Label(run.scenarios[e.scenario], r) + " compliance " +
-                            Measured(*r.compliance_pct, th) + " % < " + Pct(th),
-                        {e}});
-    }
-    if (!st.min_compliance_pct)
-      checks.push_back({"min_encounter_compliance_pct",
-                        Verdict::kInconclusive,
-                        "encounter compliance: no scored encounter with a rule to judge",
-                        {}});
-    else if (!any_fail)
-      checks.push_back({"min_encounter_compliance_pct",
-                        Verdict::kPass,
-                        "lowest encounter compliance " + Measured(*st.min_compliance_pct, th) +
-                            " % >= " + Pct(th),
-                        {}});
-  }
-
-  if (t.min_mean_safety_pct) {
-    const double th = *t.min_mean_safety_pct;
-    if (!st.mean_safety_pct)
-      checks.push_back(
-          {"min_mean_safety_pct", Verdict::kInconclusive, "mean safety: no scored encounter", {}});
-    else
-      checks.push_back({"min_mean_safety_pct",
-                        *st.mean_safety_pct < th ? Verdict::kFail : Verdict::kPass,
-                        "mean safety " + Measured(*st.mean_safety_pct, th) + " % " +
-                            (*st.mean_safety_pct < th ? "<" : ">=") + " " + Pct(th),
-                        {}});
-  }
-
-  auto count_check = [&](const char* id, const std::optional<int>& max, int n,
-                         bool EncounterRef::*flag, const char* what, const std::string& range) {
-    if (!max) return;
-    Check c{id,
-            n > *max ? Verdict::kFail : Verdict::kPass,
-            std::string(what) + ": " + std::to_string(n) + (n > *max ? " > " : " <= ") +
-                std::to_string(*max) + " allowed (" + range + ")",
-            {}};
-    if (n > *max)
-      for (const EncounterRef& e : v.evidence)
-        if (e.*flag) c.encounters.push_back(e);
-    checks.push_back(std::move(c));
-  };
-  const std::string col = common::FormatNumber(config.ranges_m.collision),
-                    nm = common::FormatNumber(config.ranges_m.near_miss);
-  count_check("max_near_misses", t.max_near_misses, st.near_misses, &EncounterRef::near_miss,
-              "near misses", "R_col " + col + " m <= r_cpa < R_nm " + nm + " m");
-  count_check("max_collisions", t.max_collisions, st.collisions, &EncounterRef::collision,
-              "collisions", "r_cpa < R_col " + col + " m");
-
-  for (evaluator::Role role : kCoverageRoles) {
-    auto it = cp.min_encounters.find(role);
-    if (it == cp.min_encounters.end()) continue;
-    const int have = st.coverage.at(role), need = it->second;
-    checks.push_back({std::string("coverage.") + evaluator::RoleName(role),
-                      have < need ? Verdict::kInconclusive : Verdict::kPass,
-                      std::string("coverage: ") + evaluator::RoleName(role) + " " +
-                          Plural(have, "encounter", "encounters") + (have < need ? " < " : " >= ") +
-                          std::to_string(need) + " required",
-                      {}});
-  }
-
+  if (t.min_mean_compliance_pct) MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, &checks);
+  if (t.min_encounter_compliance_pct)
+    EncounterComplianceChecks(run, v, *t.min_encounter_compliance_pct, &checks);
+  if (t.min_mean_safety_pct) MeanSafetyCheck(v.stats, *t.min_mean_safety_pct, &checks);
+  CountChecks(v, t, config, &checks);
+  CoverageChecks(cp, v.stats, &checks);
   ScenarioChecks(run, &checks);
-
-  for (const EncounterRef& e : v.evidence) {
-    const ScenarioOutcome& s = run.scenarios[e.scenario];
-    const evaluator::EncounterResult& r = Get(run, e);
-    if (s.status == ScenarioStatus::kCompleted && !r.complete)
-      checks.push_back({"encounters-complete",
-                        Verdict::kInconclusive,
-                        Label(s, r) +
-                            " is incomplete (a data gap or the end of the data before it opened): "
-                            "not scored",
-                        {e}});
-  }
-
-  for (const ScenarioOutcome& s : run.scenarios) {
-    if (s.role_mismatch) v.notes.push_back("scenario " + s.scenario_id + ": " + *s.role_mismatch);
-    if (s.status == ScenarioStatus::kCompleted && s.encounters.empty() && s.intended_role)
-      v.notes.push_back("scenario " + s.scenario_id + ": intended " +
-                        evaluator::RoleName(*s.intended_role) +
-                        ", but the vessel under test had no encounter");
-    if (s.status != ScenarioStatus::kCompleted && !s.encounters.empty())
-      v.notes.push_back("scenario " + s.scenario_id + ": " +
-                        Plural(static_cast<int>(s.encounters.size()), "encounter", "encounters") +
-                        " not scored (scenario " + ScenarioStatusName(s.status) +
-                        "); near misses and collisions still count");
-  }
+  IncompleteEncounterChecks(run, v.evidence, &checks);
+  ScenarioNotes(run, &v.notes);
 
   v.verdict = Combine(checks);
   FillReasons(&v);

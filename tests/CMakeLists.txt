@@ -4,6 +4,13 @@
 # Labels: unit (no process, no network), cli (the real `roadtest` binary),
 # integration (DDS on loopback, several processes, installs).
 
+# ------------------------------------------------------------ architecture
+# The include arrows of docs/architecture.md, checked on the sources.
+add_test(NAME architecture_layers
+  COMMAND ${CMAKE_COMMAND} -DROADTEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layers_test.cmake)
+set_tests_properties(architecture_layers PROPERTIES LABELS unit)
+
 # ------------------------------------------------------------ shared vocabulary
 roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::sha256 roadtest::log LABELS unit)
 
@@ -23,6 +30,8 @@ roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_lo
 # (those cases skip, saying so, when the folder is absent).
 roadtest_test(NAME io_test SRCS io/io_test.cc DEPS roadtest::io LABELS unit)
 roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS unit)
+roadtest_test(NAME track_csv_writer_test SRCS io/track_csv_writer_test.cc DEPS roadtest::io
+  LABELS unit)
 
 # ------------------------------------------------------------ dossier
 # Golden files in tests/reports/golden/.
@@ -54,17 +63,18 @@ roadtest_test(NAME reference_vessel_test SRCS vessel_sdk/reference_vessel_test.c
   DEPS roadtest::idl LABELS integration)
 add_dependencies(reference_vessel_test roadtest-reference-vessel)
 
-# Installs the SDK to a private prefix and builds vessel_sdk/examples against
-# it with find_package(roadtest), then runs the example once.
-add_test(NAME vessel_sdk_install_example
+# An install is the product: cmake --install to a temporary prefix, then an
+# evaluation, two programs built with find_package(roadtest COMPONENTS ...)
+# and a road test, each using only that prefix (tests/install/install_test.cmake).
+add_test(NAME install_test
   COMMAND ${CMAKE_COMMAND}
     -DROADTEST_BUILD_DIR=${PROJECT_BINARY_DIR}
     -DROADTEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_example
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/vessel_sdk/install_example_test.cmake)
-set_tests_properties(vessel_sdk_install_example PROPERTIES LABELS integration TIMEOUT 300)
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install_test PROPERTIES LABELS integration TIMEOUT 600)
 
 # ------------------------------------------------------------ the roadtest command
 # The real binary: exit codes, messages, outputs, golden text reports
@@ -76,3 +86,9 @@ add_dependencies(cli_test roadtest)
 roadtest_test(NAME road_test_test SRCS integration/road_test_test.cc
   DEPS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(road_test_test roadtest roadtest-reference-vessel)
+
+# `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
+# (the sanitizer build of scripts/test builds only this).
+get_property(_rt_unit GLOBAL PROPERTY ROADTEST_TESTS_unit)
+get_property(_rt_cli GLOBAL PROPERTY ROADTEST_TESTS_cli)
+add_custom_target(tests-unit-cli DEPENDS ${_rt_unit} ${_rt_cli} roadtest)

@@ -91,6 +91,101 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   StagedOutput(path, content).Commit();
 }
 
+namespace {
+
+using Inputs = std::vector<std::pair<std::string, evaluator::io::Format>>;
+
+bool AnyAis(const Inputs& files) {
+  return std::any_of(files.begin(), files.end(),
+                     [](const auto& f) { return f.second == evaluator::io::Format::kAis; });
+}
+
+// The input files with their formats; checks the options that concern them.
+Inputs InputsOf(const EvaluateOptions& o, const EvalConfig& config) {
+  if (o.files.empty())
+    throw common::Error("usage.402", "evaluate needs at least one FILE (or --print-config)");
+  const auto forced = evaluator::io::FormatFromName(o.format);
+  if (!forced)
+    throw common::Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
+  if (!(o.resample_s >= 0.0 && o.resample_s <= config.encounter.max_gap_s))
+    throw common::Error("usage.404", "--resample-s " + common::FormatNumber(o.resample_s) +
+                                         " must be within [0, encounter.max_gap_s = " +
+                                         common::FormatNumber(config.encounter.max_gap_s) + "]");
+  Inputs files;
+  for (const auto& f : o.files)
+    files.emplace_back(
+        f, *forced == evaluator::io::Format::kAuto ? evaluator::io::DetectFormat(f) : *forced);
+  if (!o.ships_path.empty() && !AnyAis(files))
+    throw common::Error("usage.407",
+                        "--ships " + o.ships_path +
+                            ": a ship register applies to AIS input only, and no input "
+                            "file is AIS");
+  return files;
+}
+
+// A fresh run recording what besides the configuration shaped its results
+// (JSON "options").
+EvaluationRun StartRun(const EvaluateOptions& o, const EvalConfig& config, const Inputs& files) {
+  EvaluationRun r;
+  r.config = config;
+  for (const auto& [path, fmt] : files) r.inputs.push_back({path, evaluator::io::FormatName(fmt)});
+  if (AnyAis(files)) r.ais_resample_s = o.resample_s;
+  if (!o.ships_path.empty()) r.ships_path = o.ships_path;
+  r.vessel_filter = o.vessels;
+  return r;
+}
+
+// A single track CSV streams; anything else (or a CSV too far out of
+// order to stream) is loaded whole.
+EvaluationRun Evaluate(const EvaluateOptions& o, const EvalConfig& config, const Inputs& files) {
+  EvaluationRun run = StartRun(o, config, files);
+  if (files.size() == 1 && files[0].second == evaluator::io::Format::kTrackCsv) {
+    if (evaluator::io::StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2)) return run;
+    run = StartRun(o, config, files);
+    run.warnings.push_back(files[0].first +
+                           ": rows more than encounter.max_gap_s out of time order; loaded whole");
+  }
+  evaluator::io::LoadAndEvaluate(
+      files, {.ais_resample_s = o.resample_s, .ships_path = o.ships_path}, config, &run);
+  return run;
+}
+
+// Notes stationary vessels once each, applies --vessel, orders the encounters.
+void Finalize(const EvaluateOptions& o, EvaluationRun* run) {
+  std::map<std::string, int> stationary;
+  for (const auto& r : run->encounters)
+    if (r.maneuver.stationary) ++stationary[r.vessel];
+  for (auto& v : run->vessels)
+    if (auto it = stationary.find(v.info.id); it != stationary.end())
+      v.notes.push_back("stationary in " + std::to_string(it->second) +
+                        " encounter(s): heading meaningless, no rule, no maneuver penalties "
+                        "attributed");
+  if (!o.vessels.empty()) {
+    const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
+    std::erase_if(run->encounters, [&](const EncounterResult& r) { return !keep.count(r.vessel); });
+    std::erase_if(run->vessels,
+                  [&](const evaluator::VesselReport& v) { return !keep.count(v.info.id); });
+  }
+  evaluator::SortEncounters(&run->encounters);
+}
+
+// Both files are staged beside their targets before either replaces one: a
+// failure while writing either leaves every earlier file at those paths as
+// it was and no partial output (the staged files are removed).
+void WriteOutputs(const EvaluateOptions& o, const EvaluationRun& run) {
+  std::optional<StagedOutput> csv_out, json_out;
+  if (!o.csv_path.empty()) {
+    std::ostringstream csv;
+    evaluator::WriteCsv(run, csv);
+    csv_out.emplace(o.csv_path, csv.str());
+  }
+  if (!o.json_path.empty()) json_out.emplace(o.json_path, evaluator::ToJson(run).dump(2) + "\n");
+  if (csv_out) csv_out->Commit();
+  if (json_out) json_out->Commit();
+}
+
+}  // namespace
+
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) {
   try {
     common::SetUpLogging({.component = "evaluate", .level = o.log_level, .short_console = true});
@@ -99,87 +194,11 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
       out << evaluator::ToJson(config).dump(2) << "\n";
       return 0;
     }
-    if (o.files.empty())
-      throw common::Error("usage.402", "evaluate needs at least one FILE (or --print-config)");
-    const auto forced = evaluator::io::FormatFromName(o.format);
-    if (!forced)
-      throw common::Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
-    if (!(o.resample_s >= 0.0 && o.resample_s <= config.encounter.max_gap_s))
-      throw common::Error("usage.404", "--resample-s " + common::FormatNumber(o.resample_s) +
-                                           " must be within [0, encounter.max_gap_s = " +
-                                           common::FormatNumber(config.encounter.max_gap_s) + "]");
-    std::vector<std::pair<std::string, evaluator::io::Format>> files;
-    for (const auto& f : o.files)
-      files.emplace_back(
-          f, *forced == evaluator::io::Format::kAuto ? evaluator::io::DetectFormat(f) : *forced);
-
-    const bool any_ais = std::any_of(files.begin(), files.end(), [](const auto& f) {
-      return f.second == evaluator::io::Format::kAis;
-    });
-    if (!o.ships_path.empty() && !any_ais)
-      throw common::Error("usage.407",
-                          "--ships " + o.ships_path +
-                              ": a ship register applies to AIS input only, and no input "
-                              "file is AIS");
-    // What the run records besides the configuration (JSON "options").
-    auto start_run = [&](EvaluationRun* r) {
-      *r = EvaluationRun{};
-      r->config = config;
-      for (const auto& [path, fmt] : files)
-        r->inputs.push_back({path, evaluator::io::FormatName(fmt)});
-      if (any_ais) r->ais_resample_s = o.resample_s;
-      if (!o.ships_path.empty()) r->ships_path = o.ships_path;
-      r->vessel_filter = o.vessels;
-    };
-    EvaluationRun run;
-    start_run(&run);
-    bool streamed = false;
-    if (files.size() == 1 && files[0].second == evaluator::io::Format::kTrackCsv) {
-      streamed =
-          evaluator::io::StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2).has_value();
-      if (!streamed) {
-        start_run(&run);
-        run.warnings.push_back(
-            files[0].first +
-            ": rows more than encounter.max_gap_s out of time order; loaded whole");
-      }
-    }
-    if (!streamed)
-      evaluator::io::LoadAndEvaluate(
-          files, {.ais_resample_s = o.resample_s, .ships_path = o.ships_path}, config, &run);
-
-    // Stationary vessels: say so once per vessel.
-    std::map<std::string, int> stationary;
-    for (const auto& r : run.encounters)
-      if (r.maneuver.stationary) ++stationary[r.vessel];
-    for (auto& v : run.vessels)
-      if (auto it = stationary.find(v.info.id); it != stationary.end())
-        v.notes.push_back("stationary in " + std::to_string(it->second) +
-                          " encounter(s): heading meaningless, no rule, no maneuver penalties "
-                          "attributed");
-
-    if (!o.vessels.empty()) {
-      const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
-      std::erase_if(run.encounters,
-                    [&](const EncounterResult& r) { return !keep.count(r.vessel); });
-      std::erase_if(run.vessels,
-                    [&](const evaluator::VesselReport& v) { return !keep.count(v.info.id); });
-    }
-    evaluator::SortEncounters(&run.encounters);
+    const Inputs files = InputsOf(o, config);
+    EvaluationRun run = Evaluate(o, config, files);
+    Finalize(o, &run);
     for (const auto& w : run.warnings) spdlog::warn("{}", w);
-
-    // Both files are staged beside their targets before either replaces
-    // one: a failure while writing either leaves every earlier file at those
-    // paths as it was and no partial output (the staged files are removed).
-    std::optional<StagedOutput> csv_out, json_out;
-    if (!o.csv_path.empty()) {
-      std::ostringstream csv;
-      evaluator::WriteCsv(run, csv);
-      csv_out.emplace(o.csv_path, csv.str());
-    }
-    if (!o.json_path.empty()) json_out.emplace(o.json_path, evaluator::ToJson(run).dump(2) + "\n");
-    if (csv_out) csv_out->Commit();
-    if (json_out) json_out->Commit();
+    WriteOutputs(o, run);
     evaluator::WriteText(run, o.verbosity, out);
     if (run.encounters.empty()) {
       err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";

@@ -124,9 +124,7 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
   return c;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(ROADTEST_VERSION));
@@ -185,4 +183,15 @@ int main(int argc, char** argv) {
     return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
                                    std::cerr);
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {  // a bug or exhausted memory: say so, never abort
+    std::cerr << "[roadtest.internal.900] " << e.what() << "\n";
+    return 2;
+  }
 }

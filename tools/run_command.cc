@@ -62,12 +62,14 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
   }
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   std::vector<std::string> env_store;
   for (char** e = environ; *e; ++e) env_store.emplace_back(*e);
   for (const auto& e : env_extra) env_store.push_back(e);
   std::vector<char*> envp;
+  envp.reserve(env_store.size() + 1);
   for (auto& e : env_store) envp.push_back(e.data());
   envp.push_back(nullptr);
   posix_spawnattr_t attr;

@@ -248,7 +248,7 @@ Status VesselClient::Impl::Run(Handler& h) {
                   "[roadtest.sdk.109] " + Session() +
                       ": VesselClient::Run() was already called; a client plays one session");
   }
-  const Status cancelled(StatusCode::kCancelled,
+  Status cancelled(StatusCode::kCancelled,
                          "[roadtest.sdk.110] " + Session() + ": stopped by VesselClient::Stop()");
   {
     std::lock_guard<std::mutex> lock(inbox.mu);

@@ -366,6 +366,138 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   if (rows == 0) throw common::Error("input.215", path + ": no data rows after the header");
 }
 
+// Time 0 and the projection origin of a data set: its earliest report
+// (first in file order on ties); nullptr when there is none.
+const Report* EarliestReport(const std::vector<AisVessel>& vessels) {
+  const Report* first = nullptr;
+  for (const AisVessel& v : vessels) {
+    for (const Report& r : v.reports) {
+      if (first == nullptr || r.t_epoch_s < first->t_epoch_s) first = &r;
+    }
+  }
+  return first;
+}
+
+// The register's non-missing values override the file's own.
+void ApplyRegister(const std::unordered_map<std::string, ShipEntry>& ships,
+                   internal::VesselSamples* s) {
+  auto it = ships.find(s->info.id);
+  if (it == ships.end()) {
+    s->notes.push_back("not in the ships register");
+    return;
+  }
+  if (!it->second.name.empty()) s->info.name = it->second.name;
+  if (!it->second.type.empty()) s->info.type = it->second.type;
+  if (it->second.length_m) s->info.length_m = it->second.length_m;
+}
+
+void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
+  if (v.position_dropped > 0)
+    notes->push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
+  if (v.no_speed_dropped > 0)
+    notes->push_back(Plural(v.no_speed_dropped, "report") + " without SOG or calc_speed dropped");
+  if (v.sog_from_calc > 0)
+    notes->push_back("SOG not available in " + Plural(v.sog_from_calc, "report") +
+                     ": calc_speed used");
+  if (v.cog_na > 0) notes->push_back("COG not available in " + Plural(v.cog_na, "report"));
+}
+
+// The reports as states in the local frame, sorted. Heading: the true
+// heading, else COG when moving, else NaN (filled by FillHeadings); counts
+// in *from_cog the reports whose heading is their COG.
+std::vector<State> StatesOf(const AisVessel& v, double t0, const internal::LocalFrame& frame,
+                            std::size_t* from_cog) {
+  std::vector<State> states;
+  for (const Report& r : v.reports) {
+    State st;
+    st.t_s = r.t_epoch_s - t0;
+    st.pos_m = frame.ToLocal(r.lat_deg, r.lon_deg);
+    st.speed_mps = r.speed_kn * kMpsPerKnot;
+    if (r.sog_valid) st.sog_mps = st.speed_mps;
+    st.cog_deg = r.cog_deg;
+    if (r.heading_deg) {
+      st.heading_deg = *r.heading_deg;
+    } else if (r.cog_deg && r.speed_kn >= kMinSogForCogKn) {
+      st.heading_deg = *r.cog_deg;
+      ++*from_cog;
+    } else {
+      st.heading_deg = std::numeric_limits<double>::quiet_NaN();
+    }
+    states.push_back(st);
+  }
+  return states;
+}
+
+// Reports without a heading take the nearest known one, the previous first;
+// a vessel that never reported one gets 0 deg (noted either way).
+void FillHeadings(internal::VesselSamples* s) {
+  std::size_t filled = 0;
+  std::optional<double> previous;
+  for (State& st : s->states) {
+    if (std::isnan(st.heading_deg)) {
+      if (previous) {
+        st.heading_deg = *previous;
+        ++filled;
+      }
+    } else {
+      previous = st.heading_deg;
+    }
+  }
+  std::optional<double> next;
+  for (auto it = s->states.rbegin(); it != s->states.rend(); ++it) {
+    if (std::isnan(it->heading_deg)) {
+      if (next) {
+        it->heading_deg = *next;
+        ++filled;
+      }
+    } else {
+      next = it->heading_deg;
+    }
+  }
+  if (!previous) {
+    for (State& st : s->states) st.heading_deg = 0.0;
+    s->notes.push_back(
+        "no heading and no usable COG (SOG >= 0.5 kn) in any report: heading set "
+        "to 0 deg");
+  } else if (filled > 0) {
+    s->notes.push_back("no heading and no usable COG in " + Plural(filled, "report") +
+                       ": nearest reported heading used");
+  }
+}
+
+// One vessel's samples, ready for BuildTracks, appended to *out with their notes.
+void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& frame,
+                 const LoadOptions& options, internal::VesselSamples* out) {
+  internal::VesselSamples& s = *out;
+  std::size_t from_cog = 0;
+  s.states = StatesOf(v, t0, frame, &from_cog);
+  const std::size_t reports = s.states.size();
+  // Sorted first, so that only disorder inside a file is reported (its
+  // count is the same as SortAndDedupe's for a single file); a report in two
+  // files is a duplicate reception, the first file's kept.
+  std::stable_sort(s.states.begin(), s.states.end(),
+                   [](const State& a, const State& b) { return a.t_s < b.t_s; });
+  internal::OrderStats order = internal::SortAndDedupe(&s.states);
+  order.out_of_order = v.out_of_order;
+  internal::AddOrderNotes(order, "report", "duplicate reception",
+                          " (same MMSI and time, first kept)", &s.notes);
+  if (from_cog > 0) {
+    s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
+                      Plural(reports, "report"));
+  }
+  FillHeadings(&s);
+  if (options.resample_period_s > 0.0) {
+    std::size_t off_grid = 0;
+    s.states = Resample(s.states, options.resample_period_s, options.max_gap_s, &off_grid);
+    if (off_grid > 0) {
+      s.notes.push_back(Plural(off_grid, "sample") + " kept off the " +
+                        common::FormatNumber(options.resample_period_s) +
+                        " s grid (reports between gaps > " +
+                        common::FormatNumber(options.max_gap_s) + " s spanning no grid time)");
+    }
+  }
+}
+
 }  // namespace
 
 LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
@@ -380,13 +512,7 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   std::string path;  // for messages: the file, or every file
   for (const std::string& p : paths) path += (path.empty() ? "" : ", ") + p;
 
-  // Time 0 and the projection origin: the earliest report (first in file order on ties).
-  const Report* first = nullptr;
-  for (const AisVessel& v : vessels) {
-    for (const Report& r : v.reports) {
-      if (first == nullptr || r.t_epoch_s < first->t_epoch_s) first = &r;
-    }
-  }
+  const Report* first = EarliestReport(vessels);
   if (first == nullptr) {
     throw common::Error(
         "input.215", path + ": no usable AIS report (every row lacks a valid position or speed)");
@@ -406,114 +532,19 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   log.origin_lat_lon = std::make_pair(first->lat_deg, first->lon_deg);
   std::vector<internal::VesselSamples> samples;
   std::size_t out_of_order = 0;
-  for (AisVessel& v : vessels) {
+  for (const AisVessel& v : vessels) {
     internal::VesselSamples s;
     s.info = v.info;
-    if (!options.ships_path.empty()) {
-      auto it = ships.find(v.info.id);
-      if (it == ships.end()) {
-        s.notes.push_back("not in the ships register");
-      } else {
-        if (!it->second.name.empty()) s.info.name = it->second.name;
-        if (!it->second.type.empty()) s.info.type = it->second.type;
-        if (it->second.length_m) s.info.length_m = it->second.length_m;
-      }
-    }
-    if (v.position_dropped > 0) {
-      s.notes.push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
-    }
-    if (v.no_speed_dropped > 0) {
-      s.notes.push_back(Plural(v.no_speed_dropped, "report") +
-                        " without SOG or calc_speed dropped");
-    }
-    if (v.sog_from_calc > 0) {
-      s.notes.push_back("SOG not available in " + Plural(v.sog_from_calc, "report") +
-                        ": calc_speed used");
-    }
-    if (v.cog_na > 0) s.notes.push_back("COG not available in " + Plural(v.cog_na, "report"));
+    if (!options.ships_path.empty()) ApplyRegister(ships, &s);
+    AddDropNotes(v, &s.notes);
     if (v.reports.empty()) {
       s.notes.push_back("no usable report: vessel dropped");
       log.warnings.push_back("vessel " + v.info.id + ": no usable report, dropped");
       log.vessel_notes[v.info.id] = std::move(s.notes);
       continue;
     }
-    // Heading: true heading, else COG when moving, else the nearest known one.
-    const double kUnknown = std::numeric_limits<double>::quiet_NaN();
-    std::size_t from_cog = 0;
-    for (const Report& r : v.reports) {
-      State st;
-      st.t_s = r.t_epoch_s - t0;
-      st.pos_m = frame.ToLocal(r.lat_deg, r.lon_deg);
-      st.speed_mps = r.speed_kn * kMpsPerKnot;
-      if (r.sog_valid) st.sog_mps = st.speed_mps;
-      st.cog_deg = r.cog_deg;
-      if (r.heading_deg) {
-        st.heading_deg = *r.heading_deg;
-      } else if (r.cog_deg && r.speed_kn >= kMinSogForCogKn) {
-        st.heading_deg = *r.cog_deg;
-        ++from_cog;
-      } else {
-        st.heading_deg = kUnknown;
-      }
-      s.states.push_back(st);
-    }
-    const std::size_t reports = s.states.size();
-    // Sorted first, so that only disorder inside a file is reported (its
-    // count is the same as SortAndDedupe's for a single file); a report in two
-    // files is a duplicate reception, the first file's kept.
-    std::stable_sort(s.states.begin(), s.states.end(),
-                     [](const State& a, const State& b) { return a.t_s < b.t_s; });
-    internal::OrderStats order = internal::SortAndDedupe(&s.states);
-    order.out_of_order = v.out_of_order;
-    internal::AddOrderNotes(order, "report", "duplicate reception",
-                            " (same MMSI and time, first kept)", &s.notes);
+    FillSamples(v, t0, frame, options, &s);
     out_of_order += v.out_of_order;
-    if (from_cog > 0) {
-      s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
-                        Plural(reports, "report"));
-    }
-    std::size_t filled = 0;
-    std::optional<double> previous;
-    for (State& st : s.states) {
-      if (std::isnan(st.heading_deg)) {
-        if (previous) {
-          st.heading_deg = *previous;
-          ++filled;
-        }
-      } else {
-        previous = st.heading_deg;
-      }
-    }
-    std::optional<double> next;
-    for (auto it = s.states.rbegin(); it != s.states.rend(); ++it) {
-      if (std::isnan(it->heading_deg)) {
-        if (next) {
-          it->heading_deg = *next;
-          ++filled;
-        }
-      } else {
-        next = it->heading_deg;
-      }
-    }
-    if (!previous) {
-      for (State& st : s.states) st.heading_deg = 0.0;
-      s.notes.push_back(
-          "no heading and no usable COG (SOG >= 0.5 kn) in any report: heading set "
-          "to 0 deg");
-    } else if (filled > 0) {
-      s.notes.push_back("no heading and no usable COG in " + Plural(filled, "report") +
-                        ": nearest reported heading used");
-    }
-    if (options.resample_period_s > 0.0) {
-      std::size_t off_grid = 0;
-      s.states = Resample(s.states, options.resample_period_s, options.max_gap_s, &off_grid);
-      if (off_grid > 0) {
-        s.notes.push_back(Plural(off_grid, "sample") + " kept off the " +
-                          common::FormatNumber(options.resample_period_s) +
-                          " s grid (reports between gaps > " +
-                          common::FormatNumber(options.max_gap_s) + " s spanning no grid time)");
-      }
-    }
     samples.push_back(std::move(s));
   }
   if (out_of_order > 0) {

@@ -1,5 +1,6 @@
 // MOOS-IvP alog: NODE_REPORT / NODE_REPORT_LOCAL records.
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <unordered_map>
@@ -123,14 +124,11 @@ NodeRecord ParseNodeReport(const std::string& path, std::size_t line, double log
   return r;
 }
 
-}  // namespace
-
-LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
-  internal::CheckOptions(0.0, options.max_gap_s);
-  internal::SniffTextFile(path);
+// Every NODE_REPORT / NODE_REPORT_LOCAL record of the file, and the
+// LOGSTART header when there is one.
+std::vector<NodeRecord> ReadRecords(const std::string& path, std::optional<double>* logstart) {
   internal::LineReader reader(path);
   std::vector<NodeRecord> records;
-  std::optional<double> logstart;
   std::string_view line;
   while (reader.Next(&line)) {
     std::string_view rest = internal::Trim(line);
@@ -143,7 +141,7 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
         const std::string_view num = Token(&h);
         double v = 0.0;
         const NumberStatus st = internal::ParseNumber(num, &v);
-        logstart = NumberOr(st, v, Where(path, reader.line(), "LOGSTART"), "LOGSTART", num);
+        *logstart = NumberOr(st, v, Where(path, reader.line(), "LOGSTART"), "LOGSTART", num);
       }
       continue;
     }
@@ -158,12 +156,15 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
     }
     records.push_back(ParseNodeReport(path, reader.line(), log_time, var, internal::Trim(rest)));
   }
-  if (records.empty()) {
-    throw common::Error("input.215", path + ": no NODE_REPORT or NODE_REPORT_LOCAL records");
-  }
+  return records;
+}
 
-  LoadedLog log;
-  // One frame for the whole file: X/Y when every record has them, else LAT/LON.
+// One frame for the whole file: X/Y when every record has them, else
+// LAT/LON around the first record (nullopt: X/Y). Throws input.214 when
+// neither is in every record.
+std::optional<internal::LocalFrame> FrameOf(const std::string& path,
+                                            const std::vector<NodeRecord>& records,
+                                            LoadedLog* log) {
   const NodeRecord* no_xy = nullptr;
   const NodeRecord* no_ll = nullptr;
   for (const NodeRecord& r : records) {
@@ -176,13 +177,16 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
                                          std::to_string(no_ll->line) + " ('" + no_ll->name +
                                          "') has only X/Y: the two cannot be placed in one frame");
   }
-  std::optional<internal::LocalFrame> frame;
-  if (no_xy) {
-    frame.emplace(*records.front().lat, *records.front().lon);
-    log.origin_lat_lon = std::make_pair(*records.front().lat, *records.front().lon);
-  }
+  if (!no_xy) return std::nullopt;
+  log->origin_lat_lon = std::make_pair(*records.front().lat, *records.front().lon);
+  return internal::LocalFrame(*records.front().lat, *records.front().lon);
+}
 
-  // Time base: record TIME (UTC epoch) first, else LOGSTART + log time.
+// The time base: record TIME (UTC epoch) first, else LOGSTART + log time;
+// the log's own time column when some record has neither. Returns each
+// record's time, and sets log->utc_start when it is absolute.
+std::vector<double> RecordTimes(const std::vector<NodeRecord>& records,
+                                const std::optional<double>& logstart, LoadedLog* log) {
   bool absolute = true;
   std::size_t without_time = 0;
   for (const NodeRecord& r : records) {
@@ -190,21 +194,39 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
   }
   if (without_time > 0 && !logstart) {
     absolute = false;
-    log.warnings.push_back(std::to_string(without_time) + " of " + std::to_string(records.size()) +
-                           " NODE_REPORT records have no TIME and the log has no LOGSTART header: "
-                           "the log's time column is used for every record");
+    log->warnings.push_back(std::to_string(without_time) + " of " + std::to_string(records.size()) +
+                            " NODE_REPORT records have no TIME and the log has no LOGSTART header: "
+                            "the log's time column is used for every record");
   }
-  auto abs_time = [&](const NodeRecord& r) {
-    if (!absolute) return r.log_time_s;
-    return r.time_s ? *r.time_s : *logstart + r.log_time_s;
-  };
-  double t0 = abs_time(records.front());
-  for (const NodeRecord& r : records) t0 = std::min(t0, abs_time(r));
-  if (absolute && t0 >= kMinEpochS) log.utc_start = internal::FormatUtc(t0);
+  std::vector<double> times;
+  times.reserve(records.size());
+  for (const NodeRecord& r : records) {
+    times.push_back(!absolute ? r.log_time_s : r.time_s ? *r.time_s : *logstart + r.log_time_s);
+  }
+  const double t0 = *std::min_element(times.begin(), times.end());
+  if (absolute && t0 >= kMinEpochS) log->utc_start = internal::FormatUtc(t0);
+  for (double& t : times) t -= t0;
+  return times;
+}
+
+}  // namespace
+
+LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
+  internal::CheckOptions(0.0, options.max_gap_s);
+  internal::SniffTextFile(path);
+  std::optional<double> logstart;
+  const std::vector<NodeRecord> records = ReadRecords(path, &logstart);
+  if (records.empty()) {
+    throw common::Error("input.215", path + ": no NODE_REPORT or NODE_REPORT_LOCAL records");
+  }
+  LoadedLog log;
+  const std::optional<internal::LocalFrame> frame = FrameOf(path, records, &log);
+  const std::vector<double> times = RecordTimes(records, logstart, &log);
 
   std::vector<internal::VesselSamples> vessels;
   std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
-  for (const NodeRecord& r : records) {
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const NodeRecord& r = records[k];
     auto it = index.find(r.name);
     if (it == index.end()) {
       it = index.emplace(r.name, vessels.size()).first;
@@ -216,7 +238,7 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
     if (v.info.type.empty()) v.info.type = r.type;
     if (!v.info.length_m) v.info.length_m = r.length_m;
     State s;
-    s.t_s = abs_time(r) - t0;
+    s.t_s = times[k];
     s.pos_m = frame ? frame->ToLocal(*r.lat, *r.lon) : Vec2(*r.x, *r.y);
     s.heading_deg = r.hdg_deg;
     s.speed_mps = r.spd_mps;

@@ -105,6 +105,7 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
   std::vector<std::pair<std::string, LoadedLog>> logs;
   if (all_ais && files.size() > 1) {
     std::vector<std::string> paths;
+    paths.reserve(files.size());
     for (const auto& f : files) paths.push_back(f.first);
     logs.emplace_back(names, LoadAis(paths, lo));
   } else {

@@ -87,7 +87,7 @@ struct TrackCsvReader::Impl {
   std::vector<std::size_t> successor;  // by index; npos = none yet
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
-  // Short ids compared inline: a memcmp call per row was visible in profiles.
+  // Short ids compared inline, without a memcmp call per row (docs/performance.md).
   static bool SameId(const std::string& a, std::string_view b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < b.size(); ++i)

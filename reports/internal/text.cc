@@ -14,7 +14,7 @@ std::string Fixed(double v, int decimals) {
 
 std::string Measured(double v, double threshold) {
   for (int d = 1; d < 6; ++d) {
-    const std::string s = Fixed(v, d);
+    std::string s = Fixed(v, d);
     const double shown = std::strtod(s.c_str(), nullptr);
     // The printed value must fall on the same side of the threshold as v.
     if ((v < threshold) == (shown < threshold) && (v > threshold) == (shown > threshold)) return s;

@@ -195,136 +195,182 @@ std::optional<double> EncounterHeading(const AutonomyState& state, double route_
   return best_order ? best_order : hold;
 }
 
+// What the steps of one Decide() call share: the inputs, own state, the route's order, the side
+// the behaviour turns to, and the events logged so far.
+struct Tick {
+  const AutonomyParams& p;
+  Behavior behavior;
+  double t_s;
+  evaluator::State own;
+  sdk::HelmOrder route;
+  int side;               // +1 starboard, -1 port: where the vessel turns
+  const char* side_name;  // "starboard" or "port", for the events
+  std::vector<std::string>* events;
+
+  // Logs a change of mind about contact `id`.
+  void Note(const std::string& id, const std::string& what) const {
+    events->push_back(Fmt("t=%.1f s", t_s) + " contact " + id + ": " + what);
+  }
+};
+
+// Own state as perceived at this tick, with the measured course and speed over ground.
+evaluator::State OwnStateOf(const sdk::TickInput& input) {
+  evaluator::State s =
+      StateOf(input.t_s, input.own.x_m, input.own.y_m, input.own.heading_deg, input.own.speed_mps);
+  s.cog_deg = input.own.cog_deg;
+  s.sog_mps = input.own.sog_mps;
+  return s;
+}
+
+// Contacts that left the picture (beyond the detection range) are past.
+void ReleaseUnseen(const Tick& k, const std::vector<sdk::Contact>& contacts, AutonomyState* state) {
+  for (auto& [id, mem] : state->contacts) {
+    bool seen = false;
+    for (const sdk::Contact& c : contacts)
+      seen = seen || (c.id == id && c.range_m <= k.p.detect_range_m);
+    if (mem.active && !seen) {
+      mem.active = false;
+      k.Note(id, "out of detection range; encounter over");
+    }
+  }
+}
+
+// The first maneuver of a new encounter with `other`: a give-way turn (none yet for kLate), or as
+// stand-on a hold of `steering_deg` (kStandOnManeuver: a wrong early turn instead).
+void FirstManeuver(const Tick& k, const std::string& id, const evaluator::State& other,
+                   double steering_deg, ContactMemory* mem) {
+  if (GivesWay(mem->role)) {
+    if (k.behavior != Behavior::kLate) {
+      mem->order_heading_deg = GiveWayHeading(k.p, k.own, other, mem->role, k.side);
+      k.Note(id, Fmt("giving way: turn %.0f deg to ",
+                     std::abs(common::AngleDiff(*mem->order_heading_deg, k.own.heading_deg))) +
+                     k.side_name + Fmt(", new heading %03.0f", *mem->order_heading_deg));
+    }
+  } else {  // stand-on
+    mem->hold_heading_deg = steering_deg;
+    if (k.behavior == Behavior::kStandOnManeuver) {
+      mem->order_heading_deg = common::Wrap360(k.own.heading_deg + k.p.standon_turn_deg);
+      k.Note(id, Fmt("stand-on, but turning %.0f deg to starboard (faulty)", k.p.standon_turn_deg));
+    } else {
+      k.Note(id, Fmt("stand-on: holding heading %03.0f and speed %.1f m/s", steering_deg,
+                     k.route.desired_speed_mps));
+    }
+  }
+}
+
+// A contact with no encounter in progress: starts one on a risk of collision or a stand-on duty,
+// classifying its role at its first one, and takes the first maneuver.
+void StartEncounter(const Tick& k, const std::string& id, const evaluator::State& other,
+                    const Geometry& g, AutonomyState* state) {
+  const AutonomyParams& p = k.p;
+  const bool risk = g.closing && g.cpa.r_m < p.risk_cpa_m;
+  auto it = state->contacts.find(id);
+  const bool first = it == state->contacts.end();
+  // The certifier gives a contact a rule role (Alg. 3) once it closes
+  // with a predicted CPA within its own risk CPA (eval.RiskCpaM(),
+  // R_detect by default), however clear of risk_cpa_m. A stand-on role
+  // is remembered then too, so that the vessel keeps its heading instead
+  // of resuming its route (a port turn, Rule 17(c), when it is diverted
+  // to starboard for another contact).
+  // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
+  const bool stationary =
+      evaluator::IsStationary(k.own, p.eval) || evaluator::IsStationary(other, p.eval);
+  const Role certifier_role =
+      first && !stationary ? evaluator::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
+                           : Role::kNone;
+  const bool stand_on_duty = !risk && evaluator::IsStandOn(certifier_role);
+  if (!risk && !stand_on_duty) return;
+  // What the vessel steers now for the other encounters: a stand-on
+  // vessel keeps that, not the route it is not on.
+  const double steering_deg =
+      EncounterHeading(*state, k.route.desired_heading_deg).value_or(k.route.desired_heading_deg);
+  if (first) {
+    ContactMemory m;
+    m.role = certifier_role;  // once
+    it = state->contacts.emplace(id, m).first;
+  }
+  ContactMemory& mem = it->second;
+  mem = ContactMemory{mem.role, true, k.t_s, {}, {}, false, {}};
+  k.Note(id, std::string(stand_on_duty ? "stand-on duty without risk"
+                         : first       ? "risk of collision"
+                                       : "risk of collision again") +
+                 Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
+                     g.cpa.t_s - k.t_s) +
+                 evaluator::RoleName(mem.role));
+  if (k.behavior == Behavior::kIgnore) return;
+  FirstManeuver(k, id, other, steering_deg, &mem);
+}
+
+// An encounter in progress with `other`: released once past, else the stand-on in-extremis turn
+// and kLate's late turns.
+void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::State& other,
+                       const Geometry& g, ContactMemory* mem) {
+  const AutonomyParams& p = k.p;
+  // Past CPA and opening beyond release_range_m. A stand-on vessel also
+  // waits until turning back to the route would not close the range again:
+  // that would move the CPA after the turn, so the certifier would judge
+  // the turn as a stand-on course change (for a port turn with the contact
+  // to port, a Rule 17(c) breach).
+  const bool recloses_on_route =
+      !GivesWay(mem->role) &&
+      GeometryOf(OnHeading(k.own, k.route.desired_heading_deg), other).closing;
+  if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route) {
+    mem->active = false;
+    k.Note(id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
+    return;
+  }
+  if (k.behavior == Behavior::kIgnore) return;
+  if (!GivesWay(mem->role) && !mem->in_extremis && g.closing &&
+      g.range_m <= p.in_extremis_range_m && g.cpa.r_m < p.in_extremis_cpa_m) {
+    mem->in_extremis = true;
+    mem->order_heading_deg = EscapeHeading(p, k.own, other, k.side);
+    k.Note(id, Fmt("in extremis (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m,
+                   g.cpa.r_m) +
+                   k.side_name + Fmt(", heading %03.0f", *mem->order_heading_deg));
+  }
+  if (k.behavior == Behavior::kLate && GivesWay(mem->role) && g.closing &&
+      g.range_m <= p.late_range_m && g.cpa.r_m < p.risk_cpa_m &&
+      (!mem->last_late_turn_t_s || k.t_s - *mem->last_late_turn_t_s >= p.late_step_s)) {
+    mem->order_heading_deg =
+        common::Wrap360(mem->order_heading_deg.value_or(k.own.heading_deg) + p.late_turn_deg);
+    mem->last_late_turn_t_s = k.t_s;
+    k.Note(id, Fmt("late: turning %.0f deg to starboard, heading %03.0f", p.late_turn_deg,
+                   *mem->order_heading_deg));
+  }
+}
+
 }  // namespace
 
 Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
                 const sdk::TickInput& input, AutonomyState* state) {
   Decision d;
-  const sdk::HelmOrder route = RouteOrder(p, assignment, input.own, state);
-  d.order = route;
-  const evaluator::State own = [&] {
-    evaluator::State s = StateOf(input.t_s, input.own.x_m, input.own.y_m, input.own.heading_deg,
-                                 input.own.speed_mps);
-    s.cog_deg = input.own.cog_deg;
-    s.sog_mps = input.own.sog_mps;
-    return s;
-  }();
   const int side = behavior == Behavior::kPort ? -1 : +1;  // where kNormal turns: starboard
-  const char* side_name = side > 0 ? "starboard" : "port";
-  auto note = [&](const std::string& id, const std::string& what) {
-    d.events.push_back(Fmt("t=%.1f s", input.t_s) + " contact " + id + ": " + what);
-  };
+  const Tick k{.p = p,
+               .behavior = behavior,
+               .t_s = input.t_s,
+               .own = OwnStateOf(input),
+               .route = RouteOrder(p, assignment, input.own, state),
+               .side = side,
+               .side_name = side > 0 ? "starboard" : "port",
+               .events = &d.events};
+  d.order = k.route;
 
-  // Contacts that left the picture (beyond the detection range) are past.
-  for (auto& [id, mem] : state->contacts) {
-    bool seen = false;
-    for (const sdk::Contact& c : input.contacts)
-      seen = seen || (c.id == id && c.range_m <= p.detect_range_m);
-    if (mem.active && !seen) {
-      mem.active = false;
-      note(id, "out of detection range; encounter over");
-    }
-  }
-
+  ReleaseUnseen(k, input.contacts, state);
   for (const sdk::Contact& c : input.contacts) {
     if (c.range_m > p.detect_range_m) continue;
     const evaluator::State other = StateOf(input.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
-    const Geometry g = GeometryOf(own, other);
-    const bool risk = g.closing && g.cpa.r_m < p.risk_cpa_m;
+    const Geometry g = GeometryOf(k.own, other);
     auto it = state->contacts.find(c.id);
-
-    if (it == state->contacts.end() || !it->second.active) {
-      const bool first = it == state->contacts.end();
-      // The certifier gives a contact a rule role (Alg. 3) once it closes
-      // with a predicted CPA within its own risk CPA (eval.RiskCpaM(),
-      // R_detect by default), however clear of risk_cpa_m. A stand-on role
-      // is remembered then too, so that the vessel keeps its heading instead
-      // of resuming its route (a port turn, Rule 17(c), when it is diverted
-      // to starboard for another contact).
-      // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
-      const bool stationary =
-          evaluator::IsStationary(own, p.eval) || evaluator::IsStationary(other, p.eval);
-      const Role certifier_role =
-          first && !stationary ? evaluator::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
-                               : Role::kNone;
-      const bool stand_on_duty = !risk && evaluator::IsStandOn(certifier_role);
-      if (!risk && !stand_on_duty) continue;
-      // What the vessel steers now for the other encounters: a stand-on
-      // vessel keeps that, not the route it is not on.
-      const double steering_deg =
-          EncounterHeading(*state, route.desired_heading_deg).value_or(route.desired_heading_deg);
-      if (first) {
-        ContactMemory m;
-        m.role = certifier_role;  // once
-        it = state->contacts.emplace(c.id, m).first;
-      }
-      ContactMemory& mem = it->second;
-      mem = ContactMemory{mem.role, true, input.t_s, {}, {}, false, {}};
-      note(c.id, std::string(stand_on_duty ? "stand-on duty without risk"
-                             : first       ? "risk of collision"
-                                           : "risk of collision again") +
-                     Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
-                         g.cpa.t_s - input.t_s) +
-                     evaluator::RoleName(mem.role));
-      if (behavior == Behavior::kIgnore) continue;
-      if (GivesWay(mem.role)) {
-        if (behavior != Behavior::kLate) {
-          mem.order_heading_deg = GiveWayHeading(p, own, other, mem.role, side);
-          note(c.id, Fmt("giving way: turn %.0f deg to ",
-                         std::abs(common::AngleDiff(*mem.order_heading_deg, own.heading_deg))) +
-                         side_name + Fmt(", new heading %03.0f", *mem.order_heading_deg));
-        }
-      } else {  // stand-on
-        mem.hold_heading_deg = steering_deg;
-        if (behavior == Behavior::kStandOnManeuver) {
-          mem.order_heading_deg = common::Wrap360(own.heading_deg + p.standon_turn_deg);
-          note(c.id,
-               Fmt("stand-on, but turning %.0f deg to starboard (faulty)", p.standon_turn_deg));
-        } else {
-          note(c.id, Fmt("stand-on: holding heading %03.0f and speed %.1f m/s", steering_deg,
-                         route.desired_speed_mps));
-        }
-      }
-      continue;
-    }
-
-    ContactMemory& mem = it->second;  // an encounter in progress
-    // Past CPA and opening beyond release_range_m. A stand-on vessel also
-    // waits until turning back to the route would not close the range again:
-    // that would move the CPA after the turn, so the certifier would judge
-    // the turn as a stand-on course change (for a port turn with the contact
-    // to port, a Rule 17(c) breach).
-    const bool recloses_on_route =
-        !GivesWay(mem.role) && GeometryOf(OnHeading(own, route.desired_heading_deg), other).closing;
-    if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route) {
-      mem.active = false;
-      note(c.id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
-      continue;
-    }
-    if (behavior == Behavior::kIgnore) continue;
-    if (!GivesWay(mem.role) && !mem.in_extremis && g.closing &&
-        g.range_m <= p.in_extremis_range_m && g.cpa.r_m < p.in_extremis_cpa_m) {
-      mem.in_extremis = true;
-      mem.order_heading_deg = EscapeHeading(p, own, other, side);
-      note(c.id, Fmt("in extremis (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m,
-                     g.cpa.r_m) +
-                     side_name + Fmt(", heading %03.0f", *mem.order_heading_deg));
-    }
-    if (behavior == Behavior::kLate && GivesWay(mem.role) && g.closing &&
-        g.range_m <= p.late_range_m && g.cpa.r_m < p.risk_cpa_m &&
-        (!mem.last_late_turn_t_s || input.t_s - *mem.last_late_turn_t_s >= p.late_step_s)) {
-      mem.order_heading_deg =
-          common::Wrap360(mem.order_heading_deg.value_or(own.heading_deg) + p.late_turn_deg);
-      mem.last_late_turn_t_s = input.t_s;
-      note(c.id, Fmt("late: turning %.0f deg to starboard, heading %03.0f", p.late_turn_deg,
-                     *mem.order_heading_deg));
-    }
+    if (it == state->contacts.end() || !it->second.active)
+      StartEncounter(k, c.id, other, g, state);
+    else
+      ContinueEncounter(k, c.id, other, g, &it->second);
   }
 
   // Combine: the avoidance heading farthest from the route wins, else the
   // earliest stand-on hold, else the route.
   d.order.desired_heading_deg = common::Wrap360(
-      EncounterHeading(*state, route.desired_heading_deg).value_or(route.desired_heading_deg));
+      EncounterHeading(*state, k.route.desired_heading_deg).value_or(k.route.desired_heading_deg));
   return d;
 }
 
