@@ -17,7 +17,6 @@
 // Generated inputs go to $ROADTEST_BENCH_DIR (default /tmp) as rt-1e6.csv and
 // rt-1e7.csv, created once when missing (same bytes as
 // `roadtest-gen-traffic --vessels 1000 --rows R --seed 1`).
-#include <benchmark/benchmark.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -32,6 +31,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "bench/traffic.h"
 #include "evaluator/config.h"

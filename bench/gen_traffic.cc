@@ -3,10 +3,11 @@
 // write error.
 //
 //   roadtest-gen-traffic --vessels 1000 --rows 10000000 --out /tmp/rt-1e7.csv
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
+
+#include <CLI/CLI.hpp>
 
 #include "bench/traffic.h"
 

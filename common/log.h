@@ -36,10 +36,10 @@ inline constexpr EnumNames<LogLevel, 6> kLogLevelNames{{{
 }}};
 
 struct LogOptions {
-  std::string component;     ///< "proctor", "evaluator", "run", "reference-vessel", "evaluate"
+  std::string component;       ///< "proctor", "evaluator", "run", "reference-vessel", "evaluate"
   std::string level = "info";  ///< a kLogLevelNames name
-  std::string file;          ///< appended to as well as the console; empty: console only
-  std::string session;       ///< shown in every line when not empty
+  std::string file;            ///< appended to as well as the console; empty: console only
+  std::string session;         ///< shown in every line when not empty
   /// Console lines in the short form "LEVEL: message" (for `roadtest
   /// evaluate`, whose stderr people read directly), instead of the full one.
   bool short_console = false;

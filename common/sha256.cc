@@ -1,8 +1,8 @@
 #include "common/sha256.h"
 
-#include <openssl/evp.h>
-
 #include <array>
+
+#include <openssl/evp.h>
 
 #include "common/error.h"
 

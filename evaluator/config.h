@@ -15,9 +15,10 @@
 //   c.ranges_m.preferred;  // 50, from the usv preset
 #pragma once
 
-#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "common/enum_names.h"
 
@@ -136,23 +137,23 @@ struct ManeuverConfig {
 
 /// Give-way penalties (Alg. 4-8).
 struct GiveWayConfig {
-  double delay_max_penalty_pct = 50.0;       ///< Alg. 5 maximum deduction
+  double delay_max_penalty_pct = 50.0;         ///< Alg. 5 maximum deduction
   RampShape delay_shape = RampShape::kLinear;  ///< "linear" | "quadratic"
-  double turn_max_penalty_pct = 50.0;        ///< Alg. 7 maximum
-  double speed_max_penalty_pct = 50.0;       ///< Alg. 8 maximum
-  double non_apparent_threshold_pct = 30.0;  ///< Alg. 6 "thresh"
+  double turn_max_penalty_pct = 50.0;          ///< Alg. 7 maximum
+  double speed_max_penalty_pct = 50.0;         ///< Alg. 8 maximum
+  double non_apparent_threshold_pct = 30.0;    ///< Alg. 6 "thresh"
   RampShape turn_shape = RampShape::kLinear;   ///< shape of Alg. 7 between md and app
-  double hindrance_penalty_pct = 50.0;       ///< stand-on forced to maneuver (Alg. 4 line 6)
+  double hindrance_penalty_pct = 50.0;         ///< stand-on forced to maneuver (Alg. 4 line 6)
 };
 
 /// Stand-on penalties (Alg. 9-11).
 struct StandOnConfig {
-  double course_max_penalty_pct = 50.0;      ///< Alg. 10 maximum
+  double course_max_penalty_pct = 50.0;         ///< Alg. 10 maximum
   RampShape course_shape = RampShape::kLinear;  ///< "linear" | "quadratic" (Fig. 9)
-  double slowdown_max_penalty_pct = 50.0;    ///< Alg. 11 maximum for slowing
-  double in_extremis_range_m = 926.0;        ///< Rule 17(a)(ii)/(b) compensation range, m
-  double port_turn_penalty_pct = 50.0;       ///< Rule 17(c)
-  bool compensate_other_obligations = true;  ///< Alg. 9 line 6, Sect. 4.3
+  double slowdown_max_penalty_pct = 50.0;       ///< Alg. 11 maximum for slowing
+  double in_extremis_range_m = 926.0;           ///< Rule 17(a)(ii)/(b) compensation range, m
+  double port_turn_penalty_pct = 50.0;          ///< Rule 17(c)
+  bool compensate_other_obligations = true;     ///< Alg. 9 line 6, Sect. 4.3
 };
 
 /// Overtaking (Alg. 12).

@@ -17,7 +17,6 @@
 #include <string_view>
 
 #include "common/enum_names.h"
-
 #include "evaluator/config.h"
 #include "evaluator/geometry.h"
 

@@ -50,9 +50,7 @@ double QuadraticRamp(double u) {
   return c * c;
 }
 
-Ramp RampOf(RampShape shape) {
-  return shape == RampShape::kQuadratic ? QuadraticRamp : LinearRamp;
-}
+Ramp RampOf(RampShape shape) { return shape == RampShape::kQuadratic ? QuadraticRamp : LinearRamp; }
 
 double Normalize(double x, double x0, double x1) {
   if (x1 == x0) return x < x1 ? 0.0 : 1.0;

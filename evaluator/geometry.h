@@ -9,8 +9,9 @@
 //   Cpa c = PredictCpa(own, tgt);       // t_s = 100, r_m = 0
 #pragma once
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 
 namespace roadtest::evaluator {
 

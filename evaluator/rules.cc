@@ -242,8 +242,7 @@ double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, doub
 double NonApparentTurnPenalty(double abs_turn_deg, double apparent_deg, double md_deg,
                               double max_pct, RampShape shape) {
   if (abs_turn_deg > apparent_deg) return 0.0;  // Alg. 7 lines 7-8
-  return max_pct / 100.0 *
-         RampOf(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
+  return max_pct / 100.0 * RampOf(shape)((apparent_deg - abs_turn_deg) / (apparent_deg - md_deg));
 }
 
 double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_pct,

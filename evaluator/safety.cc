@@ -50,45 +50,47 @@ SafetyResult SafetyScore(double r_cpa_m, const Pose& pose, const SafetyConfig& s
   out.r_eff_m = r_cpa_m;
   switch (s.function) {
     case SafetyFunction::kRangeOnly:  // Eq. 3
-    out.range_pct = RangeScorePct(r_cpa_m, s, g);
-    out.score_pct = out.range_pct;
-    out.why = Sentence("range at CPA %.0f m: range score %.1f %%", r_cpa_m, out.range_pct);
+      out.range_pct = RangeScorePct(r_cpa_m, s, g);
+      out.score_pct = out.range_pct;
+      out.why = Sentence("range at CPA %.0f m: range score %.1f %%", r_cpa_m, out.range_pct);
       break;
     case SafetyFunction::kPoseOnly:  // Eq. 4
-    out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
-    out.score_pct = out.pose_pct;
-    out.why = Sentence("pose at CPA alpha %.1f deg, beta %.1f deg: pose score %.1f %%",
-                       pose.alpha_deg, pose.beta_deg, out.pose_pct);
+      out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
+      out.score_pct = out.pose_pct;
+      out.why = Sentence("pose at CPA alpha %.1f deg, beta %.1f deg: pose score %.1f %%",
+                         pose.alpha_deg, pose.beta_deg, out.pose_pct);
       break;
     case SafetyFunction::kWeighted:  // Eq. 7, s_r + s_Theta = 1
-    out.range_pct = RangeScorePct(r_cpa_m, s, g);
-    out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
-    out.score_pct = s.weight_range * out.range_pct + (1.0 - s.weight_range) * out.pose_pct;
-    out.why = Sentence("%.2f x range score %.1f %% (%.0f m) + %.2f x pose score %.1f %%",
-                       s.weight_range, out.range_pct, r_cpa_m, 1.0 - s.weight_range, out.pose_pct);
+      out.range_pct = RangeScorePct(r_cpa_m, s, g);
+      out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
+      out.score_pct = s.weight_range * out.range_pct + (1.0 - s.weight_range) * out.pose_pct;
+      out.why =
+          Sentence("%.2f x range score %.1f %% (%.0f m) + %.2f x pose score %.1f %%",
+                   s.weight_range, out.range_pct, r_cpa_m, 1.0 - s.weight_range, out.pose_pct);
       break;
     case SafetyFunction::kMultiplicative:  // Eq. 8 with S_Theta^max = 1
-    out.range_pct = RangeScorePct(r_cpa_m, s, g);
-    out.pose_pct = PoseScorePct(pose, s, 100.0);
-    out.score_pct = out.range_pct * out.pose_pct / 100.0;
-    out.why = Sentence("range score %.1f %% (%.0f m) x pose score %.1f %%", out.range_pct, r_cpa_m,
-                       out.pose_pct);
+      out.range_pct = RangeScorePct(r_cpa_m, s, g);
+      out.pose_pct = PoseScorePct(pose, s, 100.0);
+      out.score_pct = out.range_pct * out.pose_pct / 100.0;
+      out.why = Sentence("range score %.1f %% (%.0f m) x pose score %.1f %%", out.range_pct,
+                         r_cpa_m, out.pose_pct);
       break;
     case SafetyFunction::kReward:  // Eq. 9: the printed max() caps at 100 %
-    out.range_pct = RangeScorePct(r_cpa_m, s, g);
-    out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
-    out.score_pct = std::min(out.range_pct * (1.0 + out.pose_pct / 100.0), 100.0);
-    out.why = Sentence("range score %.1f %% (%.0f m) x (1 + pose reward %.1f %%), capped at 100 %%",
-                       out.range_pct, r_cpa_m, out.pose_pct);
+      out.range_pct = RangeScorePct(r_cpa_m, s, g);
+      out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
+      out.score_pct = std::min(out.range_pct * (1.0 + out.pose_pct / 100.0), 100.0);
+      out.why =
+          Sentence("range score %.1f %% (%.0f m) x (1 + pose reward %.1f %%), capped at 100 %%",
+                   out.range_pct, r_cpa_m, out.pose_pct);
       break;
     case SafetyFunction::kEffectiveRange:  // Eq. 10-11
-    out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
-    out.r_eff_m = r_cpa_m + out.pose_pct / 100.0 * s.pose_range_bonus_m;
-    out.range_pct = RangeScorePct(out.r_eff_m, s, g);
-    out.score_pct = out.range_pct;
-    out.why =
-        Sentence("effective range %.0f m = %.0f m + pose %.1f %% x %.0f m: range score %.1f %%",
-                 out.r_eff_m, r_cpa_m, out.pose_pct, s.pose_range_bonus_m, out.range_pct);
+      out.pose_pct = PoseScorePct(pose, s, s.pose_max_pct);
+      out.r_eff_m = r_cpa_m + out.pose_pct / 100.0 * s.pose_range_bonus_m;
+      out.range_pct = RangeScorePct(out.r_eff_m, s, g);
+      out.score_pct = out.range_pct;
+      out.why =
+          Sentence("effective range %.0f m = %.0f m + pose %.1f %% x %.0f m: range score %.1f %%",
+                   out.r_eff_m, r_cpa_m, out.pose_pct, s.pose_range_bonus_m, out.range_pct);
       break;
   }
   out.score_pct = std::clamp(out.score_pct, 0.0, 100.0);

@@ -54,7 +54,7 @@ class ChunkPool {
     // The huge-page boundary inside the mapping: arithmetic on the address is
     // the point here, so the cast back is intended.
     base = reinterpret_cast<std::byte*>(aligned);  // NOLINT(performance-no-int-to-ptr)
-    (void)::madvise(base, kSlab, MADV_HUGEPAGE);  // best effort: THP may be off
+    (void)::madvise(base, kSlab, MADV_HUGEPAGE);   // best effort: THP may be off
 #else
     base = static_cast<std::byte*>(::operator new(kSlab));
 #endif

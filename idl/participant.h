@@ -15,6 +15,10 @@
 // except from Writer()/Reader().
 #pragma once
 
+#include <map>
+#include <string>
+#include <vector>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -22,9 +26,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <map>
-#include <string>
-#include <vector>
 
 #include "common/error.h"
 #include "idl/topics.h"

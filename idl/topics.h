@@ -26,14 +26,15 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
+#include <string_view>
+
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <string>
-#include <string_view>
 
 #include "idl/roadtest.h"
 

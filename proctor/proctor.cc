@@ -1,7 +1,5 @@
 #include "proctor/proctor.h"
 
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <limits>
 #include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "common/angles.h"
 #include "common/error.h"

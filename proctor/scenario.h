@@ -13,10 +13,11 @@
 //   for (const Scenario& sc : s.scenarios) { ... sc.contacts[0].placement ... }
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "evaluator/config.h"
 #include "evaluator/entry_criteria.h"

@@ -1,8 +1,9 @@
 #include "reports/commands.h"
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
+
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/sha256.h"

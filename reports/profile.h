@@ -18,9 +18,10 @@
 
 #include <array>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "evaluator/config.h"
 #include "evaluator/entry_criteria.h"

@@ -1,7 +1,5 @@
 #include "service/evaluator_service.h"
 
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -10,6 +8,8 @@
 #include <optional>
 #include <ostream>
 #include <set>
+
+#include <spdlog/spdlog.h>
 
 #include "common/angles.h"
 #include "common/enum_names.h"

@@ -8,9 +8,10 @@
 //   std::vector<std::string> diffs = Rescore(dossier_json, "out");  // empty = same
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "evaluator/config.h"
 #include "evaluator/evaluation.h"

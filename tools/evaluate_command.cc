@@ -1,6 +1,5 @@
 #include "tools/evaluate_command.h"
 
-#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+
+#include <spdlog/spdlog.h>
 
 #include "common/error.h"
 #include "common/log.h"

@@ -1,10 +1,10 @@
 #include "tools/proctor_command.h"
 
-#include <spdlog/spdlog.h>
-
 #include <csignal>
 #include <cstdio>
 #include <ostream>
+
+#include <spdlog/spdlog.h>
 
 #include "common/error.h"
 #include "common/log.h"

@@ -2,10 +2,11 @@
 // maps failures to exit codes (2 = usage or bad input). Each subcommand's
 // options are declared by one function below; the commands themselves live
 // in tools/*_command.h.
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "reports/commands.h"
 #include "tools/evaluate_command.h"

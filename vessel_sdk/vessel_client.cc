@@ -12,13 +12,6 @@
 #include <cstdlib>
 #include <deque>
 #include <exception>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -27,6 +20,14 @@
 #include <thread>
 #include <utility>
 #include <variant>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 
 #include "common/error.h"
 #include "common/number_format.h"
@@ -249,7 +250,7 @@ Status VesselClient::Impl::Run(Handler& h) {
                       ": VesselClient::Run() was already called; a client plays one session");
   }
   Status cancelled(StatusCode::kCancelled,
-                         "[roadtest.sdk.110] " + Session() + ": stopped by VesselClient::Stop()");
+                   "[roadtest.sdk.110] " + Session() + ": stopped by VesselClient::Stop()");
   {
     std::lock_guard<std::mutex> lock(inbox.mu);
     if (inbox.stop) return cancelled;

@@ -2,18 +2,18 @@
 // directions from one table, numbers are formatted by their two rules
 // (readable for messages, exact for data files), and SHA-256 matches the
 // FIPS 180-4 test vectors.
-#include <gtest/gtest.h>
-
-#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <spdlog/spdlog.h>
 
 #include "common/enum_names.h"
 #include "common/error.h"
@@ -109,7 +109,8 @@ std::string ReadAll(const std::string& path) {
 TEST(Log, FileLinesCarryComponentSessionScenarioAndLevel) {
   // Confirms every line names its level, component, session and scenario,
   // that lines below the level are dropped, and that the file is appended to.
-  const std::string path = ::testing::TempDir() + "/rt-log-" + std::to_string(::getpid()) + "/p.log";
+  const std::string path =
+      ::testing::TempDir() + "/rt-log-" + std::to_string(::getpid()) + "/p.log";
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
   SetUpLogging({.component = "proctor", .level = "info", .file = path, .session = "s1"});
   spdlog::debug("not shown");

@@ -3,9 +3,9 @@
 // tracks, memory bounded by active state, and the vessel-type filter.
 #include "evaluator/encounter.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+
+#include <gtest/gtest.h>
 
 #include "tests/eval/synthetic.h"
 

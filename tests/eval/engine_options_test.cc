@@ -5,8 +5,6 @@
 // Options::time_ordered (prompt frames, the same results as the lag), and
 // LiveFeed (live frames with repeated and late reports, in time order).
 // Every expectation is computed by hand; the arithmetic is in the comment.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -15,6 +13,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "evaluator/encounter.h"
 #include "evaluator/live_feed.h"

@@ -4,11 +4,11 @@
 // Defaults: alpha_crit_13 = 45, alpha_crit_14 = 13, alpha_crit_15 = 10 deg.
 #include "evaluator/entry_criteria.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/angles.h"
 

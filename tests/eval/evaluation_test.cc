@@ -3,11 +3,11 @@
 // timely, large, correct maneuver beats a late, a small and a wrong-way one).
 #include "evaluator/evaluation.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "common/angles.h"
 #include "evaluator/encounter.h"

@@ -3,11 +3,11 @@
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include "evaluator/functions.h"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace roadtest::evaluator {
 namespace {

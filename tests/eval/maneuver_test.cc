@@ -11,10 +11,10 @@
 // out by hand beside its assertion.
 #include "evaluator/maneuver.h"
 
-#include <gtest/gtest.h>
-
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "tests/eval/synthetic.h"
 

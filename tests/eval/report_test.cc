@@ -3,10 +3,10 @@
 // when a --vessel filter kept only one perspective of an encounter.
 #include "evaluator/report.h"
 
-#include <gtest/gtest.h>
-
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace roadtest::evaluator {
 namespace {

@@ -5,10 +5,10 @@
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include "evaluator/safety.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace roadtest::evaluator {
 namespace {

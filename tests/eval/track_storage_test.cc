@@ -4,8 +4,6 @@
 // (operator[], iterator, samples()), deep copy, move, TrimBefore, InsertSorted
 // into the middle, chunk reuse by many tracks, and TrackCursor == Track::At.
 // Every expectation is computed by hand; the arithmetic is in the comment.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -13,6 +11,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "evaluator/track.h"
 #include "tests/eval/synthetic.h"

@@ -3,11 +3,11 @@
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include "evaluator/track.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "tests/eval/synthetic.h"
 

@@ -20,14 +20,18 @@
 // ephemeral range), so concurrent test processes rarely share a domain; assertions check sample
 // contents (each sample's session_id equals its partition's session), so a process sharing the
 // domain cannot make a test pass or fail.
-#include <fastdds/rtps/common/SerializedPayload.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <charconv>
 #include <chrono>
 #include <cstdlib>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -36,12 +40,9 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <memory>
-#include <optional>
-#include <set>
-#include <string>
-#include <thread>
-#include <vector>
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <gtest/gtest.h>
 
 #include "common/error.h"
 #include "idl/participant.h"

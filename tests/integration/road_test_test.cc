@@ -5,17 +5,18 @@
 // behaviour fails or is inconclusive for the right reason, two lock-step runs
 // give identical scores, and the signed dossier survives verify --rescore
 // while a tampered log does not.
-#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 

@@ -12,7 +12,6 @@
 // The tangent plane departs from these arcs by < 3 mm over 200 m.
 // Knots to m/s: x 1852/3600 = 0.514444.
 
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +23,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/error.h"
 #include "evaluator/io/readers.h"

@@ -3,7 +3,6 @@
 // other input keeps its old status. Also TrackCsvReader's vessel indices,
 // which rely on a guess of the next row's vessel that must never be wrong.
 // Every expectation is computed by hand; the arithmetic is in the comment.
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <bit>
@@ -17,6 +16,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"

@@ -3,7 +3,8 @@
 // precision rule behind rescoring), empty fields stand for unknown values,
 // and a failed write (a full disk, here /dev/full) is [roadtest.output.303]
 // instead of a log that silently ends early.
-#include <gtest/gtest.h>
+#include "evaluator/io/track_csv_writer.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,9 +12,10 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "common/error.h"
 #include "evaluator/io/readers.h"
-#include "evaluator/io/track_csv_writer.h"
 
 namespace roadtest::evaluator::io {
 namespace {

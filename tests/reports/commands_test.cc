@@ -3,11 +3,11 @@
 // message, for a real dossier written, signed and then tampered with.
 #include "reports/commands.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "common/sha256.h"
 #include "reports/dossier.h"

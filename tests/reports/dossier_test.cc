@@ -7,13 +7,13 @@
 // regenerate with ROADTEST_UPDATE_GOLDEN=1 and review the diff).
 #include "reports/dossier.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "evaluator/report.h"
 #include "reports/signing.h"

@@ -4,11 +4,11 @@
 // naming the file, the key path and the value.
 #include "reports/profile.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
+
+#include <gtest/gtest.h>
 
 #include "common/error.h"
 #include "reports/signing.h"

@@ -4,13 +4,14 @@
 // pinned reason; JSON whitespace between tokens is not significant.
 #include "reports/signing.h"
 
-#include <gtest/gtest.h>
 #include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"

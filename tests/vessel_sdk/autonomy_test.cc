@@ -18,11 +18,11 @@
 // waypoints, cruise 3 m/s, so the route order is (000, 3 m/s).
 #include "vessel_sdk/reference/autonomy.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/angles.h"
 #include "common/error.h"

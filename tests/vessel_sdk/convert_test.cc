@@ -10,11 +10,11 @@
 //   * Status and Network names.
 #include "vessel_sdk/internal/convert.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "idl/roadtest.h"
 #include "roadtest/vessel_sdk.h"

@@ -10,7 +10,6 @@
 //   * silent joins but never answers, and SIGTERM stops it with 128 + 15.
 // Every wait is bounded; a child still running at the end is killed.
 #include <fcntl.h>
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -26,6 +25,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/angles.h"
 #include "fake_proctor.h"

@@ -18,8 +18,6 @@
 // Every wait is bounded (5 s per step, 10 s per Run()). The domain is
 // ROADTEST_DOMAIN or 100 + pid % 100 and session ids carry the pid, so
 // another process on the domain cannot disturb a test.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -31,6 +29,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "fake_proctor.h"
 #include "idl/roadtest.h"

@@ -1,10 +1,10 @@
 // A complete vessel under test: joins a road-test session and holds the
 // course and speed it starts with. Usage: hold_course SESSION [VESSEL_ID]
-#include <roadtest/vessel_sdk.h>
-
 #include <iostream>
 #include <memory>
 #include <optional>
+
+#include <roadtest/vessel_sdk.h>
 
 namespace sdk = roadtest::vessel_sdk;
 

@@ -1,8 +1,8 @@
 #include "vessel_sdk/reference/reference_vessel.h"
 
-#include <spdlog/spdlog.h>
-
 #include <utility>
+
+#include <spdlog/spdlog.h>
 
 #include "common/log.h"
 
