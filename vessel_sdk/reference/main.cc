@@ -166,9 +166,7 @@ int ExitCodeOf(const RunOutcome& outcome) {
   return kExitOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{
       "roadtest-reference-vessel: a simple COLREGS-aware vessel under test (and faulty variants) "
       "speaking the road-test protocol through the vessel SDK"};
@@ -217,4 +215,15 @@ int main(int argc, char** argv) {
   spdlog::info("vessel {} joining on domain {} ({}), behaviour {}, preset {}", o.vessel_id,
                client->domain_id(), o.network_name, ref::BehaviorName(behavior), o.preset);
   return ExitCodeOf(RunWithSignalWatcher(client.get(), signals, params, behavior));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {  // a bug or exhausted memory: say so, never abort
+    std::cerr << "roadtest-reference-vessel: internal error: " << e.what() << "\n";
+    return kExitFailed;
+  }
 }
