@@ -27,6 +27,11 @@ endif()
 set(ROADTEST_SANITIZE_FLAGS "")
 if(ROADTEST_SANITIZE)
   set(ROADTEST_SANITIZE_FLAGS -fsanitize=${ROADTEST_SANITIZE} -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized is unreliable under -fsanitize (its manual
+  # says so); here it fires inside libstdc++'s std::regex.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND ROADTEST_SANITIZE_FLAGS -Wno-maybe-uninitialized)
+  endif()
   if(ROADTEST_SANITIZE MATCHES "undefined")
     list(APPEND ROADTEST_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
   endif()

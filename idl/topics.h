@@ -36,6 +36,7 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "common/enum_names.h"
 #include "idl/roadtest.h"
 
 namespace roadtest::idl {
@@ -63,46 +64,34 @@ inline constexpr std::array<Topic, 11> kAllTopics = {
 
 /// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
 /// topic "/roadtest/vessel_state" is the DDS topic "rt/roadtest/vessel_state".
-inline constexpr std::string_view kSessionAnnounceTopicName = "rt/roadtest/session_announce";
-inline constexpr std::string_view kJoinTopicName = "rt/roadtest/join";
-inline constexpr std::string_view kAssignmentTopicName = "rt/roadtest/assignment";
-inline constexpr std::string_view kClockTickTopicName = "rt/roadtest/clock_tick";
-inline constexpr std::string_view kVesselStateTopicName = "rt/roadtest/vessel_state";
-inline constexpr std::string_view kHelmCommandTopicName = "rt/roadtest/helm_command";
-inline constexpr std::string_view kContactReportTopicName = "rt/roadtest/contact_report";
-inline constexpr std::string_view kEvaluatorAlertTopicName = "rt/roadtest/evaluator_alert";
-inline constexpr std::string_view kEncounterResultTopicName = "rt/roadtest/encounter_result";
-inline constexpr std::string_view kPerceptionTopicName = "rt/roadtest/perception";
-inline constexpr std::string_view kTruthFrameTopicName = "rt/roadtest/truth_frame";
+inline constexpr common::EnumNames<Topic, 11> kTopicNames{{{
+    {Topic::kSessionAnnounce, "rt/roadtest/session_announce"},
+    {Topic::kJoin, "rt/roadtest/join"},
+    {Topic::kAssignment, "rt/roadtest/assignment"},
+    {Topic::kClockTick, "rt/roadtest/clock_tick"},
+    {Topic::kVesselState, "rt/roadtest/vessel_state"},
+    {Topic::kHelmCommand, "rt/roadtest/helm_command"},
+    {Topic::kContactReport, "rt/roadtest/contact_report"},
+    {Topic::kEvaluatorAlert, "rt/roadtest/evaluator_alert"},
+    {Topic::kEncounterResult, "rt/roadtest/encounter_result"},
+    {Topic::kPerception, "rt/roadtest/perception"},
+    {Topic::kTruthFrame, "rt/roadtest/truth_frame"},
+}}};
 
 /// The DDS topic name of `topic`.
-constexpr std::string_view TopicName(Topic topic) {
-  switch (topic) {
-    case Topic::kSessionAnnounce:
-      return kSessionAnnounceTopicName;
-    case Topic::kJoin:
-      return kJoinTopicName;
-    case Topic::kAssignment:
-      return kAssignmentTopicName;
-    case Topic::kClockTick:
-      return kClockTickTopicName;
-    case Topic::kVesselState:
-      return kVesselStateTopicName;
-    case Topic::kHelmCommand:
-      return kHelmCommandTopicName;
-    case Topic::kContactReport:
-      return kContactReportTopicName;
-    case Topic::kEvaluatorAlert:
-      return kEvaluatorAlertTopicName;
-    case Topic::kEncounterResult:
-      return kEncounterResultTopicName;
-    case Topic::kPerception:
-      return kPerceptionTopicName;
-    case Topic::kTruthFrame:
-      return kTruthFrameTopicName;
-  }
-  return {};
-}
+constexpr std::string_view TopicName(Topic topic) { return kTopicNames.Name(topic); }
+
+inline constexpr std::string_view kSessionAnnounceTopicName = TopicName(Topic::kSessionAnnounce);
+inline constexpr std::string_view kJoinTopicName = TopicName(Topic::kJoin);
+inline constexpr std::string_view kAssignmentTopicName = TopicName(Topic::kAssignment);
+inline constexpr std::string_view kClockTickTopicName = TopicName(Topic::kClockTick);
+inline constexpr std::string_view kVesselStateTopicName = TopicName(Topic::kVesselState);
+inline constexpr std::string_view kHelmCommandTopicName = TopicName(Topic::kHelmCommand);
+inline constexpr std::string_view kContactReportTopicName = TopicName(Topic::kContactReport);
+inline constexpr std::string_view kEvaluatorAlertTopicName = TopicName(Topic::kEvaluatorAlert);
+inline constexpr std::string_view kEncounterResultTopicName = TopicName(Topic::kEncounterResult);
+inline constexpr std::string_view kPerceptionTopicName = TopicName(Topic::kPerception);
+inline constexpr std::string_view kTruthFrameTopicName = TopicName(Topic::kTruthFrame);
 
 /// The sample type carried by each topic: `TopicOf<msg::VesselState>::value`
 /// is Topic::kVesselState. Lets typed wrappers pick the right topic and QoS.

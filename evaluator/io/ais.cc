@@ -40,12 +40,7 @@ const std::string& Sniffed(const std::string& path) {
 class HeaderCsv {
  public:
   explicit HeaderCsv(const std::string& path) : path_(path), reader_(Sniffed(path)) {
-    std::string_view line;
-    do {
-      if (!reader_.Next(&line))
-        throw common::Error("input.202", path + ": file is empty (no header line)");
-    } while (internal::IsBlank(line));
-    line = internal::StripBom(line);
+    const std::string_view line = internal::ReadHeaderLine(reader_, path);
     header_ = std::string(line);
     delim_ = std::count(line.begin(), line.end(), ';') > std::count(line.begin(), line.end(), ',')
                  ? ';'

@@ -142,12 +142,7 @@ struct TrackCsvReader::Impl {
 };
 
 void TrackCsvReader::Impl::ReadHeader() {
-  std::string_view line;
-  do {
-    if (!reader.Next(&line))
-      throw common::Error("input.202", path + ": file is empty (no header line)");
-  } while (internal::IsBlank(line));
-  line = internal::StripBom(line);
+  const std::string_view line = internal::ReadHeaderLine(reader, path);
   header = std::string(line);
   if (!internal::SplitFields(line, ',', &fields, &scratch)) {
     throw common::Error("input.206",

@@ -708,7 +708,11 @@ TEST_F(CliTest, LargeInputStreamsInBoundedMemory) {
   const Result r = Roadtest({"evaluate", path, "--csv", Temp("out.csv")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(Lines(ReadFile(Temp("out.csv"))).size(), 201u);
+#if !defined(__SANITIZE_ADDRESS__)
+  // (Under AddressSanitizer its shadow memory and quarantine add tens of MiB;
+  // the plain build checks the bound.)
   EXPECT_LT(r.max_rss_kib, 96 * 1024) << "peak RSS " << r.max_rss_kib << " KiB";
+#endif
   RecordProperty("peak_rss_kib", std::to_string(r.max_rss_kib));
 }
 

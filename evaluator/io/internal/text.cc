@@ -439,4 +439,13 @@ void CheckOptions(double resample_period_s, double max_gap_s) {
   }
 }
 
+std::string_view ReadHeaderLine(LineReader& reader, const std::string& path) {
+  std::string_view line;
+  do {
+    if (!reader.Next(&line))
+      throw common::Error("input.202", path + ": file is empty (no header line)");
+  } while (IsBlank(line));
+  return StripBom(line);
+}
+
 }  // namespace roadtest::evaluator::io::internal

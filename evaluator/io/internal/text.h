@@ -48,6 +48,11 @@ class LineReader {
   std::size_t line_ = 0;
 };
 
+/// The header: the first line of `reader` that is not blank, without a UTF-8
+/// byte order mark. Throws input.202 ("PATH: file is empty (no header
+/// line)") when there is none. The view is valid until the next read.
+std::string_view ReadHeaderLine(LineReader& reader, const std::string& path);
+
 /// Hash for unordered maps keyed by std::string that are searched with a
 /// std::string_view (heterogeneous lookup: no temporary string per lookup).
 struct StringHash {
