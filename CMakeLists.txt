@@ -11,6 +11,12 @@ option(ROADTEST_WERROR "Treat warnings in project code as errors" OFF)
 # Sanitizers for every project target, e.g. -DROADTEST_SANITIZE=address,undefined
 # (scripts/test builds build-sanitize/ so and runs the unit and cli tests).
 set(ROADTEST_SANITIZE "" CACHE STRING "Sanitizers: empty, or a comma list of address, undefined")
+# libFuzzer targets in tests/fuzz/ (clang only; scripts/fuzz, docs/fuzzing.md).
+option(ROADTEST_FUZZ "Build the libFuzzer targets (clang; instruments every library)" OFF)
+if(ROADTEST_FUZZ AND ROADTEST_SANITIZE)
+  message(FATAL_ERROR "ROADTEST_FUZZ=ON already builds with address,undefined: leave "
+                      "ROADTEST_SANITIZE empty")
+endif()
 
 if(ROADTEST_SANITIZE)
   string(REPLACE "," ";" _rt_sanitizers "${ROADTEST_SANITIZE}")
@@ -51,6 +57,14 @@ if(ROADTEST_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+if(ROADTEST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROADTEST_FUZZ=ON needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+endif()
+
 # Layers, lowest first; a folder may use only those above it
 # (docs/architecture.md, checked by tests/architecture).
 add_subdirectory(common)      # error contract, numbers, angles, names, SHA-256, logging
@@ -81,4 +95,7 @@ if(ROADTEST_BUILD_TESTS)
 endif()
 if(ROADTEST_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ROADTEST_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

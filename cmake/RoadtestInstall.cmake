@@ -6,7 +6,7 @@
 #                     finds by itself (tools/data_files.h)
 #   sdk               the vessel SDK: lib/libroadtest_vessel_sdk.a (+ the DDS
 #                     types it links), include/roadtest/vessel_sdk.h
-#   eval              the scoring library: lib/libroadtest_{eval,io,
+#   eval              the scoring library: lib/libroadtest_{eval,io,json_strict,
 #                     evaluation_report}.a, include/roadtest/{common,evaluator}/
 #
 # find_package(roadtest REQUIRED COMPONENTS sdk eval) loads the targets of the
@@ -41,6 +41,7 @@ foreach(name eval io evaluation_report)
   set_target_properties(roadtest_${name} PROPERTIES EXPORT_NAME ${name})
 endforeach()
 set_target_properties(roadtest_common PROPERTIES EXPORT_NAME common)
+set_target_properties(roadtest_json_strict PROPERTIES EXPORT_NAME json_strict)
 set_target_properties(roadtest_idl PROPERTIES EXPORT_NAME idl)
 set_target_properties(roadtest_vessel_sdk PROPERTIES EXPORT_NAME vessel_sdk)
 target_include_directories(roadtest_common INTERFACE $<INSTALL_INTERFACE:include/roadtest>)
@@ -55,8 +56,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/vessel_sdk/include/roadtest/vessel_sdk.h
 install(EXPORT roadtest-sdk-targets NAMESPACE roadtest:: DESTINATION ${_rt_cmake_dir}
   COMPONENT sdk)
 
-install(TARGETS roadtest_common roadtest_eval roadtest_io roadtest_evaluation_report
-  EXPORT roadtest-eval-targets
+install(TARGETS roadtest_common roadtest_json_strict roadtest_eval roadtest_io
+  roadtest_evaluation_report EXPORT roadtest-eval-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT eval)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/evaluator
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roadtest COMPONENT eval

@@ -5,6 +5,8 @@
 #                     (angles.h), enum <-> name tables (enum_names.h)
 #   roadtest::sha256  SHA-256 through OpenSSL (sha256.h)
 #   roadtest::log     process logging through spdlog (log.h)
+#   roadtest::json_strict  JSON parsing with a depth limit and no duplicate
+#                     keys, for every input file (json_strict.h)
 # Split so that the vessel SDK, which needs only the headers, brings its
 # users neither OpenSSL nor spdlog.
 find_package(OpenSSL 3 REQUIRED)
@@ -14,3 +16,5 @@ roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_n
 roadtest_library(NAME sha256 SRCS sha256.cc HDRS sha256.h
   PUBLIC_DEPS roadtest::common DEPS OpenSSL::Crypto)
 roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common spdlog::spdlog)
+roadtest_library(NAME json_strict SRCS json_strict.cc HDRS json_strict.h
+  PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)

@@ -3,7 +3,8 @@
 roadtest_library(NAME eval
   SRCS geometry.cc track.cc config.cc functions.cc explanation.cc safety.cc entry_criteria.cc
        maneuver.cc rules.cc encounter.cc evaluation.cc live_feed.cc
-  PUBLIC_DEPS roadtest::common Eigen3::Eigen nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS roadtest::common Eigen3::Eigen nlohmann_json::nlohmann_json
+  DEPS roadtest::json_strict)
 
 # The report of one `roadtest evaluate` run (text, CSV, JSON).
 roadtest_library(NAME evaluation_report SRCS report.cc PUBLIC_DEPS roadtest::eval)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_strict.h"
 #include "common/number_format.h"
 
 namespace roadtest::evaluator {
@@ -32,6 +33,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("max_gap_s", c.encounter.max_gap_s);
     a.Field("step_s", c.encounter.step_s);
     a.Field("stationary_speed_mps", c.encounter.stationary_speed_mps);
+    a.Field("max_time_span_s", c.encounter.max_time_span_s);
     a.Field("vessel_types", c.encounter.vessel_types);
   });
   a.Section("entry", [&] {
@@ -300,7 +302,11 @@ EvalConfig LoadConfigFile(const std::string& path, const std::string& preset_ove
   const std::string text = ss.str();
   json doc;
   try {
-    doc = json::parse(text);
+    doc = common::ParseJsonStrict(text);
+  } catch (const common::JsonStrictError& e) {
+    throw common::Error(
+        e.kind() == common::JsonStrictError::Kind::kTooDeep ? "config.111" : "config.112",
+        path + ":" + e.what());
   } catch (const json::out_of_range& e) {
     throw common::Error("config.100", path + ": not valid JSON (" + e.what() + ")");
   } catch (const json::parse_error& e) {
@@ -380,6 +386,7 @@ void CheckEncounterAndEntry(const EvalConfig& c, const Checker& k) {
   k.Positive("encounter.max_gap_s", c.encounter.max_gap_s);
   k.Positive("encounter.step_s", c.encounter.step_s);
   k.NonNegative("encounter.stationary_speed_mps", c.encounter.stationary_speed_mps);
+  k.Positive("encounter.max_time_span_s", c.encounter.max_time_span_s);
 
   k.Angle("entry.alpha_crit_13_deg", c.entry.alpha_crit_13_deg, 0, 90);
   k.Angle("entry.alpha_crit_14_deg", c.entry.alpha_crit_14_deg, 0, 90);

@@ -87,6 +87,11 @@ struct EncounterConfig {
   double max_gap_s = 60.0;      ///< samples further apart than this are a gap
   double step_s = 1.0;          ///< detection frame period, s
   double stationary_speed_mps = 0.25;  ///< at or below this a vessel is stationary
+  /// Longest time one input may span (latest - earliest sample, s; default 30
+  /// days). A log beyond it is an error (input.233), not hours of frames:
+  /// a stray time of 1e18 s or a year-9999 AIS date would otherwise be
+  /// stepped through frame by frame. > 0.
+  double max_time_span_s = 2592000.0;
   /// Vessel types to consider (Sect. 6.2); empty = every vessel.
   std::vector<std::string> vessel_types;
 };

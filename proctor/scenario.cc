@@ -8,6 +8,7 @@
 
 #include "common/angles.h"
 #include "common/error.h"
+#include "common/json_strict.h"
 #include "common/number_format.h"
 #include "common/sha256.h"
 #include "proctor/random.h"
@@ -30,7 +31,14 @@ class Obj {
   // Throws on purpose: leaving the scope of a fully read object is where an
   // unknown key is found (never while another exception unwinds).
   ~Obj() noexcept(false) {  // NOLINT(bugprone-exception-escape)
-    if (std::uncaught_exceptions()) return;
+    if (std::uncaught_exceptions() || done_) return;
+    Done();
+  }
+  // The same check, called before a function returns a value: an exception
+  // from a destructor after `return v;` has built the result leaks it (found
+  // by fuzz_suite; tests/proctor/scenario_test.cc pins it).
+  void Done() {
+    done_ = true;
     for (const auto& [k, v] : j_.items())
       if (!used_.count(k))
         Fail("scenario.601", "unknown key " + Key(k) + " (value " + v.dump() + ")");
@@ -78,6 +86,7 @@ class Obj {
   const json& j_;
   std::string where_, path_;
   std::set<std::string> used_;
+  bool done_ = false;
 };
 
 bool ValidId(const std::string& id) {
@@ -142,6 +151,7 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
     b.new_speed_mps = o.Num("speed_mps");
     if (b.new_speed_mps) o.Min("speed_mps", *b.new_speed_mps, 0.0, false);
   }
+  o.Done();
   return b;
 }
 
@@ -170,6 +180,7 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
     if (!p.relative_course_deg == !p.contact_angle_deg)
       o.Fail("scenario.607", path + " needs exactly one of relative_course_deg, contact_angle_deg");
   }
+  o.Done();
   return p;
 }
 
@@ -247,7 +258,26 @@ Scenario ParseScenario(const json& j, const std::string& source) {
     if (i == 0 && !c.intended_role) c.intended_role = scenario_role;
     s.contacts.push_back(std::move(c));
   }
+  o.Done();
   return s;
+}
+
+// How many scenarios a family expands to (grid sizes times random.count),
+// counted before anything is expanded: a grid of 400 x 400 values must fail
+// at once, not after building 160,000 documents. Malformed parts count as 1
+// (ExpandFamily reports them).
+void CheckFamilySize(const json& fam, const Obj& o) {
+  double n = 1.0;
+  if (auto g = fam.find("grid"); g != fam.end() && g->is_object())
+    for (const auto& [ptr, values] : g->items())
+      if (values.is_array() && !values.empty()) n *= static_cast<double>(values.size());
+  if (auto r = fam.find("random"); r != fam.end() && r->is_object())
+    if (auto c = r->find("count"); c != r->end() && c->is_number() && c->get<double>() > 1.0)
+      n *= std::floor(c->get<double>());
+  if (n > static_cast<double>(kMaxSuiteScenarios))
+    o.Fail("scenario.613", "expands to " + common::FormatNumber(n) +
+                               " scenarios (grid x random.count); a suite may expand to at most " +
+                               std::to_string(kMaxSuiteScenarios));
 }
 
 // Expands one family into concrete scenario documents.
@@ -263,6 +293,7 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
   const json* tmpl = o.Raw("template");
   if (!tmpl || !tmpl->is_object())
     o.Fail("scenario.605", "missing required key family.template (an object)");
+  CheckFamilySize(fam, o);
   std::vector<json> combos{*tmpl};
   if (const json* grid = o.Raw("grid")) {
     if (!grid->is_object())
@@ -319,6 +350,7 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
     combos = std::move(next);
   }
   for (std::size_t i = 0; i < combos.size(); ++i) combos[i]["id"] = fid + "-" + std::to_string(i);
+  o.Done();
   return combos;
 }
 
@@ -357,6 +389,11 @@ Suite ParseSuite(const json& doc, const std::string& source) {
     } else {
       docs.push_back(entry);
     }
+    if (suite.scenarios.size() + docs.size() > kMaxSuiteScenarios)
+      throw common::Error("scenario.613", source + ": the suite expands to " +
+                                              std::to_string(suite.scenarios.size() + docs.size()) +
+                                              " scenarios or more; a suite may expand to at most " +
+                                              std::to_string(kMaxSuiteScenarios));
     for (const json& d : docs) {
       json merged = defaults;
       merged.merge_patch(d);
@@ -367,6 +404,7 @@ Suite ParseSuite(const json& doc, const std::string& source) {
       suite.scenarios.push_back(std::move(s));
     }
   }
+  o.Done();
   return suite;
 }
 
@@ -377,9 +415,13 @@ Suite LoadSuiteFile(const std::string& path) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   try {
-    Suite s = ParseSuite(json::parse(text), path);
+    Suite s = ParseSuite(common::ParseJsonStrict(text), path);
     s.sha256 = common::Sha256Hex(text);
     return s;
+  } catch (const common::JsonStrictError& e) {
+    throw common::Error(
+        e.kind() == common::JsonStrictError::Kind::kTooDeep ? "scenario.611" : "scenario.612",
+        path + ":" + e.what());
   } catch (const json::parse_error& e) {
     const common::TextPosition pos = common::PositionBefore(text, e.byte);
     throw common::Error("scenario.600", path + ":" + std::to_string(pos.line) + ":" +

@@ -13,6 +13,7 @@
 //   for (const Scenario& sc : s.scenarios) { ... sc.contacts[0].placement ... }
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,9 +100,15 @@ struct Suite {
   std::vector<Scenario> scenarios;  ///< expanded, in order
 };
 
+/// Most scenarios one suite may expand to (its entries plus every family's
+/// grid x random expansion); more is scenario.613, checked before expanding.
+inline constexpr std::size_t kMaxSuiteScenarios = 10000;
+
 /// Parses and expands a suite document. Throws common::Error scenario.6xx.
 Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
-/// Reads a suite file (JSON syntax errors name file:line:column).
+/// Reads a suite file (JSON syntax errors name file:line:column; nesting
+/// deeper than common::kMaxJsonDepth is scenario.611, a repeated key in one
+/// object scenario.612).
 Suite LoadSuiteFile(const std::string& path);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/json_strict.h"
 #include "common/sha256.h"
 #include "reports/signing.h"
 
@@ -224,7 +225,17 @@ Profile LoadProfileFile(const std::string& path) {
   }
   json doc;
   try {
-    doc = json::parse(text);
+    doc = common::ParseJsonStrict(text);
+  } catch (const common::JsonStrictError& e) {
+    const bool deep = e.kind() == common::JsonStrictError::Kind::kTooDeep;
+    const std::string at =
+        " at line " + std::to_string(e.line()) + ", column " + std::to_string(e.column());
+    throw common::Error(deep ? "profile.509" : "profile.510",
+                        "profile '" + path + "': " +
+                            (deep ? "JSON nested deeper than " +
+                                        std::to_string(common::kMaxJsonDepth) + " arrays/objects"
+                                  : "duplicate key " + e.key_path()) +
+                            at);
   } catch (const json::parse_error& e) {
     const common::TextPosition pos = common::PositionBefore(text, e.byte);
     throw common::Error("profile.501", "profile '" + path + "': not valid JSON at line " +

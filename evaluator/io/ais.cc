@@ -258,6 +258,8 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
 // The reports of one AIS file, appended per MMSI to `parsed` (several files
 // of one data set share it: a vessel in two files is one vessel).
 struct ParsedAis {
+  explicit ParsedAis(double max_time_span_s) : span(max_time_span_s) {}
+  internal::TimeSpan span;  // over every file of the set: they share one time base
   std::vector<AisVessel> vessels;
   std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
   std::size_t files = 0;
@@ -307,6 +309,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
                                            " is not a UTC date-time (YYYY-MM-DD hh:mm:ss or "
                                            "YYYY-MM-DDThh:mm:ss)");
     }
+    parsed->span.Add(*t, path, csv.line(), c_time + 1, csv.name(c_time), time_text);
     Report r;
     r.t_epoch_s = *t;
     const std::optional<double> lat = csv.Number(c_lat), lon = csv.Number(c_lon);
@@ -501,7 +504,7 @@ LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
 
 LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& options) {
   internal::CheckOptions(options.resample_period_s, options.max_gap_s);
-  ParsedAis parsed;
+  ParsedAis parsed(options.max_time_span_s);
   for (const std::string& path : paths) ParseAisFile(path, &parsed);
   std::vector<AisVessel>& vessels = parsed.vessels;
   std::string path;  // for messages: the file, or every file

@@ -7,6 +7,7 @@
 
 #include "common/angles.h"
 #include "common/error.h"
+#include "common/number_format.h"
 #include "evaluator/io/internal/local_frame.h"
 #include "evaluator/io/internal/text.h"
 #include "evaluator/io/readers.h"
@@ -20,6 +21,9 @@ using internal::Where;
 
 // Below this an absolute TIME cannot be a UTC epoch (1973): a simulator clock.
 constexpr double kMinEpochS = 1e8;
+// 10000-01-01T00:00:00Z: a later TIME is no date (FormatUtc cannot show it;
+// found by fuzz_alog, TIME=1e300), so the log keeps relative time.
+constexpr double kMaxEpochS = 253402300800.0;
 
 struct NodeRecord {
   std::string name, type;
@@ -204,7 +208,7 @@ std::vector<double> RecordTimes(const std::vector<NodeRecord>& records,
     times.push_back(!absolute ? r.log_time_s : r.time_s ? *r.time_s : *logstart + r.log_time_s);
   }
   const double t0 = *std::min_element(times.begin(), times.end());
-  if (absolute && t0 >= kMinEpochS) log->utc_start = internal::FormatUtc(t0);
+  if (absolute && t0 >= kMinEpochS && t0 < kMaxEpochS) log->utc_start = internal::FormatUtc(t0);
   for (double& t : times) t -= t0;
   return times;
 }
@@ -222,6 +226,12 @@ LoadedLog LoadAlog(const std::string& path, const LoadOptions& options) {
   LoadedLog log;
   const std::optional<internal::LocalFrame> frame = FrameOf(path, records, &log);
   const std::vector<double> times = RecordTimes(records, logstart, &log);
+  internal::TimeSpan span(options.max_time_span_s);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const NodeRecord& r = records[k];
+    span.Add(times[k], path, r.line, r.time_s ? 0 : 1, "TIME",
+             common::FormatNumber(r.time_s.value_or(r.log_time_s)));
+  }
 
   std::vector<internal::VesselSamples> vessels;
   std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;

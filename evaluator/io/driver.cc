@@ -23,7 +23,7 @@ std::string InstantsWarning(std::uint64_t n, double max_gap_s) {
 // (Options::time_ordered); nullopt when a row comes too late for them.
 std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig& config,
                                       EvaluationRun* run, bool series, bool time_ordered) {
-  TrackCsvReader reader(path);
+  TrackCsvReader reader(path, config.encounter.max_time_span_s);
   std::vector<EncounterResult> results;
   EncounterEngine engine(
       config, [&](EncounterResult&& r) { results.push_back(std::move(r)); },
@@ -95,6 +95,7 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
   lo.max_gap_s = config.encounter.max_gap_s;
   lo.resample_period_s = o.ais_resample_s;
   lo.ships_path = o.ships_path;
+  lo.max_time_span_s = config.encounter.max_time_span_s;
   std::vector<Track> tracks;
   std::set<std::string> ids;
   std::string names;  // every file, for messages about the whole set

@@ -78,6 +78,10 @@ inline const char* FormatName(Format format) { return kFormatNames.Name(format);
 /// input.204 (none of the formats), each naming the file.
 Format DetectFormat(const std::string& path);
 
+/// Default of EncounterConfig::max_time_span_s (30 days, s): the longest time
+/// one input may span.
+inline constexpr double kDefaultMaxTimeSpanS = 2592000.0;
+
 /// One observation as read, before per-vessel ordering.
 struct Row {
   std::string vessel_id;
@@ -110,7 +114,9 @@ class TrackCsvReader {
   /// Opens the file and reads the header. Throws common::Error input.201/202/203 for
   /// an unreadable, empty or binary file, input.205 for a missing required
   /// column, input.206 for an unknown, duplicate or conflicting column.
-  explicit TrackCsvReader(const std::string& path);
+  /// `max_time_span_s`: the rows' times may spread over at most this
+  /// (EncounterConfig::max_time_span_s, s, > 0); Next throws input.233 beyond.
+  explicit TrackCsvReader(const std::string& path, double max_time_span_s = kDefaultMaxTimeSpanS);
   ~TrackCsvReader();
   TrackCsvReader(const TrackCsvReader&) = delete;
   TrackCsvReader& operator=(const TrackCsvReader&) = delete;
@@ -119,7 +125,9 @@ class TrackCsvReader {
   /// malformed row: input.207 wrong field count, input.208 empty required
   /// field, input.209 not a number, input.210 NaN/inf, input.211 out of range
   /// (heading/cog outside [0, 360], negative speed/sog, |lat| > 90,
-  /// |lon| > 180, length <= 0). Message: "FILE:LINE:COLUMN: field 'NAME' =
+  /// |lon| > 180, length <= 0), input.217/234 an id, type or name that is
+  /// not UTF-8 text, input.232 a line over 1 MiB, input.233 a time outside
+  /// the allowed span. Message: "FILE:LINE:COLUMN: field 'NAME' =
   /// 'VALUE' ...", COLUMN being the 1-based field index.
   bool Next(Row* row);
 
@@ -155,6 +163,10 @@ struct LoadOptions {
   /// layout (`mmsi;imo;name;callsign;length;width;type;date_min;date_max`).
   /// Its non-missing values override the AIS file's own name/type/length.
   std::string ships_path;
+  /// The samples of one load (all files of a LoadAis set) may spread over at
+  /// most this (EncounterConfig::max_time_span_s), s, > 0; beyond it the
+  /// loaders throw input.233 naming the line.
+  double max_time_span_s = kDefaultMaxTimeSpanS;
 };
 
 /// A whole log, loaded and checked.

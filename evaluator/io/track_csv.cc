@@ -57,10 +57,11 @@ constexpr std::string_view kColumnList =
 }  // namespace
 
 struct TrackCsvReader::Impl {
-  explicit Impl(const std::string& p) : path(p), reader(p) {}
+  Impl(const std::string& p, double max_time_span_s) : path(p), reader(p), span(max_time_span_s) {}
 
   std::string path;
   internal::LineReader reader;
+  internal::TimeSpan span;
   std::vector<Col> roles;          // per field
   std::vector<std::string> names;  // per field, as written in the header
   std::string header;              // for messages
@@ -227,6 +228,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
     switch (roles[i]) {
       case Col::kTime:
         s.t_s = Number(i);
+        span.Add(s.t_s, path, reader.line(), i + 1, names[i], fields[i]);
         break;
       case Col::kId:
         if (fields[i].empty()) internal::ThrowNumberError(NumberStatus::kEmpty, At(i), "id", "");
@@ -291,9 +293,9 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   row->vessel_index = interned.index;
 }
 
-TrackCsvReader::TrackCsvReader(const std::string& path) {
+TrackCsvReader::TrackCsvReader(const std::string& path, double max_time_span_s) {
   internal::SniffTextFile(path);  // empty / binary / unreadable, before anything else
-  impl_ = std::make_unique<Impl>(path);
+  impl_ = std::make_unique<Impl>(path, max_time_span_s);
   impl_->ReadHeader();
 }
 
@@ -326,7 +328,7 @@ std::optional<std::pair<double, double>> TrackCsvReader::origin_lat_lon() const 
 
 LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
   internal::CheckOptions(0.0, options.max_gap_s);
-  TrackCsvReader reader(path);
+  TrackCsvReader reader(path, options.max_time_span_s);
   // Rows already in time order (the usual case) go straight into their Track;
   // a vessel falls back to collect-then-sort at its first out-of-order row.
   struct Building {

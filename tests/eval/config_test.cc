@@ -407,5 +407,37 @@ TEST(Config, LoadConfigFilePresetOverride) {
   std::filesystem::remove(ship);
 }
 
+TEST(Config, DeeplyNestedFileIsConfig111NotACrash) {
+  // Confirms 100,000 nested arrays (a stack overflow before the depth limit)
+  // are rejected at the 65th '[' (common::kMaxJsonDepth = 64).
+  const std::string path =
+      WriteTemp("deep.json", std::string(100000, '[') + std::string(100000, ']'));
+  EXPECT_EQ(CatchError([&] { LoadConfigFile(path); }).what,
+            "[roadtest.config.111] " + path + ":1:65: JSON nested deeper than 64 arrays/objects");
+  std::filesystem::remove(path);
+}
+
+TEST(Config, DuplicateKeyIsConfig112) {
+  // Confirms a repeated key is an error naming file:line:column (its closing
+  // quote: column 39) and the key path, instead of the last value winning.
+  const std::string path =
+      WriteTemp("dup.json", "{\"ranges_m\": {\"minimum\": 900, \"minimum\": 800}}");
+  EXPECT_EQ(CatchError([&] { LoadConfigFile(path); }).what,
+            "[roadtest.config.112] " + path + ":1:39: duplicate key ranges_m.minimum");
+  std::filesystem::remove(path);
+}
+
+TEST(Config, MaxTimeSpanIsAKeyAndMustBePositive) {
+  // Confirms encounter.max_time_span_s defaults to 30 days (2592000 s), is
+  // read and written, and must be > 0 (config.106).
+  EXPECT_EQ(Preset("ship").encounter.max_time_span_s, 2592000.0);
+  EXPECT_EQ(Preset("usv").encounter.max_time_span_s, 2592000.0);
+  EXPECT_EQ(ToJson(Preset("ship"))["encounter"]["max_time_span_s"], 2592000.0);
+  EXPECT_EQ(LoadConfig(json{{"encounter", {{"max_time_span_s", 60}}}}).encounter.max_time_span_s,
+            60.0);
+  EXPECT_EQ(LoadError(json{{"encounter", {{"max_time_span_s", 0}}}}).what,
+            "[roadtest.config.106] config: encounter.max_time_span_s = 0 must be > 0");
+}
+
 }  // namespace
 }  // namespace roadtest::evaluator

@@ -27,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "evaluator/io/driver.h"
 #include "evaluator/io/readers.h"
 
 namespace roadtest::evaluator::io {
@@ -873,6 +874,171 @@ TEST(Alog, RejectsMixedFramesAndLogsWithoutReports) {
   const std::string none = WriteTemp("none.alog", "%% LOGSTART 1000\n1.0 NAV_X uSimMarine 3\n");
   ExpectError([&] { LoadAlog(none, {}); }, "input.215",
               none + ": no NODE_REPORT or NODE_REPORT_LOCAL records");
+}
+
+// ---------------------------------------------------------------- input limits
+// Issue 12, section 5: no input can crash the readers, exhaust memory or run
+// for ever; each limit is an error naming the file, line, field and value.
+
+constexpr std::size_t LineReader1MiB() { return std::size_t{1} << 20; }
+constexpr char kTrackHeader[] = "time,id,x,y,heading,speed\n";
+constexpr char kMarineCadastreHeader[] = "MMSI,BaseDateTime,LAT,LON,SOG,COG,Heading,VesselName\n";
+constexpr char kKystverketHeader[] = "mmsi;date_time_utc;sog;cog;true_heading;lon;lat\n";
+constexpr char kAlogHead[] = "%% LOGSTART 1000\n";
+
+std::string LongLineMessage(const std::string& path, int line) {
+  return path + ":" + std::to_string(line) +
+         ": line is longer than 1048576 bytes (1 MiB); expected a text log with line breaks";
+}
+
+TEST(InputLimits, EveryReaderRejectsALineLongerThan1MiB) {
+  // Confirms a line of 1 MiB + 1 bytes stops each line-based reader with
+  // input.232 naming file and line, before the buffer grows past one such
+  // line; a line of exactly 1 MiB is still read (and is then a bad row).
+  const std::string too_long(LineReader1MiB() + 1, 'a');
+  struct Case {
+    std::string name, head;
+    std::function<void(const std::string&)> read;
+  };
+  const std::vector<Case> cases = {
+      {"csv", kTrackHeader, [](const std::string& p) { LoadTrackCsv(p, {}); }},
+      {"cadastre", kMarineCadastreHeader, [](const std::string& p) { LoadAis(p, {}); }},
+      {"kystverket", kKystverketHeader, [](const std::string& p) { LoadAis(p, {}); }},
+      {"alog", kAlogHead, [](const std::string& p) { LoadAlog(p, {}); }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string body = WriteTemp("long_" + c.name, c.head + too_long + "\n");
+    ExpectError([&] { c.read(body); }, "input.232", LongLineMessage(body, 2));
+    const std::string no_break = WriteTemp("long_nobreak_" + c.name, c.head + too_long);
+    ExpectError([&] { c.read(no_break); }, "input.232", LongLineMessage(no_break, 2));
+  }
+  const std::string header = WriteTemp("long_header.csv", too_long + "\n");
+  ExpectError([&] { TrackCsvReader r(header); }, "input.232", LongLineMessage(header, 1));
+  const std::string crlf =
+      WriteTemp("long_crlf.csv", kTrackHeader + std::string(LineReader1MiB() + 1, '1') + "\r\n");
+  ExpectError([&] { LoadTrackCsv(crlf, {}); }, "input.232", LongLineMessage(crlf, 2));
+  const std::string exact =
+      WriteTemp("exact_1mib.csv", kTrackHeader + std::string(LineReader1MiB(), '1') + "\r\n");
+  ExpectError([&] { LoadTrackCsv(exact, {}); }, "input.207",
+              exact + ":2: row has 1 fields, header has 6 ('time,id,x,y,heading,speed')");
+}
+
+TEST(InputLimits, TrackCsvSpanningMoreThanTheLimitIsInput233) {
+  // Confirms a stray time of 1e18 s (days of frames before the limit) stops
+  // streaming and whole-file loading at its row, naming the other end.
+  const std::string path =
+      WriteTemp("span.csv", std::string(kTrackHeader) + "0,a,0,0,0,1\n1e18,b,0,0,0,1\n");
+  const std::string message =
+      path + ":3:1: field 'time' = '1e18' is 1e+18 s from the time at " + path +
+      ":2: one input may span at most encounter.max_time_span_s = 2592000 s";
+  ExpectError([&] { LoadTrackCsv(path, {}); }, "input.233", message);
+  ExpectError(
+      [&] {
+        TrackCsvReader r(path);
+        Row row;
+        while (r.Next(&row)) {
+        }
+      },
+      "input.233", message);
+  EvaluationRun run;
+  run.config = Preset("ship");
+  ExpectError([&] { StreamTrackCsv(path, run.config, &run); }, "input.233", message);
+  // The limit is the configuration's; an earlier time extends the span too.
+  const std::string early =
+      WriteTemp("span_early.csv", std::string(kTrackHeader) + "50,a,0,0,0,1\n-51,a,0,0,0,1\n");
+  run.config.encounter.max_time_span_s = 100;
+  ExpectError([&] { StreamTrackCsv(early, run.config, &run); }, "input.233",
+              early + ":3:1: field 'time' = '-51' is 101 s from the time at " + early +
+                  ":2: one input may span at most encounter.max_time_span_s = 100 s");
+  LoadOptions options;
+  options.max_time_span_s = 101;
+  EXPECT_EQ(LoadTrackCsv(early, options).tracks.size(), 1u);
+}
+
+TEST(InputLimits, AisDateInYear9999IsInput233) {
+  // Confirms a year-9999 report among 2023 ones is an error, not 8,000 years
+  // of resampling: both dialects, and across the files of one data set.
+  const std::string cadastre =
+      WriteTemp("y9999.csv", std::string(kMarineCadastreHeader) +
+                                 "367000001,2023-01-01T00:00:00,40,-70,10,90,90,A\n"
+                                 "367000001,9999-12-31T23:59:59,40,-70,10,90,90,A\n");
+  // 9999-12-31T23:59:59 - 2023-01-01T00:00:00 = 2913538 days * 86400 s + 86399 s.
+  ExpectError([&] { LoadAis(cadastre, {}); }, "input.233",
+              cadastre +
+                  ":3:2: field 'basedatetime' = '9999-12-31T23:59:59' is 251729769599 s from "
+                  "the time at " +
+                  cadastre +
+                  ":2: one input may span at most encounter.max_time_span_s = 2592000 s");
+  const std::string kyst =
+      WriteTemp("y9999_kyst.csv", std::string(kKystverketHeader) +
+                                      "257000001;9999-01-01 00:00:00;10;90;90;8.5;63.4\n");
+  const std::string kyst2 =
+      WriteTemp("y2020_kyst.csv", std::string(kKystverketHeader) +
+                                      "257000002;2020-01-01 00:00:00;10;90;90;8.5;63.4\n");
+  const std::optional<common::Error> e = Catch([&] { LoadAis({kyst, kyst2}, {}); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->id(), "roadtest.input.233");
+  EXPECT_EQ(std::string(e->what()).rfind("[roadtest.input.233] " + kyst2 +
+                                             ":2:2: field 'date_time_utc' = '2020-01-01 00:00:00' "
+                                             "is ",
+                                         0),
+            0u)
+      << e->what();
+}
+
+TEST(InputLimits, AlogSpanningMoreThanTheLimitIsInput233) {
+  // Confirms the alog reader checks the span of its record times (TIME= here).
+  const std::string path =
+      WriteTemp("span.alog", std::string(kAlogHead) +
+                                 "1.0 NODE_REPORT p NAME=a,X=1,Y=2,SPD=1,HDG=0,TIME=1000\n"
+                                 "2.0 NODE_REPORT p NAME=a,X=1,Y=2,SPD=1,HDG=0,TIME=1e18\n");
+  // 1e18 - 1000 rounds to 999999999999999000, shown with 15 digits.
+  ExpectError([&] { LoadAlog(path, {}); }, "input.233",
+              path + ":3:TIME: field 'TIME' = '1e+18' is 9.99999999999999e+17 s from the time at " +
+                  path + ":2: one input may span at most encounter.max_time_span_s = 2592000 s");
+}
+
+TEST(InputLimits, AlogTimeBeyondYear9999IsNoDate) {
+  // Regression (fuzz_alog, tests/fuzz/regressions/alog/): a record TIME of
+  // 1e300 was formatted as a UTC date through an out-of-range integer cast
+  // (undefined behaviour). Such a log keeps relative time and loads.
+  const std::string path =
+      WriteTemp("time1e300.alog", "1.0 NODE_REPORT p NAME=a,X=1,Y=2,SPD=1,HDG=0,TIME=1e300\n");
+  const LoadedLog log = LoadAlog(path, {});
+  EXPECT_FALSE(log.utc_start.has_value());
+  ASSERT_EQ(log.tracks.size(), 1u);
+  EXPECT_EQ(log.tracks[0].samples()[0].t_s, 0.0);
+}
+
+TEST(InputLimits, InvalidUtf8InAnIdIsInput234) {
+  // Confirms ids and names that are not UTF-8 stop the load naming file,
+  // line, column and field (the JSON report could not hold them: a
+  // nlohmann type_error 316, internal.900, before).
+  const std::string csv =
+      WriteTemp("utf8.csv", std::string(kTrackHeader) + "0,caf\xc3\xa9,0,0,0,1\n0,b\xff,0,0,0,1\n");
+  ExpectError([&] { LoadTrackCsv(csv, {}); }, "input.234",
+              csv + ":3:2: field 'id' = 'b\xff' is not valid UTF-8 (byte 0xff at offset 1)");
+  const std::string ais =
+      WriteTemp("utf8_ais.csv", std::string(kMarineCadastreHeader) +
+                                    "367000001,2023-01-01T00:00:00,40,-70,10,90,90,\xed\xa0\x80\n");
+  ExpectError([&] { LoadAis(ais, {}); }, "input.234",
+              ais +
+                  ":2:8: field 'vesselname' = '\xed\xa0\x80' is not valid UTF-8 (byte 0xed at "
+                  "offset 0)");
+  const std::string alog =
+      WriteTemp("utf8.alog",
+                std::string(kAlogHead) + "1.0 NODE_REPORT p NAME=\xc0\xaf,X=1,Y=2,SPD=1,HDG=0\n");
+  ExpectError(
+      [&] { LoadAlog(alog, {}); }, "input.234",
+      alog + ":2:NAME: field 'NAME' = '\xc0\xaf' is not valid UTF-8 (byte 0xc0 at offset 0)");
+  // Truncated sequence at the end, and code points above U+10FFFF.
+  for (const std::string bad : {"x\xe2\x82", "\xf4\x90\x80\x80"}) {
+    const std::string p =
+        WriteTemp("utf8_more.csv", std::string(kTrackHeader) + "0," + bad + ",0,0,0,1\n");
+    EXPECT_EQ(Catch([&] { LoadTrackCsv(p, {}); }).value_or(common::Error("none", "")).id(),
+              "roadtest.input.234");
+  }
 }
 
 }  // namespace

@@ -110,6 +110,89 @@ TEST(Scenario, NumberTooLargeForADoubleIsAnErrorNotACrash) {
   std::remove(path.c_str());
 }
 
+std::string WriteSuite(const std::string& name, const std::string& text) {
+  const std::string path =
+      ::testing::TempDir() + "/" + name + "-" + std::to_string(::getpid()) + ".json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string LoadError(const std::string& path) {
+  try {
+    LoadSuiteFile(path);
+  } catch (const common::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, DeeplyNestedSuiteIsScenario611NotACrash) {
+  // Confirms 100,000 nested arrays are rejected at the 65th '[' instead of
+  // overflowing the stack (common::kMaxJsonDepth = 64).
+  const std::string path =
+      WriteSuite("deep-suite", std::string(100000, '[') + std::string(100000, ']'));
+  EXPECT_EQ(LoadError(path),
+            "[roadtest.scenario.611] " + path + ":1:65: JSON nested deeper than 64 arrays/objects");
+  std::remove(path.c_str());
+}
+
+TEST(Scenario, DuplicateKeyIsScenario612) {
+  // Confirms a repeated key names file:line:column (closing quote of the
+  // second "name": column 50) and the key, instead of the last one winning.
+  const std::string path =
+      WriteSuite("dup-suite", R"({"schema": "roadtest.suite/1", "name": "a", "name": "b"})");
+  EXPECT_EQ(LoadError(path), "[roadtest.scenario.612] " + path + ":1:50: duplicate key name");
+  std::remove(path.c_str());
+}
+
+TEST(Scenario, FamilyOfMoreThan10000ScenariosIsScenario613BeforeExpanding) {
+  // Confirms a 400 x 400 grid (160,000 scenarios) fails at once, naming the
+  // suite, the family and the count, and that the whole suite is capped too
+  // (two families of 6,000 = 12,000 > kMaxSuiteScenarios = 10,000).
+  json d = Minimal();
+  json tmpl = d["scenarios"][0];
+  tmpl.erase("id");
+  json values = json::array();
+  for (int i = 0; i < 400; ++i) values.push_back(i);
+  d["scenarios"] = json::array({{{"family",
+                                  {{"id", "big"},
+                                   {"template", tmpl},
+                                   {"grid",
+                                    {{"/contacts/0/placement/tcpa_s", values},
+                                     {"/contacts/0/placement/cpa_m", values}}}}}}});
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.613] suite.json: family 'big': expands to 160000 scenarios (grid x "
+            "random.count); a suite may expand to at most 10000");
+
+  auto family = [&](const std::string& id) {
+    return json{{"family",
+                 {{"id", id},
+                  {"template", tmpl},
+                  {"random",
+                   {{"count", 6000},
+                    {"seed", 1},
+                    {"ranges", {{"/contacts/0/placement/cpa_m", {-10, 10}}}}}}}}};
+  };
+  d["scenarios"] = json::array({family("a"), family("b")});
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.613] suite.json: the suite expands to 12000 scenarios or more; a "
+            "suite may expand to at most 10000");
+}
+
+TEST(Scenario, UnknownKeyInAFamilyTemplateIsAnErrorWithoutLeaking) {
+  // Regression (fuzz_suite, tests/fuzz/regressions/suite/): the unknown-key
+  // check ran in a destructor after `return s;` had built the result, which
+  // leaked it (LeakSanitizer in build-sanitize). Same error, no leak.
+  json d = Minimal();
+  json tmpl = d["scenarios"][0];
+  tmpl.erase("id");
+  tmpl["de-cription"] = "x";
+  d["scenarios"] = json::array({{{"family", {{"id", "f"}, {"template", tmpl}}}}});
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.601] suite.json: scenario 'f-0': unknown key de-cription (value "
+            "\"x\")");
+}
+
 TEST(Scenario, FamiliesExpandGridsAndSeededRandomDeterministically) {
   json d = Minimal();
   json tmpl = d["scenarios"][0];

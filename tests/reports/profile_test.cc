@@ -267,6 +267,34 @@ TEST(ProfileValidation, FileErrorsGiveLineAndColumn) {
   }
 }
 
+TEST(ProfileValidation, DeepNestingAndDuplicateKeysAreErrors) {
+  // Confirms 100,000 nested arrays are profile.509 at the 65th '[' (not a
+  // stack overflow), and a repeated key is profile.510 naming the key and the
+  // position of its closing quote (column 52), instead of the last one winning.
+  const std::filesystem::path d =
+      std::filesystem::path(ROADTEST_BINARY_DIR) / "tests" / "reports" / "tmp";
+  std::filesystem::create_directories(d);
+  const std::string deep = (d / "deep_profile.json").string();
+  std::ofstream(deep) << std::string(100000, '[') + std::string(100000, ']');
+  try {
+    LoadProfileFile(deep);
+    FAIL();
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "[roadtest.profile.509] profile '" + deep +
+                                         "': JSON nested deeper than 64 arrays/objects at line "
+                                         "1, column 65");
+  }
+  const std::string dup = (d / "dup_profile.json").string();
+  std::ofstream(dup) << R"({"schema": "roadtest.profile/1", "name": "t", "name": "u"})";
+  try {
+    LoadProfileFile(dup);
+    FAIL();
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "[roadtest.profile.510] profile '" + dup +
+                                         "': duplicate key name at line 1, column 52");
+  }
+}
+
 TEST(ProfileValidation, AbsentThresholdsAreNotChecked) {
   const Profile p = LoadProfile(Minimal(), "p.json");
   const CategoryProfile& v = p.At(Category::kV);

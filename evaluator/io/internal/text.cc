@@ -1,5 +1,7 @@
 #include "evaluator/io/internal/text.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -19,6 +21,42 @@ std::string OsError(int err) { return std::strerror(err); }
 
 bool IsTextWhitespace(unsigned char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Offset of the first byte that does not belong to a well-formed UTF-8
+// sequence (no overlong forms, surrogates or code points above U+10FFFF);
+// npos when `s` is valid UTF-8.
+std::size_t InvalidUtf8At(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xbf;  // range of the second byte
+    if (c >= 0xc2 && c <= 0xdf) {
+      n = 1;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      n = 2;
+      if (c == 0xe0) lo = 0xa0;  // overlong
+      if (c == 0xed) hi = 0x9f;  // surrogates
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      n = 3;
+      if (c == 0xf0) lo = 0x90;  // overlong
+      if (c == 0xf4) hi = 0x8f;  // above U+10FFFF
+    } else {
+      return i;
+    }
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xbf)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string_view::npos;
 }
 
 }  // namespace
@@ -59,12 +97,54 @@ void CheckText(std::string_view value, const std::string& where, std::string_vie
                                          "' contains control byte " + hex +
                                          "; expected text (binary data in the file?)");
   }
+  if (const std::size_t bad = InvalidUtf8At(value); bad != std::string_view::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x",
+                  static_cast<unsigned>(static_cast<unsigned char>(value[bad])));
+    throw common::Error("input.234", where + ": field '" + std::string(name) +
+                                         "' = " + Quoted(value) + " is not valid UTF-8 (byte " +
+                                         hex + " at offset " + std::to_string(bad) + ")");
+  }
+}
+
+void TimeSpan::Extend(double t_s, const std::string& path, std::size_t line, std::size_t column,
+                      std::string_view name, std::string_view value) {
+  const End here{t_s, &path, line};
+  if (lo_.path == nullptr) {  // the first time
+    lo_ = hi_ = here;
+    return;
+  }
+  const End& other = t_s < lo_.t_s ? hi_ : lo_;
+  const double span = std::abs(t_s - other.t_s);
+  if (!(span <= max_span_s_)) {
+    const std::string where = column == 0 ? Where(path, line, name) : Where(path, line, column);
+    throw common::Error("input.233",
+                        where + ": field '" + std::string(name) + "' = " + Quoted(value) + " is " +
+                            common::FormatNumber(span) + " s from the time at " +
+                            Where(*other.path, other.line) +
+                            ": one input may span at most encounter.max_time_span_s = " +
+                            common::FormatNumber(max_span_s_) + " s");
+  }
+  if (t_s < lo_.t_s) lo_ = here;
+  if (t_s > hi_.t_s) hi_ = here;
 }
 
 LineReader::LineReader(const std::string& path)
     : path_(path), file_(std::fopen(path.c_str(), "rb")) {
   if (!file_) throw common::Error("input.201", path + ": cannot open file: " + OsError(errno));
-  buf_.resize(kBlockBytes);
+  // A small file gets a small buffer (it grows up to kBlockBytes for long
+  // lines): opening a 100-byte log need not allocate 1 MiB.
+  struct stat st {};
+  std::size_t size = kBlockBytes;
+  if (::fstat(::fileno(file_.get()), &st) == 0 && S_ISREG(st.st_mode))
+    size = std::clamp(static_cast<std::size_t>(st.st_size) + 2, std::size_t{4096}, kBlockBytes);
+  buf_.resize(size);
+}
+
+void LineReader::LineTooLong(std::size_t line) const {
+  throw common::Error("input.232", Where(path_, line) + ": line is longer than " +
+                                       std::to_string(kMaxLineBytes) +
+                                       " bytes (1 MiB); expected a text log with line breaks");
 }
 
 bool LineReader::Next(std::string_view* line) {
@@ -76,6 +156,7 @@ bool LineReader::Next(std::string_view* line) {
         const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
         std::size_t len = pos - begin_;
         if (len > 0 && base[begin_ + len - 1] == '\r') --len;
+        if (len > kMaxLineBytes) LineTooLong(line_ + 1);
         *line = std::string_view(base + begin_, len);
         begin_ = pos + 1;
         ++line_;
@@ -86,18 +167,24 @@ bool LineReader::Next(std::string_view* line) {
       if (begin_ >= end_) return false;
       std::size_t len = end_ - begin_;
       if (base[begin_ + len - 1] == '\r') --len;
+      if (len > kMaxLineBytes) LineTooLong(line_ + 1);
       *line = std::string_view(base + begin_, len);
       begin_ = end_;
       ++line_;
       return true;
     }
-    // Refill: keep the partial line, grow only for lines longer than a block.
+    // Refill: keep the partial line. The buffer holds the longest allowed
+    // line with its "\r\n"; a partial line that fills it is too long.
     if (begin_ > 0) {
       std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
       end_ -= begin_;
       begin_ = 0;
     }
-    if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
+    if (end_ == buf_.size()) {
+      if (buf_.size() == kBlockBytes) LineTooLong(line_ + 1);
+      buf_.resize(std::min(buf_.size() * 2, kBlockBytes));
+      continue;  // base moved
+    }
     const std::size_t n = std::fread(buf_.data() + end_, 1, buf_.size() - end_, file_.get());
     if (n == 0) {
       if (std::ferror(file_.get())) {

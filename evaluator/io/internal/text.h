@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -27,10 +28,14 @@ inline constexpr std::size_t kSniffBytes = 4096;
 Sniff SniffTextFile(const std::string& path);
 
 /// Reads a file in large blocks and hands out lines without their "\n" or
-/// "\r\n". A returned view is valid until the next call. Throws input.201.
+/// "\r\n". A returned view is valid until the next call. Throws input.201,
+/// and input.232 for a line longer than kMaxLineBytes: the buffer never
+/// grows past one such line, so a file without line breaks cannot exhaust
+/// memory.
 class LineReader {
  public:
-  static constexpr std::size_t kBlockBytes = std::size_t{1} << 20;  // 1 MiB
+  static constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;  // 1 MiB, without "\r\n"
+  static constexpr std::size_t kBlockBytes = kMaxLineBytes + 2;       // one longest line + "\r\n"
   explicit LineReader(const std::string& path);
   bool Next(std::string_view* line);
   std::size_t line() const { return line_; }  ///< 1-based number of the last line returned
@@ -46,6 +51,7 @@ class LineReader {
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
   std::size_t line_ = 0;
+  [[noreturn]] void LineTooLong(std::size_t line) const;
 };
 
 /// The header: the first line of `reader` that is not blank, without a UTF-8
@@ -93,10 +99,42 @@ std::string Quoted(std::string_view value);  ///< 'value', shortened when long
 /// when a text field (vessel id, name, type) holds a byte below 0x20 other
 /// than tab, or 0x7f:
 /// binary data past the sniffed head of a file would otherwise reach the
-/// reports as part of a vessel id.
+/// reports as part of a vessel id. Throws input.234 when the field is not
+/// valid UTF-8 (the JSON report could not hold it, and text and CSV reports
+/// would carry raw bytes).
 void CheckText(std::string_view value, const std::string& where, std::string_view name);
 [[noreturn]] void ThrowNumberError(NumberStatus status, const std::string& where,
                                    std::string_view name, std::string_view value);
+
+/// The time span of one input (EncounterConfig::max_time_span_s): the
+/// encounter engine steps through every frame between the earliest and the
+/// latest sample, so a stray time (1e18 s, a year-9999 AIS date) must stop
+/// the load with input.233 rather than run for ever. Cheap per sample: only
+/// a time outside the span seen so far takes the slow path.
+class TimeSpan {
+ public:
+  explicit TimeSpan(double max_span_s) : max_span_s_(max_span_s) {}
+  /// Adds a time read from `path`:`line`, field `name` (1-based `column`, or
+  /// 0 to name the column by `name`) written as `value`. Throws input.233
+  /// when the times seen so far spread over more than max_span_s.
+  void Add(double t_s, const std::string& path, std::size_t line, std::size_t column,
+           std::string_view name, std::string_view value) {
+    if (t_s >= lo_.t_s && t_s <= hi_.t_s) return;
+    Extend(t_s, path, line, column, name, value);
+  }
+
+ private:
+  struct End {
+    double t_s;
+    const std::string* path = nullptr;
+    std::size_t line = 0;
+  };
+  void Extend(double t_s, const std::string& path, std::size_t line, std::size_t column,
+              std::string_view name, std::string_view value);
+  double max_span_s_;
+  End lo_{std::numeric_limits<double>::infinity()};
+  End hi_{-std::numeric_limits<double>::infinity()};
+};
 
 /// Samples of one vessel in file order, before ordering.
 struct VesselSamples {
