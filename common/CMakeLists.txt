@@ -7,6 +7,7 @@
 #   roadtest::log     process logging through spdlog (log.h)
 #   roadtest::json_strict  JSON parsing with a depth limit and no duplicate
 #                     keys, for every input file (json_strict.h)
+#   roadtest::files   atomic, private-mode file writes (atomic_file.h)
 # Split so that the vessel SDK, which needs only the headers, brings its
 # users neither OpenSSL nor spdlog.
 find_package(OpenSSL 3 REQUIRED)
@@ -16,5 +17,6 @@ roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_n
 roadtest_library(NAME sha256 SRCS sha256.cc HDRS sha256.h
   PUBLIC_DEPS roadtest::common DEPS OpenSSL::Crypto)
 roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common spdlog::spdlog)
+roadtest_library(NAME files SRCS atomic_file.cc HDRS atomic_file.h PUBLIC_DEPS roadtest::common)
 roadtest_library(NAME json_strict SRCS json_strict.cc HDRS json_strict.h
   PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)

@@ -50,3 +50,10 @@ target_link_libraries(roadtest_idl PUBLIC fastrtps fastcdr $<BUILD_INTERFACE:roa
 # the proctor and the evaluator service. A target of its own so that the
 # vessel SDK (roadtest::idl only) does not link the scoring core.
 roadtest_library(NAME idl_state SRCS state.cc HDRS state.h PUBLIC_DEPS roadtest::idl roadtest::eval)
+
+# Road-test DDS Security credentials (CA, identities, governance and
+# permissions, S/MIME-signed) through OpenSSL; only `roadtest run` and
+# `roadtest ca` issue them, so the SDK does not link OpenSSL.
+find_package(OpenSSL 3 REQUIRED)
+roadtest_library(NAME dds_security SRCS security.cc HDRS security.h
+  PUBLIC_DEPS roadtest::idl DEPS OpenSSL::Crypto)

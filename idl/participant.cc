@@ -1,5 +1,8 @@
 #include "idl/participant.h"
 
+#include <filesystem>
+#include <utility>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "common/enum_names.h"
@@ -29,6 +32,45 @@ const char* TypeName(Topic topic) {
   return kTypeNames.Name(topic);
 }
 
+SecurityFiles SecurityFilesIn(const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::path base = std::filesystem::absolute(dir, ec);
+  SecurityFiles f;
+  const std::pair<std::string*, const char*> files[] = {
+      {&f.identity_ca, kIdentityCaFile}, {&f.identity_certificate, kCertificateFile},
+      {&f.private_key, kPrivateKeyFile}, {&f.permissions_ca, kPermissionsCaFile},
+      {&f.governance, kGovernanceFile},  {&f.permissions, kPermissionsFile}};
+  for (const auto& [path, name] : files) {
+    const std::filesystem::path p = base / name;
+    if (!std::filesystem::is_regular_file(p, ec))
+      throw common::Error("security.704", dir + ": the DDS Security file " + name +
+                                              " is missing (issued by roadtest run; see "
+                                              "docs/dds.md, \"Security\")");
+    *path = p.string();
+  }
+  return f;
+}
+
+namespace {
+
+// The participant properties of Fast DDS's built-in security plugins.
+void AddSecurityProperties(const SecurityFiles& f, fdds::DomainParticipantQos* qos) {
+  auto& props = qos->properties().properties();
+  auto add = [&](const char* name, const std::string& value) { props.emplace_back(name, value); };
+  const std::string file = "file://";
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", file + f.identity_ca);
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file + f.identity_certificate);
+  add("dds.sec.auth.builtin.PKI-DH.private_key", file + f.private_key);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file + f.permissions_ca);
+  add("dds.sec.access.builtin.Access-Permissions.governance", file + f.governance);
+  add("dds.sec.access.builtin.Access-Permissions.permissions", file + f.permissions);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 Participant::Participant(const Options& o) {
   // Both validate the session id (dds.101) before anything is created.
   const fdds::PublisherQos pub_qos = SessionPublisherQos(o.session);
@@ -44,8 +86,15 @@ Participant::Participant(const Options& o) {
     qos = factory->get_default_participant_qos();
     qos.name(o.name);
   }
+  if (o.security.enabled()) AddSecurityProperties(o.security, &qos);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain_id), qos);
-  if (participant_ == nullptr) throw DdsSetupError("DomainParticipant");
+  // Fast DDS says only "initialization error" when a security document is
+  // bad: name the folder to look at.
+  if (participant_ == nullptr)
+    throw DdsSetupError(o.security.enabled()
+                            ? "DomainParticipant (DDS Security: check the files beside " +
+                                  o.security.identity_certificate + ")"
+                            : "DomainParticipant");
   publisher_ = participant_->create_publisher(pub_qos);
   subscriber_ = participant_->create_subscriber(sub_qos);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

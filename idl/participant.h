@@ -44,6 +44,30 @@ class DdsSetupError : public common::Error {
   std::string entity_;
 };
 
+/// One participant's DDS Security documents (idl/security.h issues them):
+/// absolute paths. Empty identity_ca: no security (an open participant).
+struct SecurityFiles {
+  std::string identity_ca;           ///< CA of the identities (PEM)
+  std::string identity_certificate;  ///< this participant's certificate (PEM)
+  std::string private_key;           ///< its private key (PEM, PKCS#8)
+  std::string permissions_ca;        ///< CA that signed governance and permissions (PEM)
+  std::string governance;            ///< the domain's governance, S/MIME-signed
+  std::string permissions;           ///< this participant's permissions, S/MIME-signed
+  bool enabled() const { return !identity_ca.empty(); }
+};
+
+/// File names of a participant's security folder.
+inline constexpr const char* kIdentityCaFile = "identity_ca.pem";
+inline constexpr const char* kCertificateFile = "cert.pem";
+inline constexpr const char* kPrivateKeyFile = "key.pem";
+inline constexpr const char* kPermissionsCaFile = "permissions_ca.pem";
+inline constexpr const char* kGovernanceFile = "governance.p7s";
+inline constexpr const char* kPermissionsFile = "permissions.p7s";
+
+/// The six files of the security folder `dir`, as absolute paths. Throws
+/// common::Error [roadtest.security.704] naming the first file missing.
+SecurityFiles SecurityFilesIn(const std::string& dir);
+
 class Participant {
  public:
   struct Options {
@@ -54,6 +78,9 @@ class Participant {
     /// default participant QoS, after loading the XML profiles named by
     /// FASTRTPS_DEFAULT_PROFILES_FILE (every interface otherwise).
     bool loopback = true;
+    /// DDS Security (authentication, access control, cryptography) when
+    /// enabled; an open participant otherwise (`--insecure`).
+    SecurityFiles security;
   };
 
   /// Creates the participant, one publisher and one subscriber.

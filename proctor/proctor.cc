@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "common/angles.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
 #include "evaluator/explanation.h"
@@ -35,6 +36,9 @@ namespace {
 constexpr int kPerceptionMatchPolls = 100;
 constexpr std::chrono::milliseconds kPerceptionMatchPoll{50};
 constexpr std::chrono::milliseconds kObserverMatchPoll{20};
+// How long a session probe that has matched another proctor waits for its
+// announcement (secure discovery and the handshake take a second or two).
+constexpr double kSessionProbeMatchedS = 5.0;
 // How often the Join and answer loops wake to check deadlines and Stop().
 constexpr double kPollS = 0.05;
 // A slow evaluator throttles the proctor: TruthFrame writes block up to
@@ -149,7 +153,8 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
           {"suite", {{"name", o.suite_name}, {"source", o.suite_source}}},
           {"clock_mode", o.clock_mode},
           {"vessel", vessel},
-          {"scenarios", scen}};
+          {"scenarios", scen},
+          {"complete", o.complete}};
 }
 
 // Every DDS entity of the proctor, created once.
@@ -158,7 +163,9 @@ struct Proctor::Dds {
       : participant({.domain_id = o.domain_id,
                      .session = o.session,
                      .name = "roadtest-proctor",
-                     .loopback = o.loopback}) {
+                     .loopback = o.loopback,
+                     .security = o.security_dir.empty() ? idl::SecurityFiles{}
+                                                        : idl::SecurityFilesIn(o.security_dir)}) {
     announce = participant.Writer(Topic::kSessionAnnounce);
     assignment = participant.Writer(Topic::kAssignment);
     tick = participant.Writer(Topic::kClockTick);
@@ -170,11 +177,32 @@ struct Proctor::Dds {
     join = participant.Reader(Topic::kJoin);
     helm = participant.Reader(Topic::kHelmCommand);
     state_in = participant.Reader(Topic::kVesselState);
+    announce_probe = participant.Reader(Topic::kSessionAnnounce);
+  }
+
+  // Another proctor's SessionAnnounce writer is matched (ours is matched
+  // too, intraprocess, so another makes two; Fast DDS 2.9 does not
+  // implement get_matched_publications).
+  bool OtherAnnouncerMatched() const {
+    fdds::SubscriptionMatchedStatus st;
+    announce_probe->get_subscription_matched_status(st);
+    return st.current_count > 1;
+  }
+  // A SessionAnnounce of this session that is not ours has arrived (it is
+  // TRANSIENT_LOCAL: a running proctor's last state reaches a newcomer).
+  bool OtherAnnouncementSeen() const {
+    msg::SessionAnnounce a;
+    fdds::SampleInfo info;
+    while (announce_probe->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) return true;  // we have written nothing yet
+    return false;
   }
 
   idl::Participant participant;
   fdds::DataWriter *announce, *assignment, *tick, *state, *perception, *truth;
-  fdds::DataReader *join, *helm, *state_in;
+  fdds::DataReader *join, *helm, *state_in, *announce_probe;
+  // The vessel under test's Join and command writers, once bound.
+  std::optional<fdds::InstanceHandle_t> join_writer, command_writer;
 };
 
 // One scenario of the road-test protocol (docs/dds.md), one method per
@@ -299,8 +327,10 @@ class Proctor::ScenarioRun {
                            j.max_turn_rate_dps(),
                            j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported"
                                                                                : "helm-commands"};
+        dds_.join_writer = info.publication_handle;
         events_.Write({{"event", "join"}, {"vessel", j.vessel_id()}, {"vendor", j.vendor()}});
-        spdlog::info("vessel {} ({}) joined as the vessel under test", j.vessel_id(), j.vendor());
+        spdlog::info("vessel {} ({}) joined as the vessel under test; the session is bound to it",
+                     j.vessel_id(), j.vendor());
       }
       if (so_.vessel) break;
       if (Clock::now() >= deadline) {
@@ -311,6 +341,10 @@ class Proctor::ScenarioRun {
     }
     if (!so_.vessel) {
       Finish("inconclusive", "stopped");
+      return false;
+    }
+    if (!p_.intrusion_.empty()) {
+      Finish("inconclusive", "session compromised: " + p_.intrusion_);
       return false;
     }
     const VesselIdentity& v = *so_.vessel;
@@ -397,6 +431,11 @@ class Proctor::ScenarioRun {
     out_.sim_time_s = t;
     PublishPicture(k, t);
     const bool answered = AwaitAnswer(k, t);
+    CheckJoins();
+    if (!p_.intrusion_.empty()) {
+      Finish("inconclusive", p_.intrusion_);
+      return TickResult::kEnded;
+    }
     if (self_reported_ && k == 0 && answered) PlaceContacts();
     if (answered) {
       consecutive_missed_ = 0;
@@ -494,6 +533,40 @@ class Proctor::ScenarioRun {
     return answered;
   }
 
+  // Marks the session compromised (once; the first reason stays).
+  void Intrude(const std::string& why) {
+    if (!p_.intrusion_.empty()) return;
+    p_.intrusion_ = why;
+    events_.Write({{"event", "intrusion"}, {"reason", why}});
+    spdlog::error("scenario {}: {}", sc_.id, why);
+  }
+
+  // Any Join after the binding one: the same writer repeating the same
+  // vessel id is harmless; anything else is a second vessel.
+  void CheckJoins() {
+    msg::Join j;
+    fdds::SampleInfo info;
+    while (dds_.join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || j.session_id() != o_.session) continue;
+      if (dds_.join_writer && info.publication_handle == *dds_.join_writer &&
+          j.vessel_id() == so_.vessel->vessel_id)
+        continue;
+      Intrude("a second vessel joined the session: '" + j.vessel_id() + "' (vendor '" + j.vendor() +
+              "') from another writer, while the session is bound to '" + so_.vessel->vessel_id +
+              "'");
+    }
+  }
+
+  // The first command writer of the vessel under test binds; another one
+  // sending commands for it is an intruder (false: ignore the sample).
+  bool FromBoundWriter(const fdds::SampleInfo& info, const char* what) {
+    if (!dds_.command_writer) dds_.command_writer = info.publication_handle;
+    if (info.publication_handle == *dds_.command_writer) return true;
+    Intrude(std::string("a second writer of ") + what + " for vessel '" + so_.vessel->vessel_id +
+            "' (two processes claim to be the vessel under test)");
+    return false;
+  }
+
   bool TakeStates(std::uint64_t k, double t) {
     bool answered = false;
     msg::VesselState m;
@@ -501,6 +574,7 @@ class Proctor::ScenarioRun {
     while (dds_.state_in->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || m.vessel_id() != so_.vessel->vessel_id || m.scenario_id() != sc_.id)
         continue;
+      if (!FromBoundWriter(info, "self-reported states")) continue;
       if (m.tick() == k) {
         vut_state_ = idl::FromVesselStateMsg(m);
         vut_state_.t_s = t;
@@ -520,6 +594,7 @@ class Proctor::ScenarioRun {
       if (!info.valid_data || cmd.vessel_id() != so_.vessel->vessel_id ||
           cmd.scenario_id() != sc_.id)
         continue;
+      if (!FromBoundWriter(info, "helm commands")) continue;
       const HelmOrder order{common::Wrap360(cmd.desired_heading_deg()),
                             std::max(0.0, cmd.desired_speed_mps())};
       if (cmd.tick() == k) {
@@ -646,13 +721,44 @@ class Proctor::ScenarioRun {
 
 Proctor::Proctor(ProctorOptions options)
     : options_(std::move(options)), dds_(std::make_unique<Dds>(options_)) {
-  std::filesystem::create_directories(options_.out_dir + "/tracks");
+  common::MakePrivateDirs(options_.out_dir + "/tracks");
 }
 
 Proctor::~Proctor() = default;
 
+void Proctor::WriteOutcome(const SuiteOutcome& out) const {
+  common::WriteFileAtomically(options_.out_dir + "/outcome.json", ToJson(out).dump(2) + "\n");
+}
+
+void Proctor::RefuseSessionInUse() const {
+  // A proctor that is running has announced its state; one that is still
+  // probing has not, so of two proctors only the newcomer refuses. Two that
+  // start within the probe window of each other both go on (warned).
+  const auto now = Clock::now();
+  const auto quiet_deadline = now + Wall(options_.session_probe_s);
+  const auto matched_deadline = now + Wall(kSessionProbeMatchedS);
+  bool matched = false;
+  while (!stop_) {
+    if (dds_->OtherAnnouncementSeen())
+      throw common::Error("dds.103",
+                          "session " + options_.session + " is already in use on DDS domain " +
+                              std::to_string(options_.domain_id) +
+                              " (another proctor announces it); choose another --session");
+    matched |= dds_->OtherAnnouncerMatched();
+    const auto t = Clock::now();
+    if (t >= (matched ? matched_deadline : quiet_deadline)) break;
+    std::this_thread::sleep_for(kObserverMatchPoll);
+  }
+  if (matched)
+    spdlog::warn(
+        "another proctor of session {} started at the same time; the two runs may "
+        "interfere",
+        options_.session);
+}
+
 SuiteOutcome Proctor::Run(const Suite& suite,
                           const std::function<void(const ScenarioOutcome&)>& progress) {
+  RefuseSessionInUse();
   SuiteOutcome out;
   out.session = options_.session;
   out.suite_name = suite.name;
@@ -663,9 +769,10 @@ SuiteOutcome Proctor::Run(const Suite& suite,
     out.scenarios.push_back(ScenarioRun(*this, suite, i, &out).Run());
     common::SetLogScenario("");
     if (progress) progress(out.scenarios.back());
-    std::ofstream f(options_.out_dir + "/outcome.json");
-    f << ToJson(out).dump(2) << "\n";
+    WriteOutcome(out);
   }
+  out.complete = true;
+  WriteOutcome(out);
   // Let vessels and evaluators receive the final FINISHED before we vanish.
   dds_->announce->wait_for_acknowledgments(DurationOf(kFinalAckS));
   dds_->truth->wait_for_acknowledgments(DurationOf(kFinalAckS));

@@ -43,6 +43,12 @@ struct ProctorOptions {
   /// to it (TruthFrame is VOLATILE).
   int observers = 0;
   std::string out_dir = "proctor-out";
+  /// The proctor's DDS Security folder (roadtest run issues it); empty:
+  /// an open participant (--insecure).
+  std::string security_dir;
+  /// Before the first scenario, wall time to look for another proctor
+  /// announcing this session on the domain; one found: dds.103, nothing runs.
+  double session_probe_s = 2.0;
 };
 
 /// The VUT's identity from its Join.
@@ -75,6 +81,9 @@ struct SuiteOutcome {
   std::string session, suite_name, suite_source, clock_mode;
   std::optional<VesselIdentity> vessel;
   std::vector<ScenarioOutcome> scenarios;
+  /// false while the suite runs (outcome.json is rewritten after each
+  /// scenario), true in the final outcome.json.
+  bool complete = false;
 };
 
 nlohmann::json ToJson(const SuiteOutcome& o);
@@ -87,7 +96,16 @@ class Proctor {
   Proctor& operator=(const Proctor&) = delete;
 
   /// Runs every scenario of `suite`; `progress` (may be null) is called after
-  /// each scenario. Writes outcome.json before returning.
+  /// each scenario. Writes outcome.json before returning. Throws
+  /// common::Error [roadtest.dds.103] before the first scenario when another
+  /// proctor already announces this session on the domain.
+  ///
+  /// One vessel per session: the first valid Join binds the session to that
+  /// vessel id and that Join writer, the first helm-command (or self-reported
+  /// state) writer of that vessel binds too. A Join from any other writer or
+  /// with another id, or a second command writer for the vessel, ends the
+  /// scenario INCONCLUSIVE with the reason named; the session stays
+  /// compromised, so every later scenario is INCONCLUSIVE as well.
   SuiteOutcome Run(const Suite& suite, const std::function<void(const ScenarioOutcome&)>& progress);
 
   void Stop() { stop_ = true; }
@@ -96,9 +114,19 @@ class Proctor {
   struct Dds;
   class ScenarioRun;  // one scenario, one method per protocol phase
 
+  /// out_dir/outcome.json, atomically (common::WriteFileAtomically).
+  void WriteOutcome(const SuiteOutcome& out) const;
+
+  /// dds.103 when a SessionAnnounce writer of another participant matches
+  /// within options_.session_probe_s.
+  void RefuseSessionInUse() const;
+
   ProctorOptions options_;
   std::unique_ptr<Dds> dds_;
   std::atomic<bool> stop_{false};
+  /// Why the session no longer has one vessel (a second Join or writer);
+  /// empty while it has.
+  std::string intrusion_;
 };
 
 }  // namespace roadtest::proctor

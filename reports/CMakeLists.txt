@@ -8,5 +8,6 @@ roadtest_library(NAME dossier
        internal/text.h internal/text.cc
   HDRS signing.h profile.h verdict.h dossier.h commands.h
   PUBLIC_DEPS roadtest::eval nlohmann_json::nlohmann_json
-  DEPS roadtest::evaluation_report roadtest::sha256 OpenSSL::Crypto)
+  DEPS roadtest::evaluation_report roadtest::sha256 roadtest::files roadtest::json_strict
+       OpenSSL::Crypto)
 

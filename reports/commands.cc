@@ -1,7 +1,9 @@
 #include "reports/commands.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -60,6 +62,83 @@ int RunKeygen(const std::string& out_path, std::ostream& out, std::ostream& err)
     return kExitUsage;
   }
 }
+
+namespace {
+
+// Every file the signed dossier binds (its "files", the track log manifest
+// and the logs the manifest lists) that is present in `dir` must have its
+// recorded SHA-256; a file not shipped is listed, not an error.
+int CheckShippedFiles(const nlohmann::json& dossier, const std::string& keyid,
+                      const std::string& dir, const std::string& envelope_path, std::ostream& out,
+                      std::ostream& err) {
+  std::vector<std::pair<std::string, std::string>> bound;  // (relative path, sha256)
+  try {
+    if (dossier.contains("conditions")) {
+      const std::string signer = dossier["conditions"].value("signing_key_id", "");
+      if (!signer.empty() && signer != keyid) {
+        err << "invalid: " << envelope_path << ": the dossier names signing key " << signer
+            << " but is signed by " << keyid << "\n";
+        return kExitInvalid;
+      }
+    }
+    if (dossier.contains("files"))
+      for (const auto& f : dossier["files"])
+        bound.emplace_back(f.at("path").get<std::string>(), f.at("sha256").get<std::string>());
+    const auto& tl = dossier.at("track_log");
+    const std::string manifest_rel = tl.at("path").get<std::string>();
+    if (!manifest_rel.empty()) bound.emplace_back(manifest_rel, tl.at("sha256").get<std::string>());
+    std::error_code ec;
+    if (!manifest_rel.empty() && std::filesystem::is_regular_file(dir + "/" + manifest_rel, ec)) {
+      std::istringstream ms(ReadFileBytes(dir + "/" + manifest_rel));
+      const std::string base = std::filesystem::path(manifest_rel).parent_path().string();
+      for (std::string line; std::getline(ms, line);) {
+        const auto sp = line.find("  ");
+        if (sp == std::string::npos) continue;
+        const std::string rel = line.substr(sp + 2);
+        bound.emplace_back(
+            (base.empty() ? "" : base + "/") + std::filesystem::path(rel).filename().string(),
+            line.substr(0, sp));
+      }
+    }
+  } catch (const std::exception& e) {
+    err << "invalid: " << envelope_path << ": the dossier's file list is malformed (" << e.what()
+        << ")\n";
+    return kExitInvalid;
+  }
+  int bad = 0, checked = 0;
+  std::vector<std::string> absent;
+  for (const auto& [rel, sha] : bound) {
+    const std::filesystem::path rp(rel);
+    if (rel.empty() || rp.is_absolute() ||
+        std::any_of(rp.begin(), rp.end(), [](const auto& part) { return part == ".."; })) {
+      err << "invalid: " << envelope_path << ": file path " << rel
+          << " leaves the dossier folder\n";
+      return kExitInvalid;
+    }
+    const std::string path = dir + "/" + rel;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      absent.push_back(rel);
+      continue;
+    }
+    ++checked;
+    if (Sha256HexOfFile(path) != sha) {
+      err << "invalid: " << path << " differs from the SHA-256 the signed dossier binds (" << sha
+          << ")\n";
+      ++bad;
+    }
+  }
+  if (bad > 0) return kExitInvalid;
+  out << checked << " shipped file(s) match the signed SHA-256";
+  if (!absent.empty()) {
+    out << "; not present, not checked:";
+    for (const auto& a : absent) out << " " << a;
+  }
+  out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
 
 int RunVerify(const std::string& envelope_path, const std::string& pub_path, std::ostream& out,
               std::ostream& err) {
@@ -123,7 +202,8 @@ int RunVerify(const std::string& envelope_path, const std::string& pub_path, std
       out << beside << " is the signed payload\n";
     }
   }
-  return kExitOk;
+  const std::string dir = std::filesystem::path(envelope_path).parent_path().string();
+  return CheckShippedFiles(dossier, r.keyid, dir.empty() ? "." : dir, envelope_path, out, err);
 }
 
 }  // namespace roadtest::reports

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/sha256.h"
 #include "evaluator/report.h"
@@ -86,11 +87,10 @@ std::pair<Verdict, std::vector<std::string>> ScenarioFindings(const RunVerdict& 
   return {worst, sentences};
 }
 
-void WriteFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw common::Error("dossier.541", "cannot write '" + path.string() + "'");
+json FilesJson(const std::vector<FileRef>& files) {
+  json out = json::array();
+  for (const FileRef& f : files) out.push_back({{"path", f.path}, {"sha256", f.sha256}});
+  return out;
 }
 
 std::string Attr(std::string_view s) { return "\"" + EscapeXml(s) + "\""; }
@@ -129,6 +129,8 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
          {"intended_role",
           s.intended_role ? json(evaluator::RoleName(*s.intended_role)) : json(nullptr)},
          {"role_check", role_check},
+         {"proctor", in.proctor_stats.count(s.scenario_id) ? in.proctor_stats.at(s.scenario_id)
+                                                           : json(nullptr)},
          {"encounters", encounters}});
   }
 
@@ -182,6 +184,11 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
           {"scenarios", scenarios},
           {"verdict", {{"overall", VerdictName(verdict.overall)}, {"categories", categories}}},
           {"track_log", {{"path", in.track_log.path}, {"sha256", in.track_log.sha256}}},
+          {"conditions",
+           {{"dds_security", in.run.conditions.dds_security},
+            {"signing_key", in.signing_key},
+            {"signing_key_id", in.signing_key_id}}},
+          {"files", FilesJson(in.files)},
           {"tool", {{"name", in.tool.name}, {"version", in.tool.version}}}};
 }
 
@@ -345,20 +352,22 @@ void WriteJUnit(const DossierInput& in, const RunVerdict& verdict, std::ostream&
 DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
                                const RunVerdict& verdict) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw common::Error("dossier.541", "cannot create directory '" + dir + "': " + ec.message());
   const fs::path base(dir);
   DossierFiles files;
   auto emit = [&](const char* name, const std::string& text, FileRef* ref) {
     const fs::path p = base / name;
-    WriteFile(p, text);
+    try {
+      common::WriteFileAtomically(p.string(), text);
+    } catch (const common::Error& e) {
+      throw common::Error("dossier.541", std::string("cannot write the dossier: ") + e.what());
+    }
     *ref = {p.string(), common::Sha256Hex(text)};
   };
-  emit("dossier.json",
-       DossierJson(in, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n",
-       &files.json);
+  try {
+    common::MakePrivateDirs(dir);
+  } catch (const common::Error& e) {
+    throw common::Error("dossier.541", std::string("cannot create the folder: ") + e.what());
+  }
   std::ostringstream html, csv, junit;
   WriteHtml(in, verdict, html);
   emit("dossier.html", html.str(), &files.html);
@@ -366,6 +375,13 @@ DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
   emit("encounters.csv", csv.str(), &files.csv);
   WriteJUnit(in, verdict, junit);
   emit("junit.xml", junit.str(), &files.junit);
+  // dossier.json last: it binds the three above by hash.
+  DossierInput bound = in;
+  for (const FileRef* f : {&files.html, &files.csv, &files.junit})
+    bound.files.push_back({fs::path(f->path).filename().string(), f->sha256});
+  emit("dossier.json",
+       DossierJson(bound, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n",
+       &files.json);
   return files;
 }
 

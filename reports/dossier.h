@@ -84,6 +84,19 @@ struct DossierInput {
   std::string truth_mode;  ///< what the vessel under test was given, e.g. "ground-truth", "sensed"
   RunDescription run;
   FileRef track_log;
+  /// Every other file the run ships (proctor tracks, events and outcome,
+  /// dossier.html, encounters.csv, junit.xml, ...), paths relative to the
+  /// dossier's folder: dossier.json binds them by SHA-256, so `roadtest
+  /// verify` detects an edit to any of them.
+  std::vector<FileRef> files;
+  /// "certifier" (roadtest run --key), "development" (a development key from
+  /// the user's config directory) or "none" (unsigned).
+  std::string signing_key = "none";
+  std::string signing_key_id;  ///< PublicKey::KeyId() of the signing key; empty when unsigned
+  /// The proctor's account of each scenario by id (ticks, missed_ticks,
+  /// late_answers, stale_commands, wall_time_s from its outcome.json), so that
+  /// stalls of the vessel are in the signed record; absent ids: null.
+  std::map<std::string, nlohmann::json> proctor_stats;
   ToolInfo tool;
   /// Tracks for the HTML plots, by scenario id; a scenario without tracks gets no plot.
   std::map<std::string, TrackSet> tracks;
@@ -107,10 +120,11 @@ struct DossierFiles {
   FileRef json, html, csv, junit;
 };
 
-/// Writes dossier.json (2-space indented, trailing newline), dossier.html,
-/// encounters.csv and junit.xml into `dir` (created if missing) and returns
-/// their paths and hashes. Throws common::Error [roadtest.dossier.541] naming a file
-/// that cannot be written.
+/// Writes dossier.html, encounters.csv and junit.xml, then dossier.json
+/// (2-space indented, trailing newline; its "files" are in.files plus those
+/// three), into `dir` (created if missing), each through a temporary file
+/// and a rename, and returns their paths and hashes. Throws common::Error [roadtest.dossier.541]
+/// naming a file that cannot be written.
 DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
                                const RunVerdict& verdict);
 

@@ -252,6 +252,16 @@ void WriteRunTable(const DossierInput& in, std::ostream& out) {
           H(common::FormatNumber(in.config.ranges_m.collision)) + " m");
   Row(out, "track log",
       H(in.track_log.path) + " <span class=\"mono\">sha256 " + H(in.track_log.sha256) + "</span>");
+  Row(out, "DDS Security",
+      in.run.conditions.dds_security
+          ? std::string("on (authenticated, access-controlled, signed)")
+          : std::string("<b>off</b> (--insecure: any process on the host could join)"));
+  Row(out, "signing key",
+      H(in.signing_key == "development" ? "development key (not the certifier's)"
+                                        : in.signing_key) +
+          (in.signing_key_id.empty()
+               ? ""
+               : " <span class=\"mono\">keyid " + H(in.signing_key_id) + "</span>"));
   Row(out, "tool", H(in.tool.name + " " + in.tool.version));
   out << "</table>\n";
 }

@@ -179,6 +179,17 @@ std::optional<Category> CategoryFromNumeral(const std::string& numeral) {
   return std::nullopt;
 }
 
+RunRequirements ReadRequirements(const json& node, const std::string& source) {
+  Reader r(node, source, "requirements");
+  if (!node.is_object())
+    r.Fail("profile.504", "requirements = " + Shown(node) + " must be an object");
+  RunRequirements q;
+  if (const json* v = r.Find("dds_security")) q.dds_security = r.Bool("dds_security", *v);
+  if (const json* v = r.Find("certifier_key")) q.certifier_key = r.Bool("certifier_key", *v);
+  r.CheckUnknown();
+  return q;
+}
+
 Profile LoadProfile(const json& doc, const std::string& source) {
   Reader top(doc, source, "");
   if (!doc.is_object())
@@ -202,6 +213,7 @@ Profile LoadProfile(const json& doc, const std::string& source) {
                "evaluation is not a valid evaluator configuration: " + std::string(err.what()));
     }
   }
+  if (const json* r = top.Find("requirements")) p.requirements = ReadRequirements(*r, source);
   const json& cats = top.Require("categories");
   top.Object("categories", cats);
   top.CheckUnknown();
@@ -273,6 +285,9 @@ json ToJson(const Profile& profile) {
   json doc = {{"schema", kProfileSchema}, {"name", profile.name}, {"categories", cats}};
   if (!profile.description.empty()) doc["description"] = profile.description;
   if (!profile.evaluation.empty()) doc["evaluation"] = profile.evaluation;
+  if (profile.requirements != RunRequirements{})
+    doc["requirements"] = {{"dds_security", profile.requirements.dds_security},
+                           {"certifier_key", profile.requirements.certifier_key}};
   return doc;
 }
 

@@ -68,6 +68,18 @@ struct CategoryProfile {
   std::map<evaluator::Role, int> min_encounters;
 };
 
+/// What a road test must have had for the profile's verdicts to stand
+/// (docs/certification.md, "Trust"). Unmet: category XI (or, when XI is not
+/// evaluated, the overall verdict) is INCONCLUSIVE with the reason named.
+struct RunRequirements {
+  /// The road test ran with DDS Security (not `roadtest run --insecure`).
+  bool dds_security = false;
+  /// The dossier was signed with a key the certifier holds (`roadtest run
+  /// --key`), not the development key made in the user's config directory.
+  bool certifier_key = false;
+  bool operator==(const RunRequirements&) const = default;
+};
+
 struct Profile {
   std::string name;
   std::string description;  ///< optional free text for people
@@ -75,8 +87,9 @@ struct Profile {
   /// through as JSON; an empty object when the profile has none.
   nlohmann::json evaluation = nlohmann::json::object();
   std::array<CategoryProfile, 11> categories;
-  std::string source;  ///< file the profile came from (messages, dossier)
-  std::string sha256;  ///< hex SHA-256 of the file's bytes; empty when not from a file
+  RunRequirements requirements;  ///< "requirements": {...}; absent: none
+  std::string source;            ///< file the profile came from (messages, dossier)
+  std::string sha256;            ///< hex SHA-256 of the file's bytes; empty when not from a file
 
   const CategoryProfile& At(Category c) const { return categories[static_cast<std::size_t>(c)]; }
   CategoryProfile& At(Category c) { return categories[static_cast<std::size_t>(c)]; }

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -19,6 +21,7 @@
 #include <openssl/x509.h>
 
 #include "common/error.h"
+#include "common/json_strict.h"
 #include "common/sha256.h"
 
 namespace roadtest::reports {
@@ -155,27 +158,6 @@ std::shared_ptr<const KeyHandle> ReadPemKey(std::string_view pem, const std::str
   return handle;
 }
 
-// Rejects duplicate member names while parsing (nlohmann keeps the last one,
-// which would let a second "payload" hide behind the first).
-struct DuplicateKey {
-  std::string name;
-};
-
-nlohmann::json ParseStrict(std::string_view text) {
-  std::vector<std::set<std::string>> stack;
-  return nlohmann::json::parse(
-      text.begin(), text.end(),
-      [&stack](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-        using E = nlohmann::json::parse_event_t;
-        if (event == E::object_start) stack.emplace_back();
-        if (event == E::object_end && !stack.empty()) stack.pop_back();
-        if (event == E::key && !stack.empty() &&
-            !stack.back().insert(parsed.get<std::string>()).second)
-          throw DuplicateKey{parsed.get<std::string>()};
-        return true;
-      });
-}
-
 std::string LineColumn(std::string_view text, std::size_t byte) {
   std::size_t line = 1, col = 1;
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
@@ -268,9 +250,27 @@ void WriteKeyFiles(const PrivateKey& key, const std::string& private_path,
   }
 }
 
+void WritePublicKeyFile(const PublicKey& key, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::remove(path, ec);  // a public key may be replaced
+  WriteNewFile(path, key.Pem(), 0644, "public key file");
+}
+
+PrivateKey PrivateKeyFromPem(std::string_view pem, const std::string& source) {
+  return KeyAccess::MakePrivate(ReadPemKey(pem, source, /*want_private=*/true));
+}
+
 PrivateKey LoadPrivateKey(const std::string& path) {
-  const std::string pem = ReadFileBytes(path);
-  return KeyAccess::MakePrivate(ReadPemKey(pem, path, /*want_private=*/true));
+  PrivateKey key = PrivateKeyFromPem(ReadFileBytes(path), path);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && (st.st_mode & 077) != 0) {
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+    throw common::Error("signing.525", "private key file '" + path + "' has mode " + mode +
+                                           ": others on the host could read it and sign "
+                                           "anything; chmod 600 it (or make a new key)");
+  }
+  return key;
 }
 
 PublicKey LoadPublicKey(const std::string& path) {
@@ -323,12 +323,20 @@ VerifyResult Verify(std::string_view envelope_text, const PublicKey& key,
   VerifyResult r;
   r.keyid = key.KeyId();
   nlohmann::json env;
+  // Duplicate members are rejected (nlohmann keeps the last one, which would
+  // let a second "payload" hide behind the first), and so is deep nesting.
   try {
-    env = ParseStrict(envelope_text);
+    env = common::ParseJsonStrict(envelope_text);
   } catch (const nlohmann::json::parse_error& e) {
     return Reject(r, "not JSON: syntax error at " + LineColumn(envelope_text, e.byte));
-  } catch (const DuplicateKey& d) {
-    return Reject(r, "not a DSSE envelope: duplicate member \"" + d.name + "\"");
+  } catch (const common::JsonStrictError& e) {
+    if (e.kind() == common::JsonStrictError::Kind::kDuplicateKey)
+      return Reject(r, "not a DSSE envelope: duplicate member \"" + e.key_path() + "\"");
+    return Reject(r, "not a DSSE envelope: nested deeper than " +
+                         std::to_string(common::kMaxJsonDepth) + " levels at line " +
+                         std::to_string(e.line()) + ", column " + std::to_string(e.column()));
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    return Reject(r, std::string("not JSON: ") + e.what());
   }
   if (!env.is_object()) return Reject(r, "not a DSSE envelope: not a JSON object");
   for (const auto& [k, v] : env.items())

@@ -74,7 +74,15 @@ void WriteKeyFiles(const PrivateKey& key, const std::string& private_path,
 /// Reads a PEM Ed25519 key. Errors name the file: cannot read
 /// [roadtest.signing.521], not a PEM key of the expected kind or not Ed25519
 /// [roadtest.signing.522].
+/// Loads a private key. Throws [roadtest.signing.525] when group or others
+/// may read the file (mode & 077), [roadtest.signing.521/522] when it is
+/// unreadable or not an Ed25519 PKCS#8 PEM.
 PrivateKey LoadPrivateKey(const std::string& path);
+/// A private key from PEM text held in memory (no file, so no mode check);
+/// `source` names it in messages. Throws [roadtest.signing.522].
+PrivateKey PrivateKeyFromPem(std::string_view pem, const std::string& source);
+/// Writes (or replaces) a public key PEM file, mode 0644.
+void WritePublicKeyFile(const PublicKey& key, const std::string& path);
 PublicKey LoadPublicKey(const std::string& path);
 /// `source` names the text in messages.
 PublicKey PublicKeyFromPem(std::string_view pem, const std::string& source);

@@ -289,6 +289,31 @@ bool IsNearMiss(double r_cpa_m, const evaluator::EvalConfig& config) {
   return evaluator::ClassifyRange(r_cpa_m, config.ranges_m) == evaluator::RangeBand::kNearMiss;
 }
 
+// The profile's requirements on how the road test ran: each unmet one an
+// INCONCLUSIVE check (the vessel's conduct may be fine, but the evidence
+// cannot be trusted to show it).
+std::vector<Check> RequirementChecks(const RunDescription& run, const Profile& profile) {
+  std::vector<Check> out;
+  auto require = [&](bool required, bool met, const char* id, const char* met_sentence,
+                     const std::string& unmet_sentence) {
+    if (!required) return;
+    out.push_back({id,
+                   met ? Verdict::kPass : Verdict::kInconclusive,
+                   met ? std::string(met_sentence) : unmet_sentence,
+                   {}});
+  };
+  require(profile.requirements.dds_security, run.conditions.dds_security,
+          "requirements.dds_security", "the road test ran with DDS Security",
+          "profile " + profile.name +
+              " requires DDS Security; the road test ran without it (--insecure)");
+  require(profile.requirements.certifier_key, run.conditions.certifier_key,
+          "requirements.certifier_key", "signed with the certifier's key",
+          "profile " + profile.name +
+              " requires the certifier's signing key; the dossier is signed with a development "
+              "key");
+  return out;
+}
+
 RunVerdict Judge(const RunDescription& run, const Profile& profile,
                  const evaluator::EvalConfig& config) {
   RunVerdict out;
@@ -331,6 +356,7 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
       xi.checks.push_back(
           {"categories", Verdict::kInconclusive, "no other category is evaluated", {}});
     ScenarioChecks(run, &xi.checks);
+    for (Check& c : RequirementChecks(run, profile)) xi.checks.push_back(std::move(c));
     xi.notes.push_back("local customs are not assessed by this suite");
     xi.verdict = Combine(xi.checks);
     FillReasons(&xi);
@@ -342,6 +368,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
     std::vector<Check> all;
     for (const CategoryVerdict& v : out.categories)
       if (v.verdict != Verdict::kNotEvaluated) all.push_back({"", v.verdict, "", {}});
+    if (!all.empty())
+      for (Check& c : RequirementChecks(run, profile)) all.push_back(std::move(c));
     out.overall = all.empty() ? Verdict::kNotEvaluated : Combine(all);
   }
   return out;

@@ -78,8 +78,16 @@ struct ScenarioOutcome {
   std::vector<evaluator::EncounterResult> encounters;
 };
 
+/// How the road test was run, as far as trust in its verdict goes
+/// (checked against Profile::requirements).
+struct RunConditions {
+  bool dds_security = false;   ///< DDS Security was on (authenticated, authorised, signed)
+  bool certifier_key = false;  ///< signed with the certifier's key, not a development key
+};
+
 struct RunDescription {
   std::vector<ScenarioOutcome> scenarios;
+  RunConditions conditions;
 };
 
 enum class Verdict { kPass, kFail, kInconclusive, kNotEvaluated };

@@ -7,5 +7,5 @@ roadtest_library(NAME rescore SRCS rescore.cc
 roadtest_library(NAME evaluator_service SRCS evaluator_service.cc
   PUBLIC_DEPS roadtest::rescore roadtest::idl
   DEPS roadtest::dossier roadtest::evaluation_report roadtest::idl_state roadtest::io roadtest::log
-       roadtest::sha256)
+       roadtest::sha256 roadtest::files)
 target_compile_definitions(roadtest_evaluator_service PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,6 @@
 #include "service/evaluator_service.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -8,10 +9,13 @@
 #include <optional>
 #include <ostream>
 #include <set>
+#include <sstream>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "common/angles.h"
+#include "common/atomic_file.h"
 #include "common/enum_names.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -122,9 +126,12 @@ struct EvaluatorService::Impl {
   std::vector<std::unique_ptr<Scenario>> scenarios;
   std::string suite_name, suite_sha, vut_id, truth_mode = "proctor-simulated";
   std::optional<reports::VesselIdentity> vessel;
+  std::map<std::string, reports::VesselIdentity> joined;  // first Join per vessel id
+  std::vector<std::string> suite_ids;                     // every scenario of --suite, in order
   std::map<std::string, int> tally;
   std::string started_utc;
   bool session_done = false;
+  bool stopping = false;  // Stop() was called: conclude without waiting
   bool last_finished = false;
   std::uint64_t announcements = 0;  // counts as session activity
 
@@ -141,11 +148,19 @@ struct EvaluatorService::Impl {
                                : evaluator::Preset(o.preset.empty() ? "ship" : o.preset);
     config = reports::EffectiveConfig(profile, base);
     if (!o.key_path.empty()) key = reports::LoadPrivateKey(o.key_path);
-    std::filesystem::create_directories(o.out_dir + "/observed");
+    if (!o.scenario_list_path.empty()) {
+      std::istringstream ids(reports::ReadFileBytes(o.scenario_list_path));
+      for (std::string id; std::getline(ids, id);)
+        if (!id.empty()) suite_ids.push_back(id);
+    }
+    common::MakePrivateDirs(o.out_dir + "/observed");
     dds.emplace(idl::Participant::Options{.domain_id = o.domain_id,
                                           .session = o.session,
                                           .name = "roadtest-evaluator",
-                                          .loopback = o.loopback});
+                                          .loopback = o.loopback,
+                                          .security = o.security_dir.empty()
+                                                          ? idl::SecurityFiles{}
+                                                          : idl::SecurityFilesIn(o.security_dir)});
     // Keep every state change until taken: a FINISHED carries the outcome.
     fdds::DataReaderQos announce_qos = idl::ReaderQos(Topic::kSessionAnnounce);
     announce_qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
@@ -328,23 +343,27 @@ struct EvaluatorService::Impl {
     if (last_finished && !pending) session_done = true;
   }
 
+  // Every vessel that joined, first Join per id; the vessel under test is
+  // the one the proctor assigned (the proctor binds the session to the first
+  // Join), so both name the same vessel whoever joins later.
   void TakeJoins() {
     msg::Join j;
     fdds::SampleInfo info;
     while (join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || j.session_id() != o.session) continue;
-      vessel = reports::VesselIdentity{.vessel_id = j.vessel_id(),
-                                       .vendor = j.vendor(),
-                                       .vessel_name = j.vessel_name(),
-                                       .software_version = j.software_version(),
-                                       .vessel_type = j.vessel_type(),
-                                       .length_m = j.length_m(),
-                                       .max_speed_mps = j.max_speed_mps()};
-      vessel->extra["max_turn_rate_dps"] = evaluator::Sentence("%g", j.max_turn_rate_dps());
-      vessel->extra["control_mode"] =
+      if (!info.valid_data || j.session_id() != o.session || joined.count(j.vessel_id())) continue;
+      reports::VesselIdentity v{.vessel_id = j.vessel_id(),
+                                .vendor = j.vendor(),
+                                .vessel_name = j.vessel_name(),
+                                .software_version = j.software_version(),
+                                .vessel_type = j.vessel_type(),
+                                .length_m = j.length_m(),
+                                .max_speed_mps = j.max_speed_mps()};
+      v.extra["max_turn_rate_dps"] = evaluator::Sentence("%g", j.max_turn_rate_dps());
+      v.extra["control_mode"] =
           j.control_mode() == msg::CONTROL_MODE_SELF_REPORTED ? "self-reported" : "helm-commands";
-      if (vut_id.empty()) vut_id = j.vessel_id();
+      joined.emplace(j.vessel_id(), std::move(v));
     }
+    if (!vut_id.empty() && joined.count(vut_id)) vessel = joined.at(vut_id);
   }
 
   void Drain() {
@@ -355,9 +374,12 @@ struct EvaluatorService::Impl {
     TakeJoins();
     msg::Assignment as;
     while (assignment->take_next_sample(&as, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data && as.session_id() == o.session)
+      if (info.valid_data && as.session_id() == o.session) {
         truth_mode = as.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED ? "self-reported"
                                                                       : "proctor-simulated";
+        if (vut_id.empty()) vut_id = as.vessel_id();  // the proctor's binding
+      }
+    TakeJoins();  // names the assigned vessel once both are known
     msg::TruthFrame f;
     while (truth->take_next_sample(&f, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data && f.session_id() == o.session) OnFrame(f);
@@ -414,6 +436,60 @@ struct EvaluatorService::Impl {
     }
   }
 
+  // The proctor's final outcome.json is there ("complete": true).
+  static bool OutcomeComplete(const std::string& path) {
+    std::ifstream f(path);
+    if (!f) return false;
+    const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+    return j.is_object() && j.value("complete", false) == true;
+  }
+
+  // The proctor's files (tracks, events, outcome.json; not its log, which it
+  // writes until it exits), relative to out_dir, once its outcome.json is
+  // there: the proctor writes it last.
+  std::vector<reports::FileRef> ProctorFiles() const {
+    namespace fs = std::filesystem;
+    std::vector<reports::FileRef> files;
+    if (o.proctor_dir.empty()) return files;
+    const fs::path outcome = fs::path(o.proctor_dir) / "outcome.json";
+    // Stopped (the run saw the proctor die): bind what is there at once.
+    const auto deadline =
+        Clock::now() + std::chrono::duration<double>(stopping ? 0.0 : o.proctor_wait_s);
+    while (!OutcomeComplete(outcome.string()) && Clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!OutcomeComplete(outcome.string()))
+      spdlog::warn("{} is not final after {} s; the proctor's files are bound as they are",
+                   outcome.string(), o.proctor_wait_s);
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(o.proctor_dir, ec)) {
+      if (!e.is_regular_file() || e.path().extension() == ".log") continue;
+      if (e.path().string().find(".tmp.") != std::string::npos) continue;
+      files.push_back({fs::relative(e.path(), o.out_dir).string(),
+                       reports::Sha256HexOfFile(e.path().string())});
+    }
+    std::sort(files.begin(), files.end(),
+              [](const auto& a, const auto& b) { return a.path < b.path; });
+    return files;
+  }
+
+  // Per scenario, the proctor's tick accounting from its outcome.json.
+  std::map<std::string, nlohmann::json> ProctorStats() const {
+    std::map<std::string, nlohmann::json> stats;
+    if (o.proctor_dir.empty()) return stats;
+    std::ifstream f(o.proctor_dir + "/outcome.json");
+    const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+    if (!j.is_object() || !j.contains("scenarios") || !j["scenarios"].is_array()) return stats;
+    for (const auto& sc : j["scenarios"]) {
+      if (!sc.is_object() || !sc.contains("id") || !sc["id"].is_string()) continue;
+      nlohmann::json e = nlohmann::json::object();
+      for (const char* k :
+           {"ticks", "missed_ticks", "late_answers", "stale_commands", "wall_time_s"})
+        if (sc.contains(k)) e[k] = sc[k];
+      stats[sc["id"].get<std::string>()] = e;
+    }
+    return stats;
+  }
+
   reports::DossierInput DossierInputOf() {
     reports::DossierInput in;
     in.session = {o.session, started_utc, UtcNow()};
@@ -431,11 +507,14 @@ struct EvaluatorService::Impl {
       in.tracks[s->id] = score.tracks;
       manifest += score.sha256 + "  observed/" + s->id + ".csv\n";
     }
-    {
-      std::ofstream mf(o.out_dir + "/observed/manifest.sha256");
-      mf << manifest;
-    }
+    common::WriteFileAtomically(o.out_dir + "/observed/manifest.sha256", manifest);
     in.track_log = {"observed/manifest.sha256", common::Sha256Hex(manifest)};
+    in.run.conditions.dds_security = !o.security_dir.empty();
+    in.run.conditions.certifier_key = key.has_value() && !o.development_key;
+    in.signing_key = !key ? "none" : o.development_key ? "development" : "certifier";
+    if (key) in.signing_key_id = key->KeyId();
+    in.files = ProctorFiles();
+    in.proctor_stats = ProctorStats();
     return in;
   }
 
@@ -470,13 +549,19 @@ struct EvaluatorService::Impl {
         Finish(*s, "inconclusive", "session ended before the scenario finished");
       }
     }
+    for (const std::string& id : suite_ids) {
+      const bool started = std::any_of(scenarios.begin(), scenarios.end(),
+                                       [&](const auto& s) { return s->id == id; });
+      if (!started)
+        Finish(Open(id), "inconclusive", "not run: the session ended before this scenario started");
+    }
     const reports::DossierInput in = DossierInputOf();
     const reports::RunVerdict verdict = reports::Judge(in.run, profile, config);
     reports::WriteDossierFiles(o.out_dir, in, verdict);
     if (key) {
       const std::string body = reports::ReadFileBytes(o.out_dir + "/dossier.json");
-      std::ofstream env(o.out_dir + "/dossier.json.dsse");
-      env << reports::Sign(body, *key) << "\n";
+      common::WriteFileAtomically(o.out_dir + "/dossier.json.dsse",
+                                  reports::Sign(body, *key) + "\n");
     }
     return PrintVerdict(verdict);
   }
@@ -508,6 +593,7 @@ int EvaluatorService::Run() {
     }
   }
   impl_->Drain();
+  impl_->stopping = stop_;
   return impl_->Conclude();
 }
 

@@ -40,6 +40,22 @@ struct EvaluatorOptions {
   /// and writes what it has (the proctor died or never came).
   double idle_timeout_s = 60.0;
   bool quiet = false;  ///< alerts logged at debug level instead of warn (the tally stays)
+  /// The evaluator's DDS Security folder; empty: an open participant
+  /// (--insecure). The dossier records which.
+  std::string security_dir;
+  /// The key at key_path is a development key (made by `roadtest run` in the
+  /// user's config directory), not the certifier's; the dossier says so.
+  bool development_key = false;
+  /// The proctor's output folder, inside out_dir (e.g. out/proctor). When
+  /// set, the dossier waits for its outcome.json (up to proctor_wait_s) and
+  /// binds every file under it (tracks, events, outcome) by SHA-256.
+  std::string proctor_dir;
+  double proctor_wait_s = 10.0;
+  /// A file with the id of every scenario the proctor will run, one per line
+  /// (`roadtest run` writes OUT/scenarios.txt from the suite). When set,
+  /// every one that never started (the vessel, the proctor or the run stopped
+  /// early) is in the dossier as INCONCLUSIVE "not run".
+  std::string scenario_list_path;
 };
 
 class EvaluatorService {

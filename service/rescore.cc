@@ -11,6 +11,7 @@
 #include "evaluator/io/readers.h"
 #include "evaluator/report.h"
 #include "reports/signing.h"
+#include "reports/verdict.h"
 
 namespace roadtest::service {
 
@@ -40,6 +41,67 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   return out;
 }
 
+namespace {
+
+// A scenario of the dossier with the rescored encounters in place of its own.
+reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
+                                   std::vector<evaluator::EncounterResult> encounters) {
+  reports::ScenarioOutcome o;
+  o.scenario_id = sj.at("id").get<std::string>();
+  const auto status = reports::ScenarioStatusFromName(sj.at("status").get<std::string>());
+  if (!status)
+    throw common::Error("dossier.542", "dossier scenario " + o.scenario_id + ": status " +
+                                           sj.at("status").dump() + " is not a scenario status");
+  o.status = *status;
+  if (sj.at("reason").is_string()) o.reason = sj.at("reason").get<std::string>();
+  if (sj.at("intended_role").is_string()) {
+    const auto role = evaluator::RoleFromName(sj.at("intended_role").get<std::string>());
+    if (!role)
+      throw common::Error("dossier.542", "dossier scenario " + o.scenario_id + ": intended_role " +
+                                             sj.at("intended_role").dump() + " is not a role");
+    o.intended_role = *role;
+  }
+  const auto& rc = sj.at("role_check");
+  if (rc.contains("note")) o.role_mismatch = rc.at("note").get<std::string>();
+  o.encounters = std::move(encounters);
+  return o;
+}
+
+// Judges the rescored run against the dossier's own profile and conditions:
+// a verdict that differs from the signed one is a difference.
+void CompareVerdict(const nlohmann::json& d, const evaluator::EvalConfig& config,
+                    reports::RunDescription run, std::vector<std::string>* diffs) {
+  reports::DossierInput in;
+  in.profile = reports::LoadProfile(d.at("profile").at("document"), "dossier profile");
+  in.config = config;
+  in.run = std::move(run);
+  if (d.contains("conditions")) {
+    const auto& c = d.at("conditions");
+    in.run.conditions.dds_security = c.at("dds_security").get<bool>();
+    in.run.conditions.certifier_key = c.at("signing_key").get<std::string>() == "certifier";
+  }
+  const reports::RunVerdict v = reports::Judge(in.run, in.profile, in.config);
+  const nlohmann::json mine = reports::DossierJson(in, v).at("verdict");
+  const nlohmann::json& theirs = d.at("verdict");
+  if (mine.at("overall") != theirs.at("overall"))
+    diffs->push_back("overall verdict is " + theirs.at("overall").dump() + " in the dossier, " +
+                     mine.at("overall").dump() + " when recomputed from the logs and the profile");
+  const auto& mc = mine.at("categories");
+  const auto& tc = theirs.at("categories");
+  for (std::size_t i = 0; i < mc.size(); ++i) {
+    if (i >= tc.size() || mc[i] != tc[i])
+      diffs->push_back("category " + mc[i].at("category").get<std::string>() + ": the dossier's " +
+                       (i < tc.size() ? tc[i].at("verdict").dump() : std::string("(missing)")) +
+                       " verdict and its reasons differ from the recomputed " +
+                       mc[i].at("verdict").dump());
+  }
+  if (tc.size() > mc.size())
+    diffs->push_back("the dossier has " + std::to_string(tc.size()) + " categories, expected " +
+                     std::to_string(mc.size()));
+}
+
+}  // namespace
+
 std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir) {
   std::vector<std::string> diffs;
   try {
@@ -52,6 +114,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       diffs.push_back("track log manifest " + manifest_path +
                       " does not match the dossier's SHA-256");
     std::map<std::string, std::string> sha_of;  // relative path -> sha
+    reports::RunDescription rescored;
     std::istringstream ms(manifest);
     for (std::string line; std::getline(ms, line);) {
       const auto sp = line.find("  ");
@@ -70,8 +133,9 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
                         " does not match its SHA-256 in the manifest");
         continue;
       }
-      const ScenarioScore s = ScoreObservedLog(path, vut, config);
+      ScenarioScore s = ScoreObservedLog(path, vut, config);
       const auto& enc = sj.at("encounters");
+      rescored.scenarios.push_back(OutcomeOf(sj, s.encounters));
       if (enc.size() != s.encounters.size()) {
         diffs.push_back("scenario " + id + ": dossier has " + std::to_string(enc.size()) +
                         " encounters, rescoring gives " + std::to_string(s.encounters.size()));
@@ -89,6 +153,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
         }
       }
     }
+    if (diffs.empty()) CompareVerdict(d, config, std::move(rescored), &diffs);
   } catch (const nlohmann::json::exception& e) {
     diffs.push_back(std::string("dossier is not a roadtest.dossier/1 document: ") + e.what());
   } catch (const common::Error& e) {

@@ -51,6 +51,9 @@ roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::sc
 # between two participants (needs 127.0.0.1/UDP).
 roadtest_test(NAME idl_test SRCS idl/idl_test.cc DEPS roadtest::idl roadtest::idl_state
   LABELS integration)
+# DDS Security attacked over loopback: no credentials, a vessel's, another session's.
+roadtest_test(NAME dds_security_test SRCS idl/security_test.cc DEPS roadtest::dds_security
+  LABELS integration)
 
 # ------------------------------------------------------------ vessel SDK
 #   convert_test: SDK contract, no DDS; autonomy_test: reference decisions;
@@ -89,6 +92,9 @@ add_dependencies(cli_test roadtest)
 roadtest_test(NAME road_test_test SRCS integration/road_test_test.cc
   DEPS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(road_test_test roadtest roadtest-reference-vessel)
+roadtest_test(NAME trust_test SRCS integration/trust_test.cc
+  DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(trust_test roadtest roadtest-reference-vessel)
 
 # `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
 # (the sanitizer build of scripts/test builds only this).

@@ -2,6 +2,8 @@
 // maps failures to exit codes (2 = usage or bad input). Each subcommand's
 // options are declared by one function below; the commands themselves live
 // in tools/*_command.h.
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -75,6 +77,8 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) 
   c->add_option("--max-missed-ticks", pr->proctor.max_missed_ticks,
                 "Consecutive unanswered ticks before 'vessel unresponsive'")
       ->capture_default_str();
+  c->add_option("--security", pr->proctor.security_dir,
+                "DDS Security folder of the proctor (issued by roadtest run); none: open");
   AddLogFlags(c, &pr->log, "OUT/proctor.log");
   return c;
 }
@@ -96,6 +100,15 @@ CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, L
                 "Conclude after this long without session activity")
       ->capture_default_str();
   c->add_flag("--quiet", es->quiet, "Log each alert at debug level only (the tally stays)");
+  c->add_option("--security", es->security_dir,
+                "DDS Security folder of the evaluator (issued by roadtest run); none: open");
+  c->add_flag("--development-key", es->development_key,
+              "--key is a development key, not the certifier's (the dossier says so)");
+  c->add_option("--scenarios", es->scenario_list_path,
+                "File of the scenario ids the proctor runs, one per line: those never started "
+                "are INCONCLUSIVE 'not run'");
+  c->add_option("--proctor-dir", es->proctor_dir,
+                "The proctor's output folder inside --out: its files are bound into the dossier");
   AddLogFlags(c, log, "OUT/evaluator.log");
   return c;
 }
@@ -121,6 +134,11 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
   c->add_option("--max-missed-ticks", ro->max_missed_ticks,
                 "Unanswered ticks before 'vessel unresponsive'")
       ->capture_default_str();
+  c->add_option("--ca", ro->ca_dir,
+                "Road-test CA issuing the session's DDS Security credentials (default "
+                "~/.config/roadtest/ca, created when missing)");
+  c->add_flag("--insecure", ro->insecure,
+              "No DDS Security (development only: any process on the host can join)");
   AddLogFlags(c, &ro->log, "OUT/run.log");
   return c;
 }
@@ -150,6 +168,12 @@ int Main(int argc, char** argv) {
   roadtest::tools::RunOptions ro;
   CLI::App* run = AddRun(app, &ro);
 
+  std::string ca_dir;
+  CLI::App* ca = app.add_subcommand("ca", "The road-test certificate authority (DDS Security)");
+  ca->require_subcommand(1);
+  CLI::App* ca_init = ca->add_subcommand("init", "Create the road-test CA");
+  ca_init->add_option("--dir", ca_dir, "Folder (default ~/.config/roadtest/ca)");
+
   std::string keygen_out;
   CLI::App* keygen =
       app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
@@ -173,12 +197,18 @@ int Main(int argc, char** argv) {
   }
   namespace tools = roadtest::tools;
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  // A road test's evidence, keys and credentials are the certifier's: every
+  // file and folder it creates is private, whatever the caller's umask.
+  if (proctor->parsed() || evaluator->parsed() || run->parsed() || ca_init->parsed() ||
+      keygen->parsed())
+    ::umask(077);
   if (evaluate->parsed()) return tools::RunEvaluate(ev, std::cout, std::cerr);
   if (proctor->parsed()) return tools::RunProctor(pr, std::cout, std::cerr);
   if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
   if (evaluator->parsed()) return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
   if (run->parsed()) return tools::RunRoadTest(ro, self, std::cout, std::cerr);
+  if (ca_init->parsed()) return tools::RunCaInit(ca_dir, std::cout, std::cerr);
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
   if (verify->parsed())
     return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,

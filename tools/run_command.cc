@@ -18,12 +18,16 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "idl/security.h"
+#include "proctor/scenario.h"
 #include "reports/commands.h"
 #include "reports/signing.h"
 #include "service/rescore.h"
 #include "tools/data_files.h"
+#include "tools/user_dirs.h"
 
 extern char** environ;
 
@@ -126,8 +130,20 @@ class RoadTest {
     Prepare();
     StartChildren();
     const bool proctor_ok = Supervise();
-    const int eval_rc = WaitExit(evaluator_);
+    const int eval_rc = evaluator_gone_ ? evaluator_rc_ : WaitExit(evaluator_);
     TerminateGroup(vessel_, vessel_gone_);
+    if (evaluator_gone_) {
+      err_ << "roadtest run: INCONCLUSIVE: the evaluator exited (status " << eval_rc
+           << ") before the suite ended, so the run was stopped and no dossier was signed; see "
+           << o_.out_dir << "/evaluator.log" << std::endl;
+      return 3;
+    }
+    if (!proctor_ok && proctor_rc_ > 128) {  // killed: the evaluator judged what ran
+      err_ << "roadtest run: INCONCLUSIVE: the proctor died (signal " << proctor_rc_ - 128
+           << ") before the suite ended; the scenarios not run are INCONCLUSIVE" << std::endl;
+      const int rc = Report(eval_rc);
+      return rc == 2 ? 2 : 3;
+    }
     if (!proctor_ok) {
       err_ << "roadtest run: the proctor failed (exit " << proctor_rc_ << ")" << std::endl;
       return 2;
@@ -146,7 +162,8 @@ class RoadTest {
       throw common::Error("usage.406", "--suite " + o_.suite_path + ": no such file");
     if (!std::filesystem::exists(o_.profile_path))
       throw common::Error("usage.406", "--profile " + o_.profile_path + ": no such file");
-    std::filesystem::create_directories(o_.out_dir);
+    common::MakePrivateDirs(o_.out_dir);
+    profile_ = reports::LoadProfileFile(o_.profile_path);  // a bad one: exit 2 before anything runs
     session_ = o_.session.empty() ? "run-" + std::to_string(::getpid()) : o_.session;
     common::SetUpLogging(o_.log.For("run", session_, o_.out_dir + "/run.log"));
     domain_ = o_.domain_id;
@@ -154,20 +171,88 @@ class RoadTest {
       const char* env = std::getenv("ROADTEST_DOMAIN");
       domain_ = env ? std::atoi(env) : 1 + static_cast<int>(::getpid() % kDomainsFromPid);
     }
-    key_ = o_.key_path;
-    if (key_.empty()) {
-      key_ = o_.out_dir + "/signing-key.pem";
-      reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
-      spdlog::info("signing key generated: {} (public half {}.pub)", key_, key_);
-    }
+    PrepareKey();
     spdlog::info("suite {}, session {}, DDS domain {}, out {}", o_.suite_path, session_, domain_,
                  o_.out_dir);
     WriteBaseConfig();
+    IssueCredentials();
+  }
+
+  // The signing key: the certifier's (--key, held outside the run folder),
+  // else the development key in the user's config directory, made once.
+  // Either is loaded here, so a missing, unreadable or group-readable key
+  // stops the run before the first scenario.
+  void PrepareKey() {
+    namespace fs = std::filesystem;
+    key_ = o_.key_path;
+    if (key_.empty()) {
+      if (profile_.requirements.certifier_key)
+        throw common::Error("usage.410", "profile " + profile_.name +
+                                             " requires the certifier's signing key: give --key "
+                                             "KEY (made with `roadtest keygen`)");
+      key_ = UserConfigDir() + "/development-key.pem";
+      development_key_ = true;
+      if (!fs::exists(key_)) {
+        common::MakePrivateDirs(UserConfigDir());
+        reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
+        spdlog::info("development signing key generated: {} (public half {}.pub)", key_, key_);
+      }
+    } else {
+      const fs::path key = fs::weakly_canonical(key_);
+      const fs::path out = fs::weakly_canonical(o_.out_dir);
+      const auto [o_end, k_it] = std::mismatch(out.begin(), out.end(), key.begin(), key.end());
+      if (o_end == out.end())
+        throw common::Error("usage.411", "--key " + key_ + " is inside the output folder " +
+                                             o_.out_dir +
+                                             ": the certifier's key must be held outside the "
+                                             "evidence it signs");
+    }
+    const reports::PrivateKey k = reports::LoadPrivateKey(key_);
+    key_id_ = k.KeyId();
+    // The public half beside the evidence: verifying against it shows
+    // integrity; trust comes from comparing its keyid with the certifier's.
+    reports::WritePublicKeyFile(k.Public(), o_.out_dir + "/signing-key.pub");
+    spdlog::info("signing with the {} key {} (keyid {})",
+                 development_key_ ? "development" : "certifier's", key_, key_id_);
+    if (development_key_)
+      spdlog::warn("no --key: the dossier is signed with a development key, not a certifier's");
+  }
+
+  // Per session, an identity and permissions for each party from the
+  // road-test CA (OUT/security/<party>/), unless --insecure.
+  void IssueCredentials() {
+    if (o_.insecure) {
+      spdlog::warn(
+          "--insecure: the road test runs without DDS Security; any process on the "
+          "host can join it, and the dossier says so");
+      return;
+    }
+    const std::string ca = o_.ca_dir.empty() ? DefaultCaDir() : o_.ca_dir;
+    if (!idl::HasCa(ca)) {
+      idl::CreateCa(ca);
+      spdlog::info("created a road-test CA in {} (as `roadtest ca init` does)", ca);
+    }
+    security_dir_ = o_.out_dir + "/security";
+    idl::IssueSessionCredentials(ca, session_, security_dir_);
+    spdlog::info("DDS Security credentials of session {} issued by the CA in {}: {}", session_, ca,
+                 security_dir_);
+  }
+
+  // --security DIR for a child, none when insecure.
+  std::vector<std::string> SecurityArgs(idl::Party party) const {
+    if (security_dir_.empty()) return {};
+    return {"--security", security_dir_ + "/" + idl::kPartyNames.Name(party)};
   }
 
   // The suite's "evaluation" block is the base configuration; the
   // certification profile overrides it.
   void WriteBaseConfig() {
+    // The whole suite is checked here, before anything starts; the
+    // evaluator is told every scenario id, so those never run are listed.
+    std::string ids;
+    for (const auto& sc : proctor::LoadSuiteFile(o_.suite_path).scenarios) ids += sc.id + "\n";
+    scenario_list_ = o_.out_dir + "/scenarios.txt";
+    common::WriteFileAtomically(scenario_list_, ids);
     base_config_ = o_.out_dir + "/suite-evaluation.json";
     std::ifstream sf(o_.suite_path);
     nlohmann::json suite;
@@ -189,30 +274,35 @@ class RoadTest {
         std::max(kMinIdleTimeoutS,
                  o_.join_timeout_s + o_.tick_timeout_s * o_.max_missed_ticks + kIdleMarginS);
     // Its console is OUT/evaluator.log, so it writes no log file of its own.
-    evaluator_ = Spawn({self_,
-                        "evaluator",
-                        "--session",
-                        session_,
-                        "--profile",
-                        o_.profile_path,
-                        "--out",
-                        o_.out_dir,
-                        "--key",
-                        key_,
-                        "--domain",
-                        dom,
-                        "--config",
-                        base_config_,
-                        "--quiet",
-                        "--idle-timeout-s",
-                        std::to_string(idle_s),
-                        "--log-level",
-                        o_.log.level,
-                        "--log-file",
-                        ""},
-                       o_.out_dir + "/evaluator.log", {});
-    vessel_ = Spawn({"/bin/sh", "-c", o_.vessel_command}, o_.out_dir + "/vessel.log",
-                    {"ROADTEST_SESSION=" + session_, "ROADTEST_DOMAIN=" + dom},
+    std::vector<std::string> eargs = {self_,
+                                      "evaluator",
+                                      "--session",
+                                      session_,
+                                      "--profile",
+                                      o_.profile_path,
+                                      "--out",
+                                      o_.out_dir,
+                                      "--key",
+                                      key_,
+                                      "--domain",
+                                      dom,
+                                      "--config",
+                                      base_config_,
+                                      "--quiet",
+                                      "--idle-timeout-s",
+                                      std::to_string(idle_s),
+                                      "--log-level",
+                                      o_.log.level,
+                                      "--log-file",
+                                      ""};
+    for (auto& a : SecurityArgs(idl::Party::kEvaluator)) eargs.push_back(a);
+    if (development_key_) eargs.push_back("--development-key");
+    eargs.insert(eargs.end(),
+                 {"--proctor-dir", o_.out_dir + "/proctor", "--scenarios", scenario_list_});
+    evaluator_ = Spawn(eargs, o_.out_dir + "/evaluator.log", {});
+    std::vector<std::string> venv = {"ROADTEST_SESSION=" + session_, "ROADTEST_DOMAIN=" + dom};
+    if (!security_dir_.empty()) venv.push_back("ROADTEST_SECURITY=" + security_dir_ + "/vessel");
+    vessel_ = Spawn({"/bin/sh", "-c", o_.vessel_command}, o_.out_dir + "/vessel.log", venv,
                     /*own_group=*/true);
     std::vector<std::string> args = {self_,
                                      "proctor",
@@ -235,6 +325,7 @@ class RoadTest {
                                      "--log-level",
                                      o_.log.level};
     if (o_.realtime) args.push_back("--realtime");
+    for (auto& a : SecurityArgs(idl::Party::kProctor)) args.push_back(a);
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
   }
 
@@ -262,6 +353,15 @@ class RoadTest {
           ::kill(proctor_, SIGTERM);
           stopped_proctor = true;
         }
+      }
+      if (!evaluator_gone_ && waitpid(evaluator_, &st, WNOHANG) == evaluator_) {
+        // The scorer is gone mid-suite: nothing more can be judged.
+        evaluator_gone_ = true;
+        evaluator_rc_ = ExitCodeOf(st);
+        spdlog::error("the evaluator exited (status {}) before the suite ended; see {}",
+                      evaluator_rc_, o_.out_dir + "/evaluator.log");
+        ::kill(proctor_, SIGTERM);
+        stopped_proctor = true;
       }
       if (g_interrupted && !stopped_proctor) {
         spdlog::warn("interrupted; stopping");
@@ -295,8 +395,10 @@ class RoadTest {
            << o_.out_dir << "/evaluator.log\n";
       return 2;
     }
-    out_ << "verify with: roadtest verify " << o_.out_dir << "/dossier.json.dsse --key " << key_
-         << ".pub --rescore" << std::endl;
+    out_ << "signed with the " << (development_key_ ? "development" : "certifier's") << " key "
+         << key_ << " (keyid " << key_id_ << ")\n";
+    out_ << "verify with: roadtest verify " << o_.out_dir << "/dossier.json.dsse --key "
+         << o_.out_dir << "/signing-key.pub --rescore" << std::endl;
     return eval_rc == 0 || eval_rc == 1 || eval_rc == 3 ? eval_rc : 2;
   }
 
@@ -304,9 +406,13 @@ class RoadTest {
   const std::string self_;
   std::ostream& out_;
   std::ostream& err_;
-  std::string session_, key_, base_config_;
+  std::string session_, key_, key_id_, base_config_, security_dir_, scenario_list_;
+  reports::Profile profile_;
+  bool development_key_ = false;
   int domain_ = 0;
   pid_t evaluator_ = -1, vessel_ = -1, proctor_ = -1;
+  bool evaluator_gone_ = false;
+  int evaluator_rc_ = -1;
   int proctor_rc_ = -1;
   bool vessel_gone_ = false;
 };
@@ -342,6 +448,19 @@ int RunRoadTest(const RunOptions& options, const std::string& self, std::ostream
   }
 }
 
+int RunCaInit(const std::string& dir, std::ostream& out, std::ostream& err) {
+  try {
+    const std::string d = dir.empty() ? DefaultCaDir() : dir;
+    idl::CreateCa(d);
+    out << "road-test CA created in " << d << " (" << idl::kCaCertFile << ", " << idl::kCaKeyFile
+        << " mode 0600; keep it with the certifier)\n";
+    return 0;
+  } catch (const common::Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
 int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool rescore,
                      std::ostream& out, std::ostream& err) {
   const int rc = reports::RunVerify(envelope, pub, out, err);
@@ -361,7 +480,8 @@ int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool r
     std::size_t n = 0;
     for (const auto& s : dossier.at("scenarios")) n += s.at("encounters").size();
     out << "rescore: " << n << " encounters in " << dossier.at("scenarios").size()
-        << " scenarios reproduced exactly from the recorded track logs\n";
+        << " scenarios reproduced exactly from the recorded track logs, and the verdict "
+           "recomputed from them and the signed profile\n";
     return 0;
   } catch (const std::exception& e) {
     err << "invalid: " << envelope << ": cannot rescore (" << e.what() << ")\n";

@@ -31,6 +31,10 @@ struct RunOptions {
   double tick_timeout_s = 5.0;
   int max_missed_ticks = 10;
   LogFlags log;  ///< run's own log (default OUT/run.log); the level goes to the children too
+  /// The road-test CA that issues the session's DDS Security credentials
+  /// (OUT/security/); empty: tools::DefaultCaDir(), created when missing.
+  std::string ca_dir;
+  bool insecure = false;  ///< no DDS Security (development only; the dossier says so)
 };
 
 /// `roadtest run`: starts the evaluator and the proctor as processes of
@@ -40,6 +44,10 @@ struct RunOptions {
 /// 2 for usage errors.
 int RunRoadTest(const RunOptions& options, const std::string& self_exe, std::ostream& out,
                 std::ostream& err);
+
+/// `roadtest ca init [--dir DIR]`: creates the road-test CA (default
+/// tools::DefaultCaDir()). Exit 0, or 2 when one exists or it cannot be written.
+int RunCaInit(const std::string& dir, std::ostream& out, std::ostream& err);
 
 /// `roadtest verify ENVELOPE --key PUB [--rescore]`: 0 valid (and, with
 /// --rescore, every score reproduced from the recorded logs), 1 invalid with

@@ -198,10 +198,16 @@ struct VesselClient::Impl {
 Status VesselClient::Impl::SetUp() {
   const std::string name = "roadtest-vessel/" + identity.vessel_id;
   try {
+    const char* env = std::getenv("ROADTEST_SECURITY");
+    const std::string security_dir =
+        options.security_dir ? *options.security_dir : (env != nullptr ? env : "");
     dds.emplace(idl::Participant::Options{.domain_id = domain_id,
                                           .session = identity.session,
                                           .name = name,
-                                          .loopback = options.network == Network::kLoopback});
+                                          .loopback = options.network == Network::kLoopback,
+                                          .security = security_dir.empty()
+                                                          ? idl::SecurityFiles{}
+                                                          : idl::SecurityFilesIn(security_dir)});
     join_writer = dds->Writer(Topic::kJoin);
     helm_writer = dds->Writer(Topic::kHelmCommand);
     state_writer = dds->Writer(Topic::kVesselState);

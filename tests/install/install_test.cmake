@@ -99,7 +99,10 @@ expect_in("${last_err}"
           "INVALID_ARGUMENT: [roadtest.dds.101] session_id = 's*' must be 1..64 characters"
           "hold_course 's*'")
 
-# 5. A road test from the prefix alone, default profile included.
+# 5. A road test from the prefix alone, default profile included; the
+# road-test CA and the development key it makes go to a private config
+# folder, not the user's.
+set(ENV{XDG_CONFIG_HOME} ${WORK_DIR}/xdg)
 set(vessel "'${prefix}/bin/roadtest-reference-vessel' --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN")
 run("roadtest run from the prefix" 0 ${prefix}/bin/roadtest run
     --suite ${prefix}/share/roadtest/scenarios/canonical.json --vessel ${vessel}
@@ -107,5 +110,5 @@ run("roadtest run from the prefix" 0 ${prefix}/bin/roadtest run
 expect_in("${last_out}" "verdict per Table 1 category (development)" "roadtest run")
 expect_in("${last_out}" "V     PASS" "roadtest run")
 run("roadtest verify --rescore" 0 ${prefix}/bin/roadtest verify ${WORK_DIR}/run/dossier.json.dsse
-    --key ${WORK_DIR}/run/signing-key.pem.pub --rescore)
+    --key ${WORK_DIR}/run/signing-key.pub --rescore)
 expect_in("${last_out}" "reproduced exactly" "roadtest verify")

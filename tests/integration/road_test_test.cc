@@ -5,104 +5,23 @@
 // behaviour fails or is inconclusive for the right reason, two lock-step runs
 // give identical scores, and the signed dossier survives verify --rescore
 // while a tampered log does not.
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <filesystem>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "road_test_helpers.h"
+
 namespace {
 
-using nlohmann::json;
-namespace fs = std::filesystem;
-
-std::string Bin() {
-  const char* b = std::getenv("ROADTEST_BIN");
-  return b ? b : ROADTEST_BINARY_DIR "/bin";
-}
-std::string Src(const std::string& rel) { return std::string(ROADTEST_SOURCE_DIR) + "/" + rel; }
-
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result Sh(const std::string& cmd) {
-  const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + ".log";
-  const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
-  std::stringstream ss;
-  {
-    std::ifstream f(log);
-    ss << f.rdbuf();
-  }
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
-
-// Output folders of the runs; removed at the end unless a test failed (then
-// they are the evidence).
-std::vector<std::string>& OutDirs() {
-  static std::vector<std::string> dirs;
-  return dirs;
-}
-class RemoveOutDirs : public ::testing::Environment {
- public:
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Failed()) return;
-    for (const auto& d : OutDirs()) fs::remove_all(d);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kRemoveOutDirs =
-    ::testing::AddGlobalTestEnvironment(new RemoveOutDirs);
-
-std::string OutDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/rt-" + name + "-" + std::to_string(::getpid());
-  fs::remove_all(d);
-  OutDirs().push_back(d);
-  return d;
-}
-
-Result RunRoadTest(const std::string& suite, const std::string& behavior, const std::string& out,
-                   const std::string& extra = "") {
-  const std::string vessel =
-      Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN" +
-      (behavior.empty() ? "" : " --behavior " + behavior);
-  return Sh(Bin() + "/roadtest run --suite " + Src(suite) + " --vessel '" + vessel + "' --out " +
-            out + " --profile " + Src("reports/profiles/development.json") + " " +
-            (extra.empty() ? "--join-timeout-s 20 --tick-timeout-s 3" : extra));
-}
-
-// A missing or broken file is a test failure, not a crash that hides the
-// command's output.
-json ReadJson(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) {
-    ADD_FAILURE() << path << " was not written";
-    return json::object();
-  }
-  try {
-    return json::parse(f);
-  } catch (const json::exception& e) {
-    ADD_FAILURE() << path << ": " << e.what();
-    return json::object();
-  }
-}
-
-const json& Category(const json& dossier, const std::string& numeral) {
-  static const json kMissing = json::object();
-  if (dossier.contains("verdict"))
-    for (const auto& c : dossier["verdict"]["categories"])
-      if (c["category"] == numeral) return c;
-  ADD_FAILURE() << "no category " << numeral << " in the dossier";
-  return kMissing;
-}
+using namespace roadtest_it;  // NOLINT(google-build-using-namespace): test helpers
 
 // Every encounter of the vessel under test, as (scenario, rule, compliance).
 std::vector<std::tuple<std::string, std::string, double>> Scores(const json& d) {
@@ -147,14 +66,15 @@ TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
     for (const auto& c : s["role_checks"]) EXPECT_TRUE(c["ok"].get<bool>()) << s["id"];
   // Signed, and every score reproduces from the recorded logs.
   const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
-                      "/signing-key.pem.pub --rescore");
+                      "/signing-key.pub --rescore");
   EXPECT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NE(v.output.find("reproduced exactly"), std::string::npos) << v.output;
   // Offline files for people and CI systems.
   for (const char* f : {"dossier.html", "encounters.csv", "junit.xml"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
 
-  // A tampered track log no longer rescores (the manifest hash catches it).
+  // A tampered track log no longer verifies (the manifest the signature binds
+  // has its hash).
   {
     std::fstream f(out + "/observed/head-on-0.csv",
                    std::ios::in | std::ios::out | std::ios::binary);
@@ -162,9 +82,12 @@ TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
     f.put('9');
   }
   const Result t = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
-                      "/signing-key.pem.pub --rescore");
+                      "/signing-key.pub --rescore");
   EXPECT_EQ(t.exit_code, 1) << t.output;
-  EXPECT_NE(t.output.find("does not match its SHA-256"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find(out + "/observed/head-on-0.csv differs from the SHA-256 the signed "
+                                "dossier binds"),
+            std::string::npos)
+      << t.output;
 }
 
 TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
@@ -261,6 +184,10 @@ TEST(RoadTest, SilentVesselIsInconclusive) {
   for (const auto& s : d["scenarios"]) {
     EXPECT_EQ(s["status"], "INCONCLUSIVE");
     EXPECT_EQ(s["reason"], "vessel unresponsive");
+    // The stall is in the signed record: --max-missed-ticks 4 ends the
+    // scenario at the 5th consecutive unanswered tick (5 > 4), ticks 0..4.
+    EXPECT_EQ(s["proctor"]["missed_ticks"], 5) << s.dump();
+    EXPECT_EQ(s["proctor"]["ticks"], 5) << s.dump();
   }
 }
 

@@ -100,7 +100,10 @@ TEST(VerifyCommand, ValidDossierExitsZero) {
                 common::Sha256Hex(payload) + " (" + std::to_string(payload.size()) +
                 " bytes)\ndossier: session s1, vessel Trial (vendor ACME, software 2.3.1), profile "
                 "certification\nverdict: overall PASS; V PASS; XI PASS\n" +
-                (d / "out" / "dossier.json").string() + " is the signed payload\n");
+                (d / "out" / "dossier.json").string() +
+                " is the signed payload\n"
+                // dossier.html, encounters.csv, junit.xml; no track log manifest here.
+                "3 shipped file(s) match the signed SHA-256\n");
 }
 
 TEST(VerifyCommand, InvalidCasesExitOne) {

@@ -305,8 +305,18 @@ TEST(DossierFiles, WritesFourFilesWithTheirHashes) {
   EXPECT_EQ(fs::path(f.json.path).filename(), "dossier.json");
   EXPECT_EQ(fs::path(f.junit.path).filename(), "junit.xml");
   const std::string text = ReadFileBytes(f.json.path);
-  EXPECT_EQ(json::parse(text), DossierJson(in, v));
+  // dossier.json binds the other three, written first, by their hashes.
+  DossierInput bound = in;
+  bound.files = {{"dossier.html", f.html.sha256},
+                 {"encounters.csv", f.csv.sha256},
+                 {"junit.xml", f.junit.sha256}};
+  EXPECT_EQ(json::parse(text), DossierJson(bound, v));
+  EXPECT_EQ(json::parse(text)["files"][2],
+            json({{"path", "junit.xml"}, {"sha256", Sha256HexOfFile(f.junit.path)}}));
   EXPECT_EQ(text.back(), '\n');
+  // Private whatever the umask: owner read/write only.
+  EXPECT_EQ(fs::status(f.json.path).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write);
 }
 
 }  // namespace

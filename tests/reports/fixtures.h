@@ -47,9 +47,11 @@ inline evaluator::EncounterResult Enc(evaluator::Role role, double compliance_pc
 }
 
 /// Three completed scenarios per coverage role ("head-on-1" ... "crossing-stand-on-3"),
-/// each with one encounter of that role at r_cpa 1000 m.
+/// each with one encounter of that role at r_cpa 1000 m; run with DDS Security
+/// and signed with the certifier's key (the certification profile's requirements).
 inline RunDescription FullCoverage(double compliance_pct, double safety_pct) {
   RunDescription run;
+  run.conditions = {.dds_security = true, .certifier_key = true};
   for (evaluator::Role role : kCoverageRoles)
     for (int k = 1; k <= 3; ++k)
       run.scenarios.push_back(

@@ -76,6 +76,32 @@ TEST(ShippedProfiles, DevelopmentIsLenient) {
   EXPECT_EQ(v.thresholds.max_collisions, 0);
   for (evaluator::Role r : kCoverageRoles)
     EXPECT_EQ(v.min_encounters.at(r), 1) << evaluator::RoleName(r);
+  EXPECT_EQ(p.requirements, RunRequirements{});  // neither DDS Security nor a certifier's key
+}
+
+TEST(ProfileRequirements, CertificationRequiresTrustAndTheyAreReadStrictly) {
+  const Profile p = LoadProfileFile(ProfilePath("certification.json"));
+  EXPECT_TRUE(p.requirements.dds_security);
+  EXPECT_TRUE(p.requirements.certifier_key);
+  json doc = ToJson(p);
+  doc["requirements"]["dds_security"] = "yes";
+  try {
+    LoadProfile(doc, "p.json");
+    ADD_FAILURE() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "[roadtest.profile.504] profile 'p.json': requirements.dds_security = \"yes\" must "
+              "be true or false");
+  }
+  doc["requirements"] = {{"signed_by_mars", true}};
+  try {
+    LoadProfile(doc, "p.json");
+    ADD_FAILURE() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "[roadtest.profile.502] profile 'p.json': unknown key requirements.signed_by_mars "
+              "(value true)");
+  }
 }
 
 TEST(ProfileJson, RoundTrips) {

@@ -144,6 +144,15 @@ TEST(SigningKeys, LoadErrorsNameTheFile) {
       {[&] { LoadPrivateKey((d / "pub.pem").string()); },
        "[roadtest.signing.522] key file '" + (d / "pub.pem").string() +
            "': not a PEM private key (it holds a public key; pass the private key file)"},
+      // WriteText leaves the umask's mode (0644 here): others could read it.
+      {[&] {
+         fs::permissions(d / "priv.pem", fs::perms::group_read | fs::perms::others_read,
+                         fs::perm_options::add);
+         LoadPrivateKey((d / "priv.pem").string());
+       },
+       "[roadtest.signing.525] private key file '" + (d / "priv.pem").string() +
+           "' has mode 0644: others on the host could read it and sign anything; chmod 600 it (or "
+           "make a new key)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.text);
@@ -248,6 +257,13 @@ TEST(DsseEnvelope, MalformedEnvelopesHavePinnedReasons) {
        "not a DSSE envelope: duplicate member \"payload\""},
       {"{\"payloadType\": 7, \"payload\": \"e30=\", \"signatures\": []}",
        "not a DSSE envelope: payloadType is not a string"},
+      // Found by fuzzing (tests/fuzz/regressions/dsse): nlohmann's number
+      // overflow used to escape Verify, which never throws.
+      {"666666666e6666",
+       "not JSON: [json.exception.out_of_range.406] number overflow parsing '666666666e6666'"},
+      // 65 nested arrays: one more than common::kMaxJsonDepth.
+      {std::string(65, '[') + std::string(65, ']'),
+       "not a DSSE envelope: nested deeper than 64 levels at line 1, column 65"},
       {"{\"payloadType\": \"text/plain\", \"payload\": \"e30=\", \"signatures\": []}",
        "payloadType is \"text/plain\", expected \"application/vnd.roadtest.dossier+json\""},
       {"{\"payloadType\": " + t + ", \"payload\": \"e30\", \"signatures\": []}",

@@ -62,6 +62,38 @@ TEST(Verdict, FullCoverageGoodConductPasses) {
   }
 }
 
+TEST(Verdict, CertificationNeedsDdsSecurityAndTheCertifiersKey) {
+  // Flawless conduct (90 % everywhere passes V), but the evidence was open
+  // to forgery: XI and the overall verdict are INCONCLUSIVE, V stays PASS.
+  const Profile p = Certification();
+  ASSERT_TRUE(p.requirements.dds_security);
+  ASSERT_TRUE(p.requirements.certifier_key);
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.conditions = {.dds_security = false, .certifier_key = true};
+  RunVerdict v = Judge(run, p, evaluator::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.overall, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons,
+            std::vector<std::string>{"profile certification requires DDS Security; the road "
+                                     "test ran without it (--insecure)"});
+  run.conditions = {.dds_security = true, .certifier_key = false};
+  v = Judge(run, p, evaluator::Preset("ship"));
+  EXPECT_EQ(v.overall, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons,
+            std::vector<std::string>{"profile certification requires the certifier's signing "
+                                     "key; the dossier is signed with a development key"});
+  // The development profile requires neither: the same open run passes.
+  const Profile dev =
+      LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/development.json");
+  run.conditions = {};
+  EXPECT_EQ(Judge(run, dev, evaluator::Preset("ship")).overall, Verdict::kPass);
+  // Without XI the requirement still decides the overall verdict.
+  Profile no_xi = p;
+  no_xi.At(Category::kXI).evaluated = false;
+  EXPECT_EQ(Judge(run, no_xi, evaluator::Preset("ship")).overall, Verdict::kInconclusive);
+}
+
 TEST(Verdict, LowMeanComplianceFails) {
   // 14 encounters at 56 and one at 30: mean (14 * 56 + 30) / 15 = 814 / 15 = 54.27.
   RunDescription run = FullCoverage(56.0, 90.0);

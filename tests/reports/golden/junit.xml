@@ -106,6 +106,8 @@ note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</
 scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</failure>
       <system-out>FAIL: category V FAIL
 INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
+PASS: the road test ran with DDS Security
+PASS: signed with the certifier&#39;s key
 note: local customs are not assessed by this suite</system-out>
     </testcase>
   </testsuite>

@@ -255,6 +255,11 @@ struct ClientOptions {
   /// How long Run() waits for the proctor's first SessionAnnounce of the
   /// session, s; finite, > 0.
   double join_timeout_s = 60.0;
+  /// Folder of this vessel's DDS Security credentials (the six files
+  /// `roadtest run` issues into OUT/security/vessel/, docs/dds.md
+  /// "Security"). Unset: the environment variable ROADTEST_SECURITY when
+  /// set, else none; empty: none (the road test runs with --insecure).
+  std::optional<std::string> security_dir;
 };
 
 /// One vessel in one road-test session. Create() validates the identity and

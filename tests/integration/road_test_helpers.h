@@ -1,0 +1,114 @@
+// Shared by the road-test integration tests: run `roadtest` commands from
+// the build tree, keep their output folders (removed at the end unless a
+// test failed), and read their JSON. Every run gets a private user config
+// directory (XDG_CONFIG_HOME), so the road-test CA and the development key
+// they create stay out of the user's home.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace roadtest_it {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+inline std::string Bin() {
+  const char* b = std::getenv("ROADTEST_BIN");
+  return b ? b : ROADTEST_BINARY_DIR "/bin";
+}
+inline std::string Src(const std::string& rel) {
+  return std::string(ROADTEST_SOURCE_DIR) + "/" + rel;
+}
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+inline Result Sh(const std::string& cmd) {
+  const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + ".log";
+  const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
+  std::stringstream ss;
+  {
+    std::ifstream f(log);
+    ss << f.rdbuf();
+  }
+  fs::remove(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+// Output folders of the runs; removed at the end unless a test failed (then
+// they are the evidence).
+inline std::vector<std::string>& OutDirs() {
+  static std::vector<std::string> dirs;
+  return dirs;
+}
+inline std::string ConfigHome() {
+  return ::testing::TempDir() + "/rt-xdg-" + std::to_string(::getpid());
+}
+class RunEnvironment : public ::testing::Environment {
+ public:
+  void SetUp() override { ::setenv("XDG_CONFIG_HOME", ConfigHome().c_str(), 1); }
+  void TearDown() override {
+    if (::testing::UnitTest::GetInstance()->Failed()) return;
+    for (const auto& d : OutDirs()) fs::remove_all(d);
+    fs::remove_all(ConfigHome());
+  }
+};
+[[maybe_unused]] inline ::testing::Environment* const kRunEnvironment =
+    ::testing::AddGlobalTestEnvironment(new RunEnvironment);
+
+inline std::string OutDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/rt-" + name + "-" + std::to_string(::getpid());
+  fs::remove_all(d);
+  OutDirs().push_back(d);
+  return d;
+}
+
+inline Result RunRoadTest(const std::string& suite, const std::string& behavior,
+                          const std::string& out, const std::string& extra = "") {
+  const std::string vessel =
+      Bin() + "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN" +
+      (behavior.empty() ? "" : " --behavior " + behavior);
+  return Sh(Bin() + "/roadtest run --suite " + Src(suite) + " --vessel '" + vessel + "' --out " +
+            out + " --profile " + Src("reports/profiles/development.json") + " " +
+            (extra.empty() ? "--join-timeout-s 20 --tick-timeout-s 3" : extra));
+}
+
+// A missing or broken file is a test failure, not a crash that hides the
+// command's output.
+inline json ReadJson(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) {
+    ADD_FAILURE() << path << " was not written";
+    return json::object();
+  }
+  try {
+    return json::parse(f);
+  } catch (const json::exception& e) {
+    ADD_FAILURE() << path << ": " << e.what();
+    return json::object();
+  }
+}
+
+inline const json& Category(const json& dossier, const std::string& numeral) {
+  static const json kMissing = json::object();
+  if (dossier.contains("verdict"))
+    for (const auto& c : dossier["verdict"]["categories"])
+      if (c["category"] == numeral) return c;
+  ADD_FAILURE() << "no category " << numeral << " in the dossier";
+  return kMissing;
+}
+
+}  // namespace roadtest_it
