@@ -13,6 +13,8 @@ set_tests_properties(architecture_layers PROPERTIES LABELS unit)
 
 # ------------------------------------------------------------ shared vocabulary
 roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::sha256 roadtest::log LABELS unit)
+roadtest_test(NAME atomic_file_test SRCS common/atomic_file_test.cc DEPS roadtest::files
+  LABELS unit)
 # Strict JSON of every input file: depth limit, duplicate keys (issue 12, section 5).
 roadtest_test(NAME json_strict_test SRCS common/json_strict_test.cc DEPS roadtest::json_strict
   LABELS unit)

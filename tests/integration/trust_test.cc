@@ -137,6 +137,19 @@ TEST(Trust, CertificationProfileRefusesToStartWithoutTheCertifiersKey) {
   EXPECT_FALSE(fs::exists(out + "/proctor"));  // nothing ran
 }
 
+TEST(Trust, ABadProfileStopsTheRunBeforeAnythingStarts) {
+  const std::string dir = OutDir("bad-profile");
+  fs::create_directories(dir);
+  Spit(dir + "/p.json",
+       "{\"schema\": \"roadtest.profile/1\", \"name\": \"x\",\n  \"name\": \"y\"}");
+  const std::string out = OutDir("bad-profile-run");
+  const Result r = Sh(Bin() + "/roadtest run --suite " + Src("scenarios/canonical.json") +
+                      " --vessel true --out " + out + " --profile " + dir + "/p.json");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[roadtest.profile.510]"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/proctor"));  // nothing ran
+}
+
 TEST(Trust, KeysReadableByOthersOrInsideTheRunFolderAreRefused) {
   const std::string dir = OutDir("loose-key");
   fs::create_directories(dir);
