@@ -1,8 +1,10 @@
 #include "proctor/proctor.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -84,7 +86,7 @@ evaluator::State WithGroundTrack(evaluator::State s) {
 // Event log: one JSON object per line, flushed as it goes.
 class EventLog {
  public:
-  explicit EventLog(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
+  explicit EventLog(const std::string& path) : path_(path), f_(std::fopen(path.c_str(), "w")) {
     if (!f_) throw common::Error("output.302", path + ": cannot write the event log");
   }
   ~EventLog() {
@@ -94,11 +96,15 @@ class EventLog {
   EventLog& operator=(const EventLog&) = delete;
   void Write(nlohmann::json e) {
     e["wall_s"] = Seconds(Clock::now() - start_);
-    std::fputs((e.dump() + "\n").c_str(), f_);
-    std::fflush(f_);
+    // Checked: a full disk stops the proctor (exit 2) instead of leaving an
+    // event log that silently ends early.
+    if (std::fputs((e.dump() + "\n").c_str(), f_) < 0 || std::fflush(f_) != 0)
+      throw common::Error("output.303", path_ + ": writing the event log failed (" +
+                                            std::strerror(errno) + "); the log is incomplete");
   }
 
  private:
+  std::string path_;
   std::FILE* f_;
   Clock::time_point start_ = Clock::now();
 };

@@ -308,6 +308,24 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+TEST(Faults, AFullDiskStopsTheProctorWithTheFileNamed) {
+  // The event log of the first scenario is /dev/full: every write fails
+  // with ENOSPC, as on a full disk.
+  const std::string out = OutDir("full-disk");
+  fs::create_directories(out);
+  fs::create_symlink("/dev/full", out + "/events-head-on.jsonl");
+  const Result r =
+      Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
+         " --session full-" + std::to_string(::getpid()) + " --domain " +
+         std::to_string(1 + ::getpid() % 100) + " --out " + out + " --join-timeout-s 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[roadtest.output.303] " + out +
+                          "/events-head-on.jsonl: writing the event log failed (No space left on "
+                          "device); the log is incomplete"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(Faults, KilledEvaluatorStopsTheRunWithinSeconds) {
   const std::string out = OutDir("kill-evaluator");
   const auto t0 = std::chrono::steady_clock::now();
