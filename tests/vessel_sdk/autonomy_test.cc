@@ -408,6 +408,84 @@ TEST(Decide, StandOnHoldKeptWhileTheRouteHeadingWouldCloseAgain) {
   EXPECT_FALSE(st.contacts.at("c2").active);
 }
 
+// ----------------------------------------- several obligations at once (issue 13 item 7)
+
+TEST(Decide, GivesWayToAStarboardCrosserWhileStandingOnForAPortOne) {
+  // c1 = FromPort(): crossing stand-on, held on 000 (CrossingStandOnHoldsCourseAndSpeed).
+  // c2 from starboard at (150, 240) heading 270 at 3 m/s: range sqrt(150^2 +
+  // 240^2) = 283.0 m < 300; w = (-3, 0) - (0, 3) = (-3, -3), d.w = -450 - 720 =
+  // -1170 < 0, closing; tau = 1170 / 18 = 65 s, CPA at (150, 240) + 65 (-3, -3)
+  // = (-45, 45), 63.6 m: no risk by risk_cpa_m (50), but within the
+  // certifier's risk CPA (R_detect 300), so the certifier scores a crossing
+  // give-way: beta = atan2(150, 240) = 32.0; own bears atan2(-150, -240) =
+  // 212.0 from c2, alpha = 212.0 - 270 = -58.0 (Alg. 3 lines 19-20). Before
+  // issue 13 the vessel kept standing on and never gave way (the certifier:
+  // delay 50 %, turn 50 %, speed 50 %: 100 x 0.5^3 = 12.5 %).
+  AutonomyState st;
+  sdk::Contact c2 = ContactAt(150, 240, 270, 3);
+  c2.id = "c2";
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort(), c2}), &st);
+  ASSERT_EQ(st.contacts.count("c1"), 1u);
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kCrossingStandOn);
+  EXPECT_EQ(st.contacts.at("c1").hold_heading_deg, 0.0);
+  EXPECT_EQ(st.contacts.at("c2").role, Role::kCrossingGiveWay);
+  EXPECT_TRUE(Logged(d, "contact c2: give-way duty without risk"));
+  // The give-way turn governs over the hold: to starboard, readily apparent.
+  EXPECT_GE(TurnFromNorth(d), 35.0);
+  EXPECT_LE(TurnFromNorth(d), kUsv.max_turn_deg);
+  // And it passes astern of c2: on the new heading the contact angle at the
+  // predicted CPA is outside the pass-ahead window (-80, 165).
+  evaluator::State own{
+      .t_s = 0, .pos_m = {0, 0}, .heading_deg = d.order.desired_heading_deg, .speed_mps = 3};
+  evaluator::State other{.t_s = 0, .pos_m = {150, 240}, .heading_deg = 270, .speed_mps = 3};
+  const evaluator::Cpa cpa = evaluator::PredictCpa(own, other);
+  const double tau = cpa.t_s;
+  own.pos_m += tau * evaluator::GroundVelocity(own);
+  other.pos_m += tau * evaluator::GroundVelocity(other);
+  const double alpha = evaluator::ContactAngleDeg(own, other);
+  EXPECT_TRUE(alpha <= -80.0 || alpha >= 165.0) << alpha;
+  EXPECT_GE(cpa.r_m, kUsv.clear_cpa_m);
+}
+
+TEST(Decide, AfterTheGiveWayTurnKeepsTheLatestStandOnHoldNotAnOlderOne) {
+  // Three obligations, as in the multi-contact suite's three-contacts:
+  //   c0 astern, (0, -100) heading 000 at 5 m/s: w = (0, 2), d.w = -200,
+  //      CPA 0 -> overtaken (stand-on), seen first: held on the route's 000;
+  //   c1 head-on: own turns to 035 (HeadOnTurnsStarboardAtLeast35);
+  //   c2 from port, seen at t = 10 during that turn as in
+  //      StandOnHoldKeepsTheHeadingSteeredNotTheRoute: stand-on, held on 035.
+  // At t = 60 c1 is released. Before issue 13 the earliest hold won: back to
+  // 000, a 35 deg turn to port with c2 (the give-way vessel) on the port side
+  // before its CPA (Rule 17(c), the certifier's 50 % factor).
+  AutonomyState st;
+  sdk::Contact c0 = ContactAt(0, -100, 0, 5);
+  c0.id = "c0";
+  const Decision first = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {c0, HeadOn()}), &st);
+  EXPECT_DOUBLE_EQ(first.order.desired_heading_deg, 35.0);
+  ASSERT_EQ(st.contacts.count("c0"), 1u);
+  EXPECT_EQ(st.contacts.at("c0").role, Role::kOvertaken);
+  EXPECT_EQ(st.contacts.at("c0").hold_heading_deg, 0.0);
+  // t = 10: c0 at (0, -80), on 035 w = (0, 5) - (1.721, 2.457) = (-1.721,
+  // 2.543), d.w = -80 x 2.543 = -203 < 0: closing, 80 m (< 100): active.
+  sdk::Contact c0_10 = ContactAt(0, -80, 0, 5);
+  c0_10.id = "c0";
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(),
+               Tick(10, {c0_10, ContactAt(0, 190, 180, 3), OnOwnFrame035(-220, 180)}, 35.0), &st);
+  EXPECT_EQ(st.contacts.at("c2").hold_heading_deg, 35.0);
+  // t = 60: c0 at (-30, -60): d.w = 30 x 1.721 - 60 x 2.543 = -101 < 0, still
+  // closing (67 m): active; c2 at (-70, 30) closing (see that test); c1 released.
+  sdk::Contact c0_60 = ContactAt(-30, -60, 0, 5);
+  c0_60.id = "c0";
+  const Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(),
+             Tick(60, {c0_60, ContactAt(0, -120, 180, 3), OnOwnFrame035(-70, 30)}, 35.0), &st);
+  EXPECT_FALSE(st.contacts.at("c1").active);
+  EXPECT_TRUE(st.contacts.at("c0").active);
+  EXPECT_TRUE(st.contacts.at("c2").active);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);  // no turn to port
+}
+
 TEST(Route, SteersForTheNextWaypointAndAdvances) {
   sdk::Assignment a = HoldNorth();
   a.waypoints = {{0.0, 100.0}, {100.0, 100.0}};

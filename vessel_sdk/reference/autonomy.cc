@@ -174,12 +174,21 @@ sdk::HelmOrder RouteOrder(const AutonomyParams& p, const sdk::Assignment& a,
 }
 
 // The heading the active encounters order: the avoidance heading farthest
-// from the route wins, else the earliest stand-on hold; unset when no active
-// encounter orders one (follow the route).
+// from the route wins (a give-way, head-on or in-extremis turn governs over
+// every stand-on hold), else the stand-on hold farthest to starboard of the
+// route; unset when no active encounter orders one (follow the route).
+//
+// Why the starboard-most hold and not the earliest: holds differ only when a
+// turn for another contact came between their starts, so the later ones lie
+// to starboard of the earlier ones. Going back to an earlier hold would be a
+// turn to port while a stand-on encounter begun during the turn is still
+// before its CPA: a course change against it and, with the give-way vessel on
+// the port side, a Rule 17(c) breach. Staying on the starboard-most hold is
+// no course change for that encounter and, for the earlier ones, part of the
+// turn the other duty already explains (Alg. 9 line 6).
 std::optional<double> EncounterHeading(const AutonomyState& state, double route_heading_deg) {
   std::optional<double> best_order;
   std::optional<double> hold;
-  double hold_since_s = 0.0;
   for (const auto& [id, mem] : state.contacts) {
     if (!mem.active) continue;
     if (mem.order_heading_deg) {
@@ -187,9 +196,10 @@ std::optional<double> EncounterHeading(const AutonomyState& state, double route_
       if (!best_order || off > std::abs(common::AngleDiff(*best_order, route_heading_deg))) {
         best_order = mem.order_heading_deg;
       }
-    } else if (mem.hold_heading_deg && (!hold || mem.risk_t_s < hold_since_s)) {
+    } else if (mem.hold_heading_deg &&
+               (!hold || common::AngleDiff(*mem.hold_heading_deg, route_heading_deg) >
+                             common::AngleDiff(*hold, route_heading_deg))) {
       hold = mem.hold_heading_deg;
-      hold_since_s = mem.risk_t_s;
     }
   }
   return best_order ? best_order : hold;
@@ -268,18 +278,22 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
   const bool first = it == state->contacts.end();
   // The certifier gives a contact a rule role (Alg. 3) once it closes
   // with a predicted CPA within its own risk CPA (eval.RiskCpaM(),
-  // R_detect by default), however clear of risk_cpa_m. A stand-on role
-  // is remembered then too, so that the vessel keeps its heading instead
-  // of resuming its route (a port turn, Rule 17(c), when it is diverted
-  // to starboard for another contact).
+  // R_detect by default), however clear of risk_cpa_m, and then judges the
+  // vessel by that role. So every rule role is taken up then too: a
+  // give-way or head-on duty with the turn it asks for (the certifier
+  // charges a give-way vessel that does not maneuver, and one predicted to
+  // cross ahead of the stand-on vessel even at 100 m), a stand-on duty with
+  // its hold, so that the vessel keeps its heading instead of resuming its
+  // route (a port turn, Rule 17(c), when it is diverted to starboard for
+  // another contact).
   // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
   const bool stationary =
       evaluator::IsStationary(k.own, p.eval) || evaluator::IsStationary(other, p.eval);
   const Role certifier_role =
       first && !stationary ? evaluator::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
                            : Role::kNone;
-  const bool stand_on_duty = !risk && evaluator::IsStandOn(certifier_role);
-  if (!risk && !stand_on_duty) return;
+  const bool rule_duty = !risk && certifier_role != Role::kNone;
+  if (!risk && !rule_duty) return;
   // What the vessel steers now for the other encounters: a stand-on
   // vessel keeps that, not the route it is not on.
   const double steering_deg =
@@ -291,9 +305,10 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
   }
   ContactMemory& mem = it->second;
   mem = ContactMemory{mem.role, true, k.t_s, {}, {}, false, {}};
-  k.Note(id, std::string(stand_on_duty ? "stand-on duty without risk"
-                         : first       ? "risk of collision"
-                                       : "risk of collision again") +
+  const char* what = !rule_duty ? (first ? "risk of collision" : "risk of collision again")
+                     : evaluator::IsStandOn(mem.role) ? "stand-on duty without risk"
+                                                      : "give-way duty without risk";
+  k.Note(id, std::string(what) +
                  Fmt(" (range %.0f m, predicted CPA %.0f m in %.0f s): ", g.range_m, g.cpa.r_m,
                      g.cpa.t_s - k.t_s) +
                  evaluator::RoleName(mem.role));
