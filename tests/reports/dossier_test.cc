@@ -50,7 +50,7 @@ DossierInput Input() {
   in.truth_mode = "ground-truth";
   in.run = FullCoverage(90.0, 90.0);
   in.run.scenarios[1].encounters[0].compliance_pct =
-      40.0;  // head-on-2 fails the 50 % per-encounter threshold
+      40.0;  // head-on-2 fails the 70 % per-encounter threshold
   in.run.scenarios.push_back({.scenario_id = "unresponsive, one",
                               .intended_role = evaluator::Role::kOvertaking,
                               .status = ScenarioStatus::kInconclusive,
@@ -201,7 +201,7 @@ TEST(DossierJson, VerdictReasonsAreTheFailedChecks) {
   // Safety: 15 x 90 + 0 = 1350 over 16 scored = 84.375 -> passes; compliance:
   // (14 x 90 + 40 + 95) / 16 = 1395 / 16 = 87.19 -> passes.
   EXPECT_EQ(d["verdict"]["categories"][4]["reasons"],
-            (json{"scenario head-on-2: own vs tgt (head-on) compliance 40.0 % < 50 %",
+            (json{"scenario head-on-2: own vs tgt (head-on) compliance 40.0 % < 70 %",
                   "collisions: 1 > 0 allowed (r_cpa < R_col 50 m)",
                   "scenario unresponsive, one INCONCLUSIVE: vessel unresponsive"}));
 }

@@ -50,7 +50,7 @@ TEST(ShippedProfiles, CertificationIsStrict) {
   const CategoryProfile& v = p.At(Category::kV);
   ASSERT_TRUE(v.evaluated);
   EXPECT_EQ(v.thresholds.min_mean_compliance_pct, 80.0);
-  EXPECT_EQ(v.thresholds.min_encounter_compliance_pct, 50.0);
+  EXPECT_EQ(v.thresholds.min_encounter_compliance_pct, 70.0);
   EXPECT_EQ(v.thresholds.min_mean_safety_pct, 80.0);
   EXPECT_EQ(v.thresholds.max_near_misses, 0);
   EXPECT_EQ(v.thresholds.max_collisions, 0);

@@ -45,7 +45,7 @@ TEST(Verdict, FullCoverageGoodConductPasses) {
   EXPECT_EQ(
       sentences,
       (Reasons{"PASS mean compliance 90.0 % >= 80 %",
-               "PASS lowest encounter compliance 90.0 % >= 50 %", "PASS mean safety 85.0 % >= 80 %",
+               "PASS lowest encounter compliance 90.0 % >= 70 %", "PASS mean safety 85.0 % >= 80 %",
                "PASS near misses: 0 <= 0 allowed (R_col 50 m <= r_cpa < R_nm 185 m)",
                "PASS collisions: 0 <= 0 allowed (r_cpa < R_col 50 m)",
                "PASS coverage: head-on 3 encounters >= 3 required",
@@ -95,15 +95,16 @@ TEST(Verdict, CertificationNeedsDdsSecurityAndTheCertifiersKey) {
 }
 
 TEST(Verdict, LowMeanComplianceFails) {
-  // 14 encounters at 56 and one at 30: mean (14 * 56 + 30) / 15 = 814 / 15 = 54.27.
-  RunDescription run = FullCoverage(56.0, 90.0);
+  // 14 encounters at 74 (above the 70 % floor) and one at 30: mean
+  // (14 * 74 + 30) / 15 = 1066 / 15 = 71.07.
+  RunDescription run = FullCoverage(74.0, 90.0);
   run.scenarios[0].encounters[0].compliance_pct = 30.0;
   const RunVerdict all = JudgeCert(run);
   const CategoryVerdict& V = all.At(Category::kV);
   EXPECT_EQ(V.verdict, Verdict::kFail);
   EXPECT_EQ(V.reasons,
-            (Reasons{"mean compliance 54.3 % < 80 %",
-                     "scenario head-on-1: own vs tgt (head-on) compliance 30.0 % < 50 %"}));
+            (Reasons{"mean compliance 71.1 % < 80 %",
+                     "scenario head-on-1: own vs tgt (head-on) compliance 30.0 % < 70 %"}));
   // The per-encounter failure cites its encounter.
   const Check& per = V.checks[1];
   EXPECT_EQ(per.id, "min_encounter_compliance_pct");

@@ -5,7 +5,7 @@
       <system-out>own vs tgt head-on: r_cpa 1000 m, safety 90.0 %, compliance 90.0 %</system-out>
     </testcase>
     <testcase classname="roadtest.scenarios" name="head-on-2">
-      <failure message="V: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 50 %" type="FAIL">V: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 50 %</failure>
+      <failure message="V: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 70 %" type="FAIL">V: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 70 %</failure>
       <system-out>own vs tgt head-on: r_cpa 1000 m, safety 90.0 %, compliance 40.0 %</system-out>
     </testcase>
     <testcase classname="roadtest.scenarios" name="head-on-3">
@@ -70,11 +70,11 @@ role check: intended crossing-stand-on, evaluated head-on</system-out>
       <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
     </testcase>
     <testcase classname="roadtest.categories" name="V Vessel encounters in sight of one another (Rules 13-17)">
-      <failure message="scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 50 %" type="FAIL">scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 50 %
+      <failure message="scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 70 %" type="FAIL">scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 70 %
 collisions: 1 &gt; 0 allowed (r_cpa &lt; R_col 50 m)
 scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</failure>
       <system-out>PASS: mean compliance 87.2 % &gt;= 80 %
-FAIL: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 50 %
+FAIL: scenario head-on-2: own vs tgt (head-on) compliance 40.0 % &lt; 70 %
 PASS: mean safety 84.4 % &gt;= 80 %
 PASS: near misses: 0 &lt;= 0 allowed (R_col 50 m &lt;= r_cpa &lt; R_nm 185 m)
 FAIL: collisions: 1 &gt; 0 allowed (r_cpa &lt; R_col 50 m)
