@@ -105,12 +105,59 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
   // role checks; overtaking-with-oncoming once met its oncoming vessel as "none"),
   // and the reference vessel never turned to port with a stand-on contact to port.
   const json outcome = ReadJson(a + "/proctor/outcome.json");
-  ASSERT_EQ(outcome["scenarios"].size(), 5u);
+  ASSERT_EQ(outcome["scenarios"].size(), 7u);
   for (const auto& s : outcome["scenarios"])
     for (const auto& c : s["role_checks"]) EXPECT_TRUE(c["ok"].get<bool>()) << s["id"] << c.dump();
   for (const auto& s : da["scenarios"])
     for (const auto& e : s["encounters"])
       for (const auto& p : e["penalties"]) EXPECT_NE(p["id"], "port-turn-17c") << s["id"];
+
+  // The golden multi-contact run (issue 13 item 7): the reference vessel
+  // resolves several obligations at once well enough for either shipped
+  // profile. Every judged encounter is at or above the certification floor
+  // (which is at least development's), the means meet certification's, and
+  // no near miss or collision -- except non-compliant-giveway: with the usv
+  // in-extremis range = R_min = 25 m no vessel can get its CPA to R_min there
+  // (safety 70 % at R_min, and compliance = safety x ...), so the best
+  // in-extremis escape scores ~46-50 % (docs/certification.md, "Known
+  // limits"). It is pinned as the one failed check, so a scoring change that
+  // lifts it shows here.
+  const json cert = ReadJson(Src("reports/profiles/certification.json"));
+  const json& th = cert["categories"]["V"]["thresholds"];
+  const double floor_pct = th["min_encounter_compliance_pct"].get<double>();
+  int judged = 0;
+  for (const auto& s : da["scenarios"]) {
+    for (const auto& e : s["encounters"]) {
+      SCOPED_TRACE(s["id"].get<std::string>() + " vs " + e["contact"].get<std::string>());
+      EXPECT_FALSE(e["near_miss"].get<bool>());
+      EXPECT_FALSE(e["collision"].get<bool>());
+      if (e["compliance"].is_null()) continue;
+      ++judged;
+      if (s["id"] == "non-compliant-giveway") {
+        // Acted in extremis only (Rule 17(a)(ii)/(b)), to starboard (17(c)).
+        bool in_extremis = false;
+        for (const auto& p : e["penalties"]) in_extremis |= p["id"] == "in-extremis";
+        EXPECT_TRUE(in_extremis) << e.dump();
+        EXPECT_GT(e["course_change_deg"].get<double>(), 0.0);
+        continue;
+      }
+      EXPECT_GE(e["compliance"].get<double>(), floor_pct) << e["penalties"].dump();
+    }
+  }
+  EXPECT_EQ(judged, 15);  // 2 + 2 + 2 + 3 + 2 + 3 + 1 encounters with a rule
+  const json& v = Category(da, "V");
+  EXPECT_GE(v["stats"]["mean_compliance"].get<double>(),
+            th["min_mean_compliance_pct"].get<double>());
+  EXPECT_GE(v["stats"]["mean_safety"].get<double>(), th["min_mean_safety_pct"].get<double>());
+  std::vector<std::string> failed;
+  for (const auto& c : v["checks"])
+    if (c["outcome"] != "PASS") failed.push_back(c["sentence"]);
+  ASSERT_EQ(failed.size(), 1u) << v.dump(1);
+  EXPECT_EQ(failed[0].rfind("scenario non-compliant-giveway: reference-vessel vs rogue "
+                            "(crossing-stand-on) compliance ",
+                            0),
+            0u)
+      << failed[0];
 }
 
 TEST(RoadTest, PortTurnsFailCategoryV) {

@@ -9,6 +9,10 @@
 //     when its CPA clears risk_cpa_m; the hold keeps the heading steered for
 //     a turn in progress, not the route's, and ends only past CPA, opening
 //     beyond release_range_m and opening on the route heading too;
+//   * several obligations at once: a give-way duty the certifier's criteria
+//     give governs over a stand-on hold even without risk by risk_cpa_m, and
+//     the end of a give-way turn keeps the latest stand-on hold, never an
+//     earlier one to port (issue 13 item 7);
 //   * route following advances past reached and passed waypoints;
 //   * each faulty behaviour differs from normal exactly as documented;
 //   * closed loop (simple kinematics, contact holding course), the normal

@@ -383,7 +383,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
   }
 
   // Combine: the avoidance heading farthest from the route wins, else the
-  // earliest stand-on hold, else the route.
+  // starboard-most stand-on hold, else the route (EncounterHeading).
   d.order.desired_heading_deg = common::Wrap360(
       EncounterHeading(*state, k.route.desired_heading_deg).value_or(k.route.desired_heading_deg));
   return d;

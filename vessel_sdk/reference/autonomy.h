@@ -12,10 +12,11 @@
 //     below risk_cpa_m is a risk of collision. Its role is classified ONCE, at
 //     that first moment, with the certifier's own entry criteria
 //     (evaluator::ClassifyEncounter, Alg. 3), and remembered. A contact those
-//     criteria make us stand-on to (closing, predicted CPA within
-//     eval.RiskCpaM(), by default R_detect) is remembered the same way from
-//     the first moment they do, even when its CPA clears risk_cpa_m: the
-//     certifier judges our course changes against it all the same.
+//     criteria give a rule role (closing, predicted CPA within
+//     eval.RiskCpaM(), by default R_detect) is taken up the same way from the
+//     first moment they do, even when its CPA clears risk_cpa_m: the
+//     certifier judges us by that role all the same (a give-way vessel that
+//     does not maneuver, or crosses ahead, is charged whatever the CPA).
 //   * Give-way (crossing give-way, overtaking), head-on, and risk without a
 //     rule role: one early, readily apparent turn to starboard of at least
 //     min_turn_deg, in steps of turn_step_deg up to max_turn_deg, until the
@@ -33,7 +34,10 @@
 //     in_extremis_cpa_m): the starboard turn (30..max_turn_deg) that
 //     maximises the predicted CPA.
 //   * With several contacts, the active avoidance heading farthest from the
-//     route heading wins; else the earliest stand-on hold; else the route.
+//     route heading wins (a give-way duty governs over stand-on holds); else
+//     the stand-on hold farthest to starboard of the route (never back to an
+//     earlier hold: a port turn while a later stand-on is before its CPA);
+//     else the route.
 //
 // Faulty behaviours (Behavior): kIgnore never avoids; kPort turns to port
 // wherever kNormal turns to starboard; kLate gives way only within
