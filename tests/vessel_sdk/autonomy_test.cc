@@ -490,6 +490,36 @@ TEST(Decide, AfterTheGiveWayTurnKeepsTheLatestStandOnHoldNotAnOlderOne) {
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);  // no turn to port
 }
 
+TEST(Decide, TheEndOfAGiveWayTurnIsNoPortTurnWhileStandingOn) {
+  // t = 0: c1 = FromPort() (crossing stand-on, held on the route's 000) and
+  // c2 from starboard as in GivesWayToAStarboardCrosserWhileStandingOnForAPortOne:
+  // the give-way turn for c2 governs: 035.
+  AutonomyState st;
+  sdk::Contact c2 = ContactAt(150, 240, 270, 3);
+  c2.id = "c2";
+  const Decision turned =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort(), c2}), &st);
+  ASSERT_DOUBLE_EQ(turned.order.desired_heading_deg, 35.0);
+  EXPECT_EQ(st.contacts.at("c1").hold_heading_deg, 0.0);
+  // t = 60 on 035 (own velocity 3 (sin 35, cos 35) = (1.721, 2.457)):
+  //   c2 at (-150, -50): w = (-3, 0) - (1.721, 2.457) = (-4.721, -2.457),
+  //     d.w = 708.2 + 122.9 > 0, opening, 158.1 m >= 100: released;
+  //   c1 at (-100, 60) heading 090: w = (3, 0) - (1.721, 2.457) = (1.279,
+  //     -2.457), d.w = -127.9 - 147.4 = -275.3 < 0: still closing, 116.6 m
+  //     (not in extremis): its stand-on encounter is before its CPA.
+  // Before issue 13 the vessel went back to c1's hold 000: a 35 deg turn to
+  // port with c1, the give-way vessel, on its port side (Rule 17(c)).
+  sdk::Contact c2_60 = ContactAt(-150, -50, 270, 3);
+  c2_60.id = "c2";
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(60, {ContactAt(-100, 60, 90, 3), c2_60}, 35.0), &st);
+  EXPECT_FALSE(st.contacts.at("c2").active);
+  EXPECT_TRUE(st.contacts.at("c1").active);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
+  EXPECT_EQ(st.contacts.at("c1").hold_heading_deg, 35.0);
+  EXPECT_TRUE(Logged(d, "contact c1: stand-on: the other turn is over; holding heading 035"));
+}
+
 TEST(Route, SteersForTheNextWaypointAndAdvances) {
   sdk::Assignment a = HoldNorth();
   a.waypoints = {{0.0, 100.0}, {100.0, 100.0}};

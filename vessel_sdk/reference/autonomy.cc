@@ -354,6 +354,25 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
   }
 }
 
+// A stand-on vessel holds its course: when the turn for another contact ends
+// (no avoidance heading is active any more) while stand-on encounters go on,
+// the holds lying to port of what the vessel was steering move up to it, so
+// the end of that turn is no turn to port while standing on (Rule 17(c) with
+// the give-way vessel on the port side, and a course change toward a vessel
+// still before its CPA). The holds end as usual, past CPA and opening.
+void KeepHoldsAfterTurn(const Tick& k, std::optional<double> steered_deg, AutonomyState* state) {
+  if (!steered_deg) return;
+  for (const auto& [id, mem] : state->contacts)
+    if (mem.active && mem.order_heading_deg) return;  // a turn still governs
+  for (auto& [id, mem] : state->contacts) {
+    if (!mem.active || !mem.hold_heading_deg) continue;
+    if (common::AngleDiff(*steered_deg, *mem.hold_heading_deg) <= 0.0) continue;
+    mem.hold_heading_deg = common::Wrap360(*steered_deg);
+    k.Note(id, Fmt("stand-on: the other turn is over; holding heading %03.0f, not turning to port",
+                   *mem.hold_heading_deg));
+  }
+}
+
 }  // namespace
 
 Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
@@ -370,6 +389,8 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
                .events = &d.events};
   d.order = k.route;
 
+  // What the encounters had the vessel steer up to this tick.
+  const std::optional<double> steered_deg = EncounterHeading(*state, k.route.desired_heading_deg);
   ReleaseUnseen(k, input.contacts, state);
   for (const sdk::Contact& c : input.contacts) {
     if (c.range_m > p.detect_range_m) continue;
@@ -382,6 +403,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
       ContinueEncounter(k, c.id, other, g, &it->second);
   }
 
+  KeepHoldsAfterTurn(k, steered_deg, state);
   // Combine: the avoidance heading farthest from the route wins, else the
   // starboard-most stand-on hold, else the route (EncounterHeading).
   d.order.desired_heading_deg = common::Wrap360(

@@ -37,7 +37,9 @@
 //     route heading wins (a give-way duty governs over stand-on holds); else
 //     the stand-on hold farthest to starboard of the route (never back to an
 //     earlier hold: a port turn while a later stand-on is before its CPA);
-//     else the route.
+//     else the route. When such a turn ends, holds to port of the heading
+//     steered move up to it: the end of a turn is no port turn while
+//     standing on; the route comes back only once every hold is released.
 //
 // Faulty behaviours (Behavior): kIgnore never avoids; kPort turns to port
 // wherever kNormal turns to starboard; kLate gives way only within
