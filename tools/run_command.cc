@@ -130,7 +130,7 @@ class RoadTest {
     Prepare();
     StartChildren();
     const bool proctor_ok = Supervise();
-    const int eval_rc = evaluator_gone_ ? evaluator_rc_ : WaitExit(evaluator_);
+    const int eval_rc = evaluator_gone_ || evaluator_done_ ? evaluator_rc_ : WaitExit(evaluator_);
     TerminateGroup(vessel_, vessel_gone_);
     if (evaluator_gone_) {
       err_ << "roadtest run: INCONCLUSIVE: the evaluator exited (status " << eval_rc
@@ -329,6 +329,14 @@ class RoadTest {
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
   }
 
+  // The proctor wrote its final outcome.json ("complete": true, last).
+  bool ProctorOutcomeComplete() const {
+    std::ifstream f(o_.out_dir + "/proctor/outcome.json");
+    if (!f) return false;
+    const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+    return j.is_object() && j.value("complete", false);
+  }
+
   // Waits for the proctor; a vessel command that fails early ends the run
   // (otherwise every scenario would wait out its join timeout). True when
   // the proctor ended as it should.
@@ -354,10 +362,19 @@ class RoadTest {
           stopped_proctor = true;
         }
       }
-      if (!evaluator_gone_ && waitpid(evaluator_, &st, WNOHANG) == evaluator_) {
+      if (!evaluator_gone_ && !evaluator_done_ && waitpid(evaluator_, &st, WNOHANG) == evaluator_) {
+        evaluator_rc_ = ExitCodeOf(st);
+        // Done with a verdict (PASS 0, FAIL 1, INCONCLUSIVE 3), signed after the
+        // proctor's final outcome.json, while the proctor is only exiting (a
+        // race a loaded machine shows): wait for the proctor.
+        const bool verdict = evaluator_rc_ == 0 || evaluator_rc_ == 1 || evaluator_rc_ == 3;
+        if (verdict && ProctorOutcomeComplete()) {
+          evaluator_done_ = true;
+          std::this_thread::sleep_for(kSupervisePoll);
+          continue;
+        }
         // The scorer is gone mid-suite: nothing more can be judged.
         evaluator_gone_ = true;
-        evaluator_rc_ = ExitCodeOf(st);
         spdlog::error("the evaluator exited (status {}) before the suite ended; see {}",
                       evaluator_rc_, o_.out_dir + "/evaluator.log");
         ::kill(proctor_, SIGTERM);
@@ -377,7 +394,7 @@ class RoadTest {
         proctor_rc_ == 0 || proctor_rc_ == 3 || (stopped_proctor && proctor_rc_ == 128 + SIGTERM);
     // The evaluator concludes by itself when the last scenario finished;
     // otherwise it concludes with what it has.
-    if (!ok || stopped_proctor) ::kill(evaluator_, SIGTERM);
+    if ((!ok || stopped_proctor) && !evaluator_done_) ::kill(evaluator_, SIGTERM);
     return ok;
   }
 
@@ -411,7 +428,8 @@ class RoadTest {
   bool development_key_ = false;
   int domain_ = 0;
   pid_t evaluator_ = -1, vessel_ = -1, proctor_ = -1;
-  bool evaluator_gone_ = false;
+  bool evaluator_gone_ = false;  // exited before the suite ended
+  bool evaluator_done_ = false;  // exited 0 after the proctor's final outcome
   int evaluator_rc_ = -1;
   int proctor_rc_ = -1;
   bool vessel_gone_ = false;
