@@ -64,6 +64,8 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("turn_rate_min_dps", c.maneuver.turn_rate_min_dps);
     a.Field("turn_settle_s", c.maneuver.turn_settle_s);
     a.Field("turn_min_step_deg", c.maneuver.turn_min_step_deg);
+    a.Field("series_judged_by_largest_turn", c.maneuver.series_judged_by_largest_turn);
+    a.Field("persist_s", c.maneuver.persist_s);
   });
   a.Section("give_way", [&] {
     a.Field("delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
@@ -73,6 +75,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
     a.Field("turn_shape", c.give_way.turn_shape, kRampShapeNames);
     a.Field("hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
+    a.Field("exempt_clear_passing", c.give_way.exempt_clear_passing);
   });
   a.Section("stand_on", [&] {
     a.Field("course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
@@ -81,6 +84,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
     a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
     a.Field("compensate_other_obligations", c.stand_on.compensate_other_obligations);
+    a.Field("speed_terms_gated_separately", c.stand_on.speed_terms_gated_separately);
   });
   a.Section("overtaking", [&] {
     a.Field("bow_cross_range_m", c.overtaking.bow_cross_range_m);
@@ -97,6 +101,12 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg);
     a.Field("pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
     a.Field("give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
+    a.Field("port_turn_stacks_on_pass_ahead", c.crossing.port_turn_stacks_on_pass_ahead);
+  });
+  a.Section("ais", [&] {
+    a.Field("heading_noise_deg", c.ais.heading_noise_deg);
+    a.Field("speed_noise_mps", c.ais.speed_noise_mps);
+    a.Field("persist_s", c.ais.persist_s);
   });
   a.Section("alerts", [&] {
     a.Field("compliance_threshold_pct", c.alerts.compliance_threshold_pct);
@@ -236,6 +246,18 @@ class Writer {
 }
 
 }  // namespace
+
+EvalConfig ForAisInput(const EvalConfig& config) {
+  EvalConfig c = config;
+  ManeuverConfig& m = c.maneuver;
+  const double h = c.ais.heading_noise_deg;
+  m.give_way_min_turn_deg = std::max(m.give_way_min_turn_deg, h);
+  m.stand_on_min_turn_deg = std::max(m.stand_on_min_turn_deg, h);
+  m.turn_min_step_deg = std::max(m.turn_min_step_deg, h);
+  m.min_speed_change_mps = std::max(m.min_speed_change_mps, c.ais.speed_noise_mps);
+  m.persist_s = c.ais.persist_s;
+  return c;
+}
 
 EvalConfig Preset(const std::string& name) {
   EvalConfig c;  // in-class defaults are the ship preset
@@ -436,6 +458,7 @@ void CheckManeuver(const ManeuverConfig& m, const Checker& k) {
   k.Positive("maneuver.turn_rate_min_dps", m.turn_rate_min_dps);
   k.NonNegative("maneuver.turn_settle_s", m.turn_settle_s);
   k.Positive("maneuver.turn_min_step_deg", m.turn_min_step_deg);
+  k.NonNegative("maneuver.persist_s", m.persist_s);
 }
 
 // The penalties of the rule algorithms and the alert thresholds.
@@ -471,6 +494,13 @@ void CheckRulesAndAlerts(const EvalConfig& c, const Checker& k) {
   k.Percent("alerts.compliance_threshold_pct", c.alerts.compliance_threshold_pct);
   k.Percent("alerts.safety_threshold_pct", c.alerts.safety_threshold_pct);
   k.NonNegative("alerts.max_report_age_diff_s", c.alerts.max_report_age_diff_s);
+  k.NonNegative("ais.speed_noise_mps", c.ais.speed_noise_mps);
+  k.NonNegative("ais.persist_s", c.ais.persist_s);
+  // The AIS noise floor must leave room for a readily apparent turn (Alg. 7).
+  if (!(c.ais.heading_noise_deg >= 0.0 && c.ais.heading_noise_deg < c.maneuver.apparent_turn_deg))
+    k.Fail("config.103", "ais.heading_noise_deg = " + k.Num(c.ais.heading_noise_deg) +
+                             " must be within [0, maneuver.apparent_turn_deg = " +
+                             k.Num(c.maneuver.apparent_turn_deg) + ")");
 }
 
 }  // namespace

@@ -138,6 +138,29 @@ struct ManeuverConfig {
   double turn_settle_s = 10.0;
   /// Turns smaller than this are noise and not listed, deg.
   double turn_min_step_deg = 3.0;
+  /// Alg. 7 judges the course deviation from rule entry (false, the paper).
+  /// true: with several turns, the size judged is the largest single turn in
+  /// the deviation's direction (a series of small turns is not one readily
+  /// apparent maneuver, Rule 8, Sect. 4.5); see JudgedTurnDeg.
+  bool series_judged_by_largest_turn = false;
+  /// A course or speed change counts (t_maneuver, max deviation, v_min/v_max)
+  /// only when it stays beyond its threshold at least this long, s. 0 (exact
+  /// inputs): every sample counts. AIS inputs use ais.persist_s.
+  double persist_s = 0.0;
+};
+
+/// The noise of AIS input (docs/ais-noise.md): course-over-ground and
+/// heading jitter and SOG steps on straight legs. Applied by ForAisInput to
+/// every evaluation whose input includes AIS; exact inputs (track CSV, DDS)
+/// keep the maneuver thresholds as configured.
+struct AisNoiseConfig {
+  /// Course changes up to this are noise: the minimum detectable turn of
+  /// every role and the minimum listed turn are at least this, deg.
+  double heading_noise_deg = 5.0;
+  /// Speed changes up to this are noise (min_speed_change_mps at least this), m/s.
+  double speed_noise_mps = 0.5;
+  /// maneuver.persist_s for AIS input, s (three reports at the usual 10 s).
+  double persist_s = 30.0;
 };
 
 /// Give-way penalties (Alg. 4-8).
@@ -149,6 +172,11 @@ struct GiveWayConfig {
   double non_apparent_threshold_pct = 30.0;    ///< Alg. 6 "thresh"
   RampShape turn_shape = RampShape::kLinear;   ///< shape of Alg. 7 between md and app
   double hindrance_penalty_pct = 50.0;         ///< stand-on forced to maneuver (Alg. 4 line 6)
+  /// Sect. 4.4 "if a maneuver is required": no delayed-action or non-apparent
+  /// penalty (nor, when own did not turn to port, head-on non-starboard
+  /// penalty) when the CPA predicted at rule entry is at least R_pref.
+  /// false: penalise every give-way vessel that does not maneuver.
+  bool exempt_clear_passing = true;
 };
 
 /// Stand-on penalties (Alg. 9-11).
@@ -159,6 +187,10 @@ struct StandOnConfig {
   double in_extremis_range_m = 926.0;           ///< Rule 17(a)(ii)/(b) compensation range, m
   double port_turn_penalty_pct = 50.0;          ///< Rule 17(c)
   bool compensate_other_obligations = true;     ///< Alg. 9 line 6, Sect. 4.3
+  /// Alg. 11 applies both speed terms once the larger change (v_max - v0 or
+  /// v0 - v_min) reaches min_speed_change_mps (false, the paper). true: each
+  /// term needs its own change to reach it (roadtest before 2026-12).
+  bool speed_terms_gated_separately = false;
 };
 
 /// Overtaking (Alg. 12).
@@ -187,6 +219,10 @@ struct CrossingConfig {
   /// A crossing give-way vessel turning to port for a contact on her
   /// starboard side (wrong way: toward crossing ahead), beyond turn_min_step_deg.
   double give_way_port_turn_penalty_pct = 50.0;
+  /// The port-turn penalty is not in the paper; by default it applies only
+  /// when the pass-ahead penalty of Alg. 15 did not (the same fault, crossing
+  /// toward the bow, is charged once). true: both apply.
+  bool port_turn_stacks_on_pass_ahead = false;
 };
 
 /// Real-time alert thresholds (Sect. 6.2-6.3).
@@ -209,6 +245,7 @@ struct EvalConfig {
   HeadOnConfig head_on;
   CrossingConfig crossing;
   AlertsConfig alerts;
+  AisNoiseConfig ais;
 
   /// R_detect unless entry.risk_cpa_m overrides it.
   double RiskCpaM() const { return entry.risk_cpa_m > 0.0 ? entry.risk_cpa_m : ranges_m.detect; }
@@ -216,6 +253,10 @@ struct EvalConfig {
 
 /// The named preset: "ship" (default) or "usv". Throws [roadtest.config.110].
 EvalConfig Preset(const std::string& name);
+
+/// `config` with the AIS noise floor applied (AisNoiseConfig): each maneuver
+/// threshold raised to at least the noise, maneuver.persist_s = ais.persist_s.
+EvalConfig ForAisInput(const EvalConfig& config);
 
 /// Loads a configuration document strictly over its preset and validates it.
 /// `source` names the document in messages (a file name). Throws common::Error.

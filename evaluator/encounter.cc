@@ -18,6 +18,7 @@ struct EncounterEngine::Vessel {
     int contact;
     double t_detect, t_end;
     Role role;
+    double t_entry;  // rule entry: the duty's start
   };
   std::vector<Obligation> obligations;
 };
@@ -264,8 +265,8 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
                                 brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
-        SetObligation(a.a, a.b, a.t_detect, a.role_a);
-        SetObligation(a.b, a.a, a.t_detect, CounterpartRole(a.role_a));
+        SetObligation(a.a, a.b, a.t_detect, a.role_a, t);
+        SetObligation(a.b, a.a, a.t_detect, CounterpartRole(a.role_a), t);
       }
     }
   }
@@ -277,7 +278,7 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
            !frame_[static_cast<std::size_t>(a->b)].cur_valid;
   };
   // Instants first: their duties must be gone before any encounter of the
-  // batch looks for another obligation (OtherObligation).
+  // batch looks for other duties (DutiesOf).
   for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
   for (Active* a : done) {
     if (a->done) continue;
@@ -318,9 +319,9 @@ void EncounterEngine::OpenEncounters(double t, double prev_t) {
     const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
     a.role_a = ri;
     a.t_entry = t_detect;
-    vi.obligations.push_back({j, t_detect, std::numeric_limits<double>::infinity(), ri});
-    vj.obligations.push_back(
-        {i, t_detect, std::numeric_limits<double>::infinity(), CounterpartRole(ri)});
+    constexpr double kOpen = std::numeric_limits<double>::infinity();
+    vi.obligations.push_back({j, t_detect, kOpen, ri, t_detect});
+    vj.obligations.push_back({i, t_detect, kOpen, CounterpartRole(ri), t_detect});
     vi.partners.push_back(j);
     vj.partners.push_back(i);
     ++stats_.encounters;
@@ -415,22 +416,25 @@ void EncounterEngine::FindNewPairs(std::vector<std::pair<int, int>>* fresh) {
   }
 }
 
-void EncounterEngine::SetObligation(int v, int contact, double t_detect, Role role) {
+void EncounterEngine::SetObligation(int v, int contact, double t_detect, Role role,
+                                    double t_entry) {
   for (auto& ob : vessels_[static_cast<std::size_t>(v)].obligations)
-    if (ob.contact == contact && ob.t_detect == t_detect) ob.role = role;
+    if (ob.contact == contact && ob.t_detect == t_detect) {
+      ob.role = role;
+      ob.t_entry = t_entry;
+    }
 }
 
-std::string EncounterEngine::OtherObligation(int v, int contact, double t0, double t1) const {
+std::vector<Duty> EncounterEngine::DutiesOf(int v, int contact, double t0, double t1) const {
+  std::vector<Duty> out;
   for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations) {
     if (ob.contact == contact) continue;
     if (!(IsGiveWay(ob.role) || ob.role == Role::kHeadOn)) continue;
-    if (ob.t_detect < t1 && ob.t_end > t0) {
-      return Sentence("%s duty to %s from t=%.0f s", RoleName(ob.role),
-                      vessels_[static_cast<std::size_t>(ob.contact)].track.info().id.c_str(),
-                      ob.t_detect);
-    }
+    if (ob.t_entry < t1 && ob.t_end > t0)
+      out.push_back({vessels_[static_cast<std::size_t>(ob.contact)].track.info().id, ob.role,
+                     ob.t_entry, ob.t_end});
   }
-  return "";
+  return out;
 }
 
 bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
@@ -438,7 +442,7 @@ bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
   // Both vessels were seen together at one instant only (a vessel with a
   // single sample, or isolated samples between gaps): no motion, no CPA, no
   // maneuver to judge. Not evaluated, and its duties never compensate another
-  // encounter (OtherObligation).
+  // encounter (DutiesOf).
   Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
   std::erase(va.partners, a.b);
@@ -474,11 +478,11 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     reason};
   SharedEvaluation shared;
   shared.series = options_.series;
-  sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end),
-                            config_, &shared));
+  OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end)};
+  sink_(EvaluatePerspective(va.track, vb.track, w, duties, config_, &shared));
   std::swap(w.vessel_a, w.vessel_b);
-  sink_(EvaluatePerspective(vb.track, va.track, w, OtherObligation(a.b, a.a, a.t_detect, t_end),
-                            config_, &shared));
+  std::swap(duties.own, duties.contact);
+  sink_(EvaluatePerspective(vb.track, va.track, w, duties, config_, &shared));
 }
 
 void EncounterEngine::Trim(double t) {

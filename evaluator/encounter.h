@@ -132,8 +132,10 @@ class EncounterEngine {
   // dropped (Stats::instants) with its obligations. True when dropped.
   bool DropIfInstant(Active& a, double t_end);
   void Trim(double t);
-  std::string OtherObligation(int v, int contact, double t0, double t1) const;
-  void SetObligation(int v, int contact, double t_detect, Role role);
+  // v's give-way and head-on duties toward vessels other than `contact`
+  // that overlap [t0, t1].
+  std::vector<Duty> DutiesOf(int v, int contact, double t0, double t1) const;
+  void SetObligation(int v, int contact, double t_detect, Role role, double t_entry);
 
   EvalConfig config_;
   Sink sink_;

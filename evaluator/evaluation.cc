@@ -41,6 +41,12 @@ class SampleTimes {
 
 }  // namespace
 
+const Duty* DutyAt(const std::vector<Duty>& duties, double t_s) {
+  for (const Duty& d : duties)
+    if (d.t_from_s <= t_s && t_s < d.t_to_s) return &d;
+  return nullptr;
+}
+
 Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, const EvalConfig& c,
                      double* predicted_r_cpa_m) {
   const auto so = own.At(t_detect_s), sc = contact.At(t_detect_s);
@@ -75,30 +81,17 @@ const ManeuverSummary& Measured(SharedEvaluation* shared, const Track& who, cons
   return shared->maneuvers.back().summary;
 }
 
-// Hindrance (Alg. 4 line 6): the stand-on contact had to maneuver while risk remained.
-void FindHindrance(const Track& own, const Track& contact, const EncounterResult& r,
-                   const EvalConfig& c, SharedEvaluation* shared, EncounterFacts* f) {
-  const ManeuverSummary& mc =
-      Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
-               c.maneuver.stand_on_min_turn_deg, c);
-  // The stand-on's evasive action: its first turn when it turned, else its
-  // first detectable change.
-  const std::optional<double> t_act =
-      !mc.turns.empty() ? std::optional<double>(mc.turns.front().t_start_s) : mc.t_maneuver_s;
-  if (!t_act || mc.stationary) return;
-  const auto a = own.At(*t_act), b = contact.At(*t_act);
-  if (!a || !b) return;
-  const double pred = PredictCpa(*a, *b).r_m;
-  if (pred < c.ranges_m.minimum) {
-    f->hindrance_t_s = *t_act;
-    f->hindrance_predicted_cpa_m = pred;
-  }
-}
-
-// In extremis (Rule 17(a)(ii)/(b)) is judged where the stand-on vessel made
-// its largest turn (its evasive action), else at its first detectable change.
-void FindStandOnAction(const Track& own, const Track& contact, const ManeuverSummary& m,
-                       EncounterFacts* f) {
+// The stand-on vessel's evasive action (Rule 17(a)(ii)/(b)): the start of its
+// largest turn, else its first detectable change; where it happened and the
+// CPA predicted there. Nullopt when `m` has no maneuver or a track has no
+// state at that time.
+struct StandOnAction {
+  double t_s, range_m, predicted_cpa_m;
+  bool other_to_port;  // `other` was on `who`'s port side
+};
+std::optional<StandOnAction> StandOnActionOf(const Track& who, const Track& other,
+                                             const ManeuverSummary& m) {
+  if (!m.t_maneuver_s) return std::nullopt;
   double t_act = *m.t_maneuver_s;
   double best = 0.0;
   for (const Turn& tn : m.turns)
@@ -106,11 +99,62 @@ void FindStandOnAction(const Track& own, const Track& contact, const ManeuverSum
       best = std::abs(tn.change_deg);
       t_act = tn.t_start_s;
     }
-  const auto a = own.At(t_act), b = contact.At(t_act);
-  if (!a || !b) return;
-  f->evasive_range_m = (b->pos_m - a->pos_m).norm();
-  f->predicted_cpa_at_maneuver_m = PredictCpa(*a, *b).r_m;
-  f->contact_to_port_at_maneuver = RelativeBearingDeg(*a, *b) > 180.0;
+  const auto a = who.At(t_act), b = other.At(t_act);
+  if (!a || !b) return std::nullopt;
+  return StandOnAction{t_act, (b->pos_m - a->pos_m).norm(), PredictCpa(*a, *b).r_m,
+                       RelativeBearingDeg(*a, *b) > 180.0};
+}
+
+std::string DutyWords(const Duty& d) {
+  return Sentence("%s duty to %s from t=%.0f s", RoleName(d.role), d.contact.c_str(), d.t_from_s);
+}
+
+// Hindrance (Alg. 4 line 6, Alg. 15 "forcing an in extremis maneuver"): the
+// stand-on contact's evasive action is charged to the give-way vessel only
+// when it was forced: in extremis by the same test that compensates the
+// stand-on vessel (InExtremis, rules.h) and not explained by a duty of the
+// contact toward a third vessel at that time (docs/scoring.md).
+void FindHindrance(const Track& own, const Track& contact, const EncounterResult& r,
+                   const std::vector<Duty>& contact_duties, const EvalConfig& c,
+                   SharedEvaluation* shared, EncounterFacts* f) {
+  const ManeuverSummary& mc =
+      Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
+               c.maneuver.stand_on_min_turn_deg, c);
+  if (mc.stationary) return;
+  const std::optional<StandOnAction> act = StandOnActionOf(contact, own, mc);
+  if (!act) return;
+  if (!InExtremis(act->range_m, act->predicted_cpa_m, c)) {
+    f->no_hindrance_why = Sentence(
+        "the stand-on vessel maneuvered at t=%.0f s, %.0f m, predicted CPA %.0f m: not forced "
+        "(in extremis is within %.0f m with predicted CPA < R_min %.0f m), so no hindrance is "
+        "charged",
+        act->t_s, act->range_m, act->predicted_cpa_m, c.stand_on.in_extremis_range_m,
+        c.ranges_m.minimum);
+    return;
+  }
+  if (const Duty* d = DutyAt(contact_duties, act->t_s)) {
+    f->no_hindrance_why = Sentence(
+        "the stand-on vessel maneuvered at t=%.0f s, %.0f m, while it had a %s: no hindrance "
+        "is charged",
+        act->t_s, act->range_m, DutyWords(*d).c_str());
+    return;
+  }
+  f->hindrance_t_s = act->t_s;
+  f->hindrance_range_m = act->range_m;
+  f->hindrance_predicted_cpa_m = act->predicted_cpa_m;
+}
+
+// In extremis (Rule 17(a)(ii)/(b)) is judged where the stand-on vessel took
+// its evasive action (StandOnActionOf); a duty toward a third vessel in
+// force then compensates the maneuver (Alg. 9 line 6).
+void FindStandOnAction(const Track& own, const Track& contact, const ManeuverSummary& m,
+                       const std::vector<Duty>& own_duties, EncounterFacts* f) {
+  const std::optional<StandOnAction> act = StandOnActionOf(own, contact, m);
+  if (!act) return;
+  f->evasive_range_m = act->range_m;
+  f->predicted_cpa_at_maneuver_m = act->predicted_cpa_m;
+  f->contact_to_port_at_maneuver = act->other_to_port;
+  if (const Duty* d = DutyAt(own_duties, act->t_s)) f->other_obligation = DutyWords(*d);
 }
 
 // The overtaking vessel's track relative to the overtaken one (Alg. 12):
@@ -146,7 +190,7 @@ void FollowOvertaking(const Track& own, const Track& contact, const EncounterWin
 }
 
 // The facts the rule algorithms (rules.h) judge, for the perspective `r`.
-EncounterFacts FactsOf(const EncounterResult& r, const std::string& other_obligation) {
+EncounterFacts FactsOf(const EncounterResult& r) {
   EncounterFacts f;
   f.role = r.role;
   f.r_detect_m = r.r_entry_m;  // Alg. 5: range when the risk was first assessed
@@ -155,8 +199,8 @@ EncounterFacts FactsOf(const EncounterResult& r, const std::string& other_obliga
   f.t_cpa_s = r.t_cpa_s;
   f.pose_cpa = r.pose_cpa;
   f.safety = r.safety;
+  f.predicted_cpa0_m = r.predicted_r_cpa0_m;
   f.own = r.maneuver;
-  f.other_obligation = IsStandOn(r.role) ? other_obligation : "";
   return f;
 }
 
@@ -207,7 +251,7 @@ void FillSeries(const Track& own, const Track& contact, const EncounterWindow& w
 }  // namespace
 
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
-                                    const EncounterWindow& w, const std::string& other_obligation,
+                                    const EncounterWindow& w, const OtherDuties& duties,
                                     const EvalConfig& c, SharedEvaluation* shared) {
   SharedEvaluation local;
   if (shared == nullptr) shared = &local;
@@ -245,9 +289,9 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
       IsStandOn(r.role) ? c.maneuver.stand_on_min_turn_deg : c.maneuver.give_way_min_turn_deg;
   r.maneuver = Measured(shared, own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
 
-  EncounterFacts f = FactsOf(r, other_obligation);
-  if (IsGiveWay(r.role)) FindHindrance(own, contact, r, c, shared, &f);
-  if (IsStandOn(r.role) && r.maneuver.t_maneuver_s) FindStandOnAction(own, contact, r.maneuver, &f);
+  EncounterFacts f = FactsOf(r);
+  if (IsGiveWay(r.role)) FindHindrance(own, contact, r, duties.contact, c, shared, &f);
+  if (IsStandOn(r.role)) FindStandOnAction(own, contact, r.maneuver, duties.own, &f);
   if (r.role == Role::kOvertaking) FollowOvertaking(own, contact, w, r, c, &f);
 
   const RuleScore score = ScoreRule(f, c);

@@ -4,7 +4,7 @@
 //
 // Example:
 //   EncounterWindow w{.vessel_a = "own", .vessel_b = "tgt", .t_detect_s = 0, .t_end_s = 900};
-//   EncounterResult r = EvaluatePerspective(own, tgt, w, /*other_obligation=*/"", cfg);
+//   EncounterResult r = EvaluatePerspective(own, tgt, w, /*duties=*/{}, cfg);
 //   r.role;            // Role::kHeadOn
 //   r.compliance_pct;  // e.g. 96.0
 #pragma once
@@ -94,13 +94,34 @@ struct SharedEvaluation {
   std::deque<Measured> maneuvers;  // a deque: references stay valid as it grows
 };
 
+/// A give-way or head-on duty of one vessel toward a third vessel (Alg. 9
+/// line 6, Sect. 4.3): it explains a stand-on maneuver made while it lasted.
+struct Duty {
+  std::string contact;  ///< the third vessel's id
+  Role role = Role::kNone;
+  double t_from_s = 0.0;                                    ///< rule entry of that encounter, s
+  double t_to_s = std::numeric_limits<double>::infinity();  ///< its end (+inf while open), s
+};
+
+/// The other duties of the two vessels of one window, each toward vessels
+/// other than the window's pair.
+struct OtherDuties {
+  std::vector<Duty> own;      ///< compensate own's stand-on maneuvers (Alg. 9 line 6)
+  std::vector<Duty> contact;  ///< explain the contact's, so they are no hindrance (Alg. 4 line 6)
+};
+
+/// The first duty in `duties` in force at `t_s` (t_from <= t < t_to), or null.
+const Duty* DutyAt(const std::vector<Duty>& duties, double t_s);
+
 /// Evaluates `own`'s conduct toward `contact` in window `w`.
-/// `other_obligation`: non-empty when own had a give-way or head-on duty to a
-/// third vessel during this window (compensates stand-on penalties).
+/// `duties`: give-way or head-on duties either vessel had toward third
+/// vessels meanwhile. A stand-on maneuver made while such a duty was in
+/// force is compensated (own) and is no hindrance charged to the give-way
+/// vessel (contact).
 /// `shared`: optional, see SharedEvaluation.
 /// Precondition: both tracks are defined at w.t_detect_s.
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
-                                    const EncounterWindow& w, const std::string& other_obligation,
+                                    const EncounterWindow& w, const OtherDuties& duties,
                                     const EvalConfig& config, SharedEvaluation* shared = nullptr);
 
 }  // namespace roadtest::evaluator

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "common/angles.h"
 #include "evaluator/entry_criteria.h"
@@ -24,6 +25,75 @@ double CrossingTime(double t0, double f0, double t1, double f1, double limit) {
   return t0 + u * (t1 - t0);
 }
 
+// The measurement points of a window, as a view: the state at its start, the
+// samples inside it, and the interpolated end when that is not a sample.
+struct Points {
+  const State& first;
+  const Track& own;
+  Track::Range in;
+  const std::optional<State>& last;
+  std::size_t size() const { return 1 + in.size() + (last ? 1 : 0); }
+  const State& operator[](std::size_t k) const {
+    if (k == 0) return first;
+    if (k <= in.size()) return own[in.first + k - 1];
+    return *last;
+  }
+};
+
+// The part of a change f (deviation or speed change) that persists
+// (maneuver.persist_s) at each point: the value of smallest magnitude over
+// [t_k, t_k + persist], 0 when the sign changes there. The window is cut at
+// the last point (CPA), so a change just before CPA still counts.
+std::vector<double> Held(const Points& pts, const std::vector<double>& f, double persist) {
+  std::vector<double> out(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    double v = f[k];
+    for (std::size_t j = k + 1; j < f.size() && pts[j].t_s <= pts[k].t_s + persist; ++j) {
+      if (std::signbit(f[j]) != std::signbit(v) || f[j] == 0.0) {
+        v = 0.0;
+        break;
+      }
+      if (std::abs(f[j]) < std::abs(v)) v = f[j];
+    }
+    out[k] = v;
+  }
+  return out;
+}
+
+// Turn segmentation of `heading` (one value per point): runs of heading rate
+// above turn_rate_min_dps, merged across steady pauses shorter than
+// turn_settle_s; runs smaller than turn_min_step_deg are noise.
+void SegmentTurns(const Points& pts, const std::vector<double>& heading, const Track& own,
+                  const Track& contact, const ManeuverConfig& mc, ManeuverSummary* m) {
+  struct Run {
+    std::size_t i0, i1;
+  };
+  std::vector<Run> runs;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const double dt = pts[k].t_s - pts[k - 1].t_s;
+    if (dt <= 0.0) continue;
+    const double step = common::AngleDiff(heading[k], heading[k - 1]);
+    if (std::abs(step) / dt < mc.turn_rate_min_dps) continue;
+    if (!runs.empty() && pts[k - 1].t_s - pts[runs.back().i1].t_s < mc.turn_settle_s &&
+        std::signbit(step) ==
+            std::signbit(common::AngleDiff(heading[runs.back().i1], heading[runs.back().i0]))) {
+      runs.back().i1 = k;
+    } else {
+      runs.push_back({k - 1, k});
+    }
+  }
+  for (const Run& r : runs) {
+    const double change = common::AngleDiff(heading[r.i1], heading[r.i0]);
+    if (std::abs(change) < mc.turn_min_step_deg) continue;
+    m->turns.push_back(
+        {pts[r.i0].t_s, pts[r.i1].t_s, change, RangeAt(own, contact, pts[r.i0].t_s)});
+    if (std::abs(change) > m->largest_turn_deg) {
+      m->largest_turn_deg = std::abs(change);
+      m->largest_turn_signed_deg = change;
+    }
+  }
+}
+
 }  // namespace
 
 ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t_detect_s,
@@ -44,97 +114,67 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   const double last_t = in.size() > 0 ? own[in.end - 1].t_s : s0->t_s;
   std::optional<State> end;
   if (last_t < t_cpa_s) end = own.At(t_cpa_s);
-  struct Points {
-    const State& first;
-    const Track& own;
-    Track::Range in;
-    const std::optional<State>& last;
-    std::size_t size() const { return 1 + in.size() + (last ? 1 : 0); }
-    const State& operator[](std::size_t k) const {
-      if (k == 0) return first;
-      if (k <= in.size()) return own[in.first + k - 1];
-      return *last;
-    }
-  } const pts{*s0, own, in, end};
+  const Points pts{*s0, own, in, end};
 
-  double prev_dev = 0.0, prev_dv = 0.0;
-  for (std::size_t k = 1; k < pts.size(); ++k) {
+  // Deviation and speed change at every point.
+  const std::size_t n = pts.size();
+  std::vector<double> dev(n), dv(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    dev[k] = common::AngleDiff(pts[k].heading_deg, m.course0_deg);
+    dv[k] = pts[k].speed_mps - m.v0_mps;
+  }
+  // Held values (maneuver.persist_s; with 0 every point stands as measured),
+  // and the headings segmentation sees: course0 plus the held deviation, so
+  // a spike and its return are no turns.
+  const double persist = mc.persist_s;
+  const std::vector<double> hdev = persist > 0.0 ? Held(pts, dev, persist) : dev;
+  const std::vector<double> hdv = persist > 0.0 ? Held(pts, dv, persist) : dv;
+  std::vector<double> heading(n);
+  for (std::size_t k = 0; k < n; ++k)
+    heading[k] =
+        persist > 0.0 && k > 0 ? common::Wrap360(m.course0_deg + hdev[k]) : pts[k].heading_deg;
+  for (std::size_t k = 1; k < n; ++k) {
     const State& s = pts[k];
-    const double dev = common::AngleDiff(s.heading_deg, m.course0_deg);
-    const double dv = s.speed_mps - m.v0_mps;
-    m.v_min_mps = std::min(m.v_min_mps, s.speed_mps);
-    m.v_max_mps = std::max(m.v_max_mps, s.speed_mps);
-    if (std::abs(dev) > std::abs(m.max_deviation_deg)) {
-      m.max_deviation_deg = dev;
+    const double sdev = hdev[k], sdv = hdv[k];
+    const double speed = persist > 0.0 ? m.v0_mps + sdv : s.speed_mps;
+    m.v_min_mps = std::min(m.v_min_mps, speed);
+    m.v_max_mps = std::max(m.v_max_mps, speed);
+    if (std::abs(sdev) > std::abs(m.max_deviation_deg)) {
+      m.max_deviation_deg = sdev;
       m.t_max_deviation_s = s.t_s;
     }
     if (!m.t_maneuver_s) {
-      const bool turned = std::abs(dev) > min_turn_deg;
-      const bool sped = std::abs(dv) > mc.min_speed_change_mps;
+      const bool turned = std::abs(sdev) > min_turn_deg;
+      const bool sped = std::abs(sdv) > mc.min_speed_change_mps;
       if (turned || sped) {
         // Sub-sample: where the linear change between samples crosses the limit.
         const double t_turn =
-            turned ? CrossingTime(pts[k - 1].t_s, prev_dev, s.t_s, dev, min_turn_deg) : s.t_s;
+            turned ? CrossingTime(pts[k - 1].t_s, dev[k - 1], s.t_s, dev[k], min_turn_deg) : s.t_s;
         const double t_speed =
-            sped ? CrossingTime(pts[k - 1].t_s, prev_dv, s.t_s, dv, mc.min_speed_change_mps)
+            sped ? CrossingTime(pts[k - 1].t_s, dv[k - 1], s.t_s, dv[k], mc.min_speed_change_mps)
                  : s.t_s;
         m.maneuver_is_turn = turned && (!sped || t_turn <= t_speed);
         m.t_maneuver_s = m.maneuver_is_turn ? t_turn : t_speed;
         m.r_maneuver_m = RangeAt(own, contact, *m.t_maneuver_s);
       }
     }
-    prev_dev = dev;
-    prev_dv = dv;
   }
 
-  // Turn segmentation: runs of heading rate above turn_rate_min_dps, merged
-  // across steady pauses shorter than turn_settle_s.
-  struct Run {
-    std::size_t i0, i1;
-  };
-  std::vector<Run> runs;
-  for (std::size_t k = 1; k < pts.size(); ++k) {
-    const double dt = pts[k].t_s - pts[k - 1].t_s;
-    if (dt <= 0.0) continue;
-    const double rate =
-        std::abs(common::AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) / dt;
-    if (rate < mc.turn_rate_min_dps) continue;
-    if (!runs.empty() && pts[k - 1].t_s - pts[runs.back().i1].t_s < mc.turn_settle_s &&
-        std::signbit(common::AngleDiff(pts[k].heading_deg, pts[k - 1].heading_deg)) ==
-            std::signbit(common::AngleDiff(pts[runs.back().i1].heading_deg,
-                                           pts[runs.back().i0].heading_deg))) {
-      runs.back().i1 = k;
-    } else {
-      runs.push_back({k - 1, k});
-    }
-  }
-  for (const Run& r : runs) {
-    const double change = common::AngleDiff(pts[r.i1].heading_deg, pts[r.i0].heading_deg);
-    if (std::abs(change) < mc.turn_min_step_deg) continue;
-    m.turns.push_back({pts[r.i0].t_s, pts[r.i1].t_s, change, RangeAt(own, contact, pts[r.i0].t_s)});
-    if (std::abs(change) > m.largest_turn_deg) {
-      m.largest_turn_deg = std::abs(change);
-      m.largest_turn_signed_deg = change;
-    }
-  }
+  SegmentTurns(pts, heading, own, contact, mc, &m);
   return m;
 }
 
 }  // namespace roadtest::evaluator
 
 namespace roadtest::evaluator {
-double JudgedTurnDeg(const ManeuverSummary& m) {
-  if (m.turns.size() <= 1)
-    return std::abs(m.max_deviation_deg) >= m.largest_turn_deg ? m.max_deviation_deg
-                                                               : m.largest_turn_signed_deg;
-  // Several turns: the largest one in the direction of the first, so a
-  // decisive turn after a hesitant start counts, and a turn back toward the
-  // route does not replace the avoiding turn.
-  const bool starboard = m.turns.front().change_deg > 0.0;
-  double judged = 0.0;
+double JudgedTurnDeg(const ManeuverSummary& m, bool series_by_largest_turn) {
+  const double dev = m.max_deviation_deg;
+  if (!series_by_largest_turn || m.turns.size() <= 1 || dev == 0.0) return dev;
+  // Rule 8 reading (option): the largest single turn in the direction of the
+  // deviation, never more than the deviation itself.
+  double largest = 0.0;
   for (const Turn& t : m.turns)
-    if ((t.change_deg > 0.0) == starboard && std::abs(t.change_deg) > std::abs(judged))
-      judged = t.change_deg;
-  return judged;
+    if ((t.change_deg > 0.0) == (dev > 0.0)) largest = std::max(largest, std::abs(t.change_deg));
+  return std::copysign(std::min(largest, std::abs(dev)), dev);
 }
 }  // namespace roadtest::evaluator

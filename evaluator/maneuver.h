@@ -56,10 +56,15 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
 }  // namespace roadtest::evaluator
 
 namespace roadtest::evaluator {
-/// The turn that Rule 8 judges (Alg. 7's |Delta theta|): the maximum course
-/// deviation when the vessel made at most one turn, else the largest single
-/// turn in the direction of the first turn, so that several small turns are
-/// not one apparent turn and a later turn back does not count as the
-/// maneuver. Signed: + = starboard.
-double JudgedTurnDeg(const ManeuverSummary& m);
+/// The turn that Alg. 7 judges (|Delta theta|, the absolute course
+/// deviation) with its direction: the deviation from the course at rule
+/// entry with the largest magnitude before CPA (max_deviation_deg), signed,
+/// + = starboard. A small turn that a larger one follows never decides the
+/// direction or the size; a series of turns is judged by where it took the
+/// course (docs/scoring.md, "Judged turn").
+/// `series_by_largest_turn` (maneuver.series_judged_by_largest_turn): with
+/// several turns, the size is the largest single turn in the deviation's
+/// direction, at most |deviation| (a stricter reading of Rule 8's "series of
+/// small alterations"); the direction stays the deviation's.
+double JudgedTurnDeg(const ManeuverSummary& m, bool series_by_largest_turn = false);
 }  // namespace roadtest::evaluator

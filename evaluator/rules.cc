@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/angles.h"
+#include "common/number_format.h"
 #include "evaluator/functions.h"
 
 namespace roadtest::evaluator {
@@ -60,20 +61,37 @@ void PenalizeDelay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   }
 }
 
-std::string TurnWords(const EncounterFacts& f, double judged) {
+// The judged turn (JudgedTurnDeg: the largest course deviation from rule
+// entry, Alg. 7) in words.
+std::string TurnWords(const EncounterFacts& f, double judged, const EvalConfig& c) {
   const double r = f.own.r_maneuver_m.value_or(f.r_cpa_m);
-  if (f.own.turns.size() > 1)
-    return Sentence("largest of %zu turns was %.1f deg to %s (series of small turns)",
-                    f.own.turns.size(), std::abs(judged), Side(judged));
   if (std::abs(judged) < 1e-9) return "held course";
+  const double md = c.maneuver.give_way_min_turn_deg;
+  if (std::abs(judged) <= md)
+    return Sentence("held course (largest deviation %.1f deg, within the %s deg detectable)",
+                    judged, common::FormatNumber(md).c_str());
+  if (f.own.turns.size() > 1)
+    return Sentence("course deviated up to %.1f deg to %s over %zu turns (first change at %.0f m)",
+                    std::abs(judged), Side(judged), f.own.turns.size(), r);
   return Sentence("turned %.1f deg to %s at %.0f m", std::abs(judged), Side(judged), r);
+}
+
+// Sect. 4.4: the delay and non-apparent penalties apply "if a maneuver is
+// required". Records why they were not applied; true when exempt.
+bool ExemptClearPassing(const EncounterFacts& f, const EvalConfig& c, Score* s) {
+  if (!ManeuverNotRequired(f, c)) return false;
+  s->Note("maneuver-not-required",
+          Sentence("CPA predicted at rule entry %.0f m >= R_pref %.0f m: no maneuver was required "
+                   "(Sect. 4.4), so no delayed-action or non-apparent penalty",
+                   *f.predicted_cpa0_m, c.ranges_m.preferred));
+  return true;
 }
 
 // Alg. 6-8: a maneuver may be made apparent by course or by speed; the unused
 // component is forgiven while the used one is below `thresh` (docs/scoring.md).
 void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool course_only, Score* s) {
   const ManeuverConfig& m = c.maneuver;
-  const double judged = JudgedTurnDeg(f.own);
+  const double judged = JudgedTurnDeg(f.own, c.maneuver.series_judged_by_largest_turn);
   const double p_turn =
       NonApparentTurnPenalty(std::abs(judged), m.apparent_turn_deg, m.give_way_min_turn_deg,
                              c.give_way.turn_max_penalty_pct, c.give_way.turn_shape);
@@ -82,7 +100,7 @@ void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool cour
   const double thresh = c.give_way.non_apparent_threshold_pct / 100.0;
   const std::string turn_why =
       Sentence("%s; %.0f deg is readily apparent: non-apparent turn penalty %.1f %%",
-               TurnWords(f, judged).c_str(), m.apparent_turn_deg, 100.0 * p_turn);
+               TurnWords(f, judged, c).c_str(), m.apparent_turn_deg, 100.0 * p_turn);
   const double slow_pct =
       f.own.v0_mps > 0.0 ? 100.0 * (f.own.v0_mps - f.own.v_min_mps) / f.own.v0_mps : 0.0;
   const std::string speed_words =
@@ -107,14 +125,19 @@ void PenalizeNonApparent(const EncounterFacts& f, const EvalConfig& c, bool cour
   }
 }
 
+// Alg. 4 line 6, Alg. 15: the stand-on vessel was forced to act in extremis.
 void PenalizeHindrance(const EncounterFacts& f, const EvalConfig& c, Score* s) {
-  if (!f.hindrance_t_s) return;
-  s->Factor(
-      "hindrance", c.give_way.hindrance_penalty_pct / 100.0,
-      Sentence("the stand-on vessel had to maneuver at t=%.0f s while the predicted CPA was %.0f m "
-               "(< R_min %.0f m): hindrance penalty %.1f %%",
-               *f.hindrance_t_s, f.hindrance_predicted_cpa_m.value_or(0.0), c.ranges_m.minimum,
-               c.give_way.hindrance_penalty_pct));
+  if (!f.hindrance_t_s) {
+    if (!f.no_hindrance_why.empty()) s->Note("no-hindrance", f.no_hindrance_why);
+    return;
+  }
+  s->Factor("hindrance", c.give_way.hindrance_penalty_pct / 100.0,
+            Sentence("the stand-on vessel was forced to act in extremis at t=%.0f s, %.0f m "
+                     "(<= %.0f m) with predicted CPA %.0f m (< R_min %.0f m): hindrance penalty "
+                     "%.1f %%",
+                     *f.hindrance_t_s, f.hindrance_range_m.value_or(0.0),
+                     c.stand_on.in_extremis_range_m, f.hindrance_predicted_cpa_m.value_or(0.0),
+                     c.ranges_m.minimum, c.give_way.hindrance_penalty_pct));
 }
 
 // Alg. 4.
@@ -124,7 +147,7 @@ void GiveWay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     s->Note("stationary",
             Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
                      f.own.v0_mps));
-  } else {
+  } else if (!ExemptClearPassing(f, c, s)) {
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/false, s);
   }
@@ -150,8 +173,8 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     compensated = true;
   }
   const double r_man = f.evasive_range_m.value_or(f.own.r_maneuver_m.value_or(f.r_cpa_m));
-  if (!compensated && r_man <= c.stand_on.in_extremis_range_m && f.predicted_cpa_at_maneuver_m &&
-      *f.predicted_cpa_at_maneuver_m < c.ranges_m.minimum) {
+  if (!compensated && f.predicted_cpa_at_maneuver_m &&
+      InExtremis(r_man, *f.predicted_cpa_at_maneuver_m, c)) {
     s->Note("in-extremis",
             Sentence("maneuvered at %.0f m (<= in-extremis range %.0f m) with predicted CPA %.0f "
                      "m: course and "
@@ -172,13 +195,17 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     const double v0 = f.own.v0_mps;
     const double fast = f.own.v_max_mps - v0, slow = v0 - f.own.v_min_mps;
     const double vmd = c.maneuver.min_speed_change_mps;
-    if (fast >= vmd && f.own.v_max_mps > 0.0) {
+    // Alg. 11 lines 8-12: both terms once the larger change is detectable
+    // (each alone with stand_on.speed_terms_gated_separately).
+    const bool gate_each = c.stand_on.speed_terms_gated_separately;
+    const bool detectable = std::max(fast, slow) >= vmd;
+    if ((gate_each ? fast >= vmd : detectable) && fast > 0.0 && f.own.v_max_mps > 0.0) {
       const double k = (v0 / f.own.v_max_mps) * (v0 / f.own.v_max_mps);
       s->Factor("speed-up", 1.0 - k,
                 Sentence("stand-on sped up from %.2f to %.2f m/s: compliance x (v0/v_max)^2 = %.3f",
                          v0, f.own.v_max_mps, k));
     }
-    if (slow >= vmd && v0 > 0.0) {
+    if ((gate_each ? slow >= vmd : detectable) && slow > 0.0 && v0 > 0.0) {
       const double d2 = c.stand_on.slowdown_max_penalty_pct * slow / v0;
       s->Deduct(
           "slow-down", d2,
@@ -205,15 +232,20 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
             Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
                      f.own.v0_mps));
   } else {
-    const double judged = JudgedTurnDeg(f.own);
-    if (judged <= c.maneuver.give_way_min_turn_deg) {
+    const double judged = JudgedTurnDeg(f.own, c.maneuver.series_judged_by_largest_turn);
+    // A vessel that needed no maneuver (Sect. 4.4) is not charged for holding
+    // course; a port turn is still not the starboard alteration Rule 14 names.
+    const bool exempt = ManeuverNotRequired(f, c) && judged >= 0.0;
+    if (judged <= c.maneuver.give_way_min_turn_deg && !exempt) {
       s->Factor(
           "non-starboard-turn", c.head_on.non_starboard_penalty_pct / 100.0,
           Sentence("%s: Rule 14 requires an alteration to starboard: non-starboard penalty %.1f %%",
-                   TurnWords(f, judged).c_str(), c.head_on.non_starboard_penalty_pct));
+                   TurnWords(f, judged, c).c_str(), c.head_on.non_starboard_penalty_pct));
     }
-    PenalizeDelay(f, c, s);
-    PenalizeNonApparent(f, c, /*course_only=*/true, s);
+    if (!ExemptClearPassing(f, c, s)) {
+      PenalizeDelay(f, c, s);
+      PenalizeNonApparent(f, c, /*course_only=*/true, s);
+    }
   }
   const PoseFunction fn = PoseFunctionOf(c.head_on.pose_function);
   const double fa = fn(f.pose_cpa.alpha_deg, c.head_on.pose_steering_deg);
@@ -261,15 +293,25 @@ double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_
   return max_pct * RampOf(shape)((abs_dev_deg - md_deg) / (apparent_deg - md_deg));  // line 14
 }
 
+bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& c) {
+  return range_m <= c.stand_on.in_extremis_range_m && predicted_cpa_m < c.ranges_m.minimum;
+}
+
+bool ManeuverNotRequired(const EncounterFacts& f, const EvalConfig& c) {
+  return c.give_way.exempt_clear_passing && f.predicted_cpa0_m &&
+         *f.predicted_cpa0_m >= c.ranges_m.preferred;
+}
+
 RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
   RuleScore out;
   if (f.role == Role::kNone) return out;
   Score s(&out.penalties);
   switch (f.role) {
-    case Role::kCrossingGiveWay:  // Alg. 15 lines 2-4
+    case Role::kCrossingGiveWay: {  // Alg. 15 lines 2-4
       GiveWay(f, c, &s);
-      if (f.pose_cpa.alpha_deg > c.crossing.pass_ahead_alpha_min_deg &&
-          f.pose_cpa.alpha_deg < c.crossing.pass_ahead_alpha_max_deg) {
+      const bool passed_ahead = f.pose_cpa.alpha_deg > c.crossing.pass_ahead_alpha_min_deg &&
+                                f.pose_cpa.alpha_deg < c.crossing.pass_ahead_alpha_max_deg;
+      if (passed_ahead) {
         s.Factor("pass-ahead", c.crossing.pass_ahead_penalty_pct / 100.0,
                  Sentence("crossed ahead of the stand-on vessel: contact angle at CPA %.1f deg is "
                           "inside (%.0f, %.0f) "
@@ -277,15 +319,26 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
                           f.pose_cpa.alpha_deg, c.crossing.pass_ahead_alpha_min_deg,
                           c.crossing.pass_ahead_alpha_max_deg, c.crossing.pass_ahead_penalty_pct));
       }
-      if (!f.own.stationary && !f.own.turns.empty() &&
-          JudgedTurnDeg(f.own) <= -c.maneuver.turn_min_step_deg) {
-        s.Factor("give-way-port-turn", c.crossing.give_way_port_turn_penalty_pct / 100.0,
-                 Sentence("%s for a contact on the starboard side (wrong way: toward her bow): "
-                          "penalty %.1f %%",
-                          TurnWords(f, JudgedTurnDeg(f.own)).c_str(),
-                          c.crossing.give_way_port_turn_penalty_pct));
+      // Not in the paper: a port turn toward the stand-on vessel's bow. The
+      // pass-ahead penalty already charges the crossing ahead it leads to, so
+      // by default the two do not stack (docs/scoring.md).
+      const double judged = JudgedTurnDeg(f.own, c.maneuver.series_judged_by_largest_turn);
+      if (!f.own.stationary && judged <= -c.maneuver.turn_min_step_deg) {
+        if (!passed_ahead || c.crossing.port_turn_stacks_on_pass_ahead) {
+          s.Factor(
+              "give-way-port-turn", c.crossing.give_way_port_turn_penalty_pct / 100.0,
+              Sentence("%s for a contact on the starboard side (wrong way: toward her bow): "
+                       "penalty %.1f %%",
+                       TurnWords(f, judged, c).c_str(), c.crossing.give_way_port_turn_penalty_pct));
+        } else {
+          s.Note("port-turn-in-pass-ahead",
+                 Sentence("%s for a contact on the starboard side (wrong way): charged once, by "
+                          "the pass-ahead penalty",
+                          TurnWords(f, judged, c).c_str()));
+        }
       }
       break;
+    }
     case Role::kOvertaking:  // Alg. 12 = Alg. 4 plus Sect. 4.4
       GiveWay(f, c, &s);
       if (f.bow_cross_range_m && *f.bow_cross_range_m < c.overtaking.bow_cross_range_m) {

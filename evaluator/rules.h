@@ -32,11 +32,19 @@ struct EncounterFacts {
   double t_cpa_s = 0.0;
   Pose pose_cpa;
   SafetyResult safety;
+  /// CPA predicted at rule entry from straight-line motion, m: at or beyond
+  /// R_pref no maneuver is required (Sect. 4.4).
+  std::optional<double> predicted_cpa0_m;
   ManeuverSummary own;  ///< measured with the role's minimum detectable turn
-  /// Give-way: the contact (stand-on) altered course/speed before CPA while the
-  /// predicted CPA was below R_min (Alg. 4 line 6 "hindrance", Alg. 15).
+  /// Give-way: the contact (stand-on) was forced to an evasive action before
+  /// CPA: in extremis (InExtremis) and not for a duty toward a third vessel
+  /// (Alg. 4 line 6 "hindrance", Alg. 15). Time, range and predicted CPA then.
   std::optional<double> hindrance_t_s;
+  std::optional<double> hindrance_range_m;
   std::optional<double> hindrance_predicted_cpa_m;
+  /// Give-way: why a maneuver of the stand-on contact was not charged as
+  /// hindrance (explanation only). Empty when it did not maneuver.
+  std::string no_hindrance_why;
   /// Stand-on: predicted CPA and range where own took its evasive action
   /// (start of its largest turn, else its first detectable change), for the
   /// in-extremis test.
@@ -48,8 +56,9 @@ struct EncounterFacts {
   std::optional<double> bow_cross_range_m;
   /// Overtaking: time the geometry turned into a crossing with risk.
   std::optional<double> became_crossing_t_s;
-  /// Stand-on: another contact imposed a give-way/head-on duty meanwhile
-  /// (Alg. 9 line 6, Sect. 4.3). Empty when none.
+  /// Stand-on: a give-way/head-on duty toward another contact was in force
+  /// when own took its evasive action (Alg. 9 line 6, Sect. 4.3), in words.
+  /// Empty when none.
   std::string other_obligation;
 };
 
@@ -73,6 +82,16 @@ double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_
 /// Alg. 10: course change deduction in points (0 .. max_pct).
 double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
                              RampShape shape);
+
+/// Rule 17(a)(ii)/(b): a stand-on vessel acting at `range_m` with a predicted
+/// CPA of `predicted_cpa_m` is in extremis: range <= stand_on.in_extremis_range_m
+/// and predicted CPA < R_min. The one test for compensating the stand-on
+/// vessel (Alg. 9 line 8) and for charging hindrance (Alg. 4 line 6, Alg. 15).
+bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& config);
+
+/// True when Sect. 4.4's "if a maneuver is required" does not hold: the CPA
+/// predicted at rule entry is at least R_pref (give_way.exempt_clear_passing).
+bool ManeuverNotRequired(const EncounterFacts& facts, const EvalConfig& config);
 
 /// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).
 RuleScore ScoreRule(const EncounterFacts& facts, const EvalConfig& config);

@@ -20,7 +20,7 @@ roadtest_test(NAME json_strict_test SRCS common/json_strict_test.cc DEPS roadtes
   LABELS unit)
 
 # ------------------------------------------------------------ scoring core
-foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules
+foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules fidelity
              encounter engine_options evaluation)
   roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()

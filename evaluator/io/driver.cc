@@ -134,8 +134,15 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
       tracks.push_back(std::move(t));
     }
   }
+  // AIS courses and speeds jitter (docs/ais-noise.md): their maneuvers are
+  // measured above the AIS noise floor. Exact inputs keep the thresholds.
+  const bool any_ais = std::any_of(files.begin(), files.end(),
+                                   [](const auto& f) { return f.second == Format::kAis; });
+  const EvalConfig effective = any_ais ? ForAisInput(config) : config;
+  // The report records the thresholds used.
+  if (any_ais) run->config = effective;
   EncounterEngine::Stats stats;
-  run->encounters = EvaluateTracks(tracks, config, &stats);
+  run->encounters = EvaluateTracks(tracks, effective, &stats);
   if (stats.instants)
     run->warnings.push_back(names + ": " +
                             InstantsWarning(stats.instants, config.encounter.max_gap_s));

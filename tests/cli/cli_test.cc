@@ -244,6 +244,9 @@ TEST_F(CliTest, JsonHasSchemaAndRequiredKeysPerEncounter) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(ReadFile(Temp("out.json")));
   EXPECT_EQ(j.at("schema"), "roadtest.evaluation/1");
+  // A track CSV is exact input: the paper's thresholds, no persistence.
+  EXPECT_EQ(j["config"]["maneuver"]["give_way_min_turn_deg"], 0.0);
+  EXPECT_EQ(j["config"]["maneuver"]["persist_s"], 0.0);
   ASSERT_EQ(j.at("encounters").size(), 2u);
   for (const auto& e : j.at("encounters")) {
     for (const char* key : {"vessel",     "contact",
@@ -410,6 +413,15 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
   EXPECT_EQ(doc["options"]["ais_resample_s"], 5.0);
   EXPECT_EQ(doc["options"]["ships"], ships);
+  // AIS input is measured above its noise floor (docs/ais-noise.md), and the
+  // report's configuration shows the thresholds used: max(0, 5), max(2, 5),
+  // max(3, 5) deg, max(0.2, 0.5) m/s, persist 30 s.
+  const auto& m = doc["config"]["maneuver"];
+  EXPECT_EQ(m["give_way_min_turn_deg"], 5.0);
+  EXPECT_EQ(m["stand_on_min_turn_deg"], 5.0);
+  EXPECT_EQ(m["turn_min_step_deg"], 5.0);
+  EXPECT_EQ(m["min_speed_change_mps"], 0.5);
+  EXPECT_EQ(m["persist_s"], 30.0);
 }
 
 TEST_F(CliTest, SeveralAisFilesAreOneDataSet) {

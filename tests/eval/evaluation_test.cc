@@ -115,8 +115,11 @@ TEST(CrossingTracks, StarboardTurnAsternBeatsLateSmallAndPort) {
   const auto wrong_rs = Crossing(-40, 350);
   std::set<std::string> ids;
   for (const auto& p : For(wrong_rs, "own").penalties) ids.insert(p.id);
-  EXPECT_TRUE(ids.count("give-way-port-turn"));
+  // The port turn led to crossing ahead: charged once, by pass-ahead (the
+  // port-turn factor does not stack on it by default, docs/scoring.md 8.3).
   EXPECT_TRUE(ids.count("pass-ahead"));
+  EXPECT_TRUE(ids.count("port-turn-in-pass-ahead"));
+  EXPECT_FALSE(ids.count("give-way-port-turn"));
   // The stand-on target held course and speed: it loses only what safety says.
   EXPECT_NEAR(*For(good_rs, "tgt").compliance_pct, For(good_rs, "tgt").safety.score_pct, 1e-9);
 }

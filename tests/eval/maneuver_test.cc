@@ -337,9 +337,10 @@ TEST(Maneuver, TurnSegmentationMergesShortPausesDropsNoiseAndGivesChangeAndRange
   EXPECT_NEAR(*m.t_maneuver_s, 10.0, kTol);
   ASSERT_TRUE(m.r_maneuver_m);
   EXPECT_NEAR(*m.r_maneuver_m, 1950.0, kTol);
-  // four turns, the first (A) to starboard: the largest starboard turn is C2, +25
-  // (B's -30 is larger but to port).
-  EXPECT_NEAR(JudgedTurnDeg(m), 25.0, kTol);
+  // Alg. 7 judges the course deviation: +20 at t = 150 (the turns do not decide).
+  EXPECT_NEAR(JudgedTurnDeg(m), 20.0, kTol);
+  // Rule 8 option: the largest starboard turn (C2, +25), at most |+20|: +20.
+  EXPECT_NEAR(JudgedTurnDeg(m, /*series_by_largest_turn=*/true), 20.0, kTol);
 }
 
 TEST(Maneuver, TurnSegmentationFollowsSettleTimeMinimumStepAndRateSettings) {
@@ -412,7 +413,9 @@ TEST(Maneuver, ThreeSeparateTwelveDegreeTurnsAreJudgedAsTwelveAndOneThirtySixAsT
   ExpectTurn(m.turns[2], 50, 55, 12, 1750);      // 2000 - 50 * 5
   EXPECT_NEAR(m.max_deviation_deg, 36.0, kTol);  // 12 + 12 + 12
   EXPECT_NEAR(m.largest_turn_deg, 12.0, kTol);
-  EXPECT_NEAR(JudgedTurnDeg(m), 12.0, kTol);  // several turns: the largest starboard one
+  EXPECT_NEAR(JudgedTurnDeg(m), 36.0, kTol);  // Alg. 7: the deviation, 36
+  // Rule 8 option: the largest single starboard turn, 12 (<= 36).
+  EXPECT_NEAR(JudgedTurnDeg(m, /*series_by_largest_turn=*/true), 12.0, kTol);
 
   // One turn: 12 deg every 5 s from t = 10 to 25, no pause.
   const Track one = Own({{0, 0}, {10, 0}, {15, 12}, {20, 24}, {25, 36}, {70, 36}});
@@ -422,7 +425,7 @@ TEST(Maneuver, ThreeSeparateTwelveDegreeTurnsAreJudgedAsTwelveAndOneThirtySixAsT
   EXPECT_NEAR(JudgedTurnDeg(o), 36.0, kTol);  // max deviation 36 = the one turn 36
 }
 
-TEST(Maneuver, JudgedTurnForAtMostOneTurnIsTheLargerOfDeviationAndTurn) {
+TEST(Maneuver, JudgedTurnIsTheLargestDeviationWithItsSign) {
   ManeuverSummary none;
   none.max_deviation_deg = -8;  // a slow drift, no turn listed
   EXPECT_NEAR(JudgedTurnDeg(none), -8.0, kTol);
@@ -439,24 +442,32 @@ TEST(Maneuver, JudgedTurnForAtMostOneTurnIsTheLargerOfDeviationAndTurn) {
   back.turns = {Turn{100, 130, 40, 3000}};
   back.largest_turn_deg = 40;
   back.largest_turn_signed_deg = 40;
-  EXPECT_NEAR(JudgedTurnDeg(back), 40.0, kTol);  // |30| < 40: the turn
+  // The course at rule entry is the reference (Alg. 7): +30, not the 40 deg turn.
+  EXPECT_NEAR(JudgedTurnDeg(back), 30.0, kTol);
+  EXPECT_NEAR(JudgedTurnDeg(back, /*series_by_largest_turn=*/true), 30.0, kTol);  // one turn
 }
 
-TEST(Maneuver, JudgedTurnForSeveralTurnsIsTheLargestInTheFirstTurnsDirection) {
+TEST(Maneuver, AFirstSmallTurnNeverDecidesTheDirection) {
   ManeuverSummary port_first;
   port_first.max_deviation_deg = 25;
   port_first.turns = {Turn{100, 110, -10, 3000}, Turn{120, 140, 35, 2800},
                       Turn{150, 160, -20, 2500}};
   port_first.largest_turn_deg = 35;
   port_first.largest_turn_signed_deg = 35;
-  EXPECT_NEAR(JudgedTurnDeg(port_first), -20.0, kTol);  // port turns -10, -20: -20
+  // Before: the first turn's direction decided: port, -20. Now the deviation: +25.
+  EXPECT_NEAR(JudgedTurnDeg(port_first), 25.0, kTol);
+  // Rule 8 option: largest starboard turn 35, at most |25|: +25.
+  EXPECT_NEAR(JudgedTurnDeg(port_first, /*series_by_largest_turn=*/true), 25.0, kTol);
 
   ManeuverSummary turn_back;  // starboard avoidance, then a larger port turn back
   turn_back.max_deviation_deg = -25;
   turn_back.turns = {Turn{100, 110, 15, 3000}, Turn{150, 170, -40, 2000}};
   turn_back.largest_turn_deg = 40;
   turn_back.largest_turn_signed_deg = -40;
-  EXPECT_NEAR(JudgedTurnDeg(turn_back), 15.0, kTol);  // the only starboard turn
+  // The course ended 25 deg to port of the course at rule entry before CPA:
+  // judged as a port deviation of 25 (before: the first turn, +15).
+  EXPECT_NEAR(JudgedTurnDeg(turn_back), -25.0, kTol);
+  EXPECT_NEAR(JudgedTurnDeg(turn_back, /*series_by_largest_turn=*/true), -25.0, kTol);
 }
 
 }  // namespace
