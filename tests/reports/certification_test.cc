@@ -144,10 +144,11 @@ std::vector<PenaltyCase> Cases() {
     cs.push_back({"GiveWayPortTurn", "give-way-port-turn", 50.0, 50.0, f});
   }
   {
-    // Crossing give-way whose stand-on contact had to maneuver with a
-    // predicted CPA of 500 m < R_min 926 m: 50 %: 50.
+    // Crossing give-way whose stand-on contact was forced to act in extremis
+    // (at 500 m <= 926 m, predicted CPA 500 m < R_min 926 m): 50 %: 50.
     EncounterFacts f = Clean(Role::kCrossingGiveWay);
     f.hindrance_t_s = 300.0;
+    f.hindrance_range_m = 500.0;
     f.hindrance_predicted_cpa_m = 500.0;
     cs.push_back({"Hindrance", "hindrance", 50.0, 50.0, f});
   }
