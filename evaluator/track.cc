@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -196,15 +197,34 @@ Track::Range Track::SamplesIn(double after_s, double up_to_s) const {
   return {first, std::max(first, b ? *b + 1 : 0)};
 }
 
-std::optional<State> Track::At(double t_s) const {
+std::optional<State> Track::At(double t_s, double max_gap_s) const {
   const auto i = IndexAtOrBefore(t_s);
   if (!i) return std::nullopt;
   const State& a = (*this)[*i];
   if (a.t_s == t_s) return a;
   if (*i + 1 >= size()) return std::nullopt;
   const State& b = (*this)[*i + 1];
-  if (b.t_s - a.t_s > max_gap_s_) return std::nullopt;
+  if (b.t_s - a.t_s > max_gap_s) return std::nullopt;
   return Interpolate(a, b, t_s);
+}
+
+double Track::IntervalAt(double t_s) const {
+  const auto i = IndexAtOrBefore(t_s);
+  if (!i) return 0.0;
+  const State& a = (*this)[*i];
+  if (a.t_s == t_s || *i + 1 >= size()) return 0.0;  // on a sample, or after the last
+  return (*this)[*i + 1].t_s - a.t_s;
+}
+
+double Track::LongestInterval(double t0_s, double t1_s) const {
+  if (size_ < 2 || t1_s < t0_s) return 0.0;
+  // Intervals [s_k, s_k+1] with s_k+1 > t0 and s_k < t1: from the last
+  // sample at or before t0 (or the first) to the first sample at or after t1.
+  std::size_t k = IndexAtOrBefore(t0_s).value_or(0);
+  double longest = 0.0;
+  for (; k + 1 < size_ && (*this)[k].t_s < t1_s; ++k)
+    longest = std::max(longest, (*this)[k + 1].t_s - (*this)[k].t_s);
+  return longest;
 }
 
 void Track::TrimBefore(double t_s) {
@@ -219,8 +239,10 @@ void Track::TrimBefore(double t_s) {
   head_ &= kChunk - 1;
 }
 
-TrackCursor::TrackCursor(const Track& tr, double t0_s)
-    : tr_(tr), i_(tr.IndexAtOrBefore(t0_s).value_or(0)) {
+TrackCursor::TrackCursor(const Track& tr, double t0_s) : TrackCursor(tr, t0_s, tr.max_gap_s()) {}
+
+TrackCursor::TrackCursor(const Track& tr, double t0_s, double max_gap_s)
+    : tr_(tr), max_gap_s_(max_gap_s), i_(tr.IndexAtOrBefore(t0_s).value_or(0)) {
   if (!tr_.empty()) cur_ = &tr_[i_];
   if (i_ + 1 < tr_.size()) next_ = &tr_[i_ + 1];
 }
@@ -247,12 +269,22 @@ bool TrackCursor::PosAt(double t_s, Vec2* p) {
 
 std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s) {
   if (a.empty() || b.empty()) return std::nullopt;
+  // Each track with its own limit (they are the same in the engine).
+  return ActualCpa(a, b, t0_s, t1_s, std::numeric_limits<double>::quiet_NaN());
+}
+
+std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s,
+                             double max_gap_s) {
+  if (a.empty() || b.empty()) return std::nullopt;
   t0_s = std::max({t0_s, a.front().t_s, b.front().t_s});
   t1_s = std::min({t1_s, a.back().t_s, b.back().t_s});
   if (t1_s < t0_s) return std::nullopt;
   // Breakpoints: window ends plus every sample time of either track inside,
   // visited in order by merging the two tracks (no sort, no binary search).
-  TrackCursor ca(a, t0_s), cb(b, t0_s);
+  // NaN: each track's own limit (the two-argument overload).
+  const double gap_a = std::isnan(max_gap_s) ? a.max_gap_s() : max_gap_s;
+  const double gap_b = std::isnan(max_gap_s) ? b.max_gap_s() : max_gap_s;
+  TrackCursor ca(a, t0_s, gap_a), cb(b, t0_s, gap_b);
   std::optional<Cpa> best;
   auto consider = [&best](const Cpa& c) {
     if (!best || c.r_m < best->r_m) best = c;

@@ -106,7 +106,19 @@ class Track {
   const Track& samples() const { return *this; }
 
   /// State at time t (interpolated), or nullopt outside the track or in a gap.
-  std::optional<State> At(double t_s) const;
+  std::optional<State> At(double t_s) const { return At(t_s, max_gap_s_); }
+  /// The same with another gap limit (s, > 0; +inf: interpolate across any
+  /// gap), for the CPA estimated across a gap beyond the limit (encounter.h).
+  std::optional<State> At(double t_s, double max_gap_s) const;
+
+  /// Length, s, of the interval between consecutive samples that contains
+  /// t_s strictly inside; 0 at a sample time and outside the track. Tells
+  /// whether a CPA lies in a bridged gap (EncounterResult::cpa_interpolated).
+  double IntervalAt(double t_s) const;
+
+  /// The longest interval between consecutive samples among those that
+  /// overlap [t0_s, t1_s] (0 when none does), s.
+  double LongestInterval(double t0_s, double t1_s) const;
 
   /// Index of the last sample with time <= t_s, or nullopt when t_s < front.
   std::optional<std::size_t> IndexAtOrBefore(double t_s) const;
@@ -163,8 +175,10 @@ inline Vec2 InterpolatePos(const State& a, const State& b, double t_s) {
 /// the track is not modified.
 class TrackCursor {
  public:
-  /// Starts at the sample at or before t0_s (or the first).
+  /// Starts at the sample at or before t0_s (or the first). Gaps are
+  /// intervals longer than `max_gap_s` (default: the track's own limit).
   TrackCursor(const Track& tr, double t0_s);
+  TrackCursor(const Track& tr, double t0_s, double max_gap_s);
 
   /// Track::At(t_s). Precondition: t_s >= every earlier argument to At,
   /// PosAt, Seek and NextAfter.
@@ -176,7 +190,7 @@ class TrackCursor {
   /// one bracket t_s without a gap.
   bool Spans(double t_s) const {
     return cur_ != nullptr && cur_->t_s <= t_s && next_ != nullptr &&
-           next_->t_s - cur_->t_s <= tr_.max_gap_s();
+           next_->t_s - cur_->t_s <= max_gap_s_;
   }
   /// Moves to the last sample at or before t_s.
   void Seek(double t_s) {
@@ -195,6 +209,7 @@ class TrackCursor {
     next_ = i_ + 1 < tr_.size() ? &tr_[i_ + 1] : nullptr;
   }
   const Track& tr_;
+  double max_gap_s_;
   std::size_t i_;
   // &tr_[i_] and &tr_[i_ + 1] (nullptr past the end): samples do not move
   // while the track is unchanged, so they are looked up once per step.
@@ -207,5 +222,9 @@ class TrackCursor {
 /// both are defined, solved exactly on each interval (both move linearly
 /// there). nullopt when the two tracks never overlap in the window.
 std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s);
+/// The same with another gap limit for both tracks (s; +inf bridges every
+/// gap linearly: the CPA estimated across a gap, encounter.h).
+std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double t1_s,
+                             double max_gap_s);
 
 }  // namespace roadtest::evaluator
