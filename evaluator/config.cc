@@ -31,6 +31,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
   a.Section("encounter", [&] {
     a.Field("hysteresis_m", c.encounter.hysteresis_m);
     a.Field("max_gap_s", c.encounter.max_gap_s);
+    a.Field("ais_max_gap_s", c.encounter.ais_max_gap_s);
     a.Field("step_s", c.encounter.step_s);
     a.Field("stationary_speed_mps", c.encounter.stationary_speed_mps);
     a.Field("max_time_span_s", c.encounter.max_time_span_s);
@@ -384,6 +385,11 @@ void CheckRanges(const RangesConfig& r, const Checker& k) {
 void CheckEncounterAndEntry(const EvalConfig& c, const Checker& k) {
   k.NonNegative("encounter.hysteresis_m", c.encounter.hysteresis_m);
   k.Positive("encounter.max_gap_s", c.encounter.max_gap_s);
+  if (!(c.encounter.ais_max_gap_s >= c.encounter.max_gap_s))
+    k.Fail("config.113",
+           "encounter.ais_max_gap_s = " + k.Num(c.encounter.ais_max_gap_s) +
+               " must be >= encounter.max_gap_s = " + k.Num(c.encounter.max_gap_s) +
+               " (AIS gaps are bridged up to it, never split sooner than exact input)");
   k.Positive("encounter.step_s", c.encounter.step_s);
   k.NonNegative("encounter.stationary_speed_mps", c.encounter.stationary_speed_mps);
   k.Positive("encounter.max_time_span_s", c.encounter.max_time_span_s);

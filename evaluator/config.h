@@ -85,7 +85,13 @@ struct RangesConfig {
 struct EncounterConfig {
   double hysteresis_m = 500.0;  ///< an encounter ends beyond detect + this, opening, past CPA
   double max_gap_s = 60.0;      ///< samples further apart than this are a gap
-  double step_s = 1.0;          ///< detection frame period, s
+  /// AIS inputs only: gaps up to this are bridged by linear interpolation
+  /// (encounters go on across them, a CPA inside one is marked
+  /// cpa_interpolated); beyond it a track has a gap as above and the CPA is
+  /// estimated across it (cpa_estimate). Default from the report intervals
+  /// of the Kystverket samples (docs/scoring.md, "AIS gaps"). s, >= max_gap_s.
+  double ais_max_gap_s = 600.0;
+  double step_s = 1.0;                 ///< detection frame period, s
   double stationary_speed_mps = 0.25;  ///< at or below this a vessel is stationary
   /// Longest time one input may span (latest - earliest sample, s; default 30
   /// days). A log beyond it is an error (input.233), not hours of frames:
