@@ -50,7 +50,11 @@ std::uint64_t PairKey(int a, int b) {
 }  // namespace
 
 EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink, Options options)
-    : config_(config), sink_(std::move(sink)), options_(options), ordered_(options.time_ordered) {}
+    : config_(config),
+      sink_(std::move(sink)),
+      options_(options),
+      gap_s_(options.max_gap_s > 0.0 ? options.max_gap_s : config.encounter.max_gap_s),
+      ordered_(options.time_ordered) {}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -66,7 +70,7 @@ int EncounterEngine::Handle(const VesselInfo& info) {
     frame_.emplace_back();
     brackets_.emplace_back();
     cursors_.emplace_back();
-    v.track = Track(info, config_.encounter.max_gap_s);
+    v.track = Track(info, gap_s_);
     const auto& types = config_.encounter.vessel_types;
     v.filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
     stats_.vessels = vessels_.size();
@@ -114,7 +118,7 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
 
 void EncounterEngine::AdvanceTo(double t_s) {
   if (std::isnan(first_t_)) return;
-  const double max_gap = config_.encounter.max_gap_s;
+  const double max_gap = gap_s_;
   if (ordered_ && t_s < max_t_) StopTimeOrdered();  // out of order: the lag from now on
   if (ordered_) {
     // Every later sample is at or after t_s, and every earlier one is at or
@@ -186,7 +190,7 @@ void EncounterEngine::LocateVessels(double t) {
   // The loop reads only the compact cursors_ and frame_ and the samples they
   // point to; the next sample of the vessel 8 ahead is prefetched.
   const double cell = config_.ranges_m.detect;
-  const double max_gap = config_.encounter.max_gap_s;
+  const double max_gap = gap_s_;
   cells_.clear();
   box_ = {};
   constexpr std::size_t kPrefetch = 8;
@@ -242,6 +246,14 @@ void EncounterEngine::LocateVessels(double t) {
 void EncounterEngine::UpdateActive(double t, double prev_t) {
   const double r_end = config_.ranges_m.detect + config_.encounter.hysteresis_m;
   std::vector<Active*> done;
+  // Rule entry after an earlier approach without risk (docs/scoring.md 4.3):
+  // that approach ends here and the rule's encounter starts as a new meeting.
+  struct Split {
+    Active* a;
+    Role role;
+    double r;
+  };
+  std::vector<Split> splits;
   for (Active& a : active_) {
     const FramePos& fa = frame_[static_cast<std::size_t>(a.a)];
     const FramePos& fb = frame_[static_cast<std::size_t>(a.b)];
@@ -260,8 +272,18 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
       done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
-                                brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
+      const Role role = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
+                                       brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
+      // The pair came closer after detection and opened since, by more than
+      // r_cpa's accuracy (max(20 m, 5 %)): the CPA from rule entry on would
+      // hide that approach. (A minimum at detection is where the pair was
+      // first seen, not an approach.)
+      if (role != Role::kNone && a.t_min > a.t_detect &&
+          r - a.min_r > std::max(20.0, 0.05 * a.min_r)) {
+        splits.push_back({&a, role, r});
+        continue;
+      }
+      a.role_a = role;
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a);
@@ -269,7 +291,34 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
       }
     }
   }
-  if (done.empty()) return;
+  // Splits first (no encounter of the batch is both): each earlier approach
+  // closes here, and its pair's rule encounter opens at this frame.
+  std::vector<Active> fresh;
+  std::sort(splits.begin(), splits.end(),
+            [](const Split& x, const Split& y) { return x.a->key < y.a->key; });
+  for (const Split& sp : splits) {
+    Active& a = *sp.a;
+    Close(a, t, true, "risk of collision began");
+    a.done = true;
+    Active& n = fresh.emplace_back();
+    n.key = a.key;
+    n.a = a.a;
+    n.b = a.b;
+    n.meeting = ++meetings_[a.key];
+    n.t_detect = n.t_entry = t;
+    n.min_r = n.last_r = sp.r;
+    n.t_min = t;
+    n.role_a = sp.role;
+    Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+    Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
+    va.obligations.push_back({a.b, t, std::numeric_limits<double>::infinity(), sp.role});
+    vb.obligations.push_back(
+        {a.a, t, std::numeric_limits<double>::infinity(), CounterpartRole(sp.role)});
+    va.partners.push_back(a.b);
+    vb.partners.push_back(a.a);
+    ++stats_.encounters;
+  }
+  if (done.empty() && fresh.empty()) return;
   std::sort(done.begin(), done.end(),
             [](const Active* x, const Active* y) { return x->key < y->key; });
   auto gap = [&](const Active* a) {
@@ -281,13 +330,21 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
   for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
   for (Active* a : done) {
     if (a->done) continue;
-    if (gap(a))
-      Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
-    else
+    if (gap(a)) {
+      // Across the gap (Options::estimate_across_gaps): on to the first time
+      // both vessels report again, when both do.
+      double cpa_until = std::numeric_limits<double>::quiet_NaN();
+      if (options_.estimate_across_gaps) {
+        const double until = std::max(NextSampleAfter(a->a, prev_t), NextSampleAfter(a->b, prev_t));
+        if (std::isfinite(until)) cpa_until = until;
+      }
+      Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap", cpa_until);
+    } else
       Close(*a, t, true, "opened");
     a->done = true;
   }
   std::erase_if(active_, [](const Active& a) { return a.done; });
+  for (Active& n : fresh) active_.push_back(std::move(n));
 }
 
 // New encounters at frame t: pairs within R_detect found through the grid.
@@ -455,7 +512,15 @@ bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
   return true;
 }
 
-void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason) {
+double EncounterEngine::NextSampleAfter(int v, double t_s) const {
+  const Track& tr = vessels_[static_cast<std::size_t>(v)].track;
+  const auto i = tr.IndexAtOrBefore(t_s);
+  const std::size_t next = i ? *i + 1 : 0;
+  return next < tr.size() ? tr[next].t_s : std::numeric_limits<double>::infinity();
+}
+
+void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason,
+                            double cpa_until_s) {
   Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
   std::erase(va.partners, a.b);
@@ -471,7 +536,8 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     a.t_entry,
                     t_end,
                     complete || reason.find("past CPA") != std::string::npos,
-                    reason};
+                    reason,
+                    cpa_until_s};
   SharedEvaluation shared;
   shared.series = options_.series;
   sink_(EvaluatePerspective(va.track, vb.track, w, OtherObligation(a.a, a.b, a.t_detect, t_end),
@@ -509,10 +575,18 @@ void EncounterEngine::Trim(double t) {
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
                                             const EvalConfig& config,
                                             EncounterEngine::Stats* stats) {
+  return EvaluateTracks(tracks, config, EncounterEngine::Options{}, stats);
+}
+
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
+                                            const EvalConfig& config,
+                                            const EncounterEngine::Options& options,
+                                            EncounterEngine::Stats* stats) {
   std::vector<EncounterResult> out;
-  // The engine re-buffers the samples with encounter.max_gap_s as the gap
-  // limit; the input tracks' own limit is not used.
-  EncounterEngine engine(config, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
+  // The engine re-buffers the samples with its gap limit (Options::max_gap_s,
+  // else encounter.max_gap_s); the input tracks' own limit is not used.
+  EncounterEngine engine(
+      config, [&](EncounterResult&& r) { out.push_back(std::move(r)); }, options);
   for (const Track& tr : tracks)
     for (const State& s : tr.samples()) engine.Add(tr.info(), s);
   engine.Finish();

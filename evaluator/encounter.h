@@ -57,6 +57,19 @@ class EncounterEngine {
     /// passed to AdvanceTo is kTooLate (a caller can then start again with
     /// time_ordered false, as `roadtest evaluate` does).
     bool time_ordered = false;
+    /// Gap limit of the engine's tracks, s: samples further apart are a gap
+    /// (frames have no position there, so an encounter ends "data gap"); 0 =
+    /// encounter.max_gap_s. `roadtest evaluate` passes
+    /// encounter.ais_max_gap_s for AIS inputs, which bridges their report
+    /// gaps by linear interpolation (docs/scoring.md, "AIS gaps"); it is also
+    /// the lag of AdvanceTo. >= 0.
+    double max_gap_s = 0.0;
+    /// An encounter ended by a gap beyond the limit still gets a CPA across
+    /// it: the window for the CPA runs on to the first sample after the gap
+    /// (both vessels moving linearly across it) when that sample has been
+    /// added (EvaluateTracks adds every sample first), and the result says
+    /// cpa_estimate. false: the CPA is the closest approach before the gap.
+    bool estimate_across_gaps = false;
   };
   EncounterEngine(const EvalConfig& config, Sink sink, Options options);
   EncounterEngine(const EvalConfig& config, Sink sink)
@@ -127,7 +140,9 @@ class EncounterEngine {
   void ProcessFramesUpTo(double target, bool strictly_before);
   void StopTimeOrdered();  // Options::time_ordered no longer holds: back to the lag
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
-  void Close(Active& a, double t_end, bool complete, const std::string& reason);
+  // cpa_until_s: EncounterWindow::t_cpa_until_s (NaN: none).
+  void Close(Active& a, double t_end, bool complete, const std::string& reason,
+             double cpa_until_s = std::numeric_limits<double>::quiet_NaN());
   // An encounter ending at t_end <= its t_detect was seen at one instant:
   // dropped (Stats::instants) with its obligations. True when dropped.
   bool DropIfInstant(Active& a, double t_end);
@@ -135,9 +150,13 @@ class EncounterEngine {
   std::string OtherObligation(int v, int contact, double t0, double t1) const;
   void SetObligation(int v, int contact, double t_detect, Role role);
 
+  // The first sample after t_s of vessel v, +inf when none has been added.
+  double NextSampleAfter(int v, double t_s) const;
+
   EvalConfig config_;
   Sink sink_;
   Options options_;
+  double gap_s_;  // Options::max_gap_s, or encounter.max_gap_s
   // Contiguous, indexed by handle: the frame loop walks them every frame.
   std::vector<Vessel> vessels_;
   std::unordered_map<std::string, int> index_;
@@ -212,6 +231,11 @@ class EncounterEngine {
 /// pair, both perspectives, in the order they ended.
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
                                             const EvalConfig& config,
+                                            EncounterEngine::Stats* stats = nullptr);
+/// The same with engine options (Options::max_gap_s, estimate_across_gaps).
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
+                                            const EvalConfig& config,
+                                            const EncounterEngine::Options& options,
                                             EncounterEngine::Stats* stats = nullptr);
 
 }  // namespace roadtest::evaluator

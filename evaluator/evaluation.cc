@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/angles.h"
 #include "evaluator/rules.h"
@@ -168,6 +169,11 @@ void AddNotes(const EncounterWindow& w, const State& so, const State& sc, const 
   if (!w.complete)
     r->notes.push_back("encounter truncated (" + w.end_reason +
                        ") before it opened beyond R_detect");
+  if (w.end_reason == "risk of collision began")
+    r->notes.push_back(Sentence(
+        "an approach without risk of collision (closest %.0f m at t=%.1f s), ended at t=%.1f s "
+        "where the pair closed again with a risk: that meeting follows as meeting %d",
+        r->r_cpa_m, r->t_cpa_s, w.t_end_s, w.meeting + 1));
   if (r->t_entry_s > w.t_detect_s)
     r->notes.push_back(Sentence("no risk of collision at detection; rule entry at t=%.1f s, %.0f m",
                                 r->t_entry_s, r->r_entry_m));
@@ -204,6 +210,45 @@ void FillSeries(const Track& own, const Track& contact, const EncounterWindow& w
   }
 }
 
+// The sample intervals of the encounter (EncounterResult::max_gap_s,
+// cpa_interpolated, cpa_estimate). The tracks' own limit (the engine's) is
+// the bridging limit; encounter.max_gap_s is what exact input splits at.
+void MarkGaps(const Track& own, const Track& contact, const EncounterWindow& w, const EvalConfig& c,
+              EncounterResult* r) {
+  const double t1 = std::max(w.t_end_s, r->t_cpa_s);
+  r->max_gap_s =
+      std::max(own.LongestInterval(w.t_detect_s, t1), contact.LongestInterval(w.t_detect_s, t1));
+  const double at_cpa = std::max(own.IntervalAt(r->t_cpa_s), contact.IntervalAt(r->t_cpa_s));
+  r->cpa_interpolated = at_cpa > c.encounter.max_gap_s;
+  r->cpa_estimate = at_cpa > std::max(own.max_gap_s(), contact.max_gap_s());
+}
+
+// The explanation of a CPA inside a gap: which vessel was silent, for how
+// long, and what that makes of r_cpa.
+void AddGapNotes(const Track& own, const Track& contact, const EvalConfig& c, EncounterResult* r) {
+  if (!r->cpa_interpolated) return;
+  const double g_own = own.IntervalAt(r->t_cpa_s), g_contact = contact.IntervalAt(r->t_cpa_s);
+  const Track& silent = g_own >= g_contact ? own : contact;
+  const double gap = std::max(g_own, g_contact);
+  const auto i = silent.IndexAtOrBefore(r->t_cpa_s);
+  const double from = i ? silent[*i].t_s : r->t_cpa_s;
+  if (r->cpa_estimate) {
+    r->notes.push_back(Sentence(
+        "CPA estimate: %s sent no report for %.0f s (t=%.1f-%.1f s), beyond the bridging limit of "
+        "%.0f s; the closest approach %.0f m at t=%.1f s assumes both vessels moved in straight "
+        "lines across that gap and may be wrong",
+        silent.info().id.c_str(), gap, from, from + gap, silent.max_gap_s(), r->r_cpa_m,
+        r->t_cpa_s));
+  } else {
+    r->notes.push_back(Sentence(
+        "CPA interpolated: %s sent no report for %.0f s (t=%.1f-%.1f s, longer than "
+        "encounter.max_gap_s = %.0f s, bridged up to %.0f s); the closest approach %.0f m at "
+        "t=%.1f s lies inside that gap, on the straight line between the reports",
+        silent.info().id.c_str(), gap, from, from + gap, c.encounter.max_gap_s, silent.max_gap_s(),
+        r->r_cpa_m, r->t_cpa_s));
+  }
+}
+
 }  // namespace
 
 EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
@@ -230,14 +275,23 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   // The encounter judged is the one from rule entry on: its CPA is the closest
   // approach after the risk of collision began (never before it).
+  // Past a gap beyond the tracks' limit (t_cpa_until_s), both vessels are
+  // taken to move linearly across it: an estimate (docs/scoring.md, "AIS gaps").
+  const bool across = !std::isnan(w.t_cpa_until_s) && w.t_cpa_until_s > w.t_end_s;
+  const double inf = std::numeric_limits<double>::infinity();
   if (!shared->have_cpa) {
-    shared->cpa = ActualCpa(own, contact, t_ref, w.t_end_s);  // symmetric in own and contact
+    // Symmetric in own and contact.
+    shared->cpa = across ? ActualCpa(own, contact, t_ref, w.t_cpa_until_s, inf)
+                         : ActualCpa(own, contact, t_ref, w.t_end_s);
     shared->have_cpa = true;
   }
   const Cpa cpa = shared->cpa.value_or(Cpa{t_ref, r.r_entry_m});
   r.t_cpa_s = cpa.t_s;
   r.r_cpa_m = cpa.r_m;
-  const State oc = own.At(cpa.t_s).value_or(so), cc = contact.At(cpa.t_s).value_or(sc);
+  const double gap_limit = across ? inf : own.max_gap_s();
+  const State oc = own.At(cpa.t_s, gap_limit).value_or(so),
+              cc = contact.At(cpa.t_s, gap_limit).value_or(sc);
+  MarkGaps(own, contact, w, c, &r);
   r.pose_cpa = PoseOf(oc, cc);
   r.safety = SafetyScore(r.r_cpa_m, r.pose_cpa, c.safety, c.ranges_m);
 
@@ -254,6 +308,7 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   r.compliance_pct = score.compliance_pct;
   r.penalties = score.penalties;
   AddNotes(w, so, sc, c, &r);
+  AddGapNotes(own, contact, c, &r);
   if (shared->series) FillSeries(own, contact, w, &r);
   return r;
 }

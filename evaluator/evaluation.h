@@ -40,6 +40,11 @@ struct EncounterWindow {
   /// past CPA and opening (a cut after CPA still judges a complete passage).
   bool complete = true;
   std::string end_reason;  ///< "opened", "data gap", "end of data"
+  /// Ended by a gap beyond the tracks' gap limit (EncounterEngine::Options::
+  /// estimate_across_gaps): the CPA is sought up to this time instead of
+  /// t_end_s, interpolating linearly across the gap (cpa_estimate). NaN: up
+  /// to t_end_s, never across a gap.
+  double t_cpa_until_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One measured point of the series around the maneuver (-vv reports).
@@ -59,6 +64,16 @@ struct EncounterResult {
   Pose pose_cpa;
   double t_end_s = 0.0;
   bool complete = true;
+  /// Longest interval between consecutive samples of either vessel over the
+  /// encounter (intervals overlapping [t_detect_s, max(t_end_s, t_cpa_s)]), s.
+  double max_gap_s = 0.0;
+  /// The CPA time lies strictly inside an interval between samples longer
+  /// than encounter.max_gap_s: r_cpa is interpolated across a bridged gap
+  /// (AIS, encounter.ais_max_gap_s) rather than measured near reports.
+  bool cpa_interpolated = false;
+  /// The CPA lies inside a gap beyond the tracks' gap limit, across which it
+  /// was estimated (EncounterWindow::t_cpa_until_s); implies cpa_interpolated.
+  bool cpa_estimate = false;
   ManeuverSummary maneuver;
   SafetyResult safety;
   std::optional<double> compliance_pct;  ///< nullopt for role "none"

@@ -122,9 +122,14 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
       out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "")
           << "  " << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at "
           << Fixed(r->r_detect_m, 0) << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s "
-          << Fixed(r->r_cpa_m, 0) << " m  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1)
-          << " beta " << Beta(r->pose_cpa.beta_deg, 1) << "  safety "
-          << Fixed(r->safety.score_pct, 1) << "  compliance " << FixedOr(r->compliance_pct, 1, "-")
+          << Fixed(r->r_cpa_m, 0) << " m"
+          << (r->cpa_estimate ? " (estimate across a " + Fixed(r->max_gap_s, 0) + " s gap)"
+              : r->cpa_interpolated
+                  ? " (interpolated across a " + Fixed(r->max_gap_s, 0) + " s gap)"
+                  : std::string())
+          << "  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1) << " beta "
+          << Beta(r->pose_cpa.beta_deg, 1) << "  safety " << Fixed(r->safety.score_pct, 1)
+          << "  compliance " << FixedOr(r->compliance_pct, 1, "-")
           << (r->complete ? "" : "  (incomplete)") << "\n";
       if (verbosity >= 1) {
         out << "      maneuver: "
@@ -169,7 +174,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
 void WriteCsv(const EvaluationRun& run, std::ostream& out) {
   out << "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_"
          "cpa,t_maneuver,"
-         "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties\n";
+         "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
+         "max_gap,cpa_interpolated,cpa_estimate\n";
   for (const auto& r : run.encounters) {
     std::string ids;
     for (const auto& p : r.penalties)
@@ -184,7 +190,9 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
         << "," << Fixed(r.maneuver.v_min_mps, 3) << "," << Fixed(r.maneuver.v_max_mps, 3) << ","
         << r.maneuver.turns.size() << "," << Fixed(r.safety.score_pct, 3) << ","
         << FixedOr(r.compliance_pct, 3, "") << "," << (r.complete ? "true" : "false") << ","
-        << CsvField(ids) << "\n";
+        << CsvField(ids) << "," << Fixed(r.max_gap_s, 3) << ","
+        << (r.cpa_interpolated ? "true" : "false") << "," << (r.cpa_estimate ? "true" : "false")
+        << "\n";
   }
 }
 
@@ -214,6 +222,9 @@ json EncounterToJson(const EncounterResult& r) {
       {"r_cpa", r.r_cpa_m},
       {"alpha_cpa", r.pose_cpa.alpha_deg},
       {"beta_cpa", r.pose_cpa.beta_deg},
+      {"max_gap_s", r.max_gap_s},
+      {"cpa_interpolated", r.cpa_interpolated},
+      {"cpa_estimate", r.cpa_estimate},
       {"t_maneuver", OrNull(r.maneuver.t_maneuver_s)},
       {"r_maneuver", OrNull(r.maneuver.r_maneuver_m)},
       {"course_change_deg", r.maneuver.max_deviation_deg},

@@ -221,12 +221,19 @@ struct AisVessel {
   double file_max_t_s = 0.0;
 };
 
-// Resamples one vessel onto t = k * period inside every gap-free segment;
-// a segment without a grid time keeps its raw samples (counted).
+// Resamples one vessel onto t = k * period inside every gap-free segment
+// (intervals <= max_gap_s); a segment without a grid time keeps its raw
+// samples (counted). A gap of at most bridge_gap_s is bridged later by
+// interpolation (LoadOptions::bridge_max_gap_s): the reports on either side
+// of it are kept as they are, off the grid, so that the gap and the straight
+// line across it are those of the reports, not of the grid.
 std::vector<State> Resample(const std::vector<State>& raw, double period_s, double max_gap_s,
-                            std::size_t* off_grid) {
+                            double bridge_gap_s, std::size_t* off_grid) {
   std::vector<State> out;
   const double eps = 1e-9;
+  auto bridged = [&](std::size_t i) {  // the gap from raw[i] to raw[i + 1] is bridged
+    return i + 1 < raw.size() && raw[i + 1].t_s - raw[i].t_s <= bridge_gap_s;
+  };
   for (std::size_t s = 0; s < raw.size();) {
     std::size_t e = s;
     while (e + 1 < raw.size() && raw[e + 1].t_s - raw[e].t_s <= max_gap_s) ++e;
@@ -237,6 +244,7 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
                  raw.begin() + static_cast<std::ptrdiff_t>(e + 1));
       *off_grid += e - s + 1;
     } else {
+      if (s > 0 && bridged(s - 1) && raw[s].t_s < k0 * period_s - eps) out.push_back(raw[s]);
       std::size_t j = s;
       for (double k = k0; k <= k1; k += 1.0) {
         const double t = k * period_s + 0.0;  // + 0.0: no "-0" from ceil(-eps)
@@ -249,6 +257,7 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
           out.push_back(Interpolate(raw[j], raw[j + 1], t));
         }
       }
+      if (bridged(e) && raw[e].t_s > k1 * period_s + eps) out.push_back(raw[e]);
     }
     s = e + 1;
   }
@@ -486,7 +495,9 @@ void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& fram
   FillHeadings(&s);
   if (options.resample_period_s > 0.0) {
     std::size_t off_grid = 0;
-    s.states = Resample(s.states, options.resample_period_s, options.max_gap_s, &off_grid);
+    s.states =
+        Resample(s.states, options.resample_period_s, options.max_gap_s,
+                 internal::BridgeGap(options.max_gap_s, options.bridge_max_gap_s), &off_grid);
     if (off_grid > 0) {
       s.notes.push_back(Plural(off_grid, "sample") + " kept off the " +
                         common::FormatNumber(options.resample_period_s) +
@@ -504,6 +515,7 @@ LoadedLog LoadAis(const std::string& path, const LoadOptions& options) {
 
 LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& options) {
   internal::CheckOptions(options.resample_period_s, options.max_gap_s);
+  internal::CheckBridgeGap(options.max_gap_s, options.bridge_max_gap_s);
   ParsedAis parsed(options.max_time_span_s);
   for (const std::string& path : paths) ParseAisFile(path, &parsed);
   std::vector<AisVessel>& vessels = parsed.vessels;
@@ -549,7 +561,9 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
     log.warnings.push_back(Plural(out_of_order, "report") +
                            " out of time order within a vessel, sorted");
   }
-  internal::LoadedLogParts parts = internal::BuildTracks(std::move(samples), options.max_gap_s);
+  // The tracks interpolate across the bridged gaps (Track::At).
+  internal::LoadedLogParts parts = internal::BuildTracks(
+      std::move(samples), internal::BridgeGap(options.max_gap_s, options.bridge_max_gap_s));
   log.tracks = std::move(parts.tracks);
   for (auto& [id, notes] : parts.vessel_notes) log.vessel_notes[id] = std::move(notes);
   return log;

@@ -12,11 +12,11 @@ namespace {
 
 // Moored vessels reporting every few minutes are seen only at such instants
 // under the default gap limit: the message says which limit bridges them.
-std::string InstantsWarning(std::uint64_t n, double max_gap_s) {
+std::string InstantsWarning(std::uint64_t n, const char* key, double max_gap_s) {
   return std::to_string(n) + (n == 1 ? " encounter" : " encounters") +
          " seen at a single instant only (a vessel with one sample, or samples isolated by gaps "
-         "> encounter.max_gap_s = " +
-         common::FormatNumber(max_gap_s) + " s): not evaluated";
+         "> " +
+         std::string(key) + " = " + common::FormatNumber(max_gap_s) + " s): not evaluated";
 }
 
 // One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
@@ -58,7 +58,9 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   engine.Finish();
   if (n == 0) throw common::Error("input.215", path + ": no data rows after the header");
   if (const auto n_instants = engine.stats().instants)
-    run->warnings.push_back(path + ": " + InstantsWarning(n_instants, config.encounter.max_gap_s));
+    run->warnings.push_back(
+        path + ": " +
+        InstantsWarning(n_instants, "encounter.max_gap_s", config.encounter.max_gap_s));
   if (reordered)  // prefixed with the file, as LoadAndEvaluate's warnings are
     run->warnings.push_back(path + ": " + std::to_string(reordered) +
                             (reordered == 1 ? " row" : " rows") + " out of time order, sorted");
@@ -103,6 +105,11 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
   // Several AIS files are one data set: one load, one time base and origin.
   const bool all_ais = std::all_of(files.begin(), files.end(),
                                    [](const auto& f) { return f.second == Format::kAis; });
+  // AIS report gaps are bridged up to encounter.ais_max_gap_s (docs/scoring.md,
+  // "AIS gaps"); exact inputs keep encounter.max_gap_s. One engine has one gap
+  // limit, so a run that mixes AIS with exact input keeps the exact one.
+  const bool bridge = all_ais && config.encounter.ais_max_gap_s > config.encounter.max_gap_s;
+  if (bridge) lo.bridge_max_gap_s = config.encounter.ais_max_gap_s;
   std::vector<std::pair<std::string, LoadedLog>> logs;
   if (all_ais && files.size() > 1) {
     std::vector<std::string> paths;
@@ -134,11 +141,27 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
       tracks.push_back(std::move(t));
     }
   }
+  const bool any_ais = std::any_of(files.begin(), files.end(),
+                                   [](const auto& f) { return f.second == Format::kAis; });
+  if (any_ais && !all_ais)
+    run->warnings.push_back(
+        names +
+        ": AIS gaps are not bridged (encounter.ais_max_gap_s) in a run mixed with exact "
+        "input; gaps > encounter.max_gap_s = " +
+        common::FormatNumber(config.encounter.max_gap_s) + " s split the tracks");
+  EncounterEngine::Options engine_options;
+  engine_options.series = true;
+  if (all_ais) {
+    engine_options.max_gap_s = lo.bridge_max_gap_s;  // 0 (= max_gap_s) when not bridging
+    engine_options.estimate_across_gaps = true;
+  }
   EncounterEngine::Stats stats;
-  run->encounters = EvaluateTracks(tracks, config, &stats);
+  run->encounters = EvaluateTracks(tracks, config, engine_options, &stats);
   if (stats.instants)
-    run->warnings.push_back(names + ": " +
-                            InstantsWarning(stats.instants, config.encounter.max_gap_s));
+    run->warnings.push_back(
+        names + ": " +
+        InstantsWarning(stats.instants, bridge ? "encounter.ais_max_gap_s" : "encounter.max_gap_s",
+                        bridge ? config.encounter.ais_max_gap_s : config.encounter.max_gap_s));
 }
 
 }  // namespace roadtest::evaluator::io

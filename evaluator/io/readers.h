@@ -159,6 +159,12 @@ struct LoadOptions {
   /// Samples further apart than this are a gap (Track::max_gap_s); AIS
   /// resampling never interpolates across a gap. s, > 0.
   double max_gap_s = 60.0;
+  /// AIS only: gaps up to this (s) are bridged: the reports on both sides
+  /// are kept (off the resampling grid) and the tracks' gap limit
+  /// (Track::max_gap_s) is this, so that Track::At interpolates linearly
+  /// across them (EncounterConfig::ais_max_gap_s, docs/scoring.md "AIS
+  /// gaps"). 0 = max_gap_s (no bridging); else >= max_gap_s.
+  double bridge_max_gap_s = 0.0;
   /// AIS only: optional ship register in the Kystverket full_shipdata.csv
   /// layout (`mmsi;imo;name;callsign;length;width;type;date_min;date_max`).
   /// Its non-missing values override the AIS file's own name/type/length.
@@ -172,7 +178,8 @@ struct LoadOptions {
 /// A whole log, loaded and checked.
 struct LoadedLog {
   /// One per vessel, strictly increasing time, in order of first appearance
-  /// in the file. Track::max_gap_s() = LoadOptions::max_gap_s.
+  /// in the file. Track::max_gap_s() = LoadOptions::max_gap_s (AIS:
+  /// bridge_max_gap_s when that is larger).
   std::vector<Track> tracks;
   /// File-level warnings ("12 rows out of time order, sorted", ...).
   std::vector<std::string> warnings;

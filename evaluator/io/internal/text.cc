@@ -507,6 +507,15 @@ LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s)
   return out;
 }
 
+void CheckBridgeGap(double max_gap_s, double bridge_max_gap_s) {
+  if (bridge_max_gap_s == 0.0) return;
+  if (!std::isfinite(bridge_max_gap_s) || bridge_max_gap_s < max_gap_s) {
+    throw common::Error(
+        "input.216", "load options: bridge_max_gap_s = " + common::FormatNumber(bridge_max_gap_s) +
+                         " must be 0 or >= max_gap_s = " + common::FormatNumber(max_gap_s));
+  }
+}
+
 void CheckOptions(double resample_period_s, double max_gap_s) {
   if (!std::isfinite(max_gap_s) || max_gap_s <= 0.0) {
     throw common::Error("input.216", "load options: max_gap_s = " +

@@ -177,4 +177,13 @@ LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s)
 /// Throws input.216 unless the load options are usable (see readers.h).
 void CheckOptions(double resample_period_s, double max_gap_s);
 
+/// Throws input.216 unless bridge_max_gap_s is 0 or >= max_gap_s (finite).
+void CheckBridgeGap(double max_gap_s, double bridge_max_gap_s);
+
+/// The AIS tracks' gap limit: LoadOptions::bridge_max_gap_s, or max_gap_s
+/// when that is 0 (or smaller).
+inline double BridgeGap(double max_gap_s, double bridge_max_gap_s) {
+  return bridge_max_gap_s > max_gap_s ? bridge_max_gap_s : max_gap_s;
+}
+
 }  // namespace roadtest::evaluator::io::internal
