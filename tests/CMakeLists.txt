@@ -35,6 +35,10 @@ roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_lo
 # (those cases skip, saying so, when the folder is absent).
 roadtest_test(NAME io_test SRCS io/io_test.cc DEPS roadtest::io LABELS unit)
 roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS unit)
+# AIS report gaps, and the certifier's close-approach check over every AIS
+# file in tests/data, the shared samples and $ROADTEST_AIS_CHECK_DIR.
+roadtest_test(NAME ais_gaps_test SRCS io/ais_gaps_test.cc DEPS roadtest::io roadtest::eval
+  LABELS unit)
 roadtest_test(NAME track_csv_writer_test SRCS io/track_csv_writer_test.cc DEPS roadtest::io
   LABELS unit)
 

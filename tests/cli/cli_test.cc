@@ -233,7 +233,10 @@ TEST_F(CliTest, CsvHasHeaderAndOneRowPerEncounterAndPerspective) {
       lines[0],
       "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_cpa,"
       "t_maneuver,"
-      "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties");
+      "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
+      "max_gap,cpa_interpolated,cpa_estimate");
+  // Reports every 1 s, no gap: max_gap 1 s, CPA neither interpolated nor estimated.
+  EXPECT_TRUE(lines[1].ends_with(",1.000,false,false")) << lines[1];
   EXPECT_EQ(lines[1].rfind("alpha,bravo,1,head-on,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("bravo,alpha,1,head-on,", 0), 0u) << lines[2];
   EXPECT_EQ(Listing(), std::vector<std::string>{"out.csv"});  // no temporary file left
@@ -397,14 +400,19 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   const std::string ships = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_ships.csv";
   const Result r = Roadtest(
       {"evaluate", ais, "--resample-s", "5", "--ships", ships, "--json", Temp("out.json")});
-  // 367000001 and 367000004 are seen together at t = 0 only (the next
-  // report is beyond encounter.max_gap_s): nothing to judge, exit 3.
-  EXPECT_EQ(r.exit_code, 3) << r.err;
+  // 367000004 (moored) reports at t = 0 and 100 s: a gap beyond
+  // encounter.max_gap_s (60 s) but bridged for AIS (encounter.ais_max_gap_s
+  // = 600 s), so it and 367000001 (reports 0-40 s) are seen together over
+  // 0-40 s: one encounter, exit 0 (before AIS gaps were bridged: t = 0
+  // only, nothing to judge, exit 3). 367000002 has a single usable report:
+  // its meetings with the other two are instants.
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out,
                        ": 2 encounters seen at a single instant only (a vessel with one "
-                       "sample, or samples isolated by gaps > encounter.max_gap_s = 60 s): "
+                       "sample, or samples isolated by gaps > encounter.ais_max_gap_s = 600 s): "
                        "not evaluated\n"))
       << r.out;
+  EXPECT_TRUE(Contains(r.out, "1 encounters (2 perspectives, 0 with a rule)")) << r.out;
   EXPECT_TRUE(Contains(r.out, "\nAIS reports resampled every 5.0 s, ship register " + ships + "\n"))
       << r.out;
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));

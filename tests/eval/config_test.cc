@@ -298,6 +298,19 @@ TEST(Config, CrossingLimitAboveHeadOnToleranceIsConfig109) {
   EXPECT_NO_THROW(LoadConfig(json::parse(R"({"entry": {"alpha_crit_15_deg": 13}})")));
 }
 
+TEST(Config, AisGapLimitBelowMaxGapIsConfig113) {
+  // Confirms encounter.ais_max_gap_s < encounter.max_gap_s (60 s) is
+  // config.113 naming both, and equality is allowed.
+  const Caught e = LoadError(json::parse(R"({"encounter": {"ais_max_gap_s": 30}})"));
+  EXPECT_EQ(e.id, "roadtest.config.113");
+  EXPECT_EQ(e.what,
+            "[roadtest.config.113] config: encounter.ais_max_gap_s = 30 must be >= "
+            "encounter.max_gap_s = 60 (AIS gaps are bridged up to it, never split sooner than "
+            "exact input)");
+  EXPECT_NO_THROW(LoadConfig(json::parse(R"({"encounter": {"ais_max_gap_s": 60}})")));
+  EXPECT_DOUBLE_EQ(Preset("ship").encounter.ais_max_gap_s, 600.0);
+}
+
 TEST(Config, OtherRangeChecks) {
   // Confirms percent, weight, positive and angle checks carry their ids (106/107/108).
   struct Case {

@@ -160,5 +160,43 @@ TEST(EncounterEngine, VesselTypesFilterIgnoresOtherTypes) {
   EXPECT_EQ(EvaluateTracks({a, b}, c).size(), 2u);
 }
 
+TEST(EncounterEngine, RuleEntryAfterAnEarlierApproachIsANewMeeting) {
+  // Confirms a closer approach without risk is not hidden by a later rule
+  // entry (docs/scoring.md 4.3). A: north at 5 m/s from (0, -3000). B: moored
+  // at (300, 0) (speed 0: stationary, no rule), under way at t = 1000 s on
+  // 030 toward 10 m/s (0.1 m/s^2). A passes B at t = 600 s: A at (0, 0),
+  // range 300 m (meeting 1, role none). B then closes from astern of A
+  // (B - A = (300, -2000) at t = 1000 s, bearing 171 deg from A's bow) and
+  // becomes the overtaking vessel once closing (about t = 1063 s, B at
+  // 6.3 m/s): meeting 2. At 10 m/s the predicted CPA from there is about
+  // 1.8 km (relative velocity (5, 3.66) m/s from (300, -2000) m: tau = 5820 /
+  // 38.4 = 151.6 s, d = (1058, -1445), r = 1791 m). Before the split the one
+  // meeting took its CPA from rule entry, far more than 300 m.
+  Script a{.id = "A", .y_m = -3000, .heading_deg = 0, .speed_mps = 5};
+  Script b{.id = "B",
+           .x_m = 300,
+           .heading_deg = 30,
+           .speed_mps = 0,
+           .orders = {{.t_s = 1000, .speed_mps = 10.0}}};
+  const auto rs = EvaluateTracks({Simulate(a, 2500), Simulate(b, 2500)}, EvalConfig{});
+  const EncounterResult* first = nullptr;
+  const EncounterResult* second = nullptr;
+  for (const auto& r : rs) {
+    if (r.vessel != "B") continue;
+    (r.meeting == 1 ? first : second) = &r;
+  }
+  ASSERT_NE(first, nullptr);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(first->role, Role::kNone);
+  EXPECT_NEAR(first->r_cpa_m, 300.0, 1e-6);
+  EXPECT_NEAR(first->t_cpa_s, 600.0, 1e-6);
+  EXPECT_TRUE(first->complete);
+  EXPECT_EQ(second->role, Role::kOvertaking);
+  EXPECT_GT(second->t_detect_s, 1000.0);
+  EXPECT_LT(second->t_detect_s, 1100.0);
+  EXPECT_GT(second->r_cpa_m, 1000.0);
+  EXPECT_EQ(second->meeting, 2);
+}
+
 }  // namespace
 }  // namespace roadtest::evaluator

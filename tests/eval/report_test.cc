@@ -61,5 +61,43 @@ TEST(ReportCounts, HeaderCountsEncountersNotHalfThePerspectives) {
       << text.str();
 }
 
+TEST(ReportGaps, EveryWriterCarriesTheGapFields) {
+  // Confirms max_gap_s, cpa_interpolated and cpa_estimate reach the text,
+  // CSV and JSON reports (docs/formats.md): one perspective interpolated
+  // across a 200 s gap, one estimated across an 800 s gap, one plain.
+  EvaluationRun run;
+  run.vessels.push_back({VesselInfo{.id = "a"}, {}, 10});
+  EncounterResult bridged = Perspective("a", "b", 1);
+  bridged.max_gap_s = 200.0;
+  bridged.cpa_interpolated = true;
+  EncounterResult estimated = Perspective("a", "c", 1);
+  estimated.max_gap_s = 800.0;
+  estimated.cpa_interpolated = estimated.cpa_estimate = true;
+  EncounterResult plain = Perspective("a", "d", 1);
+  plain.max_gap_s = 10.0;
+  run.encounters = {bridged, estimated, plain};
+
+  std::ostringstream text;
+  WriteText(run, 0, text);
+  EXPECT_TRUE(Contains(text.str(), " 0 m (interpolated across a 200 s gap)  pose")) << text.str();
+  EXPECT_TRUE(Contains(text.str(), " 0 m (estimate across a 800 s gap)  pose")) << text.str();
+  EXPECT_TRUE(Contains(text.str(), "vs d  none  detect 0.0 s at 0 m  CPA 0.0 s 0 m  pose"))
+      << text.str();
+
+  std::ostringstream csv;
+  WriteCsv(run, csv);
+  EXPECT_TRUE(Contains(csv.str(), ",complete,penalties,max_gap,cpa_interpolated,cpa_estimate\n"))
+      << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",200.000,true,false\n")) << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",800.000,true,true\n")) << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",10.000,false,false\n")) << csv.str();
+
+  const auto json = EncounterToJson(estimated);
+  EXPECT_EQ(json.at("max_gap_s"), 800.0);
+  EXPECT_EQ(json.at("cpa_interpolated"), true);
+  EXPECT_EQ(json.at("cpa_estimate"), true);
+  EXPECT_EQ(EncounterToJson(plain).at("cpa_interpolated"), false);
+}
+
 }  // namespace
 }  // namespace roadtest::evaluator

@@ -254,5 +254,49 @@ TEST(Track, ActualCpaOfTracksThatNeverOverlapIsNullopt) {
   EXPECT_FALSE(ActualCpa(a, Track(), 0.0, 1000.0).has_value());
 }
 
+TEST(Track, IntervalAtAndLongestInterval) {
+  // Confirms the sample intervals used for cpa_interpolated and max_gap_s:
+  // samples at 0, 10, 20, 220, 230 s (a 200 s gap from 20 to 220 s).
+  Track t(VesselInfo{.id = "a"}, 60.0);
+  for (double s : {0.0, 10.0, 20.0, 220.0, 230.0}) t.Append(NorthBound(s));
+  EXPECT_DOUBLE_EQ(t.IntervalAt(15.0), 10.0);    // inside [10, 20]
+  EXPECT_DOUBLE_EQ(t.IntervalAt(100.0), 200.0);  // inside the gap [20, 220]
+  EXPECT_DOUBLE_EQ(t.IntervalAt(20.0), 0.0);     // on a sample: not inside an interval
+  EXPECT_DOUBLE_EQ(t.IntervalAt(-5.0), 0.0);     // before the track
+  EXPECT_DOUBLE_EQ(t.IntervalAt(300.0), 0.0);    // after it
+  // Intervals overlapping the window: [0, 15] meets [0, 10] and [10, 20];
+  // [15, 25] meets [10, 20] and [20, 220]; [0, 20] ends where the gap starts.
+  EXPECT_DOUBLE_EQ(t.LongestInterval(0.0, 15.0), 10.0);
+  EXPECT_DOUBLE_EQ(t.LongestInterval(15.0, 25.0), 200.0);
+  EXPECT_DOUBLE_EQ(t.LongestInterval(0.0, 20.0), 10.0);
+  EXPECT_DOUBLE_EQ(t.LongestInterval(225.0, 300.0), 10.0);
+  EXPECT_DOUBLE_EQ(t.LongestInterval(20.0, 10.0), 0.0);  // empty window
+}
+
+TEST(Track, ExplicitGapLimitBridgesAGap) {
+  // Confirms At(t, limit) and ActualCpa(..., limit) interpolate across a gap
+  // the track's own limit (20 s) splits. Same geometry as
+  // ActualCpaDoesNotInterpolateAcrossAGap: A has a 40 s gap (90-130 s); it
+  // moves linearly, so bridging is exact. d(t) = B - A = (1000 - 10 t,
+  // 1100 - 10 t); d/dt |d|^2 = 0 at 20 t = 2100, t = 105 s, d = (-50, 50),
+  // r = 50 sqrt(2) = 70.710678 m.
+  Track a(VesselInfo{.id = "north"}, 20.0);
+  Track b(VesselInfo{.id = "west"}, 20.0);
+  for (int k = 0; k <= 9; ++k) a.Append(NorthBound(10.0 * k));
+  for (int k = 13; k <= 20; ++k) a.Append(NorthBound(10.0 * k));
+  for (int k = 0; k <= 20; ++k) b.Append(WestBound(3.0 + 10.0 * k));
+  EXPECT_FALSE(a.At(105.0).has_value());
+  const auto mid = a.At(105.0, 60.0);  // A at (0, -1000 + 1050) = (0, 50)
+  ASSERT_TRUE(mid.has_value());
+  EXPECT_NEAR(mid->pos_m.y(), 50.0, kTol);
+  EXPECT_FALSE(a.At(105.0, 30.0).has_value());  // 40 s > 30 s: still a gap
+  const auto c = ActualCpa(a, b, 0.0, 1000.0, 60.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 105.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 70.71067811865476, 1e-9);
+  // The tracks' own limit: the edge of the gap, as before (223.606798 m at 90 s).
+  EXPECT_NEAR(ActualCpa(a, b, 0.0, 1000.0)->r_m, 223.60679774997897, 1e-9);
+}
+
 }  // namespace
 }  // namespace roadtest::evaluator
