@@ -294,30 +294,10 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
   // Splits first (no encounter of the batch is both): each earlier approach
   // closes here, and its pair's rule encounter opens at this frame.
   std::vector<Active> fresh;
+  fresh.reserve(splits.size());
   std::sort(splits.begin(), splits.end(),
             [](const Split& x, const Split& y) { return x.a->key < y.a->key; });
-  for (const Split& sp : splits) {
-    Active& a = *sp.a;
-    Close(a, t, true, "risk of collision began");
-    a.done = true;
-    Active& n = fresh.emplace_back();
-    n.key = a.key;
-    n.a = a.a;
-    n.b = a.b;
-    n.meeting = ++meetings_[a.key];
-    n.t_detect = n.t_entry = t;
-    n.min_r = n.last_r = sp.r;
-    n.t_min = t;
-    n.role_a = sp.role;
-    Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
-    Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
-    va.obligations.push_back({a.b, t, std::numeric_limits<double>::infinity(), sp.role});
-    vb.obligations.push_back(
-        {a.a, t, std::numeric_limits<double>::infinity(), CounterpartRole(sp.role)});
-    va.partners.push_back(a.b);
-    vb.partners.push_back(a.a);
-    ++stats_.encounters;
-  }
+  for (const Split& sp : splits) fresh.push_back(ReopenAtRuleEntry(*sp.a, t, sp.role, sp.r));
   if (done.empty() && fresh.empty()) return;
   std::sort(done.begin(), done.end(),
             [](const Active* x, const Active* y) { return x->key < y->key; });
@@ -330,21 +310,52 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
   for (Active* a : done) a->done = gap(a) && DropIfInstant(*a, prev_t);
   for (Active* a : done) {
     if (a->done) continue;
-    if (gap(a)) {
-      // Across the gap (Options::estimate_across_gaps): on to the first time
-      // both vessels report again, when both do.
-      double cpa_until = std::numeric_limits<double>::quiet_NaN();
-      if (options_.estimate_across_gaps) {
-        const double until = std::max(NextSampleAfter(a->a, prev_t), NextSampleAfter(a->b, prev_t));
-        if (std::isfinite(until)) cpa_until = until;
-      }
-      Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap", cpa_until);
-    } else
+    if (gap(a))
+      CloseAtGap(*a, prev_t);
+    else
       Close(*a, t, true, "opened");
     a->done = true;
   }
   std::erase_if(active_, [](const Active& a) { return a.done; });
-  for (Active& n : fresh) active_.push_back(std::move(n));
+  active_.insert(active_.end(), fresh.begin(), fresh.end());
+}
+
+// Closes an encounter whose pair is no longer seen together at the frame
+// after prev_t. With Options::estimate_across_gaps its CPA is sought on across
+// the gap, to the first time both vessels report again (when both do).
+void EncounterEngine::CloseAtGap(Active& a, double prev_t) {
+  double cpa_until = std::numeric_limits<double>::quiet_NaN();
+  if (options_.estimate_across_gaps) {
+    const double until = std::max(NextSampleAfter(a.a, prev_t), NextSampleAfter(a.b, prev_t));
+    if (std::isfinite(until)) cpa_until = until;
+  }
+  Close(a, prev_t, false, a.opening ? "data gap, past CPA" : "data gap", cpa_until);
+}
+
+// Ends the approach without risk `a` at frame t (docs/scoring.md 4.3) and
+// returns the pair's next meeting, with `role` from this frame (range r).
+EncounterEngine::Active EncounterEngine::ReopenAtRuleEntry(Active& a, double t, Role role,
+                                                           double r) {
+  Close(a, t, true, "risk of collision began");
+  a.done = true;
+  Active n;
+  n.key = a.key;
+  n.a = a.a;
+  n.b = a.b;
+  n.meeting = ++meetings_[a.key];
+  n.t_detect = n.t_entry = t;
+  n.min_r = n.last_r = r;
+  n.t_min = t;
+  n.role_a = role;
+  Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+  Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
+  va.obligations.push_back({a.b, t, std::numeric_limits<double>::infinity(), role});
+  vb.obligations.push_back(
+      {a.a, t, std::numeric_limits<double>::infinity(), CounterpartRole(role)});
+  va.partners.push_back(a.b);
+  vb.partners.push_back(a.a);
+  ++stats_.encounters;
+  return n;
 }
 
 // New encounters at frame t: pairs within R_detect found through the grid.

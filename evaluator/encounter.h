@@ -140,6 +140,8 @@ class EncounterEngine {
   void ProcessFramesUpTo(double target, bool strictly_before);
   void StopTimeOrdered();  // Options::time_ordered no longer holds: back to the lag
   void FindNewPairs(std::vector<std::pair<int, int>>* fresh);
+  void CloseAtGap(Active& a, double prev_t);
+  Active ReopenAtRuleEntry(Active& a, double t, Role role, double r);
   // cpa_until_s: EncounterWindow::t_cpa_until_s (NaN: none).
   void Close(Active& a, double t_end, bool complete, const std::string& reason,
              double cpa_until_s = std::numeric_limits<double>::quiet_NaN());
