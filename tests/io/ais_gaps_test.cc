@@ -132,8 +132,8 @@ TEST(AisGaps, CpaInsideA200SecondGapIsInterpolated) {
   // (before this change) ended the encounter at t = 1000 s with
   // r_cpa = sqrt(1000^2 + 99.517^2) = 1004.94 m (A at -500 m, B at +500 m).
   const EvaluationRun run = Evaluate(WriteTemp("gap200.csv", MeetingAis(1000, 1200)), Format::kAis);
-  for (const auto& [own, contact] : {std::pair{"111111111", "222222222"},
-                                     std::pair{"222222222", "111111111"}}) {
+  for (const auto& [own, contact] :
+       {std::pair{"111111111", "222222222"}, std::pair{"222222222", "111111111"}}) {
     SCOPED_TRACE(own);
     const EncounterResult* r = Find(run, own, contact, 1);
     ASSERT_NE(r, nullptr);
@@ -164,8 +164,8 @@ TEST(AisGaps, GapBeyondTheLimitGivesAnEstimatedCpa) {
   // this change); across the gap both move straight, so the estimate is the
   // true CPA, 99.517 m at t = 1100 s.
   const EvaluationRun run = Evaluate(WriteTemp("gap800.csv", MeetingAis(700, 1500)), Format::kAis);
-  for (const auto& [own, contact] : {std::pair{"111111111", "222222222"},
-                                     std::pair{"222222222", "111111111"}}) {
+  for (const auto& [own, contact] :
+       {std::pair{"111111111", "222222222"}, std::pair{"222222222", "111111111"}}) {
     SCOPED_TRACE(own);
     const EncounterResult* r = Find(run, own, contact, 1);
     ASSERT_NE(r, nullptr);
@@ -297,7 +297,8 @@ struct Approach {
 // consecutive sample times of either track where both are defined with gaps
 // up to `bridge_s` interpolated, solved exactly (both move linearly there);
 // only instants at which both vessels move faster than `stationary_mps`
-// and both are on a stretch of track (not a lone report) count. Independent of EncounterEngine (frames, windows, rule entry).
+// and both are on a stretch of track (not a lone report) count. Independent of EncounterEngine
+// (frames, windows, rule entry).
 Approach BruteForceCpa(const Track& a, const Track& b, double bridge_s, double stationary_mps) {
   std::vector<double> times;
   for (const State& s : a.samples()) times.push_back(s.t_s);
@@ -341,8 +342,9 @@ double EnvOr(const char* name, double fallback) {
 
 // Every AIS file to check: tests/data, the shared samples, $ROADTEST_AIS_CHECK_DIR.
 std::vector<std::string> AisFilesToCheck() {
-  std::vector<std::string> dirs{std::string(ROADTEST_SOURCE_DIR) + "/tests/data",
-                                std::string(ROADTEST_SOURCE_DIR) + "/../shared/data/ais/kystverket"};
+  std::vector<std::string> dirs{
+      std::string(ROADTEST_SOURCE_DIR) + "/tests/data",
+      std::string(ROADTEST_SOURCE_DIR) + "/../shared/data/ais/kystverket"};
   if (const char* d = std::getenv("ROADTEST_AIS_CHECK_DIR"); d != nullptr && *d != '\0')
     dirs.emplace_back(d);
   std::vector<std::string> files;
@@ -385,8 +387,7 @@ TEST(AisGapCheck, EveryCloseApproachIsReported) {
       for (std::size_t j = i + 1; j < log.tracks.size(); ++j) {
         const Track& a = log.tracks[i];
         const Track& b = log.tracks[j];
-        const Approach ap =
-            BruteForceCpa(a, b, bridge_s, config.encounter.stationary_speed_mps);
+        const Approach ap = BruteForceCpa(a, b, bridge_s, config.encounter.stationary_speed_mps);
         if (!(ap.r_m < 2000.0)) continue;
         ++pairs_checked;
         const double tol = std::max(20.0, 0.05 * ap.r_m);
@@ -411,8 +412,7 @@ TEST(AisGapCheck, EveryCloseApproachIsReported) {
       }
     }
   }
-  std::printf("AisGapCheck: %zu files, %d pairs under 2 km checked\n", files.size(),
-              pairs_checked);
+  std::printf("AisGapCheck: %zu files, %d pairs under 2 km checked\n", files.size(), pairs_checked);
 }
 
 }  // namespace
