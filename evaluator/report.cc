@@ -123,10 +123,9 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
           << "  " << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at "
           << Fixed(r->r_detect_m, 0) << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s "
           << Fixed(r->r_cpa_m, 0) << " m"
-          << (r->cpa_estimate ? " (estimate across a " + Fixed(r->max_gap_s, 0) + " s gap)"
-              : r->cpa_interpolated
-                  ? " (interpolated across a " + Fixed(r->max_gap_s, 0) + " s gap)"
-                  : std::string())
+          << (r->cpa_estimate       ? " (estimate, max gap " + Fixed(r->max_gap_s, 0) + " s)"
+              : r->cpa_interpolated ? " (interpolated, max gap " + Fixed(r->max_gap_s, 0) + " s)"
+                                    : std::string())
           << "  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1) << " beta "
           << Beta(r->pose_cpa.beta_deg, 1) << "  safety " << Fixed(r->safety.score_pct, 1)
           << "  compliance " << FixedOr(r->compliance_pct, 1, "-")

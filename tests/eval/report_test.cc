@@ -79,8 +79,8 @@ TEST(ReportGaps, EveryWriterCarriesTheGapFields) {
 
   std::ostringstream text;
   WriteText(run, 0, text);
-  EXPECT_TRUE(Contains(text.str(), " 0 m (interpolated across a 200 s gap)  pose")) << text.str();
-  EXPECT_TRUE(Contains(text.str(), " 0 m (estimate across a 800 s gap)  pose")) << text.str();
+  EXPECT_TRUE(Contains(text.str(), " 0 m (interpolated, max gap 200 s)  pose")) << text.str();
+  EXPECT_TRUE(Contains(text.str(), " 0 m (estimate, max gap 800 s)  pose")) << text.str();
   EXPECT_TRUE(Contains(text.str(), "vs d  none  detect 0.0 s at 0 m  CPA 0.0 s 0 m  pose"))
       << text.str();
 
