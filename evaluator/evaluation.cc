@@ -288,9 +288,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   const Cpa cpa = shared->cpa.value_or(Cpa{t_ref, r.r_entry_m});
   r.t_cpa_s = cpa.t_s;
   r.r_cpa_m = cpa.r_m;
-  const double gap_limit = across ? inf : own.max_gap_s();
-  const State oc = own.At(cpa.t_s, gap_limit).value_or(so),
-              cc = contact.At(cpa.t_s, gap_limit).value_or(sc);
+  const State oc = own.At(cpa.t_s, across ? inf : own.max_gap_s()).value_or(so),
+              cc = contact.At(cpa.t_s, across ? inf : contact.max_gap_s()).value_or(sc);
   MarkGaps(own, contact, w, c, &r);
   r.pose_cpa = PoseOf(oc, cc);
   r.safety = SafetyScore(r.r_cpa_m, r.pose_cpa, c.safety, c.ranges_m);
