@@ -14,6 +14,8 @@
 // Run it on other files with
 //   ROADTEST_AIS_CHECK_DIR=/path/to/ais ctest -R AisGapCheck --output-on-failure
 // (ROADTEST_AIS_CHECK_MAX_GAP_S changes the 300 s bridge of the check).
+// tests/data/ais_kystverket_gap.csv is MeetingAis(1000, 1200) below, written
+// to a file (byte for byte), so that the check has a pair in a gap in CI.
 //
 // The built AIS files lie on the equator, where (WGS84, a = 6378137 m,
 // e^2 = 0.00669438) one degree of longitude is a * pi/180 = 111319.49 m east
@@ -412,6 +414,9 @@ TEST(AisGapCheck, EveryCloseApproachIsReported) {
       }
     }
   }
+  // tests/data/ais_kystverket_gap.csv alone has one such pair (MeetingAis(1000,
+  // 1200): 99.5 m inside a 200 s gap, reported as 1004.9 m before bridging).
+  EXPECT_GE(pairs_checked, 1);
   std::printf("AisGapCheck: %zu files, %d pairs under 2 km checked\n", files.size(), pairs_checked);
 }
 
