@@ -420,6 +420,33 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
   EXPECT_EQ(doc["options"]["ships"], ships);
 }
 
+TEST_F(CliTest, AisCpaInAGapIsInterpolatedInEveryReport) {
+  // tests/data/ais_kystverket_gap.csv (docs/ais-samples.md): B is silent from
+  // t = 1000 s to 1200 s and the CPA, 99.5 m at t = 1100 s, lies in that gap.
+  // Bridged (encounter.ais_max_gap_s = 600 s), the text, CSV and JSON reports
+  // all say so; before, the encounter ended at the gap at 1005 m.
+  const std::string ais = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_kystverket_gap.csv";
+  const Result r =
+      Roadtest({"evaluate", ais, "-v", "--csv", Temp("out.csv"), "--json", Temp("out.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "  CPA 1100.0 s 100 m (interpolated, max gap 200 s)  pose")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "      note: CPA interpolated: 222222222 sent no report for 200 s "))
+      << r.out;
+  const std::vector<std::string> lines = Lines(ReadFile(Temp("out.csv")));
+  ASSERT_EQ(lines.size(), 3u);  // one encounter, two perspectives
+  EXPECT_TRUE(lines[1].ends_with(",200.000,true,false")) << lines[1];
+  EXPECT_TRUE(lines[2].ends_with(",200.000,true,false")) << lines[2];
+  const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
+  ASSERT_EQ(doc["encounters"].size(), 2u);
+  for (const auto& e : doc["encounters"]) {
+    EXPECT_EQ(e["max_gap_s"], 200.0);
+    EXPECT_EQ(e["cpa_interpolated"], true);
+    EXPECT_EQ(e["cpa_estimate"], false);
+    EXPECT_NEAR(e["r_cpa"].get<double>(), 99.517, 0.3);
+  }
+  EXPECT_EQ(doc["config"]["encounter"]["ais_max_gap_s"], 600.0);
+}
+
 TEST_F(CliTest, SeveralAisFilesAreOneDataSet) {
   // Two vessels crossing at 10 kn (MarineCadastre layout, a report every 10 s
   // for 1200 s), split by time into two files, with the t = 600 s reports in
