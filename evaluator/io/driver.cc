@@ -141,8 +141,13 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
       tracks.push_back(std::move(t));
     }
   }
+  // AIS courses and speeds jitter (docs/ais-noise.md): their maneuvers are
+  // measured above the AIS noise floor. Exact inputs keep the thresholds.
   const bool any_ais = std::any_of(files.begin(), files.end(),
                                    [](const auto& f) { return f.second == Format::kAis; });
+  const EvalConfig effective = any_ais ? ForAisInput(config) : config;
+  // The report records the thresholds used.
+  if (any_ais) run->config = effective;
   if (any_ais && !all_ais)
     run->warnings.push_back(
         names +
@@ -156,7 +161,7 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
     engine_options.estimate_across_gaps = true;
   }
   EncounterEngine::Stats stats;
-  run->encounters = EvaluateTracks(tracks, config, engine_options, &stats);
+  run->encounters = EvaluateTracks(tracks, effective, engine_options, &stats);
   if (stats.instants)
     run->warnings.push_back(
         names + ": " +
