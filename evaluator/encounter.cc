@@ -51,7 +51,11 @@ std::uint64_t PairKey(int a, int b) {
 }  // namespace
 
 EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink, Options options)
-    : config_(config), sink_(std::move(sink)), options_(options), ordered_(options.time_ordered) {}
+    : config_(config),
+      sink_(std::move(sink)),
+      options_(options),
+      gap_s_(options.max_gap_s > 0.0 ? options.max_gap_s : config.encounter.max_gap_s),
+      ordered_(options.time_ordered) {}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -67,7 +71,7 @@ int EncounterEngine::Handle(const VesselInfo& info) {
     frame_.emplace_back();
     brackets_.emplace_back();
     cursors_.emplace_back();
-    v.track = Track(info, config_.encounter.max_gap_s);
+    v.track = Track(info, gap_s_);
     const auto& types = config_.encounter.vessel_types;
     v.filtered = !types.empty() && std::find(types.begin(), types.end(), info.type) == types.end();
     stats_.vessels = vessels_.size();
@@ -115,7 +119,7 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
 
 void EncounterEngine::AdvanceTo(double t_s) {
   if (std::isnan(first_t_)) return;
-  const double max_gap = config_.encounter.max_gap_s;
+  const double max_gap = gap_s_;
   if (ordered_ && t_s < max_t_) StopTimeOrdered();  // out of order: the lag from now on
   if (ordered_) {
     // Every later sample is at or after t_s, and every earlier one is at or
@@ -187,7 +191,7 @@ void EncounterEngine::LocateVessels(double t) {
   // The loop reads only the compact cursors_ and frame_ and the samples they
   // point to; the next sample of the vessel 8 ahead is prefetched.
   const double cell = config_.ranges_m.detect;
-  const double max_gap = config_.encounter.max_gap_s;
+  const double max_gap = gap_s_;
   cells_.clear();
   box_ = {};
   constexpr std::size_t kPrefetch = 8;
@@ -243,6 +247,14 @@ void EncounterEngine::LocateVessels(double t) {
 void EncounterEngine::UpdateActive(double t, double prev_t) {
   const double r_end = config_.ranges_m.detect + config_.encounter.hysteresis_m;
   std::vector<Active*> done;
+  // Rule entry after an earlier approach without risk (docs/scoring.md 4.3):
+  // that approach ends here and the rule's encounter starts as a new meeting.
+  struct Split {
+    Active* a;
+    Role role;
+    double r;
+  };
+  std::vector<Split> splits;
   for (Active& a : active_) {
     const FramePos& fa = frame_[static_cast<std::size_t>(a.a)];
     const FramePos& fb = frame_[static_cast<std::size_t>(a.b)];
@@ -261,8 +273,18 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
       done.push_back(&a);
     } else if (a.role_a == Role::kNone && !a.opening) {
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
-      a.role_a = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
-                                brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
+      const Role role = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
+                                       brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
+      // The pair came closer after detection and opened since, by more than
+      // r_cpa's accuracy (max(20 m, 5 %)): the CPA from rule entry on would
+      // hide that approach. (A minimum at detection is where the pair was
+      // first seen, not an approach.)
+      if (role != Role::kNone && a.t_min > a.t_detect &&
+          r - a.min_r > std::max(20.0, 0.05 * a.min_r)) {
+        splits.push_back({&a, role, r});
+        continue;
+      }
+      a.role_a = role;
       if (a.role_a != Role::kNone) {
         a.t_entry = t;
         SetObligation(a.a, a.b, a.t_detect, a.role_a, t);
@@ -270,7 +292,14 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
       }
     }
   }
-  if (done.empty()) return;
+  // Splits first (no encounter of the batch is both): each earlier approach
+  // closes here, and its pair's rule encounter opens at this frame.
+  std::vector<Active> fresh;
+  fresh.reserve(splits.size());
+  std::sort(splits.begin(), splits.end(),
+            [](const Split& x, const Split& y) { return x.a->key < y.a->key; });
+  for (const Split& sp : splits) fresh.push_back(ReopenAtRuleEntry(*sp.a, t, sp.role, sp.r));
+  if (done.empty() && fresh.empty()) return;
   std::sort(done.begin(), done.end(),
             [](const Active* x, const Active* y) { return x->key < y->key; });
   auto gap = [&](const Active* a) {
@@ -283,12 +312,51 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
   for (Active* a : done) {
     if (a->done) continue;
     if (gap(a))
-      Close(*a, prev_t, false, a->opening ? "data gap, past CPA" : "data gap");
+      CloseAtGap(*a, prev_t);
     else
       Close(*a, t, true, "opened");
     a->done = true;
   }
   std::erase_if(active_, [](const Active& a) { return a.done; });
+  active_.insert(active_.end(), fresh.begin(), fresh.end());
+}
+
+// Closes an encounter whose pair is no longer seen together at the frame
+// after prev_t. With Options::estimate_across_gaps its CPA is sought on across
+// the gap, to the first time both vessels report again (when both do).
+void EncounterEngine::CloseAtGap(Active& a, double prev_t) {
+  double cpa_until = std::numeric_limits<double>::quiet_NaN();
+  if (options_.estimate_across_gaps) {
+    const double until = std::max(NextSampleAfter(a.a, prev_t), NextSampleAfter(a.b, prev_t));
+    if (std::isfinite(until)) cpa_until = until;
+  }
+  Close(a, prev_t, false, a.opening ? "data gap, past CPA" : "data gap", cpa_until);
+}
+
+// Ends the approach without risk `a` at frame t (docs/scoring.md 4.3) and
+// returns the pair's next meeting, with `role` from this frame (range r).
+EncounterEngine::Active EncounterEngine::ReopenAtRuleEntry(Active& a, double t, Role role,
+                                                           double r) {
+  Close(a, t, true, "risk of collision began");
+  a.done = true;
+  Active n;
+  n.key = a.key;
+  n.a = a.a;
+  n.b = a.b;
+  n.meeting = ++meetings_[a.key];
+  n.t_detect = n.t_entry = t;
+  n.min_r = n.last_r = r;
+  n.t_min = t;
+  n.role_a = role;
+  Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
+  Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
+  va.obligations.push_back({a.b, t, std::numeric_limits<double>::infinity(), role});
+  vb.obligations.push_back(
+      {a.a, t, std::numeric_limits<double>::infinity(), CounterpartRole(role)});
+  va.partners.push_back(a.b);
+  vb.partners.push_back(a.a);
+  ++stats_.encounters;
+  return n;
 }
 
 // New encounters at frame t: pairs within R_detect found through the grid.
@@ -459,7 +527,15 @@ bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
   return true;
 }
 
-void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason) {
+double EncounterEngine::NextSampleAfter(int v, double t_s) const {
+  const Track& tr = vessels_[static_cast<std::size_t>(v)].track;
+  const auto i = tr.IndexAtOrBefore(t_s);
+  const std::size_t next = i ? *i + 1 : 0;
+  return next < tr.size() ? tr[next].t_s : std::numeric_limits<double>::infinity();
+}
+
+void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::string& reason,
+                            double cpa_until_s) {
   Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
   std::erase(va.partners, a.b);
@@ -475,7 +551,8 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     a.t_entry,
                     t_end,
                     complete || reason.find("past CPA") != std::string::npos,
-                    reason};
+                    reason,
+                    cpa_until_s};
   SharedEvaluation shared;
   shared.series = options_.series;
   OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end)};
@@ -513,10 +590,18 @@ void EncounterEngine::Trim(double t) {
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
                                             const EvalConfig& config,
                                             EncounterEngine::Stats* stats) {
+  return EvaluateTracks(tracks, config, EncounterEngine::Options{}, stats);
+}
+
+std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
+                                            const EvalConfig& config,
+                                            const EncounterEngine::Options& options,
+                                            EncounterEngine::Stats* stats) {
   std::vector<EncounterResult> out;
-  // The engine re-buffers the samples with encounter.max_gap_s as the gap
-  // limit; the input tracks' own limit is not used.
-  EncounterEngine engine(config, [&](EncounterResult&& r) { out.push_back(std::move(r)); });
+  // The engine re-buffers the samples with its gap limit (Options::max_gap_s,
+  // else encounter.max_gap_s); the input tracks' own limit is not used.
+  EncounterEngine engine(
+      config, [&](EncounterResult&& r) { out.push_back(std::move(r)); }, options);
   for (const Track& tr : tracks)
     for (const State& s : tr.samples()) engine.Add(tr.info(), s);
   engine.Finish();

@@ -256,8 +256,7 @@ TEST(Noise, AThreeDegreeWobbleIsBelowTheAisNoiseFloor) {
   EXPECT_TRUE(m.turns.empty());
   // Exact input keeps today's sharpness: a 3 deg port turn (3 >= turn_min_step 3)
   // at 0.3 deg/s (>= 0.2), and the first change at t = 90.
-  const ManeuverSummary sharp =
-      MeasureManeuver(own, StillContact(), 0, 300, 0.0, Issue13Config());
+  const ManeuverSummary sharp = MeasureManeuver(own, StillContact(), 0, 300, 0.0, Issue13Config());
   ASSERT_TRUE(sharp.t_maneuver_s);
   EXPECT_NEAR(*sharp.t_maneuver_s, 90.0, 1e-9);
   ASSERT_FALSE(sharp.turns.empty());
@@ -288,8 +287,7 @@ TEST(Noise, SpeedChangesBelowTheAisNoiseFloorAreNotManeuvers) {
     const double t = 10.0 * k;
     own.Append(testing::At(t, 0.0, 6.0 * t, 0.0, t >= 100 ? 5.6 : 6.0));
   }
-  const ManeuverSummary sharp =
-      MeasureManeuver(own, StillContact(), 0, 300, 0.0, Issue13Config());
+  const ManeuverSummary sharp = MeasureManeuver(own, StillContact(), 0, 300, 0.0, Issue13Config());
   ASSERT_TRUE(sharp.t_maneuver_s);
   EXPECT_NEAR(*sharp.t_maneuver_s, 95.0, 1e-9);
   const EvalConfig ais = ForAisInput(Issue13Config());
