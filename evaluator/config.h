@@ -180,7 +180,8 @@ struct GiveWayConfig {
   double hindrance_penalty_pct = 50.0;         ///< stand-on forced to maneuver (Alg. 4 line 6)
   /// Sect. 4.4 "if a maneuver is required": no delayed-action or non-apparent
   /// penalty (nor, when own did not turn to port, head-on non-starboard
-  /// penalty) when the CPA predicted at rule entry is at least R_pref.
+  /// penalty) when the CPA predicted at rule entry and the actual CPA are
+  /// both at least R_pref.
   /// false: penalise every give-way vessel that does not maneuver.
   bool exempt_clear_passing = true;
 };

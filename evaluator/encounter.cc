@@ -350,9 +350,9 @@ EncounterEngine::Active EncounterEngine::ReopenAtRuleEntry(Active& a, double t, 
   n.role_a = role;
   Vessel& va = vessels_[static_cast<std::size_t>(a.a)];
   Vessel& vb = vessels_[static_cast<std::size_t>(a.b)];
-  va.obligations.push_back({a.b, t, std::numeric_limits<double>::infinity(), role});
-  vb.obligations.push_back(
-      {a.a, t, std::numeric_limits<double>::infinity(), CounterpartRole(role)});
+  constexpr double kOpen = std::numeric_limits<double>::infinity();
+  va.obligations.push_back({a.b, t, kOpen, role, t});
+  vb.obligations.push_back({a.a, t, kOpen, CounterpartRole(role), t});
   va.partners.push_back(a.b);
   vb.partners.push_back(a.a);
   ++stats_.encounters;

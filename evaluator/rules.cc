@@ -81,9 +81,10 @@ std::string TurnWords(const EncounterFacts& f, double judged, const EvalConfig& 
 bool ExemptClearPassing(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   if (!ManeuverNotRequired(f, c)) return false;
   s->Note("maneuver-not-required",
-          Sentence("CPA predicted at rule entry %.0f m >= R_pref %.0f m: no maneuver was required "
-                   "(Sect. 4.4), so no delayed-action or non-apparent penalty",
-                   *f.predicted_cpa0_m, c.ranges_m.preferred));
+          Sentence("CPA predicted at rule entry %.0f m >= R_pref %.0f m, and passed at %.0f m: no "
+                   "maneuver was required (Sect. 4.4), so no delayed-action or non-apparent "
+                   "penalty",
+                   *f.predicted_cpa0_m, c.ranges_m.preferred, f.r_cpa_m));
   return true;
 }
 
@@ -298,8 +299,11 @@ bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& c) {
 }
 
 bool ManeuverNotRequired(const EncounterFacts& f, const EvalConfig& c) {
+  // Predicted clear at rule entry, and clear in fact: a vessel whose own
+  // later conduct (say, speeding up) brought the pair inside R_pref needed
+  // to maneuver after all.
   return c.give_way.exempt_clear_passing && f.predicted_cpa0_m &&
-         *f.predicted_cpa0_m >= c.ranges_m.preferred;
+         *f.predicted_cpa0_m >= c.ranges_m.preferred && f.r_cpa_m >= c.ranges_m.preferred;
 }
 
 RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {

@@ -90,7 +90,8 @@ double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_
 bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& config);
 
 /// True when Sect. 4.4's "if a maneuver is required" does not hold: the CPA
-/// predicted at rule entry is at least R_pref (give_way.exempt_clear_passing).
+/// predicted at rule entry and the actual CPA are both at least R_pref
+/// (give_way.exempt_clear_passing).
 bool ManeuverNotRequired(const EncounterFacts& facts, const EvalConfig& config);
 
 /// Scores the encounter for `facts.role` (Alg. 4, 9, 12-15).

@@ -338,8 +338,8 @@ TEST(PaperDefaults, APortTurnIntoPassingAheadIsChargedOnce) {
 }
 
 TEST(PaperDefaults, NoDelayPenaltyWhenNoManeuverIsRequired) {
-  // Overtaking 2500 m abeam (predicted CPA at rule entry 2500 >= R_pref 2000)
-  // without maneuvering: Sect. 4.4 asks for action "if a maneuver is
+  // Overtaking 2500 m abeam (predicted CPA at rule entry 2500 >= R_pref 2000,
+  // and so it passed) without maneuvering: Sect. 4.4 asks for action "if a maneuver is
   // required": 100. Before: delay x 0.5, turn x 0.5, speed x 0.5 = 12.5.
   EncounterFacts f = Facts(Role::kOvertaking);
   f.predicted_cpa0_m = 2500.0;
@@ -349,12 +349,19 @@ TEST(PaperDefaults, NoDelayPenaltyWhenNoManeuverIsRequired) {
   EXPECT_NEAR(*s.compliance_pct, 100.0, 1e-9);
   const Penalty* note = Find(s.penalties, "maneuver-not-required");
   ASSERT_NE(note, nullptr);
-  EXPECT_NE(note->why.find("2500 m >= R_pref 2000 m"), std::string::npos) << note->why;
+  EXPECT_NE(note->why.find("2500 m >= R_pref 2000 m, and passed at 2500 m"), std::string::npos)
+      << note->why;
   EvalConfig strict = c;
   strict.give_way.exempt_clear_passing = false;
   EXPECT_NEAR(*ScoreRule(f, strict).compliance_pct, 12.5, 1e-9);
   // Predicted 1999 m (< R_pref): a maneuver is required: 12.5.
   f.predicted_cpa0_m = 1999.0;
+  EXPECT_NEAR(*ScoreRule(f, c).compliance_pct, 12.5, 1e-9);
+  // Predicted 2500 m but passed at 1500 m (own sped up, say): the pass was
+  // not clear, so a maneuver was required after all: safety x 12.5 %, here
+  // with safety 100 (left as set) 12.5.
+  f.predicted_cpa0_m = 2500.0;
+  f.r_cpa_m = 1500.0;
   EXPECT_NEAR(*ScoreRule(f, c).compliance_pct, 12.5, 1e-9);
 }
 
