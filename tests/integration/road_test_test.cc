@@ -153,7 +153,7 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
   std::vector<std::string> failed;
   for (const auto& c : v["checks"])
     if (c["outcome"] != "PASS") failed.push_back(c["sentence"]);
-  // Known, pinned (see the report of branch issue13-ref): since main's
+  // Known, pinned (docs/vessel-sdk.md, "Known open"): since the
   // "other obligation in force at the evasive action" (Alg. 9 line 6), the
   // reference vessel's return to its route in three-contacts, after the
   // overtaking vessel (released past CPA) resumed its course, counts as a
