@@ -436,14 +436,6 @@ struct EvaluatorService::Impl {
     }
   }
 
-  // The proctor's final outcome.json is there ("complete": true).
-  static bool OutcomeComplete(const std::string& path) {
-    std::ifstream f(path);
-    if (!f) return false;
-    const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
-    return j.is_object() && j.value("complete", false) == true;
-  }
-
   // The proctor's files (tracks, events, outcome.json; not its log, which it
   // writes until it exits), relative to out_dir, once its outcome.json is
   // there: the proctor writes it last.
@@ -455,9 +447,9 @@ struct EvaluatorService::Impl {
     // Stopped (the run saw the proctor die): bind what is there at once.
     const auto deadline =
         Clock::now() + std::chrono::duration<double>(stopping ? 0.0 : o.proctor_wait_s);
-    while (!OutcomeComplete(outcome.string()) && Clock::now() < deadline)
+    while (!ProctorOutcomeComplete(outcome.string()) && Clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (!OutcomeComplete(outcome.string()))
+    if (!ProctorOutcomeComplete(outcome.string()))
       spdlog::warn("{} is not final after {} s; the proctor's files are bound as they are",
                    outcome.string(), o.proctor_wait_s);
     std::error_code ec;
@@ -595,6 +587,13 @@ int EvaluatorService::Run() {
   impl_->Drain();
   impl_->stopping = stop_;
   return impl_->Conclude();
+}
+
+bool ProctorOutcomeComplete(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return false;
+  const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.value("complete", false);
 }
 
 }  // namespace roadtest::service

@@ -80,4 +80,8 @@ class EvaluatorService {
   std::atomic<bool> stop_{false};
 };
 
+/// The proctor's final outcome.json, which it writes last, is at `path`
+/// ("complete": true). False when absent, unreadable or not final.
+bool ProctorOutcomeComplete(const std::string& path);
+
 }  // namespace roadtest::service

@@ -25,6 +25,7 @@
 #include "proctor/scenario.h"
 #include "reports/commands.h"
 #include "reports/signing.h"
+#include "service/evaluator_service.h"
 #include "service/rescore.h"
 #include "tools/data_files.h"
 #include "tools/user_dirs.h"
@@ -329,14 +330,6 @@ class RoadTest {
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
   }
 
-  // The proctor wrote its final outcome.json ("complete": true, last).
-  bool ProctorOutcomeComplete() const {
-    std::ifstream f(o_.out_dir + "/proctor/outcome.json");
-    if (!f) return false;
-    const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
-    return j.is_object() && j.value("complete", false);
-  }
-
   // Waits for the proctor; a vessel command that fails early ends the run
   // (otherwise every scenario would wait out its join timeout). True when
   // the proctor ended as it should.
@@ -368,7 +361,7 @@ class RoadTest {
         // proctor's final outcome.json, while the proctor is only exiting (a
         // race a loaded machine shows): wait for the proctor.
         const bool verdict = evaluator_rc_ == 0 || evaluator_rc_ == 1 || evaluator_rc_ == 3;
-        if (verdict && ProctorOutcomeComplete()) {
+        if (verdict && service::ProctorOutcomeComplete(o_.out_dir + "/proctor/outcome.json")) {
           evaluator_done_ = true;
           std::this_thread::sleep_for(kSupervisePoll);
           continue;
