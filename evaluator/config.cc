@@ -83,6 +83,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("course_shape", c.stand_on.course_shape, kRampShapeNames);
     a.Field("slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
     a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
+    a.Field("may_act_range_m", c.stand_on.may_act_range_m);
     a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
     a.Field("compensate_other_obligations", c.stand_on.compensate_other_obligations);
     a.Field("speed_terms_gated_separately", c.stand_on.speed_terms_gated_separately);
@@ -273,6 +274,7 @@ EvalConfig Preset(const std::string& name) {
     c.encounter.stationary_speed_mps = 0.1;
     c.safety.pose_range_bonus_m = 10.0;
     c.stand_on.in_extremis_range_m = 25.0;
+    c.stand_on.may_act_range_m = 50.0;
     c.overtaking.bow_cross_range_m = 50.0;
     c.alerts.max_report_age_diff_s = 2.0;
     return c;
@@ -478,6 +480,7 @@ void CheckRulesAndAlerts(const EvalConfig& c, const Checker& k) {
   k.Percent("stand_on.course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
   k.Percent("stand_on.slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
   k.NonNegative("stand_on.in_extremis_range_m", c.stand_on.in_extremis_range_m);
+  k.NonNegative("stand_on.may_act_range_m", c.stand_on.may_act_range_m);
   k.Percent("stand_on.port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
 
   k.NonNegative("overtaking.bow_cross_range_m", c.overtaking.bow_cross_range_m);

@@ -191,9 +191,14 @@ struct StandOnConfig {
   double course_max_penalty_pct = 50.0;         ///< Alg. 10 maximum
   RampShape course_shape = RampShape::kLinear;  ///< "linear" | "quadratic" (Fig. 9)
   double slowdown_max_penalty_pct = 50.0;       ///< Alg. 11 maximum for slowing
-  double in_extremis_range_m = 926.0;           ///< Rule 17(a)(ii)/(b) compensation range, m
-  double port_turn_penalty_pct = 50.0;          ///< Rule 17(c)
-  bool compensate_other_obligations = true;     ///< Alg. 9 line 6, Sect. 4.3
+  double in_extremis_range_m = 926.0;           ///< Rule 17(b) compensation range, m
+  /// Rule 17(a)(ii): the stand-on vessel may act by her maneuver alone from
+  /// this range on, m, when the give-way vessel has made no detectable
+  /// maneuver and the predicted CPA is below R_min (R_pref: by then the
+  /// give-way vessel's delay is plain). 0 = only the in-extremis range.
+  double may_act_range_m = 1852.0;
+  double port_turn_penalty_pct = 50.0;       ///< Rule 17(c)
+  bool compensate_other_obligations = true;  ///< Alg. 9 line 6, Sect. 4.3
   /// Alg. 11 applies both speed terms once the larger change (v_max - v0 or
   /// v0 - v_min) reaches min_speed_change_mps (false, the paper). true: each
   /// term needs its own change to reach it (roadtest before 2026-12).

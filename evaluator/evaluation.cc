@@ -113,7 +113,7 @@ std::string DutyWords(const Duty& d) {
 // Hindrance (Alg. 4 line 6, Alg. 15 "forcing an in extremis maneuver"): the
 // stand-on contact's evasive action is charged to the give-way vessel only
 // when it was forced: in extremis by the same test that compensates the
-// stand-on vessel (InExtremis, rules.h) and not explained by a duty of the
+// stand-on vessel (StandOnActionAllowed, rules.h) and not explained by a duty of the
 // contact toward a third vessel at that time (docs/scoring.md).
 void FindHindrance(const Track& own, const Track& contact, const EncounterResult& r,
                    const std::vector<Duty>& contact_duties, const EvalConfig& c,
@@ -124,13 +124,16 @@ void FindHindrance(const Track& own, const Track& contact, const EncounterResult
   if (mc.stationary) return;
   const std::optional<StandOnAction> act = StandOnActionOf(contact, own, mc);
   if (!act) return;
-  if (!InExtremis(act->range_m, act->predicted_cpa_m, c)) {
+  const bool acted_before = f->own.t_maneuver_s && *f->own.t_maneuver_s < act->t_s;
+  const StandOnLicence licence =
+      StandOnActionAllowed(act->range_m, act->predicted_cpa_m, acted_before, c);
+  if (licence == StandOnLicence::kNone) {
     f->no_hindrance_why = Sentence(
         "the stand-on vessel maneuvered at t=%.0f s, %.0f m, predicted CPA %.0f m: not forced "
-        "(in extremis is within %.0f m with predicted CPA < R_min %.0f m), so no hindrance is "
-        "charged",
+        "(in extremis is within %.0f m with predicted CPA < R_min %.0f m; within %.0f m if the "
+        "give-way vessel has not maneuvered), so no hindrance is charged",
         act->t_s, act->range_m, act->predicted_cpa_m, c.stand_on.in_extremis_range_m,
-        c.ranges_m.minimum);
+        c.ranges_m.minimum, c.stand_on.may_act_range_m);
     return;
   }
   if (const Duty* d = DutyAt(contact_duties, act->t_s)) {
@@ -143,15 +146,22 @@ void FindHindrance(const Track& own, const Track& contact, const EncounterResult
   f->hindrance_t_s = act->t_s;
   f->hindrance_range_m = act->range_m;
   f->hindrance_predicted_cpa_m = act->predicted_cpa_m;
+  f->hindrance_licence = licence;
 }
 
-// In extremis (Rule 17(a)(ii)/(b)) is judged where the stand-on vessel took
-// its evasive action (StandOnActionOf); a duty toward a third vessel in
-// force then compensates the maneuver (Alg. 9 line 6).
-void FindStandOnAction(const Track& own, const Track& contact, const ManeuverSummary& m,
-                       const std::vector<Duty>& own_duties, EncounterFacts* f) {
-  const std::optional<StandOnAction> act = StandOnActionOf(own, contact, m);
+// Rule 17(a)(ii)/(b) is judged where the stand-on vessel took its evasive
+// action (StandOnActionOf), with whether the give-way contact had maneuvered
+// by then (measured as its own perspective measures it); a duty toward a
+// third vessel in force then compensates the maneuver (Alg. 9 line 6).
+void FindStandOnAction(const Track& own, const Track& contact, const EncounterResult& r,
+                       const std::vector<Duty>& own_duties, const EvalConfig& c,
+                       SharedEvaluation* shared, EncounterFacts* f) {
+  const std::optional<StandOnAction> act = StandOnActionOf(own, contact, r.maneuver);
   if (!act) return;
+  const ManeuverSummary& mc =
+      Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
+               c.maneuver.give_way_min_turn_deg, c);
+  f->give_way_maneuvered_before_action = mc.t_maneuver_s && *mc.t_maneuver_s < act->t_s;
   f->evasive_range_m = act->range_m;
   f->predicted_cpa_at_maneuver_m = act->predicted_cpa_m;
   f->contact_to_port_at_maneuver = act->other_to_port;
@@ -344,7 +354,7 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
 
   EncounterFacts f = FactsOf(r);
   if (IsGiveWay(r.role)) FindHindrance(own, contact, r, duties.contact, c, shared, &f);
-  if (IsStandOn(r.role)) FindStandOnAction(own, contact, r.maneuver, duties.own, &f);
+  if (IsStandOn(r.role)) FindStandOnAction(own, contact, r, duties.own, c, shared, &f);
   if (r.role == Role::kOvertaking) FollowOvertaking(own, contact, w, r, c, &f);
 
   const RuleScore score = ScoreRule(f, c);

@@ -132,6 +132,17 @@ void PenalizeHindrance(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     if (!f.no_hindrance_why.empty()) s->Note("no-hindrance", f.no_hindrance_why);
     return;
   }
+  if (f.hindrance_licence == StandOnLicence::kGiveWayNotActing) {
+    s->Factor("hindrance", c.give_way.hindrance_penalty_pct / 100.0,
+              Sentence("the stand-on vessel had to act by her maneuver alone at t=%.0f s, %.0f m "
+                       "(<= %.0f m) with predicted CPA %.0f m (< R_min %.0f m), this vessel "
+                       "having made no detectable maneuver (Rule 17(a)(ii)): hindrance penalty "
+                       "%.1f %%",
+                       *f.hindrance_t_s, f.hindrance_range_m.value_or(0.0),
+                       c.stand_on.may_act_range_m, f.hindrance_predicted_cpa_m.value_or(0.0),
+                       c.ranges_m.minimum, c.give_way.hindrance_penalty_pct));
+    return;
+  }
   s->Factor("hindrance", c.give_way.hindrance_penalty_pct / 100.0,
             Sentence("the stand-on vessel was forced to act in extremis at t=%.0f s, %.0f m "
                      "(<= %.0f m) with predicted CPA %.0f m (< R_min %.0f m): hindrance penalty "
@@ -174,13 +185,24 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
     compensated = true;
   }
   const double r_man = f.evasive_range_m.value_or(f.own.r_maneuver_m.value_or(f.r_cpa_m));
-  if (!compensated && f.predicted_cpa_at_maneuver_m &&
-      InExtremis(r_man, *f.predicted_cpa_at_maneuver_m, c)) {
+  const StandOnLicence licence = f.predicted_cpa_at_maneuver_m
+                                     ? StandOnActionAllowed(r_man, *f.predicted_cpa_at_maneuver_m,
+                                                            f.give_way_maneuvered_before_action, c)
+                                     : StandOnLicence::kNone;
+  if (!compensated && licence == StandOnLicence::kInExtremis) {
     s->Note("in-extremis",
             Sentence("maneuvered at %.0f m (<= in-extremis range %.0f m) with predicted CPA %.0f "
                      "m: course and "
                      "speed penalties compensated (Rule 17(a)(ii)/(b))",
                      r_man, c.stand_on.in_extremis_range_m, *f.predicted_cpa_at_maneuver_m));
+    compensated = true;
+  } else if (!compensated && licence == StandOnLicence::kGiveWayNotActing) {
+    s->Note("give-way-not-acting",
+            Sentence("maneuvered at %.0f m (<= %.0f m) with predicted CPA %.0f m (< R_min %.0f m) "
+                     "after the give-way vessel had made no detectable maneuver: course and speed "
+                     "penalties compensated (Rule 17(a)(ii))",
+                     r_man, c.stand_on.may_act_range_m, *f.predicted_cpa_at_maneuver_m,
+                     c.ranges_m.minimum));
     compensated = true;
   }
   if (!compensated) {
@@ -296,6 +318,20 @@ double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_
 
 bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& c) {
   return range_m <= c.stand_on.in_extremis_range_m && predicted_cpa_m < c.ranges_m.minimum;
+}
+
+bool GiveWayFailureApparent(double range_m, double predicted_cpa_m, bool give_way_maneuvered,
+                            const EvalConfig& c) {
+  return !give_way_maneuvered && range_m <= c.stand_on.may_act_range_m &&
+         predicted_cpa_m < c.ranges_m.minimum;
+}
+
+StandOnLicence StandOnActionAllowed(double range_m, double predicted_cpa_m,
+                                    bool give_way_maneuvered, const EvalConfig& c) {
+  if (InExtremis(range_m, predicted_cpa_m, c)) return StandOnLicence::kInExtremis;
+  if (GiveWayFailureApparent(range_m, predicted_cpa_m, give_way_maneuvered, c))
+    return StandOnLicence::kGiveWayNotActing;
+  return StandOnLicence::kNone;
 }
 
 bool ManeuverNotRequired(const EncounterFacts& f, const EvalConfig& c) {

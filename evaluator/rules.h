@@ -24,6 +24,11 @@
 namespace roadtest::evaluator {
 
 /// What the rule evaluators need about one encounter from one vessel's view.
+/// Which clause of Rule 17 allowed a stand-on vessel to act
+/// (StandOnActionAllowed): none, (a)(ii) the give-way vessel plainly not
+/// acting, or (b) in extremis.
+enum class StandOnLicence { kNone, kGiveWayNotActing, kInExtremis };
+
 struct EncounterFacts {
   Role role = Role::kNone;
   double r_detect_m = 0.0;
@@ -42,6 +47,7 @@ struct EncounterFacts {
   std::optional<double> hindrance_t_s;
   std::optional<double> hindrance_range_m;
   std::optional<double> hindrance_predicted_cpa_m;
+  StandOnLicence hindrance_licence = StandOnLicence::kNone;  ///< which clause allowed it
   /// Give-way: why a maneuver of the stand-on contact was not charged as
   /// hindrance (explanation only). Empty when it did not maneuver.
   std::string no_hindrance_why;
@@ -50,6 +56,9 @@ struct EncounterFacts {
   /// in-extremis test.
   std::optional<double> predicted_cpa_at_maneuver_m;
   std::optional<double> evasive_range_m;
+  /// Stand-on: the give-way contact had made a detectable maneuver (its own
+  /// role's threshold) before own's evasive action (Rule 17(a)(ii) test).
+  bool give_way_maneuvered_before_action = true;
   /// Stand-on: the contact was on own's port side when own maneuvered.
   bool contact_to_port_at_maneuver = false;
   /// Overtaking: closest range while crossing ahead of the overtaken bow.
@@ -83,11 +92,24 @@ double NonApparentSpeedPenalty(double v0_mps, double v_min_mps, double apparent_
 double CourseChangeDeduction(double abs_dev_deg, double md_deg, double apparent_deg, double max_pct,
                              RampShape shape);
 
-/// Rule 17(a)(ii)/(b): a stand-on vessel acting at `range_m` with a predicted
-/// CPA of `predicted_cpa_m` is in extremis: range <= stand_on.in_extremis_range_m
-/// and predicted CPA < R_min. The one test for compensating the stand-on
-/// vessel (Alg. 9 line 8) and for charging hindrance (Alg. 4 line 6, Alg. 15).
+/// Rule 17(b): a stand-on vessel acting at `range_m` with a predicted CPA of
+/// `predicted_cpa_m` is in extremis: range <= stand_on.in_extremis_range_m
+/// and predicted CPA < R_min.
 bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& config);
+
+/// Rule 17(a)(ii): the give-way vessel is plainly not taking appropriate
+/// action: it has made no detectable maneuver (`give_way_maneuvered` false),
+/// the range is at most stand_on.may_act_range_m and the predicted CPA is
+/// below R_min.
+bool GiveWayFailureApparent(double range_m, double predicted_cpa_m, bool give_way_maneuvered,
+                            const EvalConfig& config);
+
+/// Why the stand-on vessel's action at `range_m` was allowed (Rule 17(a)(ii)
+/// or (b)); kNone when it was not. The one test for compensating the stand-on
+/// vessel (Alg. 9 lines 7-8) and for charging hindrance (Alg. 4 line 6,
+/// Alg. 15), so the two perspectives always agree.
+StandOnLicence StandOnActionAllowed(double range_m, double predicted_cpa_m,
+                                    bool give_way_maneuvered, const EvalConfig& config);
 
 /// True when Sect. 4.4's "if a maneuver is required" does not hold: the CPA
 /// predicted at rule entry and the actual CPA are both at least R_pref

@@ -146,6 +146,84 @@ TEST(Hindrance, AForcedInExtremisTurnIsCharged) {
   EXPECT_NEAR(*a.compliance_pct, a.safety.score_pct / 16.0, 1e-9);
 }
 
+// Rule 17(a)(ii): the stand-on vessel may act by her maneuver alone once it
+// is apparent that the give-way vessel is not taking appropriate action. G
+// and S as in PrematureStandOn; S turns 30 deg to starboard (to 300) at
+// t = 823 s, at range sqrt(2) (6000 - 6 x 823) = 1501.9 m: outside the
+// in-extremis range (926 m) but within stand_on.may_act_range_m (1852 m,
+// the ship preset's R_pref), predicted CPA 0 m (< R_min 1000 m). `g_slows`:
+// G slows from 6 to 5 m/s at t = 500 s (0.1 m/s^2, done by t = 510 s), a
+// detectable maneuver (1 m/s >= 0.2 m/s).
+std::vector<EncounterResult> StandOnActsAlone(bool g_slows, const EvalConfig& c) {
+  Script g{.id = "G", .heading_deg = 0, .speed_mps = 6};
+  if (g_slows) g.orders = {{500, {}, 5.0}};
+  Script s{.id = "S",
+           .x_m = 6000,
+           .y_m = 6000,
+           .heading_deg = 270,
+           .speed_mps = 6,
+           .orders = {{823, 300.0, {}}}};
+  return EvaluateTracks({Simulate(g, 2500), Simulate(s, 2500)}, c);
+}
+
+TEST(Rule17a2, AStandOnActingAloneForAGiveWayVesselThatDoesNothingIsCompensated) {
+  const EvalConfig c = Issue13Config();
+  ASSERT_EQ(c.stand_on.may_act_range_m, 1852.0);
+  const auto rs = StandOnActsAlone(false, c);
+  const EncounterResult& s = For(rs, "S", "G");
+  ASSERT_EQ(s.role, Role::kCrossingStandOn);
+  // No course-change deduction (before: 50 (30 - 2)/(30 - 2) = 50 points).
+  EXPECT_EQ(Find(s.penalties, "course-change"), nullptr);
+  const Penalty* note = Find(s.penalties, "give-way-not-acting");
+  ASSERT_NE(note, nullptr);
+  EXPECT_NE(note->why.find("maneuvered at 1502 m (<= 1852 m)"), std::string::npos) << note->why;
+  EXPECT_NE(note->why.find("Rule 17(a)(ii)"), std::string::npos) << note->why;
+  // Compliance is then the safety score alone (Alg. 9 line 2).
+  EXPECT_NEAR(*s.compliance_pct, s.safety.score_pct, 1e-9);
+  // G made S act alone: S_safety x 0.5 (delay) x 0.5 x 0.5 (non-apparent
+  // turn and speed) x 0.5 (hindrance) = S_safety / 16, the same test on both
+  // sides (before: S_safety / 8 and no hindrance).
+  const EncounterResult& g = For(rs, "G", "S");
+  const Penalty* h = Find(g.penalties, "hindrance");
+  ASSERT_NE(h, nullptr);
+  EXPECT_NE(h->why.find("Rule 17(a)(ii)"), std::string::npos) << h->why;
+  EXPECT_NEAR(*g.compliance_pct, g.safety.score_pct / 16.0, 1e-9);
+}
+
+TEST(Rule17a2, NotWhileTheGiveWayVesselHasManeuvered) {
+  // G slowed: at t = 823 G is near (0, 3000 + 5.5 x 10 + 5 x 313) =
+  // (0, 4620), S at (1062, 6000): range sqrt(1062^2 + 1380^2) = 1741 m
+  // (<= 1852), relative velocity (-6, -5), tau = (6372 + 6900)/61 = 217.6 s,
+  // predicted CPA |(1062 - 1305.6, 1380 - 1088)| = 380 m (< 1000). Yet G has
+  // acted, so S's turn is no Rule 17(a)(ii) action: the full course-change
+  // deduction, 50 (30 - 2)/(30 - 2) = 50 points, and no hindrance for G.
+  const EvalConfig c = Issue13Config();
+  const auto rs = StandOnActsAlone(true, c);
+  const EncounterResult& s = For(rs, "S", "G");
+  ASSERT_EQ(s.role, Role::kCrossingStandOn);
+  EXPECT_EQ(Find(s.penalties, "give-way-not-acting"), nullptr);
+  EXPECT_EQ(Find(s.penalties, "in-extremis"), nullptr);
+  const Penalty* course = Find(s.penalties, "course-change");
+  ASSERT_NE(course, nullptr);
+  EXPECT_NEAR(course->value, 50.0, 1e-9);
+  const EncounterResult& g = For(rs, "G", "S");
+  EXPECT_EQ(Find(g.penalties, "hindrance"), nullptr);
+  const Penalty* why = Find(g.penalties, "no-hindrance");
+  ASSERT_NE(why, nullptr);
+  EXPECT_NE(why->why.find("not forced"), std::string::npos) << why->why;
+}
+
+TEST(Rule17a2, ZeroMayActRangeLeavesOnlyInExtremis) {
+  // may_act_range_m = 0: the turn at 1502 m is charged as before (50 points).
+  EvalConfig c = Issue13Config();
+  c.stand_on.may_act_range_m = 0.0;
+  const auto rs = StandOnActsAlone(false, c);
+  const Penalty* course = Find(For(rs, "S", "G").penalties, "course-change");
+  ASSERT_NE(course, nullptr);
+  EXPECT_NEAR(course->value, 50.0, 1e-9);
+  EXPECT_EQ(Find(For(rs, "G", "S").penalties, "hindrance"), nullptr);
+}
+
 // ---------------------------------------------------------------- item 2
 // Alg. 7 judges the course deviation: a 4 deg port wobble followed by a
 // 40 deg starboard turn is a 40 deg starboard turn.
