@@ -79,6 +79,12 @@ double TurnFromNorth(const Decision& d) {
 
 const AutonomyParams kUsv = ParamsForPreset("usv");
 
+bool Logged(const Decision& d, const std::string& text) {
+  for (const std::string& e : d.events)
+    if (e.find(text) != std::string::npos) return true;
+  return false;
+}
+
 // Geometry of the standard encounters against own (0,0) 000 at 3 m/s:
 //   crossing from starboard: contact (200, 200) heading 270 at 3 m/s. Both
 //     reach (0, 200) at t = 200/3 s: collision course. Range 283 m < 300.
@@ -99,6 +105,8 @@ TEST(Params, DeriveFromTheEvaluatorPresets) {
   EXPECT_EQ(kUsv.release_range_m, 100.0);     // 2 x 50
   EXPECT_EQ(kUsv.in_extremis_range_m, 25.0);  // stand_on.in_extremis_range_m
   EXPECT_EQ(kUsv.in_extremis_cpa_m, 10.0);
+  EXPECT_EQ(kUsv.may_act_range_m, 50.0);  // stand_on.may_act_range_m = R_pref
+  EXPECT_EQ(kUsv.may_act_cpa_m, 25.0);    // R_min
   EXPECT_EQ(kUsv.late_range_m, 25.0);
   EXPECT_EQ(kUsv.waypoint_radius_m, 10.0);
   EXPECT_EQ(kUsv.late_step_s, 3.0);
@@ -110,6 +118,8 @@ TEST(Params, DeriveFromTheEvaluatorPresets) {
   EXPECT_EQ(ship.release_range_m, 3704.0);
   EXPECT_EQ(ship.in_extremis_range_m, 926.0);
   EXPECT_EQ(ship.in_extremis_cpa_m, 185.0);
+  EXPECT_EQ(ship.may_act_range_m, 1852.0);
+  EXPECT_EQ(ship.may_act_cpa_m, 926.0);
   EXPECT_EQ(ship.late_range_m, 926.0);
   EXPECT_EQ(ship.waypoint_radius_m, 185.0);
   EXPECT_EQ(ship.late_step_s, 60.0);
@@ -236,9 +246,38 @@ TEST(Decide, StandOnActsInExtremisToStarboardOnly) {
 TEST(Decide, StandOnDoesNotActAtModerateRange) {
   AutonomyState st;
   (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
-  // Range 42 m (> 25): still holding.
+  // t = 50: contact (-50, 200) heading 090, own (0, 150): range 70.7 m >
+  // may_act_range_m 50 (R_pref), though the contact has not turned and the
+  // predicted CPA is 0: still holding (Rule 17(a)(i)).
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(50, {ContactAt(-50, 200, 90, 3, 0, 150)}, 0, 3, 0, 150), &st);
+  EXPECT_FALSE(st.contacts.at("c1").in_extremis);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+}
+
+TEST(Decide, StandOnActsAloneOnceTheGiveWayVesselPlainlyDoesNot) {
+  AutonomyState st;
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  // t = 56.7: contact (-30, 200) still heading 090 at 3 m/s, own (0, 170):
+  // range sqrt(30^2 + 30^2) = 42.4 m <= 50 (R_pref), relative motion (3, -3)
+  // straight at own: predicted CPA 0 < R_min 25. The give-way vessel has not
+  // maneuvered: Rule 17(a)(ii), the stand-on turns to starboard alone.
   const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
                             Tick(56.7, {ContactAt(-30, 200, 90, 3, 0, 170)}, 0, 3, 0, 170), &st);
+  EXPECT_TRUE(st.contacts.at("c1").in_extremis);
+  EXPECT_GE(TurnFromNorth(d), 30.0) << "a starboard turn of 30 deg or more";
+  EXPECT_TRUE(Logged(d, "the give-way vessel has not maneuvered (Rule 17(a)(ii))"));
+}
+
+TEST(Decide, StandOnKeepsHoldingWhileTheGiveWayVesselActs) {
+  AutonomyState st;
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  // As above, but the contact has turned 10 deg to starboard (heading 100,
+  // 10 >= turn_min_step_deg 3): it is acting, so no Rule 17(a)(ii) turn at
+  // 42.4 m. Its motion (2.954, -0.521) relative (2.954, -3.521) still closes:
+  // the stand-on holds until in extremis (range <= 25 m).
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(56.7, {ContactAt(-30, 200, 100, 3, 0, 170)}, 0, 3, 0, 170), &st);
   EXPECT_FALSE(st.contacts.at("c1").in_extremis);
   EXPECT_EQ(d.order.desired_heading_deg, 0.0);
 }
@@ -301,12 +340,6 @@ sdk::Contact OnOwnFrame035(double starboard_m, double ahead_m) {
   return c;
 }
 
-bool Logged(const Decision& d, const std::string& text) {
-  for (const std::string& e : d.events)
-    if (e.find(text) != std::string::npos) return true;
-  return false;
-}
-
 // t = 0: c1 head-on, own turns to 035. t = 10: c1 dead ahead at 190 m still
 // closes (on 035 w = (0, -3) - (1.721, 2.457), d.w = 190 x -5.457 < 0), and
 // c2 is seen for the first time.
@@ -367,24 +400,43 @@ TEST(Decide, StandOnHoldKeepsTheHeadingSteeredNotTheRoute) {
   EXPECT_FALSE(st.contacts.at("c1").active);
 }
 
-TEST(Decide, StandOnHoldReleasedOncePastCpaAndOpeningBeyondReleaseRange) {
+TEST(Decide, StandOnHoldOnTheRouteReleasedOncePastCpaAndOpeningBeyondReleaseRange) {
+  AutonomyState st;
+  (void)Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st);
+  // The hold is the route's 000 (no other turn). t = 100: the contact, with
+  // its give-way turn done, at (120, 160) heading 090, own at (0, 300):
+  // range sqrt(120^2 + 140^2) = 184.4 m, relative motion (3, -3), d.w = 360
+  // + 420 > 0: opening beyond release_range_m 100, and releasing turns
+  // nothing: released at once.
+  const Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(),
+                            Tick(100, {ContactAt(120, 160, 90, 3, 0, 300)}, 0, 3, 0, 300), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_FALSE(st.contacts.at("c1").active);
+}
+
+TEST(Decide, StandOnHoldOffTheRouteKeptUntilTheContactLeavesDetectionRange) {
   // c2 as in StandOnToPortContactWithoutRiskBarsThePortTurnBack: CPA at
-  // tau 66.7 s (t = 76.7), 70.7 m.
+  // tau 66.7 s (t = 76.7), 70.7 m. The hold is 035, the route 000.
   AutonomyState st;
   (void)TurnForHeadOnThenSee(OnOwnFrame035(-250, 150), &st);
   (void)ReleaseHeadOn(OnOwnFrame035(-100, 0), &st);
-  // t = 80 (tau 70): (-250, 150) + 70 (3, -3) = (-40, -60), past CPA and
-  // opening (d.w = -120 + 180 = 60 > 0) but 72.1 m away (< 100): held.
-  Decision d =
-      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(80, {OnOwnFrame035(-40, -60)}, 35.0), &st);
-  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
   // t = 100 (tau 90): (20, -120), 121.7 m, opening (d.w = 60 + 360 = 420),
   // and opening on the route too (d.w_route = 20 x 4.721 + 120 x 2.457 =
-  // 389 > 0): released, back to 000.
-  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(100, {OnOwnFrame035(20, -120)}, 35.0), &st);
+  // 389 > 0). Released before, but the turn back to 000 would be a 35 deg
+  // port turn inside the certifier's encounter, which lasts until c2 leaves
+  // R_detect (300 m): should c2 close again, it would count as a stand-on
+  // course change. Held.
+  Decision d =
+      Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(100, {OnOwnFrame035(20, -120)}, 35.0), &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
+  EXPECT_TRUE(st.contacts.at("c2").active);
+  // t = 160 (tau 150): (200, -300), 360.6 m > 300: out of the picture,
+  // encounter over, back to 000.
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(160, {OnOwnFrame035(200, -300)}, 35.0),
+             &st);
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
-  ASSERT_EQ(st.contacts.count("c2"), 1u);
   EXPECT_FALSE(st.contacts.at("c2").active);
+  EXPECT_TRUE(Logged(d, "contact c2: out of detection range; encounter over"));
 }
 
 TEST(Decide, StandOnHoldKeptWhileTheRouteHeadingWouldCloseAgain) {
@@ -400,16 +452,10 @@ TEST(Decide, StandOnHoldKeptWhileTheRouteHeadingWouldCloseAgain) {
   // t = 70 (tau 60): (-70, -100), 122.1 m, past CPA and opening (d.w = -210 +
   // 300 = 90 > 0), but the turn back to 000 would close it again (d.w_route =
   // -70 x 4.721 + 100 x 2.457 = -84.7 < 0) and move the CPA after our turn:
-  // held.
+  // held (and diverted from the route in any case).
   d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(70, {OnOwnFrame035(-70, -100)}, 35.0), &st);
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
-  // t = 80 (tau 70): (-40, -130), 136.0 m, opening (d.w = -120 + 390 = 270)
-  // and on the route too (d.w_route = -40 x 4.721 + 130 x 2.457 = 130.6 > 0):
-  // released.
-  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(80, {OnOwnFrame035(-40, -130)}, 35.0), &st);
-  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
-  ASSERT_EQ(st.contacts.count("c2"), 1u);
-  EXPECT_FALSE(st.contacts.at("c2").active);
+  EXPECT_TRUE(st.contacts.at("c2").active);
 }
 
 // ----------------------------------------- several obligations at once (issue 13 item 7)

@@ -1,5 +1,6 @@
 #include "vessel_sdk/reference/autonomy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -26,6 +27,8 @@ AutonomyParams ParamsForPreset(const std::string& preset) {
   p.release_range_m = 2.0 * r.preferred;
   p.in_extremis_range_m = p.eval.stand_on.in_extremis_range_m;  // where Rule 17(b) is compensated
   p.in_extremis_cpa_m = r.near_miss;
+  p.may_act_range_m = p.eval.stand_on.may_act_range_m;  // where Rule 17(a)(ii) is compensated
+  p.may_act_cpa_m = r.minimum;
   p.late_range_m = r.minimum;
   p.waypoint_radius_m = r.near_miss;
   // Times scale with range over speed: ship ranges are ~18.5x the usv ones at
@@ -138,6 +141,9 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   std::snprintf(buf, sizeof buf, format, a, b, c);
   return buf;
 }
+
+// A heading within this of the route's is on the route (deg).
+constexpr double kOnRouteDeg = 1.0;
 
 bool GivesWay(Role r) { return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
 
@@ -258,6 +264,8 @@ void FirstManeuver(const Tick& k, const std::string& id, const evaluator::State&
     }
   } else {  // stand-on
     mem->hold_heading_deg = steering_deg;
+    mem->contact_heading0_deg = other.heading_deg;
+    mem->contact_speed0_mps = other.speed_mps;
     if (k.behavior == Behavior::kStandOnManeuver) {
       mem->order_heading_deg = common::Wrap360(k.own.heading_deg + k.p.standon_turn_deg);
       k.Note(id, Fmt("stand-on, but turning %.0f deg to starboard (faulty)", k.p.standon_turn_deg));
@@ -329,19 +337,43 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
   const bool recloses_on_route =
       !GivesWay(mem->role) &&
       GeometryOf(OnHeading(k.own, k.route.desired_heading_deg), other).closing;
-  if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route) {
+  // A stand-on vessel diverted from its route (holding a turn's heading, or
+  // after its own Rule 17 turn) keeps it while the contact is in the
+  // picture: the certifier's encounter lasts until the contact leaves
+  // R_detect, and should the contact close again (say, an overtaking vessel
+  // resuming its course) the turn back would come before the new CPA and
+  // count as a stand-on course change. ReleaseUnseen ends it.
+  const std::optional<double> mine =
+      mem->order_heading_deg ? mem->order_heading_deg : mem->hold_heading_deg;
+  const bool diverted = !GivesWay(mem->role) && mine &&
+                        std::abs(AngleDiff(*mine, k.route.desired_heading_deg)) > kOnRouteDeg;
+  if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route && !diverted) {
     mem->active = false;
     k.Note(id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
     return;
   }
   if (k.behavior == Behavior::kIgnore) return;
-  if (!GivesWay(mem->role) && !mem->in_extremis && g.closing &&
-      g.range_m <= p.in_extremis_range_m && g.cpa.r_m < p.in_extremis_cpa_m) {
-    mem->in_extremis = true;
-    mem->order_heading_deg = EscapeHeading(p, k.own, other, k.side);
-    k.Note(id, Fmt("in extremis (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m,
-                   g.cpa.r_m) +
-                   k.side_name + Fmt(", heading %03.0f", *mem->order_heading_deg));
+  if (!GivesWay(mem->role) && !mem->in_extremis && g.closing) {
+    const evaluator::ManeuverConfig& m = p.eval.maneuver;
+    // Detectable as the certifier detects it: a turn of at least the
+    // listed-turn size (turn_min_step_deg) or the give-way threshold.
+    const double turn_md = std::max(m.give_way_min_turn_deg, m.turn_min_step_deg);
+    const bool contact_held =
+        std::abs(AngleDiff(other.heading_deg, mem->contact_heading0_deg)) < turn_md &&
+        std::abs(other.speed_mps - mem->contact_speed0_mps) < m.min_speed_change_mps;
+    const char* why = nullptr;
+    if (g.range_m <= p.in_extremis_range_m && g.cpa.r_m < p.in_extremis_cpa_m)
+      why = "in extremis";
+    else if (contact_held && g.range_m <= p.may_act_range_m && g.cpa.r_m < p.may_act_cpa_m)
+      why = "the give-way vessel has not maneuvered (Rule 17(a)(ii))";
+    if (why != nullptr) {
+      mem->in_extremis = true;
+      mem->order_heading_deg = EscapeHeading(p, k.own, other, k.side);
+      k.Note(id,
+             std::string(why) +
+                 Fmt(" (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m, g.cpa.r_m) +
+                 k.side_name + Fmt(", heading %03.0f", *mem->order_heading_deg));
+    }
   }
   if (k.behavior == Behavior::kLate && GivesWay(mem->role) && g.closing &&
       g.range_m <= p.late_range_m && g.cpa.r_m < p.risk_cpa_m &&

@@ -29,10 +29,16 @@
 //     contact; never the route's while diverted from it) and the speed.
 //     Released once past CPA, opening beyond release_range_m and not closing
 //     again on the route heading (so the turn back to the route is never a
-//     stand-on course change, e.g. a port turn against Rule 17(c)). In
-//     extremis only (range <= in_extremis_range_m and predicted CPA <
-//     in_extremis_cpa_m): the starboard turn (30..max_turn_deg) that
-//     maximises the predicted CPA.
+//     stand-on course change, e.g. a port turn against Rule 17(c)); while the
+//     vessel is diverted from its route, only once the contact leaves the
+//     detection range (the certifier's end of the encounter), since a later
+//     closer approach would make the turn back a stand-on course change. It
+//     acts alone only when Rule 17 allows it: (a)(ii) the give-way contact
+//     has made no detectable maneuver (turn below turn_min_step_deg and
+//     give_way_min_turn_deg, speed change below min_speed_change_mps) by may_act_range_m with a
+//     predicted CPA below may_act_cpa_m; (b) in extremis (range <=
+//     in_extremis_range_m and predicted CPA < in_extremis_cpa_m). Then: the
+//     starboard turn (30..max_turn_deg) that maximises the predicted CPA.
 //   * With several contacts, the active avoidance heading farthest from the
 //     route heading wins (a give-way duty governs over stand-on holds); else
 //     the stand-on hold farthest to starboard of the route (never back to an
@@ -99,11 +105,15 @@ struct AutonomyParams {
   double turn_step_deg = 5.0;         ///< search step between the two
   double in_extremis_range_m = 25.0;  ///< stand-on may act only this close (= R_min)
   double in_extremis_cpa_m = 10.0;    ///< ... and with a predicted CPA below this (= R_nm)
-  double late_range_m = 25.0;         ///< kLate acts only this close (= R_min)
-  double late_turn_deg = 10.0;        ///< kLate's turn
-  double late_step_s = 3.0;           ///< kLate's minimum time between two turns
-  double standon_turn_deg = 20.0;     ///< kStandOnManeuver's wrong early turn
-  double waypoint_radius_m = 10.0;    ///< a waypoint is reached within this (= R_nm)
+  /// Rule 17(a)(ii): a stand-on vessel acts alone from this range on when the
+  /// give-way contact has not maneuvered (= eval stand_on.may_act_range_m) ...
+  double may_act_range_m = 50.0;
+  double may_act_cpa_m = 25.0;      ///< ... and the predicted CPA is below this (= R_min)
+  double late_range_m = 25.0;       ///< kLate acts only this close (= R_min)
+  double late_turn_deg = 10.0;      ///< kLate's turn
+  double late_step_s = 3.0;         ///< kLate's minimum time between two turns
+  double standon_turn_deg = 20.0;   ///< kStandOnManeuver's wrong early turn
+  double waypoint_radius_m = 10.0;  ///< a waypoint is reached within this (= R_nm)
   /// The certifier's configuration: entry criteria for the classification
   /// and the crossing pass-ahead window.
   evaluator::EvalConfig eval = evaluator::Preset("usv");
@@ -125,7 +135,11 @@ struct ContactMemory {
   /// Stand-on: the heading held while active (what the vessel steered when
   /// the duty began, not necessarily the route heading).
   std::optional<double> hold_heading_deg;
-  bool in_extremis = false;                  ///< the stand-on in-extremis turn was taken
+  bool in_extremis = false;  ///< the stand-on turn of Rule 17(a)(ii) or (b) was taken
+  /// Stand-on: the contact's heading (deg) and speed (m/s) when the duty
+  /// began, to tell whether the give-way vessel has maneuvered since.
+  double contact_heading0_deg = 0.0;
+  double contact_speed0_mps = 0.0;
   std::optional<double> last_late_turn_t_s;  ///< kLate: time of its last turn
 };
 
