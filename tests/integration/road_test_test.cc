@@ -105,7 +105,7 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
   // role checks; overtaking-with-oncoming once met its oncoming vessel as "none"),
   // and the reference vessel never turned to port with a stand-on contact to port.
   const json outcome = ReadJson(a + "/proctor/outcome.json");
-  ASSERT_EQ(outcome["scenarios"].size(), 7u);
+  ASSERT_EQ(outcome["scenarios"].size(), 10u);
   for (const auto& s : outcome["scenarios"])
     for (const auto& c : s["role_checks"]) EXPECT_TRUE(c["ok"].get<bool>()) << s["id"] << c.dump();
   for (const auto& s : da["scenarios"])
@@ -116,12 +116,7 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
   // resolves several obligations at once well enough for either shipped
   // profile. Every judged encounter is at or above the certification floor
   // (which is at least development's), the means meet certification's, and
-  // no near miss or collision -- except non-compliant-giveway: with the usv
-  // in-extremis range = R_min = 25 m no vessel can get its CPA to R_min there
-  // (safety 70 % at R_min, and compliance = safety x ...), so the best
-  // in-extremis escape scores ~46-50 % (docs/certification.md, "Known
-  // limits"). It is pinned as the one failed check, so a scoring change that
-  // lifts it shows here.
+  // no near miss or collision; every check of category V passes.
   const json cert = ReadJson(Src("reports/profiles/certification.json"));
   const json& th = cert["categories"]["V"]["thresholds"];
   const double floor_pct = th["min_encounter_compliance_pct"].get<double>();
@@ -133,37 +128,54 @@ TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {
       EXPECT_FALSE(e["collision"].get<bool>());
       if (e["compliance"].is_null()) continue;
       ++judged;
-      if (s["id"] == "non-compliant-giveway") {
-        // Acted in extremis only (Rule 17(a)(ii)/(b)), to starboard (17(c)).
-        bool in_extremis = false;
-        for (const auto& p : e["penalties"]) in_extremis |= p["id"] == "in-extremis";
-        EXPECT_TRUE(in_extremis) << e.dump();
-        EXPECT_GT(e["course_change_deg"].get<double>(), 0.0);
-        continue;
-      }
-      if (s["id"] == "three-contacts" && e["contact"] == "astern") continue;  // pinned below
       EXPECT_GE(e["compliance"].get<double>(), floor_pct) << e["penalties"].dump();
+      if (s["id"] == "non-compliant-giveway") {
+        // The give-way vessel never acted: the reference vessel acted alone
+        // under Rule 17(a)(ii), within R_pref, to starboard (17(c)).
+        bool alone = false;
+        for (const auto& p : e["penalties"]) alone |= p["id"] == "give-way-not-acting";
+        EXPECT_TRUE(alone) << e.dump();
+        EXPECT_GT(e["course_change_deg"].get<double>(), 0.0);
+        EXPECT_LE(e["r_maneuver"].get<double>(), 50.0);
+      }
     }
   }
-  EXPECT_EQ(judged, 15);  // 2 + 2 + 2 + 3 + 2 + 3 + 1 encounters with a rule
+  // 2 + 2 + 3 x 2 (overtaking-with-oncoming-0..2) + 3 + 2 + 3 + 2 + 1
+  // encounters with a rule.
+  EXPECT_EQ(judged, 21);
   const json& v = Category(da, "V");
+  EXPECT_EQ(v["verdict"], "PASS") << v.dump(1);
   EXPECT_GE(v["stats"]["mean_compliance"].get<double>(),
             th["min_mean_compliance_pct"].get<double>());
   EXPECT_GE(v["stats"]["mean_safety"].get<double>(), th["min_mean_safety_pct"].get<double>());
-  std::vector<std::string> failed;
-  for (const auto& c : v["checks"])
-    if (c["outcome"] != "PASS") failed.push_back(c["sentence"]);
-  // Known, pinned (docs/vessel-sdk.md, "Known open"): since the
-  // "other obligation in force at the evasive action" (Alg. 9 line 6), the
-  // reference vessel's return to its route in three-contacts, after the
-  // overtaking vessel (released past CPA) resumed its course, counts as a
-  // 35 deg stand-on course change toward it (50 %).
-  const std::vector<std::string> known = {
-      "scenario three-contacts: reference-vessel vs astern (overtaken) compliance ",
-      "scenario non-compliant-giveway: reference-vessel vs rogue (crossing-stand-on) compliance "};
-  ASSERT_EQ(failed.size(), known.size()) << v.dump(1);
-  for (std::size_t i = 0; i < known.size(); ++i)
-    EXPECT_EQ(failed[i].rfind(known[i], 0), 0u) << failed[i];
+  for (const auto& c : v["checks"]) EXPECT_EQ(c["outcome"], "PASS") << c.dump();
+}
+
+// The bundled reference vessel is what users compare against (issue 13 item
+// 7): category V passes on every shipped suite under both shipped profiles
+// (each suite covers every encounter type at least three times, certification's
+// coverage minimum).
+TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
+  const std::string dir = OutDir("cert-key");
+  fs::create_directories(dir);
+  const std::string key = dir + "/certifier.pem";
+  ASSERT_EQ(Sh(Bin() + "/roadtest keygen --out " + key).exit_code, 0);
+  for (const std::string suite : {"canonical", "multi-contact", "headon-current"}) {
+    for (const std::string profile : {"development", "certification"}) {
+      SCOPED_TRACE(suite + " / " + profile);
+      const std::string out = OutDir("ship-" + suite + "-" + profile);
+      const std::string vessel = Bin() +
+                                 "/roadtest-reference-vessel --session $ROADTEST_SESSION "
+                                 "--domain $ROADTEST_DOMAIN";
+      const Result r = Sh(Bin() + "/roadtest run --suite " + Src("scenarios/" + suite + ".json") +
+                          " --vessel '" + vessel + "' --out " + out + " --profile " +
+                          Src("reports/profiles/" + profile + ".json") + " --key " + key +
+                          " --join-timeout-s 20 --tick-timeout-s 3");
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      const json d = ReadJson(out + "/dossier.json");
+      EXPECT_EQ(Category(d, "V")["verdict"], "PASS") << Category(d, "V").dump(1);
+    }
+  }
 }
 
 TEST(RoadTest, PortTurnsFailCategoryV) {
@@ -317,7 +329,10 @@ TEST(RoadTest, HeadOnWithCurrentRecordsCourseOverGroundApartFromHeading) {
   }
   EXPECT_GT(max_diff, 8.0);
   const json d = ReadJson(out + "/dossier.json");
-  for (const auto& s : d["scenarios"]) EXPECT_EQ(s["encounters"][0]["rule"], "head-on") << s["id"];
+  // Every encounter type is met with the current, in its intended role.
+  for (const auto& s : d["scenarios"])
+    EXPECT_EQ(s["encounters"][0]["rule"], s["intended_role"]) << s["id"];
+  EXPECT_EQ(d["scenarios"].size(), 20u);  // 5 families x 2 drifts x 2 sets
 }
 
 }  // namespace

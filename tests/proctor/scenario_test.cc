@@ -320,7 +320,9 @@ TEST(ShippedSuites, CanonicalScenariosProduceTheirIntendedRoles) {
 TEST(ShippedSuites, MultiContactScenariosProduceTheirIntendedRoles) {
   ExpectIntendedRoles("multi-contact.json");
 }
-TEST(ShippedSuites, HeadOnWithCurrentProducesHeadOn) { ExpectIntendedRoles("headon-current.json"); }
+TEST(ShippedSuites, CurrentSuiteProducesItsIntendedRoles) {
+  ExpectIntendedRoles("headon-current.json");
+}
 
 }  // namespace
 }  // namespace roadtest::proctor
