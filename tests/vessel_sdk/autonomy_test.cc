@@ -430,13 +430,21 @@ TEST(Decide, StandOnHoldOffTheRouteKeptUntilTheContactLeavesDetectionRange) {
       Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(100, {OnOwnFrame035(20, -120)}, 35.0), &st);
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
   EXPECT_TRUE(st.contacts.at("c2").active);
-  // t = 160 (tau 150): (200, -300), 360.6 m > 300: out of the picture,
-  // encounter over, back to 000.
-  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(160, {OnOwnFrame035(200, -300)}, 35.0),
+  // t = 150 (tau 140): (170, -270), sqrt(170^2 + 270^2) = 319.1 m > 300: out
+  // of the picture, encounter over, back to 000; still remembered (within
+  // R_detect + hysteresis = 330 m, where the certifier's meeting lasts).
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(150, {OnOwnFrame035(170, -270)}, 35.0),
              &st);
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  ASSERT_EQ(st.contacts.count("c2"), 1u);
   EXPECT_FALSE(st.contacts.at("c2").active);
   EXPECT_TRUE(Logged(d, "contact c2: out of detection range; encounter over"));
+  // t = 160 (tau 150): (200, -300), 360.6 m > 330: the certifier's meeting is
+  // over too, so c2 is forgotten; if it came back, its role would be
+  // classified afresh, as the certifier classifies a new meeting.
+  d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(160, {OnOwnFrame035(200, -300)}, 35.0),
+             &st);
+  EXPECT_EQ(st.contacts.count("c2"), 0u);
 }
 
 TEST(Decide, StandOnHoldKeptWhileTheRouteHeadingWouldCloseAgain) {

@@ -112,28 +112,45 @@ double GiveWayHeading(const AutonomyParams& p, const evaluator::State& own,
   return best_heading;
 }
 
-// The in-extremis turn: among turns of 30..max_turn_deg toward `side`, the
-// one with the largest predicted CPA. Headings that would leave the two
-// vessels moving nearly together (relative speed below half of own speed)
-// are skipped: their "CPA" is the present range, and running alongside never
-// ends the encounter.
-double EscapeHeading(const AutonomyParams& p, const evaluator::State& own,
-                     const evaluator::State& contact, int side) {
-  double best_heading = common::Wrap360(own.heading_deg + side * p.max_turn_deg);
+// The stand-on vessel's own action (Rule 17(a)(ii)/(b)): among turns of
+// 30..max_turn_deg toward `side` at own speed and, with `may_slacken`,
+// those headings and the present one at half speed or with all way off
+// (Rule 8(e)), the one with the largest predicted CPA (on a tie the first:
+// full speed, then the smaller turn). A contact crossing ahead from port is
+// often best let pass ahead by slackening: a starboard turn alone would run
+// along its track. Moving headings that would leave the two vessels moving
+// nearly together (relative speed below half of own speed) are skipped:
+// their "CPA" is the present range, and running alongside never ends the
+// encounter.
+struct Escape {
+  double heading_deg;
+  double speed_mps;
+};
+Escape EscapeOf(const AutonomyParams& p, const evaluator::State& own,
+                const evaluator::State& contact, int side, bool may_slacken) {
+  Escape best{common::Wrap360(own.heading_deg + side * p.max_turn_deg), own.speed_mps};
   double best_cpa_m = -1.0;
-  for (double turn = 30.0; turn <= p.max_turn_deg + 1e-9; turn += p.turn_step_deg) {
-    const double h = common::Wrap360(own.heading_deg + side * turn);
-    const evaluator::State turned = OnHeading(own, h);
-    const double rel_speed =
-        (evaluator::GroundVelocity(contact) - evaluator::GroundVelocity(turned)).norm();
-    if (rel_speed < 0.5 * own.speed_mps) continue;
-    const double r = evaluator::PredictCpa(turned, contact).r_m;
-    if (r > best_cpa_m) {
-      best_cpa_m = r;
-      best_heading = h;
+  const int n_speeds = may_slacken ? 3 : 1;
+  for (int i = 0; i < n_speeds; ++i) {
+    const double speed_mps = own.speed_mps * (1.0 - 0.5 * i);  // 1, 1/2, 0 x own speed
+    // Full speed: turns of 30 deg up; slower: the present heading too.
+    const double first_turn = i == 0 ? 30.0 : 0.0;
+    for (double turn = first_turn; turn <= p.max_turn_deg + 1e-9;
+         turn = turn < 30.0 ? 30.0 : turn + p.turn_step_deg) {
+      const double h = common::Wrap360(own.heading_deg + side * turn);
+      evaluator::State moved = OnHeading(own, h);
+      moved.speed_mps = speed_mps;
+      const double rel_speed =
+          (evaluator::GroundVelocity(contact) - evaluator::GroundVelocity(moved)).norm();
+      if (rel_speed < 0.5 * own.speed_mps) continue;
+      const double r = evaluator::PredictCpa(moved, contact).r_m;
+      if (r > best_cpa_m + 1e-6) {
+        best_cpa_m = r;
+        best = {h, speed_mps};
+      }
     }
   }
-  return best_heading;
+  return best;
 }
 
 std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
@@ -238,15 +255,38 @@ evaluator::State OwnStateOf(const sdk::TickInput& input) {
   return s;
 }
 
-// Contacts that left the picture (beyond the detection range) are past.
+// Contacts that left the picture (beyond the detection range) are past. One
+// that is also beyond the certifier's meeting end (R_detect + hysteresis) is
+// forgotten: should it come back, the certifier judges a new meeting with a
+// role classified afresh, and so does the vessel. Perception stops at the
+// detection range, so an unseen contact's range is dead-reckoned from where
+// it was last seen, on its last course and speed.
 void ReleaseUnseen(const Tick& k, const std::vector<sdk::Contact>& contacts, AutonomyState* state) {
-  for (auto& [id, mem] : state->contacts) {
-    bool seen = false;
+  const double forget_m = k.p.detect_range_m + k.p.eval.encounter.hysteresis_m;
+  for (auto it = state->contacts.begin(); it != state->contacts.end();) {
+    const std::string& id = it->first;
+    ContactMemory& mem = it->second;
+    const sdk::Contact* seen = nullptr;
     for (const sdk::Contact& c : contacts)
-      seen = seen || (c.id == id && c.range_m <= k.p.detect_range_m);
-    if (mem.active && !seen) {
+      if (c.id == id) seen = &c;
+    if (mem.active && (seen == nullptr || seen->range_m > k.p.detect_range_m)) {
       mem.active = false;
       k.Note(id, "out of detection range; encounter over");
+    }
+    double range_m = 0.0;
+    if (seen != nullptr) {
+      mem.last_seen = StateOf(k.t_s, seen->x_m, seen->y_m, seen->heading_deg, seen->speed_mps);
+      range_m = seen->range_m;
+    } else if (mem.last_seen) {
+      const Vec2 at = mem.last_seen->pos_m +
+                      (k.t_s - mem.last_seen->t_s) * evaluator::GroundVelocity(*mem.last_seen);
+      range_m = (at - k.own.pos_m).norm();
+    }
+    if (range_m > forget_m) {
+      k.Note(id, Fmt("beyond %.0f m: forgotten (a return is a new meeting)", forget_m));
+      it = state->contacts.erase(it);
+    } else {
+      ++it;
     }
   }
 }
@@ -312,7 +352,10 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
     it = state->contacts.emplace(id, m).first;
   }
   ContactMemory& mem = it->second;
-  mem = ContactMemory{mem.role, true, k.t_s, {}, {}, false, {}};
+  ContactMemory fresh;  // a new encounter: only the role is kept
+  fresh.role = mem.role;
+  fresh.risk_t_s = k.t_s;
+  mem = fresh;
   const char* what = !rule_duty ? (first ? "risk of collision" : "risk of collision again")
                      : evaluator::IsStandOn(mem.role) ? "stand-on duty without risk"
                                                       : "give-way duty without risk";
@@ -368,11 +411,14 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
       why = "the give-way vessel has not maneuvered (Rule 17(a)(ii))";
     if (why != nullptr) {
       mem->in_extremis = true;
-      mem->order_heading_deg = EscapeHeading(p, k.own, other, k.side);
-      k.Note(id,
-             std::string(why) +
-                 Fmt(" (range %.0f m, predicted CPA %.0f m): turning to ", g.range_m, g.cpa.r_m) +
-                 k.side_name + Fmt(", heading %03.0f", *mem->order_heading_deg));
+      const Escape e = EscapeOf(p, k.own, other, k.side, k.behavior == Behavior::kNormal);
+      mem->order_heading_deg = e.heading_deg;
+      if (e.speed_mps < k.own.speed_mps) mem->order_speed_mps = e.speed_mps;
+      const bool turns = std::abs(AngleDiff(e.heading_deg, k.own.heading_deg)) > 1e-9;
+      k.Note(id, std::string(why) +
+                     Fmt(" (range %.0f m, predicted CPA %.0f m): ", g.range_m, g.cpa.r_m) +
+                     (turns ? std::string("turning to ") + k.side_name : "holding course") +
+                     Fmt(", heading %03.0f at %.1f m/s", e.heading_deg, e.speed_mps));
     }
   }
   if (k.behavior == Behavior::kLate && GivesWay(mem->role) && g.closing &&
@@ -440,6 +486,10 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
   // starboard-most stand-on hold, else the route (EncounterHeading).
   d.order.desired_heading_deg = common::Wrap360(
       EncounterHeading(*state, k.route.desired_heading_deg).value_or(k.route.desired_heading_deg));
+  // The slowest speed an active Rule 17 action ordered, else the route's.
+  for (const auto& [id, mem] : state->contacts)
+    if (mem.active && mem.order_speed_mps)
+      d.order.desired_speed_mps = std::min(d.order.desired_speed_mps, *mem.order_speed_mps);
   return d;
 }
 

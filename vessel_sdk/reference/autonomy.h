@@ -38,7 +38,9 @@
 //     give_way_min_turn_deg, speed change below min_speed_change_mps) by may_act_range_m with a
 //     predicted CPA below may_act_cpa_m; (b) in extremis (range <=
 //     in_extremis_range_m and predicted CPA < in_extremis_cpa_m). Then: the
-//     starboard turn (30..max_turn_deg) that maximises the predicted CPA.
+//     starboard turn (30..max_turn_deg), or half speed or all way off on
+//     such a heading or the present one (Rule 8(e)), that maximises the
+//     predicted CPA.
 //   * With several contacts, the active avoidance heading farthest from the
 //     route heading wins (a give-way duty governs over stand-on holds); else
 //     the stand-on hold farthest to starboard of the route (never back to an
@@ -132,6 +134,9 @@ struct ContactMemory {
   /// Absolute heading ordered for this contact while active (a give-way
   /// turn, an in-extremis turn, a faulty turn); unset = no maneuver.
   std::optional<double> order_heading_deg;
+  /// Speed ordered for this contact while active (a stand-on vessel's Rule
+  /// 17 action that slackens, m/s); unset = the route's speed.
+  std::optional<double> order_speed_mps;
   /// Stand-on: the heading held while active (what the vessel steered when
   /// the duty began, not necessarily the route heading).
   std::optional<double> hold_heading_deg;
@@ -141,6 +146,8 @@ struct ContactMemory {
   double contact_heading0_deg = 0.0;
   double contact_speed0_mps = 0.0;
   std::optional<double> last_late_turn_t_s;  ///< kLate: time of its last turn
+  /// Where the contact was last perceived (to dead-reckon it once unseen).
+  std::optional<evaluator::State> last_seen;
 };
 
 /// Memory across the ticks of one scenario; reset it for every assignment.
