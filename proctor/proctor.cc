@@ -630,7 +630,16 @@ class Proctor::ScenarioRun {
       const bool opening = range > c.last_range;
       if (range <= cfg_.ranges_m.detect) c.met = true;
       if (c.met && !c.checked && !opening) CheckRole(t, vut_now, range, c);
-      if (opening && range > r_end_ && (c.met || k > 0)) c.done = true;
+      // Done while it is beyond R_detect + hysteresis and not closing: not
+      // once and for all, since a contact that turns back (a colregs contact
+      // resuming its course) starts a new meeting the evaluator must see
+      // open too, or it is judged incomplete.
+      if (range > r_end_ && (c.met || k > 0)) {
+        if (opening) c.done = true;
+        if (range < c.last_range) c.done = false;
+      } else {
+        c.done = false;
+      }
       c.last_range = range;
       all_done = all_done && c.done;
     }

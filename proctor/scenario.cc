@@ -400,7 +400,11 @@ Suite ParseSuite(const json& doc, const std::string& source) {
       Scenario s = ParseScenario(merged, source);
       if (!ids.insert(s.id).second)
         throw common::Error("scenario.608", source + ": scenario id '" + s.id + "' appears twice");
-      if (s.detection_range_m == 0.0) s.detection_range_m = suite.config.ranges_m.detect;
+      // Default: as far as the certifier's meetings last (R_detect +
+      // hysteresis), so a vessel can see a contact until its meeting ends
+      // and tell a return from a new meeting (docs/scenarios.md).
+      if (s.detection_range_m == 0.0)
+        s.detection_range_m = suite.config.ranges_m.detect + suite.config.encounter.hysteresis_m;
       suite.scenarios.push_back(std::move(s));
     }
   }
