@@ -281,8 +281,13 @@ TEST(OneSessionPerId, ASessionInUseOnTheDomainIsRefusedAtStart) {
                               Src("tests/data/integration/two-scenarios.json") + " --session " +
                               session + " --domain " + domain + " --join-timeout-s 8 --out ";
   // The first proctor waits for a vessel that never comes (8 s per scenario).
+  // The second starts once the first announces: its first scenario's event
+  // log exists (a fixed delay raced a loaded machine's start-up), plus 1 s
+  // for discovery.
   ASSERT_EQ(std::system((proctor + a + " > /dev/null 2>&1 &").c_str()), 0);
-  const Result second = Sh("sleep 1 && " + proctor + b);
+  const Result second =
+      Sh("for i in $(seq 100); do [ -e " + a +
+         "/events-head-on.jsonl ] && break; sleep 0.1; done; sleep 1 && " + proctor + b);
   EXPECT_EQ(second.exit_code, 2) << second.output;
   EXPECT_NE(second.output.find("[roadtest.dds.103] session " + session +
                                " is already in use on DDS domain " + domain +
