@@ -117,7 +117,10 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
   CLI::App* c =
       app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
   c->add_option("--suite", ro->suite_path, "Scenario suite JSON")->required();
-  c->add_option("--vessel", ro->vessel_command, "Shell command that starts the vessel under test")
+  c->add_option("--vessel", ro->vessel_command,
+                "Shell command that starts the vessel under test; it runs with ROADTEST_SESSION, "
+                "ROADTEST_DOMAIN and ROADTEST_SECURITY set, which the vessel SDK reads, so a "
+                "bare binary joins")
       ->required();
   c->add_option("--out", ro->out_dir, "Output folder")->required();
   c->add_option("--profile", ro->profile_path,

@@ -458,14 +458,25 @@ Status VesselClient::Create(const VesselIdentity& identity, const ClientOptions&
                             std::unique_ptr<VesselClient>* client) {
   client->reset();
   try {
-    if (Status st = internal::ValidateIdentity(identity); !st.ok()) return st;
+    // `roadtest run` hands the session over in ROADTEST_SESSION, so a vessel
+    // binary runs as a bare command (docs/vessel-sdk.md).
+    VesselIdentity resolved = identity;
+    if (resolved.session.empty()) {
+      if (const char* env = std::getenv("ROADTEST_SESSION")) resolved.session = env;
+      if (resolved.session.empty())
+        return Status(StatusCode::kInvalidArgument,
+                      "[roadtest.sdk.101] VesselIdentity.session is empty and ROADTEST_SESSION "
+                      "is not set: give the proctor's session id (roadtest run sets "
+                      "ROADTEST_SESSION for the vessel it starts)");
+    }
+    if (Status st = internal::ValidateIdentity(resolved); !st.ok()) return st;
     int domain = 0;
     if (Status st = internal::ResolveOptions(options, std::getenv("ROADTEST_DOMAIN"), &domain);
         !st.ok()) {
       return st;
     }
     auto impl = std::make_unique<Impl>();
-    impl->identity = identity;
+    impl->identity = resolved;
     impl->options = options;
     impl->domain_id = domain;
     if (Status st = impl->SetUp(); !st.ok()) return st;

@@ -103,7 +103,9 @@ expect_in("${last_err}"
 # road-test CA and the development key it makes go to a private config
 # folder, not the user's.
 set(ENV{XDG_CONFIG_HOME} ${WORK_DIR}/xdg)
-set(vessel "'${prefix}/bin/roadtest-reference-vessel' --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN")
+# The vessel is a bare command: the SDK takes ROADTEST_SESSION and
+# ROADTEST_DOMAIN, which roadtest run sets.
+set(vessel "${prefix}/bin/roadtest-reference-vessel")
 run("roadtest run from the prefix" 0 ${prefix}/bin/roadtest run
     --suite ${prefix}/share/roadtest/scenarios/canonical.json --vessel ${vessel}
     --out ${WORK_DIR}/run --join-timeout-s 20 --tick-timeout-s 3)
@@ -112,3 +114,13 @@ expect_in("${last_out}" "V     PASS" "roadtest run")
 run("roadtest verify --rescore" 0 ${prefix}/bin/roadtest verify ${WORK_DIR}/run/dossier.json.dsse
     --key ${WORK_DIR}/run/signing-key.pub --rescore)
 expect_in("${last_out}" "reproduced exactly" "roadtest verify")
+
+# 6. The SDK example built against the install, as a bare --vessel command
+# (docs/vessel-sdk.md, the example): it joins every scenario and, holding its
+# course, fails category V (exit 1) with a complete dossier.
+run("roadtest run --vessel hold_course" 1 ${prefix}/bin/roadtest run
+    --suite ${prefix}/share/roadtest/scenarios/canonical.json
+    --vessel ${WORK_DIR}/sdk-build/hold_course
+    --out ${WORK_DIR}/run-example --join-timeout-s 20 --tick-timeout-s 3)
+expect_in("${last_out}" "[15/15] overtaken-2" "roadtest run --vessel hold_course")
+expect_in("${last_out}" "V     FAIL" "roadtest run --vessel hold_course")

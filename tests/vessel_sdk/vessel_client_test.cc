@@ -20,6 +20,7 @@
 // another process on the domain cannot disturb a test.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <future>
 #include <memory>
@@ -397,6 +398,38 @@ TEST(Client, InvalidSessionIsAStatusNotAnException) {
   EXPECT_EQ(st.message(),
             "[roadtest.dds.101] session_id = 's*' must be 1..64 characters of [A-Za-z0-9._-]");
   EXPECT_EQ(client, nullptr);
+}
+
+// `roadtest run` hands the session over in ROADTEST_SESSION; an identity
+// without one takes it (issue 14: a bare `--vessel ./bin` joins).
+TEST(Client, EmptySessionIsTakenFromRoadtestSession) {
+  const char* saved = std::getenv("ROADTEST_SESSION");
+  const std::string restore = saved ? saved : "";
+  ::unsetenv("ROADTEST_SESSION");
+  std::unique_ptr<VesselClient> client;
+  Status st = VesselClient::Create(Identity(""), Options(), &client);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(st.message(),
+            "[roadtest.sdk.101] VesselIdentity.session is empty and ROADTEST_SESSION is not set: "
+            "give the proctor's session id (roadtest run sets ROADTEST_SESSION for the vessel it "
+            "starts)");
+  EXPECT_EQ(client, nullptr);
+  const std::string session = PrivateSession("from-env");
+  ::setenv("ROADTEST_SESSION", session.c_str(), 1);
+  st = VesselClient::Create(Identity(""), Options(), &client);
+  ASSERT_TRUE(st.ok()) << st.ToString();
+  EXPECT_EQ(client->identity().session, session);
+  // A bad value names the variable's value as any session id would be.
+  ::setenv("ROADTEST_SESSION", "s*", 1);
+  client.reset();
+  st = VesselClient::Create(Identity(""), Options(), &client);
+  EXPECT_EQ(st.message(),
+            "[roadtest.dds.101] session_id = 's*' must be 1..64 characters of [A-Za-z0-9._-]");
+  if (saved) {
+    ::setenv("ROADTEST_SESSION", restore.c_str(), 1);
+  } else {
+    ::unsetenv("ROADTEST_SESSION");
+  }
 }
 
 TEST(Client, NoProctorIsDeadlineExceeded) {

@@ -1,5 +1,7 @@
 // A complete vessel under test: joins a road-test session and holds the
-// course and speed it starts with. Usage: hold_course SESSION [VESSEL_ID]
+// course and speed it starts with. Usage: hold_course [SESSION [VESSEL_ID]];
+// without SESSION the SDK takes ROADTEST_SESSION, as `roadtest run` sets it,
+// so `roadtest run --vessel ./hold_course` needs no arguments.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,12 +22,8 @@ class HoldCourse : public sdk::Handler {
 };
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: hold_course SESSION [VESSEL_ID]\n";
-    return 2;
-  }
-  sdk::VesselIdentity id;  // who we are; units and rules in roadtest/vessel_sdk.h
-  id.session = argv[1];
+  sdk::VesselIdentity id;              // who we are; units and rules in roadtest/vessel_sdk.h
+  if (argc > 1) id.session = argv[1];  // else ROADTEST_SESSION
   id.vessel_id = argc > 2 ? argv[2] : "hold-course";
   id.vendor = "example";
   id.length_m = 4.0;

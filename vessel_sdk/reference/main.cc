@@ -68,7 +68,9 @@ struct Options {
 // Declares every option of `app`, each parsed into its field of `o`.
 void DeclareOptions(CLI::App* app, Options* o) {
   app->set_version_flag("--version", std::string(ROADTEST_VERSION));
-  app->add_option("--session", o->session, "Session id to join (the proctor's)")->required();
+  app->add_option("--session", o->session,
+                  "Session id to join (the proctor's; default ROADTEST_SESSION, which roadtest "
+                  "run sets)");
   app->add_option("--vessel-id", o->vessel_id, "This vessel's id in the session")
       ->capture_default_str();
   app->add_option("--behavior", o->behavior_name,

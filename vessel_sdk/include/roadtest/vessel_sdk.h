@@ -133,7 +133,9 @@ Status ParseNetwork(std::string_view name, Network* network);
 /// Who the vessel is. Sent once, in the Join; the proctor and the dossier
 /// show it. Ids are 1..64 characters of [A-Za-z0-9._-].
 struct VesselIdentity {
-  std::string session;              ///< session id to join (the proctor's --session)
+  /// Session id to join (the proctor's --session). Empty: the environment
+  /// variable ROADTEST_SESSION, which `roadtest run` sets for the vessel.
+  std::string session;
   std::string vessel_id;            ///< unique within the session
   std::string vendor;               ///< free text
   std::string vessel_name;          ///< free text
