@@ -16,6 +16,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/number_format.h"
 #include "evaluator/explanation.h"
 #include "evaluator/io/track_csv_writer.h"
 #include "idl/participant.h"
@@ -243,7 +244,7 @@ class Proctor::ScenarioRun {
       const TickResult r = Tick(k);
       if (r == TickResult::kEnded) return out_;
       if (r == TickResult::kAllPassed) {
-        end_reason_ = "every encounter passed and opened";
+        end_reason_ = "every encounter past CPA and opened";
         break;
       }
     }
@@ -315,7 +316,9 @@ class Proctor::ScenarioRun {
 
   // The vessel under test's Join (kept TRANSIENT_LOCAL from earlier scenarios).
   bool AwaitVessel() {
-    const auto deadline = wall0_ + Wall(o_.join_timeout_s);
+    // After a join timeout in an earlier scenario, a suite whose vessel
+    // never came ends after one wait, not one per scenario.
+    const auto deadline = p_.join_given_up_ ? wall0_ : wall0_ + Wall(o_.join_timeout_s);
     while (!so_.vessel && !p_.stop_) {
       msg::Join j;
       fdds::SampleInfo info;
@@ -340,7 +343,13 @@ class Proctor::ScenarioRun {
       }
       if (so_.vessel) break;
       if (Clock::now() >= deadline) {
-        Finish("inconclusive", "vessel did not join");
+        if (p_.join_given_up_) {
+          Finish("inconclusive", "vessel did not join (not waited for again after an earlier " +
+                                     common::FormatNumber(o_.join_timeout_s) + " s join timeout)");
+        } else {
+          p_.join_given_up_ = true;
+          Finish("inconclusive", "vessel did not join");
+        }
         return false;
       }
       dds_.join->wait_for_unread_message(DurationOf(kPollS));
@@ -617,7 +626,7 @@ class Proctor::ScenarioRun {
   }
 
   // Records truth at t and checks roles (Alg. 3, judged like the evaluator)
-  // and the end condition; true when every encounter has passed and opened.
+  // and the end condition; true when every encounter is past CPA and opened.
   bool RecordTruth(std::uint64_t k, const evaluator::State& vut_now) {
     const double t = vut_now.t_s;
     const VesselIdentity& vut = *so_.vessel;

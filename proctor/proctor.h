@@ -127,6 +127,9 @@ class Proctor {
   /// Why the session no longer has one vessel (a second Join or writer);
   /// empty while it has.
   std::string intrusion_;
+  // No vessel joined within join_timeout_s in an earlier scenario: later
+  // scenarios take a Join already sent but do not wait again.
+  bool join_given_up_ = false;
 };
 
 }  // namespace roadtest::proctor

@@ -214,6 +214,9 @@ TEST(RoadTest, PortTurnsFailCategoryV) {
   const std::string out = OutDir("port");
   const Result r = RunRoadTest("scenarios/canonical.json", "port", out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
+  // The console lists every failing reason, not only the first (issue 14):
+  // the first on category V's line, each further one on its own line.
+  EXPECT_NE(r.output.find("\n          - scenario "), std::string::npos) << r.output;
   const json d = ReadJson(out + "/dossier.json");
   EXPECT_EQ(Category(d, "V")["verdict"], "FAIL");
   bool non_starboard = false;
@@ -304,24 +307,29 @@ TEST(RoadTest, DefaultProfileIsFoundFromAnyWorkingDirectory) {
   EXPECT_EQ(d.value(json::json_pointer("/profile/name"), std::string()), "development") << r.output;
 }
 
-TEST(RoadTest, VesselThatNeverJoinsIsInconclusiveWithinTheTimeout) {
-  // The proctor alone: no vessel ever joins; each scenario ends after the
-  // 1 s join timeout, so the whole suite ends in a few seconds, never hangs.
+TEST(RoadTest, VesselThatNeverJoinsEndsTheSuiteAfterOneJoinTimeout) {
+  // The proctor alone: no vessel ever joins. The first scenario waits the
+  // 4 s join timeout; the second does not wait again (issue 14: 15 x 30 s for
+  // a vessel that never comes was 7.5 minutes of nothing), so the suite ends
+  // in about 4 s plus start-up, well under 2 x 4 s.
   const std::string out = OutDir("nojoin");
   const auto t0 = std::chrono::steady_clock::now();
   const Result r =
       Sh(Bin() + "/roadtest proctor --suite " + Src("tests/data/integration/two-scenarios.json") +
          " --session nojoin-" + std::to_string(::getpid()) + " --domain " +
-         std::to_string(1 + ::getpid() % 100) + " --out " + out + " --join-timeout-s 1");
+         std::to_string(1 + ::getpid() % 100) + " --out " + out + " --join-timeout-s 4");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_LT(wall, 15.0);
+  EXPECT_GE(wall, 4.0);
   const json o = ReadJson(out + "/outcome.json");
   ASSERT_EQ(o["scenarios"].size(), 2u);
-  for (const auto& s : o["scenarios"]) {
-    EXPECT_EQ(s["status"], "inconclusive");
-    EXPECT_EQ(s["reason"], "vessel did not join");
-  }
+  EXPECT_EQ(o["scenarios"][0]["status"], "inconclusive");
+  EXPECT_EQ(o["scenarios"][0]["reason"], "vessel did not join");
+  EXPECT_EQ(o["scenarios"][1]["status"], "inconclusive");
+  EXPECT_EQ(o["scenarios"][1]["reason"],
+            "vessel did not join (not waited for again after an earlier 4 s join timeout)");
+  // The second scenario took no join wait of its own.
+  EXPECT_LT(o["scenarios"][1]["wall_time_s"].get<double>(), 1.0) << o.dump(1);
 }
 
 TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
