@@ -518,7 +518,9 @@ struct EvaluatorService::Impl {
       const auto& cv = verdict.At(c);
       out << evaluator::Sentence("  %-5s %-14s %s", reports::CategoryNumeral(c),
                                  reports::VerdictName(cv.verdict), reports::CategoryTitle(c));
-      if (!cv.reasons.empty()) out << "  - " << cv.reasons.front();
+      // Every reason: the first on the category's line, the rest below it.
+      for (std::size_t i = 0; i < cv.reasons.size(); ++i)
+        out << (i == 0 ? "  - " : "\n          - ") << cv.reasons[i];
       out << "\n";
       fail |= cv.verdict == reports::Verdict::kFail;
       inconclusive |= cv.verdict == reports::Verdict::kInconclusive;
