@@ -105,6 +105,7 @@ class Child {
 };
 
 TEST(ReferenceVesselProgram, BadArgumentsExitTwoWithTheReason) {
+  ::unsetenv("ROADTEST_SESSION");  // the children inherit the environment
   struct Case {
     std::vector<std::string> args;
     const char* expect_in_log;
@@ -112,7 +113,8 @@ TEST(ReferenceVesselProgram, BadArgumentsExitTwoWithTheReason) {
   const Case cases[] = {
       {{"--session", "s*", "--domain", "0"},
        "[roadtest.dds.101] session_id = 's*' must be 1..64 characters of [A-Za-z0-9._-]"},
-      {{}, "--session is required"},
+      // No --session and no ROADTEST_SESSION (roadtest run sets it).
+      {{}, "[roadtest.sdk.101] VesselIdentity.session is empty and ROADTEST_SESSION is not set"},
       {{"--session", "x", "--behavior", "reckless"}, "reckless"},
       {{"--session", "x", "--preset", "yacht"}, "yacht"},
       {{"--session", "x", "--domain", "300"}, "[roadtest.sdk.102] ClientOptions.domain_id = 300"},
