@@ -383,6 +383,14 @@ class Proctor::ScenarioRun {
     p.heading_deg(sc_.start.heading_deg);
     p.speed_mps(sc_.start.speed_mps);
     a.start_pose(p);
+    msg::EvaluationRanges ev;
+    ev.preset(cfg_.preset);
+    ev.detect_m(cfg_.ranges_m.detect);
+    ev.preferred_m(cfg_.ranges_m.preferred);
+    ev.minimum_m(cfg_.ranges_m.minimum);
+    ev.near_miss_m(cfg_.ranges_m.near_miss);
+    ev.collision_m(cfg_.ranges_m.collision);
+    a.evaluation(ev);
     msg::Route r;
     for (const auto& w : sc_.route_m) {
       msg::Waypoint wp;

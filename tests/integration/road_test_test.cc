@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -88,6 +89,22 @@ TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
                                 "dossier binds"),
             std::string::npos)
       << t.output;
+}
+
+// The Assignment carries the scale the scenario is judged at (issue 14): a
+// reference vessel started for ships (--preset ship: R_detect 5556 m, ...)
+// acts at the usv suite's scale it is told, and passes as the usv one does.
+TEST(RoadTest, TheVesselIsToldTheEvaluationScale) {
+  const std::string out = OutDir("scale");
+  const Result r =
+      Sh(Bin() + "/roadtest run --suite " + Src("scenarios/canonical.json") + " --vessel '" +
+         Bin() + "/roadtest-reference-vessel --preset ship' --out " + out + " --profile " +
+         Src("reports/profiles/development.json") + " --join-timeout-s 20 --tick-timeout-s 3");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream log(out + "/vessel.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("preset usv (R_detect 300 m, R_pref 50 m, R_min 25 m)"), std::string::npos)
+      << text.substr(0, 2000);
 }
 
 TEST(RoadTest, TwoLockStepRunsGiveIdenticalScores) {

@@ -127,6 +127,23 @@ TEST(Params, DeriveFromTheEvaluatorPresets) {
   EXPECT_THROW(ParamsForPreset("yacht"), common::Error);
 }
 
+TEST(Params, FollowTheScaleTheAssignmentAnnounces) {
+  // A usv suite that overrides R_pref to 80 m: the vessel aims at what it is
+  // judged by, risk CPA 80, clear CPA 1.2 x 80 = 96, release 2 x 80 = 160.
+  const AutonomyParams p = ParamsForEvaluation({"usv", 300.0, 80.0, 25.0, 10.0, 3.0});
+  EXPECT_EQ(p.preset, "usv");
+  EXPECT_EQ(p.detect_range_m, 300.0);
+  EXPECT_EQ(p.risk_cpa_m, 80.0);
+  EXPECT_DOUBLE_EQ(p.clear_cpa_m, 96.0);
+  EXPECT_EQ(p.release_range_m, 160.0);
+  EXPECT_EQ(p.eval.ranges_m.preferred, 80.0);
+  // A ship-scale scenario: the ship preset's other values (in-extremis 926 m).
+  const AutonomyParams ship = ParamsForEvaluation({"ship", 5556.0, 1852.0, 926.0, 185.0, 50.0});
+  EXPECT_EQ(ship.in_extremis_range_m, 926.0);
+  EXPECT_EQ(ship.late_step_s, 60.0);
+  EXPECT_THROW(ParamsForEvaluation({"barge", 1.0, 1.0, 1.0, 1.0, 1.0}), common::Error);
+}
+
 TEST(Behavior, NamesRoundTrip) {
   for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
                      Behavior::kStandOnManeuver, Behavior::kSilent}) {

@@ -170,6 +170,12 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
   m.mission().waypoints().push_back(w);
   m.mission().cruise_speed_mps(4.0);
   m.truth_mode(msg::TRUTH_MODE_SELF_REPORTED);
+  m.evaluation().preset("usv");
+  m.evaluation().detect_m(300.0);
+  m.evaluation().preferred_m(80.0);  // a suite's override of the usv 50 m
+  m.evaluation().minimum_m(25.0);
+  m.evaluation().near_miss_m(10.0);
+  m.evaluation().collision_m(3.0);
   msg::SessionAnnounce a;
   a.scenario_id("crossing-45");
   a.scenario_index(2);
@@ -180,6 +186,12 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
 
   const Assignment got = internal::ToAssignment(m, a);
   EXPECT_EQ(got.scenario_id, "crossing-45");
+  EXPECT_EQ(got.evaluation.preset, "usv");
+  EXPECT_EQ(got.evaluation.detect_m, 300.0);
+  EXPECT_EQ(got.evaluation.preferred_m, 80.0);
+  EXPECT_EQ(got.evaluation.minimum_m, 25.0);
+  EXPECT_EQ(got.evaluation.near_miss_m, 10.0);
+  EXPECT_EQ(got.evaluation.collision_m, 3.0);
   EXPECT_EQ(got.scenario_index, 2u);
   EXPECT_EQ(got.scenario_count, 5u);
   EXPECT_EQ(got.clock_mode, ClockMode::kRealTime);

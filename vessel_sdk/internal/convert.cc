@@ -123,6 +123,9 @@ Assignment ToAssignment(const msg::Assignment& assignment, const msg::SessionAnn
   a.truth_mode = assignment.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED
                      ? TruthMode::kSelfReported
                      : TruthMode::kProctorSimulated;
+  const msg::EvaluationRanges& ev = assignment.evaluation();
+  a.evaluation = EvaluationRanges{ev.preset(),    ev.detect_m(),    ev.preferred_m(),
+                                  ev.minimum_m(), ev.near_miss_m(), ev.collision_m()};
   return a;
 }
 

@@ -17,8 +17,23 @@ using evaluator::Role;
 using evaluator::Vec2;
 
 AutonomyParams ParamsForPreset(const std::string& preset) {
+  return ParamsForConfig(evaluator::Preset(preset));  // throws config.110 for an unknown name
+}
+
+AutonomyParams ParamsForEvaluation(const sdk::EvaluationRanges& ev) {
+  evaluator::EvalConfig c = evaluator::Preset(ev.preset);  // throws config.110
+  c.ranges_m = {.detect = ev.detect_m,
+                .preferred = ev.preferred_m,
+                .minimum = ev.minimum_m,
+                .near_miss = ev.near_miss_m,
+                .collision = ev.collision_m};
+  return ParamsForConfig(c);
+}
+
+AutonomyParams ParamsForConfig(const evaluator::EvalConfig& config) {
   AutonomyParams p;
-  p.eval = evaluator::Preset(preset);  // throws config.110 for an unknown name
+  p.eval = config;
+  const std::string& preset = config.preset;
   p.preset = preset;
   const evaluator::RangesConfig& r = p.eval.ranges_m;
   p.detect_range_m = r.detect;

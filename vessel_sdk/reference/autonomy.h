@@ -125,6 +125,15 @@ struct AutonomyParams {
 /// Throws roadtest::common::Error [roadtest.config.110] for another name.
 AutonomyParams ParamsForPreset(const std::string& preset);
 
+/// The parameters for the certifier's configuration `config` (its preset
+/// and ranges; ParamsForPreset is this for Preset(name)).
+AutonomyParams ParamsForConfig(const evaluator::EvalConfig& config);
+
+/// The parameters for the scale an Assignment announces: the preset with
+/// the announced ranges. Throws roadtest::common::Error [roadtest.config.110]
+/// for an unknown preset.
+AutonomyParams ParamsForEvaluation(const vessel_sdk::EvaluationRanges& evaluation);
+
 /// What the autonomy remembers about one contact.
 struct ContactMemory {
   evaluator::Role role =

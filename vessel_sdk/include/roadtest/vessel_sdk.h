@@ -162,6 +162,19 @@ struct Pose {
 };
 
 /// What the vessel must do in one scenario, with the scenario's clock.
+/// The scale the evaluator judges a scenario at (the suite's "evaluation":
+/// its preset and ranges after overrides, docs/scoring.md). Metres. A vessel
+/// tuned for ships is meaningless at usv scale (R_detect 300 m), so act on
+/// these. Zero ranges and an empty preset: a proctor that sends none.
+struct EvaluationRanges {
+  std::string preset;        ///< "usv" | "ship"
+  double detect_m = 0.0;     ///< R_detect: encounters are judged from this range
+  double preferred_m = 0.0;  ///< R_pref: pass at least this far apart for full safety
+  double minimum_m = 0.0;    ///< R_min: the minimum acceptable range at CPA
+  double near_miss_m = 0.0;  ///< R_nm: closer is a near miss
+  double collision_m = 0.0;  ///< R_col: closer is a collision
+};
+
 struct Assignment {
   std::string scenario_id;
   std::uint32_t scenario_index = 0;  ///< 0-based position in the session
@@ -175,6 +188,7 @@ struct Assignment {
   std::vector<Waypoint> waypoints;
   double cruise_speed_mps = 0.0;  ///< speed along the route
   TruthMode truth_mode = TruthMode::kProctorSimulated;
+  EvaluationRanges evaluation;  ///< how the vessel is judged in this scenario
 };
 
 /// The vessel's own kinematic state.
