@@ -8,8 +8,10 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "common/number_format.h"
 #include "evaluator/explanation.h"
 #include "proctor/scenario.h"
+#include "proctor/scenario_check.h"
 
 namespace roadtest::tools {
 namespace {
@@ -83,6 +85,50 @@ int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& er
       for (const auto& c : sc.contacts)
         if (c.intended_role) out << "  " << c.id << "=" << evaluator::RoleName(*c.intended_role);
       out << "\n";
+    }
+    return 0;
+  } catch (const common::Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunScenarioCheck(const std::string& path, std::ostream& out, std::ostream& err) {
+  try {
+    const proctor::Suite s = proctor::LoadSuiteFile(path);
+    out << s.name << ": " << s.scenarios.size() << " scenarios; straight courses from the start, "
+        << "judged at R_detect " << common::FormatNumber(s.config.ranges_m.detect) << " m\n";
+    int bad = 0;
+    for (const auto& sc : s.scenarios) {
+      out << "  " << sc.id << "\n";
+      for (const proctor::ContactCheck& c : proctor::CheckScenario(sc, s.config)) {
+        const std::string intended =
+            c.intended ? std::string(evaluator::RoleName(*c.intended)) : std::string();
+        if (!c.t_detect_s) {
+          out << "    " << c.contact << ": never within R_detect before the time limit ("
+              << common::FormatNumber(sc.time_limit_s) << " s)";
+        } else {
+          out << evaluator::Sentence(
+              "    %s: detected at t=%.1f s, %.0f m; predicted CPA %.1f m in %.1f s; role %s",
+              c.contact.c_str(), *c.t_detect_s, c.range_m, c.cpa_m, c.tcpa_s,
+              evaluator::RoleName(c.role));
+        }
+        if (c.intended) out << (c.ok() ? " (as intended)" : "");
+        out << "\n";
+        if (!c.ok()) {
+          ++bad;
+          err << path << ": scenario " << sc.id << ", contact " << c.contact << ": intended_role "
+              << intended << " but the geometry gives "
+              << (c.t_detect_s ? std::string(evaluator::RoleName(c.role))
+                               : std::string("no encounter (never within R_detect)"))
+              << "\n";
+        }
+      }
+    }
+    if (bad > 0) {
+      err << path << ": " << bad << " contact" << (bad == 1 ? "" : "s")
+          << " not in their intended role (exit 2)\n";
+      return 2;
     }
     return 0;
   } catch (const common::Error& e) {

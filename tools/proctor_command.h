@@ -25,4 +25,10 @@ int RunProctor(const ProctorCommandOptions& options, std::ostream& out, std::ost
 int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& err);
 int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& err);
 
+/// `roadtest scenario check FILE`: per scenario and contact, the predicted
+/// CPA, TCPA and Alg. 3 role at detection on straight courses
+/// (proctor::CheckScenario); exit 2 when an intended_role disagrees (each
+/// named on `err` with both roles) or the suite is invalid, else 0.
+int RunScenarioCheck(const std::string& path, std::ostream& out, std::ostream& err);
+
 }  // namespace roadtest::tools

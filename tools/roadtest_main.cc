@@ -164,6 +164,11 @@ int Main(int argc, char** argv) {
   expand->add_option("FILE", scenario_file, "Suite JSON")->required();
   CLI::App* list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
   list->add_option("FILE", scenario_file, "Suite JSON")->required();
+  CLI::App* check = scenario->add_subcommand(
+      "check",
+      "Per scenario and contact: predicted CPA, TCPA and role at detection; exit 2 when an "
+      "intended_role disagrees");
+  check->add_option("FILE", scenario_file, "Suite JSON")->required();
 
   roadtest::service::EvaluatorOptions es;
   LogFlags es_log;
@@ -209,6 +214,7 @@ int Main(int argc, char** argv) {
   if (proctor->parsed()) return tools::RunProctor(pr, std::cout, std::cerr);
   if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
+  if (check->parsed()) return tools::RunScenarioCheck(scenario_file, std::cout, std::cerr);
   if (evaluator->parsed()) return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
   if (run->parsed()) return tools::RunRoadTest(ro, self, std::cout, std::cerr);
   if (ca_init->parsed()) return tools::RunCaInit(ca_dir, std::cout, std::cerr);

@@ -169,6 +169,41 @@ TEST_F(CliTest, HeadOnFixtureExitsZeroAndReportsTheMeeting) {
   EXPECT_TRUE(Contains(r.out, "vs alpha  head-on  detect 203.7 s at 5556 m")) << r.out;
 }
 
+// `roadtest scenario check` (issue 14 item 5). The VUT at (0, 0) heading 000
+// at 2 m/s; c1 placed for a CPA of 0 m in 150 s on the reciprocal course at
+// the same speed: closing 4 m/s, start range 4 x 150 = 600 m, within R_detect
+// (usv 300 m) at t = 300/4 = 75 s with 75 s to go -> head-on (Alg. 3).
+std::string CheckSuite(const std::string& intended) {
+  return R"({"schema": "roadtest.suite/1", "name": "check", "evaluation": {"preset": "usv"},
+  "defaults": {"tick_s": 0.5, "time_limit_s": 600,
+               "vessel": {"start": {"x_m": 0, "y_m": 0, "heading_deg": 0, "speed_mps": 2}}},
+  "scenarios": [{"id": "meet", "contacts": [{"id": "c1", "intended_role": ")" +
+         intended +
+         R"(", "placement": {"cpa_m": 0, "tcpa_s": 150, "relative_course_deg": 180}}]}]})";
+}
+
+TEST_F(CliTest, ScenarioCheckPrintsCpaTcpaAndRoleAtDetection) {
+  const std::string path = Temp("check.json");
+  std::ofstream(path) << CheckSuite("head-on");
+  const Result r = Roadtest({"scenario", "check", path});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out,
+                       "c1: detected at t=75.0 s, 300 m; predicted CPA 0.0 m in 75.0 s; "
+                       "role head-on (as intended)"))
+      << r.out;
+}
+
+TEST_F(CliTest, ScenarioCheckExitsTwoNamingBothRolesWhenTheIntendedOneIsWrong) {
+  const std::string path = Temp("check.json");
+  std::ofstream(path) << CheckSuite("crossing-give-way");
+  const Result r = Roadtest({"scenario", "check", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, path + ": scenario meet, contact c1: intended_role "
+                                     "crossing-give-way but the geometry gives head-on"))
+      << r.err;
+  EXPECT_TRUE(Contains(r.err, "1 contact not in their intended role (exit 2)")) << r.err;
+}
+
 TEST_F(CliTest, NoEncounterExitsThree) {
   // far_apart.csv: 50 km apart on parallel courses, never within R_detect = 5556 m.
   const Result r = Roadtest({"evaluate", DataPath("far_apart.csv")});
