@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "common/angles.h"
 #include "common/error.h"
@@ -49,14 +50,19 @@ class Obj {
     auto it = j_.find(k);
     return it == j_.end() ? nullptr : &*it;
   }
+  // A key in SI units (`*_m` metres, `*_mps` m/s) may be written in
+  // nautical units instead (`*_nm` nautical miles, `*_kn` knots), never both;
+  // the value is converted (1 nmi = 1852 m, 1 kn = 1852/3600 m/s).
   std::optional<double> Num(const std::string& k) {
-    const json* v = Raw(k);
-    if (!v) return std::nullopt;
-    if (!v->is_number()) Fail("scenario.602", Key(k) + " = " + v->dump() + " must be a number");
-    const double d = v->get<double>();
-    if (!std::isfinite(d))
-      Fail("scenario.603", Key(k) + " = " + common::FormatNumber(d) + " must be finite");
-    return d;
+    const std::optional<double> si = Plain(k);
+    const std::optional<std::pair<std::string, double>> alt = NauticalOf(k);
+    if (!alt) return si;
+    const std::optional<double> n = Plain(alt->first);
+    if (!n) return si;
+    if (si)
+      Fail("scenario.614", "both " + Key(k) + " and " + Key(alt->first) + " are given; give one");
+    given_[k] = {alt->first, *n};
+    return *n * alt->second;
   }
   double Num(const std::string& k, double def) { return Num(k).value_or(def); }
   double NumReq(const std::string& k) {
@@ -65,9 +71,15 @@ class Obj {
     return *v;
   }
   double Min(const std::string& k, double v, double lo, bool strict) {
-    if (strict ? !(v > lo) : !(v >= lo))
-      Fail("scenario.604", Key(k) + " = " + common::FormatNumber(v) + " must be " +
-                               (strict ? "> " : ">= ") + common::FormatNumber(lo));
+    if (strict ? !(v > lo) : !(v >= lo)) {
+      auto g = given_.find(k);
+      const std::string what = g == given_.end()
+                                   ? Key(k) + " = " + common::FormatNumber(v)
+                                   : Key(g->second.first) + " = " +
+                                         common::FormatNumber(g->second.second) + " (" + Key(k) +
+                                         " = " + common::FormatNumber(v) + ")";
+      Fail("scenario.604", what + " must be " + (strict ? "> " : ">= ") + common::FormatNumber(lo));
+    }
     return v;
   }
   std::optional<std::string> Str(const std::string& k) {
@@ -83,9 +95,30 @@ class Obj {
   }
 
  private:
+  std::optional<double> Plain(const std::string& k) {
+    const json* v = Raw(k);
+    if (!v) return std::nullopt;
+    if (!v->is_number()) Fail("scenario.602", Key(k) + " = " + v->dump() + " must be a number");
+    const double d = v->get<double>();
+    if (!std::isfinite(d))
+      Fail("scenario.603", Key(k) + " = " + common::FormatNumber(d) + " must be finite");
+    return d;
+  }
+  // The nautical spelling of an SI key and its factor to SI, if it has one.
+  static std::optional<std::pair<std::string, double>> NauticalOf(const std::string& k) {
+    auto ends = [&](const std::string& suffix) {
+      return k.size() > suffix.size() &&
+             k.compare(k.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (ends("_mps")) return std::make_pair(k.substr(0, k.size() - 4) + "_kn", 1852.0 / 3600.0);
+    if (ends("_m")) return std::make_pair(k.substr(0, k.size() - 2) + "_nm", 1852.0);
+    return std::nullopt;
+  }
+
   const json& j_;
   std::string where_, path_;
   std::set<std::string> used_;
+  std::map<std::string, std::pair<std::string, double>> given_;  // SI key -> (nautical key, value)
   bool done_ = false;
 };
 
@@ -158,8 +191,8 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
 Placement ParsePlacement(const json& j, const std::string& where, const std::string& path) {
   Obj o(j, where, path);
   Placement p;
-  const bool cpa = o.Has("cpa_m") || o.Has("tcpa_s");
-  const bool br = o.Has("bearing_deg") || o.Has("range_m");
+  const bool cpa = o.Has("cpa_m") || o.Has("cpa_nm") || o.Has("tcpa_s");
+  const bool br = o.Has("bearing_deg") || o.Has("range_m") || o.Has("range_nm");
   if (cpa == br)
     o.Fail("scenario.607", path + " needs either {cpa_m, tcpa_s} or {bearing_deg, range_m}");
   p.relative_course_deg = o.Num("relative_course_deg");
@@ -177,8 +210,18 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
     p.mode = Placement::Mode::kBearingRange;
     p.bearing_deg = o.NumReq("bearing_deg");
     p.range_m = o.Min("range_m", o.NumReq("range_m"), 0.0, true);
-    if (!p.relative_course_deg == !p.contact_angle_deg)
-      o.Fail("scenario.607", path + " needs exactly one of relative_course_deg, contact_angle_deg");
+    if (const json* cc = o.Raw("collision_course")) {
+      if (!cc->is_boolean())
+        o.Fail("scenario.602",
+               o.Key("collision_course") + " = " + cc->dump() + " must be true or false");
+      p.collision_course = cc->get<bool>();
+    }
+    const int courses = (p.relative_course_deg ? 1 : 0) + (p.contact_angle_deg ? 1 : 0) +
+                        (p.collision_course ? 1 : 0);
+    if (courses != 1)
+      o.Fail("scenario.607", path +
+                                 " needs exactly one of relative_course_deg, contact_angle_deg, "
+                                 "collision_course: true");
   }
   o.Done();
   return p;
@@ -252,6 +295,21 @@ Scenario ParseScenario(const json& j, const std::string& source) {
     c.speed_mps = co.Num("speed_mps");
     if (c.speed_mps) co.Min("speed_mps", *c.speed_mps, 0.0, false);
     c.speed_ratio = co.Min("speed_ratio", co.Num("speed_ratio", 1.0), 0.0, false);
+    if (c.placement.collision_course) {
+      const double speed = c.speed_mps.value_or(c.speed_ratio * s.start.speed_mps);
+      const evaluator::Vec2 at =
+          s.start.pos_m +
+          c.placement.range_m *
+              evaluator::VelocityOf(s.start.heading_deg + c.placement.bearing_deg, 1.0);
+      if (!CollisionCourseDeg(s.start, at, speed))
+        co.Fail("scenario.607", co.Key("placement.collision_course") + ": no course at " +
+                                    common::FormatNumber(speed) + " m/s meets the vessel (" +
+                                    common::FormatNumber(s.start.speed_mps) + " m/s, heading " +
+                                    common::FormatNumber(s.start.heading_deg) + ") from bearing " +
+                                    common::FormatNumber(c.placement.bearing_deg) + " deg, range " +
+                                    common::FormatNumber(c.placement.range_m) +
+                                    " m: too slow to keep the bearing; give a higher speed");
+    }
     if (const json* b = co.Raw("behavior"))
       c.behavior = ParseBehavior(*b, where, path + ".behavior");
     if (auto r = co.Str("intended_role")) c.intended_role = RoleOf(co, "intended_role", *r);
@@ -447,6 +505,7 @@ json ScenarioToJson(const Scenario& s) {
     }
     if (c.placement.relative_course_deg)
       pl["relative_course_deg"] = *c.placement.relative_course_deg;
+    if (c.placement.collision_course) pl["collision_course"] = true;
     if (c.placement.contact_angle_deg) pl["contact_angle_deg"] = *c.placement.contact_angle_deg;
     static const char* kinds[] = {"constant", "waypoints", "maneuver", "colregs", "non-compliant"};
     json b = {{"kind", kinds[static_cast<int>(c.behavior.kind)]}};
@@ -494,6 +553,26 @@ json ScenarioToJson(const Scenario& s) {
           {"contacts", contacts}};
 }
 
+std::optional<double> CollisionCourseDeg(const evaluator::State& vut,
+                                         const evaluator::Vec2& contact_pos_m, double speed_mps) {
+  const evaluator::Vec2 los = contact_pos_m - vut.pos_m;  // VUT -> contact
+  if (los.norm() <= 0.0) return std::nullopt;
+  const evaluator::Vec2 d = los / los.norm();
+  const evaluator::Vec2 v_own = evaluator::VelocityOf(vut.heading_deg, vut.speed_mps);
+  // Relative velocity along -d only: the contact's velocity is the VUT's
+  // across the line of sight plus `a` along it, |v| = speed.
+  const double along_own = v_own.dot(d);
+  const evaluator::Vec2 across = v_own - along_own * d;
+  const double a2 = speed_mps * speed_mps - across.squaredNorm();
+  if (a2 < 0.0) return std::nullopt;
+  const double a = -std::sqrt(a2);  // toward the VUT
+  // Closing along -d, by at least 1 mm/s (below that, rounding only).
+  if (!(a - along_own < -1e-3)) return std::nullopt;
+  const evaluator::Vec2 v = across + a * d;
+  if (v.norm() <= 1e-12) return std::nullopt;
+  return evaluator::TrueBearingDeg({0.0, 0.0}, v);
+}
+
 evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut) {
   const double speed = c.speed_mps.value_or(c.speed_ratio * vut.speed_mps);
   evaluator::State s;
@@ -502,7 +581,10 @@ evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut)
   const Placement& p = c.placement;
   if (p.mode == Placement::Mode::kBearingRange) {
     s.pos_m = vut.pos_m + p.range_m * evaluator::VelocityOf(vut.heading_deg + p.bearing_deg, 1.0);
-    if (p.relative_course_deg) {
+    if (p.collision_course) {
+      // Checked when the suite was parsed; the VUT's own start holds it.
+      s.heading_deg = CollisionCourseDeg(vut, s.pos_m, speed).value_or(0.0);
+    } else if (p.relative_course_deg) {
       s.heading_deg = common::Wrap360(vut.heading_deg + *p.relative_course_deg);
     } else {
       // alpha = bearing(contact -> vut) - contact heading.

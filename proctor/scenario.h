@@ -37,6 +37,10 @@ struct Placement {
   // contact angle (deg, [-180,180): the VUT's bearing from the contact's bow).
   std::optional<double> relative_course_deg;
   std::optional<double> contact_angle_deg;
+  // kBearingRange only, instead of a course: the course on which the contact,
+  // at its speed, meets the VUT (both holding course and speed) with CPA 0,
+  // heading toward it (CollisionCourseDeg).
+  bool collision_course = false;
   // kCpa: the contact meets the VUT (both holding course and speed) at time
   // tcpa_s with signed CPA cpa_m: + = the contact is on the VUT's starboard
   // side at CPA (ahead of it when the relative track runs along the beam),
@@ -113,6 +117,15 @@ Suite LoadSuiteFile(const std::string& path);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).
 nlohmann::json ScenarioToJson(const Scenario& s);
+
+/// The course (compass deg) on which a vessel at `contact_pos_m` sailing at
+/// `speed_mps` meets `vut` (holding its course and speed) with CPA 0: its
+/// velocity across the line of sight equals the VUT's, and it closes. Of the
+/// two such courses, the one toward the VUT (the faster closing). Unset when
+/// none exists (too slow to match the VUT's motion across the line of
+/// sight, or closing by less than 1 mm/s).
+std::optional<double> CollisionCourseDeg(const evaluator::State& vut,
+                                         const evaluator::Vec2& contact_pos_m, double speed_mps);
 
 /// A contact's start state given the VUT's actual start state.
 evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut_start);

@@ -13,6 +13,7 @@
 #include "proctor/kinematics.h"
 #include "proctor/random.h"
 #include "proctor/scenario.h"
+#include "proctor/scenario_check.h"
 
 namespace roadtest::proctor {
 namespace {
@@ -42,6 +43,70 @@ TEST(Scenario, NegativeSpeedNamesScenarioKeyAndValue) {
   EXPECT_EQ(
       ErrorOf(d),
       "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_mps = -3 must be >= 0");
+}
+
+// Issue 14 item 5: nautical units wherever a suite takes a range or speed.
+TEST(Scenario, KnotsAndNauticalMilesAreConverted) {
+  json d = Minimal();
+  auto& c = d["scenarios"][0]["contacts"][0];
+  c["speed_kn"] = 7.0;                                         // 7 x 1852/3600 = 3.6011 m/s
+  d["scenarios"][0]["vessel"]["start"] = {{"speed_kn", 4.0}};  // 2.0578 m/s
+  c["placement"] = {{"cpa_nm", 0.1}, {"tcpa_s", 100}, {"relative_course_deg", 180}};  // 185.2 m
+  d["scenarios"][0]["detection_range_nm"] = 0.5;                                      // 926 m
+  const Suite s = ParseSuite(d, "suite.json");
+  const Scenario& sc = s.scenarios[0];
+  EXPECT_NEAR(*sc.contacts[0].speed_mps, 7.0 * 1852.0 / 3600.0, 1e-12);
+  EXPECT_NEAR(sc.start.speed_mps, 4.0 * 1852.0 / 3600.0, 1e-12);
+  EXPECT_NEAR(sc.contacts[0].placement.cpa_m, 185.2, 1e-9);
+  EXPECT_NEAR(sc.detection_range_m, 926.0, 1e-9);
+}
+
+TEST(Scenario, NauticalUnitsErrorsNameTheKeyAsWritten) {
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_kn"] = -2;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_kn = -2 "
+            "(contacts[0].speed_mps = -1.02888888888889) must be >= 0");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_kn"] = 2;
+  d["scenarios"][0]["contacts"][0]["speed_mps"] = 1;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.614] suite.json: scenario 's1': both contacts[0].speed_mps and "
+            "contacts[0].speed_kn are given; give one");
+}
+
+// A collision course from bearing, range and the contact's speed. VUT (0, 0)
+// heading 000 at 2 m/s; contact at relative bearing 45, 300 m, 2 m/s: line
+// of sight d = (0.7071, 0.7071), the VUT's motion along it 1.4142 and across
+// it (-1, 1); the contact matches the across part and closes along d at
+// sqrt(4 - 2) = 1.4142: v = (-1, 1) - 1.4142 d = (-2, 0), heading 270. Both
+// reach (0, 212.1) at t = 106.07 s (scenario check: CPA 0, crossing give-way).
+TEST(Scenario, CollisionCourseFromBearingRangeAndSpeed) {
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"] = {
+      {"bearing_deg", 45}, {"range_m", 300}, {"collision_course", true}};
+  const Suite s = ParseSuite(d, "suite.json");
+  const evaluator::State c = PlaceContact(s.scenarios[0].contacts[0], s.scenarios[0].start);
+  EXPECT_NEAR(c.heading_deg, 270.0, 1e-9);
+  const std::vector<ContactCheck> check = CheckScenario(s.scenarios[0], s.config);
+  ASSERT_EQ(check.size(), 1u);
+  ASSERT_TRUE(check[0].t_detect_s.has_value());
+  EXPECT_NEAR(check[0].cpa_m, 0.0, 1e-6);
+  EXPECT_NEAR(check[0].tcpa_s, 300.0 / (2.0 * std::sqrt(2.0)), 1e-6);  // closing 2.828 m/s
+  EXPECT_EQ(check[0].role, evaluator::Role::kCrossingGiveWay);
+}
+
+TEST(Scenario, CollisionCourseImpossibleIsAnErrorWithTheNumbers) {
+  // From the starboard beam at the VUT's own 2 m/s the contact could only
+  // run alongside (no closing course): scenario.607 naming the values.
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"] = {
+      {"bearing_deg", 90}, {"range_m", 300}, {"collision_course", true}};
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.607] suite.json: scenario 's1': "
+            "contacts[0].placement.collision_course: no course at 2 m/s meets the vessel (2 m/s, "
+            "heading 0) from bearing 90 deg, range 300 m: too slow to keep the bearing; give a "
+            "higher speed");
 }
 
 TEST(Scenario, UnknownKeyIsAnError) {
@@ -322,6 +387,17 @@ TEST(ShippedSuites, MultiContactScenariosProduceTheirIntendedRoles) {
 }
 TEST(ShippedSuites, CurrentSuiteProducesItsIntendedRoles) {
   ExpectIntendedRoles("headon-current.json");
+}
+
+// `roadtest scenario check`'s function agrees on every shipped suite.
+TEST(ShippedSuites, ScenarioCheckPassesEveryShippedSuite) {
+  for (const char* file : {"canonical.json", "multi-contact.json", "headon-current.json"}) {
+    const Suite suite = LoadSuiteFile(std::string(ROADTEST_SOURCE_DIR) + "/scenarios/" + file);
+    for (const Scenario& sc : suite.scenarios)
+      for (const ContactCheck& c : CheckScenario(sc, suite.config))
+        EXPECT_TRUE(c.ok()) << file << " " << sc.id << " " << c.contact << ": "
+                            << evaluator::RoleName(c.role);
+  }
 }
 
 }  // namespace
