@@ -24,8 +24,8 @@ std::vector<ContactCheck> CheckScenario(const Scenario& scenario,
       const double range = (con.pos_m - vut.pos_m).norm();
       if (range > config.ranges_m.detect) continue;
       const evaluator::Cpa cpa = evaluator::PredictCpa(vut, con);
-      const bool stationary = evaluator::IsStationary(vut, config) ||
-                              evaluator::IsStationary(con, config);
+      const bool stationary =
+          evaluator::IsStationary(vut, config) || evaluator::IsStationary(con, config);
       check.t_detect_s = t;
       check.range_m = range;
       check.cpa_m = cpa.r_m;

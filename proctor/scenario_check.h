@@ -22,13 +22,13 @@
 namespace roadtest::proctor {
 
 struct ContactCheck {
-  std::string contact;                          ///< ContactSpec::id
-  std::optional<evaluator::Role> intended;      ///< ContactSpec::intended_role
+  std::string contact;                      ///< ContactSpec::id
+  std::optional<evaluator::Role> intended;  ///< ContactSpec::intended_role
   /// Unset: never within R_detect before the time limit on straight courses.
-  std::optional<double> t_detect_s;             ///< s since the scenario started
-  double range_m = 0.0;                         ///< range at t_detect_s, m
-  double cpa_m = 0.0;                           ///< CPA predicted at t_detect_s, m
-  double tcpa_s = 0.0;                          ///< time from t_detect_s to that CPA, s
+  std::optional<double> t_detect_s;               ///< s since the scenario started
+  double range_m = 0.0;                           ///< range at t_detect_s, m
+  double cpa_m = 0.0;                             ///< CPA predicted at t_detect_s, m
+  double tcpa_s = 0.0;                            ///< time from t_detect_s to that CPA, s
   evaluator::Role role = evaluator::Role::kNone;  ///< Alg. 3 at t_detect_s
 
   /// No intended role, or the one produced; an intended role that is never
