@@ -20,3 +20,6 @@ roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common sp
 roadtest_library(NAME files SRCS atomic_file.cc HDRS atomic_file.h PUBLIC_DEPS roadtest::common)
 roadtest_library(NAME json_strict SRCS json_strict.cc HDRS json_strict.h
   PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)
+# JSON Schema (the draft 2020-12 subset imported formats use), json_schema.h.
+roadtest_library(NAME json_schema SRCS json_schema.cc HDRS json_schema.h
+  PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)

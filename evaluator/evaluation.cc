@@ -124,7 +124,12 @@ void FindHindrance(const Track& own, const Track& contact, const EncounterResult
   if (mc.stationary) return;
   const std::optional<StandOnAction> act = StandOnActionOf(contact, own, mc);
   if (!act) return;
-  const bool acted_before = f->own.t_maneuver_s && *f->own.t_maneuver_s < act->t_s;
+  // Whether this vessel had acted, by what the stand-on vessel can see
+  // (GiveWayActionVisibleDeg), over the window FindStandOnAction uses.
+  const ManeuverSummary& mo =
+      Measured(shared, own, contact, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
+               GiveWayActionVisibleDeg(c), c);
+  const bool acted_before = mo.t_maneuver_s && *mo.t_maneuver_s < act->t_s;
   const StandOnLicence licence =
       StandOnActionAllowed(act->range_m, act->predicted_cpa_m, acted_before, c);
   if (licence == StandOnLicence::kNone) {
@@ -160,7 +165,7 @@ void FindStandOnAction(const Track& own, const Track& contact, const EncounterRe
   if (!act) return;
   const ManeuverSummary& mc =
       Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
-               c.maneuver.give_way_min_turn_deg, c);
+               GiveWayActionVisibleDeg(c), c);
   f->give_way_maneuvered_before_action = mc.t_maneuver_s && *mc.t_maneuver_s < act->t_s;
   f->evasive_range_m = act->range_m;
   f->predicted_cpa_at_maneuver_m = act->predicted_cpa_m;

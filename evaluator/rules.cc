@@ -326,6 +326,10 @@ bool GiveWayFailureApparent(double range_m, double predicted_cpa_m, bool give_wa
          predicted_cpa_m < c.ranges_m.minimum;
 }
 
+double GiveWayActionVisibleDeg(const EvalConfig& c) {
+  return std::max(c.maneuver.give_way_min_turn_deg, c.maneuver.stand_on_min_turn_deg);
+}
+
 StandOnLicence StandOnActionAllowed(double range_m, double predicted_cpa_m,
                                     bool give_way_maneuvered, const EvalConfig& c) {
   if (InExtremis(range_m, predicted_cpa_m, c)) return StandOnLicence::kInExtremis;

@@ -104,6 +104,14 @@ bool InExtremis(double range_m, double predicted_cpa_m, const EvalConfig& config
 bool GiveWayFailureApparent(double range_m, double predicted_cpa_m, bool give_way_maneuvered,
                             const EvalConfig& config);
 
+/// The smallest turn (deg) that counts as the give-way vessel's maneuver
+/// when Rule 17(a)(ii) asks whether it has acted: the larger of
+/// maneuver.give_way_min_turn_deg and maneuver.stand_on_min_turn_deg. With
+/// the paper's default of 0 for the give-way vessel, a heading settling by a
+/// thousandth of a degree on its first leg would otherwise count as "acting"
+/// (docs/scoring.md 8.2). Speed changes count from maneuver.min_speed_change_mps.
+double GiveWayActionVisibleDeg(const EvalConfig& config);
+
 /// Why the stand-on vessel's action at `range_m` was allowed (Rule 17(a)(ii)
 /// or (b)); kNone when it was not. The one test for compensating the stand-on
 /// vessel (Alg. 9 lines 7-8) and for charging hindrance (Alg. 4 line 6,

@@ -25,9 +25,14 @@ HelmOrder ContactPilot::Decide(const evaluator::State& self, const evaluator::St
         const evaluator::Vec2 target = start_.pos_m + b.waypoints_m[next_waypoint_];
         const double arrive = std::max(10.0, 20.0 * start_.speed_mps);
         if ((target - self.pos_m).norm() < arrive) ++next_waypoint_;
-        if (next_waypoint_ < b.waypoints_m.size())
+        if (next_waypoint_ < b.waypoints_m.size()) {
           order_.heading_deg =
               evaluator::TrueBearingDeg(self.pos_m, start_.pos_m + b.waypoints_m[next_waypoint_]);
+          // The leg's own speed, where the suite gives one.
+          if (next_waypoint_ < b.waypoint_speeds_mps.size() &&
+              b.waypoint_speeds_mps[next_waypoint_])
+            order_.speed_mps = *b.waypoint_speeds_mps[next_waypoint_];
+        }
       }
       break;
     }

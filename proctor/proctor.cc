@@ -139,6 +139,7 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
                     {"truth_mode", s.truth_mode},
                     {"track_log", s.track_log},
                     {"role_checks", RoleChecksJson(s.role_checks)},
+                    {"contacts", s.contacts},
                     {"ticks", s.ticks},
                     {"missed_ticks", s.missed_ticks},
                     {"stale_commands", s.stale_commands},
@@ -228,6 +229,7 @@ class Proctor::ScenarioRun {
         so_(*suite_outcome),
         events_(o_.out_dir + "/events-" + sc_.id + ".jsonl") {
     out_.id = sc_.id;
+    for (const auto& c : sc_.contacts) out_.contacts.push_back(ContactStaticJson(c));
   }
 
   ScenarioOutcome Run() {

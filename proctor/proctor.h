@@ -73,6 +73,8 @@ struct ScenarioOutcome {
   std::string track_log;             ///< path of the truth track CSV
   std::string truth_mode;            ///< "proctor-simulated" | "self-reported"
   std::vector<RoleCheck> role_checks;
+  /// Each contact's static data (ContactStaticJson), for the dossier.
+  nlohmann::json contacts = nlohmann::json::array();
   std::uint64_t ticks = 0, missed_ticks = 0, stale_commands = 0, late_answers = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
 };

@@ -1,18 +1,17 @@
 #include "proctor/scenario.h"
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <map>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include "common/angles.h"
 #include "common/error.h"
-#include "common/json_strict.h"
 #include "common/number_format.h"
 #include "common/sha256.h"
 #include "proctor/random.h"
+#include "proctor/traffic_situation.h"
 
 namespace roadtest::proctor {
 namespace {
@@ -130,7 +129,10 @@ bool ValidId(const std::string& id) {
   return true;
 }
 
-std::vector<evaluator::Vec2> Points(Obj& o, const std::string& key) {
+// A list of {x_m, y_m}; with `speeds`, each point may also give the speed
+// on the leg to it ({x_m, y_m, speed_mps}).
+std::vector<evaluator::Vec2> Points(Obj& o, const std::string& key,
+                                    std::vector<std::optional<double>>* speeds = nullptr) {
   std::vector<evaluator::Vec2> pts;
   const json* v = o.Raw(key);
   if (!v) return pts;
@@ -139,8 +141,22 @@ std::vector<evaluator::Vec2> Points(Obj& o, const std::string& key) {
   for (std::size_t i = 0; i < v->size(); ++i) {
     Obj p((*v)[i], o.where(), o.Key(key) + "[" + std::to_string(i) + "]");
     pts.emplace_back(p.NumReq("x_m"), p.NumReq("y_m"));
+    if (speeds) {
+      std::optional<double> sp = p.Num("speed_mps");
+      if (sp) p.Min("speed_mps", *sp, 0.0, false);
+      speeds->push_back(sp);
+    }
+    p.Done();
   }
   return pts;
+}
+
+std::optional<std::uint32_t> Mmsi(Obj& o) {
+  const json* v = o.Raw("mmsi");
+  if (!v) return std::nullopt;
+  if (!v->is_number_integer() || v->get<double>() < 0 || v->get<double>() > 999999999)
+    o.Fail("scenario.602", o.Key("mmsi") + " = " + v->dump() + " must be an integer 0-999999999");
+  return static_cast<std::uint32_t>(v->get<std::int64_t>());
 }
 
 evaluator::Role RoleOf(Obj& o, const std::string& key, const std::string& name) {
@@ -169,7 +185,7 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
                "\" must be one of constant, waypoints, maneuver, colregs, non-compliant");
   b.kind = it->second;
   if (b.kind == Behavior::Kind::kWaypoints) {
-    b.waypoints_m = Points(o, "waypoints");
+    b.waypoints_m = Points(o, "waypoints", &b.waypoint_speeds_mps);
     if (b.waypoints_m.empty()) o.Fail("scenario.605", "missing required key " + o.Key("waypoints"));
   }
   if (b.kind == Behavior::Kind::kManeuver) {
@@ -256,6 +272,21 @@ Scenario ParseScenario(const json& j, const std::string& source) {
     s.current_set_deg = common::Wrap360(co.Num("set_deg", 0.0));
     s.current_drift_mps = co.Min("drift_mps", co.Num("drift_mps", 0.0), 0.0, false);
   }
+  if (const json* e = o.Raw("environment")) {
+    Obj eo(*e, where, "environment");
+    s.visibility_m = eo.Num("visibility_m");
+    if (s.visibility_m) eo.Min("visibility_m", *s.visibility_m, 0.0, false);
+    s.conditions = eo.Str("conditions").value_or("");
+  }
+  if (const json* g = o.Raw("origin")) {
+    Obj go(*g, where, "origin");
+    GeoOrigin origin{go.NumReq("lat_deg"), go.NumReq("lon_deg")};
+    if (std::abs(origin.lat_deg) > 90.0 || std::abs(origin.lon_deg) > 180.0)
+      go.Fail("scenario.604", "origin = (" + common::FormatNumber(origin.lat_deg) + ", " +
+                                  common::FormatNumber(origin.lon_deg) +
+                                  ") must have |lat_deg| <= 90 and |lon_deg| <= 180");
+    s.origin = origin;
+  }
   {
     const json* v = o.Raw("vessel");
     if (!v) o.Fail("scenario.605", "missing required key vessel");
@@ -289,6 +320,12 @@ Scenario ParseScenario(const json& j, const std::string& source) {
                                   "\" is not unique in the scenario (\"vut\" is reserved)");
     c.type = co.Str("type").value_or("power");
     c.length_m = co.Min("length_m", co.Num("length_m", 10.0), 0.0, true);
+    c.beam_m = co.Num("beam_m");
+    if (c.beam_m) co.Min("beam_m", *c.beam_m, 0.0, true);
+    c.name = co.Str("name").value_or("");
+    c.mmsi = Mmsi(co);
+    c.ship_type = co.Str("ship_type").value_or("");
+    c.nav_status = co.Str("nav_status").value_or("");
     const json* pl = co.Raw("placement");
     if (!pl) co.Fail("scenario.605", "missing required key " + co.Key("placement"));
     c.placement = ParsePlacement(*pl, where, path + ".placement");
@@ -471,27 +508,20 @@ Suite ParseSuite(const json& doc, const std::string& source) {
 }
 
 Suite LoadSuiteFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw common::Error("scenario.600", path + ": cannot open the suite file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  try {
-    Suite s = ParseSuite(common::ParseJsonStrict(text), path);
-    s.sha256 = common::Sha256Hex(text);
-    return s;
-  } catch (const common::JsonStrictError& e) {
-    throw common::Error(
-        e.kind() == common::JsonStrictError::Kind::kTooDeep ? "scenario.611" : "scenario.612",
-        path + ":" + e.what());
-  } catch (const json::parse_error& e) {
-    const common::TextPosition pos = common::PositionBefore(text, e.byte);
-    throw common::Error("scenario.600", path + ":" + std::to_string(pos.line) + ":" +
-                                            std::to_string(pos.column) + ": not valid JSON (" +
-                                            e.what() + ")");
-  } catch (const json::exception& e) {  // e.g. a number too large for a double
-    throw common::Error("scenario.600", path + ": not valid JSON (" + e.what() + ")");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) {
+    std::string text;
+    const json doc = ReadJsonFile(path, &text);
+    if (!IsTrafficSituation(doc)) {
+      Suite s = ParseSuite(doc, path);
+      s.sha256 = common::Sha256Hex(text);
+      return s;
+    }
   }
+  const ImportedSuite imported = ImportTrafficSituations(path);
+  Suite s = ParseSuite(imported.suite, path);
+  s.sha256 = imported.sha256;
+  return s;
 }
 
 json ScenarioToJson(const Scenario& s) {
@@ -511,8 +541,13 @@ json ScenarioToJson(const Scenario& s) {
     json b = {{"kind", kinds[static_cast<int>(c.behavior.kind)]}};
     if (!c.behavior.waypoints_m.empty()) {
       b["waypoints"] = json::array();
-      for (const auto& w : c.behavior.waypoints_m)
-        b["waypoints"].push_back({{"x_m", w.x()}, {"y_m", w.y()}});
+      for (std::size_t i = 0; i < c.behavior.waypoints_m.size(); ++i) {
+        const auto& w = c.behavior.waypoints_m[i];
+        json wj = {{"x_m", w.x()}, {"y_m", w.y()}};
+        if (i < c.behavior.waypoint_speeds_mps.size() && c.behavior.waypoint_speeds_mps[i])
+          wj["speed_mps"] = *c.behavior.waypoint_speeds_mps[i];
+        b["waypoints"].push_back(wj);
+      }
     }
     if (c.behavior.at_s) b["at_s"] = *c.behavior.at_s;
     if (c.behavior.at_range_m) b["at_range_m"] = *c.behavior.at_range_m;
@@ -528,29 +563,53 @@ json ScenarioToJson(const Scenario& s) {
     else
       cj["speed_ratio"] = c.speed_ratio;
     if (c.intended_role) cj["intended_role"] = evaluator::RoleName(*c.intended_role);
+    if (!c.name.empty()) cj["name"] = c.name;
+    if (c.mmsi) cj["mmsi"] = *c.mmsi;
+    if (c.beam_m) cj["beam_m"] = *c.beam_m;
+    if (!c.ship_type.empty()) cj["ship_type"] = c.ship_type;
+    if (!c.nav_status.empty()) cj["nav_status"] = c.nav_status;
     contacts.push_back(cj);
   }
   json route = json::array();
   for (const auto& w : s.route_m) route.push_back({{"x_m", w.x()}, {"y_m", w.y()}});
-  return {{"id", s.id},
-          {"description", s.description},
-          {"tick_s", s.tick_s},
-          {"time_limit_s", s.time_limit_s},
-          {"detection_range_m", s.detection_range_m},
-          {"noise",
-           {{"position_m", s.noise_position_m},
-            {"heading_deg", s.noise_heading_deg},
-            {"seed", s.noise_seed}}},
-          {"current", {{"set_deg", s.current_set_deg}, {"drift_mps", s.current_drift_mps}}},
-          {"vessel",
-           {{"start",
-             {{"x_m", s.start.pos_m.x()},
-              {"y_m", s.start.pos_m.y()},
-              {"heading_deg", s.start.heading_deg},
-              {"speed_mps", s.start.speed_mps}}},
-            {"route", route},
-            {"cruise_speed_mps", s.cruise_speed_mps}}},
-          {"contacts", contacts}};
+  json out = {{"id", s.id},
+              {"description", s.description},
+              {"tick_s", s.tick_s},
+              {"time_limit_s", s.time_limit_s},
+              {"detection_range_m", s.detection_range_m},
+              {"noise",
+               {{"position_m", s.noise_position_m},
+                {"heading_deg", s.noise_heading_deg},
+                {"seed", s.noise_seed}}},
+              {"current", {{"set_deg", s.current_set_deg}, {"drift_mps", s.current_drift_mps}}},
+              {"vessel",
+               {{"start",
+                 {{"x_m", s.start.pos_m.x()},
+                  {"y_m", s.start.pos_m.y()},
+                  {"heading_deg", s.start.heading_deg},
+                  {"speed_mps", s.start.speed_mps}}},
+                {"route", route},
+                {"cruise_speed_mps", s.cruise_speed_mps}}},
+              {"contacts", contacts}};
+  if (s.visibility_m || !s.conditions.empty()) {
+    json env = json::object();
+    if (s.visibility_m) env["visibility_m"] = *s.visibility_m;
+    if (!s.conditions.empty()) env["conditions"] = s.conditions;
+    out["environment"] = env;
+  }
+  if (s.origin) out["origin"] = {{"lat_deg", s.origin->lat_deg}, {"lon_deg", s.origin->lon_deg}};
+  return out;
+}
+
+json ContactStaticJson(const ContactSpec& c) {
+  json j = {{"id", c.id}, {"type", c.type}, {"length_m", c.length_m}};
+  if (!c.name.empty()) j["name"] = c.name;
+  if (c.mmsi) j["mmsi"] = *c.mmsi;
+  if (c.beam_m) j["beam_m"] = *c.beam_m;
+  if (!c.ship_type.empty()) j["ship_type"] = c.ship_type;
+  if (!c.nav_status.empty()) j["nav_status"] = c.nav_status;
+  if (c.intended_role) j["intended_role"] = evaluator::RoleName(*c.intended_role);
+  return j;
 }
 
 std::optional<double> CollisionCourseDeg(const evaluator::State& vut,

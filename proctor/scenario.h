@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,9 @@ struct Behavior {
   std::optional<double> at_range_m;
   double turn_deg = 0.0;                ///< kManeuver: heading change, + = starboard
   std::optional<double> new_speed_mps;  ///< kManeuver: new speed
+  /// kWaypoints: the speed (m/s) on the leg to waypoints_m[i]; unset = the
+  /// speed it had. Same size as waypoints_m.
+  std::vector<std::optional<double>> waypoint_speeds_mps;
 };
 
 struct ContactSpec {
@@ -76,6 +80,21 @@ struct ContactSpec {
   Behavior behavior;
   /// The role the VUT should have toward this contact (checked at detection).
   std::optional<evaluator::Role> intended_role;
+  // Static data, carried into the proctor's outcome and the dossier (an
+  // imported traffic situation fills them from the ship's AIS-style record).
+  std::string name;                   ///< ship name; empty = none
+  std::optional<std::uint32_t> mmsi;  ///< Maritime Mobile Service Identity
+  std::optional<double> beam_m;       ///< width, m
+  std::string ship_type;              ///< AIS ship type, e.g. "Cargo"; empty = unknown
+  std::string nav_status;             ///< AIS navigational status, e.g. "Under way using engine"
+};
+
+/// Where the scenario's local frame lies on the earth (an imported traffic
+/// situation has one): x east and y north, metres, on the tangent plane at
+/// this point (WGS84).
+struct GeoOrigin {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
 };
 
 struct Scenario {
@@ -87,8 +106,13 @@ struct Scenario {
   double noise_position_m = 0.0;   ///< std. deviation of perceived position
   double noise_heading_deg = 0.0;  ///< std. deviation of perceived heading
   std::uint64_t noise_seed = 1;
-  double current_set_deg = 0.0;          ///< direction the current flows toward, compass
-  double current_drift_mps = 0.0;        ///< current speed
+  double current_set_deg = 0.0;    ///< direction the current flows toward, compass
+  double current_drift_mps = 0.0;  ///< current speed
+  /// Visibility (m), carried for restricted-visibility scoring (Rule 19,
+  /// not yet scored); unset = not given.
+  std::optional<double> visibility_m;
+  std::string conditions;  ///< weather, e.g. "Foggy"; carried, not scored
+  std::optional<GeoOrigin> origin;
   evaluator::State start;                ///< VUT start pose (x, y, heading, speed)
   std::vector<evaluator::Vec2> route_m;  ///< VUT mission waypoints (absolute, m)
   double cruise_speed_mps = 0.0;         ///< 0 = start speed
@@ -110,10 +134,18 @@ inline constexpr std::size_t kMaxSuiteScenarios = 10000;
 
 /// Parses and expands a suite document. Throws common::Error scenario.6xx.
 Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
-/// Reads a suite file (JSON syntax errors name file:line:column; nesting
-/// deeper than common::kMaxJsonDepth is scenario.611, a repeated key in one
-/// object scenario.612).
+/// Reads a suite: a roadtest suite file, a DNV traffic situation file, or a
+/// directory of traffic situations (imported by ImportTrafficSituations,
+/// proctor/traffic_situation.h). JSON syntax errors name file:line:column;
+/// nesting deeper than common::kMaxJsonDepth is scenario.611, a repeated key
+/// in one object scenario.612. `sha256` is that of the file's bytes, or for
+/// a directory that of its situations' `sha256sum` listing.
 Suite LoadSuiteFile(const std::string& path);
+
+/// The static data of a contact as the proctor's outcome and the dossier
+/// record it: {"id", "type", "length_m", and, when set, "name", "mmsi",
+/// "beam_m", "ship_type", "nav_status", "intended_role"}.
+nlohmann::json ContactStaticJson(const ContactSpec& c);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).
 nlohmann::json ScenarioToJson(const Scenario& s);

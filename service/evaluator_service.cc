@@ -475,7 +475,7 @@ struct EvaluatorService::Impl {
       if (!sc.is_object() || !sc.contains("id") || !sc["id"].is_string()) continue;
       nlohmann::json e = nlohmann::json::object();
       for (const char* k :
-           {"ticks", "missed_ticks", "late_answers", "stale_commands", "wall_time_s"})
+           {"ticks", "missed_ticks", "late_answers", "stale_commands", "wall_time_s", "contacts"})
         if (sc.contains(k)) e[k] = sc[k];
       stats[sc["id"].get<std::string>()] = e;
     }

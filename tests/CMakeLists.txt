@@ -18,6 +18,8 @@ roadtest_test(NAME atomic_file_test SRCS common/atomic_file_test.cc DEPS roadtes
 # Strict JSON of every input file: depth limit, duplicate keys (issue 12, section 5).
 roadtest_test(NAME json_strict_test SRCS common/json_strict_test.cc DEPS roadtest::json_strict
   LABELS unit)
+roadtest_test(NAME json_schema_test SRCS common/json_schema_test.cc DEPS roadtest::json_schema
+  LABELS unit)
 
 # ------------------------------------------------------------ scoring core
 foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules fidelity
@@ -51,6 +53,9 @@ endforeach()
 
 # ------------------------------------------------------------ scenarios
 roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::scenario LABELS unit)
+# DNV traffic situations (tests/data/dnv/, MIT) imported as suites.
+roadtest_test(NAME traffic_situation_test SRCS proctor/traffic_situation_test.cc
+  DEPS roadtest::scenario roadtest::sha256 LABELS unit)
 
 # ------------------------------------------------------------ DDS data model
 # Generated types, topic names, QoS, partitions and a loopback-only round trip

@@ -12,6 +12,7 @@
 #include "evaluator/explanation.h"
 #include "proctor/scenario.h"
 #include "proctor/scenario_check.h"
+#include "proctor/traffic_situation.h"
 
 namespace roadtest::tools {
 namespace {
@@ -69,6 +70,21 @@ int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& 
     nlohmann::json arr = nlohmann::json::array();
     for (const auto& sc : s.scenarios) arr.push_back(proctor::ScenarioToJson(sc));
     out << nlohmann::json{{"name", s.name}, {"scenarios", arr}}.dump(2) << "\n";
+    return 0;
+  } catch (const common::Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunScenarioImport(const std::string& path, std::ostream& out, std::ostream& err) {
+  try {
+    const proctor::ImportedSuite imported = proctor::ImportTrafficSituations(path);
+    (void)proctor::ParseSuite(imported.suite, path);  // what runs, checked as `run` will
+    for (const auto& f : imported.skipped)
+      err << "roadtest scenario import: " << f
+          << ": not a traffic situation (no ownShip), skipped\n";
+    out << imported.suite.dump(2) << "\n";
     return 0;
   } catch (const common::Error& e) {
     err << e.what() << "\n";

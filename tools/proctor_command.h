@@ -24,6 +24,12 @@ int RunProctor(const ProctorCommandOptions& options, std::ostream& out, std::ost
 /// (the count and ids). Exit 0, or 2 for a bad file.
 int RunScenarioExpand(const std::string& path, std::ostream& out, std::ostream& err);
 int RunScenarioList(const std::string& path, std::ostream& out, std::ostream& err);
+/// `roadtest scenario import FILE_OR_DIR`: a DNV traffic situation file or a
+/// directory of them as the roadtest suite it becomes (JSON on `out`, to
+/// save and edit); the suite is parsed before it is printed, so what prints
+/// runs. Files in a directory that are not situations are named on `err`.
+/// Exit 0, or 2 with the error.
+int RunScenarioImport(const std::string& path, std::ostream& out, std::ostream& err);
 
 /// `roadtest scenario check FILE`: per scenario and contact, the predicted
 /// CPA, TCPA and Alg. 3 role at detection on straight courses

@@ -53,7 +53,10 @@ CLI::App* AddEvaluate(CLI::App& app, roadtest::tools::EvaluateOptions* ev) {
 CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) {
   CLI::App* c =
       app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
-  c->add_option("--suite", pr->suite_path, "Scenario suite JSON (docs/scenarios.md)")->required();
+  c->add_option("--suite", pr->suite_path,
+                "Scenario suite JSON, a DNV traffic situation JSON, or a directory of those "
+                "(docs/scenarios.md)")
+      ->required();
   c->add_option("--session", pr->proctor.session, "Session name (DDS partition)")
       ->capture_default_str();
   static bool lockstep = false;  // the default; the flag only excludes --realtime
@@ -116,7 +119,10 @@ CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, L
 CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
   CLI::App* c =
       app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
-  c->add_option("--suite", ro->suite_path, "Scenario suite JSON")->required();
+  c->add_option("--suite", ro->suite_path,
+                "Scenario suite JSON, a DNV traffic situation JSON, or a directory of those "
+                "(docs/scenarios.md)")
+      ->required();
   c->add_option("--vessel", ro->vessel_command,
                 "Shell command that starts the vessel under test; it runs with ROADTEST_SESSION, "
                 "ROADTEST_DOMAIN and ROADTEST_SECURITY set, which the vessel SDK reads, so a "
@@ -161,14 +167,28 @@ int Main(int argc, char** argv) {
   scenario->require_subcommand(1);
   CLI::App* expand =
       scenario->add_subcommand("expand", "Print the concrete scenarios of a suite as JSON");
-  expand->add_option("FILE", scenario_file, "Suite JSON")->required();
+  expand
+      ->add_option("FILE", scenario_file,
+                   "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
   CLI::App* list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
-  list->add_option("FILE", scenario_file, "Suite JSON")->required();
+  list->add_option("FILE", scenario_file,
+                   "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
   CLI::App* check = scenario->add_subcommand(
       "check",
       "Per scenario and contact: predicted CPA, TCPA and role at detection; exit 2 when an "
       "intended_role disagrees");
-  check->add_option("FILE", scenario_file, "Suite JSON")->required();
+  check
+      ->add_option("FILE", scenario_file,
+                   "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
+  CLI::App* import_ = scenario->add_subcommand(
+      "import",
+      "Print the roadtest suite a DNV traffic situation file, or a directory of them, becomes "
+      "(what `run --suite` runs)");
+  import_->add_option("FILE_OR_DIR", scenario_file, "Traffic situation JSON or a directory")
+      ->required();
 
   roadtest::service::EvaluatorOptions es;
   LogFlags es_log;
@@ -215,6 +235,7 @@ int Main(int argc, char** argv) {
   if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
   if (check->parsed()) return tools::RunScenarioCheck(scenario_file, std::cout, std::cerr);
+  if (import_->parsed()) return tools::RunScenarioImport(scenario_file, std::cout, std::cerr);
   if (evaluator->parsed()) return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
   if (run->parsed()) return tools::RunRoadTest(ro, self, std::cout, std::cerr);
   if (ca_init->parsed()) return tools::RunCaInit(ca_dir, std::cout, std::cerr);

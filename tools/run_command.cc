@@ -250,23 +250,15 @@ class RoadTest {
   void WriteBaseConfig() {
     // The whole suite is checked here, before anything starts; the
     // evaluator is told every scenario id, so those never run are listed.
+    const proctor::Suite suite = proctor::LoadSuiteFile(o_.suite_path);
     std::string ids;
-    for (const auto& sc : proctor::LoadSuiteFile(o_.suite_path).scenarios) ids += sc.id + "\n";
+    for (const auto& sc : suite.scenarios) ids += sc.id + "\n";
     scenario_list_ = o_.out_dir + "/scenarios.txt";
     common::WriteFileAtomically(scenario_list_, ids);
+    // As written (a traffic situation's is {"preset": "ship"}).
     base_config_ = o_.out_dir + "/suite-evaluation.json";
-    std::ifstream sf(o_.suite_path);
-    nlohmann::json suite;
-    try {
-      suite = nlohmann::json::parse(sf);
-    } catch (const nlohmann::json::exception& e) {
-      throw common::Error("scenario.600", o_.suite_path + ": not valid JSON (" + e.what() + ")");
-    }
     std::ofstream cf(base_config_);
-    cf << (suite.is_object() && suite.contains("evaluation") ? suite["evaluation"]
-                                                             : nlohmann::json::object())
-              .dump(2)
-       << "\n";
+    cf << suite.evaluation.dump(2) << "\n";
   }
 
   void StartChildren() {

@@ -213,6 +213,49 @@ TEST(Rule17a2, NotWhileTheGiveWayVesselHasManeuvered) {
   EXPECT_NE(why->why.find("not forced"), std::string::npos) << why->why;
 }
 
+// G as in StandOnActsAlone(false) but settling its heading at t = 300 s to
+// `g_heading_deg` (0.001 deg: a waypoint pilot trimming a heading rounded in
+// the input; 3 deg: a small real turn).
+std::vector<EncounterResult> GiveWayTrims(double g_heading_deg, const EvalConfig& c) {
+  Script g{.id = "G", .heading_deg = 0, .speed_mps = 6, .orders = {{300, g_heading_deg, {}}}};
+  Script s{.id = "S",
+           .x_m = 6000,
+           .y_m = 6000,
+           .heading_deg = 270,
+           .speed_mps = 6,
+           .orders = {{823, 300.0, {}}}};
+  return EvaluateTracks({Simulate(g, 2500), Simulate(s, 2500)}, c);
+}
+
+TEST(Rule17a2, AGiveWayHeadingTrimOfAThousandthOfADegreeIsNoAction) {
+  // give_way_min_turn_deg is 0 (Alg. 7's default), but what the stand-on
+  // vessel can tell is a turn above max(0, stand_on_min_turn_deg = 2) deg:
+  // G's 0.001 deg trim is no maneuver, so S's turn at 1502 m (<= 1852 m,
+  // predicted CPA ~0 < R_min 1000 m) is compensated, and G is charged
+  // hindrance, exactly as when G does nothing at all.
+  const EvalConfig c = Issue13Config();
+  ASSERT_EQ(c.maneuver.give_way_min_turn_deg, 0.0);
+  ASSERT_EQ(c.maneuver.stand_on_min_turn_deg, 2.0);
+  EXPECT_EQ(GiveWayActionVisibleDeg(c), 2.0);
+  const auto rs = GiveWayTrims(0.001, c);
+  const EncounterResult& s = For(rs, "S", "G");
+  EXPECT_EQ(Find(s.penalties, "course-change"), nullptr);
+  EXPECT_NE(Find(s.penalties, "give-way-not-acting"), nullptr);
+  EXPECT_NE(Find(For(rs, "G", "S").penalties, "hindrance"), nullptr);
+}
+
+TEST(Rule17a2, AGiveWayTurnAboveTheStandOnThresholdIsAction) {
+  // A 3 deg turn (> 2 deg) at t = 300 s, before S acts at 823 s: G has acted,
+  // so S's turn is a stand-on course change, 50 (30 - 2)/(30 - 2) = 50 points,
+  // and G is not charged hindrance.
+  const EvalConfig c = Issue13Config();
+  const auto rs = GiveWayTrims(3.0, c);
+  const Penalty* course = Find(For(rs, "S", "G").penalties, "course-change");
+  ASSERT_NE(course, nullptr);
+  EXPECT_NEAR(course->value, 50.0, 1e-9);
+  EXPECT_EQ(Find(For(rs, "G", "S").penalties, "hindrance"), nullptr);
+}
+
 TEST(Rule17a2, ZeroMayActRangeLeavesOnlyInExtremis) {
   // may_act_range_m = 0: the turn at 1502 m is charged as before (50 points).
   EvalConfig c = Issue13Config();

@@ -227,6 +227,47 @@ TEST(RoadTest, ReferenceVesselHandlesPerturbedMultiContactScenarios) {
   EXPECT_EQ(judged, 15);
 }
 
+// DNV's standard encounters (tests/data/dnv/, ten of the generator's 55
+// baseline situations): the directory is the suite, every scenario completes,
+// every meeting is complete and at or above the certification floor, category
+// V passes, and the dossier names the ships as the files do.
+TEST(RoadTest, ReferenceVesselPassesTheDnvTrafficSituations) {
+  const std::string out = OutDir("dnv");
+  const Result r = RunRoadTest("tests/data/dnv", "", out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "V")["verdict"], "PASS") << Category(d, "V").dump(1);
+  EXPECT_EQ(d["suite"]["name"], "dnv");
+  const json cert = ReadJson(Src("reports/profiles/certification.json"));
+  const double floor_pct =
+      cert["categories"]["V"]["thresholds"]["min_encounter_compliance_pct"].get<double>();
+  ASSERT_EQ(d["scenarios"].size(), 10u);
+  int judged = 0;
+  for (const auto& s : d["scenarios"]) {
+    EXPECT_EQ(s["status"], "COMPLETED") << s["id"];
+    for (const auto& e : s["encounters"]) {
+      SCOPED_TRACE(s["id"].get<std::string>() + " vs " + e["contact"].get<std::string>());
+      EXPECT_TRUE(e["complete"].get<bool>());
+      EXPECT_FALSE(e["near_miss"].get<bool>());
+      if (e["compliance"].is_null()) continue;
+      ++judged;
+      EXPECT_GE(e["compliance"].get<double>(), floor_pct) << e["penalties"].dump();
+    }
+  }
+  // Every one of the 18 target ships is judged except those the vessel's
+  // own avoidance of another ship kept beyond risk (rule "none").
+  EXPECT_GE(judged, 10);
+  // Static data from the file, per contact (traffic_situation_07's second
+  // target: 50 m x 10 m cargo ship, intended crossing give-way).
+  const json& s07 = d["scenarios"][6];
+  ASSERT_EQ(s07["id"], "traffic_situation_07");
+  const json& c2 = s07["proctor"]["contacts"][1];
+  EXPECT_EQ(c2["id"], "target_ship_2");
+  EXPECT_EQ(c2["ship_type"], "Cargo");
+  EXPECT_EQ(c2["beam_m"], 10.0);
+  EXPECT_EQ(c2["intended_role"], "crossing-give-way");
+}
+
 TEST(RoadTest, PortTurnsFailCategoryV) {
   const std::string out = OutDir("port");
   const Result r = RunRoadTest("scenarios/canonical.json", "port", out);

@@ -431,7 +431,7 @@ TEST(Decide, StandOnHoldOnTheRouteReleasedOncePastCpaAndOpeningBeyondReleaseRang
   EXPECT_FALSE(st.contacts.at("c1").active);
 }
 
-TEST(Decide, StandOnHoldOffTheRouteKeptUntilTheContactLeavesDetectionRange) {
+TEST(Decide, StandOnHoldOffTheRouteKeptUntilTheCertifiersMeetingEnds) {
   // c2 as in StandOnToPortContactWithoutRiskBarsThePortTurnBack: CPA at
   // tau 66.7 s (t = 76.7), 70.7 m. The hold is 035, the route 000.
   AutonomyState st;
@@ -441,26 +441,29 @@ TEST(Decide, StandOnHoldOffTheRouteKeptUntilTheContactLeavesDetectionRange) {
   // and opening on the route too (d.w_route = 20 x 4.721 + 120 x 2.457 =
   // 389 > 0). Released before, but the turn back to 000 would be a 35 deg
   // port turn inside the certifier's encounter, which lasts until c2 leaves
-  // R_detect (300 m): should c2 close again, it would count as a stand-on
+  // R_detect + hysteresis (330 m): should c2 close again, it would count as a stand-on
   // course change. Held.
   Decision d =
       Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(100, {OnOwnFrame035(20, -120)}, 35.0), &st);
   EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
   EXPECT_TRUE(st.contacts.at("c2").active);
   // t = 150 (tau 140): (170, -270), sqrt(170^2 + 270^2) = 319.1 m > 300: out
-  // of the picture, encounter over, back to 000; still remembered (within
-  // R_detect + hysteresis = 330 m, where the certifier's meeting lasts).
+  // of the picture, but within R_detect + hysteresis = 330 m, where the
+  // certifier's meeting lasts; turning back now would start a second
+  // approach inside it. Still held.
   d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(150, {OnOwnFrame035(170, -270)}, 35.0),
              &st);
-  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 35.0);
   ASSERT_EQ(st.contacts.count("c2"), 1u);
-  EXPECT_FALSE(st.contacts.at("c2").active);
-  EXPECT_TRUE(Logged(d, "contact c2: out of detection range; encounter over"));
+  EXPECT_TRUE(st.contacts.at("c2").active);
   // t = 160 (tau 150): (200, -300), 360.6 m > 330: the certifier's meeting is
-  // over too, so c2 is forgotten; if it came back, its role would be
-  // classified afresh, as the certifier classifies a new meeting.
+  // over too: encounter over, back to 000, and c2 is forgotten; if it came
+  // back, its role would be classified afresh, as the certifier classifies a
+  // new meeting.
   d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(160, {OnOwnFrame035(200, -300)}, 35.0),
              &st);
+  EXPECT_DOUBLE_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_TRUE(Logged(d, "contact c2: out of detection range; encounter over"));
   EXPECT_EQ(st.contacts.count("c2"), 0u);
 }
 

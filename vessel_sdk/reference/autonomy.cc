@@ -284,10 +284,6 @@ void ReleaseUnseen(const Tick& k, const std::vector<sdk::Contact>& contacts, Aut
     const sdk::Contact* seen = nullptr;
     for (const sdk::Contact& c : contacts)
       if (c.id == id) seen = &c;
-    if (mem.active && (seen == nullptr || seen->range_m > k.p.detect_range_m)) {
-      mem.active = false;
-      k.Note(id, "out of detection range; encounter over");
-    }
     double range_m = 0.0;
     if (seen != nullptr) {
       mem.last_seen = StateOf(k.t_s, seen->x_m, seen->y_m, seen->heading_deg, seen->speed_mps);
@@ -296,6 +292,19 @@ void ReleaseUnseen(const Tick& k, const std::vector<sdk::Contact>& contacts, Aut
       const Vec2 at = mem.last_seen->pos_m +
                       (k.t_s - mem.last_seen->t_s) * evaluator::GroundVelocity(*mem.last_seen);
       range_m = (at - k.own.pos_m).norm();
+    }
+    // A stand-on vessel diverted from its route holds its heading until the
+    // certifier's meeting is over (beyond R_detect + hysteresis): turning
+    // back inside it, toward a contact that may still be near the route,
+    // would begin a second approach inside the same meeting.
+    const std::optional<double> mine =
+        mem.order_heading_deg ? mem.order_heading_deg : mem.hold_heading_deg;
+    const bool diverted = !GivesWay(mem.role) && mine &&
+                          std::abs(AngleDiff(*mine, k.route.desired_heading_deg)) > kOnRouteDeg;
+    const double release_m = diverted ? forget_m : k.p.detect_range_m;
+    if (mem.active && ((seen == nullptr && !diverted) || range_m > release_m)) {
+      mem.active = false;
+      k.Note(id, "out of detection range; encounter over");
     }
     if (range_m > forget_m) {
       k.Note(id, Fmt("beyond %.0f m: forgotten (a return is a new meeting)", forget_m));
