@@ -204,6 +204,47 @@ TEST_F(CliTest, ScenarioCheckExitsTwoNamingBothRolesWhenTheIntendedOneIsWrong) {
   EXPECT_TRUE(Contains(r.err, "1 contact not in their intended role (exit 2)")) << r.err;
 }
 
+// `roadtest scenario import` (issue 14 item 4): a directory of DNV traffic
+// situations prints the suite `run` would run; other JSON in it is named and
+// skipped; a bad file exits 2 naming the file and the JSON path.
+TEST_F(CliTest, ScenarioImportPrintsTheSuiteAndNamesSkippedFiles) {
+  const fs::path dir(Temp("dnv"));
+  fs::create_directories(dir);
+  fs::copy_file(std::string(ROADTEST_SOURCE_DIR) + "/tests/data/dnv/traffic_situation_03.json",
+                dir / "ts03.json");
+  std::ofstream(dir / "encounter_settings.json") << R"({"situationLength": 30.0})";
+  const Result r = Roadtest({"scenario", "import", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto suite = nlohmann::json::parse(r.out);
+  EXPECT_EQ(suite["schema"], "roadtest.suite/1");
+  EXPECT_EQ(suite["name"], "dnv");
+  ASSERT_EQ(suite["scenarios"].size(), 1u);
+  EXPECT_EQ(suite["scenarios"][0]["id"], "ts03");
+  EXPECT_EQ(suite["scenarios"][0]["contacts"][0]["intended_role"], "crossing-stand-on");
+  EXPECT_TRUE(Contains(r.err,
+                       "encounter_settings.json: not a traffic situation (no ownShip), "
+                       "skipped"))
+      << r.err;
+  // The same directory as a suite: `scenario list` names the scenario and role.
+  const Result l = Roadtest({"scenario", "list", dir.string()});
+  EXPECT_EQ(l.exit_code, 0) << l.err;
+  EXPECT_TRUE(Contains(l.out, "dnv: 1 scenarios\n  ts03  target_ship_1=crossing-stand-on"))
+      << l.out;
+}
+
+TEST_F(CliTest, ScenarioImportOfABadFileExitsTwoNamingTheJsonPath) {
+  std::ifstream in(std::string(ROADTEST_SOURCE_DIR) + "/tests/data/dnv/traffic_situation_01.json");
+  auto doc = nlohmann::json::parse(in);
+  doc["targetShips"][0]["waypoints"][0]["position"]["lat"] = -91;
+  const std::string path = Temp("bad.json");
+  std::ofstream(path) << doc.dump();
+  const Result r = Roadtest({"scenario", "import", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "[roadtest.scenario.621] " + path +
+                       ": $.targetShips[0].waypoints[0].position.lat = -91 must be >= -90\n");
+}
+
 TEST_F(CliTest, NoEncounterExitsThree) {
   // far_apart.csv: 50 km apart on parallel courses, never within R_detect = 5556 m.
   const Result r = Roadtest({"evaluate", DataPath("far_apart.csv")});

@@ -136,13 +136,20 @@ double GiveWayHeading(const AutonomyParams& p, const evaluator::State& own,
 // along its track. Moving headings that would leave the two vessels moving
 // nearly together (relative speed below half of own speed) are skipped:
 // their "CPA" is the present range, and running alongside never ends the
-// encounter.
+// encounter. The CPA judged is the smallest with `contact` and every one of
+// `others` that is closing now, so the escape from one vessel does not run
+// into another (two vessels overtaking at once: stopping lets both run the
+// vessel down).
 struct Escape {
   double heading_deg;
   double speed_mps;
 };
 Escape EscapeOf(const AutonomyParams& p, const evaluator::State& own,
-                const evaluator::State& contact, int side, bool may_slacken) {
+                const evaluator::State& contact, const std::vector<evaluator::State>& others,
+                int side, bool may_slacken) {
+  std::vector<evaluator::State> closing;
+  for (const evaluator::State& o : others)
+    if (evaluator::PredictCpa(own, o).t_s > 0.0) closing.push_back(o);
   Escape best{common::Wrap360(own.heading_deg + side * p.max_turn_deg), own.speed_mps};
   double best_cpa_m = -1.0;
   const int n_speeds = may_slacken ? 3 : 1;
@@ -158,7 +165,9 @@ Escape EscapeOf(const AutonomyParams& p, const evaluator::State& own,
       const double rel_speed =
           (evaluator::GroundVelocity(contact) - evaluator::GroundVelocity(moved)).norm();
       if (rel_speed < 0.5 * own.speed_mps) continue;
-      const double r = evaluator::PredictCpa(moved, contact).r_m;
+      double r = evaluator::PredictCpa(moved, contact).r_m;
+      for (const evaluator::State& o : closing)
+        r = std::min(r, evaluator::PredictCpa(moved, o).r_m);
       if (r > best_cpa_m + 1e-6) {
         best_cpa_m = r;
         best = {h, speed_mps};
@@ -254,6 +263,7 @@ struct Tick {
   int side;               // +1 starboard, -1 port: where the vessel turns
   const char* side_name;  // "starboard" or "port", for the events
   std::vector<std::string>* events;
+  std::vector<evaluator::State> contacts;  // every contact within the detection range
 
   // Logs a change of mind about contact `id`.
   void Note(const std::string& id, const std::string& what) const {
@@ -435,7 +445,10 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
       why = "the give-way vessel has not maneuvered (Rule 17(a)(ii))";
     if (why != nullptr) {
       mem->in_extremis = true;
-      const Escape e = EscapeOf(p, k.own, other, k.side, k.behavior == Behavior::kNormal);
+      std::vector<evaluator::State> others;
+      for (const evaluator::State& o : k.contacts)
+        if ((o.pos_m - other.pos_m).norm() > 1e-6) others.push_back(o);
+      const Escape e = EscapeOf(p, k.own, other, others, k.side, k.behavior == Behavior::kNormal);
       mem->order_heading_deg = e.heading_deg;
       if (e.speed_mps < k.own.speed_mps) mem->order_speed_mps = e.speed_mps;
       const bool turns = std::abs(AngleDiff(e.heading_deg, k.own.heading_deg)) > 1e-9;
@@ -481,14 +494,18 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
                 const sdk::TickInput& input, AutonomyState* state) {
   Decision d;
   const int side = behavior == Behavior::kPort ? -1 : +1;  // where kNormal turns: starboard
-  const Tick k{.p = p,
-               .behavior = behavior,
-               .t_s = input.t_s,
-               .own = OwnStateOf(input),
-               .route = RouteOrder(p, assignment, input.own, state),
-               .side = side,
-               .side_name = side > 0 ? "starboard" : "port",
-               .events = &d.events};
+  Tick k{.p = p,
+         .behavior = behavior,
+         .t_s = input.t_s,
+         .own = OwnStateOf(input),
+         .route = RouteOrder(p, assignment, input.own, state),
+         .side = side,
+         .side_name = side > 0 ? "starboard" : "port",
+         .events = &d.events,
+         .contacts = {}};
+  for (const sdk::Contact& c : input.contacts)
+    if (c.range_m <= p.detect_range_m)
+      k.contacts.push_back(StateOf(input.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps));
   d.order = k.route;
 
   // What the encounters had the vessel steer up to this tick.
