@@ -329,6 +329,33 @@ void WriteEncounter(const evaluator::EncounterResult& r, const TrackSet* tracks,
   out << "<div class=\"clear\"></div>\n</div>\n";
 }
 
+// The proctor's record of the scenario's contacts (ScenarioOutcome::contacts
+// in outcome.json): who they were, as the suite or traffic situation gave them.
+void WriteContacts(const DossierInput& in, const std::string& scenario_id, std::ostream& out) {
+  const auto it = in.proctor_stats.find(scenario_id);
+  if (it == in.proctor_stats.end() || !it->second.is_object()) return;
+  const auto c = it->second.find("contacts");
+  if (c == it->second.end() || !c->is_array() || c->empty()) return;
+  auto text = [](const nlohmann::json& j, const char* k) -> std::string {
+    const auto v = j.find(k);
+    if (v == j.end() || v->is_null()) return "";
+    return v->is_string() ? v->get<std::string>() : v->dump();
+  };
+  out << "<table class=\"contacts\"><tr><th>contact</th><th>name</th><th>MMSI</th><th>type</th>"
+         "<th>ship type</th><th>length x beam (m)</th><th>navigational status</th>"
+         "<th>intended role of the vessel under test</th></tr>\n";
+  for (const auto& k : *c) {
+    if (!k.is_object()) continue;
+    const std::string beam = text(k, "beam_m");
+    out << "<tr><td>" << H(text(k, "id")) << "</td><td>" << H(text(k, "name")) << "</td><td>"
+        << H(text(k, "mmsi")) << "</td><td>" << H(text(k, "type")) << "</td><td>"
+        << H(text(k, "ship_type")) << "</td><td>" << H(text(k, "length_m"))
+        << (beam.empty() ? "" : " x " + H(beam)) << "</td><td>" << H(text(k, "nav_status"))
+        << "</td><td>" << H(text(k, "intended_role")) << "</td></tr>\n";
+  }
+  out << "</table>\n";
+}
+
 // Scenario `i` of the run: its status, intended role, role check and encounters.
 void WriteScenario(const DossierInput& in, std::size_t i, std::ostream& out) {
   const ScenarioOutcome& s = in.run.scenarios[i];
@@ -342,6 +369,7 @@ void WriteScenario(const DossierInput& in, std::size_t i, std::ostream& out) {
       << (s.intended_role ? evaluator::RoleName(*s.intended_role) : "none")
       << ". Role check: " << (s.role_mismatch ? H(*s.role_mismatch) : std::string("as intended"))
       << ".</p>\n";
+  WriteContacts(in, s.scenario_id, out);
   if (s.encounters.empty()) out << "<p>No encounter of the vessel under test.</p>\n";
   const auto tracks = in.tracks.find(s.scenario_id);
   for (const evaluator::EncounterResult& r : s.encounters)
