@@ -187,17 +187,22 @@ void WriteOutputs(const EvaluateOptions& o, const EvaluationRun& run) {
 
 }  // namespace
 
+EvaluationRun EvaluateForReport(const EvaluateOptions& o) {
+  const EvalConfig config = EffectiveConfig(o);
+  const Inputs files = InputsOf(o, config);
+  EvaluationRun run = Evaluate(o, config, files);
+  Finalize(o, &run);
+  return run;
+}
+
 int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) {
   try {
     common::SetUpLogging({.component = "evaluate", .level = o.log_level, .short_console = true});
-    const EvalConfig config = EffectiveConfig(o);
     if (o.print_config) {
-      out << evaluator::ToJson(config).dump(2) << "\n";
+      out << evaluator::ToJson(EffectiveConfig(o)).dump(2) << "\n";
       return 0;
     }
-    const Inputs files = InputsOf(o, config);
-    EvaluationRun run = Evaluate(o, config, files);
-    Finalize(o, &run);
+    EvaluationRun run = EvaluateForReport(o);
     for (const auto& w : run.warnings) spdlog::warn("{}", w);
     WriteOutputs(o, run);
     evaluator::WriteText(run, o.verbosity, out);

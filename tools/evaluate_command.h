@@ -33,6 +33,15 @@ struct EvaluateOptions {
   std::string log_level = "info";
 };
 
+/// The run `roadtest evaluate` reports for `options`: the effective
+/// configuration, the inputs read and scored, the --vessel filter applied
+/// and the encounters ordered; nothing logged or written. RunEvaluate prints
+/// and writes exactly this run, and the Python module (docs/python.md)
+/// returns its ToJson, so both give the same records. `print_config` is not
+/// looked at. Throws common::Error (usage.4xx, config.1xx, input.2xx) for bad
+/// options or input.
+evaluator::EvaluationRun EvaluateForReport(const EvaluateOptions& options);
+
 /// Runs the command; returns the exit code. Messages go to `err`.
 int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream& err);
 
