@@ -75,6 +75,11 @@ add_subdirectory(vessel_sdk)  # the vessel side of the road test, and the refere
 add_subdirectory(proctor)     # scenarios and the DDS proctor
 add_subdirectory(service)     # the evaluator service: DDS + scoring + dossier
 add_subdirectory(tools)       # the roadtest command
+# The Python module `roadtest` (pybind11; docs/python.md); needs tools/.
+option(ROADTEST_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
+if(ROADTEST_BUILD_PYTHON)
+  add_subdirectory(vessel_sdk/python)
+endif()
 
 # The data the CLI ships (profiles, suites), copied into the build tree in
 # the layout of an install (build/share/roadtest/), so that build/bin/roadtest

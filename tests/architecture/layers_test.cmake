@@ -18,6 +18,8 @@ set(allowed_idl "common")
 set(allowed_idl/state "common;evaluator")  # the one VesselState <-> State conversion
 set(allowed_vessel_sdk "common;idl;roadtest")
 set(allowed_vessel_sdk/reference "common;idl;roadtest;evaluator")
+# The Python module binds the SDK and the command's evaluation (docs/python.md).
+set(allowed_vessel_sdk/python "common;idl;roadtest;evaluator;reports;tools;vessel_sdk")
 set(allowed_proctor "common;evaluator;idl")
 set(allowed_service "common;evaluator;reports;idl")
 set(allowed_tools "common;evaluator;reports;idl;proctor;service;tools")
@@ -31,7 +33,7 @@ foreach(folder common evaluator reports idl vessel_sdk proctor service tools ben
   foreach(src ${sources})
     # The most specific table entry: "idl/state" for idl/state.cc, else the folder.
     set(key ${folder})
-    foreach(special idl/state vessel_sdk/reference)
+    foreach(special idl/state vessel_sdk/reference vessel_sdk/python)
       string(FIND "${src}" "${special}" at)
       if(at EQUAL 0)
         set(key ${special})
