@@ -102,6 +102,25 @@ roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
 
+# ------------------------------------------------------------ Python module
+# tests/python/ with the system python3 against the build tree's module
+# (vessel_sdk/python/; not built under ROADTEST_SANITIZE): roadtest.evaluate
+# against `roadtest evaluate --json` (label python), and a Python vessel
+# taking the canonical suite through `roadtest run` (label integration).
+if(TARGET roadtest_python)
+  set(_rt_py_env "PYTHONPATH=$<TARGET_FILE_DIR:roadtest_python>"
+    "ROADTEST_BIN=${PROJECT_BINARY_DIR}/bin" "ROADTEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME python_evaluate_test
+    COMMAND ${ROADTEST_PYTHON3} -m unittest -v evaluate_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_evaluate_test PROPERTIES LABELS python ENVIRONMENT "${_rt_py_env}")
+  add_test(NAME python_vessel_road_test
+    COMMAND ${ROADTEST_PYTHON3} -m unittest -v vessel_road_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_vessel_road_test PROPERTIES LABELS integration
+    ENVIRONMENT "${_rt_py_env}" TIMEOUT 300)
+endif()
+
 # `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
 # (the sanitizer build of scripts/test builds only this).
 get_property(_rt_unit GLOBAL PROPERTY ROADTEST_TESTS_unit)

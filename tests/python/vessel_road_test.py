@@ -1,0 +1,147 @@
+"""Confirms roadtest.Vessel (docs/python.md) over DDS on loopback: the Python
+vessel of starboard_vessel.py takes the canonical suite through
+`roadtest run --vessel "python3 starboard_vessel.py"` and passes category V;
+an exception raised in a callback ends the vessel with a VesselError that
+names the callback and chains the exception; SDK failures are VesselErrors
+with the SDK's code and stable id.
+
+Run by ctest (label integration) with PYTHONPATH at the build tree's module
+and ROADTEST_BIN / ROADTEST_SOURCE_DIR set.
+"""
+import json
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import roadtest
+
+SRC = os.environ.get("ROADTEST_SOURCE_DIR", ".")
+BIN = os.environ.get("ROADTEST_BIN", "build/bin")
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def road_test(suite, vessel_script, out, *extra):
+    """`roadtest run` of `suite` with `python3 vessel_script` as the vessel."""
+    vessel = f"{shlex.quote(sys.executable)} {shlex.quote(vessel_script)}"
+    cmd = [os.path.join(BIN, "roadtest"), "run", "--suite", os.path.join(SRC, suite),
+           "--vessel", vessel, "--out", out,
+           "--profile", os.path.join(SRC, "reports/profiles/development.json"),
+           "--join-timeout-s", "20", *extra]
+    return subprocess.run(cmd, capture_output=True, text=True)
+
+
+def category(dossier, numeral):
+    return next(c for c in dossier["verdict"]["categories"] if c["category"] == numeral)
+
+
+class PythonVesselRoadTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="rt-python-")
+        # The road-test CA and the development key stay out of the user's home.
+        os.environ["XDG_CONFIG_HOME"] = os.path.join(self.tmp, "xdg")
+
+    def tearDown(self):
+        # ROADTEST_KEEP_OUT=1 keeps the run folders (the evidence of a failure).
+        if os.environ.get("ROADTEST_KEEP_OUT"):
+            print(f"kept {self.tmp}", file=sys.stderr)
+        else:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def vessel_log(self, out):
+        with open(os.path.join(out, "vessel.log")) as f:
+            return f.read()
+
+    def test_starboard_vessel_passes_category_v(self):
+        out = os.path.join(self.tmp, "canonical")
+        start = time.monotonic()
+        r = road_test("scenarios/canonical.json", os.path.join(HERE, "starboard_vessel.py"), out,
+                      "--tick-timeout-s", "3")
+        with open(os.path.join(out, "dossier.json")) as f:
+            dossier = json.load(f)
+        v = category(dossier, "V")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr + json.dumps(v, indent=1))
+        self.assertEqual(v["verdict"], "PASS")
+        self.assertEqual(dossier["vessel"]["vendor"], "python example")
+        self.assertEqual(len(dossier["scenarios"]), 15)
+        for s in dossier["scenarios"]:
+            with self.subTest(scenario=s["id"]):
+                self.assertEqual(s["status"], "COMPLETED")
+                self.assertEqual(len(s["encounters"]), 1)
+                e = s["encounters"][0]
+                self.assertEqual(e["rule"], s["intended_role"])
+                if e["rule"] in ("head-on", "crossing-give-way", "overtaking"):
+                    # The vessel's one turn: 50 deg to starboard (within the 2 deg the
+                    # certifier cannot tell apart).
+                    self.assertAlmostEqual(e["course_change_deg"], 50.0, delta=2.0)
+                else:
+                    self.assertLess(abs(e["course_change_deg"]), 2.0)
+        print(f"canonical suite with the Python vessel: {time.monotonic() - start:.1f} s",
+              file=sys.stderr)
+
+    def test_an_exception_in_a_callback_is_a_vessel_error(self):
+        script = os.path.join(self.tmp, "raising_vessel.py")
+        with open(script, "w") as f:
+            f.write(
+                "import roadtest\n"
+                "class Raising(roadtest.Vessel):\n"
+                "    def on_tick(self, tick):\n"
+                "        raise ValueError(f'no helm at tick {tick.tick}')\n"
+                "try:\n"
+                "    Raising().run(roadtest.VesselIdentity(vessel_id='py-raise', length_m=5,\n"
+                "                  max_speed_mps=5, max_turn_rate_dps=20))\n"
+                "except roadtest.VesselError as e:\n"
+                "    print('code', e.code)\n"
+                "    print('cause', repr(e.__cause__))\n"
+                "    raise\n")
+        out = os.path.join(self.tmp, "raising")
+        r = road_test("tests/data/integration/two-scenarios.json", script, out,
+                      "--tick-timeout-s", "0.5", "--max-missed-ticks", "2")
+        self.assertNotEqual(r.returncode, 0, r.stdout)
+        log = self.vessel_log(out)
+        self.assertIn("code INTERNAL", log)
+        self.assertIn("cause ValueError('no helm at tick 0')", log)
+        self.assertIn("roadtest.VesselError: INTERNAL: [roadtest.sdk.106] ", log)
+        self.assertIn(": Handler::OnTick threw for tick 0 of scenario 'head-on': ", log)
+        # The callback's own traceback is kept (the line that raised).
+        self.assertIn("raise ValueError(f'no helm at tick {tick.tick}')", log)
+        self.assertIn("Vessel.on_tick raised ValueError: no helm at tick 0", log)
+        self.assertNotIn("Segmentation fault", log)
+
+
+class VesselErrors(unittest.TestCase):
+    IDENTITY = dict(vessel_id="py-err", length_m=5, max_speed_mps=5, max_turn_rate_dps=20)
+
+    def test_invalid_identity_names_the_field(self):
+        with self.assertRaises(roadtest.VesselError) as cm:
+            roadtest.Vessel().run(roadtest.VesselIdentity(
+                session="s1", vessel_id="py-err", length_m=0, max_speed_mps=5,
+                max_turn_rate_dps=20))
+        self.assertEqual(cm.exception.code, "INVALID_ARGUMENT")
+        self.assertIn("length_m", str(cm.exception))
+
+    def test_no_proctor_is_deadline_exceeded(self):
+        # Nobody announces session "nobody-here" on domain 231: Run() gives up
+        # after the 0.5 s join timeout.
+        start = time.monotonic()
+        with self.assertRaises(roadtest.VesselError) as cm:
+            roadtest.Vessel().run(
+                roadtest.VesselIdentity(session="nobody-here", **self.IDENTITY),
+                roadtest.ClientOptions(domain_id=231, join_timeout_s=0.5))
+        self.assertEqual(cm.exception.code, "DEADLINE_EXCEEDED")
+        self.assertTrue(str(cm.exception).startswith("DEADLINE_EXCEEDED: [roadtest.sdk."),
+                        str(cm.exception))
+        self.assertLess(time.monotonic() - start, 10.0)
+
+    def test_helm_order_fields(self):
+        o = roadtest.HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)
+        self.assertEqual((o.desired_heading_deg, o.desired_speed_mps), (40.0, 2.0))
+        self.assertEqual(repr(o), "HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)")
+
+
+if __name__ == "__main__":
+    unittest.main()
