@@ -78,6 +78,10 @@ add_dependencies(reference_vessel_test roadtest-reference-vessel)
 # An install is the product: cmake --install to a temporary prefix, then an
 # evaluation, two programs built with find_package(roadtest COMPONENTS ...)
 # and a road test, each using only that prefix (tests/install/install_test.cmake).
+set(_rt_install_python "")
+if(TARGET roadtest_python)  # its step 7: the Python module from the prefix
+  set(_rt_install_python -DPYTHON3=${ROADTEST_PYTHON3} -DPYTHON_DIR=${ROADTEST_PYTHON_DIR})
+endif()
 add_test(NAME install_test
   COMMAND ${CMAKE_COMMAND}
     -DROADTEST_BUILD_DIR=${PROJECT_BINARY_DIR}
@@ -85,6 +89,7 @@ add_test(NAME install_test
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    ${_rt_install_python}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install_test PROPERTIES LABELS integration TIMEOUT 600)
 

@@ -17,6 +17,8 @@
 #      reference vessel, without --profile: the default development profile
 #      is found in the prefix, category V passes, and `roadtest verify
 #      --rescore` reproduces every score.
+#   7. When the Python module is built: python3 imports it from the prefix
+#      and roadtest.evaluate scores the log of step 2 the same.
 #
 # cmake -DROADTEST_BUILD_DIR=... -DROADTEST_SOURCE_DIR=... -DWORK_DIR=...
 #       -DGENERATOR=... -DCXX_COMPILER=... -P install_test.cmake
@@ -124,3 +126,14 @@ run("roadtest run --vessel hold_course" 1 ${prefix}/bin/roadtest run
     --out ${WORK_DIR}/run-example --join-timeout-s 20 --tick-timeout-s 3)
 expect_in("${last_out}" "[15/15] overtaken-2" "roadtest run --vessel hold_course")
 expect_in("${last_out}" "V     FAIL" "roadtest run --vessel hold_course")
+
+# 7. The Python module from the prefix (when built, -DPYTHON3=... and
+# -DPYTHON_DIR=... given; docs/python.md): the system python3 imports it from
+# PREFIX/PYTHON_DIR and roadtest.evaluate finds the 10 perspectives of step 2.
+# (No ';' in the program: CMake would split the argument there.)
+if(DEFINED PYTHON3)
+  run("python3 -c 'import roadtest' from the prefix" 0 ${CMAKE_COMMAND} -E env
+      PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON3} -c
+      "import roadtest\nprint(len(roadtest.evaluate('${log}')['encounters']), 'perspectives')")
+  expect_in("${last_out}" "10 perspectives" "roadtest.evaluate from the prefix")
+endif()

@@ -23,7 +23,7 @@ class Starboard(roadtest.Vessel):
                 alpha = (c.true_bearing_deg - own.heading_deg + 180) % 360 - 180
                 beta = (c.true_bearing_deg - c.heading_deg) % 360 - 180
                 # Give way unless overtaken or crossed from port (head-on: both within 13 deg).
-                give_way = abs(alpha) <= 112.5 and (abs(beta) > 112.5 or alpha > 0 or abs(beta) < 13)
+                give_way = abs(alpha) <= 112.5 and (abs(beta) > 112.5 or alpha > 0 or max(abs(alpha), abs(beta)) < 13)
                 self.duty[c.id] = "give-way" if give_way else "stand-on"
             if self.duty.get(c.id) == "give-way" and not closing and c.range_m > 2 * ev.preferred_m:
                 self.duty[c.id] = "done"

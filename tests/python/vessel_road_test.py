@@ -112,6 +112,42 @@ class PythonVesselRoadTest(unittest.TestCase):
         self.assertIn("Vessel.on_tick raised ValueError: no helm at tick 0", log)
         self.assertNotIn("Segmentation fault", log)
 
+    def test_self_reported_vessel_moves_itself(self):
+        # A vessel in ControlMode.SELF_REPORTED answers on_self_reported_tick with
+        # its own state: here the start pose dead-reckoned, x = x0 + v sin(h) t,
+        # y = y0 + v cos(h) t (the suite starts at 0, 0 heading 0 at 2 m/s).
+        script = os.path.join(self.tmp, "self_reported_vessel.py")
+        with open(script, "w") as f:
+            f.write(
+                "import math, roadtest\n"
+                "class DeadReckoning(roadtest.Vessel):\n"
+                "    def on_assignment(self, a):\n"
+                "        self.start = a.start\n"
+                "    def on_self_reported_tick(self, t):\n"
+                "        s, h = self.start, math.radians(self.start.heading_deg)\n"
+                "        return roadtest.OwnState(s.x_m + s.speed_mps * math.sin(h) * t.t_s,\n"
+                "                                 s.y_m + s.speed_mps * math.cos(h) * t.t_s,\n"
+                "                                 s.heading_deg, s.speed_mps)\n"
+                "DeadReckoning().run(roadtest.VesselIdentity(vessel_id='py-self', length_m=5,\n"
+                "    max_speed_mps=5, max_turn_rate_dps=20,\n"
+                "    control_mode=roadtest.ControlMode.SELF_REPORTED))\n"
+                "print('session finished')\n")
+        out = os.path.join(self.tmp, "self-reported")
+        r = road_test("tests/data/integration/two-scenarios.json", script, out,
+                      "--tick-timeout-s", "3")
+        self.assertIn(r.returncode, (0, 1), r.stdout + r.stderr)  # judged: pass or fail
+        self.assertIn("session finished", self.vessel_log(out))
+        with open(os.path.join(out, "dossier.json")) as f:
+            dossier = json.load(f)
+        self.assertEqual(dossier["truth_mode"], "self-reported")
+        self.assertEqual([s["status"] for s in dossier["scenarios"]], ["COMPLETED", "COMPLETED"])
+        # The recorded track is the reported one: at t = 100 s, y = 2 m/s * 100 s = 200 m.
+        with open(os.path.join(out, "observed", "head-on.csv")) as f:
+            rows = [line.strip().split(",") for line in f]
+        own_at_100 = [r for r in rows if r[1] == "py-self" and r[0] == "100"]
+        self.assertEqual(len(own_at_100), 1, rows[:3])
+        self.assertEqual(own_at_100[0][2:4], ["0", "200"])
+
 
 class VesselErrors(unittest.TestCase):
     IDENTITY = dict(vessel_id="py-err", length_m=5, max_speed_mps=5, max_turn_rate_dps=20)
@@ -141,6 +177,15 @@ class VesselErrors(unittest.TestCase):
         o = roadtest.HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)
         self.assertEqual((o.desired_heading_deg, o.desired_speed_mps), (40.0, 2.0))
         self.assertEqual(repr(o), "HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)")
+
+
+class DocsExample(unittest.TestCase):
+    def test_docs_show_the_vessel_this_test_runs(self):
+        with open(os.path.join(HERE, "starboard_vessel.py")) as f:
+            code = f.read()
+        with open(os.path.join(SRC, "docs/python.md")) as f:
+            docs = f.read()
+        self.assertIn(code[code.index("import math"):], docs)
 
 
 if __name__ == "__main__":

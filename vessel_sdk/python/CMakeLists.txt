@@ -35,9 +35,11 @@ target_include_directories(roadtest_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(roadtest_python PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(roadtest_python PRIVATE roadtest::vessel_sdk roadtest::tools)
 
+# lib/, not CMAKE_INSTALL_LIBDIR: python3 looks in PREFIX/lib/python3.X whatever the
+# multiarch library folder (lib/x86_64-linux-gnu for the prefix /usr on Debian).
 get_filename_component(_rt_site_dir "${Python3_SITEARCH}" NAME)  # dist-packages on Debian
 set(ROADTEST_PYTHON_DIR
-  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_rt_site_dir}"
+  "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_rt_site_dir}"
   CACHE STRING "Where the Python module is installed, relative to the prefix")
 install(TARGETS roadtest_python LIBRARY DESTINATION ${ROADTEST_PYTHON_DIR} COMPONENT python)
 # For tests/CMakeLists.txt: the interpreter the module is built for.
