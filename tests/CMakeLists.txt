@@ -2,7 +2,8 @@
 # that is missing fails the configure step (roadtest_test never skips).
 #
 # Labels: unit (no process, no network), cli (the real `roadtest` binary),
-# integration (DDS on loopback, several processes, installs).
+# integration (DDS on loopback, several processes, installs), python (the
+# Python module with the system python3, no network).
 
 # ------------------------------------------------------------ architecture
 # The include arrows of docs/architecture.md, checked on the sources.
