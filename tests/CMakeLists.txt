@@ -2,7 +2,8 @@
 # that is missing fails the configure step (roadtest_test never skips).
 #
 # Labels: unit (no process, no network), cli (the real `roadtest` binary),
-# integration (DDS on loopback, several processes, installs).
+# integration (DDS on loopback, several processes, installs), python (the
+# Python module with the system python3, no network).
 
 # ------------------------------------------------------------ architecture
 # The include arrows of docs/architecture.md, checked on the sources.
@@ -83,6 +84,10 @@ add_dependencies(reference_vessel_test roadtest-reference-vessel)
 # An install is the product: cmake --install to a temporary prefix, then an
 # evaluation, two programs built with find_package(roadtest COMPONENTS ...)
 # and a road test, each using only that prefix (tests/install/install_test.cmake).
+set(_rt_install_python "")
+if(TARGET roadtest_python)  # its step 7: the Python module from the prefix
+  set(_rt_install_python -DPYTHON3=${ROADTEST_PYTHON3} -DPYTHON_DIR=${ROADTEST_PYTHON_DIR})
+endif()
 add_test(NAME install_test
   COMMAND ${CMAKE_COMMAND}
     -DROADTEST_BUILD_DIR=${PROJECT_BINARY_DIR}
@@ -90,6 +95,7 @@ add_test(NAME install_test
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    ${_rt_install_python}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install_test PROPERTIES LABELS integration TIMEOUT 600)
 
@@ -106,6 +112,25 @@ add_dependencies(road_test_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
+
+# ------------------------------------------------------------ Python module
+# tests/python/ with the system python3 against the build tree's module
+# (vessel_sdk/python/; not built under ROADTEST_SANITIZE): roadtest.evaluate
+# against `roadtest evaluate --json` (label python), and a Python vessel
+# taking the canonical suite through `roadtest run` (label integration).
+if(TARGET roadtest_python)
+  set(_rt_py_env "PYTHONPATH=$<TARGET_FILE_DIR:roadtest_python>"
+    "ROADTEST_BIN=${PROJECT_BINARY_DIR}/bin" "ROADTEST_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME python_evaluate_test
+    COMMAND ${ROADTEST_PYTHON3} -m unittest -v evaluate_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_evaluate_test PROPERTIES LABELS python ENVIRONMENT "${_rt_py_env}")
+  add_test(NAME python_vessel_road_test
+    COMMAND ${ROADTEST_PYTHON3} -m unittest -v vessel_road_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_vessel_road_test PROPERTIES LABELS integration
+    ENVIRONMENT "${_rt_py_env}" TIMEOUT 300)
+endif()
 
 # `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
 # (the sanitizer build of scripts/test builds only this).
