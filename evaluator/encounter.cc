@@ -493,6 +493,17 @@ void EncounterEngine::SetObligation(int v, int contact, double t_detect, Role ro
     }
 }
 
+std::vector<StandOnPeer> EncounterEngine::StandOnPeersOf(int v, int contact, double t0,
+                                                         double t1) const {
+  std::vector<StandOnPeer> out;
+  for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations) {
+    if (ob.contact == contact || !IsStandOn(ob.role)) continue;
+    if (ob.t_entry < t1 && ob.t_end > t0)
+      out.push_back({&vessels_[static_cast<std::size_t>(ob.contact)].track, ob.t_entry, ob.t_end});
+  }
+  return out;
+}
+
 std::vector<Duty> EncounterEngine::DutiesOf(int v, int contact, double t0, double t1) const {
   std::vector<Duty> out;
   for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations) {
@@ -555,10 +566,13 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     cpa_until_s};
   SharedEvaluation shared;
   shared.series = options_.series;
-  OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end)};
+  OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end),
+                     StandOnPeersOf(a.a, a.b, a.t_detect, t_end),
+                     StandOnPeersOf(a.b, a.a, a.t_detect, t_end)};
   sink_(EvaluatePerspective(va.track, vb.track, w, duties, config_, &shared));
   std::swap(w.vessel_a, w.vessel_b);
   std::swap(duties.own, duties.contact);
+  std::swap(duties.own_stand_on, duties.contact_stand_on);
   sink_(EvaluatePerspective(vb.track, va.track, w, duties, config_, &shared));
 }
 

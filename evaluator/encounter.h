@@ -152,6 +152,8 @@ class EncounterEngine {
   // v's give-way and head-on duties toward vessels other than `contact`
   // that overlap [t0, t1].
   std::vector<Duty> DutiesOf(int v, int contact, double t0, double t1) const;
+  // v's stand-on roles toward vessels other than `contact` that overlap [t0, t1].
+  std::vector<StandOnPeer> StandOnPeersOf(int v, int contact, double t0, double t1) const;
   void SetObligation(int v, int contact, double t_detect, Role role, double t_entry);
 
   // The first sample after t_s of vessel v, +inf when none has been added.

@@ -110,13 +110,40 @@ std::string DutyWords(const Duty& d) {
   return Sentence("%s duty to %s from t=%.0f s", RoleName(d.role), d.contact.c_str(), d.t_from_s);
 }
 
+// Whether `who`'s action at `act` was one Rule 17(a)(ii) or (b) allowed
+// toward a third vessel it stood on for (a StandOnPeer in force then): the
+// range and predicted CPA to that vessel at the action, and whether that
+// vessel had visibly acted by then (GiveWayActionVisibleDeg), under the one
+// test StandOnActionAllowed. Its words, or empty.
+std::string LicensedTowardPeer(const Track& who, const StandOnAction& act,
+                               const std::vector<StandOnPeer>& peers, const EvalConfig& c,
+                               SharedEvaluation* shared) {
+  for (const StandOnPeer& p : peers) {
+    if (p.track == nullptr || act.t_s < p.t_from_s || act.t_s >= p.t_to_s) continue;
+    const auto a = who.At(act.t_s), b = p.track->At(act.t_s);
+    if (!a || !b) continue;
+    const double range_m = (b->pos_m - a->pos_m).norm();
+    const double predicted_m = PredictCpa(*a, *b).r_m;
+    const ManeuverSummary& m =
+        Measured(shared, *p.track, who, p.t_from_s, act.t_s, GiveWayActionVisibleDeg(c), c);
+    const bool acted = m.t_maneuver_s && *m.t_maneuver_s < act.t_s;
+    const StandOnLicence l = StandOnActionAllowed(range_m, predicted_m, acted, c);
+    if (l == StandOnLicence::kNone) continue;
+    return Sentence("a Rule 17(%s) action toward %s at t=%.0f s (%.0f m, predicted CPA %.0f m)",
+                    l == StandOnLicence::kInExtremis ? "b" : "a)(ii", p.track->info().id.c_str(),
+                    act.t_s, range_m, predicted_m);
+  }
+  return "";
+}
+
 // Hindrance (Alg. 4 line 6, Alg. 15 "forcing an in extremis maneuver"): the
 // stand-on contact's evasive action is charged to the give-way vessel only
 // when it was forced: in extremis by the same test that compensates the
 // stand-on vessel (StandOnActionAllowed, rules.h) and not explained by a duty of the
 // contact toward a third vessel at that time (docs/scoring.md).
 void FindHindrance(const Track& own, const Track& contact, const EncounterResult& r,
-                   const std::vector<Duty>& contact_duties, const EvalConfig& c,
+                   const std::vector<Duty>& contact_duties,
+                   const std::vector<StandOnPeer>& contact_peers, const EvalConfig& c,
                    SharedEvaluation* shared, EncounterFacts* f) {
   const ManeuverSummary& mc =
       Measured(shared, contact, own, r.t_entry_s, std::max(r.t_cpa_s, r.t_entry_s),
@@ -148,6 +175,13 @@ void FindHindrance(const Track& own, const Track& contact, const EncounterResult
         act->t_s, act->range_m, DutyWords(*d).c_str());
     return;
   }
+  if (const std::string why = LicensedTowardPeer(contact, *act, contact_peers, c, shared);
+      !why.empty()) {
+    f->no_hindrance_why = Sentence(
+        "the stand-on vessel maneuvered at t=%.0f s, %.0f m, in %s: no hindrance is charged",
+        act->t_s, act->range_m, why.c_str());
+    return;
+  }
   f->hindrance_t_s = act->t_s;
   f->hindrance_range_m = act->range_m;
   f->hindrance_predicted_cpa_m = act->predicted_cpa_m;
@@ -159,7 +193,8 @@ void FindHindrance(const Track& own, const Track& contact, const EncounterResult
 // by then (measured as its own perspective measures it); a duty toward a
 // third vessel in force then compensates the maneuver (Alg. 9 line 6).
 void FindStandOnAction(const Track& own, const Track& contact, const EncounterResult& r,
-                       const std::vector<Duty>& own_duties, const EvalConfig& c,
+                       const std::vector<Duty>& own_duties,
+                       const std::vector<StandOnPeer>& own_peers, const EvalConfig& c,
                        SharedEvaluation* shared, EncounterFacts* f) {
   const std::optional<StandOnAction> act = StandOnActionOf(own, contact, r.maneuver);
   if (!act) return;
@@ -170,7 +205,14 @@ void FindStandOnAction(const Track& own, const Track& contact, const EncounterRe
   f->evasive_range_m = act->range_m;
   f->predicted_cpa_at_maneuver_m = act->predicted_cpa_m;
   f->contact_to_port_at_maneuver = act->other_to_port;
-  if (const Duty* d = DutyAt(own_duties, act->t_s)) f->other_obligation = DutyWords(*d);
+  if (const Duty* d = DutyAt(own_duties, act->t_s)) {
+    f->other_obligation = DutyWords(*d);
+  } else if (StandOnActionAllowed(act->range_m, act->predicted_cpa_m,
+                                  f->give_way_maneuvered_before_action,
+                                  c) == StandOnLicence::kNone) {
+    // Not allowed toward this contact; perhaps toward another it stood on for.
+    f->other_obligation = LicensedTowardPeer(own, *act, own_peers, c, shared);
+  }
 }
 
 // The overtaking vessel's track relative to the overtaken one (Alg. 12):
@@ -358,8 +400,10 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   r.maneuver = Measured(shared, own, contact, t_ref, std::max(r.t_cpa_s, t_ref), md, c);
 
   EncounterFacts f = FactsOf(r);
-  if (IsGiveWay(r.role)) FindHindrance(own, contact, r, duties.contact, c, shared, &f);
-  if (IsStandOn(r.role)) FindStandOnAction(own, contact, r, duties.own, c, shared, &f);
+  if (IsGiveWay(r.role))
+    FindHindrance(own, contact, r, duties.contact, duties.contact_stand_on, c, shared, &f);
+  if (IsStandOn(r.role))
+    FindStandOnAction(own, contact, r, duties.own, duties.own_stand_on, c, shared, &f);
   if (r.role == Role::kOvertaking) FollowOvertaking(own, contact, w, r, c, &f);
 
   const RuleScore score = ScoreRule(f, c);

@@ -118,11 +118,24 @@ struct Duty {
   double t_to_s = std::numeric_limits<double>::infinity();  ///< its end (+inf while open), s
 };
 
+/// A stand-on role of one vessel toward a third vessel, with that vessel's
+/// track: a maneuver that Rule 17(a)(ii) or (b) allowed toward it
+/// (StandOnActionAllowed) explains a stand-on maneuver toward the window's
+/// contact made at the same time (docs/scoring.md 8.2, "several give-way
+/// vessels that do not act").
+struct StandOnPeer {
+  const Track* track = nullptr;                             ///< the third vessel (the give-way one)
+  double t_from_s = 0.0;                                    ///< rule entry of that encounter, s
+  double t_to_s = std::numeric_limits<double>::infinity();  ///< its end (+inf while open), s
+};
+
 /// The other duties of the two vessels of one window, each toward vessels
 /// other than the window's pair.
 struct OtherDuties {
   std::vector<Duty> own;      ///< compensate own's stand-on maneuvers (Alg. 9 line 6)
   std::vector<Duty> contact;  ///< explain the contact's, so they are no hindrance (Alg. 4 line 6)
+  std::vector<StandOnPeer> own_stand_on;      ///< the same, for a licensed action of own
+  std::vector<StandOnPeer> contact_stand_on;  ///< the same, for the contact's
 };
 
 /// The first duty in `duties` in force at `t_s` (t_from <= t < t_to), or null.

@@ -256,6 +256,36 @@ TEST(Rule17a2, AGiveWayTurnAboveTheStandOnThresholdIsAction) {
   EXPECT_EQ(Find(For(rs, "G", "S").penalties, "hindrance"), nullptr);
 }
 
+// Two give-way vessels that do not act: S stands on for G (as in
+// StandOnActsAlone(false)) and for G2, from (-1200, -1200) north at 6 m/s,
+// which without S's turn meets S at (-1200, 6000) at t = 1200 s (CPA 0). G2
+// comes within R_detect 6000 m at t = (10182 - 6000) / 8.49 = 493 s. At S's
+// turn (t = 823 s) G2 is at (-1200, 3738), S at (1062, 6000): 3199 m from S,
+// beyond stand_on.may_act_range_m (1852 m), so toward G2 alone the turn is a
+// stand-on course change (50 points); but Rule 17(a)(ii) allowed it toward G
+// then (1502 m, predicted CPA 0, G not acting), and that explains it.
+TEST(Rule17a2, AnActionAllowedTowardOneGiveWayVesselIsNoCourseChangeTowardAnother) {
+  const EvalConfig c = Issue13Config();
+  Script g{.id = "G", .heading_deg = 0, .speed_mps = 6};
+  Script g2{.id = "G2", .x_m = -1200, .y_m = -1200, .heading_deg = 0, .speed_mps = 6};
+  Script s{.id = "S",
+           .x_m = 6000,
+           .y_m = 6000,
+           .heading_deg = 270,
+           .speed_mps = 6,
+           .orders = {{823, 300.0, {}}}};
+  const auto rs = EvaluateTracks({Simulate(g, 2500), Simulate(g2, 2500), Simulate(s, 2500)}, c);
+  const EncounterResult& sg2 = For(rs, "S", "G2");
+  ASSERT_EQ(sg2.role, Role::kCrossingStandOn);
+  EXPECT_EQ(Find(sg2.penalties, "course-change"), nullptr);
+  const Penalty* why = Find(sg2.penalties, "other-obligation");
+  ASSERT_NE(why, nullptr);
+  EXPECT_NE(why->why.find("a Rule 17(a)(ii) action toward G at t=823 s (1502 m"), std::string::npos)
+      << why->why;
+  // Toward G itself the action is the licensed one, as before.
+  EXPECT_NE(Find(For(rs, "S", "G").penalties, "give-way-not-acting"), nullptr);
+}
+
 TEST(Rule17a2, ZeroMayActRangeLeavesOnlyInExtremis) {
   // may_act_range_m = 0: the turn at 1502 m is charged as before (50 points).
   EvalConfig c = Issue13Config();
