@@ -30,7 +30,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(roadtest_idl STATIC ${_rt_gen_srcs} ${_rt_gen_hdrs} topics.cc topics.h
-  participant.cc participant.h)
+  participant.cc participant.h network.cc network.h)
 add_library(roadtest::idl ALIAS roadtest_idl)
 target_compile_features(roadtest_idl PUBLIC cxx_std_20)
 set_target_properties(roadtest_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -76,16 +76,8 @@ Participant::Participant(const Options& o) {
   const fdds::PublisherQos pub_qos = SessionPublisherQos(o.session);
   const fdds::SubscriberQos sub_qos = SessionSubscriberQos(o.session);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos qos;
-  if (o.loopback) {
-    qos = LoopbackParticipantQos(o.name);
-  } else {
-    // The default QoS reflects FASTRTPS_DEFAULT_PROFILES_FILE only once the
-    // XML profiles are loaded, which create_participant would do too late.
-    (void)factory->load_profiles();
-    qos = factory->get_default_participant_qos();
-    qos.name(o.name);
-  }
+  CheckDiscoveryWithSecurity(o.network, o.security.enabled());
+  fdds::DomainParticipantQos qos = NetworkParticipantQos(o.network, o.name);
   if (o.security.enabled()) AddSecurityProperties(o.security, &qos);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain_id), qos);
   // Fast DDS says only "initialization error" when a security document is

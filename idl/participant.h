@@ -10,9 +10,10 @@
 //   fdds::DataReader* join = dds.Reader(idl::Topic::kJoin);
 //
 // Errors (a set-up boundary, so they throw): common::Error [roadtest.dds.101]
-// for an invalid session id; idl::DdsSetupError [roadtest.dds.102] naming
-// the entity that could not be created. Never throws after construction
-// except from Writer()/Reader().
+// for an invalid session id, [roadtest.dds.104] for an invalid network,
+// [roadtest.dds.105] for a discovery server with security; idl::DdsSetupError [roadtest.dds.102]
+// naming the entity that could not be created. Never throws after construction except from
+// Writer()/Reader().
 #pragma once
 
 #include <map>
@@ -28,6 +29,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "common/error.h"
+#include "idl/network.h"
 #include "idl/topics.h"
 
 namespace roadtest::idl {
@@ -74,10 +76,8 @@ class Participant {
     int domain_id = 0;
     std::string session;  ///< its partition holds every publisher and subscriber (dds.101)
     std::string name;     ///< participant name, e.g. "roadtest-proctor"
-    /// true: LoopbackParticipantQos (127.0.0.1 only). false: the factory's
-    /// default participant QoS, after loading the XML profiles named by
-    /// FASTRTPS_DEFAULT_PROFILES_FILE (every interface otherwise).
-    bool loopback = true;
+    /// Transport and discovery (idl/network.h); loopback by default.
+    NetworkOptions network;
     /// DDS Security (authentication, access control, cryptography) when
     /// enabled; an open participant otherwise (`--insecure`).
     SecurityFiles security;

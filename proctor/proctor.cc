@@ -170,7 +170,7 @@ struct Proctor::Dds {
       : participant({.domain_id = o.domain_id,
                      .session = o.session,
                      .name = "roadtest-proctor",
-                     .loopback = o.loopback,
+                     .network = o.network,
                      .security = o.security_dir.empty() ? idl::SecurityFiles{}
                                                         : idl::SecurityFilesIn(o.security_dir)}) {
     announce = participant.Writer(Topic::kSessionAnnounce);

@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluator/entry_criteria.h"
+#include "idl/network.h"
 #include "proctor/scenario.h"
 
 namespace roadtest::proctor {
@@ -34,7 +35,7 @@ struct ProctorOptions {
   std::string session = "roadtest";
   bool lockstep = true;  ///< false: real time, ticks paced by the wall clock
   int domain_id = 0;
-  bool loopback = true;          ///< loopback-only transport (tests, single host)
+  idl::NetworkOptions network;   ///< transport and discovery; loopback by default
   double join_timeout_s = 30.0;  ///< wall time to wait for the VUT's Join per scenario
   double tick_timeout_s = 5.0;   ///< lock-step: wall time to wait for one answer
   int max_missed_ticks = 10;     ///< consecutive unanswered ticks before "vessel unresponsive"

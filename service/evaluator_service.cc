@@ -157,7 +157,7 @@ struct EvaluatorService::Impl {
     dds.emplace(idl::Participant::Options{.domain_id = o.domain_id,
                                           .session = o.session,
                                           .name = "roadtest-evaluator",
-                                          .loopback = o.loopback,
+                                          .network = o.network,
                                           .security = o.security_dir.empty()
                                                           ? idl::SecurityFiles{}
                                                           : idl::SecurityFilesIn(o.security_dir)});

@@ -23,6 +23,8 @@
 #include <memory>
 #include <string>
 
+#include "idl/network.h"
+
 namespace roadtest::service {
 
 struct EvaluatorOptions {
@@ -35,7 +37,7 @@ struct EvaluatorOptions {
   std::string config_path;
   std::string preset;  ///< base preset when no config_path: ship (default) | usv
   int domain_id = 0;
-  bool loopback = true;
+  idl::NetworkOptions network;  ///< transport and discovery; loopback by default
   /// Wall time without any session activity after which the service stops
   /// and writes what it has (the proctor died or never came).
   double idle_timeout_s = 60.0;

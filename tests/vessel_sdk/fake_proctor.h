@@ -75,7 +75,7 @@ class FakeProctor {
   FakeProctor(int domain, std::string session) : session_(std::move(session)) {
     try {
       dds_.emplace(idl::Participant::Options{
-          .domain_id = domain, .session = session_, .name = "fake-proctor", .loopback = true});
+          .domain_id = domain, .session = session_, .name = "fake-proctor"});
       announce_ = dds_->Writer(idl::Topic::kSessionAnnounce);
       assignment_ = dds_->Writer(idl::Topic::kAssignment);
       perception_ = dds_->Writer(idl::Topic::kPerception);
