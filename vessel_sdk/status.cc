@@ -19,9 +19,10 @@ constexpr common::EnumNames<StatusCode, 7> kStatusCodeNames{{{
     {StatusCode::kInternal, "INTERNAL"},
 }}};
 
-constexpr common::EnumNames<Network, 2> kNetworkNames{{{
+constexpr common::EnumNames<Network, 3> kNetworkNames{{{
     {Network::kLoopback, "loopback"},
     {Network::kDefault, "default"},
+    {Network::kUdp, "udp"},
 }}};
 
 }  // namespace
@@ -42,9 +43,9 @@ const char* NetworkName(Network network) { return kNetworkNames.Name(network); }
 Status ParseNetwork(std::string_view name, Network* network) {
   const std::optional<Network> n = kNetworkNames.FromName(name);
   if (!n) {
-    return Status(StatusCode::kInvalidArgument, "[roadtest.sdk.102] network = '" +
-                                                    std::string(name) +
-                                                    "' must be \"loopback\" or \"default\"");
+    return Status(StatusCode::kInvalidArgument,
+                  "[roadtest.sdk.102] network = '" + std::string(name) +
+                      "' must be \"loopback\", \"default\" or \"udp\"");
   }
   *network = *n;
   return Status();

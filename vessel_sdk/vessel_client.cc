@@ -147,6 +147,7 @@ struct VesselClient::Impl {
   VesselIdentity identity;
   ClientOptions options;
   int domain_id = 0;
+  idl::NetworkOptions network;  // options or the environment, resolved in Create
 
   Inbox inbox;
   std::atomic<bool> run_called{false};
@@ -204,7 +205,7 @@ Status VesselClient::Impl::SetUp() {
     dds.emplace(idl::Participant::Options{.domain_id = domain_id,
                                           .session = identity.session,
                                           .name = name,
-                                          .loopback = options.network == Network::kLoopback,
+                                          .network = network,
                                           .security = security_dir.empty()
                                                           ? idl::SecurityFiles{}
                                                           : idl::SecurityFilesIn(security_dir)});
@@ -218,7 +219,7 @@ Status VesselClient::Impl::SetUp() {
     return Status(StatusCode::kUnavailable, "[roadtest.sdk.103] " + Session() +
                                                 ": could not create the " + e.entity() +
                                                 " on domain " + std::to_string(domain_id) +
-                                                " (network " + NetworkName(options.network) + ")");
+                                                " (network " + idl::Describe(network) + ")");
   } catch (const common::Error& e) {  // the session id, validated in Create already
     return Status(StatusCode::kInvalidArgument, e.what());
   }
@@ -305,7 +306,7 @@ Status VesselClient::Impl::Run(Handler& h) {
                     "[roadtest.sdk.104] " + Session() +
                         ": no SessionAnnounce within join_timeout_s = " +
                         common::FormatNumber(options.join_timeout_s) + " s on domain " +
-                        std::to_string(domain_id) + " (network " + NetworkName(options.network) +
+                        std::to_string(domain_id) + " (network " + idl::Describe(network) +
                         "); is the proctor running this session on this domain?");
     }
     if (proctor_gone_since && now - *proctor_gone_since >= kProctorGoneGrace) {
@@ -479,6 +480,11 @@ Status VesselClient::Create(const VesselIdentity& identity, const ClientOptions&
     impl->identity = resolved;
     impl->options = options;
     impl->domain_id = domain;
+    if (Status st = internal::ResolveNetwork(options, internal::NetworkEnvironmentOfProcess(),
+                                             &impl->network);
+        !st.ok()) {
+      return st;
+    }
     if (Status st = impl->SetUp(); !st.ok()) return st;
     client->reset(new VesselClient(std::move(impl)));
     return Status();
@@ -508,5 +514,6 @@ void VesselClient::Stop() {
 
 const VesselIdentity& VesselClient::identity() const { return impl_->identity; }
 int VesselClient::domain_id() const { return impl_->domain_id; }
+std::string VesselClient::network() const { return idl::Describe(impl_->network); }
 
 }  // namespace roadtest::vessel_sdk

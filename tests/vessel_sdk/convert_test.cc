@@ -3,7 +3,9 @@
 //   * VesselIdentity and ClientOptions are validated with pinned messages
 //     naming the field and the value; an invalid session id becomes the
 //     Status text of idl::PartitionFor ([roadtest.dds.101]), not an exception;
-//   * the domain comes from the options, else ROADTEST_DOMAIN, else 0;
+//   * the domain comes from the options, else ROADTEST_DOMAIN, else 0; the
+//     network from the options, else ROADTEST_NETWORK (ROADTEST_PEERS,
+//     ROADTEST_DISCOVERY_SERVER), else loopback, bad values named;
 //   * samples map field by field (Join, Assignment + announce, Perception),
 //     answers are validated, headings wrapped to [0, 360), unset cog/sog of a
 //     self-reported state default to heading/speed;
@@ -22,6 +24,8 @@
 namespace roadtest::vessel_sdk {
 namespace {
 
+using internal::NetworkEnvironment;
+using internal::ResolveNetwork;
 using internal::ResolveOptions;
 using internal::ValidateIdentity;
 
@@ -57,11 +61,80 @@ TEST(Network, ParsesTheTwoNamesAndRejectsOthers) {
   EXPECT_EQ(n, Network::kLoopback);
   ASSERT_TRUE(ParseNetwork("default", &n).ok());
   EXPECT_EQ(n, Network::kDefault);
+  ASSERT_TRUE(ParseNetwork("udp", &n).ok());
+  EXPECT_EQ(n, Network::kUdp);
   const Status bad = ParseNetwork("lan", &n);
   EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(bad.message(),
-            "[roadtest.sdk.102] network = 'lan' must be \"loopback\" or \"default\"");
+            "[roadtest.sdk.102] network = 'lan' must be \"loopback\", \"default\" or \"udp\"");
   EXPECT_STREQ(NetworkName(Network::kLoopback), "loopback");
+  EXPECT_STREQ(NetworkName(Network::kUdp), "udp");
+}
+
+TEST(Network, ComesFromTheOptionsThenRoadtestNetworkThenLoopback) {
+  ClientOptions o;
+  idl::NetworkOptions n;
+  n.mode = idl::NetworkMode::kDefault;
+  ASSERT_TRUE(ResolveNetwork(o, {}, &n).ok());
+  EXPECT_EQ(n.mode, idl::NetworkMode::kLoopback);  // nothing set: one host
+  ASSERT_TRUE(ResolveNetwork(o, {.network = "udp"}, &n).ok());
+  EXPECT_EQ(n.mode, idl::NetworkMode::kUdp);
+  o.network = Network::kDefault;
+  ASSERT_TRUE(ResolveNetwork(o, {.network = "udp"}, &n).ok());  // the option wins
+  EXPECT_EQ(n.mode, idl::NetworkMode::kDefault);
+}
+
+TEST(Network, PeersAndDiscoveryServerComeFromTheOptionsThenTheEnvironment) {
+  ClientOptions o;
+  idl::NetworkOptions n;
+  const NetworkEnvironment env{
+      .network = "udp", .peers = "10.77.0.1, 10.77.0.3", .discovery_server = "10.77.0.1:11811"};
+  ASSERT_TRUE(ResolveNetwork(o, env, &n).ok());
+  EXPECT_EQ(n.peers, (std::vector<std::string>{"10.77.0.1", "10.77.0.3"}));
+  EXPECT_EQ(n.discovery_server, "10.77.0.1:11811");
+  o.peers = "";  // set but empty: no peers, whatever the environment says
+  o.discovery_server = "10.0.0.9";
+  ASSERT_TRUE(ResolveNetwork(o, env, &n).ok());
+  EXPECT_TRUE(n.peers.empty());
+  EXPECT_EQ(n.discovery_server, "10.0.0.9");
+}
+
+TEST(Network, BadValuesNameTheVariableOrFieldAndTheValue) {
+  idl::NetworkOptions n;
+  ClientOptions o;
+  const struct {
+    NetworkEnvironment env;
+    const char* message;
+  } cases[] = {
+      {{.network = "lan"},
+       "[roadtest.sdk.102] ROADTEST_NETWORK = 'lan' must be \"loopback\", \"default\" or \"udp\""},
+      {{.network = ""},
+       "[roadtest.sdk.102] ROADTEST_NETWORK = '' must be \"loopback\", \"default\" or \"udp\""},
+      {{.network = "udp", .peers = "proctor-host"},
+       "[roadtest.sdk.102] ROADTEST_PEERS = 'proctor-host' must be IPv4 addresses separated by "
+       "commas ('proctor-host' is not one)"},
+      {{.network = "udp", .discovery_server = "10.77.0.1:99999"},
+       "[roadtest.sdk.102] ROADTEST_DISCOVERY_SERVER = '10.77.0.1:99999' must be IPv4[:PORT] "
+       "with PORT in 1..65535, e.g. 10.77.0.1:11811"},
+      // A discovery server without udp would be ignored silently: refused instead.
+      {{.discovery_server = "10.77.0.1"},
+       "[roadtest.sdk.102] ROADTEST_DISCOVERY_SERVER = '10.77.0.1' needs network \"udp\", but the "
+       "network is \"loopback\" (the default; set ROADTEST_NETWORK=udp)"},
+      {{.network = "default", .peers = "10.77.0.1"},
+       "[roadtest.sdk.102] ROADTEST_PEERS = '10.77.0.1' needs network \"udp\", but the network "
+       "is \"default\" (from ROADTEST_NETWORK)"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.message);
+    const Status st = ResolveNetwork(o, c.env, &n);
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+    EXPECT_EQ(st.message(), c.message);
+  }
+  o.network = Network::kLoopback;
+  o.peers = "10.77.0.1";
+  EXPECT_EQ(ResolveNetwork(o, {}, &n).message(),
+            "[roadtest.sdk.102] ClientOptions.peers = '10.77.0.1' needs network \"udp\", but the "
+            "network is \"loopback\" (from ClientOptions.network)");
 }
 
 TEST(Identity, AValidIdentityPasses) { EXPECT_TRUE(ValidateIdentity(GoodIdentity()).ok()); }

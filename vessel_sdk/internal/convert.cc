@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -57,10 +58,11 @@ Status ResolveOptions(const ClientOptions& options, const char* env_domain, int*
                                   common::FormatNumber(options.join_timeout_s) +
                                   " must be finite and > 0");
   }
-  if (options.network != Network::kLoopback && options.network != Network::kDefault) {
+  if (options.network && *options.network != Network::kLoopback &&
+      *options.network != Network::kDefault && *options.network != Network::kUdp) {
     return Invalid("sdk.102",
-                   "ClientOptions.network = " + std::to_string(static_cast<int>(options.network)) +
-                       " must be Network::kLoopback or Network::kDefault");
+                   "ClientOptions.network = " + std::to_string(static_cast<int>(*options.network)) +
+                       " must be Network::kLoopback, Network::kDefault or Network::kUdp");
   }
   const std::string range = "[0, " + std::to_string(kMaxDomainId) + "]";
   if (options.domain_id) {
@@ -84,6 +86,72 @@ Status ResolveOptions(const ClientOptions& options, const char* env_domain, int*
     return Status();
   }
   *domain_id = 0;
+  return Status();
+}
+
+NetworkEnvironment NetworkEnvironmentOfProcess() {
+  return {.network = std::getenv("ROADTEST_NETWORK"),
+          .peers = std::getenv("ROADTEST_PEERS"),
+          .discovery_server = std::getenv("ROADTEST_DISCOVERY_SERVER")};
+}
+
+Status ResolveNetwork(const ClientOptions& options, const NetworkEnvironment& env,
+                      idl::NetworkOptions* network) {
+  idl::NetworkOptions n;
+  // Where each value came from, for the messages.
+  std::string mode_from = "from ClientOptions.network";
+  std::string peers_from = "ClientOptions.peers", server_from = "ClientOptions.discovery_server";
+  std::string peers, server;
+  Network mode = Network::kLoopback;
+  if (options.network) {
+    mode = *options.network;
+  } else if (env.network != nullptr) {
+    mode_from = "from ROADTEST_NETWORK";
+    if (!ParseNetwork(env.network, &mode).ok()) {
+      return Invalid("sdk.102", std::string("ROADTEST_NETWORK = '") + env.network +
+                                    "' must be \"loopback\", \"default\" or \"udp\"");
+    }
+  } else {
+    mode_from = "the default; set ROADTEST_NETWORK=udp";
+  }
+  if (options.peers) {
+    peers = *options.peers;
+  } else if (env.peers != nullptr) {
+    peers = env.peers;
+    peers_from = "ROADTEST_PEERS";
+  }
+  if (options.discovery_server) {
+    server = *options.discovery_server;
+  } else if (env.discovery_server != nullptr) {
+    server = env.discovery_server;
+    server_from = "ROADTEST_DISCOVERY_SERVER";
+  }
+  n.mode = mode == Network::kUdp       ? idl::NetworkMode::kUdp
+           : mode == Network::kDefault ? idl::NetworkMode::kDefault
+                                       : idl::NetworkMode::kLoopback;
+  // The idl parsers' rule, under the SDK's id.
+  auto rewrap = [](const common::Error& e) {
+    std::string what = e.what();
+    const std::size_t end = what.find("] ");
+    return Invalid("sdk.102", end == std::string::npos ? what : what.substr(end + 2));
+  };
+  try {
+    n.peers = idl::ParsePeers(peers, peers_from);
+    if (!server.empty()) (void)idl::ParseUdpEndpoint(server, server_from);
+    n.discovery_server = server;
+  } catch (const common::Error& e) {
+    return rewrap(e);
+  }
+  if (mode != Network::kUdp) {
+    const std::string& from = !server.empty() ? server_from : peers_from;
+    const std::string& value = !server.empty() ? server : peers;
+    if (!value.empty()) {
+      return Invalid("sdk.102", from + " = '" + value +
+                                    "' needs network \"udp\", but the network is \"" +
+                                    NetworkName(mode) + "\" (" + mode_from + ")");
+    }
+  }
+  *network = n;
   return Status();
 }
 

@@ -6,13 +6,15 @@
 // Status ids used here (table in docs/vessel-sdk.md):
 //   roadtest.dds.101  invalid session id (the text of idl::PartitionFor)
 //   roadtest.sdk.101  a VesselIdentity field breaks its contract
-//   roadtest.sdk.102  a ClientOptions field (or ROADTEST_DOMAIN) breaks its contract
+//   roadtest.sdk.102  a ClientOptions field (or ROADTEST_DOMAIN, ROADTEST_NETWORK,
+//                     ROADTEST_PEERS, ROADTEST_DISCOVERY_SERVER) breaks its contract
 //   roadtest.sdk.107  a Handler answer breaks its contract
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "idl/network.h"
 #include "idl/roadtest.h"
 #include "roadtest/vessel_sdk.h"
 
@@ -35,6 +37,23 @@ Status ValidateIdentity(const VesselIdentity& identity);
 /// else `env_domain` (the value of ROADTEST_DOMAIN, nullptr when unset), else
 /// 0. kInvalidArgument [roadtest.sdk.102] names the field or the variable.
 Status ResolveOptions(const ClientOptions& options, const char* env_domain, int* domain_id);
+
+/// The values of the environment variables the network comes from;
+/// nullptr when unset.
+struct NetworkEnvironment {
+  const char* network = nullptr;           ///< ROADTEST_NETWORK
+  const char* peers = nullptr;             ///< ROADTEST_PEERS
+  const char* discovery_server = nullptr;  ///< ROADTEST_DISCOVERY_SERVER
+};
+/// This process's environment.
+NetworkEnvironment NetworkEnvironmentOfProcess();
+
+/// Resolves the network: each of options.network, .peers and
+/// .discovery_server when set, else its variable in `env`, else loopback
+/// and none. kInvalidArgument [roadtest.sdk.102] names the field or the
+/// variable and its value; peers and a discovery server need Network::kUdp.
+Status ResolveNetwork(const ClientOptions& options, const NetworkEnvironment& env,
+                      idl::NetworkOptions* network);
 
 /// The Join sample announcing `identity`.
 msg::Join ToJoin(const VesselIdentity& identity);

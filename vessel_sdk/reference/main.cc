@@ -58,7 +58,7 @@ struct Options {
   std::string vessel_id = "reference-vessel";
   std::string behavior_name = "normal";
   std::string preset = "usv";
-  std::string network_name = "loopback";
+  std::optional<std::string> network_name;  // unset: ROADTEST_NETWORK, else loopback
   std::optional<int> domain;
   double join_timeout_s = 60.0;  // seconds to wait for the proctor (--join-timeout)
   std::string log_level = "info";
@@ -81,9 +81,10 @@ void DeclareOptions(CLI::App* app, Options* o) {
       ->capture_default_str()
       ->check(CLI::IsMember({"usv", "ship"}));
   app->add_option("--domain", o->domain, "DDS domain id (default: ROADTEST_DOMAIN, else 0)");
-  app->add_option("--network", o->network_name, "loopback | default")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"loopback", "default"}));
+  app->add_option("--network", o->network_name,
+                  "loopback | default | udp (default: ROADTEST_NETWORK, else loopback; with udp "
+                  "also ROADTEST_PEERS and ROADTEST_DISCOVERY_SERVER, docs/dds.md)")
+      ->check(CLI::IsMember({"loopback", "default", "udp"}));
   app->add_option("--join-timeout", o->join_timeout_s, "Seconds to wait for the proctor")
       ->capture_default_str();
   app->add_option("--log-level", o->log_level, "trace | debug | info | warn | error | off")
@@ -203,9 +204,13 @@ int Main(int argc, char** argv) {
   sdk::ClientOptions options;
   options.domain_id = o.domain;
   options.join_timeout_s = o.join_timeout_s;
-  if (sdk::Status st = sdk::ParseNetwork(o.network_name, &options.network); !st.ok()) {
-    spdlog::error("{}", st.ToString());
-    return kExitUsage;
+  if (o.network_name) {
+    sdk::Network network = sdk::Network::kLoopback;
+    if (sdk::Status st = sdk::ParseNetwork(*o.network_name, &network); !st.ok()) {
+      spdlog::error("{}", st.ToString());
+      return kExitUsage;
+    }
+    options.network = network;
   }
 
   const sigset_t signals = BlockStopSignals();
@@ -215,7 +220,7 @@ int Main(int argc, char** argv) {
     return st.code() == sdk::StatusCode::kInvalidArgument ? kExitUsage : kExitFailed;
   }
   spdlog::info("vessel {} joining on domain {} ({}), behaviour {}, preset {}", o.vessel_id,
-               client->domain_id(), o.network_name, ref::BehaviorName(behavior), o.preset);
+               client->domain_id(), client->network(), ref::BehaviorName(behavior), o.preset);
   return ExitCodeOf(RunWithSignalWatcher(client.get(), signals, params, behavior));
 }
 

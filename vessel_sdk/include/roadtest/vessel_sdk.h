@@ -121,11 +121,14 @@ enum class Network {
   kLoopback,  ///< UDP on 127.0.0.1 only, unicast discovery: one host (tests, CI, demos)
   kDefault,   ///< Fast DDS defaults (every interface, multicast discovery, shared
               ///< memory) or the XML profile in FASTRTPS_DEFAULT_PROFILES_FILE
+  kUdp,       ///< UDPv4 on every interface, no shared memory: the vessel on its own
+              ///< computer. Multicast discovery, or unicast to ClientOptions::peers,
+              ///< or through ClientOptions::discovery_server (docs/dds.md)
 };
 
-/// "loopback" or "default".
+/// "loopback", "default" or "udp".
 const char* NetworkName(Network network);
-/// Parses "loopback" or "default" into `*network`; kInvalidArgument otherwise.
+/// Parses "loopback", "default" or "udp" into `*network`; kInvalidArgument otherwise.
 Status ParseNetwork(std::string_view name, Network* network);
 
 // ---------------------------------------------------------- plain data
@@ -267,7 +270,19 @@ struct ClientOptions {
   /// DDS domain, [0, 232]. Unset: the environment variable ROADTEST_DOMAIN
   /// when set, else 0. Must equal the proctor's domain.
   std::optional<int> domain_id;
-  Network network = Network::kLoopback;
+  /// Unset: the environment variable ROADTEST_NETWORK ("loopback" |
+  /// "default" | "udp"), which `roadtest run` sets for the vessel, else
+  /// Network::kLoopback. Must let the vessel reach the proctor's network.
+  std::optional<Network> network;
+  /// Network::kUdp only: IPv4 addresses "a.b.c.d[,a.b.c.d...]" of the hosts
+  /// to discover by unicast instead of multicast (the proctor's host, for a
+  /// network without multicast). Unset: ROADTEST_PEERS when set, else none.
+  std::optional<std::string> peers;
+  /// Network::kUdp only: "IPv4[:PORT]" (PORT default 11811) of the Fast DDS
+  /// Discovery Server (`roadtest run --discovery-server-listen`), for a
+  /// network without multicast. Unset: ROADTEST_DISCOVERY_SERVER when set,
+  /// else none.
+  std::optional<std::string> discovery_server;
   /// How long Run() waits for the proctor's first SessionAnnounce of the
   /// session, s; finite, > 0.
   double join_timeout_s = 60.0;
@@ -310,6 +325,10 @@ class VesselClient {
   const VesselIdentity& identity() const;
   /// The domain in use (options or ROADTEST_DOMAIN resolved).
   int domain_id() const;
+  /// The network in use (options or ROADTEST_NETWORK, ROADTEST_PEERS and
+  /// ROADTEST_DISCOVERY_SERVER resolved), for logs: "udp, discovery server
+  /// 10.77.0.1:11811".
+  std::string network() const;
 
  private:
   struct Impl;
