@@ -10,15 +10,48 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/error.h"
 #include "reports/commands.h"
 #include "tools/evaluate_command.h"
 #include "tools/log_flags.h"
+#include "tools/network_flags.h"
 #include "tools/proctor_command.h"
 #include "tools/run_command.h"
 
 namespace {
 
 using roadtest::tools::LogFlags;
+using roadtest::tools::NetworkFlags;
+
+// --network, --peer, --discovery-server and (proctor, run) --discovery-server-listen.
+void AddNetworkFlags(CLI::App* cmd, NetworkFlags* net, bool server) {
+  cmd->add_option("--network", net->mode,
+                  "loopback | default | udp (default: ROADTEST_NETWORK, else loopback); udp: "
+                  "every interface, for a vessel on another computer (docs/dds.md)");
+  cmd->add_option("--peer", net->peers,
+                  "udp: IPv4 address of another host to discover by unicast instead of "
+                  "multicast, repeatable (default: ROADTEST_PEERS=ip[,ip])");
+  auto* client = cmd->add_option("--discovery-server", net->discovery_server,
+                                 "udp: IPv4[:PORT] of the Fast DDS Discovery Server to use "
+                                 "(default: ROADTEST_DISCOVERY_SERVER; port 11811)");
+  if (server) {
+    cmd->add_option("--discovery-server-listen", net->discovery_server_listen,
+                    "udp: be the Discovery Server on IPv4[:PORT] (port 11811) for networks "
+                    "without multicast; clients use ROADTEST_DISCOVERY_SERVER=IPv4:PORT")
+        ->excludes(client);
+  }
+}
+
+// The network of a command, or the error (exit 2) on `err`.
+bool ResolveNetwork(const NetworkFlags& flags, roadtest::idl::NetworkOptions* out) {
+  try {
+    *out = flags.Resolve();
+    return true;
+  } catch (const roadtest::common::Error& e) {
+    std::cerr << e.what() << "\n";
+    return false;
+  }
+}
 
 void AddLogFlags(CLI::App* cmd, LogFlags* log, const std::string& default_file) {
   cmd->add_option("--log-level", log->level, "trace | debug | info | warn | error | off")
@@ -50,7 +83,7 @@ CLI::App* AddEvaluate(CLI::App& app, roadtest::tools::EvaluateOptions* ev) {
   return c;
 }
 
-CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) {
+CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr, NetworkFlags* net) {
   CLI::App* c =
       app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
   c->add_option("--suite", pr->suite_path, "Scenario suite JSON (docs/scenarios.md)")->required();
@@ -63,8 +96,7 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) 
   c->add_option("--out", pr->proctor.out_dir, "Output folder (tracks, events, outcome.json)")
       ->capture_default_str();
   c->add_option("--domain", pr->proctor.domain_id, "DDS domain id")->capture_default_str();
-  c->add_flag("!--network", pr->proctor.loopback,
-              "Use all network interfaces (default: loopback only)");
+  AddNetworkFlags(c, net, /*server=*/true);
   c->add_option("--join-timeout-s", pr->proctor.join_timeout_s,
                 "Wall time to wait for the vessel to join")
       ->capture_default_str();
@@ -83,7 +115,8 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr) 
   return c;
 }
 
-CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, LogFlags* log) {
+CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, LogFlags* log,
+                       NetworkFlags* net) {
   CLI::App* c = app.add_subcommand("evaluator",
                                    "Observe a session on DDS, score it live and write the dossier");
   c->add_option("--session", es->session, "Session name (DDS partition)")->required();
@@ -95,7 +128,7 @@ CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, L
                 "Base evaluation configuration JSON (the profile overrides it)");
   c->add_option("--preset", es->preset, "Base preset when no --config: ship (default) | usv");
   c->add_option("--domain", es->domain_id, "DDS domain id")->capture_default_str();
-  c->add_flag("!--network", es->loopback, "Use all network interfaces (default: loopback only)");
+  AddNetworkFlags(c, net, /*server=*/false);
   c->add_option("--idle-timeout-s", es->idle_timeout_s,
                 "Conclude after this long without session activity")
       ->capture_default_str();
@@ -113,14 +146,15 @@ CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, L
   return c;
 }
 
-CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
+CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro, NetworkFlags* net) {
   CLI::App* c =
       app.add_subcommand("run", "The one-command road test: evaluator, proctor and your vessel");
   c->add_option("--suite", ro->suite_path, "Scenario suite JSON")->required();
   c->add_option("--vessel", ro->vessel_command,
                 "Shell command that starts the vessel under test; it runs with ROADTEST_SESSION, "
-                "ROADTEST_DOMAIN and ROADTEST_SECURITY set, which the vessel SDK reads, so a "
-                "bare binary joins")
+                "ROADTEST_DOMAIN, ROADTEST_NETWORK (run's --network), ROADTEST_SECURITY and, "
+                "with a discovery server, ROADTEST_DISCOVERY_SERVER set, which the vessel SDK "
+                "reads, so a bare binary joins")
       ->required();
   c->add_option("--out", ro->out_dir, "Output folder")->required();
   c->add_option("--profile", ro->profile_path,
@@ -142,6 +176,7 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro) {
                 "~/.config/roadtest/ca, created when missing)");
   c->add_flag("--insecure", ro->insecure,
               "No DDS Security (development only: any process on the host can join)");
+  AddNetworkFlags(c, net, /*server=*/true);
   AddLogFlags(c, &ro->log, "OUT/run.log");
   return c;
 }
@@ -154,7 +189,8 @@ int Main(int argc, char** argv) {
   roadtest::tools::EvaluateOptions ev;
   CLI::App* evaluate = AddEvaluate(app, &ev);
   roadtest::tools::ProctorCommandOptions pr;
-  CLI::App* proctor = AddProctor(app, &pr);
+  NetworkFlags pr_net, es_net, ro_net;
+  CLI::App* proctor = AddProctor(app, &pr, &pr_net);
 
   std::string scenario_file;
   CLI::App* scenario = app.add_subcommand("scenario", "Inspect scenario suites");
@@ -172,15 +208,24 @@ int Main(int argc, char** argv) {
 
   roadtest::service::EvaluatorOptions es;
   LogFlags es_log;
-  CLI::App* evaluator = AddEvaluator(app, &es, &es_log);
+  CLI::App* evaluator = AddEvaluator(app, &es, &es_log, &es_net);
   roadtest::tools::RunOptions ro;
-  CLI::App* run = AddRun(app, &ro);
+  CLI::App* run = AddRun(app, &ro, &ro_net);
 
   std::string ca_dir;
   CLI::App* ca = app.add_subcommand("ca", "The road-test certificate authority (DDS Security)");
   ca->require_subcommand(1);
   CLI::App* ca_init = ca->add_subcommand("init", "Create the road-test CA");
   ca_init->add_option("--dir", ca_dir, "Folder (default ~/.config/roadtest/ca)");
+  std::string issue_session, issue_out;
+  CLI::App* ca_issue = ca->add_subcommand(
+      "issue",
+      "Issue a session's DDS Security credentials ahead of `roadtest run --session S`, for a "
+      "vessel on its own computer (copy OUT/vessel there, ROADTEST_SECURITY=that folder)");
+  ca_issue->add_option("--dir", ca_dir, "The CA's folder (default ~/.config/roadtest/ca)");
+  ca_issue->add_option("--session", issue_session, "Session id of the coming run")->required();
+  ca_issue->add_option("--out", issue_out, "Folder for proctor/, evaluator/ and vessel/")
+      ->required();
 
   std::string keygen_out;
   CLI::App* keygen =
@@ -208,16 +253,25 @@ int Main(int argc, char** argv) {
   // A road test's evidence, keys and credentials are the certifier's: every
   // file and folder it creates is private, whatever the caller's umask.
   if (proctor->parsed() || evaluator->parsed() || run->parsed() || ca_init->parsed() ||
-      keygen->parsed())
+      ca_issue->parsed() || keygen->parsed())
     ::umask(077);
   if (evaluate->parsed()) return tools::RunEvaluate(ev, std::cout, std::cerr);
-  if (proctor->parsed()) return tools::RunProctor(pr, std::cout, std::cerr);
+  if (proctor->parsed())
+    return ResolveNetwork(pr_net, &pr.proctor.network) ? tools::RunProctor(pr, std::cout, std::cerr)
+                                                       : 2;
   if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
   if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
   if (check->parsed()) return tools::RunScenarioCheck(scenario_file, std::cout, std::cerr);
-  if (evaluator->parsed()) return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
-  if (run->parsed()) return tools::RunRoadTest(ro, self, std::cout, std::cerr);
+  if (evaluator->parsed())
+    return ResolveNetwork(es_net, &es.network)
+               ? tools::RunEvaluatorService(es, es_log, std::cout, std::cerr)
+               : 2;
+  if (run->parsed())
+    return ResolveNetwork(ro_net, &ro.network) ? tools::RunRoadTest(ro, self, std::cout, std::cerr)
+                                               : 2;
   if (ca_init->parsed()) return tools::RunCaInit(ca_dir, std::cout, std::cerr);
+  if (ca_issue->parsed())
+    return tools::RunCaIssue(ca_dir, issue_session, issue_out, std::cout, std::cerr);
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
   if (verify->parsed())
     return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,

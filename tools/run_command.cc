@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -71,8 +72,18 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& log,
   argv.reserve(args.size() + 1);
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // env_extra wins: getenv finds the first entry of a name, so the
+  // inherited one (a ROADTEST_NETWORK of the caller's shell) is left out.
+  auto overridden = [&](std::string_view entry) {
+    const std::string_view name = entry.substr(0, entry.find('='));
+    return std::any_of(env_extra.begin(), env_extra.end(), [&](const std::string& x) {
+      return x.size() > name.size() && x.compare(0, name.size(), name) == 0 &&
+             x[name.size()] == '=';
+    });
+  };
   std::vector<std::string> env_store;
-  for (char** e = environ; *e; ++e) env_store.emplace_back(*e);
+  for (char** e = environ; *e; ++e)
+    if (!overridden(*e)) env_store.emplace_back(*e);
   for (const auto& e : env_extra) env_store.push_back(e);
   std::vector<char*> envp;
   envp.reserve(env_store.size() + 1);
@@ -175,6 +186,8 @@ class RoadTest {
     PrepareKey();
     spdlog::info("suite {}, session {}, DDS domain {}, out {}", o_.suite_path, session_, domain_,
                  o_.out_dir);
+    spdlog::info("network {}", idl::Describe(o_.network));
+    idl::CheckDiscoveryWithSecurity(o_.network, !o_.insecure);  // before anything starts
     WriteBaseConfig();
     IssueCredentials();
   }
@@ -195,8 +208,13 @@ class RoadTest {
       development_key_ = true;
       if (!fs::exists(key_)) {
         common::MakePrivateDirs(UserConfigDir());
-        reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
-        spdlog::info("development signing key generated: {} (public half {}.pub)", key_, key_);
+        try {
+          reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
+          spdlog::info("development signing key generated: {} (public half {}.pub)", key_, key_);
+        } catch (const common::Error&) {
+          // Several first runs at once: another one made it meanwhile.
+          if (!fs::exists(key_)) throw;
+        }
       }
     } else {
       const fs::path key = fs::weakly_canonical(key_);
@@ -230,8 +248,12 @@ class RoadTest {
     }
     const std::string ca = o_.ca_dir.empty() ? DefaultCaDir() : o_.ca_dir;
     if (!idl::HasCa(ca)) {
-      idl::CreateCa(ca);
-      spdlog::info("created a road-test CA in {} (as `roadtest ca init` does)", ca);
+      try {
+        idl::CreateCa(ca);
+        spdlog::info("created a road-test CA in {} (as `roadtest ca init` does)", ca);
+      } catch (const common::Error&) {
+        if (!idl::HasCa(ca)) throw;  // not another first run that made it meanwhile
+      }
     }
     security_dir_ = o_.out_dir + "/security";
     idl::IssueSessionCredentials(ca, session_, security_dir_);
@@ -243,6 +265,23 @@ class RoadTest {
   std::vector<std::string> SecurityArgs(idl::Party party) const {
     if (security_dir_.empty()) return {};
     return {"--security", security_dir_ + "/" + idl::kPartyNames.Name(party)};
+  }
+
+  // The network flags of a child: the proctor serves discovery when run
+  // listens, the evaluator (and the vessel) are then its clients.
+  std::vector<std::string> NetworkArgs(idl::Party party) const {
+    const idl::NetworkOptions& n = o_.network;
+    std::vector<std::string> a = {"--network", idl::kNetworkModeNames.Name(n.mode)};
+    for (const std::string& p : n.peers) a.insert(a.end(), {"--peer", p});
+    if (!n.discovery_server_listen.empty()) {
+      if (party == idl::Party::kProctor)
+        a.insert(a.end(), {"--discovery-server-listen", n.discovery_server_listen});
+      else
+        a.insert(a.end(), {"--discovery-server", n.discovery_server_listen});
+    } else if (!n.discovery_server.empty()) {
+      a.insert(a.end(), {"--discovery-server", n.discovery_server});
+    }
+    return a;
   }
 
   // The suite's "evaluation" block is the base configuration; the
@@ -297,12 +336,18 @@ class RoadTest {
                                       "--log-file",
                                       ""};
     for (auto& a : SecurityArgs(idl::Party::kEvaluator)) eargs.push_back(a);
+    for (auto& a : NetworkArgs(idl::Party::kEvaluator)) eargs.push_back(a);
     if (development_key_) eargs.push_back("--development-key");
     eargs.insert(eargs.end(),
                  {"--proctor-dir", o_.out_dir + "/proctor", "--scenarios", scenario_list_});
     evaluator_ = Spawn(eargs, o_.out_dir + "/evaluator.log", {});
     std::vector<std::string> venv = {"ROADTEST_SESSION=" + session_, "ROADTEST_DOMAIN=" + dom};
     if (!security_dir_.empty()) venv.push_back("ROADTEST_SECURITY=" + security_dir_ + "/vessel");
+    venv.push_back(std::string("ROADTEST_NETWORK=") + idl::kNetworkModeNames.Name(o_.network.mode));
+    const std::string& server = o_.network.discovery_server_listen.empty()
+                                    ? o_.network.discovery_server
+                                    : o_.network.discovery_server_listen;
+    if (!server.empty()) venv.push_back("ROADTEST_DISCOVERY_SERVER=" + server);
     vessel_ = Spawn({"/bin/sh", "-c", o_.vessel_command}, o_.out_dir + "/vessel.log", venv,
                     /*own_group=*/true);
     std::vector<std::string> args = {self_,
@@ -327,6 +372,7 @@ class RoadTest {
                                      o_.log.level};
     if (o_.realtime) args.push_back("--realtime");
     for (auto& a : SecurityArgs(idl::Party::kProctor)) args.push_back(a);
+    for (auto& a : NetworkArgs(idl::Party::kProctor)) args.push_back(a);
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
   }
 
@@ -465,6 +511,23 @@ int RunCaInit(const std::string& dir, std::ostream& out, std::ostream& err) {
     idl::CreateCa(d);
     out << "road-test CA created in " << d << " (" << idl::kCaCertFile << ", " << idl::kCaKeyFile
         << " mode 0600; keep it with the certifier)\n";
+    return 0;
+  } catch (const common::Error& e) {
+    err << e.what() << "\n";
+    return 2;
+  }
+}
+
+int RunCaIssue(const std::string& dir, const std::string& session, const std::string& out_dir,
+               std::ostream& out, std::ostream& err) {
+  try {
+    const std::string d = dir.empty() ? DefaultCaDir() : dir;
+    idl::IssueSessionCredentials(d, session, out_dir);
+    out << "DDS Security credentials of session " << session << " issued by the CA in " << d
+        << " into " << out_dir << "/{proctor,evaluator,vessel}; copy " << out_dir
+        << "/vessel to the vessel's computer and set ROADTEST_SECURITY to it, then run "
+           "`roadtest run --session "
+        << session << "` with the same CA\n";
     return 0;
   } catch (const common::Error& e) {
     err << e.what() << "\n";

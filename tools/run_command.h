@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "idl/network.h"
 #include "service/evaluator_service.h"
 #include "tools/log_flags.h"
 
@@ -17,8 +18,8 @@ int RunEvaluatorService(const service::EvaluatorOptions& options, const LogFlags
 
 struct RunOptions {
   std::string suite_path;
-  std::string
-      vessel_command;  ///< shell command; ROADTEST_SESSION / ROADTEST_DOMAIN in its environment
+  std::string vessel_command;  ///< shell command; ROADTEST_SESSION, _DOMAIN, _NETWORK, ... in its
+                               ///< environment
   std::string out_dir;
   /// Empty: profiles/development.json of the installed (or build tree's)
   /// share/roadtest folder (tools/data_files.h).
@@ -35,6 +36,10 @@ struct RunOptions {
   /// (OUT/security/); empty: tools::DefaultCaDir(), created when missing.
   std::string ca_dir;
   bool insecure = false;  ///< no DDS Security (development only; the dossier says so)
+  /// The network of the proctor and the evaluator, handed to the vessel
+  /// command as ROADTEST_NETWORK (and, with a discovery server,
+  /// ROADTEST_DISCOVERY_SERVER: the address it listens on or uses).
+  idl::NetworkOptions network;
 };
 
 /// `roadtest run`: starts the evaluator and the proctor as processes of
@@ -48,6 +53,15 @@ int RunRoadTest(const RunOptions& options, const std::string& self_exe, std::ost
 /// `roadtest ca init [--dir DIR]`: creates the road-test CA (default
 /// tools::DefaultCaDir()). Exit 0, or 2 when one exists or it cannot be written.
 int RunCaInit(const std::string& dir, std::ostream& out, std::ostream& err);
+
+/// `roadtest ca issue --session S --out DIR [--dir CA]`: issues the session's
+/// credentials for every party (idl::IssueSessionCredentials) ahead of the
+/// run, for a vessel on its own computer: DIR/vessel/ goes to that computer
+/// (ROADTEST_SECURITY), and `roadtest run --session S` with the same CA
+/// issues the proctor's and the evaluator's. Exit 0, or 2 (no CA, bad
+/// session id, cannot write).
+int RunCaIssue(const std::string& ca_dir, const std::string& session, const std::string& out_dir,
+               std::ostream& out, std::ostream& err);
 
 /// `roadtest verify ENVELOPE --key PUB [--rescore]`: 0 valid (and, with
 /// --rescore, every score reproduced from the recorded logs), 1 invalid with

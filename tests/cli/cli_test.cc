@@ -227,6 +227,61 @@ TEST_F(CliTest, HelpExitsZeroAndMentionsEveryOption) {
   EXPECT_TRUE(Contains(top.out, "--version")) << top.out;
 }
 
+// `roadtest run --help` names the variables the vessel command gets and the
+// network options (issue 14: a first road test, the vessel on its own computer).
+TEST_F(CliTest, RunHelpNamesTheVesselVariablesAndTheNetworkOptions) {
+  const Result r = Roadtest({"run", "--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* text : {"ROADTEST_SESSION", "ROADTEST_DOMAIN", "ROADTEST_NETWORK",
+                           "ROADTEST_SECURITY", "ROADTEST_DISCOVERY_SERVER", "ROADTEST_PEERS",
+                           "--network", "--peer", "--discovery-server-listen"}) {
+    SCOPED_TRACE(text);
+    EXPECT_TRUE(Contains(r.out, text)) << r.out;
+  }
+}
+
+// Bad network values stop a command before anything starts (exit 2), naming
+// the option or variable and the value.
+TEST_F(CliTest, BadNetworkValuesAreUsageErrorsNamingTheValue) {
+  const Result mode = Roadtest({"proctor", "--suite", "x.json", "--network", "lan"});
+  EXPECT_EQ(mode.exit_code, 2);
+  EXPECT_EQ(mode.err, "[roadtest.dds.104] --network = 'lan' must be loopback, default or udp\n");
+  const Result peer = Roadtest({"evaluator", "--session", "s", "--profile", "p", "--out", Temp("o"),
+                                "--network", "udp", "--peer", "vessel-host"});
+  EXPECT_EQ(peer.exit_code, 2);
+  EXPECT_EQ(peer.err,
+            "[roadtest.dds.104] --peer = 'vessel-host' must be IPv4 addresses separated by commas "
+            "('vessel-host' is not one)\n");
+  const Result loop =
+      Roadtest({"proctor", "--suite", "x.json", "--discovery-server-listen", "127.0.0.1:11811"});
+  EXPECT_EQ(loop.exit_code, 2);
+  EXPECT_EQ(loop.err,
+            "[roadtest.dds.104] peers and a discovery server need network udp (the network is "
+            "loopback)\n");
+}
+
+// `roadtest ca issue` issues a session's credentials ahead of the run, for a
+// vessel on its own computer; without a CA it says where it looked.
+TEST_F(CliTest, CaIssueWritesTheThreePartiesFolders) {
+  const std::string ca = Temp("ca"), out = Temp("creds");
+  const Result none = Roadtest({"ca", "issue", "--dir", ca, "--session", "s1", "--out", out});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_TRUE(Contains(none.err, "[roadtest.security.701]")) << none.err;
+  ASSERT_EQ(Roadtest({"ca", "init", "--dir", ca}).exit_code, 0);
+  const Result r = Roadtest({"ca", "issue", "--dir", ca, "--session", "s1", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* party : {"proctor", "evaluator", "vessel"})
+    for (const char* file : {"cert.pem", "key.pem", "identity_ca.pem", "permissions_ca.pem",
+                             "governance.p7s", "permissions.p7s"}) {
+      SCOPED_TRACE(std::string(party) + "/" + file);
+      EXPECT_TRUE(fs::is_regular_file(out + "/" + party + "/" + file));
+    }
+  EXPECT_TRUE(Contains(r.out, "set ROADTEST_SECURITY")) << r.out;
+  const Result bad = Roadtest({"ca", "issue", "--dir", ca, "--session", "s*", "--out", out});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, "[roadtest.dds.101] session_id = 's*'")) << bad.err;
+}
+
 TEST_F(CliTest, PrintConfigPrintsJsonWithEverySection) {
   const Result r = Roadtest({"evaluate", "--print-config"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
