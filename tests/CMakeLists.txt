@@ -57,6 +57,8 @@ roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::sc
 # between two participants (needs 127.0.0.1/UDP).
 roadtest_test(NAME idl_test SRCS idl/idl_test.cc DEPS roadtest::idl roadtest::idl_state
   LABELS integration)
+# The network choice (loopback | default | udp, peers, discovery server) and its QoS; no participant.
+roadtest_test(NAME idl_network_test SRCS idl/network_test.cc DEPS roadtest::idl LABELS unit)
 # DDS Security attacked over loopback: no credentials, a vessel's, another session's.
 roadtest_test(NAME dds_security_test SRCS idl/security_test.cc DEPS roadtest::dds_security
   LABELS integration)
@@ -101,6 +103,23 @@ add_dependencies(road_test_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
+
+# Several road tests on one domain at once (four concurrent `roadtest run`s).
+roadtest_test(NAME shared_domain_test SRCS integration/shared_domain_test.cc
+  DEPS nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(shared_domain_test roadtest roadtest-reference-vessel)
+# Hardware-in-the-loop across two network namespaces joined by a veth pair
+# (UDP, DDS Security, multicast and Discovery Server). Needs root for
+# `ip netns`; exits 77 (SKIPPED) otherwise. Its own main, hence add_test.
+add_executable(hil_netns_test integration/hil_netns_test.cc)
+_roadtest_shape(hil_netns_test)
+target_link_libraries(hil_netns_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest)
+target_compile_definitions(hil_netns_test PRIVATE
+  ROADTEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROADTEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(hil_netns_test roadtest roadtest-reference-vessel)
+add_test(NAME hil_netns_test COMMAND hil_netns_test)
+set_tests_properties(hil_netns_test PROPERTIES LABELS integration SKIP_RETURN_CODE 77
+  TIMEOUT 180 ENVIRONMENT "ROADTEST_BIN=${PROJECT_BINARY_DIR}/bin")
 
 # `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
 # (the sanitizer build of scripts/test builds only this).
