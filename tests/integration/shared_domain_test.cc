@@ -51,8 +51,10 @@ TEST(SharedDomain, FourConcurrentRoadTestsOnOneDomainStayApart) {
   const std::string domain = std::to_string(1 + ::getpid() % 100);
   std::vector<std::string> outs;
   std::vector<Result> results(kRuns);
+  outs.reserve(kRuns);
   for (int i = 0; i < kRuns; ++i) outs.push_back(OutDir("shared-" + std::to_string(i)));
   std::vector<std::thread> runs;
+  runs.reserve(kRuns);
   for (int i = 0; i < kRuns; ++i) {
     runs.emplace_back([&, i] {
       const std::string vessel =
