@@ -78,9 +78,9 @@ bool MakeNamespaces(std::string* why) {
   const std::string steps[] = {
       "ip netns add " + kNsProctor,
       "ip netns add " + kNsVessel,
-      "ip link add " + va + " type veth peer name " + vb,
-      "ip link set " + va + " netns " + kNsProctor,
-      "ip link set " + vb + " netns " + kNsVessel,
+      // Made inside the namespaces: the pair never appears in the host's.
+      "ip -n " + kNsProctor + " link add " + va + " type veth peer name " + vb + " netns " +
+          kNsVessel,
       "ip -n " + kNsProctor + " addr add " + kProctorIp + "/24 dev " + va,
       "ip -n " + kNsVessel + " addr add " + kVesselIp + "/24 dev " + vb,
       "ip -n " + kNsProctor + " link set lo up",
