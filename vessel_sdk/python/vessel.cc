@@ -219,7 +219,8 @@ class VesselError(RuntimeError):
       .value("REAL_TIME", sdk::ClockMode::kRealTime);
   py::enum_<sdk::Network>(m, "Network")
       .value("LOOPBACK", sdk::Network::kLoopback)
-      .value("DEFAULT", sdk::Network::kDefault);
+      .value("DEFAULT", sdk::Network::kDefault)
+      .value("UDP", sdk::Network::kUdp);
 
   py::class_<sdk::VesselIdentity>(m, "VesselIdentity",
                                   "Who the vessel is (roadtest/vessel_sdk.h VesselIdentity). "
@@ -256,16 +257,28 @@ class VesselError(RuntimeError):
 
   py::class_<sdk::ClientOptions>(m, "ClientOptions",
                                  "How the client reaches the proctor (ClientOptions). "
-                                 "domain_id None = $ROADTEST_DOMAIN or 0; security_dir None = "
-                                 "$ROADTEST_SECURITY or none.")
-      .def(py::init([](std::optional<int> domain_id, sdk::Network network, double join_timeout_s,
-                       std::optional<std::string> security_dir) {
-             return sdk::ClientOptions{domain_id, network, join_timeout_s, std::move(security_dir)};
-           }),
-           py::kw_only(), "domain_id"_a = py::none(), "network"_a = sdk::Network::kLoopback,
-           "join_timeout_s"_a = 60.0, "security_dir"_a = py::none())
+                                 "domain_id None = $ROADTEST_DOMAIN or 0; network None = "
+                                 "$ROADTEST_NETWORK or LOOPBACK; peers, discovery_server None = "
+                                 "$ROADTEST_PEERS, $ROADTEST_DISCOVERY_SERVER or none (UDP "
+                                 "only); security_dir None = $ROADTEST_SECURITY or none.")
+      .def(
+          py::init([](std::optional<int> domain_id, std::optional<sdk::Network> network,
+                      std::optional<std::string> peers, std::optional<std::string> discovery_server,
+                      double join_timeout_s, std::optional<std::string> security_dir) {
+            return sdk::ClientOptions{.domain_id = domain_id,
+                                      .network = network,
+                                      .peers = std::move(peers),
+                                      .discovery_server = std::move(discovery_server),
+                                      .join_timeout_s = join_timeout_s,
+                                      .security_dir = std::move(security_dir)};
+          }),
+          py::kw_only(), "domain_id"_a = py::none(), "network"_a = py::none(),
+          "peers"_a = py::none(), "discovery_server"_a = py::none(), "join_timeout_s"_a = 60.0,
+          "security_dir"_a = py::none())
       .def_readwrite("domain_id", &sdk::ClientOptions::domain_id)
       .def_readwrite("network", &sdk::ClientOptions::network)
+      .def_readwrite("peers", &sdk::ClientOptions::peers)
+      .def_readwrite("discovery_server", &sdk::ClientOptions::discovery_server)
       .def_readwrite("join_timeout_s", &sdk::ClientOptions::join_timeout_s)
       .def_readwrite("security_dir", &sdk::ClientOptions::security_dir);
 }
