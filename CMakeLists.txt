@@ -12,6 +12,9 @@ option(ROADTEST_WERROR "Treat warnings in project code as errors" OFF)
 # (scripts/test builds build-sanitize/ so and runs the unit and cli tests).
 set(ROADTEST_SANITIZE "" CACHE STRING "Sanitizers: empty, or a comma list of address, undefined")
 # libFuzzer targets in tests/fuzz/ (clang only; scripts/fuzz, docs/fuzzing.md).
+# ros2/: the ROS 2 message package (not built here) and the wire-compatibility
+# participant and tests (docs/dds.md, "ROS 2 interop").
+option(ROADTEST_BUILD_ROS2_INTEROP "Build the ROS 2 wire-compatibility types, vessel and tests" ON)
 option(ROADTEST_FUZZ "Build the libFuzzer targets (clang; instruments every library)" OFF)
 if(ROADTEST_FUZZ AND ROADTEST_SANITIZE)
   message(FATAL_ERROR "ROADTEST_FUZZ=ON already builds with address,undefined: leave "
@@ -75,6 +78,9 @@ add_subdirectory(vessel_sdk)  # the vessel side of the road test, and the refere
 add_subdirectory(proctor)     # scenarios and the DDS proctor
 add_subdirectory(service)     # the evaluator service: DDS + scoring + dossier
 add_subdirectory(tools)       # the roadtest command
+if(ROADTEST_BUILD_ROS2_INTEROP)
+  add_subdirectory(ros2)      # ROS 2 wire compatibility: its own types only, no roadtest library
+endif()
 
 # The data the CLI ships (profiles, suites), copied into the build tree in
 # the layout of an install (build/share/roadtest/), so that build/bin/roadtest

@@ -102,6 +102,24 @@ roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
 
+# ------------------------------------------------------------ ROS 2 wire compatibility
+# ros2/ (docs/dds.md, "ROS 2 interop"): the .msg files, the ROS-side IDL and
+# idl/roadtest.idl never drift; the ROS-side types have the ROS 2 names and the
+# road test's bytes; keyed vs unkeyed matching over loopback; a road test with
+# the ROS 2 wire vessel as the vessel under test.
+if(ROADTEST_BUILD_ROS2_INTEROP)
+  roadtest_test(NAME ros2_msg_drift_test SRCS ros2/msg_drift_test.cc LABELS unit)
+  roadtest_test(NAME ros2_wire_test SRCS ros2/ros2_wire_test.cc
+    DEPS roadtest::ros2_types roadtest::idl LABELS unit)
+  roadtest_test(NAME ros2_give_way_test SRCS ros2/give_way_test.cc DEPS roadtest::ros2_give_way
+    LABELS unit)
+  roadtest_test(NAME ros2_match_test SRCS ros2/ros2_match_test.cc
+    DEPS roadtest::ros2_types roadtest::idl LABELS integration)
+  roadtest_test(NAME ros2_road_test SRCS ros2/ros2_road_test.cc
+    DEPS nlohmann_json::nlohmann_json LABELS integration)
+  add_dependencies(ros2_road_test roadtest roadtest-ros2-wire-vessel)
+endif()
+
 # `cmake --build B --target tests-unit-cli`: what `ctest -L "unit|cli"` runs
 # (the sanitizer build of scripts/test builds only this).
 get_property(_rt_unit GLOBAL PROPERTY ROADTEST_TESTS_unit)

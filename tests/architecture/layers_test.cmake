@@ -22,10 +22,13 @@ set(allowed_proctor "common;evaluator;idl")
 set(allowed_service "common;evaluator;reports;idl")
 set(allowed_tools "common;evaluator;reports;idl;proctor;service;tools")
 set(allowed_bench "common;evaluator")
+# ROS 2 wire compatibility: its own generated types only, to show what a ROS 2
+# node needs (no roadtest library, not even common).
+set(allowed_ros2 "")
 set(no_dds evaluator reports common)
 
 set(failures "")
-foreach(folder common evaluator reports idl vessel_sdk proctor service tools bench)
+foreach(folder common evaluator reports idl vessel_sdk proctor service tools bench ros2)
   file(GLOB_RECURSE sources RELATIVE ${ROADTEST_SOURCE_DIR}
        ${ROADTEST_SOURCE_DIR}/${folder}/*.h ${ROADTEST_SOURCE_DIR}/${folder}/*.cc)
   foreach(src ${sources})
@@ -40,7 +43,7 @@ foreach(folder common evaluator reports idl vessel_sdk proctor service tools ben
     set(ok ${folder} ${allowed_${key}})
     file(STRINGS ${ROADTEST_SOURCE_DIR}/${src} includes REGEX "^#include")
     foreach(line ${includes})
-      if(line MATCHES "^#include \"([a-z_]+)/")
+      if(line MATCHES "^#include \"([a-z0-9_]+)/")
         set(target ${CMAKE_MATCH_1})
         if(NOT target IN_LIST ok)
           string(APPEND failures "  ${src}: ${line} (${key} may include only: ${ok})\n")
