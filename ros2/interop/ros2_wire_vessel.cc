@@ -374,19 +374,23 @@ class WireVessel {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
-  CLI::App app{
-      "A road-test vessel that talks like a ROS 2 node (types roadtest::msg::dds_::X_ only)",
-      "roadtest-ros2-wire-vessel"};
-  app.add_option("--session", o.session, "session id (default: ROADTEST_SESSION)");
-  app.add_option("--vessel-id", o.vessel_id, "vessel id")->capture_default_str();
-  app.add_option("--join-timeout-s", o.join_timeout_s, "seconds to wait for the proctor")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
   try {
+    Options o;
+    CLI::App app{
+        "A road-test vessel that talks like a ROS 2 node (types roadtest::msg::dds_::X_ only)",
+        "roadtest-ros2-wire-vessel"};
+    app.add_option("--session", o.session, "session id (default: ROADTEST_SESSION)");
+    app.add_option("--vessel-id", o.vessel_id, "vessel id")->capture_default_str();
+    app.add_option("--join-timeout-s", o.join_timeout_s, "seconds to wait for the proctor")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      return app.exit(e);
+    }
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
     if (o.session.empty()) o.session = Env("ROADTEST_SESSION");
     if (o.session.empty())
       throw Failure("801", "no session: give --session or set ROADTEST_SESSION");
@@ -396,6 +400,9 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
+    return 1;
+  } catch (...) {
+    spdlog::error("[roadtest.ros2.899] an exception that is not a std::exception");
     return 1;
   }
 }
