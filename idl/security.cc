@@ -251,9 +251,9 @@ std::string Domains() {
 }
 
 // One allow_rule per topic: Fast DDS pools the blocks of one rule.
-std::string Rule(const char* verb, Topic topic, std::string_view partition) {
+std::string Rule(const char* verb, std::string_view topic, std::string_view partition) {
   return "      <allow_rule>\n        " + Domains() + "\n        <" + verb +
-         ">\n          <topics><topic>" + std::string(TopicName(topic)) +
+         ">\n          <topics><topic>" + std::string(topic) +
          "</topic></topics>\n          <partitions><partition>" + std::string(partition) +
          "</partition></partitions>\n        </" + verb + ">\n      </allow_rule>\n";
 }
@@ -302,8 +302,17 @@ std::string PermissionsXml(Party party, std::string_view session, std::string_vi
   const std::string partition = PartitionFor(session);
   const Access access = AccessOf(party);
   std::string rules;
-  for (Topic t : access.publish) rules += Rule("publish", t, partition);
-  for (Topic t : access.subscribe) rules += Rule("subscribe", t, partition);
+  for (Topic t : access.publish) rules += Rule("publish", TopicName(t), partition);
+  for (Topic t : access.subscribe) rules += Rule("subscribe", TopicName(t), partition);
+  // A vessel may be a ROS 2 node, and rmw_fastrtps creates a writer and a
+  // reader of its graph topic in every participant, which no option turns
+  // off; without these two rules an SROS2 node cannot start at all
+  // (docs/dds.md, "Security: what an SROS2 node does"). No road-test party
+  // reads it, so the grant gives the vessel nothing to forge.
+  if (party == Party::kVessel) {
+    rules += Rule("publish", kRosDiscoveryInfoTopic, partition);
+    rules += Rule("subscribe", kRosDiscoveryInfoTopic, partition);
+  }
   return std::string(kXmlHead) +
          " xsi:noNamespaceSchemaLocation=\"http://www.omg.org/spec/DDS-Security/20170901/"
          "omg_shared_ca_permissions.xsd\">\n"

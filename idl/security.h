@@ -12,7 +12,8 @@
 // of the session only (roadtest/<session>), the proctor alone writes
 // announcements, assignments, clock ticks, vessel states, perception and
 // truth frames; the vessel under test writes its Join, helm commands and
-// self-reported state; the evaluator writes alerts and results; every
+// self-reported state (and, for a ROS 2 node, its graph topic
+// ros_discovery_info); the evaluator writes alerts and results; every
 // other write or read is denied. The governance admits only authenticated
 // participants, signs discovery and liveliness, and signs every RTPS
 // message with origin authentication, so no participant can forge another's.
@@ -40,6 +41,10 @@ inline constexpr common::EnumNames<Party, 3> kPartyNames{{{
     {Party::kEvaluator, "evaluator"},
     {Party::kVessel, "vessel"},
 }}};
+
+/// The graph topic every ROS 2 (rmw_fastrtps) participant writes and reads;
+/// the vessel's permissions allow it so that an SROS2 node can be the vessel.
+inline constexpr const char* kRosDiscoveryInfoTopic = "ros_discovery_info";
 
 /// Files of a CA folder.
 inline constexpr const char* kCaCertFile = "ca.pem";

@@ -18,19 +18,27 @@ find_package(fastrtps REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
 find_program(ROADTEST_FASTDDSGEN fastddsgen REQUIRED)
 
-set(_ros2_idl ${CMAKE_CURRENT_SOURCE_DIR}/interop/roadtest_ros2.idl)
+# roadtest_ros2.idl: the road test's messages; rmw_dds_common.idl: the graph
+# message ("ros_discovery_info") every rmw_fastrtps participant also creates.
 # generated/ros2/interop/ so that the include spelling is "ros2/interop/roadtest_ros2.h".
 set(_ros2_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/ros2/interop)
 set(_ros2_gen_tmp ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
-set(_ros2_gen_srcs ${_ros2_gen_dir}/roadtest_ros2.cxx ${_ros2_gen_dir}/roadtest_ros2PubSubTypes.cxx)
-set(_ros2_gen_hdrs ${_ros2_gen_dir}/roadtest_ros2.h ${_ros2_gen_dir}/roadtest_ros2PubSubTypes.h)
-add_custom_command(
-  OUTPUT ${_ros2_gen_srcs} ${_ros2_gen_hdrs}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${_ros2_gen_dir} ${_ros2_gen_tmp}
-  COMMAND ${ROADTEST_FASTDDSGEN} -replace -d ${_ros2_gen_dir} -t ${_ros2_gen_tmp} ${_ros2_idl}
-  DEPENDS ${_ros2_idl}
-  COMMENT "fastddsgen: generating C++ types from ros2/interop/roadtest_ros2.idl (no -typeros2)"
-  VERBATIM)
+set(_ros2_gen_srcs "")
+set(_ros2_gen_hdrs "")
+foreach(_idl roadtest_ros2 rmw_dds_common)
+  set(_srcs ${_ros2_gen_dir}/${_idl}.cxx ${_ros2_gen_dir}/${_idl}PubSubTypes.cxx)
+  set(_hdrs ${_ros2_gen_dir}/${_idl}.h ${_ros2_gen_dir}/${_idl}PubSubTypes.h)
+  add_custom_command(
+    OUTPUT ${_srcs} ${_hdrs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_ros2_gen_dir} ${_ros2_gen_tmp}/${_idl}
+    COMMAND ${ROADTEST_FASTDDSGEN} -replace -d ${_ros2_gen_dir} -t ${_ros2_gen_tmp}/${_idl}
+            ${CMAKE_CURRENT_SOURCE_DIR}/interop/${_idl}.idl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/interop/${_idl}.idl
+    COMMENT "fastddsgen: generating C++ types from ros2/interop/${_idl}.idl (no -typeros2)"
+    VERBATIM)
+  list(APPEND _ros2_gen_srcs ${_srcs})
+  list(APPEND _ros2_gen_hdrs ${_hdrs})
+endforeach()
 
 # Generated code is not ours to fix: -w, and SYSTEM headers for consumers (as idl/).
 add_library(roadtest_ros2_types STATIC ${_ros2_gen_srcs} ${_ros2_gen_hdrs})

@@ -29,6 +29,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -48,6 +49,8 @@
 #include <spdlog/spdlog.h>
 
 #include "ros2/interop/give_way.h"
+#include "ros2/interop/rmw_dds_common.h"
+#include "ros2/interop/rmw_dds_commonPubSubTypes.h"
 #include "ros2/interop/roadtest_ros2.h"
 #include "ros2/interop/roadtest_ros2PubSubTypes.h"
 
@@ -55,6 +58,7 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 namespace dds_ = roadtest::msg::dds_;
+namespace graph = rmw_dds_common::msg::dds_;
 namespace rtros2 = roadtest::ros2_interop;
 using Clock = std::chrono::steady_clock;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -189,6 +193,7 @@ class WireVessel {
         Reader(new dds_::SessionAnnounce_PubSubType(), "rt/roadtest/session_announce", {true, 8});
     assignment_ = Reader(new dds_::Assignment_PubSubType(), "rt/roadtest/assignment", {true, 1});
     perception_ = Reader(new dds_::Perception_PubSubType(), "rt/roadtest/perception", {false, 1});
+    PublishGraph();
   }
 
   ~WireVessel() {
@@ -265,14 +270,50 @@ class WireVessel {
     if (r == nullptr) throw Failure("805", "cannot create the reader of " + topic);
     return r;
   }
+  // The topic `name`, created with its type on first use (a writer and a
+  // reader of one topic share it).
   fdds::Topic* MakeTopic(fdds::TopicDataType* type, const std::string& name) {
     fdds::TypeSupport ts(type);
+    if (fdds::TopicDescription* d = participant_->lookup_topicdescription(name))
+      return dynamic_cast<fdds::Topic*>(d);
     spdlog::debug("{}: type {}", name, ts.get_type_name());
     if (ts.register_type(participant_) != ReturnCode_t::RETCODE_OK)
       throw Failure("805", "cannot register " + ts.get_type_name());
     fdds::Topic* t = participant_->create_topic(name, ts.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
     if (t == nullptr) throw Failure("805", "cannot create the topic " + name);
     return t;
+  }
+
+  // What rmw_fastrtps does in every participant, which cannot be turned off:
+  // a reader and a writer of "ros_discovery_info" (reliable, transient local,
+  // depth 1), and one sample naming the node and its endpoints. Under DDS
+  // Security both need a grant (docs/dds.md, "Security: what an SROS2 node does").
+  void PublishGraph() {
+    const RosQos graph_qos{true, 1};
+    fdds::DataWriter* w =
+        Writer(new graph::ParticipantEntitiesInfo_PubSubType(), "ros_discovery_info", graph_qos);
+    (void)Reader(new graph::ParticipantEntitiesInfo_PubSubType(), "ros_discovery_info", graph_qos);
+    graph::ParticipantEntitiesInfo_ info;
+    info.gid(Gid(participant_->guid()));
+    graph::NodeEntitiesInfo_ node;
+    node.node_namespace("/");
+    node.node_name("roadtest_ros2_wire_vessel");
+    for (const fdds::DataReader* r : {announce_, assignment_, perception_})
+      node.reader_gid_seq().push_back(Gid(r->guid()));
+    for (const fdds::DataWriter* x : {join_, helm_})
+      node.writer_gid_seq().push_back(Gid(x->guid()));
+    info.node_entities_info_seq().push_back(node);
+    if (!w->write(&info)) throw Failure("805", "writing ros_discovery_info failed");
+    spdlog::info("ros_discovery_info: node /{} announced, as rmw_fastrtps does", node.node_name());
+  }
+
+  // rmw's gid: the 16-byte GUID, zero-padded to 24 bytes (Humble).
+  static graph::Gid_ Gid(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    graph::Gid_ gid;
+    gid.data().fill(0);
+    std::memcpy(gid.data().data(), guid.guidPrefix.value, 12);
+    std::memcpy(gid.data().data() + 12, guid.entityId.value, 4);
+    return gid;
   }
 
   // True when the session is over.

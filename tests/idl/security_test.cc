@@ -218,6 +218,15 @@ TEST(DdsSecurity, PermissionsFollowTheProtocol) {
   const std::string vessel = PermissionsXml(Party::kVessel, "s1", "CN=v", "a", "b");
   EXPECT_EQ(vessel.find("truth_frame"), std::string::npos) << vessel;
   EXPECT_NE(vessel.find("helm_command"), std::string::npos);
+  // An SROS2 vessel's rmw creates ros_discovery_info in every participant: the
+  // vessel alone may write and read it, in its session's partition.
+  EXPECT_NE(vessel.find("<publish>\n          <topics><topic>ros_discovery_info</topic></topics>\n"
+                        "          <partitions><partition>roadtest/s1</partition>"),
+            std::string::npos)
+      << vessel;
+  EXPECT_NE(vessel.find("<subscribe>\n          <topics><topic>ros_discovery_info</topic>"),
+            std::string::npos);
+  EXPECT_EQ(proctor.find("ros_discovery_info"), std::string::npos);
   EXPECT_NE(GovernanceXml().find(
                 "<rtps_protection_kind>SIGN_WITH_ORIGIN_AUTHENTICATION</rtps_protection_kind>"),
             std::string::npos);

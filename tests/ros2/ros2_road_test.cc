@@ -2,7 +2,8 @@
 // wire types (ros2/interop/ros2_wire_vessel.cc, started through
 // ros2/interop/ros2-node-env as a ROS 2 node would be configured: Fast DDS XML
 // profile for the session partition, ROS_DOMAIN_ID, an SROS2 enclave made of
-// the road test's vessel credentials). `roadtest run` runs the proctor and the
+// the road test's vessel credentials, and rmw_fastrtps's ros_discovery_info
+// endpoints). `roadtest run` runs the proctor and the
 // evaluator with DDS Security on (the default); both lock-step scenarios
 // (head-on, crossing give-way) must complete and category V must pass.
 #include <fstream>
