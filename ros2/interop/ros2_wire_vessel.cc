@@ -46,6 +46,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include "ros2/interop/give_way.h"
@@ -248,7 +249,7 @@ class WireVessel {
         throw Failure(
             "804",
             "no SessionAnnounce of session '" + o_.session + "' within " +
-                std::to_string(o_.join_timeout_s) +
+                fmt::format("{:g}", o_.join_timeout_s) +
                 " s: check ROS_DOMAIN_ID, the partition and the transport of the XML profile");
       if (idle) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
