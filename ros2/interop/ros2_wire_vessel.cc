@@ -148,6 +148,20 @@ Qos Apply(Qos qos, const RosQos& r) {
 class WireVessel {
  public:
   explicit WireVessel(const Options& o) : o_(o) {
+    try {
+      SetUp();
+    } catch (...) {
+      Release();  // the destructor does not run for a throwing constructor
+      throw;
+    }
+  }
+
+  ~WireVessel() { Release(); }
+  WireVessel(const WireVessel&) = delete;
+  WireVessel& operator=(const WireVessel&) = delete;
+
+ private:
+  void SetUp() {
     int domain = 0;
     if (const std::string d = Env("ROS_DOMAIN_ID"); !d.empty()) {
       char* end = nullptr;
@@ -197,14 +211,14 @@ class WireVessel {
     PublishGraph();
   }
 
-  ~WireVessel() {
+  void Release() {
     if (participant_ == nullptr) return;
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    participant_ = nullptr;
   }
-  WireVessel(const WireVessel&) = delete;
-  WireVessel& operator=(const WireVessel&) = delete;
 
+ public:
   // Plays the session; returns when its last scenario finished.
   void Run() {
     dds_::Join_ join;
