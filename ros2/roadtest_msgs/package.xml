@@ -14,7 +14,8 @@
   <version>0.1.0</version>
   <description>
     Messages of the roadtest COLREGS road test (idl/roadtest.idl), wire-compatible with its
-    DDS topics. Keyed topics need the keyed variant (docs/dds.md, "ROS 2 interop").
+    DDS topics. Keyed topics need the keyed variant: -DROADTEST_KEYED=ON, ROS 2 Kilted or
+    later (docs/dds.md, "ROS 2 interop").
   </description>
   <maintainer email="roadtest@example.invalid">roadtest</maintainer>
   <license>Apache-2.0</license>

@@ -98,6 +98,11 @@ std::string IdlType(std::string t, const std::set<std::string>& enums) {
   if (std::regex_match(t, mt, std::regex(R"(sequence\s*<\s*(.+?)\s*>)")))
     return "sequence<" + IdlType(mt[1], enums) + ">";
   if (std::regex_match(t, mt, std::regex(R"(roadtest::msg::dds_::([A-Za-z0-9]+)_)"))) return mt[1];
+  if (std::regex_match(t, mt, std::regex(R"(roadtest::msg::([A-Za-z0-9]+))"))) return mt[1];
+  // rosidl .idl spellings of the same widths
+  static const std::map<std::string, std::string> kRosidl = {
+      {"uint32", "unsigned long"}, {"int64", "long long"}, {"uint64", "unsigned long long"}};
+  if (auto it = kRosidl.find(t); it != kRosidl.end()) return it->second;
   if (enums.count(t) != 0) return "unsigned long";
   return t;
 }
@@ -117,7 +122,7 @@ Model ParseIdl(const std::string& path) {
     while (std::getline(ss, e, ','))
       if (!Trim(e).empty()) m.constants[Trim(e)] = v++;
   }
-  static const std::regex kConst(R"(const\s+[a-z ]+\s+([A-Z0-9_]+)\s*=\s*(-?[0-9]+)\s*;)");
+  static const std::regex kConst(R"(const\s+[a-z0-9 ]+\s+([A-Z0-9_]+)\s*=\s*(-?[0-9]+)\s*;)");
   for (std::sregex_iterator it(text.begin(), text.end(), kConst), end; it != end; ++it)
     m.constants[(*it)[1]] = std::stol((*it)[2]);
   static const std::regex kStruct(R"(struct\s+([A-Za-z0-9_]+)\s*\{([^}]*)\})");
@@ -149,6 +154,15 @@ Model ParseMsgDir(const std::string& dir) {
     if (e.path().extension() == ".msg")
       ParseMsg(e.path().stem().string(), ReadFile(e.path().string()), &m);
   return m;
+}
+
+// The structs of `m` that have a key.
+std::set<std::string> Keyed(const Model& m) {
+  std::set<std::string> out;
+  for (const auto& [name, s] : m.structs)
+    for (const Field& f : s.fields)
+      if (f.key) out.insert(name);
+  return out;
 }
 
 // Differences of `b` from `a` (fields, order, types, and keys when `keys`), one line each.
@@ -205,6 +219,34 @@ TEST(MsgDrift, Ros2IdlMatchesTheDdsDataModelIncludingKeys) {
   EXPECT_TRUE(d.empty()) << Lines(d);
 }
 
+// The keyed .idl variants (ROADTEST_KEYED=ON) are exactly the keyed types,
+// with the IDL's fields, keys and constants.
+TEST(MsgDrift, KeyedIdlVariantsMatchTheDdsDataModelIncludingKeys) {
+  const Model idl = ParseIdl(Src("idl/roadtest.idl"));
+  Model keyed;
+  for (const auto& e : fs::directory_iterator(Src("ros2/roadtest_msgs/keyed/msg"))) {
+    const Model one = ParseIdl(e.path().string());
+    EXPECT_TRUE(one.errors.empty()) << Lines(one.errors);
+    EXPECT_EQ(one.structs.size(), 1u) << e.path();
+    EXPECT_EQ(one.structs.count(e.path().stem().string()), 1u) << e.path();
+    keyed.structs.insert(one.structs.begin(), one.structs.end());
+    keyed.constants.insert(one.constants.begin(), one.constants.end());
+  }
+  const std::set<std::string> want = {"Join",        "Assignment",    "VesselState",
+                                      "HelmCommand", "ContactReport", "Perception"};
+  EXPECT_EQ(Keyed(idl), want);
+  std::set<std::string> have;
+  for (const auto& [name, s] : keyed.structs) have.insert(name);
+  EXPECT_EQ(have, want);
+  Model idl_keyed;
+  for (const std::string& n : want) idl_keyed.structs[n] = idl.structs.at(n);
+  const auto d = Compare(idl_keyed, "idl/roadtest.idl", keyed, "keyed/msg", true);
+  EXPECT_TRUE(d.empty()) << Lines(d);
+  // Join's and Assignment's enums: 2 + 2 constants.
+  EXPECT_EQ(keyed.constants.size(), 4u);
+  for (const auto& [name, v] : keyed.constants) EXPECT_EQ(idl.constants.at(name), v) << name;
+}
+
 TEST(MsgDrift, EveryEnumeratorIsAUint32ConstantWithItsValue) {
   const Model idl = ParseIdl(Src("idl/roadtest.idl"));
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
@@ -240,10 +282,17 @@ TEST(MsgDrift, PackageIsRoadtestAndListsEveryMsg) {
             std::string::npos);
   const std::string cmake = ReadFile(Src("ros2/roadtest_msgs/CMakeLists.txt"));
   EXPECT_NE(cmake.find("project(roadtest)"), std::string::npos);
+  // The foreach over the message names that feeds rosidl_generate_interfaces.
+  std::smatch list;
+  ASSERT_TRUE(std::regex_search(cmake, list, std::regex(R"(foreach\(m ([A-Za-z\s]+)\))")));
+  std::set<std::string> listed;
+  std::stringstream names(list[1].str());
+  for (std::string n; names >> n;) listed.insert(n);
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
-  for (const auto& [name, s] : msg.structs)
-    EXPECT_NE(cmake.find("\"msg/" + name + ".msg\""), std::string::npos)
-        << name << ".msg is not in rosidl_generate_interfaces";
+  std::set<std::string> files;
+  for (const auto& [name, s] : msg.structs) files.insert(name);
+  EXPECT_EQ(listed, files) << "every .msg, and only those, in rosidl_generate_interfaces";
+  EXPECT_EQ(listed.size(), 15u);
 }
 
 // The comparison can fail: a .msg with two fields swapped, one renamed, one
