@@ -81,6 +81,11 @@ add_subdirectory(tools)       # the roadtest command
 if(ROADTEST_BUILD_ROS2_INTEROP)
   add_subdirectory(ros2)      # ROS 2 wire compatibility: its own types only, no roadtest library
 endif()
+# The Python module `roadtest` (pybind11; docs/python.md); needs tools/.
+option(ROADTEST_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
+if(ROADTEST_BUILD_PYTHON)
+  add_subdirectory(vessel_sdk/python)
+endif()
 
 # The data the CLI ships (profiles, suites), copied into the build tree in
 # the layout of an install (build/share/roadtest/), so that build/bin/roadtest
