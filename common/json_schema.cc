@@ -158,6 +158,18 @@ std::optional<SchemaViolation> JsonSchema::Check(const json& s, const json& v,
       return fail("the schema's $ref chain is deeper than " + std::to_string(kMaxRefDepth));
     if (auto e = Check(Resolve(r->get<std::string>()), v, path, depth + 1)) return e;
   }
+  if (auto e = CheckScalar(s, v, path)) return e;
+  if (v.is_object())
+    if (auto e = CheckObject(s, v, path, depth)) return e;
+  if (v.is_array())
+    if (auto e = CheckArray(s, v, path, depth)) return e;
+  return CheckCombinators(s, v, path, depth);
+}
+
+// type, enum, const, the numeric bounds and the string lengths.
+std::optional<SchemaViolation> JsonSchema::CheckScalar(const json& s, const json& v,
+                                                       const std::string& path) const {
+  auto fail = [&](std::string msg) { return SchemaViolation{path, std::move(msg)}; };
   if (auto t = s.find("type"); t != s.end()) {
     const json types = t->is_array() ? *t : json::array({*t});
     bool ok = false;
@@ -205,38 +217,56 @@ std::optional<SchemaViolation> JsonSchema::Check(const json& s, const json& v,
       return fail("= " + Shown(v) + " must have at most " + FormatNumber(it->get<double>()) +
                   " characters");
   }
-  if (v.is_object()) {
-    if (auto req = s.find("required"); req != s.end())
-      for (const json& k : *req)
-        if (k.is_string() && !v.contains(k.get<std::string>()))
-          return fail("is missing the required key \"" + k.get<std::string>() + "\"");
-    const json* props = nullptr;
-    if (auto p = s.find("properties"); p != s.end()) props = &*p;
-    const auto extra = s.find("additionalProperties");
-    for (const auto& [k, sub] : v.items()) {
-      const std::string at = Member(path, k);
-      if (props && props->contains(k)) {
-        if (auto e = Check((*props)[k], sub, at, depth)) return e;
-      } else if (extra != s.end()) {
-        if (extra->is_boolean() && !extra->get<bool>())
-          return SchemaViolation{at, "is not an allowed key (value " + Shown(sub) + ")"};
-        if (auto e = Check(*extra, sub, at, depth)) return e;
-      }
+  return std::nullopt;
+}
+
+// required, properties and additionalProperties.
+std::optional<SchemaViolation> JsonSchema::CheckObject(const json& s, const json& v,
+                                                       const std::string& path, int depth) const {
+  auto fail = [&](std::string msg) { return SchemaViolation{path, std::move(msg)}; };
+  if (auto req = s.find("required"); req != s.end())
+    for (const json& k : *req)
+      if (k.is_string() && !v.contains(k.get<std::string>()))
+        return fail("is missing the required key \"" + k.get<std::string>() + "\"");
+  const json* props = nullptr;
+  if (auto p = s.find("properties"); p != s.end()) props = &*p;
+  const auto extra = s.find("additionalProperties");
+  for (const auto& [k, sub] : v.items()) {
+    const std::string at = Member(path, k);
+    if (props && props->contains(k)) {
+      if (auto e = Check((*props)[k], sub, at, depth)) return e;
+    } else if (extra != s.end()) {
+      if (extra->is_boolean() && !extra->get<bool>())
+        return SchemaViolation{at, "is not an allowed key (value " + Shown(sub) + ")"};
+      if (auto e = Check(*extra, sub, at, depth)) return e;
     }
   }
-  if (v.is_array()) {
-    if (auto it = s.find("minItems");
-        it != s.end() && static_cast<double>(v.size()) < it->get<double>())
-      return fail("has " + std::to_string(v.size()) + " items; it must have at least " +
-                  FormatNumber(it->get<double>()));
-    if (auto it = s.find("maxItems");
-        it != s.end() && static_cast<double>(v.size()) > it->get<double>())
-      return fail("has " + std::to_string(v.size()) + " items; it must have at most " +
-                  FormatNumber(it->get<double>()));
-    if (auto it = s.find("items"); it != s.end())
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (auto e = Check(*it, v[i], path + "[" + std::to_string(i) + "]", depth)) return e;
-  }
+  return std::nullopt;
+}
+
+// minItems, maxItems and items.
+std::optional<SchemaViolation> JsonSchema::CheckArray(const json& s, const json& v,
+                                                      const std::string& path, int depth) const {
+  auto fail = [&](std::string msg) { return SchemaViolation{path, std::move(msg)}; };
+  if (auto it = s.find("minItems");
+      it != s.end() && static_cast<double>(v.size()) < it->get<double>())
+    return fail("has " + std::to_string(v.size()) + " items; it must have at least " +
+                FormatNumber(it->get<double>()));
+  if (auto it = s.find("maxItems");
+      it != s.end() && static_cast<double>(v.size()) > it->get<double>())
+    return fail("has " + std::to_string(v.size()) + " items; it must have at most " +
+                FormatNumber(it->get<double>()));
+  if (auto it = s.find("items"); it != s.end())
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (auto e = Check(*it, v[i], path + "[" + std::to_string(i) + "]", depth)) return e;
+  return std::nullopt;
+}
+
+// allOf, anyOf, oneOf and not.
+std::optional<SchemaViolation> JsonSchema::CheckCombinators(const json& s, const json& v,
+                                                            const std::string& path,
+                                                            int depth) const {
+  auto fail = [&](std::string msg) { return SchemaViolation{path, std::move(msg)}; };
   if (auto all = s.find("allOf"); all != s.end())
     for (const json& sub : *all)
       if (auto e = Check(sub, v, path, depth)) return e;

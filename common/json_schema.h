@@ -55,6 +55,14 @@ class JsonSchema {
  private:
   std::optional<SchemaViolation> Check(const nlohmann::json& s, const nlohmann::json& v,
                                        const std::string& path, int depth) const;
+  std::optional<SchemaViolation> CheckScalar(const nlohmann::json& s, const nlohmann::json& v,
+                                             const std::string& path) const;
+  std::optional<SchemaViolation> CheckObject(const nlohmann::json& s, const nlohmann::json& v,
+                                             const std::string& path, int depth) const;
+  std::optional<SchemaViolation> CheckArray(const nlohmann::json& s, const nlohmann::json& v,
+                                            const std::string& path, int depth) const;
+  std::optional<SchemaViolation> CheckCombinators(const nlohmann::json& s, const nlohmann::json& v,
+                                                  const std::string& path, int depth) const;
   const nlohmann::json& Resolve(const std::string& ref) const;
   void Audit(const nlohmann::json& s, const std::string& where) const;
 

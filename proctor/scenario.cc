@@ -243,23 +243,57 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
   return p;
 }
 
-Scenario ParseScenario(const json& j, const std::string& source) {
-  std::string id =
-      j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : "";
-  const std::string where = source + ": scenario '" + id + "'";
-  Obj o(j, where, "");
-  Scenario s;
-  s.id = o.Str("id").value_or("");
-  if (!ValidId(s.id))
-    o.Fail("scenario.608", "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
-  s.description = o.Str("description").value_or("");
-  s.tick_s = o.Min("tick_s", o.Num("tick_s", 1.0), 0.0, true);
-  if (s.tick_s > 10.0)
-    o.Fail("scenario.604", "tick_s = " + common::FormatNumber(s.tick_s) + " must be <= 10");
-  s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
-  if (s.time_limit_s / s.tick_s > 1e6)
-    o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
-  s.detection_range_m = o.Min("detection_range_m", o.Num("detection_range_m", 0.0), 0.0, false);
+// contacts[i] of scenario `s` (its start already parsed); `ids` the ids so far.
+ContactSpec ParseContact(const json& j, const std::string& where, const std::string& path,
+                         const Scenario& s, std::set<std::string>* ids_so_far) {
+  std::set<std::string>& ids = *ids_so_far;
+  Obj co(j, where, path);
+  ContactSpec c;
+  c.id = co.Str("id").value_or("");
+  if (!ValidId(c.id))
+    co.Fail("scenario.608",
+            co.Key("id") + " = \"" + c.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+  if (!ids.insert(c.id).second || c.id == "vut")
+    co.Fail("scenario.608", co.Key("id") + " = \"" + c.id +
+                                "\" is not unique in the scenario (\"vut\" is reserved)");
+  c.type = co.Str("type").value_or("power");
+  c.length_m = co.Min("length_m", co.Num("length_m", 10.0), 0.0, true);
+  c.beam_m = co.Num("beam_m");
+  if (c.beam_m) co.Min("beam_m", *c.beam_m, 0.0, true);
+  c.name = co.Str("name").value_or("");
+  c.mmsi = Mmsi(co);
+  c.ship_type = co.Str("ship_type").value_or("");
+  c.nav_status = co.Str("nav_status").value_or("");
+  const json* pl = co.Raw("placement");
+  if (!pl) co.Fail("scenario.605", "missing required key " + co.Key("placement"));
+  c.placement = ParsePlacement(*pl, where, path + ".placement");
+  c.speed_mps = co.Num("speed_mps");
+  if (c.speed_mps) co.Min("speed_mps", *c.speed_mps, 0.0, false);
+  c.speed_ratio = co.Min("speed_ratio", co.Num("speed_ratio", 1.0), 0.0, false);
+  if (c.placement.collision_course) {
+    const double speed = c.speed_mps.value_or(c.speed_ratio * s.start.speed_mps);
+    const evaluator::Vec2 at =
+        s.start.pos_m +
+        c.placement.range_m *
+            evaluator::VelocityOf(s.start.heading_deg + c.placement.bearing_deg, 1.0);
+    if (!CollisionCourseDeg(s.start, at, speed))
+      co.Fail("scenario.607", co.Key("placement.collision_course") + ": no course at " +
+                                  common::FormatNumber(speed) + " m/s meets the vessel (" +
+                                  common::FormatNumber(s.start.speed_mps) + " m/s, heading " +
+                                  common::FormatNumber(s.start.heading_deg) + ") from bearing " +
+                                  common::FormatNumber(c.placement.bearing_deg) + " deg, range " +
+                                  common::FormatNumber(c.placement.range_m) +
+                                  " m: too slow to keep the bearing; give a higher speed");
+  }
+  if (const json* b = co.Raw("behavior")) c.behavior = ParseBehavior(*b, where, path + ".behavior");
+  if (auto r = co.Str("intended_role")) c.intended_role = RoleOf(co, "intended_role", *r);
+  co.Done();
+  return c;
+}
+
+// The scenario's noise, current, environment and origin.
+void ParseConditions(Obj& o, const std::string& where, Scenario* sc) {
+  Scenario& s = *sc;
   if (const json* n = o.Raw("noise")) {
     Obj no(*n, where, "noise");
     s.noise_position_m = no.Min("position_m", no.Num("position_m", 0.0), 0.0, false);
@@ -287,6 +321,26 @@ Scenario ParseScenario(const json& j, const std::string& source) {
                                   ") must have |lat_deg| <= 90 and |lon_deg| <= 180");
     s.origin = origin;
   }
+}
+
+Scenario ParseScenario(const json& j, const std::string& source) {
+  std::string id =
+      j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>() : "";
+  const std::string where = source + ": scenario '" + id + "'";
+  Obj o(j, where, "");
+  Scenario s;
+  s.id = o.Str("id").value_or("");
+  if (!ValidId(s.id))
+    o.Fail("scenario.608", "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+  s.description = o.Str("description").value_or("");
+  s.tick_s = o.Min("tick_s", o.Num("tick_s", 1.0), 0.0, true);
+  if (s.tick_s > 10.0)
+    o.Fail("scenario.604", "tick_s = " + common::FormatNumber(s.tick_s) + " must be <= 10");
+  s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
+  if (s.time_limit_s / s.tick_s > 1e6)
+    o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
+  s.detection_range_m = o.Min("detection_range_m", o.Num("detection_range_m", 0.0), 0.0, false);
+  ParseConditions(o, where, &s);
   {
     const json* v = o.Raw("vessel");
     if (!v) o.Fail("scenario.605", "missing required key vessel");
@@ -309,47 +363,7 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   std::set<std::string> ids;
   for (std::size_t i = 0; i < cs->size(); ++i) {
     const std::string path = "contacts[" + std::to_string(i) + "]";
-    Obj co((*cs)[i], where, path);
-    ContactSpec c;
-    c.id = co.Str("id").value_or("");
-    if (!ValidId(c.id))
-      co.Fail("scenario.608",
-              co.Key("id") + " = \"" + c.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
-    if (!ids.insert(c.id).second || c.id == "vut")
-      co.Fail("scenario.608", co.Key("id") + " = \"" + c.id +
-                                  "\" is not unique in the scenario (\"vut\" is reserved)");
-    c.type = co.Str("type").value_or("power");
-    c.length_m = co.Min("length_m", co.Num("length_m", 10.0), 0.0, true);
-    c.beam_m = co.Num("beam_m");
-    if (c.beam_m) co.Min("beam_m", *c.beam_m, 0.0, true);
-    c.name = co.Str("name").value_or("");
-    c.mmsi = Mmsi(co);
-    c.ship_type = co.Str("ship_type").value_or("");
-    c.nav_status = co.Str("nav_status").value_or("");
-    const json* pl = co.Raw("placement");
-    if (!pl) co.Fail("scenario.605", "missing required key " + co.Key("placement"));
-    c.placement = ParsePlacement(*pl, where, path + ".placement");
-    c.speed_mps = co.Num("speed_mps");
-    if (c.speed_mps) co.Min("speed_mps", *c.speed_mps, 0.0, false);
-    c.speed_ratio = co.Min("speed_ratio", co.Num("speed_ratio", 1.0), 0.0, false);
-    if (c.placement.collision_course) {
-      const double speed = c.speed_mps.value_or(c.speed_ratio * s.start.speed_mps);
-      const evaluator::Vec2 at =
-          s.start.pos_m +
-          c.placement.range_m *
-              evaluator::VelocityOf(s.start.heading_deg + c.placement.bearing_deg, 1.0);
-      if (!CollisionCourseDeg(s.start, at, speed))
-        co.Fail("scenario.607", co.Key("placement.collision_course") + ": no course at " +
-                                    common::FormatNumber(speed) + " m/s meets the vessel (" +
-                                    common::FormatNumber(s.start.speed_mps) + " m/s, heading " +
-                                    common::FormatNumber(s.start.heading_deg) + ") from bearing " +
-                                    common::FormatNumber(c.placement.bearing_deg) + " deg, range " +
-                                    common::FormatNumber(c.placement.range_m) +
-                                    " m: too slow to keep the bearing; give a higher speed");
-    }
-    if (const json* b = co.Raw("behavior"))
-      c.behavior = ParseBehavior(*b, where, path + ".behavior");
-    if (auto r = co.Str("intended_role")) c.intended_role = RoleOf(co, "intended_role", *r);
+    ContactSpec c = ParseContact((*cs)[i], where, path, s, &ids);
     if (i == 0 && !c.intended_role) c.intended_role = scenario_role;
     s.contacts.push_back(std::move(c));
   }

@@ -252,11 +252,86 @@ std::string ReadVersion(const json& doc, const std::string& src) {
   if (sv && v && *sv != *v)
     Fail("scenario.622", src, "$",
          "gives schemaVersion " + sv->dump() + " and version " + v->dump() + "; they differ");
-  const std::string ver = (sv ? sv : v)->get<std::string>();
+  std::string ver = (sv ? sv : v)->get<std::string>();
   if (ver != "0.2" && ver.rfind("0.2.", 0) != 0)
     Fail("scenario.622", src, sv ? "$.schemaVersion" : "$.version",
          "= " + json(ver).dump() + " is not a supported maritime-schema version (0.2.x)");
   return ver;
+}
+
+// A target ship as a roadtest contact with id `id`, placed from the own ship.
+json ContactOf(const Ship& t, const Ship& own, const std::string& id, const std::string& src) {
+  const evaluator::Vec2 rel = t.start_m - own.start_m;
+  if (rel.norm() <= kSamePointM)
+    Fail("scenario.623", src, t.path,
+         "starts " + common::FormatNumber(rel.norm()) +
+             " m from the own ship: the ships must start apart");
+  json c = {{"id", id},
+            {"type", "power"},
+            {"placement",
+             {{"bearing_deg", common::Wrap180(evaluator::TrueBearingDeg(own.start_m, t.start_m) -
+                                              own.heading_deg)},
+              {"range_m", rel.norm()},
+              {"relative_course_deg", common::Wrap180(t.heading_deg - own.heading_deg)}}},
+            {"speed_mps", t.speed_mps}};
+  if (t.length_m) c["length_m"] = *t.length_m;
+  if (t.beam_m) c["beam_m"] = *t.beam_m;
+  if (!t.name.empty()) c["name"] = t.name;
+  if (t.mmsi) c["mmsi"] = *t.mmsi;
+  if (!t.ship_type.empty()) c["ship_type"] = t.ship_type;
+  if (!t.nav_status.empty()) c["nav_status"] = t.nav_status;
+  if (t.route_m.empty()) {
+    c["behavior"] = {{"kind", "constant"}};
+  } else {
+    json wps = json::array();
+    for (std::size_t k = 0; k < t.route_m.size(); ++k) {
+      const evaluator::Vec2 w = t.route_m[k] - t.start_m;  // relative to its start
+      json wj = {{"x_m", w.x()}, {"y_m", w.y()}};
+      if (t.leg_speed_mps[k]) wj["speed_mps"] = *t.leg_speed_mps[k];
+      wps.push_back(wj);
+    }
+    c["behavior"] = {{"kind", "waypoints"}, {"waypoints", wps}};
+  }
+  return c;
+}
+
+// The scenario's description: the file's own, then where it came from.
+std::string DescriptionOf(const json& doc, const std::string& src, const std::string& version,
+                          const std::string& sha256, const Ship& own) {
+  std::string description;
+  if (const json* d = Find(doc, "description"); d && d->is_string())
+    description = d->get<std::string>() + " ";
+  description += "DNV traffic situation";
+  if (const json* t = Find(doc, "title"); t && t->is_string())
+    description += " \"" + t->get<std::string>() + "\"";
+  description += " from " + std::filesystem::path(src).filename().string() + " (maritime-schema " +
+                 version + (sha256.empty() ? "" : ", sha256 " + sha256) + "); own ship " +
+                 (own.name.empty() ? std::string("unnamed") : own.name);
+  if (own.mmsi) description += " (MMSI " + std::to_string(*own.mmsi) + ")";
+  if (own.length_m) description += ", " + common::FormatNumber(*own.length_m) + " m";
+  description += ".";
+  return description;
+}
+
+// environment: the current, and visibility and conditions carried.
+void AddEnvironment(const json& doc, const std::string& src, json* scenario) {
+  json& sc = *scenario;
+  if (const json* env = Find(doc, "environment")) {
+    json e = json::object();
+    if (const json* v = Find(*env, "visibility"))
+      e["visibility_m"] = v->get<double>() * kMetresPerNmi;
+    if (const json* v = Find(*env, "conditions")) e["conditions"] = v->get<std::string>();
+    if (!e.empty()) sc["environment"] = e;
+    const json* cs = Find(*env, "currentSpeed");
+    const json* cd = Find(*env, "currentDirection");
+    if (cs || cd) {
+      if (!cs || !cd)
+        Fail("scenario.623", src, "$.environment",
+             std::string("gives ") + (cs ? "currentSpeed" : "currentDirection") + " without " +
+                 (cs ? "currentDirection" : "currentSpeed") + ": a current needs both");
+      sc["current"] = {{"set_deg", cd->get<double>()}, {"drift_mps", cs->get<double>()}};
+    }
+  }
 }
 
 }  // namespace
@@ -316,53 +391,12 @@ json ImportTrafficSituation(const json& doc, const std::string& src, const std::
       id = "target-" + std::to_string(i + 1);
       ids.insert(id);
     }
-    const evaluator::Vec2 rel = t.start_m - own.start_m;
-    if (rel.norm() <= kSamePointM)
-      Fail("scenario.623", src, t.path,
-           "starts " + common::FormatNumber(rel.norm()) +
-               " m from the own ship: the ships must start apart");
-    json c = {{"id", id},
-              {"type", "power"},
-              {"placement",
-               {{"bearing_deg", common::Wrap180(evaluator::TrueBearingDeg(own.start_m, t.start_m) -
-                                                own.heading_deg)},
-                {"range_m", rel.norm()},
-                {"relative_course_deg", common::Wrap180(t.heading_deg - own.heading_deg)}}},
-              {"speed_mps", t.speed_mps}};
-    if (t.length_m) c["length_m"] = *t.length_m;
-    if (t.beam_m) c["beam_m"] = *t.beam_m;
-    if (!t.name.empty()) c["name"] = t.name;
-    if (t.mmsi) c["mmsi"] = *t.mmsi;
-    if (!t.ship_type.empty()) c["ship_type"] = t.ship_type;
-    if (!t.nav_status.empty()) c["nav_status"] = t.nav_status;
-    if (t.route_m.empty()) {
-      c["behavior"] = {{"kind", "constant"}};
-    } else {
-      json wps = json::array();
-      for (std::size_t k = 0; k < t.route_m.size(); ++k) {
-        const evaluator::Vec2 w = t.route_m[k] - t.start_m;  // relative to its start
-        json wj = {{"x_m", w.x()}, {"y_m", w.y()}};
-        if (t.leg_speed_mps[k]) wj["speed_mps"] = *t.leg_speed_mps[k];
-        wps.push_back(wj);
-      }
-      c["behavior"] = {{"kind", "waypoints"}, {"waypoints", wps}};
-    }
+    json c = ContactOf(t, own, id, src);
     if (roles) c["intended_role"] = (*roles)[i];
     contacts.push_back(c);
   }
 
-  std::string description;
-  if (const json* d = Find(doc, "description"); d && d->is_string())
-    description = d->get<std::string>() + " ";
-  description += "DNV traffic situation";
-  if (const json* t = Find(doc, "title"); t && t->is_string())
-    description += " \"" + t->get<std::string>() + "\"";
-  description += " from " + std::filesystem::path(src).filename().string() + " (maritime-schema " +
-                 version + (sha256.empty() ? "" : ", sha256 " + sha256) + "); own ship " +
-                 (own.name.empty() ? std::string("unnamed") : own.name);
-  if (own.mmsi) description += " (MMSI " + std::to_string(*own.mmsi) + ")";
-  if (own.length_m) description += ", " + common::FormatNumber(*own.length_m) + " m";
-  description += ".";
+  const std::string description = DescriptionOf(doc, src, version, sha256, own);
 
   json sc = {{"id", scenario_id},
              {"description", description},
@@ -378,22 +412,7 @@ json ImportTrafficSituation(const json& doc, const std::string& src, const std::
                {"route", route},
                {"cruise_speed_mps", cruise}}},
              {"contacts", contacts}};
-  if (const json* env = Find(doc, "environment")) {
-    json e = json::object();
-    if (const json* v = Find(*env, "visibility"))
-      e["visibility_m"] = v->get<double>() * kMetresPerNmi;
-    if (const json* v = Find(*env, "conditions")) e["conditions"] = v->get<std::string>();
-    if (!e.empty()) sc["environment"] = e;
-    const json* cs = Find(*env, "currentSpeed");
-    const json* cd = Find(*env, "currentDirection");
-    if (cs || cd) {
-      if (!cs || !cd)
-        Fail("scenario.623", src, "$.environment",
-             std::string("gives ") + (cs ? "currentSpeed" : "currentDirection") + " without " +
-                 (cs ? "currentDirection" : "currentSpeed") + ": a current needs both");
-      sc["current"] = {{"set_deg", cd->get<double>()}, {"drift_mps", cs->get<double>()}};
-    }
-  }
+  AddEnvironment(doc, src, &sc);
   return sc;
 }
 

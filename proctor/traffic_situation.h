@@ -49,7 +49,9 @@ bool IsTrafficSituation(const nlohmann::json& doc);
 nlohmann::json ImportTrafficSituation(const nlohmann::json& doc, const std::string& source,
                                       const std::string& scenario_id, const std::string& sha256);
 
-struct ImportedSuite {
+// bugprone-exception-escape flags the implicit noexcept move for nlohmann::json's
+// invariant check (JSON_ASSERT), which aborts and never throws.
+struct ImportedSuite {  // NOLINT(bugprone-exception-escape)
   nlohmann::json suite;  ///< a roadtest.suite/1 document
   std::string source;    ///< the file or directory
   /// SHA-256 (hex) of the file, or for a directory of the `sha256sum`-style
