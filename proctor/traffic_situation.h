@@ -51,7 +51,7 @@ nlohmann::json ImportTrafficSituation(const nlohmann::json& doc, const std::stri
 
 // bugprone-exception-escape flags the implicit noexcept move for nlohmann::json's
 // invariant check (JSON_ASSERT), which aborts and never throws.
-struct ImportedSuite {  // NOLINT(bugprone-exception-escape)
+struct ImportedSuite {   // NOLINT(bugprone-exception-escape)
   nlohmann::json suite;  ///< a roadtest.suite/1 document
   std::string source;    ///< the file or directory
   /// SHA-256 (hex) of the file, or for a directory of the `sha256sum`-style

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -187,6 +188,50 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro, NetworkFlags* n
   return c;
 }
 
+// `roadtest scenario expand|list|check|import FILE`.
+struct ScenarioCommands {
+  std::string file;
+  CLI::App* expand = nullptr;
+  CLI::App* list = nullptr;
+  CLI::App* check = nullptr;
+  CLI::App* import_ = nullptr;
+};
+
+void AddScenario(CLI::App& app, ScenarioCommands* c) {
+  CLI::App* scenario = app.add_subcommand("scenario", "Inspect scenario suites");
+  scenario->require_subcommand(1);
+  c->expand = scenario->add_subcommand("expand", "Print the concrete scenarios of a suite as JSON");
+  c->expand
+      ->add_option("FILE", c->file, "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
+  c->list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
+  c->list->add_option("FILE", c->file, "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
+  c->check = scenario->add_subcommand(
+      "check",
+      "Per scenario and contact: predicted CPA, TCPA and role at detection; exit 2 when an "
+      "intended_role disagrees");
+  c->check
+      ->add_option("FILE", c->file, "Suite JSON, traffic situation JSON or a directory of those")
+      ->required();
+  c->import_ = scenario->add_subcommand(
+      "import",
+      "Print the roadtest suite a DNV traffic situation file, or a directory of them, becomes "
+      "(what `run --suite` runs)");
+  c->import_->add_option("FILE_OR_DIR", c->file, "Traffic situation JSON or a directory")
+      ->required();
+}
+
+// The exit status of the scenario command that was parsed, if one was.
+std::optional<int> RunScenario(const ScenarioCommands& c) {
+  namespace tools = roadtest::tools;
+  if (c.expand->parsed()) return tools::RunScenarioExpand(c.file, std::cout, std::cerr);
+  if (c.list->parsed()) return tools::RunScenarioList(c.file, std::cout, std::cerr);
+  if (c.check->parsed()) return tools::RunScenarioCheck(c.file, std::cout, std::cerr);
+  if (c.import_->parsed()) return tools::RunScenarioImport(c.file, std::cout, std::cerr);
+  return std::nullopt;
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
   app.require_subcommand(1);
@@ -198,33 +243,8 @@ int Main(int argc, char** argv) {
   NetworkFlags pr_net, es_net, ro_net;
   CLI::App* proctor = AddProctor(app, &pr, &pr_net);
 
-  std::string scenario_file;
-  CLI::App* scenario = app.add_subcommand("scenario", "Inspect scenario suites");
-  scenario->require_subcommand(1);
-  CLI::App* expand =
-      scenario->add_subcommand("expand", "Print the concrete scenarios of a suite as JSON");
-  expand
-      ->add_option("FILE", scenario_file,
-                   "Suite JSON, traffic situation JSON or a directory of those")
-      ->required();
-  CLI::App* list = scenario->add_subcommand("list", "Count and list the scenarios of a suite");
-  list->add_option("FILE", scenario_file,
-                   "Suite JSON, traffic situation JSON or a directory of those")
-      ->required();
-  CLI::App* check = scenario->add_subcommand(
-      "check",
-      "Per scenario and contact: predicted CPA, TCPA and role at detection; exit 2 when an "
-      "intended_role disagrees");
-  check
-      ->add_option("FILE", scenario_file,
-                   "Suite JSON, traffic situation JSON or a directory of those")
-      ->required();
-  CLI::App* import_ = scenario->add_subcommand(
-      "import",
-      "Print the roadtest suite a DNV traffic situation file, or a directory of them, becomes "
-      "(what `run --suite` runs)");
-  import_->add_option("FILE_OR_DIR", scenario_file, "Traffic situation JSON or a directory")
-      ->required();
+  ScenarioCommands sc;
+  AddScenario(app, &sc);
 
   roadtest::service::EvaluatorOptions es;
   LogFlags es_log;
@@ -279,10 +299,7 @@ int Main(int argc, char** argv) {
   if (proctor->parsed())
     return ResolveNetwork(pr_net, &pr.proctor.network) ? tools::RunProctor(pr, std::cout, std::cerr)
                                                        : 2;
-  if (expand->parsed()) return tools::RunScenarioExpand(scenario_file, std::cout, std::cerr);
-  if (list->parsed()) return tools::RunScenarioList(scenario_file, std::cout, std::cerr);
-  if (check->parsed()) return tools::RunScenarioCheck(scenario_file, std::cout, std::cerr);
-  if (import_->parsed()) return tools::RunScenarioImport(scenario_file, std::cout, std::cerr);
+  if (const std::optional<int> rc = RunScenario(sc)) return *rc;
   if (evaluator->parsed())
     return ResolveNetwork(es_net, &es.network)
                ? tools::RunEvaluatorService(es, es_log, std::cout, std::cerr)
