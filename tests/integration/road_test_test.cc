@@ -195,19 +195,10 @@ TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
   }
 }
 
-// Scenarios a certifier might write: multi-contact ones with placements
-// perturbed (relative course +-8 deg, TCPA x 0.8-1.25, CPA +-10 m; generated
-// once, kept in tests/data), each of which the reference vessel failed before
-// these fixes: a give-way vessel that never acts and leaves no room for a
-// turn alone (the vessel now slackens, Rule 8(e)); a contact that returns
-// after its meeting ended (a new meeting, classified afresh); and one that
-// returns inside its meeting after the scenario seemed over (the proctor
-// waits for it to open again, so no meeting is left incomplete).
-TEST(RoadTest, ReferenceVesselHandlesPerturbedMultiContactScenarios) {
-  const std::string out = OutDir("perturbed");
-  const Result r = RunRoadTest("tests/data/perturbed-multi-contact.json", "", out);
-  ASSERT_NE(r.exit_code, 2) << r.output;
-  const json d = ReadJson(out + "/dossier.json");
+// Every scenario of dossier `d` completed, and every meeting of it complete,
+// no near miss and, where judged, at or above the certification profile's
+// per-encounter floor; returns how many were judged.
+int ExpectEveryMeetingAtTheCertificationFloor(const json& d) {
   const json cert = ReadJson(Src("reports/profiles/certification.json"));
   const double floor_pct =
       cert["categories"]["V"]["thresholds"]["min_encounter_compliance_pct"].get<double>();
@@ -223,6 +214,23 @@ TEST(RoadTest, ReferenceVesselHandlesPerturbedMultiContactScenarios) {
       EXPECT_GE(e["compliance"].get<double>(), floor_pct) << e["penalties"].dump();
     }
   }
+  return judged;
+}
+
+// Scenarios a certifier might write: multi-contact ones with placements
+// perturbed (relative course +-8 deg, TCPA x 0.8-1.25, CPA +-10 m; generated
+// once, kept in tests/data), each of which the reference vessel failed before
+// these fixes: a give-way vessel that never acts and leaves no room for a
+// turn alone (the vessel now slackens, Rule 8(e)); a contact that returns
+// after its meeting ended (a new meeting, classified afresh); and one that
+// returns inside its meeting after the scenario seemed over (the proctor
+// waits for it to open again, so no meeting is left incomplete).
+TEST(RoadTest, ReferenceVesselHandlesPerturbedMultiContactScenarios) {
+  const std::string out = OutDir("perturbed");
+  const Result r = RunRoadTest("tests/data/perturbed-multi-contact.json", "", out);
+  ASSERT_NE(r.exit_code, 2) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  const int judged = ExpectEveryMeetingAtTheCertificationFloor(d);
   // 1 + 4 (astern twice: a second meeting) + 3 + 4 (astern twice) + 3.
   EXPECT_EQ(judged, 15);
 }
@@ -238,22 +246,8 @@ TEST(RoadTest, ReferenceVesselPassesTheDnvTrafficSituations) {
   const json d = ReadJson(out + "/dossier.json");
   EXPECT_EQ(Category(d, "V")["verdict"], "PASS") << Category(d, "V").dump(1);
   EXPECT_EQ(d["suite"]["name"], "dnv");
-  const json cert = ReadJson(Src("reports/profiles/certification.json"));
-  const double floor_pct =
-      cert["categories"]["V"]["thresholds"]["min_encounter_compliance_pct"].get<double>();
   ASSERT_EQ(d["scenarios"].size(), 10u);
-  int judged = 0;
-  for (const auto& s : d["scenarios"]) {
-    EXPECT_EQ(s["status"], "COMPLETED") << s["id"];
-    for (const auto& e : s["encounters"]) {
-      SCOPED_TRACE(s["id"].get<std::string>() + " vs " + e["contact"].get<std::string>());
-      EXPECT_TRUE(e["complete"].get<bool>());
-      EXPECT_FALSE(e["near_miss"].get<bool>());
-      if (e["compliance"].is_null()) continue;
-      ++judged;
-      EXPECT_GE(e["compliance"].get<double>(), floor_pct) << e["penalties"].dump();
-    }
-  }
+  const int judged = ExpectEveryMeetingAtTheCertificationFloor(d);
   // Every one of the 18 target ships is judged except those the vessel's
   // own avoidance of another ship kept beyond risk (rule "none").
   EXPECT_GE(judged, 10);

@@ -188,6 +188,14 @@ constexpr double kOnRouteDeg = 1.0;
 
 bool GivesWay(Role r) { return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
 
+// A stand-on vessel holding a heading off its route for this contact (its
+// own Rule 17 turn, or a hold of a turn's heading).
+bool DivertedStandOn(const ContactMemory& mem, double route_heading_deg) {
+  const std::optional<double> mine =
+      mem.order_heading_deg ? mem.order_heading_deg : mem.hold_heading_deg;
+  return !GivesWay(mem.role) && mine && std::abs(AngleDiff(*mine, route_heading_deg)) > kOnRouteDeg;
+}
+
 // Route following: the order the vessel gives when no encounter demands
 // otherwise. Advances state->next_waypoint past reached or passed waypoints.
 sdk::HelmOrder RouteOrder(const AutonomyParams& p, const sdk::Assignment& a,
@@ -307,10 +315,7 @@ void ReleaseUnseen(const Tick& k, const std::vector<sdk::Contact>& contacts, Aut
     // certifier's meeting is over (beyond R_detect + hysteresis): turning
     // back inside it, toward a contact that may still be near the route,
     // would begin a second approach inside the same meeting.
-    const std::optional<double> mine =
-        mem.order_heading_deg ? mem.order_heading_deg : mem.hold_heading_deg;
-    const bool diverted = !GivesWay(mem.role) && mine &&
-                          std::abs(AngleDiff(*mine, k.route.desired_heading_deg)) > kOnRouteDeg;
+    const bool diverted = DivertedStandOn(mem, k.route.desired_heading_deg);
     const double release_m = diverted ? forget_m : k.p.detect_range_m;
     if (mem.active && ((seen == nullptr && !diverted) || range_m > release_m)) {
       mem.active = false;
@@ -420,10 +425,7 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
   // R_detect, and should the contact close again (say, an overtaking vessel
   // resuming its course) the turn back would come before the new CPA and
   // count as a stand-on course change. ReleaseUnseen ends it.
-  const std::optional<double> mine =
-      mem->order_heading_deg ? mem->order_heading_deg : mem->hold_heading_deg;
-  const bool diverted = !GivesWay(mem->role) && mine &&
-                        std::abs(AngleDiff(*mine, k.route.desired_heading_deg)) > kOnRouteDeg;
+  const bool diverted = DivertedStandOn(*mem, k.route.desired_heading_deg);
   if (!g.closing && g.range_m >= p.release_range_m && !recloses_on_route && !diverted) {
     mem->active = false;
     k.Note(id, Fmt("past CPA and opening (range %.0f m): resuming the route", g.range_m));
