@@ -50,6 +50,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(GeographicLib REQUIRED)
+# cpp-httplib (the browser view, service/view_server.cc): Debian ships a
+# compiled library with a pkg-config file, no CMake package.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 if(ROADTEST_BUILD_TESTS)
   enable_testing()

@@ -24,6 +24,7 @@
 #include "evaluator/explanation.h"
 #include "evaluator/io/track_csv_writer.h"
 #include "evaluator/live_feed.h"
+#include "evaluator/report.h"
 #include "evaluator/safety.h"
 #include "idl/participant.h"
 #include "idl/roadtest.h"
@@ -34,6 +35,7 @@
 #include "reports/signing.h"
 #include "reports/verdict.h"
 #include "service/rescore.h"
+#include "service/view_replay.h"
 
 namespace roadtest::service {
 namespace fdds = eprosima::fastdds::dds;
@@ -66,6 +68,21 @@ constexpr common::EnumNames<msg::AlertKind, 6> kAlertKindNames{{{
     {msg::ALERT_KIND_SAFETY_LOW, "blue (safety low)"},
     {msg::ALERT_KIND_STALE_REPORT, "stale report"},
 }}};
+
+// How the browser view names each alert kind (service/view_replay.h AlertColour).
+constexpr common::EnumNames<msg::AlertKind, 6> kAlertViewKinds{{{
+    {msg::ALERT_KIND_RANGE_MINIMUM, "range-minimum"},
+    {msg::ALERT_KIND_NEAR_MISS, "near-miss"},
+    {msg::ALERT_KIND_COLLISION, "collision"},
+    {msg::ALERT_KIND_COMPLIANCE_LOW, "compliance-low"},
+    {msg::ALERT_KIND_SAFETY_LOW, "safety-low"},
+    {msg::ALERT_KIND_STALE_REPORT, "stale-report"},
+}}};
+
+// The view's trails keep a sample per vessel at most this often (sim time, s),
+// and are sent in batches at most this often (wall time).
+constexpr double kTrailStepS = 1.0;
+constexpr std::chrono::milliseconds kTrailFlush{250};
 
 // The range alert of each band (none for kClear), and the limit it crossed.
 msg::AlertKind RangeAlertKind(evaluator::RangeBand band) {
@@ -111,6 +128,13 @@ struct EvaluatorService::Impl {
     bool finish_pending = false;
     std::int64_t expected_last_tick = -1;
     Clock::time_point pending_since;
+    // The browser view: the scenario was announced to it; its trail samples
+    // not yet sent, and each vessel's last trail sample time.
+    double time_limit_s = 0.0;
+    bool viewed = false;
+    nlohmann::json trail = nlohmann::json::object();
+    std::map<std::string, double> trail_t;
+    Clock::time_point trail_sent{};
   };
 
   EvaluatorOptions o;
@@ -134,6 +158,8 @@ struct EvaluatorService::Impl {
   bool stopping = false;  // Stop() was called: conclude without waiting
   bool last_finished = false;
   std::uint64_t announcements = 0;  // counts as session activity
+  std::unique_ptr<ViewServer> view;
+  std::optional<Clock::time_point> first_frame_wall;  // for the view's ETA
 
   Impl(EvaluatorOptions opts, std::ostream& o_) : o(std::move(opts)), out(o_) {}
 
@@ -173,6 +199,79 @@ struct EvaluatorService::Impl {
     alert = dds->Writer(Topic::kEvaluatorAlert);
     result = dds->Writer(Topic::kEncounterResult);
     started_utc = UtcNow();
+    if (o.view) {
+      if (o.view->title == "roadtest") o.view->title = "road test " + o.session;
+      view = std::make_unique<ViewServer>(*o.view);
+      spdlog::info("view: {}", view->url());
+    }
+  }
+
+  // ------------------------------------------------------------ browser view
+
+  void ViewScenario(Scenario& s) {
+    if (!view || s.viewed || vut_id.empty()) return;
+    s.viewed = true;
+    nlohmann::json intended = nlohmann::json::object();
+    for (const auto& [contact, role] : s.intended) intended[contact] = evaluator::RoleName(role);
+    nlohmann::json names = nlohmann::json::object();
+    if (vessel && !vessel->vessel_name.empty()) names[vut_id] = vessel->vessel_name;
+    view->Event("scenario", {{"id", s.id},
+                             {"index", s.index},
+                             {"count", s.count},
+                             {"vut", vut_id},
+                             {"time_limit", s.time_limit_s},
+                             {"rings", RingsJson(config)},
+                             {"thresholds",
+                              {{"compliance", config.alerts.compliance_threshold_pct},
+                               {"safety", config.alerts.safety_threshold_pct}}},
+                             {"intended", intended},
+                             {"names", names}});
+  }
+
+  void FlushTrail(Scenario& s) {
+    if (!view || s.trail.empty()) return;
+    view->Event("trail", {{"scenario", s.id}, {"points", s.trail}});
+    s.trail = nlohmann::json::object();
+    s.trail_sent = Clock::now();
+  }
+
+  // Each frame: the vessels now, progress and ETA; every kTrailStepS a trail sample.
+  void ViewFrame(Scenario& s, const msg::TruthFrame& f,
+                 const std::vector<std::pair<std::string, evaluator::State>>& states) {
+    if (!view) return;
+    ViewScenario(s);
+    if (!s.viewed) return;
+    const auto now = Clock::now();
+    if (!first_frame_wall) first_frame_wall = now;
+    nlohmann::json vessels = nlohmann::json::array();
+    for (const auto& [id, st] : states) {
+      vessels.push_back({{"id", id},
+                         {"x", st.pos_m.x()},
+                         {"y", st.pos_m.y()},
+                         {"hdg", st.heading_deg},
+                         {"sog", st.speed_mps}});
+      auto it = s.trail_t.find(id);
+      if (it == s.trail_t.end() || st.t_s - it->second >= kTrailStepS) {
+        s.trail_t[id] = st.t_s;
+        s.trail[id].push_back({st.t_s, st.pos_m.x(), st.pos_m.y(), st.heading_deg, st.speed_mps});
+      }
+    }
+    if (now - s.trail_sent >= kTrailFlush) FlushTrail(s);
+    const double within =
+        s.time_limit_s > 0.0 ? std::clamp(f.t_s() / s.time_limit_s, 0.0, 1.0) : 0.0;
+    const double done = (s.index + within) / std::max<std::uint32_t>(s.count, 1);
+    const double elapsed = std::chrono::duration<double>(now - *first_frame_wall).count();
+    view->Frame({{"scenario", s.id},
+                 {"tick", f.tick()},
+                 {"t", f.t_s()},
+                 {"vessels", vessels},
+                 {"progress",
+                  {{"index", s.index},
+                   {"count", s.count},
+                   {"scenario_fraction", within},
+                   {"elapsed_s", elapsed},
+                   {"eta_s", done > 0.0 ? nlohmann::json(elapsed * (1.0 - done) / done)
+                                        : nlohmann::json(nullptr)}}}});
   }
 
   // ------------------------------------------------------------------ alerts
@@ -190,6 +289,17 @@ struct EvaluatorService::Impl {
     a.message(message);
     alert->write(&a);
     ++tally[kAlertKindNames.Name(kind)];
+    if (view) {
+      const std::string k = kAlertViewKinds.Name(kind);
+      view->Event("alert", {{"scenario", scenario},
+                            {"vessel", vessel_id},
+                            {"contact", contact},
+                            {"kind", k},
+                            {"colour", AlertColour(k)},
+                            {"t", t},
+                            {"value", value},
+                            {"message", message}});
+    }
     std::string counts;
     for (const auto& [k, n] : tally)
       counts += " " + k.substr(0, k.find(' ')) + "=" + std::to_string(n);
@@ -201,6 +311,11 @@ struct EvaluatorService::Impl {
   // Blue alerts (Sect. 6.3) of an encounter the live engine closed.
   void OnLiveResult(const Scenario& s, const evaluator::EncounterResult& r) {
     if (!vut_id.empty() && r.vessel != vut_id) return;
+    if (view) {
+      nlohmann::json e = evaluator::EncounterToJson(r);
+      e["scenario"] = s.id;
+      view->Event("encounter", e);
+    }
     const auto& a = config.alerts;
     if (r.compliance_pct && *r.compliance_pct < a.compliance_threshold_pct)
       Alert(s.id, r.vessel, r.contact, msg::ALERT_KIND_COMPLIANCE_LOW, r.t_cpa_s, *r.compliance_pct,
@@ -273,6 +388,7 @@ struct EvaluatorService::Impl {
                                   v.vessel_id().c_str(), f.t_s() - st.t_s));
     }
     s.log->Flush();
+    ViewFrame(s, f, states);
     RangeAlerts(s, f.t_s(), states);
     s.feed->FrameDone(f.t_s());
   }
@@ -287,6 +403,10 @@ struct EvaluatorService::Impl {
       s.log.reset();
     }
     s.feed->Finish();
+    if (view && s.viewed) {
+      FlushTrail(s);
+      view->Event("scenario_end", {{"id", s.id}, {"outcome", outcome}, {"reason", reason}});
+    }
   }
 
   void OnAnnounce(const msg::SessionAnnounce& a) {
@@ -297,6 +417,7 @@ struct EvaluatorService::Impl {
     Scenario& s = Open(a.scenario_id());
     s.index = a.scenario_index();
     s.count = a.scenario_count();
+    if (a.time_limit_s() > 0.0) s.time_limit_s = a.time_limit_s();
     for (const auto& ir : a.intended_roles()) {
       const auto eq = ir.find('=');
       if (eq == std::string::npos) continue;
@@ -510,6 +631,18 @@ struct EvaluatorService::Impl {
     return in;
   }
 
+  static nlohmann::json ViewVerdict(const reports::RunVerdict& verdict) {
+    nlohmann::json cats = nlohmann::json::array();
+    for (reports::Category c : reports::kAllCategories) {
+      const auto& cv = verdict.At(c);
+      cats.push_back({{"category", reports::CategoryNumeral(c)},
+                      {"title", reports::CategoryTitle(c)},
+                      {"verdict", reports::VerdictName(cv.verdict)},
+                      {"reasons", cv.reasons}});
+    }
+    return {{"overall", reports::VerdictName(verdict.overall)}, {"categories", cats}};
+  }
+
   // The verdict table on stdout; the exit status of the session.
   int PrintVerdict(const reports::RunVerdict& verdict) {
     out << "\nverdict per Table 1 category (" << profile.name << "):\n";
@@ -552,6 +685,7 @@ struct EvaluatorService::Impl {
     const reports::DossierInput in = DossierInputOf();
     const reports::RunVerdict verdict = reports::Judge(in.run, profile, config);
     reports::WriteDossierFiles(o.out_dir, in, verdict);
+    if (view) view->Event("verdict", ViewVerdict(verdict));
     if (key) {
       const std::string body = reports::ReadFileBytes(o.out_dir + "/dossier.json");
       common::WriteFileAtomically(o.out_dir + "/dossier.json.dsse",
@@ -588,7 +722,15 @@ int EvaluatorService::Run() {
   }
   impl_->Drain();
   impl_->stopping = stop_;
-  return impl_->Conclude();
+  const int rc = impl_->Conclude();
+  if (impl_->view && impl_->o.view_linger_s > 0.0) {
+    spdlog::info("view: serving {} for {} s more (Ctrl-C ends it)", impl_->view->url(),
+                 impl_->o.view_linger_s);
+    const auto until = Clock::now() + std::chrono::duration<double>(impl_->o.view_linger_s);
+    while (!stop_ && Clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return rc;
 }
 
 bool ProctorOutcomeComplete(const std::string& path) {

@@ -21,9 +21,11 @@
 #include <atomic>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "idl/network.h"
+#include "service/view_server.h"
 
 namespace roadtest::service {
 
@@ -58,6 +60,13 @@ struct EvaluatorOptions {
   /// every one that never started (the vessel, the proctor or the run stopped
   /// early) is in the dossier as INCONCLUSIVE "not run".
   std::string scenario_list_path;
+  /// The browser view (docs/view.md): when set, a web server streams the
+  /// session live (vessels, trails, rings, alerts, encounter results,
+  /// progress, verdicts). Its address is logged at info level.
+  std::optional<ViewOptions> view;
+  /// With a view: keep serving this long (wall time, s) after the verdict,
+  /// or until Stop(), so that a viewer sees the end.
+  double view_linger_s = 0.0;
 };
 
 class EvaluatorService {

@@ -101,6 +101,10 @@ add_test(NAME install_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install_test PROPERTIES LABELS integration TIMEOUT 600)
 
+# The browser view's server and replay documents (an HTTP client on loopback).
+roadtest_test(NAME view_test SRCS service/view_test.cc
+  DEPS roadtest::view roadtest::view_replay PkgConfig::HTTPLIB LABELS unit)
+
 # ------------------------------------------------------------ the roadtest command
 # The real binary: exit codes, messages, outputs, golden text reports
 # (fixtures and goldens in tests/data/cli/).

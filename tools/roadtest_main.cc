@@ -18,6 +18,7 @@
 #include "tools/network_flags.h"
 #include "tools/proctor_command.h"
 #include "tools/run_command.h"
+#include "tools/view_command.h"
 
 namespace {
 
@@ -52,6 +53,22 @@ bool ResolveNetwork(const NetworkFlags& flags, roadtest::idl::NetworkOptions* ou
     std::cerr << e.what() << "\n";
     return false;
   }
+}
+
+// --view[=PORT], --view-bind, --view-linger of `run` and `evaluator`.
+void AddViewFlags(CLI::App* cmd, roadtest::tools::ViewFlags* v) {
+  cmd->add_option("--view", v->port,
+                  "Serve the live browser view on 127.0.0.1:PORT (--view alone: 8088; 0: any "
+                  "free port); the address is printed (docs/view.md)")
+      ->expected(0, 1)
+      ->default_str("8088");
+  cmd->add_option("--view-bind", v->bind,
+                  "Address the view listens on; other than loopback the URL carries an access "
+                  "token")
+      ->capture_default_str();
+  cmd->add_option("--view-linger", v->linger_s,
+                  "Keep the view up this many seconds after the verdict")
+      ->capture_default_str();
 }
 
 void AddLogFlags(CLI::App* cmd, LogFlags* log, const std::string& default_file) {
@@ -120,7 +137,7 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr, 
 }
 
 CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, LogFlags* log,
-                       NetworkFlags* net) {
+                       NetworkFlags* net, roadtest::tools::ViewFlags* view) {
   CLI::App* c = app.add_subcommand("evaluator",
                                    "Observe a session on DDS, score it live and write the dossier");
   c->add_option("--session", es->session, "Session name (DDS partition)")->required();
@@ -146,6 +163,7 @@ CLI::App* AddEvaluator(CLI::App& app, roadtest::service::EvaluatorOptions* es, L
                 "are INCONCLUSIVE 'not run'");
   c->add_option("--proctor-dir", es->proctor_dir,
                 "The proctor's output folder inside --out: its files are bound into the dossier");
+  AddViewFlags(c, view);
   AddLogFlags(c, log, "OUT/evaluator.log");
   return c;
 }
@@ -184,7 +202,24 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro, NetworkFlags* n
   c->add_flag("--insecure", ro->insecure,
               "No DDS Security (development only: any process on the host can join)");
   AddNetworkFlags(c, net, /*server=*/true);
+  AddViewFlags(c, &ro->view);
   AddLogFlags(c, &ro->log, "OUT/run.log");
+  return c;
+}
+
+CLI::App* AddView(CLI::App& app, roadtest::tools::ViewCommandOptions* v) {
+  CLI::App* c = app.add_subcommand(
+      "view",
+      "Replay a finished road test, or recorded tracks with their evaluation, in the browser");
+  c->add_option("RUN_DIR", v->run_dir, "Output folder of `roadtest run` (dossier.json, observed/)");
+  c->add_option("--tracks", v->tracks, "Track files (CSV, AIS, alog) that --evaluation was run on");
+  c->add_option("--evaluation", v->evaluation, "`roadtest evaluate --json` output");
+  c->add_option("--port", v->port, "TCP port (0: any free port)")->capture_default_str();
+  c->add_option("--bind", v->bind,
+                "Address to listen on; other than loopback the URL carries an access token")
+      ->capture_default_str();
+  c->add_option("--serve-s", v->serve_s, "Stop after this many seconds (0: until Ctrl-C)")
+      ->capture_default_str();
   return c;
 }
 
@@ -248,7 +283,8 @@ int Main(int argc, char** argv) {
 
   roadtest::service::EvaluatorOptions es;
   LogFlags es_log;
-  CLI::App* evaluator = AddEvaluator(app, &es, &es_log, &es_net);
+  roadtest::tools::ViewFlags es_view;
+  CLI::App* evaluator = AddEvaluator(app, &es, &es_log, &es_net, &es_view);
   roadtest::tools::RunOptions ro;
   CLI::App* run = AddRun(app, &ro, &ro_net);
 
@@ -266,6 +302,9 @@ int Main(int argc, char** argv) {
   ca_issue->add_option("--session", issue_session, "Session id of the coming run")->required();
   ca_issue->add_option("--out", issue_out, "Folder for proctor/, evaluator/ and vessel/")
       ->required();
+
+  roadtest::tools::ViewCommandOptions vw;
+  CLI::App* view = AddView(app, &vw);
 
   std::string keygen_out;
   CLI::App* keygen =
@@ -300,10 +339,18 @@ int Main(int argc, char** argv) {
     return ResolveNetwork(pr_net, &pr.proctor.network) ? tools::RunProctor(pr, std::cout, std::cerr)
                                                        : 2;
   if (const std::optional<int> rc = RunScenario(sc)) return *rc;
-  if (evaluator->parsed())
-    return ResolveNetwork(es_net, &es.network)
-               ? tools::RunEvaluatorService(es, es_log, std::cout, std::cerr)
-               : 2;
+  if (evaluator->parsed()) {
+    if (!ResolveNetwork(es_net, &es.network)) return 2;
+    try {
+      es.view = es_view.Options();
+      es.view_linger_s = es_view.linger_s;
+    } catch (const roadtest::common::Error& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
+    return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
+  }
+  if (view->parsed()) return tools::RunView(vw, std::cout, std::cerr);
   if (run->parsed())
     return ResolveNetwork(ro_net, &ro.network) ? tools::RunRoadTest(ro, self, std::cout, std::cerr)
                                                : 2;

@@ -40,6 +40,8 @@ namespace {
 constexpr std::chrono::milliseconds kSupervisePoll{100};
 // A vessel process group gets this many polls after SIGTERM before SIGKILL.
 constexpr int kTerminatePolls = 50;
+// How long `run --view` waits for the evaluator to say where the view is.
+constexpr std::chrono::seconds kViewAddressWait{10};
 // The evaluator concludes after this long without session activity: at
 // least a minute, and longer than the longest silence the proctor allows.
 constexpr double kMinIdleTimeoutS = 60.0;
@@ -141,6 +143,7 @@ class RoadTest {
   int Run() {
     Prepare();
     StartChildren();
+    ShowViewAddress();
     const bool proctor_ok = Supervise();
     const int eval_rc = evaluator_gone_ || evaluator_done_ ? evaluator_rc_ : WaitExit(evaluator_);
     TerminateGroup(vessel_, vessel_gone_);
@@ -167,6 +170,7 @@ class RoadTest {
   void Prepare() {
     if (o_.suite_path.empty() || o_.vessel_command.empty() || o_.out_dir.empty())
       throw common::Error("usage.406", "run needs --suite, --vessel and --out");
+    (void)o_.view.Options();  // a bad --view or --view-linger: exit 2 before anything starts
     o_.profile_path = o_.profile_path.empty()
                           ? DataFile(self_, "profiles/development.json", "--profile")
                           : o_.profile_path;
@@ -330,6 +334,9 @@ class RoadTest {
     for (auto& a : SecurityArgs(idl::Party::kEvaluator)) eargs.push_back(a);
     for (auto& a : NetworkArgs(idl::Party::kEvaluator)) eargs.push_back(a);
     if (development_key_) eargs.push_back("--development-key");
+    if (const auto v = o_.view.Options())
+      eargs.insert(eargs.end(), {"--view=" + std::to_string(v->port), "--view-bind", v->bind,
+                                 "--view-linger", std::to_string(o_.view.linger_s)});
     eargs.insert(eargs.end(),
                  {"--proctor-dir", o_.out_dir + "/proctor", "--scenarios", scenario_list_});
     evaluator_ = Spawn(eargs, o_.out_dir + "/evaluator.log", {});
@@ -366,6 +373,32 @@ class RoadTest {
     for (auto& a : SecurityArgs(idl::Party::kProctor)) args.push_back(a);
     for (auto& a : NetworkArgs(idl::Party::kProctor)) args.push_back(a);
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout
+  }
+
+  // With --view: the page's address, as the evaluator logs it once it
+  // listens (the port may be any free one, the URL may carry a token).
+  void ShowViewAddress() {
+    if (!o_.view.port) return;
+    const auto until = std::chrono::steady_clock::now() + kViewAddressWait;
+    while (std::chrono::steady_clock::now() < until) {
+      std::ifstream log(o_.out_dir + "/evaluator.log");
+      for (std::string line; std::getline(log, line);)
+        if (const auto at = line.find("view: http"); at != std::string::npos) {
+          out_ << line.substr(at) << std::endl;
+          return;
+        }
+      int st = 0;
+      if (waitpid(evaluator_, &st, WNOHANG) == evaluator_) {  // e.g. the port is in use
+        evaluator_rc_ = ExitCodeOf(st);
+        evaluator_gone_ = true;
+        spdlog::error("the evaluator exited (status {}) before the suite started; see {}",
+                      evaluator_rc_, o_.out_dir + "/evaluator.log");
+        ::kill(proctor_, SIGTERM);
+        return;
+      }
+      std::this_thread::sleep_for(kSupervisePoll);
+    }
+    spdlog::warn("the evaluator has not said where the view is; see {}/evaluator.log", o_.out_dir);
   }
 
   // Waits for the proctor; a vessel command that fails early ends the run

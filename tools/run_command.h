@@ -8,6 +8,7 @@
 #include "idl/network.h"
 #include "service/evaluator_service.h"
 #include "tools/log_flags.h"
+#include "tools/view_command.h"
 
 namespace roadtest::tools {
 
@@ -40,6 +41,8 @@ struct RunOptions {
   /// command as ROADTEST_NETWORK (and, with a discovery server,
   /// ROADTEST_DISCOVERY_SERVER: the address it listens on or uses).
   idl::NetworkOptions network;
+  /// --view: the evaluator serves the live browser view (docs/view.md).
+  ViewFlags view;
 };
 
 /// `roadtest run`: starts the evaluator and the proctor as processes of
