@@ -105,6 +105,14 @@ set_tests_properties(install_test PROPERTIES LABELS integration TIMEOUT 600)
 roadtest_test(NAME view_test SRCS service/view_test.cc
   DEPS roadtest::view roadtest::view_replay PkgConfig::HTTPLIB LABELS unit)
 
+# The browser view in headless Chromium (chromedriver): a live lock-step road
+# test with --view, its replay and an AIS replay; screenshots in the build
+# folder. Exits 77 (SKIPPED) only when Chromium cannot start.
+add_test(NAME view_browser_test
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_browser_test.py
+          --build ${CMAKE_BINARY_DIR} --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(view_browser_test PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # ------------------------------------------------------------ the roadtest command
 # The real binary: exit codes, messages, outputs, golden text reports
 # (fixtures and goldens in tests/data/cli/).

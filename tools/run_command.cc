@@ -111,12 +111,6 @@ int ExitCodeOf(int status) {
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-int WaitExit(pid_t pid) {
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return ExitCodeOf(status);
-}
-
 // Ends a process group led by `pid` (Spawn with own_group) politely, then
 // firmly; `reaped` says the leader was already waited for.
 void TerminateGroup(pid_t pid, bool reaped) {
@@ -144,8 +138,13 @@ class RoadTest {
     Prepare();
     StartChildren();
     ShowViewAddress();
+    g_interrupted = 0;
+    auto old_int = std::signal(SIGINT, OnRunSignal);
+    auto old_term = std::signal(SIGTERM, OnRunSignal);
     const bool proctor_ok = Supervise();
-    const int eval_rc = evaluator_gone_ || evaluator_done_ ? evaluator_rc_ : WaitExit(evaluator_);
+    const int eval_rc = evaluator_gone_ || evaluator_done_ ? evaluator_rc_ : WaitEvaluator();
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
     TerminateGroup(vessel_, vessel_gone_);
     if (evaluator_gone_) {
       err_ << "roadtest run: INCONCLUSIVE: the evaluator exited (status " << eval_rc
@@ -405,9 +404,6 @@ class RoadTest {
   // (otherwise every scenario would wait out its join timeout). True when
   // the proctor ended as it should.
   bool Supervise() {
-    g_interrupted = 0;
-    auto old_int = std::signal(SIGINT, OnRunSignal);
-    auto old_term = std::signal(SIGTERM, OnRunSignal);
     bool stopped_proctor = false;
     for (;;) {
       int st = 0;
@@ -451,8 +447,6 @@ class RoadTest {
       }
       std::this_thread::sleep_for(kSupervisePoll);
     }
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
     // A proctor we stopped ends with 3 (or by the signal): that is not its failure.
     const bool ok =
         proctor_rc_ == 0 || proctor_rc_ == 3 || (stopped_proctor && proctor_rc_ == 128 + SIGTERM);
@@ -460,6 +454,21 @@ class RoadTest {
     // otherwise it concludes with what it has.
     if ((!ok || stopped_proctor) && !evaluator_done_) ::kill(evaluator_, SIGTERM);
     return ok;
+  }
+
+  // The evaluator's exit status once it concluded (with --view-linger it
+  // serves the view a while longer); an interrupt now ends it at once.
+  int WaitEvaluator() {
+    bool told = false;
+    for (;;) {
+      int st = 0;
+      if (waitpid(evaluator_, &st, WNOHANG) == evaluator_) return ExitCodeOf(st);
+      if (g_interrupted && !told) {
+        ::kill(evaluator_, SIGTERM);
+        told = true;
+      }
+      std::this_thread::sleep_for(kSupervisePoll);
+    }
   }
 
   // The verdict table: the last lines the evaluator printed.

@@ -47,8 +47,9 @@
   function name(sc, id) { return sc.names[id] ? id + ' (' + sc.names[id] + ')' : id; }
   function utc(t) {
     if (!S.utcStart) return '';
-    const d = new Date(Date.parse(S.utcStart) + t * 1000);
-    return isNaN(d) ? '' : ' ' + d.toISOString().replace('.000', '');
+    // To the second, as AIS reports are.
+    const d = new Date(Date.parse(S.utcStart) + Math.round(t) * 1000);
+    return isNaN(d) ? '' : ' (' + d.toISOString().replace('.000', '') + ')';
   }
 
   // ---------------------------------------------------------------- state at t
@@ -69,17 +70,25 @@
       a[4] + f * (b[4] - a[4])];
   }
 
-  // Every vessel's [t, x, y, heading, speed] now: the live frame, or the tracks at S.t.
+  // Live: the scenario being run shows its latest frame; one that ended
+  // shows its end (from its trail). Replay: the tracks at S.t.
+  function liveFrame(sc) { return S.mode === 'live' && sc.frame && sc.status === 'running' ? sc.frame : null; }
+  function timeNow(sc) {
+    if (S.mode !== 'live') return S.t;
+    const f = liveFrame(sc);
+    return f ? f.t : sc.t1;
+  }
+  // Every vessel's [t, x, y, heading, speed] now.
   function vesselsNow(sc) {
-    const out = {};
-    if (S.mode === 'live' && sc.frame) {
-      for (const v of sc.frame.vessels) out[v.id] = [sc.frame.t, v.x, v.y, v.hdg, v.sog];
+    const out = {}, f = liveFrame(sc);
+    if (f) {
+      for (const v of f.vessels) out[v.id] = [f.t, v.x, v.y, v.hdg, v.sog];
       return out;
     }
-    for (const id in sc.tracks) { const s = stateAt(sc.tracks[id], S.t); if (s) out[id] = s; }
+    const t = timeNow(sc);
+    for (const id in sc.tracks) { const s = stateAt(sc.tracks[id], t); if (s) out[id] = s; }
     return out;
   }
-  function timeNow(sc) { return S.mode === 'live' ? (sc.frame ? sc.frame.t : sc.t1) : S.t; }
 
   // The alert colour of the pair (vut, contact) at t: the worst range band
   // raised so far, blue once a score below its threshold was raised.
@@ -126,6 +135,7 @@
   function drawMap(sc) {
     const svg = $('map');
     svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
+    svg.dataset.scenario = sc.id;
     while (svg.firstChild) svg.removeChild(svg.firstChild);
     const t = timeNow(sc), now = vesselsNow(sc), g = bounds(sc, now);
     const vut = now[sc.vut];

@@ -301,6 +301,34 @@ TEST_F(CliTest, BadNetworkValuesAreUsageErrorsNamingTheValue) {
             "loopback)\n");
 }
 
+// `roadtest view` and the --view flags: every bad use exits 2 naming the
+// value or the file, before anything is served or run.
+TEST_F(CliTest, ViewErrorsNameTheOptionOrTheFile) {
+  const Result none = Roadtest({"view"});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.err,
+            "[roadtest.usage.413] view needs either RUN_DIR (a `roadtest run --out` folder) or "
+            "--tracks FILE --evaluation JSON\n");
+  const Result no_tracks = Roadtest({"view", "--evaluation", "e.json"});
+  EXPECT_EQ(no_tracks.exit_code, 2);
+  EXPECT_EQ(no_tracks.err,
+            "[roadtest.usage.413] --evaluation e.json needs --tracks FILE (the tracks it was run "
+            "on)\n");
+  const Result missing = Roadtest({"view", Temp("no-run"), "--port", "0"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err,
+            "[roadtest.view.803] " + Temp("no-run") + "/dossier.json: cannot read the file\n");
+  const Result port = Roadtest(
+      {"evaluator", "--session", "s", "--profile", "p", "--out", Temp("o"), "--view=http"});
+  EXPECT_EQ(port.exit_code, 2);
+  EXPECT_EQ(port.err, "[roadtest.usage.414] --view=http must be a TCP port in [0, 65535]\n");
+  const Result linger = Roadtest({"run", "--suite", "s.json", "--vessel", "true", "--out",
+                                  Temp("o"), "--view", "--view-linger", "-1"});
+  EXPECT_EQ(linger.exit_code, 2);
+  EXPECT_EQ(linger.err, "[roadtest.usage.412] --view-linger -1 must be >= 0 s\n");
+  EXPECT_FALSE(fs::exists(Temp("o")));  // nothing was started or written
+}
+
 // `roadtest ca issue` issues a session's credentials ahead of the run, for a
 // vessel on its own computer; without a CA it says where it looked.
 TEST_F(CliTest, CaIssueWritesTheThreePartiesFolders) {
