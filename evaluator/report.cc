@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <set>
 #include <tuple>
@@ -29,6 +31,36 @@ std::string Fixed(double v, int decimals) {
 }
 std::string FixedOr(const std::optional<double>& v, int decimals, const char* none) {
   return v ? Fixed(*v, decimals) : none;
+}
+
+// "1 encounter", "2 encounters", "0 encounters".
+std::string Count(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// The UTC instant `t_s` seconds after `utc_start` ("2020-01-01T04:19:48Z"),
+// to the second, e.g. "2020-01-01T04:28:52Z"; empty when utc_start does not
+// parse.
+std::string UtcAt(const std::string& utc_start, double t_s) {
+  std::tm tm{};
+  if (!strptime(utc_start.c_str(), "%Y-%m-%dT%H:%M:%SZ", &tm)) return "";
+  const std::time_t t = timegm(&tm) + static_cast<std::time_t>(std::llround(t_s));
+  char buf[32];
+  std::tm out{};
+  gmtime_r(&t, &out);
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &out);
+  return buf;
+}
+
+// A time of the report: "544.5 s", with " (2020-01-01T00:09:04Z)" when the
+// input carries absolute time.
+std::string TimeOf(const EvaluationRun& run, double t_s) {
+  std::string s = Fixed(t_s, 1) + " s";
+  if (run.utc_start) {
+    const std::string utc = UtcAt(*run.utc_start, t_s);
+    if (!utc.empty()) s += " (" + utc + ")";
+  }
+  return s;
 }
 
 // An angle in [lo, lo + 360) printed with `decimals`, wrapped after rounding:
@@ -61,11 +93,10 @@ std::string CsvField(const std::string& s) {
 VesselSummary Summarize(const std::vector<const EncounterResult*>& rs) {
   VesselSummary s;
   double safety = 0.0, compliance = 0.0;
-  s.min_r_cpa_m = std::numeric_limits<double>::infinity();
   for (const EncounterResult* r : rs) {
     ++s.encounters;
     safety += r->safety.score_pct;
-    s.min_r_cpa_m = std::min(s.min_r_cpa_m, r->r_cpa_m);
+    s.min_r_cpa_m = std::min(s.min_r_cpa_m.value_or(r->r_cpa_m), r->r_cpa_m);
     if (r->compliance_pct) {
       ++s.judged;
       compliance += *r->compliance_pct;
@@ -74,7 +105,6 @@ VesselSummary Summarize(const std::vector<const EncounterResult*>& rs) {
   }
   if (s.encounters) s.mean_safety_pct = safety / s.encounters;
   if (s.judged) s.mean_compliance_pct = compliance / s.judged;
-  if (!s.encounters) s.min_r_cpa_m = 0.0;
   return s;
 }
 
@@ -96,15 +126,19 @@ std::size_t CountEncounters(const std::vector<EncounterResult>& rs) {
 void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
   std::size_t judged = 0;
   for (const auto& r : run.encounters) judged += r.compliance_pct ? 1 : 0;
-  out << "roadtest evaluate: " << run.vessels.size() << " vessels, "
-      << CountEncounters(run.encounters) << " encounters (" << run.encounters.size()
-      << " perspectives, " << judged << " with a rule), preset " << run.config.preset << "\n";
+  out << "roadtest evaluate: " << Count(run.vessels.size(), "vessel", "vessels") << ", "
+      << Count(CountEncounters(run.encounters), "encounter", "encounters") << " ("
+      << Count(run.encounters.size(), "perspective", "perspectives") << ", " << judged
+      << " with a rule), preset " << run.config.preset << "\n";
   if (run.utc_start) out << "time 0 = " << *run.utc_start << " UTC\n";
   if (run.ais_resample_s)
     out << (*run.ais_resample_s > 0.0
                 ? "AIS reports resampled every " + Fixed(*run.ais_resample_s, 1) + " s"
                 : std::string("AIS reports not resampled"))
-        << (run.ships_path ? ", ship register " + *run.ships_path : std::string()) << "\n";
+        << (run.ships_path ? ", ship register " + *run.ships_path
+                           : std::string(", no ship register (names, types and lengths as the "
+                                         "AIS reports give them)"))
+        << "\n";
   for (const auto& w : run.warnings) out << "warning: " << w << "\n";
 
   std::vector<const EncounterResult*> all;
@@ -120,8 +154,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
     for (const EncounterResult* r : mine) {
       all.push_back(r);
       out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "")
-          << "  " << RoleName(r->role) << "  detect " << Fixed(r->t_detect_s, 1) << " s at "
-          << Fixed(r->r_detect_m, 0) << " m  CPA " << Fixed(r->t_cpa_s, 1) << " s "
+          << "  " << RoleName(r->role) << "  detect " << TimeOf(run, r->t_detect_s) << " at "
+          << Fixed(r->r_detect_m, 0) << " m  CPA " << TimeOf(run, r->t_cpa_s) << " "
           << Fixed(r->r_cpa_m, 0) << " m"
           << (r->cpa_estimate       ? " (estimate, max gap " + Fixed(r->max_gap_s, 0) + " s)"
               : r->cpa_interpolated ? " (interpolated, max gap " + Fixed(r->max_gap_s, 0) + " s)"
@@ -133,13 +167,13 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
       if (verbosity >= 1) {
         out << "      maneuver: "
             << (r->maneuver.t_maneuver_s
-                    ? "first at " + Fixed(*r->maneuver.t_maneuver_s, 1) + " s, " +
+                    ? "first at " + TimeOf(run, *r->maneuver.t_maneuver_s) + ", " +
                           Fixed(r->maneuver.r_maneuver_m.value_or(0), 0) + " m"
                     : std::string("none before CPA"))
             << "; max course change " << Fixed(r->maneuver.max_deviation_deg, 1) << " deg; speed "
             << Fixed(r->maneuver.v0_mps, 2) << " (min " << Fixed(r->maneuver.v_min_mps, 2)
-            << ", max " << Fixed(r->maneuver.v_max_mps, 2) << ") m/s; " << r->maneuver.turns.size()
-            << " turn(s)\n";
+            << ", max " << Fixed(r->maneuver.v_max_mps, 2) << ") m/s; "
+            << Count(r->maneuver.turns.size(), "turn", "turns") << "\n";
         out << "      safety: " << r->safety.why << "\n";
         for (const auto& p : r->penalties)
           out << "      - " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
@@ -157,17 +191,19 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
       }
     }
     const VesselSummary s = Summarize(mine);
-    out << "  summary " << v.info.id << ": " << s.encounters << " encounters, " << s.judged
-        << " with a rule, mean safety " << Fixed(s.mean_safety_pct, 1) << ", mean compliance "
-        << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
+    out << "  summary " << v.info.id << ": "
+        << Count(static_cast<std::size_t>(s.encounters), "encounter", "encounters") << ", "
+        << s.judged << " with a rule, mean safety " << FixedOr(s.mean_safety_pct, 1, "-")
+        << ", mean compliance " << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
         << FixedOr(s.min_compliance_pct, 1, "-") << "\n";
   }
   const VesselSummary s = Summarize(all);
-  out << "\noverall: " << s.encounters << " perspectives, " << s.judged
-      << " with a rule, mean safety " << Fixed(s.mean_safety_pct, 1) << ", mean compliance "
-      << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
-      << FixedOr(s.min_compliance_pct, 1, "-") << ", closest CPA " << Fixed(s.min_r_cpa_m, 0)
-      << " m\n";
+  out << "\noverall: "
+      << Count(static_cast<std::size_t>(s.encounters), "perspective", "perspectives") << ", "
+      << s.judged << " with a rule, mean safety " << FixedOr(s.mean_safety_pct, 1, "-")
+      << ", mean compliance " << FixedOr(s.mean_compliance_pct, 1, "-") << ", min compliance "
+      << FixedOr(s.min_compliance_pct, 1, "-") << ", closest CPA "
+      << (s.min_r_cpa_m ? Fixed(*s.min_r_cpa_m, 0) + " m" : std::string("-")) << "\n";
 }
 
 void WriteCsv(const EvaluationRun& run, std::ostream& out) {
@@ -264,7 +300,7 @@ json ToJson(const EvaluationRun& run) {
                        {"summary",
                         {{"encounters", s.encounters},
                          {"judged", s.judged},
-                         {"mean_safety", s.mean_safety_pct},
+                         {"mean_safety", OrNull(s.mean_safety_pct)},
                          {"mean_compliance", OrNull(s.mean_compliance_pct)},
                          {"min_compliance", OrNull(s.min_compliance_pct)}}}});
   }
@@ -289,7 +325,7 @@ json ToJson(const EvaluationRun& run) {
           {"summary",
            {{"perspectives", s.encounters},
             {"judged", s.judged},
-            {"mean_safety", s.mean_safety_pct},
+            {"mean_safety", OrNull(s.mean_safety_pct)},
             {"mean_compliance", OrNull(s.mean_compliance_pct)},
             {"min_compliance", OrNull(s.min_compliance_pct)}}}};
 }

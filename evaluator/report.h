@@ -54,11 +54,11 @@ struct EvaluationRun {
 /// Per-vessel aggregate used by summaries.
 struct VesselSummary {
   int encounters = 0;
-  int judged = 0;  ///< encounters with a rule (compliance defined)
-  double mean_safety_pct = 0.0;
+  int judged = 0;                         ///< encounters with a rule (compliance defined)
+  std::optional<double> mean_safety_pct;  ///< nullopt without encounters
   std::optional<double> mean_compliance_pct;
   std::optional<double> min_compliance_pct;
-  double min_r_cpa_m = 0.0;
+  std::optional<double> min_r_cpa_m;  ///< closest CPA, m; nullopt without encounters
 };
 VesselSummary Summarize(const std::vector<const EncounterResult*>& rs);
 

@@ -242,8 +242,19 @@ class Proctor::ScenarioRun {
     StartVessels();
     const auto n_ticks =
         static_cast<std::uint64_t>(std::floor(sc_.time_limit_s / sc_.tick_s + kTickCountSlack));
+    auto next_report = wall0_ + Wall(o_.tick_report_s);
     for (std::uint64_t k = 0; k <= n_ticks && !p_.stop_; ++k) {
       const TickResult r = Tick(k);
+      if (p_.ticking_ && Clock::now() >= next_report) {
+        next_report = Clock::now() + Wall(o_.tick_report_s);
+        p_.ticking_({.index = index_,
+                     .count = suite_.scenarios.size(),
+                     .scenario_id = sc_.id,
+                     .tick = k,
+                     .t_s = static_cast<double>(k) * sc_.tick_s,
+                     .time_limit_s = sc_.time_limit_s,
+                     .wall_s = Seconds(Clock::now() - wall0_)});
+      }
       if (r == TickResult::kEnded) return out_;
       if (r == TickResult::kAllPassed) {
         end_reason_ = "every encounter past CPA and opened";
@@ -791,7 +802,9 @@ void Proctor::RefuseSessionInUse() const {
 }
 
 SuiteOutcome Proctor::Run(const Suite& suite,
-                          const std::function<void(const ScenarioOutcome&)>& progress) {
+                          const std::function<void(const ScenarioOutcome&)>& progress,
+                          const std::function<void(const TickProgress&)>& ticking) {
+  ticking_ = ticking;
   RefuseSessionInUse();
   SuiteOutcome out;
   out.session = options_.session;

@@ -50,6 +50,20 @@ struct ProctorOptions {
   /// Before the first scenario, wall time to look for another proctor
   /// announcing this session on the domain; one found: dds.103, nothing runs.
   double session_probe_s = 2.0;
+  /// While a scenario runs, Run's `ticking` callback is called about this
+  /// often (wall time, s; > 0), so that a long real-time scenario is not
+  /// silent until it ends.
+  double tick_report_s = 5.0;
+};
+
+/// Where a running scenario is, for progress reports.
+struct TickProgress {
+  std::size_t index = 0, count = 1;  ///< 0-based scenario index; scenarios in the suite
+  std::string scenario_id;
+  std::uint64_t tick = 0;
+  double t_s = 0.0;           ///< simulated time of the tick
+  double time_limit_s = 0.0;  ///< the scenario ends by this simulated time
+  double wall_s = 0.0;        ///< wall time since the scenario started
 };
 
 /// The VUT's identity from its Join.
@@ -109,7 +123,10 @@ class Proctor {
   /// with another id, or a second command writer for the vessel, ends the
   /// scenario INCONCLUSIVE with the reason named; the session stays
   /// compromised, so every later scenario is INCONCLUSIVE as well.
-  SuiteOutcome Run(const Suite& suite, const std::function<void(const ScenarioOutcome&)>& progress);
+  /// `ticking` (may be null) is called every tick_report_s of wall time while
+  /// a scenario runs.
+  SuiteOutcome Run(const Suite& suite, const std::function<void(const ScenarioOutcome&)>& progress,
+                   const std::function<void(const TickProgress&)>& ticking = nullptr);
 
   void Stop() { stop_ = true; }
 
@@ -125,6 +142,7 @@ class Proctor {
   void RefuseSessionInUse() const;
 
   ProctorOptions options_;
+  std::function<void(const TickProgress&)> ticking_;
   std::unique_ptr<Dds> dds_;
   std::atomic<bool> stop_{false};
   /// Why the session no longer has one vessel (a second Join or writer);

@@ -185,6 +185,44 @@ void WriteOutputs(const EvaluateOptions& o, const EvaluationRun& run) {
   if (json_out) json_out->Commit();
 }
 
+// A file whose first line is the Kystverket ship register's header.
+bool LooksLikeShipRegister(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::string head;
+  std::getline(f, head);
+  return head.rfind("mmsi;imo;name;callsign", 0) == 0;
+}
+
+// Without --ships: the ship registers in the folders of the AIS inputs (at
+// most kRegisterScan files looked at per folder), so that the report can
+// suggest them.
+constexpr int kRegisterScan = 200;
+std::vector<std::string> RegistersBeside(const EvaluateOptions& o, const Inputs& files) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> found;
+  if (!o.ships_path.empty()) return found;
+  std::set<fs::path> dirs;
+  for (const auto& [path, fmt] : files)
+    if (fmt == evaluator::io::Format::kAis) {
+      const fs::path parent = fs::path(path).parent_path();  // as the user wrote it
+      dirs.insert(parent.empty() ? fs::path(".") : parent);
+    }
+  for (const fs::path& d : dirs) {
+    std::error_code ec;
+    int looked = 0;
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (++looked > kRegisterScan) break;
+      if (!e.is_regular_file(ec) || e.path().extension() != ".csv") continue;
+      const bool input = std::any_of(files.begin(), files.end(), [&](const auto& f) {
+        return fs::equivalent(f.first, e.path(), ec);
+      });
+      if (!input && LooksLikeShipRegister(e.path())) found.push_back(e.path().string());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 }  // namespace
 
 EvaluationRun EvaluateForReport(const EvaluateOptions& o) {
@@ -206,6 +244,10 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     for (const auto& w : run.warnings) spdlog::warn("{}", w);
     WriteOutputs(o, run);
     evaluator::WriteText(run, o.verbosity, out);
+    for (const std::string& reg : RegistersBeside(o, InputsOf(o, run.config)))
+      out << "hint: " << reg
+          << " looks like a ship register (mmsi;imo;name;callsign;...); add --ships " << reg
+          << " for the vessels' names, types and lengths\n";
     if (run.encounters.empty()) {
       err << "roadtest evaluate: no encounter found: nothing to judge (exit 3)\n";
       return 3;

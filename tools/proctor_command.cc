@@ -37,19 +37,33 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
         << " scenarios), session " << po.session << ", "
         << (po.lockstep ? "lock-step" : "real-time") << std::endl;
     std::size_t n = 0;
-    const proctor::SuiteOutcome outcome = p.Run(suite, [&](const proctor::ScenarioOutcome& s) {
-      ++n;
-      std::string roles;
-      for (const auto& c : s.role_checks) {
-        roles +=
-            " " + c.contact + ":" + (c.produced ? evaluator::RoleName(*c.produced) : "never-met");
-        if (!c.ok()) roles += std::string("(intended ") + evaluator::RoleName(*c.intended) + ")";
-      }
-      out << evaluator::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n,
-                                 suite.scenarios.size(), s.id.c_str(), s.status.c_str(),
-                                 s.sim_time_s, s.wall_time_s, s.reason.c_str())
-          << roles << std::endl;
-    });
+    const proctor::SuiteOutcome outcome = p.Run(
+        suite,
+        [&](const proctor::ScenarioOutcome& s) {
+          ++n;
+          std::string roles;
+          for (const auto& c : s.role_checks) {
+            roles += " " + c.contact + ":" +
+                     (c.produced ? evaluator::RoleName(*c.produced) : "never-met");
+            if (!c.ok())
+              roles += std::string("(intended ") + evaluator::RoleName(*c.intended) + ")";
+          }
+          out << evaluator::Sentence("[%zu/%zu] %-28s %-12s %6.0f s sim in %5.2f s wall (%s)", n,
+                                     suite.scenarios.size(), s.id.c_str(), s.status.c_str(),
+                                     s.sim_time_s, s.wall_time_s, s.reason.c_str())
+              << roles << std::endl;
+        },
+        [&](const proctor::TickProgress& t) {
+          // The scenario's pace so far, extrapolated to its time limit: an upper
+          // bound, since most scenarios end when every meeting is past CPA.
+          const double eta = t.t_s > 0.0 ? (t.time_limit_s - t.t_s) * t.wall_s / t.t_s : 0.0;
+          out << evaluator::Sentence(
+                     "[%zu/%zu] %-28s %-12s %6.0f s sim in %5.1f s wall, tick %llu "
+                     "of at most %.0f s; ETA at most %.0f s",
+                     t.index + 1, t.count, t.scenario_id.c_str(), "running", t.t_s, t.wall_s,
+                     static_cast<unsigned long long>(t.tick), t.time_limit_s, eta)
+              << std::endl;
+        });
     g_running = nullptr;
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

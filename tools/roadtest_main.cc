@@ -132,6 +132,10 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr, 
       ->capture_default_str();
   c->add_option("--security", pr->proctor.security_dir,
                 "DDS Security folder of the proctor (issued by roadtest run); none: open");
+  c->add_option("--progress-s", pr->proctor.tick_report_s,
+                "While a scenario runs, print its progress and ETA this often (wall time)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   AddLogFlags(c, &pr->log, "OUT/proctor.log");
   return c;
 }
@@ -189,6 +193,10 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro, NetworkFlags* n
   c->add_option("--domain", ro->domain_id,
                 "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
   c->add_flag("--realtime", ro->realtime, "Real-time clock instead of lock-step");
+  c->add_option("--progress-s", ro->progress_s,
+                "While a scenario runs, print its progress and ETA this often (wall time)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   c->add_option("--join-timeout-s", ro->join_timeout_s, "Wall time to wait for the vessel to join")
       ->capture_default_str();
   c->add_option("--tick-timeout-s", ro->tick_timeout_s, "Lock-step answer timeout")

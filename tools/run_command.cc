@@ -369,6 +369,7 @@ class RoadTest {
                                      "--log-level",
                                      o_.log.level};
     if (o_.realtime) args.push_back("--realtime");
+    args.insert(args.end(), {"--progress-s", std::to_string(o_.progress_s)});
     for (auto& a : SecurityArgs(idl::Party::kProctor)) args.push_back(a);
     for (auto& a : NetworkArgs(idl::Party::kProctor)) args.push_back(a);
     proctor_ = Spawn(args, "", {});  // its progress lines go to our stdout

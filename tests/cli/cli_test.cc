@@ -164,7 +164,7 @@ TEST_F(CliTest, HeadOnFixtureExitsZeroAndReportsTheMeeting) {
   const Result r = Roadtest({"evaluate", DataPath("head_on.csv")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_TRUE(Contains(r.out, "2 vessels, 1 encounters (2 perspectives, 2 with a rule)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "2 vessels, 1 encounter (2 perspectives, 2 with a rule)")) << r.out;
   EXPECT_TRUE(Contains(r.out, "vs bravo  head-on  detect 203.7 s at 5556 m")) << r.out;
   EXPECT_TRUE(Contains(r.out, "vs alpha  head-on  detect 203.7 s at 5556 m")) << r.out;
 }
@@ -299,6 +299,30 @@ TEST_F(CliTest, BadNetworkValuesAreUsageErrorsNamingTheValue) {
   EXPECT_EQ(loop.err,
             "[roadtest.dds.104] peers and a discovery server need network udp (the network is "
             "loopback)\n");
+}
+
+// AIS without --ships: a ship register beside the input is named with the
+// option that would use it; with --ships, the register used is named.
+TEST_F(CliTest, AisReportNamesTheRegisterAndSuggestsOneBesideTheInput) {
+  const std::string dir = std::string(ROADTEST_SOURCE_DIR) + "/tests/data";
+  fs::copy_file(dir + "/ais_kystverket_gap.csv", Temp("day.csv"));
+  fs::copy_file(dir + "/ais_ships.csv", Temp("full_shipdata.csv"));
+  const Result r = Roadtest({"evaluate", Temp("day.csv")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out,
+                       "no ship register (names, types and lengths as the AIS reports "
+                       "give them)"))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, "hint: " + Temp("full_shipdata.csv") +
+                                  " looks like a ship register (mmsi;imo;name;callsign;...); add "
+                                  "--ships " +
+                                  Temp("full_shipdata.csv")))
+      << r.out;
+  const Result with = Roadtest({"evaluate", Temp("day.csv"), "--ships", Temp("full_shipdata.csv")});
+  EXPECT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_TRUE(Contains(with.out, ", ship register " + Temp("full_shipdata.csv") + "\n"))
+      << with.out;
+  EXPECT_FALSE(Contains(with.out, "hint:")) << with.out;
 }
 
 // `roadtest view` and the --view flags: every bad use exits 2 naming the
@@ -444,11 +468,16 @@ TEST_F(CliTest, SharedKystverketSamplesEvaluate) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(Contains(r.out, "\n  vs ")) << r.out;
     EXPECT_TRUE(Contains(r.out, "time 0 = 20")) << r.out;  // AIS carries absolute time
-    // "N encounters (M perspectives": M CSV rows after the header.
-    const auto at = r.out.find(" encounters (");
+    // "N encounter(s) (M perspective(s)": M CSV rows after the header.
+    auto at = r.out.find(" encounters (");
+    std::size_t skip = 13;
+    if (at == std::string::npos) {
+      at = r.out.find(" encounter (");
+      skip = 12;
+    }
     ASSERT_NE(at, std::string::npos) << r.out;
     int perspectives = 0;
-    std::from_chars(r.out.data() + at + 13, r.out.data() + r.out.size(), perspectives);
+    std::from_chars(r.out.data() + at + skip, r.out.data() + r.out.size(), perspectives);
     EXPECT_GT(perspectives, 0);
     EXPECT_EQ(Lines(ReadFile(Temp("out.csv"))).size(), static_cast<std::size_t>(perspectives) + 1);
   }
@@ -548,7 +577,7 @@ TEST_F(CliTest, VesselFilterCountsTheEncountersItKeeps) {
   const Result r = Roadtest(
       {"evaluate", DataPath("head_on.csv"), "--vessel", "alpha", "--json", Temp("out.json")});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(Contains(r.out, "1 vessels, 1 encounters (1 perspectives, 1 with a rule)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "1 vessel, 1 encounter (1 perspective, 1 with a rule)")) << r.out;
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
   EXPECT_EQ(doc["options"]["vessels"], nlohmann::json::array({"alpha"}));
   EXPECT_TRUE(doc["options"]["ais_resample_s"].is_null());  // no AIS input
@@ -574,7 +603,7 @@ TEST_F(CliTest, AisResamplingGridAndShipRegisterAreRecorded) {
                        "sample, or samples isolated by gaps > encounter.ais_max_gap_s = 600 s): "
                        "not evaluated\n"))
       << r.out;
-  EXPECT_TRUE(Contains(r.out, "1 encounters (2 perspectives, 0 with a rule)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "1 encounter (2 perspectives, 0 with a rule)")) << r.out;
   EXPECT_TRUE(Contains(r.out, "\nAIS reports resampled every 5.0 s, ship register " + ships + "\n"))
       << r.out;
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
@@ -600,7 +629,9 @@ TEST_F(CliTest, AisCpaInAGapIsInterpolatedInEveryReport) {
   const Result r =
       Roadtest({"evaluate", ais, "-v", "--csv", Temp("out.csv"), "--json", Temp("out.json")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(Contains(r.out, "  CPA 1100.0 s 100 m (interpolated, max gap 200 s)  pose")) << r.out;
+  EXPECT_TRUE(Contains(
+      r.out, "  CPA 1100.0 s (2020-01-01T00:18:20Z) 100 m (interpolated, max gap 200 s)  pose"))
+      << r.out;
   EXPECT_TRUE(Contains(r.out, "      note: CPA interpolated: 222222222 sent no report for 200 s "))
       << r.out;
   const std::vector<std::string> lines = Lines(ReadFile(Temp("out.csv")));

@@ -57,8 +57,48 @@ TEST(ReportCounts, HeaderCountsEncountersNotHalfThePerspectives) {
   EXPECT_EQ(CountEncounters(run.encounters), 3u);
   std::ostringstream text;
   WriteText(run, 0, text);
-  EXPECT_TRUE(Contains(text.str(), "1 vessels, 3 encounters (5 perspectives, 0 with a rule)"))
+  EXPECT_TRUE(Contains(text.str(), "1 vessel, 3 encounters (5 perspectives, 0 with a rule)"))
       << text.str();
+}
+
+TEST(ReportCounts, MeansOverNoEncounterAreADashAndNullNotZero) {
+  EvaluationRun run;
+  run.vessels.push_back({VesselInfo{.id = "a"}, {}, 10});
+  std::ostringstream text;
+  WriteText(run, 0, text);
+  EXPECT_TRUE(Contains(text.str(), "1 vessel, 0 encounters (0 perspectives, 0 with a rule)"))
+      << text.str();
+  EXPECT_TRUE(Contains(text.str(),
+                       "summary a: 0 encounters, 0 with a rule, mean safety -, mean compliance -"))
+      << text.str();
+  EXPECT_TRUE(Contains(text.str(),
+                       "overall: 0 perspectives, 0 with a rule, mean safety -, mean "
+                       "compliance -, min compliance -, closest CPA -\n"))
+      << text.str();
+  const nlohmann::json j = ToJson(run);
+  EXPECT_TRUE(j["summary"]["mean_safety"].is_null());
+  EXPECT_TRUE(j["vessels"][0]["summary"]["mean_safety"].is_null());
+}
+
+TEST(ReportTimes, AbsoluteTimeIsPrintedBesideRelativeSeconds) {
+  // time 0 = 23:59:50; detection at 5.4 s rounds to 23:59:55; the CPA at
+  // 20.0 s is 00:00:10 of the next day.
+  EvaluationRun run;
+  run.utc_start = "2020-12-31T23:59:50Z";
+  run.vessels.push_back({VesselInfo{.id = "a"}, {}, 10});
+  EncounterResult r = Perspective("a", "b", 1);
+  r.t_detect_s = 5.4;
+  r.t_cpa_s = 20.0;
+  run.encounters.push_back(r);
+  std::ostringstream text;
+  WriteText(run, 0, text);
+  EXPECT_TRUE(Contains(text.str(), "detect 5.4 s (2020-12-31T23:59:55Z) at "));
+  EXPECT_TRUE(Contains(text.str(), "CPA 20.0 s (2021-01-01T00:00:10Z) ")) << text.str();
+  // Without absolute time, relative seconds only.
+  run.utc_start.reset();
+  std::ostringstream plain;
+  WriteText(run, 0, plain);
+  EXPECT_TRUE(Contains(plain.str(), "detect 5.4 s at ")) << plain.str();
 }
 
 TEST(ReportGaps, EveryWriterCarriesTheGapFields) {

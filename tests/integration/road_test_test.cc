@@ -10,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -390,7 +391,7 @@ TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
   const std::string out = OutDir("realtime");
   const auto t0 = std::chrono::steady_clock::now();
   const Result r = RunRoadTest("tests/data/integration/realtime-short.json", "", out,
-                               "--realtime --join-timeout-s 20");
+                               "--realtime --join-timeout-s 20 --progress-s 1");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_NE(r.exit_code, 2) << r.output;
   const json o = ReadJson(out + "/proctor/outcome.json");
@@ -400,6 +401,15 @@ TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
   EXPECT_EQ(o["scenarios"][0]["ticks"].get<int>(), 9);
   EXPECT_GE(o["scenarios"][0]["wall_time_s"].get<double>(), 4.0);
   EXPECT_GE(wall, 4.0);
+  // Not silent while it runs: a line about every second of wall time with
+  // the tick and an ETA. At 1 simulated second per wall second the ETA is
+  // the time left, below 4 s.
+  const std::regex progress(
+      R"(\[1/1\] short +running +\d+ s sim in +[\d.]+ s wall, tick \d of at most 4 s; ETA at most [0-3] s)");
+  std::size_t lines = 0;
+  for (std::sregex_iterator it(r.output.begin(), r.output.end(), progress), end; it != end; ++it)
+    ++lines;
+  EXPECT_GE(lines, 2u) << r.output;
 }
 
 TEST(RoadTest, HeadOnWithCurrentRecordsCourseOverGroundApartFromHeading) {
