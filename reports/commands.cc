@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/sha256.h"
 #include "reports/dossier.h"
@@ -138,7 +139,78 @@ int CheckShippedFiles(const nlohmann::json& dossier, const std::string& keyid,
   return kExitOk;
 }
 
+// dossier.html beside the envelope must be the rendering of the signed
+// dossier (RenderHtml), unless the dossier binds it by hash in its "files"
+// (dossiers written before dossier.html was rendered from dossier.json) or
+// was rendered by another renderer than this one.
+int CheckHtml(const nlohmann::json& dossier, const std::string& dir, std::ostream& out,
+              std::ostream& err) {
+  const std::string path = dir + "/dossier.html";
+  if (dossier.contains("files") && dossier["files"].is_array())
+    for (const auto& f : dossier["files"])
+      if (f.is_object() && f.value("path", "") == "dossier.html") return kExitOk;  // hash-checked
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    out << "no " << path
+        << " present, not checked (`roadtest render` rebuilds it from the signed dossier.json)\n";
+    return kExitOk;
+  }
+  const std::string renderer =
+      dossier.contains("html_renderer") && dossier["html_renderer"].is_string()
+          ? dossier["html_renderer"].get<std::string>()
+          : std::string("(none recorded)");
+  if (renderer != kDossierHtmlRenderer) {
+    out << path << " not checked: the dossier was rendered by " << renderer
+        << ", this roadtest renders " << kDossierHtmlRenderer
+        << " (verify with the roadtest that wrote it)\n";
+    return kExitOk;
+  }
+  std::string rendering, bytes;
+  try {
+    rendering = RenderHtml(dossier);
+    bytes = ReadFileBytes(path);
+  } catch (const common::Error& e) {
+    err << "roadtest verify: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (bytes != rendering) {
+    err << "invalid: " << path << " is not the rendering of the signed dossier.json (sha256 "
+        << common::Sha256Hex(bytes) << ", rendering " << common::Sha256Hex(rendering)
+        << "); `roadtest render dossier.json -o FILE` rebuilds it from the signed record\n";
+    return kExitInvalid;
+  }
+  out << path << " is the rendering of the signed dossier\n";
+  return kExitOk;
+}
+
 }  // namespace
+
+int RunRender(const std::string& dossier_path, const std::string& out_path, std::ostream& out,
+              std::ostream& err) {
+  if (dossier_path.empty()) {
+    err << "roadtest render: usage: roadtest render DOSSIER_JSON [-o OUT.html]\n";
+    return kExitUsage;
+  }
+  try {
+    const std::string text = ReadFileBytes(dossier_path);
+    const nlohmann::json d = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (d.is_discarded()) {
+      err << "roadtest render: [roadtest.dossier.543] " << dossier_path << ": not JSON\n";
+      return kExitUsage;
+    }
+    const std::string html = RenderHtml(d);
+    if (out_path.empty() || out_path == "-") {
+      out << html;
+    } else {
+      common::WriteFileAtomically(out_path, html);
+      out << "wrote " << out_path << " (sha256 " << common::Sha256Hex(html) << ")\n";
+    }
+    return kExitOk;
+  } catch (const common::Error& e) {
+    err << "roadtest render: " << dossier_path << ": " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
 
 int RunVerify(const std::string& envelope_path, const std::string& pub_path, std::ostream& out,
               std::ostream& err) {
@@ -203,7 +275,10 @@ int RunVerify(const std::string& envelope_path, const std::string& pub_path, std
     }
   }
   const std::string dir = std::filesystem::path(envelope_path).parent_path().string();
-  return CheckShippedFiles(dossier, r.keyid, dir.empty() ? "." : dir, envelope_path, out, err);
+  const int rc =
+      CheckShippedFiles(dossier, r.keyid, dir.empty() ? "." : dir, envelope_path, out, err);
+  if (rc != kExitOk) return rc;
+  return CheckHtml(dossier, dir.empty() ? "." : dir, out, err);
 }
 
 }  // namespace roadtest::reports

@@ -1,5 +1,7 @@
 #include "reports/dossier.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -93,6 +95,81 @@ json FilesJson(const std::vector<FileRef>& files) {
   return out;
 }
 
+// v rounded to `decimals` places (the plots need no more; it keeps dossier.json small);
+// null when not finite.
+json Rounded(double v, int decimals) {
+  if (!std::isfinite(v)) return nullptr;
+  const double f = std::pow(10.0, decimals);
+  const double r = std::round(v * f) / f;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+// scenarios[].tracks: per vessel, columns of samples (t_s, x_m, y_m, heading_deg, speed_mps),
+// at most kDossierTrackPoints of them (every k-th and the last).
+json TracksJson(const TrackSet& tracks) {
+  json out = json::object();
+  for (const auto& [id, pts] : tracks) {
+    json t = json::array(), x = json::array(), y = json::array(), h = json::array(),
+         v = json::array();
+    // Samples 0, k, 2k, ... up to n - 1 are (n - 1) / k + 1 <= kDossierTrackPoints - 1, the last
+    // one makes it at most kDossierTrackPoints.
+    const std::size_t n = pts.size();
+    const std::size_t stride = n <= kDossierTrackPoints
+                                   ? 1
+                                   : (n - 1 + kDossierTrackPoints - 3) / (kDossierTrackPoints - 2);
+    auto add = [&](const TrackPoint& p) {
+      t.push_back(Rounded(p.t_s, 3));
+      x.push_back(Rounded(p.x_m, 1));
+      y.push_back(Rounded(p.y_m, 1));
+      h.push_back(Rounded(p.heading_deg, 1));
+      v.push_back(Rounded(p.speed_mps, 2));
+    };
+    for (std::size_t i = 0; i < pts.size(); i += stride) add(pts[i]);
+    if (!pts.empty() && (pts.size() - 1) % stride != 0) add(pts.back());
+    out[id] = {{"t_s", t}, {"x_m", x}, {"y_m", y}, {"heading_deg", h}, {"speed_mps", v}};
+  }
+  return out;
+}
+
+// Every leaf of a JSON object by dotted path ("ranges_m.preferred" -> 80); arrays are leaves.
+void Flatten(const json& j, const std::string& prefix, std::map<std::string, json>* out) {
+  if (!j.is_object()) {
+    (*out)[prefix] = j;
+    return;
+  }
+  for (const auto& [k, v] : j.items()) Flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+}
+
+// The threshold table: the five ranges always, then every other key the profile overrides,
+// each with its base value (before the overrides; null when not known) and effective value.
+json ThresholdsJson(const DossierInput& in) {
+  std::map<std::string, json> eff, base, over;
+  Flatten(evaluator::ToJson(in.config), "", &eff);
+  if (in.base_config) Flatten(evaluator::ToJson(*in.base_config), "", &base);
+  Flatten(in.profile.evaluation, "", &over);
+  std::vector<std::pair<std::string, std::string>> rows = {{"ranges_m.collision", "R_col"},
+                                                           {"ranges_m.near_miss", "R_nm"},
+                                                           {"ranges_m.minimum", "R_min"},
+                                                           {"ranges_m.preferred", "R_pref"},
+                                                           {"ranges_m.detect", "R_detect"}};
+  for (const auto& entry : over) {
+    const std::string& key = entry.first;
+    if (std::none_of(rows.begin(), rows.end(), [&](const auto& r) { return r.first == key; }))
+      rows.emplace_back(key, key);
+  }
+  json out = json::array();
+  for (const auto& [key, name] : rows) {
+    const auto e = eff.find(key);
+    const auto b = base.find(key);
+    out.push_back({{"key", key},
+                   {"name", name},
+                   {"base", b != base.end() ? b->second : json(nullptr)},
+                   {"effective", e != eff.end() ? e->second : json(nullptr)},
+                   {"overridden", over.count(key) > 0}});
+  }
+  return out;
+}
+
 std::string Attr(std::string_view s) { return "\"" + EscapeXml(s) + "\""; }
 
 std::string Join(const std::vector<std::string>& v, const char* sep) {
@@ -122,16 +199,22 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
     }
     json role_check = {{"ok", !s.role_mismatch.has_value()}};
     if (s.role_mismatch) role_check["note"] = *s.role_mismatch;
+    json intended = json::object();
+    for (const auto& [contact, role] : s.intended_roles)
+      intended[contact] = evaluator::RoleName(role);
+    const auto tracks = in.tracks.find(s.scenario_id);
     scenarios.push_back(
         {{"id", s.scenario_id},
          {"status", ScenarioStatusName(s.status)},
          {"reason", OrNull(s.reason)},
          {"intended_role",
           s.intended_role ? json(evaluator::RoleName(*s.intended_role)) : json(nullptr)},
+         {"intended_roles", intended},
          {"role_check", role_check},
          {"proctor", in.proctor_stats.count(s.scenario_id) ? in.proctor_stats.at(s.scenario_id)
                                                            : json(nullptr)},
-         {"encounters", encounters}});
+         {"encounters", encounters},
+         {"tracks", tracks != in.tracks.end() ? TracksJson(tracks->second) : json::object()}});
   }
 
   json categories = json::array();
@@ -170,6 +253,7 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
             {"sha256", in.profile.sha256},
             {"document", ToJson(in.profile)}}},
           {"evaluator_config", evaluator::ToJson(in.config)},
+          {"thresholds", ThresholdsJson(in)},
           {"vessel",
            {{"vessel_id", id.vessel_id},
             {"vendor", id.vendor},
@@ -189,7 +273,13 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
             {"signing_key", in.signing_key},
             {"signing_key_id", in.signing_key_id}}},
           {"files", FilesJson(in.files)},
-          {"tool", {{"name", in.tool.name}, {"version", in.tool.version}}}};
+          {"tool", {{"name", in.tool.name}, {"version", in.tool.version}}},
+          {"html_renderer", kDossierHtmlRenderer}};
+}
+
+void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
+  out << RenderHtml(
+      json::parse(DossierJson(in, verdict).dump(2, ' ', false, json::error_handler_t::replace)));
 }
 
 void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
@@ -368,20 +458,20 @@ DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
   } catch (const common::Error& e) {
     throw common::Error("dossier.541", std::string("cannot create the folder: ") + e.what());
   }
-  std::ostringstream html, csv, junit;
-  WriteHtml(in, verdict, html);
-  emit("dossier.html", html.str(), &files.html);
+  std::ostringstream csv, junit;
   WriteEncountersCsv(in, verdict, csv);
   emit("encounters.csv", csv.str(), &files.csv);
   WriteJUnit(in, verdict, junit);
   emit("junit.xml", junit.str(), &files.junit);
-  // dossier.json last: it binds the three above by hash.
+  // dossier.json binds the two above by hash; dossier.html is its rendering,
+  // made from the bytes just written, exactly as `roadtest render` makes it.
   DossierInput bound = in;
-  for (const FileRef* f : {&files.html, &files.csv, &files.junit})
+  for (const FileRef* f : {&files.csv, &files.junit})
     bound.files.push_back({fs::path(f->path).filename().string(), f->sha256});
-  emit("dossier.json",
-       DossierJson(bound, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n",
-       &files.json);
+  const std::string text =
+      DossierJson(bound, verdict).dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+  emit("dossier.json", text, &files.json);
+  emit("dossier.html", RenderHtml(json::parse(text)), &files.html);
   return files;
 }
 

@@ -2,9 +2,12 @@
 // evidence and verdicts as four files for four readers.
 //
 //   dossier.json    schema "roadtest.dossier/1", the record that is signed
-//   dossier.html    for a person: verdict table, then per scenario and
-//                   encounter a plot of both tracks with the CPA and range
-//                   rings, and the score breakdown. Fully offline.
+//   dossier.html    for a person: verdict table, effective thresholds, then
+//                   per scenario one plot of every vessel and per encounter
+//                   range / heading / speed over time and the score
+//                   breakdown. Fully offline, and a pure function of
+//                   dossier.json (RenderHtml): `roadtest render` rebuilds it
+//                   byte for byte and `roadtest verify` checks it.
 //   encounters.csv  one row per encounter of the vessel under test
 //   junit.xml       one testcase per scenario and per category, for CI
 //
@@ -16,6 +19,7 @@
 //   std::string envelope = Sign(ReadFileBytes("out/dossier.json"), key);
 #pragma once
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -31,6 +35,14 @@
 namespace roadtest::reports {
 
 inline constexpr const char* kDossierSchema = "roadtest.dossier/1";
+/// Names the HTML rendering of a dossier (recorded in dossier.json as
+/// "html_renderer"): `roadtest verify` compares dossier.html byte for byte
+/// with its own rendering only when this matches. Bump it with any change to
+/// what RenderHtml writes.
+inline constexpr const char* kDossierHtmlRenderer = "roadtest.dossier-html/2";
+/// At most this many samples per vessel and scenario go into dossier.json's
+/// "tracks" (every k-th sample and the last one, k the smallest stride that fits).
+inline constexpr std::size_t kDossierTrackPoints = 300;
 
 struct SessionInfo {
   std::string id;           ///< unique name of the certification session
@@ -68,9 +80,14 @@ struct ToolInfo {
   std::string version;
 };
 
-/// One sample of a plotted track: time s, x east m, y north m (local frame).
+/// One sample of a plotted track: time s, x east m, y north m (local frame),
+/// heading (compass, deg in [0, 360), 0 = north, clockwise) and speed m/s
+/// (evaluator::State's: along the heading, the ones the maneuver measurement
+/// uses). NaN heading or speed: not known (no heading / speed chart).
 struct TrackPoint {
   double t_s = 0.0, x_m = 0.0, y_m = 0.0;
+  double heading_deg = std::numeric_limits<double>::quiet_NaN();
+  double speed_mps = std::numeric_limits<double>::quiet_NaN();
 };
 /// Vessel id -> its track, in time order.
 using TrackSet = std::map<std::string, std::vector<TrackPoint>>;
@@ -80,6 +97,10 @@ struct DossierInput {
   NamedRef suite;
   Profile profile;               ///< name and sha256 go into the dossier
   evaluator::EvalConfig config;  ///< the effective configuration the encounters were scored with
+  /// The configuration before the profile's evaluation overrides (suite or
+  /// preset): the "base" column of the dossier's threshold table. nullopt:
+  /// not known (the table shows only the effective values and the overrides).
+  std::optional<evaluator::EvalConfig> base_config;
   VesselIdentity vessel;
   std::string truth_mode;  ///< what the vessel under test was given, e.g. "ground-truth", "sensed"
   RunDescription run;
@@ -98,14 +119,25 @@ struct DossierInput {
   /// stalls of the vessel are in the signed record; absent ids: null.
   std::map<std::string, nlohmann::json> proctor_stats;
   ToolInfo tool;
-  /// Tracks for the HTML plots, by scenario id; a scenario without tracks gets no plot.
+  /// Tracks for the plots, by scenario id; they go into dossier.json
+  /// (scenarios[].tracks, decimated to kDossierTrackPoints) so that the HTML
+  /// can be rendered from it. A scenario without tracks gets no plot.
   std::map<std::string, TrackSet> tracks;
 };
 
 /// The dossier document (schema roadtest.dossier/1, docs/certification.md).
 nlohmann::json DossierJson(const DossierInput& in, const RunVerdict& verdict);
 
-/// The HTML page: no external resource of any kind; every text escaped.
+/// dossier.html from a dossier document alone (what DossierJson wrote, as
+/// parsed back from dossier.json): no external resource of any kind, every
+/// text escaped, nothing that the document does not hold (no clock, no
+/// environment), so the same document always gives the same bytes. Throws
+/// common::Error [roadtest.dossier.543] when `dossier` is not an object of
+/// schema roadtest.dossier/1; a missing optional part (tracks, thresholds)
+/// leaves out what needs it.
+std::string RenderHtml(const nlohmann::json& dossier);
+
+/// RenderHtml of DossierJson(in, verdict) as dossier.json would hold it.
 void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& out);
 
 /// One row per encounter of the vessel under test (header line first).
@@ -120,11 +152,13 @@ struct DossierFiles {
   FileRef json, html, csv, junit;
 };
 
-/// Writes dossier.html, encounters.csv and junit.xml, then dossier.json
-/// (2-space indented, trailing newline; its "files" are in.files plus those
-/// three), into `dir` (created if missing), each through a temporary file
-/// and a rename, and returns their paths and hashes. Throws common::Error [roadtest.dossier.541]
-/// naming a file that cannot be written.
+/// Writes encounters.csv and junit.xml, then dossier.json (2-space indented,
+/// trailing newline; its "files" are in.files plus those two), then
+/// dossier.html as RenderHtml of the dossier.json just written (so the two
+/// can never differ; dossier.html is bound by being that rendering, not by a
+/// hash), into `dir` (created if missing), each through a temporary file and
+/// a rename, and returns their paths and hashes. Throws common::Error
+/// [roadtest.dossier.541] naming a file that cannot be written.
 DossierFiles WriteDossierFiles(const std::string& dir, const DossierInput& in,
                                const RunVerdict& verdict);
 

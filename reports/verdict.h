@@ -66,7 +66,11 @@ inline constexpr const char* kReasonDataGaps = "data gaps";
 struct ScenarioOutcome {
   std::string scenario_id;
   /// The role the scenario intends for the vessel under test; nullopt when it intends none.
+  /// With several contacts: the first contact's (kept for compatibility; see intended_roles).
   std::optional<evaluator::Role> intended_role;
+  /// The intended role of the vessel under test toward each contact, by
+  /// contact id; contacts without an intended role are absent.
+  std::map<std::string, evaluator::Role> intended_roles;
   ScenarioStatus status = ScenarioStatus::kCompleted;
   std::string reason;  ///< why not completed; empty when completed
   /// Set when the evaluated role differs from the intended one, e.g.

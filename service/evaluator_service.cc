@@ -117,6 +117,8 @@ struct EvaluatorService::Impl {
   std::ostream& out;
   reports::Profile profile;
   evaluator::EvalConfig config;
+  // Before the profile's overrides: the base column of the dossier's threshold table.
+  evaluator::EvalConfig base_config;
   std::optional<reports::PrivateKey> key;
 
   std::optional<idl::Participant> dds;
@@ -147,6 +149,7 @@ struct EvaluatorService::Impl {
         !o.config_path.empty() ? evaluator::LoadConfigFile(o.config_path, o.preset)
                                : evaluator::Preset(o.preset.empty() ? "ship" : o.preset);
     config = reports::EffectiveConfig(profile, base);
+    base_config = base;
     if (!o.key_path.empty()) key = reports::LoadPrivateKey(o.key_path);
     if (!o.scenario_list_path.empty()) {
       std::istringstream ids(reports::ReadFileBytes(o.scenario_list_path));
@@ -395,6 +398,7 @@ struct EvaluatorService::Impl {
     so.scenario_id = s.id;
     for (const auto& [contact, role] : s.intended) {
       if (!so.intended_role) so.intended_role = role;
+      so.intended_roles[contact] = role;
       for (const auto& e : score->encounters)
         if (e.contact == contact && e.role != role) {
           const std::string m = "intended " + std::string(evaluator::RoleName(role)) + " toward " +
@@ -488,6 +492,7 @@ struct EvaluatorService::Impl {
     in.suite = {suite_name, suite_sha};
     in.profile = profile;
     in.config = config;
+    in.base_config = base_config;
     if (vessel) in.vessel = *vessel;
     in.truth_mode = truth_mode;
     in.tool = {"roadtest", ROADTEST_VERSION};

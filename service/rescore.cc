@@ -34,9 +34,11 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   for (const auto& t : log.tracks) {
     auto& pts = out.tracks[t.info().id];
     const std::size_t stride = std::max<std::size_t>(1, t.size() / 400);
-    for (std::size_t i = 0; i < t.size(); i += stride)
-      pts.push_back({t[i].t_s, t[i].pos_m.x(), t[i].pos_m.y()});
-    if (!t.empty()) pts.push_back({t.back().t_s, t.back().pos_m.x(), t.back().pos_m.y()});
+    auto point = [](const evaluator::State& s) {
+      return reports::TrackPoint{s.t_s, s.pos_m.x(), s.pos_m.y(), s.heading_deg, s.speed_mps};
+    };
+    for (std::size_t i = 0; i < t.size(); i += stride) pts.push_back(point(t[i]));
+    if (!t.empty()) pts.push_back(point(t.back()));
   }
   return out;
 }

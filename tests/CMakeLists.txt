@@ -47,7 +47,7 @@ roadtest_test(NAME track_csv_writer_test SRCS io/track_csv_writer_test.cc DEPS r
 
 # ------------------------------------------------------------ dossier
 # Golden files in tests/reports/golden/.
-foreach(unit signing profile verdict dossier commands certification)
+foreach(unit signing profile verdict dossier dossier_html commands certification)
   roadtest_test(NAME reports_${unit}_test SRCS reports/${unit}_test.cc
     DEPS roadtest::dossier roadtest::evaluation_report roadtest::sha256 LABELS unit)
 endforeach()

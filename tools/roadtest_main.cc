@@ -282,6 +282,12 @@ int Main(int argc, char** argv) {
   verify->add_flag("--rescore", verify_rescore,
                    "Also recompute every score from the recorded track logs");
 
+  std::string render_dossier, render_out;
+  CLI::App* render = app.add_subcommand(
+      "render", "Render dossier.html from a dossier.json alone (byte for byte what run wrote)");
+  render->add_option("DOSSIER_JSON", render_dossier, "dossier.json")->required();
+  render->add_option("-o,--out", render_out, "Output HTML file (default: stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -311,6 +317,8 @@ int Main(int argc, char** argv) {
   if (ca_issue->parsed())
     return tools::RunCaIssue(ca_dir, issue_session, issue_out, std::cout, std::cerr);
   if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
+  if (render->parsed())
+    return roadtest::reports::RunRender(render_dossier, render_out, std::cout, std::cerr);
   if (verify->parsed())
     return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
                                    std::cerr);

@@ -4,7 +4,8 @@
 //     signed it passes the signature check but not `verify --rescore`, which
 //     recomputes the verdict from the logs and the signed profile;
 //   * every file the run ships is bound by the signature: an edit to
-//     encounters.csv, dossier.html, junit.xml or the proctor's files fails
+//     encounters.csv, dossier.html (the rendering of the signed dossier.json),
+//     junit.xml or the proctor's files fails
 //     plain `verify`;
 //   * the certification profile needs the certifier's key (given with --key,
 //     held outside the run folder, private) and DDS Security: without them
@@ -94,9 +95,13 @@ TEST(Trust, EveryShippedFileIsBoundBySignature) {
   ASSERT_NE(r.exit_code, 2) << r.output;
   const Result ok = Verify(out, false);
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
-  // 2 proctor track logs + 2 event logs + outcome.json, dossier.html,
-  // encounters.csv, junit.xml, the manifest and 2 observed logs = 11.
-  EXPECT_NE(ok.output.find("11 shipped file(s) match the signed SHA-256"), std::string::npos)
+  // 2 proctor track logs + 2 event logs + outcome.json, encounters.csv,
+  // junit.xml, the manifest and 2 observed logs = 10; dossier.html is checked
+  // as the rendering of the signed dossier.json.
+  EXPECT_NE(ok.output.find("10 shipped file(s) match the signed SHA-256"), std::string::npos)
+      << ok.output;
+  EXPECT_NE(ok.output.find(out + "/dossier.html is the rendering of the signed dossier"),
+            std::string::npos)
       << ok.output;
 
   for (const char* rel : {"encounters.csv", "dossier.html", "junit.xml", "proctor/outcome.json",
@@ -110,7 +115,9 @@ TEST(Trust, EveryShippedFileIsBoundBySignature) {
     Spit(path, edited);
     const Result bad = Verify(out, false);
     EXPECT_EQ(bad.exit_code, 1) << bad.output;
-    EXPECT_NE(bad.output.find(path + " differs from the SHA-256 the signed dossier binds"),
+    EXPECT_NE(bad.output.find(rel == std::string("dossier.html")
+                                  ? path + " is not the rendering of the signed dossier.json"
+                                  : path + " differs from the SHA-256 the signed dossier binds"),
               std::string::npos)
         << bad.output;
     Spit(path, original);

@@ -102,8 +102,10 @@ TEST(VerifyCommand, ValidDossierExitsZero) {
                 "certification\nverdict: overall PASS; V PASS; XI PASS\n" +
                 (d / "out" / "dossier.json").string() +
                 " is the signed payload\n"
-                // dossier.html, encounters.csv, junit.xml; no track log manifest here.
-                "3 shipped file(s) match the signed SHA-256\n");
+                // encounters.csv, junit.xml; no track log manifest here.
+                "2 shipped file(s) match the signed SHA-256\n" +
+                (d / "out" / "dossier.html").string() +
+                " is the rendering of the signed dossier\n");
 }
 
 TEST(VerifyCommand, InvalidCasesExitOne) {
@@ -153,6 +155,44 @@ TEST(VerifyCommand, InvalidCasesExitOne) {
   EXPECT_EQ(r.err, "invalid: " + not_dossier +
                        ": the signed payload is not a roadtest dossier (schema \"x/1\", expected "
                        "\"roadtest.dossier/1\")\n");
+}
+
+// dossier.html is bound as the rendering of the signed dossier.json: one byte
+// changed is invalid, the file restored is valid again, no file is said.
+TEST(VerifyCommand, ChecksDossierHtmlIsTheRenderingOfTheSignedDossier) {
+  const fs::path d = TempDir("verify-html");
+  const std::string key = (d / "k").string();
+  ASSERT_EQ(Keygen(key).rc, 0);
+  const std::string env = SignedDossier(d / "out", key);
+  const std::string html = (d / "out" / "dossier.html").string();
+  const std::string original = ReadFileBytes(html);
+  ASSERT_EQ(VerifyCmd(env, key + ".pub").rc, 0);
+
+  std::string edited = original;
+  const std::size_t at = edited.find("PASS</span>");
+  ASSERT_NE(at, std::string::npos);
+  edited[at] = 'F';  // "FASS": one byte
+  std::ofstream(html, std::ios::binary) << edited;
+  Ran r = VerifyCmd(env, key + ".pub");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.err, "invalid: " + html +
+                       " is not the rendering of the signed dossier.json (sha256 " +
+                       common::Sha256Hex(edited) + ", rendering " + common::Sha256Hex(original) +
+                       "); `roadtest render dossier.json -o FILE` rebuilds it from the signed "
+                       "record\n");
+
+  std::ofstream(html, std::ios::binary) << original;
+  r = VerifyCmd(env, key + ".pub");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find(html + " is the rendering of the signed dossier\n"), std::string::npos);
+
+  fs::remove(html);
+  r = VerifyCmd(env, key + ".pub");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("no " + html +
+                       " present, not checked (`roadtest render` rebuilds it from the signed "
+                       "dossier.json)\n"),
+            std::string::npos);
 }
 
 TEST(VerifyCommand, FileProblemsExitTwo) {

@@ -1,7 +1,8 @@
 // Confirms the dossier files of reports/dossier.h: dossier.json carries every
 // required key and the encounters behind each verdict; dossier.html is
 // offline (no URL, script, link or external reference), escapes text and
-// plots each encounter with tracks as SVG; encounters.csv has one row per
+// plots each scenario and encounter with tracks as SVG (more in
+// dossier_html_test.cc); encounters.csv has one row per
 // encounter; junit.xml is well formed and its counts match its testcases.
 // junit.xml and encounters.csv are golden files (tests/reports/golden/;
 // regenerate with ROADTEST_UPDATE_GOLDEN=1 and review the diff).
@@ -217,17 +218,21 @@ TEST(DossierHtml, IsOfflineEscapedAndPlotsEncounters) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   // The verdict table comes before the scenarios.
   EXPECT_LT(html.find("Verdict by category"), html.find("<h2>Scenarios</h2>"));
-  // Two scenarios have tracks, one encounter each: two plots.
-  EXPECT_EQ(Count(html, "<svg"), 2);
-  EXPECT_EQ(Count(html, "</svg>"), 2);
-  EXPECT_EQ(Count(html, "<polyline"), 4);
-  // Range rings in the colours of Fig. 3 / 17, around own at CPA: own at
-  // (0, 0), tgt at (300, 0) at 500 s -> a 300 m CPA line.
-  EXPECT_EQ(Count(html, "stroke=\"#2e9d3a\""), 2);  // R_min green
-  EXPECT_EQ(Count(html, "stroke=\"#f08c00\""), 2);  // R_nm orange
-  EXPECT_EQ(Count(html, "stroke=\"#d62828\""), 2);  // R_col red
-  EXPECT_NE(html.find("<title>R_min 926 m</title>"), std::string::npos);
-  EXPECT_NE(html.find("CPA 1000 m at 500.0 s"), std::string::npos);
+  // Two scenarios have tracks, one encounter each: two scenario plots, each with both tracks,
+  // and two range charts (the tracks have no heading or speed: no heading or speed chart).
+  EXPECT_EQ(Count(html, "<svg class=\"map\""), 2);
+  EXPECT_EQ(Count(html, "<svg class=\"chart range\""), 2);
+  EXPECT_EQ(Count(html, "<svg class=\"chart heading\""), 0);
+  EXPECT_EQ(Count(html, "<svg"), Count(html, "</svg>"));
+  EXPECT_EQ(Count(html, "class=\"track\""), 4);
+  // Range rings in the colours of Fig. 3 / 17 around own at CPA: own at (0, 0), tgt at
+  // (300, 0) at 500 s -> a 300 m CPA line.
+  EXPECT_EQ(Count(html, "class=\"ring r-min\""), 2);  // R_min green
+  EXPECT_EQ(Count(html, "class=\"ring r-nm\""), 2);   // R_nm orange
+  EXPECT_EQ(Count(html, "class=\"ring r-col\""), 2);  // R_col red
+  EXPECT_EQ(Count(html, "class=\"ring r-pref\""), 2);
+  EXPECT_NE(html.find("<title>R_min 926 m around own at CPA with tgt</title>"), std::string::npos);
+  EXPECT_NE(html.find("<th>CPA</th><td>1000 m at 500.0 s"), std::string::npos);
   // Escaping of every text from the inputs.
   EXPECT_NE(html.find("ACME &lt;b&gt;Marine&lt;/b&gt; &amp; Sons"), std::string::npos);
   EXPECT_EQ(html.find("<b>Marine"), std::string::npos);
@@ -238,6 +243,7 @@ TEST(DossierHtml, IsOfflineEscapedAndPlotsEncounters) {
   // Score breakdown and verdicts.
   EXPECT_NE(html.find("delayed-action"), std::string::npos);
   EXPECT_EQ(Count(html, "No track data for a plot."), 14);  // 16 encounters, 2 with tracks
+  EXPECT_EQ(Count(html, "No track data for a plot of the scenario."), 15);  // 17 scenarios
   EXPECT_NE(html.find("class=\"verdict fail\">FAIL"), std::string::npos);
   EXPECT_NE(html.find("class=\"verdict not-evaluated\">NOT EVALUATED"), std::string::npos);
 }
@@ -305,13 +311,13 @@ TEST(DossierFiles, WritesFourFilesWithTheirHashes) {
   EXPECT_EQ(fs::path(f.json.path).filename(), "dossier.json");
   EXPECT_EQ(fs::path(f.junit.path).filename(), "junit.xml");
   const std::string text = ReadFileBytes(f.json.path);
-  // dossier.json binds the other three, written first, by their hashes.
+  // dossier.json binds the CSV and JUnit files, written first, by their hashes; dossier.html
+  // is its rendering.
   DossierInput bound = in;
-  bound.files = {{"dossier.html", f.html.sha256},
-                 {"encounters.csv", f.csv.sha256},
-                 {"junit.xml", f.junit.sha256}};
+  bound.files = {{"encounters.csv", f.csv.sha256}, {"junit.xml", f.junit.sha256}};
   EXPECT_EQ(json::parse(text), DossierJson(bound, v));
-  EXPECT_EQ(json::parse(text)["files"][2],
+  EXPECT_EQ(ReadFileBytes(f.html.path), RenderHtml(json::parse(text)));
+  EXPECT_EQ(json::parse(text)["files"][1],
             json({{"path", "junit.xml"}, {"sha256", Sha256HexOfFile(f.junit.path)}}));
   EXPECT_EQ(text.back(), '\n');
   // Private whatever the umask: owner read/write only.
