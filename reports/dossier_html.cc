@@ -183,6 +183,8 @@ Ranges RangesOf(const json& d) {
 
 // ------------------------------------------------------------ SVG helpers
 
+constexpr double kMapSizePx = 640.0;  // the scenario plot's square
+
 std::string F(double v) { return Fixed(v, 1); }
 
 // 1, 2 or 5 x 10^k: the smallest such step that cuts `span` into at most `max_steps`.
@@ -211,6 +213,14 @@ double ScaleBar(double span_m) {
   for (double m : {5.0, 2.0, 1.0})
     if (m * p <= target) return m * p;
   return p;
+}
+
+// A label `dx` to the right of x, or as far to its left ending there when it would run past
+// the map's right edge: the x attribute and text-anchor.
+std::string MapLabelAt(double x, double dx, std::size_t chars, double font_px) {
+  const double w = 0.6 * font_px * static_cast<double>(chars);
+  if (x + dx + w <= kMapSizePx - 2) return "x=\"" + F(x + dx) + "\"";
+  return "x=\"" + F(x - dx) + "\" text-anchor=\"end\"";
 }
 
 // A polyline per run of finite points (a NaN breaks the line).
@@ -273,7 +283,7 @@ struct Ring {
   const char* colour;
 };
 
-constexpr double kMapSize = 640.0, kMapMargin = 30.0, kLegendWidth = 270.0;
+constexpr double kMapSize = kMapSizePx, kMapMargin = 30.0, kLegendWidth = 270.0;
 
 // What the parts of one scenario plot share: its vessels, encounters and the map's frame.
 struct Map {
@@ -366,10 +376,10 @@ void MapTracks(const Map& m, std::ostream& out) {
             << "\" y=\"" << F(m.Y(p->y) - 4) << "\" font-size=\"9\" fill=\"" << it->second << "\">"
             << Num0(s) << " s</text>\n";
     out << "<rect x=\"" << F(m.X(t.x.front()) - 3.5) << "\" y=\"" << F(m.Y(t.y.front()) - 3.5)
-        << "\" width=\"7\" height=\"7\" fill=\"" << it->second << "\"/>\n<text x=\""
-        << F(m.X(t.x.front()) + 7) << "\" y=\"" << F(m.Y(t.y.front()) + 14)
-        << "\" font-size=\"12\" font-weight=\"bold\" fill=\"" << it->second << "\">" << H(it->first)
-        << "</text>\n";
+        << "\" width=\"7\" height=\"7\" fill=\"" << it->second << "\"/>\n<text "
+        << MapLabelAt(m.X(t.x.front()), 7, it->first.size(), 12) << " y=\""
+        << F(m.Y(t.y.front()) + 14) << "\" font-size=\"12\" font-weight=\"bold\" fill=\""
+        << it->second << "\">" << H(it->first) << "</text>\n";
   }
 }
 
@@ -386,9 +396,10 @@ void MapMarkers(const Map& m, std::ostream& out) {
       for (const Sample& s : {*p, *q})
         out << "<circle cx=\"" << F(m.X(s.x)) << "\" cy=\"" << F(m.Y(s.y))
             << "\" r=\"3.5\" fill=\"#000\"/>\n";
-      out << "<text x=\"" << F(m.X(q->x) + 8) << "\" y=\"" << F(m.Y(q->y) + 4)
-          << "\" font-size=\"11\">CPA " << H(e.contact) << " " << Fixed(e.r_cpa, 0) << " m, "
-          << Fixed(e.t_cpa, 0) << " s</text>\n";
+      const std::string label =
+          "CPA " + e.contact + " " + Fixed(e.r_cpa, 0) + " m, " + Fixed(e.t_cpa, 0) + " s";
+      out << "<text " << MapLabelAt(m.X(q->x), 8, label.size(), 11) << " y=\"" << F(m.Y(q->y) + 4)
+          << "\" font-size=\"11\">" << H(label) << "</text>\n";
     }
     if (!e.t_maneuver || !m.own) continue;
     if (const auto v = At(*m.own, *e.t_maneuver)) {

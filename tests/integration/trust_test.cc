@@ -76,6 +76,17 @@ TEST(Trust, ForgedPassReSignedWithTheRunsKeyFailsRescore) {
   const auto key =
       roadtest::reports::LoadPrivateKey(ConfigHome() + "/roadtest/development-key.pem");
   Spit(out + "/dossier.json.dsse", roadtest::reports::Sign(body, key) + "\n");
+  // dossier.html still shows the FAIL: plain verify sees it is not the
+  // rendering of the signed dossier.
+  const Result stale = Verify(out, false);
+  EXPECT_EQ(stale.exit_code, 1) << stale.output;
+  EXPECT_NE(stale.output.find("dossier.html is not the rendering of the signed dossier.json"),
+            std::string::npos)
+      << stale.output;
+  // The forger renders it anew: the signature and every file check out.
+  ASSERT_EQ(
+      Sh(Bin() + "/roadtest render " + out + "/dossier.json -o " + out + "/dossier.html").exit_code,
+      0);
   const Result plain = Verify(out, false);
   EXPECT_EQ(plain.exit_code, 0) << plain.output;
 
