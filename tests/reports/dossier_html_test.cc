@@ -7,6 +7,7 @@
 // the intended and scored role of every contact; every failing finding. And
 // that dossier.html is a pure function of dossier.json: `roadtest render`
 // (RunRender) rebuilds the written file byte for byte.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/sha256.h"
 #include "reports/commands.h"
 #include "reports/dossier.h"
 #include "reports/signing.h"
@@ -66,6 +68,7 @@ DossierInput ThreeVesselInput() {
   in.profile =
       LoadProfileFile(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/development.json");
   in.profile.evaluation = {{"ranges_m", {{"preferred", 80}}}};
+  in.profile.sha256 = std::string(64, 'c');  // the golden page does not follow the file's bytes
   in.base_config = evaluator::Preset("usv");
   in.config = EffectiveConfig(in.profile, *in.base_config);
   in.vessel = {.vessel_id = "own", .vendor = "ACME", .vessel_name = "Trial"};
@@ -229,6 +232,32 @@ TEST(DossierRender, RebuildsTheWrittenHtmlByteForByte) {
   ASSERT_EQ(d["files"].size(), 2u);
   EXPECT_EQ(d["files"][0]["path"], "encounters.csv");
   EXPECT_EQ(d["files"][1]["path"], "junit.xml");
+}
+
+// dossier.html of the 3-vessel input is a golden file (tests/reports/golden/dossier.html;
+// regenerate with ROADTEST_UPDATE_GOLDEN=1 and review the diff), and the rendering is pinned to
+// its name: golden/dossier.html.renderer holds "kDossierHtmlRenderer sha256-of-the-golden".
+// A change to the rendering under the same name fails even when the golden is regenerated, so
+// that `roadtest verify` never compares a page against a different rendering of one name.
+TEST(DossierRender, GoldenPageAndItsRendererName) {
+  const std::string html = Html(ThreeVesselInput());
+  const std::string dir = std::string(ROADTEST_SOURCE_DIR) + "/tests/reports/golden/";
+  const std::string pin = std::string(kDossierHtmlRenderer) + " " + common::Sha256Hex(html) + "\n";
+  std::string pinned;
+  if (fs::exists(dir + "dossier.html.renderer"))
+    pinned = ReadFileBytes(dir + "dossier.html.renderer");
+  const bool same_name = pinned.rfind(std::string(kDossierHtmlRenderer) + " ", 0) == 0;
+  if (std::getenv("ROADTEST_UPDATE_GOLDEN") && (!same_name || pinned == pin)) {
+    std::ofstream(dir + "dossier.html", std::ios::binary) << html;
+    std::ofstream(dir + "dossier.html.renderer", std::ios::binary) << pin;
+    pinned = pin;
+  }
+  EXPECT_EQ(pinned, pin)
+      << "dossier.html changed: if the rendering did, bump kDossierHtmlRenderer in "
+         "reports/dossier.h; if only this test's input did (development.json), delete "
+         "golden/dossier.html.renderer; then regenerate with ROADTEST_UPDATE_GOLDEN=1";
+  ASSERT_TRUE(fs::exists(dir + "dossier.html"));
+  EXPECT_EQ(ReadFileBytes(dir + "dossier.html"), html) << "golden dossier.html differs";
 }
 
 TEST(DossierRender, RefusesWhatIsNotADossier) {
