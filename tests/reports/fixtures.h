@@ -13,7 +13,7 @@ namespace roadtest::reports::testing {
 
 /// A fresh, empty folder for one test under build/tests/reports/tmp/NAME.
 inline std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path d =
+  std::filesystem::path d =
       std::filesystem::path(ROADTEST_BINARY_DIR) / "tests" / "reports" / "tmp" / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
