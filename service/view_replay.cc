@@ -234,6 +234,10 @@ json RunReplay(const std::string& run_dir) {
         if (c.contains("intended_role") && c["intended_role"].is_string())
           s["intended"][cid] = c["intended_role"];
       }
+    // The dossier's own per-contact roles (every contact's, since dossier.html/2).
+    if (sc.contains("intended_roles") && sc["intended_roles"].is_object())
+      for (const auto& [cid, role] : sc["intended_roles"].items())
+        if (role.is_string()) s["intended"][cid] = role;
     if (!fs::exists(log)) s["note"] = "no observed track log " + log;
     out["scenarios"].push_back(std::move(s));
   }
