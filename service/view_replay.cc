@@ -262,6 +262,7 @@ json EvaluationReplay(const std::vector<std::string>& tracks, const std::string&
     lo.resample_period_s = opts["ais_resample_s"].get<double>();
   if (opts.contains("ships") && opts["ships"].is_string()) lo.ships_path = opts["ships"];
   std::vector<std::pair<std::string, evaluator::io::Format>> files;
+  files.reserve(tracks.size());
   for (const auto& f : tracks) files.emplace_back(f, evaluator::io::DetectFormat(f));
   evaluator::io::LoadedLog log;
   const bool all_ais = std::all_of(files.begin(), files.end(), [](const auto& f) {

@@ -275,6 +275,76 @@ std::optional<int> RunScenario(const ScenarioCommands& c) {
   return std::nullopt;
 }
 
+// `roadtest ca init|issue`, `keygen`, `verify` and `render`: the certifier's
+// keys, credentials and the dossier's checks.
+struct TrustCommands {
+  std::string ca_dir, issue_session, issue_out, keygen_out;
+  std::string verify_envelope, verify_key, render_dossier, render_out;
+  bool verify_rescore = false;
+  CLI::App *ca_init = nullptr, *ca_issue = nullptr, *keygen = nullptr, *verify = nullptr,
+           *render = nullptr;
+};
+
+void AddTrust(CLI::App& app, TrustCommands* t) {
+  CLI::App* ca = app.add_subcommand("ca", "The road-test certificate authority (DDS Security)");
+  ca->require_subcommand(1);
+  t->ca_init = ca->add_subcommand("init", "Create the road-test CA");
+  t->ca_init->add_option("--dir", t->ca_dir, "Folder (default ~/.config/roadtest/ca)");
+  t->ca_issue = ca->add_subcommand(
+      "issue",
+      "Issue a session's DDS Security credentials ahead of `roadtest run --session S`, for a "
+      "vessel on its own computer (copy OUT/vessel there, ROADTEST_SECURITY=that folder)");
+  t->ca_issue->add_option("--dir", t->ca_dir, "The CA's folder (default ~/.config/roadtest/ca)");
+  t->ca_issue->add_option("--session", t->issue_session, "Session id of the coming run")
+      ->required();
+  t->ca_issue->add_option("--out", t->issue_out, "Folder for proctor/, evaluator/ and vessel/")
+      ->required();
+
+  t->keygen = app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
+  t->keygen->add_option("--out", t->keygen_out, "Private key path; the public key goes to PATH.pub")
+      ->required();
+
+  t->verify = app.add_subcommand("verify", "Verify a signed dossier (exit 0 valid, 1 invalid)");
+  t->verify->add_option("DOSSIER", t->verify_envelope, "dossier.json.dsse")->required();
+  t->verify->add_option("--key", t->verify_key, "Public key PEM")->required();
+  t->verify->add_flag("--rescore", t->verify_rescore,
+                      "Also recompute every score from the recorded track logs");
+
+  t->render = app.add_subcommand(
+      "render", "Render dossier.html from a dossier.json alone (byte for byte what run wrote)");
+  t->render->add_option("DOSSIER_JSON", t->render_dossier, "dossier.json")->required();
+  t->render->add_option("-o,--out", t->render_out, "Output HTML file (default: stdout)");
+}
+
+// The exit status of the trust command that was parsed, if one was.
+std::optional<int> RunTrust(const TrustCommands& t) {
+  namespace tools = roadtest::tools;
+  if (t.ca_init->parsed()) return tools::RunCaInit(t.ca_dir, std::cout, std::cerr);
+  if (t.ca_issue->parsed())
+    return tools::RunCaIssue(t.ca_dir, t.issue_session, t.issue_out, std::cout, std::cerr);
+  if (t.keygen->parsed()) return roadtest::reports::RunKeygen(t.keygen_out, std::cout, std::cerr);
+  if (t.render->parsed())
+    return roadtest::reports::RunRender(t.render_dossier, t.render_out, std::cout, std::cerr);
+  if (t.verify->parsed())
+    return tools::RunVerifyCommand(t.verify_envelope, t.verify_key, t.verify_rescore, std::cout,
+                                   std::cerr);
+  return std::nullopt;
+}
+
+// `roadtest evaluator`: its network and --view flags resolved, then the service.
+int RunEvaluatorCommand(roadtest::service::EvaluatorOptions es, const LogFlags& log,
+                        const NetworkFlags& net, const roadtest::tools::ViewFlags& view) {
+  if (!ResolveNetwork(net, &es.network)) return 2;
+  try {
+    es.view = view.Options();
+    es.view_linger_s = view.linger_s;
+  } catch (const roadtest::common::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return roadtest::tools::RunEvaluatorService(es, log, std::cout, std::cerr);
+}
+
 int Main(int argc, char** argv) {
   CLI::App app{"roadtest: a COLREGS certification road test for autonomous vessels"};
   app.require_subcommand(1);
@@ -296,44 +366,11 @@ int Main(int argc, char** argv) {
   roadtest::tools::RunOptions ro;
   CLI::App* run = AddRun(app, &ro, &ro_net);
 
-  std::string ca_dir;
-  CLI::App* ca = app.add_subcommand("ca", "The road-test certificate authority (DDS Security)");
-  ca->require_subcommand(1);
-  CLI::App* ca_init = ca->add_subcommand("init", "Create the road-test CA");
-  ca_init->add_option("--dir", ca_dir, "Folder (default ~/.config/roadtest/ca)");
-  std::string issue_session, issue_out;
-  CLI::App* ca_issue = ca->add_subcommand(
-      "issue",
-      "Issue a session's DDS Security credentials ahead of `roadtest run --session S`, for a "
-      "vessel on its own computer (copy OUT/vessel there, ROADTEST_SECURITY=that folder)");
-  ca_issue->add_option("--dir", ca_dir, "The CA's folder (default ~/.config/roadtest/ca)");
-  ca_issue->add_option("--session", issue_session, "Session id of the coming run")->required();
-  ca_issue->add_option("--out", issue_out, "Folder for proctor/, evaluator/ and vessel/")
-      ->required();
-
   roadtest::tools::ViewCommandOptions vw;
   CLI::App* view = AddView(app, &vw);
 
-  std::string keygen_out;
-  CLI::App* keygen =
-      app.add_subcommand("keygen", "Generate an Ed25519 signing key (KEY and KEY.pub)");
-  keygen->add_option("--out", keygen_out, "Private key path; the public key goes to PATH.pub")
-      ->required();
-
-  std::string verify_envelope, verify_key;
-  bool verify_rescore = false;
-  CLI::App* verify =
-      app.add_subcommand("verify", "Verify a signed dossier (exit 0 valid, 1 invalid)");
-  verify->add_option("DOSSIER", verify_envelope, "dossier.json.dsse")->required();
-  verify->add_option("--key", verify_key, "Public key PEM")->required();
-  verify->add_flag("--rescore", verify_rescore,
-                   "Also recompute every score from the recorded track logs");
-
-  std::string render_dossier, render_out;
-  CLI::App* render = app.add_subcommand(
-      "render", "Render dossier.html from a dossier.json alone (byte for byte what run wrote)");
-  render->add_option("DOSSIER_JSON", render_dossier, "dossier.json")->required();
-  render->add_option("-o,--out", render_out, "Output HTML file (default: stdout)");
+  TrustCommands tc;
+  AddTrust(app, &tc);
 
   try {
     app.parse(argc, argv);
@@ -345,38 +382,20 @@ int Main(int argc, char** argv) {
   const std::string self = std::filesystem::canonical("/proc/self/exe").string();
   // A road test's evidence, keys and credentials are the certifier's: every
   // file and folder it creates is private, whatever the caller's umask.
-  if (proctor->parsed() || evaluator->parsed() || run->parsed() || ca_init->parsed() ||
-      ca_issue->parsed() || keygen->parsed())
+  if (proctor->parsed() || evaluator->parsed() || run->parsed() || tc.ca_init->parsed() ||
+      tc.ca_issue->parsed() || tc.keygen->parsed())
     ::umask(077);
   if (evaluate->parsed()) return tools::RunEvaluate(ev, std::cout, std::cerr);
   if (proctor->parsed())
     return ResolveNetwork(pr_net, &pr.proctor.network) ? tools::RunProctor(pr, std::cout, std::cerr)
                                                        : 2;
   if (const std::optional<int> rc = RunScenario(sc)) return *rc;
-  if (evaluator->parsed()) {
-    if (!ResolveNetwork(es_net, &es.network)) return 2;
-    try {
-      es.view = es_view.Options();
-      es.view_linger_s = es_view.linger_s;
-    } catch (const roadtest::common::Error& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    }
-    return tools::RunEvaluatorService(es, es_log, std::cout, std::cerr);
-  }
+  if (evaluator->parsed()) return RunEvaluatorCommand(es, es_log, es_net, es_view);
   if (view->parsed()) return tools::RunView(vw, std::cout, std::cerr);
   if (run->parsed())
     return ResolveNetwork(ro_net, &ro.network) ? tools::RunRoadTest(ro, self, std::cout, std::cerr)
                                                : 2;
-  if (ca_init->parsed()) return tools::RunCaInit(ca_dir, std::cout, std::cerr);
-  if (ca_issue->parsed())
-    return tools::RunCaIssue(ca_dir, issue_session, issue_out, std::cout, std::cerr);
-  if (keygen->parsed()) return roadtest::reports::RunKeygen(keygen_out, std::cout, std::cerr);
-  if (render->parsed())
-    return roadtest::reports::RunRender(render_dossier, render_out, std::cout, std::cerr);
-  if (verify->parsed())
-    return tools::RunVerifyCommand(verify_envelope, verify_key, verify_rescore, std::cout,
-                                   std::cerr);
+  if (const std::optional<int> rc = RunTrust(tc)) return *rc;
   return 2;
 }
 

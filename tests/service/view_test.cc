@@ -28,7 +28,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d =
+  fs::path d =
       fs::path(::testing::TempDir()) / ("view-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
@@ -238,7 +238,7 @@ TEST(ViewReplay, TracksKeepASampleASecondAndTheEnds) {
 
 // A run folder as `roadtest run` leaves it, reduced to what the replay reads.
 fs::path RunDir() {
-  const fs::path d = TempDir("run");
+  fs::path d = TempDir("run");
   std::string csv = "time,id,x,y,heading,speed\n";
   for (int k = 0; k <= 20; ++k) {
     const double t = 5.0 * k;
