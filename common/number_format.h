@@ -26,6 +26,12 @@ inline std::string FormatNumber(double v) {
   return os.str();
 }
 
+/// "1 encounter", "2 encounters", "0 encounters": a count with its noun in
+/// agreement, for messages and reports.
+inline std::string CountOf(long long n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 /// Longest text FormatExact can return (sign, 17 digits, point, exponent).
 inline constexpr std::size_t kMaxExactChars = 32;
 

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "common/number_format.h"
 #include "evaluator/explanation.h"
 
 namespace roadtest::evaluator {
@@ -33,9 +34,8 @@ std::string FixedOr(const std::optional<double>& v, int decimals, const char* no
   return v ? Fixed(*v, decimals) : none;
 }
 
-// "1 encounter", "2 encounters", "0 encounters".
 std::string Count(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
+  return common::CountOf(static_cast<long long>(n), one, many);
 }
 
 // The UTC instant `t_s` seconds after `utc_start` ("2020-01-01T04:19:48Z"),

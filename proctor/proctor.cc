@@ -434,8 +434,8 @@ class Proctor::ScenarioRun {
       if (st.current_count >= o_.observers) return;
       std::this_thread::sleep_for(kObserverMatchPoll);
     }
-    spdlog::warn("scenario {}: fewer than {} evaluator(s) matched within {} s", sc_.id,
-                 o_.observers, o_.join_timeout_s);
+    spdlog::warn("scenario {}: fewer than {} matched within {} s", sc_.id,
+                 common::CountOf(o_.observers, "evaluator", "evaluators"), o_.join_timeout_s);
   }
 
   // Contacts are placed relative to the VUT's actual start: at once when the

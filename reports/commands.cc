@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/number_format.h"
 #include "common/sha256.h"
 #include "reports/dossier.h"
 #include "reports/signing.h"
@@ -130,7 +131,9 @@ int CheckShippedFiles(const nlohmann::json& dossier, const std::string& keyid,
     }
   }
   if (bad > 0) return kExitInvalid;
-  out << checked << " shipped file(s) match the signed SHA-256";
+  out << common::CountOf(static_cast<long long>(checked), "shipped file matches",
+                         "shipped files match")
+      << " the signed SHA-256";
   if (!absent.empty()) {
     out << "; not present, not checked:";
     for (const auto& a : absent) out << " " << a;

@@ -16,10 +16,6 @@ using internal::Measured;
 
 std::string Pct(double threshold) { return common::FormatNumber(threshold) + " %"; }
 
-std::string Plural(int n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
 std::string Label(const ScenarioOutcome& s, const evaluator::EncounterResult& r) {
   return "scenario " + s.scenario_id + ": " + r.vessel + " vs " + r.contact +
          (r.meeting > 1 ? " #" + std::to_string(r.meeting) : "") + " (" +
@@ -106,12 +102,12 @@ void ScenarioChecks(const RunDescription& run, std::vector<Check>* checks) {
                        {}});
   }
   if (all)
-    checks->push_back({"scenarios-complete",
-                       Verdict::kPass,
-                       "all " +
-                           Plural(static_cast<int>(run.scenarios.size()), "scenario", "scenarios") +
-                           " completed",
-                       {}});
+    checks->push_back(
+        {"scenarios-complete",
+         Verdict::kPass,
+         "all " + common::CountOf(static_cast<int>(run.scenarios.size()), "scenario", "scenarios") +
+             " completed",
+         {}});
 }
 
 // Threshold min_mean_compliance_pct: the mean compliance over scored encounters with a rule.
@@ -214,7 +210,7 @@ void CoverageChecks(const CategoryProfile& cp, const CategoryStats& st,
     checks->push_back({std::string("coverage.") + evaluator::RoleName(role),
                        have < need ? Verdict::kInconclusive : Verdict::kPass,
                        std::string("coverage: ") + evaluator::RoleName(role) + " " +
-                           Plural(have, "encounter", "encounters") +
+                           common::CountOf(have, "encounter", "encounters") +
                            (have < need ? " < " : " >= ") + std::to_string(need) + " required",
                        {}});
   }
@@ -246,10 +242,11 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
                        evaluator::RoleName(*s.intended_role) +
                        ", but the vessel under test had no encounter");
     if (s.status != ScenarioStatus::kCompleted && !s.encounters.empty())
-      notes->push_back("scenario " + s.scenario_id + ": " +
-                       Plural(static_cast<int>(s.encounters.size()), "encounter", "encounters") +
-                       " not scored (scenario " + ScenarioStatusName(s.status) +
-                       "); near misses and collisions still count");
+      notes->push_back(
+          "scenario " + s.scenario_id + ": " +
+          common::CountOf(static_cast<int>(s.encounters.size()), "encounter", "encounters") +
+          " not scored (scenario " + ScenarioStatusName(s.status) +
+          "); near misses and collisions still count");
   }
 }
 

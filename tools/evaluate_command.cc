@@ -158,9 +158,8 @@ void Finalize(const EvaluateOptions& o, EvaluationRun* run) {
     if (r.maneuver.stationary) ++stationary[r.vessel];
   for (auto& v : run->vessels)
     if (auto it = stationary.find(v.info.id); it != stationary.end())
-      v.notes.push_back("stationary in " + std::to_string(it->second) +
-                        " encounter(s): heading meaningless, no rule, no maneuver penalties "
-                        "attributed");
+      v.notes.push_back("stationary in " + common::CountOf(it->second, "encounter", "encounters") +
+                        ": heading meaningless, no rule, no maneuver penalties attributed");
   if (!o.vessels.empty()) {
     const std::set<std::string> keep(o.vessels.begin(), o.vessels.end());
     std::erase_if(run->encounters, [&](const EncounterResult& r) { return !keep.count(r.vessel); });

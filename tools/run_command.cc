@@ -22,6 +22,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/number_format.h"
 #include "idl/security.h"
 #include "proctor/scenario.h"
 #include "reports/commands.h"
@@ -582,8 +583,9 @@ int RunVerifyCommand(const std::string& envelope, const std::string& pub, bool r
     const auto diffs = service::Rescore(dossier, dir.empty() ? "." : dir);
     if (!diffs.empty()) {
       for (const auto& d : diffs) err << "rescore: " << d << "\n";
-      err << "invalid: " << envelope << ": " << diffs.size()
-          << " difference(s) when rescoring the recorded logs\n";
+      err << "invalid: " << envelope << ": "
+          << common::CountOf(static_cast<long long>(diffs.size()), "difference", "differences")
+          << " when rescoring the recorded logs\n";
       return 1;
     }
     std::size_t n = 0;

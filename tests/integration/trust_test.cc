@@ -109,7 +109,7 @@ TEST(Trust, EveryShippedFileIsBoundBySignature) {
   // 2 proctor track logs + 2 event logs + outcome.json, encounters.csv,
   // junit.xml, the manifest and 2 observed logs = 10; dossier.html is checked
   // as the rendering of the signed dossier.json.
-  EXPECT_NE(ok.output.find("10 shipped file(s) match the signed SHA-256"), std::string::npos)
+  EXPECT_NE(ok.output.find("10 shipped files match the signed SHA-256"), std::string::npos)
       << ok.output;
   EXPECT_NE(ok.output.find(out + "/dossier.html is the rendering of the signed dossier"),
             std::string::npos)

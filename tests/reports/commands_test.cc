@@ -103,7 +103,7 @@ TEST(VerifyCommand, ValidDossierExitsZero) {
                 (d / "out" / "dossier.json").string() +
                 " is the signed payload\n"
                 // encounters.csv, junit.xml; no track log manifest here.
-                "2 shipped file(s) match the signed SHA-256\n" +
+                "2 shipped files match the signed SHA-256\n" +
                 (d / "out" / "dossier.html").string() +
                 " is the rendering of the signed dossier\n");
 }

@@ -28,8 +28,7 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  fs::path d =
-      fs::path(::testing::TempDir()) / ("view-" + name + "-" + std::to_string(::getpid()));
+  fs::path d = fs::path(::testing::TempDir()) / ("view-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
