@@ -391,8 +391,13 @@
       const sc = S.scenarios.get(S.current);
       if (!S.playing || !sc) return;
       S.t = Math.min(S.t + dt * S.speed, sc.t1);
-      if (S.t >= sc.t1) { S.playing = false; document.body.dataset.replay = 'ended'; }
       S.dirty = true;
+      if (S.t >= sc.t1) {
+        // Drawn at the end first, so that whoever sees 'ended' sees the end.
+        S.playing = false;
+        render();
+        document.body.dataset.replay = 'ended';
+      }
     }, 50);
     $('status').textContent = 'replay';
     document.body.dataset.state = 'replay';

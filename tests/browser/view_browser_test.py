@@ -198,7 +198,7 @@ def check_replay(browser, build, out, env):
         browser.js("document.getElementById('play').click();")
         span = first["t1"] - first["t0"]
         s = wait_for("the replay's end", lambda: (lambda d: d if d["replay"] == "ended" else None)(browser.js(DOM_STATE)), span / 100 + 30)
-        # The end of the scenario's tracks, to the 0.1 s the page shows.
+        # Ended at the end of the scenario's tracks (to the 0.1 s the page shows).
         assert abs(s["t"] - round(first["t1"], 1)) < 0.051, (s, first["t1"])
         assert s["vessels"], s
         browser.screenshot(f"{build}/view-replay.png")
