@@ -16,9 +16,9 @@ roadtest_library(NAME view SRCS view_server.cc ${_rt_view_cc}
   DEPS PkgConfig::HTTPLIB roadtest::log)
 roadtest_library(NAME view_replay SRCS view_replay.cc
   PUBLIC_DEPS roadtest::eval nlohmann_json::nlohmann_json
-  DEPS roadtest::io roadtest::evaluation_report)
+  DEPS roadtest::io roadtest::evaluation_report roadtest::json_strict)
 roadtest_library(NAME evaluator_service SRCS evaluator_service.cc
-  PUBLIC_DEPS roadtest::rescore roadtest::idl roadtest::view
+  PUBLIC_DEPS roadtest::rescore roadtest::idl roadtest::view roadtest::view_replay
   DEPS roadtest::dossier roadtest::evaluation_report roadtest::idl_state roadtest::io roadtest::log
        roadtest::sha256 roadtest::files)
 target_compile_definitions(roadtest_evaluator_service PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/json_strict.h"
 #include "evaluator/io/readers.h"
 #include "evaluator/safety.h"
 
@@ -27,12 +28,18 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
+// Parsed as every input file is (common/json_strict.h): a document nested too
+// deep or with a repeated key is an error, not a crash or a lost value.
 json ParseJsonFile(const std::string& path) {
   const std::string text = ReadText(path);
   try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    const auto p = common::PositionBefore(text, e.byte);
+    return common::ParseJsonStrict(text);
+  } catch (const common::JsonStrictError& e) {
+    throw common::Error("view.803", path + ":" + std::to_string(e.line()) + ":" +
+                                        std::to_string(e.column()) + ": " + e.what());
+  } catch (const json::exception& e) {  // syntax errors, number overflow
+    const auto* pe = dynamic_cast<const json::parse_error*>(&e);
+    const auto p = common::PositionBefore(text, pe ? pe->byte : 0);
     throw common::Error("view.803", path + ":" + std::to_string(p.line) + ":" +
                                         std::to_string(p.column) + ": not JSON");
   }

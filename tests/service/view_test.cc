@@ -302,6 +302,19 @@ TEST(ViewReplay, ErrorsNameTheFileAndTheField) {
     EXPECT_NE(std::string(e.what()).find("$.scenarios must be an array, not {}"), std::string::npos)
         << e.what();
   }
+  // Parsed strictly, as every input file: too deep a nesting names the place.
+  const fs::path deep = TempDir("deep");
+  Write(deep / "dossier.json", std::string(100, '[') + std::string(100, ']'));
+  try {
+    RunReplay(deep.string());
+    FAIL();
+  } catch (const common::Error& e) {
+    EXPECT_EQ(e.id(), "roadtest.view.803");
+    // The 65th '[' (1-based column 65) is one level deeper than the 64 allowed.
+    EXPECT_NE(std::string(e.what()).find((deep / "dossier.json").string() + ":1:65: "),
+              std::string::npos)
+        << e.what();
+  }
   // An evaluation of other tracks: its encounter names a vessel not in them.
   const fs::path d = RunDir();
   const json ev = {{"schema", "roadtest.evaluation/1"},
