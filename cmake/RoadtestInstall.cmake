@@ -1,6 +1,7 @@
 # Everything `cmake --install` puts in a prefix, in one place. Components:
 #
-#   cli               bin/roadtest
+#   cli               bin/roadtest, bin/roadtest-full (every command but
+#                     evaluate, which roadtest hands them to)
 #   reference_vessel  bin/roadtest-reference-vessel
 #   data              share/roadtest/{profiles,scenarios,docs}: what the CLI
 #                     finds by itself (tools/data_files.h)
@@ -19,7 +20,7 @@ set(_rt_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/roadtest)
 set(_rt_share ${CMAKE_INSTALL_DATADIR}/roadtest)
 
 # ------------------------------------------------------------ programs
-install(TARGETS roadtest RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
+install(TARGETS roadtest roadtest-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 install(TARGETS roadtest-reference-vessel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   COMPONENT reference_vessel)
 
@@ -56,7 +57,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/vessel_sdk/include/roadtest/vessel_sdk.h
 install(EXPORT roadtest-sdk-targets NAMESPACE roadtest:: DESTINATION ${_rt_cmake_dir}
   COMPONENT sdk)
 
-install(TARGETS roadtest_common roadtest_json_strict roadtest_eval roadtest_io
+install(TARGETS roadtest_common roadtest_json_strict roadtest_json_writer roadtest_eval roadtest_io
   roadtest_evaluation_report EXPORT roadtest-eval-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT eval)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/evaluator

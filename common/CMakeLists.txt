@@ -13,7 +13,7 @@
 find_package(OpenSSL 3 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
 
-roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_names.h)
+roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_names.h utf8.h)
 roadtest_library(NAME sha256 SRCS sha256.cc HDRS sha256.h
   PUBLIC_DEPS roadtest::common DEPS OpenSSL::Crypto)
 roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common spdlog::spdlog)
@@ -22,4 +22,6 @@ roadtest_library(NAME json_strict SRCS json_strict.cc HDRS json_strict.h
   PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)
 # JSON Schema (the draft 2020-12 subset imported formats use), json_schema.h.
 roadtest_library(NAME json_schema SRCS json_schema.cc HDRS json_schema.h
+  PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)
+roadtest_library(NAME json_writer SRCS json_writer.cc HDRS json_writer.h
   PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)

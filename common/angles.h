@@ -25,7 +25,11 @@ inline double RadToDeg(double rad) { return rad * kDegPerRad; }
 
 /// Maps any finite angle (deg) to [0, 360). The paper's "angle^360" operator.
 inline double Wrap360(double deg) {
-  double w = std::fmod(deg, 360.0);
+  // Fast paths with fmod's exact results (x - 360 is exact for x in
+  // [360, 720), Sterbenz): wrapping is in every frame's inner loop.
+  if (deg >= 0.0 && deg < 360.0) return deg;
+  if (deg >= 360.0 && deg < 720.0) return deg - 360.0;
+  double w = deg >= -360.0 && deg < 0.0 ? deg : std::fmod(deg, 360.0);
   if (w < 0.0) w += 360.0;
   if (w >= 360.0) w -= 360.0;  // fmod rounding of tiny negatives
   return w;

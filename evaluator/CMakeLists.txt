@@ -7,6 +7,7 @@ roadtest_library(NAME eval
   DEPS roadtest::json_strict)
 
 # The report of one `roadtest evaluate` run (text, CSV, JSON).
-roadtest_library(NAME evaluation_report SRCS report.cc PUBLIC_DEPS roadtest::eval)
+roadtest_library(NAME evaluation_report SRCS report.cc PUBLIC_DEPS roadtest::eval
+  DEPS roadtest::json_writer)
 
 add_subdirectory(io)

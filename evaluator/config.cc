@@ -34,6 +34,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("ais_max_gap_s", c.encounter.ais_max_gap_s);
     a.Field("step_s", c.encounter.step_s);
     a.Field("stationary_speed_mps", c.encounter.stationary_speed_mps);
+    a.Field("prune_stationary_pairs", c.encounter.prune_stationary_pairs);
     a.Field("max_time_span_s", c.encounter.max_time_span_s);
     a.Field("vessel_types", c.encounter.vessel_types);
   });

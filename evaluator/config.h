@@ -93,6 +93,12 @@ struct EncounterConfig {
   double ais_max_gap_s = 600.0;
   double step_s = 1.0;                 ///< detection frame period, s
   double stationary_speed_mps = 0.25;  ///< at or below this a vessel is stationary
+  /// An encounter between two vessels neither of which moved (every sample
+  /// of both from detection to its end at or below stationary_speed_mps:
+  /// moored or anchored ships) is counted, not scored or reported: it can
+  /// have no role and no other encounter depends on it (docs/scoring.md,
+  /// "Stationary pairs").
+  bool prune_stationary_pairs = true;
   /// Longest time one input may span (latest - earliest sample, s; default 30
   /// days). A log beyond it is an error (input.233), not hours of frames:
   /// a stray time of 1e18 s or a year-9999 AIS date would otherwise be

@@ -34,6 +34,9 @@ struct EncounterEngine::Active {
   bool done = false;
   Role role_a = Role::kNone;  // a's role toward b (b has the counterpart)
   double t_entry;
+  // Both vessels Still (below) at every frame so far: no role is possible,
+  // and at Close the pair may be pruned (encounter.prune_stationary_pairs).
+  bool still = false;
 };
 
 namespace {
@@ -42,6 +45,24 @@ namespace {
 // exact range check still tells them apart.
 std::int32_t CellIndex(double coord_m, double cell_m) {
   return static_cast<std::int32_t>(std::clamp(std::floor(coord_m / cell_m), -1e9, 1e9));
+}
+
+// A sample whose every speed (through the water and over ground) is at or
+// below encounter.stationary_speed_mps: every state interpolated between two
+// such samples is stationary too (IsStationary), whichever speed it is read by.
+bool Still(const State& s, const EvalConfig& c) {
+  return std::max(s.speed_mps, s.sog_mps.value_or(0.0)) <= c.encounter.stationary_speed_mps;
+}
+
+// True when every sample of `track` from the last at or before t0 to the
+// first at or after t1 is Still: the vessel did not move in [t0, t1].
+bool StillThroughout(const Track& track, double t0, double t1, const EvalConfig& c) {
+  std::size_t i = track.IndexAtOrBefore(t0).value_or(0);
+  for (; i < track.size(); ++i) {
+    if (!Still(track[i], c)) return false;
+    if (track[i].t_s >= t1) break;
+  }
+  return true;
 }
 
 std::uint64_t PairKey(int a, int b) {
@@ -225,10 +246,12 @@ void EncounterEngine::LocateVessels(double t) {
     if (a.t_s == t) {
       f.cur_valid = true;
       f.cur = a.pos_m;
+      f.still = Still(a, config_);
       brackets_[i] = {&a, nullptr};
     } else if (a.t_s < t && b != nullptr && b->t_s - a.t_s <= max_gap) {
       f.cur_valid = true;
       f.cur = InterpolatePos(a, *b, t);
+      f.still = Still(a, config_) && Still(*b, config_);
       brackets_[i] = {&a, b};
     }
     if (!f.cur_valid) continue;
@@ -269,9 +292,11 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
       a.min_r = r;
       a.t_min = t;
     }
+    a.still = a.still && fa.still && fb.still;
     if (a.opening && t > a.t_min && r > r_end) {
       done.push_back(&a);
-    } else if (a.role_a == Role::kNone && !a.opening) {
+    } else if (a.role_a == Role::kNone && !a.opening && !a.still) {
+      // (A Still pair has no role: RoleFromStates would say kNone.)
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
       const Role role = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
                                        brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
@@ -386,6 +411,7 @@ void EncounterEngine::OpenEncounters(double t, double prev_t) {
     a.t_min = t;
     const Role ri = RoleAtDetection(vi.track, vj.track, t_detect, config_);
     a.role_a = ri;
+    a.still = fi.still && fj.still;
     a.t_entry = t_detect;
     constexpr double kOpen = std::numeric_limits<double>::infinity();
     vi.obligations.push_back({j, t_detect, kOpen, ri, t_detect});
@@ -555,6 +581,17 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
     if (ob.contact == a.b && ob.t_detect == a.t_detect) ob.t_end = t_end;
   for (auto& ob : vb.obligations)
     if (ob.contact == a.a && ob.t_detect == a.t_detect) ob.t_end = t_end;
+  // Two vessels that did not move from detection to the end (and to the CPA
+  // sought across a gap): no role, nothing to judge, and nothing another
+  // encounter reads (no duty, no stand-on role). Counted, not scored.
+  if (config_.encounter.prune_stationary_pairs && a.still && a.role_a == Role::kNone) {
+    const double t1 = std::isnan(cpa_until_s) ? t_end : std::max(t_end, cpa_until_s);
+    if (StillThroughout(va.track, a.t_detect, t1, config_) &&
+        StillThroughout(vb.track, a.t_detect, t1, config_)) {
+      ++stats_.pruned_stationary;
+      return;
+    }
+  }
   EncounterWindow w{va.track.info().id,
                     vb.track.info().id,
                     a.meeting,

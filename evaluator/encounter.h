@@ -122,6 +122,10 @@ class EncounterEngine {
     /// (a vessel with one sample, or samples isolated by gaps): dropped,
     /// not evaluated.
     std::uint64_t instants = 0;
+    /// Encounters between two vessels that did not move (every sample of
+    /// both, detection to end, at or below encounter.stationary_speed_mps):
+    /// pruned, not scored (encounter.prune_stationary_pairs).
+    std::uint64_t pruned_stationary = 0;
     std::size_t peak_samples = 0;  ///< most track samples held at once
     std::size_t vessels = 0;
   };
@@ -207,6 +211,7 @@ class EncounterEngine {
   struct FramePos {
     Vec2 cur{0.0, 0.0}, prev{0.0, 0.0};
     bool cur_valid = false, prev_valid = false;
+    bool still = false;  // the samples bracketing the latest frame do not move
   };
   std::vector<FramePos> frame_;
   double DetectionTime(const FramePos& fi, const FramePos& fj, double t, double prev_t) const;

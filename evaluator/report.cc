@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <map>
 #include <set>
+#include <string_view>
 #include <tuple>
 
+#include "common/json_writer.h"
 #include "common/number_format.h"
 #include "evaluator/explanation.h"
 
@@ -140,6 +143,12 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
                                          "AIS reports give them)"))
         << "\n";
   for (const auto& w : run.warnings) out << "warning: " << w << "\n";
+  if (run.pruned_stationary > 0)
+    out << Count(run.pruned_stationary, "encounter", "encounters")
+        << " between two vessels that did not move (both at or below "
+           "encounter.stationary_speed_mps = "
+        << common::FormatNumber(run.config.encounter.stationary_speed_mps)
+        << " m/s throughout): counted, not scored\n";
 
   std::vector<const EncounterResult*> all;
   for (const VesselReport& v : run.vessels) {
@@ -231,103 +240,255 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
   }
 }
 
+namespace {
+
+// The members of the JSON documents, listed once for both ways of writing
+// them: Sink is JsonBuilder (a nlohmann::json, for ToJson, the evaluator
+// service and the Python module) or JsonStreamer (WriteJson: straight to a
+// stream). Members are listed in ascending byte order of their keys, the
+// order nlohmann prints and the one common::JsonWriter requires.
+class JsonBuilder {
+ public:
+  explicit JsonBuilder(json* root) : cur_(root) {}
+  template <class T>
+  void Field(std::string_view key, const T& v) {
+    (*cur_)[std::string(key)] = v;
+  }
+  void Field(std::string_view key, const std::optional<double>& v) {
+    (*cur_)[std::string(key)] = OrNull(v);
+  }
+  void Field(std::string_view key, const std::optional<std::string>& v) {
+    (*cur_)[std::string(key)] = v ? json(*v) : json(nullptr);
+  }
+  template <class F>
+  void Object(std::string_view key, F&& members) {
+    json* parent = cur_;
+    cur_ = &((*parent)[std::string(key)] = json::object());
+    members(*this);
+    cur_ = parent;
+  }
+  template <class Items, class F>
+  void Array(std::string_view key, const Items& items, F&& members) {
+    json* parent = cur_;
+    json& arr = (*parent)[std::string(key)] = json::array();
+    for (const auto& item : items) {
+      json& element = arr.emplace_back(json::object());
+      cur_ = &element;
+      members(*this, item);
+    }
+    cur_ = parent;
+  }
+
+ private:
+  json* cur_;
+};
+
+class JsonStreamer {
+ public:
+  explicit JsonStreamer(common::JsonWriter* w) : w_(*w) {}
+  void Field(std::string_view key, double v) {
+    w_.Key(key);
+    w_.Number(v);
+  }
+  void Field(std::string_view key, int v) {
+    w_.Key(key);
+    w_.Int(v);
+  }
+  void Field(std::string_view key, std::size_t v) {
+    w_.Key(key);
+    w_.UInt(v);
+  }
+  void Field(std::string_view key, bool v) {
+    w_.Key(key);
+    w_.Bool(v);
+  }
+  void Field(std::string_view key, const char* v) {
+    w_.Key(key);
+    w_.String(v);
+  }
+  void Field(std::string_view key, const std::string& v) {
+    w_.Key(key);
+    w_.String(v);
+  }
+  void Field(std::string_view key, std::nullptr_t) {
+    w_.Key(key);
+    w_.Null();
+  }
+  void Field(std::string_view key, const std::optional<double>& v) {
+    w_.Key(key);
+    w_.OptionalNumber(v);
+  }
+  void Field(std::string_view key, const std::optional<std::string>& v) {
+    w_.Key(key);
+    v ? w_.String(*v) : w_.Null();
+  }
+  void Field(std::string_view key, const std::vector<std::string>& v) {
+    w_.Key(key);
+    w_.StringArray(v);
+  }
+  void Field(std::string_view key, const json& v) {
+    w_.Key(key);
+    w_.Value(v);
+  }
+  template <class F>
+  void Object(std::string_view key, F&& members) {
+    w_.Key(key);
+    w_.BeginObject();
+    members(*this);
+    w_.EndObject();
+  }
+  template <class Items, class F>
+  void Array(std::string_view key, const Items& items, F&& members) {
+    w_.Key(key);
+    w_.BeginArray();
+    for (const auto& item : items) {
+      w_.BeginObject();
+      members(*this, item);
+      w_.EndObject();
+    }
+    w_.EndArray();
+  }
+
+ private:
+  common::JsonWriter& w_;
+};
+
+template <class Sink>
+void EncounterMembers(Sink& o, const EncounterResult& r) {
+  o.Field("alpha_0", r.pose0.alpha_deg);
+  o.Field("alpha_cpa", r.pose_cpa.alpha_deg);
+  o.Field("beta_0", r.pose0.beta_deg);
+  o.Field("beta_cpa", r.pose_cpa.beta_deg);
+  o.Field("complete", r.complete);
+  o.Field("compliance", r.compliance_pct);
+  o.Field("contact", r.contact);
+  o.Field("course_change_deg", r.maneuver.max_deviation_deg);
+  o.Field("cpa_estimate", r.cpa_estimate);
+  o.Field("cpa_interpolated", r.cpa_interpolated);
+  o.Field("max_gap_s", r.max_gap_s);
+  o.Field("meeting", r.meeting);
+  o.Field("notes", r.notes);
+  o.Array("penalties", r.penalties, [](Sink& p, const Penalty& pen) {
+    p.Field("id", pen.id);
+    p.Field("value", pen.value);
+    p.Field("why", pen.why);
+  });
+  o.Field("predicted_r_cpa_0", r.predicted_r_cpa0_m);
+  o.Field("r_cpa", r.r_cpa_m);
+  o.Field("r_detect", r.r_detect_m);
+  o.Field("r_maneuver", r.maneuver.r_maneuver_m);
+  o.Field("r_rule_entry", r.r_entry_m);
+  o.Field("rule", RoleName(r.role));
+  o.Field("safety", r.safety.score_pct);
+  o.Object("safety_detail", [&](Sink& d) {
+    d.Field("pose", r.safety.pose_pct);
+    d.Field("r_eff", r.safety.r_eff_m);
+    d.Field("range", r.safety.range_pct);
+    d.Field("why", r.safety.why);
+  });
+  o.Field("stationary", r.maneuver.stationary);
+  o.Field("t_cpa", r.t_cpa_s);
+  o.Field("t_detect", r.t_detect_s);
+  o.Field("t_end", r.t_end_s);
+  o.Field("t_maneuver", r.maneuver.t_maneuver_s);
+  o.Field("t_rule_entry", r.t_entry_s);
+  o.Array("turns", r.maneuver.turns, [](Sink& t, const Turn& turn) {
+    t.Field("change_deg", turn.change_deg);
+    t.Field("r_start", turn.range_start_m);
+    t.Field("t_end", turn.t_end_s);
+    t.Field("t_start", turn.t_start_s);
+  });
+  o.Field("v0", r.maneuver.v0_mps);
+  o.Field("v_max", r.maneuver.v_max_mps);
+  o.Field("v_min", r.maneuver.v_min_mps);
+  o.Field("vessel", r.vessel);
+}
+
+template <class Sink>
+void SummaryMembers(Sink& o, const VesselSummary& s, const char* count_key) {
+  if (std::string_view(count_key) == "encounters") o.Field("encounters", s.encounters);
+  o.Field("judged", s.judged);
+  o.Field("mean_compliance", s.mean_compliance_pct);
+  o.Field("mean_safety", s.mean_safety_pct);
+  o.Field("min_compliance", s.min_compliance_pct);
+  if (std::string_view(count_key) == "perspectives") o.Field("perspectives", s.encounters);
+}
+
+// The encounters of each vessel of `run`, by index into run.encounters.
+std::vector<std::vector<const EncounterResult*>> EncountersByVessel(const EvaluationRun& run) {
+  std::map<std::string_view, std::size_t> index;
+  for (std::size_t i = 0; i < run.vessels.size(); ++i) index.emplace(run.vessels[i].info.id, i);
+  std::vector<std::vector<const EncounterResult*>> by(run.vessels.size());
+  for (const auto& r : run.encounters)
+    if (auto it = index.find(r.vessel); it != index.end()) by[it->second].push_back(&r);
+  return by;
+}
+
+// The document of schema roadtest.evaluation/1 (docs/formats.md); the
+// encounters are written by `encounters`, which Sink-specific callers give.
+template <class Sink>
+void RunMembers(Sink& o, const EvaluationRun& run) {
+  o.Field("config", ToJson(run.config));
+  o.Array("encounters", run.encounters, EncounterMembers<Sink>);
+  o.Array("inputs", run.inputs, [](Sink& i, const InputFile& f) {
+    i.Field("file", f.path);
+    i.Field("format", f.format);
+  });
+  o.Object("options", [&](Sink& p) {
+    p.Field("ais_resample_s", run.ais_resample_s);
+    p.Field("ships", run.ships_path);
+    p.Field("vessels", run.vessel_filter);
+  });
+  o.Field("schema", "roadtest.evaluation/1");
+  std::vector<const EncounterResult*> all;
+  all.reserve(run.encounters.size());
+  for (const auto& r : run.encounters) all.push_back(&r);
+  o.Object("summary", [&](Sink& s) {
+    SummaryMembers(s, Summarize(all), "perspectives");
+    s.Field("pruned_stationary", static_cast<std::size_t>(run.pruned_stationary));
+  });
+  o.Field("utc_start", run.utc_start);
+  const auto by_vessel = EncountersByVessel(run);
+  std::vector<std::size_t> order(run.vessels.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  o.Array("vessels", order, [&](Sink& v, std::size_t i) {
+    const VesselReport& vr = run.vessels[i];
+    v.Field("id", vr.info.id);
+    v.Field("length_m", vr.info.length_m);
+    v.Field("name", vr.info.name);
+    v.Field("notes", vr.notes);
+    v.Field("samples", vr.samples);
+    v.Object("summary", [&](Sink& s) { SummaryMembers(s, Summarize(by_vessel[i]), "encounters"); });
+    v.Field("type", vr.info.type.empty() ? std::optional<std::string>()
+                                         : std::optional<std::string>(vr.info.type));
+  });
+  o.Field("warnings", run.warnings);
+}
+
+}  // namespace
+
 json EncounterToJson(const EncounterResult& r) {
-  json pen = json::array();
-  for (const auto& p : r.penalties)
-    pen.push_back({{"id", p.id}, {"value", p.value}, {"why", p.why}});
-  json turns = json::array();
-  for (const auto& t : r.maneuver.turns)
-    turns.push_back({{"t_start", t.t_start_s},
-                     {"t_end", t.t_end_s},
-                     {"change_deg", t.change_deg},
-                     {"r_start", t.range_start_m}});
-  return {
-      {"vessel", r.vessel},
-      {"contact", r.contact},
-      {"meeting", r.meeting},
-      {"rule", RoleName(r.role)},
-      {"t_detect", r.t_detect_s},
-      {"r_detect", r.r_detect_m},
-      {"t_rule_entry", r.t_entry_s},
-      {"r_rule_entry", r.r_entry_m},
-      {"alpha_0", r.pose0.alpha_deg},
-      {"beta_0", r.pose0.beta_deg},
-      {"predicted_r_cpa_0", r.predicted_r_cpa0_m},
-      {"t_cpa", r.t_cpa_s},
-      {"r_cpa", r.r_cpa_m},
-      {"alpha_cpa", r.pose_cpa.alpha_deg},
-      {"beta_cpa", r.pose_cpa.beta_deg},
-      {"max_gap_s", r.max_gap_s},
-      {"cpa_interpolated", r.cpa_interpolated},
-      {"cpa_estimate", r.cpa_estimate},
-      {"t_maneuver", OrNull(r.maneuver.t_maneuver_s)},
-      {"r_maneuver", OrNull(r.maneuver.r_maneuver_m)},
-      {"course_change_deg", r.maneuver.max_deviation_deg},
-      {"v0", r.maneuver.v0_mps},
-      {"v_min", r.maneuver.v_min_mps},
-      {"v_max", r.maneuver.v_max_mps},
-      {"turns", turns},
-      {"stationary", r.maneuver.stationary},
-      {"safety", r.safety.score_pct},
-      {"safety_detail",
-       {{"range", r.safety.range_pct},
-        {"pose", r.safety.pose_pct},
-        {"r_eff", r.safety.r_eff_m},
-        {"why", r.safety.why}}},
-      {"compliance", OrNull(r.compliance_pct)},
-      {"penalties", pen},
-      {"t_end", r.t_end_s},
-      {"complete", r.complete},
-      {"notes", r.notes},
-  };
+  json j = json::object();
+  JsonBuilder b(&j);
+  EncounterMembers(b, r);
+  return j;
 }
 
 json ToJson(const EvaluationRun& run) {
-  json inputs = json::array();
-  for (const auto& f : run.inputs) inputs.push_back({{"file", f.path}, {"format", f.format}});
-  json vessels = json::array();
-  for (const auto& v : run.vessels) {
-    std::vector<const EncounterResult*> mine;
-    for (const auto& r : run.encounters)
-      if (r.vessel == v.info.id) mine.push_back(&r);
-    const VesselSummary s = Summarize(mine);
-    vessels.push_back({{"id", v.info.id},
-                       {"name", v.info.name},
-                       {"type", v.info.type.empty() ? json(nullptr) : json(v.info.type)},
-                       {"length_m", OrNull(v.info.length_m)},
-                       {"samples", v.samples},
-                       {"notes", v.notes},
-                       {"summary",
-                        {{"encounters", s.encounters},
-                         {"judged", s.judged},
-                         {"mean_safety", OrNull(s.mean_safety_pct)},
-                         {"mean_compliance", OrNull(s.mean_compliance_pct)},
-                         {"min_compliance", OrNull(s.min_compliance_pct)}}}});
-  }
-  json encounters = json::array();
-  std::vector<const EncounterResult*> all;
-  for (const auto& r : run.encounters) {
-    encounters.push_back(EncounterToJson(r));
-    all.push_back(&r);
-  }
-  const VesselSummary s = Summarize(all);
-  return {{"schema", "roadtest.evaluation/1"},
-          {"inputs", inputs},
-          {"utc_start", run.utc_start ? json(*run.utc_start) : json(nullptr)},
-          {"options",
-           {{"ais_resample_s", OrNull(run.ais_resample_s)},
-            {"ships", run.ships_path ? json(*run.ships_path) : json(nullptr)},
-            {"vessels", run.vessel_filter}}},
-          {"warnings", run.warnings},
-          {"config", ToJson(run.config)},
-          {"vessels", vessels},
-          {"encounters", encounters},
-          {"summary",
-           {{"perspectives", s.encounters},
-            {"judged", s.judged},
-            {"mean_safety", OrNull(s.mean_safety_pct)},
-            {"mean_compliance", OrNull(s.mean_compliance_pct)},
-            {"min_compliance", OrNull(s.min_compliance_pct)}}}};
+  json j = json::object();
+  JsonBuilder b(&j);
+  RunMembers(b, run);
+  return j;
+}
+
+void WriteJson(const EvaluationRun& run, std::ostream& out) {
+  common::JsonWriter w(out, 2);
+  w.BeginObject();
+  JsonStreamer s(&w);
+  RunMembers(s, run);
+  w.EndObject();
+  w.Finish();
+  out << "\n";
 }
 
 }  // namespace roadtest::evaluator

@@ -5,9 +5,10 @@
 // Example:
 //   EvaluationRun run{.config = cfg, .vessels = ..., .encounters = results};
 //   WriteText(run, /*verbosity=*/1, std::cout);
-//   nlohmann::json j = ToJson(run);
+//   nlohmann::json j = ToJson(run);   // or WriteJson(run, file): streamed
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -49,6 +50,9 @@ struct EvaluationRun {
   std::vector<std::string> warnings;  ///< file-level warnings
   std::vector<VesselReport> vessels;
   std::vector<EncounterResult> encounters;
+  /// Encounters between two vessels that did not move, counted and not
+  /// scored (EncounterEngine::Stats::pruned_stationary).
+  std::uint64_t pruned_stationary = 0;
 };
 
 /// Per-vessel aggregate used by summaries.
@@ -74,6 +78,11 @@ std::size_t CountEncounters(const std::vector<EncounterResult>& rs);
 void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out);
 void WriteCsv(const EvaluationRun& run, std::ostream& out);
 nlohmann::json EncounterToJson(const EncounterResult& r);
+/// The roadtest.evaluation/1 document of `run` as a tree.
 nlohmann::json ToJson(const EvaluationRun& run);
+/// The same document written to `out` as it is produced, in bounded memory:
+/// byte for byte ToJson(run).dump(2) followed by a newline. Throws
+/// std::ios_base::failure when `out` fails.
+void WriteJson(const EvaluationRun& run, std::ostream& out);
 
 }  // namespace roadtest::evaluator

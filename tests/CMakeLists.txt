@@ -14,6 +14,8 @@ set_tests_properties(architecture_layers PROPERTIES LABELS unit)
 
 # ------------------------------------------------------------ shared vocabulary
 roadtest_test(NAME common_test SRCS common/common_test.cc DEPS roadtest::sha256 roadtest::log LABELS unit)
+roadtest_test(NAME json_writer_test SRCS common/json_writer_test.cc DEPS roadtest::json_writer
+  LABELS unit)
 roadtest_test(NAME atomic_file_test SRCS common/atomic_file_test.cc DEPS roadtest::files
   LABELS unit)
 # Strict JSON of every input file: depth limit, duplicate keys (issue 12, section 5).
@@ -42,6 +44,7 @@ roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS u
 # file in tests/data, the shared samples and $ROADTEST_AIS_CHECK_DIR.
 roadtest_test(NAME ais_gaps_test SRCS io/ais_gaps_test.cc DEPS roadtest::io roadtest::eval
   LABELS unit)
+roadtest_test(NAME prune_test SRCS io/prune_test.cc DEPS roadtest::io LABELS unit)
 roadtest_test(NAME track_csv_writer_test SRCS io/track_csv_writer_test.cc DEPS roadtest::io
   LABELS unit)
 

@@ -1,7 +1,16 @@
-# The `roadtest` command: thin main, one library per command.
-roadtest_library(NAME tools SRCS evaluate_command.cc proctor_command.cc run_command.cc view_command.cc
-  PUBLIC_DEPS roadtest::eval roadtest::evaluation_report roadtest::io roadtest::proctor
+# The `roadtest` command: thin mains, one library per command.
+#   roadtest       evaluate only, and the hand-over of every other command
+#                  line to roadtest-full: links no DDS, OpenSSL or SQLite, so
+#                  `roadtest evaluate` starts in a millisecond or two
+#   roadtest-full  every command (installed beside roadtest)
+roadtest_library(NAME evaluate_command SRCS evaluate_command.cc evaluate_cli.cc
+  PUBLIC_DEPS roadtest::eval roadtest::evaluation_report roadtest::io roadtest::log CLI11::CLI11)
+roadtest_library(NAME tools SRCS proctor_command.cc run_command.cc view_command.cc
+  PUBLIC_DEPS roadtest::evaluate_command roadtest::proctor
               roadtest::evaluator_service roadtest::dossier roadtest::log
               roadtest::dds_security roadtest::files roadtest::view roadtest::view_replay)
-roadtest_executable(NAME roadtest SRCS roadtest_main.cc DEPS roadtest::tools CLI11::CLI11)
-target_compile_definitions(roadtest PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")
+roadtest_executable(NAME roadtest SRCS roadtest_main.cc DEPS roadtest::evaluate_command)
+roadtest_executable(NAME roadtest-full SRCS roadtest_full_main.cc DEPS roadtest::tools CLI11::CLI11)
+target_compile_definitions(roadtest-full PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")
+# Building `roadtest` builds what it hands commands to.
+add_dependencies(roadtest roadtest-full)

@@ -40,14 +40,29 @@ EvalConfig EffectiveConfig(const EvaluateOptions& o) {
 
 }  // namespace
 
-StagedOutput::StagedOutput(std::string path, std::string content) : path_(std::move(path)) {
+namespace {
+
+// Runs `write` on `f`; false when it or the stream failed.
+bool WriteThrough(std::ofstream& f, const StagedOutput::Writer& write) {
+  try {
+    write(f);
+  } catch (const std::ios_base::failure&) {
+    return false;
+  }
+  f.close();
+  return static_cast<bool>(f);
+}
+
+}  // namespace
+
+StagedOutput::StagedOutput(std::string path, Writer write) : path_(std::move(path)) {
   // A special file (/dev/null, a FIFO, a terminal) is written through at
   // Commit, never replaced by a rename: `--csv /dev/null` as root must not
   // destroy the device.
   std::error_code sec;
   const auto st = std::filesystem::status(path_, sec);
   if (!sec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    content_ = std::move(content);
+    write_ = std::move(write);
     return;
   }
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
@@ -56,13 +71,14 @@ StagedOutput::StagedOutput(std::string path, std::string content) : path_(std::m
     tmp_.clear();
     throw common::Error("output.301", path_ + ": cannot write the output file");
   }
-  f << content;
-  f.close();
-  if (!f) {
+  if (!WriteThrough(f, write)) {
     Discard();
     throw common::Error("output.301", path_ + ": cannot write the output file");
   }
 }
+
+StagedOutput::StagedOutput(std::string path, std::string content)
+    : StagedOutput(std::move(path), [c = std::move(content)](std::ostream& f) { f << c; }) {}
 
 StagedOutput::~StagedOutput() { Discard(); }
 
@@ -74,8 +90,8 @@ void StagedOutput::Discard() {
 void StagedOutput::Commit() {
   if (tmp_.empty()) {  // a special file
     std::ofstream f(path_, std::ios::binary);
-    f << content_;
-    if (!f) throw common::Error("output.301", path_ + ": cannot write the output file");
+    if (!f || !WriteThrough(f, write_))
+      throw common::Error("output.301", path_ + ": cannot write the output file");
     return;
   }
   std::error_code ec;
@@ -147,7 +163,9 @@ EvaluationRun Evaluate(const EvaluateOptions& o, const EvalConfig& config, const
                            ": rows more than encounter.max_gap_s out of time order; loaded whole");
   }
   evaluator::io::LoadAndEvaluate(
-      files, {.ais_resample_s = o.resample_s, .ships_path = o.ships_path}, config, &run);
+      files,
+      {.ais_resample_s = o.resample_s, .ships_path = o.ships_path, .series = o.verbosity >= 2},
+      config, &run);
   return run;
 }
 
@@ -174,12 +192,10 @@ void Finalize(const EvaluateOptions& o, EvaluationRun* run) {
 // it was and no partial output (the staged files are removed).
 void WriteOutputs(const EvaluateOptions& o, const EvaluationRun& run) {
   std::optional<StagedOutput> csv_out, json_out;
-  if (!o.csv_path.empty()) {
-    std::ostringstream csv;
-    evaluator::WriteCsv(run, csv);
-    csv_out.emplace(o.csv_path, csv.str());
-  }
-  if (!o.json_path.empty()) json_out.emplace(o.json_path, evaluator::ToJson(run).dump(2) + "\n");
+  if (!o.csv_path.empty())
+    csv_out.emplace(o.csv_path, [&](std::ostream& f) { evaluator::WriteCsv(run, f); });
+  if (!o.json_path.empty())
+    json_out.emplace(o.json_path, [&](std::ostream& f) { evaluator::WriteJson(run, f); });
   if (csv_out) csv_out->Commit();
   if (json_out) json_out->Commit();
 }

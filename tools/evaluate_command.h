@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -47,13 +48,16 @@ int RunEvaluate(const EvaluateOptions& options, std::ostream& out, std::ostream&
 
 /// An output file written in two steps, so that several outputs replace
 /// their targets only when all of them could be written: the constructor
-/// writes `content` beside `path` (PATH.tmp.PID), Commit() renames it over
-/// `path`. Destroyed uncommitted, it removes the staged file and leaves `path`
-/// as it was. A special file (/dev/null, a FIFO, a terminal) is written
-/// through at Commit() instead, never replaced. Throws common::Error("output.301")
-/// naming `path`.
+/// writes the content beside `path` (PATH.tmp.PID), streamed by `write`,
+/// Commit() renames it over `path`. Destroyed uncommitted, it removes the
+/// staged file and leaves `path` as it was. A special file (/dev/null, a
+/// FIFO, a terminal) is written through at Commit() instead (`write` is
+/// called then, so what it refers to must still exist), never replaced.
+/// Throws common::Error("output.301") naming `path`.
 class StagedOutput {
  public:
+  using Writer = std::function<void(std::ostream&)>;
+  StagedOutput(std::string path, Writer write);
   StagedOutput(std::string path, std::string content);
   ~StagedOutput();
   StagedOutput(const StagedOutput&) = delete;
@@ -63,8 +67,8 @@ class StagedOutput {
  private:
   void Discard();
   std::string path_;
-  std::string tmp_;      // staged file; empty for a special file or once committed
-  std::string content_;  // a special file's content, written at Commit()
+  std::string tmp_;  // staged file; empty for a special file or once committed
+  Writer write_;     // a special file's content, written at Commit()
 };
 
 /// Writes `content` to `path` atomically (StagedOutput, then Commit), so a

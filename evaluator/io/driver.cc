@@ -75,6 +75,7 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
     run->vessels.push_back(std::move(v));
   }
   run->encounters = std::move(results);
+  run->pruned_stationary = engine.stats().pruned_stationary;
   return StreamStats{n, engine.stats().peak_samples, engine.stats().pair_checks};
 }
 
@@ -155,13 +156,14 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
         "input; gaps > encounter.max_gap_s = " +
         common::FormatNumber(config.encounter.max_gap_s) + " s split the tracks");
   EncounterEngine::Options engine_options;
-  engine_options.series = true;
+  engine_options.series = o.series;
   if (all_ais) {
     engine_options.max_gap_s = lo.bridge_max_gap_s;  // 0 (= max_gap_s) when not bridging
     engine_options.estimate_across_gaps = true;
   }
   EncounterEngine::Stats stats;
   run->encounters = EvaluateTracks(tracks, effective, engine_options, &stats);
+  run->pruned_stationary = stats.pruned_stationary;
   if (stats.instants)
     run->warnings.push_back(
         names + ": " +

@@ -51,6 +51,7 @@ std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalCon
 struct LoadRunOptions {
   double ais_resample_s = 10.0;  ///< LoadOptions::resample_period_s
   std::string ships_path;        ///< LoadOptions::ships_path (AIS only)
+  bool series = true;            ///< fill each result's measured series (-vv)
 };
 
 /// Loads every file whole and evaluates all vessels together. Several AIS

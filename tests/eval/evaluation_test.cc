@@ -310,7 +310,7 @@ TEST(Stationary, StoppedContactGetsARuleOnceUnderWay) {
   EXPECT_EQ(For(rs, "tgt").role, Role::kCrossingStandOn);
 }
 
-TEST(Stationary, MooredPairIsScoredForSafetyOnly) {
+TEST(Stationary, MooredPairIsScoredForSafetyOnlyWhenNotPruned) {
   // a drifts east at 0.1 m/s toward b, which lies still 200 m east of it,
   // for 600 s: an encounter (inside R_detect) that closes to
   // 200 - 0.1 x 600 = 140 m at the end of the data. Both are stationary
@@ -318,8 +318,12 @@ TEST(Stationary, MooredPairIsScoredForSafetyOnly) {
   // overtake b), compliance null, safety still scored.
   Script a{.id = "a", .heading_deg = 90, .speed_mps = 0.1};
   Script b{.id = "b", .x_m = 200, .heading_deg = 90, .speed_mps = 0};
-  const auto rs = EvaluateTracks({Simulate(a, 600), Simulate(b, 600)}, EvalConfig{});
+  EvalConfig keep;
+  keep.encounter.prune_stationary_pairs = false;
+  EncounterEngine::Stats stats;
+  const auto rs = EvaluateTracks({Simulate(a, 600), Simulate(b, 600)}, keep, &stats);
   ASSERT_EQ(rs.size(), 2u);
+  EXPECT_EQ(stats.pruned_stationary, 0u);
   for (const auto& r : rs) {
     EXPECT_EQ(r.role, Role::kNone) << r.vessel;
     EXPECT_FALSE(r.compliance_pct.has_value());
@@ -332,6 +336,41 @@ TEST(Stationary, MooredPairIsScoredForSafetyOnly) {
         r.vessel == "a" ? 0.1 : 0.0);
     EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), note), r.notes.end()) << r.vessel;
   }
+}
+
+TEST(Stationary, PairThatNeverMovesIsPrunedAndCounted) {
+  // The same pair with the default encounter.prune_stationary_pairs: every
+  // sample of both at or below 0.25 m/s from detection to the end, so the
+  // encounter is counted once and has no result.
+  Script a{.id = "a", .heading_deg = 90, .speed_mps = 0.1};
+  Script b{.id = "b", .x_m = 200, .heading_deg = 90, .speed_mps = 0};
+  EncounterEngine::Stats stats;
+  const auto rs = EvaluateTracks({Simulate(a, 600), Simulate(b, 600)}, EvalConfig{}, &stats);
+  EXPECT_TRUE(rs.empty());
+  EXPECT_EQ(stats.pruned_stationary, 1u);
+  EXPECT_EQ(stats.encounters, 1u);
+}
+
+TEST(Stationary, PairIsKeptWhenOneVesselMovesDuringTheEncounter) {
+  // b lies still 300 m east of a moored a for 300 s, then gets under way
+  // north (0.1 m/s^2 to 5 m/s, above 0.25 m/s): the pair moved, its
+  // encounter is reported. c, under way at 6 m/s from 2 km south, passes the
+  // moored a at 300 m: never pruned either.
+  Script a{.id = "a", .heading_deg = 0, .speed_mps = 0};
+  Script b{.id = "b", .x_m = 300, .heading_deg = 0, .speed_mps = 0};
+  b.orders = {{.t_s = 300, .speed_mps = 5.0}};
+  Script c{.id = "c", .x_m = -300, .y_m = -2000, .heading_deg = 0, .speed_mps = 6.0};
+  EncounterEngine::Stats stats;
+  const auto rs =
+      EvaluateTracks({Simulate(a, 700), Simulate(b, 700), Simulate(c, 700)}, EvalConfig{}, &stats);
+  EXPECT_EQ(stats.pruned_stationary, 0u);
+  int ab = 0, ac = 0;
+  for (const auto& r : rs) {
+    if (r.vessel == "a" && r.contact == "b") ++ab;
+    if (r.vessel == "a" && r.contact == "c") ++ac;
+  }
+  EXPECT_EQ(ab, 1);
+  EXPECT_EQ(ac, 1);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ set_target_properties(roadtest_python PROPERTIES OUTPUT_NAME roadtest
 target_compile_options(roadtest_python PRIVATE ${ROADTEST_WARNINGS})
 target_include_directories(roadtest_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(roadtest_python PRIVATE ROADTEST_VERSION="${PROJECT_VERSION}")
-target_link_libraries(roadtest_python PRIVATE roadtest::vessel_sdk roadtest::tools)
+target_link_libraries(roadtest_python PRIVATE roadtest::vessel_sdk roadtest::evaluate_command)
 
 # lib/, not CMAKE_INSTALL_LIBDIR: python3 looks in PREFIX/lib/python3.X whatever the
 # multiarch library folder (lib/x86_64-linux-gnu for the prefix /usr on Debian).

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -40,6 +41,14 @@
 
 namespace roadtest::python {
 namespace {
+
+// The roadtest.evaluation/1 text of `run`, streamed (evaluator::WriteJson)
+// rather than built as a tree first: what `roadtest evaluate --json` writes.
+std::string JsonText(const evaluator::EvaluationRun& run) {
+  std::ostringstream out;
+  evaluator::WriteJson(run, out);
+  return out.str();
+}
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -284,7 +293,7 @@ py::object Evaluate(const py::object& source, const std::string& format,
       evaluator::EvaluationRun run = tools::EvaluateForReport(o);
       run.inputs.at(0).path = name;
       for (auto& w : run.warnings) w = RenameInput(w, file.path(), name);
-      json = evaluator::ToJson(run).dump(2);
+      json = JsonText(run);
     } catch (const common::Error& e) {
       const std::string prefix = "[" + e.id() + "] ";
       throw common::Error(
@@ -294,7 +303,7 @@ py::object Evaluate(const py::object& source, const std::string& format,
   } else {
     o.files = Paths(source);
     py::gil_scoped_release nogil;
-    json = evaluator::ToJson(tools::EvaluateForReport(o)).dump(2);
+    json = JsonText(tools::EvaluateForReport(o));
   }
   return py::module_::import("json").attr("loads")(json);
 }
