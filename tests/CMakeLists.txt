@@ -161,6 +161,13 @@ if(TARGET roadtest_python)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_vessel_road_test PROPERTIES LABELS integration
     ENVIRONMENT "${_rt_py_env}" TIMEOUT 300)
+  # roadtest_dask (docs/distributed.md): an AIS archive evaluated window by window on a Dask
+  # LocalCluster of 2 worker processes (TCP on loopback) equals one roadtest.evaluate.
+  add_test(NAME python_dask_archive_test
+    COMMAND ${ROADTEST_PYTHON3} -m unittest -v dask_archive_test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_dask_archive_test PROPERTIES LABELS integration
+    ENVIRONMENT "${_rt_py_env}" TIMEOUT 180)
 endif()
 
 # ------------------------------------------------------------ ROS 2 wire compatibility

@@ -42,5 +42,9 @@ set(ROADTEST_PYTHON_DIR
   "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_rt_site_dir}"
   CACHE STRING "Where the Python module is installed, relative to the prefix")
 install(TARGETS roadtest_python LIBRARY DESTINATION ${ROADTEST_PYTHON_DIR} COMPONENT python)
+# roadtest_dask (docs/distributed.md): pure Python on top of the module, beside it in the build
+# tree (copied again whenever it changes) and in the prefix.
+configure_file(roadtest_dask.py ${PROJECT_BINARY_DIR}/lib/roadtest_dask.py COPYONLY)
+install(FILES roadtest_dask.py DESTINATION ${ROADTEST_PYTHON_DIR} COMPONENT python)
 # For tests/CMakeLists.txt: the interpreter the module is built for.
 set(ROADTEST_PYTHON3 ${Python3_EXECUTABLE} PARENT_SCOPE)

@@ -1,0 +1,116 @@
+"""Confirms roadtest_dask (docs/distributed.md): a generated 6-file AIS archive evaluated in
+three 2-hour windows on a Dask LocalCluster of 2 worker processes gives the very encounters of
+one roadtest.evaluate over all files (same order, byte-identical JSON), reports the encounter
+whose CPA is on a window boundary exactly once, and fails with distributed.502 naming the
+encounter when the overlap is shorter than an encounter.
+
+Run by ctest (label integration) with PYTHONPATH at the build tree's lib/ (the module and
+roadtest_dask.py); by hand:
+  PYTHONPATH=build/lib python3 -m unittest discover -s tests/python -p dask_archive_test.py
+"""
+import json
+import tempfile
+import unittest
+
+from dask.distributed import Client, LocalCluster
+
+import roadtest
+import roadtest_dask
+from gen_ais_archive import generate
+
+WINDOW_S = 7200.0  # three windows over the 6 hours: [00, 02), [02, 04), [04, 06)
+# The longest encounter of the archive lasts 3720 s (t_end - t_detect, a vessel passing a moored
+# one at 6 kn; test_overlap_covers_the_longest_encounter checks it); plus the 611 s edge margin
+# (ais_max_gap_s 600 + resample_s 10 + step_s 1): 4331 s. An hour and a half is enough.
+OVERLAP_S = 5400.0
+
+
+def canonical(encounters):
+    return json.dumps(encounters, sort_keys=True).encode()
+
+
+class DaskArchive(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.paths, cls.pair = generate(cls.tmp.name, hours=6, vessels=60, seed=1, boundary_h=2)
+        cls.single = roadtest.evaluate(cls.paths, format="ais")
+        cls.cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
+        cls.client = Client(cls.cluster)
+        cls.doc = roadtest_dask.evaluate_archive(cls.paths, cls.client, window_s=WINDOW_S,
+                                                 overlap_s=OVERLAP_S)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.client.close()
+        cls.cluster.close()
+        cls.tmp.cleanup()
+
+    def test_distributed_equals_one_process(self):
+        want = self.single["encounters"]
+        got = self.doc["encounters"]
+        self.assertGreater(len(want), 100)  # a test that cannot pass on an empty archive
+        self.assertEqual(len(got), len(want))
+        self.assertEqual(canonical(got), canonical(want))  # same order, every value, bit for bit
+        self.assertEqual(self.doc["utc_start"], self.single["utc_start"])
+        self.assertEqual(self.doc["utc_start"], "2021-06-01T00:01:11Z")
+        # Three windows, each with encounters of its own; the last two evaluated with the
+        # extra vessel at time 0 (their reports start after it).
+        self.assertEqual([w["start"] for w in self.doc["windows"]],
+                         ["2021-06-01T00:00:00Z", "2021-06-01T02:00:00Z", "2021-06-01T04:00:00Z"])
+        for w in self.doc["windows"]:
+            self.assertGreater(w["encounters"], 0, w)
+        self.assertEqual(sum(w["encounters"] for w in self.doc["windows"]), len(want))
+
+    def test_an_encounter_across_a_boundary_is_reported_once(self):
+        a, b = self.pair
+        mine = [e for e in self.doc["encounters"] if {e["vessel"], e["contact"]} == {a, b}]
+        self.assertEqual(len(mine), 2)  # one meeting, two perspectives
+        self.assertEqual({e["meeting"] for e in mine}, {1})
+        boundary = 7200.0 - 71.0  # 02:00:00 in s since time 0 (00:01:11)
+        for e in mine:
+            # Head-on at 10 kn each: CPA on the boundary, detected 5556 m apart about
+            # 5556 / (2 * 5.144) = 540 s before it.
+            self.assertLess(e["t_detect"], boundary)
+            self.assertGreater(e["t_end"], boundary)
+            self.assertAlmostEqual(e["t_cpa"], boundary, delta=15)
+            self.assertEqual(e["rule"], "head-on")
+        self.assertEqual(mine, [e for e in self.single["encounters"]
+                                if {e["vessel"], e["contact"]} == {a, b}])
+
+    def test_overlap_covers_the_longest_encounter(self):
+        longest = max(e["t_end"] - e["t_detect"] for e in self.single["encounters"])
+        print(f"longest encounter: {longest:.0f} s")
+        self.assertLess(longest + 611.0, OVERLAP_S)
+
+    def test_an_overlap_too_short_fails_naming_the_encounter(self):
+        # 700 s: 89 s of reliable data past each window (700 - 611); the boundary encounter
+        # lasts 7716 - 6590 = 1126 s.
+        with self.assertRaises(roadtest_dask.ArchiveError) as cm:
+            roadtest_dask.evaluate_archive(self.paths, self.client, window_s=WINDOW_S,
+                                           overlap_s=700.0)
+        self.assertEqual(cm.exception.id, "roadtest.distributed.502")
+        self.assertIsInstance(cm.exception, roadtest.Error)
+        text = str(cm.exception)
+        self.assertTrue(text.startswith("[roadtest.distributed.502] window "), text)
+        self.assertIn("with overlap_s = 700: encounter ", text)
+        self.assertIn("increase overlap_s", text)
+
+    def test_in_process_without_a_cluster_gives_the_same(self):
+        doc = roadtest_dask.evaluate_archive(self.paths, None, window_s=WINDOW_S,
+                                             overlap_s=OVERLAP_S)
+        self.assertEqual(canonical(doc["encounters"]), canonical(self.doc["encounters"]))
+
+    def test_bad_options_name_the_value(self):
+        with self.assertRaises(roadtest_dask.ArchiveError) as cm:
+            roadtest_dask.evaluate_archive(self.paths, None, window_s=0)
+        self.assertEqual(str(cm.exception),
+                         "[roadtest.distributed.501] window_s = 0 must be a number > 0 s")
+        with self.assertRaises(roadtest_dask.ArchiveError) as cm:
+            roadtest_dask.evaluate_archive(self.paths, None, format="csv")
+        self.assertEqual(cm.exception.id, "roadtest.distributed.503")
+
+
+if __name__ == "__main__":
+    unittest.main()
