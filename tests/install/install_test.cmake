@@ -129,11 +129,12 @@ expect_in("${last_out}" "V     FAIL" "roadtest run --vessel hold_course")
 
 # 7. The Python module from the prefix (when built, -DPYTHON3=... and
 # -DPYTHON_DIR=... given; docs/python.md): the system python3 imports it from
-# PREFIX/PYTHON_DIR and roadtest.evaluate finds the 10 perspectives of step 2.
+# PREFIX/PYTHON_DIR (and roadtest_dask beside it, docs/distributed.md) and
+# roadtest.evaluate finds the 10 perspectives of step 2.
 # (No ';' in the program: CMake would split the argument there.)
 if(DEFINED PYTHON3)
   run("python3 -c 'import roadtest' from the prefix" 0 ${CMAKE_COMMAND} -E env
       PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON3} -c
-      "import roadtest\nprint(len(roadtest.evaluate('${log}')['encounters']), 'perspectives')")
+      "import roadtest, roadtest_dask\nprint(len(roadtest.evaluate('${log}')['encounters']), 'perspectives')")
   expect_in("${last_out}" "10 perspectives" "roadtest.evaluate from the prefix")
 endif()

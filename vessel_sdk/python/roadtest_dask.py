@@ -169,8 +169,11 @@ def _read(index, path):
         raw = pd.DataFrame(columns=sorted(cols.values()), dtype=str)
     except (pd.errors.ParserError, ValueError) as e:
         _cxx_error(path, f"cannot be read as CSV: {e}")
-    df = pd.DataFrame({k: raw[cols[k]].str.strip() if k in cols else "" for k in _KEYS},
-                      index=raw.index)
+    # Trimmed as the C++ reader trims them where the text is a key or copied as data (the
+    # numbers: pd.to_numeric ignores surrounding blanks; times: _times trims the odd ones).
+    trim = ("mmsi", "name", "type", "length")
+    df = pd.DataFrame({k: (raw[cols[k]].str.strip() if k in trim else raw[cols[k]])
+                       if k in cols else "" for k in _KEYS}, index=raw.index)
     df["t"] = _times(df["time"])
     if df["t"].isna().any():
         _cxx_error(path, f"time '{df['time'][df['t'].isna()].iloc[0]}' is not a UTC date-time")
