@@ -2,13 +2,16 @@
 three 2-hour windows on a Dask LocalCluster of 2 worker processes gives the very encounters of
 one roadtest.evaluate over all files (same order, byte-identical JSON), reports the encounter
 whose CPA is on a window boundary exactly once, and fails with distributed.502 naming the
-encounter when the overlap is shorter than an encounter.
+encounter when the overlap is shorter than an encounter; an archive that goes quiet for hours
+ends its encounters as one process does.
 
 Run by ctest (label integration) with PYTHONPATH at the build tree's lib/ (the module and
 roadtest_dask.py); by hand:
   PYTHONPATH=build/lib python3 -m unittest discover -s tests/python -p dask_archive_test.py
 """
 import json
+import logging
+import os
 import tempfile
 import unittest
 
@@ -35,8 +38,9 @@ class DaskArchive(unittest.TestCase):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.paths, cls.pair = generate(cls.tmp.name, hours=6, vessels=60, seed=1, boundary_h=2)
         cls.single = roadtest.evaluate(cls.paths, format="ais")
+        # silence_logs: the workers would log the expected distributed.502 of one test.
         cls.cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
+                                   dashboard_address=None, silence_logs=logging.CRITICAL)
         cls.client = Client(cls.cluster)
         cls.doc = roadtest_dask.evaluate_archive(cls.paths, cls.client, window_s=WINDOW_S,
                                                  overlap_s=OVERLAP_S)
@@ -96,6 +100,24 @@ class DaskArchive(unittest.TestCase):
         self.assertTrue(text.startswith("[roadtest.distributed.502] window "), text)
         self.assertIn("with overlap_s = 700: encounter ", text)
         self.assertIn("increase overlap_s", text)
+
+    def test_an_archive_that_goes_quiet_ends_encounters_as_one_process(self):
+        # Hours 00 and 01, then only one far-away moored vessel at 05:00: the encounters still
+        # open at 02:00, whose vessels never report again, end at a data gap in one process
+        # (frames go on to 05:00), and must in every window too, not at the end of the data.
+        late = os.path.join(self.tmp.name, "late", "ais-late.csv")
+        os.makedirs(os.path.dirname(late), exist_ok=True)
+        with open(late, "w") as f:
+            f.write("mmsi;date_time_utc;sog;cog;true_heading;nav_status;calc_speed;lon;lat\n")
+            for i in range(10):
+                f.write(f"257200000;2021-06-01 05:00:{5 * i:02d};0.0;0.0;90;5;0.0;9.6;64.45\n")
+        files = self.paths[:2] + [late]
+        single = roadtest.evaluate(files, format="ais")["encounters"]
+        gap = [e for e in single if "truncated (data gap)" in " ".join(e["notes"])]
+        self.assertEqual(len(gap), 8)
+        doc = roadtest_dask.evaluate_archive(files, self.client, window_s=1800.0,
+                                             overlap_s=OVERLAP_S)
+        self.assertEqual(canonical(doc["encounters"]), canonical(single))
 
     def test_in_process_without_a_cluster_gives_the_same(self):
         doc = roadtest_dask.evaluate_archive(self.paths, None, window_s=WINDOW_S,

@@ -271,10 +271,11 @@ def _write_window(plan, a, b, out_path, anchor_type):
     """Writes the reports of [a, b) (epoch s) as one AIS CSV for roadtest.evaluate, arranged so
     that LoadAis reads them as the single process reads those reports: vessels in archive order,
     each vessel's reports in file order, the archive's static data on its first row, headings
-    LoadAis would fill from reports outside [a, b) written in, and (when the window starts after
-    time 0) one report of an extra vessel at time 0 and the origin, so that time 0, the
-    projection origin, the resampling grid and the encounter frames are the archive's.
-    Returns (rows written, the window's last usable report time per vessel)."""
+    LoadAis would fill from reports outside [a, b) written in, and an extra vessel at the
+    origin: when the window starts after time 0, a report at time 0, so that time 0, the
+    projection origin, the resampling grid and the encounter frames are the archive's; when the
+    archive goes on after the window, a report at its end b.
+    Returns (rows written, {mmsi: sorted epoch times of the vessel's usable reports in it})."""
     carry, parts = {}, []
     for fi in plan["files"]:
         if fi["t_max"] < a:  # wholly before: its last headings carry in
@@ -306,15 +307,22 @@ def _write_window(plan, a, b, out_path, anchor_type):
     for k in ("name", "type", "length"):
         rows[k] = rows["mmsi"].map({m: plan["static"][m][k] for m in vessels}).where(first, "")
     out = rows[_KEYS]
+    anc, extra = plan["anchor"], []
     if a > plan["t0"]:
-        anc = plan["anchor"]
-        row = [plan["anchor_mmsi"], anc["time"], anc["lat"], anc["lon"], "0", "", "0", "", "",
-               anchor_type, ""]
-        out = pd.concat([pd.DataFrame([row], columns=_KEYS), out])
+        extra.append(anc["time"])
+    if b <= plan["t_max"]:
+        # The archive goes on after the window: a report at its end keeps the engine's frames
+        # going there, so that an encounter whose vessels stop reporting earlier ends at a
+        # data gap, as in the whole archive, not at the end of the data.
+        extra.append(time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(math.ceil(b))))
+    if extra:
+        head = [[plan["anchor_mmsi"], t, anc["lat"], anc["lon"], "0", "", "0", "", "",
+                 anchor_type, ""] for t in extra]
+        out = pd.concat([pd.DataFrame(head, columns=_KEYS), out])
     out.to_csv(out_path, index=False, header=_OUT, lineterminator="\n",
                encoding="utf-8", errors="surrogateescape")
-    last_in = rows[rows["ok"]].groupby("mmsi")["t"].max().to_dict()
-    return len(rows), last_in
+    times = {m: np.sort(g.to_numpy()) for m, g in rows[rows["ok"]].groupby("mmsi")["t"]}
+    return len(rows), times
 
 
 def _window_task(plan, k, w0, w1, overlap_s, options):
@@ -327,7 +335,7 @@ def _window_task(plan, k, w0, w1, overlap_s, options):
     fd, path = tempfile.mkstemp(prefix=f"roadtest-window-{k}-", suffix=".csv")
     os.close(fd)
     try:
-        n, last_in = _write_window(plan, a, b, path, anchor_type)
+        n, times = _write_window(plan, a, b, path, anchor_type)
         if n == 0:
             return {"k": k, "rows": 0, "encounters": [], "utc_start": None, "seconds": 0.0}
         doc = roadtest.evaluate(path, format="ais", **options)
@@ -370,13 +378,19 @@ def _window_task(plan, k, w0, w1, overlap_s, options):
                     too_short(e, f"overlaps encounter {f['vessel']} vs {f['contact']} "
                                  f"detected at t = {f['t_detect']:.1f} s, before the window's "
                                  f"reliable start t = {lo:.1f} s")
-            # A CPA estimated across a data gap reaches the vessel's next report: it must be
-            # in the window, unless the vessel never reports again.
-            later = plan["last_usable"].get(v, -math.inf)
-            if last_in.get(v, -math.inf) - t0 <= e["t_end"] and later - t0 > e["t_end"] \
-                    and b <= plan["t_max"]:
+            # A CPA estimated across a data gap reaches the vessel's next report after the
+            # encounter's end: it must be where the window's tracks are the archive's, unless
+            # the vessel never reports again.
+            mine = times.get(v, np.empty(0))
+            i = np.searchsorted(mine, t0 + e["t_end"], side="right")
+            later = plan["last_usable"].get(v, -math.inf) - t0 > e["t_end"]
+            if i == len(mine) and later and b <= plan["t_max"]:
                 too_short(e, f"ends at t = {e['t_end']:.1f} s where vessel {v} stops "
                              "reporting in the window, and it reports again after the window")
+            if i < len(mine) and mine[i] - t0 >= hi:
+                too_short(e, f"ends at t = {e['t_end']:.1f} s, and vessel {v} reports next at "
+                             f"t = {mine[i] - t0:.1f} s, past the window's reliable end "
+                             f"t = {hi:.1f} s")
     return {"k": k, "rows": n, "encounters": kept, "utc_start": doc["utc_start"],
             "seconds": time.perf_counter() - started}
 
