@@ -15,6 +15,7 @@ import os
 import tempfile
 import unittest
 
+import dask
 from dask.distributed import Client, LocalCluster
 
 import roadtest
@@ -35,6 +36,8 @@ def canonical(encounters):
 class DaskArchive(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        # The workers' profiler fails on Python 3.11 with distributed 2022.12 (bench/dask-speedup).
+        dask.config.set({"distributed.worker.profile.enabled": False})
         cls.tmp = tempfile.TemporaryDirectory()
         cls.paths, cls.pair = generate(cls.tmp.name, hours=6, vessels=60, seed=1, boundary_h=2)
         cls.single = roadtest.evaluate(cls.paths, format="ais")

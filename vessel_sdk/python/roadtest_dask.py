@@ -351,6 +351,11 @@ def _window_task(plan, k, w0, w1, overlap_s, options):
     hi = math.inf if b > plan["t_max"] else b - t0 - margin
     c0, c1 = w0 - t0, w1 - t0
     kept = [e for e in enc if c0 <= e["t_detect"] < c1]
+    extra = [e for e in kept if plan["anchor_mmsi"] in (e["vessel"], e["contact"])]
+    if extra:  # it is seen at single instants only: never expected
+        raise ArchiveError("distributed.502", f"window {k}: the extra vessel "
+                           f"{plan['anchor_mmsi']} at time 0 has an encounter with "
+                           f"{extra[0]['contact']}: not partitioned")
     by_vessel = {}
     for e in enc:
         by_vessel.setdefault(e["vessel"], []).append(e)
