@@ -127,6 +127,28 @@ class DaskArchive(unittest.TestCase):
                                              overlap_s=OVERLAP_S)
         self.assertEqual(canonical(doc["encounters"]), canonical(self.doc["encounters"]))
 
+    def test_bad_files_raise_the_readers_errors(self):
+        # pandas would pad the short row and skip nothing: the scan hands such files to the
+        # C++ reader, whose error one process would raise.
+        header = "mmsi;date_time_utc;sog;cog;true_heading;nav_status;calc_speed;lon;lat\n"
+        good = "257;2021-06-01 00:00:00;1;1;1;0;1;8.6;63.4\n"
+        for row, want in (("257;2021-06-01 00:00:10;1;1;1;0;1\n",
+                           "[roadtest.input.207] {}:3: row has 7 fields, header has 9"),
+                          ("257;2021-06-01 00:00:10;1;1;abc;0;1;8.6;63.4\n",
+                           "[roadtest.input.209] {}:3:5: field 'true_heading' = 'abc' is not a "
+                           "number"),
+                          ("257;2021-13-01 00:00:10;1;1;1;0;1;8.6;63.4\n",
+                           "[roadtest.input.212] {}:3:2: field 'date_time_utc' = "
+                           "'2021-13-01 00:00:10' is not a UTC date-time")):
+            with self.subTest(row=row):
+                path = os.path.join(self.tmp.name, "bad.csv")
+                with open(path, "w") as f:
+                    f.write(header + good + row)
+                with self.assertRaises(roadtest.Error) as cm:
+                    roadtest_dask.evaluate_archive([path], None)
+                self.assertTrue(str(cm.exception).startswith(want.format(path)),
+                                str(cm.exception))
+
     def test_bad_options_name_the_value(self):
         with self.assertRaises(roadtest_dask.ArchiveError) as cm:
             roadtest_dask.evaluate_archive(self.paths, None, window_s=0)

@@ -141,7 +141,18 @@ def _cxx_error(path, problem):
     raise ArchiveError("distributed.503", f"{path}: {problem}")
 
 
-def _read(index, path):
+def _check_fields(path, delim, fields, skip):
+    """Every non-blank row has the header's number of fields, as the C++ reader requires
+    (pandas would pad a short row and cut a long one): else the C++ reader's input.207."""
+    with open(path, newline="", encoding="utf-8", errors="surrogateescape") as f:
+        lines = f.read().splitlines()[skip + 1:]
+    for line in lines:
+        if line.count(delim) != fields - 1 and line.strip():
+            if '"' not in line or len(next(csv.reader([line], delimiter=delim))) != fields:
+                _cxx_error(path, f"a row has not {fields} fields: '{line}'")
+
+
+def _read(index, path, check=False):
     """One AIS CSV as a DataFrame of the _KEYS columns (text, trimmed; '' when the file has no
     such column) in file order, with 't' (epoch s), 'ok' (LoadAis keeps the report: a valid
     position and SOG or calc_speed), 'h' (its heading before LoadAis fills the missing ones:
@@ -161,6 +172,8 @@ def _read(index, path):
             raise ArchiveError("distributed.503",
                                f"{path}: header misses required AIS column '{accepted[0]}' "
                                f"(header '{header.strip()}'): not an AIS CSV")
+    if check:
+        _check_fields(path, delim, len(names), skip)
     try:
         raw = pd.read_csv(path, sep=delim, header=None, skiprows=skip + 1, dtype=str,
                           keep_default_na=False, na_filter=False, usecols=sorted(cols.values()),
@@ -177,6 +190,12 @@ def _read(index, path):
     df["t"] = _times(df["time"])
     if df["t"].isna().any():
         _cxx_error(path, f"time '{df['time'][df['t'].isna()].iloc[0]}' is not a UTC date-time")
+    if check:  # a number pandas cannot read (or NaN, inf): the C++ reader's input.209 / 210
+        for k in ("lat", "lon", "sog", "cog", "heading", "calc_speed", "length"):
+            text = df[k][~np.isfinite(_number(df[k]))]
+            text = text[text.str.strip().ne("")]  # blank is empty, as the reader trims
+            if len(text):
+                _cxx_error(path, f"field '{k}' = '{text.iloc[0]}' is not a number")
     lat, lon = _number(df["lat"]), _number(df["lon"])
     sog, calc = _number(df["sog"]), _number(df["calc_speed"])
     speed = sog.where((sog >= 0) & (sog <= _MAX_VALID_SOG_KN),
@@ -209,7 +228,7 @@ def scan_file(index, path):
     its vessels in order of first appearance with their first name, type and length, each
     vessel's first and last report with a heading and its last usable report, and its earliest
     usable reports (the candidates for the archive's time 0 and projection origin)."""
-    df = _read(index, path)
+    df = _read(index, path, check=True)
     order = list(pd.unique(df["mmsi"]))
     missing = lambda c: df[c].eq("") | df[c].eq("-99")  # noqa: E731
     names = _first_text(df, "name", ~missing("name"))
