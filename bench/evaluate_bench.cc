@@ -13,6 +13,11 @@
 //                       vessel and every pair in range each frame): how much of
 //                       BM_EngineScaling's growth with N is the memory hierarchy.
 //   BM_ParseCsv/R       TrackCsvReader alone; items_per_second = rows/s.
+//   BM_WriteJson, BM_WriteCsv, BM_WriteText
+//                       the report writers of `roadtest evaluate` (--json,
+//                       --csv, the text) on the results of the 10^6-row file
+//                       (7748 perspectives), into a stream that discards;
+//                       bytes_per_second = report bytes/s.
 //
 // Generated inputs go to $ROADTEST_BENCH_DIR (default /tmp) as rt-1e6.csv and
 // rt-1e7.csv, created once when missing (same bytes as
@@ -29,6 +34,7 @@
 #include <map>
 #include <span>
 #include <stdexcept>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -39,6 +45,7 @@
 #include "evaluator/encounter.h"
 #include "evaluator/io/driver.h"
 #include "evaluator/io/readers.h"
+#include "evaluator/report.h"
 
 namespace {
 
@@ -292,6 +299,72 @@ void BM_ParseCsv(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(rows) * state.iterations());
 }
 BENCHMARK(BM_ParseCsv)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+// A stream buffer that counts and discards: the writers' own cost, no disk.
+class CountingBuf : public std::streambuf {
+ public:
+  std::size_t bytes = 0;
+
+ protected:
+  std::streamsize xsputn(const char*, std::streamsize n) override {
+    bytes += static_cast<std::size_t>(n);
+    return n;
+  }
+  int_type overflow(int_type c) override {
+    ++bytes;
+    return traits_type::not_eof(c);
+  }
+};
+
+// The sorted results of the 10^6-row file, as `roadtest evaluate` reports them.
+const roadtest::evaluator::EvaluationRun& ReportRun() {
+  static const roadtest::evaluator::EvaluationRun run = [] {
+    roadtest::evaluator::EvaluationRun r;
+    r.config = roadtest::evaluator::Preset("ship");
+    const std::string path = TrafficFile(1'000'000);
+    r.inputs.push_back({path, "csv"});
+    if (!roadtest::evaluator::io::StreamTrackCsv(path, r.config, &r, /*series=*/false))
+      throw std::runtime_error(path + ": out of order");
+    roadtest::evaluator::SortEncounters(&r.encounters);
+    return r;
+  }();
+  return run;
+}
+
+template <class Write>
+void BenchWriter(benchmark::State& state, Write write) {
+  const auto& run = ReportRun();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    CountingBuf buf;
+    std::ostream out(&buf);
+    write(run, out);
+    bytes = buf.bytes;
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["perspectives"] = static_cast<double>(run.encounters.size());
+}
+
+void BM_WriteJson(benchmark::State& state) {
+  BenchWriter(state,
+              [](const auto& run, std::ostream& out) { roadtest::evaluator::WriteJson(run, out); });
+}
+BENCHMARK(BM_WriteJson)->Unit(benchmark::kMillisecond);
+
+void BM_WriteCsv(benchmark::State& state) {
+  BenchWriter(state,
+              [](const auto& run, std::ostream& out) { roadtest::evaluator::WriteCsv(run, out); });
+}
+BENCHMARK(BM_WriteCsv)->Unit(benchmark::kMillisecond);
+
+void BM_WriteText(benchmark::State& state) {
+  BenchWriter(state, [](const auto& run, std::ostream& out) {
+    roadtest::evaluator::WriteText(run, 0, out);
+  });
+}
+BENCHMARK(BM_WriteText)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -16,7 +16,18 @@ find_package(spdlog 1.10 REQUIRED)
 roadtest_header_library(NAME common HDRS error.h number_format.h angles.h enum_names.h utf8.h)
 roadtest_library(NAME sha256 SRCS sha256.cc HDRS sha256.h
   PUBLIC_DEPS roadtest::common DEPS OpenSSL::Crypto)
-roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common spdlog::spdlog)
+# spdlog and fmt header-only (spdlog's headers with Debian's fmt, both
+# compiled into the project's code): no libspdlog.so or libfmt.so, which pull
+# in libstdc++.so, so the lean `roadtest` (tools/CMakeLists.txt) starts without
+# loading any C++ shared library. spdlog::spdlog_header_only would still link
+# the shared fmt.
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+add_library(roadtest_spdlog INTERFACE)
+add_library(roadtest::spdlog ALIAS roadtest_spdlog)
+target_compile_definitions(roadtest_spdlog INTERFACE SPDLOG_FMT_EXTERNAL)
+target_link_libraries(roadtest_spdlog INTERFACE fmt::fmt-header-only Threads::Threads)
+roadtest_library(NAME log SRCS log.cc HDRS log.h PUBLIC_DEPS roadtest::common roadtest::spdlog)
 roadtest_library(NAME files SRCS atomic_file.cc HDRS atomic_file.h PUBLIC_DEPS roadtest::common)
 roadtest_library(NAME json_strict SRCS json_strict.cc HDRS json_strict.h
   PUBLIC_DEPS roadtest::common nlohmann_json::nlohmann_json)

@@ -71,9 +71,10 @@ std::string TimeOf(const EvaluationRun& run, double t_s) {
 // so that the printed value stays in the documented range; no "-0.0".
 std::string FixedAngle(double deg, int decimals, double lo) {
   std::string s = Fixed(deg, decimals);
-  const std::string hi = Fixed(lo + 360.0, decimals);
-  if (s == hi) s = Fixed(lo, decimals);
-  if (s.front() == '-' && s.compare(1, std::string::npos, Fixed(0.0, decimals)) == 0)
+  // Only values within a degree of lo + 360 or of 0 can need either fix
+  // (the reports format millions of angles).
+  if (deg > lo + 359.0 && s == Fixed(lo + 360.0, decimals)) s = Fixed(lo, decimals);
+  if (s.front() == '-' && deg > -1.0 && s.compare(1, std::string::npos, Fixed(0.0, decimals)) == 0)
     s.erase(0, 1);  // alpha -0.00001 reads "0.0"
   return s;
 }
@@ -220,23 +221,46 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
          "cpa,t_maneuver,"
          "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
          "max_gap,cpa_interpolated,cpa_estimate\n";
+  // Each row is assembled in one string and written at once: a stream
+  // insertion per field costs more than the formatting.
+  std::string row;
+  const auto field = [&row](const std::string& v) {
+    row += v;
+    row += ',';
+  };
+  const auto flag = [&row](bool v) { row += v ? "true," : "false,"; };
   for (const auto& r : run.encounters) {
     std::string ids;
     for (const auto& p : r.penalties)
       ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
-    out << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
-        << RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << "," << Fixed(r.r_detect_m, 2) << ","
-        << Alpha(r.pose0.alpha_deg, 3) << "," << Beta(r.pose0.beta_deg, 3) << ","
-        << Fixed(r.t_cpa_s, 3) << "," << Fixed(r.r_cpa_m, 2) << ","
-        << Alpha(r.pose_cpa.alpha_deg, 3) << "," << Beta(r.pose_cpa.beta_deg, 3) << ","
-        << FixedOr(r.maneuver.t_maneuver_s, 3, "") << "," << FixedOr(r.maneuver.r_maneuver_m, 2, "")
-        << "," << Fixed(r.maneuver.max_deviation_deg, 3) << "," << Fixed(r.maneuver.v0_mps, 3)
-        << "," << Fixed(r.maneuver.v_min_mps, 3) << "," << Fixed(r.maneuver.v_max_mps, 3) << ","
-        << r.maneuver.turns.size() << "," << Fixed(r.safety.score_pct, 3) << ","
-        << FixedOr(r.compliance_pct, 3, "") << "," << (r.complete ? "true" : "false") << ","
-        << CsvField(ids) << "," << Fixed(r.max_gap_s, 3) << ","
-        << (r.cpa_interpolated ? "true" : "false") << "," << (r.cpa_estimate ? "true" : "false")
-        << "\n";
+    row.clear();
+    field(CsvField(r.vessel));
+    field(CsvField(r.contact));
+    field(std::to_string(r.meeting));
+    field(RoleName(r.role));
+    field(Fixed(r.t_detect_s, 3));
+    field(Fixed(r.r_detect_m, 2));
+    field(Alpha(r.pose0.alpha_deg, 3));
+    field(Beta(r.pose0.beta_deg, 3));
+    field(Fixed(r.t_cpa_s, 3));
+    field(Fixed(r.r_cpa_m, 2));
+    field(Alpha(r.pose_cpa.alpha_deg, 3));
+    field(Beta(r.pose_cpa.beta_deg, 3));
+    field(FixedOr(r.maneuver.t_maneuver_s, 3, ""));
+    field(FixedOr(r.maneuver.r_maneuver_m, 2, ""));
+    field(Fixed(r.maneuver.max_deviation_deg, 3));
+    field(Fixed(r.maneuver.v0_mps, 3));
+    field(Fixed(r.maneuver.v_min_mps, 3));
+    field(Fixed(r.maneuver.v_max_mps, 3));
+    field(std::to_string(r.maneuver.turns.size()));
+    field(Fixed(r.safety.score_pct, 3));
+    field(FixedOr(r.compliance_pct, 3, ""));
+    flag(r.complete);
+    field(CsvField(ids));
+    field(Fixed(r.max_gap_s, 3));
+    flag(r.cpa_interpolated);
+    row += r.cpa_estimate ? "true\n" : "false\n";
+    out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
 }
 

@@ -52,4 +52,4 @@ target_link_libraries(roadtest_ros2_types PUBLIC fastrtps fastcdr)
 roadtest_library(NAME ros2_give_way SRCS interop/give_way.cc HDRS interop/give_way.h)
 
 roadtest_executable(NAME roadtest-ros2-wire-vessel SRCS interop/ros2_wire_vessel.cc
-  DEPS roadtest::ros2_types roadtest::ros2_give_way spdlog::spdlog CLI11::CLI11)
+  DEPS roadtest::ros2_types roadtest::ros2_give_way roadtest::spdlog CLI11::CLI11)
