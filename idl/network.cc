@@ -52,7 +52,7 @@ rtps::Locator_t Udp4(const std::string& ip, std::uint16_t port) {
 
 NetworkMode ParseNetworkMode(std::string_view value, std::string_view what) {
   const std::optional<NetworkMode> m = kNetworkModeNames.FromName(value);
-  if (!m) Bad(what, value, "must be loopback, default or udp");
+  if (!m) Bad(what, value, "must be loopback, default, udp or shm");
   return *m;
 }
 
@@ -92,7 +92,7 @@ UdpEndpoint ParseUdpEndpoint(std::string_view value, std::string_view what) {
 void ValidateNetwork(const NetworkOptions& n) {
   if (kNetworkModeNames.Name(n.mode)[0] == '?')
     throw common::Error("dds.104", "network mode " + std::to_string(static_cast<int>(n.mode)) +
-                                       " must be loopback, default or udp");
+                                       " must be loopback, default, udp or shm");
   for (const std::string& p : n.peers)
     if (!IsIpv4(p)) Bad("peers", p, "must be an IPv4 address");
   if (!n.discovery_server.empty()) (void)ParseUdpEndpoint(n.discovery_server, "discovery server");
@@ -127,6 +127,7 @@ void CheckDiscoveryWithSecurity(const NetworkOptions& n, bool secure) {
 fdds::DomainParticipantQos NetworkParticipantQos(const NetworkOptions& n, std::string_view name) {
   ValidateNetwork(n);
   if (n.mode == NetworkMode::kLoopback) return LoopbackParticipantQos(name);
+  if (n.mode == NetworkMode::kShm) return SharedMemoryParticipantQos(name);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (n.mode == NetworkMode::kDefault) {
     // The default QoS reflects FASTRTPS_DEFAULT_PROFILES_FILE only once the

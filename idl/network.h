@@ -5,6 +5,9 @@
 // tests alike.
 //
 //   loopback  UDPv4 on 127.0.0.1 only, unicast discovery: one host (the default)
+//   shm       loopback plus Fast DDS's shared-memory transport for user data:
+//             one host whose local users are trusted, fastest (docs/dds.md,
+//             "Transport: shared memory")
 //   default   Fast DDS's defaults (UDPv4 on every interface, multicast
 //             discovery, shared memory) or FASTRTPS_DEFAULT_PROFILES_FILE
 //   udp       UDPv4 on every interface and nothing else (no shared memory),
@@ -35,11 +38,12 @@ class DomainParticipantQos;  // kept out of this header: proctor.h and others in
 
 namespace roadtest::idl {
 
-enum class NetworkMode { kLoopback, kDefault, kUdp };
-inline constexpr common::EnumNames<NetworkMode, 3> kNetworkModeNames{{{
+enum class NetworkMode { kLoopback, kDefault, kUdp, kShm };
+inline constexpr common::EnumNames<NetworkMode, 4> kNetworkModeNames{{{
     {NetworkMode::kLoopback, "loopback"},
     {NetworkMode::kDefault, "default"},
     {NetworkMode::kUdp, "udp"},
+    {NetworkMode::kShm, "shm"},
 }}};
 
 /// The port a discovery server listens on when ADDR:PORT gives none: 11811,
@@ -70,8 +74,8 @@ struct UdpEndpoint {
   std::uint16_t port = kDiscoveryServerPort;
 };
 
-/// "loopback" | "default" | "udp". Throws dds.104:
-///   [roadtest.dds.104] ROADTEST_NETWORK = 'lan' must be loopback, default or udp
+/// "loopback" | "default" | "udp" | "shm". Throws dds.104:
+///   [roadtest.dds.104] ROADTEST_NETWORK = 'lan' must be loopback, default, udp or shm
 /// where `what` names the option or variable ("ROADTEST_NETWORK", "--network").
 NetworkMode ParseNetworkMode(std::string_view value, std::string_view what);
 
@@ -95,7 +99,8 @@ void ValidateNetwork(const NetworkOptions& network);
 void CheckDiscoveryWithSecurity(const NetworkOptions& network, bool secure);
 
 /// The participant QoS for `network` (ValidateNetwork first): for kLoopback
-/// LoopbackParticipantQos (topics.h); for kDefault the factory's default
+/// LoopbackParticipantQos (topics.h); for kShm SharedMemoryParticipantQos
+/// (topics.h); for kDefault the factory's default
 /// after loading the XML profiles; for kUdp as described above.
 eprosima::fastdds::dds::DomainParticipantQos NetworkParticipantQos(const NetworkOptions& network,
                                                                    std::string_view name);

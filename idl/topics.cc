@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/error.h"
@@ -206,6 +207,23 @@ fdds::DomainParticipantQos LoopbackParticipantQos(std::string_view participant_n
   builtin.initialPeersList.push_back(loopback);
   builtin.metatrafficUnicastLocatorList.push_back(loopback);
   qos.wire_protocol().default_unicast_locator_list.push_back(loopback);
+  return qos;
+}
+
+fdds::DomainParticipantQos SharedMemoryParticipantQos(std::string_view participant_name) {
+  fdds::DomainParticipantQos qos = LoopbackParticipantQos(participant_name);
+  // The SHM transport first: between two participants that both announce a
+  // segment of this host, Fast DDS keeps only the SHM locators of the other
+  // (ProxyDataFilters), so UDP carries discovery alone. Its defaults (512 KiB
+  // segment, 512-descriptor port queue) hold far more than the largest
+  // sample of a road test in flight (a TruthFrame of kMaxVessels vessels).
+  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  qos.transport().user_transports.insert(qos.transport().user_transports.begin(), shm);
+  // No explicit user-data locators: each transport then announces its
+  // default ones (an SHM port of this host, UDP on the white-listed
+  // 127.0.0.1). Metatraffic keeps LoopbackParticipantQos's unicast
+  // 127.0.0.1, so discovery never depends on multicast.
+  qos.wire_protocol().default_unicast_locator_list.clear();
   return qos;
 }
 

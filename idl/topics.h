@@ -206,4 +206,14 @@ eprosima::fastdds::dds::SubscriberQos SessionSubscriberQos(std::string_view sess
 eprosima::fastdds::dds::DomainParticipantQos LoopbackParticipantQos(
     std::string_view participant_name);
 
+/// LoopbackParticipantQos plus Fast DDS's shared-memory transport
+/// (SharedMemTransportDescriptor, segments in /dev/shm): for participants
+/// that all share one host and trust its local users (docs/dds.md,
+/// "Transport: shared memory"). Discovery, and so the DDS Security handshake,
+/// stays unicast UDP on 127.0.0.1; user data goes through shared memory
+/// between participants that announce a segment of this host, and over UDP
+/// 127.0.0.1 to any that do not (a loopback-only peer still matches).
+eprosima::fastdds::dds::DomainParticipantQos SharedMemoryParticipantQos(
+    std::string_view participant_name);
+
 }  // namespace roadtest::idl

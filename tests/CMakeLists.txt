@@ -127,6 +127,11 @@ roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
 
+# The canonical suite over shared memory scores as over UDP (issue 16 item 4).
+roadtest_test(NAME road_test_shm_test SRCS integration/road_test_shm_test.cc
+  DEPS nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(road_test_shm_test roadtest roadtest-reference-vessel)
+
 # Several road tests on one domain at once (four concurrent `roadtest run`s).
 roadtest_test(NAME shared_domain_test SRCS integration/shared_domain_test.cc
   DEPS nlohmann_json::nlohmann_json LABELS integration)

@@ -16,7 +16,7 @@
 namespace roadtest::tools {
 
 struct NetworkFlags {
-  std::optional<std::string> mode;              ///< --network loopback | default | udp
+  std::optional<std::string> mode;              ///< --network loopback | default | udp | shm
   std::vector<std::string> peers;               ///< --peer IPv4 (repeatable; "a,b" too)
   std::optional<std::string> discovery_server;  ///< --discovery-server IPv4[:PORT]
   std::string discovery_server_listen;          ///< --discovery-server-listen IPv4[:PORT]

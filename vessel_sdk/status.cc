@@ -19,10 +19,11 @@ constexpr common::EnumNames<StatusCode, 7> kStatusCodeNames{{{
     {StatusCode::kInternal, "INTERNAL"},
 }}};
 
-constexpr common::EnumNames<Network, 3> kNetworkNames{{{
+constexpr common::EnumNames<Network, 4> kNetworkNames{{{
     {Network::kLoopback, "loopback"},
     {Network::kDefault, "default"},
     {Network::kUdp, "udp"},
+    {Network::kShm, "shm"},
 }}};
 
 }  // namespace
@@ -45,7 +46,7 @@ Status ParseNetwork(std::string_view name, Network* network) {
   if (!n) {
     return Status(StatusCode::kInvalidArgument,
                   "[roadtest.sdk.102] network = '" + std::string(name) +
-                      "' must be \"loopback\", \"default\" or \"udp\"");
+                      "' must be \"loopback\", \"default\", \"udp\" or \"shm\"");
   }
   *network = *n;
   return Status();

@@ -286,7 +286,8 @@ TEST_F(CliTest, RunHelpNamesTheVesselVariablesAndTheNetworkOptions) {
 TEST_F(CliTest, BadNetworkValuesAreUsageErrorsNamingTheValue) {
   const Result mode = Roadtest({"proctor", "--suite", "x.json", "--network", "lan"});
   EXPECT_EQ(mode.exit_code, 2);
-  EXPECT_EQ(mode.err, "[roadtest.dds.104] --network = 'lan' must be loopback, default or udp\n");
+  EXPECT_EQ(mode.err,
+            "[roadtest.dds.104] --network = 'lan' must be loopback, default, udp or shm\n");
   const Result peer = Roadtest({"evaluator", "--session", "s", "--profile", "p", "--out", Temp("o"),
                                 "--network", "udp", "--peer", "vessel-host"});
   EXPECT_EQ(peer.exit_code, 2);

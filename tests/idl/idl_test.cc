@@ -438,10 +438,17 @@ class Loopback : public ::testing::Test {
     eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     const int domain = DomainId();
-    pub_.reset(factory->create_participant(domain, LoopbackParticipantQos("idl_test_pub")));
-    sub_.reset(factory->create_participant(domain, LoopbackParticipantQos("idl_test_sub")));
+    pub_.reset(factory->create_participant(domain, PubQos()));
+    sub_.reset(factory->create_participant(domain, SubQos()));
     ASSERT_NE(pub_, nullptr) << "domain " << domain;
     ASSERT_NE(sub_, nullptr) << "domain " << domain;
+  }
+
+  virtual fdds::DomainParticipantQos PubQos() const {
+    return LoopbackParticipantQos("idl_test_pub");
+  }
+  virtual fdds::DomainParticipantQos SubQos() const {
+    return LoopbackParticipantQos("idl_test_sub");
   }
 
   // The topic of `t` in participant `p`, registering its type on first use.
@@ -497,6 +504,40 @@ TEST_F(Loopback, EveryTopicMatchesAndCarriesItsSample) {
   ExpectCarried(Topic::kContactReport, c, MakeContact(c, "v1", "v2"));
   ExpectCarried(Topic::kEvaluatorAlert, c, MakeAlert(c));
   ExpectCarried(Topic::kEncounterResult, c, MakeResult(c));
+}
+
+// Both participants over SharedMemoryParticipantQos (--network shm): the
+// samples of a road test go through /dev/shm, discovery over UDP 127.0.0.1.
+class SharedMemory : public Loopback {
+ protected:
+  fdds::DomainParticipantQos PubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_pub");
+  }
+  fdds::DomainParticipantQos SubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_sub");
+  }
+};
+
+TEST_F(SharedMemory, TheLockStepTopicsCarryTheirSamples) {
+  const std::string c = Private("shm");
+  ExpectCarried(Topic::kSessionAnnounce, c, MakeAnnounce(c));
+  ExpectCarried(Topic::kVesselState, c, MakeState(c, "v1"));
+  ExpectCarried(Topic::kHelmCommand, c, MakeHelm(c));
+}
+
+// A proctor on shm and a vessel left on the default loopback still meet: the
+// shm participant also announces UDP 127.0.0.1, which the other one uses.
+class SharedMemoryToLoopback : public Loopback {
+ protected:
+  fdds::DomainParticipantQos PubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_pub");
+  }
+};
+
+TEST_F(SharedMemoryToLoopback, SamplesCrossOverUdp) {
+  const std::string c = Private("shm-udp");
+  ExpectCarried(Topic::kVesselState, c, MakeState(c, "v1"));
+  ExpectCarried(Topic::kHelmCommand, c, MakeHelm(c));
 }
 
 TEST_F(Loopback, VesselStateReachesOnlyReadersOfItsSession) {

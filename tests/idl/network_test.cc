@@ -8,6 +8,7 @@
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
 
@@ -33,10 +34,11 @@ TEST(NetworkMode, ParsesTheThreeNamesAndNamesTheVariableOtherwise) {
   EXPECT_EQ(ParseNetworkMode("loopback", "--network"), NetworkMode::kLoopback);
   EXPECT_EQ(ParseNetworkMode("default", "--network"), NetworkMode::kDefault);
   EXPECT_EQ(ParseNetworkMode("udp", "--network"), NetworkMode::kUdp);
+  EXPECT_EQ(ParseNetworkMode("shm", "--network"), NetworkMode::kShm);
   EXPECT_EQ(ErrorOf([] { ParseNetworkMode("lan", "ROADTEST_NETWORK"); }),
-            "[roadtest.dds.104] ROADTEST_NETWORK = 'lan' must be loopback, default or udp");
+            "[roadtest.dds.104] ROADTEST_NETWORK = 'lan' must be loopback, default, udp or shm");
   EXPECT_EQ(ErrorOf([] { ParseNetworkMode("UDP", "--network"); }),  // names are case-sensitive
-            "[roadtest.dds.104] --network = 'UDP' must be loopback, default or udp");
+            "[roadtest.dds.104] --network = 'UDP' must be loopback, default, udp or shm");
 }
 
 TEST(Peers, ACommaListOfIpv4AddressesWithSpacesAllowed) {
@@ -115,6 +117,30 @@ TEST(Qos, UdpUsesOneUdpTransportOnEveryInterfaceAndMulticastDiscovery) {
   EXPECT_EQ(qos.name().to_string(), "p");
 }
 
+TEST(Qos, ShmPutsSharedMemoryFirstBesideUdpOnLoopback) {
+  const auto qos = NetworkParticipantQos({.mode = NetworkMode::kShm}, "p");
+  EXPECT_FALSE(qos.transport().use_builtin_transports);
+  ASSERT_EQ(qos.transport().user_transports.size(), 2u);
+  EXPECT_NE(dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(
+                qos.transport().user_transports[0].get()),
+            nullptr);
+  const auto* udp = dynamic_cast<const eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(
+      qos.transport().user_transports[1].get());
+  ASSERT_NE(udp, nullptr);
+  ASSERT_EQ(udp->interfaceWhiteList.size(), 1u);
+  EXPECT_EQ(udp->interfaceWhiteList[0], "127.0.0.1");
+  // Discovery as for loopback: unicast to 127.0.0.1 only.
+  const auto& b = qos.wire_protocol().builtin;
+  ASSERT_EQ(b.initialPeersList.size(), 1u);
+  EXPECT_EQ(rtps::IPLocator::ip_to_string(*b.initialPeersList.begin()), "127.0.0.1");
+  ASSERT_EQ(b.metatrafficUnicastLocatorList.size(), 1u);
+  EXPECT_EQ(rtps::IPLocator::ip_to_string(*b.metatrafficUnicastLocatorList.begin()), "127.0.0.1");
+  // No user-data locator given: each transport announces its own (an SHM
+  // port and UDP 127.0.0.1).
+  EXPECT_TRUE(qos.wire_protocol().default_unicast_locator_list.empty());
+  EXPECT_EQ(qos.name().to_string(), "p");
+}
+
 TEST(Qos, PeersAreUnicastInitialPeersBesideThisHost) {
   const auto qos = NetworkParticipantQos({.mode = NetworkMode::kUdp, .peers = {"10.77.0.2"}}, "p");
   const auto& peers = qos.wire_protocol().builtin.initialPeersList;
@@ -147,6 +173,7 @@ TEST(Qos, ServerAndClientShareThePrefixAndTheLocator) {
 
 TEST(Describe, OneLineForLogs) {
   EXPECT_EQ(Describe({}), "loopback");
+  EXPECT_EQ(Describe({.mode = NetworkMode::kShm}), "shm");
   EXPECT_EQ(Describe({.mode = NetworkMode::kUdp, .peers = {"10.0.0.1", "10.0.0.2"}}),
             "udp, peers 10.0.0.1,10.0.0.2");
   EXPECT_EQ(Describe({.mode = NetworkMode::kUdp, .discovery_server = "10.77.0.1:11811"}),

@@ -63,12 +63,16 @@ TEST(Network, ParsesTheTwoNamesAndRejectsOthers) {
   EXPECT_EQ(n, Network::kDefault);
   ASSERT_TRUE(ParseNetwork("udp", &n).ok());
   EXPECT_EQ(n, Network::kUdp);
+  ASSERT_TRUE(ParseNetwork("shm", &n).ok());
+  EXPECT_EQ(n, Network::kShm);
   const Status bad = ParseNetwork("lan", &n);
   EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(bad.message(),
-            "[roadtest.sdk.102] network = 'lan' must be \"loopback\", \"default\" or \"udp\"");
+  EXPECT_EQ(
+      bad.message(),
+      "[roadtest.sdk.102] network = 'lan' must be \"loopback\", \"default\", \"udp\" or \"shm\"");
   EXPECT_STREQ(NetworkName(Network::kLoopback), "loopback");
   EXPECT_STREQ(NetworkName(Network::kUdp), "udp");
+  EXPECT_STREQ(NetworkName(Network::kShm), "shm");
 }
 
 TEST(Network, ComesFromTheOptionsThenRoadtestNetworkThenLoopback) {
@@ -79,6 +83,8 @@ TEST(Network, ComesFromTheOptionsThenRoadtestNetworkThenLoopback) {
   EXPECT_EQ(n.mode, idl::NetworkMode::kLoopback);  // nothing set: one host
   ASSERT_TRUE(ResolveNetwork(o, {.network = "udp"}, &n).ok());
   EXPECT_EQ(n.mode, idl::NetworkMode::kUdp);
+  ASSERT_TRUE(ResolveNetwork(o, {.network = "shm"}, &n).ok());  // `roadtest run --network shm`
+  EXPECT_EQ(n.mode, idl::NetworkMode::kShm);
   o.network = Network::kDefault;
   ASSERT_TRUE(ResolveNetwork(o, {.network = "udp"}, &n).ok());  // the option wins
   EXPECT_EQ(n.mode, idl::NetworkMode::kDefault);
@@ -107,9 +113,11 @@ TEST(Network, BadValuesNameTheVariableOrFieldAndTheValue) {
     const char* message;
   } cases[] = {
       {{.network = "lan"},
-       "[roadtest.sdk.102] ROADTEST_NETWORK = 'lan' must be \"loopback\", \"default\" or \"udp\""},
+       "[roadtest.sdk.102] ROADTEST_NETWORK = 'lan' must be \"loopback\", \"default\", \"udp\" or "
+       "\"shm\""},
       {{.network = ""},
-       "[roadtest.sdk.102] ROADTEST_NETWORK = '' must be \"loopback\", \"default\" or \"udp\""},
+       "[roadtest.sdk.102] ROADTEST_NETWORK = '' must be \"loopback\", \"default\", \"udp\" or "
+       "\"shm\""},
       {{.network = "udp", .peers = "proctor-host"},
        "[roadtest.sdk.102] ROADTEST_PEERS = 'proctor-host' must be IPv4 addresses separated by "
        "commas ('proctor-host' is not one)"},

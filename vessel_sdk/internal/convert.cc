@@ -59,10 +59,12 @@ Status ResolveOptions(const ClientOptions& options, const char* env_domain, int*
                                   " must be finite and > 0");
   }
   if (options.network && *options.network != Network::kLoopback &&
-      *options.network != Network::kDefault && *options.network != Network::kUdp) {
+      *options.network != Network::kDefault && *options.network != Network::kUdp &&
+      *options.network != Network::kShm) {
     return Invalid("sdk.102",
                    "ClientOptions.network = " + std::to_string(static_cast<int>(*options.network)) +
-                       " must be Network::kLoopback, Network::kDefault or Network::kUdp");
+                       " must be Network::kLoopback, Network::kDefault, Network::kUdp or "
+                       "Network::kShm");
   }
   const std::string range = "[0, " + std::to_string(kMaxDomainId) + "]";
   if (options.domain_id) {
@@ -109,7 +111,7 @@ Status ResolveNetwork(const ClientOptions& options, const NetworkEnvironment& en
     mode_from = "from ROADTEST_NETWORK";
     if (!ParseNetwork(env.network, &mode).ok()) {
       return Invalid("sdk.102", std::string("ROADTEST_NETWORK = '") + env.network +
-                                    "' must be \"loopback\", \"default\" or \"udp\"");
+                                    "' must be \"loopback\", \"default\", \"udp\" or \"shm\"");
     }
   } else {
     mode_from = "the default; set ROADTEST_NETWORK=udp";
@@ -128,6 +130,7 @@ Status ResolveNetwork(const ClientOptions& options, const NetworkEnvironment& en
   }
   n.mode = mode == Network::kUdp       ? idl::NetworkMode::kUdp
            : mode == Network::kDefault ? idl::NetworkMode::kDefault
+           : mode == Network::kShm     ? idl::NetworkMode::kShm
                                        : idl::NetworkMode::kLoopback;
   // The idl parsers' rule, under the SDK's id.
   auto rewrap = [](const common::Error& e) {

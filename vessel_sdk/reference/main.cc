@@ -81,10 +81,11 @@ void DeclareOptions(CLI::App* app, Options* o) {
       ->capture_default_str()
       ->check(CLI::IsMember({"usv", "ship"}));
   app->add_option("--domain", o->domain, "DDS domain id (default: ROADTEST_DOMAIN, else 0)");
-  app->add_option("--network", o->network_name,
-                  "loopback | default | udp (default: ROADTEST_NETWORK, else loopback; with udp "
-                  "also ROADTEST_PEERS and ROADTEST_DISCOVERY_SERVER, docs/dds.md)")
-      ->check(CLI::IsMember({"loopback", "default", "udp"}));
+  app->add_option(
+         "--network", o->network_name,
+         "loopback | default | udp | shm (default: ROADTEST_NETWORK, else loopback; with udp "
+         "also ROADTEST_PEERS and ROADTEST_DISCOVERY_SERVER, docs/dds.md)")
+      ->check(CLI::IsMember({"loopback", "default", "udp", "shm"}));
   app->add_option("--join-timeout", o->join_timeout_s, "Seconds to wait for the proctor")
       ->capture_default_str();
   app->add_option("--log-level", o->log_level, "trace | debug | info | warn | error | off")

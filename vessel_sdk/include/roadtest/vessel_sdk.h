@@ -124,11 +124,14 @@ enum class Network {
   kUdp,       ///< UDPv4 on every interface, no shared memory: the vessel on its own
               ///< computer. Multicast discovery, or unicast to ClientOptions::peers,
               ///< or through ClientOptions::discovery_server (docs/dds.md)
+  kShm,       ///< kLoopback plus Fast DDS shared memory for the samples: one host
+              ///< whose local users are trusted, fastest (docs/dds.md,
+              ///< "Transport: shared memory")
 };
 
-/// "loopback", "default" or "udp".
+/// "loopback", "default", "udp" or "shm".
 const char* NetworkName(Network network);
-/// Parses "loopback", "default" or "udp" into `*network`; kInvalidArgument otherwise.
+/// Parses "loopback", "default", "udp" or "shm" into `*network`; kInvalidArgument otherwise.
 Status ParseNetwork(std::string_view name, Network* network);
 
 // ---------------------------------------------------------- plain data
@@ -271,7 +274,7 @@ struct ClientOptions {
   /// when set, else 0. Must equal the proctor's domain.
   std::optional<int> domain_id;
   /// Unset: the environment variable ROADTEST_NETWORK ("loopback" |
-  /// "default" | "udp"), which `roadtest run` sets for the vessel, else
+  /// "default" | "udp" | "shm"), which `roadtest run` sets for the vessel, else
   /// Network::kLoopback. Must let the vessel reach the proctor's network.
   std::optional<Network> network;
   /// Network::kUdp only: IPv4 addresses "a.b.c.d[,a.b.c.d...]" of the hosts
