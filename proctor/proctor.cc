@@ -184,7 +184,6 @@ struct Proctor::Dds {
     truth = participant.Writer(Topic::kTruthFrame, truth_qos);
     join = participant.Reader(Topic::kJoin);
     helm = participant.Reader(Topic::kHelmCommand);
-    state_in = participant.Reader(Topic::kVesselState);
     announce_probe = participant.Reader(Topic::kSessionAnnounce);
   }
 
@@ -206,9 +205,20 @@ struct Proctor::Dds {
     return false;
   }
 
+  // The reader of self-reported VesselStates, created for the first
+  // self-reported scenario. Not up front: it would match our own VesselState
+  // writer, and Fast DDS would then deliver every truth state we publish
+  // (every vessel, every tick) to it within write(), with its reliability
+  // traffic, for nothing when the vessel is proctor-simulated (issue 16).
+  fdds::DataReader* StateIn() {
+    if (state_in == nullptr) state_in = participant.Reader(Topic::kVesselState);
+    return state_in;
+  }
+
   idl::Participant participant;
   fdds::DataWriter *announce, *assignment, *tick, *state, *perception, *truth;
-  fdds::DataReader *join, *helm, *state_in, *announce_probe;
+  fdds::DataReader *join, *helm, *announce_probe;
+  fdds::DataReader* state_in = nullptr;  // StateIn()
   // The vessel under test's Join and command writers, once bound.
   std::optional<fdds::InstanceHandle_t> join_writer, command_writer;
 };
@@ -377,6 +387,9 @@ class Proctor::ScenarioRun {
     }
     const VesselIdentity& v = *so_.vessel;
     self_reported_ = v.control_mode == "self-reported";
+    // Before the Assignment: the vessel answers tick 0 with a VesselState
+    // (TRANSIENT_LOCAL, so even one written before the match arrives).
+    if (self_reported_) (void)dds_.StateIn();
     out_.truth_mode = self_reported_ ? "self-reported" : "proctor-simulated";
     const double max_speed = v.max_speed_mps > 0 ? v.max_speed_mps : kDefaultVutMaxSpeedMps;
     vut_limits_ = {max_speed,
@@ -557,7 +570,7 @@ class Proctor::ScenarioRun {
   bool AwaitAnswer(std::uint64_t k, double t) {
     const auto deadline = o_.lockstep ? Clock::now() + Wall(o_.tick_timeout_s)
                                       : run0_ + Wall(static_cast<double>(k + 1) * sc_.tick_s);
-    fdds::DataReader* reader = self_reported_ ? dds_.state_in : dds_.helm;
+    fdds::DataReader* reader = self_reported_ ? dds_.StateIn() : dds_.helm;
     bool answered = false;
     while (!p_.stop_) {
       answered |= self_reported_ ? TakeStates(k, t) : TakeHelmCommands(k);
@@ -607,7 +620,7 @@ class Proctor::ScenarioRun {
     bool answered = false;
     msg::VesselState m;
     fdds::SampleInfo info;
-    while (dds_.state_in->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    while (dds_.StateIn()->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || m.vessel_id() != so_.vessel->vessel_id || m.scenario_id() != sc_.id)
         continue;
       if (!FromBoundWriter(info, "self-reported states")) continue;
