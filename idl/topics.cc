@@ -61,6 +61,9 @@ constexpr fdds::DurabilityQosPolicyKind kTransientLocal = fdds::TRANSIENT_LOCAL_
 constexpr fdds::HistoryQosPolicyKind kKeepLast = fdds::KEEP_LAST_HISTORY_QOS;
 constexpr fdds::HistoryQosPolicyKind kKeepAll = fdds::KEEP_ALL_HISTORY_QOS;
 
+// Periodic heartbeat of the per-tick KEEP_LAST writers (IsPerTickKeepLast).
+const eprosima::fastrtps::Duration_t kTickHeartbeatPeriod{0, 50'000'000};  // 50 ms
+
 Profile ProfileOf(Topic topic) {
   switch (topic) {
     // The session's state changes. TRANSIENT_LOCAL: a vessel that starts
@@ -140,11 +143,30 @@ void Apply(const Profile& p, Qos& qos) {
   limits.allocated_samples = std::min(limits.allocated_samples, limits.max_samples);
 }
 
+// The topics written every tick with history KEEP_LAST (the lock-step
+// round trip and the truth states): their writers send no heartbeat after
+// each sample. Fast DDS 2.9 piggybacks one whenever the sample replaced
+// (KEEP_LAST) was not yet acknowledged, which in lock-step is nearly every
+// tick, and each one makes the reader answer with an ACKNACK: a message more
+// in each direction per tick, each signed and checked under DDS Security.
+// The writer's periodic heartbeat, every kTickHeartbeatPeriod (50 ms), still tells a
+// reader what it missed, sooner than the 3 s default would; in lock-step the
+// answer to the sample is the acknowledgement that matters.
+bool IsPerTickKeepLast(Topic topic) {
+  return topic == Topic::kPerception || topic == Topic::kHelmCommand ||
+         topic == Topic::kVesselState || topic == Topic::kClockTick ||
+         topic == Topic::kContactReport;
+}
+
 }  // namespace
 
 fdds::DataWriterQos WriterQos(Topic topic) {
   fdds::DataWriterQos qos;
   Apply(ProfileOf(topic), qos);
+  if (IsPerTickKeepLast(topic)) {
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+    qos.reliable_writer_qos().times.heartbeatPeriod = kTickHeartbeatPeriod;
+  }
   return qos;
 }
 

@@ -350,6 +350,27 @@ TEST(Qos, ReaderRequestsWhatWriterOffersAndLimitsAreConsistent) {
   }
 }
 
+// The writers of the topics sent every tick with KEEP_LAST send no heartbeat
+// with each sample (which would make the reader answer with an ACKNACK each
+// tick) and a periodic one every 50 ms instead of Fast DDS's 3 s; the others
+// keep Fast DDS's defaults (piggyback on, 3 s).
+TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msNotWithEachSample) {
+  for (Topic t : kAllTopics) {
+    SCOPED_TRACE(std::string(TopicName(t)));
+    const fdds::DataWriterQos w = WriterQos(t);
+    const bool per_tick = t == Topic::kPerception || t == Topic::kHelmCommand ||
+                          t == Topic::kVesselState || t == Topic::kClockTick ||
+                          t == Topic::kContactReport;
+    EXPECT_EQ(w.reliable_writer_qos().disable_heartbeat_piggyback, per_tick);
+    const eprosima::fastrtps::Duration_t period = w.reliable_writer_qos().times.heartbeatPeriod;
+    EXPECT_EQ(period.seconds, per_tick ? 0 : 3);
+    EXPECT_EQ(period.nanosec, per_tick ? 50'000'000u : 0u);
+    if (per_tick) {
+      EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    }
+  }
+}
+
 // ----------------------------------------------------------- loopback
 
 int DomainId() {
