@@ -61,6 +61,15 @@ constexpr fdds::DurabilityQosPolicyKind kTransientLocal = fdds::TRANSIENT_LOCAL_
 constexpr fdds::HistoryQosPolicyKind kKeepLast = fdds::KEEP_LAST_HISTORY_QOS;
 constexpr fdds::HistoryQosPolicyKind kKeepAll = fdds::KEEP_ALL_HISTORY_QOS;
 
+// How long a writer ignores NACKs for a sample it has just sent (Fast DDS's
+// default: 0). Fast DDS 2.9 restarts this timer for every sample sent to
+// every reliable reader, and with 0 it expires at once, so each sample woke
+// the participant's event thread for nothing (three times a lock-step tick,
+// found with uprobes on ResourceEvent::notify). With 5 ms it is restarted at
+// most 200 times a second; a sample really lost is resent at most 5 ms later
+// than before, once a NACK asks for it.
+const eprosima::fastrtps::Duration_t kNackSuppression{0, 5'000'000};  // 5 ms
+
 // Periodic heartbeat of the per-tick KEEP_LAST writers (IsPerTickKeepLast).
 const eprosima::fastrtps::Duration_t kTickHeartbeatPeriod{0, 50'000'000};  // 50 ms
 
@@ -163,6 +172,7 @@ bool IsPerTickKeepLast(Topic topic) {
 fdds::DataWriterQos WriterQos(Topic topic) {
   fdds::DataWriterQos qos;
   Apply(ProfileOf(topic), qos);
+  qos.reliable_writer_qos().times.nackSupressionDuration = kNackSuppression;
   if (IsPerTickKeepLast(topic)) {
     qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
     qos.reliable_writer_qos().times.heartbeatPeriod = kTickHeartbeatPeriod;

@@ -354,7 +354,7 @@ TEST(Qos, ReaderRequestsWhatWriterOffersAndLimitsAreConsistent) {
 // with each sample (which would make the reader answer with an ACKNACK each
 // tick) and a periodic one every 50 ms instead of Fast DDS's 3 s; the others
 // keep Fast DDS's defaults (piggyback on, 3 s).
-TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msNotWithEachSample) {
+TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msAndNoWriterWakesPerSample) {
   for (Topic t : kAllTopics) {
     SCOPED_TRACE(std::string(TopicName(t)));
     const fdds::DataWriterQos w = WriterQos(t);
@@ -368,6 +368,12 @@ TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msNotWithEachSample) {
     if (per_tick) {
       EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
     }
+    // Every writer: NACKs for a sample just sent are ignored for 5 ms, not
+    // Fast DDS's 0 (which woke the event thread for each sample).
+    const eprosima::fastrtps::Duration_t nack =
+        w.reliable_writer_qos().times.nackSupressionDuration;
+    EXPECT_EQ(nack.seconds, 0);
+    EXPECT_EQ(nack.nanosec, 5'000'000u);
   }
 }
 
