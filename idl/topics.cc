@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
 #include "common/error.h"
@@ -59,6 +60,18 @@ constexpr fdds::DurabilityQosPolicyKind kVolatile = fdds::VOLATILE_DURABILITY_QO
 constexpr fdds::DurabilityQosPolicyKind kTransientLocal = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
 constexpr fdds::HistoryQosPolicyKind kKeepLast = fdds::KEEP_LAST_HISTORY_QOS;
 constexpr fdds::HistoryQosPolicyKind kKeepAll = fdds::KEEP_ALL_HISTORY_QOS;
+
+// How long a writer ignores NACKs for a sample it has just sent (Fast DDS's
+// default: 0). Fast DDS 2.9 restarts this timer for every sample sent to
+// every reliable reader, and with 0 it expires at once, so each sample woke
+// the participant's event thread for nothing (three times a lock-step tick,
+// found with uprobes on ResourceEvent::notify). With 5 ms it is restarted at
+// most 200 times a second; a sample really lost is resent at most 5 ms later
+// than before, once a NACK asks for it.
+const eprosima::fastrtps::Duration_t kNackSuppression{0, 5'000'000};  // 5 ms
+
+// Periodic heartbeat of the per-tick KEEP_LAST writers (IsPerTickKeepLast).
+const eprosima::fastrtps::Duration_t kTickHeartbeatPeriod{0, 50'000'000};  // 50 ms
 
 Profile ProfileOf(Topic topic) {
   switch (topic) {
@@ -139,11 +152,31 @@ void Apply(const Profile& p, Qos& qos) {
   limits.allocated_samples = std::min(limits.allocated_samples, limits.max_samples);
 }
 
+// The topics written every tick with history KEEP_LAST (the lock-step
+// round trip and the truth states): their writers send no heartbeat after
+// each sample. Fast DDS 2.9 piggybacks one whenever the sample replaced
+// (KEEP_LAST) was not yet acknowledged, which in lock-step is nearly every
+// tick, and each one makes the reader answer with an ACKNACK: a message more
+// in each direction per tick, each signed and checked under DDS Security.
+// The writer's periodic heartbeat, every kTickHeartbeatPeriod (50 ms), still tells a
+// reader what it missed, sooner than the 3 s default would; in lock-step the
+// answer to the sample is the acknowledgement that matters.
+bool IsPerTickKeepLast(Topic topic) {
+  return topic == Topic::kPerception || topic == Topic::kHelmCommand ||
+         topic == Topic::kVesselState || topic == Topic::kClockTick ||
+         topic == Topic::kContactReport;
+}
+
 }  // namespace
 
 fdds::DataWriterQos WriterQos(Topic topic) {
   fdds::DataWriterQos qos;
   Apply(ProfileOf(topic), qos);
+  qos.reliable_writer_qos().times.nackSupressionDuration = kNackSuppression;
+  if (IsPerTickKeepLast(topic)) {
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+    qos.reliable_writer_qos().times.heartbeatPeriod = kTickHeartbeatPeriod;
+  }
   return qos;
 }
 
@@ -206,6 +239,23 @@ fdds::DomainParticipantQos LoopbackParticipantQos(std::string_view participant_n
   builtin.initialPeersList.push_back(loopback);
   builtin.metatrafficUnicastLocatorList.push_back(loopback);
   qos.wire_protocol().default_unicast_locator_list.push_back(loopback);
+  return qos;
+}
+
+fdds::DomainParticipantQos SharedMemoryParticipantQos(std::string_view participant_name) {
+  fdds::DomainParticipantQos qos = LoopbackParticipantQos(participant_name);
+  // The SHM transport first: between two participants that both announce a
+  // segment of this host, Fast DDS keeps only the SHM locators of the other
+  // (ProxyDataFilters), so UDP carries discovery alone. Its defaults (512 KiB
+  // segment, 512-descriptor port queue) hold far more than the largest
+  // sample of a road test in flight (a TruthFrame of kMaxVessels vessels).
+  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  qos.transport().user_transports.insert(qos.transport().user_transports.begin(), shm);
+  // No explicit user-data locators: each transport then announces its
+  // default ones (an SHM port of this host, UDP on the white-listed
+  // 127.0.0.1). Metatraffic keeps LoopbackParticipantQos's unicast
+  // 127.0.0.1, so discovery never depends on multicast.
+  qos.wire_protocol().default_unicast_locator_list.clear();
   return qos;
 }
 

@@ -350,6 +350,33 @@ TEST(Qos, ReaderRequestsWhatWriterOffersAndLimitsAreConsistent) {
   }
 }
 
+// The writers of the topics sent every tick with KEEP_LAST send no heartbeat
+// with each sample (which would make the reader answer with an ACKNACK each
+// tick) and a periodic one every 50 ms instead of Fast DDS's 3 s; the others
+// keep Fast DDS's defaults (piggyback on, 3 s).
+TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msAndNoWriterWakesPerSample) {
+  for (Topic t : kAllTopics) {
+    SCOPED_TRACE(std::string(TopicName(t)));
+    const fdds::DataWriterQos w = WriterQos(t);
+    const bool per_tick = t == Topic::kPerception || t == Topic::kHelmCommand ||
+                          t == Topic::kVesselState || t == Topic::kClockTick ||
+                          t == Topic::kContactReport;
+    EXPECT_EQ(w.reliable_writer_qos().disable_heartbeat_piggyback, per_tick);
+    const eprosima::fastrtps::Duration_t period = w.reliable_writer_qos().times.heartbeatPeriod;
+    EXPECT_EQ(period.seconds, per_tick ? 0 : 3);
+    EXPECT_EQ(period.nanosec, per_tick ? 50'000'000u : 0u);
+    if (per_tick) {
+      EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    }
+    // Every writer: NACKs for a sample just sent are ignored for 5 ms, not
+    // Fast DDS's 0 (which woke the event thread for each sample).
+    const eprosima::fastrtps::Duration_t nack =
+        w.reliable_writer_qos().times.nackSupressionDuration;
+    EXPECT_EQ(nack.seconds, 0);
+    EXPECT_EQ(nack.nanosec, 5'000'000u);
+  }
+}
+
 // ----------------------------------------------------------- loopback
 
 int DomainId() {
@@ -438,10 +465,17 @@ class Loopback : public ::testing::Test {
     eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     const int domain = DomainId();
-    pub_.reset(factory->create_participant(domain, LoopbackParticipantQos("idl_test_pub")));
-    sub_.reset(factory->create_participant(domain, LoopbackParticipantQos("idl_test_sub")));
+    pub_.reset(factory->create_participant(domain, PubQos()));
+    sub_.reset(factory->create_participant(domain, SubQos()));
     ASSERT_NE(pub_, nullptr) << "domain " << domain;
     ASSERT_NE(sub_, nullptr) << "domain " << domain;
+  }
+
+  virtual fdds::DomainParticipantQos PubQos() const {
+    return LoopbackParticipantQos("idl_test_pub");
+  }
+  virtual fdds::DomainParticipantQos SubQos() const {
+    return LoopbackParticipantQos("idl_test_sub");
   }
 
   // The topic of `t` in participant `p`, registering its type on first use.
@@ -497,6 +531,40 @@ TEST_F(Loopback, EveryTopicMatchesAndCarriesItsSample) {
   ExpectCarried(Topic::kContactReport, c, MakeContact(c, "v1", "v2"));
   ExpectCarried(Topic::kEvaluatorAlert, c, MakeAlert(c));
   ExpectCarried(Topic::kEncounterResult, c, MakeResult(c));
+}
+
+// Both participants over SharedMemoryParticipantQos (--network shm): the
+// samples of a road test go through /dev/shm, discovery over UDP 127.0.0.1.
+class SharedMemory : public Loopback {
+ protected:
+  fdds::DomainParticipantQos PubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_pub");
+  }
+  fdds::DomainParticipantQos SubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_sub");
+  }
+};
+
+TEST_F(SharedMemory, TheLockStepTopicsCarryTheirSamples) {
+  const std::string c = Private("shm");
+  ExpectCarried(Topic::kSessionAnnounce, c, MakeAnnounce(c));
+  ExpectCarried(Topic::kVesselState, c, MakeState(c, "v1"));
+  ExpectCarried(Topic::kHelmCommand, c, MakeHelm(c));
+}
+
+// A proctor on shm and a vessel left on the default loopback still meet: the
+// shm participant also announces UDP 127.0.0.1, which the other one uses.
+class SharedMemoryToLoopback : public Loopback {
+ protected:
+  fdds::DomainParticipantQos PubQos() const override {
+    return SharedMemoryParticipantQos("idl_test_shm_pub");
+  }
+};
+
+TEST_F(SharedMemoryToLoopback, SamplesCrossOverUdp) {
+  const std::string c = Private("shm-udp");
+  ExpectCarried(Topic::kVesselState, c, MakeState(c, "v1"));
+  ExpectCarried(Topic::kHelmCommand, c, MakeHelm(c));
 }
 
 TEST_F(Loopback, VesselStateReachesOnlyReadersOfItsSession) {
