@@ -31,8 +31,9 @@ using roadtest::tools::NetworkFlags;
 // --network, --peer, --discovery-server and (proctor, run) --discovery-server-listen.
 void AddNetworkFlags(CLI::App* cmd, NetworkFlags* net, bool server) {
   cmd->add_option("--network", net->mode,
-                  "loopback | default | udp (default: ROADTEST_NETWORK, else loopback); udp: "
-                  "every interface, for a vessel on another computer (docs/dds.md)");
+                  "loopback | shm | default | udp (default: ROADTEST_NETWORK, else loopback); "
+                  "shm: loopback plus shared memory, faster on one host; udp: every "
+                  "interface, for a vessel on another computer (docs/dds.md)");
   cmd->add_option("--peer", net->peers,
                   "udp: IPv4 address of another host to discover by unicast instead of "
                   "multicast, repeatable (default: ROADTEST_PEERS=ip[,ip])");
@@ -359,7 +360,12 @@ int Main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   namespace tools = roadtest::tools;
-  const std::string self = std::filesystem::canonical("/proc/self/exe").string();
+  // The processes `run` starts are `roadtest proctor|evaluator ...` (the
+  // lean roadtest beside this binary hands them back here): what ps, pkill
+  // and the logs show is the command users type.
+  const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe");
+  const std::filesystem::path entry = exe.parent_path() / "roadtest";
+  const std::string self = (std::filesystem::exists(entry) ? entry : exe).string();
   // A road test's evidence, keys and credentials are the certifier's: every
   // file and folder it creates is private, whatever the caller's umask.
   if (proctor->parsed() || evaluator->parsed() || run->parsed() || tc.ca_init->parsed() ||

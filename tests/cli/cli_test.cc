@@ -304,6 +304,62 @@ TEST_F(CliTest, BadNetworkValuesAreUsageErrorsNamingTheValue) {
 
 // AIS without --ships: a ship register beside the input is named with the
 // option that would use it; with --ships, the register used is named.
+// `roadtest evaluate` is the lean binary (tools/roadtest_main.cc): while it
+// waits to read its input (a FIFO nobody has opened yet), its address space
+// holds no Fast DDS, OpenSSL, SQLite or cpp-httplib library.
+TEST_F(CliTest, EvaluateMapsNoDdsOpenSslOrSqlite) {
+  const std::string fifo = Temp("input.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const std::string bin = RoadtestBinary();
+  std::vector<std::string> argv_s{bin, "evaluate", fifo};
+  std::vector<char*> argv;
+  argv.reserve(argv_s.size() + 1);
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, Temp(".stderr").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // Opening the FIFO for writing waits for the reader: from then on the
+  // child is in main, its libraries all loaded.
+  const int w = ::open(fifo.c_str(), O_WRONLY);
+  ASSERT_GE(w, 0) << std::strerror(errno);
+  const std::string maps = ReadFile("/proc/" + std::to_string(pid) + "/maps");
+  ::close(w);  // an empty input: exit 2, "file is empty"
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_TRUE(Contains(ReadFile(Temp(".stderr")), "file is empty"));
+  EXPECT_TRUE(Contains(maps, "libc.so")) << maps;  // the maps were read
+  for (const char* lib :
+       {"libfastrtps", "libfastcdr", "libssl", "libcrypto", "libsqlite3", "libcpp-httplib"})
+    EXPECT_FALSE(Contains(maps, lib)) << lib << " is mapped:\n" << maps;
+}
+
+// Every command but evaluate runs in roadtest-full beside roadtest; without
+// it, the error names the path and says what to do.
+TEST_F(CliTest, CommandsOtherThanEvaluateNeedRoadtestFullBesideRoadtest) {
+  const std::string alone = Temp("roadtest");
+  fs::copy_file(RoadtestBinary(), alone);
+  const std::string out = Temp(".out"), err = Temp(".err");
+  const std::string cmd = alone + " scenario list x.json > " + out + " 2> " + err;
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string msg = ReadFile(err);
+  EXPECT_TRUE(Contains(msg, "[roadtest.internal.901] " + Temp("roadtest-full") +
+                                ": cannot start (No such file or directory)"))
+      << msg;
+  // With it (the build's), the same command line is handed over unchanged.
+  const Result listed = Roadtest(
+      {"scenario", "list", std::string(ROADTEST_SOURCE_DIR) + "/scenarios/canonical.json"});
+  EXPECT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_TRUE(Contains(listed.out, "canonical: 15 scenarios")) << listed.out;
+}
+
 TEST_F(CliTest, AisReportNamesTheRegisterAndSuggestsOneBesideTheInput) {
   const std::string dir = std::string(ROADTEST_SOURCE_DIR) + "/tests/data";
   fs::copy_file(dir + "/ais_kystverket_gap.csv", Temp("day.csv"));

@@ -67,7 +67,8 @@ foreach(line ${includes})
     message(FATAL_ERROR "roadtest/vessel_sdk.h includes more than the standard library: ${line}")
   endif()
 endforeach()
-foreach(f bin/roadtest bin/roadtest-reference-vessel share/roadtest/profiles/development.json
+foreach(f bin/roadtest bin/roadtest-full bin/roadtest-reference-vessel
+          share/roadtest/profiles/development.json
           share/roadtest/profiles/certification.json share/roadtest/scenarios/canonical.json
           share/roadtest/docs/scoring.md lib/cmake/roadtest/roadtestConfig.cmake)
   if(NOT EXISTS ${prefix}/${f})

@@ -219,6 +219,7 @@ class VesselError(RuntimeError):
       .value("REAL_TIME", sdk::ClockMode::kRealTime);
   py::enum_<sdk::Network>(m, "Network")
       .value("LOOPBACK", sdk::Network::kLoopback)
+      .value("SHM", sdk::Network::kShm)
       .value("DEFAULT", sdk::Network::kDefault)
       .value("UDP", sdk::Network::kUdp);
 
