@@ -230,6 +230,7 @@ TEST(RoadTest, ReferenceVesselHandlesPerturbedMultiContactScenarios) {
   const std::string out = OutDir("perturbed");
   const Result r = RunRoadTest("tests/data/perturbed-multi-contact.json", "", out);
   ASSERT_NE(r.exit_code, 2) << r.output;
+  SCOPED_TRACE(r.output);  // why a scenario did not complete (the proctor's stderr)
   const json d = ReadJson(out + "/dossier.json");
   const int judged = ExpectEveryMeetingAtTheCertificationFloor(d);
   // 1 + 4 (astern twice: a second meeting) + 3 + 4 (astern twice) + 3.
