@@ -428,17 +428,20 @@ void EncounterMembers(Sink& o, const EncounterResult& r) {
   o.Field("vessel", r.vessel);
 }
 
+// A vessel's summary counts its "encounters"; the run's counts "perspectives"
+// (keys in byte order: the count comes first or after min_compliance).
+enum class CountKey { kEncounters, kPerspectives };
 template <class Sink>
-void SummaryMembers(Sink& o, const VesselSummary& s, const char* count_key) {
-  if (std::string_view(count_key) == "encounters") o.Field("encounters", s.encounters);
+void SummaryMembers(Sink& o, const VesselSummary& s, CountKey count) {
+  if (count == CountKey::kEncounters) o.Field("encounters", s.encounters);
   o.Field("judged", s.judged);
   o.Field("mean_compliance", s.mean_compliance_pct);
   o.Field("mean_safety", s.mean_safety_pct);
   o.Field("min_compliance", s.min_compliance_pct);
-  if (std::string_view(count_key) == "perspectives") o.Field("perspectives", s.encounters);
+  if (count == CountKey::kPerspectives) o.Field("perspectives", s.encounters);
 }
 
-// The encounters of each vessel of `run`, by index into run.encounters.
+// The encounters of each vessel of `run`, indexed like run.vessels.
 std::vector<std::vector<const EncounterResult*>> EncountersByVessel(const EvaluationRun& run) {
   std::map<std::string_view, std::size_t> index;
   for (std::size_t i = 0; i < run.vessels.size(); ++i) index.emplace(run.vessels[i].info.id, i);
@@ -448,8 +451,7 @@ std::vector<std::vector<const EncounterResult*>> EncountersByVessel(const Evalua
   return by;
 }
 
-// The document of schema roadtest.evaluation/1 (docs/formats.md); the
-// encounters are written by `encounters`, which Sink-specific callers give.
+// The document of schema roadtest.evaluation/1 (docs/formats.md).
 template <class Sink>
 void RunMembers(Sink& o, const EvaluationRun& run) {
   o.Field("config", ToJson(run.config));
@@ -468,7 +470,7 @@ void RunMembers(Sink& o, const EvaluationRun& run) {
   all.reserve(run.encounters.size());
   for (const auto& r : run.encounters) all.push_back(&r);
   o.Object("summary", [&](Sink& s) {
-    SummaryMembers(s, Summarize(all), "perspectives");
+    SummaryMembers(s, Summarize(all), CountKey::kPerspectives);
     s.Field("pruned_stationary", static_cast<std::size_t>(run.pruned_stationary));
   });
   o.Field("utc_start", run.utc_start);
@@ -482,7 +484,8 @@ void RunMembers(Sink& o, const EvaluationRun& run) {
     v.Field("name", vr.info.name);
     v.Field("notes", vr.notes);
     v.Field("samples", vr.samples);
-    v.Object("summary", [&](Sink& s) { SummaryMembers(s, Summarize(by_vessel[i]), "encounters"); });
+    v.Object("summary",
+             [&](Sink& s) { SummaryMembers(s, Summarize(by_vessel[i]), CountKey::kEncounters); });
     v.Field("type", vr.info.type.empty() ? std::optional<std::string>()
                                          : std::optional<std::string>(vr.info.type));
   });
