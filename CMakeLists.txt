@@ -108,7 +108,9 @@ include(RoadtestInstall)
 if(ROADTEST_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(ROADTEST_BUILD_BENCH)
+# The synthetic traffic generator serves the tests too; the benchmarks
+# themselves build with ROADTEST_BUILD_BENCH.
+if(ROADTEST_BUILD_BENCH OR ROADTEST_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
 if(ROADTEST_FUZZ)

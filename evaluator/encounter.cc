@@ -1,9 +1,15 @@
 #include "evaluator/encounter.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "evaluator/entry_criteria.h"
 #include "evaluator/explanation.h"
@@ -37,6 +43,130 @@ struct EncounterEngine::Active {
   // Both vessels Still (below) at every frame so far: no role is possible,
   // and at Close the pair may be pruned (encounter.prune_stationary_pairs).
   bool still = false;
+};
+
+// Options::threads > 1: closed encounters scored on worker threads. Close
+// (the engine's thread) submits a Task holding views of every track the
+// scoring reads; Deliver hands finished tasks to the sink in submission
+// order; Drain scores what is left (on the engine's thread too) and delivers
+// all, before the engine changes a sample a view may hold (Trim,
+// InsertSorted) and at Finish.
+class EncounterEngine::Scorers {
+ public:
+  struct Task {
+    Track a, b;                // views of the pair's tracks
+    std::vector<Track> peers;  // views of the stand-on peers' tracks (OtherDuties)
+    EncounterWindow w;
+    OtherDuties duties;
+    bool series = true;
+    EncounterResult out[2];
+    std::exception_ptr error;
+    std::atomic<bool> done{false};
+  };
+
+  Scorers(const EvalConfig& config, int workers) : config_(config) {
+    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { Work(); });
+  }
+  ~Scorers() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    work_cv_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+  Scorers(const Scorers&) = delete;
+  Scorers& operator=(const Scorers&) = delete;
+
+  bool idle() const { return fifo_.empty(); }
+
+  void Submit(std::unique_ptr<Task> task) {
+    Task* t = task.get();
+    fifo_.push_back(std::move(task));
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      queue_.push_back(t);
+    }
+    work_cv_.notify_one();
+  }
+
+  // Hands the finished tasks at the head of the queue to the sink.
+  void Deliver(const Sink& sink) {
+    while (!fifo_.empty() && fifo_.front()->done.load(std::memory_order_acquire)) Pop(sink);
+  }
+
+  // Scores or waits for every submitted task and delivers them all.
+  void Drain(const Sink& sink) {
+    while (!fifo_.empty()) {
+      Task* front = fifo_.front().get();
+      std::unique_lock<std::mutex> lock(mu_);
+      while (!front->done.load(std::memory_order_acquire)) {
+        if (!queue_.empty()) {
+          Task* t = queue_.front();
+          queue_.pop_front();
+          lock.unlock();
+          Run(t);
+          lock.lock();
+        } else {
+          done_cv_.wait(lock);
+        }
+      }
+      lock.unlock();
+      Pop(sink);
+    }
+  }
+
+ private:
+  void Pop(const Sink& sink) {
+    std::unique_ptr<Task> t = std::move(fifo_.front());
+    fifo_.pop_front();
+    if (t->error) std::rethrow_exception(t->error);
+    sink(std::move(t->out[0]));
+    sink(std::move(t->out[1]));
+  }
+
+  void Run(Task* t) {
+    try {
+      SharedEvaluation shared;
+      shared.series = t->series;
+      EncounterWindow w = std::move(t->w);
+      OtherDuties duties = std::move(t->duties);
+      t->out[0] = EvaluatePerspective(t->a, t->b, w, duties, config_, &shared);
+      std::swap(w.vessel_a, w.vessel_b);
+      std::swap(duties.own, duties.contact);
+      std::swap(duties.own_stand_on, duties.contact_stand_on);
+      t->out[1] = EvaluatePerspective(t->b, t->a, w, duties, config_, &shared);
+    } catch (...) {
+      t->error = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      t->done.store(true, std::memory_order_release);
+    }
+    done_cv_.notify_all();
+  }
+
+  void Work() {
+    for (;;) {
+      Task* t = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        work_cv_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+        if (stop_) return;
+        t = queue_.front();
+        queue_.pop_front();
+      }
+      Run(t);
+    }
+  }
+
+  const EvalConfig& config_;
+  std::deque<std::unique_ptr<Task>> fifo_;  // the engine's thread only, in submission order
+  std::mutex mu_;
+  std::condition_variable work_cv_, done_cv_;
+  std::deque<Task*> queue_;  // submitted, not started (under mu_)
+  bool stop_ = false;        // under mu_
+  std::vector<std::thread> threads_;
 };
 
 namespace {
@@ -76,7 +206,12 @@ EncounterEngine::EncounterEngine(const EvalConfig& config, Sink sink, Options op
       sink_(std::move(sink)),
       options_(options),
       gap_s_(options.max_gap_s > 0.0 ? options.max_gap_s : config.encounter.max_gap_s),
-      ordered_(options.time_ordered) {}
+      ordered_(options.time_ordered) {
+  if (options.threads < 1)
+    throw std::invalid_argument("EncounterEngine: Options::threads = " +
+                                std::to_string(options.threads) + " (must be >= 1)");
+  if (options.threads > 1) scorers_ = std::make_unique<Scorers>(config_, options.threads - 1);
+}
 EncounterEngine::~EncounterEngine() = default;
 
 std::vector<VesselInfo> EncounterEngine::vessels() const {
@@ -122,8 +257,10 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
     v.track.Append(s);
     c.last_t = s.t_s;
     if (ordered_) arrivals_.push_back({s.t_s, handle});
-  } else if (!v.track.InsertSorted(s)) {
-    return AddStatus::kDuplicate;
+  } else {
+    // InsertSorted moves later samples, which a scorer's view may hold.
+    if (scorers_ && !scorers_->idle()) scorers_->Drain(sink_);
+    if (!v.track.InsertSorted(s)) return AddStatus::kDuplicate;
   }
   if (c.cur == nullptr) {  // the first sample (index 0)
     c.cur = &v.track[0];
@@ -181,6 +318,7 @@ void EncounterEngine::ProcessFramesUpTo(double target, bool strictly_before) {
     ProcessFrame(t);
     ++next_frame_;
     if (next_frame_ % 64 == 0) Trim(last_frame_t_);
+    if (scorers_) scorers_->Deliver(sink_);
   }
 }
 
@@ -196,6 +334,7 @@ void EncounterEngine::Finish() {
   for (Active& a : active_)
     Close(a, last_frame_t_, false, a.opening ? "end of data, past CPA" : "end of data");
   active_.clear();
+  if (scorers_) scorers_->Drain(sink_);
 }
 
 void EncounterEngine::ProcessFrame(double t) {
@@ -601,11 +740,29 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     complete || reason.find("past CPA") != std::string::npos,
                     reason,
                     cpa_until_s};
-  SharedEvaluation shared;
-  shared.series = options_.series;
   OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end),
                      StandOnPeersOf(a.a, a.b, a.t_detect, t_end),
                      StandOnPeersOf(a.b, a.a, a.t_detect, t_end)};
+  if (scorers_) {
+    auto task = std::make_unique<Scorers::Task>();
+    task->a = va.track.View();
+    task->b = vb.track.View();
+    // One view per peer vessel, however many lists name it.
+    std::map<const Track*, std::size_t> peer_index;
+    for (const auto* list : {&duties.own_stand_on, &duties.contact_stand_on})
+      for (const StandOnPeer& p : *list) peer_index.try_emplace(p.track, peer_index.size());
+    task->peers.resize(peer_index.size());
+    for (const auto& [track, i] : peer_index) task->peers[i] = track->View();
+    for (auto* list : {&duties.own_stand_on, &duties.contact_stand_on})
+      for (StandOnPeer& p : *list) p.track = &task->peers[peer_index.at(p.track)];
+    task->w = std::move(w);
+    task->duties = std::move(duties);
+    task->series = options_.series;
+    scorers_->Submit(std::move(task));
+    return;
+  }
+  SharedEvaluation shared;
+  shared.series = options_.series;
   sink_(EvaluatePerspective(va.track, vb.track, w, duties, config_, &shared));
   std::swap(w.vessel_a, w.vessel_b);
   std::swap(duties.own, duties.contact);
@@ -614,6 +771,8 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
 }
 
 void EncounterEngine::Trim(double t) {
+  // TrimBefore hands storage back that a scorer's view may still read.
+  if (scorers_) scorers_->Drain(sink_);
   std::vector<double> keep(vessels_.size(), t);
   for (const Active& a : active_) {
     keep[static_cast<std::size_t>(a.a)] = std::min(keep[static_cast<std::size_t>(a.a)], a.t_detect);

@@ -26,6 +26,7 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -70,6 +71,16 @@ class EncounterEngine {
     /// added (EvaluateTracks adds every sample first), and the result says
     /// cpa_estimate. false: the CPA is the closest approach before the gap.
     bool estimate_across_gaps = false;
+    /// Threads that score closed encounters: 1 scores each on the calling
+    /// thread as it closes; N > 1 adds N - 1 worker threads, to which a
+    /// closed encounter is handed with read-only views of the tracks it
+    /// reads (Track::View), while the calling thread goes on with the
+    /// frames (and scores too whenever it waits for them). The sink is still
+    /// called on the calling thread, in the order the encounters closed, so
+    /// the results are the same, in the same order, for every N. A sink call
+    /// may come later than the Add, AdvanceTo or Finish that closed it;
+    /// Finish delivers every result. >= 1.
+    int threads = 1;
   };
   EncounterEngine(const EvalConfig& config, Sink sink, Options options);
   EncounterEngine(const EvalConfig& config, Sink sink)
@@ -137,6 +148,7 @@ class EncounterEngine {
  private:
   struct Vessel;
   struct Active;
+  class Scorers;  // Options::threads > 1
   void ProcessFrame(double t);
   void LocateVessels(double t);
   void UpdateActive(double t, double prev_t);
@@ -236,6 +248,8 @@ class EncounterEngine {
   };
   std::vector<FrameCursor> cursors_;
   Stats stats_;
+  // Last member: destroyed first, so that no worker still reads a track.
+  std::unique_ptr<Scorers> scorers_;
 };
 
 /// Convenience for whole tracks (tests, AIS, alog): every encounter of every

@@ -79,7 +79,9 @@ Track::Track(VesselInfo info, double max_gap_s) : info_(std::move(info)), max_ga
 Track::~Track() { Release(); }
 
 void Track::Release() {
-  for (State* c : chunks_) Pool().Put(c);
+  if (owns_)
+    for (State* c : chunks_) Pool().Put(c);
+  owns_ = true;
   chunks_.clear();
   tail_ = nullptr;
   head_ = size_ = 0;
@@ -104,7 +106,9 @@ Track::Track(Track&& other) noexcept
       chunks_(std::move(other.chunks_)),
       tail_(other.tail_),
       head_(other.head_),
-      size_(other.size_) {
+      size_(other.size_),
+      owns_(other.owns_) {
+  other.owns_ = true;
   other.chunks_.clear();
   other.tail_ = nullptr;
   other.head_ = other.size_ = 0;
@@ -119,13 +123,29 @@ Track& Track::operator=(Track&& other) noexcept {
   tail_ = other.tail_;
   head_ = other.head_;
   size_ = other.size_;
+  owns_ = other.owns_;
+  other.owns_ = true;
   other.chunks_.clear();
   other.tail_ = nullptr;
   other.head_ = other.size_ = 0;
   return *this;
 }
 
+Track Track::View() const {
+  Track v(info_, max_gap_s_);
+  // Only the chunks that hold samples: a later Append of this track may add
+  // chunks, which the view does not see.
+  const std::size_t used = size_ == 0 ? 0 : ((head_ + size_ - 1) >> kChunkBits) + 1;
+  v.chunks_.assign(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(used));
+  v.tail_ = v.chunks_.empty() ? nullptr : v.chunks_.back();
+  v.head_ = head_;
+  v.size_ = size_;
+  v.owns_ = false;
+  return v;
+}
+
 void Track::PushSlot(const State& s) {
+  assert(owns_);
   const std::size_t k = head_ + size_;
   if (k == chunks_.size() * kChunk) chunks_.push_back(tail_ = Pool().Get());
   // Into the last chunk through tail_: no load from chunks_ (often a cache
@@ -228,6 +248,7 @@ double Track::LongestInterval(double t0_s, double t1_s) const {
 }
 
 void Track::TrimBefore(double t_s) {
+  assert(owns_);
   const auto i = IndexAtOrBefore(t_s);
   if (!i || *i == 0) return;
   head_ += *i;

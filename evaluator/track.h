@@ -135,6 +135,18 @@ class Track {
   /// (keeps the last sample at or before t_s). Used to bound streaming memory.
   void TrimBefore(double t_s);
 
+  /// A read-only view of the samples held now, without copying them: it
+  /// shares this track's storage and reads exactly what this track reads
+  /// today. Valid while this track neither releases storage (TrimBefore,
+  /// assignment, destruction) nor moves a sample the view holds
+  /// (InsertSorted before the view's last sample); Append, which writes past
+  /// the view's samples, is allowed. EncounterEngine hands views to the
+  /// threads that evaluate closed encounters (Options::threads). The view's
+  /// own Append, InsertSorted and TrimBefore are not allowed; a copy of a
+  /// view is an ordinary track with its own samples.
+  Track View() const;
+  bool is_view() const { return !owns_; }
+
  private:
   // Samples live in fixed chunks of kChunk from a process-wide pool
   // (track.cc): appending never copies earlier samples, trimming hands whole
@@ -157,6 +169,7 @@ class Track {
   State* tail_ = nullptr;  // chunks_.back()
   std::size_t head_ = 0;   // index of the first sample in chunks_[0]
   std::size_t size_ = 0;
+  bool owns_ = true;  // false for View(): the chunks belong to another track
 };
 
 /// Interpolates between two states at t (a.t_s <= t <= b.t_s); headings and

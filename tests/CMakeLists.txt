@@ -45,6 +45,9 @@ roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS u
 roadtest_test(NAME ais_gaps_test SRCS io/ais_gaps_test.cc DEPS roadtest::io roadtest::eval
   LABELS unit)
 roadtest_test(NAME prune_test SRCS io/prune_test.cc DEPS roadtest::io LABELS unit)
+# --threads: the same results in the same order for any number of threads.
+roadtest_test(NAME threads_test SRCS io/threads_test.cc DEPS roadtest::io roadtest::bench_traffic
+  LABELS unit)
 roadtest_test(NAME track_csv_writer_test SRCS io/track_csv_writer_test.cc DEPS roadtest::io
   LABELS unit)
 

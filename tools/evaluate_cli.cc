@@ -17,6 +17,9 @@ CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions* ev) {
               "-v: every penalty with its sentence; -vv: also the measured series");
   c->add_option("--vessel", ev->vessels, "Report only this vessel id (repeatable)");
   c->add_option("--resample-s", ev->resample_s, "AIS resampling grid, s")->capture_default_str();
+  c->add_option("--threads", ev->threads,
+                "Threads to evaluate with (0: every core); the report is the same for any")
+      ->capture_default_str();
   c->add_flag("--print-config", ev->print_config,
               "Print the effective configuration (every key) and exit");
   c->add_option("--log-level", ev->log_level,

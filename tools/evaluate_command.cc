@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include <spdlog/spdlog.h>
@@ -112,6 +115,14 @@ namespace {
 
 using Inputs = std::vector<std::pair<std::string, evaluator::io::Format>>;
 
+constexpr int kMaxThreads = 256;
+
+// EvaluateOptions::threads, 0 resolved to the number of cores.
+int ThreadsOf(const EvaluateOptions& o) {
+  if (o.threads > 0) return o.threads;
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMaxThreads);
+}
+
 bool AnyAis(const Inputs& files) {
   return std::any_of(files.begin(), files.end(),
                      [](const auto& f) { return f.second == evaluator::io::Format::kAis; });
@@ -128,6 +139,10 @@ Inputs InputsOf(const EvaluateOptions& o, const EvalConfig& config) {
     throw common::Error("usage.404", "--resample-s " + common::FormatNumber(o.resample_s) +
                                          " must be within [0, encounter.max_gap_s = " +
                                          common::FormatNumber(config.encounter.max_gap_s) + "]");
+  if (o.threads < 0 || o.threads > kMaxThreads)
+    throw common::Error("usage.415", "--threads " + std::to_string(o.threads) +
+                                         " must be within [1, " + std::to_string(kMaxThreads) +
+                                         "] (or 0: every core)");
   Inputs files;
   for (const auto& f : o.files)
     files.emplace_back(
@@ -157,15 +172,18 @@ EvaluationRun StartRun(const EvaluateOptions& o, const EvalConfig& config, const
 EvaluationRun Evaluate(const EvaluateOptions& o, const EvalConfig& config, const Inputs& files) {
   EvaluationRun run = StartRun(o, config, files);
   if (files.size() == 1 && files[0].second == evaluator::io::Format::kTrackCsv) {
-    if (evaluator::io::StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2)) return run;
+    if (evaluator::io::StreamTrackCsv(files[0].first, config, &run, o.verbosity >= 2, ThreadsOf(o)))
+      return run;
     run = StartRun(o, config, files);
     run.warnings.push_back(files[0].first +
                            ": rows more than encounter.max_gap_s out of time order; loaded whole");
   }
-  evaluator::io::LoadAndEvaluate(
-      files,
-      {.ais_resample_s = o.resample_s, .ships_path = o.ships_path, .series = o.verbosity >= 2},
-      config, &run);
+  evaluator::io::LoadAndEvaluate(files,
+                                 {.ais_resample_s = o.resample_s,
+                                  .ships_path = o.ships_path,
+                                  .series = o.verbosity >= 2,
+                                  .threads = ThreadsOf(o)},
+                                 config, &run);
   return run;
 }
 
@@ -190,14 +208,45 @@ void Finalize(const EvaluateOptions& o, EvaluationRun* run) {
 // Both files are staged beside their targets before either replaces one: a
 // failure while writing either leaves every earlier file at those paths as
 // it was and no partial output (the staged files are removed).
-void WriteOutputs(const EvaluateOptions& o, const EvaluationRun& run) {
+// The CSV and JSON files (staged, then committed together: FailingRuns...
+// in cli_test), then the text report on `out`. With more than one thread
+// the JSON is staged on a thread of its own while this one stages the CSV
+// and renders the text: the same bytes, and the same error (the CSV's first)
+// when a file cannot be written.
+void WriteReports(const EvaluateOptions& o, const EvaluationRun& run, std::ostream& out) {
   std::optional<StagedOutput> csv_out, json_out;
-  if (!o.csv_path.empty())
-    csv_out.emplace(o.csv_path, [&](std::ostream& f) { evaluator::WriteCsv(run, f); });
-  if (!o.json_path.empty())
+  auto stage_json = [&] {
     json_out.emplace(o.json_path, [&](std::ostream& f) { evaluator::WriteJson(run, f); });
+  };
+  const bool parallel = ThreadsOf(o) > 1 && !o.json_path.empty();
+  std::exception_ptr json_error;
+  std::thread json_thread;
+  if (parallel)
+    json_thread = std::thread([&] {
+      try {
+        stage_json();
+      } catch (...) {
+        json_error = std::current_exception();
+      }
+    });
+  std::ostringstream text;
+  try {
+    if (!o.csv_path.empty())
+      csv_out.emplace(o.csv_path, [&](std::ostream& f) { evaluator::WriteCsv(run, f); });
+    if (parallel) evaluator::WriteText(run, o.verbosity, text);
+  } catch (...) {
+    if (json_thread.joinable()) json_thread.join();
+    throw;
+  }
+  if (json_thread.joinable()) json_thread.join();
+  if (json_error) std::rethrow_exception(json_error);
+  if (!parallel && !o.json_path.empty()) stage_json();
   if (csv_out) csv_out->Commit();
   if (json_out) json_out->Commit();
+  if (parallel)
+    out << text.view();
+  else
+    evaluator::WriteText(run, o.verbosity, out);
 }
 
 // A file whose first line is the Kystverket ship register's header.
@@ -257,8 +306,7 @@ int RunEvaluate(const EvaluateOptions& o, std::ostream& out, std::ostream& err) 
     }
     EvaluationRun run = EvaluateForReport(o);
     for (const auto& w : run.warnings) spdlog::warn("{}", w);
-    WriteOutputs(o, run);
-    evaluator::WriteText(run, o.verbosity, out);
+    WriteReports(o, run, out);
     for (const std::string& reg : RegistersBeside(o, InputsOf(o, run.config)))
       out << "hint: " << reg
           << " looks like a ship register (mmsi;imo;name;callsign;...); add --ships " << reg

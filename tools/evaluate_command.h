@@ -32,6 +32,10 @@ struct EvaluateOptions {
   /// Warnings go to stderr through the log at this level or finer
   /// (common::kLogLevelNames); the text report lists them whatever it is.
   std::string log_level = "info";
+  /// Threads to evaluate with (io::StreamTrackCsv, EncounterEngine::
+  /// Options::threads); 0 = every core (std::thread::hardware_concurrency).
+  /// The report is the same for every value.
+  int threads = 0;
 };
 
 /// The run `roadtest evaluate` reports for `options`: the effective

@@ -1,7 +1,13 @@
 #include "evaluator/io/driver.h"
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include "common/error.h"
 #include "common/number_format.h"
@@ -19,15 +25,122 @@ std::string InstantsWarning(std::uint64_t n, const char* key, double max_gap_s) 
          std::string(key) + " = " + common::FormatNumber(max_gap_s) + " s): not evaluated";
 }
 
+// Rows of a TrackCsvReader, read and parsed ahead on a thread of their own
+// (StreamTrackCsv with threads >= 2), in batches through a short queue. The
+// reader's VesselInfo records change as rows fill in type, name and length,
+// so a row carries a copy of its vessel's record whenever that changed since
+// the vessel's previous row: the consumer sees each row with the record as
+// the reader had it then, as a caller of Next does. A read error ends the
+// stream and is rethrown where it happened: after every earlier row.
+class ReadAhead {
+ public:
+  struct Item {
+    std::size_t vessel_index;
+    int info;  // index into Batch::infos, or -1: unchanged
+    State state;
+  };
+  struct Batch {
+    std::vector<Item> items;
+    std::vector<VesselInfo> infos;
+    std::exception_ptr error;  // the read failed after `items`
+    bool last = false;         // the end of the file or an error
+  };
+
+  explicit ReadAhead(TrackCsvReader* reader) : reader_(reader), thread_([this] { Produce(); }) {}
+  ~ReadAhead() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      cancel_ = true;
+    }
+    space_cv_.notify_all();
+    thread_.join();
+  }
+  ReadAhead(const ReadAhead&) = delete;
+  ReadAhead& operator=(const ReadAhead&) = delete;
+
+  // The next batch (blocks); after one with `last`, none.
+  Batch Next() {
+    std::unique_lock<std::mutex> lock(mu_);
+    ready_cv_.wait(lock, [&] { return !queue_.empty(); });
+    Batch b = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    space_cv_.notify_one();
+    return b;
+  }
+
+ private:
+  static constexpr std::size_t kBatch = 4096, kQueued = 16;
+
+  // Which fields of a vessel's record were set when it was last handed on.
+  struct Published {
+    bool seen = false, type = false, name = false, length = false;
+  };
+
+  void Produce() {
+    std::vector<Published> published;
+    Batch b;
+    b.items.reserve(kBatch);
+    Row row;
+    try {
+      for (;;) {
+        if (!reader_->Next(&row)) {
+          b.last = true;
+          break;
+        }
+        if (row.vessel_index >= published.size()) published.resize(row.vessel_index + 1);
+        Published& p = published[row.vessel_index];
+        const VesselInfo& info = *row.info;
+        int info_at = -1;
+        if (!p.seen || p.type != !info.type.empty() || p.name != !info.name.empty() ||
+            p.length != info.length_m.has_value()) {
+          p = {true, !info.type.empty(), !info.name.empty(), info.length_m.has_value()};
+          info_at = static_cast<int>(b.infos.size());
+          b.infos.push_back(info);
+        }
+        b.items.push_back({row.vessel_index, info_at, row.state});
+        if (b.items.size() == kBatch) {
+          if (!Push(std::move(b))) return;
+          b = Batch{};
+          b.items.reserve(kBatch);
+        }
+      }
+    } catch (...) {
+      b.error = std::current_exception();
+      b.last = true;
+    }
+    Push(std::move(b));
+  }
+
+  // Queues `b`, waiting for room; false once cancelled.
+  bool Push(Batch&& b) {
+    std::unique_lock<std::mutex> lock(mu_);
+    space_cv_.wait(lock, [&] { return cancel_ || queue_.size() < kQueued; });
+    if (cancel_) return false;
+    queue_.push_back(std::move(b));
+    lock.unlock();
+    ready_cv_.notify_one();
+    return true;
+  }
+
+  TrackCsvReader* reader_;
+  std::mutex mu_;
+  std::condition_variable ready_cv_, space_cv_;
+  std::deque<Batch> queue_;  // under mu_
+  bool cancel_ = false;      // under mu_
+  std::thread thread_;       // last: starts once the rest is built
+};
+
 // One pass of StreamTrackCsv. `time_ordered`: EncounterEngine's prompt frames
 // (Options::time_ordered); nullopt when a row comes too late for them.
 std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig& config,
-                                      EvaluationRun* run, bool series, bool time_ordered) {
+                                      EvaluationRun* run, bool series, bool time_ordered,
+                                      int threads) {
   TrackCsvReader reader(path, config.encounter.max_time_span_s);
   std::vector<EncounterResult> results;
   EncounterEngine engine(
       config, [&](EncounterResult&& r) { results.push_back(std::move(r)); },
-      EncounterEngine::Options{.series = series, .time_ordered = time_ordered});
+      EncounterEngine::Options{.series = series, .time_ordered = time_ordered, .threads = threads});
   // Per vessel, indexed by the reader's dense vessel index: the engine handle
   // and counters, with no string or hash lookup per row.
   struct PerVessel {
@@ -36,14 +149,14 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   };
   std::vector<PerVessel> per;
   std::size_t reordered = 0, n = 0;
-  Row row;
-  while (reader.Next(&row)) {
-    if (row.vessel_index >= per.size()) per.resize(row.vessel_index + 1);
-    PerVessel& pv = per[row.vessel_index];
-    if (pv.handle < 0) pv.handle = engine.Handle(*row.info);
-    switch (engine.Add(pv.handle, *row.info, row.state)) {
+  // One row into the engine; false when it came too late (see above).
+  auto add = [&](std::size_t vessel_index, const VesselInfo& info, const State& state) {
+    if (vessel_index >= per.size()) per.resize(vessel_index + 1);
+    PerVessel& pv = per[vessel_index];
+    if (pv.handle < 0) pv.handle = engine.Handle(info);
+    switch (engine.Add(pv.handle, info, state)) {
       case EncounterEngine::AddStatus::kTooLate:
-        return std::nullopt;
+        return false;
       case EncounterEngine::AddStatus::kDuplicate:
         ++pv.duplicates;
         break;
@@ -53,7 +166,26 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
       default:
         ++pv.samples;
     }
-    if ((++n & 1023) == 0) engine.AdvanceTo(row.state.t_s);
+    if ((++n & 1023) == 0) engine.AdvanceTo(state.t_s);
+    return true;
+  };
+  if (threads > 1) {
+    ReadAhead ahead(&reader);
+    std::vector<VesselInfo> infos;  // the reader's records as of the latest row
+    for (bool last = false; !last;) {
+      ReadAhead::Batch b = ahead.Next();
+      for (const ReadAhead::Item& it : b.items) {
+        if (it.vessel_index >= infos.size()) infos.resize(it.vessel_index + 1);
+        if (it.info >= 0) infos[it.vessel_index] = b.infos[static_cast<std::size_t>(it.info)];
+        if (!add(it.vessel_index, infos[it.vessel_index], it.state)) return std::nullopt;
+      }
+      if (b.error) std::rethrow_exception(b.error);
+      last = b.last;
+    }
+  } else {
+    Row row;
+    while (reader.Next(&row))
+      if (!add(row.vessel_index, *row.info, row.state)) return std::nullopt;
   }
   engine.Finish();
   if (n == 0) throw common::Error("input.215", path + ": no data rows after the header");
@@ -82,14 +214,14 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
 }  // namespace
 
 std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
-                                          EvaluationRun* run, bool series) {
+                                          EvaluationRun* run, bool series, int threads) {
   // A time-sorted file (the usual case: our own recordings) streams with
   // prompt frames. A file a little out of order is read again with frames
   // encounter.max_gap_s behind, which lets such rows catch up: the same
   // results, at the cost of reading it twice. (StreamPass fills *run only
   // when it succeeds.)
-  if (auto st = StreamPass(path, config, run, series, /*time_ordered=*/true)) return st;
-  return StreamPass(path, config, run, series, /*time_ordered=*/false);
+  if (auto st = StreamPass(path, config, run, series, /*time_ordered=*/true, threads)) return st;
+  return StreamPass(path, config, run, series, /*time_ordered=*/false, threads);
 }
 
 void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
@@ -157,6 +289,7 @@ void LoadAndEvaluate(const std::vector<std::pair<std::string, Format>>& files,
         common::FormatNumber(config.encounter.max_gap_s) + " s split the tracks");
   EncounterEngine::Options engine_options;
   engine_options.series = o.series;
+  engine_options.threads = o.threads;
   if (all_ais) {
     engine_options.max_gap_s = lo.bridge_max_gap_s;  // 0 (= max_gap_s) when not bridging
     engine_options.estimate_across_gaps = true;

@@ -43,15 +43,20 @@ struct StreamStats {
 /// behind, with the same results. nullopt (and *run untouched) when the file
 /// is out of time order beyond encounter.max_gap_s: load it whole instead.
 /// `series`: fill each result's measured series (only the -vv text report
-/// prints it). Throws common::Error input.2xx for bad input.
+/// prints it). `threads` >= 2: the rows are read and parsed on a thread of
+/// their own while the encounters are followed, and closed encounters are
+/// scored on threads - 1 workers (EncounterEngine::Options::threads); the
+/// results are the same as with 1, in the same order. Throws common::Error
+/// input.2xx for bad input (the same error, whatever `threads`).
 std::optional<StreamStats> StreamTrackCsv(const std::string& path, const EvalConfig& config,
-                                          EvaluationRun* run, bool series = true);
+                                          EvaluationRun* run, bool series = true, int threads = 1);
 
 /// Options of LoadAndEvaluate that are not part of the configuration.
 struct LoadRunOptions {
   double ais_resample_s = 10.0;  ///< LoadOptions::resample_period_s
   std::string ships_path;        ///< LoadOptions::ships_path (AIS only)
   bool series = true;            ///< fill each result's measured series (-vv)
+  int threads = 1;               ///< EncounterEngine::Options::threads (>= 1)
 };
 
 /// Loads every file whole and evaluates all vessels together. Several AIS

@@ -258,7 +258,7 @@ TEST_F(CliTest, HelpExitsZeroAndMentionsEveryOption) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* option :
        {"FILE", "--help", "--format", "--config", "--preset", "--ships", "--json", "--csv", "-v",
-        "--vessel", "--resample-s", "--print-config"}) {
+        "--vessel", "--resample-s", "--print-config", "--threads"}) {
     SCOPED_TRACE(option);
     EXPECT_TRUE(Contains(r.out, option)) << r.out;
   }
@@ -756,6 +756,50 @@ TEST_F(CliTest, UnknownFormatExitsTwo) {
   const Result r = Roadtest({"evaluate", "--format", "xml", DataPath("head_on.csv")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "[roadtest.usage.403] --format xml must be auto, csv, ais or alog\n");
+}
+
+TEST_F(CliTest, ThreadCountOutOfRangeIsAUsageError) {
+  for (const char* n : {"-1", "257"}) {
+    const Result r = Roadtest({"evaluate", "--threads", n, DataPath("head_on.csv")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, std::string("[roadtest.usage.415] --threads ") + n +
+                         " must be within [1, 256] (or 0: every core)\n");
+  }
+  EXPECT_EQ(Roadtest({"evaluate", "--threads", "two", DataPath("head_on.csv")}).exit_code, 2);
+}
+
+// --threads changes no byte of any report: the text, the JSON and the CSV of
+// the bundled demo log (streamed) and of real AIS (loaded whole) are the same
+// with 1, 2 and 3 threads (tests/io/threads_test.cc compares the results on
+// dense traffic).
+TEST_F(CliTest, ReportsAreTheSameForEveryThreadCount) {
+  std::vector<std::vector<std::string>> inputs{
+      {std::string(ROADTEST_SOURCE_DIR) + "/scenarios/data/canonical-encounters.csv"}};
+  if (fs::exists(KystverketDir()))
+    inputs.push_back({KystverketDir() + "/2020-01-01_1324_E4BG1.csv", "--ships",
+                      KystverketDir() + "/full_shipdata.csv"});
+  for (const auto& input : inputs) {
+    SCOPED_TRACE(input[0]);
+    std::string text, json, csv;
+    for (const char* threads : {"1", "2", "3"}) {
+      std::vector<std::string> args{"evaluate"};
+      args.insert(args.end(), input.begin(), input.end());
+      args.insert(args.end(), {"-v", "--threads", threads, "--json", Temp("out.json"), "--csv",
+                               Temp("out.csv")});
+      const Result r = Roadtest(args);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      if (text.empty()) {
+        text = r.out;
+        json = ReadFile(Temp("out.json"));
+        csv = ReadFile(Temp("out.csv"));
+        EXPECT_GT(Lines(csv).size(), 2u);  // header and encounters
+        continue;
+      }
+      EXPECT_EQ(r.out, text) << "threads " << threads;
+      EXPECT_EQ(ReadFile(Temp("out.json")), json) << "threads " << threads;
+      EXPECT_EQ(ReadFile(Temp("out.csv")), csv) << "threads " << threads;
+    }
+  }
 }
 
 TEST_F(CliTest, UnknownConfigKeyIsNamed) {

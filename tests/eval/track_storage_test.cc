@@ -2,7 +2,8 @@
 // 64 from a process-wide pool, so every operation that moves samples between
 // chunks or hands chunks back is exercised across chunk boundaries: read-back
 // (operator[], iterator, samples()), deep copy, move, TrimBefore, InsertSorted
-// into the middle, chunk reuse by many tracks, and TrackCursor == Track::At.
+// into the middle, chunk reuse by many tracks, read-only views (View), and
+// TrackCursor == Track::At.
 // Every expectation is computed by hand; the arithmetic is in the comment.
 #include <cmath>
 #include <cstddef>
@@ -202,6 +203,42 @@ TEST(TrackStorage, MovedFromTrackIsEmptyAndUsable) {
   target.TrimBefore(1234.0);  // keeps t = 1230 (index 123): 200 - 123 = 77 samples
   const Track trimmed(std::move(target));
   ExpectSamples(trimmed, 77, 10.0, 1230.0);
+}
+
+TEST(TrackStorage, ViewSharesTheSamplesAndIgnoresLaterAppends) {
+  // Confirms a View reads the source's own samples (same addresses, no copy),
+  // keeps its size while the source appends past it, survives being moved and
+  // destroyed without handing the source's chunks back, and that a copy of a
+  // view is an ordinary track of its own.
+  Track source = MakeTrack(130);  // t = 0 .. 1290: chunks 0..63, 64..127, 128..129
+  source.TrimBefore(655.0);       // keeps t = 650 (index 65): 130 - 65 = 65 samples, mid-chunk
+  {
+    Track view = source.View();
+    EXPECT_TRUE(view.is_view());
+    EXPECT_FALSE(source.is_view());
+    ExpectSamples(view, 65, 10.0, 650.0);
+    EXPECT_EQ(&view[0], &source[0]);
+    EXPECT_EQ(&view[64], &source[64]);
+    // 70 appends fill the last chunk (slots 2..63) and start a new one: the
+    // view still ends at t = 1290, the source at 1290 + 70 * 10 = 1990.
+    for (int k = 1; k <= 70; ++k) source.Append(Sample(1290.0 + 10.0 * k));
+    ExpectSamples(view, 65, 10.0, 650.0);
+    EXPECT_FALSE(view.At(1295.0).has_value());  // past the view's last sample
+    EXPECT_TRUE(source.At(1295.0).has_value());
+    ASSERT_EQ(source.size(), 135u);
+    Track moved(std::move(view));
+    EXPECT_TRUE(moved.is_view());
+    ExpectSamples(moved, 65, 10.0, 650.0);
+    Track copy(moved);
+    EXPECT_FALSE(copy.is_view());
+    EXPECT_NE(&copy[0], &source[0]);
+    ExpectSamples(copy, 65, 10.0, 650.0);
+  }
+  // The views are gone; the source's chunks were not handed back: other
+  // tracks drawing from the pool now do not overwrite them.
+  std::vector<Track> others;
+  for (int k = 0; k < 8; ++k) others.push_back(MakeTrack(200, 1.0, 1e6));
+  ExpectSamples(source, 135, 10.0, 650.0);
 }
 
 TEST(TrackStorage, TrimBeforeAcrossChunkBoundaries) {

@@ -265,7 +265,7 @@ py::object Evaluate(const py::object& source, const std::string& format,
                     const std::optional<std::string>& preset,
                     const std::optional<std::string>& config,
                     const std::optional<std::string>& ships, double resample_s,
-                    const std::vector<std::string>& vessels, const std::string& name) {
+                    const std::vector<std::string>& vessels, const std::string& name, int threads) {
   if (!evaluator::io::FormatFromName(format))
     throw common::Error("usage.403", "format = '" + format + "' must be auto, csv, ais or alog");
   if (preset && *preset != "ship" && *preset != "usv")
@@ -277,6 +277,7 @@ py::object Evaluate(const py::object& source, const std::string& format,
   o.ships_path = ships.value_or("");
   o.resample_s = resample_s;
   o.vessels = vessels;
+  o.threads = threads;
   const bool table = py::isinstance<py::dict>(source) ||
                      (py::hasattr(source, "columns") && py::hasattr(source, "to_numpy"));
   std::string json;
@@ -339,6 +340,7 @@ class Error(ValueError):
   m.def("evaluate", &Evaluate, "source"_a, py::kw_only(), "format"_a = "auto",
         "preset"_a = py::none(), "config"_a = py::none(), "ships"_a = py::none(),
         "resample_s"_a = 10.0, "vessels"_a = std::vector<std::string>{}, "name"_a = "dataframe",
+        "threads"_a = 0,
         R"(Scores recorded tracks as `roadtest evaluate --json` does and returns the same
 document (schema roadtest.evaluation/1, docs/formats.md) as dicts and lists.
 
@@ -348,8 +350,9 @@ source: a path or a list of paths (track CSV, AIS, MOOS-IvP alog; format "auto"
   heading (deg true), speed (m/s), optional cog, sog, type, length, name
   (NaN or None = unknown). A table is read as that track CSV would be; its
   rows are named "NAME: row R" (R from 0) in errors and warnings.
-format, preset, config, ships, resample_s, vessels: as the command's --format,
-  --preset, --config, --ships, --resample-s and --vessel.
+format, preset, config, ships, resample_s, vessels, threads: as the command's
+  --format, --preset, --config, --ships, --resample-s, --vessel and --threads
+  (0: every core; the document is the same for any number).
 name: the table's name in "inputs", warnings and errors.
 Raises roadtest.Error (a ValueError, .id the stable id) for bad input.)");
 }

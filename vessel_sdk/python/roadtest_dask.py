@@ -465,7 +465,9 @@ def evaluate_archive(files, client=None, *, window_s=21600.0, overlap_s=3600.0, 
     files = [os.fspath(p) for p in ([files] if isinstance(files, (str, os.PathLike)) else files)]
     if not files:
         raise ArchiveError("distributed.501", "files is empty: give at least one AIS CSV")
-    options = {"preset": preset, "config": config, "ships": ships, "resample_s": resample_s}
+    # One thread per window: Dask runs the windows in parallel already.
+    options = {"preset": preset, "config": config, "ships": ships, "resample_s": resample_s,
+               "threads": 1}
     if client is None:
         scans = [scan_file(i, p) for i, p in enumerate(files)]
     else:
