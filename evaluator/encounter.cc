@@ -65,16 +65,14 @@ class EncounterEngine::Scorers {
   };
 
   Scorers(const EvalConfig& config, int workers) : config_(config) {
-    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { Work(); });
-  }
-  ~Scorers() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      stop_ = true;
+    try {
+      for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { Work(); });
+    } catch (...) {  // a thread could not be started: stop those that were
+      Stop();
+      throw;
     }
-    work_cv_.notify_all();
-    for (std::thread& t : threads_) t.join();
   }
+  ~Scorers() { Stop(); }
   Scorers(const Scorers&) = delete;
   Scorers& operator=(const Scorers&) = delete;
 
@@ -144,6 +142,15 @@ class EncounterEngine::Scorers {
       t->done.store(true, std::memory_order_release);
     }
     done_cv_.notify_all();
+  }
+
+  void Stop() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    work_cv_.notify_all();
+    for (std::thread& t : threads_) t.join();
   }
 
   void Work() {

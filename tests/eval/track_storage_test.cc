@@ -229,15 +229,15 @@ TEST(TrackStorage, ViewSharesTheSamplesAndIgnoresLaterAppends) {
     Track moved(std::move(view));
     EXPECT_TRUE(moved.is_view());
     ExpectSamples(moved, 65, 10.0, 650.0);
-    Track copy(moved);
+    const Track copy(moved);  // NOLINT(performance-unnecessary-copy-initialization): the subject
     EXPECT_FALSE(copy.is_view());
     EXPECT_NE(&copy[0], &source[0]);
     ExpectSamples(copy, 65, 10.0, 650.0);
   }
   // The views are gone; the source's chunks were not handed back: other
   // tracks drawing from the pool now do not overwrite them.
-  std::vector<Track> others;
-  for (int k = 0; k < 8; ++k) others.push_back(MakeTrack(200, 1.0, 1e6));
+  std::vector<Track> others(8);
+  for (Track& t : others) t = MakeTrack(200, 1.0, 1e6);
   ExpectSamples(source, 135, 10.0, 650.0);
 }
 
