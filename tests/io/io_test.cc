@@ -297,6 +297,24 @@ TEST(TrackCsv, AcceptsBomCrlfSpacesQuotesAndCase) {
   EXPECT_EQ(a[0].pos_m.y(), -4.0);
 }
 
+TEST(TrackCsv, TrimsSpacesAndTabsAroundUnquotedFields) {
+  // Confirms the unquoted path trims a space or tab on either side of a
+  // field, and leaves a field without either as it is: t = 2.5, id "b",
+  // x = 7, y = -1, heading 180, speed 3.
+  const std::string path = WriteTemp("tabs.csv",
+                                     "time,id,x,y,heading,speed\n"
+                                     "\t2.5 ,b\t, 7,-1 ,\t 180\t ,3\n");
+  const LoadedLog log = LoadTrackCsv(path, {});
+  ASSERT_EQ(log.tracks.size(), 1u);
+  const Track& b = log.tracks[0];
+  EXPECT_EQ(b.info().id, "b");
+  EXPECT_EQ(b[0].t_s, 2.5);
+  EXPECT_EQ(b[0].pos_m.x(), 7.0);
+  EXPECT_EQ(b[0].pos_m.y(), -1.0);
+  EXPECT_EQ(b[0].heading_deg, 180.0);
+  EXPECT_EQ(b[0].speed_mps, 3.0);
+}
+
 TEST(TrackCsv, ReadsLongFilesAcrossBlockBoundaries) {
   // Confirms rows split across the 1 MiB read blocks are parsed whole:
   // 60000 rows of ~25 bytes = ~1.5 MiB; row k has x = k, so the sum of x over

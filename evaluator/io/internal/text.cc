@@ -187,6 +187,17 @@ std::string Lower(std::string_view s) {
   return out;
 }
 
+namespace {
+// Trim(s) without the call where there is nothing to trim (the usual field):
+// a first and last byte above ' ' are neither a space nor a tab.
+std::string_view TrimField(std::string_view s) {
+  if (!s.empty() && static_cast<unsigned char>(s.front()) > ' ' &&
+      static_cast<unsigned char>(s.back()) > ' ')
+    return s;
+  return Trim(s);
+}
+}  // namespace
+
 bool SplitFields(std::string_view line, char delim, std::vector<std::string_view>* fields,
                  std::vector<std::string>* scratch) {
   fields->clear();
@@ -196,10 +207,10 @@ bool SplitFields(std::string_view line, char delim, std::vector<std::string_view
     for (;;) {
       const std::size_t pos = line.find(delim, start);
       if (pos == std::string_view::npos) {
-        fields->push_back(Trim(line.substr(start)));
+        fields->push_back(TrimField(line.substr(start)));
         return true;
       }
-      fields->push_back(Trim(line.substr(start, pos - start)));
+      fields->push_back(TrimField(line.substr(start, pos - start)));
       start = pos + 1;
     }
   }
@@ -238,7 +249,7 @@ bool SplitFields(std::string_view line, char delim, std::vector<std::string_view
     } else {
       const std::size_t pos = line.find(delim, i);
       const std::size_t end = pos == std::string_view::npos ? line.size() : pos;
-      fields->push_back(Trim(line.substr(i, end - i)));
+      fields->push_back(TrimField(line.substr(i, end - i)));
       i = end;
     }
     if (i >= line.size()) return true;
