@@ -1,5 +1,6 @@
 #include "tools/evaluate_command.h"
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -117,10 +118,16 @@ using Inputs = std::vector<std::pair<std::string, evaluator::io::Format>>;
 
 constexpr int kMaxThreads = 256;
 
-// EvaluateOptions::threads, 0 resolved to the number of cores.
+// EvaluateOptions::threads, 0 resolved to the CPUs this process may run on
+// (its affinity mask: `taskset` and container cpusets count, not the host's
+// cores), else the number of cores.
 int ThreadsOf(const EvaluateOptions& o) {
   if (o.threads > 0) return o.threads;
-  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMaxThreads);
+  int cores = static_cast<int>(std::thread::hardware_concurrency());
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) cores = CPU_COUNT(&set);
+  return std::clamp(cores, 1, kMaxThreads);
 }
 
 bool AnyAis(const Inputs& files) {

@@ -33,7 +33,8 @@ struct EvaluateOptions {
   /// (common::kLogLevelNames); the text report lists them whatever it is.
   std::string log_level = "info";
   /// Threads to evaluate with (io::StreamTrackCsv, EncounterEngine::
-  /// Options::threads); 0 = every core (std::thread::hardware_concurrency).
+  /// Options::threads); 0 = every core this process may run on (its CPU
+  /// affinity, so `taskset` and container cpusets count).
   /// The report is the same for every value.
   int threads = 0;
 };
