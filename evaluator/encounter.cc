@@ -1,6 +1,7 @@
 #include "evaluator/encounter.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -45,6 +46,24 @@ struct EncounterEngine::Active {
   bool still = false;
 };
 
+namespace {
+// Both perspectives of one closed encounter, a's then b's, sharing what they
+// can (SharedEvaluation): on the engine's thread, or a scorer's.
+std::array<EncounterResult, 2> ScoreBoth(const Track& a, const Track& b, EncounterWindow w,
+                                         OtherDuties duties, const EvalConfig& config,
+                                         bool series) {
+  SharedEvaluation shared;
+  shared.series = series;
+  std::array<EncounterResult, 2> out;
+  out[0] = EvaluatePerspective(a, b, w, duties, config, &shared);
+  std::swap(w.vessel_a, w.vessel_b);
+  std::swap(duties.own, duties.contact);
+  std::swap(duties.own_stand_on, duties.contact_stand_on);
+  out[1] = EvaluatePerspective(b, a, w, duties, config, &shared);
+  return out;
+}
+}  // namespace
+
 // Options::threads > 1: closed encounters scored on worker threads. Close
 // (the engine's thread) submits a Task holding views of every track the
 // scoring reads; Deliver hands finished tasks to the sink in submission
@@ -59,7 +78,7 @@ class EncounterEngine::Scorers {
     EncounterWindow w;
     OtherDuties duties;
     bool series = true;
-    EncounterResult out[2];
+    std::array<EncounterResult, 2> out;
     std::exception_ptr error;
     std::atomic<bool> done{false};
   };
@@ -125,15 +144,7 @@ class EncounterEngine::Scorers {
 
   void Run(Task* t) {
     try {
-      SharedEvaluation shared;
-      shared.series = t->series;
-      EncounterWindow w = std::move(t->w);
-      OtherDuties duties = std::move(t->duties);
-      t->out[0] = EvaluatePerspective(t->a, t->b, w, duties, config_, &shared);
-      std::swap(w.vessel_a, w.vessel_b);
-      std::swap(duties.own, duties.contact);
-      std::swap(duties.own_stand_on, duties.contact_stand_on);
-      t->out[1] = EvaluatePerspective(t->b, t->a, w, duties, config_, &shared);
+      t->out = ScoreBoth(t->a, t->b, std::move(t->w), std::move(t->duties), config_, t->series);
     } catch (...) {
       t->error = std::current_exception();
     }
@@ -768,13 +779,10 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
     scorers_->Submit(std::move(task));
     return;
   }
-  SharedEvaluation shared;
-  shared.series = options_.series;
-  sink_(EvaluatePerspective(va.track, vb.track, w, duties, config_, &shared));
-  std::swap(w.vessel_a, w.vessel_b);
-  std::swap(duties.own, duties.contact);
-  std::swap(duties.own_stand_on, duties.contact_stand_on);
-  sink_(EvaluatePerspective(vb.track, va.track, w, duties, config_, &shared));
+  auto out =
+      ScoreBoth(va.track, vb.track, std::move(w), std::move(duties), config_, options_.series);
+  sink_(std::move(out[0]));
+  sink_(std::move(out[1]));
 }
 
 void EncounterEngine::Trim(double t) {

@@ -1,7 +1,6 @@
 #include "evaluator/io/driver.h"
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <exception>
