@@ -57,13 +57,23 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, 
 
 Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
                     double* predicted_r_cpa_m) {
-  const Cpa pred = PredictCpa(so, sc);
-  if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
   // A stationary vessel has no course to cross, meet or overtake on: no Rule
   // 13-17 role for either vessel (docs/scoring.md, "Stationary vessels"); Alg.
   // 3 keeps re-assessing, so a role follows once both are under way.
-  if (IsStationary(so, c) || IsStationary(sc, c)) return Role::kNone;
-  const bool closing = RangeRate(so, sc) < 0.0;
+  const bool stationary = IsStationary(so, c) || IsStationary(sc, c);
+  // The frame loop asks this of every approaching pair each frame: what it
+  // does not need (the CPA of a stationary pair, the pose of a pair without
+  // risk) is not computed, and each velocity is computed once.
+  if (stationary && predicted_r_cpa_m == nullptr) return Role::kNone;
+  const Vec2 vo = GroundVelocity(so), vc = GroundVelocity(sc);
+  const Cpa pred = PredictCpa(so, vo, sc, vc);
+  if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
+  if (stationary) return Role::kNone;
+  // RangeRate's arithmetic on the velocities above.
+  const Vec2 d = sc.pos_m - so.pos_m;
+  const double r = d.norm();
+  const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
+  if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;  // Alg. 3 lines 2-4
   return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
 }
 

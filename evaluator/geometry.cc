@@ -35,8 +35,13 @@ Pose PoseOf(const State& own, const State& contact) {
 }
 
 Cpa PredictCpa(const State& own, const State& contact) {
+  return PredictCpa(own, GroundVelocity(own), contact, GroundVelocity(contact));
+}
+
+Cpa PredictCpa(const State& own, const Vec2& own_velocity_mps, const State& contact,
+               const Vec2& contact_velocity_mps) {
   const Vec2 d = contact.pos_m - own.pos_m;
-  const Vec2 w = GroundVelocity(contact) - GroundVelocity(own);
+  const Vec2 w = contact_velocity_mps - own_velocity_mps;
   const double w2 = w.squaredNorm();
   double tau = 0.0;
   if (w2 > 1e-12) tau = std::max(0.0, -d.dot(w) / w2);

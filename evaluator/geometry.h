@@ -61,6 +61,10 @@ struct Cpa {
 /// (common) time of `own`. Never in the past: an opening pair has CPA "now".
 /// Precondition: own.t_s == contact.t_s.
 Cpa PredictCpa(const State& own, const State& contact);
+/// The same with the two ground velocities (GroundVelocity, m/s, east/north)
+/// already computed: identical arithmetic, for callers that reuse them.
+Cpa PredictCpa(const State& own, const Vec2& own_velocity_mps, const State& contact,
+               const Vec2& contact_velocity_mps);
 
 /// Closest approach of two points moving linearly over [t0, t1]:
 /// relative position d0 at t0 and d1 at t1. Exact on the segment.
