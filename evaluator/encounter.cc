@@ -253,8 +253,8 @@ int EncounterEngine::Handle(const VesselInfo& info) {
   return it->second;
 }
 
-EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& info,
-                                                const State& s) {
+EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& info, const State& s,
+                                                VesselKind kind) {
   if (handle < 0 || static_cast<std::size_t>(handle) >= vessels_.size())
     throw std::out_of_range("EncounterEngine::Add: handle " + std::to_string(handle) +
                             " was not returned by Handle()");
@@ -280,6 +280,7 @@ EncounterEngine::AddStatus EncounterEngine::Add(int handle, const VesselInfo& in
     if (scorers_ && !scorers_->idle()) scorers_->Drain(sink_);
     if (!v.track.InsertSorted(s)) return AddStatus::kDuplicate;
   }
+  v.track.SetSampleKind(s.t_s, kind);
   if (c.cur == nullptr) {  // the first sample (index 0)
     c.cur = &v.track[0];
     c.slot = v.track.ChunkSlot(0);
@@ -455,8 +456,11 @@ void EncounterEngine::UpdateActive(double t, double prev_t) {
     } else if (a.role_a == Role::kNone && !a.opening && !a.still) {
       // (A Still pair has no role: RoleFromStates would say kNone.)
       // Alg. 3: keep tracking and evaluate subsequent rule entry.
+      const Track& ta = vessels_[static_cast<std::size_t>(a.a)].track;
+      const Track& tb = vessels_[static_cast<std::size_t>(a.b)].track;
       const Role role = RoleFromStates(brackets_[static_cast<std::size_t>(a.a)].At(t),
-                                       brackets_[static_cast<std::size_t>(a.b)].At(t), config_);
+                                       brackets_[static_cast<std::size_t>(a.b)].At(t), config_,
+                                       nullptr, {ta.KindAt(t), tb.KindAt(t)});
       // The pair came closer after detection and opened since, by more than
       // r_cpa's accuracy (max(20 m, 5 %)): the CPA from rule entry on would
       // hide that approach. (A minimum at detection is where the pair was
@@ -828,7 +832,7 @@ std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,
   EncounterEngine engine(
       config, [&](EncounterResult&& r) { out.push_back(std::move(r)); }, options);
   for (const Track& tr : tracks)
-    for (const State& s : tr.samples()) engine.Add(tr.info(), s);
+    for (const State& s : tr.samples()) engine.Add(tr.info(), s, tr.KindAt(s.t_s));
   engine.Finish();
   if (stats != nullptr) *stats = engine.stats();
   return out;

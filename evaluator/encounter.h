@@ -99,7 +99,12 @@ class EncounterEngine {
 
   /// Adds one sample of vessel `info.id`. `info` (type, length, name) is
   /// recorded the first time the id is seen and updated when fields are new.
-  AddStatus Add(const VesselInfo& info, const State& s) { return Add(Handle(info), info, s); }
+  /// `kind`: what the vessel is at this sample under Rule 18 (Track::
+  /// SetSampleKind; AIS navigational status, a track file's kind column).
+  AddStatus Add(const VesselInfo& info, const State& s,
+                VesselKind kind = VesselKind::kPowerDriven) {
+    return Add(Handle(info), info, s, kind);
+  }
 
   /// The engine's handle for vessel `info.id`, registering it on first use.
   /// Handles are dense (0, 1, 2, ... in order of first appearance), so a
@@ -109,7 +114,8 @@ class EncounterEngine {
 
   /// Add(info, s) for a handle from Handle(info) (same vessel id). Throws
   /// std::out_of_range for a handle Handle() never returned.
-  AddStatus Add(int handle, const VesselInfo& info, const State& s);
+  AddStatus Add(int handle, const VesselInfo& info, const State& s,
+                VesselKind kind = VesselKind::kPowerDriven);
 
   /// Analyses every frame up to `t_s - encounter.max_gap_s` (the lag lets
   /// slightly out-of-order vessels catch up). Call as the input advances.

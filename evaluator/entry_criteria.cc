@@ -16,13 +16,21 @@ Role CounterpartRole(Role r) {
       return Role::kCrossingStandOn;
     case Role::kCrossingStandOn:
       return Role::kCrossingGiveWay;
+    case Role::kGiveWay:
+      return Role::kStandOn;
+    case Role::kStandOn:
+      return Role::kGiveWay;
     default:
       return r;
   }
 }
 
-bool IsGiveWay(Role r) { return r == Role::kOvertaking || r == Role::kCrossingGiveWay; }
-bool IsStandOn(Role r) { return r == Role::kOvertaken || r == Role::kCrossingStandOn; }
+bool IsGiveWay(Role r) {
+  return r == Role::kOvertaking || r == Role::kCrossingGiveWay || r == Role::kGiveWay;
+}
+bool IsStandOn(Role r) {
+  return r == Role::kOvertaken || r == Role::kCrossingStandOn || r == Role::kStandOn;
+}
 
 Role ClassifyPose(const Pose& p, const EntryConfig& e) {
   const double a = common::Wrap180(p.alpha_deg);  // alpha_0 in [-180, 180)

@@ -29,23 +29,30 @@ enum class Role {
   kOvertaken,        ///< Rules 13/17, stand-on
   kCrossingGiveWay,  ///< Rules 15/16
   kCrossingStandOn,  ///< Rules 15/17
+  /// Rule 18 (responsibility.h): keeps out of the way of a vessel higher in
+  /// the hierarchy; scored as Rule 16 (Alg. 4) without Rule 15's extras.
+  kGiveWay,
+  kStandOn,  ///< Rule 18: the other vessel keeps out of the way; scored as Rule 17 (Alg. 9)
 };
 
-inline constexpr common::EnumNames<Role, 6> kRoleNames{{{
+inline constexpr common::EnumNames<Role, 8> kRoleNames{{{
     {Role::kNone, "none"},
     {Role::kHeadOn, "head-on"},
     {Role::kOvertaking, "overtaking"},
     {Role::kOvertaken, "overtaken"},
     {Role::kCrossingGiveWay, "crossing-give-way"},
     {Role::kCrossingStandOn, "crossing-stand-on"},
+    {Role::kGiveWay, "give-way"},
+    {Role::kStandOn, "stand-on"},
 }}};
-/// "none", "head-on", "overtaking", "overtaken", "crossing-give-way", "crossing-stand-on".
+/// "none", "head-on", "overtaking", "overtaken", "crossing-give-way", "crossing-stand-on",
+/// "give-way", "stand-on".
 inline const char* RoleName(Role r) { return kRoleNames.Name(r); }
 inline std::optional<Role> RoleFromName(std::string_view name) { return kRoleNames.FromName(name); }
 /// The role the contact has toward ownship when ownship has `r`.
 Role CounterpartRole(Role r);
-bool IsGiveWay(Role r);  ///< overtaking, crossing give-way
-bool IsStandOn(Role r);  ///< overtaken, crossing stand-on
+bool IsGiveWay(Role r);  ///< overtaking, crossing give-way, give-way (Rule 18)
+bool IsStandOn(Role r);  ///< overtaken, crossing stand-on, stand-on (Rule 18)
 
 /// Geometric sector test of Alg. 3 lines 12-23 (risk of collision assumed).
 Role ClassifyPose(const Pose& pose0, const EntryConfig& entry);

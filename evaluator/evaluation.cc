@@ -52,11 +52,32 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, 
                      double* predicted_r_cpa_m) {
   const auto so = own.At(t_detect_s), sc = contact.At(t_detect_s);
   if (!so || !sc) return Role::kNone;
-  return RoleFromStates(*so, *sc, c, predicted_r_cpa_m);
+  return RoleFromStates(*so, *sc, c, predicted_r_cpa_m,
+                        {own.KindAt(t_detect_s), contact.KindAt(t_detect_s)});
 }
 
 Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
-                    double* predicted_r_cpa_m) {
+                    double* predicted_r_cpa_m, Kinds kinds) {
+  const Rule18Duty duty = Rule18(kinds.own, kinds.contact);
+  if (duty.applies) {
+    // Rule 18 (docs/scoring.md, "Rule 18"): only the vessel that keeps out of
+    // the way has to move for a role; Rule 13 first when both move.
+    const bool own_still = IsStationary(so, c), contact_still = IsStationary(sc, c);
+    const Vec2 vo = GroundVelocity(so), vc = GroundVelocity(sc);
+    const Cpa pred = PredictCpa(so, vo, sc, vc);
+    if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
+    const Vec2 d = sc.pos_m - so.pos_m;
+    const double r = d.norm();
+    const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
+    if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;
+    if (!own_still && !contact_still) {
+      const Role geometric = ClassifyPose(PoseOf(so, sc), c.entry);
+      if (geometric == Role::kOvertaking || geometric == Role::kOvertaken) return geometric;
+    }
+    if (duty.own_keeps_out && !own_still) return Role::kGiveWay;
+    if (duty.contact_keeps_out && !contact_still) return Role::kStandOn;
+    return Role::kNone;
+  }
   // A stationary vessel has no course to cross, meet or overtake on: no Rule
   // 13-17 role for either vessel (docs/scoring.md, "Stationary vessels"); Alg.
   // 3 keeps re-assessing, so a role follows once both are under way.
@@ -75,6 +96,25 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
   const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
   if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;  // Alg. 3 lines 2-4
   return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
+}
+
+std::string RuleOfRole(Role role, Kinds kinds) {
+  switch (role) {
+    case Role::kNone:
+      return "";
+    case Role::kOvertaking:
+    case Role::kOvertaken:
+      return "Rule 13";
+    case Role::kHeadOn:
+      return "Rule 14";
+    case Role::kCrossingGiveWay:
+    case Role::kCrossingStandOn:
+      return "Rule 15";
+    case Role::kGiveWay:
+    case Role::kStandOn:
+      return "Rule " + Rule18(kinds.own, kinds.contact).clause;
+  }
+  return "";
 }
 
 namespace {
@@ -261,6 +301,8 @@ void FollowOvertaking(const Track& own, const Track& contact, const EncounterWin
 EncounterFacts FactsOf(const EncounterResult& r) {
   EncounterFacts f;
   f.role = r.role;
+  f.own_kind = r.kinds.own;
+  f.contact_kind = r.kinds.contact;
   f.r_detect_m = r.r_entry_m;  // Alg. 5: range when the risk was first assessed
   f.pose0 = r.pose0;
   f.r_cpa_m = r.r_cpa_m;
@@ -383,6 +425,8 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   r.r_entry_m = (sc.pos_m - so.pos_m).norm();
   r.pose0 = PoseOf(so, sc);
   r.role = RoleAtDetection(own, contact, t_ref, c, &r.predicted_r_cpa0_m);
+  r.kinds = {own.KindAt(t_ref), contact.KindAt(t_ref)};
+  r.rule = RuleOfRole(r.role, r.kinds);
 
   // The encounter judged is the one from rule entry on: its CPA is the closest
   // approach after the risk of collision began (never before it).

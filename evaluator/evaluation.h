@@ -20,6 +20,7 @@
 #include "evaluator/explanation.h"
 #include "evaluator/geometry.h"
 #include "evaluator/maneuver.h"
+#include "evaluator/responsibility.h"
 #include "evaluator/safety.h"
 #include "evaluator/track.h"
 
@@ -56,6 +57,9 @@ struct EncounterResult {
   std::string vessel, contact;
   int meeting = 1;
   Role role = Role::kNone;
+  Kinds kinds;  ///< at rule entry
+  /// The rule that gave the role (RuleOfRole): "Rule 15", "Rule 18(a)(iii)", ...
+  std::string rule;
   double t_detect_s = 0.0, r_detect_m = 0.0;  ///< encounter start
   double t_entry_s = 0.0, r_entry_m = 0.0;    ///< rule entry (= detection unless later)
   Pose pose0;                                 ///< pose at rule entry (determines the rule)
@@ -82,15 +86,24 @@ struct EncounterResult {
   std::vector<SeriesPoint> series;
 };
 
-/// Role of `own` toward `contact` from the states at t_detect_s (Alg. 3).
-/// Also returns the predicted CPA range used.
+/// Role of `own` toward `contact` from the states at t_detect_s (Alg. 3),
+/// with the tracks' kinds then (Track::KindAt, Rule 18). Also returns the
+/// predicted CPA range used.
 Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s,
                      const EvalConfig& config, double* predicted_r_cpa_m = nullptr);
 
-/// The same from the two states at one time (both at the same t_s); kNone
-/// when either vessel is stationary (IsStationary, entry_criteria.h).
+/// The same from the two states at one time (both at the same t_s). Between
+/// two power-driven vessels: Alg. 3, kNone when either is stationary
+/// (IsStationary, entry_criteria.h). Otherwise, with a risk of collision:
+/// overtaking and overtaken by Rule 13 when both move, else kGiveWay or
+/// kStandOn as Rule 18 says (Rule18) when the vessel that keeps out of the
+/// way moves, else kNone (docs/scoring.md, "Rule 18").
 Role RoleFromStates(const State& own, const State& contact, const EvalConfig& config,
-                    double* predicted_r_cpa_m = nullptr);
+                    double* predicted_r_cpa_m = nullptr, Kinds kinds = {});
+
+/// The rule that gives `role` between vessels of `kinds`, for reports:
+/// "Rule 13", "Rule 14", "Rule 15", "Rule 18(a)(iii)", ...; empty for kNone.
+std::string RuleOfRole(Role role, Kinds kinds);
 
 /// Work both perspectives of one encounter share: the actual CPA over the
 /// same window, and each vessel's maneuver measured with the same threshold

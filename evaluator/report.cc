@@ -164,9 +164,11 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
     for (const EncounterResult* r : mine) {
       all.push_back(r);
       out << "  vs " << r->contact << (r->meeting > 1 ? " #" + std::to_string(r->meeting) : "")
-          << "  " << RoleName(r->role) << "  detect " << TimeOf(run, r->t_detect_s) << " at "
-          << Fixed(r->r_detect_m, 0) << " m  CPA " << TimeOf(run, r->t_cpa_s) << " "
-          << Fixed(r->r_cpa_m, 0) << " m"
+          << "  " << RoleName(r->role)
+          << (r->role == Role::kGiveWay || r->role == Role::kStandOn ? " (" + r->rule + ")"
+                                                                     : std::string())
+          << "  detect " << TimeOf(run, r->t_detect_s) << " at " << Fixed(r->r_detect_m, 0)
+          << " m  CPA " << TimeOf(run, r->t_cpa_s) << " " << Fixed(r->r_cpa_m, 0) << " m"
           << (r->cpa_estimate       ? " (estimate, max gap " + Fixed(r->max_gap_s, 0) + " s)"
               : r->cpa_interpolated ? " (interpolated, max gap " + Fixed(r->max_gap_s, 0) + " s)"
                                     : std::string())
@@ -386,9 +388,11 @@ void EncounterMembers(Sink& o, const EncounterResult& r) {
   o.Field("complete", r.complete);
   o.Field("compliance", r.compliance_pct);
   o.Field("contact", r.contact);
+  o.Field("contact_kind", VesselKindName(r.kinds.contact));
   o.Field("course_change_deg", r.maneuver.max_deviation_deg);
   o.Field("cpa_estimate", r.cpa_estimate);
   o.Field("cpa_interpolated", r.cpa_interpolated);
+  o.Field("kind", VesselKindName(r.kinds.own));
   o.Field("max_gap_s", r.max_gap_s);
   o.Field("meeting", r.meeting);
   o.Field("notes", r.notes);
@@ -402,6 +406,7 @@ void EncounterMembers(Sink& o, const EncounterResult& r) {
   o.Field("r_detect", r.r_detect_m);
   o.Field("r_maneuver", r.maneuver.r_maneuver_m);
   o.Field("r_rule_entry", r.r_entry_m);
+  o.Field("responsibility", r.rule);
   o.Field("rule", RoleName(r.role));
   o.Field("safety", r.safety.score_pct);
   o.Object("safety_detail", [&](Sink& d) {

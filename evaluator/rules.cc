@@ -408,6 +408,22 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
     case Role::kHeadOn:
       HeadOn(f, c, &s);
       break;
+    case Role::kGiveWay: {  // Rule 18, scored as Rule 16 (Alg. 4)
+      const std::string clause = Rule18(f.own_kind, f.contact_kind).clause;
+      s.Note("rule-18",
+             Sentence("Rule %s: %s keeps out of the way of %s (Rule 16 applies)", clause.c_str(),
+                      VesselKindWords(f.own_kind), VesselKindWords(f.contact_kind)));
+      GiveWay(f, c, &s);
+      break;
+    }
+    case Role::kStandOn: {  // Rule 18, scored as Rule 17 (Alg. 9)
+      const std::string clause = Rule18(f.own_kind, f.contact_kind).clause;
+      s.Note("rule-18", Sentence("Rule %s: %s keeps out of the way of own, %s (Rule 17 applies)",
+                                 clause.c_str(), VesselKindWords(f.contact_kind),
+                                 VesselKindWords(f.own_kind)));
+      StandOn(f, c, &s);
+      break;
+    }
     case Role::kNone:
       break;
   }

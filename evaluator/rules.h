@@ -19,6 +19,7 @@
 #include "evaluator/explanation.h"
 #include "evaluator/geometry.h"
 #include "evaluator/maneuver.h"
+#include "evaluator/responsibility.h"
 #include "evaluator/safety.h"
 
 namespace roadtest::evaluator {
@@ -31,6 +32,10 @@ enum class StandOnLicence { kNone, kGiveWayNotActing, kInExtremis };
 
 struct EncounterFacts {
   Role role = Role::kNone;
+  /// Own's and the contact's kinds at rule entry (Rule 18, responsibility.h):
+  /// they name the clause behind kGiveWay and kStandOn.
+  VesselKind own_kind = VesselKind::kPowerDriven;
+  VesselKind contact_kind = VesselKind::kPowerDriven;
   double r_detect_m = 0.0;
   Pose pose0;
   double r_cpa_m = 0.0;

@@ -87,7 +87,8 @@ void Track::Release() {
   head_ = size_ = 0;
 }
 
-Track::Track(const Track& other) : info_(other.info_), max_gap_s_(other.max_gap_s_) {
+Track::Track(const Track& other)
+    : info_(other.info_), max_gap_s_(other.max_gap_s_), kinds_(other.kinds_) {
   for (const State& s : other) PushSlot(s);
 }
 
@@ -96,6 +97,7 @@ Track& Track::operator=(const Track& other) {
   Release();
   info_ = other.info_;
   max_gap_s_ = other.max_gap_s_;
+  kinds_ = other.kinds_;
   for (const State& s : other) PushSlot(s);
   return *this;
 }
@@ -103,6 +105,7 @@ Track& Track::operator=(const Track& other) {
 Track::Track(Track&& other) noexcept
     : info_(std::move(other.info_)),
       max_gap_s_(other.max_gap_s_),
+      kinds_(std::move(other.kinds_)),
       chunks_(std::move(other.chunks_)),
       tail_(other.tail_),
       head_(other.head_),
@@ -119,6 +122,7 @@ Track& Track::operator=(Track&& other) noexcept {
   Release();
   info_ = std::move(other.info_);
   max_gap_s_ = other.max_gap_s_;
+  kinds_ = std::move(other.kinds_);
   chunks_ = std::move(other.chunks_);
   tail_ = other.tail_;
   head_ = other.head_;
@@ -133,6 +137,7 @@ Track& Track::operator=(Track&& other) noexcept {
 
 Track Track::View() const {
   Track v(info_, max_gap_s_);
+  v.kinds_ = kinds_;
   // Only the chunks that hold samples: a later Append of this track may add
   // chunks, which the view does not see.
   const std::size_t used = size_ == 0 ? 0 : ((head_ + size_ - 1) >> kChunkBits) + 1;
@@ -178,6 +183,49 @@ bool Track::InsertSorted(const State& s) {
   for (std::size_t j = size_ - 2; j > lo; --j) Slot(j) = Slot(j - 1);
   Slot(lo) = s;
   return true;
+}
+
+VesselKind Track::KindAt(double t_s) const {
+  if (kinds_.empty() || t_s < kinds_.front().t_s) return VesselKind::kPowerDriven;
+  if (t_s >= kinds_.back().t_s) return kinds_.back().kind;
+  const auto it = std::upper_bound(kinds_.begin(), kinds_.end(), t_s,
+                                   [](double t, const KindChange& c) { return t < c.t_s; });
+  return std::prev(it)->kind;
+}
+
+void Track::SetKindFrom(double t_s, VesselKind kind) {
+  auto it = std::lower_bound(kinds_.begin(), kinds_.end(), t_s,
+                             [](const KindChange& c, double t) { return c.t_s < t; });
+  if (it != kinds_.end() && it->t_s == t_s)
+    it->kind = kind;
+  else
+    it = kinds_.insert(it, {t_s, kind});
+  // No two changes in a row of one kind, none to power-driven at the start.
+  const auto i = static_cast<std::size_t>(it - kinds_.begin());
+  if (i + 1 < kinds_.size() && kinds_[i + 1].kind == kind)
+    kinds_.erase(kinds_.begin() + static_cast<std::ptrdiff_t>(i + 1));
+  const VesselKind before = i == 0 ? VesselKind::kPowerDriven : kinds_[i - 1].kind;
+  if (before == kind) kinds_.erase(kinds_.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
+void Track::SetSampleKind(double t_s, VesselKind kind) {
+  // The common case: the last sample, of the kind already in force.
+  if (kinds_.empty() ? kind == VesselKind::kPowerDriven : kinds_.back().kind == kind) {
+    if (kinds_.empty() || t_s >= kinds_.back().t_s) return;
+  }
+  if (!empty() && t_s < back().t_s) {
+    // Keep the next sample's kind: it holds from that sample on.
+    const auto i = IndexAtOrBefore(t_s);
+    const std::size_t next = i ? *i + 1 : 0;
+    if (next < size_) {
+      const double t_next = (*this)[next].t_s;
+      const VesselKind after = KindAt(t_next);
+      SetKindFrom(t_s, kind);
+      SetKindFrom(t_next, after);
+      return;
+    }
+  }
+  SetKindFrom(t_s, kind);
 }
 
 std::optional<std::size_t> Track::IndexAtOrBefore(double t_s) const {
@@ -251,6 +299,12 @@ void Track::TrimBefore(double t_s) {
   assert(owns_);
   const auto i = IndexAtOrBefore(t_s);
   if (!i || *i == 0) return;
+  // Changes before the new first sample: the last of them still holds there.
+  const double t_front = (*this)[*i].t_s;
+  std::size_t before = 0;
+  while (before < kinds_.size() && kinds_[before].t_s <= t_front) ++before;
+  if (before > 1)
+    kinds_.erase(kinds_.begin(), kinds_.begin() + static_cast<std::ptrdiff_t>(before - 1));
   head_ += *i;
   size_ -= *i;
   std::size_t drop = head_ >> kChunkBits;

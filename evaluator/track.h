@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "evaluator/geometry.h"
+#include "evaluator/responsibility.h"
 
 namespace roadtest::evaluator {
 
@@ -147,6 +148,22 @@ class Track {
   Track View() const;
   bool is_view() const { return !owns_; }
 
+  /// What the vessel is under Rule 18 (responsibility.h), as it changes over
+  /// the track: each change holds from its time to the next. Before the first
+  /// (and in a track without any) the vessel is power-driven.
+  struct KindChange {
+    double t_s;
+    VesselKind kind;
+  };
+  /// The kind of the sample at t_s, which lies in [front, back] (a sample
+  /// appended or inserted there): it holds from t_s to the next sample, and
+  /// the kind from the next sample on is unchanged. O(1) for the last sample.
+  void SetSampleKind(double t_s, VesselKind kind);
+  VesselKind KindAt(double t_s) const;
+  const std::vector<KindChange>& kind_changes() const { return kinds_; }
+  /// Sets the kind from t_s to the next change (replacing one at t_s).
+  void SetKindFrom(double t_s, VesselKind kind);
+
  private:
   // Samples live in fixed chunks of kChunk from a process-wide pool
   // (track.cc): appending never copies earlier samples, trimming hands whole
@@ -165,6 +182,7 @@ class Track {
 
   VesselInfo info_;
   double max_gap_s_;
+  std::vector<KindChange> kinds_;  // time order, no two in a row of one kind
   std::vector<State*> chunks_;
   State* tail_ = nullptr;  // chunks_.back()
   std::size_t head_ = 0;   // index of the first sample in chunks_[0]

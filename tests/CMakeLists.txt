@@ -25,7 +25,8 @@ roadtest_test(NAME json_schema_test SRCS common/json_schema_test.cc DEPS roadtes
   LABELS unit)
 
 # ------------------------------------------------------------ scoring core
-foreach(unit geometry track track_storage config functions safety entry_criteria maneuver rules fidelity
+foreach(unit geometry track track_storage config functions safety entry_criteria responsibility
+             maneuver rules fidelity
              encounter engine_options evaluation)
   roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()
@@ -45,6 +46,8 @@ roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS u
 roadtest_test(NAME ais_gaps_test SRCS io/ais_gaps_test.cc DEPS roadtest::io roadtest::eval
   LABELS unit)
 roadtest_test(NAME prune_test SRCS io/prune_test.cc DEPS roadtest::io LABELS unit)
+# Rule 18 kinds from AIS navigational status and the track CSV's kind column.
+roadtest_test(NAME kinds_test SRCS io/kinds_test.cc DEPS roadtest::io LABELS unit)
 # --threads: the same results in the same order for any number of threads.
 roadtest_test(NAME threads_test SRCS io/threads_test.cc DEPS roadtest::io roadtest::bench_traffic
   LABELS unit)

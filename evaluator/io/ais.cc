@@ -1,6 +1,7 @@
 // AIS CSV (MarineCadastre and Kystverket layouts) and the ship register.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -58,6 +59,11 @@ class HeaderCsv {
       if (names_[i] == name) return i;
     }
     return std::nullopt;
+  }
+  // The column `name`, else `also`.
+  std::optional<std::size_t> Find(std::string_view name, std::string_view also) const {
+    if (auto i = Find(name)) return i;
+    return Find(also);
   }
   std::size_t Require(std::string_view name, std::string_view also = {}) const {
     if (auto i = Find(name)) return *i;
@@ -208,12 +214,14 @@ struct Report {
   double speed_kn = 0.0;  // SOG, or calc_speed when SOG is not available
   bool sog_valid = false;
   std::optional<double> cog_deg, heading_deg;
+  int nav_status = -1;  // 0..14 as reported; -1 not available, undefined (15) or invalid
 };
 
 struct AisVessel {
   VesselInfo info;
   std::vector<Report> reports;
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
+  std::size_t status_invalid = 0;  // navigational status present but not 0..15
   // Reports earlier than an earlier report of this vessel in the same file
   // (SortAndDedupe's count, per file: several files may come in any order).
   std::size_t out_of_order = 0;
@@ -264,6 +272,20 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
   return out;
 }
 
+// A report's navigational status 0..14 (the optional column Kystverket calls
+// nav_status and MarineCadastre Status; Rule 18 kinds); -1 when missing,
+// undefined (15) or not an integer in 0..15 (counted in v->status_invalid).
+int NavStatusOf(std::string_view field, AisVessel* v) {
+  if (Missing(field)) return -1;
+  double status = -1.0;
+  if (internal::ParseNumber(field, &status) != NumberStatus::kOk || status != std::floor(status) ||
+      status < 0.0 || status > 15.0) {
+    ++v->status_invalid;
+    return -1;
+  }
+  return status < 15.0 ? static_cast<int>(status) : -1;
+}
+
 // The reports of one AIS file, appended per MMSI to `parsed` (several files
 // of one data set share it: a vessel in two files is one vessel).
 struct ParsedAis {
@@ -284,7 +306,8 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   const std::size_t c_cog = csv.Require("cog");
   const std::size_t c_heading = csv.Require("heading", "true_heading");
   const auto c_calc = csv.Find("calc_speed"), c_name = csv.Find("vesselname"),
-             c_type = csv.Find("vesseltype"), c_length = csv.Find("length");
+             c_type = csv.Find("vesseltype"), c_length = csv.Find("length"),
+             c_status = csv.Find("nav_status", "status");
 
   std::vector<AisVessel>& vessels = parsed->vessels;
   auto& index = parsed->index;
@@ -360,6 +383,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
       ++v.cog_na;
     }
     if (heading && *heading >= 0.0 && *heading < 360.0) r.heading_deg = *heading;
+    if (c_status) r.nav_status = NavStatusOf(csv.field(*c_status), &v);
     if (v.file != file) {
       v.file = file;
       v.file_max_t_s = r.t_epoch_s;
@@ -396,6 +420,50 @@ void ApplyRegister(const std::unordered_map<std::string, ShipEntry>& ships,
   if (!it->second.name.empty()) s->info.name = it->second.name;
   if (!it->second.type.empty()) s->info.type = it->second.type;
   if (it->second.length_m) s->info.length_m = it->second.length_m;
+}
+
+// The kind a vessel's static type implies when a report has no navigational
+// status (Class B transponders send none): docs/scoring.md, "Rule 18".
+std::optional<VesselKind> KindOfType(const std::string& type) {
+  if (type == "sailing") return VesselKind::kSailing;
+  if (type == "fishing") return VesselKind::kFishing;
+  if (type == "dredging" || type == "diving") return VesselKind::kRestrictedManeuverability;
+  return std::nullopt;
+}
+
+// Rule 18 kinds from the reports' navigational status, else the vessel's
+// type (after the register), as time-ordered changes; a note counts the
+// reports of each kind other than power-driven.
+void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
+  const std::optional<VesselKind> by_type = KindOfType(s->info.type);
+  std::vector<std::pair<double, VesselKind>> seq;
+  seq.reserve(v.reports.size());
+  std::array<std::size_t, 6> count{};
+  std::size_t from_type = 0;
+  for (const Report& r : v.reports) {
+    VesselKind k = VesselKind::kPowerDriven;
+    if (r.nav_status >= 0) {
+      k = *KindFromAisNavStatus(r.nav_status);
+    } else if (by_type) {
+      k = *by_type;
+      ++from_type;
+    }
+    ++count[static_cast<std::size_t>(k)];
+    seq.emplace_back(r.t_epoch_s - t0, k);
+  }
+  s->kinds = internal::KindChanges(std::move(seq));
+  for (std::size_t k = 1; k < count.size(); ++k) {
+    if (count[k] == 0) continue;
+    s->notes.push_back(std::string("Rule 18: ") + VesselKindWords(static_cast<VesselKind>(k)) +
+                       " in " + Plural(count[k], "report") + " of " +
+                       std::to_string(v.reports.size()));
+  }
+  if (from_type > 0)
+    s->notes.push_back("no navigational status in " + Plural(from_type, "report") +
+                       ": kind from the ship type '" + s->info.type + "'");
+  if (v.status_invalid > 0)
+    s->notes.push_back("navigational status not an integer in 0..15 in " +
+                       Plural(v.status_invalid, "report") + ": taken as not available");
 }
 
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
@@ -554,6 +622,7 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
       continue;
     }
     FillSamples(v, t0, frame, options, &s);
+    FillKinds(v, t0, &s);
     out_of_order += v.out_of_order;
     samples.push_back(std::move(s));
   }

@@ -36,6 +36,7 @@ class ReadAhead {
   struct Item {
     std::size_t vessel_index;
     int info;  // index into Batch::infos, or -1: unchanged
+    VesselKind kind;
     State state;
   };
   struct Batch {
@@ -97,7 +98,7 @@ class ReadAhead {
           info_at = static_cast<int>(b.infos.size());
           b.infos.push_back(info);
         }
-        b.items.push_back({row.vessel_index, info_at, row.state});
+        b.items.push_back({row.vessel_index, info_at, row.kind, row.state});
         if (b.items.size() == kBatch) {
           if (!Push(std::move(b))) return;
           b = Batch{};
@@ -149,11 +150,12 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   std::vector<PerVessel> per;
   std::size_t reordered = 0, n = 0;
   // One row into the engine; false when it came too late (see above).
-  auto add = [&](std::size_t vessel_index, const VesselInfo& info, const State& state) {
+  auto add = [&](std::size_t vessel_index, const VesselInfo& info, const State& state,
+                 VesselKind kind) {
     if (vessel_index >= per.size()) per.resize(vessel_index + 1);
     PerVessel& pv = per[vessel_index];
     if (pv.handle < 0) pv.handle = engine.Handle(info);
-    switch (engine.Add(pv.handle, info, state)) {
+    switch (engine.Add(pv.handle, info, state, kind)) {
       case EncounterEngine::AddStatus::kTooLate:
         return false;
       case EncounterEngine::AddStatus::kDuplicate:
@@ -176,7 +178,7 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
       for (const ReadAhead::Item& it : b.items) {
         if (it.vessel_index >= infos.size()) infos.resize(it.vessel_index + 1);
         if (it.info >= 0) infos[it.vessel_index] = b.infos[static_cast<std::size_t>(it.info)];
-        if (!add(it.vessel_index, infos[it.vessel_index], it.state)) return std::nullopt;
+        if (!add(it.vessel_index, infos[it.vessel_index], it.state, it.kind)) return std::nullopt;
       }
       if (b.error) std::rethrow_exception(b.error);
       last = b.last;
@@ -184,7 +186,7 @@ std::optional<StreamStats> StreamPass(const std::string& path, const EvalConfig&
   } else {
     Row row;
     while (reader.Next(&row))
-      if (!add(row.vessel_index, *row.info, row.state)) return std::nullopt;
+      if (!add(row.vessel_index, *row.info, row.state, row.kind)) return std::nullopt;
   }
   engine.Finish();
   if (n == 0) throw common::Error("input.215", path + ": no data rows after the header");

@@ -93,6 +93,8 @@ struct Row {
   std::size_t vessel_index = 0;
   State state;           ///< t_s, pos_m, heading_deg, speed_mps, optional cog/sog
   std::size_t line = 0;  ///< 1-based line number in the file
+  /// The `kind` column (Rule 18); power-driven when the file has none or it is empty.
+  VesselKind kind = VesselKind::kPowerDriven;
 };
 
 /// Streaming reader of the track CSV.
@@ -101,7 +103,9 @@ struct Row {
 /// case-insensitive): `time` (s), `id`, `x`, `y` (m east/north) or `lat`, `lon`
 /// (deg WGS84), `heading` (deg true, [0, 360]), `speed` (m/s, >= 0); optional
 /// `cog` (deg true, [0, 360], empty = unknown), `sog` (m/s, >= 0, empty =
-/// unknown), `type`, `length` (m, > 0, empty = unknown), `name`. Separator ','.
+/// unknown), `type`, `length` (m, > 0, empty = unknown), `name`, `kind` (what
+/// the vessel is at that row under Rule 18: a VesselKind name or an AIS
+/// navigational status 0-15, empty = power-driven). Separator ','.
 /// Fields are trimmed; RFC 4180 quotes are honoured; blank lines are skipped.
 /// lat/lon rows are projected with the first row's lat/lon as origin.
 /// Headings and courses of exactly 360 are stored as 0.

@@ -31,7 +31,8 @@ enum class Col {
   kSog,
   kType,
   kLength,
-  kName
+  kName,
+  kKind
 };
 
 struct ColumnName {
@@ -50,9 +51,10 @@ constexpr ColumnName kColumns[] = {{"time", Col::kTime},
                                    {"sog", Col::kSog},
                                    {"type", Col::kType},
                                    {"length", Col::kLength},
-                                   {"name", Col::kName}};
+                                   {"name", Col::kName},
+                                   {"kind", Col::kKind}};
 constexpr std::string_view kColumnList =
-    "required time,id,x,y (or lat,lon),heading,speed; optional cog,sog,type,length,name";
+    "required time,id,x,y (or lat,lon),heading,speed; optional cog,sog,type,length,name,kind";
 
 }  // namespace
 
@@ -222,6 +224,7 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   State& s = row->state;
   s = State{};
   row->line = reader.line();
+  row->kind = VesselKind::kPowerDriven;
   Interned interned{nullptr, 0};
   double lat = 0.0, lon = 0.0;
   for (std::size_t i = 0; i < roles.size(); ++i) {
@@ -263,6 +266,21 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
       case Col::kLength:
         if (auto l = OptionalNumber(i)) {
           if (*l <= 0.0) OutOfRange(i, "must be > 0 m (leave empty when unknown)");
+        }
+        break;
+      case Col::kKind:
+        // Rule 18 (responsibility.h): empty = power-driven.
+        if (!fields[i].empty()) {
+          const auto k = ParseVesselKind(fields[i]);
+          if (!k) {
+            throw common::Error("input.235",
+                                At(i) + ": field '" + std::string(names[i]) +
+                                    "' = " + internal::Quoted(fields[i]) +
+                                    " is not a vessel kind (power-driven, sailing, fishing, "
+                                    "restricted-maneuverability, not-under-command, "
+                                    "constrained-by-draught, or an AIS navigational status 0-15)");
+          }
+          row->kind = *k;
         }
         break;
       case Col::kType:
@@ -335,6 +353,7 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
     Track track;
     bool sorted = true;
     std::vector<State> unsorted;
+    std::vector<std::pair<double, VesselKind>> unsorted_kinds;  // per unsorted row
     std::size_t duplicates_in_order = 0;
   };
   std::vector<Building> vessels;
@@ -353,14 +372,18 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
     Building& b = vessels[last];
     if (!b.sorted) {
       b.unsorted.push_back(row.state);
+      b.unsorted_kinds.emplace_back(row.state.t_s, row.kind);
     } else if (b.track.empty() || row.state.t_s > b.track.back().t_s) {
       b.track.Append(row.state);
+      b.track.SetSampleKind(row.state.t_s, row.kind);
     } else if (row.state.t_s == b.track.back().t_s) {
       ++b.duplicates_in_order;  // the first one is kept, as a stable sort would
     } else {
       b.sorted = false;
       b.unsorted.assign(b.track.samples().begin(), b.track.samples().end());
+      for (const State& s : b.unsorted) b.unsorted_kinds.emplace_back(s.t_s, b.track.KindAt(s.t_s));
       b.unsorted.push_back(row.state);
+      b.unsorted_kinds.emplace_back(row.state.t_s, row.kind);
       b.track = Track(b.track.info(), options.max_gap_s);
     }
   }
@@ -374,6 +397,8 @@ LoadedLog LoadTrackCsv(const std::string& path, const LoadOptions& options) {
     if (!b.sorted) {
       stats = internal::SortAndDedupe(&b.unsorted);
       for (const State& s : b.unsorted) b.track.Append(s);
+      for (const Track::KindChange& k : internal::KindChanges(std::move(b.unsorted_kinds)))
+        b.track.SetKindFrom(k.t_s, k.kind);
       b.unsorted = {};
     }
     stats.duplicates += b.duplicates_in_order;

@@ -347,7 +347,7 @@ TEST(TrackCsv, RejectsBadHeaders) {
     std::string message;  // after "PATH:"
   };
   const std::string known =
-      "required time,id,x,y (or lat,lon),heading,speed; optional cog,sog,type,length,name";
+      "required time,id,x,y (or lat,lon),heading,speed; optional cog,sog,type,length,name,kind";
   const std::vector<Case> cases = {
       {"time,id,x,y,speed", "input.205",
        "1: header misses required column 'heading' (header 'time,id,x,y,speed'; " + known + ")"},

@@ -119,9 +119,9 @@ TEST(Scenario, UnknownKeyIsAnError) {
 
 TEST(Scenario, BadRoleAndMissingKeysAreErrors) {
   json d = Minimal();
-  d["scenarios"][0]["intended_role"] = "give-way";
+  d["scenarios"][0]["intended_role"] = "keep-clear";
   EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.606] suite.json: scenario 's1': intended_role = "
-                            "\"give-way\" must be one of"),
+                            "\"keep-clear\" must be one of"),
             std::string::npos);
   d = Minimal();
   d["scenarios"][0].erase("vessel");

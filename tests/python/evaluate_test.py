@@ -127,7 +127,7 @@ class EvaluateErrors(unittest.TestCase):
         self.assertError(df, "roadtest.input.205",
                          "[roadtest.input.205] dataframe: header misses required column 'speed' "
                          "(header 'time,id,x,y,heading'; required time,id,x,y (or lat,lon),"
-                         "heading,speed; optional cog,sog,type,length,name)")
+                         "heading,speed; optional cog,sog,type,length,name,kind)")
 
     def test_wrong_dtype(self):
         a = head_on_arrays()
@@ -160,7 +160,7 @@ class EvaluateErrors(unittest.TestCase):
         self.assertError(a, "roadtest.input.206",
                          "[roadtest.input.206] dataframe: unknown column 'depth' (columns: time, "
                          "id, x, y or lat, lon, heading, speed; optional cog, sog, type, length, "
-                         "name)")
+                         "name, kind)")
 
     def test_unknown_reader(self):
         self.assertError(BASIC, "roadtest.usage.403",

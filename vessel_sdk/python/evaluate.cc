@@ -61,8 +61,8 @@ PyObject* g_error_type = nullptr;
 constexpr std::string_view kNumberColumns[] = {"time",    "x",     "y",   "lat", "lon",
                                                "heading", "speed", "cog", "sog", "length"};
 constexpr std::string_view kOptionalNumberColumns[] = {"cog", "sog", "length"};
-constexpr std::string_view kTextColumns[] = {"id", "type", "name"};
-constexpr std::string_view kOptionalTextColumns[] = {"type", "name"};
+constexpr std::string_view kTextColumns[] = {"id", "type", "name", "kind"};
+constexpr std::string_view kOptionalTextColumns[] = {"type", "name", "kind"};
 
 template <std::size_t N>
 bool In(const std::string_view (&set)[N], std::string_view s) {
@@ -158,7 +158,7 @@ std::string TableToCsv(const std::string& table, const py::object& source) {
       throw common::Error("input.206",
                           table + ": unknown column '" + name +
                               "' (columns: time, id, x, y or lat, lon, heading, speed; optional "
-                              "cog, sog, type, length, name)");
+                              "cog, sog, type, length, name, kind)");
     if (!seen.insert(name).second)
       throw common::Error("input.206", table + ": duplicate column '" + name + "'");
     const py::object values = frame ? source[key].attr("to_numpy")() : source[key];
@@ -347,8 +347,9 @@ document (schema roadtest.evaluation/1, docs/formats.md) as dicts and lists.
 source: a path or a list of paths (track CSV, AIS, MOOS-IvP alog; format "auto"
   detects it), or a table: a pandas DataFrame or a dict of 1-D arrays with the
   track CSV columns time (s), id, x, y (m east/north; or lat, lon in deg),
-  heading (deg true), speed (m/s), optional cog, sog, type, length, name
-  (NaN or None = unknown). A table is read as that track CSV would be; its
+  heading (deg true), speed (m/s), optional cog, sog, type, length, name,
+  kind (Rule 18: a kind name or an AIS navigational status; NaN or None =
+  unknown, power-driven for kind). A table is read as that track CSV would be; its
   rows are named "NAME: row R" (R from 0) in errors and warnings.
 format, preset, config, ships, resample_s, vessels, threads: as the command's
   --format, --preset, --config, --ships, --resample-s, --vessel and --threads

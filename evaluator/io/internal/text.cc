@@ -472,12 +472,26 @@ std::size_t SortAndDedupe(VesselSamples* v, std::string_view unit, std::string_v
   return stats.out_of_order;
 }
 
+std::vector<Track::KindChange> KindChanges(std::vector<std::pair<double, VesselKind>> samples) {
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Track::KindChange> out;
+  VesselKind last = VesselKind::kPowerDriven;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (i > 0 && samples[i].first == samples[i - 1].first) continue;  // the first kept
+    if (samples[i].second != last) out.push_back({samples[i].first, samples[i].second});
+    last = samples[i].second;
+  }
+  return out;
+}
+
 LoadedLogParts BuildTracks(std::vector<VesselSamples> vessels, double max_gap_s) {
   LoadedLogParts out;
   out.tracks.reserve(vessels.size());
   for (VesselSamples& v : vessels) {
     Track t(std::move(v.info), max_gap_s);
     for (const State& s : v.states) t.Append(s);
+    for (const Track::KindChange& k : v.kinds) t.SetKindFrom(k.t_s, k.kind);
     if (t.size() == 1) v.notes.push_back("one sample: not evaluated");
     if (!v.notes.empty()) out.vessel_notes[t.info().id] = std::move(v.notes);
     out.tracks.push_back(std::move(t));

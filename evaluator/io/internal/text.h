@@ -141,7 +141,14 @@ struct VesselSamples {
   VesselInfo info;
   std::vector<State> states;
   std::vector<std::string> notes;
+  /// Rule 18 kind changes in time order (Track::SetKindFrom); none: power-driven.
+  std::vector<Track::KindChange> kinds;
 };
+
+/// Kind changes (Track::KindChange) from per-sample kinds in any order: a
+/// stable sort by time, the first of equal times kept (as SortAndDedupe),
+/// one change wherever the kind differs from the previous sample's.
+std::vector<Track::KindChange> KindChanges(std::vector<std::pair<double, VesselKind>> samples);
 
 /// "1 row", "3 rows".
 std::string Plural(std::size_t n, std::string_view noun);
