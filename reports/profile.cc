@@ -125,7 +125,7 @@ CategoryThresholds ReadThresholds(const json& node, const std::string& source,
   return t;
 }
 
-std::map<evaluator::Role, int> ReadCoverage(const json& node, const std::string& source,
+std::map<evaluator::Role, int> ReadCoverage(Category c, const json& node, const std::string& source,
                                             const std::string& path) {
   Reader r(node, source, path);
   const json& min = r.Require("min_encounters");
@@ -133,7 +133,7 @@ std::map<evaluator::Role, int> ReadCoverage(const json& node, const std::string&
   r.CheckUnknown();
   Reader m(min, source, path + ".min_encounters");
   std::map<evaluator::Role, int> out;
-  for (evaluator::Role role : kCoverageRoles) {
+  for (evaluator::Role role : CoverageRolesOf(c)) {
     if (const json* v = m.Find(evaluator::RoleName(role)))
       out[role] = m.Count(evaluator::RoleName(role), *v);
   }
@@ -163,12 +163,17 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
   }
   if (coverage) {
     r.Object("coverage", *coverage);
-    p.min_encounters = ReadCoverage(*coverage, source, r.Path("coverage"));
+    p.min_encounters = ReadCoverage(c, *coverage, source, r.Path("coverage"));
   }
   return p;
 }
 
 }  // namespace
+
+std::vector<evaluator::Role> CoverageRolesOf(Category c) {
+  if (c == Category::kVI) return {kRule18CoverageRoles.begin(), kRule18CoverageRoles.end()};
+  return {kCoverageRoles.begin(), kCoverageRoles.end()};
+}
 
 const char* CategoryNumeral(Category c) { return kNumerals[static_cast<std::size_t>(c)]; }
 const char* CategoryTitle(Category c) { return kTitles[static_cast<std::size_t>(c)]; }

@@ -20,6 +20,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -41,10 +42,17 @@ const char* CategoryNumeral(Category c);
 const char* CategoryTitle(Category c);
 std::optional<Category> CategoryFromNumeral(const std::string& numeral);
 
-/// The five roles coverage counts (every evaluator::Role except kNone), in report order.
+/// The five roles coverage counts in category V (Rules 13-17), in report order.
 inline constexpr std::array<evaluator::Role, 5> kCoverageRoles = {
     evaluator::Role::kHeadOn, evaluator::Role::kOvertaking, evaluator::Role::kOvertaken,
     evaluator::Role::kCrossingGiveWay, evaluator::Role::kCrossingStandOn};
+/// The roles coverage counts in category VI (Rule 18, and Rule 13 above it).
+inline constexpr std::array<evaluator::Role, 4> kRule18CoverageRoles = {
+    evaluator::Role::kGiveWay, evaluator::Role::kStandOn, evaluator::Role::kOvertaking,
+    evaluator::Role::kOvertaken};
+/// The roles a category's coverage may name: kRule18CoverageRoles for VI,
+/// kCoverageRoles for every other.
+std::vector<evaluator::Role> CoverageRolesOf(Category c);
 
 /// Thresholds of one category. nullopt = not checked.
 struct CategoryThresholds {

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/number_format.h"
+#include "evaluator/responsibility.h"
 #include "evaluator/safety.h"
 #include "reports/internal/text.h"
 
@@ -37,14 +38,25 @@ void FillReasons(CategoryVerdict* v) {
       if (c.outcome == want) v->reasons.push_back(c.sentence);
 }
 
-// Every encounter of the run with its classes; scores count only for complete
-// encounters of completed scenarios.
-std::vector<EncounterRef> Evidence(const RunDescription& run, const evaluator::EvalConfig& config) {
+// Whether an encounter is evidence for category `c`: VI takes those between
+// vessels Rule 18 applies to (not both power-driven), V the others, XI all.
+bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r) {
+  const bool rule18 = evaluator::Rule18(r.kinds.own, r.kinds.contact).applies;
+  if (c == Category::kVI) return rule18;
+  if (c == Category::kV) return !rule18;
+  return true;
+}
+
+// The encounters of the run that are evidence for `c`, with their classes;
+// scores count only for complete encounters of completed scenarios.
+std::vector<EncounterRef> Evidence(const RunDescription& run, const evaluator::EvalConfig& config,
+                                   Category c) {
   std::vector<EncounterRef> refs;
   for (std::size_t i = 0; i < run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
       const evaluator::EncounterResult& r = s.encounters[j];
+      if (!IsEvidenceFor(c, r)) continue;
       refs.push_back({.scenario = i,
                       .encounter = j,
                       .scored = s.status == ScenarioStatus::kCompleted && r.complete,
@@ -59,10 +71,15 @@ const evaluator::EncounterResult& Get(const RunDescription& run, const Encounter
   return run.scenarios[e.scenario].encounters[e.encounter];
 }
 
-CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& refs) {
+CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& refs, Category c) {
   CategoryStats st;
   double compliance = 0.0, safety = 0.0;
-  for (evaluator::Role role : kCoverageRoles) st.coverage[role] = 0;
+  if (c == Category::kXI) {
+    for (evaluator::Role role : kCoverageRoles) st.coverage[role] = 0;
+    for (evaluator::Role role : kRule18CoverageRoles) st.coverage[role] = 0;
+  } else {
+    for (evaluator::Role role : CoverageRolesOf(c)) st.coverage[role] = 0;
+  }
   for (const EncounterRef& e : refs) {
     const evaluator::EncounterResult& r = Get(run, e);
     ++st.encounters;
@@ -71,7 +88,7 @@ CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& 
     if (!e.scored) continue;
     ++st.scored;
     safety += r.safety.score_pct;
-    if (r.role != evaluator::Role::kNone) ++st.coverage[r.role];
+    if (auto it = st.coverage.find(r.role); it != st.coverage.end()) ++it->second;
     if (r.compliance_pct) {
       ++st.judged;
       compliance += *r.compliance_pct;
@@ -201,9 +218,9 @@ void CountChecks(const CategoryVerdict& v, const CategoryThresholds& t,
 }
 
 // Coverage: one check per role the profile requires a minimum number of scored encounters for.
-void CoverageChecks(const CategoryProfile& cp, const CategoryStats& st,
+void CoverageChecks(Category c, const CategoryProfile& cp, const CategoryStats& st,
                     std::vector<Check>* checks) {
-  for (evaluator::Role role : kCoverageRoles) {
+  for (evaluator::Role role : CoverageRolesOf(c)) {
     auto it = cp.min_encounters.find(role);
     if (it == cp.min_encounters.end()) continue;
     const int have = st.coverage.at(role), need = it->second;
@@ -251,23 +268,28 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
 }
 
 // Category V from the encounters: every check in a fixed order (the order the reports show).
-CategoryVerdict JudgeEncounters(const RunDescription& run, const CategoryProfile& cp,
+CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const CategoryProfile& cp,
                                 const evaluator::EvalConfig& config) {
   CategoryVerdict v;
-  v.evidence = Evidence(run, config);
-  v.stats = Stats(run, v.evidence);
+  v.evidence = Evidence(run, config, c);
+  v.stats = Stats(run, v.evidence, c);
   const CategoryThresholds& t = cp.thresholds;
   std::vector<Check>& checks = v.checks;
 
   if (v.stats.scored == 0)
-    checks.push_back(
-        {"evidence", Verdict::kInconclusive, "no scored encounter of the vessel under test", {}});
+    checks.push_back({"evidence",
+                      Verdict::kInconclusive,
+                      c == Category::kVI
+                          ? "no scored encounter of the vessel under test with a vessel other "
+                            "than power-driven (Rule 18)"
+                          : "no scored encounter of the vessel under test",
+                      {}});
   if (t.min_mean_compliance_pct) MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, &checks);
   if (t.min_encounter_compliance_pct)
     EncounterComplianceChecks(run, v, *t.min_encounter_compliance_pct, &checks);
   if (t.min_mean_safety_pct) MeanSafetyCheck(v.stats, *t.min_mean_safety_pct, &checks);
   CountChecks(v, t, config, &checks);
-  CoverageChecks(cp, v.stats, &checks);
+  CoverageChecks(c, cp, v.stats, &checks);
   ScenarioChecks(run, &checks);
   IncompleteEncounterChecks(run, v.evidence, &checks);
   ScenarioNotes(run, &v.notes);
@@ -320,8 +342,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
     if (!cp.evaluated) {
       v.verdict = Verdict::kNotEvaluated;
       v.reasons.push_back("not evaluated by profile " + profile.name);
-    } else if (c == Category::kV) {
-      v = JudgeEncounters(run, cp, config);
+    } else if (c == Category::kV || c == Category::kVI) {
+      v = JudgeEncounters(run, c, cp, config);
     } else if (c != Category::kXI) {
       v.verdict = Verdict::kInconclusive;
       v.checks.push_back(
@@ -337,8 +359,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
   // XI: the whole run.
   CategoryVerdict& xi = out.categories[static_cast<std::size_t>(Category::kXI)];
   if (profile.At(Category::kXI).evaluated) {
-    xi.evidence = Evidence(run, config);
-    xi.stats = Stats(run, xi.evidence);
+    xi.evidence = Evidence(run, config, Category::kXI);
+    xi.stats = Stats(run, xi.evidence, Category::kXI);
     bool any = false;
     for (Category c : kAllCategories) {
       if (c == Category::kXI || !profile.At(c).evaluated) continue;

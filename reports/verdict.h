@@ -13,7 +13,9 @@
 //    INCONCLUSIVE, and only a full set of met checks gives PASS.
 //  * XI summarises the run: FAIL if an evaluated category failed, else
 //    INCONCLUSIVE if one was inconclusive or a scenario did not complete, else PASS.
-//  * I-IV and VI-X: NOT EVALUATED, or INCONCLUSIVE when the profile asks for
+//  * VI (Rule 18) is judged the same way from the encounters with a vessel
+//    other than power-driven (evaluator::Rule18 applies); V takes the others.
+//  * I-IV and VII-X: NOT EVALUATED, or INCONCLUSIVE when the profile asks for
 //    them ("no test in this suite exercises category X"), never PASS.
 //
 // Example:

@@ -6,8 +6,12 @@
 // Ranges are the ship preset's: R_nm = 185 m, R_col = 50 m.
 #include "reports/verdict.h"
 
-#include <gtest/gtest.h>
+#include <fstream>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
 #include "tests/reports/fixtures.h"
 
 namespace roadtest::reports {
@@ -329,6 +333,87 @@ TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kXI).reasons,
             (Reasons{"category II INCONCLUSIVE", "category VII INCONCLUSIVE"}));
+}
+
+// Category VI (Rule 18) judges the encounters with a vessel other than
+// power-driven; V keeps the others. A profile for VI as V's thresholds.
+Profile WithRule18() {
+  Profile p = Certification();
+  CategoryProfile& vi = p.At(Category::kVI);
+  vi.evaluated = true;
+  vi.thresholds = p.At(Category::kV).thresholds;
+  vi.min_encounters = {{Role::kGiveWay, 1}, {Role::kStandOn, 1}};
+  return p;
+}
+
+// FullCoverage plus two scenarios with a fishing vessel: own gives way in
+// one (compliance `give_way_pct`) and stands on in the other (90 %).
+RunDescription WithFishingVessel(double give_way_pct) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  auto fishing = [](Role role, double pct, evaluator::Kinds kinds) {
+    evaluator::EncounterResult r = Enc(role, pct, 90.0, 1000.0);
+    r.kinds = kinds;
+    return r;
+  };
+  using evaluator::VesselKind;
+  run.scenarios.push_back(
+      {.scenario_id = "fishing-from-port",
+       .intended_role = Role::kGiveWay,
+       .encounters = {fishing(Role::kGiveWay, give_way_pct,
+                              {VesselKind::kPowerDriven, VesselKind::kFishing})}});
+  run.scenarios.push_back(
+      {.scenario_id = "own-fishing",
+       .intended_role = Role::kStandOn,
+       .encounters = {
+           fishing(Role::kStandOn, 90.0, {VesselKind::kFishing, VesselKind::kPowerDriven})}});
+  return run;
+}
+
+TEST(Verdict, RuleEighteenEncountersAreCategoryVisEvidenceNotVs) {
+  const RunVerdict v = Judge(WithFishingVessel(90.0), WithRule18(), evaluator::Preset("ship"));
+  const CategoryVerdict& vi = v.At(Category::kVI);
+  EXPECT_EQ(vi.verdict, Verdict::kPass);
+  EXPECT_EQ(vi.stats.encounters, 2);                   // the two fishing scenarios only
+  EXPECT_EQ(v.At(Category::kV).stats.encounters, 15);  // FullCoverage's, unchanged
+  std::vector<std::string> coverage;
+  for (const Check& c : vi.checks)
+    if (c.id.rfind("coverage.", 0) == 0) coverage.push_back(c.sentence);
+  EXPECT_EQ(coverage, (Reasons{"coverage: give-way 1 encounter >= 1 required",
+                               "coverage: stand-on 1 encounter >= 1 required"}));
+  EXPECT_EQ(v.overall, Verdict::kPass);
+}
+
+TEST(Verdict, RuleEighteenFailureFailsViAndLeavesVPassing) {
+  // Give-way at 20 %: VI's mean (20 + 90) / 2 = 55 % < 80 % and the
+  // encounter < 70 %: FAIL. V's 15 encounters stay at 90 %: PASS.
+  const RunVerdict v = Judge(WithFishingVessel(20.0), WithRule18(), evaluator::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kFail);
+  EXPECT_DOUBLE_EQ(*v.At(Category::kVI).stats.mean_compliance_pct, 55.0);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kFail);
+}
+
+TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {
+  const RunVerdict v = Judge(FullCoverage(90.0, 90.0), WithRule18(), evaluator::Preset("ship"));
+  const CategoryVerdict& vi = v.At(Category::kVI);
+  EXPECT_EQ(vi.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(vi.reasons.front(),
+            "no scored encounter of the vessel under test with a vessel other than power-driven "
+            "(Rule 18)");
+}
+
+TEST(Profiles, CoverageKeysFollowTheCategory) {
+  // give-way is a coverage key of VI, not of V.
+  const auto path = testing::TempDir("profile_vi") / "p.json";
+  nlohmann::json j = nlohmann::json::parse(
+      std::ifstream(std::string(ROADTEST_SOURCE_DIR) + "/reports/profiles/certification.json"));
+  j["categories"]["VI"] = {{"evaluated", true},
+                           {"coverage", {{"min_encounters", {{"give-way", 2}}}}}};
+  std::ofstream(path) << j.dump();
+  EXPECT_EQ(LoadProfileFile(path.string()).At(Category::kVI).min_encounters.at(Role::kGiveWay), 2);
+  j["categories"]["V"]["coverage"]["min_encounters"]["give-way"] = 2;
+  std::ofstream(path) << j.dump();
+  EXPECT_THROW(LoadProfileFile(path.string()), common::Error);
 }
 
 TEST(Verdict, OverallWithoutXiIsTheWorstEvaluatedCategory) {
