@@ -165,6 +165,12 @@ evaluator::Role RoleOf(Obj& o, const std::string& key, const std::string& name) 
     o.Fail("scenario.606", o.Key(key) + " = \"" + name +
                                "\" must be one of head-on, overtaking, overtaken, "
                                "crossing-give-way, crossing-stand-on, none");
+  // Rule 18 roles need contacts of another kind than power-driven, which a
+  // suite cannot give yet (docs/scenarios.md).
+  if (*r == evaluator::Role::kGiveWay || *r == evaluator::Role::kStandOn)
+    o.Fail("scenario.606", o.Key(key) + " = \"" + name +
+                               "\" is a Rule 18 role: suites cannot yet give a contact a kind "
+                               "other than power-driven, so no scenario can have it");
   return *r;
 }
 
