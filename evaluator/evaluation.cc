@@ -58,44 +58,36 @@ Role RoleAtDetection(const Track& own, const Track& contact, double t_detect_s, 
 
 Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
                     double* predicted_r_cpa_m, Kinds kinds) {
+  // Rule 18 applies unless both vessels are power-driven (docs/scoring.md 8.8).
   const Rule18Duty duty = Rule18(kinds.own, kinds.contact);
-  if (duty.applies) {
-    // Rule 18 (docs/scoring.md, "Rule 18"): only the vessel that keeps out of
-    // the way has to move for a role; Rule 13 first when both move.
-    const bool own_still = IsStationary(so, c), contact_still = IsStationary(sc, c);
-    const Vec2 vo = GroundVelocity(so), vc = GroundVelocity(sc);
-    const Cpa pred = PredictCpa(so, vo, sc, vc);
-    if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
-    const Vec2 d = sc.pos_m - so.pos_m;
-    const double r = d.norm();
-    const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
-    if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;
-    if (!own_still && !contact_still) {
-      const Role geometric = ClassifyPose(PoseOf(so, sc), c.entry);
-      if (geometric == Role::kOvertaking || geometric == Role::kOvertaken) return geometric;
-    }
-    if (duty.own_keeps_out && !own_still) return Role::kGiveWay;
-    if (duty.contact_keeps_out && !contact_still) return Role::kStandOn;
-    return Role::kNone;
-  }
-  // A stationary vessel has no course to cross, meet or overtake on: no Rule
-  // 13-17 role for either vessel (docs/scoring.md, "Stationary vessels"); Alg.
-  // 3 keeps re-assessing, so a role follows once both are under way.
-  const bool stationary = IsStationary(so, c) || IsStationary(sc, c);
+  const bool own_still = IsStationary(so, c), contact_still = IsStationary(sc, c);
+  // Between power-driven vessels a stationary vessel has no course to cross,
+  // meet or overtake on: no Rule 13-17 role for either vessel (docs/scoring.md
+  // 6.2); Alg. 3 keeps re-assessing, so a role follows once both are under way.
+  const bool no_role_still = !duty.applies && (own_still || contact_still);
   // The frame loop asks this of every approaching pair each frame: what it
   // does not need (the CPA of a stationary pair, the pose of a pair without
   // risk) is not computed, and each velocity is computed once.
-  if (stationary && predicted_r_cpa_m == nullptr) return Role::kNone;
+  if (no_role_still && predicted_r_cpa_m == nullptr) return Role::kNone;
   const Vec2 vo = GroundVelocity(so), vc = GroundVelocity(sc);
   const Cpa pred = PredictCpa(so, vo, sc, vc);
   if (predicted_r_cpa_m) *predicted_r_cpa_m = pred.r_m;
-  if (stationary) return Role::kNone;
+  if (no_role_still) return Role::kNone;
   // RangeRate's arithmetic on the velocities above.
   const Vec2 d = sc.pos_m - so.pos_m;
   const double r = d.norm();
   const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
   if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;  // Alg. 3 lines 2-4
-  return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
+  if (!duty.applies) return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
+  // Rule 18: Rule 13 first when both move; then only the vessel that keeps
+  // out of the way has to move for a role.
+  if (!own_still && !contact_still) {
+    const Role geometric = ClassifyPose(PoseOf(so, sc), c.entry);
+    if (geometric == Role::kOvertaking || geometric == Role::kOvertaken) return geometric;
+  }
+  if (duty.own_keeps_out && !own_still) return Role::kGiveWay;
+  if (duty.contact_keeps_out && !contact_still) return Role::kStandOn;
+  return Role::kNone;
 }
 
 std::string RuleOfRole(Role role, Kinds kinds) {
