@@ -325,14 +325,16 @@ void AddNotes(const EncounterWindow& w, const State& so, const State& sc, const 
   if (r->r_detect_m < c.ranges_m.detect - 1.0)
     r->notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
                                 c.ranges_m.detect, r->r_detect_m));
+  // (Under Rule 18 a stationary privileged vessel still has a role, 8.8.)
+  const char* rule = r->role == Role::kNone ? "no rule" : "rule still applies (Rule 18)";
   if (IsStationary(so, c))
-    r->notes.push_back(Sentence(
-        "stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, no rule, no "
-        "maneuver penalties",
-        GroundSpeedMps(so), c.encounter.stationary_speed_mps));
+    r->notes.push_back(
+        Sentence("stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, %s, no "
+                 "maneuver penalties",
+                 GroundSpeedMps(so), c.encounter.stationary_speed_mps, rule));
   else if (IsStationary(sc, c))
-    r->notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: no rule",
-                                GroundSpeedMps(sc), c.encounter.stationary_speed_mps));
+    r->notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: %s",
+                                GroundSpeedMps(sc), c.encounter.stationary_speed_mps, rule));
   if (r->maneuver.turns.size() > 1)
     r->notes.push_back(
         Sentence("series of %zu turns before CPA (Rule 8 asks for one readily apparent maneuver)",

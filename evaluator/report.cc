@@ -222,7 +222,7 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
   out << "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_"
          "cpa,t_maneuver,"
          "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
-         "max_gap,cpa_interpolated,cpa_estimate\n";
+         "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility\n";
   // Each row is assembled in one string and written at once: a stream
   // insertion per field costs more than the formatting.
   std::string row;
@@ -261,7 +261,11 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
     field(CsvField(ids));
     field(Fixed(r.max_gap_s, 3));
     flag(r.cpa_interpolated);
-    row += r.cpa_estimate ? "true\n" : "false\n";
+    flag(r.cpa_estimate);
+    field(VesselKindName(r.kinds.own));
+    field(VesselKindName(r.kinds.contact));
+    row += CsvField(r.rule);
+    row += '\n';
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
 }

@@ -1,6 +1,7 @@
 #include "evaluator/responsibility.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace roadtest::evaluator {
 
@@ -42,11 +43,14 @@ std::optional<VesselKind> KindFromAisNavStatus(int status) {
 
 std::optional<VesselKind> ParseVesselKind(std::string_view text) {
   if (auto k = VesselKindFromName(text)) return k;
-  int status = -1;
+  // A number (integral: "7" or "7.0", as a float column of a table writes it).
+  double status = -1.0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, status);
-  if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
-  return KindFromAisNavStatus(status);
+  if (ec != std::errc() || ptr != end || text.empty() || status != std::floor(status) ||
+      status < 0.0 || status > 15.0)
+    return std::nullopt;
+  return KindFromAisNavStatus(static_cast<int>(status));
 }
 
 namespace {
@@ -103,6 +107,9 @@ Rule18Duty Rule18(VesselKind own, VesselKind contact) {
   const bool contact_cbd = contact == VesselKind::kConstrainedByDraught;
   const int ro = Rank(own), rc = Rank(contact);
   if (ro == 3 && rc == 3 && own_cbd == contact_cbd) return d;  // Rules 14 and 15
+  // Two vessels engaged in fishing are power-driven vessels (Rule 3(b)) that
+  // Rule 18 ranks equal: Rules 14 and 15 decide (docs/scoring.md 8.8).
+  if (own == VesselKind::kFishing && contact == VesselKind::kFishing) return d;
   d.applies = true;
   // 18(d)(i): every vessel other than NUC or RAM avoids impeding a vessel
   // constrained by her draught (docs/scoring.md, "Rule 18": scored as giving

@@ -56,7 +56,7 @@ const char* VesselKindWords(VesselKind k);
 std::optional<VesselKind> KindFromAisNavStatus(int status);
 
 /// A kind in a track file or suite: its name (kVesselKindNames) or an AIS
-/// navigational status number 0..15. nullopt for anything else.
+/// navigational status number 0..15 ("7" or "7.0"). nullopt for anything else.
 std::optional<VesselKind> ParseVesselKind(std::string_view text);
 
 /// Own's and a contact's kinds (one perspective of an encounter).
@@ -68,7 +68,8 @@ struct Kinds {
 /// Who keeps out of whose way between two vessels under Rule 18 when neither
 /// overtakes the other (Rule 13 decides overtaking for every kind).
 struct Rule18Duty {
-  /// False when both are power-driven (Rules 14 and 15 apply, not Rule 18).
+  /// False when both are power-driven, both constrained by their draught or
+  /// both engaged in fishing (Rules 14 and 15 apply, not Rule 18).
   bool applies = false;
   bool own_keeps_out = false;      ///< own gives way to the contact
   bool contact_keeps_out = false;  ///< the contact gives way to own

@@ -40,23 +40,25 @@ void FillReasons(CategoryVerdict* v) {
 
 // Whether an encounter is evidence for category `c`: VI takes those between
 // vessels Rule 18 applies to (not both power-driven), V the others, XI all.
-bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r) {
+// When the profile does not evaluate VI, V takes every encounter: none is
+// left out of the verdict.
+bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r, bool vi_evaluated) {
   const bool rule18 = evaluator::Rule18(r.kinds.own, r.kinds.contact).applies;
   if (c == Category::kVI) return rule18;
-  if (c == Category::kV) return !rule18;
+  if (c == Category::kV) return !rule18 || !vi_evaluated;
   return true;
 }
 
 // The encounters of the run that are evidence for `c`, with their classes;
 // scores count only for complete encounters of completed scenarios.
 std::vector<EncounterRef> Evidence(const RunDescription& run, const evaluator::EvalConfig& config,
-                                   Category c) {
+                                   Category c, bool vi_evaluated) {
   std::vector<EncounterRef> refs;
   for (std::size_t i = 0; i < run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
       const evaluator::EncounterResult& r = s.encounters[j];
-      if (!IsEvidenceFor(c, r)) continue;
+      if (!IsEvidenceFor(c, r, vi_evaluated)) continue;
       refs.push_back({.scenario = i,
                       .encounter = j,
                       .scored = s.status == ScenarioStatus::kCompleted && r.complete,
@@ -269,9 +271,9 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
 
 // Category V from the encounters: every check in a fixed order (the order the reports show).
 CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const CategoryProfile& cp,
-                                const evaluator::EvalConfig& config) {
+                                bool vi_evaluated, const evaluator::EvalConfig& config) {
   CategoryVerdict v;
-  v.evidence = Evidence(run, config, c);
+  v.evidence = Evidence(run, config, c, vi_evaluated);
   v.stats = Stats(run, v.evidence, c);
   const CategoryThresholds& t = cp.thresholds;
   std::vector<Check>& checks = v.checks;
@@ -343,7 +345,7 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
       v.verdict = Verdict::kNotEvaluated;
       v.reasons.push_back("not evaluated by profile " + profile.name);
     } else if (c == Category::kV || c == Category::kVI) {
-      v = JudgeEncounters(run, c, cp, config);
+      v = JudgeEncounters(run, c, cp, profile.At(Category::kVI).evaluated, config);
     } else if (c != Category::kXI) {
       v.verdict = Verdict::kInconclusive;
       v.checks.push_back(
@@ -359,7 +361,7 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
   // XI: the whole run.
   CategoryVerdict& xi = out.categories[static_cast<std::size_t>(Category::kXI)];
   if (profile.At(Category::kXI).evaluated) {
-    xi.evidence = Evidence(run, config, Category::kXI);
+    xi.evidence = Evidence(run, config, Category::kXI, true);
     xi.stats = Stats(run, xi.evidence, Category::kXI);
     bool any = false;
     for (Category c : kAllCategories) {

@@ -221,7 +221,8 @@ struct AisVessel {
   VesselInfo info;
   std::vector<Report> reports;
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
-  std::size_t status_invalid = 0;  // navigational status present but not 0..15
+  std::size_t status_invalid = 0;    // navigational status present but not 0..15
+  std::string status_invalid_first;  // where the first was, and its value
   // Reports earlier than an earlier report of this vessel in the same file
   // (SortAndDedupe's count, per file: several files may come in any order).
   std::size_t out_of_order = 0;
@@ -275,12 +276,14 @@ std::vector<State> Resample(const std::vector<State>& raw, double period_s, doub
 // A report's navigational status 0..14 (the optional column Kystverket calls
 // nav_status and MarineCadastre Status; Rule 18 kinds); -1 when missing,
 // undefined (15) or not an integer in 0..15 (counted in v->status_invalid).
-int NavStatusOf(std::string_view field, AisVessel* v) {
+int NavStatusOf(const HeaderCsv& csv, std::size_t col, AisVessel* v) {
+  const std::string_view field = csv.field(col);
   if (Missing(field)) return -1;
   double status = -1.0;
   if (internal::ParseNumber(field, &status) != NumberStatus::kOk || status != std::floor(status) ||
       status < 0.0 || status > 15.0) {
-    ++v->status_invalid;
+    if (v->status_invalid++ == 0)
+      v->status_invalid_first = csv.At(col) + " " + internal::Quoted(field);
     return -1;
   }
   return status < 15.0 ? static_cast<int>(status) : -1;
@@ -383,7 +386,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
       ++v.cog_na;
     }
     if (heading && *heading >= 0.0 && *heading < 360.0) r.heading_deg = *heading;
-    if (c_status) r.nav_status = NavStatusOf(csv.field(*c_status), &v);
+    if (c_status) r.nav_status = NavStatusOf(csv, *c_status, &v);
     if (v.file != file) {
       v.file = file;
       v.file_max_t_s = r.t_epoch_s;
@@ -463,7 +466,8 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
                        ": kind from the ship type '" + s->info.type + "'");
   if (v.status_invalid > 0)
     s->notes.push_back("navigational status not an integer in 0..15 in " +
-                       Plural(v.status_invalid, "report") + ": taken as not available");
+                       Plural(v.status_invalid, "report") + " (first " + v.status_invalid_first +
+                       "): taken as not available");
 }
 
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {

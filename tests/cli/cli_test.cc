@@ -113,6 +113,7 @@ class CliTest : public ::testing::Test {
     std::vector<std::string> argv_s{bin};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
+    argv.reserve(argv_s.size() + 1);
     for (auto& a : argv_s) argv.push_back(a.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
@@ -474,9 +475,11 @@ TEST_F(CliTest, CsvHasHeaderAndOneRowPerEncounterAndPerspective) {
       "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_cpa,"
       "t_maneuver,"
       "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
-      "max_gap,cpa_interpolated,cpa_estimate");
-  // Reports every 1 s, no gap: max_gap 1 s, CPA neither interpolated nor estimated.
-  EXPECT_TRUE(lines[1].ends_with(",1.000,false,false")) << lines[1];
+      "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility");
+  // Reports every 1 s, no gap: max_gap 1 s, CPA neither interpolated nor estimated;
+  // two power-driven vessels head-on.
+  EXPECT_TRUE(lines[1].ends_with(",1.000,false,false,power-driven,power-driven,Rule 14"))
+      << lines[1];
   EXPECT_EQ(lines[1].rfind("alpha,bravo,1,head-on,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("bravo,alpha,1,head-on,", 0), 0u) << lines[2];
   EXPECT_EQ(Listing(), std::vector<std::string>{"out.csv"});  // no temporary file left
@@ -693,8 +696,10 @@ TEST_F(CliTest, AisCpaInAGapIsInterpolatedInEveryReport) {
       << r.out;
   const std::vector<std::string> lines = Lines(ReadFile(Temp("out.csv")));
   ASSERT_EQ(lines.size(), 3u);  // one encounter, two perspectives
-  EXPECT_TRUE(lines[1].ends_with(",200.000,true,false")) << lines[1];
-  EXPECT_TRUE(lines[2].ends_with(",200.000,true,false")) << lines[2];
+  EXPECT_TRUE(lines[1].ends_with(",200.000,true,false,power-driven,power-driven,Rule 14"))
+      << lines[1];
+  EXPECT_TRUE(lines[2].ends_with(",200.000,true,false,power-driven,power-driven,Rule 14"))
+      << lines[2];
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
   ASSERT_EQ(doc["encounters"].size(), 2u);
   for (const auto& e : doc["encounters"]) {

@@ -126,11 +126,13 @@ TEST(ReportGaps, EveryWriterCarriesTheGapFields) {
 
   std::ostringstream csv;
   WriteCsv(run, csv);
-  EXPECT_TRUE(Contains(csv.str(), ",complete,penalties,max_gap,cpa_interpolated,cpa_estimate\n"))
+  EXPECT_TRUE(Contains(csv.str(),
+                       ",complete,penalties,max_gap,cpa_interpolated,cpa_estimate,kind,contact_"
+                       "kind,responsibility\n"))
       << csv.str();
-  EXPECT_TRUE(Contains(csv.str(), ",200.000,true,false\n")) << csv.str();
-  EXPECT_TRUE(Contains(csv.str(), ",800.000,true,true\n")) << csv.str();
-  EXPECT_TRUE(Contains(csv.str(), ",10.000,false,false\n")) << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",200.000,true,false,power-driven,power-driven,")) << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",800.000,true,true,power-driven,power-driven,")) << csv.str();
+  EXPECT_TRUE(Contains(csv.str(), ",10.000,false,false,power-driven,power-driven,")) << csv.str();
 
   const auto json = EncounterToJson(estimated);
   EXPECT_EQ(json.at("max_gap_s"), 800.0);

@@ -49,7 +49,6 @@ TEST(Rule18, HierarchyNamesTheClause) {
       {K::kConstrainedByDraught, K::kSailing, false, true, "18(d)(i)"},
       // Equals: Rule 18 applies and sets no duty.
       {K::kSailing, K::kSailing, false, false, ""},
-      {K::kFishing, K::kFishing, false, false, ""},
       {K::kNotUnderCommand, K::kRestrictedManeuverability, false, false, ""},
   };
   for (const Case& c : cases) {
@@ -65,6 +64,7 @@ TEST(Rule18, HierarchyNamesTheClause) {
 TEST(Rule18, PowerDrivenPairsAreLeftToRules14And15) {
   EXPECT_FALSE(Rule18(K::kPowerDriven, K::kPowerDriven).applies);
   EXPECT_FALSE(Rule18(K::kConstrainedByDraught, K::kConstrainedByDraught).applies);
+  EXPECT_FALSE(Rule18(K::kFishing, K::kFishing).applies);  // both power-driven, Rule 3(b)
 }
 
 TEST(Rule18, IsSymmetricAndNeverGivesBothADuty) {
@@ -95,7 +95,9 @@ TEST(VesselKind, FromAisNavStatusAndText) {
   EXPECT_EQ(ParseVesselKind("fishing"), K::kFishing);
   EXPECT_EQ(ParseVesselKind("constrained-by-draught"), K::kConstrainedByDraught);
   EXPECT_EQ(ParseVesselKind("8"), K::kSailing);
-  EXPECT_EQ(ParseVesselKind("8.0"), std::nullopt);
+  EXPECT_EQ(ParseVesselKind("8.0"), K::kSailing);  // a float column of a table
+  EXPECT_EQ(ParseVesselKind("8.5"), std::nullopt);
+  EXPECT_EQ(ParseVesselKind("nan"), std::nullopt);
   EXPECT_EQ(ParseVesselKind("Fishing"), std::nullopt);  // names are exact
   EXPECT_EQ(ParseVesselKind(""), std::nullopt);
   EXPECT_EQ(ParseVesselKind("16"), std::nullopt);
@@ -261,6 +263,10 @@ TEST(Rule18Encounter, PowerDrivenVesselHoldingOnForAFishingVesselIsChargedAsGive
   EXPECT_EQ(find(o, "pass-ahead"), o.penalties.end());
   // The fishing vessel held course and speed as Rule 17 asks: nothing but
   // the rule note and the safety factor (CPA 0 m: safety 0 %).
+  ASSERT_NE(find(f, "rule-18"), f.penalties.end());
+  EXPECT_EQ(find(f, "rule-18")->why,
+            "Rule 18(a)(iii): a power-driven vessel keeps out of the way of own, a vessel engaged "
+            "in fishing (Rule 17 applies)");
   for (const Penalty& p : f.penalties) EXPECT_TRUE(p.id == "rule-18" || p.id == "safety") << p.id;
 
   // The same two power-driven vessels: own stands on under Rule 15.

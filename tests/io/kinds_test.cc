@@ -57,8 +57,9 @@ TEST(AisKinds, KystverketNavStatusSetsTheKindPerReport) {
   const Track& other = TrackOf(log, "257000003");
   EXPECT_TRUE(other.kind_changes().empty());
   EXPECT_TRUE(HasNote(log, "257000003",
-                      "navigational status not an integer in 0..15 in 1 report: taken as not "
-                      "available"));
+                      "navigational status not an integer in 0..15 in 1 report (first " + path +
+                          ":7:6 'x'): taken as not available"))
+      << ::testing::PrintToString(log.vessel_notes.at("257000003"));
   EXPECT_TRUE(TrackOf(log, "257000001").kind_changes().empty());
 }
 

@@ -58,6 +58,8 @@ class DaskArchive(unittest.TestCase):
         want = self.single["encounters"]
         got = self.doc["encounters"]
         self.assertGreater(len(want), 100)  # a test that cannot pass on an empty archive
+        # Rule 18 kinds from the navigational status reach the windows too.
+        self.assertTrue(any(e["contact_kind"] == "fishing" for e in want))
         self.assertEqual(len(got), len(want))
         self.assertEqual(canonical(got), canonical(want))  # same order, every value, bit for bit
         self.assertEqual(self.doc["utc_start"], self.single["utc_start"])

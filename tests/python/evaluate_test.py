@@ -147,6 +147,20 @@ class EvaluateErrors(unittest.TestCase):
         a["cog"] = np.full(len(a["time"]), np.nan)
         self.assertEqual(roadtest.evaluate(a), roadtest.evaluate(head_on_arrays()))
 
+    def test_kind_column_gives_the_rule_18_roles(self):
+        # tgt under way sailing: an AIS status in a float column (8.0, NaN for own), as pandas
+        # stores ints with gaps. Head-on is then Rule 18(a)(iv): own gives way, tgt stands on.
+        a = head_on_arrays()
+        n = len(a["time"]) // 2
+        a["kind"] = np.concatenate([np.full(n, np.nan), np.full(n, 8.0)])
+        roles = {e["vessel"]: (e["rule"], e["responsibility"], e["kind"])
+                 for e in roadtest.evaluate(a)["encounters"]}
+        self.assertEqual(roles, {"own": ("give-way", "Rule 18(a)(iv)", "power-driven"),
+                                 "tgt": ("stand-on", "Rule 18(a)(iv)", "sailing")})
+        a["kind"] = np.array(["power-driven"] * n + ["sailing"] * n, dtype=object)
+        self.assertEqual({e["vessel"]: e["rule"] for e in roadtest.evaluate(a)["encounters"]},
+                         {"own": "give-way", "tgt": "stand-on"})
+
     def test_value_out_of_range_names_the_row(self):
         a = head_on_arrays()
         a["speed"][3] = -1.0

@@ -93,7 +93,11 @@ def generate(out_dir, hours=6, vessels=60, seed=1, area_km=30.0, boundary_h=2):
                     lat = LAT0 + y / M_PER_DEG_LAT
                     lon = LON0 + x / (M_PER_DEG_LAT * math.cos(math.radians(LAT0)))
                     stamp = time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(START + int(t)))
-                    f.write(f"{mmsi};{stamp};{sog:.1f};{cog:.1f};{hdg};{5 if sog == 0 else 0};"
+                    # Moored 5; every fourth vessel but the head-on pair engaged in fishing
+                    # (7) under way: Rule 18 kinds the windows must carry as one process does.
+                    fishing = mmsi not in pair and int(mmsi) % 4 == 1
+                    status = 5 if sog == 0 else 7 if fishing else 0
+                    f.write(f"{mmsi};{stamp};{sog:.1f};{cog:.1f};{hdg};{status};"
                             f"{sog:.1f};{lon:.6f};{lat:.6f}\n")
         paths.append(path)
     return paths, pair

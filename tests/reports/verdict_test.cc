@@ -393,6 +393,15 @@ TEST(Verdict, RuleEighteenFailureFailsViAndLeavesVPassing) {
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kFail);
 }
 
+TEST(Verdict, WithoutCategoryViEveryEncounterIsVsEvidence) {
+  // The certification profile does not evaluate VI: V judges all 17
+  // encounters, the fishing vessel's 20 % one included (70 % floor: FAIL).
+  const RunVerdict v = JudgeCert(WithFishingVessel(20.0));
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kV).stats.encounters, 17);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kFail);
+}
+
 TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {
   const RunVerdict v = Judge(FullCoverage(90.0, 90.0), WithRule18(), evaluator::Preset("ship"));
   const CategoryVerdict& vi = v.At(Category::kVI);
@@ -413,7 +422,14 @@ TEST(Profiles, CoverageKeysFollowTheCategory) {
   EXPECT_EQ(LoadProfileFile(path.string()).At(Category::kVI).min_encounters.at(Role::kGiveWay), 2);
   j["categories"]["V"]["coverage"]["min_encounters"]["give-way"] = 2;
   std::ofstream(path) << j.dump();
-  EXPECT_THROW(LoadProfileFile(path.string()), common::Error);
+  try {
+    LoadProfileFile(path.string());
+    FAIL() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("give-way"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("categories.V.coverage.min_encounters"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Verdict, OverallWithoutXiIsTheWorstEvaluatedCategory) {

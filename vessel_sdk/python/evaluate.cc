@@ -123,6 +123,9 @@ Column TextColumn(const std::string& table, const std::string& name, const py::a
     } else if (optional &&
                (v.is_none() || (py::isinstance<py::float_>(v) && std::isnan(v.cast<double>())))) {
       c.fields.emplace_back();
+    } else if (name == "kind" && py::isinstance<py::float_>(v)) {
+      // An AIS status in a float column (pandas makes one of ints with gaps): 7.0.
+      c.fields.push_back(common::FormatNumber(v.cast<double>()));
     } else {
       throw common::Error("input.209", table + ": row " + std::to_string(i) + ": column '" + name +
                                            "' = " + Repr(v) + " must be text (str)" +

@@ -65,12 +65,12 @@ _REQUIRED = {
     "heading": ("heading", "true_heading"),
 }
 _OPTIONAL = {"calc_speed": ("calc_speed",), "name": ("vesselname",), "type": ("vesseltype",),
-             "length": ("length",)}
+             "length": ("length",), "nav_status": ("nav_status", "status")}
 # The columns of the window files this module writes (all values copied as text).
 _OUT = ["mmsi", "basedatetime", "lat", "lon", "sog", "cog", "heading", "calc_speed",
-        "vesselname", "vesseltype", "length"]
+        "vesselname", "vesseltype", "length", "nav_status"]
 _KEYS = ["mmsi", "time", "lat", "lon", "sog", "cog", "heading", "calc_speed", "name", "type",
-         "length"]
+         "length", "nav_status"]
 _MAX_VALID_SOG_KN = 102.2  # ais.cc kMaxValidSogKn
 _MIN_SOG_FOR_COG_KN = 0.5  # ais.cc kMinSogForCogKn
 
@@ -336,7 +336,7 @@ def _write_window(plan, a, b, out_path, anchor_type):
         extra.append(time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(math.ceil(b))))
     if extra:
         head = [[plan["anchor_mmsi"], t, anc["lat"], anc["lon"], "0", "", "0", "", "",
-                 anchor_type, ""] for t in extra]
+                 anchor_type, "", ""] for t in extra]
         out = pd.concat([pd.DataFrame(head, columns=_KEYS), out])
     out.to_csv(out_path, index=False, header=_OUT, lineterminator="\n",
                encoding="utf-8", errors="surrogateescape")
