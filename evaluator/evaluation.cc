@@ -418,8 +418,9 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   r.t_entry_s = t_ref;
   r.r_entry_m = (sc.pos_m - so.pos_m).norm();
   r.pose0 = PoseOf(so, sc);
-  r.role = RoleAtDetection(own, contact, t_ref, c, &r.predicted_r_cpa0_m);
+  // RoleAtDetection on the states at t_ref already at hand.
   r.kinds = {own.KindAt(t_ref), contact.KindAt(t_ref)};
+  r.role = RoleFromStates(so, sc, c, &r.predicted_r_cpa0_m, r.kinds);
   r.rule = RuleOfRole(r.role, r.kinds);
 
   // The encounter judged is the one from rule entry on: its CPA is the closest

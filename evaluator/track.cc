@@ -209,10 +209,10 @@ void Track::SetKindFrom(double t_s, VesselKind kind) {
 }
 
 void Track::SetSampleKind(double t_s, VesselKind kind) {
-  // The common case: the last sample, of the kind already in force.
-  if (kinds_.empty() ? kind == VesselKind::kPowerDriven : kinds_.back().kind == kind) {
-    if (kinds_.empty() || t_s >= kinds_.back().t_s) return;
-  }
+  // The common case: at or after the last change, of the kind in force there.
+  const bool after_last = kinds_.empty() || t_s >= kinds_.back().t_s;
+  if (after_last && kind == (kinds_.empty() ? VesselKind::kPowerDriven : kinds_.back().kind))
+    return;
   if (!empty() && t_s < back().t_s) {
     // Keep the next sample's kind: it holds from that sample on.
     const auto i = IndexAtOrBefore(t_s);
