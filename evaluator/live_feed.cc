@@ -16,7 +16,7 @@ LiveFeed::LiveFeed(EncounterEngine* engine, double window_s)
       window_s_(std::max(0.0, window_s)),
       released_until_s_(-std::numeric_limits<double>::infinity()) {}
 
-void LiveFeed::Offer(const VesselInfo& info, const State& s) {
+void LiveFeed::Offer(const VesselInfo& info, const State& s, VesselKind kind) {
   const int h = engine_->Handle(info);
   const auto i = static_cast<std::size_t>(h);
   if (i >= infos_.size()) {
@@ -32,7 +32,7 @@ void LiveFeed::Offer(const VesselInfo& info, const State& s) {
     ++late_;
     return;
   }
-  held_.push_back({s.t_s, arrivals_++, h, s});
+  held_.push_back({s.t_s, arrivals_++, h, s, kind});
   std::push_heap(held_.begin(), held_.end(), Later<Held, Held>);
 }
 
@@ -41,7 +41,7 @@ void LiveFeed::Release(double up_to_t_s, bool all) {
     std::pop_heap(held_.begin(), held_.end(), Later<Held, Held>);
     const Held r = held_.back();
     held_.pop_back();
-    engine_->Add(r.handle, infos_[static_cast<std::size_t>(r.handle)], r.s);
+    engine_->Add(r.handle, infos_[static_cast<std::size_t>(r.handle)], r.s, r.kind);
   }
 }
 

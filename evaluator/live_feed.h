@@ -36,7 +36,8 @@ class LiveFeed {
   /// One vessel's report as seen in the current frame. A report at the time
   /// of the vessel's latest one offered is a repeat: ignored. An older one
   /// (frames out of order) is held like a new one.
-  void Offer(const VesselInfo& info, const State& s);
+  /// `kind` is the vessel's kind at `s` (Rule 18; EncounterEngine::Add).
+  void Offer(const VesselInfo& info, const State& s, VesselKind kind = VesselKind::kPowerDriven);
 
   /// The frame at `frame_t_s` is complete: the reports up to frame_t_s -
   /// window_s go to the engine in time order, and the engine is advanced to
@@ -57,6 +58,7 @@ class LiveFeed {
     std::size_t order;  // arrival order: ties keep it
     int handle;
     State s;
+    VesselKind kind;
   };
   void Release(double up_to_t_s, bool all);
 

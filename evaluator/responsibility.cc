@@ -1,5 +1,6 @@
 #include "evaluator/responsibility.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 
@@ -39,6 +40,55 @@ std::optional<VesselKind> KindFromAisNavStatus(int status) {
       if (status >= 0 && status <= 15) return VesselKind::kPowerDriven;
       return std::nullopt;
   }
+}
+
+namespace {
+constexpr std::array<const char*, 16> kAisNavStatusNames = {
+    "Under way using engine",
+    "At anchor",
+    "Not under command",
+    "Restricted maneuverability",
+    "Constrained by her draught",
+    "Moored",
+    "Aground",
+    "Engaged in fishing",
+    "Under way sailing",
+    "Reserved for future amendment DG, HS, MP, C, HSC",
+    "Reserved for future amendment DG, HS, MP, A, WIG",
+    "Power-driven vessel towing astern",
+    "Power-driven vessel pushing ahead or towing alongside",
+    "Reserved for future use",
+    "AIS-SART (active)",
+    "Undefined (default)"};
+}  // namespace
+
+const char* AisNavStatusName(int status) {
+  if (status < 0 || status >= static_cast<int>(kAisNavStatusNames.size())) return nullptr;
+  return kAisNavStatusNames[static_cast<std::size_t>(status)];
+}
+
+std::optional<int> AisNavStatusFromName(std::string_view name) {
+  for (std::size_t i = 0; i < kAisNavStatusNames.size(); ++i)
+    if (name == kAisNavStatusNames[i]) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+int AisNavStatusOfKind(VesselKind k) {
+  switch (k) {
+    case VesselKind::kPowerDriven:
+      return 0;
+    case VesselKind::kNotUnderCommand:
+      return 2;
+    case VesselKind::kRestrictedManeuverability:
+      return 3;
+    case VesselKind::kConstrainedByDraught:
+      return 4;
+    case VesselKind::kFishing:
+      return 7;
+    case VesselKind::kSailing:
+      return 8;
+  }
+  return 15;
 }
 
 std::optional<VesselKind> ParseVesselKind(std::string_view text) {

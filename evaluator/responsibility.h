@@ -55,6 +55,18 @@ const char* VesselKindWords(VesselKind k);
 /// reserved, undefined) is power-driven. nullopt outside 0..15.
 std::optional<VesselKind> KindFromAisNavStatus(int status);
 
+/// The AIS navigational status names (ITU-R M.1371-5, Table 45) as DNV's
+/// traffic-situation schema spells them: 0 "Under way using engine" ...
+/// 8 "Under way sailing" ... 15 "Undefined (default)". nullptr outside 0..15.
+const char* AisNavStatusName(int status);
+/// The status a name from AisNavStatusName stands for (exact spelling);
+/// nullopt for any other text.
+std::optional<int> AisNavStatusFromName(std::string_view name);
+/// The status a vessel of kind `k` under way broadcasts: 0 power-driven
+/// (under way using engine), 2 NUC, 3 RAM, 4 CBD, 7 fishing, 8 sailing
+/// (KindFromAisNavStatus(AisNavStatusOfKind(k)) == k).
+int AisNavStatusOfKind(VesselKind k);
+
 /// A kind in a track file or suite: its name (kVesselKindNames) or an AIS
 /// navigational status number 0..15 ("7" or "7.0"). nullopt for anything else.
 std::optional<VesselKind> ParseVesselKind(std::string_view text);

@@ -19,7 +19,45 @@ msg::VesselState ToVesselStateMsg(const evaluator::State& s, const VesselStateHe
   m.sog_mps(s.sog_mps.value_or(s.speed_mps));
   m.vessel_type(h.vessel_type);
   m.length_m(h.length_m);
+  m.kind(ToMsgKind(h.kind));
+  m.nav_status(h.nav_status);
   return m;
+}
+
+msg::VesselKind ToMsgKind(evaluator::VesselKind kind) {
+  switch (kind) {
+    case evaluator::VesselKind::kPowerDriven:
+      return msg::VESSEL_KIND_POWER_DRIVEN;
+    case evaluator::VesselKind::kSailing:
+      return msg::VESSEL_KIND_SAILING;
+    case evaluator::VesselKind::kFishing:
+      return msg::VESSEL_KIND_FISHING;
+    case evaluator::VesselKind::kRestrictedManeuverability:
+      return msg::VESSEL_KIND_RESTRICTED_MANEUVERABILITY;
+    case evaluator::VesselKind::kNotUnderCommand:
+      return msg::VESSEL_KIND_NOT_UNDER_COMMAND;
+    case evaluator::VesselKind::kConstrainedByDraught:
+      return msg::VESSEL_KIND_CONSTRAINED_BY_DRAUGHT;
+  }
+  return msg::VESSEL_KIND_POWER_DRIVEN;
+}
+
+std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind) {
+  switch (kind) {
+    case msg::VESSEL_KIND_POWER_DRIVEN:
+      return evaluator::VesselKind::kPowerDriven;
+    case msg::VESSEL_KIND_SAILING:
+      return evaluator::VesselKind::kSailing;
+    case msg::VESSEL_KIND_FISHING:
+      return evaluator::VesselKind::kFishing;
+    case msg::VESSEL_KIND_RESTRICTED_MANEUVERABILITY:
+      return evaluator::VesselKind::kRestrictedManeuverability;
+    case msg::VESSEL_KIND_NOT_UNDER_COMMAND:
+      return evaluator::VesselKind::kNotUnderCommand;
+    case msg::VESSEL_KIND_CONSTRAINED_BY_DRAUGHT:
+      return evaluator::VesselKind::kConstrainedByDraught;
+  }
+  return std::nullopt;
 }
 
 evaluator::State FromVesselStateMsg(const msg::VesselState& m) {

@@ -11,8 +11,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "evaluator/responsibility.h"
 #include "evaluator/track.h"
 #include "idl/roadtest.h"
 
@@ -26,7 +28,16 @@ struct VesselStateHeader {
   std::uint64_t tick = 0;
   std::string vessel_type;
   double length_m = 0.0;  ///< 0 when unknown (the IDL has no optional)
+  evaluator::VesselKind kind = evaluator::VesselKind::kPowerDriven;
+  std::uint32_t nav_status = 0;  ///< AIS navigational status 0-15
 };
+
+/// The wire value of a kind (the IDL's VesselKind lists the kinds in
+/// evaluator::VesselKind's order).
+msg::VesselKind ToMsgKind(evaluator::VesselKind kind);
+/// The kind a wire value stands for; nullopt for a value this build does
+/// not know (a sender built from a newer IDL).
+std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind);
 
 /// The sample for `state`. Unknown course/speed over ground are sent as the
 /// heading and speed through the water (the IDL fields are not optional).

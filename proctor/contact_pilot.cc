@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/angles.h"
+#include "evaluator/evaluation.h"
 
 namespace roadtest::proctor {
 
@@ -47,13 +48,13 @@ HelmOrder ContactPilot::Decide(const evaluator::State& self, const evaluator::St
     }
     case Behavior::Kind::kColregs: {
       // The contact keeps its own lookout: at the first risk of collision it
-      // takes its Alg. 3 role toward the VUT and acts as a prudent mariner.
+      // takes its role toward the VUT and acts as a prudent mariner.
       if (role_ == evaluator::Role::kNone && range <= config_.ranges_m.detect && !opening) {
-        const evaluator::Cpa cpa = evaluator::PredictCpa(self, vut);
-        role_ = evaluator::IsStationary(self, config_) || evaluator::IsStationary(vut, config_)
-                    ? evaluator::Role::kNone  // the certifier's rule too (docs/scoring.md 6.2)
-                    : evaluator::ClassifyEncounter(evaluator::PoseOf(self, vut), cpa.r_m, true,
-                                                   config_);
+        // The certifier's rule (Alg. 3, Rule 18 by the kinds; the VUT is
+        // power-driven).
+        role_ = evaluator::RoleFromStates(
+            self, vut, config_, nullptr,
+            {.own = spec_.kind, .contact = evaluator::VesselKind::kPowerDriven});
         if (evaluator::IsGiveWay(role_) || role_ == evaluator::Role::kHeadOn) {
           avoiding_ = true;
           // One apparent turn: to starboard (Rules 14, 15); an overtaking

@@ -17,6 +17,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/number_format.h"
+#include "evaluator/evaluation.h"
 #include "evaluator/explanation.h"
 #include "evaluator/io/track_csv_writer.h"
 #include "idl/participant.h"
@@ -513,7 +514,7 @@ class Proctor::ScenarioRun {
   // Truth of every vessel, the VUT's perception, then the tick.
   void PublishPicture(std::uint64_t k, double t) {
     for (auto& c : contacts_) {
-      auto m = StateMsg(c.spec->id, k, c.state, c.spec->type, c.spec->length_m);
+      auto m = StateMsg(c, k);
       dds_.state->write(&m);
     }
     const VesselIdentity& vut = *so_.vessel;
@@ -562,6 +563,9 @@ class Proctor::ScenarioRun {
     r.speed_mps(c.state.speed_mps);
     r.range_m((pos - vut_state_.pos_m).norm());
     r.true_bearing_deg(evaluator::TrueBearingDeg(vut_state_.pos_m, pos));
+    // In sight (Rules 11-18): its lights, shapes and AIS show what it is.
+    r.kind(idl::ToMsgKind(c.spec->kind));
+    r.nav_status(static_cast<std::uint32_t>(NavStatusOf(*c.spec)));
     return r;
   }
 
@@ -668,7 +672,8 @@ class Proctor::ScenarioRun {
     bool all_done = !contacts_.empty();
     for (auto& c : contacts_) {
       c.state.t_s = t;
-      tracks_->Row(c.spec->id, WithGroundTrack(c.state), c.spec->type, c.spec->length_m);
+      tracks_->Row(c.spec->id, WithGroundTrack(c.state), c.spec->type, c.spec->length_m,
+                   c.spec->kind);
       const double range = (c.state.pos_m - vut_now.pos_m).norm();
       const bool opening = range > c.last_range;
       if (range <= cfg_.ranges_m.detect) c.met = true;
@@ -691,11 +696,9 @@ class Proctor::ScenarioRun {
   }
 
   void CheckRole(double t, const evaluator::State& vut_now, double range, Sim& c) {
-    const evaluator::Role r =
-        evaluator::IsStationary(vut_now, cfg_) || evaluator::IsStationary(c.state, cfg_)
-            ? evaluator::Role::kNone
-            : evaluator::ClassifyEncounter(evaluator::PoseOf(vut_now, c.state),
-                                           evaluator::PredictCpa(vut_now, c.state).r_m, true, cfg_);
+    const evaluator::Role r = evaluator::RoleFromStates(
+        vut_now, c.state, cfg_, nullptr,
+        {.own = evaluator::VesselKind::kPowerDriven, .contact = c.spec->kind});
     if (r == evaluator::Role::kNone && range > cfg_.ranges_m.minimum) return;
     c.checked = true;
     out_.role_checks.push_back({c.spec->id, c.spec->intended_role, r, t});
@@ -719,8 +722,7 @@ class Proctor::ScenarioRun {
     f.tick(k);
     f.t_s(t);
     f.vessels().push_back(StateMsg(vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
-    for (const auto& c : contacts_)
-      f.vessels().push_back(StateMsg(c.spec->id, k, c.state, c.spec->type, c.spec->length_m));
+    for (const auto& c : contacts_) f.vessels().push_back(StateMsg(c, k));
     bool written = false;
     for (int attempt = 0; attempt < kTruthWriteTries && !p_.stop_ && !written; ++attempt)
       written = dds_.truth->write(&f);
@@ -742,6 +744,8 @@ class Proctor::ScenarioRun {
     }
   }
 
+  // The vessel under test is power-driven, under way using engine, whatever
+  // a self-reporting vessel claims (docs/scenarios.md, "Kinds of vessel").
   msg::VesselState StateMsg(const std::string& id, std::uint64_t k, const evaluator::State& s,
                             const std::string& type, double length_m) const {
     return idl::ToVesselStateMsg(s, {.session = o_.session,
@@ -749,7 +753,15 @@ class Proctor::ScenarioRun {
                                      .vessel_id = id,
                                      .tick = k,
                                      .vessel_type = type,
-                                     .length_m = length_m});
+                                     .length_m = length_m,
+                                     .kind = evaluator::VesselKind::kPowerDriven,
+                                     .nav_status = 0});
+  }
+  msg::VesselState StateMsg(const Sim& c, std::uint64_t k) const {
+    msg::VesselState m = StateMsg(c.spec->id, k, c.state, c.spec->type, c.spec->length_m);
+    m.kind(idl::ToMsgKind(c.spec->kind));
+    m.nav_status(static_cast<std::uint32_t>(NavStatusOf(*c.spec)));
+    return m;
   }
 
   Proctor& p_;

@@ -164,14 +164,45 @@ evaluator::Role RoleOf(Obj& o, const std::string& key, const std::string& name) 
   if (!r)
     o.Fail("scenario.606", o.Key(key) + " = \"" + name +
                                "\" must be one of head-on, overtaking, overtaken, "
-                               "crossing-give-way, crossing-stand-on, none");
-  // Rule 18 roles need contacts of another kind than power-driven, which a
-  // suite cannot give yet (docs/scenarios.md).
-  if (*r == evaluator::Role::kGiveWay || *r == evaluator::Role::kStandOn)
-    o.Fail("scenario.606", o.Key(key) + " = \"" + name +
-                               "\" is a Rule 18 role: suites cannot yet give a contact a kind "
-                               "other than power-driven, so no scenario can have it");
+                               "crossing-give-way, crossing-stand-on, give-way, stand-on, none");
   return *r;
+}
+
+// A contact's `kind` and `nav_status` (Rule 18): the status as a name or
+// 0-15; the kind by name, else the one the status declares. A status that
+// declares another kind than the one given contradicts it, unless it is 15
+// (undefined: an AIS set that was never configured).
+void ParseKind(Obj& o, ContactSpec* c) {
+  if (const json* v = o.Raw("nav_status")) {
+    if (v->is_string()) {
+      c->nav_status = evaluator::AisNavStatusFromName(v->get<std::string>());
+    } else if (v->is_number_integer() && v->get<std::int64_t>() >= 0 &&
+               v->get<std::int64_t>() <= 15) {
+      c->nav_status = static_cast<int>(v->get<std::int64_t>());
+    }
+    if (!c->nav_status)
+      o.Fail("scenario.606", o.Key("nav_status") + " = " + v->dump() +
+                                 " must be an AIS navigational status 0-15 or its name "
+                                 "(\"Under way using engine\", \"Engaged in fishing\", ...)");
+  }
+  // The kind the status declares (power-driven for none).
+  const evaluator::VesselKind declared =
+      c->nav_status ? evaluator::KindFromAisNavStatus(*c->nav_status).value_or(c->kind) : c->kind;
+  c->kind = declared;
+  if (auto k = o.Str("kind")) {
+    auto kind = evaluator::VesselKindFromName(*k);
+    if (!kind)
+      o.Fail("scenario.606", o.Key("kind") + " = \"" + *k +
+                                 "\" must be one of power-driven, sailing, fishing, "
+                                 "restricted-maneuverability, not-under-command, "
+                                 "constrained-by-draught");
+    if (c->nav_status && *c->nav_status != 15 && declared != *kind)
+      o.Fail("scenario.607", o.Key("kind") + " = \"" + *k + "\" contradicts " +
+                                 o.Key("nav_status") + " = \"" +
+                                 evaluator::AisNavStatusName(*c->nav_status) +
+                                 "\", which declares " + evaluator::VesselKindName(declared));
+    c->kind = *kind;
+  }
 }
 
 Behavior ParseBehavior(const json& j, const std::string& where, const std::string& path) {
@@ -269,7 +300,7 @@ ContactSpec ParseContact(const json& j, const std::string& where, const std::str
   c.name = co.Str("name").value_or("");
   c.mmsi = Mmsi(co);
   c.ship_type = co.Str("ship_type").value_or("");
-  c.nav_status = co.Str("nav_status").value_or("");
+  ParseKind(co, &c);
   const json* pl = co.Raw("placement");
   if (!pl) co.Fail("scenario.605", "missing required key " + co.Key("placement"));
   c.placement = ParsePlacement(*pl, where, path + ".placement");
@@ -587,7 +618,8 @@ json ScenarioToJson(const Scenario& s) {
     if (c.mmsi) cj["mmsi"] = *c.mmsi;
     if (c.beam_m) cj["beam_m"] = *c.beam_m;
     if (!c.ship_type.empty()) cj["ship_type"] = c.ship_type;
-    if (!c.nav_status.empty()) cj["nav_status"] = c.nav_status;
+    if (c.nav_status) cj["nav_status"] = evaluator::AisNavStatusName(*c.nav_status);
+    cj["kind"] = evaluator::VesselKindName(c.kind);
     contacts.push_back(cj);
   }
   json route = json::array();
@@ -622,12 +654,15 @@ json ScenarioToJson(const Scenario& s) {
 }
 
 json ContactStaticJson(const ContactSpec& c) {
-  json j = {{"id", c.id}, {"type", c.type}, {"length_m", c.length_m}};
+  json j = {{"id", c.id},
+            {"type", c.type},
+            {"kind", evaluator::VesselKindName(c.kind)},
+            {"length_m", c.length_m}};
   if (!c.name.empty()) j["name"] = c.name;
   if (c.mmsi) j["mmsi"] = *c.mmsi;
   if (c.beam_m) j["beam_m"] = *c.beam_m;
   if (!c.ship_type.empty()) j["ship_type"] = c.ship_type;
-  if (!c.nav_status.empty()) j["nav_status"] = c.nav_status;
+  if (c.nav_status) j["nav_status"] = evaluator::AisNavStatusName(*c.nav_status);
   if (c.intended_role) j["intended_role"] = evaluator::RoleName(*c.intended_role);
   return j;
 }

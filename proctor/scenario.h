@@ -24,6 +24,7 @@
 #include "evaluator/config.h"
 #include "evaluator/entry_criteria.h"
 #include "evaluator/geometry.h"
+#include "evaluator/responsibility.h"
 
 namespace roadtest::proctor {
 
@@ -86,8 +87,20 @@ struct ContactSpec {
   std::optional<std::uint32_t> mmsi;  ///< Maritime Mobile Service Identity
   std::optional<double> beam_m;       ///< width, m
   std::string ship_type;              ///< AIS ship type, e.g. "Cargo"; empty = unknown
-  std::string nav_status;             ///< AIS navigational status, e.g. "Under way using engine"
+  /// AIS navigational status 0-15 as given (a name from
+  /// evaluator::AisNavStatusName or the number); unset = not given, and the
+  /// proctor sends AisNavStatusOfKind(kind).
+  std::optional<int> nav_status;
+  /// What the contact is under Rule 18 (category VI): the suite's `kind`, or
+  /// the kind its `nav_status` declares, else power-driven.
+  evaluator::VesselKind kind = evaluator::VesselKind::kPowerDriven;
 };
+
+/// The navigational status the proctor sends for `c`: as given, or the one
+/// of its kind.
+inline int NavStatusOf(const ContactSpec& c) {
+  return c.nav_status.value_or(evaluator::AisNavStatusOfKind(c.kind));
+}
 
 /// Where the scenario's local frame lies on the earth (an imported traffic
 /// situation has one): x east and y north, metres, on the tangent plane at
@@ -143,8 +156,9 @@ Suite ParseSuite(const nlohmann::json& doc, const std::string& source);
 Suite LoadSuiteFile(const std::string& path);
 
 /// The static data of a contact as the proctor's outcome and the dossier
-/// record it: {"id", "type", "length_m", and, when set, "name", "mmsi",
-/// "beam_m", "ship_type", "nav_status", "intended_role"}.
+/// record it: {"id", "type", "kind", "length_m", and, when set, "name",
+/// "mmsi", "beam_m", "ship_type", "nav_status" (the status name),
+/// "intended_role"}.
 nlohmann::json ContactStaticJson(const ContactSpec& c);
 
 /// The concrete JSON of one expanded scenario (for `roadtest scenario expand`).

@@ -1,5 +1,6 @@
 #include "proctor/scenario_check.h"
 
+#include "evaluator/evaluation.h"
 #include "evaluator/geometry.h"
 
 namespace roadtest::proctor {
@@ -24,15 +25,14 @@ std::vector<ContactCheck> CheckScenario(const Scenario& scenario,
       const double range = (con.pos_m - vut.pos_m).norm();
       if (range > config.ranges_m.detect) continue;
       const evaluator::Cpa cpa = evaluator::PredictCpa(vut, con);
-      const bool stationary =
-          evaluator::IsStationary(vut, config) || evaluator::IsStationary(con, config);
       check.t_detect_s = t;
       check.range_m = range;
       check.cpa_m = cpa.r_m;
       check.tcpa_s = cpa.t_s - t;
-      check.role = stationary ? evaluator::Role::kNone
-                              : evaluator::ClassifyEncounter(evaluator::PoseOf(vut, con), cpa.r_m,
-                                                             cpa.t_s > t, config);
+      // The vessel under test is power-driven (docs/scenarios.md).
+      check.role = evaluator::RoleFromStates(
+          vut, con, config, nullptr,
+          {.own = evaluator::VesselKind::kPowerDriven, .contact = c.kind});
       break;
     }
     out.push_back(check);

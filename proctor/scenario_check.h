@@ -1,7 +1,8 @@
 // What a suite's geometry produces before anyone acts: for each contact, the
 // first moment it is within R_detect on straight courses, the CPA and TCPA
-// predicted then and the role Alg. 3 gives the vessel under test
-// (evaluator::ClassifyEncounter, the certifier's own entry criteria). Used by
+// predicted then and the role the evaluator gives the vessel under test
+// (evaluator::RoleFromStates: Alg. 3, and Rule 18 for the contact's kind; the
+// certifier's own entry criteria). Used by
 // `roadtest scenario check` to catch a suite whose intended_role is wrong
 // before a road test is run on it.
 //
@@ -29,7 +30,7 @@ struct ContactCheck {
   double range_m = 0.0;                           ///< range at t_detect_s, m
   double cpa_m = 0.0;                             ///< CPA predicted at t_detect_s, m
   double tcpa_s = 0.0;                            ///< time from t_detect_s to that CPA, s
-  evaluator::Role role = evaluator::Role::kNone;  ///< Alg. 3 at t_detect_s
+  evaluator::Role role = evaluator::Role::kNone;  ///< RoleFromStates at t_detect_s
 
   /// No intended role, or the one produced; an intended role that is never
   /// detected is not ok.

@@ -19,6 +19,7 @@
 #include "common/number_format.h"
 #include "common/sha256.h"
 #include "evaluator/geometry.h"
+#include "evaluator/responsibility.h"
 
 namespace roadtest::proctor {
 namespace internal {
@@ -43,25 +44,6 @@ const common::JsonSchema& Schema() {
   static const common::JsonSchema schema(json::parse(internal::kTrafficSituationSchema));
   return schema;
 }
-
-// AIS navigational status 0-15 (ITU-R M.1371-5, Table 45), as the schema
-// spells them.
-const char* const kNavStatus[16] = {"Under way using engine",
-                                    "At anchor",
-                                    "Not under command",
-                                    "Restricted maneuverability",
-                                    "Constrained by her draught",
-                                    "Moored",
-                                    "Aground",
-                                    "Engaged in fishing",
-                                    "Under way sailing",
-                                    "Reserved for future amendment DG, HS, MP, C, HSC",
-                                    "Reserved for future amendment DG, HS, MP, A, WIG",
-                                    "Power-driven vessel towing astern",
-                                    "Power-driven vessel pushing ahead or towing alongside",
-                                    "Reserved for future use",
-                                    "AIS-SART (active)",
-                                    "Undefined (default)"};
 
 [[noreturn]] void Fail(const std::string& id, const std::string& source, const std::string& path,
                        const std::string& msg) {
@@ -173,7 +155,8 @@ Ship ReadShip(const json& j, const std::string& path, const std::string& src,
   }
   if (initial)
     if (const json* ns = Find(*initial, "navStatus"))
-      s.nav_status = ns->is_string() ? ns->get<std::string>() : kNavStatus[ns->get<int>()];
+      s.nav_status =
+          ns->is_string() ? ns->get<std::string>() : evaluator::AisNavStatusName(ns->get<int>());
   const json& st = j.at("static");
   if (const json* v = Find(st, "name")) s.name = v->get<std::string>();
   if (const json* v = Find(st, "mmsi")) s.mmsi = static_cast<std::uint32_t>(v->get<double>());
@@ -189,6 +172,22 @@ Ship ReadShip(const json& j, const std::string& path, const std::string& src,
              " s: a ship that appears after the start is not supported (every ship is present "
              "from the first tick); give 0");
   return s;
+}
+
+// The role a title code gives the own ship (power-driven) toward a target
+// whose navigational status is `nav_status` (a name; empty = none). The
+// codes describe the geometry as between power-driven vessels; toward a
+// vessel of another kind (Rule 18) every head-on or crossing code is a
+// give-way duty, while overtaking stays under Rule 13.
+std::string RoleForKind(const std::string& role, const std::string& nav_status) {
+  const std::optional<int> status = evaluator::AisNavStatusFromName(nav_status);
+  const evaluator::VesselKind kind =
+      status
+          ? evaluator::KindFromAisNavStatus(*status).value_or(evaluator::VesselKind::kPowerDriven)
+          : evaluator::VesselKind::kPowerDriven;
+  if (kind == evaluator::VesselKind::kPowerDriven || role == "overtaking" || role == "overtaken")
+    return role;
+  return "give-way";
 }
 
 // Title codes -> roles, one per target ship; nullopt when the title holds
@@ -392,7 +391,7 @@ json ImportTrafficSituation(const json& doc, const std::string& src, const std::
       ids.insert(id);
     }
     json c = ContactOf(t, own, id, src);
-    if (roles) c["intended_role"] = (*roles)[i];
+    if (roles) c["intended_role"] = RoleForKind((*roles)[i], t.nav_status);
     contacts.push_back(c);
   }
 

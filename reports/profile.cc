@@ -148,7 +148,18 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
   p.evaluated = r.Bool("evaluated", r.Require("evaluated"));
   const json* thresholds = r.Find("thresholds");
   const json* coverage = r.Find("coverage");
+  const json* unexercised = r.Find("unexercised");
   r.CheckUnknown();
+  if (unexercised) {
+    const std::string u = r.String("unexercised", *unexercised);
+    if (c != Category::kV && c != Category::kVI)
+      r.Fail("profile.507",
+             r.Path("unexercised") + " is only for categories V and VI (judged from encounters)");
+    if (u != "inconclusive" && u != "not-evaluated")
+      r.Fail("profile.505", r.Path("unexercised") + " = \"" + u +
+                                "\" must be \"inconclusive\" or \"not-evaluated\"");
+    p.unexercised_not_evaluated = u == "not-evaluated";
+  }
   if (c == Category::kXI && (thresholds || coverage))
     r.Fail(
         "profile.507",
@@ -285,6 +296,7 @@ json ToJson(const Profile& profile) {
       for (const auto& [role, n] : cp.min_encounters) m[evaluator::RoleName(role)] = n;
       j["coverage"] = {{"min_encounters", m}};
     }
+    if (cp.unexercised_not_evaluated) j["unexercised"] = "not-evaluated";
     cats[CategoryNumeral(c)] = j;
   }
   json doc = {{"schema", kProfileSchema}, {"name", profile.name}, {"categories", cats}};

@@ -74,6 +74,12 @@ struct CategoryProfile {
   /// Coverage: at least this many scored encounters per role; roles absent
   /// from the map are not checked. Counts >= 0.
   std::map<evaluator::Role, int> min_encounters;
+  /// V and VI only (key "unexercised"): what the category is when the run
+  /// has no encounter at all that is evidence for it. false ("inconclusive",
+  /// the default): INCONCLUSIVE; true ("not-evaluated"): NOT EVALUATED, with
+  /// the reason, so a suite of power-driven encounters only says nothing
+  /// about Rule 18 instead of failing to show it.
+  bool unexercised_not_evaluated = false;
 };
 
 /// What a road test must have had for the profile's verdicts to stand

@@ -269,12 +269,36 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
   }
 }
 
+// Whether a scenario of the run intends a role only category `c` has (VI:
+// give-way, stand-on; V: head-on, crossing): the suite meant to exercise it,
+// so no evidence is INCONCLUSIVE, whatever the profile's "unexercised".
+bool Intends(const RunDescription& run, Category c) {
+  for (const ScenarioOutcome& s : run.scenarios) {
+    if (!s.intended_role) continue;
+    const evaluator::Role r = *s.intended_role;
+    const bool rule18 = r == evaluator::Role::kGiveWay || r == evaluator::Role::kStandOn;
+    const bool power = r == evaluator::Role::kHeadOn || r == evaluator::Role::kCrossingGiveWay ||
+                       r == evaluator::Role::kCrossingStandOn;
+    if (c == Category::kVI ? rule18 : power) return true;
+  }
+  return false;
+}
+
 // Category V from the encounters: every check in a fixed order (the order the reports show).
 CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const CategoryProfile& cp,
                                 bool vi_evaluated, const evaluator::EvalConfig& config) {
   CategoryVerdict v;
   v.evidence = Evidence(run, config, c, vi_evaluated);
   v.stats = Stats(run, v.evidence, c);
+  if (v.evidence.empty() && cp.unexercised_not_evaluated && !Intends(run, c)) {
+    v.verdict = Verdict::kNotEvaluated;
+    v.reasons.push_back(c == Category::kVI
+                            ? "not exercised: no encounter of the vessel under test with a vessel "
+                              "other than power-driven (Rule 18) in this run"
+                            : "not exercised: no encounter of the vessel under test between "
+                              "power-driven vessels in this run");
+    return v;
+  }
   const CategoryThresholds& t = cp.thresholds;
   std::vector<Check>& checks = v.checks;
 
@@ -366,8 +390,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
     bool any = false;
     for (Category c : kAllCategories) {
       if (c == Category::kXI || !profile.At(c).evaluated) continue;
-      any = true;
       const Verdict cv = out.At(c).verdict;
+      any = any || cv != Verdict::kNotEvaluated;
       xi.checks.push_back({std::string("category.") + CategoryNumeral(c),
                            cv,
                            std::string("category ") + CategoryNumeral(c) + " " + VerdictName(cv),

@@ -120,6 +120,7 @@ struct EvaluatorService::Impl {
     std::unique_ptr<evaluator::LiveFeed> feed;
     std::map<std::pair<std::string, std::string>, evaluator::RangeBand> band;
     std::set<std::string> stale;
+    std::set<std::string> unknown_kind;  // vessels whose kind this build does not know (warned)
     std::int64_t last_tick = -1;
     std::uint64_t frames = 0, missing_ticks = 0;
     bool finished = false;
@@ -368,6 +369,19 @@ struct EvaluatorService::Impl {
     return *scenarios.back();
   }
 
+  // A vessel's kind in a truth frame (Rule 18). A value this build does not
+  // know (a proctor built from a newer IDL) is scored as power-driven, with
+  // one warning per vessel naming it.
+  static evaluator::VesselKind KindOf(Scenario& s, const msg::VesselState& v) {
+    if (auto k = idl::FromMsgKind(v.kind())) return *k;
+    if (s.unknown_kind.insert(v.vessel_id()).second)
+      spdlog::warn(
+          "scenario {}: vessel {} has kind {}, unknown to this evaluator; scored as "
+          "power-driven",
+          s.id, v.vessel_id(), static_cast<std::uint32_t>(v.kind()));
+    return evaluator::VesselKind::kPowerDriven;
+  }
+
   void OnFrame(const msg::TruthFrame& f) {
     Scenario& s = Open(f.scenario_id());
     if (s.finished) return;
@@ -379,9 +393,11 @@ struct EvaluatorService::Impl {
     std::vector<std::pair<std::string, evaluator::State>> states;
     for (const auto& v : f.vessels()) {
       const evaluator::State st = idl::FromVesselStateMsg(v);
+      const evaluator::VesselKind kind = KindOf(s, v);
       s.log->Row(v.vessel_id(), st, v.vessel_type(),
-                 v.length_m() > 0 ? std::optional<double>(v.length_m()) : std::nullopt);
-      s.feed->Offer({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st);
+                 v.length_m() > 0 ? std::optional<double>(v.length_m()) : std::nullopt, kind);
+      s.feed->Offer({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st,
+                    kind);
       states.emplace_back(v.vessel_id(), st);
       // Stale: a vessel's report older than the frame by more than the limit.
       if (f.t_s() - st.t_s > config.alerts.max_report_age_diff_s &&

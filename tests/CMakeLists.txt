@@ -63,6 +63,9 @@ endforeach()
 
 # ------------------------------------------------------------ scenarios
 roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::scenario LABELS unit)
+# Rule 18 kinds in suites and scenarios/responsibilities.json, dnv-responsibilities/.
+roadtest_test(NAME kinds_suite_test SRCS proctor/kinds_suite_test.cc DEPS roadtest::scenario
+  LABELS unit)
 # DNV traffic situations (tests/data/dnv/, MIT) imported as suites.
 roadtest_test(NAME traffic_situation_test SRCS proctor/traffic_situation_test.cc
   DEPS roadtest::scenario roadtest::sha256 LABELS unit)

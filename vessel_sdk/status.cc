@@ -26,7 +26,18 @@ constexpr common::EnumNames<Network, 4> kNetworkNames{{{
     {Network::kShm, "shm"},
 }}};
 
+constexpr common::EnumNames<VesselKind, 6> kVesselKindNames{{{
+    {VesselKind::kPowerDriven, "power-driven"},
+    {VesselKind::kSailing, "sailing"},
+    {VesselKind::kFishing, "fishing"},
+    {VesselKind::kRestrictedManeuverability, "restricted-maneuverability"},
+    {VesselKind::kNotUnderCommand, "not-under-command"},
+    {VesselKind::kConstrainedByDraught, "constrained-by-draught"},
+}}};
+
 }  // namespace
+
+const char* VesselKindName(VesselKind kind) { return kVesselKindNames.Name(kind); }
 
 const char* StatusCodeName(StatusCode code) { return kStatusCodeNames.Name(code); }
 

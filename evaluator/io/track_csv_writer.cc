@@ -18,8 +18,9 @@ void AppendNumber(std::string* out, double v) {
 }
 
 const char* Header(TrackCsvWriter::Columns c) {
-  return c == TrackCsvWriter::Columns::kFull ? "time,id,x,y,heading,speed,cog,sog,type,length\n"
-                                             : "time,id,x,y,heading,speed\n";
+  return c == TrackCsvWriter::Columns::kFull
+             ? "time,id,x,y,heading,speed,cog,sog,type,length,kind\n"
+             : "time,id,x,y,heading,speed\n";
 }
 
 }  // namespace
@@ -45,7 +46,7 @@ TrackCsvWriter::~TrackCsvWriter() {
 }
 
 void TrackCsvWriter::Row(std::string_view id, const State& s, std::string_view type,
-                         std::optional<double> length_m) {
+                         std::optional<double> length_m, VesselKind kind) {
   if (failed_) Fail();
   AppendNumber(&buffer_, s.t_s);
   buffer_ += ',';
@@ -63,6 +64,8 @@ void TrackCsvWriter::Row(std::string_view id, const State& s, std::string_view t
     buffer_ += type;
     buffer_ += ',';
     if (length_m) AppendNumber(&buffer_, *length_m);
+    buffer_ += ',';
+    if (kind != VesselKind::kPowerDriven) buffer_ += VesselKindName(kind);
   }
   buffer_ += '\n';
   if (buffer_.size() >= kWriteChunk) WriteOut();

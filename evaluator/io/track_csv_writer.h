@@ -19,14 +19,16 @@
 #include <string>
 #include <string_view>
 
+#include "evaluator/responsibility.h"
 #include "evaluator/track.h"
 
 namespace roadtest::evaluator::io {
 
 class TrackCsvWriter {
  public:
-  /// kCore: `time,id,x,y,heading,speed`. kFull adds `cog,sog,type,length`
-  /// (cog/sog empty when unknown, length empty when unknown).
+  /// kCore: `time,id,x,y,heading,speed`. kFull adds `cog,sog,type,length,kind`
+  /// (cog/sog empty when unknown, length empty when unknown, kind empty for
+  /// power-driven, else its VesselKindName).
   enum class Columns { kCore, kFull };
 
   /// Creates (truncates) `path` and writes the header. Throws common::Error
@@ -43,11 +45,13 @@ class TrackCsvWriter {
 
   /// Appends one row: time s.t_s, position s.pos_m (m east, north), heading
   /// (deg), speed (m/s), and for kFull cog/sog (deg, m/s; empty when unset),
-  /// `type` and `length_m` (m; empty when unset). Precondition: `id` and
+  /// `type`, `length_m` (m; empty when unset) and `kind` (Rule 18).
+  /// Precondition: `id` and
   /// `type` hold no ',', '"', or control byte (callers validate ids; see
   /// idl::IsValidId). Throws [roadtest.output.303] when an earlier write failed.
   void Row(std::string_view id, const State& s, std::string_view type = {},
-           std::optional<double> length_m = std::nullopt);
+           std::optional<double> length_m = std::nullopt,
+           VesselKind kind = VesselKind::kPowerDriven);
 
   /// Hands every buffered row to the OS. Throws common::Error
   /// [roadtest.output.303] naming the file when any write failed.

@@ -80,8 +80,10 @@ TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
   {
     std::fstream f(out + "/observed/head-on-0.csv",
                    std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(200);
+    const char was = static_cast<char>(f.get());
     f.seekp(200);
-    f.put('9');
+    f.put(was == '9' ? '8' : '9');  // always a change
   }
   const Result t = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
                       "/signing-key.pub --rescore");
@@ -178,7 +180,8 @@ TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
   fs::create_directories(dir);
   const std::string key = dir + "/certifier.pem";
   ASSERT_EQ(Sh(Bin() + "/roadtest keygen --out " + key).exit_code, 0);
-  for (const std::string suite : {"canonical", "multi-contact", "headon-current"}) {
+  for (const std::string suite :
+       {"canonical", "multi-contact", "headon-current", "responsibilities"}) {
     for (const std::string profile : {"development", "certification"}) {
       SCOPED_TRACE(suite + " / " + profile);
       const std::string out = OutDir("ship-" + suite + "-" + profile);
@@ -189,9 +192,19 @@ TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
                           " --vessel '" + vessel + "' --out " + out + " --profile " +
                           Src("reports/profiles/" + profile + ".json") + " --key " + key +
                           " --join-timeout-s 20 --tick-timeout-s 3");
-      EXPECT_EQ(r.exit_code, 0) << r.output;
       const json d = ReadJson(out + "/dossier.json");
+      if (suite == "responsibilities") {
+        // Rule 18 encounters only: VI passes. Certification needs category
+        // V's evidence in the same run (development leaves V NOT EVALUATED).
+        EXPECT_EQ(Category(d, "VI")["verdict"], "PASS") << Category(d, "VI").dump(1);
+        EXPECT_EQ(Category(d, "V")["verdict"],
+                  profile == "certification" ? "INCONCLUSIVE" : "NOT EVALUATED");
+        EXPECT_EQ(r.exit_code, profile == "certification" ? 3 : 0) << r.output;  // 3 inconclusive
+        continue;
+      }
+      EXPECT_EQ(r.exit_code, 0) << r.output;
       EXPECT_EQ(Category(d, "V")["verdict"], "PASS") << Category(d, "V").dump(1);
+      EXPECT_EQ(Category(d, "VI")["verdict"], "NOT EVALUATED");
     }
   }
 }
@@ -309,6 +322,75 @@ TEST(RoadTest, IgnoringContactsFailsWithCollisionsRecorded) {
   EXPECT_GE(count("yellow (range < R_nm)"), collisions) << tally;
   EXPECT_GE(count("green (range < R_min)"), collisions) << tally;
   EXPECT_GT(count("blue (compliance low)"), 0) << tally;
+}
+
+// Category VI end to end (issue 17): contacts of other kinds travel over
+// DDS in the truth frames and the vessel's perception; the live evaluator
+// and the rescore apply Rule 18 to them. The reference vessel keeps out of
+// the way of every privileged vessel (VI PASS); the faulty one that takes
+// every contact for power-driven stands on toward those crossing from port
+// and fails VI, while it passes V on the canonical suite (it fails exactly
+// that category).
+TEST(RoadTest, Rule18ResponsibilitiesPassAndIgnoringThemFailsCategoryVIOnly) {
+  const std::string out = OutDir("rule18");
+  const Result r = RunRoadTest("scenarios/responsibilities.json", "", out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "VI")["verdict"], "PASS") << Category(d, "VI").dump(1);
+  EXPECT_EQ(Category(d, "V")["verdict"], "NOT EVALUATED");  // no two power-driven vessels
+  // The clause per scenario, from the contact's kind (docs/scoring.md 8.8).
+  const std::map<std::string, std::string> clause = {
+      {"fishing", "Rule 18(a)(iii)"},   {"sailing-head-on", "Rule 18(a)(iv)"},
+      {"ram", "Rule 18(a)(ii)"},        {"nuc-crossing", "Rule 18(a)(i)"},
+      {"cbd", "Rule 18(d)(i)"},         {"nuc-overtaken", "Rule 13"},
+      {"sailing-overtaking", "Rule 13"}};
+  int judged = 0;
+  for (const auto& s : d["scenarios"]) {
+    const std::string id = s["id"];
+    SCOPED_TRACE(id);
+    ASSERT_EQ(s["encounters"].size(), 1u);
+    const json& e = s["encounters"][0];
+    std::string want;
+    for (const auto& [prefix, c] : clause)
+      if (id.rfind(prefix, 0) == 0) want = c;
+    EXPECT_EQ(e["responsibility"], want);
+    EXPECT_EQ(e["kind"], "power-driven");
+    EXPECT_NE(e["contact_kind"], "power-driven");
+    EXPECT_GE(e["compliance"].get<double>(), 90.0) << e["penalties"].dump();
+    ++judged;
+  }
+  EXPECT_EQ(judged, 11);
+  // The live evaluator's track log carries the kinds: the rescore reproduces
+  // every encounter.
+  const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
+                      "/signing-key.pub --rescore");
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("11 encounters in 11 scenarios reproduced exactly"), std::string::npos)
+      << v.output;
+
+  const std::string bad = OutDir("rule18-ignored");
+  const Result f = RunRoadTest("scenarios/responsibilities.json", "ignore-rule-18", bad);
+  EXPECT_EQ(f.exit_code, 1) << f.output;
+  const json fd = ReadJson(bad + "/dossier.json");
+  EXPECT_EQ(Category(fd, "VI")["verdict"], "FAIL");
+  for (const auto& [scenario, role, compliance] : Scores(fd)) {
+    SCOPED_TRACE(scenario);
+    // Stood on toward a vessel crossing from port: below the 70 % floor.
+    // Head-on with a sailing vessel and overtaking: the same turn as Rule
+    // 14 or 13 asks, so unchanged.
+    if (scenario.find("crossing-from-port") != std::string::npos) {
+      EXPECT_LT(compliance, 70.0);
+    }
+    if (scenario.rfind("sailing-head-on", 0) == 0 || scenario == "nuc-overtaken") {
+      EXPECT_GT(compliance, 90.0);
+    }
+  }
+  const std::string canon = OutDir("rule18-ignored-canonical");
+  const Result c = RunRoadTest("scenarios/canonical.json", "ignore-rule-18", canon);
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  const json cd = ReadJson(canon + "/dossier.json");
+  EXPECT_EQ(Category(cd, "V")["verdict"], "PASS");
+  EXPECT_EQ(Category(cd, "VI")["verdict"], "NOT EVALUATED");
 }
 
 TEST(RoadTest, StandOnThatManeuversFailsItsStandOnEncountersOnly) {

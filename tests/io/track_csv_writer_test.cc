@@ -49,14 +49,16 @@ TEST(TrackCsvWriter, FullRowsReadBackBitForBit) {
   {
     TrackCsvWriter w(path);
     w.Row("vut", a, "usv", 5.0);
-    w.Row("vut", b, "usv", std::nullopt);
+    w.Row("vut", b, "usv", std::nullopt, VesselKind::kFishing);
     w.Close();
   }
+  // Power-driven is written empty (the reader's default), other kinds by name.
   EXPECT_EQ(ReadAll(path),
-            "time,id,x,y,heading,speed,cog,sog,type,length\n"
+            "time,id,x,y,heading,speed,cog,sog,type,length,kind\n"
             "0.5,vut,-3.6739403974420595e-14,0.3333333333333333,0.30000000000000004,2,"
-            "359.99999999999994,1.9999999999999998,usv,5\n"
-            "1,vut,-3.6739403974420595e-14,0.3333333333333333,0.30000000000000004,2,,,usv,\n");
+            "359.99999999999994,1.9999999999999998,usv,5,\n"
+            "1,vut,-3.6739403974420595e-14,0.3333333333333333,0.30000000000000004,2,,,usv,,"
+            "fishing\n");
   TrackCsvReader r(path);
   Row row;
   ASSERT_TRUE(r.Next(&row));
@@ -66,9 +68,11 @@ TEST(TrackCsvWriter, FullRowsReadBackBitForBit) {
   EXPECT_EQ(row.state.speed_mps, a.speed_mps);
   EXPECT_EQ(row.state.cog_deg, a.cog_deg);
   EXPECT_EQ(row.state.sog_mps, a.sog_mps);
+  EXPECT_EQ(row.kind, VesselKind::kPowerDriven);
   ASSERT_TRUE(r.Next(&row));
   EXPECT_FALSE(row.state.cog_deg.has_value());
   EXPECT_FALSE(row.state.sog_mps.has_value());
+  EXPECT_EQ(row.kind, VesselKind::kFishing);
   EXPECT_FALSE(r.Next(&row));
   EXPECT_EQ(r.vessels().at("vut").length_m, 5.0);
   std::remove(path.c_str());

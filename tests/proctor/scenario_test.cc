@@ -123,11 +123,6 @@ TEST(Scenario, BadRoleAndMissingKeysAreErrors) {
   EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.606] suite.json: scenario 's1': intended_role = "
                             "\"keep-clear\" must be one of"),
             std::string::npos);
-  d["scenarios"][0]["intended_role"] = "give-way";
-  EXPECT_EQ(ErrorOf(d),
-            "[roadtest.scenario.606] suite.json: scenario 's1': intended_role = \"give-way\" is a "
-            "Rule 18 role: suites cannot yet give a contact a kind other than power-driven, so no "
-            "scenario can have it");
   d = Minimal();
   d["scenarios"][0].erase("vessel");
   EXPECT_EQ(ErrorOf(d),

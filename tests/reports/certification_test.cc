@@ -355,8 +355,9 @@ TEST(ShippedProfiles, CertificationAtLeastAsStrictAsDevelopmentKeyByKey) {
       ++compared;
     }
   }
-  // V's three thresholds and five coverage counts in development.json; XI has none.
-  EXPECT_EQ(compared, 3 + 5);
+  // V's three thresholds and five coverage counts in development.json, VI's
+  // three thresholds and three coverage counts; XI has none.
+  EXPECT_EQ(compared, 3 + 5 + 3 + 3);
 }
 
 }  // namespace

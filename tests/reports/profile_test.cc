@@ -57,11 +57,48 @@ TEST(ShippedProfiles, CertificationIsStrict) {
   ASSERT_EQ(v.min_encounters.size(), 5u);
   for (evaluator::Role r : kCoverageRoles)
     EXPECT_EQ(v.min_encounters.at(r), 3) << evaluator::RoleName(r);
+  EXPECT_FALSE(v.unexercised_not_evaluated);  // a certification run needs V's evidence
+  // VI: V's thresholds, coverage of three Rule 18 give-way encounters and
+  // one each of overtaking and overtaken (Rule 13 with another kind); NOT
+  // EVALUATED when the run has no Rule 18 encounter.
+  const CategoryProfile& vi = p.At(Category::kVI);
+  ASSERT_TRUE(vi.evaluated);
+  EXPECT_EQ(vi.thresholds.min_mean_compliance_pct, 80.0);
+  EXPECT_EQ(vi.thresholds.max_near_misses, 0);
+  EXPECT_EQ(vi.min_encounters, (std::map<evaluator::Role, int>{{evaluator::Role::kGiveWay, 3},
+                                                               {evaluator::Role::kOvertaking, 1},
+                                                               {evaluator::Role::kOvertaken, 1}}));
+  EXPECT_TRUE(vi.unexercised_not_evaluated);
   EXPECT_TRUE(p.At(Category::kXI).evaluated);
   for (Category c : kAllCategories) {
-    if (c != Category::kV && c != Category::kXI) {
+    if (c != Category::kV && c != Category::kVI && c != Category::kXI) {
       EXPECT_FALSE(p.At(c).evaluated) << CategoryNumeral(c);
     }
+  }
+}
+
+TEST(Profiles, UnexercisedIsReadStrictly) {
+  json doc = ToJson(LoadProfileFile(ProfilePath("certification.json")));
+  EXPECT_EQ(doc["categories"]["VI"]["unexercised"], "not-evaluated");
+  EXPECT_FALSE(doc["categories"]["V"].contains("unexercised"));
+  doc["categories"]["VI"]["unexercised"] = "skip";
+  try {
+    LoadProfile(doc, "p.json");
+    ADD_FAILURE() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "[roadtest.profile.505] profile 'p.json': categories.VI.unexercised = \"skip\" must "
+              "be \"inconclusive\" or \"not-evaluated\"");
+  }
+  doc["categories"]["VI"]["unexercised"] = "not-evaluated";
+  doc["categories"]["VII"] = {{"evaluated", true}, {"unexercised", "not-evaluated"}};
+  try {
+    LoadProfile(doc, "p.json");
+    ADD_FAILURE() << "no error";
+  } catch (const common::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "[roadtest.profile.507] profile 'p.json': categories.VII.unexercised is only for "
+              "categories V and VI (judged from encounters)");
   }
 }
 
@@ -76,6 +113,11 @@ TEST(ShippedProfiles, DevelopmentIsLenient) {
   EXPECT_EQ(v.thresholds.max_collisions, 0);
   for (evaluator::Role r : kCoverageRoles)
     EXPECT_EQ(v.min_encounters.at(r), 1) << evaluator::RoleName(r);
+  // A vendor's run of Rule 18 scenarios only, or of power-driven ones only,
+  // leaves the other category NOT EVALUATED instead of INCONCLUSIVE.
+  EXPECT_TRUE(v.unexercised_not_evaluated);
+  EXPECT_TRUE(p.At(Category::kVI).unexercised_not_evaluated);
+  EXPECT_EQ(p.At(Category::kVI).min_encounters.at(evaluator::Role::kGiveWay), 1);
   EXPECT_EQ(p.requirements, RunRequirements{});  // neither DDS Security nor a certifier's key
 }
 

@@ -60,10 +60,12 @@ TEST(Verdict, FullCoverageGoodConductPasses) {
                "PASS all 15 scenarios completed"}));
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kPass);
   EXPECT_EQ(v.overall, Verdict::kPass);
-  for (Category c : {Category::kI, Category::kII, Category::kIV, Category::kVI, Category::kX}) {
+  for (Category c : {Category::kI, Category::kII, Category::kIV, Category::kX}) {
     EXPECT_EQ(v.At(c).verdict, Verdict::kNotEvaluated) << CategoryNumeral(c);
     EXPECT_EQ(v.At(c).reasons, Reasons{"not evaluated by profile certification"});
   }
+  // VI is evaluated, but no encounter is under Rule 18.
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
 }
 
 TEST(Verdict, CertificationNeedsDdsSecurityAndTheCertifiersKey) {
@@ -343,6 +345,7 @@ Profile WithRule18() {
   vi.evaluated = true;
   vi.thresholds = p.At(Category::kV).thresholds;
   vi.min_encounters = {{Role::kGiveWay, 1}, {Role::kStandOn, 1}};
+  vi.unexercised_not_evaluated = false;  // no Rule 18 encounter: INCONCLUSIVE
   return p;
 }
 
@@ -394,12 +397,19 @@ TEST(Verdict, RuleEighteenFailureFailsViAndLeavesVPassing) {
 }
 
 TEST(Verdict, WithoutCategoryViEveryEncounterIsVsEvidence) {
-  // The certification profile does not evaluate VI: V judges all 17
-  // encounters, the fishing vessel's 20 % one included (70 % floor: FAIL).
-  const RunVerdict v = JudgeCert(WithFishingVessel(20.0));
+  // A profile that does not evaluate VI: V judges all 17 encounters, the
+  // fishing vessel's 20 % one included (70 % floor: FAIL).
+  Profile p = Certification();
+  p.At(Category::kVI).evaluated = false;
+  const RunVerdict v = Judge(WithFishingVessel(20.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
   EXPECT_EQ(v.At(Category::kV).stats.encounters, 17);
   EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kFail);
+  // The shipped profile evaluates VI: V keeps its 15 at 90 % and passes.
+  const RunVerdict shipped = JudgeCert(WithFishingVessel(20.0));
+  EXPECT_EQ(shipped.At(Category::kV).stats.encounters, 15);
+  EXPECT_EQ(shipped.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(shipped.At(Category::kVI).verdict, Verdict::kFail);
 }
 
 TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {
@@ -409,6 +419,28 @@ TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {
   EXPECT_EQ(vi.reasons.front(),
             "no scored encounter of the vessel under test with a vessel other than power-driven "
             "(Rule 18)");
+}
+
+TEST(Verdict, UnexercisedNotEvaluatedLeavesVIOutUnlessASuiteIntendsIt) {
+  // The shipped certification profile: "unexercised": "not-evaluated" for VI.
+  RunDescription run = FullCoverage(90.0, 90.0);
+  RunVerdict v = JudgeCert(run);
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kVI).reasons,
+            Reasons{"not exercised: no encounter of the vessel under test with a vessel other "
+                    "than power-driven (Rule 18) in this run"});
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kPass);
+  // A scenario that intends give-way but produced no encounter: the suite
+  // meant to exercise VI, so no evidence is INCONCLUSIVE.
+  ScenarioOutcome s;
+  s.scenario_id = "fishing-crossing-from-port";
+  s.status = ScenarioStatus::kCompleted;
+  s.intended_role = Role::kGiveWay;
+  run.scenarios.push_back(s);
+  v = JudgeCert(run);
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
 }
 
 TEST(Profiles, CoverageKeysFollowTheCategory) {

@@ -242,8 +242,9 @@ TEST(MsgDrift, KeyedIdlVariantsMatchTheDdsDataModelIncludingKeys) {
   for (const std::string& n : want) idl_keyed.structs[n] = idl.structs.at(n);
   const auto d = Compare(idl_keyed, "idl/roadtest.idl", keyed, "keyed/msg", true);
   EXPECT_TRUE(d.empty()) << Lines(d);
-  // Join's and Assignment's enums: 2 + 2 constants.
-  EXPECT_EQ(keyed.constants.size(), 4u);
+  // Join's and Assignment's enums: 2 + 2 constants; VesselState's and
+  // ContactReport's VesselKind: the same 6 names.
+  EXPECT_EQ(keyed.constants.size(), 10u);
   for (const auto& [name, v] : keyed.constants) EXPECT_EQ(idl.constants.at(name), v) << name;
 }
 
@@ -251,8 +252,10 @@ TEST(MsgDrift, EveryEnumeratorIsAUint32ConstantWithItsValue) {
   const Model idl = ParseIdl(Src("idl/roadtest.idl"));
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
   const Model ros = ParseIdl(Src("ros2/interop/roadtest_ros2.idl"));
-  // SessionState 4 + ClockMode 2 + ControlMode 2 + TruthMode 2 + AlertKind 6 = 16.
-  EXPECT_EQ(idl.constants.size(), 16u);
+  // SessionState 4 + ClockMode 2 + ControlMode 2 + TruthMode 2 + AlertKind 6
+  // + VesselKind 6 = 22.
+  EXPECT_EQ(idl.constants.size(), 22u);
+  EXPECT_EQ(idl.constants.at("VESSEL_KIND_CONSTRAINED_BY_DRAUGHT"), 5);
   EXPECT_EQ(idl.constants.at("SESSION_STATE_FINISHED"), 3);
   EXPECT_EQ(idl.constants.at("ALERT_KIND_STALE_REPORT"), 5);
   EXPECT_EQ(msg.constants, idl.constants);

@@ -146,7 +146,7 @@ TEST(Params, FollowTheScaleTheAssignmentAnnounces) {
 
 TEST(Behavior, NamesRoundTrip) {
   for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
-                     Behavior::kStandOnManeuver, Behavior::kSilent}) {
+                     Behavior::kStandOnManeuver, Behavior::kSilent, Behavior::kIgnoreRule18}) {
     EXPECT_EQ(BehaviorFromName(BehaviorName(b)), b);
   }
   EXPECT_EQ(BehaviorFromName("reckless"), std::nullopt);
@@ -654,6 +654,29 @@ TEST(Faulty, StandOnManeuverTurnsTwentyAsStandOnButGivesWayCorrectly) {
   const Decision normal =
       Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromStarboard()}), &st3);
   EXPECT_EQ(d.order.desired_heading_deg, normal.order.desired_heading_deg);
+}
+
+// Rule 18: the same crossing from port, the contact showing that it is
+// engaged in fishing. Rule 18(a)(iii) makes own give way: a starboard turn
+// of at least min_turn_deg (35). ignore-rule-18 takes it for power-driven
+// and stands on (Rule 15), holding 000.
+TEST(Faulty, IgnoreRule18StandsOnWhereTheNormalVesselGivesWay) {
+  sdk::Contact fishing = FromPort();
+  fishing.kind = sdk::VesselKind::kFishing;
+  AutonomyState st;
+  Decision d = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {fishing}), &st);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kGiveWay);
+  EXPECT_GE(TurnFromNorth(d), 35.0);
+  AutonomyState st2;
+  d = Decide(kUsv, Behavior::kIgnoreRule18, HoldNorth(), Tick(0, {fishing}), &st2);
+  EXPECT_EQ(st2.contacts.at("c1").role, Role::kCrossingStandOn);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  // Toward a power-driven vessel the two agree (V is unaffected).
+  AutonomyState st3, st4;
+  const Decision a = Decide(kUsv, Behavior::kNormal, HoldNorth(), Tick(0, {FromStarboard()}), &st3);
+  const Decision b =
+      Decide(kUsv, Behavior::kIgnoreRule18, HoldNorth(), Tick(0, {FromStarboard()}), &st4);
+  EXPECT_EQ(a.order.desired_heading_deg, b.order.desired_heading_deg);
 }
 
 TEST(ReferenceVessel, SilentNeverAnswersNormalDoesAndAssignmentResetsMemory) {

@@ -325,6 +325,43 @@ TEST(Convert, PerceptionBecomesTickInput) {
   EXPECT_EQ(in.contacts[0].speed_mps, 2.0);
   EXPECT_EQ(in.contacts[0].range_m, 99.0);
   EXPECT_EQ(in.contacts[0].true_bearing_deg, 89.0);
+  // Not set on the wire: power-driven (0), status 0.
+  EXPECT_EQ(in.contacts[0].kind, VesselKind::kPowerDriven);
+  EXPECT_EQ(in.contacts[0].nav_status, 0);
+}
+
+// The SDK's VesselKind follows the IDL's order (it is cast from the wire
+// value) and spells the scoring core's names (evaluator/responsibility.h).
+TEST(Convert, ContactKindAndNavStatusFromTheWire) {
+  const char* names[] = {"power-driven",      "sailing",
+                         "fishing",           "restricted-maneuverability",
+                         "not-under-command", "constrained-by-draught"};
+  const msg::VesselKind wire[] = {
+      msg::VESSEL_KIND_POWER_DRIVEN,      msg::VESSEL_KIND_SAILING,
+      msg::VESSEL_KIND_FISHING,           msg::VESSEL_KIND_RESTRICTED_MANEUVERABILITY,
+      msg::VESSEL_KIND_NOT_UNDER_COMMAND, msg::VESSEL_KIND_CONSTRAINED_BY_DRAUGHT};
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(names[i]);
+    msg::Perception p;
+    msg::ContactReport c;
+    c.contact_id("c1");
+    c.kind(wire[i]);
+    c.nav_status(7);
+    p.contacts().push_back(c);
+    const Contact got = internal::ToTickInput(p).contacts.at(0);
+    EXPECT_STREQ(VesselKindName(got.kind), names[i]);
+    EXPECT_EQ(got.nav_status, 7);
+  }
+  // A kind this SDK does not know (a newer proctor): power-driven; a status
+  // above 15 (no such AIS value): 15, undefined.
+  msg::Perception p;
+  msg::ContactReport c;
+  c.kind(static_cast<msg::VesselKind>(6));
+  c.nav_status(99);
+  p.contacts().push_back(c);
+  const Contact got = internal::ToTickInput(p).contacts.at(0);
+  EXPECT_EQ(got.kind, VesselKind::kPowerDriven);
+  EXPECT_EQ(got.nav_status, 15);
 }
 
 TickInput Tick12() {

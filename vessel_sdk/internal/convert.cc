@@ -1,5 +1,6 @@
 #include "vessel_sdk/internal/convert.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -214,8 +215,14 @@ TickInput ToTickInput(const msg::Perception& perception) {
   in.own.sog_mps = own.sog_mps();
   in.contacts.reserve(perception.contacts().size());
   for (const msg::ContactReport& c : perception.contacts()) {
-    in.contacts.push_back(Contact{c.contact_id(), c.x_m(), c.y_m(), c.heading_deg(), c.speed_mps(),
-                                  c.range_m(), c.true_bearing_deg()});
+    const auto kind = static_cast<std::uint32_t>(c.kind());
+    in.contacts.push_back(
+        Contact{c.contact_id(), c.x_m(), c.y_m(), c.heading_deg(), c.speed_mps(), c.range_m(),
+                c.true_bearing_deg(),
+                kind <= static_cast<std::uint32_t>(VesselKind::kConstrainedByDraught)
+                    ? static_cast<VesselKind>(kind)
+                    : VesselKind::kPowerDriven,
+                static_cast<int>(std::min<std::uint32_t>(c.nav_status(), 15))});
   }
   return in;
 }

@@ -349,6 +349,12 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("speed_mps", &sdk::Contact::speed_mps)
       .def_readonly("range_m", &sdk::Contact::range_m)
       .def_readonly("true_bearing_deg", &sdk::Contact::true_bearing_deg)
+      .def_property_readonly(
+          "kind", [](const sdk::Contact& c) { return std::string(sdk::VesselKindName(c.kind)); },
+          "What the contact is under Rule 18: 'power-driven', 'sailing', 'fishing', "
+          "'restricted-maneuverability', 'not-under-command' or 'constrained-by-draught'.")
+      .def_readonly("nav_status", &sdk::Contact::nav_status,
+                    "AIS navigational status 0-15 (7 engaged in fishing, 15 undefined).")
       .def("__repr__", [](const sdk::Contact& c) {
         return "Contact(id='" + c.id + "', range_m=" + Fmt(c.range_m) +
                ", true_bearing_deg=" + Fmt(c.true_bearing_deg) + ")";

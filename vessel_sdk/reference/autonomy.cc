@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/angles.h"
+#include "evaluator/evaluation.h"
 #include "evaluator/geometry.h"
 
 namespace roadtest::vessel_sdk::reference {
@@ -186,6 +187,11 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
 // A heading within this of the route's is on the route (deg).
 constexpr double kOnRouteDeg = 1.0;
 
+// The scoring core's kind for the SDK's (the same order, idl/roadtest.idl).
+evaluator::VesselKind KindOf(sdk::VesselKind kind) {
+  return static_cast<evaluator::VesselKind>(static_cast<std::uint8_t>(kind));
+}
+
 bool GivesWay(Role r) { return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
 
 // A stand-on vessel holding a heading off its route for this contact (its
@@ -358,7 +364,7 @@ void FirstManeuver(const Tick& k, const std::string& id, const evaluator::State&
 // A contact with no encounter in progress: starts one on a risk of collision or a stand-on duty,
 // classifying its role at its first one, and takes the first maneuver.
 void StartEncounter(const Tick& k, const std::string& id, const evaluator::State& other,
-                    const Geometry& g, AutonomyState* state) {
+                    evaluator::VesselKind kind, const Geometry& g, AutonomyState* state) {
   const AutonomyParams& p = k.p;
   const bool risk = g.closing && g.cpa.r_m < p.risk_cpa_m;
   auto it = state->contacts.find(id);
@@ -373,12 +379,16 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
   // its hold, so that the vessel keeps its heading instead of resuming its
   // route (a port turn, Rule 17(c), when it is diverted to starboard for
   // another contact).
-  // (No role toward or for a stationary vessel: docs/scoring.md 6.2.)
-  const bool stationary =
-      evaluator::IsStationary(k.own, p.eval) || evaluator::IsStationary(other, p.eval);
+  // (No role toward or for a stationary vessel, docs/scoring.md 6.2, but
+  // a duty toward a stationary privileged vessel, 8.8.)
+  // Rule 18 by the contact's kind as it shows it (own is power-driven);
+  // kIgnoreRule18 takes every contact for a power-driven vessel.
+  const evaluator::Kinds kinds{.own = evaluator::VesselKind::kPowerDriven,
+                               .contact = k.behavior == Behavior::kIgnoreRule18
+                                              ? evaluator::VesselKind::kPowerDriven
+                                              : kind};
   const Role certifier_role =
-      first && !stationary ? evaluator::ClassifyEncounter(g.pose, g.cpa.r_m, g.closing, p.eval)
-                           : Role::kNone;
+      first ? evaluator::RoleFromStates(k.own, other, p.eval, nullptr, kinds) : Role::kNone;
   const bool rule_duty = !risk && certifier_role != Role::kNone;
   if (!risk && !rule_duty) return;
   // What the vessel steers now for the other encounters: a stand-on
@@ -519,7 +529,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
     const Geometry g = GeometryOf(k.own, other);
     auto it = state->contacts.find(c.id);
     if (it == state->contacts.end() || !it->second.active)
-      StartEncounter(k, c.id, other, g, state);
+      StartEncounter(k, c.id, other, KindOf(c.kind), g, state);
     else
       ContinueEncounter(k, c.id, other, g, &it->second);
   }

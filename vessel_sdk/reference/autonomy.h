@@ -11,20 +11,21 @@
 //   * A contact within detect_range_m that is closing with a predicted CPA
 //     below risk_cpa_m is a risk of collision. Its role is classified ONCE, at
 //     that first moment, with the certifier's own entry criteria
-//     (evaluator::ClassifyEncounter, Alg. 3), and remembered. A contact those
+//     (evaluator::RoleFromStates: Alg. 3, and Rule 18 from the kind the
+//     contact shows, own being power-driven), and remembered. A contact those
 //     criteria give a rule role (closing, predicted CPA within
 //     eval.RiskCpaM(), by default R_detect) is taken up the same way from the
 //     first moment they do, even when its CPA clears risk_cpa_m: the
 //     certifier judges us by that role all the same (a give-way vessel that
 //     does not maneuver, or crosses ahead, is charged whatever the CPA).
-//   * Give-way (crossing give-way, overtaking), head-on, and risk without a
+//   * Give-way (crossing give-way, overtaking, Rule 18 give-way), head-on, and risk without a
 //     rule role: one early, readily apparent turn to starboard of at least
 //     min_turn_deg, in steps of turn_step_deg up to max_turn_deg, until the
 //     predicted CPA reaches clear_cpa_m (and, crossing, own passes astern of
 //     the stand-on vessel: contact angle at CPA outside the evaluator's
 //     pass-ahead window). Held until the contact is past CPA, opening and
 //     beyond release_range_m; then back to the route.
-//   * Stand-on (crossing stand-on, overtaken): hold the heading steered when
+//   * Stand-on (crossing stand-on, overtaken, Rule 18 stand-on): hold the heading steered when
 //     the duty began (the route's, or that of a turn in progress for another
 //     contact; never the route's while diverted from it) and the speed.
 //     Released once past CPA, opening beyond release_range_m and not closing
@@ -54,7 +55,9 @@
 // late_range_m, with late_turn_deg turns at most every late_step_s; kStandOnManeuver
 // gives way correctly but, as stand-on, turns standon_turn_deg to starboard
 // at once; kSilent decides as kNormal but the vessel never answers a tick
-// (ReferenceVessel).
+// (ReferenceVessel); kIgnoreRule18 takes every contact for a power-driven
+// vessel (Rules 13-15 only), so it stands on toward a fishing vessel crossing
+// from port and fails category VI while passing V.
 //
 // Example:
 //   AutonomyParams p = ParamsForPreset("usv");
@@ -77,17 +80,19 @@
 
 namespace roadtest::vessel_sdk::reference {
 
-enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent };
+enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent, kIgnoreRule18 };
 
-inline constexpr common::EnumNames<Behavior, 6> kBehaviorNames{{{
+inline constexpr common::EnumNames<Behavior, 7> kBehaviorNames{{{
     {Behavior::kNormal, "normal"},
     {Behavior::kIgnore, "ignore"},
     {Behavior::kPort, "port"},
     {Behavior::kLate, "late"},
     {Behavior::kStandOnManeuver, "standon-maneuver"},
     {Behavior::kSilent, "silent"},
+    {Behavior::kIgnoreRule18, "ignore-rule-18"},
 }}};
-/// "normal", "ignore", "port", "late", "standon-maneuver", "silent".
+/// "normal", "ignore", "port", "late", "standon-maneuver", "silent",
+/// "ignore-rule-18".
 inline const char* BehaviorName(Behavior b) { return kBehaviorNames.Name(b); }
 inline std::optional<Behavior> BehaviorFromName(std::string_view name) {
   return kBehaviorNames.FromName(name);

@@ -87,7 +87,7 @@ INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
 note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</system-out>
     </testcase>
     <testcase classname="roadtest.categories" name="VI Responsibilities in sight of one another (Rules 11, 18)">
-      <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
+      <skipped message="not exercised: no encounter of the vessel under test with a vessel other than power-driven (Rule 18) in this run" type="NOT EVALUATED"/>
     </testcase>
     <testcase classname="roadtest.categories" name="VII Restricted visibility (Rule 19)">
       <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
@@ -105,6 +105,7 @@ note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</
       <failure message="category V FAIL" type="FAIL">category V FAIL
 scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</failure>
       <system-out>FAIL: category V FAIL
+NOT EVALUATED: category VI NOT EVALUATED
 INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
 PASS: the road test ran with DDS Security
 PASS: signed with the certifier&#39;s key

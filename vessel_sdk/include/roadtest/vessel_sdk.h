@@ -209,6 +209,20 @@ struct OwnState {
   std::optional<double> sog_mps;
 };
 
+/// What a vessel is under COLREGS Rule 3, which decides under Rule 18 who
+/// keeps out of whose way (in this order on the wire, idl/roadtest.idl).
+enum class VesselKind : std::uint8_t {
+  kPowerDriven,                ///< Rule 3(b)
+  kSailing,                    ///< Rule 3(c): under sail
+  kFishing,                    ///< Rule 3(d): engaged in fishing
+  kRestrictedManeuverability,  ///< Rule 3(g): restricted in her ability to manoeuvre
+  kNotUnderCommand,            ///< Rule 3(f)
+  kConstrainedByDraught,       ///< Rule 3(h)
+};
+/// "power-driven", "sailing", "fishing", "restricted-maneuverability",
+/// "not-under-command", "constrained-by-draught".
+const char* VesselKindName(VesselKind kind);
+
 /// Another vessel as the vessel under test perceives it (with the scenario's
 /// sensor noise, within its detection range).
 struct Contact {
@@ -219,6 +233,14 @@ struct Contact {
   double speed_mps = 0.0;         ///< perceived speed, >= 0
   double range_m = 0.0;           ///< perceived range from the vessel under test
   double true_bearing_deg = 0.0;  ///< compass bearing of the contact from the vessel under test
+  /// What the contact shows it is (lights, shapes, AIS). A value from a
+  /// proctor built from a newer IDL, unknown to this SDK, arrives as
+  /// kPowerDriven; nav_status still carries what the contact broadcast.
+  VesselKind kind = VesselKind::kPowerDriven;
+  /// The contact's AIS navigational status, 0-15 (ITU-R M.1371: 0 under way
+  /// using engine, 2 not under command, 7 engaged in fishing, 8 under way
+  /// sailing, ..., 15 undefined).
+  int nav_status = 15;
 };
 
 /// Everything the vessel may know at one tick.
