@@ -990,15 +990,16 @@ void WriteContacts(const json& s, std::ostream& out) {
   const json& c = Arr(Get(s, "proctor"), "contacts");
   if (c.empty()) return;
   out << "<table class=\"contacts\"><tr><th>contact</th><th>name</th><th>MMSI</th><th>type</th>"
-         "<th>ship type</th><th>length x beam (m)</th><th>navigational status</th></tr>\n";
+         "<th>ship type</th><th>length x beam (m)</th><th>kind (Rule 18)</th>"
+         "<th>navigational status</th></tr>\n";
   for (const json& k : c) {
     if (!k.is_object()) continue;
     const std::string beam = Str(k, "beam_m");
     out << "<tr><td>" << H(Str(k, "id")) << "</td><td>" << H(Str(k, "name")) << "</td><td>"
         << H(Str(k, "mmsi")) << "</td><td>" << H(Str(k, "type")) << "</td><td>"
         << H(Str(k, "ship_type")) << "</td><td>" << H(Str(k, "length_m"))
-        << (beam.empty() ? "" : " x " + H(beam)) << "</td><td>" << H(Str(k, "nav_status"))
-        << "</td></tr>\n";
+        << (beam.empty() ? "" : " x " + H(beam)) << "</td><td>" << H(Str(k, "kind")) << "</td><td>"
+        << H(Str(k, "nav_status")) << "</td></tr>\n";
   }
   out << "</table>\n";
 }
