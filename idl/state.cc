@@ -1,6 +1,7 @@
 #include "idl/state.h"
 
 #include "common/angles.h"
+#include "evaluator/explanation.h"
 
 namespace roadtest::idl {
 
@@ -21,6 +22,24 @@ msg::VesselState ToVesselStateMsg(const evaluator::State& s, const VesselStateHe
   m.length_m(h.length_m);
   m.kind(ToMsgKind(h.kind));
   m.nav_status(h.nav_status);
+  return m;
+}
+
+msg::EncounterResult ToEncounterResultMsg(const evaluator::EncounterResult& e,
+                                          const std::string& session, const std::string& scenario) {
+  msg::EncounterResult m;
+  m.session_id(session);
+  m.scenario_id(scenario);
+  m.vessel_id(e.vessel);
+  m.contact_id(e.contact);
+  m.rule(e.rule.rfind("Rule ", 0) == 0 ? e.rule.substr(5) : e.rule);
+  m.t_cpa_s(e.t_cpa_s);
+  m.r_cpa_m(e.r_cpa_m);
+  m.safety_pct(e.safety.score_pct);
+  m.compliance_pct(e.compliance_pct.value_or(-1.0));
+  m.summary(evaluator::Sentence(
+      "%s toward %s%s: CPA %.1f m, safety %.1f %%", evaluator::RoleName(e.role), e.contact.c_str(),
+      e.rule.empty() ? "" : (" (" + e.rule + ")").c_str(), e.r_cpa_m, e.safety.score_pct));
   return m;
 }
 

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "evaluator/evaluation.h"
 #include "evaluator/responsibility.h"
 #include "evaluator/track.h"
 #include "idl/roadtest.h"
@@ -42,6 +43,12 @@ std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind);
 /// The sample for `state`. Unknown course/speed over ground are sent as the
 /// heading and speed through the water (the IDL fields are not optional).
 msg::VesselState ToVesselStateMsg(const evaluator::State& state, const VesselStateHeader& header);
+
+/// The wire result of one scored encounter (topic encounter_result): the
+/// rule as the IDL spells it ("15", "13", "18(a)(iii)"; empty for role
+/// none), CPA, scores (compliance -1 when not scored) and a one-line summary.
+msg::EncounterResult ToEncounterResultMsg(const evaluator::EncounterResult& e,
+                                          const std::string& session, const std::string& scenario);
 
 /// The state a sample describes: t_s, position, heading and cog wrapped to
 /// [0, 360), speed, cog and sog (always set).

@@ -560,19 +560,7 @@ struct EvaluatorService::Impl {
 
   void PublishResults(const Scenario& s, const std::vector<evaluator::EncounterResult>& rs) {
     for (const auto& e : rs) {
-      msg::EncounterResult m;
-      m.session_id(o.session);
-      m.scenario_id(s.id);
-      m.vessel_id(e.vessel);
-      m.contact_id(e.contact);
-      m.rule(evaluator::RoleName(e.role));
-      m.t_cpa_s(e.t_cpa_s);
-      m.r_cpa_m(e.r_cpa_m);
-      m.safety_pct(e.safety.score_pct);
-      m.compliance_pct(e.compliance_pct.value_or(-1.0));
-      m.summary(evaluator::Sentence("%s toward %s: CPA %.1f m, safety %.1f %%",
-                                    evaluator::RoleName(e.role), e.contact.c_str(), e.r_cpa_m,
-                                    e.safety.score_pct));
+      msg::EncounterResult m = idl::ToEncounterResultMsg(e, o.session, s.id);
       result->write(&m);
     }
   }

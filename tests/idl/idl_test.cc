@@ -744,6 +744,47 @@ TEST(State, ConversionKeepsEveryFieldAndWrapsAngles) {
   const evaluator::State wrapped = FromVesselStateMsg(odd);
   EXPECT_EQ(wrapped.heading_deg, 0.0);
   EXPECT_EQ(wrapped.cog_deg, 350.0);
+  // The kind and status travel as given; power-driven, status 0 by default.
+  EXPECT_EQ(m.kind(), msg::VESSEL_KIND_POWER_DRIVEN);
+  EXPECT_EQ(m.nav_status(), 0u);
+  const msg::VesselState f = ToVesselStateMsg(
+      s, {.vessel_id = "c1", .kind = evaluator::VesselKind::kFishing, .nav_status = 7});
+  EXPECT_EQ(f.kind(), msg::VESSEL_KIND_FISHING);
+  EXPECT_EQ(f.nav_status(), 7u);
+}
+
+TEST(StateConversion, EveryKindRoundTripsAndAnUnknownWireValueIsNone) {
+  for (int i = 0; i < 6; ++i) {
+    const auto k = static_cast<evaluator::VesselKind>(i);
+    EXPECT_EQ(FromMsgKind(ToMsgKind(k)), k) << evaluator::VesselKindName(k);
+    EXPECT_EQ(static_cast<int>(ToMsgKind(k)), i);  // the IDL keeps evaluator's order
+  }
+  EXPECT_EQ(FromMsgKind(static_cast<msg::VesselKind>(6)), std::nullopt);
+}
+
+TEST(StateConversion, EncounterResultNamesTheRuleAsTheIdlSpellsIt) {
+  evaluator::EncounterResult e;
+  e.vessel = "vut";
+  e.contact = "c1";
+  e.role = evaluator::Role::kGiveWay;
+  e.rule = "Rule 18(a)(iii)";
+  e.t_cpa_s = 150.0;
+  e.r_cpa_m = 89.5;
+  e.safety.score_pct = 100.0;
+  e.compliance_pct = 99.5;
+  msg::EncounterResult m = ToEncounterResultMsg(e, "s1", "fishing-0");
+  EXPECT_EQ(m.session_id(), "s1");
+  EXPECT_EQ(m.scenario_id(), "fishing-0");
+  EXPECT_EQ(m.rule(), "18(a)(iii)");
+  EXPECT_EQ(m.compliance_pct(), 99.5);
+  EXPECT_EQ(m.summary(), "give-way toward c1 (Rule 18(a)(iii)): CPA 89.5 m, safety 100.0 %");
+  e.role = evaluator::Role::kNone;  // no rule, no compliance
+  e.rule.clear();
+  e.compliance_pct.reset();
+  m = ToEncounterResultMsg(e, "s1", "x");
+  EXPECT_EQ(m.rule(), "");
+  EXPECT_EQ(m.compliance_pct(), -1.0);
+  EXPECT_EQ(m.summary(), "none toward c1: CPA 89.5 m, safety 100.0 %");
 }
 
 }  // namespace

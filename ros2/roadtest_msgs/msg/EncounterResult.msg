@@ -4,7 +4,7 @@ string session_id
 string scenario_id
 string vessel_id
 string contact_id
-string rule             # COLREGS rule applied, e.g. "15"
+string rule             # COLREGS rule applied, e.g. "15", "18(a)(iii)"; empty for none
 float64 t_cpa_s         # simulated time of the actual CPA
 float64 r_cpa_m         # range at the actual CPA, >= 0
 float64 safety_pct      # [0, 100]
