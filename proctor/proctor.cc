@@ -349,6 +349,15 @@ class Proctor::ScenarioRun {
       while (!so_.vessel && dds_.join->take_next_sample(&j, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || j.session_id() != o_.session || !idl::IsValidId(j.vessel_id()))
           continue;
+        // A vessel that took a scripted contact's id would share its track
+        // (and so its kind) in the truth frames: refused.
+        if (IsContactId(j.vessel_id())) {
+          if (refused_.empty())
+            spdlog::warn("join refused: vessel id {} is the id of a contact of suite {}",
+                         j.vessel_id(), suite_.name);
+          refused_ = "vessel id " + j.vessel_id() + " is a contact's id in the suite";
+          continue;
+        }
         so_.vessel =
             VesselIdentity{j.vessel_id(),
                            j.vendor(),
@@ -372,7 +381,8 @@ class Proctor::ScenarioRun {
                                      common::FormatNumber(o_.join_timeout_s) + " s join timeout)");
         } else {
           p_.join_given_up_ = true;
-          Finish("inconclusive", "vessel did not join");
+          Finish("inconclusive", refused_.empty() ? "vessel did not join"
+                                                  : "vessel did not join (" + refused_ + ")");
         }
         return false;
       }
@@ -764,12 +774,20 @@ class Proctor::ScenarioRun {
     return m;
   }
 
+  bool IsContactId(const std::string& id) const {
+    for (const Scenario& sc : suite_.scenarios)
+      for (const ContactSpec& c : sc.contacts)
+        if (c.id == id) return true;
+    return false;
+  }
+
   Proctor& p_;
   Dds& dds_;
   const ProctorOptions& o_;
   const Suite& suite_;
   const Scenario& sc_;
   const evaluator::EvalConfig& cfg_;
+  std::string refused_;  // why a Join was refused, for the outcome
   const std::size_t index_;
   SuiteOutcome& so_;
   const Clock::time_point wall0_ = Clock::now();

@@ -181,9 +181,10 @@ void ParseKind(Obj& o, ContactSpec* c) {
       c->nav_status = static_cast<int>(v->get<std::int64_t>());
     }
     if (!c->nav_status)
-      o.Fail("scenario.606", o.Key("nav_status") + " = " + v->dump() +
-                                 " must be an AIS navigational status 0-15 or its name "
-                                 "(\"Under way using engine\", \"Engaged in fishing\", ...)");
+      o.Fail("scenario.606",
+             o.Key("nav_status") + " = " + v->dump() +
+                 " must be an AIS navigational status, an integer 0-15, or its name "
+                 "(\"Under way using engine\", \"Engaged in fishing\", ...)");
   }
   // The kind the status declares (power-driven for none).
   const evaluator::VesselKind declared =

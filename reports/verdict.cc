@@ -269,19 +269,42 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
   }
 }
 
-// Whether a scenario of the run intends a role only category `c` has (VI:
-// give-way, stand-on; V: head-on, crossing): the suite meant to exercise it,
-// so no evidence is INCONCLUSIVE, whatever the profile's "unexercised".
-bool Intends(const RunDescription& run, Category c) {
+// Whether the intended role `r` toward `contact` of scenario `s` is evidence
+// for category `c` (VI: give-way, stand-on, or any role toward a contact of
+// another kind than power-driven; V: any other rule role).
+bool IntendedFor(const ScenarioOutcome& s, const std::string& contact, evaluator::Role r,
+                 Category c) {
+  if (r == evaluator::Role::kNone) return false;
+  const bool rule18 = r == evaluator::Role::kGiveWay || r == evaluator::Role::kStandOn ||
+                      s.rule18_contacts.count(contact) > 0;
+  return c == Category::kVI ? rule18 : !rule18;
+}
+
+// The intended roles of `s` by contact: intended_roles, or for outcomes that
+// carry only intended_role, that one (contact unknown).
+std::map<std::string, evaluator::Role> IntendedRoles(const ScenarioOutcome& s) {
+  if (!s.intended_roles.empty() || !s.intended_role) return s.intended_roles;
+  return {{"", *s.intended_role}};
+}
+
+// A category with no evidence may be left NOT EVALUATED ("unexercised") only
+// when nothing could have hidden it: no scenario intends a role that is
+// evidence for it (the suite meant to exercise it), and every scenario that
+// did not complete is known to be about the other category only (each of
+// its intended roles is).
+bool Unexercised(const RunDescription& run, Category c, const CategoryVerdict& v,
+                 const CategoryProfile& cp) {
+  if (!v.evidence.empty() || !cp.unexercised_not_evaluated) return false;
   for (const ScenarioOutcome& s : run.scenarios) {
-    if (!s.intended_role) continue;
-    const evaluator::Role r = *s.intended_role;
-    const bool rule18 = r == evaluator::Role::kGiveWay || r == evaluator::Role::kStandOn;
-    const bool power = r == evaluator::Role::kHeadOn || r == evaluator::Role::kCrossingGiveWay ||
-                       r == evaluator::Role::kCrossingStandOn;
-    if (c == Category::kVI ? rule18 : power) return true;
+    const auto roles = IntendedRoles(s);
+    bool for_c = false, only_other = !roles.empty();
+    for (const auto& [contact, r] : roles) {
+      for_c = for_c || IntendedFor(s, contact, r, c);
+      only_other = only_other && r != evaluator::Role::kNone && !IntendedFor(s, contact, r, c);
+    }
+    if (for_c || (s.status != ScenarioStatus::kCompleted && !only_other)) return false;
   }
-  return false;
+  return true;
 }
 
 // Category V from the encounters: every check in a fixed order (the order the reports show).
@@ -290,7 +313,7 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const Cat
   CategoryVerdict v;
   v.evidence = Evidence(run, config, c, vi_evaluated);
   v.stats = Stats(run, v.evidence, c);
-  if (v.evidence.empty() && cp.unexercised_not_evaluated && !Intends(run, c)) {
+  if (Unexercised(run, c, v, cp)) {
     v.verdict = Verdict::kNotEvaluated;
     v.reasons.push_back(c == Category::kVI
                             ? "not exercised: no encounter of the vessel under test with a vessel "
@@ -387,19 +410,23 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
   if (profile.At(Category::kXI).evaluated) {
     xi.evidence = Evidence(run, config, Category::kXI, true);
     xi.stats = Stats(run, xi.evidence, Category::kXI);
-    bool any = false;
+    bool any = false, exercised = false;
     for (Category c : kAllCategories) {
       if (c == Category::kXI || !profile.At(c).evaluated) continue;
       const Verdict cv = out.At(c).verdict;
-      any = any || cv != Verdict::kNotEvaluated;
+      any = true;
+      exercised = exercised || cv != Verdict::kNotEvaluated;
       xi.checks.push_back({std::string("category.") + CategoryNumeral(c),
                            cv,
                            std::string("category ") + CategoryNumeral(c) + " " + VerdictName(cv),
                            {}});
     }
-    if (!any)
-      xi.checks.push_back(
-          {"categories", Verdict::kInconclusive, "no other category is evaluated", {}});
+    if (!any || !exercised)
+      xi.checks.push_back({"categories",
+                           Verdict::kInconclusive,
+                           !any ? "no other category is evaluated"
+                                : "no evaluated category is exercised by this run",
+                           {}});
     ScenarioChecks(run, &xi.checks);
     for (Check& c : RequirementChecks(run, profile)) xi.checks.push_back(std::move(c));
     xi.notes.push_back("local customs are not assessed by this suite");

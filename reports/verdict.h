@@ -30,6 +30,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,6 +74,9 @@ struct ScenarioOutcome {
   /// The intended role of the vessel under test toward each contact, by
   /// contact id; contacts without an intended role are absent.
   std::map<std::string, evaluator::Role> intended_roles;
+  /// Contacts of a kind other than power-driven at any time (the observed
+  /// log's kinds): an intended role toward one of them is a Rule 18 (VI) one.
+  std::set<std::string> rule18_contacts;
   ScenarioStatus status = ScenarioStatus::kCompleted;
   std::string reason;  ///< why not completed; empty when completed
   /// Set when the evaluated role differs from the intended one, e.g.

@@ -533,6 +533,7 @@ struct EvaluatorService::Impl {
     *score = ScoreObservedLog(s.path, vut_id, config);
     reports::ScenarioOutcome so;
     so.scenario_id = s.id;
+    so.rule18_contacts = score->rule18_vessels;
     for (const auto& [contact, role] : s.intended) {
       if (!so.intended_role) so.intended_role = role;
       so.intended_roles[contact] = role;

@@ -32,6 +32,8 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   for (auto& r : all)
     if (r.vessel == vut_id) out.encounters.push_back(std::move(r));
   for (const auto& t : log.tracks) {
+    for (const evaluator::Track::KindChange& k : t.kind_changes())
+      if (k.kind != evaluator::VesselKind::kPowerDriven) out.rule18_vessels.insert(t.info().id);
     auto& pts = out.tracks[t.info().id];
     const std::size_t stride = std::max<std::size_t>(1, t.size() / 400);
     auto point = [](const evaluator::State& s) {
@@ -46,8 +48,8 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
 namespace {
 
 // A scenario of the dossier with the rescored encounters in place of its own.
-reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
-                                   std::vector<evaluator::EncounterResult> encounters) {
+reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj, ScenarioScore score) {
+  std::vector<evaluator::EncounterResult> encounters = std::move(score.encounters);
   reports::ScenarioOutcome o;
   o.scenario_id = sj.at("id").get<std::string>();
   const auto status = reports::ScenarioStatusFromName(sj.at("status").get<std::string>());
@@ -63,6 +65,16 @@ reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
                                              sj.at("intended_role").dump() + " is not a role");
     o.intended_role = *role;
   }
+  if (sj.contains("intended_roles"))
+    for (const auto& [contact, name] : sj.at("intended_roles").items()) {
+      const auto role = evaluator::RoleFromName(name.get<std::string>());
+      if (!role)
+        throw common::Error("dossier.542", "dossier scenario " + o.scenario_id +
+                                               ": intended_roles." + contact + " " + name.dump() +
+                                               " is not a role");
+      o.intended_roles[contact] = *role;
+    }
+  o.rule18_contacts = std::move(score.rule18_vessels);
   const auto& rc = sj.at("role_check");
   if (rc.contains("note")) o.role_mismatch = rc.at("note").get<std::string>();
   o.encounters = std::move(encounters);
@@ -137,7 +149,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       }
       ScenarioScore s = ScoreObservedLog(path, vut, config);
       const auto& enc = sj.at("encounters");
-      rescored.scenarios.push_back(OutcomeOf(sj, s.encounters));
+      rescored.scenarios.push_back(OutcomeOf(sj, s));
       if (enc.size() != s.encounters.size()) {
         diffs.push_back("scenario " + id + ": dossier has " + std::to_string(enc.size()) +
                         " encounters, rescoring gives " + std::to_string(s.encounters.size()));
@@ -145,12 +157,13 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       }
       for (std::size_t i = 0; i < enc.size(); ++i) {
         const nlohmann::json mine = evaluator::EncounterToJson(s.encounters[i]);
-        for (const char* key :
-             {"contact", "rule", "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
-          if (enc[i].at(key) != mine.at(key))
+        for (const char* key : {"contact", "rule", "kind", "contact_kind", "responsibility",
+                                "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
+          const nlohmann::json theirs = enc[i].contains(key) ? enc[i].at(key) : nlohmann::json();
+          if (theirs != mine.at(key))
             diffs.push_back("scenario " + id + ", encounter " + std::to_string(i + 1) + " (" +
                             mine.at("contact").get<std::string>() + "): " + key + " is " +
-                            enc[i].at(key).dump() + " in the dossier, " + mine.at(key).dump() +
+                            theirs.dump() + " in the dossier, " + mine.at(key).dump() +
                             " when rescored");
         }
       }

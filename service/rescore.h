@@ -8,6 +8,7 @@
 //   std::vector<std::string> diffs = Rescore(dossier_json, "out");  // empty = same
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct ScenarioScore {
       encounters;            ///< the vessel under test's perspective, sorted
   reports::TrackSet tracks;  ///< decimated tracks for plots
   std::string sha256;        ///< of the log file
+  /// Vessels of a kind other than power-driven at some time in the log
+  /// (ScenarioOutcome::rule18_contacts).
+  std::set<std::string> rule18_vessels;
 };
 
 /// Scores one observed log (our track CSV). A missing file scores nothing.

@@ -141,6 +141,35 @@ TEST(Trust, EveryShippedFileIsBoundBySignature) {
       << partial.output;
 }
 
+// A vessel that joins under a scripted contact's id would share that
+// contact's track in the truth frames (and so its Rule 18 kind): the proctor
+// refuses the Join, and the scenario ends INCONCLUSIVE naming why.
+TEST(Trust, AVesselCannotJoinUnderAContactsId) {
+  const std::string dir = OutDir("contact-id");
+  fs::create_directories(dir);
+  Spit(dir + "/suite.json", R"({"schema": "roadtest.suite/1", "name": "one",
+    "evaluation": {"preset": "usv"},
+    "scenarios": [{"id": "fishing", "time_limit_s": 60,
+      "vessel": {"start": {"speed_mps": 2}},
+      "contacts": [{"id": "c1", "kind": "fishing",
+        "placement": {"cpa_m": 0, "tcpa_s": 200, "relative_course_deg": 90}}]}]})");
+  const std::string out = OutDir("contact-id-run");
+  const std::string vessel = Bin() +
+                             "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain "
+                             "$ROADTEST_DOMAIN --vessel-id c1";
+  const Result r = Sh(Bin() + "/roadtest run --suite " + dir + "/suite.json --vessel '" + vessel +
+                      "' --out " + out + " --profile " + Src("reports/profiles/development.json") +
+                      " --join-timeout-s 5 --tick-timeout-s 3");
+  EXPECT_EQ(r.exit_code, 3) << r.output;  // inconclusive
+  const json d = ReadJson(out + "/dossier.json");
+  ASSERT_EQ(d["scenarios"].size(), 1u);
+  EXPECT_EQ(d["scenarios"][0]["status"], "INCONCLUSIVE");
+  EXPECT_NE(d["scenarios"][0]["reason"].get<std::string>().find(
+                "vessel id c1 is a contact's id in the suite"),
+            std::string::npos)
+      << d["scenarios"][0].dump();
+}
+
 TEST(Trust, CertificationProfileRefusesToStartWithoutTheCertifiersKey) {
   const std::string out = OutDir("no-key");
   const Result r = Sh(Bin() + "/roadtest run --suite " + Src("scenarios/canonical.json") +

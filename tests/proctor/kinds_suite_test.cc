@@ -81,8 +81,12 @@ TEST(KindsInSuites, BadKindsAndContradictionsAreErrors) {
             "not-under-command, constrained-by-draught");
   EXPECT_EQ(ErrorOf(Crossing({{"nav_status", 16}})),
             "[roadtest.scenario.606] suite.json: scenario 's1': contacts[0].nav_status = 16 must "
-            "be an AIS navigational status 0-15 or its name (\"Under way using engine\", "
-            "\"Engaged in fishing\", ...)");
+            "be an AIS navigational status, an integer 0-15, or its name (\"Under way using "
+            "engine\", \"Engaged in fishing\", ...)");
+  // 7.0 is a number, not an integer: JSON suites are written by hand or by
+  // tools that keep integers (the track CSV accepts 7.0 for Python's floats).
+  EXPECT_NE(ErrorOf(Crossing({{"nav_status", 7.0}})).find("nav_status = 7.0 must be"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(Crossing({{"nav_status", "Fishing"}})).find("nav_status = \"Fishing\" must"),
             std::string::npos);
   EXPECT_EQ(ErrorOf(Crossing({{"kind", "sailing"}, {"nav_status", 7}})),

@@ -443,6 +443,54 @@ TEST(Verdict, UnexercisedNotEvaluatedLeavesVIOutUnlessASuiteIntendsIt) {
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
 }
 
+TEST(Verdict, AnyIntendedRoleTowardAnotherKindOrAnIncompleteScenarioKeepsVIInconclusive) {
+  const RunDescription base = FullCoverage(90.0, 90.0);
+  auto vi_of = [](const RunDescription& run) { return JudgeCert(run).At(Category::kVI).verdict; };
+  // Overtaking a vessel not under command (a VI coverage role by the
+  // contact's kind) that never closed: the suite meant to exercise VI.
+  RunDescription run = base;
+  ScenarioOutcome s;
+  s.scenario_id = "nuc-overtaken";
+  s.intended_role = Role::kOvertaking;
+  s.intended_roles = {{"c1", Role::kOvertaking}};
+  s.rule18_contacts = {"c1"};
+  run.scenarios.push_back(s);
+  EXPECT_EQ(vi_of(run), Verdict::kInconclusive);
+  // The same toward a power-driven vessel is V's: VI stays out.
+  run.scenarios.back().rule18_contacts.clear();
+  EXPECT_EQ(vi_of(run), Verdict::kNotEvaluated);
+  // Every contact counts, not only the first: c2 (fishing) intended give-way.
+  run = base;
+  s = {};
+  s.scenario_id = "two";
+  s.intended_role = Role::kHeadOn;
+  s.intended_roles = {{"c1", Role::kHeadOn}, {"c2", Role::kGiveWay}};
+  run.scenarios.push_back(s);
+  EXPECT_EQ(vi_of(run), Verdict::kInconclusive);
+  // A scenario that did not complete could have held Rule 18 evidence unless
+  // its intended roles say it is about V only.
+  run = base;
+  s = {};
+  s.scenario_id = "unknown";
+  s.status = ScenarioStatus::kInconclusive;
+  run.scenarios.push_back(s);
+  EXPECT_EQ(vi_of(run), Verdict::kInconclusive);
+  run.scenarios.back().intended_roles = {{"c1", Role::kCrossingGiveWay}};
+  EXPECT_EQ(vi_of(run), Verdict::kNotEvaluated);
+}
+
+TEST(Verdict, XiSaysWhenNoEvaluatedCategoryIsExercised) {
+  // An empty run under a profile whose V and VI are "unexercised":
+  // "not-evaluated": both NOT EVALUATED, XI INCONCLUSIVE with the reason.
+  Profile p = Certification();
+  p.At(Category::kV).unexercised_not_evaluated = true;
+  const RunVerdict v = Judge(RunDescription{}, p, evaluator::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kXI).reasons.front(), "no evaluated category is exercised by this run");
+}
+
 TEST(Profiles, CoverageKeysFollowTheCategory) {
   // give-way is a coverage key of VI, not of V.
   const auto path = testing::TempDir("profile_vi") / "p.json";
