@@ -537,12 +537,22 @@ struct EvaluatorService::Impl {
     for (const auto& [contact, role] : s.intended) {
       if (!so.intended_role) so.intended_role = role;
       so.intended_roles[contact] = role;
-      for (const auto& e : score->encounters)
-        if (e.contact == contact && e.role != role) {
-          const std::string m = "intended " + std::string(evaluator::RoleName(role)) + " toward " +
-                                contact + ", evaluated " + evaluator::RoleName(e.role);
-          so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
-        }
+      bool met = false;
+      auto note = [&so](const std::string& m) {
+        so.role_mismatch = so.role_mismatch ? *so.role_mismatch + "; " + m : m;
+      };
+      for (const auto& e : score->encounters) {
+        if (e.contact != contact) continue;
+        met = true;
+        if (e.role != role)
+          note("intended " + std::string(evaluator::RoleName(role)) + " toward " + contact +
+               ", evaluated " + evaluator::RoleName(e.role));
+      }
+      // An intended role never met is no role check passed (the proctor's
+      // outcome.json says so too).
+      if (!met && s.outcome == "completed")
+        note("intended " + std::string(evaluator::RoleName(role)) + " toward " + contact +
+             ", no encounter");
     }
     const bool completed = s.outcome == "completed";
     so.status =

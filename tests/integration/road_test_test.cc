@@ -393,6 +393,34 @@ TEST(RoadTest, Rule18ResponsibilitiesPassAndIgnoringThemFailsCategoryVIOnly) {
   EXPECT_EQ(Category(cd, "VI")["verdict"], "NOT EVALUATED");
 }
 
+// An intended role that was never met is no passed role check: the dossier
+// says so (the vessel never came within R_detect of c1 in the 60 s).
+TEST(RoadTest, AnIntendedRoleNeverMetIsNoPassedRoleCheck) {
+  const std::string dir = OutDir("never-met");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/suite.json") << R"({"schema": "roadtest.suite/1", "name": "far",
+    "evaluation": {"preset": "usv"},
+    "scenarios": [{"id": "far", "time_limit_s": 60, "intended_role": "crossing-give-way",
+      "vessel": {"start": {"speed_mps": 2}},
+      "contacts": [{"id": "c1",
+        "placement": {"cpa_m": 0, "tcpa_s": 2000, "relative_course_deg": 270}}]}]})";
+  const std::string out = OutDir("never-met-run");
+  const Result r = Sh(Bin() + "/roadtest run --suite " + dir + "/suite.json --vessel '" + Bin() +
+                      "/roadtest-reference-vessel --session $ROADTEST_SESSION --domain "
+                      "$ROADTEST_DOMAIN' --out " +
+                      out + " --profile " + Src("reports/profiles/development.json") +
+                      " --join-timeout-s 20 --tick-timeout-s 3");
+  const json d = ReadJson(out + "/dossier.json");
+  ASSERT_EQ(d["scenarios"].size(), 1u) << r.output;
+  const json& s = d["scenarios"][0];
+  EXPECT_EQ(s["status"], "COMPLETED") << s.dump();
+  EXPECT_TRUE(s["encounters"].empty());
+  EXPECT_FALSE(s["role_check"]["ok"].get<bool>());
+  EXPECT_EQ(s["role_check"]["note"], "intended crossing-give-way toward c1, no encounter");
+  // V was meant to be exercised: INCONCLUSIVE, not NOT EVALUATED.
+  EXPECT_EQ(Category(d, "V")["verdict"], "INCONCLUSIVE");
+}
+
 TEST(RoadTest, StandOnThatManeuversFailsItsStandOnEncountersOnly) {
   const std::string out = OutDir("standon");
   const Result r = RunRoadTest("scenarios/canonical.json", "standon-maneuver", out);
