@@ -149,6 +149,41 @@ class PythonVesselRoadTest(unittest.TestCase):
         self.assertEqual(own_at_100[0][2:4], ["0", "200"])
 
 
+    def test_contacts_show_their_rule_18_kind(self):
+        # The proctor sends each contact's kind and AIS navigational status in
+        # the perception: a vessel engaged in fishing whose AIS is undefined (15).
+        suite = os.path.join(self.tmp, "fishing.json")
+        with open(suite, "w") as f:
+            json.dump({"schema": "roadtest.suite/1", "name": "fishing",
+                       "evaluation": {"preset": "usv"},
+                       "scenarios": [{"id": "fishing", "time_limit_s": 30,
+                                      "vessel": {"start": {"speed_mps": 2}},
+                                      "contacts": [{"id": "c1", "kind": "fishing",
+                                                    "nav_status": 15,
+                                                    "placement": {"bearing_deg": -45,
+                                                                  "range_m": 200,
+                                                                  "relative_course_deg": 90}}]}]},
+                      f)
+        script = os.path.join(self.tmp, "kind_vessel.py")
+        with open(script, "w") as f:
+            f.write(
+                "import roadtest\n"
+                "class Lookout(roadtest.Vessel):\n"
+                "    seen = set()\n"
+                "    def on_tick(self, t):\n"
+                "        for c in t.contacts:\n"
+                "            if c.id not in self.seen:\n"
+                "                self.seen.add(c.id)\n"
+                "                print('seen', c.id, c.kind, c.nav_status, flush=True)\n"
+                "        return roadtest.HelmOrder(t.own.heading_deg, t.own.speed_mps)\n"
+                "Lookout().run(roadtest.VesselIdentity(vessel_id='py-look', length_m=5,\n"
+                "    max_speed_mps=5, max_turn_rate_dps=20))\n")
+        out = os.path.join(self.tmp, "kinds")
+        r = road_test(suite, script, out, "--tick-timeout-s", "3")
+        self.assertIn(r.returncode, (0, 1, 3), r.stdout + r.stderr)
+        self.assertIn("seen c1 fishing 15", self.vessel_log(out))
+
+
 class VesselErrors(unittest.TestCase):
     IDENTITY = dict(vessel_id="py-err", length_m=5, max_speed_mps=5, max_turn_rate_dps=20)
 
