@@ -121,6 +121,7 @@ struct EvaluatorService::Impl {
     std::map<std::pair<std::string, std::string>, evaluator::RangeBand> band;
     std::set<std::string> stale;
     std::set<std::string> unknown_kind;  // vessels whose kind this build does not know (warned)
+    std::map<std::string, evaluator::VesselKind> kinds;  // latest, of vessels not power-driven
     std::int64_t last_tick = -1;
     std::uint64_t frames = 0, missing_ticks = 0;
     bool finished = false;
@@ -254,6 +255,8 @@ struct EvaluatorService::Impl {
                          {"y", st.pos_m.y()},
                          {"hdg", st.heading_deg},
                          {"sog", st.speed_mps}});
+      if (auto k = s.kinds.find(id); k != s.kinds.end())
+        vessels.back()["kind"] = evaluator::VesselKindName(k->second);
       auto it = s.trail_t.find(id);
       if (it == s.trail_t.end() || st.t_s - it->second >= kTrailStepS) {
         s.trail_t[id] = st.t_s;
@@ -394,6 +397,10 @@ struct EvaluatorService::Impl {
     for (const auto& v : f.vessels()) {
       const evaluator::State st = idl::FromVesselStateMsg(v);
       const evaluator::VesselKind kind = KindOf(s, v);
+      if (kind != evaluator::VesselKind::kPowerDriven)
+        s.kinds[v.vessel_id()] = kind;
+      else
+        s.kinds.erase(v.vessel_id());
       s.log->Row(v.vessel_id(), st, v.vessel_type(),
                  v.length_m() > 0 ? std::optional<double>(v.length_m()) : std::nullopt, kind);
       s.feed->Offer({.id = v.vessel_id(), .type = v.vessel_type(), .length_m = v.length_m()}, st,

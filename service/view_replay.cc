@@ -87,6 +87,7 @@ json ScenarioJson(const std::string& id, const std::vector<evaluator::Track>& tr
               {"safety", config.alerts.safety_threshold_pct}}},
             {"intended", json::object()},
             {"names", json::object()},
+            {"kinds", json::object()},
             {"tracks", json::object()},
             {"encounters", json::array()}};
   double t0 = 0.0, t1 = 0.0;
@@ -95,6 +96,12 @@ json ScenarioJson(const std::string& id, const std::vector<evaluator::Track>& tr
     if (t.empty()) continue;
     s["tracks"][t.info().id] = TrackJson(t);
     if (!t.info().name.empty()) s["names"][t.info().id] = t.info().name;
+    // A vessel of another kind than power-driven at any time (Rule 18).
+    for (const evaluator::Track::KindChange& k : t.kind_changes())
+      if (k.kind != evaluator::VesselKind::kPowerDriven) {
+        s["kinds"][t.info().id] = evaluator::VesselKindName(k.kind);
+        break;
+      }
     t0 = any ? std::min(t0, t.front().t_s) : t.front().t_s;
     t1 = any ? std::max(t1, t.back().t_s) : t.back().t_s;
     any = true;

@@ -24,7 +24,7 @@
     if (!S.scenarios.has(id)) {
       S.scenarios.set(id, {
         id, index: S.scenarios.size, count: 1, vut: '', rings: null, thresholds: null,
-        intended: {}, names: {}, tracks: {}, encounters: [], alerts: [], frame: null,
+        intended: {}, names: {}, kinds: {}, tracks: {}, encounters: [], alerts: [], frame: null,
         t0: 0, t1: 0, status: 'running', timeLimit: 0,
       });
     }
@@ -44,7 +44,11 @@
     if (cls) e.className = cls;
     return e;
   }
-  function name(sc, id) { return sc.names[id] ? id + ' (' + sc.names[id] + ')' : id; }
+  // The vessel's id, its name, and its Rule 18 kind when not power-driven.
+  function name(sc, id) {
+    const n = sc.names[id] ? id + ' (' + sc.names[id] + ')' : id;
+    return sc.kinds && sc.kinds[id] ? n + ' [' + sc.kinds[id] + ']' : n;
+  }
   function utc(t) {
     if (!S.utcStart) return '';
     // To the second, as AIS reports are.
@@ -304,6 +308,7 @@
     } else if (type === 'frame') {
       const sc = scenarioOf(d.scenario);
       sc.frame = d;
+      for (const v of d.vessels) if (v.kind) sc.kinds[v.id] = v.kind;
       sc.t1 = Math.max(sc.t1, d.t);
       S.progress = d.progress;
     } else if (type === 'alert') {

@@ -238,11 +238,12 @@ TEST(ViewReplay, TracksKeepASampleASecondAndTheEnds) {
 // A run folder as `roadtest run` leaves it, reduced to what the replay reads.
 fs::path RunDir() {
   fs::path d = TempDir("run");
-  std::string csv = "time,id,x,y,heading,speed\n";
+  // c1 engaged in fishing (the observed log's kind column); own power-driven.
+  std::string csv = "time,id,x,y,heading,speed,kind\n";
   for (int k = 0; k <= 20; ++k) {
     const double t = 5.0 * k;
-    csv += std::to_string(t) + ",own,0,0,0,0\n";
-    csv += std::to_string(t) + ",c1," + std::to_string(1000.0 - 20.0 * t) + ",0,270,20\n";
+    csv += std::to_string(t) + ",own,0,0,0,0,\n";
+    csv += std::to_string(t) + ",c1," + std::to_string(1000.0 - 20.0 * t) + ",0,270,20,fishing\n";
   }
   Write(d / "observed" / "s1.csv", csv);
   json cfg = evaluator::ToJson(evaluator::Preset("ship"));
@@ -275,6 +276,7 @@ TEST(ViewReplay, ARunFolderBecomesOneScenarioPerDossierScenario) {
   EXPECT_EQ(s["rings"]["pref"], 1500.0);
   EXPECT_EQ(s["names"]["c1"], "MV Test");
   EXPECT_EQ(s["intended"]["c1"], "crossing-stand-on");
+  EXPECT_EQ(s["kinds"], (json{{"c1", "fishing"}}));  // the page shows "c1 (MV Test) [fishing]"
   EXPECT_EQ(s["t0"], 0.0);
   EXPECT_EQ(s["t1"], 100.0);
   EXPECT_EQ(s["tracks"]["c1"].size(), 21u);  // samples 5 s apart are all kept
