@@ -391,6 +391,14 @@ TEST(RoadTest, Rule18ResponsibilitiesPassAndIgnoringThemFailsCategoryVIOnly) {
   const json cd = ReadJson(canon + "/dossier.json");
   EXPECT_EQ(Category(cd, "V")["verdict"], "PASS");
   EXPECT_EQ(Category(cd, "VI")["verdict"], "NOT EVALUATED");
+
+  // The same duties written in DNV's format (ship scale): VI passes too.
+  const std::string dnv = OutDir("rule18-dnv");
+  const Result n = RunRoadTest("scenarios/dnv-responsibilities", "", dnv);
+  EXPECT_EQ(n.exit_code, 0) << n.output;
+  const json nd = ReadJson(dnv + "/dossier.json");
+  EXPECT_EQ(Category(nd, "VI")["verdict"], "PASS") << Category(nd, "VI").dump(1);
+  EXPECT_EQ(nd["scenarios"].size(), 4u);
 }
 
 // An intended role that was never met is no passed role check: the dossier

@@ -153,11 +153,12 @@ TEST(ShippedSuites, ResponsibilitiesProduceRule18RolesWhereRule15WouldNot) {
 
 TEST(ShippedSuites, DnvResponsibilitiesImportTheirNavStatus) {
   // The title codes describe the geometry between power-driven vessels:
-  // CR-SO toward a vessel engaged in fishing and HO toward a sailing vessel
-  // become give-way duties; OT-SO stays overtaken (Rule 13).
+  // CR-SO toward a vessel engaged in fishing and HO toward a vessel
+  // restricted in her ability to manoeuvre become give-way duties; OT-SO
+  // (a sailing target) and OT-GW (a NUC target) stay under Rule 13.
   const Suite suite =
       LoadSuiteFile(std::string(ROADTEST_SOURCE_DIR) + "/scenarios/dnv-responsibilities");
-  ASSERT_EQ(suite.scenarios.size(), 3u);
+  ASSERT_EQ(suite.scenarios.size(), 4u);
   std::map<VesselKind, Role> got;
   for (const Scenario& sc : suite.scenarios) {
     ASSERT_EQ(sc.contacts.size(), 1u) << sc.id;
@@ -169,7 +170,8 @@ TEST(ShippedSuites, DnvResponsibilitiesImportTheirNavStatus) {
   EXPECT_EQ(got,
             (std::map<VesselKind, Role>{{VesselKind::kFishing, Role::kGiveWay},
                                         {VesselKind::kSailing, Role::kOvertaken},
-                                        {VesselKind::kRestrictedManeuverability, Role::kGiveWay}}));
+                                        {VesselKind::kRestrictedManeuverability, Role::kGiveWay},
+                                        {VesselKind::kNotUnderCommand, Role::kOvertaking}}));
 }
 
 }  // namespace
