@@ -10,7 +10,7 @@ std::vector<ContactCheck> CheckScenario(const Scenario& scenario,
   std::vector<ContactCheck> out;
   out.reserve(scenario.contacts.size());
   for (const ContactSpec& c : scenario.contacts) {
-    ContactCheck check{.contact = c.id, .intended = c.intended_role};
+    ContactCheck check{.contact = c.id, .intended = c.intended_role, .kind = c.kind};
     evaluator::State vut = scenario.start;
     evaluator::State con = PlaceContact(c, vut);
     const evaluator::Vec2 v_vut = evaluator::VelocityOf(vut.heading_deg, vut.speed_mps);

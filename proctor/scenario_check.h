@@ -23,8 +23,9 @@
 namespace roadtest::proctor {
 
 struct ContactCheck {
-  std::string contact;                      ///< ContactSpec::id
-  std::optional<evaluator::Role> intended;  ///< ContactSpec::intended_role
+  std::string contact;                                               ///< ContactSpec::id
+  std::optional<evaluator::Role> intended;                           ///< ContactSpec::intended_role
+  evaluator::VesselKind kind = evaluator::VesselKind::kPowerDriven;  ///< ContactSpec::kind
   /// Unset: never within R_detect before the time limit on straight courses.
   std::optional<double> t_detect_s;               ///< s since the scenario started
   double range_m = 0.0;                           ///< range at t_detect_s, m

@@ -9,7 +9,9 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/number_format.h"
+#include "evaluator/evaluation.h"
 #include "evaluator/explanation.h"
+#include "evaluator/responsibility.h"
 #include "proctor/scenario.h"
 #include "proctor/scenario_check.h"
 #include "proctor/traffic_situation.h"
@@ -142,6 +144,10 @@ int RunScenarioCheck(const std::string& path, std::ostream& out, std::ostream& e
               "    %s: detected at t=%.1f s, %.0f m; predicted CPA %.1f m in %.1f s; role %s",
               c.contact.c_str(), *c.t_detect_s, c.range_m, c.cpa_m, c.tcpa_s,
               evaluator::RoleName(c.role));
+          // Toward a vessel of another kind, the rule that gives the role.
+          if (c.kind != evaluator::VesselKind::kPowerDriven && c.role != evaluator::Role::kNone)
+            out << " toward " << evaluator::VesselKindWords(c.kind) << ", "
+                << evaluator::RuleOfRole(c.role, {.contact = c.kind});
         }
         if (c.intended) out << (c.ok() ? " (as intended)" : "");
         out << "\n";

@@ -194,6 +194,21 @@ TEST_F(CliTest, ScenarioCheckPrintsCpaTcpaAndRoleAtDetection) {
       << r.out;
 }
 
+// The same meeting with a sailing vessel: Rule 14 is only between
+// power-driven vessels, so Rule 18(a)(iv) makes the VUT give way.
+TEST_F(CliTest, ScenarioCheckNamesTheRule18ClauseTowardAnotherKind) {
+  const std::string path = Temp("check.json");
+  std::string suite = CheckSuite("give-way");
+  suite.replace(suite.find(R"("id": "c1",)"), 11, R"("id": "c1", "kind": "sailing",)");
+  std::ofstream(path) << suite;
+  const Result r = Roadtest({"scenario", "check", path});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out,
+                       "c1: detected at t=75.0 s, 300 m; predicted CPA 0.0 m in 75.0 s; "
+                       "role give-way toward a sailing vessel, Rule 18(a)(iv) (as intended)"))
+      << r.out;
+}
+
 TEST_F(CliTest, ScenarioCheckExitsTwoNamingBothRolesWhenTheIntendedOneIsWrong) {
   const std::string path = Temp("check.json");
   std::ofstream(path) << CheckSuite("crossing-give-way");
