@@ -573,9 +573,12 @@ class Proctor::ScenarioRun {
     r.speed_mps(c.state.speed_mps);
     r.range_m((pos - vut_state_.pos_m).norm());
     r.true_bearing_deg(evaluator::TrueBearingDeg(vut_state_.pos_m, pos));
-    // In sight (Rules 11-18): its lights, shapes and AIS show what it is.
+    // Its AIS, and in sight its lights and shapes, show what it is.
     r.kind(idl::ToMsgKind(c.spec->kind));
     r.nav_status(static_cast<std::uint32_t>(NavStatusOf(*c.spec)));
+    // In restricted visibility a contact beyond the visibility is detected
+    // by radar only: not in sight (Rule 3(k), Rule 19(a)).
+    r.in_sight(!sc_.visibility_m || (c.state.pos_m - vut_state_.pos_m).norm() <= *sc_.visibility_m);
     return r;
   }
 

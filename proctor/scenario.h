@@ -121,8 +121,9 @@ struct Scenario {
   std::uint64_t noise_seed = 1;
   double current_set_deg = 0.0;    ///< direction the current flows toward, compass
   double current_drift_mps = 0.0;  ///< current speed
-  /// Visibility (m), carried for restricted-visibility scoring (Rule 19,
-  /// not yet scored); unset = not given.
+  /// Visibility (m): a contact farther away is perceived by radar only
+  /// (ContactReport.in_sight false); not yet scored (Rule 19). Unset = not
+  /// restricted.
   std::optional<double> visibility_m;
   std::string conditions;  ///< weather, e.g. "Foggy"; carried, not scored
   std::optional<GeoOrigin> origin;

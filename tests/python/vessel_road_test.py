@@ -151,12 +151,14 @@ class PythonVesselRoadTest(unittest.TestCase):
 
     def test_contacts_show_their_rule_18_kind(self):
         # The proctor sends each contact's kind and AIS navigational status in
-        # the perception: a vessel engaged in fishing whose AIS is undefined (15).
+        # the perception: a vessel engaged in fishing whose AIS is undefined (15),
+        # and whether it is in sight (visibility 150 m).
         suite = os.path.join(self.tmp, "fishing.json")
         with open(suite, "w") as f:
             json.dump({"schema": "roadtest.suite/1", "name": "fishing",
                        "evaluation": {"preset": "usv"},
                        "scenarios": [{"id": "fishing", "time_limit_s": 30,
+                                      "environment": {"visibility_m": 150},
                                       "vessel": {"start": {"speed_mps": 2}},
                                       "contacts": [{"id": "c1", "kind": "fishing",
                                                     "nav_status": 15,
@@ -174,14 +176,15 @@ class PythonVesselRoadTest(unittest.TestCase):
                 "        for c in t.contacts:\n"
                 "            if c.id not in self.seen:\n"
                 "                self.seen.add(c.id)\n"
-                "                print('seen', c.id, c.kind, c.nav_status, flush=True)\n"
+                "                print('seen', c.id, c.kind, c.nav_status, c.in_sight, flush=True)\n"
                 "        return roadtest.HelmOrder(t.own.heading_deg, t.own.speed_mps)\n"
                 "Lookout().run(roadtest.VesselIdentity(vessel_id='py-look', length_m=5,\n"
                 "    max_speed_mps=5, max_turn_rate_dps=20))\n")
         out = os.path.join(self.tmp, "kinds")
         r = road_test(suite, script, out, "--tick-timeout-s", "3")
         self.assertIn(r.returncode, (0, 1, 3), r.stdout + r.stderr)
-        self.assertIn("seen c1 fishing 15", self.vessel_log(out))
+        # First perceived at 200 m, beyond the 150 m visibility: by radar only.
+        self.assertIn("seen c1 fishing 15 False", self.vessel_log(out))
 
 
 class VesselErrors(unittest.TestCase):

@@ -325,9 +325,12 @@ TEST(Convert, PerceptionBecomesTickInput) {
   EXPECT_EQ(in.contacts[0].speed_mps, 2.0);
   EXPECT_EQ(in.contacts[0].range_m, 99.0);
   EXPECT_EQ(in.contacts[0].true_bearing_deg, 89.0);
-  // Not set on the wire: power-driven (0), status 0.
+  // Not set on the wire: power-driven (0), status 0, not in sight (false).
   EXPECT_EQ(in.contacts[0].kind, VesselKind::kPowerDriven);
   EXPECT_EQ(in.contacts[0].nav_status, 0);
+  EXPECT_FALSE(in.contacts[0].in_sight);
+  p.contacts()[0].in_sight(true);
+  EXPECT_TRUE(internal::ToTickInput(p).contacts[0].in_sight);
 }
 
 // The SDK's VesselKind follows the IDL's order (it is cast from the wire

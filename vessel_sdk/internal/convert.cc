@@ -222,7 +222,7 @@ TickInput ToTickInput(const msg::Perception& perception) {
                 kind <= static_cast<std::uint32_t>(VesselKind::kConstrainedByDraught)
                     ? static_cast<VesselKind>(kind)
                     : VesselKind::kPowerDriven,
-                static_cast<int>(std::min<std::uint32_t>(c.nav_status(), 15))});
+                static_cast<int>(std::min<std::uint32_t>(c.nav_status(), 15)), c.in_sight()});
   }
   return in;
 }

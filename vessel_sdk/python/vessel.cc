@@ -355,6 +355,8 @@ void BindScenarioData(py::module_& m) {
           "'restricted-maneuverability', 'not-under-command' or 'constrained-by-draught'.")
       .def_readonly("nav_status", &sdk::Contact::nav_status,
                     "AIS navigational status 0-15 (7 engaged in fishing, 15 undefined).")
+      .def_readonly("in_sight", &sdk::Contact::in_sight,
+                    "Seen (within the visibility); False = detected by radar only (Rule 19).")
       .def("__repr__", [](const sdk::Contact& c) {
         return "Contact(id='" + c.id + "', range_m=" + Fmt(c.range_m) +
                ", true_bearing_deg=" + Fmt(c.true_bearing_deg) + ")";

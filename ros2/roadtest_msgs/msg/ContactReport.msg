@@ -23,3 +23,4 @@ float64 range_m           # perceived range observer -> contact, >= 0
 float64 true_bearing_deg  # compass bearing of the contact from the observer, [0, 360)
 uint32 kind               # VESSEL_KIND_*: what the observer takes the contact for
 uint32 nav_status         # the contact's AIS navigational status 0-15 (15 = undefined)
+bool in_sight            # seen from the observer (within the visibility); false = radar only

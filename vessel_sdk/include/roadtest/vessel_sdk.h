@@ -241,6 +241,10 @@ struct Contact {
   /// using engine, 2 not under command, 7 engaged in fishing, 8 under way
   /// sailing, ..., 15 undefined).
   int nav_status = 15;
+  /// Seen from the vessel under test: within the scenario's visibility (or
+  /// visibility not restricted). false = detected by radar only, not in
+  /// sight (Rule 3(k)): Rule 19 applies, not Rules 11-18.
+  bool in_sight = true;
 };
 
 /// Everything the vessel may know at one tick.
