@@ -185,6 +185,12 @@ bool Track::InsertSorted(const State& s) {
   return true;
 }
 
+std::optional<VesselKind> Track::FirstNonPowerKind() const {
+  for (const KindChange& k : kinds_)
+    if (k.kind != VesselKind::kPowerDriven) return k.kind;
+  return std::nullopt;
+}
+
 VesselKind Track::KindAt(double t_s) const {
   if (kinds_.empty() || t_s < kinds_.front().t_s) return VesselKind::kPowerDriven;
   if (t_s >= kinds_.back().t_s) return kinds_.back().kind;

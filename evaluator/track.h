@@ -161,6 +161,9 @@ class Track {
   void SetSampleKind(double t_s, VesselKind kind);
   VesselKind KindAt(double t_s) const;
   const std::vector<KindChange>& kind_changes() const { return kinds_; }
+  /// The first kind other than power-driven the track takes; nullopt when
+  /// it is power-driven throughout (Rule 18 does not concern it).
+  std::optional<VesselKind> FirstNonPowerKind() const;
   /// Sets the kind from t_s to the next change (replacing one at t_s).
   void SetKindFrom(double t_s, VesselKind kind);
 

@@ -32,8 +32,7 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   for (auto& r : all)
     if (r.vessel == vut_id) out.encounters.push_back(std::move(r));
   for (const auto& t : log.tracks) {
-    for (const evaluator::Track::KindChange& k : t.kind_changes())
-      if (k.kind != evaluator::VesselKind::kPowerDriven) out.rule18_vessels.insert(t.info().id);
+    if (t.FirstNonPowerKind()) out.rule18_vessels.insert(t.info().id);
     auto& pts = out.tracks[t.info().id];
     const std::size_t stride = std::max<std::size_t>(1, t.size() / 400);
     auto point = [](const evaluator::State& s) {
@@ -48,8 +47,9 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
 namespace {
 
 // A scenario of the dossier with the rescored encounters in place of its own.
-reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj, ScenarioScore score) {
-  std::vector<evaluator::EncounterResult> encounters = std::move(score.encounters);
+reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
+                                   std::vector<evaluator::EncounterResult> encounters,
+                                   std::set<std::string> rule18_contacts) {
   reports::ScenarioOutcome o;
   o.scenario_id = sj.at("id").get<std::string>();
   const auto status = reports::ScenarioStatusFromName(sj.at("status").get<std::string>());
@@ -74,7 +74,7 @@ reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj, ScenarioScore score
                                                " is not a role");
       o.intended_roles[contact] = *role;
     }
-  o.rule18_contacts = std::move(score.rule18_vessels);
+  o.rule18_contacts = std::move(rule18_contacts);
   const auto& rc = sj.at("role_check");
   if (rc.contains("note")) o.role_mismatch = rc.at("note").get<std::string>();
   o.encounters = std::move(encounters);
@@ -149,7 +149,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       }
       ScenarioScore s = ScoreObservedLog(path, vut, config);
       const auto& enc = sj.at("encounters");
-      rescored.scenarios.push_back(OutcomeOf(sj, s));
+      rescored.scenarios.push_back(OutcomeOf(sj, s.encounters, s.rule18_vessels));
       if (enc.size() != s.encounters.size()) {
         diffs.push_back("scenario " + id + ": dossier has " + std::to_string(enc.size()) +
                         " encounters, rescoring gives " + std::to_string(s.encounters.size()));

@@ -97,11 +97,7 @@ json ScenarioJson(const std::string& id, const std::vector<evaluator::Track>& tr
     s["tracks"][t.info().id] = TrackJson(t);
     if (!t.info().name.empty()) s["names"][t.info().id] = t.info().name;
     // A vessel of another kind than power-driven at any time (Rule 18).
-    for (const evaluator::Track::KindChange& k : t.kind_changes())
-      if (k.kind != evaluator::VesselKind::kPowerDriven) {
-        s["kinds"][t.info().id] = evaluator::VesselKindName(k.kind);
-        break;
-      }
+    if (auto k = t.FirstNonPowerKind()) s["kinds"][t.info().id] = evaluator::VesselKindName(*k);
     t0 = any ? std::min(t0, t.front().t_s) : t.front().t_s;
     t1 = any ? std::max(t1, t.back().t_s) : t.back().t_s;
     any = true;

@@ -187,7 +187,9 @@ TEST(TrackKinds, ChangesFollowTheSamples) {
   Track t = Straight(10, 1.0);  // samples at t = 0, 1, ..., 9
   EXPECT_EQ(t.KindAt(3), K::kPowerDriven);
   EXPECT_TRUE(t.kind_changes().empty());
+  EXPECT_EQ(t.FirstNonPowerKind(), std::nullopt);
   for (int i = 0; i < 10; ++i) t.SetSampleKind(i, i < 5 ? K::kPowerDriven : K::kFishing);
+  EXPECT_EQ(t.FirstNonPowerKind(), K::kFishing);
   ASSERT_EQ(t.kind_changes().size(), 1u);  // one change, at the first fishing sample
   EXPECT_EQ(t.kind_changes()[0].t_s, 5.0);
   EXPECT_EQ(t.KindAt(4.9), K::kPowerDriven);
