@@ -104,6 +104,14 @@ foreach(f ${ROADTEST_SCENARIO_FILES})
   get_filename_component(name ${f} NAME)
   configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/${name} COPYONLY)
 endforeach()
+# The DNV-format Rule 18 situations: a directory suite (`--suite DIR`).
+file(GLOB ROADTEST_DNV_SCENARIO_FILES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/scenarios/dnv-responsibilities/*)
+foreach(f ${ROADTEST_DNV_SCENARIO_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/dnv-responsibilities/${name}
+    COPYONLY)
+endforeach()
 include(RoadtestInstall)
 if(ROADTEST_BUILD_TESTS)
   add_subdirectory(tests)

@@ -70,6 +70,9 @@ endforeach()
 foreach(f bin/roadtest bin/roadtest-full bin/roadtest-reference-vessel
           share/roadtest/profiles/development.json
           share/roadtest/profiles/certification.json share/roadtest/scenarios/canonical.json
+          share/roadtest/scenarios/responsibilities.json
+          share/roadtest/scenarios/dnv-responsibilities/fishing-crossing-from-port.json
+          share/roadtest/scenarios/dnv-responsibilities/LICENSE
           share/roadtest/docs/scoring.md lib/cmake/roadtest/roadtestConfig.cmake)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install lacks ${f}")
