@@ -18,6 +18,60 @@ namespace {
 
 using nlohmann::json;
 
+// The penalties of the rule algorithms (Alg. 4-15) and Rule 19's.
+template <typename Archive>
+void VisitRules(EvalConfig& c, Archive& a) {
+  a.Section("give_way", [&] {
+    a.Field("delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
+    a.Field("delay_shape", c.give_way.delay_shape, kRampShapeNames);
+    a.Field("turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
+    a.Field("speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
+    a.Field("non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
+    a.Field("turn_shape", c.give_way.turn_shape, kRampShapeNames);
+    a.Field("hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
+    a.Field("exempt_clear_passing", c.give_way.exempt_clear_passing);
+  });
+  a.Section("stand_on", [&] {
+    a.Field("course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
+    a.Field("course_shape", c.stand_on.course_shape, kRampShapeNames);
+    a.Field("slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
+    a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
+    a.Field("may_act_range_m", c.stand_on.may_act_range_m);
+    a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
+    a.Field("compensate_other_obligations", c.stand_on.compensate_other_obligations);
+    a.Field("speed_terms_gated_separately", c.stand_on.speed_terms_gated_separately);
+  });
+  a.Section("overtaking", [&] {
+    a.Field("bow_cross_range_m", c.overtaking.bow_cross_range_m);
+    a.Field("bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
+    a.Field("became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
+  });
+  a.Section("head_on", [&] {
+    a.Field("non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
+    a.Field("pose_function", c.head_on.pose_function, kPoseFunctionNames);
+    a.Field("pose_steering_deg", c.head_on.pose_steering_deg);
+  });
+  a.Section("crossing", [&] {
+    a.Field("pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg);
+    a.Field("pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg);
+    a.Field("pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
+    a.Field("give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
+    a.Field("port_turn_stacks_on_pass_ahead", c.crossing.port_turn_stacks_on_pass_ahead);
+  });
+  a.Section("restricted_visibility", [&] {
+    RestrictedVisibilityConfig& v = c.restricted_visibility;
+    a.Field("visibility_m", v.visibility_m);
+    a.Field("safe_speed_mps", v.safe_speed_mps);
+    a.Field("stop_decel_mps2", v.stop_decel_mps2);
+    a.Field("safe_speed_penalty_pct", v.safe_speed_penalty_pct);
+    a.Field("port_turn_penalty_pct", v.port_turn_penalty_pct);
+    a.Field("turn_toward_penalty_pct", v.turn_toward_penalty_pct);
+    a.Field("bare_steerage_mps", v.bare_steerage_mps);
+    a.Field("bare_steerage_penalty_pct", v.bare_steerage_penalty_pct);
+    a.Field("fog_signal_interval_s", v.fog_signal_interval_s);
+  });
+}
+
 // The one place that lists every key. Each archive (reader, writer) walks it.
 template <typename Archive>
 void VisitAll(EvalConfig& c, Archive& a) {
@@ -69,43 +123,7 @@ void VisitAll(EvalConfig& c, Archive& a) {
     a.Field("series_judged_by_largest_turn", c.maneuver.series_judged_by_largest_turn);
     a.Field("persist_s", c.maneuver.persist_s);
   });
-  a.Section("give_way", [&] {
-    a.Field("delay_max_penalty_pct", c.give_way.delay_max_penalty_pct);
-    a.Field("delay_shape", c.give_way.delay_shape, kRampShapeNames);
-    a.Field("turn_max_penalty_pct", c.give_way.turn_max_penalty_pct);
-    a.Field("speed_max_penalty_pct", c.give_way.speed_max_penalty_pct);
-    a.Field("non_apparent_threshold_pct", c.give_way.non_apparent_threshold_pct);
-    a.Field("turn_shape", c.give_way.turn_shape, kRampShapeNames);
-    a.Field("hindrance_penalty_pct", c.give_way.hindrance_penalty_pct);
-    a.Field("exempt_clear_passing", c.give_way.exempt_clear_passing);
-  });
-  a.Section("stand_on", [&] {
-    a.Field("course_max_penalty_pct", c.stand_on.course_max_penalty_pct);
-    a.Field("course_shape", c.stand_on.course_shape, kRampShapeNames);
-    a.Field("slowdown_max_penalty_pct", c.stand_on.slowdown_max_penalty_pct);
-    a.Field("in_extremis_range_m", c.stand_on.in_extremis_range_m);
-    a.Field("may_act_range_m", c.stand_on.may_act_range_m);
-    a.Field("port_turn_penalty_pct", c.stand_on.port_turn_penalty_pct);
-    a.Field("compensate_other_obligations", c.stand_on.compensate_other_obligations);
-    a.Field("speed_terms_gated_separately", c.stand_on.speed_terms_gated_separately);
-  });
-  a.Section("overtaking", [&] {
-    a.Field("bow_cross_range_m", c.overtaking.bow_cross_range_m);
-    a.Field("bow_cross_penalty_pct", c.overtaking.bow_cross_penalty_pct);
-    a.Field("became_crossing_penalty_pct", c.overtaking.became_crossing_penalty_pct);
-  });
-  a.Section("head_on", [&] {
-    a.Field("non_starboard_penalty_pct", c.head_on.non_starboard_penalty_pct);
-    a.Field("pose_function", c.head_on.pose_function, kPoseFunctionNames);
-    a.Field("pose_steering_deg", c.head_on.pose_steering_deg);
-  });
-  a.Section("crossing", [&] {
-    a.Field("pass_ahead_alpha_min_deg", c.crossing.pass_ahead_alpha_min_deg);
-    a.Field("pass_ahead_alpha_max_deg", c.crossing.pass_ahead_alpha_max_deg);
-    a.Field("pass_ahead_penalty_pct", c.crossing.pass_ahead_penalty_pct);
-    a.Field("give_way_port_turn_penalty_pct", c.crossing.give_way_port_turn_penalty_pct);
-    a.Field("port_turn_stacks_on_pass_ahead", c.crossing.port_turn_stacks_on_pass_ahead);
-  });
+  VisitRules(c, a);
   a.Section("ais", [&] {
     a.Field("heading_noise_deg", c.ais.heading_noise_deg);
     a.Field("speed_noise_mps", c.ais.speed_noise_mps);
@@ -278,6 +296,8 @@ EvalConfig Preset(const std::string& name) {
     c.stand_on.may_act_range_m = 50.0;
     c.overtaking.bow_cross_range_m = 50.0;
     c.alerts.max_report_age_diff_s = 2.0;
+    c.restricted_visibility.stop_decel_mps2 = 0.1;
+    c.restricted_visibility.bare_steerage_mps = 0.3;
     return c;
   }
   throw common::Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
@@ -513,7 +533,27 @@ void CheckRulesAndAlerts(const EvalConfig& c, const Checker& k) {
                              k.Num(c.maneuver.apparent_turn_deg) + ")");
 }
 
+// Rule 19 (restricted_visibility).
+void CheckRestrictedVisibility(const RestrictedVisibilityConfig& v, const Checker& k) {
+  k.NonNegative("restricted_visibility.visibility_m", v.visibility_m);
+  k.NonNegative("restricted_visibility.safe_speed_mps", v.safe_speed_mps);
+  k.Positive("restricted_visibility.stop_decel_mps2", v.stop_decel_mps2);
+  k.Percent("restricted_visibility.safe_speed_penalty_pct", v.safe_speed_penalty_pct);
+  k.Percent("restricted_visibility.port_turn_penalty_pct", v.port_turn_penalty_pct);
+  k.Percent("restricted_visibility.turn_toward_penalty_pct", v.turn_toward_penalty_pct);
+  k.NonNegative("restricted_visibility.bare_steerage_mps", v.bare_steerage_mps);
+  k.Percent("restricted_visibility.bare_steerage_penalty_pct", v.bare_steerage_penalty_pct);
+  k.Positive("restricted_visibility.fog_signal_interval_s", v.fog_signal_interval_s);
+}
+
 }  // namespace
+
+double RestrictedVisibilityConfig::SafeSpeedMps() const {
+  if (visibility_m <= 0.0) return 0.0;
+  if (safe_speed_mps > 0.0) return safe_speed_mps;
+  // Stopping distance v^2 / (2a) = visibility / 2.
+  return std::sqrt(stop_decel_mps2 * visibility_m);
+}
 
 void Validate(const EvalConfig& c, const std::string& s) {
   const Checker k(s);
@@ -522,6 +562,7 @@ void Validate(const EvalConfig& c, const std::string& s) {
   CheckSafety(c.safety, k);
   CheckManeuver(c.maneuver, k);
   CheckRulesAndAlerts(c, k);
+  CheckRestrictedVisibility(c.restricted_visibility, k);
 }
 
 }  // namespace roadtest::evaluator

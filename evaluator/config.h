@@ -243,6 +243,36 @@ struct CrossingConfig {
   bool port_turn_stacks_on_pass_ahead = false;
 };
 
+/// Rule 19, conduct of vessels in restricted visibility (Table 1 category
+/// VII; docs/scoring.md 8.9). A contact beyond visibility_m at rule entry is
+/// not in sight: own gets Role::kRestrictedVisibility toward it instead of a
+/// Rule 13-18 role.
+struct RestrictedVisibilityConfig {
+  /// The visibility, m; 0 = not restricted (Rule 19 never applies). A road
+  /// test sets it per scenario from the suite's environment.visibility_m.
+  double visibility_m = 0.0;
+  /// Rule 19(b): the safe speed, m/s; 0 = the speed from which own stops
+  /// within half the visibility at stop_decel_mps2, sqrt(a * visibility).
+  double safe_speed_mps = 0.0;
+  /// Deceleration own can hold when stopping or slowing, m/s^2 (> 0): the
+  /// derived safe speed, and the time allowed to slow down before (b) and
+  /// (e) are judged.
+  double stop_decel_mps2 = 0.02;
+  double safe_speed_penalty_pct = 50.0;   ///< (b): full at twice the safe speed
+  double port_turn_penalty_pct = 50.0;    ///< (d)(i): port for a vessel forward of the beam
+  double turn_toward_penalty_pct = 50.0;  ///< (d)(ii): toward a vessel abeam or abaft
+  /// (e): the minimum speed at which own can be kept on course, m/s (>= 0).
+  double bare_steerage_mps = 1.5;
+  double bare_steerage_penalty_pct = 50.0;  ///< (e): full when own did not slow at all
+  /// Rule 35: a fog signal at intervals of not more than this, s (> 0): a
+  /// contact within audible range (Annex III) is heard at the latest this
+  /// long after it came within it.
+  double fog_signal_interval_s = 120.0;
+
+  /// safe_speed_mps, or the derived speed. 0 when visibility is not restricted.
+  double SafeSpeedMps() const;
+};
+
 /// Real-time alert thresholds (Sect. 6.2-6.3).
 struct AlertsConfig {
   double compliance_threshold_pct = 50.0;
@@ -262,6 +292,7 @@ struct EvalConfig {
   OvertakingConfig overtaking;
   HeadOnConfig head_on;
   CrossingConfig crossing;
+  RestrictedVisibilityConfig restricted_visibility;
   AlertsConfig alerts;
   AisNoiseConfig ais;
 

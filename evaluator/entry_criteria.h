@@ -33,9 +33,13 @@ enum class Role {
   /// the hierarchy; scored as Rule 16 (Alg. 4) without Rule 15's extras.
   kGiveWay,
   kStandOn,  ///< Rule 18: the other vessel keeps out of the way; scored as Rule 17 (Alg. 9)
+  /// Rule 19: the contact is not in sight (beyond restricted_visibility.
+  /// visibility_m at rule entry); neither vessel stands on, each avoids a
+  /// close-quarters situation (Alg. 4 with Rule 19(b), (d) and (e)).
+  kRestrictedVisibility,
 };
 
-inline constexpr common::EnumNames<Role, 8> kRoleNames{{{
+inline constexpr common::EnumNames<Role, 9> kRoleNames{{{
     {Role::kNone, "none"},
     {Role::kHeadOn, "head-on"},
     {Role::kOvertaking, "overtaking"},
@@ -44,9 +48,10 @@ inline constexpr common::EnumNames<Role, 8> kRoleNames{{{
     {Role::kCrossingStandOn, "crossing-stand-on"},
     {Role::kGiveWay, "give-way"},
     {Role::kStandOn, "stand-on"},
+    {Role::kRestrictedVisibility, "restricted-visibility"},
 }}};
 /// "none", "head-on", "overtaking", "overtaken", "crossing-give-way", "crossing-stand-on",
-/// "give-way", "stand-on".
+/// "give-way", "stand-on", "restricted-visibility".
 inline const char* RoleName(Role r) { return kRoleNames.Name(r); }
 inline std::optional<Role> RoleFromName(std::string_view name) { return kRoleNames.FromName(name); }
 /// The role the contact has toward ownship when ownship has `r`.

@@ -64,7 +64,10 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
   // Between power-driven vessels a stationary vessel has no course to cross,
   // meet or overtake on: no Rule 13-17 role for either vessel (docs/scoring.md
   // 6.2); Alg. 3 keeps re-assessing, so a role follows once both are under way.
-  const bool no_role_still = !duty.applies && (own_still || contact_still);
+  // In restricted visibility a vessel under way meeting a stopped one still
+  // has Rule 19's duties (it cannot see that she is stopped).
+  const double vis = c.restricted_visibility.visibility_m;
+  const bool no_role_still = !duty.applies && vis <= 0.0 && (own_still || contact_still);
   // The frame loop asks this of every approaching pair each frame: what it
   // does not need (the CPA of a stationary pair, the pose of a pair without
   // risk) is not computed, and each velocity is computed once.
@@ -78,6 +81,10 @@ Role RoleFromStates(const State& so, const State& sc, const EvalConfig& c,
   const double r = d.norm();
   const bool closing = r > 0.0 && d.dot(vc - vo) / r < 0.0;
   if (!closing || pred.r_m > c.RiskCpaM()) return Role::kNone;  // Alg. 3 lines 2-4
+  // Rule 19 before Rules 11-18: not in sight at rule entry (docs/scoring.md 8.9).
+  if (vis > 0.0 && r > vis)
+    return own_still && contact_still ? Role::kNone : Role::kRestrictedVisibility;
+  if (!duty.applies && (own_still || contact_still)) return Role::kNone;
   if (!duty.applies) return ClassifyEncounter(PoseOf(so, sc), pred.r_m, closing, c);
   // Rule 18: Rule 13 first when both move; then only the vessel that keeps
   // out of the way has to move for a role.
@@ -105,6 +112,8 @@ std::string RuleOfRole(Role role, Kinds kinds) {
     case Role::kGiveWay:
     case Role::kStandOn:
       return "Rule " + Rule18(kinds.own, kinds.contact).clause;
+    case Role::kRestrictedVisibility:
+      return "Rule 19";
   }
   return "";
 }
@@ -255,6 +264,103 @@ void FindStandOnAction(const Track& own, const Track& contact, const EncounterRe
     // Not allowed toward this contact; perhaps toward another it stood on for.
     f->other_obligation = LicensedTowardPeer(own, *act, own_peers, c, shared);
   }
+}
+
+// The highest speed through the water of `own` over [t0, t1] (its samples
+// and the interpolated ends); 0 when it has no state there.
+double MaxSpeedMps(const Track& own, double t0, double t1) {
+  double v = 0.0;
+  TrackCursor at(own, t0);
+  const SampleTimes times(own, t0, t1);
+  for (std::size_t k = 0; k < times.size(); ++k)
+    if (const auto s = at.At(times[k])) v = std::max(v, s->speed_mps);
+  return v;
+}
+
+// Rule 19(d): the largest turn to port for a contact forward of the beam
+// (not being overtaken by own), and the largest toward a contact abeam or
+// abaft, each by the contact's bearing when the turn began. Only turns begun
+// while a close-quarters situation was developing (closing, predicted CPA
+// below R_pref) are avoiding action; a turn back to the route once clear is
+// not (docs/scoring.md 8.9).
+void FindRule19Turns(const Track& own, const Track& contact, const EncounterResult& r,
+                     const EvalConfig& c, Rule19Facts* v) {
+  auto keep = [](std::optional<Rule19Turn>* slot, const Rule19Turn& t) {
+    if (!*slot || std::abs(t.change_deg) > std::abs((*slot)->change_deg)) *slot = t;
+  };
+  for (const Turn& turn : r.maneuver.turns) {
+    if (std::abs(turn.change_deg) < c.maneuver.turn_min_step_deg) continue;
+    const auto so = own.At(turn.t_start_s), sc = contact.At(turn.t_start_s);
+    if (!so || !sc) continue;
+    if (RangeRate(*so, *sc) >= 0.0 || PredictCpa(*so, *sc).r_m >= c.ranges_m.preferred) continue;
+    const Pose p = PoseOf(*so, *sc);
+    const double bearing = common::Wrap180(p.beta_deg);
+    const Rule19Turn t{turn.t_start_s, turn.change_deg, bearing, (sc->pos_m - so->pos_m).norm()};
+    const bool forward = std::abs(bearing) < 90.0;
+    if (forward && turn.change_deg < 0.0 && ClassifyPose(p, c.entry) != Role::kOvertaking)
+      keep(&v->port_turn_forward, t);
+    if (!forward && (turn.change_deg > 0.0) == (bearing > 0.0)) keep(&v->turn_toward_abaft, t);
+  }
+}
+
+// Rule 19(e): the first time own had to reduce to bare steerage way, and
+// the speed judged against it from then to CPA.
+void FindRule19Steerage(const Track& own, const Track& contact, const EncounterResult& r,
+                        const EvalConfig& c, Rule19Facts* v) {
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  const double t0 = r.t_entry_s, t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  const double audible = FogSignalAudibleRangeM(contact.info().length_m);
+  std::optional<double> t_audible;
+  TrackCursor own_at(own, t0), contact_at(contact, t0);
+  const SampleTimes times(own, t0, t1);
+  for (std::size_t k = 0; k < times.size() && !v->steerage_t_s; ++k) {
+    const double t = times[k];
+    const auto so = own_at.At(t), sc = contact_at.At(t);
+    if (!so || !sc) continue;
+    const double range = (sc->pos_m - so->pos_m).norm();
+    if (range <= audible && !t_audible) t_audible = t;
+    if (std::abs(common::Wrap180(PoseOf(*so, *sc).beta_deg)) >= 90.0) continue;
+    const double predicted = PredictCpa(*so, *sc).r_m;
+    // Heard: within audible range for one signal interval (Rule 35).
+    const bool heard =
+        t_audible && t >= *t_audible + rv.fog_signal_interval_s && predicted < c.ranges_m.preferred;
+    const bool close = range <= c.ranges_m.preferred && predicted < c.ranges_m.minimum;
+    if (!heard && !close) continue;
+    v->steerage_t_s = t;
+    v->steerage_why =
+        heard ? Sentence(
+                    "heard the fog signal of a vessel forward of the beam (audible to %.0f m) "
+                    "with a close-quarters situation predicted (CPA %.0f m < R_pref)",
+                    audible, predicted)
+              : Sentence(
+                    "close quarters with a vessel forward of the beam not avoided (predicted "
+                    "CPA %.0f m < R_min)",
+                    predicted);
+    v->steerage_range_m = range;
+    v->steerage_v0_mps = so->speed_mps;
+  }
+  if (!v->steerage_t_s) return;
+  const double te = *v->steerage_t_s, a = rv.stop_decel_mps2;
+  v->steerage_from_s =
+      std::min(t1, te + std::max(0.0, v->steerage_v0_mps - rv.bare_steerage_mps) / a);
+  v->steerage_ideal_mps =
+      std::max(rv.bare_steerage_mps, v->steerage_v0_mps - a * (v->steerage_from_s - te));
+  v->steerage_judged_mps = MaxSpeedMps(own, v->steerage_from_s, t1);
+}
+
+// Rule 19 (Role::kRestrictedVisibility): the facts of Rule19Facts.
+void FollowRestrictedVisibility(const Track& own, const Track& contact, const EncounterResult& r,
+                                const EvalConfig& c, EncounterFacts* f) {
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  Rule19Facts& v = f->rule19;
+  v.visibility_m = rv.visibility_m;
+  v.safe_speed_mps = rv.SafeSpeedMps();
+  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  v.judged_from_s = std::min(
+      t1, r.t_entry_s + std::max(0.0, r.maneuver.v0_mps - v.safe_speed_mps) / rv.stop_decel_mps2);
+  v.judged_speed_mps = MaxSpeedMps(own, v.judged_from_s, t1);
+  FindRule19Turns(own, contact, r, c, &v);
+  FindRule19Steerage(own, contact, r, c, &v);
 }
 
 // The overtaking vessel's track relative to the overtaken one (Alg. 12):
@@ -454,6 +560,7 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   if (IsStandOn(r.role))
     FindStandOnAction(own, contact, r, duties.own, duties.own_stand_on, c, shared, &f);
   if (r.role == Role::kOvertaking) FollowOvertaking(own, contact, w, r, c, &f);
+  if (r.role == Role::kRestrictedVisibility) FollowRestrictedVisibility(own, contact, r, c, &f);
 
   const RuleScore score = ScoreRule(f, c);
   r.compliance_pct = score.compliance_pct;

@@ -283,7 +283,109 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
                        kPoseFunctionNames.Name(c.head_on.pose_function)));
 }
 
+// Rule 19(b): the highest speed after the slowing allowance against the safe speed.
+void PenalizeUnsafeSpeed(const Rule19Facts& v, const EvalConfig& c, Score* s) {
+  const double tol = c.maneuver.min_speed_change_mps;
+  if (v.safe_speed_mps <= 0.0 || v.judged_speed_mps <= v.safe_speed_mps + tol) return;
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  const double frac = std::clamp((v.judged_speed_mps - v.safe_speed_mps) / v.safe_speed_mps, 0.0,
+                                 1.0);  // full at twice the safe speed
+  const double p = rv.safe_speed_penalty_pct / 100.0 * frac;
+  const std::string basis = rv.safe_speed_mps > 0.0
+                                ? std::string("restricted_visibility.safe_speed_mps")
+                                : Sentence("stopping within half the visibility at %s m/s^2",
+                                           common::FormatNumber(rv.stop_decel_mps2).c_str());
+  s->Factor("safe-speed-19b", p,
+            Sentence("Rule 19(b): up to %.2f m/s from t=%.0f s to CPA, above the safe speed %.2f "
+                     "m/s for a visibility of %.0f m (%s): penalty %.1f %%",
+                     v.judged_speed_mps, v.judged_from_s, v.safe_speed_mps, v.visibility_m,
+                     basis.c_str(), 100.0 * p));
+}
+
+// Rule 19(d)(i) and (ii): the direction of the alterations of course.
+void PenalizeRule19Turns(const Rule19Facts& v, const EvalConfig& c, Score* s) {
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  if (const auto& t = v.port_turn_forward) {
+    s->Factor("port-turn-19d-i", rv.port_turn_penalty_pct / 100.0,
+              Sentence("Rule 19(d)(i): turned %.1f deg to port at t=%.0f s for a vessel forward "
+                       "of the beam (bearing %.0f deg relative, %.0f m) that was not being "
+                       "overtaken: penalty %.1f %%",
+                       std::abs(t->change_deg), t->t_s, t->bearing_deg, t->range_m,
+                       rv.port_turn_penalty_pct));
+  }
+  if (const auto& t = v.turn_toward_abaft) {
+    s->Factor("turn-toward-19d-ii", rv.turn_toward_penalty_pct / 100.0,
+              Sentence("Rule 19(d)(ii): turned %.1f deg to %s at t=%.0f s, toward a vessel %s the "
+                       "beam (bearing %.0f deg relative, %.0f m): penalty %.1f %%",
+                       std::abs(t->change_deg), Side(t->change_deg), t->t_s,
+                       std::abs(std::abs(t->bearing_deg) - 90.0) < 1.0 ? "abeam, at" : "abaft",
+                       t->bearing_deg, t->range_m, rv.turn_toward_penalty_pct));
+  }
+}
+
+// Rule 19(e): down to bare steerage way until past the danger (CPA).
+void PenalizeSteerageWay(const Rule19Facts& v, const EvalConfig& c, Score* s) {
+  if (!v.steerage_t_s) return;
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  const double tol = c.maneuver.min_speed_change_mps;
+  const std::string when = Sentence("%s at t=%.0f s (%.0f m, %.2f m/s)", v.steerage_why.c_str(),
+                                    *v.steerage_t_s, v.steerage_range_m, v.steerage_v0_mps);
+  if (v.steerage_judged_mps <= v.steerage_ideal_mps + tol) {
+    s->Note("bare-steerage-19e",
+            Sentence("Rule 19(e): %s; kept to %.2f m/s or less from t=%.0f s to CPA (bare "
+                     "steerage way %.2f m/s)",
+                     when.c_str(), v.steerage_judged_mps, v.steerage_from_s, rv.bare_steerage_mps));
+    return;
+  }
+  // 1 = as fast as when the duty began; 0 = at the speed it should be down to.
+  const double span = std::max(v.steerage_v0_mps - v.steerage_ideal_mps, rv.bare_steerage_mps);
+  const double frac =
+      span > 0.0 ? std::clamp((v.steerage_judged_mps - v.steerage_ideal_mps) / span, 0.0, 1.0)
+                 : 1.0;
+  const double p = rv.bare_steerage_penalty_pct / 100.0 * frac;
+  s->Factor(
+      "bare-steerage-19e", p,
+      Sentence("Rule 19(e): %s; up to %.2f m/s from t=%.0f s to CPA, where %.2f m/s was due "
+               "(bare steerage way %.2f m/s, slowing at %s m/s^2): penalty %.1f %%",
+               when.c_str(), v.steerage_judged_mps, v.steerage_from_s, v.steerage_ideal_mps,
+               rv.bare_steerage_mps, common::FormatNumber(rv.stop_decel_mps2).c_str(), 100.0 * p));
+}
+
+// Rule 19: Alg. 4's safety, delay and apparent-action terms for the
+// avoiding action of (d), without hindrance (no vessel stands on), and the
+// clauses (b), (d)(i), (d)(ii) and (e).
+void RestrictedVisibility(const EncounterFacts& f, const EvalConfig& c, Score* s) {
+  const Rule19Facts& v = f.rule19;
+  s->Note("rule-19",
+          Sentence("Rule 19: not in sight at rule entry (%.0f m, visibility %.0f m): neither "
+                   "vessel stands on; each avoids a close-quarters situation by her own action",
+                   f.r_detect_m, v.visibility_m));
+  FoldSafety(f, s);
+  if (f.own.stationary) {
+    s->Note("stationary",
+            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
+                     f.own.v0_mps));
+    return;
+  }
+  PenalizeUnsafeSpeed(v, c, s);
+  if (!ExemptClearPassing(f, c, s)) {
+    PenalizeDelay(f, c, s);
+    PenalizeNonApparent(f, c, /*course_only=*/false, s);
+  }
+  PenalizeRule19Turns(v, c, s);
+  PenalizeSteerageWay(v, c, s);
+}
+
 }  // namespace
+
+double FogSignalAudibleRangeM(std::optional<double> length_m) {
+  constexpr double kNmi = 1852.0;
+  const double l = length_m.value_or(0.0);
+  if (l >= 200.0) return 2.0 * kNmi;
+  if (l >= 75.0) return 1.5 * kNmi;
+  if (l >= 20.0) return 1.0 * kNmi;
+  return 0.5 * kNmi;
+}
 
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
                      RampShape shape) {
@@ -424,6 +526,9 @@ RuleScore ScoreRule(const EncounterFacts& f, const EvalConfig& c) {
       StandOn(f, c, &s);
       break;
     }
+    case Role::kRestrictedVisibility:
+      RestrictedVisibility(f, c, &s);
+      break;
     case Role::kNone:
       break;
   }

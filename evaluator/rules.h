@@ -30,6 +30,52 @@ namespace roadtest::evaluator {
 /// acting, or (b) in extremis.
 enum class StandOnLicence { kNone, kGiveWayNotActing, kInExtremis };
 
+/// A turn of own judged under Rule 19(d): when it began, its signed size
+/// (+ = starboard), and the contact's relative bearing (signed, [-180, 180),
+/// + = starboard) and range then.
+struct Rule19Turn {
+  double t_s = 0.0;
+  double change_deg = 0.0;
+  double bearing_deg = 0.0;
+  double range_m = 0.0;
+};
+
+/// What Rule 19 (Role::kRestrictedVisibility) is judged on, measured from
+/// own's track (evaluation.cc; docs/scoring.md 8.9). Speeds are through the
+/// water, m/s.
+struct Rule19Facts {
+  double visibility_m = 0.0;
+  double safe_speed_mps = 0.0;  ///< RestrictedVisibilityConfig::SafeSpeedMps
+  /// (b): the highest speed from judged_from_s (rule entry plus the time to
+  /// slow from the speed then to the safe speed) to CPA.
+  double judged_speed_mps = 0.0;
+  double judged_from_s = 0.0;
+  /// (d)(i): the largest turn to port begun while the contact bore forward
+  /// of the beam and own was not overtaking it. (d)(ii): the largest turn
+  /// toward the contact's side begun while it bore abeam or abaft the beam.
+  std::optional<Rule19Turn> port_turn_forward;
+  std::optional<Rule19Turn> turn_toward_abaft;
+  /// (e): when own had to reduce to bare steerage way (the fog signal of a
+  /// contact forward of the beam heard, or close quarters with it not
+  /// avoided; either with a close-quarters situation still predicted), why
+  /// in words, the range and own's speed then. Unset: (e) never applied.
+  std::optional<double> steerage_t_s;
+  std::string steerage_why;
+  double steerage_range_m = 0.0;
+  double steerage_v0_mps = 0.0;
+  /// (e): the speed own should be down to by steerage_from_s (the time it
+  /// takes at stop_decel_mps2, at most CPA) and the highest speed from then
+  /// to CPA.
+  double steerage_from_s = 0.0;
+  double steerage_ideal_mps = 0.0;
+  double steerage_judged_mps = 0.0;
+};
+
+/// Annex III 1(c): the audible range of a whistle of a vessel of length
+/// `length_m`, m: 2 nmi from 200 m, 1.5 nmi from 75 m, 1 nmi from 20 m, else
+/// 0.5 nmi (also when the length is unknown: heard latest, never blamed early).
+double FogSignalAudibleRangeM(std::optional<double> length_m);
+
 struct EncounterFacts {
   Role role = Role::kNone;
   /// Own's and the contact's kinds at rule entry (Rule 18, responsibility.h):
@@ -74,6 +120,8 @@ struct EncounterFacts {
   /// when own took its evasive action (Alg. 9 line 6, Sect. 4.3), in words.
   /// Empty when none.
   std::string other_obligation;
+  /// Role::kRestrictedVisibility only.
+  Rule19Facts rule19;
 };
 
 struct RuleScore {

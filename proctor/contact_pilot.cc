@@ -55,14 +55,17 @@ HelmOrder ContactPilot::Decide(const evaluator::State& self, const evaluator::St
         role_ = evaluator::RoleFromStates(
             self, vut, config_, nullptr,
             {.own = spec_.kind, .contact = evaluator::VesselKind::kPowerDriven});
-        if (evaluator::IsGiveWay(role_) || role_ == evaluator::Role::kHeadOn) {
+        const bool fog = role_ == evaluator::Role::kRestrictedVisibility;
+        if (evaluator::IsGiveWay(role_) || role_ == evaluator::Role::kHeadOn || fog) {
           avoiding_ = true;
-          // One apparent turn: to starboard (Rules 14, 15); an overtaking
-          // vessel may pass either side and turns away from the other.
+          // One apparent turn: to starboard (Rules 14, 15, 19(d)(i)); an
+          // overtaking vessel may pass either side and turns away from the
+          // other, as does one in fog with the VUT abaft the beam (19(d)(ii)).
           double turn = 40.0;
-          if (role_ == evaluator::Role::kOvertaking &&
-              evaluator::RelativeBearingDeg(self, vut) < 180.0)
-            turn = -40.0;
+          const double rb0 = evaluator::RelativeBearingDeg(self, vut);
+          const bool away =
+              role_ == evaluator::Role::kOvertaking || (fog && rb0 > 90.0 && rb0 < 270.0);
+          if (away && rb0 < 180.0) turn = -40.0;
           order_.heading_deg = common::Wrap360(start_.heading_deg + turn);
         }
       }

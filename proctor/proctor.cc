@@ -235,7 +235,7 @@ class Proctor::ScenarioRun {
         o_(proctor.options_),
         suite_(suite),
         sc_(suite.scenarios[index]),
-        cfg_(suite.config),
+        cfg_(ScenarioConfig(suite.config, suite.scenarios[index])),
         index_(index),
         so_(*suite_outcome),
         events_(o_.out_dir + "/events-" + sc_.id + ".jsonl") {
@@ -427,6 +427,7 @@ class Proctor::ScenarioRun {
     ev.minimum_m(cfg_.ranges_m.minimum);
     ev.near_miss_m(cfg_.ranges_m.near_miss);
     ev.collision_m(cfg_.ranges_m.collision);
+    ev.visibility_m(cfg_.restricted_visibility.visibility_m);
     a.evaluation(ev);
     msg::Route r;
     for (const auto& w : sc_.route_m) {
@@ -789,8 +790,8 @@ class Proctor::ScenarioRun {
   const ProctorOptions& o_;
   const Suite& suite_;
   const Scenario& sc_;
-  const evaluator::EvalConfig& cfg_;
-  std::string refused_;  // why a Join was refused, for the outcome
+  const evaluator::EvalConfig cfg_;  // the suite's, with this scenario's visibility
+  std::string refused_;              // why a Join was refused, for the outcome
   const std::size_t index_;
   SuiteOutcome& so_;
   const Clock::time_point wall0_ = Clock::now();

@@ -164,7 +164,8 @@ evaluator::Role RoleOf(Obj& o, const std::string& key, const std::string& name) 
   if (!r)
     o.Fail("scenario.606", o.Key(key) + " = \"" + name +
                                "\" must be one of head-on, overtaking, overtaken, "
-                               "crossing-give-way, crossing-stand-on, give-way, stand-on, none");
+                               "crossing-give-way, crossing-stand-on, give-way, stand-on, "
+                               "restricted-visibility, none");
   return *r;
 }
 
@@ -686,6 +687,12 @@ std::optional<double> CollisionCourseDeg(const evaluator::State& vut,
   const evaluator::Vec2 v = across + a * d;
   if (v.norm() <= 1e-12) return std::nullopt;
   return evaluator::TrueBearingDeg({0.0, 0.0}, v);
+}
+
+evaluator::EvalConfig ScenarioConfig(const evaluator::EvalConfig& suite_config, const Scenario& s) {
+  evaluator::EvalConfig c = suite_config;
+  if (s.visibility_m) c.restricted_visibility.visibility_m = *s.visibility_m;
+  return c;
 }
 
 evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut) {

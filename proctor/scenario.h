@@ -174,6 +174,12 @@ nlohmann::json ScenarioToJson(const Scenario& s);
 std::optional<double> CollisionCourseDeg(const evaluator::State& vut,
                                          const evaluator::Vec2& contact_pos_m, double speed_mps);
 
+/// The configuration scenario `s` is judged with: the suite's, with the
+/// scenario's environment.visibility_m, when it sets one, as
+/// restricted_visibility.visibility_m, so that Rule 19 applies to contacts
+/// beyond it. The proctor, `scenario check` and the evaluator do the same.
+evaluator::EvalConfig ScenarioConfig(const evaluator::EvalConfig& suite_config, const Scenario& s);
+
 /// A contact's start state given the VUT's actual start state.
 evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut_start);
 

@@ -6,7 +6,8 @@
 namespace roadtest::proctor {
 
 std::vector<ContactCheck> CheckScenario(const Scenario& scenario,
-                                        const evaluator::EvalConfig& config) {
+                                        const evaluator::EvalConfig& suite_config) {
+  const evaluator::EvalConfig config = ScenarioConfig(suite_config, scenario);
   std::vector<ContactCheck> out;
   out.reserve(scenario.contacts.size());
   for (const ContactSpec& c : scenario.contacts) {

@@ -210,6 +210,7 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
          {"intended_role",
           s.intended_role ? json(evaluator::RoleName(*s.intended_role)) : json(nullptr)},
          {"intended_roles", intended},
+         {"visibility_m", s.visibility_m ? json(*s.visibility_m) : json(nullptr)},
          {"role_check", role_check},
          {"proctor", in.proctor_stats.count(s.scenario_id) ? in.proctor_stats.at(s.scenario_id)
                                                            : json(nullptr)},

@@ -152,9 +152,9 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
   r.CheckUnknown();
   if (unexercised) {
     const std::string u = r.String("unexercised", *unexercised);
-    if (c != Category::kV && c != Category::kVI)
-      r.Fail("profile.507",
-             r.Path("unexercised") + " is only for categories V and VI (judged from encounters)");
+    if (c != Category::kV && c != Category::kVI && c != Category::kVII)
+      r.Fail("profile.507", r.Path("unexercised") +
+                                " is only for categories V, VI and VII (judged from encounters)");
     if (u != "inconclusive" && u != "not-evaluated")
       r.Fail("profile.505", r.Path("unexercised") + " = \"" + u +
                                 "\" must be \"inconclusive\" or \"not-evaluated\"");
@@ -183,6 +183,7 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
 
 std::vector<evaluator::Role> CoverageRolesOf(Category c) {
   if (c == Category::kVI) return {kRule18CoverageRoles.begin(), kRule18CoverageRoles.end()};
+  if (c == Category::kVII) return {kRule19CoverageRoles.begin(), kRule19CoverageRoles.end()};
   return {kCoverageRoles.begin(), kCoverageRoles.end()};
 }
 

@@ -50,8 +50,11 @@ inline constexpr std::array<evaluator::Role, 5> kCoverageRoles = {
 inline constexpr std::array<evaluator::Role, 4> kRule18CoverageRoles = {
     evaluator::Role::kGiveWay, evaluator::Role::kStandOn, evaluator::Role::kOvertaking,
     evaluator::Role::kOvertaken};
+/// The role coverage counts in category VII (Rule 19).
+inline constexpr std::array<evaluator::Role, 1> kRule19CoverageRoles = {
+    evaluator::Role::kRestrictedVisibility};
 /// The roles a category's coverage may name: kRule18CoverageRoles for VI,
-/// kCoverageRoles for every other.
+/// kRule19CoverageRoles for VII, kCoverageRoles for every other.
 std::vector<evaluator::Role> CoverageRolesOf(Category c);
 
 /// Thresholds of one category. nullopt = not checked.
@@ -74,7 +77,7 @@ struct CategoryProfile {
   /// Coverage: at least this many scored encounters per role; roles absent
   /// from the map are not checked. Counts >= 0.
   std::map<evaluator::Role, int> min_encounters;
-  /// V and VI only (key "unexercised"): what the category is when the run
+  /// V, VI and VII only (key "unexercised"): what the category is when the run
   /// has no encounter at all that is evidence for it. false ("inconclusive",
   /// the default): INCONCLUSIVE; true ("not-evaluated"): NOT EVALUATED, with
   /// the reason, so a suite of power-driven encounters only says nothing

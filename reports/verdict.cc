@@ -38,27 +38,38 @@ void FillReasons(CategoryVerdict* v) {
       if (c.outcome == want) v->reasons.push_back(c.sentence);
 }
 
-// Whether an encounter is evidence for category `c`: VI takes those between
-// vessels Rule 18 applies to (not both power-driven), V the others, XI all.
-// When the profile does not evaluate VI, V takes every encounter: none is
-// left out of the verdict.
-bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r, bool vi_evaluated) {
-  const bool rule18 = evaluator::Rule18(r.kinds.own, r.kinds.contact).applies;
-  if (c == Category::kVI) return rule18;
-  if (c == Category::kV) return !rule18 || !vi_evaluated;
-  return true;
+// Which of the categories judged from encounters the profile evaluates.
+struct Judged {
+  bool vi = true, vii = true;
+  explicit Judged(const Profile& p)
+      : vi(p.At(Category::kVI).evaluated), vii(p.At(Category::kVII).evaluated) {}
+};
+
+// The category an encounter is evidence for: VII for Rule 19 (not in sight),
+// VI between vessels Rule 18 applies to (not both power-driven), V the
+// others. A category the profile does not evaluate leaves its encounters to
+// V: none is left out of the verdict.
+Category HomeOf(const evaluator::EncounterResult& r, const Judged& judged) {
+  if (r.role == evaluator::Role::kRestrictedVisibility && judged.vii) return Category::kVII;
+  if (judged.vi && evaluator::Rule18(r.kinds.own, r.kinds.contact).applies) return Category::kVI;
+  return Category::kV;
+}
+
+// XI takes every encounter.
+bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r, const Judged& judged) {
+  return c == Category::kXI || HomeOf(r, judged) == c;
 }
 
 // The encounters of the run that are evidence for `c`, with their classes;
 // scores count only for complete encounters of completed scenarios.
 std::vector<EncounterRef> Evidence(const RunDescription& run, const evaluator::EvalConfig& config,
-                                   Category c, bool vi_evaluated) {
+                                   Category c, const Judged& judged) {
   std::vector<EncounterRef> refs;
   for (std::size_t i = 0; i < run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
       const evaluator::EncounterResult& r = s.encounters[j];
-      if (!IsEvidenceFor(c, r, vi_evaluated)) continue;
+      if (!IsEvidenceFor(c, r, judged)) continue;
       refs.push_back({.scenario = i,
                       .encounter = j,
                       .scored = s.status == ScenarioStatus::kCompleted && r.complete,
@@ -79,6 +90,7 @@ CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& 
   if (c == Category::kXI) {
     for (evaluator::Role role : kCoverageRoles) st.coverage[role] = 0;
     for (evaluator::Role role : kRule18CoverageRoles) st.coverage[role] = 0;
+    for (evaluator::Role role : kRule19CoverageRoles) st.coverage[role] = 0;
   } else {
     for (evaluator::Role role : CoverageRolesOf(c)) st.coverage[role] = 0;
   }
@@ -270,14 +282,29 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
 }
 
 // Whether the intended role `r` toward `contact` of scenario `s` is evidence
-// for category `c` (VI: give-way, stand-on, or any role toward a contact of
-// another kind than power-driven; V: any other rule role).
+// for category `c` (VII: restricted-visibility; VI: give-way, stand-on, or
+// any other role toward a contact of another kind than power-driven; V: any
+// other rule role).
 bool IntendedFor(const ScenarioOutcome& s, const std::string& contact, evaluator::Role r,
                  Category c) {
   if (r == evaluator::Role::kNone) return false;
+  if (r == evaluator::Role::kRestrictedVisibility) return c == Category::kVII;
   const bool rule18 = r == evaluator::Role::kGiveWay || r == evaluator::Role::kStandOn ||
                       s.rule18_contacts.count(contact) > 0;
+  if (c == Category::kVII) return false;
   return c == Category::kVI ? rule18 : !rule18;
+}
+
+// The words for a category judged from encounters whose evidence is missing.
+std::string NoEvidenceWords(Category c) {
+  switch (c) {
+    case Category::kVI:
+      return "encounter of the vessel under test with a vessel other than power-driven (Rule 18)";
+    case Category::kVII:
+      return "encounter of the vessel under test with a vessel not in sight (Rule 19)";
+    default:
+      return "encounter of the vessel under test between power-driven vessels";
+  }
 }
 
 // The intended roles of `s` by contact: intended_roles, or for outcomes that
@@ -309,17 +336,13 @@ bool Unexercised(const RunDescription& run, Category c, const CategoryVerdict& v
 
 // Category V from the encounters: every check in a fixed order (the order the reports show).
 CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const CategoryProfile& cp,
-                                bool vi_evaluated, const evaluator::EvalConfig& config) {
+                                const Judged& judged, const evaluator::EvalConfig& config) {
   CategoryVerdict v;
-  v.evidence = Evidence(run, config, c, vi_evaluated);
+  v.evidence = Evidence(run, config, c, judged);
   v.stats = Stats(run, v.evidence, c);
   if (Unexercised(run, c, v, cp)) {
     v.verdict = Verdict::kNotEvaluated;
-    v.reasons.push_back(c == Category::kVI
-                            ? "not exercised: no encounter of the vessel under test with a vessel "
-                              "other than power-driven (Rule 18) in this run"
-                            : "not exercised: no encounter of the vessel under test between "
-                              "power-driven vessels in this run");
+    v.reasons.push_back("not exercised: no " + NoEvidenceWords(c) + " in this run");
     return v;
   }
   const CategoryThresholds& t = cp.thresholds;
@@ -328,10 +351,9 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const Cat
   if (v.stats.scored == 0)
     checks.push_back({"evidence",
                       Verdict::kInconclusive,
-                      c == Category::kVI
-                          ? "no scored encounter of the vessel under test with a vessel other "
-                            "than power-driven (Rule 18)"
-                          : "no scored encounter of the vessel under test",
+                      c == Category::kV
+                          ? std::string("no scored encounter of the vessel under test")
+                          : "no scored " + NoEvidenceWords(c),
                       {}});
   if (t.min_mean_compliance_pct) MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, &checks);
   if (t.min_encounter_compliance_pct)
@@ -391,8 +413,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
     if (!cp.evaluated) {
       v.verdict = Verdict::kNotEvaluated;
       v.reasons.push_back("not evaluated by profile " + profile.name);
-    } else if (c == Category::kV || c == Category::kVI) {
-      v = JudgeEncounters(run, c, cp, profile.At(Category::kVI).evaluated, config);
+    } else if (c == Category::kV || c == Category::kVI || c == Category::kVII) {
+      v = JudgeEncounters(run, c, cp, Judged(profile), config);
     } else if (c != Category::kXI) {
       v.verdict = Verdict::kInconclusive;
       v.checks.push_back(
@@ -408,7 +430,7 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
   // XI: the whole run.
   CategoryVerdict& xi = out.categories[static_cast<std::size_t>(Category::kXI)];
   if (profile.At(Category::kXI).evaluated) {
-    xi.evidence = Evidence(run, config, Category::kXI, true);
+    xi.evidence = Evidence(run, config, Category::kXI, Judged(profile));
     xi.stats = Stats(run, xi.evidence, Category::kXI);
     bool any = false, exercised = false;
     for (Category c : kAllCategories) {

@@ -77,6 +77,10 @@ struct ScenarioOutcome {
   /// Contacts of a kind other than power-driven at any time (the observed
   /// log's kinds): an intended role toward one of them is a Rule 18 (VI) one.
   std::set<std::string> rule18_contacts;
+  /// The scenario's visibility, m, when restricted (Rule 19 applied to
+  /// contacts beyond it: restricted_visibility.visibility_m); nullopt = not
+  /// restricted. The rescore judges the scenario with it.
+  std::optional<double> visibility_m;
   ScenarioStatus status = ScenarioStatus::kCompleted;
   std::string reason;  ///< why not completed; empty when completed
   /// Set when the evaluated role differs from the intended one, e.g.

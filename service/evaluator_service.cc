@@ -111,6 +111,8 @@ struct EvaluatorService::Impl {
     std::string id;
     std::uint32_t index = 0, count = 1;
     std::map<std::string, evaluator::Role> intended;
+    /// Restricted visibility from the proctor's Assignment (Rule 19).
+    std::optional<double> visibility_m;
     std::string path;
     std::optional<evaluator::io::TrackCsvWriter> log;
     std::unique_ptr<evaluator::EncounterEngine> live;
@@ -362,14 +364,27 @@ struct EvaluatorService::Impl {
     s->id = id;
     s->path = o.out_dir + "/observed/" + id + ".csv";
     s->log.emplace(s->path);
-    Scenario* raw = s.get();
-    s->live = std::make_unique<evaluator::EncounterEngine>(
-        config, [this, raw](evaluator::EncounterResult&& r) { OnLiveResult(*raw, r); },
-        evaluator::EncounterEngine::Options{.time_ordered = true});
-    s->feed =
-        std::make_unique<evaluator::LiveFeed>(s->live.get(), config.alerts.max_report_age_diff_s);
     scenarios.push_back(std::move(s));
     return *scenarios.back();
+  }
+
+  // The configuration scenario `s` is judged with: the profile's, with the
+  // visibility the proctor assigned (proctor::ScenarioConfig).
+  evaluator::EvalConfig ConfigFor(const Scenario& s) const {
+    evaluator::EvalConfig c = config;
+    if (s.visibility_m) c.restricted_visibility.visibility_m = *s.visibility_m;
+    return c;
+  }
+
+  // The live engine, started at the scenario's first frame: by then its
+  // Assignment (sent before the first tick) has told the visibility.
+  void StartLive(Scenario& s) {
+    Scenario* raw = &s;
+    s.live = std::make_unique<evaluator::EncounterEngine>(
+        ConfigFor(s), [this, raw](evaluator::EncounterResult&& r) { OnLiveResult(*raw, r); },
+        evaluator::EncounterEngine::Options{.time_ordered = true});
+    s.feed =
+        std::make_unique<evaluator::LiveFeed>(s.live.get(), config.alerts.max_report_age_diff_s);
   }
 
   // A vessel's kind in a truth frame (Rule 18). A value this build does not
@@ -388,6 +403,7 @@ struct EvaluatorService::Impl {
   void OnFrame(const msg::TruthFrame& f) {
     Scenario& s = Open(f.scenario_id());
     if (s.finished) return;
+    if (!s.live) StartLive(s);
     ++s.frames;
     const auto tick = static_cast<std::int64_t>(f.tick());
     if (tick > s.last_tick + 1)
@@ -428,7 +444,7 @@ struct EvaluatorService::Impl {
       s.log->Close();
       s.log.reset();
     }
-    s.feed->Finish();
+    if (s.feed) s.feed->Finish();
     if (view && s.viewed) {
       FlushTrail(s);
       view->Event("scenario_end", {{"id", s.id}, {"outcome", outcome}, {"reason", reason}});
@@ -477,7 +493,7 @@ struct EvaluatorService::Impl {
       Finish(s, s.outcome, s.reason);
       spdlog::info("scenario {} ({}/{}): {}{}, {} frames observed{}", s.id, s.index + 1, s.count,
                    s.outcome, s.reason.empty() ? "" : " - " + s.reason, s.frames,
-                   s.feed->late() == 0
+                   !s.feed || s.feed->late() == 0
                        ? std::string()
                        : evaluator::Sentence(", %zu reports more than %.1f s late left out of the "
                                              "live analysis (the log has them)",
@@ -525,6 +541,15 @@ struct EvaluatorService::Impl {
         truth_mode = as.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED ? "self-reported"
                                                                       : "proctor-simulated";
         if (vut_id.empty()) vut_id = as.vessel_id();  // the proctor's binding
+        if (as.evaluation().visibility_m() > 0.0) {
+          Scenario& s = Open(as.scenario_id());
+          if (s.live && s.visibility_m != as.evaluation().visibility_m())
+            spdlog::warn(
+                "scenario {}: its visibility ({} m) came after its first frame; the live "
+                "results ignore it, the dossier does not",
+                s.id, as.evaluation().visibility_m());
+          s.visibility_m = as.evaluation().visibility_m();
+        }
       }
     TakeJoins();  // names the assigned vessel once both are known
     msg::TruthFrame f;
@@ -537,9 +562,10 @@ struct EvaluatorService::Impl {
 
   // The scenario as the dossier records it: scored from the observed log.
   reports::ScenarioOutcome Outcome(const Scenario& s, ScenarioScore* score) const {
-    *score = ScoreObservedLog(s.path, vut_id, config);
+    *score = ScoreObservedLog(s.path, vut_id, ConfigFor(s));
     reports::ScenarioOutcome so;
     so.scenario_id = s.id;
+    so.visibility_m = s.visibility_m;
     so.rule18_contacts = score->rule18_vessels;
     for (const auto& [contact, role] : s.intended) {
       if (!so.intended_role) so.intended_role = role;

@@ -46,6 +46,18 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
 
 namespace {
 
+// The scenario's restricted visibility as the dossier records it (absent or
+// null: not restricted). Throws dossier.542 for anything but a number > 0.
+std::optional<double> VisibilityOf(const nlohmann::json& sj) {
+  if (!sj.contains("visibility_m") || sj.at("visibility_m").is_null()) return std::nullopt;
+  const nlohmann::json& v = sj.at("visibility_m");
+  if (!v.is_number() || !(v.get<double>() > 0.0))
+    throw common::Error("dossier.542", "dossier scenario " + sj.at("id").get<std::string>() +
+                                           ": visibility_m " + v.dump() +
+                                           " must be a number > 0 or null");
+  return v.get<double>();
+}
+
 // A scenario of the dossier with the rescored encounters in place of its own.
 reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
                                    std::vector<evaluator::EncounterResult> encounters,
@@ -75,6 +87,7 @@ reports::ScenarioOutcome OutcomeOf(const nlohmann::json& sj,
       o.intended_roles[contact] = *role;
     }
   o.rule18_contacts = std::move(rule18_contacts);
+  o.visibility_m = VisibilityOf(sj);
   const auto& rc = sj.at("role_check");
   if (rc.contains("note")) o.role_mismatch = rc.at("note").get<std::string>();
   o.encounters = std::move(encounters);
@@ -147,7 +160,10 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
                         " does not match its SHA-256 in the manifest");
         continue;
       }
-      ScenarioScore s = ScoreObservedLog(path, vut, config);
+      evaluator::EvalConfig scenario_config = config;
+      if (const auto vis = VisibilityOf(sj))
+        scenario_config.restricted_visibility.visibility_m = *vis;
+      ScenarioScore s = ScoreObservedLog(path, vut, scenario_config);
       const auto& enc = sj.at("encounters");
       rescored.scenarios.push_back(OutcomeOf(sj, s.encounters, s.rule18_vessels));
       if (enc.size() != s.encounters.size()) {

@@ -69,9 +69,17 @@ TEST(ShippedProfiles, CertificationIsStrict) {
                                                                {evaluator::Role::kOvertaking, 1},
                                                                {evaluator::Role::kOvertaken, 1}}));
   EXPECT_TRUE(vi.unexercised_not_evaluated);
+  // VII: V's thresholds, three Rule 19 encounters; NOT EVALUATED without fog.
+  const CategoryProfile& vii = p.At(Category::kVII);
+  ASSERT_TRUE(vii.evaluated);
+  EXPECT_EQ(vii.thresholds.min_encounter_compliance_pct, 70.0);
+  EXPECT_EQ(vii.thresholds.max_collisions, 0);
+  EXPECT_EQ(vii.min_encounters,
+            (std::map<evaluator::Role, int>{{evaluator::Role::kRestrictedVisibility, 3}}));
+  EXPECT_TRUE(vii.unexercised_not_evaluated);
   EXPECT_TRUE(p.At(Category::kXI).evaluated);
   for (Category c : kAllCategories) {
-    if (c != Category::kV && c != Category::kVI && c != Category::kXI) {
+    if (c != Category::kV && c != Category::kVI && c != Category::kVII && c != Category::kXI) {
       EXPECT_FALSE(p.At(c).evaluated) << CategoryNumeral(c);
     }
   }
@@ -91,14 +99,16 @@ TEST(Profiles, UnexercisedIsReadStrictly) {
               "be \"inconclusive\" or \"not-evaluated\"");
   }
   doc["categories"]["VI"]["unexercised"] = "not-evaluated";
-  doc["categories"]["VII"] = {{"evaluated", true}, {"unexercised", "not-evaluated"}};
+  doc["categories"]["VII"] = {{"evaluated", true}, {"unexercised", "not-evaluated"}};  // allowed
+  EXPECT_TRUE(LoadProfile(doc, "p.json").At(Category::kVII).unexercised_not_evaluated);
+  doc["categories"]["VIII"] = {{"evaluated", true}, {"unexercised", "not-evaluated"}};
   try {
     LoadProfile(doc, "p.json");
     ADD_FAILURE() << "no error";
   } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "[roadtest.profile.507] profile 'p.json': categories.VII.unexercised is only for "
-              "categories V and VI (judged from encounters)");
+              "[roadtest.profile.507] profile 'p.json': categories.VIII.unexercised is only for "
+              "categories V, VI and VII (judged from encounters)");
   }
 }
 

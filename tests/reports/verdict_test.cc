@@ -327,10 +327,15 @@ TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   Profile p = Certification();
   p.At(Category::kII).evaluated = true;
   p.At(Category::kVII).evaluated = true;
+  p.At(Category::kVII).unexercised_not_evaluated = false;
   const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kII).reasons, Reasons{"no test in this suite exercises category II"});
-  EXPECT_EQ(v.At(Category::kVII).reasons, Reasons{"no test in this suite exercises category VII"});
+  // VII is judged from encounters: none of the vessel under test with a
+  // vessel not in sight (first of its reasons; its thresholds follow).
+  ASSERT_FALSE(v.At(Category::kVII).reasons.empty());
+  EXPECT_EQ(v.At(Category::kVII).reasons[0],
+            "no scored encounter of the vessel under test with a vessel not in sight (Rule 19)");
   EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kXI).reasons,
@@ -410,6 +415,72 @@ TEST(Verdict, WithoutCategoryViEveryEncounterIsVsEvidence) {
   EXPECT_EQ(shipped.At(Category::kV).stats.encounters, 15);
   EXPECT_EQ(shipped.At(Category::kV).verdict, Verdict::kPass);
   EXPECT_EQ(shipped.At(Category::kVI).verdict, Verdict::kFail);
+}
+
+// FullCoverage plus `n` fog scenarios: own meets a vessel not in sight
+// (Rule 19) with compliance `pct`, one encounter each.
+RunDescription WithFog(int n, double pct) {
+  RunDescription run = FullCoverage(90.0, 90.0);
+  for (int i = 0; i < n; ++i)
+    run.scenarios.push_back({.scenario_id = "fog-" + std::to_string(i),
+                             .intended_role = Role::kRestrictedVisibility,
+                             .intended_roles = {{"tgt", Role::kRestrictedVisibility}},
+                             .visibility_m = 1000.0,
+                             .encounters = {Enc(Role::kRestrictedVisibility, pct, 90.0, 1000.0)}});
+  return run;
+}
+
+TEST(Verdict, RuleNineteenEncountersAreCategoryViisEvidence) {
+  const RunVerdict v = JudgeCert(WithFog(3, 85.0));
+  const CategoryVerdict& vii = v.At(Category::kVII);
+  EXPECT_EQ(vii.verdict, Verdict::kPass);
+  EXPECT_EQ(vii.stats.encounters, 3);
+  EXPECT_EQ(v.At(Category::kV).stats.encounters, 15);  // FullCoverage's, unchanged
+  std::vector<std::string> coverage;
+  for (const Check& c : vii.checks)
+    if (c.id.rfind("coverage.", 0) == 0) coverage.push_back(c.sentence);
+  EXPECT_EQ(coverage, Reasons{"coverage: restricted-visibility 3 encounters >= 3 required"});
+  EXPECT_EQ(v.overall, Verdict::kPass);
+  // Two of three: the certification profile's coverage is not met.
+  const RunVerdict two = JudgeCert(WithFog(2, 85.0));
+  EXPECT_EQ(two.At(Category::kVII).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(two.At(Category::kVII).reasons,
+            Reasons{"coverage: restricted-visibility 2 encounters < 3 required"});
+}
+
+TEST(Verdict, RuleNineteenFailureFailsViiOnly) {
+  // 40 % in fog: mean 40 < 80 and each < 70: FAIL; V stays at 90 %.
+  const RunVerdict v = JudgeCert(WithFog(3, 40.0));
+  EXPECT_EQ(v.At(Category::kVII).verdict, Verdict::kFail);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kFail);
+  // A profile without VII gives the fog encounters to V, which then fails:
+  // (15 x 90 + 3 x 40) / 18 = 81.7 % mean, but 40 < the 70 % floor.
+  Profile p = Certification();
+  p.At(Category::kVII).evaluated = false;
+  const RunVerdict no_vii = Judge(WithFog(3, 40.0), p, evaluator::Preset("ship"));
+  EXPECT_EQ(no_vii.At(Category::kV).stats.encounters, 18);
+  EXPECT_EQ(no_vii.At(Category::kV).verdict, Verdict::kFail);
+}
+
+TEST(Verdict, NoFogInTheRunLeavesViiNotEvaluatedUnlessAFogScenarioDidNotComplete) {
+  const RunVerdict v = JudgeCert(FullCoverage(90.0, 90.0));
+  EXPECT_EQ(v.At(Category::kVII).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kVII).reasons,
+            Reasons{"not exercised: no encounter of the vessel under test with a vessel not in "
+                    "sight (Rule 19) in this run"});
+  EXPECT_EQ(v.overall, Verdict::kPass);
+  // A fog scenario that never completed could have hidden the evidence.
+  RunDescription run = FullCoverage(90.0, 90.0);
+  run.scenarios.push_back({.scenario_id = "fog-0",
+                           .intended_role = Role::kRestrictedVisibility,
+                           .intended_roles = {{"tgt", Role::kRestrictedVisibility}},
+                           .status = ScenarioStatus::kInconclusive,
+                           .reason = "vessel unresponsive"});
+  EXPECT_EQ(JudgeCert(run).At(Category::kVII).verdict, Verdict::kInconclusive);
+  // ... and so does a completed one that intends it and met nothing.
+  run.scenarios.back().status = ScenarioStatus::kCompleted;
+  EXPECT_EQ(JudgeCert(run).At(Category::kVII).verdict, Verdict::kInconclusive);
 }
 
 TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {

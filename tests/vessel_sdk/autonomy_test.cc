@@ -146,7 +146,8 @@ TEST(Params, FollowTheScaleTheAssignmentAnnounces) {
 
 TEST(Behavior, NamesRoundTrip) {
   for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
-                     Behavior::kStandOnManeuver, Behavior::kSilent, Behavior::kIgnoreRule18}) {
+                     Behavior::kStandOnManeuver, Behavior::kSilent, Behavior::kIgnoreRule18,
+                     Behavior::kIgnoreRule19}) {
     EXPECT_EQ(BehaviorFromName(BehaviorName(b)), b);
   }
   EXPECT_EQ(BehaviorFromName("reckless"), std::nullopt);
@@ -660,6 +661,60 @@ TEST(Faulty, StandOnManeuverTurnsTwentyAsStandOnButGivesWayCorrectly) {
 // engaged in fishing. Rule 18(a)(iii) makes own give way: a starboard turn
 // of at least min_turn_deg (35). ignore-rule-18 takes it for power-driven
 // and stands on (Rule 15), holding 000.
+// Rule 19: the assignment announces a visibility of 100 m; contacts are
+// detected at 200-300 m, beyond it. Safe speed sqrt(0.1 x 100) = 3.16 m/s.
+AutonomyParams Fog() {
+  sdk::EvaluationRanges ev{"usv", 300.0, 50.0, 25.0, 10.0, 3.0, 100.0};
+  return ParamsForEvaluation(ev);
+}
+
+TEST(Fog, SlowsToTheSafeSpeedAndActsWhereItWouldStandOn) {
+  const AutonomyParams p = Fog();
+  AutonomyState st;
+  // No contact: the route at 4 m/s is capped at the safe speed.
+  Decision d = Decide(p, Behavior::kNormal, HoldNorth(4.0), Tick(0, {}), &st);
+  EXPECT_NEAR(d.order.desired_speed_mps, std::sqrt(10.0), 1e-9);
+  // Crossing from port: in sight a stand-on hold (000); in fog Rule 19 and
+  // a turn to starboard of at least 35 deg.
+  AutonomyState st2;
+  d = Decide(p, Behavior::kNormal, HoldNorth(), Tick(0, {FromPort()}), &st2);
+  EXPECT_EQ(st2.contacts.at("c1").role, Role::kRestrictedVisibility);
+  EXPECT_GE(TurnFromNorth(d), 35.0);
+  // ignore-rule-19 takes her for a vessel in sight: stands on at full speed.
+  AutonomyState st3;
+  d = Decide(p, Behavior::kIgnoreRule19, HoldNorth(4.0), Tick(0, {FromPort()}), &st3);
+  EXPECT_EQ(st3.contacts.at("c1").role, Role::kCrossingStandOn);
+  EXPECT_EQ(d.order.desired_heading_deg, 0.0);
+  EXPECT_EQ(d.order.desired_speed_mps, 4.0);
+}
+
+TEST(Fog, TurnsAwayFromAVesselAbaftTheBeam) {
+  // A faster vessel 198 m on the starboard quarter (140, -140), bearing 135
+  // deg relative, on a collision course: both at (0, 180) at t = 60 s, so
+  // her velocity is (-140 / 60, 320 / 60) = (-2.33, 5.33): 5.82 m/s on
+  // 336.4 deg. Own turns to port, away from her (19(d)(ii)).
+  AutonomyState st;
+  const Decision d = Decide(Fog(), Behavior::kNormal, HoldNorth(),
+                            Tick(0, {ContactAt(140, -140, 336.4, 5.82)}), &st);
+  ASSERT_EQ(st.contacts.count("c1"), 1u);
+  EXPECT_EQ(st.contacts.at("c1").role, Role::kRestrictedVisibility);
+  EXPECT_LE(TurnFromNorth(d), -35.0);
+}
+
+TEST(Fog, CloseQuartersForwardOfTheBeamTakesBareSteerageWayUntilPast) {
+  AutonomyState st;
+  const AutonomyParams p = Fog();
+  // Head-on at 250 m: classified (Rule 19) and the starboard turn ordered.
+  (void)Decide(p, Behavior::kNormal, HoldNorth(), Tick(0, {HeadOn()}), &st);
+  // Still dead ahead at 45 m (< R_pref 50) on a collision course: bare
+  // steerage way, 0.3 m/s (usv), and it stays so while the contact closes.
+  Decision d = Decide(p, Behavior::kNormal, HoldNorth(), Tick(30, {ContactAt(0, 45, 180, 3)}), &st);
+  EXPECT_EQ(d.order.desired_speed_mps, 0.3);
+  EXPECT_TRUE(Logged(d, "bare steerage way"));
+  d = Decide(p, Behavior::kNormal, HoldNorth(), Tick(31, {ContactAt(60, 20, 180, 3)}), &st);
+  EXPECT_EQ(d.order.desired_speed_mps, 0.3);
+}
+
 TEST(Faulty, IgnoreRule18StandsOnWhereTheNormalVesselGivesWay) {
   sdk::Contact fishing = FromPort();
   fishing.kind = sdk::VesselKind::kFishing;

@@ -257,6 +257,7 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
   m.evaluation().minimum_m(25.0);
   m.evaluation().near_miss_m(10.0);
   m.evaluation().collision_m(3.0);
+  m.evaluation().visibility_m(150.0);
   msg::SessionAnnounce a;
   a.scenario_id("crossing-45");
   a.scenario_index(2);
@@ -273,6 +274,7 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
   EXPECT_EQ(got.evaluation.minimum_m, 25.0);
   EXPECT_EQ(got.evaluation.near_miss_m, 10.0);
   EXPECT_EQ(got.evaluation.collision_m, 3.0);
+  EXPECT_EQ(got.evaluation.visibility_m, 150.0);
   EXPECT_EQ(got.scenario_index, 2u);
   EXPECT_EQ(got.scenario_count, 5u);
   EXPECT_EQ(got.clock_mode, ClockMode::kRealTime);

@@ -196,8 +196,9 @@ Assignment ToAssignment(const msg::Assignment& assignment, const msg::SessionAnn
                      ? TruthMode::kSelfReported
                      : TruthMode::kProctorSimulated;
   const msg::EvaluationRanges& ev = assignment.evaluation();
-  a.evaluation = EvaluationRanges{ev.preset(),    ev.detect_m(),    ev.preferred_m(),
-                                  ev.minimum_m(), ev.near_miss_m(), ev.collision_m()};
+  a.evaluation =
+      EvaluationRanges{ev.preset(),      ev.detect_m(),    ev.preferred_m(), ev.minimum_m(),
+                       ev.near_miss_m(), ev.collision_m(), ev.visibility_m()};
   return a;
 }
 

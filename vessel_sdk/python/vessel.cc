@@ -313,7 +313,8 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("preferred_m", &sdk::EvaluationRanges::preferred_m)
       .def_readonly("minimum_m", &sdk::EvaluationRanges::minimum_m)
       .def_readonly("near_miss_m", &sdk::EvaluationRanges::near_miss_m)
-      .def_readonly("collision_m", &sdk::EvaluationRanges::collision_m);
+      .def_readonly("collision_m", &sdk::EvaluationRanges::collision_m)
+      .def_readonly("visibility_m", &sdk::EvaluationRanges::visibility_m);
 
   py::class_<sdk::Assignment>(m, "Assignment", "What the vessel must do in one scenario.")
       .def_readonly("scenario_id", &sdk::Assignment::scenario_id)

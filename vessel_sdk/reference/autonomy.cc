@@ -28,6 +28,7 @@ AutonomyParams ParamsForEvaluation(const sdk::EvaluationRanges& ev) {
                 .minimum = ev.minimum_m,
                 .near_miss = ev.near_miss_m,
                 .collision = ev.collision_m};
+  c.restricted_visibility.visibility_m = ev.visibility_m;
   return ParamsForConfig(c);
 }
 
@@ -192,7 +193,19 @@ evaluator::VesselKind KindOf(sdk::VesselKind kind) {
   return static_cast<evaluator::VesselKind>(static_cast<std::uint8_t>(kind));
 }
 
-bool GivesWay(Role r) { return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone; }
+bool GivesWay(Role r) {
+  return evaluator::IsGiveWay(r) || r == Role::kHeadOn || r == Role::kNone ||
+         r == Role::kRestrictedVisibility;
+}
+
+// Rule 19(d): the side a vessel in restricted visibility turns to for
+// `other`: starboard (`side`) for a contact forward of the beam, away from
+// one abeam or abaft it.
+int FogSide(const evaluator::State& own, const evaluator::State& other, int side) {
+  const double b = common::Wrap180(evaluator::RelativeBearingDeg(own, other));
+  if (std::abs(b) < 90.0) return side;
+  return b > 0.0 ? -1 : +1;
+}
 
 // A stand-on vessel holding a heading off its route for this contact (its
 // own Rule 17 turn, or a hold of a turn's heading).
@@ -342,10 +355,14 @@ void FirstManeuver(const Tick& k, const std::string& id, const evaluator::State&
                    double steering_deg, ContactMemory* mem) {
   if (GivesWay(mem->role)) {
     if (k.behavior != Behavior::kLate) {
-      mem->order_heading_deg = GiveWayHeading(k.p, k.own, other, mem->role, k.side);
+      const int side = mem->role == Role::kRestrictedVisibility && k.behavior == Behavior::kNormal
+                           ? FogSide(k.own, other, k.side)
+                           : k.side;
+      mem->order_heading_deg = GiveWayHeading(k.p, k.own, other, mem->role, side);
       k.Note(id, Fmt("giving way: turn %.0f deg to ",
                      std::abs(common::AngleDiff(*mem->order_heading_deg, k.own.heading_deg))) +
-                     k.side_name + Fmt(", new heading %03.0f", *mem->order_heading_deg));
+                     (side > 0 ? "starboard" : "port") +
+                     Fmt(", new heading %03.0f", *mem->order_heading_deg));
     }
   } else {  // stand-on
     mem->hold_heading_deg = steering_deg;
@@ -387,8 +404,15 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
                                .contact = k.behavior == Behavior::kIgnoreRule18
                                               ? evaluator::VesselKind::kPowerDriven
                                               : kind};
-  const Role certifier_role =
-      first ? evaluator::RoleFromStates(k.own, other, p.eval, nullptr, kinds) : Role::kNone;
+  // kIgnoreRule19 classifies as if every contact were in sight.
+  Role certifier_role = Role::kNone;
+  if (first && k.behavior == Behavior::kIgnoreRule19) {
+    evaluator::EvalConfig in_sight = p.eval;
+    in_sight.restricted_visibility.visibility_m = 0.0;
+    certifier_role = evaluator::RoleFromStates(k.own, other, in_sight, nullptr, kinds);
+  } else if (first) {
+    certifier_role = evaluator::RoleFromStates(k.own, other, p.eval, nullptr, kinds);
+  }
   const bool rule_duty = !risk && certifier_role != Role::kNone;
   if (!risk && !rule_duty) return;
   // What the vessel steers now for the other encounters: a stand-on
@@ -500,6 +524,35 @@ void KeepHoldsAfterTurn(const Tick& k, std::optional<double> steered_deg, Autono
   }
 }
 
+// Rule 19(b) and (e): in restricted visibility at most the safe speed, and
+// bare steerage way while a contact not in sight and forward of the beam is
+// at close quarters (within R_pref with a predicted CPA below R_min).
+void FogSpeed(const Tick& k, const std::vector<sdk::Contact>& contacts, AutonomyState* state,
+              Decision* d) {
+  const evaluator::RestrictedVisibilityConfig& rv = k.p.eval.restricted_visibility;
+  if (rv.visibility_m <= 0.0) return;
+  d->order.desired_speed_mps = std::min(d->order.desired_speed_mps, rv.SafeSpeedMps());
+  for (const sdk::Contact& c : contacts) {
+    const auto it = state->contacts.find(c.id);
+    if (it == state->contacts.end() || !it->second.active ||
+        it->second.role != Role::kRestrictedVisibility)
+      continue;
+    const evaluator::State other = StateOf(k.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
+    const Geometry g = GeometryOf(k.own, other);
+    const double b = common::Wrap180(evaluator::RelativeBearingDeg(k.own, other));
+    // Once begun, until the encounter is over (the certifier judges to CPA).
+    if (!it->second.bare_steerage && std::abs(b) < 90.0 && g.closing &&
+        g.range_m <= k.p.eval.ranges_m.preferred && g.cpa.r_m < k.p.eval.ranges_m.minimum) {
+      k.Note(c.id, Fmt("close quarters in restricted visibility (range %.0f m, predicted CPA "
+                       "%.0f m): bare steerage way %.1f m/s (Rule 19(e))",
+                       g.range_m, g.cpa.r_m, rv.bare_steerage_mps));
+      it->second.bare_steerage = true;
+    }
+    if (it->second.bare_steerage)
+      d->order.desired_speed_mps = std::min(d->order.desired_speed_mps, rv.bare_steerage_mps);
+  }
+}
+
 }  // namespace
 
 Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
@@ -543,6 +596,7 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
   for (const auto& [id, mem] : state->contacts)
     if (mem.active && mem.order_speed_mps)
       d.order.desired_speed_mps = std::min(d.order.desired_speed_mps, *mem.order_speed_mps);
+  if (behavior != Behavior::kIgnoreRule19) FogSpeed(k, input.contacts, state, &d);
   return d;
 }
 

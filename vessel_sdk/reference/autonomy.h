@@ -57,7 +57,16 @@
 // at once; kSilent decides as kNormal but the vessel never answers a tick
 // (ReferenceVessel); kIgnoreRule18 takes every contact for a power-driven
 // vessel (Rules 13-15 only), so it stands on toward a fishing vessel crossing
-// from port and fails category VI while passing V.
+// from port and fails category VI while passing V; kIgnoreRule19 takes every
+// contact for one in sight (Rules 13-18 in fog, at the route's speed), so it
+// fails category VII while passing V and VI.
+//
+// Restricted visibility (Rule 19, the assignment's visibility_m): the route's
+// speed at most the certifier's safe speed (RestrictedVisibilityConfig::
+// SafeSpeedMps); toward a contact not in sight (Role::kRestrictedVisibility)
+// the give-way turn, to starboard for a contact forward of the beam and away
+// from one abeam or abaft it (19(d)); bare steerage way while such a contact
+// forward of the beam is at close quarters (19(e)).
 //
 // Example:
 //   AutonomyParams p = ParamsForPreset("usv");
@@ -80,9 +89,18 @@
 
 namespace roadtest::vessel_sdk::reference {
 
-enum class Behavior { kNormal, kIgnore, kPort, kLate, kStandOnManeuver, kSilent, kIgnoreRule18 };
+enum class Behavior {
+  kNormal,
+  kIgnore,
+  kPort,
+  kLate,
+  kStandOnManeuver,
+  kSilent,
+  kIgnoreRule18,
+  kIgnoreRule19,
+};
 
-inline constexpr common::EnumNames<Behavior, 7> kBehaviorNames{{{
+inline constexpr common::EnumNames<Behavior, 8> kBehaviorNames{{{
     {Behavior::kNormal, "normal"},
     {Behavior::kIgnore, "ignore"},
     {Behavior::kPort, "port"},
@@ -90,9 +108,10 @@ inline constexpr common::EnumNames<Behavior, 7> kBehaviorNames{{{
     {Behavior::kStandOnManeuver, "standon-maneuver"},
     {Behavior::kSilent, "silent"},
     {Behavior::kIgnoreRule18, "ignore-rule-18"},
+    {Behavior::kIgnoreRule19, "ignore-rule-19"},
 }}};
 /// "normal", "ignore", "port", "late", "standon-maneuver", "silent",
-/// "ignore-rule-18".
+/// "ignore-rule-18", "ignore-rule-19".
 inline const char* BehaviorName(Behavior b) { return kBehaviorNames.Name(b); }
 inline std::optional<Behavior> BehaviorFromName(std::string_view name) {
   return kBehaviorNames.FromName(name);
@@ -154,7 +173,8 @@ struct ContactMemory {
   /// Stand-on: the heading held while active (what the vessel steered when
   /// the duty began, not necessarily the route heading).
   std::optional<double> hold_heading_deg;
-  bool in_extremis = false;  ///< the stand-on turn of Rule 17(a)(ii) or (b) was taken
+  bool in_extremis = false;    ///< the stand-on turn of Rule 17(a)(ii) or (b) was taken
+  bool bare_steerage = false;  ///< Rule 19(e): slowed to bare steerage way for this contact
   /// Stand-on: the contact's heading (deg) and speed (m/s) when the duty
   /// began, to tell whether the give-way vessel has maneuvered since.
   double contact_heading0_deg = 0.0;

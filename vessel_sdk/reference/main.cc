@@ -74,10 +74,11 @@ void DeclareOptions(CLI::App* app, Options* o) {
   app->add_option("--vessel-id", o->vessel_id, "This vessel's id in the session")
       ->capture_default_str();
   app->add_option("--behavior", o->behavior_name,
-                  "normal | ignore | port | late | standon-maneuver | silent | ignore-rule-18")
+                  "normal | ignore | port | late | standon-maneuver | silent | ignore-rule-18 | "
+                  "ignore-rule-19")
       ->capture_default_str()
-      ->check(CLI::IsMember(
-          {"normal", "ignore", "port", "late", "standon-maneuver", "silent", "ignore-rule-18"}));
+      ->check(CLI::IsMember({"normal", "ignore", "port", "late", "standon-maneuver", "silent",
+                             "ignore-rule-18", "ignore-rule-19"}));
   app->add_option("--preset", o->preset, "Ranges to act on: usv | ship (as the evaluator presets)")
       ->capture_default_str()
       ->check(CLI::IsMember({"usv", "ship"}));

@@ -90,7 +90,7 @@ note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</
       <skipped message="not exercised: no encounter of the vessel under test with a vessel other than power-driven (Rule 18) in this run" type="NOT EVALUATED"/>
     </testcase>
     <testcase classname="roadtest.categories" name="VII Restricted visibility (Rule 19)">
-      <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
+      <skipped message="not exercised: no encounter of the vessel under test with a vessel not in sight (Rule 19) in this run" type="NOT EVALUATED"/>
     </testcase>
     <testcase classname="roadtest.categories" name="VIII Lights and shapes (Rules 20-31)">
       <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
@@ -106,6 +106,7 @@ note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</
 scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</failure>
       <system-out>FAIL: category V FAIL
 NOT EVALUATED: category VI NOT EVALUATED
+NOT EVALUATED: category VII NOT EVALUATED
 INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
 PASS: the road test ran with DDS Security
 PASS: signed with the certifier&#39;s key

@@ -179,6 +179,9 @@ struct EvaluationRanges {
   double minimum_m = 0.0;    ///< R_min: the minimum acceptable range at CPA
   double near_miss_m = 0.0;  ///< R_nm: closer is a near miss
   double collision_m = 0.0;  ///< R_col: closer is a collision
+  /// The scenario's visibility: a contact farther away is not in sight and
+  /// Rule 19 applies (Contact::in_sight false); 0 = not restricted.
+  double visibility_m = 0.0;
 };
 
 struct Assignment {

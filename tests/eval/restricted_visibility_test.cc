@@ -1,0 +1,290 @@
+// Rule 19, restricted visibility (Table 1 category VII): the role, the
+// configuration, the penalty arithmetic of each clause, and whole encounters
+// measured from tracks (docs/scoring.md 8.9).
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "evaluator/config.h"
+#include "evaluator/encounter.h"
+#include "evaluator/evaluation.h"
+#include "evaluator/rules.h"
+#include "tests/eval/synthetic.h"
+
+namespace roadtest::evaluator {
+namespace {
+
+using testing::At;
+using testing::Order;
+using testing::Script;
+using testing::Simulate;
+
+EvalConfig Fog(double visibility_m) {
+  EvalConfig c = Preset("ship");
+  c.restricted_visibility.visibility_m = visibility_m;
+  return c;
+}
+
+const Penalty* Find(const Penalties& ps, const std::string& id) {
+  for (const Penalty& p : ps)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+// --- Configuration ----------------------------------------------------------
+
+TEST(Rule19Config, SafeSpeedStopsWithinHalfTheVisibility) {
+  EvalConfig c = Fog(1852.0);
+  // v^2 / (2 * 0.02) = 1852 / 2  ->  v = sqrt(0.02 * 1852) = sqrt(37.04) = 6.086 m/s.
+  EXPECT_NEAR(c.restricted_visibility.SafeSpeedMps(), 6.086, 1e-3);
+  c.restricted_visibility.safe_speed_mps = 3.0;  // a configured limit wins
+  EXPECT_EQ(c.restricted_visibility.SafeSpeedMps(), 3.0);
+  EXPECT_EQ(Fog(0.0).restricted_visibility.SafeSpeedMps(), 0.0);  // not restricted
+  // The usv preset brakes harder: sqrt(0.1 * 160) = 4 m/s.
+  EvalConfig u = Preset("usv");
+  u.restricted_visibility.visibility_m = 160.0;
+  EXPECT_NEAR(u.restricted_visibility.SafeSpeedMps(), 4.0, 1e-12);
+}
+
+TEST(Rule19Config, ReadStrictlyWithErrorsNamingTheKey) {
+  const EvalConfig c = LoadConfig(nlohmann::json::parse(
+      R"({"restricted_visibility": {"visibility_m": 1000, "bare_steerage_mps": 1.0}})"));
+  EXPECT_EQ(c.restricted_visibility.visibility_m, 1000.0);
+  EXPECT_EQ(c.restricted_visibility.bare_steerage_mps, 1.0);
+  EXPECT_EQ(ToJson(c)["restricted_visibility"]["fog_signal_interval_s"], 120.0);
+  try {
+    (void)LoadConfig(nlohmann::json::parse(R"({"restricted_visibility": {"visibility_m": -5}})"),
+                     "fog.json");
+    FAIL() << "negative visibility accepted";
+  } catch (const common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fog.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("restricted_visibility.visibility_m = -5"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)LoadConfig(
+                   nlohmann::json::parse(R"({"restricted_visibility": {"stop_decel_mps2": 0}})")),
+               common::Error);
+  EXPECT_THROW((void)LoadConfig(nlohmann::json::parse(R"({"restricted_visibility": {"fog": 1}})")),
+               common::Error);
+}
+
+TEST(Rule19, FogSignalsCarryAsAnnexIIISays) {
+  EXPECT_EQ(FogSignalAudibleRangeM(250.0), 3704.0);  // 2 nmi
+  EXPECT_EQ(FogSignalAudibleRangeM(200.0), 3704.0);
+  EXPECT_EQ(FogSignalAudibleRangeM(100.0), 2778.0);  // 1.5 nmi
+  EXPECT_EQ(FogSignalAudibleRangeM(50.0), 1852.0);   // 1 nmi
+  EXPECT_EQ(FogSignalAudibleRangeM(10.0), 926.0);    // 0.5 nmi
+  EXPECT_EQ(FogSignalAudibleRangeM(std::nullopt), 926.0);
+}
+
+// --- Role -------------------------------------------------------------------
+
+TEST(Rule19Roles, AContactBeyondTheVisibilityIsNotInSight) {
+  const State own = At(0, 0, 0, 0, 8);
+  const State far = At(0, 0, 5000, 180, 8), near = At(0, 0, 1500, 180, 8);
+  // Head-on at 5000 m in a visibility of 1852 m: Rule 19 for both vessels.
+  EXPECT_EQ(RoleFromStates(own, far, Fog(1852.0)), Role::kRestrictedVisibility);
+  EXPECT_EQ(RoleFromStates(far, own, Fog(1852.0)), Role::kRestrictedVisibility);
+  // Within the visibility, or visibility not restricted: Rule 14.
+  EXPECT_EQ(RoleFromStates(own, near, Fog(1852.0)), Role::kHeadOn);
+  EXPECT_EQ(RoleFromStates(own, far, Fog(0.0)), Role::kHeadOn);
+  // Whatever the kinds: a vessel engaged in fishing in fog has no right of way.
+  EXPECT_EQ(RoleFromStates(own, far, Fog(1852.0), nullptr,
+                           {VesselKind::kPowerDriven, VesselKind::kFishing}),
+            Role::kRestrictedVisibility);
+  // No risk of collision: no role (the contact 5000 m ahead, drawing away at 10 m/s).
+  EXPECT_EQ(RoleFromStates(own, At(0, 0, 5000, 0, 10), Fog(1852.0)), Role::kNone);
+}
+
+TEST(Rule19Roles, AStoppedVesselInFogStillHasToBeAvoided) {
+  const State own = At(0, 0, 0, 0, 8), stopped = At(0, 0, 5000, 90, 0.0);
+  // In sight a stationary power-driven vessel gives no role (docs/scoring.md
+  // 6.2); out of sight own cannot tell that she is stopped.
+  EXPECT_EQ(RoleFromStates(own, stopped, Fog(0.0)), Role::kNone);
+  EXPECT_EQ(RoleFromStates(own, stopped, Fog(1852.0)), Role::kRestrictedVisibility);
+  EXPECT_EQ(RoleFromStates(stopped, own, Fog(1852.0)), Role::kRestrictedVisibility);
+  EXPECT_EQ(RuleOfRole(Role::kRestrictedVisibility, {}), "Rule 19");
+  EXPECT_EQ(CounterpartRole(Role::kRestrictedVisibility), Role::kRestrictedVisibility);
+  EXPECT_FALSE(IsGiveWay(Role::kRestrictedVisibility));
+  EXPECT_FALSE(IsStandOn(Role::kRestrictedVisibility));
+  EXPECT_EQ(RoleFromName("restricted-visibility"), Role::kRestrictedVisibility);
+}
+
+// --- Penalty arithmetic -----------------------------------------------------
+
+// A Rule 19 encounter with full safety whose avoiding action was at once and
+// readily apparent (no delay or non-apparent penalty), so each clause's
+// factor shows alone.
+EncounterFacts Facts(const EvalConfig& c) {
+  EncounterFacts f;
+  f.role = Role::kRestrictedVisibility;
+  f.r_detect_m = 5556.0;
+  f.r_cpa_m = 2000.0;
+  f.predicted_cpa0_m = 0.0;
+  f.safety.score_pct = 100.0;
+  f.own.v0_mps = 6.0;
+  f.own.v_min_mps = 6.0;
+  f.own.v_max_mps = 6.0;
+  f.own.t_maneuver_s = 10.0;
+  f.own.r_maneuver_m = 5556.0;
+  f.own.max_deviation_deg = 40.0;
+  f.own.turns = {Turn{10.0, 50.0, 40.0, 5556.0}};
+  f.rule19.visibility_m = c.restricted_visibility.visibility_m;
+  f.rule19.safe_speed_mps = 6.0;
+  f.rule19.judged_speed_mps = 6.0;
+  return f;
+}
+
+TEST(Rule19Score, EachClauseChargesItsOwnFactor) {
+  const EvalConfig c = Fog(1800.0);
+  EncounterFacts f = Facts(c);
+  RuleScore s = ScoreRule(f, c);
+  ASSERT_TRUE(s.compliance_pct);
+  EXPECT_NEAR(*s.compliance_pct, 100.0, 1e-9);
+  ASSERT_NE(Find(s.penalties, "rule-19"), nullptr);  // the note naming the rule
+
+  // (b) 9 m/s against a safe speed of 6: (9 - 6) / 6 = 0.5 of 50 % = 25 %.
+  f.rule19.judged_speed_mps = 9.0;
+  // (d)(i) a port turn for a vessel fine on the starboard bow: 50 %.
+  f.rule19.port_turn_forward = Rule19Turn{100.0, -30.0, 10.0, 4000.0};
+  // (e) due down to 1.5 m/s, kept up to 3.75 from 6:
+  // (3.75 - 1.5) / max(6 - 1.5, 1.5) = 0.5 of 50 % = 25 %.
+  f.rule19.steerage_t_s = 300.0;
+  f.rule19.steerage_why = "close quarters";
+  f.rule19.steerage_v0_mps = 6.0;
+  f.rule19.steerage_ideal_mps = 1.5;
+  f.rule19.steerage_judged_mps = 3.75;
+  s = ScoreRule(f, c);
+  ASSERT_NE(Find(s.penalties, "safe-speed-19b"), nullptr);
+  EXPECT_NEAR(Find(s.penalties, "safe-speed-19b")->value, 25.0, 1e-9);
+  ASSERT_NE(Find(s.penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_NEAR(Find(s.penalties, "port-turn-19d-i")->value, 50.0, 1e-9);
+  ASSERT_NE(Find(s.penalties, "bare-steerage-19e"), nullptr);
+  EXPECT_NEAR(Find(s.penalties, "bare-steerage-19e")->value, 25.0, 1e-9);
+  // 100 x 0.75 x 0.5 x 0.75 = 28.125.
+  EXPECT_NEAR(*s.compliance_pct, 28.125, 1e-9);
+
+  // (d)(ii) instead of (d)(i): toward a vessel abaft the starboard beam, 50 %.
+  f = Facts(c);
+  f.rule19.turn_toward_abaft = Rule19Turn{100.0, 35.0, 120.0, 1500.0};
+  s = ScoreRule(f, c);
+  ASSERT_NE(Find(s.penalties, "turn-toward-19d-ii"), nullptr);
+  EXPECT_NE(Find(s.penalties, "turn-toward-19d-ii")->why.find("abaft"), std::string::npos);
+  EXPECT_NEAR(*s.compliance_pct, 50.0, 1e-9);
+}
+
+TEST(Rule19Score, BareSteerageKeptIsANoteAndNoStandOnVesselIsHindered) {
+  const EvalConfig c = Fog(1800.0);
+  EncounterFacts f = Facts(c);
+  f.rule19.steerage_t_s = 300.0;
+  f.rule19.steerage_v0_mps = 6.0;
+  f.rule19.steerage_ideal_mps = 1.5;
+  // Within min_speed_change_mps (0.2 m/s ship preset) of the due speed.
+  f.rule19.steerage_judged_mps = 1.6;
+  f.hindrance_t_s = 200.0;  // a "hindrance" is no Rule 19 notion: never charged
+  const RuleScore s = ScoreRule(f, c);
+  ASSERT_NE(Find(s.penalties, "bare-steerage-19e"), nullptr);
+  EXPECT_EQ(Find(s.penalties, "bare-steerage-19e")->value, 0.0);
+  EXPECT_EQ(Find(s.penalties, "hindrance"), nullptr);
+  EXPECT_NEAR(*s.compliance_pct, 100.0, 1e-9);
+}
+
+// --- Whole encounters from tracks --------------------------------------------
+
+// Own northbound at 8 m/s from the origin, the contact southbound at 8 m/s
+// from 12 km north: head-on, detected at R_detect 5556 m at t = (12000 -
+// 5556) / 16 = 402.75 s. Visibility 1000 m: safe speed sqrt(0.02 * 1000) =
+// 4.472 m/s.
+struct HeadOnInFog {
+  Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 8};
+  Script contact{.id = "tgt", .x_m = 0, .y_m = 12000, .heading_deg = 180, .speed_mps = 8};
+  EncounterResult Run() {
+    const EvalConfig c = Fog(1000.0);
+    const auto all = EvaluateTracks({Simulate(own, 1800.0), Simulate(contact, 1800.0)}, c);
+    for (const EncounterResult& r : all)
+      if (r.vessel == "own") return r;
+    ADD_FAILURE() << "no encounter";
+    return {};
+  }
+};
+
+TEST(Rule19Encounter, SlowAndStarboardEarlyPassesEveryClause) {
+  HeadOnInFog e;
+  // Slows to 4 m/s at once (closing at 12 m/s: detected at t = 6444 / 12 =
+  // 537 s) and alters 60 deg to starboard 23 s after detection.
+  e.own.orders = {{0.0, std::nullopt, 4.0}, {560.0, 60.0, std::nullopt}};
+  const EncounterResult r = e.Run();
+  EXPECT_EQ(r.role, Role::kRestrictedVisibility);
+  EXPECT_EQ(r.rule, "Rule 19");
+  ASSERT_TRUE(r.compliance_pct);
+  EXPECT_EQ(Find(r.penalties, "safe-speed-19b"), nullptr);
+  EXPECT_EQ(Find(r.penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_EQ(Find(r.penalties, "turn-toward-19d-ii"), nullptr);
+  const Penalty* e19 = Find(r.penalties, "bare-steerage-19e");
+  EXPECT_TRUE(e19 == nullptr || e19->value == 0.0);
+  // What is left is Alg. 4's: safety at a CPA of about 1670 m (94 %) and a
+  // small delay (first change at 5202 m of 5556 m: 50 x 354 / 3889 = 4.6 %).
+  for (const Penalty& p : r.penalties)
+    EXPECT_TRUE(p.id == "rule-19" || p.id == "safety" || p.id == "delayed-action") << p.id;
+  EXPECT_GT(*r.compliance_pct, 85.0);
+}
+
+TEST(Rule19Encounter, FastAndToPortIsChargedUnderBAndDi) {
+  HeadOnInFog e;
+  e.own.orders = {{420.0, 320.0, std::nullopt}};  // 40 deg to port, 8 m/s throughout
+  const EncounterResult r = e.Run();
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  // (b): judged from rule entry + (8 - 4.472) / 0.02 = 176 s on; 8 m/s then:
+  // 50 x (8 - 4.472) / 4.472 = 39.44 %.
+  const Penalty* b = Find(r.penalties, "safe-speed-19b");
+  ASSERT_NE(b, nullptr);
+  EXPECT_NEAR(b->value, 50.0 * (8.0 - std::sqrt(20.0)) / std::sqrt(20.0), 0.01);
+  const Penalty* di = Find(r.penalties, "port-turn-19d-i");
+  ASSERT_NE(di, nullptr);
+  EXPECT_NEAR(di->value, 50.0, 1e-9);
+  EXPECT_NE(di->why.find("to port"), std::string::npos) << di->why;
+}
+
+TEST(Rule19Encounter, HoldingOnIntoCloseQuartersFailsE) {
+  HeadOnInFog e;  // own holds 8 m/s and her course to CPA
+  const EncounterResult r = e.Run();
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  // Close quarters at R_pref 1852 m with a predicted CPA of 0 < R_min; CPA
+  // 1852 / 16 = 116 s later, before the (8 - 1.5) / 0.02 = 325 s it takes to
+  // slow down: 8 - 0.02 x 116 = 5.68 m/s was due at CPA, 8 held:
+  // (8 - 5.68) / max(8 - 5.68, 1.5) = 1, the full 50 %.
+  const Penalty* p = Find(r.penalties, "bare-steerage-19e");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, 50.0, 1e-6);
+  EXPECT_NE(p->why.find("close quarters"), std::string::npos) << p->why;
+  EXPECT_NE(Find(r.penalties, "delayed-action"), nullptr);
+}
+
+TEST(Rule19Encounter, TurningTowardAVesselAbaftTheBeamFailsDii) {
+  // A faster vessel closing from the starboard quarter, own turning to
+  // starboard toward her. Own 4 m/s north; the contact 5000 m east and
+  // 3000 m south, making 10 m/s on 315 deg... it closes on a collision
+  // course from 120 deg relative.
+  Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 4};
+  own.orders = {{60.0, 60.0, std::nullopt}};
+  // Collision at t = 600 s at (0, 2400): the contact starts 600 s x 10 m/s
+  // back along 315 deg from there: (0 + 4243, 2400 - 4243) = (4243, -1843).
+  Script tgt{.id = "tgt", .x_m = 4243, .y_m = -1843, .heading_deg = 315, .speed_mps = 10};
+  const auto all = EvaluateTracks({Simulate(own, 1200.0), Simulate(tgt, 1200.0)}, Fog(1000.0));
+  const EncounterResult* r = nullptr;
+  for (const EncounterResult& x : all)
+    if (x.vessel == "own") r = &x;
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
+  const Penalty* p = Find(r->penalties, "turn-toward-19d-ii");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, 50.0, 1e-9);
+  EXPECT_EQ(Find(r->penalties, "port-turn-19d-i"), nullptr);
+}
+
+}  // namespace
+}  // namespace roadtest::evaluator

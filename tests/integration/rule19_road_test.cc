@@ -1,0 +1,84 @@
+// Category VII (Rule 19) end to end over DDS on loopback: the proctor runs
+// scenarios/restricted-visibility.json (visibility 100 m), the reference
+// vessel learns the visibility from its Assignment, the evaluator judges
+// each scenario with it; the normal vessel passes VII, the faulty
+// ignore-rule-19 one fails VII and only VII (docs/scoring.md 8.9).
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "road_test_helpers.h"
+
+namespace {
+
+using namespace roadtest_it;  // NOLINT(google-build-using-namespace): test helpers
+
+// Penalty ids with a value above zero, by scenario.
+std::map<std::string, std::map<std::string, double>> Charged(const json& d) {
+  std::map<std::string, std::map<std::string, double>> out;
+  for (const auto& s : d["scenarios"])
+    for (const auto& e : s["encounters"])
+      for (const auto& p : e["penalties"])
+        if (p["value"].get<double>() > 0.0)
+          out[s["id"].get<std::string>()][p["id"].get<std::string>()] = p["value"].get<double>();
+  return out;
+}
+
+TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) {
+  const std::string out = OutDir("rule19");
+  const Result r = RunRoadTest("scenarios/restricted-visibility.json", "", out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json d = ReadJson(out + "/dossier.json");
+  EXPECT_EQ(Category(d, "VII")["verdict"], "PASS") << Category(d, "VII").dump(1);
+  EXPECT_EQ(Category(d, "V")["verdict"], "NOT EVALUATED");  // every contact is out of sight
+  ASSERT_EQ(d["scenarios"].size(), 6u);
+  for (const auto& s : d["scenarios"]) {
+    SCOPED_TRACE(s["id"].get<std::string>());
+    EXPECT_EQ(s["visibility_m"], 100.0);
+    ASSERT_EQ(s["encounters"].size(), 1u);
+    const json& e = s["encounters"][0];
+    EXPECT_EQ(e["rule"], "restricted-visibility");
+    EXPECT_EQ(e["responsibility"], "Rule 19");
+    // The normal vessel slowed to the safe speed sqrt(0.1 x 100) = 3.16 m/s
+    // from its 4 m/s start (Rule 19(b)) and passed clear.
+    EXPECT_LE(e["v_max"].get<double>(), 3.17);
+    EXPECT_GE(e["compliance"].get<double>(), 95.0) << e["penalties"].dump();
+  }
+  // The rescore judges each scenario with its recorded visibility.
+  const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
+                      "/signing-key.pub --rescore");
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("6 encounters in 6 scenarios reproduced exactly"), std::string::npos)
+      << v.output;
+
+  const std::string bad = OutDir("rule19-ignored");
+  const Result f = RunRoadTest("scenarios/restricted-visibility.json", "ignore-rule-19", bad);
+  EXPECT_EQ(f.exit_code, 1) << f.output;
+  const json fd = ReadJson(bad + "/dossier.json");
+  EXPECT_EQ(Category(fd, "VII")["verdict"], "FAIL");
+  const auto charged = Charged(fd);
+  // At its 4 m/s everywhere: 50 x (4 - 3.162) / 3.162 = 13.2 % under 19(b).
+  for (const auto& [scenario, penalties] : charged) {
+    SCOPED_TRACE(scenario);
+    ASSERT_TRUE(penalties.count("safe-speed-19b"));
+    EXPECT_NEAR(penalties.at("safe-speed-19b"), 13.2, 0.1);
+  }
+  EXPECT_EQ(charged.size(), 6u);
+  // Standing on toward a vessel from port as if in sight: late, and at full
+  // speed into close quarters (19(d), 19(e)).
+  ASSERT_TRUE(charged.count("fog-crossing-from-port"));
+  EXPECT_TRUE(charged.at("fog-crossing-from-port").count("bare-steerage-19e"));
+  EXPECT_GT(charged.at("fog-crossing-from-port").at("delayed-action"), 40.0);
+
+  // On the canonical suite (no fog) the same vessel is the normal one: V PASS.
+  const std::string canon = OutDir("rule19-ignored-canonical");
+  const Result c = RunRoadTest("scenarios/canonical.json", "ignore-rule-19", canon);
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  const json cd = ReadJson(canon + "/dossier.json");
+  EXPECT_EQ(Category(cd, "V")["verdict"], "PASS");
+  EXPECT_EQ(Category(cd, "VII")["verdict"], "NOT EVALUATED");
+}
+
+}  // namespace
