@@ -378,15 +378,6 @@ void RestrictedVisibility(const EncounterFacts& f, const EvalConfig& c, Score* s
 
 }  // namespace
 
-double FogSignalAudibleRangeM(std::optional<double> length_m) {
-  constexpr double kNmi = 1852.0;
-  const double l = length_m.value_or(0.0);
-  if (l >= 200.0) return 2.0 * kNmi;
-  if (l >= 75.0) return 1.5 * kNmi;
-  if (l >= 20.0) return 1.0 * kNmi;
-  return 0.5 * kNmi;
-}
-
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
                      RampShape shape) {
   if (!r_maneuver_m) return 1.0;

@@ -17,6 +17,7 @@
 #include "evaluator/config.h"
 #include "evaluator/entry_criteria.h"
 #include "evaluator/explanation.h"
+#include "evaluator/fog_signals.h"
 #include "evaluator/geometry.h"
 #include "evaluator/maneuver.h"
 #include "evaluator/responsibility.h"
@@ -70,11 +71,6 @@ struct Rule19Facts {
   double steerage_ideal_mps = 0.0;
   double steerage_judged_mps = 0.0;
 };
-
-/// Annex III 1(c): the audible range of a whistle of a vessel of length
-/// `length_m`, m: 2 nmi from 200 m, 1.5 nmi from 75 m, 1 nmi from 20 m, else
-/// 0.5 nmi (also when the length is unknown: heard latest, never blamed early).
-double FogSignalAudibleRangeM(std::optional<double> length_m);
 
 struct EncounterFacts {
   Role role = Role::kNone;

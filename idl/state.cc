@@ -43,6 +43,20 @@ msg::EncounterResult ToEncounterResultMsg(const evaluator::EncounterResult& e,
   return m;
 }
 
+msg::FogSignal ToMsgFogSignal(evaluator::FogSignal signal) {
+  switch (signal) {
+    case evaluator::FogSignal::kNone:
+      return msg::FOG_SIGNAL_NONE;
+    case evaluator::FogSignal::kOneProlonged:
+      return msg::FOG_SIGNAL_ONE_PROLONGED;
+    case evaluator::FogSignal::kTwoProlonged:
+      return msg::FOG_SIGNAL_TWO_PROLONGED;
+    case evaluator::FogSignal::kProlongedTwoShort:
+      return msg::FOG_SIGNAL_PROLONGED_TWO_SHORT;
+  }
+  return msg::FOG_SIGNAL_NONE;
+}
+
 msg::VesselKind ToMsgKind(evaluator::VesselKind kind) {
   switch (kind) {
     case evaluator::VesselKind::kPowerDriven:

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "evaluator/evaluation.h"
+#include "evaluator/fog_signals.h"
 #include "evaluator/responsibility.h"
 #include "evaluator/track.h"
 #include "idl/roadtest.h"
@@ -39,6 +40,10 @@ msg::VesselKind ToMsgKind(evaluator::VesselKind kind);
 /// The kind a wire value stands for; nullopt for a value this build does
 /// not know (a sender built from a newer IDL).
 std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind);
+
+/// The wire value of a fog signal (the IDL's FogSignal lists them in
+/// evaluator::FogSignal's order).
+msg::FogSignal ToMsgFogSignal(evaluator::FogSignal signal);
 
 /// The sample for `state`. Unknown course/speed over ground are sent as the
 /// heading and speed through the water (the IDL fields are not optional).

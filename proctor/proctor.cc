@@ -19,6 +19,7 @@
 #include "common/number_format.h"
 #include "evaluator/evaluation.h"
 #include "evaluator/explanation.h"
+#include "evaluator/fog_signals.h"
 #include "evaluator/io/track_csv_writer.h"
 #include "idl/participant.h"
 #include "idl/roadtest.h"
@@ -293,6 +294,13 @@ class Proctor::ScenarioRun {
     std::unique_ptr<ContactPilot> pilot;
     double last_range = std::numeric_limits<double>::infinity();
     bool met = false, done = false, checked = false;
+    // Restricted visibility: it sounds its fog signal every interval from
+    // fog_phase_s on (Rule 35); the last emission judged, and the last one
+    // the VUT heard.
+    double fog_phase_s = 0.0;
+    double fog_judged_s = -1.0;
+    evaluator::FogSignal heard = evaluator::FogSignal::kNone;
+    double heard_t_s = -1.0;
   };
 
   // -------------------------------------------------------------- protocol
@@ -480,6 +488,9 @@ class Proctor::ScenarioRun {
     for (const auto& c : sc_.contacts) {
       Sim s{&c, PlaceContact(c, vut_state_), nullptr};
       s.pilot = std::make_unique<ContactPilot>(c, s.state, cfg_);
+      // Staggered, so that the contacts do not all sound at once.
+      s.fog_phase_s = std::fmod(37.0 * static_cast<double>(contacts_.size() + 1),
+                                cfg_.restricted_visibility.fog_signal_interval_s);
       contacts_.push_back(std::move(s));
     }
   }
@@ -544,6 +555,7 @@ class Proctor::ScenarioRun {
     p.own(StateMsg(vut.vessel_id, k, own, vut.vessel_type, vut.length_m));
     for (auto& c : contacts_) {
       const double range = (c.state.pos_m - vut_state_.pos_m).norm();
+      Hear(c, t, range);
       if (range <= sc_.detection_range_m) p.contacts().push_back(Report(c, k, t));
     }
     dds_.perception->write(&p);
@@ -553,6 +565,23 @@ class Proctor::ScenarioRun {
     ct.tick(k);
     ct.t_s(t);
     dds_.tick->write(&ct);
+  }
+
+  // In restricted visibility: whether the VUT hears the signal `c` sounded
+  // last (Rule 35: its kind and whether it makes way), judged once, at the
+  // first tick at or after it, within Annex III's audible range for its
+  // length. Sound travels in no time here (docs/scenarios.md).
+  void Hear(Sim& c, double t, double range_m) {
+    const evaluator::RestrictedVisibilityConfig& rv = cfg_.restricted_visibility;
+    if (rv.visibility_m <= 0.0) return;
+    const std::optional<double> last =
+        evaluator::LastFogSignalS(t, c.fog_phase_s, rv.fog_signal_interval_s);
+    if (!last || *last <= c.fog_judged_s) return;
+    c.fog_judged_s = *last;
+    if (range_m > evaluator::FogSignalAudibleRangeM(c.spec->length_m)) return;
+    c.heard = evaluator::FogSignalOf(c.spec->kind, c.state.speed_mps,
+                                     cfg_.encounter.stationary_speed_mps);
+    c.heard_t_s = *last;
   }
 
   // What the VUT perceives of a contact: its truth plus the scenario's noise.
@@ -580,6 +609,8 @@ class Proctor::ScenarioRun {
     // In restricted visibility a contact beyond the visibility is detected
     // by radar only: not in sight (Rule 3(k), Rule 19(a)).
     r.in_sight(!sc_.visibility_m || (c.state.pos_m - vut_state_.pos_m).norm() <= *sc_.visibility_m);
+    r.fog_signal(idl::ToMsgFogSignal(c.heard));
+    r.fog_signal_t_s(c.heard_t_s);
     return r;
   }
 

@@ -39,6 +39,15 @@ constexpr common::EnumNames<VesselKind, 6> kVesselKindNames{{{
 
 const char* VesselKindName(VesselKind kind) { return kVesselKindNames.Name(kind); }
 
+constexpr common::EnumNames<FogSignal, 4> kFogSignalNames{{{
+    {FogSignal::kNone, "none"},
+    {FogSignal::kOneProlonged, "one-prolonged"},
+    {FogSignal::kTwoProlonged, "two-prolonged"},
+    {FogSignal::kProlongedTwoShort, "prolonged-two-short"},
+}}};
+
+const char* FogSignalName(FogSignal signal) { return kFogSignalNames.Name(signal); }
+
 const char* StatusCodeName(StatusCode code) { return kStatusCodeNames.Name(code); }
 
 Status::Status(StatusCode code, std::string message) : code_(code) {

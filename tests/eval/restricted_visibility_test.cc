@@ -79,6 +79,18 @@ TEST(Rule19, FogSignalsCarryAsAnnexIIISays) {
   EXPECT_EQ(FogSignalAudibleRangeM(50.0), 1852.0);   // 1 nmi
   EXPECT_EQ(FogSignalAudibleRangeM(10.0), 926.0);    // 0.5 nmi
   EXPECT_EQ(FogSignalAudibleRangeM(std::nullopt), 926.0);
+  // Rule 35 (a)-(c).
+  EXPECT_EQ(FogSignalOf(VesselKind::kPowerDriven, 3.0, 0.25), FogSignal::kOneProlonged);
+  EXPECT_EQ(FogSignalOf(VesselKind::kPowerDriven, 0.2, 0.25), FogSignal::kTwoProlonged);
+  for (VesselKind k : {VesselKind::kSailing, VesselKind::kFishing, VesselKind::kNotUnderCommand,
+                       VesselKind::kRestrictedManeuverability, VesselKind::kConstrainedByDraught})
+    EXPECT_EQ(FogSignalOf(k, 0.0, 0.25), FogSignal::kProlongedTwoShort) << VesselKindName(k);
+  EXPECT_STREQ(FogSignalName(FogSignal::kTwoProlonged), "two-prolonged");
+  // Every 120 s from 37 s: 37, 157, 277.
+  EXPECT_EQ(LastFogSignalS(36.9, 37.0, 120.0), std::nullopt);
+  EXPECT_EQ(LastFogSignalS(37.0, 37.0, 120.0), 37.0);
+  EXPECT_EQ(LastFogSignalS(276.9, 37.0, 120.0), 157.0);
+  EXPECT_EQ(LastFogSignalS(277.0, 37.0, 120.0), 277.0);
 }
 
 // --- Role -------------------------------------------------------------------

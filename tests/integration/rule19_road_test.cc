@@ -46,6 +46,13 @@ TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) 
     EXPECT_LE(e["v_max"].get<double>(), 3.17);
     EXPECT_GE(e["compliance"].get<double>(), 95.0) << e["penalties"].dump();
   }
+  // The contacts sound their fog signals (Rule 35) and the vessel hears
+  // them: a power-driven vessel making way (a), the stopped one (b), the
+  // vessel engaged in fishing (c).
+  const Result log = Sh("cat " + out + "/vessel.log");
+  for (const char* signal : {"one-prolonged", "two-prolonged", "prolonged-two-short"})
+    EXPECT_NE(log.output.find(std::string("fog signal heard: ") + signal), std::string::npos)
+        << signal;
   // The rescore judges each scenario with its recorded visibility.
   const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
                       "/signing-key.pub --rescore");

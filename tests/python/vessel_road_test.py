@@ -157,7 +157,7 @@ class PythonVesselRoadTest(unittest.TestCase):
         with open(suite, "w") as f:
             json.dump({"schema": "roadtest.suite/1", "name": "fishing",
                        "evaluation": {"preset": "usv"},
-                       "scenarios": [{"id": "fishing", "time_limit_s": 30,
+                       "scenarios": [{"id": "fishing", "time_limit_s": 45,
                                       "environment": {"visibility_m": 150},
                                       "vessel": {"start": {"speed_mps": 2}},
                                       "contacts": [{"id": "c1", "kind": "fishing",
@@ -172,11 +172,15 @@ class PythonVesselRoadTest(unittest.TestCase):
                 "import roadtest\n"
                 "class Lookout(roadtest.Vessel):\n"
                 "    seen = set()\n"
+                "    heard = set()\n"
                 "    def on_tick(self, t):\n"
                 "        for c in t.contacts:\n"
                 "            if c.id not in self.seen:\n"
                 "                self.seen.add(c.id)\n"
                 "                print('seen', c.id, c.kind, c.nav_status, c.in_sight, flush=True)\n"
+                "            if c.fog_signal != 'none' and c.id not in self.heard:\n"
+                "                self.heard.add(c.id)\n"
+                "                print('heard', c.id, c.fog_signal, c.fog_signal_t_s, flush=True)\n"
                 "        return roadtest.HelmOrder(t.own.heading_deg, t.own.speed_mps)\n"
                 "Lookout().run(roadtest.VesselIdentity(vessel_id='py-look', length_m=5,\n"
                 "    max_speed_mps=5, max_turn_rate_dps=20))\n")
@@ -185,6 +189,9 @@ class PythonVesselRoadTest(unittest.TestCase):
         self.assertIn(r.returncode, (0, 1, 3), r.stdout + r.stderr)
         # First perceived at 200 m, beyond the 150 m visibility: by radar only.
         self.assertIn("seen c1 fishing 15 False", self.vessel_log(out))
+        # In fog she sounds one prolonged and two short blasts (Rule 35(c)),
+        # the first at 37 s, within the 926 m a 10 m vessel's whistle carries.
+        self.assertIn("heard c1 prolonged-two-short 37.0", self.vessel_log(out))
 
 
 class VesselErrors(unittest.TestCase):

@@ -243,8 +243,8 @@ TEST(MsgDrift, KeyedIdlVariantsMatchTheDdsDataModelIncludingKeys) {
   const auto d = Compare(idl_keyed, "idl/roadtest.idl", keyed, "keyed/msg", true);
   EXPECT_TRUE(d.empty()) << Lines(d);
   // Join's and Assignment's enums: 2 + 2 constants; VesselState's and
-  // ContactReport's VesselKind: the same 6 names.
-  EXPECT_EQ(keyed.constants.size(), 10u);
+  // ContactReport's VesselKind: the same 6 names; ContactReport's FogSignal 4.
+  EXPECT_EQ(keyed.constants.size(), 14u);
   for (const auto& [name, v] : keyed.constants) EXPECT_EQ(idl.constants.at(name), v) << name;
 }
 
@@ -253,8 +253,9 @@ TEST(MsgDrift, EveryEnumeratorIsAUint32ConstantWithItsValue) {
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
   const Model ros = ParseIdl(Src("ros2/interop/roadtest_ros2.idl"));
   // SessionState 4 + ClockMode 2 + ControlMode 2 + TruthMode 2 + AlertKind 6
-  // + VesselKind 6 = 22.
-  EXPECT_EQ(idl.constants.size(), 22u);
+  // + VesselKind 6 + FogSignal 4 = 26.
+  EXPECT_EQ(idl.constants.size(), 26u);
+  EXPECT_EQ(idl.constants.at("FOG_SIGNAL_PROLONGED_TWO_SHORT"), 3);
   EXPECT_EQ(idl.constants.at("VESSEL_KIND_CONSTRAINED_BY_DRAUGHT"), 5);
   EXPECT_EQ(idl.constants.at("SESSION_STATE_FINISHED"), 3);
   EXPECT_EQ(idl.constants.at("ALERT_KIND_STALE_REPORT"), 5);

@@ -333,6 +333,21 @@ TEST(Convert, PerceptionBecomesTickInput) {
   EXPECT_FALSE(in.contacts[0].in_sight);
   p.contacts()[0].in_sight(true);
   EXPECT_TRUE(internal::ToTickInput(p).contacts[0].in_sight);
+  // No fog signal heard unless the wire says one and when.
+  EXPECT_EQ(in.contacts[0].fog_signal, FogSignal::kNone);
+  EXPECT_FALSE(in.contacts[0].fog_signal_t_s);
+  p.contacts()[0].fog_signal(msg::FOG_SIGNAL_PROLONGED_TWO_SHORT);
+  p.contacts()[0].fog_signal_t_s(37.0);
+  const Contact heard = internal::ToTickInput(p).contacts[0];
+  EXPECT_EQ(heard.fog_signal, FogSignal::kProlongedTwoShort);
+  EXPECT_EQ(heard.fog_signal_t_s, 37.0);
+  EXPECT_STREQ(FogSignalName(heard.fog_signal), "prolonged-two-short");
+  // A value from a newer IDL is a signal heard all the same.
+  p.contacts()[0].fog_signal(static_cast<msg::FogSignal>(9));
+  EXPECT_EQ(internal::ToTickInput(p).contacts[0].fog_signal, FogSignal::kOneProlonged);
+  // A negative time is "none" whatever the value.
+  p.contacts()[0].fog_signal_t_s(-1.0);
+  EXPECT_EQ(internal::ToTickInput(p).contacts[0].fog_signal, FogSignal::kNone);
 }
 
 // The SDK's VesselKind follows the IDL's order (it is cast from the wire

@@ -224,6 +224,15 @@ TickInput ToTickInput(const msg::Perception& perception) {
                     ? static_cast<VesselKind>(kind)
                     : VesselKind::kPowerDriven,
                 static_cast<int>(std::min<std::uint32_t>(c.nav_status(), 15)), c.in_sight()});
+    // A signal value from a newer IDL than this SDK's: heard, but not known.
+    const auto signal = static_cast<std::uint32_t>(c.fog_signal());
+    if (signal != 0 && c.fog_signal_t_s() >= 0.0) {
+      in.contacts.back().fog_signal =
+          signal <= static_cast<std::uint32_t>(FogSignal::kProlongedTwoShort)
+              ? static_cast<FogSignal>(signal)
+              : FogSignal::kOneProlonged;
+      in.contacts.back().fog_signal_t_s = c.fog_signal_t_s();
+    }
   }
   return in;
 }

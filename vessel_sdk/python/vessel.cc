@@ -358,6 +358,13 @@ void BindScenarioData(py::module_& m) {
                     "AIS navigational status 0-15 (7 engaged in fishing, 15 undefined).")
       .def_readonly("in_sight", &sdk::Contact::in_sight,
                     "Seen (within the visibility); False = detected by radar only (Rule 19).")
+      .def_property_readonly(
+          "fog_signal",
+          [](const sdk::Contact& c) { return std::string(sdk::FogSignalName(c.fog_signal)); },
+          "The last fog signal heard from the contact (Rule 35): 'none', 'one-prolonged', "
+          "'two-prolonged' or 'prolonged-two-short'.")
+      .def_readonly("fog_signal_t_s", &sdk::Contact::fog_signal_t_s,
+                    "When that signal was heard, s; None when none was.")
       .def("__repr__", [](const sdk::Contact& c) {
         return "Contact(id='" + c.id + "', range_m=" + Fmt(c.range_m) +
                ", true_bearing_deg=" + Fmt(c.true_bearing_deg) + ")";

@@ -540,12 +540,22 @@ void FogSpeed(const Tick& k, const std::vector<sdk::Contact>& contacts, Autonomy
     const evaluator::State other = StateOf(k.t_s, c.x_m, c.y_m, c.heading_deg, c.speed_mps);
     const Geometry g = GeometryOf(k.own, other);
     const double b = common::Wrap180(evaluator::RelativeBearingDeg(k.own, other));
-    // Once begun, until the encounter is over (the certifier judges to CPA).
-    if (!it->second.bare_steerage && std::abs(b) < 90.0 && g.closing &&
-        g.range_m <= k.p.eval.ranges_m.preferred && g.cpa.r_m < k.p.eval.ranges_m.minimum) {
-      k.Note(c.id, Fmt("close quarters in restricted visibility (range %.0f m, predicted CPA "
-                       "%.0f m): bare steerage way %.1f m/s (Rule 19(e))",
-                       g.range_m, g.cpa.r_m, rv.bare_steerage_mps));
+    // Her fog signal heard while close quarters remain predicted on the
+    // heading now ordered (the avoiding turn did not clear her), or close
+    // quarters now. Once begun, until the encounter is over (the certifier
+    // judges to CPA).
+    const double pref = k.p.eval.ranges_m.preferred;
+    const bool heard =
+        c.fog_signal != sdk::FogSignal::kNone &&
+        GeometryOf(OnHeading(k.own, d->order.desired_heading_deg), other).cpa.r_m < pref;
+    const bool close = g.range_m <= pref && g.cpa.r_m < k.p.eval.ranges_m.minimum;
+    if (!it->second.bare_steerage && std::abs(b) < 90.0 && g.closing && (heard || close)) {
+      k.Note(c.id, std::string(close ? "close quarters"
+                                     : "fog signal heard, close quarters "
+                                       "predicted") +
+                       Fmt(" in restricted visibility (range %.0f m, predicted CPA %.0f m): bare "
+                           "steerage way %.1f m/s (Rule 19(e))",
+                           g.range_m, g.cpa.r_m, rv.bare_steerage_mps));
       it->second.bare_steerage = true;
     }
     if (it->second.bare_steerage)
@@ -587,6 +597,14 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
       ContinueEncounter(k, c.id, other, g, &it->second);
   }
 
+  for (const sdk::Contact& c : input.contacts) {
+    if (!c.fog_signal_t_s) continue;
+    auto [it, fresh] = state->fog_heard_t_s.emplace(c.id, *c.fog_signal_t_s);
+    if (!fresh && it->second == *c.fog_signal_t_s) continue;
+    it->second = *c.fog_signal_t_s;
+    k.Note(c.id, std::string("fog signal heard: ") + sdk::FogSignalName(c.fog_signal) +
+                     Fmt(" at t=%.0f s, bearing %03.0f", *c.fog_signal_t_s, c.true_bearing_deg));
+  }
   KeepHoldsAfterTurn(k, steered_deg, state);
   // Combine: the avoidance heading farthest from the route wins, else the
   // starboard-most stand-on hold, else the route (EncounterHeading).

@@ -188,6 +188,8 @@ struct ContactMemory {
 struct AutonomyState {
   std::size_t next_waypoint = 0;                  ///< index into Assignment::waypoints
   std::map<std::string, ContactMemory> contacts;  ///< by contact id
+  /// When each contact's last fog signal was heard (logged once each).
+  std::map<std::string, double> fog_heard_t_s;
 };
 
 struct Decision {

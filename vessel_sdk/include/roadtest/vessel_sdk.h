@@ -226,6 +226,16 @@ enum class VesselKind : std::uint8_t {
 /// "not-under-command", "constrained-by-draught".
 const char* VesselKindName(VesselKind kind);
 
+/// A fog signal (COLREGS Rule 35), in this order on the wire.
+enum class FogSignal : std::uint8_t {
+  kNone,               ///< none heard
+  kOneProlonged,       ///< 35(a): a power-driven vessel making way
+  kTwoProlonged,       ///< 35(b): a power-driven vessel under way but stopped
+  kProlongedTwoShort,  ///< 35(c): NUC, RAM, CBD, sailing, engaged in fishing
+};
+/// "none", "one-prolonged", "two-prolonged", "prolonged-two-short".
+const char* FogSignalName(FogSignal signal);
+
 /// Another vessel as the vessel under test perceives it (with the scenario's
 /// sensor noise, within its detection range).
 struct Contact {
@@ -248,6 +258,12 @@ struct Contact {
   /// visibility not restricted). false = detected by radar only, not in
   /// sight (Rule 3(k)): Rule 19 applies, not Rules 11-18.
   bool in_sight = true;
+  /// The last fog signal of this contact that the vessel under test heard
+  /// (in restricted visibility the proctor sounds one for every contact
+  /// every two minutes, heard within Annex III's range for her length), and
+  /// when, s; kNone and unset when none was heard.
+  FogSignal fog_signal = FogSignal::kNone;
+  std::optional<double> fog_signal_t_s;
 };
 
 /// Everything the vessel may know at one tick.
