@@ -104,13 +104,13 @@ foreach(f ${ROADTEST_SCENARIO_FILES})
   get_filename_component(name ${f} NAME)
   configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/${name} COPYONLY)
 endforeach()
-# The DNV-format Rule 18 situations: a directory suite (`--suite DIR`).
-file(GLOB ROADTEST_DNV_SCENARIO_FILES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/scenarios/dnv-responsibilities/*)
-foreach(f ${ROADTEST_DNV_SCENARIO_FILES})
-  get_filename_component(name ${f} NAME)
-  configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/dnv-responsibilities/${name}
-    COPYONLY)
+# The DNV-format Rule 18 and Rule 19 situations: directory suites (`--suite DIR`).
+foreach(dir dnv-responsibilities dnv-restricted-visibility)
+  file(GLOB _rt_dnv_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/${dir}/*)
+  foreach(f ${_rt_dnv_files})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${PROJECT_BINARY_DIR}/share/roadtest/scenarios/${dir}/${name} COPYONLY)
+  endforeach()
 endforeach()
 include(RoadtestInstall)
 if(ROADTEST_BUILD_TESTS)

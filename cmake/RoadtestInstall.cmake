@@ -29,8 +29,10 @@ install(FILES ${ROADTEST_PROFILE_FILES} DESTINATION ${_rt_share}/profiles COMPON
 install(FILES ${ROADTEST_SCENARIO_FILES} DESTINATION ${_rt_share}/scenarios COMPONENT data)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/data/ DESTINATION ${_rt_share}/scenarios/data
   COMPONENT data)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/dnv-responsibilities/
-  DESTINATION ${_rt_share}/scenarios/dnv-responsibilities COMPONENT data)
+foreach(dir dnv-responsibilities dnv-restricted-visibility)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/${dir}/
+    DESTINATION ${_rt_share}/scenarios/${dir} COMPONENT data)
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${_rt_share}/docs COMPONENT data
   FILES_MATCHING PATTERN "*.md")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${_rt_share}/docs COMPONENT data)

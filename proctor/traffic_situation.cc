@@ -18,6 +18,7 @@
 #include "common/json_strict.h"
 #include "common/number_format.h"
 #include "common/sha256.h"
+#include "evaluator/config.h"
 #include "evaluator/geometry.h"
 #include "evaluator/responsibility.h"
 
@@ -381,6 +382,12 @@ json ImportTrafficSituation(const json& doc, const std::string& src, const std::
       cruise = *sp;
       break;
     }
+  // In restricted visibility below the ship preset's R_detect a target is
+  // out of sight when the risk begins: every code is a Rule 19 encounter.
+  bool fog = false;
+  if (const json* env = Find(doc, "environment"))
+    if (const json* v = Find(*env, "visibility"))
+      fog = v->get<double>() * kMetresPerNmi < evaluator::Preset("ship").ranges_m.detect;
   json contacts = json::array();
   std::set<std::string> ids;
   for (std::size_t i = 0; i < targets.size(); ++i) {
@@ -391,7 +398,9 @@ json ImportTrafficSituation(const json& doc, const std::string& src, const std::
       ids.insert(id);
     }
     json c = ContactOf(t, own, id, src);
-    if (roles) c["intended_role"] = RoleForKind((*roles)[i], t.nav_status);
+    if (roles)
+      c["intended_role"] =
+          fog ? std::string("restricted-visibility") : RoleForKind((*roles)[i], t.nav_status);
     contacts.push_back(c);
   }
 

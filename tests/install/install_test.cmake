@@ -73,6 +73,9 @@ foreach(f bin/roadtest bin/roadtest-full bin/roadtest-reference-vessel
           share/roadtest/scenarios/responsibilities.json
           share/roadtest/scenarios/dnv-responsibilities/fishing-crossing-from-port.json
           share/roadtest/scenarios/dnv-responsibilities/LICENSE
+          share/roadtest/scenarios/restricted-visibility.json
+          share/roadtest/scenarios/dnv-restricted-visibility/fog-head-on.json
+          share/roadtest/scenarios/dnv-restricted-visibility/LICENSE
           share/roadtest/docs/scoring.md lib/cmake/roadtest/roadtestConfig.cmake)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install lacks ${f}")

@@ -79,6 +79,15 @@ TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) 
   EXPECT_TRUE(charged.at("fog-crossing-from-port").count("bare-steerage-19e"));
   EXPECT_GT(charged.at("fog-crossing-from-port").at("delayed-action"), 40.0);
 
+  // The same duties in DNV's format, at ship scale (visibility 0.5 nmi:
+  // safe speed sqrt(0.02 x 926) = 4.30 m/s, below own ship's 10 kn).
+  const std::string dnv = OutDir("rule19-dnv");
+  const Result n = RunRoadTest("scenarios/dnv-restricted-visibility", "", dnv);
+  EXPECT_EQ(n.exit_code, 0) << n.output;
+  const json nd = ReadJson(dnv + "/dossier.json");
+  EXPECT_EQ(Category(nd, "VII")["verdict"], "PASS") << Category(nd, "VII").dump(1);
+  EXPECT_EQ(nd["scenarios"].size(), 3u);
+
   // On the canonical suite (no fog) the same vessel is the normal one: V PASS.
   const std::string canon = OutDir("rule19-ignored-canonical");
   const Result c = RunRoadTest("scenarios/canonical.json", "ignore-rule-19", canon);

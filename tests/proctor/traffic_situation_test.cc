@@ -125,6 +125,13 @@ TEST(TrafficSituation, EnvironmentBecomesCurrentVisibilityAndConditions) {
   EXPECT_EQ(sc["current"]["drift_mps"], 0.5);
   EXPECT_NEAR(sc["environment"]["visibility_m"].get<double>(), 3704.0, 1e-9);
   EXPECT_EQ(sc["environment"]["conditions"], "Foggy");
+  // 3704 m < the ship preset's R_detect 5556 m: the target is out of sight
+  // when the risk begins, so the title's HO is a Rule 19 encounter.
+  EXPECT_EQ(sc["contacts"][0]["intended_role"], "restricted-visibility");
+  // At 3 nmi (5556 m, not below R_detect) the title decides as in sight.
+  doc["environment"]["visibility"] = 3.0;
+  EXPECT_EQ(ImportTrafficSituation(doc, "t.json", "t", "")["contacts"][0]["intended_role"],
+            "head-on");
   doc["environment"].erase("currentDirection");
   EXPECT_NE(ErrorOf(doc).find("[roadtest.scenario.623] t.json: $.environment gives currentSpeed "
                               "without currentDirection"),
