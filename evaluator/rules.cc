@@ -152,14 +152,20 @@ void PenalizeHindrance(const EncounterFacts& f, const EvalConfig& c, Score* s) {
                      c.ranges_m.minimum, c.give_way.hindrance_penalty_pct));
 }
 
+// Sect. 6.2: a vessel stationary at rule entry is given no maneuver
+// penalties; records why. True when stationary.
+bool NoteStationary(const EncounterFacts& f, Score* s) {
+  if (!f.own.stationary) return false;
+  s->Note("stationary",
+          Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
+                   f.own.v0_mps));
+  return true;
+}
+
 // Alg. 4.
 void GiveWay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   FoldSafety(f, s);
-  if (f.own.stationary) {
-    s->Note("stationary",
-            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                     f.own.v0_mps));
-  } else if (!ExemptClearPassing(f, c, s)) {
+  if (!NoteStationary(f, s) && !ExemptClearPassing(f, c, s)) {
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/false, s);
   }
@@ -169,12 +175,7 @@ void GiveWay(const EncounterFacts& f, const EvalConfig& c, Score* s) {
 // Alg. 9-11.
 void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
   FoldSafety(f, s);
-  if (f.own.stationary) {
-    s->Note("stationary",
-            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                     f.own.v0_mps));
-    return;
-  }
+  if (NoteStationary(f, s)) return;
   if (!f.own.t_maneuver_s) return;  // held course and speed (Alg. 10, 11 lines 2-4)
   const double max_dev = f.own.max_deviation_deg;
   const double md = c.maneuver.stand_on_min_turn_deg;
@@ -250,11 +251,7 @@ void StandOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
 
 // Alg. 14, Eq. 12-13.
 void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
-  if (f.own.stationary) {
-    s->Note("stationary",
-            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                     f.own.v0_mps));
-  } else {
+  if (!NoteStationary(f, s)) {
     const double judged = JudgedTurnDeg(f.own, c.maneuver.series_judged_by_largest_turn);
     // A vessel that needed no maneuver (Sect. 4.4) is not charged for holding
     // course; a port turn is still not the starboard alteration Rule 14 names.
@@ -361,12 +358,7 @@ void RestrictedVisibility(const EncounterFacts& f, const EvalConfig& c, Score* s
                    "vessel stands on; each avoids a close-quarters situation by her own action",
                    f.r_detect_m, v.visibility_m));
   FoldSafety(f, s);
-  if (f.own.stationary) {
-    s->Note("stationary",
-            Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                     f.own.v0_mps));
-    return;
-  }
+  if (NoteStationary(f, s)) return;
   PenalizeUnsafeSpeed(v, c, s);
   if (!ExemptClearPassing(f, c, s)) {
     PenalizeDelay(f, c, s);
