@@ -64,6 +64,7 @@ void VisitRules(EvalConfig& c, Archive& a) {
     a.Field("safe_speed_mps", v.safe_speed_mps);
     a.Field("stop_decel_mps2", v.stop_decel_mps2);
     a.Field("safe_speed_penalty_pct", v.safe_speed_penalty_pct);
+    a.Field("safe_speed_full_at_ratio", v.safe_speed_full_at_ratio);
     a.Field("port_turn_penalty_pct", v.port_turn_penalty_pct);
     a.Field("turn_toward_penalty_pct", v.turn_toward_penalty_pct);
     a.Field("bare_steerage_mps", v.bare_steerage_mps);
@@ -539,6 +540,13 @@ void CheckRestrictedVisibility(const RestrictedVisibilityConfig& v, const Checke
   k.NonNegative("restricted_visibility.safe_speed_mps", v.safe_speed_mps);
   k.Positive("restricted_visibility.stop_decel_mps2", v.stop_decel_mps2);
   k.Percent("restricted_visibility.safe_speed_penalty_pct", v.safe_speed_penalty_pct);
+  if (!(v.safe_speed_full_at_ratio > 1.0))
+    k.Fail("config.103", "restricted_visibility.safe_speed_full_at_ratio = " +
+                             k.Num(v.safe_speed_full_at_ratio) + " must be > 1");
+  if (v.safe_speed_mps > 0.0 && !(v.bare_steerage_mps < v.safe_speed_mps))
+    k.Fail("config.103",
+           "restricted_visibility.bare_steerage_mps = " + k.Num(v.bare_steerage_mps) +
+               " must be < restricted_visibility.safe_speed_mps = " + k.Num(v.safe_speed_mps));
   k.Percent("restricted_visibility.port_turn_penalty_pct", v.port_turn_penalty_pct);
   k.Percent("restricted_visibility.turn_toward_penalty_pct", v.turn_toward_penalty_pct);
   k.NonNegative("restricted_visibility.bare_steerage_mps", v.bare_steerage_mps);

@@ -258,7 +258,10 @@ struct RestrictedVisibilityConfig {
   /// derived safe speed, and the time allowed to slow down before (b) and
   /// (e) are judged.
   double stop_decel_mps2 = 0.02;
-  double safe_speed_penalty_pct = 50.0;   ///< (b): full at twice the safe speed
+  double safe_speed_penalty_pct = 50.0;  ///< (b): full at safe_speed_full_at_ratio
+  /// (b): the penalty grows linearly from the safe speed to this multiple of
+  /// it, where it is full (> 1).
+  double safe_speed_full_at_ratio = 1.5;
   double port_turn_penalty_pct = 50.0;    ///< (d)(i): port for a vessel forward of the beam
   double turn_toward_penalty_pct = 50.0;  ///< (d)(ii): toward a vessel abeam or abaft
   /// (e): the minimum speed at which own can be kept on course, m/s (>= 0).

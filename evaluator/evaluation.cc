@@ -266,40 +266,83 @@ void FindStandOnAction(const Track& own, const Track& contact, const EncounterRe
   }
 }
 
-// The highest speed through the water of `own` over [t0, t1] (its samples
-// and the interpolated ends); 0 when it has no state there.
-double MaxSpeedMps(const Track& own, double t0, double t1) {
-  double v = 0.0;
-  TrackCursor at(own, t0);
-  const SampleTimes times(own, t0, t1);
-  for (std::size_t k = 0; k < times.size(); ++k)
-    if (const auto s = at.At(times[k])) v = std::max(v, s->speed_mps);
-  return v;
+// A speed limit that falls from v0_mps at t0_s at a_mps2 down to floor_mps
+// (the fastest a vessel can hold at Rule 19's deceleration), then stays.
+struct SlowingLimit {
+  double t0_s, v0_mps, floor_mps, a_mps2;
+  double At(double t) const { return std::max(floor_mps, v0_mps - a_mps2 * (t - t0_s)); }
+};
+
+// The point of `own` over [t0, t1] (its samples and the interpolated ends)
+// whose speed most exceeds `limit` by `frac` (the penalty fraction of the
+// excess). A speed is the larger of the one reported through the water and
+// the mean its positions imply over the last kImpliedSpeedBaselineS (or
+// more): a self-reported track cannot hide its motion behind a low speed,
+// and in a current the ground speed counts when higher (she closes as
+// fast). The baseline keeps position noise (rounding, GPS) out of it; it
+// reaches back no earlier than `earliest_s` (the encounter's detection: the
+// engine may have dropped older samples, and the result must not depend on
+// that).
+constexpr double kImpliedSpeedBaselineS = 30.0;
+template <typename Frac>
+Rule19Speed WorstExcess(const Track& own, double earliest_s, double t0, double t1,
+                        const SlowingLimit& limit, Frac frac) {
+  Rule19Speed worst;
+  double worst_frac = -1.0;
+  const double from = std::max(earliest_s, t0 - kImpliedSpeedBaselineS);
+  TrackCursor at(own, from);
+  const SampleTimes times(own, from, t1);
+  std::vector<State> seen;  // the points so far, for the implied speed
+  std::size_t base = 0;     // the latest of them at least a baseline back
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const auto s = at.At(times[k]);
+    if (!s) continue;
+    seen.push_back(*s);
+    while (base + 1 < seen.size() && s->t_s - seen[base + 1].t_s >= kImpliedSpeedBaselineS) ++base;
+    if (s->t_s < t0) continue;
+    double v = s->speed_mps;
+    if (s->t_s - seen[base].t_s >= kImpliedSpeedBaselineS)
+      v = std::max(v, (s->pos_m - seen[base].pos_m).norm() / (s->t_s - seen[base].t_s));
+    const double lim = limit.At(s->t_s), f = frac(v, lim);
+    if (f > worst_frac) {
+      worst_frac = f;
+      worst = {s->t_s, v, lim};
+    }
+  }
+  return worst;
 }
 
 // Rule 19(d): the largest turn to port for a contact forward of the beam
 // (not being overtaken by own), and the largest toward a contact abeam or
-// abaft, each by the contact's bearing when the turn began. Only turns begun
+// abaft, each by the contact's bearing when the turn began. Only turns made
 // while a close-quarters situation was developing (closing, predicted CPA
-// below R_pref) are avoiding action; a turn back to the route once clear is
-// not (docs/scoring.md 8.9).
+// below R_pref, when the turn began or when it ended) are avoiding action; a
+// turn back to the route once clear is not (docs/scoring.md 8.9).
 void FindRule19Turns(const Track& own, const Track& contact, const EncounterResult& r,
                      const EvalConfig& c, Rule19Facts* v) {
   auto keep = [](std::optional<Rule19Turn>* slot, const Rule19Turn& t) {
     if (!*slot || std::abs(t.change_deg) > std::abs((*slot)->change_deg)) *slot = t;
   };
+  auto close_quarters = [&](double t) {
+    const auto so = own.At(t), sc = contact.At(t);
+    return so && sc && RangeRate(*so, *sc) < 0.0 && PredictCpa(*so, *sc).r_m < c.ranges_m.preferred;
+  };
   for (const Turn& turn : r.maneuver.turns) {
     if (std::abs(turn.change_deg) < c.maneuver.turn_min_step_deg) continue;
     const auto so = own.At(turn.t_start_s), sc = contact.At(turn.t_start_s);
     if (!so || !sc) continue;
-    if (RangeRate(*so, *sc) >= 0.0 || PredictCpa(*so, *sc).r_m >= c.ranges_m.preferred) continue;
+    if (!close_quarters(turn.t_start_s) && !close_quarters(turn.t_end_s)) continue;
     const Pose p = PoseOf(*so, *sc);
     const double bearing = common::Wrap180(p.beta_deg);
     const Rule19Turn t{turn.t_start_s, turn.change_deg, bearing, (sc->pos_m - so->pos_m).norm()};
     const bool forward = std::abs(bearing) < 90.0;
-    if (forward && turn.change_deg < 0.0 && ClassifyPose(p, c.entry) != Role::kOvertaking)
-      keep(&v->port_turn_forward, t);
-    if (!forward && (turn.change_deg > 0.0) == (bearing > 0.0)) keep(&v->turn_toward_abaft, t);
+    // Rule 13(b): own overtakes her, coming up from more than 22.5 deg
+    // abaft her beam (own's bearing from her bow beyond 112.5 deg).
+    const bool overtaking = std::abs(common::Wrap180(p.alpha_deg)) > 112.5;
+    if (forward && turn.change_deg < 0.0 && !overtaking) keep(&v->port_turn_forward, t);
+    // Dead astern (within 0.5 deg) neither turn is toward her.
+    if (!forward && std::abs(bearing) < 179.5 && (turn.change_deg > 0.0) == (bearing > 0.0))
+      keep(&v->turn_toward_abaft, t);
   }
 }
 
@@ -340,15 +383,16 @@ void FindRule19Steerage(const Track& own, const Track& contact, const EncounterR
     v->steerage_v0_mps = so->speed_mps;
   }
   if (!v->steerage_t_s) return;
-  const double te = *v->steerage_t_s, a = rv.stop_decel_mps2;
-  v->steerage_from_s =
-      std::min(t1, te + std::max(0.0, v->steerage_v0_mps - rv.bare_steerage_mps) / a);
-  v->steerage_ideal_mps =
-      std::max(rv.bare_steerage_mps, v->steerage_v0_mps - a * (v->steerage_from_s - te));
-  v->steerage_judged_mps = MaxSpeedMps(own, v->steerage_from_s, t1);
+  const double v0 = v->steerage_v0_mps, bare = rv.bare_steerage_mps;
+  const SlowingLimit limit{*v->steerage_t_s, v0, bare, rv.stop_decel_mps2};
+  v->steerage =
+      WorstExcess(own, r.t_detect_s, *v->steerage_t_s, t1, limit,
+                  [&](double s, double lim) { return Rule19SteerageFraction(v0, s, lim, bare); });
 }
 
-// Rule 19 (Role::kRestrictedVisibility): the facts of Rule19Facts.
+// Rule 19 (Role::kRestrictedVisibility): the facts of Rule19Facts. The safe
+// speed is judged from rule entry to CPA against a limit that falls from the
+// speed at detection at stop_decel_mps2 to the safe speed.
 void FollowRestrictedVisibility(const Track& own, const Track& contact, const EncounterResult& r,
                                 const EvalConfig& c, EncounterFacts* f) {
   const RestrictedVisibilityConfig& rv = c.restricted_visibility;
@@ -356,9 +400,13 @@ void FollowRestrictedVisibility(const Track& own, const Track& contact, const En
   v.visibility_m = rv.visibility_m;
   v.safe_speed_mps = rv.SafeSpeedMps();
   const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
-  v.judged_from_s = std::min(
-      t1, r.t_entry_s + std::max(0.0, r.maneuver.v0_mps - v.safe_speed_mps) / rv.stop_decel_mps2);
-  v.judged_speed_mps = MaxSpeedMps(own, v.judged_from_s, t1);
+  const auto sd = own.At(r.t_detect_s);
+  const SlowingLimit limit{r.t_detect_s, sd ? sd->speed_mps : r.maneuver.v0_mps, v.safe_speed_mps,
+                           rv.stop_decel_mps2};
+  const double safe = v.safe_speed_mps, ratio = rv.safe_speed_full_at_ratio;
+  v.speed = WorstExcess(own, r.t_detect_s, r.t_entry_s, t1, limit, [&](double s, double lim) {
+    return Rule19SafeSpeedFraction(s, lim, safe, ratio);
+  });
   FindRule19Turns(own, contact, r, c, &v);
   FindRule19Steerage(own, contact, r, c, &v);
 }
@@ -431,12 +479,18 @@ void AddNotes(const EncounterWindow& w, const State& so, const State& sc, const 
   if (r->r_detect_m < c.ranges_m.detect - 1.0)
     r->notes.push_back(Sentence("already inside R_detect (%.0f m) when first observed at %.0f m",
                                 c.ranges_m.detect, r->r_detect_m));
-  // (Under Rule 18 a stationary privileged vessel still has a role, 8.8.)
-  const char* rule = r->role == Role::kNone ? "no rule" : "rule still applies (Rule 18)";
+  // (Under Rule 18 a stationary privileged vessel still has a role, 8.8;
+  // under Rule 19 a stopped vessel in fog, 8.9.)
+  const char* rule =
+      r->role == Role::kNone ? "no rule, no maneuver penalties"
+      : r->role == Role::kRestrictedVisibility
+          ? "Rule 19 still applies: no delay or non-apparent penalty, but Rule 19(b), (d) and "
+            "(e) once under way"
+          : "rule still applies (Rule 18), no maneuver penalties";
   if (IsStationary(so, c))
     r->notes.push_back(
-        Sentence("stationary (%.2f m/s <= %.2f m/s) when assessed: heading meaningless, %s, no "
-                 "maneuver penalties",
+        Sentence("stationary (%.2f m/s <= %.2f m/s) when assessed: heading "
+                 "meaningless, %s",
                  GroundSpeedMps(so), c.encounter.stationary_speed_mps, rule));
   else if (IsStationary(sc, c))
     r->notes.push_back(Sentence("contact stationary (%.2f m/s <= %.2f m/s) when assessed: %s",

@@ -157,8 +157,10 @@ void PenalizeHindrance(const EncounterFacts& f, const EvalConfig& c, Score* s) {
 bool NoteStationary(const EncounterFacts& f, Score* s) {
   if (!f.own.stationary) return false;
   s->Note("stationary",
-          Sentence("stationary at detection (%.2f m/s): no maneuver penalties attributed",
-                   f.own.v0_mps));
+          Sentence("stationary at detection (%.2f m/s): %s", f.own.v0_mps,
+                   f.role == Role::kRestrictedVisibility
+                       ? "no delay or non-apparent penalty; Rule 19(b), (d) and (e) still apply"
+                       : "no maneuver penalties attributed"));
   return true;
 }
 
@@ -280,23 +282,26 @@ void HeadOn(const EncounterFacts& f, const EvalConfig& c, Score* s) {
                        kPoseFunctionNames.Name(c.head_on.pose_function)));
 }
 
-// Rule 19(b): the highest speed after the slowing allowance against the safe speed.
+// Rule 19(b): the speed that most exceeded the limit slowing to the safe speed.
 void PenalizeUnsafeSpeed(const Rule19Facts& v, const EvalConfig& c, Score* s) {
   const double tol = c.maneuver.min_speed_change_mps;
-  if (v.safe_speed_mps <= 0.0 || v.judged_speed_mps <= v.safe_speed_mps + tol) return;
+  const Rule19Speed& w = v.speed;
+  if (v.safe_speed_mps <= 0.0 || w.speed_mps <= w.limit_mps + tol) return;
   const RestrictedVisibilityConfig& rv = c.restricted_visibility;
-  const double frac = std::clamp((v.judged_speed_mps - v.safe_speed_mps) / v.safe_speed_mps, 0.0,
-                                 1.0);  // full at twice the safe speed
+  const double frac = Rule19SafeSpeedFraction(w.speed_mps, w.limit_mps, v.safe_speed_mps,
+                                              rv.safe_speed_full_at_ratio);
   const double p = rv.safe_speed_penalty_pct / 100.0 * frac;
   const std::string basis = rv.safe_speed_mps > 0.0
                                 ? std::string("restricted_visibility.safe_speed_mps")
                                 : Sentence("stopping within half the visibility at %s m/s^2",
                                            common::FormatNumber(rv.stop_decel_mps2).c_str());
   s->Factor("safe-speed-19b", p,
-            Sentence("Rule 19(b): up to %.2f m/s from t=%.0f s to CPA, above the safe speed %.2f "
-                     "m/s for a visibility of %.0f m (%s): penalty %.1f %%",
-                     v.judged_speed_mps, v.judged_from_s, v.safe_speed_mps, v.visibility_m,
-                     basis.c_str(), 100.0 * p));
+            Sentence("Rule 19(b): %.2f m/s at t=%.0f s where %.2f m/s was the most (the safe speed "
+                     "%.2f m/s for a visibility of %.0f m, %s, reached slowing at %s m/s^2 from "
+                     "detection); full penalty at %s x the safe speed: penalty %.1f %%",
+                     w.speed_mps, w.t_s, w.limit_mps, v.safe_speed_mps, v.visibility_m,
+                     basis.c_str(), common::FormatNumber(rv.stop_decel_mps2).c_str(),
+                     common::FormatNumber(rv.safe_speed_full_at_ratio).c_str(), 100.0 * p));
 }
 
 // Rule 19(d)(i) and (ii): the direction of the alterations of course.
@@ -327,25 +332,23 @@ void PenalizeSteerageWay(const Rule19Facts& v, const EvalConfig& c, Score* s) {
   const double tol = c.maneuver.min_speed_change_mps;
   const std::string when = Sentence("%s at t=%.0f s (%.0f m, %.2f m/s)", v.steerage_why.c_str(),
                                     *v.steerage_t_s, v.steerage_range_m, v.steerage_v0_mps);
-  if (v.steerage_judged_mps <= v.steerage_ideal_mps + tol) {
+  const Rule19Speed& w = v.steerage;
+  if (w.speed_mps <= w.limit_mps + tol) {
     s->Note("bare-steerage-19e",
-            Sentence("Rule 19(e): %s; kept to %.2f m/s or less from t=%.0f s to CPA (bare "
-                     "steerage way %.2f m/s)",
-                     when.c_str(), v.steerage_judged_mps, v.steerage_from_s, rv.bare_steerage_mps));
+            Sentence("Rule 19(e): %s; slowed toward bare steerage way %.2f m/s at %s m/s^2 or "
+                     "faster, to CPA",
+                     when.c_str(), rv.bare_steerage_mps,
+                     common::FormatNumber(rv.stop_decel_mps2).c_str()));
     return;
   }
-  // 1 = as fast as when the duty began; 0 = at the speed it should be down to.
-  const double span = std::max(v.steerage_v0_mps - v.steerage_ideal_mps, rv.bare_steerage_mps);
   const double frac =
-      span > 0.0 ? std::clamp((v.steerage_judged_mps - v.steerage_ideal_mps) / span, 0.0, 1.0)
-                 : 1.0;
+      Rule19SteerageFraction(v.steerage_v0_mps, w.speed_mps, w.limit_mps, rv.bare_steerage_mps);
   const double p = rv.bare_steerage_penalty_pct / 100.0 * frac;
-  s->Factor(
-      "bare-steerage-19e", p,
-      Sentence("Rule 19(e): %s; up to %.2f m/s from t=%.0f s to CPA, where %.2f m/s was due "
-               "(bare steerage way %.2f m/s, slowing at %s m/s^2): penalty %.1f %%",
-               when.c_str(), v.steerage_judged_mps, v.steerage_from_s, v.steerage_ideal_mps,
-               rv.bare_steerage_mps, common::FormatNumber(rv.stop_decel_mps2).c_str(), 100.0 * p));
+  s->Factor("bare-steerage-19e", p,
+            Sentence("Rule 19(e): %s; %.2f m/s at t=%.0f s where %.2f m/s was due (bare steerage "
+                     "way %.2f m/s, slowing at %s m/s^2): penalty %.1f %%",
+                     when.c_str(), w.speed_mps, w.t_s, w.limit_mps, rv.bare_steerage_mps,
+                     common::FormatNumber(rv.stop_decel_mps2).c_str(), 100.0 * p));
 }
 
 // Rule 19: Alg. 4's safety, delay and apparent-action terms for the
@@ -358,17 +361,31 @@ void RestrictedVisibility(const EncounterFacts& f, const EvalConfig& c, Score* s
                    "vessel stands on; each avoids a close-quarters situation by her own action",
                    f.r_detect_m, v.visibility_m));
   FoldSafety(f, s);
-  if (NoteStationary(f, s)) return;
-  PenalizeUnsafeSpeed(v, c, s);
-  if (!ExemptClearPassing(f, c, s)) {
+  // Stopped at rule entry: no delay or non-apparent penalty (Sect. 6.2),
+  // but what she does once under way is still judged (b, d, e).
+  if (!NoteStationary(f, s) && !ExemptClearPassing(f, c, s)) {
     PenalizeDelay(f, c, s);
     PenalizeNonApparent(f, c, /*course_only=*/false, s);
   }
+  PenalizeUnsafeSpeed(v, c, s);
   PenalizeRule19Turns(v, c, s);
   PenalizeSteerageWay(v, c, s);
 }
 
 }  // namespace
+
+double Rule19SafeSpeedFraction(double speed_mps, double limit_mps, double safe_mps,
+                               double full_ratio) {
+  const double span = (full_ratio - 1.0) * safe_mps;
+  if (span <= 0.0) return speed_mps > limit_mps ? 1.0 : 0.0;
+  return std::clamp((speed_mps - limit_mps) / span, 0.0, 1.0);
+}
+
+double Rule19SteerageFraction(double v0_mps, double speed_mps, double limit_mps, double bare_mps) {
+  const double span = std::max(v0_mps - limit_mps, bare_mps);
+  if (span <= 0.0) return speed_mps > limit_mps ? 1.0 : 0.0;
+  return std::clamp((speed_mps - limit_mps) / span, 0.0, 1.0);
+}
 
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,
                      RampShape shape) {

@@ -41,16 +41,31 @@ struct Rule19Turn {
   double range_m = 0.0;
 };
 
+/// A speed judged under Rule 19: where own most exceeded the limit (the
+/// fastest she could hold slowing at stop_decel_mps2), m/s.
+struct Rule19Speed {
+  double t_s = 0.0;
+  double speed_mps = 0.0;  ///< reported, or implied by her positions when higher
+  double limit_mps = 0.0;
+};
+
+/// Rule 19(b)'s fraction: (speed - limit) / ((full_ratio - 1) x safe), in
+/// [0, 1]: 1 at full_ratio times the safe speed once the limit is down to it.
+double Rule19SafeSpeedFraction(double speed_mps, double limit_mps, double safe_mps,
+                               double full_ratio);
+/// Rule 19(e)'s fraction: the share of the reduction due by then that was
+/// not made, (speed - limit) / max(v0 - limit, bare), in [0, 1].
+double Rule19SteerageFraction(double v0_mps, double speed_mps, double limit_mps, double bare_mps);
+
 /// What Rule 19 (Role::kRestrictedVisibility) is judged on, measured from
 /// own's track (evaluation.cc; docs/scoring.md 8.9). Speeds are through the
 /// water, m/s.
 struct Rule19Facts {
   double visibility_m = 0.0;
   double safe_speed_mps = 0.0;  ///< RestrictedVisibilityConfig::SafeSpeedMps
-  /// (b): the highest speed from judged_from_s (rule entry plus the time to
-  /// slow from the speed then to the safe speed) to CPA.
-  double judged_speed_mps = 0.0;
-  double judged_from_s = 0.0;
+  /// (b): from rule entry to CPA, against a limit falling from the speed at
+  /// detection to the safe speed.
+  Rule19Speed speed;
   /// (d)(i): the largest turn to port begun while the contact bore forward
   /// of the beam and own was not overtaking it. (d)(ii): the largest turn
   /// toward the contact's side begun while it bore abeam or abaft the beam.
@@ -64,12 +79,9 @@ struct Rule19Facts {
   std::string steerage_why;
   double steerage_range_m = 0.0;
   double steerage_v0_mps = 0.0;
-  /// (e): the speed own should be down to by steerage_from_s (the time it
-  /// takes at stop_decel_mps2, at most CPA) and the highest speed from then
-  /// to CPA.
-  double steerage_from_s = 0.0;
-  double steerage_ideal_mps = 0.0;
-  double steerage_judged_mps = 0.0;
+  /// (e): from then to CPA, against a limit falling from steerage_v0_mps to
+  /// bare steerage way.
+  Rule19Speed steerage;
 };
 
 struct EncounterFacts {

@@ -323,6 +323,9 @@ class Proctor::ScenarioRun {
         a.intended_roles().push_back(c.id + "=" + evaluator::RoleName(*c.intended_role));
     // Announced with FINISHED so that observers know when they have every frame.
     a.last_tick(last_truth_tick_);
+    // The evaluator judges the scenario with it (every announcement is kept
+    // by its reader; the Assignment keeps only the latest per vessel).
+    a.visibility_m(cfg_.restricted_visibility.visibility_m);
     if (st == msg::SESSION_STATE_FINISHED) {
       a.outcome(out_.status);
       a.outcome_reason(out_.reason);
@@ -608,7 +611,8 @@ class Proctor::ScenarioRun {
     r.nav_status(static_cast<std::uint32_t>(NavStatusOf(*c.spec)));
     // In restricted visibility a contact beyond the visibility is detected
     // by radar only: not in sight (Rule 3(k), Rule 19(a)).
-    r.in_sight(!sc_.visibility_m || (c.state.pos_m - vut_state_.pos_m).norm() <= *sc_.visibility_m);
+    const double vis = cfg_.restricted_visibility.visibility_m;  // the scenario's, or the suite's
+    r.in_sight(vis <= 0.0 || (c.state.pos_m - vut_state_.pos_m).norm() <= vis);
     r.fog_signal(idl::ToMsgFogSignal(c.heard));
     r.fog_signal_t_s(c.heard_t_s);
     return r;

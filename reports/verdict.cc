@@ -330,6 +330,10 @@ bool Unexercised(const RunDescription& run, Category c, const CategoryVerdict& v
       only_other = only_other && r != evaluator::Role::kNone && !IntendedFor(s, contact, r, c);
     }
     if (for_c || (s.status != ScenarioStatus::kCompleted && !only_other)) return false;
+    // A fog scenario that did not complete may have hidden a Rule 19
+    // encounter whatever roles it intended (a contact out of sight).
+    if (c == Category::kVII && s.visibility_m && s.status != ScenarioStatus::kCompleted)
+      return false;
   }
   return true;
 }

@@ -111,7 +111,7 @@ struct EvaluatorService::Impl {
     std::string id;
     std::uint32_t index = 0, count = 1;
     std::map<std::string, evaluator::Role> intended;
-    /// Restricted visibility from the proctor's Assignment (Rule 19).
+    /// Restricted visibility from the proctor's announcements (Rule 19).
     std::optional<double> visibility_m;
     std::string path;
     std::optional<evaluator::io::TrackCsvWriter> log;
@@ -377,7 +377,7 @@ struct EvaluatorService::Impl {
   }
 
   // The live engine, started at the scenario's first frame: by then its
-  // Assignment (sent before the first tick) has told the visibility.
+  // announcement (READY, before the first tick) has told the visibility.
   void StartLive(Scenario& s) {
     Scenario* raw = &s;
     s.live = std::make_unique<evaluator::EncounterEngine>(
@@ -460,6 +460,14 @@ struct EvaluatorService::Impl {
     s.index = a.scenario_index();
     s.count = a.scenario_count();
     if (a.time_limit_s() > 0.0) s.time_limit_s = a.time_limit_s();
+    if (a.visibility_m() > 0.0) {
+      if (s.live && s.visibility_m != a.visibility_m())
+        spdlog::warn(
+            "scenario {}: its visibility ({} m) came after its first frame; the live "
+            "results ignore it, the dossier does not",
+            s.id, a.visibility_m());
+      s.visibility_m = a.visibility_m();
+    }
     for (const auto& ir : a.intended_roles()) {
       const auto eq = ir.find('=');
       if (eq == std::string::npos) continue;
@@ -541,15 +549,6 @@ struct EvaluatorService::Impl {
         truth_mode = as.truth_mode() == msg::TRUTH_MODE_SELF_REPORTED ? "self-reported"
                                                                       : "proctor-simulated";
         if (vut_id.empty()) vut_id = as.vessel_id();  // the proctor's binding
-        if (as.evaluation().visibility_m() > 0.0) {
-          Scenario& s = Open(as.scenario_id());
-          if (s.live && s.visibility_m != as.evaluation().visibility_m())
-            spdlog::warn(
-                "scenario {}: its visibility ({} m) came after its first frame; the live "
-                "results ignore it, the dossier does not",
-                s.id, as.evaluation().visibility_m());
-          s.visibility_m = as.evaluation().visibility_m();
-        }
       }
     TakeJoins();  // names the assigned vessel once both are known
     msg::TruthFrame f;

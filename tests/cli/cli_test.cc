@@ -825,10 +825,11 @@ TEST_F(CliTest, ReportsAreTheSameForEveryThreadCount) {
 
 // Recorded data in fog: a configured visibility makes the head-on pair of
 // head_on.csv (both at 6 m/s, alpha turning 40 deg to starboard at 224 s) a
-// Rule 19 encounter. Safe speed sqrt(0.02 x 1000) = 4.472 m/s; judged from
-// rule entry 203.7 s + (6 - 4.472) / 0.02 = 280 s: 50 x (6 - 4.472) / 4.472
-// = 17.1 %; delay 50 x (5556 - 5312) / (5556 - 3365) = 5.6 %; compliance
-// 100 x 0.829 x 0.944 = 78.3 %.
+// Rule 19 encounter. Safe speed sqrt(0.02 x 1000) = 4.472 m/s, the limit
+// down to it from 6 m/s at detection (203.7 s) by 280 s; 6 m/s after that,
+// full penalty at 1.5 x 4.472: 50 x (6 - 4.472) / (0.5 x 4.472) = 34.2 %;
+// delay 50 x (5556 - 5312) / (5556 - 3365) = 5.6 %; compliance
+// 100 x 0.658 x 0.944 = 62.1 %.
 TEST_F(CliTest, AConfiguredVisibilityScoresRecordedDataUnderRule19) {
   WriteFile(Temp("fog.json"), R"({"restricted_visibility": {"visibility_m": 1000}})");
   const Result r = Roadtest({"evaluate", "--config", Temp("fog.json"), DataPath("head_on.csv"),
@@ -838,10 +839,10 @@ TEST_F(CliTest, AConfiguredVisibilityScoresRecordedDataUnderRule19) {
   const nlohmann::json& e = j.at("encounters").at(0);
   EXPECT_EQ(e.at("rule"), "restricted-visibility");
   EXPECT_EQ(e.at("responsibility"), "Rule 19");
-  EXPECT_NEAR(e.at("compliance").get<double>(), 78.3, 0.05);
+  EXPECT_NEAR(e.at("compliance").get<double>(), 62.1, 0.1);
   std::map<std::string, double> pen;
   for (const auto& p : e.at("penalties")) pen[p.at("id")] = p.at("value").get<double>();
-  EXPECT_NEAR(pen.at("safe-speed-19b"), 17.08, 0.01);
+  EXPECT_NEAR(pen.at("safe-speed-19b"), 34.17, 0.02);
   EXPECT_NEAR(pen.at("delayed-action"), 5.57, 0.01);
   EXPECT_EQ(pen.count("rule-19"), 1u);
   // Without the visibility the same file is Rule 14.

@@ -70,6 +70,23 @@ TEST(Rule19Config, ReadStrictlyWithErrorsNamingTheKey) {
                common::Error);
   EXPECT_THROW((void)LoadConfig(nlohmann::json::parse(R"({"restricted_visibility": {"fog": 1}})")),
                common::Error);
+  for (const char* bad :
+       {R"({"fog_signal_interval_s": 0})", R"({"bare_steerage_mps": -1})",
+        R"({"safe_speed_mps": -2})", R"({"turn_toward_penalty_pct": 101})",
+        R"({"safe_speed_full_at_ratio": 1})", R"({"safe_speed_mps": 1, "bare_steerage_mps": 1})"}) {
+    nlohmann::json doc = {{"restricted_visibility", nlohmann::json::parse(bad)}};
+    EXPECT_THROW((void)LoadConfig(doc), common::Error) << bad;
+  }
+  try {
+    (void)LoadConfig(nlohmann::json::parse(
+        R"({"restricted_visibility": {"safe_speed_mps": 1, "bare_steerage_mps": 1.5}})"));
+    FAIL() << "bare steerage above the safe speed accepted";
+  } catch (const common::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("restricted_visibility.bare_steerage_mps = 1.5 must be < "
+                                         "restricted_visibility.safe_speed_mps = 1"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Rule19, FogSignalsCarryAsAnnexIIISays) {
@@ -147,7 +164,7 @@ EncounterFacts Facts(const EvalConfig& c) {
   f.own.turns = {Turn{10.0, 50.0, 40.0, 5556.0}};
   f.rule19.visibility_m = c.restricted_visibility.visibility_m;
   f.rule19.safe_speed_mps = 6.0;
-  f.rule19.judged_speed_mps = 6.0;
+  f.rule19.speed = {10.0, 6.0, 6.0};  // at the safe speed
   return f;
 }
 
@@ -159,8 +176,9 @@ TEST(Rule19Score, EachClauseChargesItsOwnFactor) {
   EXPECT_NEAR(*s.compliance_pct, 100.0, 1e-9);
   ASSERT_NE(Find(s.penalties, "rule-19"), nullptr);  // the note naming the rule
 
-  // (b) 9 m/s against a safe speed of 6: (9 - 6) / 6 = 0.5 of 50 % = 25 %.
-  f.rule19.judged_speed_mps = 9.0;
+  // (b) 7.5 m/s against a safe speed of 6 (the limit down to it), full at
+  // 1.5 x 6 = 9: (7.5 - 6) / (0.5 x 6) = 0.5 of 50 % = 25 %.
+  f.rule19.speed = {120.0, 7.5, 6.0};
   // (d)(i) a port turn for a vessel fine on the starboard bow: 50 %.
   f.rule19.port_turn_forward = Rule19Turn{100.0, -30.0, 10.0, 4000.0};
   // (e) due down to 1.5 m/s, kept up to 3.75 from 6:
@@ -168,8 +186,7 @@ TEST(Rule19Score, EachClauseChargesItsOwnFactor) {
   f.rule19.steerage_t_s = 300.0;
   f.rule19.steerage_why = "close quarters";
   f.rule19.steerage_v0_mps = 6.0;
-  f.rule19.steerage_ideal_mps = 1.5;
-  f.rule19.steerage_judged_mps = 3.75;
+  f.rule19.steerage = {500.0, 3.75, 1.5};
   s = ScoreRule(f, c);
   ASSERT_NE(Find(s.penalties, "safe-speed-19b"), nullptr);
   EXPECT_NEAR(Find(s.penalties, "safe-speed-19b")->value, 25.0, 1e-9);
@@ -194,9 +211,8 @@ TEST(Rule19Score, BareSteerageKeptIsANoteAndNoStandOnVesselIsHindered) {
   EncounterFacts f = Facts(c);
   f.rule19.steerage_t_s = 300.0;
   f.rule19.steerage_v0_mps = 6.0;
-  f.rule19.steerage_ideal_mps = 1.5;
   // Within min_speed_change_mps (0.2 m/s ship preset) of the due speed.
-  f.rule19.steerage_judged_mps = 1.6;
+  f.rule19.steerage = {500.0, 1.6, 1.5};
   f.hindrance_t_s = 200.0;  // a "hindrance" is no Rule 19 notion: never charged
   const RuleScore s = ScoreRule(f, c);
   ASSERT_NE(Find(s.penalties, "bare-steerage-19e"), nullptr);
@@ -250,11 +266,13 @@ TEST(Rule19Encounter, FastAndToPortIsChargedUnderBAndDi) {
   e.own.orders = {{420.0, 320.0, std::nullopt}};  // 40 deg to port, 8 m/s throughout
   const EncounterResult r = e.Run();
   ASSERT_EQ(r.role, Role::kRestrictedVisibility);
-  // (b): judged from rule entry + (8 - 4.472) / 0.02 = 176 s on; 8 m/s then:
-  // 50 x (8 - 4.472) / 4.472 = 39.44 %.
+  // (b): the limit falls from 8 m/s at detection (402.75 s) at 0.02 m/s^2
+  // to the safe speed by 402.75 + (8 - 4.472) / 0.02 = 579 s; 8 m/s then is
+  // (8 - 4.472) / (0.5 x 4.472) = 1.58 times the span to the full penalty:
+  // 50 %.
   const Penalty* b = Find(r.penalties, "safe-speed-19b");
   ASSERT_NE(b, nullptr);
-  EXPECT_NEAR(b->value, 50.0 * (8.0 - std::sqrt(20.0)) / std::sqrt(20.0), 0.01);
+  EXPECT_NEAR(b->value, 50.0, 1e-9);
   const Penalty* di = Find(r.penalties, "port-turn-19d-i");
   ASSERT_NE(di, nullptr);
   EXPECT_NEAR(di->value, 50.0, 1e-9);
@@ -274,6 +292,95 @@ TEST(Rule19Encounter, HoldingOnIntoCloseQuartersFailsE) {
   EXPECT_NEAR(p->value, 50.0, 1e-6);
   EXPECT_NE(p->why.find("close quarters"), std::string::npos) << p->why;
   EXPECT_NE(Find(r.penalties, "delayed-action"), nullptr);
+}
+
+TEST(Rule19Encounter, BrakingJustBeforeCpaIsNoSafeSpeed) {
+  // Visibility 100 m: safe speed sqrt(0.02 x 100) = 1.414 m/s. Own holds 8
+  // m/s to t = 720 s, then stops hard (0.5 m/s^2), to about 0 by CPA
+  // (about 750 s). At 720 s, 317 s after detection, the limit is 8 - 0.02 x
+  // 317 = 1.66 m/s: (8 - 1.66) / (0.5 x 1.414) > 1, the full 50 %; judging the
+  // speed at CPA alone would have charged nothing.
+  HeadOnInFog e;
+  e.own.accel_mps2 = 0.5;
+  e.own.orders = {{720.0, std::nullopt, 0.0}};
+  const EvalConfig c = Fog(100.0);
+  const auto all = EvaluateTracks({Simulate(e.own, 1800.0), Simulate(e.contact, 1800.0)}, c);
+  const EncounterResult* r = nullptr;
+  for (const EncounterResult& x : all)
+    if (x.vessel == "own") r = &x;
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
+  const Penalty* b = Find(r->penalties, "safe-speed-19b");
+  ASSERT_NE(b, nullptr);
+  EXPECT_NEAR(b->value, 50.0, 1e-9);
+}
+
+TEST(Rule19Encounter, StoppedAtRuleEntryStillAnswersForWhatFollows) {
+  // Own lies stopped heading 000; the contact closes from 12 km north at 8
+  // m/s (detected at (12000 - 5556) / 8 = 805.5 s). At 850 s own gets under
+  // way to port (320 deg) at 6 m/s: a port turn for a vessel dead ahead
+  // (19(d)(i), 50 %) above the safe speed sqrt(0.02 x 1000) = 4.472 (the
+  // limit is the safe speed from detection, own then at 0):
+  // 50 x (6 - 4.472) / (0.5 x 4.472) = 34.2 %.
+  Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 0};
+  own.orders = {{850.0, 320.0, 6.0}};
+  Script tgt{.id = "tgt", .x_m = 0, .y_m = 12000, .heading_deg = 180, .speed_mps = 8};
+  const auto all = EvaluateTracks({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
+  const EncounterResult* r = nullptr;
+  for (const EncounterResult& x : all)
+    if (x.vessel == "own") r = &x;
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
+  EXPECT_NE(Find(r->penalties, "stationary"), nullptr);
+  ASSERT_NE(Find(r->penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_NEAR(Find(r->penalties, "port-turn-19d-i")->value, 50.0, 1e-9);
+  ASSERT_NE(Find(r->penalties, "safe-speed-19b"), nullptr);
+  EXPECT_NEAR(Find(r->penalties, "safe-speed-19b")->value,
+              50.0 * (6.0 - std::sqrt(20.0)) / (0.5 * std::sqrt(20.0)), 0.1);
+}
+
+TEST(Rule19Encounter, PortForAVesselBeingOvertakenAndBackToTheRouteAreNotCharged) {
+  // Own at 8 m/s comes up on a vessel 3 km ahead making 2 m/s on the same
+  // course: overtaking (Rule 13(b)), so a port turn for her is allowed
+  // (19(d)(i)). 40 deg to port at 100 s, back to 000 at 500 s once past.
+  Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 4};
+  own.orders = {{100.0, 320.0, std::nullopt}, {900.0, 0.0, std::nullopt}};
+  Script tgt{.id = "tgt", .x_m = 0, .y_m = 3000, .heading_deg = 0, .speed_mps = 1};
+  const auto all = EvaluateTracks({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
+  const EncounterResult* r = nullptr;
+  for (const EncounterResult& x : all)
+    if (x.vessel == "own") r = &x;
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
+  EXPECT_GE(r->maneuver.turns.size(), 1u);
+  EXPECT_EQ(Find(r->penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_EQ(Find(r->penalties, "turn-toward-19d-ii"), nullptr);
+}
+
+TEST(Rule19Encounter, AFogSignalHeardWithCloseQuartersPredictedCallsForBareSteerage) {
+  // A 250 m vessel (audible to 2 nmi, 3704 m) on a reciprocal course 1200 m
+  // to starboard: predicted CPA 1200 m, below R_pref 1852 m but never below
+  // R_min 926 m, so only the fog signal sets 19(e) off: within 3704 m at
+  // t = (12000 - sqrt(3704^2 - 1200^2)) / 16 = 531 s, heard by 531 + 120 =
+  // 651 s. Own keeps 8 m/s to CPA at 750 s, where 8 - 0.02 x 99 = 6.02 was
+  // due: (8 - 6.02) / max(8 - 6.02, 1.5) = 1, the full 50 %.
+  HeadOnInFog e;
+  e.contact.x_m = 1200;
+  Track tgt = Simulate(e.contact, 1800.0);
+  Track own = Simulate(e.own, 1800.0);
+  Track big(VesselInfo{.id = "tgt", .length_m = 250.0}, 60.0);
+  for (std::size_t i = 0; i < tgt.size(); ++i) big.Append(tgt[i]);
+  const auto all = EvaluateTracks({own, big}, Fog(1000.0));
+  const EncounterResult* r = nullptr;
+  for (const EncounterResult& x : all)
+    if (x.vessel == "own") r = &x;
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
+  const Penalty* p = Find(r->penalties, "bare-steerage-19e");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NE(p->why.find("heard the fog signal"), std::string::npos) << p->why;
+  EXPECT_NE(p->why.find("at t=651 s"), std::string::npos) << p->why;
+  EXPECT_NEAR(p->value, 50.0, 1e-6);
 }
 
 TEST(Rule19Encounter, TurningTowardAVesselAbaftTheBeamFailsDii) {

@@ -66,11 +66,12 @@ TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) 
   const json fd = ReadJson(bad + "/dossier.json");
   EXPECT_EQ(Category(fd, "VII")["verdict"], "FAIL");
   const auto charged = Charged(fd);
-  // At its 4 m/s everywhere: 50 x (4 - 3.162) / 3.162 = 13.2 % under 19(b).
+  // At its 4 m/s everywhere, full penalty at 1.5 x 3.162:
+  // 50 x (4 - 3.162) / (0.5 x 3.162) = 26.5 % under 19(b).
   for (const auto& [scenario, penalties] : charged) {
     SCOPED_TRACE(scenario);
     ASSERT_TRUE(penalties.count("safe-speed-19b"));
-    EXPECT_NEAR(penalties.at("safe-speed-19b"), 13.2, 0.1);
+    EXPECT_NEAR(penalties.at("safe-speed-19b"), 26.5, 0.1);
   }
   EXPECT_EQ(charged.size(), 6u);
   // Standing on toward a vessel from port as if in sight: late, and at full

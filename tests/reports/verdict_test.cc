@@ -481,6 +481,17 @@ TEST(Verdict, NoFogInTheRunLeavesViiNotEvaluatedUnlessAFogScenarioDidNotComplete
   // ... and so does a completed one that intends it and met nothing.
   run.scenarios.back().status = ScenarioStatus::kCompleted;
   EXPECT_EQ(JudgeCert(run).At(Category::kVII).verdict, Verdict::kInconclusive);
+  // A fog scenario intending a Rule 13-17 role that did not complete: its
+  // contact may have been out of sight, so VII is not left NOT EVALUATED.
+  run.scenarios.back() = {.scenario_id = "fog-1",
+                          .intended_role = Role::kHeadOn,
+                          .intended_roles = {{"tgt", Role::kHeadOn}},
+                          .visibility_m = 1000.0,
+                          .status = ScenarioStatus::kInconclusive,
+                          .reason = "vessel unresponsive"};
+  EXPECT_EQ(JudgeCert(run).At(Category::kVII).verdict, Verdict::kInconclusive);
+  run.scenarios.back().visibility_m.reset();  // in clear weather it could not
+  EXPECT_EQ(JudgeCert(run).At(Category::kVII).verdict, Verdict::kNotEvaluated);
 }
 
 TEST(Verdict, RuleEighteenWithoutSuchEncountersIsInconclusive) {

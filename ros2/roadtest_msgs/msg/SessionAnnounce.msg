@@ -26,3 +26,4 @@ string[] intended_roles  # "contact_id=role"
 string outcome           # FINISHED only: "completed" | "inconclusive"
 string outcome_reason    # FINISHED only
 int64 last_tick          # FINISHED only: last tick whose TruthFrame was published, -1 none
+float64 visibility_m     # the scenario's visibility (Rule 19 beyond it); 0 = not restricted
