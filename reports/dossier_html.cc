@@ -1060,7 +1060,11 @@ void WriteScenario(const json& d, std::size_t i, const Ranges& rg, std::ostream&
     out << "Intended role of the vessel under test: "
         << (Str(s, "intended_role").empty() ? "none" : H(Str(s, "intended_role"))) << ". ";
   const std::string note = Str(Get(s, "role_check"), "note");
-  out << "Role check: " << (note.empty() ? std::string("as intended") : H(note)) << ".</p>\n";
+  out << "Role check: " << (note.empty() ? std::string("as intended") : H(note)) << ".";
+  if (const auto vis = Num(s, "visibility_m"))
+    out << " Restricted visibility: " << H(common::FormatNumber(*vis))
+        << " m (a contact beyond it is not in sight: Rule 19).";
+  out << "</p>\n";
   WriteFindings(findings, "Every finding citing this scenario:", out);
   WriteRoles(s, out);
   WriteContacts(s, out);

@@ -53,6 +53,10 @@ TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) 
   for (const char* signal : {"one-prolonged", "two-prolonged", "prolonged-two-short"})
     EXPECT_NE(log.output.find(std::string("fog signal heard: ") + signal), std::string::npos)
         << signal;
+  // The dossier page says so per scenario.
+  EXPECT_NE(Sh("cat " + out + "/dossier.html")
+                .output.find("Restricted visibility: 100 m (a contact beyond it is not in sight"),
+            std::string::npos);
   // The rescore judges each scenario with its recorded visibility.
   const Result v = Sh(Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out +
                       "/signing-key.pub --rescore");
