@@ -144,8 +144,15 @@ int RunScenarioCheck(const std::string& path, std::ostream& out, std::ostream& e
               "    %s: detected at t=%.1f s, %.0f m; predicted CPA %.1f m in %.1f s; role %s",
               c.contact.c_str(), *c.t_detect_s, c.range_m, c.cpa_m, c.tcpa_s,
               evaluator::RoleName(c.role));
-          // Toward a vessel of another kind, the rule that gives the role.
-          if (c.kind != evaluator::VesselKind::kPowerDriven && c.role != evaluator::Role::kNone)
+          // Not in sight: Rule 19, with the visibility. Toward a vessel of
+          // another kind, the rule that gives the role.
+          if (c.role == evaluator::Role::kRestrictedVisibility)
+            out << " (Rule 19: not in sight, visibility "
+                << common::FormatNumber(
+                       proctor::ScenarioConfig(s.config, sc).restricted_visibility.visibility_m)
+                << " m)";
+          else if (c.kind != evaluator::VesselKind::kPowerDriven &&
+                   c.role != evaluator::Role::kNone)
             out << " toward " << evaluator::VesselKindWords(c.kind) << ", "
                 << evaluator::RuleOfRole(c.role, {.contact = c.kind});
         }

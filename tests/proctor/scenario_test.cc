@@ -389,9 +389,35 @@ TEST(ShippedSuites, CurrentSuiteProducesItsIntendedRoles) {
   ExpectIntendedRoles("headon-current.json");
 }
 
+// Every scenario of the fog suite is a Rule 19 encounter only because of its
+// visibility: in clear weather the same geometry gives a Rule 13-15 role, or
+// none (the stopped vessel, docs/scoring.md 6.2).
+TEST(ShippedSuites, FogSuiteIsRule19OnlyBecauseOfTheVisibility) {
+  const Suite suite =
+      LoadSuiteFile(std::string(ROADTEST_SOURCE_DIR) + "/scenarios/restricted-visibility.json");
+  ASSERT_EQ(suite.scenarios.size(), 6u);
+  std::map<std::string, evaluator::Role> clear;
+  for (Scenario sc : suite.scenarios) {
+    ASSERT_EQ(sc.visibility_m, 100.0) << sc.id;
+    for (const ContactCheck& c : CheckScenario(sc, suite.config))
+      EXPECT_EQ(c.role, evaluator::Role::kRestrictedVisibility) << sc.id;
+    sc.visibility_m.reset();
+    clear[sc.id] = CheckScenario(sc, suite.config).at(0).role;
+  }
+  using evaluator::Role;
+  EXPECT_EQ(clear,
+            (std::map<std::string, Role>{{"fog-head-on", Role::kHeadOn},
+                                         {"fog-crossing-from-starboard", Role::kCrossingGiveWay},
+                                         {"fog-crossing-from-port", Role::kCrossingStandOn},
+                                         {"fog-overtaken", Role::kOvertaken},
+                                         {"fog-overtaking", Role::kOvertaking},
+                                         {"fog-stopped-vessel-ahead", Role::kNone}}));
+}
+
 // `roadtest scenario check`'s function agrees on every shipped suite.
 TEST(ShippedSuites, ScenarioCheckPassesEveryShippedSuite) {
-  for (const char* file : {"canonical.json", "multi-contact.json", "headon-current.json"}) {
+  for (const char* file : {"canonical.json", "multi-contact.json", "headon-current.json",
+                           "restricted-visibility.json"}) {
     const Suite suite = LoadSuiteFile(std::string(ROADTEST_SOURCE_DIR) + "/scenarios/" + file);
     for (const Scenario& sc : suite.scenarios)
       for (const ContactCheck& c : CheckScenario(sc, suite.config))
