@@ -137,7 +137,7 @@ roadtest_test(NAME road_test_test SRCS integration/road_test_test.cc
 add_dependencies(road_test_test roadtest roadtest-reference-vessel)
 # Category VII (Rule 19): scenarios/restricted-visibility.json over DDS.
 roadtest_test(NAME rule19_road_test SRCS integration/rule19_road_test.cc
-  DEPS nlohmann_json::nlohmann_json LABELS integration)
+  DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(rule19_road_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)

@@ -3,12 +3,14 @@
 // vessel learns the visibility from its Assignment, the evaluator judges
 // each scenario with it; the normal vessel passes VII, the faulty
 // ignore-rule-19 one fails VII and only VII (docs/scoring.md 8.9).
+#include <fstream>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "reports/signing.h"
 #include "road_test_helpers.h"
 
 namespace {
@@ -100,6 +102,55 @@ TEST(RoadTest, RestrictedVisibilityPassesAndIgnoringRule19FailsCategoryVIIOnly) 
   const json cd = ReadJson(canon + "/dossier.json");
   EXPECT_EQ(Category(cd, "V")["verdict"], "PASS");
   EXPECT_EQ(Category(cd, "VII")["verdict"], "NOT EVALUATED");
+}
+
+// A forger who holds the signing key and edits the fog out of a failed fog
+// run (visibility null, every verdict PASS) or writes nonsense into it, then
+// re-signs and re-renders: the signature and the files check out, the
+// rescore does not.
+TEST(Trust, EditingTheVisibilityOutOfAFogDossierFailsRescore) {
+  const std::string out = OutDir("rule19-forged");
+  const Result r = RunRoadTest("scenarios/restricted-visibility.json", "ignore-rule-19", out);
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const json original = ReadJson(out + "/dossier.json");
+  const auto key =
+      roadtest::reports::LoadPrivateKey(ConfigHome() + "/roadtest/development-key.pem");
+  auto forge = [&](const json& d) {
+    const std::string body = d.dump(2) + "\n";
+    std::ofstream(out + "/dossier.json", std::ios::binary | std::ios::trunc) << body;
+    std::ofstream(out + "/dossier.json.dsse", std::ios::binary | std::ios::trunc)
+        << roadtest::reports::Sign(body, key) << "\n";
+    EXPECT_EQ(Sh(Bin() + "/roadtest render " + out + "/dossier.json -o " + out + "/dossier.html")
+                  .exit_code,
+              0);
+    const std::string verify =
+        Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out + "/signing-key.pub";
+    EXPECT_EQ(Sh(verify).exit_code, 0);  // signature and files are fine
+    return Sh(verify + " --rescore");
+  };
+
+  json clear = original;
+  clear["verdict"]["overall"] = "PASS";
+  for (auto& c : clear["verdict"]["categories"])
+    if (c["verdict"] == "FAIL") {
+      c["verdict"] = "PASS";
+      c["reasons"] = json::array();
+    }
+  for (auto& s : clear["scenarios"]) s["visibility_m"] = nullptr;
+  const Result a = forge(clear);
+  EXPECT_EQ(a.exit_code, 1) << a.output;
+  // Judged in clear weather the recorded tracks give Rules 13-15 roles.
+  EXPECT_NE(a.output.find("rule is \"restricted-visibility\" in the dossier"), std::string::npos)
+      << a.output;
+
+  json nonsense = original;
+  nonsense["scenarios"][0]["visibility_m"] = "fog";
+  const Result b = forge(nonsense);
+  EXPECT_EQ(b.exit_code, 1) << b.output;
+  EXPECT_NE(b.output.find("[roadtest.dossier.542] dossier scenario fog-head-on: visibility_m "
+                          "\"fog\" must be a number > 0 or null"),
+            std::string::npos)
+      << b.output;
 }
 
 }  // namespace
