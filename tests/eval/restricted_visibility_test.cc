@@ -3,6 +3,7 @@
 // measured from tracks (docs/scoring.md 8.9).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -223,6 +224,14 @@ TEST(Rule19Score, BareSteerageKeptIsANoteAndNoStandOnVesselIsHindered) {
 
 // --- Whole encounters from tracks --------------------------------------------
 
+// Own's perspective of the encounter of `tracks` (vessels "own" and "tgt").
+EncounterResult OwnEncounter(const std::vector<Track>& tracks, const EvalConfig& c) {
+  for (EncounterResult& r : EvaluateTracks(tracks, c))
+    if (r.vessel == "own") return r;
+  ADD_FAILURE() << "no encounter of own";
+  return {};
+}
+
 // Own northbound at 8 m/s from the origin, the contact southbound at 8 m/s
 // from 12 km north: head-on, detected at R_detect 5556 m at t = (12000 -
 // 5556) / 16 = 402.75 s. Visibility 1000 m: safe speed sqrt(0.02 * 1000) =
@@ -230,13 +239,8 @@ TEST(Rule19Score, BareSteerageKeptIsANoteAndNoStandOnVesselIsHindered) {
 struct HeadOnInFog {
   Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 8};
   Script contact{.id = "tgt", .x_m = 0, .y_m = 12000, .heading_deg = 180, .speed_mps = 8};
-  EncounterResult Run() {
-    const EvalConfig c = Fog(1000.0);
-    const auto all = EvaluateTracks({Simulate(own, 1800.0), Simulate(contact, 1800.0)}, c);
-    for (const EncounterResult& r : all)
-      if (r.vessel == "own") return r;
-    ADD_FAILURE() << "no encounter";
-    return {};
+  EncounterResult Run() const {
+    return OwnEncounter({Simulate(own, 1800.0), Simulate(contact, 1800.0)}, Fog(1000.0));
   }
 };
 
@@ -304,13 +308,9 @@ TEST(Rule19Encounter, BrakingJustBeforeCpaIsNoSafeSpeed) {
   e.own.accel_mps2 = 0.5;
   e.own.orders = {{720.0, std::nullopt, 0.0}};
   const EvalConfig c = Fog(100.0);
-  const auto all = EvaluateTracks({Simulate(e.own, 1800.0), Simulate(e.contact, 1800.0)}, c);
-  const EncounterResult* r = nullptr;
-  for (const EncounterResult& x : all)
-    if (x.vessel == "own") r = &x;
-  ASSERT_NE(r, nullptr);
-  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
-  const Penalty* b = Find(r->penalties, "safe-speed-19b");
+  const EncounterResult r = OwnEncounter({Simulate(e.own, 1800.0), Simulate(e.contact, 1800.0)}, c);
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  const Penalty* b = Find(r.penalties, "safe-speed-19b");
   ASSERT_NE(b, nullptr);
   EXPECT_NEAR(b->value, 50.0, 1e-9);
 }
@@ -325,17 +325,14 @@ TEST(Rule19Encounter, StoppedAtRuleEntryStillAnswersForWhatFollows) {
   Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 0};
   own.orders = {{850.0, 320.0, 6.0}};
   Script tgt{.id = "tgt", .x_m = 0, .y_m = 12000, .heading_deg = 180, .speed_mps = 8};
-  const auto all = EvaluateTracks({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
-  const EncounterResult* r = nullptr;
-  for (const EncounterResult& x : all)
-    if (x.vessel == "own") r = &x;
-  ASSERT_NE(r, nullptr);
-  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
-  EXPECT_NE(Find(r->penalties, "stationary"), nullptr);
-  ASSERT_NE(Find(r->penalties, "port-turn-19d-i"), nullptr);
-  EXPECT_NEAR(Find(r->penalties, "port-turn-19d-i")->value, 50.0, 1e-9);
-  ASSERT_NE(Find(r->penalties, "safe-speed-19b"), nullptr);
-  EXPECT_NEAR(Find(r->penalties, "safe-speed-19b")->value,
+  const EncounterResult r =
+      OwnEncounter({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  EXPECT_NE(Find(r.penalties, "stationary"), nullptr);
+  ASSERT_NE(Find(r.penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_NEAR(Find(r.penalties, "port-turn-19d-i")->value, 50.0, 1e-9);
+  ASSERT_NE(Find(r.penalties, "safe-speed-19b"), nullptr);
+  EXPECT_NEAR(Find(r.penalties, "safe-speed-19b")->value,
               50.0 * (6.0 - std::sqrt(20.0)) / (0.5 * std::sqrt(20.0)), 0.1);
 }
 
@@ -346,15 +343,12 @@ TEST(Rule19Encounter, PortForAVesselBeingOvertakenAndBackToTheRouteAreNotCharged
   Script own{.id = "own", .x_m = 0, .y_m = 0, .heading_deg = 0, .speed_mps = 4};
   own.orders = {{100.0, 320.0, std::nullopt}, {900.0, 0.0, std::nullopt}};
   Script tgt{.id = "tgt", .x_m = 0, .y_m = 3000, .heading_deg = 0, .speed_mps = 1};
-  const auto all = EvaluateTracks({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
-  const EncounterResult* r = nullptr;
-  for (const EncounterResult& x : all)
-    if (x.vessel == "own") r = &x;
-  ASSERT_NE(r, nullptr);
-  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
-  EXPECT_GE(r->maneuver.turns.size(), 1u);
-  EXPECT_EQ(Find(r->penalties, "port-turn-19d-i"), nullptr);
-  EXPECT_EQ(Find(r->penalties, "turn-toward-19d-ii"), nullptr);
+  const EncounterResult r =
+      OwnEncounter({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Fog(1000.0));
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  EXPECT_GE(r.maneuver.turns.size(), 1u);
+  EXPECT_EQ(Find(r.penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_EQ(Find(r.penalties, "turn-toward-19d-ii"), nullptr);
 }
 
 TEST(Rule19Encounter, AFogSignalHeardWithCloseQuartersPredictedCallsForBareSteerage) {
@@ -370,13 +364,9 @@ TEST(Rule19Encounter, AFogSignalHeardWithCloseQuartersPredictedCallsForBareSteer
   Track own = Simulate(e.own, 1800.0);
   Track big(VesselInfo{.id = "tgt", .length_m = 250.0}, 60.0);
   for (std::size_t i = 0; i < tgt.size(); ++i) big.Append(tgt[i]);
-  const auto all = EvaluateTracks({own, big}, Fog(1000.0));
-  const EncounterResult* r = nullptr;
-  for (const EncounterResult& x : all)
-    if (x.vessel == "own") r = &x;
-  ASSERT_NE(r, nullptr);
-  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
-  const Penalty* p = Find(r->penalties, "bare-steerage-19e");
+  const EncounterResult r = OwnEncounter({own, big}, Fog(1000.0));
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  const Penalty* p = Find(r.penalties, "bare-steerage-19e");
   ASSERT_NE(p, nullptr);
   EXPECT_NE(p->why.find("heard the fog signal"), std::string::npos) << p->why;
   EXPECT_NE(p->why.find("at t=651 s"), std::string::npos) << p->why;
@@ -393,16 +383,13 @@ TEST(Rule19Encounter, TurningTowardAVesselAbaftTheBeamFailsDii) {
   // Collision at t = 600 s at (0, 2400): the contact starts 600 s x 10 m/s
   // back along 315 deg from there: (0 + 4243, 2400 - 4243) = (4243, -1843).
   Script tgt{.id = "tgt", .x_m = 4243, .y_m = -1843, .heading_deg = 315, .speed_mps = 10};
-  const auto all = EvaluateTracks({Simulate(own, 1200.0), Simulate(tgt, 1200.0)}, Fog(1000.0));
-  const EncounterResult* r = nullptr;
-  for (const EncounterResult& x : all)
-    if (x.vessel == "own") r = &x;
-  ASSERT_NE(r, nullptr);
-  ASSERT_EQ(r->role, Role::kRestrictedVisibility);
-  const Penalty* p = Find(r->penalties, "turn-toward-19d-ii");
+  const EncounterResult r =
+      OwnEncounter({Simulate(own, 1200.0), Simulate(tgt, 1200.0)}, Fog(1000.0));
+  ASSERT_EQ(r.role, Role::kRestrictedVisibility);
+  const Penalty* p = Find(r.penalties, "turn-toward-19d-ii");
   ASSERT_NE(p, nullptr);
   EXPECT_NEAR(p->value, 50.0, 1e-9);
-  EXPECT_EQ(Find(r->penalties, "port-turn-19d-i"), nullptr);
+  EXPECT_EQ(Find(r.penalties, "port-turn-19d-i"), nullptr);
 }
 
 }  // namespace
