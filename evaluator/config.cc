@@ -269,6 +269,12 @@ class Writer {
 
 }  // namespace
 
+EvalConfig WithVisibility(const EvalConfig& config, std::optional<double> visibility_m) {
+  EvalConfig c = config;
+  if (visibility_m) c.restricted_visibility.visibility_m = *visibility_m;
+  return c;
+}
+
 EvalConfig ForAisInput(const EvalConfig& config) {
   EvalConfig c = config;
   ManeuverConfig& m = c.maneuver;

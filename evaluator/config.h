@@ -310,6 +310,10 @@ EvalConfig Preset(const std::string& name);
 /// threshold raised to at least the noise, maneuver.persist_s = ais.persist_s.
 EvalConfig ForAisInput(const EvalConfig& config);
 
+/// `config` judged in a visibility of `visibility_m` (a scenario's, Rule 19:
+/// restricted_visibility.visibility_m); nullopt keeps config's own.
+EvalConfig WithVisibility(const EvalConfig& config, std::optional<double> visibility_m);
+
 /// Loads a configuration document strictly over its preset and validates it.
 /// `source` names the document in messages (a file name). Throws common::Error.
 EvalConfig LoadConfig(const nlohmann::json& doc, const std::string& source = "config");

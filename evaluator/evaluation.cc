@@ -323,15 +323,15 @@ void FindRule19Turns(const Track& own, const Track& contact, const EncounterResu
   auto keep = [](std::optional<Rule19Turn>* slot, const Rule19Turn& t) {
     if (!*slot || std::abs(t.change_deg) > std::abs((*slot)->change_deg)) *slot = t;
   };
-  auto close_quarters = [&](double t) {
-    const auto so = own.At(t), sc = contact.At(t);
-    return so && sc && RangeRate(*so, *sc) < 0.0 && PredictCpa(*so, *sc).r_m < c.ranges_m.preferred;
+  auto close_quarters = [&](const std::optional<State>& a, const std::optional<State>& b) {
+    return a && b && RangeRate(*a, *b) < 0.0 && PredictCpa(*a, *b).r_m < c.ranges_m.preferred;
   };
   for (const Turn& turn : r.maneuver.turns) {
     if (std::abs(turn.change_deg) < c.maneuver.turn_min_step_deg) continue;
     const auto so = own.At(turn.t_start_s), sc = contact.At(turn.t_start_s);
     if (!so || !sc) continue;
-    if (!close_quarters(turn.t_start_s) && !close_quarters(turn.t_end_s)) continue;
+    if (!close_quarters(so, sc) && !close_quarters(own.At(turn.t_end_s), contact.At(turn.t_end_s)))
+      continue;
     const Pose p = PoseOf(*so, *sc);
     const double bearing = common::Wrap180(p.beta_deg);
     const Rule19Turn t{turn.t_start_s, turn.change_deg, bearing, (sc->pos_m - so->pos_m).norm()};

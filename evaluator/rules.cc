@@ -374,17 +374,22 @@ void RestrictedVisibility(const EncounterFacts& f, const EvalConfig& c, Score* s
 
 }  // namespace
 
+namespace {
+// The excess of `speed` over `limit` as a fraction of `span`, in [0, 1]
+// (with no span, any excess is all of it).
+double ExcessFraction(double speed_mps, double limit_mps, double span_mps) {
+  if (span_mps <= 0.0) return speed_mps > limit_mps ? 1.0 : 0.0;
+  return std::clamp((speed_mps - limit_mps) / span_mps, 0.0, 1.0);
+}
+}  // namespace
+
 double Rule19SafeSpeedFraction(double speed_mps, double limit_mps, double safe_mps,
                                double full_ratio) {
-  const double span = (full_ratio - 1.0) * safe_mps;
-  if (span <= 0.0) return speed_mps > limit_mps ? 1.0 : 0.0;
-  return std::clamp((speed_mps - limit_mps) / span, 0.0, 1.0);
+  return ExcessFraction(speed_mps, limit_mps, (full_ratio - 1.0) * safe_mps);
 }
 
 double Rule19SteerageFraction(double v0_mps, double speed_mps, double limit_mps, double bare_mps) {
-  const double span = std::max(v0_mps - limit_mps, bare_mps);
-  if (span <= 0.0) return speed_mps > limit_mps ? 1.0 : 0.0;
-  return std::clamp((speed_mps - limit_mps) / span, 0.0, 1.0);
+  return ExcessFraction(speed_mps, limit_mps, std::max(v0_mps - limit_mps, bare_mps));
 }
 
 double DelayFraction(double r_detect_m, std::optional<double> r_maneuver_m, double r_cpa_m,

@@ -690,9 +690,7 @@ std::optional<double> CollisionCourseDeg(const evaluator::State& vut,
 }
 
 evaluator::EvalConfig ScenarioConfig(const evaluator::EvalConfig& suite_config, const Scenario& s) {
-  evaluator::EvalConfig c = suite_config;
-  if (s.visibility_m) c.restricted_visibility.visibility_m = *s.visibility_m;
-  return c;
+  return evaluator::WithVisibility(suite_config, s.visibility_m);
 }
 
 evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut) {

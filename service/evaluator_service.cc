@@ -371,9 +371,7 @@ struct EvaluatorService::Impl {
   // The configuration scenario `s` is judged with: the profile's, with the
   // visibility the proctor assigned (proctor::ScenarioConfig).
   evaluator::EvalConfig ConfigFor(const Scenario& s) const {
-    evaluator::EvalConfig c = config;
-    if (s.visibility_m) c.restricted_visibility.visibility_m = *s.visibility_m;
-    return c;
+    return evaluator::WithVisibility(config, s.visibility_m);
   }
 
   // The live engine, started at the scenario's first frame: by then its

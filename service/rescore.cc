@@ -160,10 +160,8 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
                         " does not match its SHA-256 in the manifest");
         continue;
       }
-      evaluator::EvalConfig scenario_config = config;
-      if (const auto vis = VisibilityOf(sj))
-        scenario_config.restricted_visibility.visibility_m = *vis;
-      ScenarioScore s = ScoreObservedLog(path, vut, scenario_config);
+      ScenarioScore s =
+          ScoreObservedLog(path, vut, evaluator::WithVisibility(config, VisibilityOf(sj)));
       const auto& enc = sj.at("encounters");
       rescored.scenarios.push_back(OutcomeOf(sj, s.encounters, s.rule18_vessels));
       if (enc.size() != s.encounters.size()) {
