@@ -1,11 +1,14 @@
 #include "evaluator/config.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -70,6 +73,23 @@ void VisitRules(EvalConfig& c, Archive& a) {
     a.Field("bare_steerage_mps", v.bare_steerage_mps);
     a.Field("bare_steerage_penalty_pct", v.bare_steerage_penalty_pct);
     a.Field("fog_signal_interval_s", v.fog_signal_interval_s);
+  });
+  a.Section("conduct", [&] {
+    ConductConfig& d = c.conduct;
+    a.Field("ample_range_m", d.ample_range_m);
+    a.Field("ample_time_s", d.ample_time_s);
+    a.Field("late_penalty_pct", d.late_penalty_pct);
+    a.Field("non_apparent_penalty_pct", d.non_apparent_penalty_pct);
+    a.Field("succession_penalty_pct", d.succession_penalty_pct);
+    a.Field("sea_room", d.sea_room);
+    a.Field("course_alone_penalty_pct", d.course_alone_penalty_pct);
+    a.Field("safe_distance_penalty_pct", d.safe_distance_penalty_pct);
+    a.Field("turn_back_penalty_pct", d.turn_back_penalty_pct);
+    a.Field("turn_back_margin_m", d.turn_back_margin_m);
+    a.Field("slacken_penalty_pct", d.slacken_penalty_pct);
+    a.Field("safe_speed_penalty_pct", d.safe_speed_penalty_pct);
+    a.Field("dense_traffic_vessels", d.dense_traffic_vessels);
+    a.Field("dense_traffic_speed_mps", d.dense_traffic_speed_mps);
   });
 }
 
@@ -171,6 +191,16 @@ class Reader {
     if (!std::isfinite(d))
       Fail("config.104", Path(key) + " = " + common::FormatNumber(d) + " must be finite");
     out = d;
+  }
+  void Field(const char* key, int& out) {
+    const json* v = Take(key);
+    if (!v) return;
+    if (!v->is_number_integer())
+      Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a whole number");
+    const auto n = v->get<std::int64_t>();
+    if (n < 0 || n > 1000000)
+      Fail("config.106", Path(key) + " = " + std::to_string(n) + " must be within [0, 1000000]");
+    out = static_cast<int>(n);
   }
   void Field(const char* key, std::string& out) {
     const json* v = Take(key);
@@ -305,6 +335,7 @@ EvalConfig Preset(const std::string& name) {
     c.alerts.max_report_age_diff_s = 2.0;
     c.restricted_visibility.stop_decel_mps2 = 0.1;
     c.restricted_visibility.bare_steerage_mps = 0.3;
+    c.conduct.ample_time_s = 60.0;
     return c;
   }
   throw common::Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
@@ -560,6 +591,31 @@ void CheckRestrictedVisibility(const RestrictedVisibilityConfig& v, const Checke
   k.Positive("restricted_visibility.fog_signal_interval_s", v.fog_signal_interval_s);
 }
 
+// Rules 6 and 8 (conduct).
+void CheckConduct(const EvalConfig& c, const Checker& k) {
+  const ConductConfig& d = c.conduct;
+  k.NonNegative("conduct.ample_range_m", d.ample_range_m);
+  if (d.ample_range_m > 0.0 && !(d.ample_range_m > c.ranges_m.minimum))
+    k.Fail("config.103", "conduct.ample_range_m = " + k.Num(d.ample_range_m) +
+                             " must be > ranges_m.minimum = " + k.Num(c.ranges_m.minimum));
+  k.NonNegative("conduct.ample_time_s", d.ample_time_s);
+  k.NonNegative("conduct.turn_back_margin_m", d.turn_back_margin_m);
+  for (const auto& [key, v] : {std::pair{"late_penalty_pct", d.late_penalty_pct},
+                               {"non_apparent_penalty_pct", d.non_apparent_penalty_pct},
+                               {"succession_penalty_pct", d.succession_penalty_pct},
+                               {"course_alone_penalty_pct", d.course_alone_penalty_pct},
+                               {"safe_distance_penalty_pct", d.safe_distance_penalty_pct},
+                               {"turn_back_penalty_pct", d.turn_back_penalty_pct},
+                               {"slacken_penalty_pct", d.slacken_penalty_pct},
+                               {"safe_speed_penalty_pct", d.safe_speed_penalty_pct}})
+    k.Percent((std::string("conduct.") + key).c_str(), v);
+  if (d.dense_traffic_vessels < 2)
+    k.Fail("config.103",
+           "conduct.dense_traffic_vessels = " + std::to_string(d.dense_traffic_vessels) +
+               " must be >= 2 (own's contact and at least one more)");
+  k.NonNegative("conduct.dense_traffic_speed_mps", d.dense_traffic_speed_mps);
+}
+
 }  // namespace
 
 double RestrictedVisibilityConfig::SafeSpeedMps() const {
@@ -577,6 +633,7 @@ void Validate(const EvalConfig& c, const std::string& s) {
   CheckManeuver(c.maneuver, k);
   CheckRulesAndAlerts(c, k);
   CheckRestrictedVisibility(c.restricted_visibility, k);
+  CheckConduct(c, k);
 }
 
 }  // namespace roadtest::evaluator

@@ -276,6 +276,62 @@ struct RestrictedVisibilityConfig {
   double SafeSpeedMps() const;
 };
 
+/// Rules 6 and 8, general conduct (Table 1 category II; docs/scoring.md
+/// 8.10): how every action to avoid collision is taken, judged per
+/// encounter beside its Rule 13-19 score (EncounterResult::conduct_pct).
+struct ConductConfig {
+  /// Rule 8(a): an action begun at this range or farther is in ample time,
+  /// m; 0 = halfway from R_pref to R_detect, (R_pref + R_detect) / 2.
+  double ample_range_m = 0.0;
+  /// Rule 8(a): ... or with at least this time to the CPA predicted when it
+  /// began, s (ship 600, usv 60); 0 = no time criterion (the range alone).
+  double ample_time_s = 600.0;
+  /// (a): grows linearly from the ample range to R_min, where it is full;
+  /// full also when a maneuver was required and none was made.
+  double late_penalty_pct = 50.0;
+  /// (b): the largest single alteration below the apparent turn
+  /// (maneuver.apparent_turn_deg) and no apparent slow-down
+  /// (maneuver.apparent_slowdown_pct); the ramp of Alg. 7 over the single
+  /// turn. succession_penalty_pct when the turns together reached the
+  /// apparent size: a succession of small alterations.
+  double non_apparent_penalty_pct = 50.0;
+  double succession_penalty_pct = 50.0;
+  /// (c): with sea room, own's only apparent action was a change of speed
+  /// where an alteration of course alone may be the most effective action.
+  bool sea_room = true;
+  double course_alone_penalty_pct = 20.0;
+  /// (d): passed inside R_min; linear from R_min to R_col, full there.
+  double safe_distance_penalty_pct = 50.0;
+  /// (d): a turn back that lowered the predicted CPA below
+  /// turn_back_margin_m, begun after own's avoiding action and before the
+  /// contact was past CPA.
+  double turn_back_penalty_pct = 50.0;
+  /// (d): m; 0 = 1.5 x R_pref (the straight-line prediction is no promise:
+  /// a pass predicted this wide is past and clear enough to resume).
+  double turn_back_margin_m = 0.0;
+  /// (e): within R_min with a predicted CPA below R_nm and own did not
+  /// slacken her speed by maneuver.apparent_slowdown_pct before CPA; scaled
+  /// by the share of that reduction not made.
+  double slacken_penalty_pct = 50.0;
+  /// Rule 6 in restricted visibility, for a contact in sight (Rule 19 has
+  /// its own (b)): restricted_visibility's safe speed, the same limit.
+  double safe_speed_penalty_pct = 50.0;
+  /// Rule 6 in dense traffic: with at least dense_traffic_vessels vessels
+  /// (this contact included) within R_detect of own at once, own at most
+  /// dense_traffic_speed_mps; 0 = no traffic criterion.
+  int dense_traffic_vessels = 3;
+  double dense_traffic_speed_mps = 0.0;
+
+  /// ample_range_m, or the derived range.
+  double AmpleRangeM(double detect_m, double preferred_m) const {
+    return ample_range_m > 0.0 ? ample_range_m : 0.5 * (detect_m + preferred_m);
+  }
+  /// turn_back_margin_m, or the derived margin.
+  double TurnBackMarginM(double preferred_m) const {
+    return turn_back_margin_m > 0.0 ? turn_back_margin_m : 1.5 * preferred_m;
+  }
+};
+
 /// Real-time alert thresholds (Sect. 6.2-6.3).
 struct AlertsConfig {
   double compliance_threshold_pct = 50.0;
@@ -296,6 +352,7 @@ struct EvalConfig {
   HeadOnConfig head_on;
   CrossingConfig crossing;
   RestrictedVisibilityConfig restricted_visibility;
+  ConductConfig conduct;
   AlertsConfig alerts;
   AisNoiseConfig ais;
 

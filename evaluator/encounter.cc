@@ -59,6 +59,7 @@ std::array<EncounterResult, 2> ScoreBoth(const Track& a, const Track& b, Encount
   std::swap(w.vessel_a, w.vessel_b);
   std::swap(duties.own, duties.contact);
   std::swap(duties.own_stand_on, duties.contact_stand_on);
+  std::swap(duties.own_traffic, duties.contact_traffic);
   out[1] = EvaluatePerspective(b, a, w, duties, config, &shared);
   return out;
 }
@@ -703,6 +704,15 @@ std::vector<Duty> EncounterEngine::DutiesOf(int v, int contact, double t0, doubl
   return out;
 }
 
+std::vector<Duty> EncounterEngine::TrafficOf(int v, int contact, double t0, double t1) const {
+  std::vector<Duty> out;
+  for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations)
+    if (ob.contact != contact && ob.t_detect < t1 && ob.t_end > t0)
+      out.push_back({vessels_[static_cast<std::size_t>(ob.contact)].track.info().id, ob.role,
+                     ob.t_detect, ob.t_end});
+  return out;
+}
+
 bool EncounterEngine::DropIfInstant(Active& a, double t_end) {
   if (t_end > a.t_detect) return false;
   // Both vessels were seen together at one instant only (a vessel with a
@@ -762,9 +772,10 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
                     complete || reason.find("past CPA") != std::string::npos,
                     reason,
                     cpa_until_s};
-  OtherDuties duties{DutiesOf(a.a, a.b, a.t_detect, t_end), DutiesOf(a.b, a.a, a.t_detect, t_end),
-                     StandOnPeersOf(a.a, a.b, a.t_detect, t_end),
-                     StandOnPeersOf(a.b, a.a, a.t_detect, t_end)};
+  OtherDuties duties{
+      DutiesOf(a.a, a.b, a.t_detect, t_end),       DutiesOf(a.b, a.a, a.t_detect, t_end),
+      StandOnPeersOf(a.a, a.b, a.t_detect, t_end), StandOnPeersOf(a.b, a.a, a.t_detect, t_end),
+      TrafficOf(a.a, a.b, a.t_detect, t_end),      TrafficOf(a.b, a.a, a.t_detect, t_end)};
   if (scorers_) {
     auto task = std::make_unique<Scorers::Task>();
     task->a = va.track.View();

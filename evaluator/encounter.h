@@ -173,6 +173,8 @@ class EncounterEngine {
   void Trim(double t);
   // v's give-way and head-on duties toward vessels other than `contact`
   // that overlap [t0, t1].
+  // Every other encounter of vessel v overlapping [t0, t1] (Rule 6's traffic).
+  std::vector<Duty> TrafficOf(int v, int contact, double t0, double t1) const;
   std::vector<Duty> DutiesOf(int v, int contact, double t0, double t1) const;
   // v's stand-on roles toward vessels other than `contact` that overlap [t0, t1].
   std::vector<StandOnPeer> StandOnPeersOf(int v, int contact, double t0, double t1) const;

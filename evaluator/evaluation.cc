@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/angles.h"
+#include "evaluator/conduct.h"
 #include "evaluator/rules.h"
 
 namespace roadtest::evaluator {
@@ -312,6 +313,21 @@ Rule19Speed WorstExcess(const Track& own, double earliest_s, double t0, double t
   return worst;
 }
 
+// The speed for the visibility (Rule 19(b), Rule 6(a)(i)): from rule entry
+// to CPA against a limit that falls from the speed at detection at
+// stop_decel_mps2 to the safe speed.
+Rule19Speed SafeSpeedExcess(const Track& own, const EncounterResult& r, const EvalConfig& c) {
+  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
+  const double safe = rv.SafeSpeedMps(), ratio = rv.safe_speed_full_at_ratio;
+  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  const auto sd = own.At(r.t_detect_s);
+  const SlowingLimit limit{r.t_detect_s, sd ? sd->speed_mps : r.maneuver.v0_mps, safe,
+                           rv.stop_decel_mps2};
+  return WorstExcess(own, r.t_detect_s, r.t_entry_s, t1, limit, [&](double s, double lim) {
+    return Rule19SafeSpeedFraction(s, lim, safe, ratio);
+  });
+}
+
 // Rule 19(d): the largest turn to port for a contact forward of the beam
 // (not being overtaken by own), and the largest toward a contact abeam or
 // abaft, each by the contact's bearing when the turn began. Only turns made
@@ -395,20 +411,140 @@ void FindRule19Steerage(const Track& own, const Track& contact, const EncounterR
 // speed at detection at stop_decel_mps2 to the safe speed.
 void FollowRestrictedVisibility(const Track& own, const Track& contact, const EncounterResult& r,
                                 const EvalConfig& c, EncounterFacts* f) {
-  const RestrictedVisibilityConfig& rv = c.restricted_visibility;
   Rule19Facts& v = f->rule19;
-  v.visibility_m = rv.visibility_m;
-  v.safe_speed_mps = rv.SafeSpeedMps();
-  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
-  const auto sd = own.At(r.t_detect_s);
-  const SlowingLimit limit{r.t_detect_s, sd ? sd->speed_mps : r.maneuver.v0_mps, v.safe_speed_mps,
-                           rv.stop_decel_mps2};
-  const double safe = v.safe_speed_mps, ratio = rv.safe_speed_full_at_ratio;
-  v.speed = WorstExcess(own, r.t_detect_s, r.t_entry_s, t1, limit, [&](double s, double lim) {
-    return Rule19SafeSpeedFraction(s, lim, safe, ratio);
-  });
+  v.visibility_m = c.restricted_visibility.visibility_m;
+  v.safe_speed_mps = c.restricted_visibility.SafeSpeedMps();
+  v.speed = SafeSpeedExcess(own, r, c);
   FindRule19Turns(own, contact, r, c, &v);
   FindRule19Steerage(own, contact, r, c, &v);
+}
+
+// Rule 8(a): own's first action, the start of her first listed turn or of
+// her first detectable change of speed, with the range and the predicted
+// time to CPA then.
+void FindFirstAction(const Track& own, const Track& contact, const EncounterResult& r,
+                     ConductFacts* f) {
+  const ManeuverSummary& m = r.maneuver;
+  std::optional<double> t;
+  if (!m.turns.empty()) t = m.turns.front().t_start_s;
+  if (m.t_maneuver_s && !m.maneuver_is_turn)
+    t = std::min(t.value_or(*m.t_maneuver_s), *m.t_maneuver_s);
+  if (!t) return;
+  const auto so = own.At(*t), sc = contact.At(*t);
+  if (!so || !sc) return;
+  f->action_t_s = *t;
+  f->action_range_m = (sc->pos_m - so->pos_m).norm();
+  f->action_time_to_cpa_s = std::max(0.0, PredictCpa(*so, *sc).t_s - *t);
+}
+
+// Rule 8(d): the turn back toward the contact (against own's deviation),
+// begun after her first action while still closing, that lowered the
+// predicted CPA the most (by more than 2 % of R_pref: not noise) to below
+// conduct.turn_back_margin_m.
+void FindTurnBack(const Track& own, const Track& contact, const EncounterResult& r,
+                  const EvalConfig& c, ConductFacts* f) {
+  const ManeuverSummary& m = r.maneuver;
+  if (!f->action_t_s || std::abs(m.max_deviation_deg) < c.maneuver.turn_min_step_deg) return;
+  const double tol = 0.02 * c.ranges_m.preferred;
+  const double margin = c.conduct.TurnBackMarginM(c.ranges_m.preferred);
+  for (const Turn& turn : m.turns) {
+    if (turn.t_start_s <= *f->action_t_s || turn.t_start_s >= r.t_cpa_s) continue;
+    if ((turn.change_deg > 0.0) == (m.max_deviation_deg > 0.0)) continue;
+    const auto a0 = own.At(turn.t_start_s), b0 = contact.At(turn.t_start_s);
+    const auto a1 = own.At(turn.t_end_s), b1 = contact.At(turn.t_end_s);
+    if (!a0 || !b0 || !a1 || !b1 || RangeRate(*a0, *b0) >= 0.0) continue;
+    const double before = PredictCpa(*a0, *b0).r_m, after = PredictCpa(*a1, *b1).r_m;
+    if (after >= before - tol || after >= margin) continue;
+    if (f->turn_back && before - after <= f->turn_back->cpa_before_m - f->turn_back->cpa_after_m)
+      continue;
+    f->turn_back =
+        TurnBack{turn.t_start_s, turn.change_deg, (b0->pos_m - a0->pos_m).norm(), before, after};
+  }
+}
+
+// Rule 8(e): the first time close quarters were not avoided (within R_min,
+// closing, predicted CPA below R_nm), and own's least speed from then to CPA.
+void FindSlackening(const Track& own, const Track& contact, const EncounterResult& r,
+                    const EvalConfig& c, ConductFacts* f) {
+  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  TrackCursor own_at(own, r.t_entry_s), contact_at(contact, r.t_entry_s);
+  const SampleTimes times(own, r.t_entry_s, t1);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const auto so = own_at.At(times[k]), sc = contact_at.At(times[k]);
+    if (!so || !sc) continue;
+    if (f->slacken_t_s) {
+      f->slacken_v_min_mps = std::min(f->slacken_v_min_mps, so->speed_mps);
+      continue;
+    }
+    const double range = (sc->pos_m - so->pos_m).norm();
+    if (range > c.ranges_m.minimum || RangeRate(*so, *sc) >= 0.0 ||
+        PredictCpa(*so, *sc).r_m >= c.ranges_m.near_miss)
+      continue;
+    f->slacken_t_s = times[k];
+    f->slacken_range_m = range;
+    f->slacken_v0_mps = f->slacken_v_min_mps = so->speed_mps;
+  }
+}
+
+// Rule 6(a)(ii): from the first time at least dense_traffic_vessels were
+// within R_detect of own at once (this contact and own's other encounters),
+// her speed against a limit falling from then to dense_traffic_speed_mps.
+void FindDenseTraffic(const Track& own, const EncounterResult& r, const std::vector<Duty>& traffic,
+                      const EvalConfig& c, ConductFacts* f) {
+  const ConductConfig& d = c.conduct;
+  if (d.dense_traffic_speed_mps <= 0.0) return;
+  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  TrackCursor own_at(own, r.t_entry_s);
+  const SampleTimes times(own, r.t_entry_s, t1);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    int n = 1;
+    for (const Duty& other : traffic) n += other.t_from_s <= times[k] && times[k] < other.t_to_s;
+    f->dense_vessels = std::max(f->dense_vessels, n);
+    if (n < d.dense_traffic_vessels || f->dense_t_s) continue;
+    const auto so = own_at.At(times[k]);
+    if (!so) continue;
+    f->dense_t_s = times[k];
+    const SlowingLimit limit{times[k], so->speed_mps, d.dense_traffic_speed_mps,
+                             c.restricted_visibility.stop_decel_mps2};
+    const double safe = d.dense_traffic_speed_mps,
+                 ratio = c.restricted_visibility.safe_speed_full_at_ratio;
+    f->traffic_speed = WorstExcess(
+        own, r.t_detect_s, times[k], t1, limit,
+        [&](double s, double lim) { return Rule19SafeSpeedFraction(s, lim, safe, ratio); });
+  }
+}
+
+// Rules 6 and 8 (conduct.h): the facts of ConductFacts for the perspective `r`.
+ConductFacts ConductOf(const Track& own, const Track& contact, const EncounterResult& r,
+                       const std::vector<Duty>& traffic, bool maneuver_not_required,
+                       const EvalConfig& c) {
+  ConductFacts f;
+  f.role = r.role;
+  if (r.role == Role::kNone) return f;
+  const ManeuverSummary& m = r.maneuver;
+  f.must_act = MustAct(r.role);
+  f.stationary = m.stationary;
+  f.predicted_cpa0_m = r.predicted_r_cpa0_m;
+  f.r_cpa_m = r.r_cpa_m;
+  f.maneuver_not_required = maneuver_not_required;
+  f.largest_turn_deg = m.largest_turn_deg;
+  f.deviation_deg = m.max_deviation_deg;
+  f.turns = m.turns.size();
+  f.v0_mps = m.v0_mps;
+  f.v_min_mps = m.v_min_mps;
+  FindFirstAction(own, contact, r, &f);
+  FindTurnBack(own, contact, r, c, &f);
+  // Rule 19 has its own (b) and (e) (category VII): not charged twice.
+  if (r.role != Role::kRestrictedVisibility) {
+    FindSlackening(own, contact, r, c, &f);
+    if (c.restricted_visibility.visibility_m > 0.0) {
+      f.visibility_m = c.restricted_visibility.visibility_m;
+      f.safe_speed_mps = c.restricted_visibility.SafeSpeedMps();
+      f.visibility_speed = SafeSpeedExcess(own, r, c);
+    }
+  }
+  FindDenseTraffic(own, r, traffic, c, &f);
+  return f;
 }
 
 // The overtaking vessel's track relative to the overtaken one (Alg. 12):
@@ -619,6 +755,10 @@ EncounterResult EvaluatePerspective(const Track& own, const Track& contact,
   const RuleScore score = ScoreRule(f, c);
   r.compliance_pct = score.compliance_pct;
   r.penalties = score.penalties;
+  RuleScore conduct =
+      ScoreConduct(ConductOf(own, contact, r, duties.own_traffic, ManeuverNotRequired(f, c), c), c);
+  r.conduct_pct = conduct.compliance_pct;
+  r.conduct_penalties = std::move(conduct.penalties);
   AddNotes(w, so, sc, c, &r);
   AddGapNotes(own, contact, c, &r);
   if (shared->series) FillSeries(own, contact, w, &r);

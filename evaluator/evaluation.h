@@ -82,6 +82,10 @@ struct EncounterResult {
   SafetyResult safety;
   std::optional<double> compliance_pct;  ///< nullopt for role "none"
   Penalties penalties;
+  /// Rules 6 and 8, general conduct (category II, conduct.h): nullopt for
+  /// role "none". Its penalties name the clause ("turn-back-8d", ...).
+  std::optional<double> conduct_pct;
+  Penalties conduct_penalties;
   std::vector<std::string> notes;
   std::vector<SeriesPoint> series;
 };
@@ -149,6 +153,10 @@ struct OtherDuties {
   std::vector<Duty> contact;  ///< explain the contact's, so they are no hindrance (Alg. 4 line 6)
   std::vector<StandOnPeer> own_stand_on;      ///< the same, for a licensed action of own
   std::vector<StandOnPeer> contact_stand_on;  ///< the same, for the contact's
+  /// Every other encounter of own (any role; t_from_s its detection), and of
+  /// the contact: the traffic around each vessel for Rule 6 (conduct.h).
+  std::vector<Duty> own_traffic;
+  std::vector<Duty> contact_traffic;
 };
 
 /// The first duty in `duties` in force at `t_s` (t_from <= t < t_to), or null.

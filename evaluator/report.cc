@@ -174,8 +174,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
                                     : std::string())
           << "  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1) << " beta "
           << Beta(r->pose_cpa.beta_deg, 1) << "  safety " << Fixed(r->safety.score_pct, 1)
-          << "  compliance " << FixedOr(r->compliance_pct, 1, "-")
-          << (r->complete ? "" : "  (incomplete)") << "\n";
+          << "  compliance " << FixedOr(r->compliance_pct, 1, "-") << "  conduct "
+          << FixedOr(r->conduct_pct, 1, "-") << (r->complete ? "" : "  (incomplete)") << "\n";
       if (verbosity >= 1) {
         out << "      maneuver: "
             << (r->maneuver.t_maneuver_s
@@ -189,6 +189,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
         out << "      safety: " << r->safety.why << "\n";
         for (const auto& p : r->penalties)
           out << "      - " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
+        for (const auto& p : r->conduct_penalties)
+          out << "      - conduct " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
         for (const auto& n : r->notes) out << "      note: " << n << "\n";
       }
       if (verbosity >= 2) {
@@ -222,7 +224,8 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
   out << "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_"
          "cpa,t_maneuver,"
          "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
-         "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility\n";
+         "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility,conduct,conduct_"
+         "penalties\n";
   // Each row is assembled in one string and written at once: a stream
   // insertion per field costs more than the formatting.
   std::string row;
@@ -231,10 +234,13 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
     row += ',';
   };
   const auto flag = [&row](bool v) { row += v ? "true," : "false,"; };
-  for (const auto& r : run.encounters) {
+  const auto ids_of = [](const Penalties& penalties) {
     std::string ids;
-    for (const auto& p : r.penalties)
+    for (const auto& p : penalties)
       ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
+    return ids;
+  };
+  for (const auto& r : run.encounters) {
     row.clear();
     field(CsvField(r.vessel));
     field(CsvField(r.contact));
@@ -258,13 +264,15 @@ void WriteCsv(const EvaluationRun& run, std::ostream& out) {
     field(Fixed(r.safety.score_pct, 3));
     field(FixedOr(r.compliance_pct, 3, ""));
     flag(r.complete);
-    field(CsvField(ids));
+    field(CsvField(ids_of(r.penalties)));
     field(Fixed(r.max_gap_s, 3));
     flag(r.cpa_interpolated);
     flag(r.cpa_estimate);
     field(VesselKindName(r.kinds.own));
     field(VesselKindName(r.kinds.contact));
-    row += CsvField(r.rule);
+    field(CsvField(r.rule));
+    field(FixedOr(r.conduct_pct, 3, ""));
+    row += CsvField(ids_of(r.conduct_penalties));
     row += '\n';
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
@@ -391,6 +399,12 @@ void EncounterMembers(Sink& o, const EncounterResult& r) {
   o.Field("beta_cpa", r.pose_cpa.beta_deg);
   o.Field("complete", r.complete);
   o.Field("compliance", r.compliance_pct);
+  o.Field("conduct", r.conduct_pct);
+  o.Array("conduct_penalties", r.conduct_penalties, [](Sink& p, const Penalty& pen) {
+    p.Field("id", pen.id);
+    p.Field("value", pen.value);
+    p.Field("why", pen.why);
+  });
   o.Field("contact", r.contact);
   o.Field("contact_kind", VesselKindName(r.kinds.contact));
   o.Field("course_change_deg", r.maneuver.max_deviation_deg);

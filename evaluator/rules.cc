@@ -10,28 +10,7 @@
 namespace roadtest::evaluator {
 namespace {
 
-// Running compliance score R^rule with its explanation list.
-class Score {
- public:
-  explicit Score(Penalties* out) : out_(out) {}
-  double value() const { return r_; }
-  // R <- R * (1 - p), p in [0, 1]; recorded as p in percent.
-  void Factor(const char* id, double p, std::string why) {
-    p = std::clamp(p, 0.0, 1.0);
-    r_ *= 1.0 - p;
-    out_->push_back({id, 100.0 * p, std::move(why)});
-  }
-  // R <- R - points (Alg. 10, 11 are subtractive), floored at 0.
-  void Deduct(const char* id, double points, std::string why) {
-    r_ = std::max(0.0, r_ - points);
-    out_->push_back({id, points, std::move(why)});
-  }
-  void Note(const char* id, std::string why) { out_->push_back({id, 0.0, std::move(why)}); }
-
- private:
-  double r_ = 100.0;  // R^max
-  Penalties* out_;
-};
+using Score = RunningScore;
 
 const char* Side(double signed_deg) { return signed_deg >= 0.0 ? "starboard" : "port"; }
 

@@ -286,16 +286,20 @@ void WriteHtml(const DossierInput& in, const RunVerdict& verdict, std::ostream& 
 void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::ostream& out) {
   out << "scenario,status,vessel,contact,meeting,rule,t_detect,r_detect,t_cpa,r_cpa,alpha_cpa,beta_"
          "cpa,"
-         "safety,compliance,complete,scored,near_miss,collision,penalties\n";
+         "safety,compliance,complete,scored,near_miss,collision,penalties,conduct,conduct_"
+         "penalties\n";
   auto b = [](bool v) { return v ? "true" : "false"; };
   for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = in.run.scenarios[i];
     for (std::size_t j = 0; j < s.encounters.size(); ++j) {
       const evaluator::EncounterResult& r = s.encounters[j];
       const EncounterRef ref = RefOf(verdict, in, i, j);
-      std::string pen;
-      for (const auto& p : r.penalties)
-        pen += (pen.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
+      const auto ids_of = [](const evaluator::Penalties& penalties) {
+        std::string ids;
+        for (const auto& p : penalties)
+          ids += (ids.empty() ? "" : ";") + p.id + "=" + Fixed(p.value, 2);
+        return ids;
+      };
       out << CsvField(s.scenario_id) << "," << ScenarioStatusName(s.status) << ","
           << CsvField(r.vessel) << "," << CsvField(r.contact) << "," << r.meeting << ","
           << evaluator::RoleName(r.role) << "," << Fixed(r.t_detect_s, 3) << ","
@@ -304,7 +308,8 @@ void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::
           << Fixed(r.safety.score_pct, 3) << ","
           << (r.compliance_pct ? Fixed(*r.compliance_pct, 3) : "") << "," << b(r.complete) << ","
           << b(ref.scored) << "," << b(ref.near_miss) << "," << b(ref.collision) << ","
-          << CsvField(pen) << "\n";
+          << CsvField(ids_of(r.penalties)) << "," << (r.conduct_pct ? Fixed(*r.conduct_pct, 3) : "")
+          << "," << CsvField(ids_of(r.conduct_penalties)) << "\n";
     }
   }
 }

@@ -914,14 +914,15 @@ void WriteFindings(const std::vector<std::string>& f, const char* what, std::ost
   out << "</ul>\n";
 }
 
-// The score breakdown of an encounter: its penalties, or that it had none.
-void WritePenalties(const json& e, std::ostream& out) {
-  const json& pen = Arr(e, "penalties");
+// A score breakdown of an encounter: the penalties under `key`, or that it
+// had none; `title` names the score ("Score breakdown").
+void WritePenalties(const json& e, const char* key, const char* title, std::ostream& out) {
+  const json& pen = Arr(e, key);
   if (pen.empty()) {
-    out << "<p>No penalty.</p>\n";
+    out << "<p>" << title << ": no penalty.</p>\n";
     return;
   }
-  out << "<p>Score breakdown:</p>\n<ul>\n";
+  out << "<p>" << title << ":</p>\n<ul>\n";
   for (const json& p : pen)
     out << "<li><span class=\"mono\">" << H(Str(p, "id")) << "</span> "
         << Fixed(NumOr(p, "value", 0), 1) << ": " << H(Str(p, "why")) << "</li>\n";
@@ -974,11 +975,13 @@ void WriteEncounter(const json& d, const json& s, std::size_t index,
                                   : ""));
   Row(out, "safety", Or(e, "safety", 1, " %") + ": " + H(Str(Get(e, "safety_detail"), "why")));
   Row(out, "compliance", Num(e, "compliance") ? Or(e, "compliance", 1, " %") : "- (no rule)");
+  Row(out, "conduct (Rules 6, 8)", Num(e, "conduct") ? Or(e, "conduct", 1, " %") : "- (no rule)");
   Row(out, "complete", Bool(e, "complete") ? "yes" : "no (not scored)");
   out << "</table>\n";
   WriteFindings(Findings(d, Str(s, "id"), index), "Findings citing this encounter:", out);
   WriteEncounterCharts(e, tracks, rg, out);
-  WritePenalties(e, out);
+  WritePenalties(e, "penalties", "Score breakdown", out);
+  WritePenalties(e, "conduct_penalties", "Conduct breakdown (Rules 6, 8)", out);
   for (const json& n : Arr(e, "notes"))
     out << "<p>Note: " << H(n.is_string() ? n.get<std::string>() : n.dump()) << "</p>\n";
   out << "</div>\n";

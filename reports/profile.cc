@@ -152,9 +152,10 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
   r.CheckUnknown();
   if (unexercised) {
     const std::string u = r.String("unexercised", *unexercised);
-    if (c != Category::kV && c != Category::kVI && c != Category::kVII)
-      r.Fail("profile.507", r.Path("unexercised") +
-                                " is only for categories V, VI and VII (judged from encounters)");
+    if (c != Category::kII && c != Category::kV && c != Category::kVI && c != Category::kVII)
+      r.Fail("profile.507",
+             r.Path("unexercised") +
+                 " is only for categories II, V, VI and VII (judged from encounters)");
     if (u != "inconclusive" && u != "not-evaluated")
       r.Fail("profile.505", r.Path("unexercised") + " = \"" + u +
                                 "\" must be \"inconclusive\" or \"not-evaluated\"");
@@ -184,6 +185,13 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
 std::vector<evaluator::Role> CoverageRolesOf(Category c) {
   if (c == Category::kVI) return {kRule18CoverageRoles.begin(), kRule18CoverageRoles.end()};
   if (c == Category::kVII) return {kRule19CoverageRoles.begin(), kRule19CoverageRoles.end()};
+  if (c == Category::kII) {  // every role: general conduct is judged whatever the rule
+    std::vector<evaluator::Role> all(kCoverageRoles.begin(), kCoverageRoles.end());
+    all.push_back(evaluator::Role::kGiveWay);
+    all.push_back(evaluator::Role::kStandOn);
+    all.push_back(evaluator::Role::kRestrictedVisibility);
+    return all;
+  }
   return {kCoverageRoles.begin(), kCoverageRoles.end()};
 }
 

@@ -54,7 +54,8 @@ inline constexpr std::array<evaluator::Role, 4> kRule18CoverageRoles = {
 inline constexpr std::array<evaluator::Role, 1> kRule19CoverageRoles = {
     evaluator::Role::kRestrictedVisibility};
 /// The roles a category's coverage may name: kRule18CoverageRoles for VI,
-/// kRule19CoverageRoles for VII, kCoverageRoles for every other.
+/// kRule19CoverageRoles for VII, all of them for II, kCoverageRoles for every
+/// other.
 std::vector<evaluator::Role> CoverageRolesOf(Category c);
 
 /// Thresholds of one category. nullopt = not checked.

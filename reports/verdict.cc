@@ -45,6 +45,14 @@ struct Judged {
       : vi(p.At(Category::kVI).evaluated), vii(p.At(Category::kVII).evaluated) {}
 };
 
+// The score an encounter is judged by in category `c`: its conduct (Rules 6
+// and 8) in II, its rule's compliance everywhere else.
+std::optional<double> ScoreIn(Category c, const evaluator::EncounterResult& r) {
+  return c == Category::kII ? r.conduct_pct : r.compliance_pct;
+}
+// The score's name in the checks' sentences.
+const char* ScoreWords(Category c) { return c == Category::kII ? "conduct" : "compliance"; }
+
 // The category an encounter is evidence for: VII for Rule 19 (not in sight),
 // VI between vessels Rule 18 applies to (not both power-driven), V the
 // others. A category the profile does not evaluate leaves its encounters to
@@ -55,9 +63,9 @@ Category HomeOf(const evaluator::EncounterResult& r, const Judged& judged) {
   return Category::kV;
 }
 
-// XI takes every encounter.
+// XI and II (general conduct, whatever the rule) take every encounter.
 bool IsEvidenceFor(Category c, const evaluator::EncounterResult& r, const Judged& judged) {
-  return c == Category::kXI || HomeOf(r, judged) == c;
+  return c == Category::kXI || c == Category::kII || HomeOf(r, judged) == c;
 }
 
 // The encounters of the run that are evidence for `c`, with their classes;
@@ -103,12 +111,11 @@ CategoryStats Stats(const RunDescription& run, const std::vector<EncounterRef>& 
     ++st.scored;
     safety += r.safety.score_pct;
     if (auto it = st.coverage.find(r.role); it != st.coverage.end()) ++it->second;
-    if (r.compliance_pct) {
+    if (const std::optional<double> score = ScoreIn(c, r)) {
       ++st.judged;
-      compliance += *r.compliance_pct;
+      compliance += *score;
       st.min_compliance_pct =
-          std::min(st.min_compliance_pct.value_or(std::numeric_limits<double>::infinity()),
-                   *r.compliance_pct);
+          std::min(st.min_compliance_pct.value_or(std::numeric_limits<double>::infinity()), *score);
     }
   }
   if (st.scored) st.mean_safety_pct = safety / st.scored;
@@ -142,51 +149,54 @@ void ScenarioChecks(const RunDescription& run, std::vector<Check>* checks) {
 }
 
 // Threshold min_mean_compliance_pct: the mean compliance over scored encounters with a rule.
-void MeanComplianceCheck(const CategoryStats& st, double th, std::vector<Check>* checks) {
+void MeanComplianceCheck(const CategoryStats& st, double th, const std::string& what,
+                         std::vector<Check>* checks) {
   if (!st.mean_compliance_pct)
     checks->push_back({"min_mean_compliance_pct",
                        Verdict::kInconclusive,
-                       "mean compliance: no scored encounter with a rule to judge",
+                       "mean " + what + ": no scored encounter with a rule to judge",
                        {}});
   else if (*st.mean_compliance_pct < th)
     checks->push_back(
         {"min_mean_compliance_pct",
          Verdict::kFail,
-         "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % < " + Pct(th),
+         "mean " + what + " " + Measured(*st.mean_compliance_pct, th) + " % < " + Pct(th),
          {}});
   else
     checks->push_back(
         {"min_mean_compliance_pct",
          Verdict::kPass,
-         "mean compliance " + Measured(*st.mean_compliance_pct, th) + " % >= " + Pct(th),
+         "mean " + what + " " + Measured(*st.mean_compliance_pct, th) + " % >= " + Pct(th),
          {}});
 }
 
 // Threshold min_encounter_compliance_pct: one failed check per scored encounter below it; with
 // none below, one check on the lowest (inconclusive when no scored encounter had a rule).
-void EncounterComplianceChecks(const RunDescription& run, const CategoryVerdict& v, double th,
-                               std::vector<Check>* checks) {
+void EncounterComplianceChecks(const RunDescription& run, Category c, const CategoryVerdict& v,
+                               double th, std::vector<Check>* checks) {
+  const std::string what = ScoreWords(c);
   bool any_fail = false;
   for (const EncounterRef& e : v.evidence) {
     const evaluator::EncounterResult& r = Get(run, e);
-    if (!e.scored || !r.compliance_pct || *r.compliance_pct >= th) continue;
+    const std::optional<double> score = ScoreIn(c, r);
+    if (!e.scored || !score || *score >= th) continue;
     any_fail = true;
     checks->push_back({"min_encounter_compliance_pct",
                        Verdict::kFail,
-                       Label(run.scenarios[e.scenario], r) + " compliance " +
-                           Measured(*r.compliance_pct, th) + " % < " + Pct(th),
+                       Label(run.scenarios[e.scenario], r) + " " + what + " " +
+                           Measured(*score, th) + " % < " + Pct(th),
                        {e}});
   }
   if (!v.stats.min_compliance_pct)
     checks->push_back({"min_encounter_compliance_pct",
                        Verdict::kInconclusive,
-                       "encounter compliance: no scored encounter with a rule to judge",
+                       "encounter " + what + ": no scored encounter with a rule to judge",
                        {}});
   else if (!any_fail)
     checks->push_back({"min_encounter_compliance_pct",
                        Verdict::kPass,
-                       "lowest encounter compliance " + Measured(*v.stats.min_compliance_pct, th) +
-                           " % >= " + Pct(th),
+                       "lowest encounter " + what + " " +
+                           Measured(*v.stats.min_compliance_pct, th) + " % >= " + Pct(th),
                        {}});
 }
 
@@ -288,6 +298,7 @@ void ScenarioNotes(const RunDescription& run, std::vector<std::string>* notes) {
 bool IntendedFor(const ScenarioOutcome& s, const std::string& contact, evaluator::Role r,
                  Category c) {
   if (r == evaluator::Role::kNone) return false;
+  if (c == Category::kII) return true;  // every rule role's action is conduct
   if (r == evaluator::Role::kRestrictedVisibility) return c == Category::kVII;
   const bool rule18 = r == evaluator::Role::kGiveWay || r == evaluator::Role::kStandOn ||
                       s.rule18_contacts.count(contact) > 0;
@@ -302,6 +313,8 @@ std::string NoEvidenceWords(Category c) {
       return "encounter of the vessel under test with a vessel other than power-driven (Rule 18)";
     case Category::kVII:
       return "encounter of the vessel under test with a vessel not in sight (Rule 19)";
+    case Category::kII:
+      return "encounter of the vessel under test with a rule to judge its conduct by (Rules 6, 8)";
     default:
       return "encounter of the vessel under test between power-driven vessels";
   }
@@ -359,9 +372,10 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const Cat
                           ? std::string("no scored encounter of the vessel under test")
                           : "no scored " + NoEvidenceWords(c),
                       {}});
-  if (t.min_mean_compliance_pct) MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, &checks);
+  if (t.min_mean_compliance_pct)
+    MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, ScoreWords(c), &checks);
   if (t.min_encounter_compliance_pct)
-    EncounterComplianceChecks(run, v, *t.min_encounter_compliance_pct, &checks);
+    EncounterComplianceChecks(run, c, v, *t.min_encounter_compliance_pct, &checks);
   if (t.min_mean_safety_pct) MeanSafetyCheck(v.stats, *t.min_mean_safety_pct, &checks);
   CountChecks(v, t, config, &checks);
   CoverageChecks(c, cp, v.stats, &checks);
@@ -417,7 +431,8 @@ RunVerdict Judge(const RunDescription& run, const Profile& profile,
     if (!cp.evaluated) {
       v.verdict = Verdict::kNotEvaluated;
       v.reasons.push_back("not evaluated by profile " + profile.name);
-    } else if (c == Category::kV || c == Category::kVI || c == Category::kVII) {
+    } else if (c == Category::kII || c == Category::kV || c == Category::kVI ||
+               c == Category::kVII) {
       v = JudgeEncounters(run, c, cp, Judged(profile), config);
     } else if (c != Category::kXI) {
       v.verdict = Verdict::kInconclusive;

@@ -15,8 +15,11 @@
 //    INCONCLUSIVE if one was inconclusive or a scenario did not complete, else PASS.
 //  * VI (Rule 18) is judged the same way from the encounters with a vessel
 //    other than power-driven (evaluator::Rule18 applies); V takes the others.
-//  * I-IV and VII-X: NOT EVALUATED, or INCONCLUSIVE when the profile asks for
-//    them ("no test in this suite exercises category X"), never PASS.
+//  * VII (Rule 19) takes the encounters with a vessel not in sight.
+//  * II (Rules 6 and 8, general conduct) takes every encounter, judged by its
+//    conduct score (EncounterResult::conduct_pct) instead of its compliance.
+//  * I, III, IV and VIII-X: NOT EVALUATED, or INCONCLUSIVE when the profile
+//    asks for them ("no test in this suite exercises category X"), never PASS.
 //
 // Example:
 //   RunDescription run{.scenarios = {{.scenario_id = "head-on-1",

@@ -171,8 +171,9 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       }
       for (std::size_t i = 0; i < enc.size(); ++i) {
         const nlohmann::json mine = evaluator::EncounterToJson(s.encounters[i]);
-        for (const char* key : {"contact", "rule", "kind", "contact_kind", "responsibility",
-                                "t_cpa", "r_cpa", "safety", "compliance", "penalties"}) {
+        for (const char* key :
+             {"contact", "rule", "kind", "contact_kind", "responsibility", "t_cpa", "r_cpa",
+              "safety", "compliance", "penalties", "conduct", "conduct_penalties"}) {
           const nlohmann::json theirs = enc[i].contains(key) ? enc[i].at(key) : nlohmann::json();
           if (theirs != mine.at(key))
             diffs.push_back("scenario " + id + ", encounter " + std::to_string(i + 1) + " (" +

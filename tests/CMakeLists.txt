@@ -26,7 +26,7 @@ roadtest_test(NAME json_schema_test SRCS common/json_schema_test.cc DEPS roadtes
 
 # ------------------------------------------------------------ scoring core
 foreach(unit geometry track track_storage config functions safety entry_criteria responsibility
-             maneuver rules restricted_visibility fidelity
+             maneuver rules restricted_visibility conduct fidelity
              encounter engine_options evaluation)
   roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()
@@ -139,6 +139,10 @@ add_dependencies(road_test_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME rule19_road_test SRCS integration/rule19_road_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(rule19_road_test roadtest roadtest-reference-vessel)
+# Category II (Rules 6, 8): scenarios/canonical.json with resume-early over DDS.
+roadtest_test(NAME conduct_road_test SRCS integration/conduct_road_test.cc
+  DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(conduct_road_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)

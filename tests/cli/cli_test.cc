@@ -491,10 +491,11 @@ TEST_F(CliTest, CsvHasHeaderAndOneRowPerEncounterAndPerspective) {
       "vessel,contact,meeting,rule,t_detect,r_detect,alpha_0,beta_0,t_cpa,r_cpa,alpha_cpa,beta_cpa,"
       "t_maneuver,"
       "r_maneuver,course_change_deg,v0,v_min,v_max,turns,safety,compliance,complete,penalties,"
-      "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility");
+      "max_gap,cpa_interpolated,cpa_estimate,kind,contact_kind,responsibility,conduct,"
+      "conduct_penalties");
   // Reports every 1 s, no gap: max_gap 1 s, CPA neither interpolated nor estimated;
-  // two power-driven vessels head-on.
-  EXPECT_TRUE(lines[1].ends_with(",1.000,false,false,power-driven,power-driven,Rule 14"))
+  // two power-driven vessels head-on; one early 40 deg turn: conduct 100 %, no penalty.
+  EXPECT_TRUE(lines[1].ends_with(",1.000,false,false,power-driven,power-driven,Rule 14,100.000,"))
       << lines[1];
   EXPECT_EQ(lines[1].rfind("alpha,bravo,1,head-on,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("bravo,alpha,1,head-on,", 0), 0u) << lines[2];
@@ -712,9 +713,9 @@ TEST_F(CliTest, AisCpaInAGapIsInterpolatedInEveryReport) {
       << r.out;
   const std::vector<std::string> lines = Lines(ReadFile(Temp("out.csv")));
   ASSERT_EQ(lines.size(), 3u);  // one encounter, two perspectives
-  EXPECT_TRUE(lines[1].ends_with(",200.000,true,false,power-driven,power-driven,Rule 14"))
+  EXPECT_TRUE(Contains(lines[1], ",200.000,true,false,power-driven,power-driven,Rule 14,"))
       << lines[1];
-  EXPECT_TRUE(lines[2].ends_with(",200.000,true,false,power-driven,power-driven,Rule 14"))
+  EXPECT_TRUE(Contains(lines[2], ",200.000,true,false,power-driven,power-driven,Rule 14,"))
       << lines[2];
   const auto doc = nlohmann::json::parse(ReadFile(Temp("out.json")));
   ASSERT_EQ(doc["encounters"].size(), 2u);

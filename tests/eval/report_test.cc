@@ -128,7 +128,7 @@ TEST(ReportGaps, EveryWriterCarriesTheGapFields) {
   WriteCsv(run, csv);
   EXPECT_TRUE(Contains(csv.str(),
                        ",complete,penalties,max_gap,cpa_interpolated,cpa_estimate,kind,contact_"
-                       "kind,responsibility\n"))
+                       "kind,responsibility,conduct,conduct_penalties\n"))
       << csv.str();
   EXPECT_TRUE(Contains(csv.str(), ",200.000,true,false,power-driven,power-driven,")) << csv.str();
   EXPECT_TRUE(Contains(csv.str(), ",800.000,true,true,power-driven,power-driven,")) << csv.str();

@@ -357,8 +357,8 @@ TEST(ShippedProfiles, CertificationAtLeastAsStrictAsDevelopmentKeyByKey) {
   }
   // V's three thresholds and five coverage counts in development.json, VI's
   // three thresholds and three coverage counts, VII's three thresholds and
-  // one coverage count; XI has none.
-  EXPECT_EQ(compared, 3 + 5 + 3 + 3 + 3 + 1);
+  // one coverage count, II's two thresholds; XI has none.
+  EXPECT_EQ(compared, 3 + 5 + 3 + 3 + 3 + 1 + 2);
 }
 
 }  // namespace

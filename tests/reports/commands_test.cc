@@ -99,7 +99,7 @@ TEST(VerifyCommand, ValidDossierExitsZero) {
             "valid: " + env + " signed by key " + id + "\npayload sha256 " +
                 common::Sha256Hex(payload) + " (" + std::to_string(payload.size()) +
                 " bytes)\ndossier: session s1, vessel Trial (vendor ACME, software 2.3.1), profile "
-                "certification\nverdict: overall PASS; V PASS; XI PASS\n" +
+                "certification\nverdict: overall PASS; II PASS; V PASS; XI PASS\n" +
                 (d / "out" / "dossier.json").string() +
                 " is the signed payload\n"
                 // encounters.csv, junit.xml; no track log manifest here.

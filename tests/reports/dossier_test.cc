@@ -271,11 +271,12 @@ TEST(DossierJUnit, WellFormedCountsMatchAndGolden) {
   EXPECT_EQ(AttrInt(x, "testsuites", "errors"), errors);
   EXPECT_EQ(AttrInt(x, "testsuites", "skipped"), skipped);
   // Scenarios: head-on-2 and crash fail (their encounters are cited by failed
-  // checks), the unresponsive one is an error. Categories: V and XI fail, nine
-  // not evaluated are skipped.
+  // checks), the unresponsive one is an error. Categories: V and XI fail, II
+  // is inconclusive (an error: the unresponsive scenario), eight not
+  // evaluated are skipped.
   EXPECT_EQ(failures, 2 + 2);
-  EXPECT_EQ(errors, 1);
-  EXPECT_EQ(skipped, 9);
+  EXPECT_EQ(errors, 1 + 1);
+  EXPECT_EQ(skipped, 8);
   // Suite totals add up.
   int suite_tests = 0;
   const std::regex re("<testsuite name=\"[^\"]*\" tests=\"(\\d+)\"");

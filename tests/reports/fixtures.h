@@ -39,7 +39,10 @@ inline evaluator::EncounterResult Enc(evaluator::Role role, double compliance_pc
   r.safety.score_pct = safety_pct;
   r.safety.range_pct = safety_pct;
   r.safety.why = "r_cpa " + std::to_string(static_cast<int>(r_cpa_m)) + " m";
-  if (role != evaluator::Role::kNone) r.compliance_pct = compliance_pct;
+  if (role != evaluator::Role::kNone) {
+    r.compliance_pct = compliance_pct;
+    r.conduct_pct = compliance_pct;  // general conduct (II) as good as the rule's
+  }
   if (compliance_pct < 100.0)
     r.penalties.push_back(
         {"delayed-action", 100.0 - compliance_pct, "turned late at 1830 m: <late> & \"slow\""});

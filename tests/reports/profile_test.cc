@@ -77,9 +77,17 @@ TEST(ShippedProfiles, CertificationIsStrict) {
   EXPECT_EQ(vii.min_encounters,
             (std::map<evaluator::Role, int>{{evaluator::Role::kRestrictedVisibility, 3}}));
   EXPECT_TRUE(vii.unexercised_not_evaluated);
+  // II: the conduct score (Rules 6, 8) of every encounter, V's compliance
+  // thresholds; a run without any encounter is INCONCLUSIVE, not skipped.
+  const CategoryProfile& ii = p.At(Category::kII);
+  ASSERT_TRUE(ii.evaluated);
+  EXPECT_EQ(ii.thresholds.min_mean_compliance_pct, 80.0);
+  EXPECT_EQ(ii.thresholds.min_encounter_compliance_pct, 70.0);
+  EXPECT_FALSE(ii.unexercised_not_evaluated);
   EXPECT_TRUE(p.At(Category::kXI).evaluated);
   for (Category c : kAllCategories) {
-    if (c != Category::kV && c != Category::kVI && c != Category::kVII && c != Category::kXI) {
+    if (c != Category::kII && c != Category::kV && c != Category::kVI && c != Category::kVII &&
+        c != Category::kXI) {
       EXPECT_FALSE(p.At(c).evaluated) << CategoryNumeral(c);
     }
   }
@@ -108,7 +116,7 @@ TEST(Profiles, UnexercisedIsReadStrictly) {
   } catch (const common::Error& e) {
     EXPECT_EQ(std::string(e.what()),
               "[roadtest.profile.507] profile 'p.json': categories.VIII.unexercised is only for "
-              "categories V, VI and VII (judged from encounters)");
+              "categories II, V, VI and VII (judged from encounters)");
   }
 }
 

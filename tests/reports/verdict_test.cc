@@ -60,7 +60,12 @@ TEST(Verdict, FullCoverageGoodConductPasses) {
                "PASS all 15 scenarios completed"}));
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kPass);
   EXPECT_EQ(v.overall, Verdict::kPass);
-  for (Category c : {Category::kI, Category::kII, Category::kIV, Category::kX}) {
+  // II judges the conduct score of every encounter: 90 % each.
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kII).stats.judged, 15);
+  ASSERT_FALSE(v.At(Category::kII).checks.empty());
+  EXPECT_EQ(v.At(Category::kII).checks[0].sentence, "mean conduct 90.0 % >= 80 %");
+  for (Category c : {Category::kI, Category::kIII, Category::kIV, Category::kX}) {
     EXPECT_EQ(v.At(c).verdict, Verdict::kNotEvaluated) << CategoryNumeral(c);
     EXPECT_EQ(v.At(c).reasons, Reasons{"not evaluated by profile certification"});
   }
@@ -163,7 +168,7 @@ TEST(Verdict, UnresponsiveVesselMakesAnOtherwiseGoodRunInconclusive) {
           "scenario crossing-extra: 1 encounter not scored (scenario INCONCLUSIVE); near misses "
           "and collisions still count"});
   EXPECT_EQ(v.At(Category::kXI).reasons,
-            (Reasons{"category V INCONCLUSIVE",
+            (Reasons{"category II INCONCLUSIVE", "category V INCONCLUSIVE",
                      "scenario crossing-extra INCONCLUSIVE: vessel unresponsive"}));
 }
 
@@ -323,14 +328,41 @@ TEST(Verdict, RoleMismatchIsANoteAndCoverageCountsTheEvaluatedRole) {
             Reasons{"scenario crossing-give-way-1: intended crossing-give-way, evaluated head-on"});
 }
 
+TEST(Verdict, CategoryTwoFailsOnConductAloneWhileVPasses) {
+  // The same good run, but one crossing give-way vessel turned back before
+  // the other was past: conduct 50 % (Rule 8(d)); its Rule 15 score stays
+  // 90 %. Mean conduct (14 x 90 + 50) / 15 = 87.33 % passes 80 %; the one
+  // encounter below 70 % fails II, and only II.
+  RunDescription run = FullCoverage(90.0, 85.0);
+  for (ScenarioOutcome& s : run.scenarios)
+    if (s.scenario_id == "crossing-give-way-2") {
+      s.encounters[0].conduct_pct = 50.0;
+      s.encounters[0].conduct_penalties = {{"turn-back-8d", 50.0, "Rule 8(d): turned back"}};
+    }
+  const RunVerdict v = JudgeCert(run);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  const CategoryVerdict& ii = v.At(Category::kII);
+  EXPECT_EQ(ii.verdict, Verdict::kFail);
+  EXPECT_NEAR(*ii.stats.mean_compliance_pct, 87.333, 1e-3);
+  EXPECT_EQ(ii.reasons,
+            Reasons{"scenario crossing-give-way-2: own vs tgt (crossing-give-way) conduct 50.0 % < "
+                    "70 %"});
+  EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kFail);
+  // An encounter without a rule has no conduct score: II has nothing to judge.
+  RunDescription none{
+      .scenarios = {{.scenario_id = "s", .encounters = {testing::Enc(Role::kNone, 0, 100, 3000)}}},
+      .conditions = run.conditions};
+  EXPECT_EQ(JudgeCert(none).At(Category::kII).verdict, Verdict::kInconclusive);
+}
+
 TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   Profile p = Certification();
-  p.At(Category::kII).evaluated = true;
+  p.At(Category::kIII).evaluated = true;
   p.At(Category::kVII).evaluated = true;
   p.At(Category::kVII).unexercised_not_evaluated = false;
   const RunVerdict v = Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship"));
-  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kInconclusive);
-  EXPECT_EQ(v.At(Category::kII).reasons, Reasons{"no test in this suite exercises category II"});
+  EXPECT_EQ(v.At(Category::kIII).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(v.At(Category::kIII).reasons, Reasons{"no test in this suite exercises category III"});
   // VII is judged from encounters: none of the vessel under test with a
   // vessel not in sight (first of its reasons; its thresholds follow).
   ASSERT_FALSE(v.At(Category::kVII).reasons.empty());
@@ -339,7 +371,7 @@ TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kXI).reasons,
-            (Reasons{"category II INCONCLUSIVE", "category VII INCONCLUSIVE"}));
+            (Reasons{"category III INCONCLUSIVE", "category VII INCONCLUSIVE"}));
 }
 
 // Category VI (Rule 18) judges the encounters with a vessel other than
@@ -562,13 +594,15 @@ TEST(Verdict, AnyIntendedRoleTowardAnotherKindOrAnIncompleteScenarioKeepsVIIncon
 }
 
 TEST(Verdict, XiSaysWhenNoEvaluatedCategoryIsExercised) {
-  // An empty run under a profile whose V and VI are "unexercised":
-  // "not-evaluated": both NOT EVALUATED, XI INCONCLUSIVE with the reason.
+  // An empty run under a profile whose II, V and VI are "unexercised":
+  // "not-evaluated": all NOT EVALUATED, XI INCONCLUSIVE with the reason.
   Profile p = Certification();
+  p.At(Category::kII).unexercised_not_evaluated = true;
   p.At(Category::kV).unexercised_not_evaluated = true;
   const RunVerdict v = Judge(RunDescription{}, p, evaluator::Preset("ship"));
   EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kNotEvaluated);
   EXPECT_EQ(v.At(Category::kVI).verdict, Verdict::kNotEvaluated);
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kNotEvaluated);
   EXPECT_EQ(v.At(Category::kXI).verdict, Verdict::kInconclusive);
   EXPECT_EQ(v.At(Category::kXI).reasons.front(), "no evaluated category is exercised by this run");
 }
@@ -600,6 +634,7 @@ TEST(Verdict, OverallWithoutXiIsTheWorstEvaluatedCategory) {
   EXPECT_EQ(Judge(FullCoverage(90.0, 90.0), p, evaluator::Preset("ship")).overall, Verdict::kPass);
   EXPECT_EQ(Judge(FullCoverage(10.0, 90.0), p, evaluator::Preset("ship")).overall, Verdict::kFail);
   p.At(Category::kV).evaluated = false;
+  p.At(Category::kII).evaluated = false;
   const RunVerdict none = Judge(FullCoverage(10.0, 90.0), p, evaluator::Preset("ship"));
   EXPECT_EQ(none.overall, Verdict::kNotEvaluated);
   EXPECT_EQ(none.At(Category::kV).verdict, Verdict::kNotEvaluated);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="roadtest session-1" tests="28" failures="4" errors="1" skipped="9">
+<testsuites name="roadtest session-1" tests="28" failures="4" errors="2" skipped="8">
   <testsuite name="scenarios" tests="17" failures="2" errors="1" skipped="0">
     <testcase classname="roadtest.scenarios" name="head-on-1">
       <system-out>own vs tgt head-on: r_cpa 1000 m, safety 90.0 %, compliance 90.0 %</system-out>
@@ -56,12 +56,16 @@
 role check: intended crossing-stand-on, evaluated head-on</system-out>
     </testcase>
   </testsuite>
-  <testsuite name="categories" tests="11" failures="2" errors="0" skipped="9">
+  <testsuite name="categories" tests="11" failures="2" errors="1" skipped="8">
     <testcase classname="roadtest.categories" name="I General rules (Rules 1-3)">
       <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
     </testcase>
     <testcase classname="roadtest.categories" name="II General conduct of vessels (Rules 4-8)">
-      <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
+      <error message="scenario unresponsive, one INCONCLUSIVE: vessel unresponsive" type="INCONCLUSIVE">scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</error>
+      <system-out>PASS: mean conduct 90.3 % &gt;= 80 %
+PASS: lowest encounter conduct 90.0 % &gt;= 70 %
+INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
+note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</system-out>
     </testcase>
     <testcase classname="roadtest.categories" name="III Special traffic schemes (Rules 9-10)">
       <skipped message="not evaluated by profile certification" type="NOT EVALUATED"/>
@@ -103,8 +107,10 @@ note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</
     </testcase>
     <testcase classname="roadtest.categories" name="XI Cumulative performance including local customs">
       <failure message="category V FAIL" type="FAIL">category V FAIL
+category II INCONCLUSIVE
 scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</failure>
-      <system-out>FAIL: category V FAIL
+      <system-out>INCONCLUSIVE: category II INCONCLUSIVE
+FAIL: category V FAIL
 NOT EVALUATED: category VI NOT EVALUATED
 NOT EVALUATED: category VII NOT EVALUATED
 INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
