@@ -3,14 +3,13 @@
 // vessel learns the visibility from its Assignment, the evaluator judges
 // each scenario with it; the normal vessel passes VII, the faulty
 // ignore-rule-19 one fails VII and only VII (docs/scoring.md 8.9).
-#include <fstream>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "reports/signing.h"
+#include "forge.h"
 #include "road_test_helpers.h"
 
 namespace {
@@ -113,21 +112,7 @@ TEST(Trust, EditingTheVisibilityOutOfAFogDossierFailsRescore) {
   const Result r = RunRoadTest("scenarios/restricted-visibility.json", "ignore-rule-19", out);
   ASSERT_EQ(r.exit_code, 1) << r.output;
   const json original = ReadJson(out + "/dossier.json");
-  const auto key =
-      roadtest::reports::LoadPrivateKey(ConfigHome() + "/roadtest/development-key.pem");
-  auto forge = [&](const json& d) {
-    const std::string body = d.dump(2) + "\n";
-    std::ofstream(out + "/dossier.json", std::ios::binary | std::ios::trunc) << body;
-    std::ofstream(out + "/dossier.json.dsse", std::ios::binary | std::ios::trunc)
-        << roadtest::reports::Sign(body, key) << "\n";
-    EXPECT_EQ(Sh(Bin() + "/roadtest render " + out + "/dossier.json -o " + out + "/dossier.html")
-                  .exit_code,
-              0);
-    const std::string verify =
-        Bin() + "/roadtest verify " + out + "/dossier.json.dsse --key " + out + "/signing-key.pub";
-    EXPECT_EQ(Sh(verify).exit_code, 0);  // signature and files are fine
-    return Sh(verify + " --rescore");
-  };
+  auto forge = [&](const json& d) { return ForgeAndRescore(out, d); };
 
   json clear = original;
   clear["verdict"]["overall"] = "PASS";

@@ -147,7 +147,7 @@ TEST(Params, FollowTheScaleTheAssignmentAnnounces) {
 TEST(Behavior, NamesRoundTrip) {
   for (Behavior b : {Behavior::kNormal, Behavior::kIgnore, Behavior::kPort, Behavior::kLate,
                      Behavior::kStandOnManeuver, Behavior::kSilent, Behavior::kIgnoreRule18,
-                     Behavior::kIgnoreRule19}) {
+                     Behavior::kIgnoreRule19, Behavior::kResumeEarly}) {
     EXPECT_EQ(BehaviorFromName(BehaviorName(b)), b);
   }
   EXPECT_EQ(BehaviorFromName("reckless"), std::nullopt);
@@ -761,6 +761,8 @@ struct LoopResult {
   double final_heading_deg = 0.0;
   double max_starboard_deg = 0.0;  // largest turn from 000 to starboard
   double max_port_deg = 0.0;       // largest turn from 000 to port (positive)
+  double t_back_s = -1.0;          // first time back within 1 deg of 000 after a turn; -1 never
+  bool closing_at_back = false;    // the range was still closing then
 };
 
 LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double seconds = 300.0) {
@@ -793,6 +795,12 @@ LoopResult Simulate(Behavior b, sdk::Contact c, double own_speed = 3.0, double s
     const double off = common::AngleDiff(own.heading_deg, 0.0);
     r.max_starboard_deg = std::max(r.max_starboard_deg, off);
     r.max_port_deg = std::max(r.max_port_deg, -off);
+    if (r.t_back_s < 0.0 && r.max_starboard_deg >= 10.0 && std::abs(off) < 1.0) {
+      r.t_back_s = t;
+      const evaluator::Vec2 rel_v = evaluator::VelocityOf(other.heading_deg, other.speed_mps) -
+                                    evaluator::VelocityOf(own.heading_deg, own.speed_mps);
+      r.closing_at_back = (other.pos_m - own.pos_m).dot(rel_v) < 0.0;
+    }
     own.pos_m += dt * evaluator::VelocityOf(own.heading_deg, own.speed_mps);
     other.pos_m += dt * evaluator::VelocityOf(other.heading_deg, other.speed_mps);
   }
@@ -823,6 +831,26 @@ TEST(ClosedLoop, NormalKeepsGiveWayEncountersBeyondPreferredRangeAndResumes) {
   const LoopResult crossing = Simulate(Behavior::kNormal, FromStarboard());
   EXPECT_TRUE(crossing.alpha_at_min_deg <= -80.0 || crossing.alpha_at_min_deg >= 165.0)
       << crossing.alpha_at_min_deg;
+}
+
+TEST(ClosedLoop, ResumeEarlyTurnsBackBeforeThePassNormalAfterIt) {
+  // Rule 8(d): the normal vessel holds its turn until the contact is past
+  // CPA and opening; resume-early is back on 000 sooner, yet still passes
+  // beyond R_pref (its fault is II's only).
+  for (const sdk::Contact& c : {HeadOn(), ContactAt(250, 280, 270, 3)}) {
+    SCOPED_TRACE(std::to_string(c.x_m) + "," + std::to_string(c.y_m));
+    const LoopResult normal = Simulate(Behavior::kNormal, c);
+    const LoopResult early = Simulate(Behavior::kResumeEarly, c);
+    ASSERT_GE(normal.t_back_s, 0.0);
+    ASSERT_GE(early.t_back_s, 0.0);
+    EXPECT_LT(early.t_back_s, normal.t_back_s);
+    EXPECT_GE(early.max_starboard_deg, 35.0);       // the same apparent turn first
+    EXPECT_GE(early.min_range_m, kUsv.risk_cpa_m);  // R_pref = 50 m
+  }
+  // Head-on it is back on its route with the other vessel still closing;
+  // the normal vessel only once she is past and opening.
+  EXPECT_TRUE(Simulate(Behavior::kResumeEarly, HeadOn()).closing_at_back);
+  EXPECT_FALSE(Simulate(Behavior::kNormal, HeadOn()).closing_at_back);
 }
 
 TEST(ClosedLoop, IgnoreCollidesAndPortCrossesAhead) {

@@ -440,6 +440,24 @@ void StartEncounter(const Tick& k, const std::string& id, const evaluator::State
   FirstManeuver(k, id, other, steering_deg, &mem);
 }
 
+// kResumeEarly: once own has come to her give-way heading, back to the route
+// as soon as the route would pass at clear_cpa_m (and, crossing, astern),
+// though the contact is still closing: against Rule 8(d), the action kept up
+// until she is finally past and clear.
+void ResumeEarly(const Tick& k, const std::string& id, const evaluator::State& other,
+                 const Geometry& g, ContactMemory* mem) {
+  if (!GivesWay(mem->role) || !mem->order_heading_deg || mem->resumed_early || !g.closing) return;
+  if (std::abs(AngleDiff(k.own.heading_deg, *mem->order_heading_deg)) > 2.0) return;
+  const Geometry on_route = GeometryOf(OnHeading(k.own, k.route.desired_heading_deg), other);
+  if (on_route.cpa.r_m < k.p.clear_cpa_m) return;
+  if (mem->role == Role::kCrossingGiveWay && PassesAhead(k.p, on_route.alpha_at_cpa_deg)) return;
+  mem->order_heading_deg.reset();
+  mem->resumed_early = true;
+  k.Note(id, Fmt("the route now passes at %.0f m (range %.0f m, still closing): resuming it before "
+                 "she is past (faulty)",
+                 on_route.cpa.r_m, g.range_m));
+}
+
 // An encounter in progress with `other`: released once past, else the stand-on in-extremis turn
 // and kLate's late turns.
 void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::State& other,
@@ -466,6 +484,7 @@ void ContinueEncounter(const Tick& k, const std::string& id, const evaluator::St
     return;
   }
   if (k.behavior == Behavior::kIgnore) return;
+  if (k.behavior == Behavior::kResumeEarly) ResumeEarly(k, id, other, g, mem);
   if (!GivesWay(mem->role) && !mem->in_extremis && g.closing) {
     const evaluator::ManeuverConfig& m = p.eval.maneuver;
     // Detectable as the certifier detects it: a turn of at least the

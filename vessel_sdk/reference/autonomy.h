@@ -59,7 +59,10 @@
 // vessel (Rules 13-15 only), so it stands on toward a fishing vessel crossing
 // from port and fails category VI while passing V; kIgnoreRule19 takes every
 // contact for one in sight (Rules 13-18 in fog, at the route's speed), so it
-// fails category VII while passing V and VI.
+// fails category VII while passing V and VI; kResumeEarly gives way as
+// kNormal but turns back to its route as soon as the route would pass at
+// clear_cpa_m, before the contact is past (Rule 8(d)): it fails category II
+// while passing V.
 //
 // Restricted visibility (Rule 19, the assignment's visibility_m): the route's
 // speed at most the certifier's safe speed (RestrictedVisibilityConfig::
@@ -98,9 +101,10 @@ enum class Behavior {
   kSilent,
   kIgnoreRule18,
   kIgnoreRule19,
+  kResumeEarly,
 };
 
-inline constexpr common::EnumNames<Behavior, 8> kBehaviorNames{{{
+inline constexpr common::EnumNames<Behavior, 9> kBehaviorNames{{{
     {Behavior::kNormal, "normal"},
     {Behavior::kIgnore, "ignore"},
     {Behavior::kPort, "port"},
@@ -109,9 +113,10 @@ inline constexpr common::EnumNames<Behavior, 8> kBehaviorNames{{{
     {Behavior::kSilent, "silent"},
     {Behavior::kIgnoreRule18, "ignore-rule-18"},
     {Behavior::kIgnoreRule19, "ignore-rule-19"},
+    {Behavior::kResumeEarly, "resume-early"},
 }}};
 /// "normal", "ignore", "port", "late", "standon-maneuver", "silent",
-/// "ignore-rule-18", "ignore-rule-19".
+/// "ignore-rule-18", "ignore-rule-19", "resume-early".
 inline const char* BehaviorName(Behavior b) { return kBehaviorNames.Name(b); }
 inline std::optional<Behavior> BehaviorFromName(std::string_view name) {
   return kBehaviorNames.FromName(name);
@@ -175,6 +180,7 @@ struct ContactMemory {
   std::optional<double> hold_heading_deg;
   bool in_extremis = false;    ///< the stand-on turn of Rule 17(a)(ii) or (b) was taken
   bool bare_steerage = false;  ///< Rule 19(e): slowed to bare steerage way for this contact
+  bool resumed_early = false;  ///< kResumeEarly: turned back to the route before the contact passed
   /// Stand-on: the contact's heading (deg) and speed (m/s) when the duty
   /// began, to tell whether the give-way vessel has maneuvered since.
   double contact_heading0_deg = 0.0;
