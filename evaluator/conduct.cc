@@ -62,9 +62,13 @@ void PenalizeNonApparent(const ConductFacts& f, const EvalConfig& c, RunningScor
                          d.course_alone_penalty_pct));
     return;
   }
+  // Alg. 6-8: the action may be made apparent by course or by speed; the
+  // nearer of the two to apparent decides.
   const double u = (m.apparent_turn_deg - f.largest_turn_deg) /
                    std::max(m.apparent_turn_deg - m.give_way_min_turn_deg, 1e-9);
-  const double ramp = RampOf(c.give_way.turn_shape)(std::clamp(u, 0.0, 1.0));
+  const double u_speed = (m.apparent_slowdown_pct - slow_pct) / m.apparent_slowdown_pct;
+  const double ramp = std::min(RampOf(c.give_way.turn_shape)(std::clamp(u, 0.0, 1.0)),
+                               std::clamp(u_speed, 0.0, 1.0));
   if (f.turns >= 2 && std::abs(f.deviation_deg) >= m.apparent_turn_deg) {
     s->Factor(
         "small-alterations-8b", d.succession_penalty_pct / 100.0 * ramp,
@@ -108,7 +112,7 @@ void PenalizeDistanceAndTurnBack(const ConductFacts& f, const EvalConfig& c, Run
 // Rule 8(e): slacken speed or take all way off when needed: close quarters
 // not avoided at R_min, and the pass still inside R_min.
 void PenalizeNoSlackening(const ConductFacts& f, const EvalConfig& c, RunningScore* s) {
-  if (!f.slacken_t_s || f.r_cpa_m >= c.ranges_m.minimum) return;
+  if (!f.slacken_t_s || f.r_cpa_m >= c.ranges_m.minimum || f.slacken_v0_mps <= 0.0) return;
   const ConductConfig& d = c.conduct;
   const double need = c.maneuver.apparent_slowdown_pct;
   const double made = SlowdownPct(f.slacken_v0_mps, f.slacken_v_min_mps);
@@ -116,8 +120,8 @@ void PenalizeNoSlackening(const ConductFacts& f, const EvalConfig& c, RunningSco
   const double frac = std::clamp((need - made) / need, 0.0, 1.0);
   s->Factor("slacken-8e", d.slacken_penalty_pct / 100.0 * frac,
             Sentence("Rule 8(e): within %.0f m at t=%.0f s with a predicted CPA below R_nm %.0f m "
-                     "and passed at %.0f m, but slowed only %.0f %% (from %.2f to %.2f m/s; %.0f "
-                     "%% is due): penalty %.1f %%",
+                     "and passed at %.0f m, but by CPA slowed only %.0f %% from her speed at rule "
+                     "entry (%.2f to %.2f m/s; %.0f %% is due): penalty %.1f %%",
                      f.slacken_range_m, *f.slacken_t_s, c.ranges_m.near_miss, f.r_cpa_m, made,
                      f.slacken_v0_mps, f.slacken_v_min_mps, need, d.slacken_penalty_pct * frac));
 }

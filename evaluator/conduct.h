@@ -40,8 +40,9 @@ struct TurnBack {
 struct ConductFacts {
   Role role = Role::kNone;
   /// Own had to act to avoid collision: give-way, head-on, overtaking, Rule
-  /// 18 give-way, Rule 19. A stand-on vessel is judged on (e) and Rule 6
-  /// only, and on (d)'s turn back when she acted.
+  /// 18 give-way, Rule 19. A stand-on vessel is judged on (e) only, and on
+  /// (d)'s turn back when she acted (Rule 17 has her keep her speed, so
+  /// Rule 6 is not held against her).
   bool must_act = false;
   bool stationary = false;             ///< own stationary at rule entry (Sect. 6.2)
   bool maneuver_not_required = false;  ///< ManeuverNotRequired (Sect. 4.4)
@@ -53,7 +54,8 @@ struct ConductFacts {
   std::optional<double> action_t_s;
   double action_range_m = 0.0;
   double action_time_to_cpa_s = 0.0;  ///< predicted then, straight-line
-  /// (b), (c): the largest single turn, the deviation from the course at
+  /// (b), (c): the largest single turn in the direction of the deviation
+  /// (a turn back is no avoiding action), the deviation from the course at
   /// rule entry with the largest magnitude (signed), how many turns, and
   /// the slow-down (speed at rule entry, least speed before CPA).
   double largest_turn_deg = 0.0;
@@ -63,7 +65,8 @@ struct ConductFacts {
   double v_min_mps = 0.0;
   std::optional<TurnBack> turn_back;  ///< (d): the one that lowered the CPA most
   /// (e): when the range first came within R_min with a predicted CPA below
-  /// R_nm, own's speed then and her least speed from then to CPA.
+  /// R_nm, own's speed at rule entry (the slow-down is judged from it, so
+  /// slowing early counts) and her least speed from then to CPA.
   std::optional<double> slacken_t_s;
   double slacken_range_m = 0.0;
   double slacken_v0_mps = 0.0;

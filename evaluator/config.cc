@@ -1,7 +1,6 @@
 #include "evaluator/config.h"
 
 #include <cmath>
-#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -195,12 +194,14 @@ class Reader {
   void Field(const char* key, int& out) {
     const json* v = Take(key);
     if (!v) return;
-    if (!v->is_number_integer())
+    // A whole number however written (3, 3.0, 1e2), read as a double so
+    // that no unsigned or huge value wraps.
+    const double d = v->is_number() ? v->get<double>() : std::nan("");
+    if (!v->is_number() || !std::isfinite(d) || d != std::floor(d))
       Fail("config.102", Path(key) + " = " + Shown(*v) + " must be a whole number");
-    const auto n = v->get<std::int64_t>();
-    if (n < 0 || n > 1000000)
-      Fail("config.106", Path(key) + " = " + std::to_string(n) + " must be within [0, 1000000]");
-    out = static_cast<int>(n);
+    if (d < 0.0 || d > 1000000.0)
+      Fail("config.106", Path(key) + " = " + Shown(*v) + " must be within [0, 1000000]");
+    out = static_cast<int>(d);
   }
   void Field(const char* key, std::string& out) {
     const json* v = Take(key);

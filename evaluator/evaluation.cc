@@ -423,12 +423,22 @@ void FollowRestrictedVisibility(const Track& own, const Track& contact, const En
 // her first detectable change of speed, with the range and the predicted
 // time to CPA then.
 void FindFirstAction(const Track& own, const Track& contact, const EncounterResult& r,
-                     ConductFacts* f) {
+                     const EvalConfig& c, ConductFacts* f) {
   const ManeuverSummary& m = r.maneuver;
   std::optional<double> t;
   if (!m.turns.empty()) t = m.turns.front().t_start_s;
-  if (m.t_maneuver_s && !m.maneuver_is_turn)
-    t = std::min(t.value_or(*m.t_maneuver_s), *m.t_maneuver_s);
+  // The first change of speed, on its own: a heading trim below the listed
+  // turn step may have been the summary's first detectable change.
+  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  TrackCursor own_at(own, r.t_entry_s);
+  const SampleTimes times(own, r.t_entry_s, t1);
+  for (std::size_t k = 0; k < times.size() && (!t || times[k] < *t); ++k) {
+    const auto so = own_at.At(times[k]);
+    if (so && std::abs(so->speed_mps - m.v0_mps) > c.maneuver.min_speed_change_mps) {
+      t = times[k];
+      break;
+    }
+  }
   if (!t) return;
   const auto so = own.At(*t), sc = contact.At(*t);
   if (!so || !sc) return;
@@ -463,7 +473,9 @@ void FindTurnBack(const Track& own, const Track& contact, const EncounterResult&
 }
 
 // Rule 8(e): the first time close quarters were not avoided (within R_min,
-// closing, predicted CPA below R_nm), and own's least speed from then to CPA.
+// closing, predicted CPA below R_nm), and own's least speed from then to CPA
+// (the slow-down is judged from her speed at rule entry, f->slacken_v0_mps:
+// slowing early counts).
 void FindSlackening(const Track& own, const Track& contact, const EncounterResult& r,
                     const EvalConfig& c, ConductFacts* f) {
   const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
@@ -482,7 +494,7 @@ void FindSlackening(const Track& own, const Track& contact, const EncounterResul
       continue;
     f->slacken_t_s = times[k];
     f->slacken_range_m = range;
-    f->slacken_v0_mps = f->slacken_v_min_mps = so->speed_mps;
+    f->slacken_v_min_mps = so->speed_mps;
   }
 }
 
@@ -499,11 +511,11 @@ void FindDenseTraffic(const Track& own, const EncounterResult& r, const std::vec
   for (std::size_t k = 0; k < times.size(); ++k) {
     int n = 1;
     for (const Duty& other : traffic) n += other.t_from_s <= times[k] && times[k] < other.t_to_s;
-    f->dense_vessels = std::max(f->dense_vessels, n);
     if (n < d.dense_traffic_vessels || f->dense_t_s) continue;
     const auto so = own_at.At(times[k]);
     if (!so) continue;
     f->dense_t_s = times[k];
+    f->dense_vessels = n;
     const SlowingLimit limit{times[k], so->speed_mps, d.dense_traffic_speed_mps,
                              c.restricted_visibility.stop_decel_mps2};
     const double safe = d.dense_traffic_speed_mps,
@@ -527,23 +539,30 @@ ConductFacts ConductOf(const Track& own, const Track& contact, const EncounterRe
   f.predicted_cpa0_m = r.predicted_r_cpa0_m;
   f.r_cpa_m = r.r_cpa_m;
   f.maneuver_not_required = maneuver_not_required;
-  f.largest_turn_deg = m.largest_turn_deg;
+  // The largest single turn in the direction of the deviation (a turn back
+  // is no avoiding action).
+  f.largest_turn_deg = std::abs(JudgedTurnDeg(m, /*series_by_largest_turn=*/true));
   f.deviation_deg = m.max_deviation_deg;
   f.turns = m.turns.size();
   f.v0_mps = m.v0_mps;
   f.v_min_mps = m.v_min_mps;
-  FindFirstAction(own, contact, r, &f);
-  FindTurnBack(own, contact, r, c, &f);
+  FindFirstAction(own, contact, r, c, &f);
+  // A turn back after an action that was not required is no fault: her
+  // course at rule entry was clear (Sect. 4.4).
+  if (!maneuver_not_required) FindTurnBack(own, contact, r, c, &f);
   // Rule 19 has its own (b) and (e) (category VII): not charged twice.
   if (r.role != Role::kRestrictedVisibility) {
-    FindSlackening(own, contact, r, c, &f);
-    if (c.restricted_visibility.visibility_m > 0.0) {
+    f.slacken_v0_mps = m.v0_mps;
+    if (!m.stationary) FindSlackening(own, contact, r, c, &f);
+    // A stand-on vessel keeps her speed (Rule 17(a)(i)): Rule 6 is not
+    // held against her while she stands on.
+    if (c.restricted_visibility.visibility_m > 0.0 && !IsStandOn(r.role)) {
       f.visibility_m = c.restricted_visibility.visibility_m;
       f.safe_speed_mps = c.restricted_visibility.SafeSpeedMps();
       f.visibility_speed = SafeSpeedExcess(own, r, c);
     }
   }
-  FindDenseTraffic(own, r, traffic, c, &f);
+  if (!IsStandOn(r.role)) FindDenseTraffic(own, r, traffic, c, &f);
   return f;
 }
 

@@ -74,6 +74,13 @@ TEST(ConductConfig, ReadStrictlyWithErrorsNamingTheKey) {
             std::string::npos);
   EXPECT_NE(message(R"({"conduct": {"dense_traffic_vessels": 2.5}})").find("whole number"),
             std::string::npos);
+  EXPECT_EQ(LoadConfig(nlohmann::json::parse(R"({"conduct": {"dense_traffic_vessels": 3.0}})"))
+                .conduct.dense_traffic_vessels,
+            3);
+  // A huge unsigned value is named as written, never wrapped.
+  EXPECT_NE(message(R"({"conduct": {"dense_traffic_vessels": 18446744073709551615}})")
+                .find("must be within [0, 1000000]"),
+            std::string::npos);
   EXPECT_NE(message(R"({"conduct": {"ample_range_m": 500}})")
                 .find("conduct.ample_range_m = 500 must be > ranges_m.minimum = 926"),
             std::string::npos);
@@ -145,6 +152,24 @@ TEST(ConductScore, EachClauseOnHandMadeFacts) {
     ASSERT_NE(Find(s.penalties, "non-apparent-8b"), nullptr);
     EXPECT_NEAR(Find(s.penalties, "non-apparent-8b")->value, 33.333, 1e-3);
     EXPECT_EQ(Find(s.penalties, "small-alterations-8b"), nullptr);
+  }
+  {  // 8(b): no turn, slowed 45 %: apparent by speed nearly (Alg. 6-8):
+     // the nearer ramp, (50 - 45) / 50 = 0.1: 50 x 0.1 = 5 %.
+    ConductFacts f = GoodGiveWay();
+    f.largest_turn_deg = f.deviation_deg = 0.0;
+    f.turns = 0;
+    f.v_min_mps = 8.0 * 0.55;
+    const RuleScore s = ScoreConduct(f, c);
+    ASSERT_NE(Find(s.penalties, "non-apparent-8b"), nullptr);
+    EXPECT_NEAR(Find(s.penalties, "non-apparent-8b")->value, 5.0, 1e-9);
+  }
+  {  // 8(e) for a vessel with no way on at rule entry: nothing to slacken.
+    ConductFacts f;
+    f.role = Role::kStandOn;
+    f.r_cpa_m = 100.0;
+    f.slacken_t_s = 500.0;
+    f.slacken_v0_mps = f.slacken_v_min_mps = 0.0;
+    EXPECT_EQ(Find(ScoreConduct(f, c).penalties, "slacken-8e"), nullptr);
   }
   {  // 8(c): slowed 8 -> 3 m/s (62.5 % >= 50 %) with a 5 deg turn: 20 %.
     ConductFacts f = GoodGiveWay();
@@ -288,6 +313,58 @@ TEST(ConductEncounter, HoldingOnIntoCloseQuartersIsLateUnsafeAndUnslackened) {
   EXPECT_NE(e->why.find("Rule 8(e)"), std::string::npos);
 }
 
+TEST(ConductEncounter, ASpeedOnlyActionAfterASmallTrimIsTheFirstAction) {
+  // A 2 deg trim (below the 3 deg listed-turn step) at 380 s, then a
+  // slow-down from 8 to 2 m/s (75 %) from 410 s, at 12000 - 16 x 410 = 5440
+  // m >= 3704 m: in ample time; the only apparent action was speed: 8(c)
+  // 20 %, conduct 80 %.
+  Script own = Own();
+  own.orders = {{380.0, 2.0, std::nullopt}, {410.0, std::nullopt, 2.0}};
+  Script tgt = Target();
+  tgt.x_m = 1000.0;  // predicted CPA 1000 m < R_pref: action required
+  const EncounterResult r =
+      OwnEncounter({Simulate(own, 2400.0), Simulate(tgt, 2400.0)}, Preset("ship"));
+  ASSERT_EQ(r.role, Role::kHeadOn);
+  EXPECT_EQ(Find(r.conduct_penalties, "late-action-8a"), nullptr);
+  ASSERT_NE(Find(r.conduct_penalties, "course-alone-8c"), nullptr);
+  EXPECT_NEAR(*r.conduct_pct, 80.0, 1e-9);
+}
+
+TEST(ConductEncounter, SlowingEarlyIsSlackeningAndAnUnneededTurnBackIsNoFault) {
+  // Own takes her way off early (8 -> 1 m/s from 410 s) and the contact
+  // still passes 100 m off: 8(e) judges the slow-down from her speed at
+  // rule entry, 87.5 %: not charged.
+  Script own = Own();
+  own.orders = {{410.0, std::nullopt, 1.0}};
+  Script tgt = Target();
+  tgt.x_m = 100.0;
+  EncounterResult r = OwnEncounter({Simulate(own, 3000.0), Simulate(tgt, 3000.0)}, Preset("ship"));
+  ASSERT_EQ(r.role, Role::kHeadOn);
+  EXPECT_EQ(Find(r.conduct_penalties, "slacken-8e"), nullptr);
+  // Predicted CPA 2100 m >= R_pref at rule entry: no action was needed
+  // (Sect. 4.4); the turn back after an unneeded 40 deg turn is no 8(d)
+  // fault.
+  Script free = Own();
+  free.orders = {{410.0, 40.0, std::nullopt}, {560.0, 0.0, std::nullopt}};
+  Script wide = Target();
+  wide.x_m = 2100.0;
+  r = OwnEncounter({Simulate(free, 1800.0), Simulate(wide, 1800.0)}, Preset("ship"));
+  EXPECT_EQ(Find(r.conduct_penalties, "turn-back-8d"), nullptr);
+}
+
+TEST(ConductEncounter, TheTurnBackIsNotTheApparentAlteration) {
+  // 25 deg to starboard, then 35 deg back to port: the avoiding alteration
+  // is the 25 deg one: 50 x (30 - 25) / 30 = 8.33 % under 8(b).
+  Script own = Own();
+  own.orders = {{410.0, 25.0, std::nullopt}, {700.0, 350.0, std::nullopt}};
+  const EncounterResult r =
+      OwnEncounter({Simulate(own, 1800.0), Simulate(Target(), 1800.0)}, Preset("ship"));
+  ASSERT_EQ(r.role, Role::kHeadOn);
+  const Penalty* p = Find(r.conduct_penalties, "non-apparent-8b");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->value, 8.333, 0.1);
+}
+
 TEST(ConductEncounter, Rule6SafeSpeedInTrafficAndVisibility) {
   // Own at 8 m/s with a second vessel 1 km to the east on a parallel course
   // (within R_detect the whole time): two vessels around her while the
@@ -309,6 +386,15 @@ TEST(ConductEncounter, Rule6SafeSpeedInTrafficAndVisibility) {
   EXPECT_NE(p->why.find("2 vessels within 5556 m"), std::string::npos) << p->why;
   c.conduct.dense_traffic_vessels = 3;  // only two: not dense
   r = OwnEncounter(tracks, c);
+  EXPECT_EQ(Find(r.conduct_penalties, "safe-speed-6-traffic"), nullptr);
+  // Standing on for a vessel crossing from her port bow (both at 8 m/s,
+  // meeting at (0, 5000) at t = 625 s) she keeps her speed as Rule 17 asks:
+  // Rule 6 is not held against her.
+  c.conduct.dense_traffic_vessels = 2;
+  const Script from_port{.id = "tgt", .x_m = -5000, .y_m = 5000, .heading_deg = 90, .speed_mps = 8};
+  r = OwnEncounter({Simulate(Own(), 1800.0), Simulate(from_port, 1800.0), Simulate(beside, 1800.0)},
+                   c);
+  ASSERT_EQ(r.role, Role::kCrossingStandOn);
   EXPECT_EQ(Find(r.conduct_penalties, "safe-speed-6-traffic"), nullptr);
 
   // Visibility 6000 m (beyond R_detect: the contact is in sight, Rule 14):
