@@ -706,6 +706,7 @@ std::vector<Duty> EncounterEngine::DutiesOf(int v, int contact, double t0, doubl
 
 std::vector<Duty> EncounterEngine::TrafficOf(int v, int contact, double t0, double t1) const {
   std::vector<Duty> out;
+  if (config_.conduct.dense_traffic_speed_mps <= 0.0) return out;  // Rule 6's traffic unjudged
   for (const auto& ob : vessels_[static_cast<std::size_t>(v)].obligations)
     if (ob.contact != contact && ob.t_detect < t1 && ob.t_end > t0)
       out.push_back({vessels_[static_cast<std::size_t>(ob.contact)].track.info().id, ob.role,

@@ -428,13 +428,16 @@ void FindFirstAction(const Track& own, const Track& contact, const EncounterResu
   std::optional<double> t;
   if (!m.turns.empty()) t = m.turns.front().t_start_s;
   // The first change of speed, on its own: a heading trim below the listed
-  // turn step may have been the summary's first detectable change.
-  const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
+  // turn step may have been the summary's first detectable change. None to
+  // seek when the speed stayed within the detectable change of v0.
+  const double tol = c.maneuver.min_speed_change_mps;
+  const bool speed_changed = m.v_max_mps - m.v0_mps > tol || m.v0_mps - m.v_min_mps > tol;
+  const double t1 = speed_changed ? std::max(r.t_cpa_s, r.t_entry_s) : r.t_entry_s;
   TrackCursor own_at(own, r.t_entry_s);
   const SampleTimes times(own, r.t_entry_s, t1);
   for (std::size_t k = 0; k < times.size() && (!t || times[k] < *t); ++k) {
     const auto so = own_at.At(times[k]);
-    if (so && std::abs(so->speed_mps - m.v0_mps) > c.maneuver.min_speed_change_mps) {
+    if (speed_changed && so && std::abs(so->speed_mps - m.v0_mps) > tol) {
       t = times[k];
       break;
     }
@@ -478,6 +481,7 @@ void FindTurnBack(const Track& own, const Track& contact, const EncounterResult&
 // slowing early counts).
 void FindSlackening(const Track& own, const Track& contact, const EncounterResult& r,
                     const EvalConfig& c, ConductFacts* f) {
+  if (r.r_cpa_m >= c.ranges_m.minimum) return;  // passed at a safe distance: not needed
   const double t1 = std::max(r.t_cpa_s, r.t_entry_s);
   TrackCursor own_at(own, r.t_entry_s), contact_at(contact, r.t_entry_s);
   const SampleTimes times(own, r.t_entry_s, t1);
