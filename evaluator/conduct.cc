@@ -5,7 +5,6 @@
 #include <string>
 
 #include "common/number_format.h"
-#include "evaluator/functions.h"
 
 namespace roadtest::evaluator {
 namespace {
@@ -63,12 +62,12 @@ void PenalizeNonApparent(const ConductFacts& f, const EvalConfig& c, RunningScor
     return;
   }
   // Alg. 6-8: the action may be made apparent by course or by speed; the
-  // nearer of the two to apparent decides.
-  const double u = (m.apparent_turn_deg - f.largest_turn_deg) /
-                   std::max(m.apparent_turn_deg - m.give_way_min_turn_deg, 1e-9);
-  const double u_speed = (m.apparent_slowdown_pct - slow_pct) / m.apparent_slowdown_pct;
-  const double ramp = std::min(RampOf(c.give_way.turn_shape)(std::clamp(u, 0.0, 1.0)),
-                               std::clamp(u_speed, 0.0, 1.0));
+  // nearer of the two to apparent decides (Alg. 7's and Alg. 8's fractions
+  // at a maximum of 100 %).
+  const double ramp =
+      std::min(NonApparentTurnPenalty(f.largest_turn_deg, m.apparent_turn_deg,
+                                      m.give_way_min_turn_deg, 100.0, c.give_way.turn_shape),
+               NonApparentSpeedPenalty(f.v0_mps, f.v_min_mps, m.apparent_slowdown_pct, 100.0));
   if (f.turns >= 2 && std::abs(f.deviation_deg) >= m.apparent_turn_deg) {
     s->Factor(
         "small-alterations-8b", d.succession_penalty_pct / 100.0 * ramp,
