@@ -1,6 +1,7 @@
 #include "idl/security.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -341,18 +342,63 @@ bool HasCa(const std::string& dir) {
          fs::is_regular_file(fs::path(dir) / kCaKeyFile, ec);
 }
 
-void CreateCa(const std::string& dir, int days) {
-  const fs::path base(dir);
+namespace {
+
+// Holds an exclusive flock(2) on DIR/ca.lock for its lifetime, so that two
+// first runs on one host (or `ca init` beside a run) cannot interleave the
+// writing of one CA with the checking or reading of it.
+class CaLock {
+ public:
+  explicit CaLock(const fs::path& dir) {
+    const fs::path path = dir / kCaLockFile;
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+    int rc = fd_ < 0 ? -1 : 0;
+    while (rc == 0 && (rc = ::flock(fd_, LOCK_EX)) != 0 && errno == EINTR) rc = 0;
+    if (rc != 0) {
+      const int err = errno;
+      if (fd_ >= 0) ::close(fd_);
+      throw common::Error("security.703", path.string() + ": cannot lock the CA folder (" +
+                                              std::strerror(err) + ")");
+    }
+  }
+  ~CaLock() { ::close(fd_); }  // closing releases the lock
+  CaLock(const CaLock&) = delete;
+  CaLock& operator=(const CaLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Writes a new CA into `base`; the caller holds its lock.
+void CreateCaLocked(const fs::path& base, int days) {
   std::error_code ec;
   if (fs::exists(base / kCaCertFile, ec) || fs::exists(base / kCaKeyFile, ec))
-    throw common::Error("security.702",
-                        dir + ": a road-test CA is already there; it is never overwritten");
-  MakePrivateDir(base);
+    throw common::Error("security.702", base.string() +
+                                            ": a road-test CA is already there; it is never "
+                                            "overwritten");
   const Ptr<EVP_PKEY> key = NewKey();
   const Ptr<X509> cert =
       NewCertificate(key.get(), "roadtest CA", "", nullptr, nullptr, days, /*ca=*/true);
   WriteNew(base / kCaKeyFile, KeyPem(key.get()), 0600);
   WriteNew(base / kCaCertFile, CertPem(cert.get()), 0644);
+}
+
+}  // namespace
+
+void CreateCa(const std::string& dir, int days) {
+  const fs::path base(dir);
+  MakePrivateDir(base);
+  const CaLock lock(base);
+  CreateCaLocked(base, days);
+}
+
+bool EnsureCa(const std::string& dir, int days) {
+  const fs::path base(dir);
+  MakePrivateDir(base);
+  const CaLock lock(base);
+  if (HasCa(dir)) return false;
+  CreateCaLocked(base, days);
+  return true;
 }
 
 void IssueSessionCredentials(const std::string& ca_dir, const std::string& session,

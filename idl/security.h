@@ -49,6 +49,9 @@ inline constexpr const char* kRosDiscoveryInfoTopic = "ros_discovery_info";
 /// Files of a CA folder.
 inline constexpr const char* kCaCertFile = "ca.pem";
 inline constexpr const char* kCaKeyFile = "ca.key.pem";
+/// The lock file of a CA folder: creating or checking a CA holds an
+/// exclusive flock(2) on it, so concurrent first runs cannot race.
+inline constexpr const char* kCaLockFile = "ca.lock";
 
 /// Creates a new CA in `dir` (created, mode 0700): an ECDSA P-256 key
 /// (PKCS#8, mode 0600) and a self-signed certificate valid `days` days.
@@ -56,6 +59,16 @@ inline constexpr const char* kCaKeyFile = "ca.key.pem";
 /// overwritten), [roadtest.security.703] when a file cannot be written or
 /// OpenSSL fails.
 void CreateCa(const std::string& dir, int days = 3650);
+
+/// Creates a CA in `dir` as CreateCa does unless both its files are
+/// already there; returns true when it created one. The check and the
+/// creation hold the folder's lock, so of several processes calling this
+/// at once on a fresh host exactly one creates the CA and the others
+/// return false once it is complete. Throws [roadtest.security.702] when
+/// only one of the two files is there (a CA half made by hand or by a
+/// crash is never completed or overwritten), [roadtest.security.703] as
+/// CreateCa.
+bool EnsureCa(const std::string& dir, int days = 3650);
 
 /// True when `dir` holds both CA files.
 bool HasCa(const std::string& dir);

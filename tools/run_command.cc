@@ -251,14 +251,8 @@ class RoadTest {
       return;
     }
     const std::string ca = o_.ca_dir.empty() ? DefaultCaDir() : o_.ca_dir;
-    if (!idl::HasCa(ca)) {
-      try {
-        idl::CreateCa(ca);
-        spdlog::info("created a road-test CA in {} (as `roadtest ca init` does)", ca);
-      } catch (const common::Error&) {
-        if (!idl::HasCa(ca)) throw;  // not another first run that made it meanwhile
-      }
-    }
+    if (idl::EnsureCa(ca))
+      spdlog::info("created a road-test CA in {} (as `roadtest ca init` does)", ca);
     security_dir_ = o_.out_dir + "/security";
     idl::IssueSessionCredentials(ca, session_, security_dir_);
     spdlog::info("DDS Security credentials of session {} issued by the CA in {}: {}", session_, ca,

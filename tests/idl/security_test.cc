@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <gtest/gtest.h>
@@ -264,6 +265,50 @@ TEST(DdsSecurityFiles, CaIsNeverOverwrittenAndMissingFilesAreNamed) {
               "[roadtest.security.704] " + (dir / "out" / "vessel").string() +
                   ": the DDS Security file governance.p7s is missing (issued by roadtest run; "
                   "see docs/dds.md, \"Security\")");
+  }
+  fs::remove_all(dir);
+}
+
+// Four first runs on a fresh host (tests/integration/shared_domain_test.cc
+// once failed this way): every one must get the same complete CA, and
+// exactly one of them makes it.
+TEST(DdsSecurityFiles, ConcurrentFirstRunsShareOneCa) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("rt-ca-race-" + std::to_string(::getpid()));
+  for (int round = 0; round < 5; ++round) {
+    fs::remove_all(dir);
+    constexpr int kRuns = 6;
+    std::vector<int> created(kRuns, -1);
+    std::vector<std::string> errors(kRuns);
+    std::vector<std::thread> runs;
+    for (int i = 0; i < kRuns; ++i)
+      runs.emplace_back([&, i] {
+        try {
+          created[i] = EnsureCa(dir.string()) ? 1 : 0;
+          // What run does next: read the CA it was given.
+          IssueSessionCredentials(dir.string(), "s" + std::to_string(i),
+                                  (dir / ("out" + std::to_string(i))).string());
+        } catch (const common::Error& e) {
+          errors[i] = e.what();
+        }
+      });
+    for (auto& t : runs) t.join();
+    int makers = 0;
+    for (int i = 0; i < kRuns; ++i) {
+      EXPECT_EQ(errors[i], "") << "round " << round << " run " << i;
+      makers += created[i] == 1 ? 1 : 0;
+    }
+    EXPECT_EQ(makers, 1) << "round " << round;
+    EXPECT_TRUE(HasCa(dir.string()));
+  }
+  EXPECT_FALSE(EnsureCa(dir.string()));  // present: nothing made
+  // Half a CA (a crash, or a hand that removed one file) is never completed.
+  fs::remove(dir / kCaCertFile);
+  try {
+    EnsureCa(dir.string());
+    FAIL() << "half a CA was completed";
+  } catch (const common::Error& e) {
+    EXPECT_EQ(e.id(), "roadtest.security.702");
   }
   fs::remove_all(dir);
 }
