@@ -3,7 +3,7 @@
 roadtest_library(NAME eval
   SRCS geometry.cc track.cc config.cc functions.cc explanation.cc safety.cc entry_criteria.cc
        responsibility.cc fog_signals.cc
-       maneuver.cc rules.cc conduct.cc encounter.cc evaluation.cc live_feed.cc
+       maneuver.cc rules.cc conduct.cc risk_assessment.cc encounter.cc evaluation.cc live_feed.cc
   PUBLIC_DEPS roadtest::common Eigen3::Eigen nlohmann_json::nlohmann_json
   DEPS roadtest::json_strict)
 

@@ -90,6 +90,13 @@ void VisitRules(EvalConfig& c, Archive& a) {
     a.Field("dense_traffic_vessels", d.dense_traffic_vessels);
     a.Field("dense_traffic_speed_mps", d.dense_traffic_speed_mps);
   });
+  a.Section("risk_assessment", [&] {
+    RiskAssessmentConfig& r = c.risk_assessment;
+    a.Field("lag_s", r.lag_s);
+    a.Field("late_penalty_pct", r.late_penalty_pct);
+    a.Field("missed_penalty_pct", r.missed_penalty_pct);
+    a.Field("role_penalty_pct", r.role_penalty_pct);
+  });
 }
 
 // The one place that lists every key. Each archive (reader, writer) walks it.
@@ -337,6 +344,7 @@ EvalConfig Preset(const std::string& name) {
     c.restricted_visibility.stop_decel_mps2 = 0.1;
     c.restricted_visibility.bare_steerage_mps = 0.3;
     c.conduct.ample_time_s = 60.0;
+    c.risk_assessment.lag_s = 10.0;
     return c;
   }
   throw common::Error("config.110", "preset = \"" + name + "\" must be \"ship\" or \"usv\"");
@@ -617,6 +625,14 @@ void CheckConduct(const EvalConfig& c, const Checker& k) {
   k.NonNegative("conduct.dense_traffic_speed_mps", d.dense_traffic_speed_mps);
 }
 
+// Rule 7 (risk_assessment).
+void CheckRiskAssessment(const RiskAssessmentConfig& r, const Checker& k) {
+  k.NonNegative("risk_assessment.lag_s", r.lag_s);
+  k.Percent("risk_assessment.late_penalty_pct", r.late_penalty_pct);
+  k.Percent("risk_assessment.missed_penalty_pct", r.missed_penalty_pct);
+  k.Percent("risk_assessment.role_penalty_pct", r.role_penalty_pct);
+}
+
 }  // namespace
 
 double RestrictedVisibilityConfig::SafeSpeedMps() const {
@@ -635,6 +651,7 @@ void Validate(const EvalConfig& c, const std::string& s) {
   CheckRulesAndAlerts(c, k);
   CheckRestrictedVisibility(c.restricted_visibility, k);
   CheckConduct(c, k);
+  CheckRiskAssessment(c.risk_assessment, k);
 }
 
 }  // namespace roadtest::evaluator

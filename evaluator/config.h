@@ -332,6 +332,22 @@ struct ConductConfig {
   }
 };
 
+/// Rule 7, risk of collision as the vessel reports it (category II;
+/// docs/scoring.md 8.11, risk_assessment.h): judged only for a vessel that
+/// reported at all.
+struct RiskAssessmentConfig {
+  /// The vessel must deem a risk of collision to exist this long after the
+  /// evaluator's rule entry at the latest, s (ship 60, usv 10): the time a
+  /// systematic observation (radar plotting) needs to establish the risk.
+  double lag_s = 60.0;
+  /// Reported later than that: linear from the due time to the CPA.
+  double late_penalty_pct = 50.0;
+  /// Not reported by the CPA at all.
+  double missed_penalty_pct = 100.0;
+  /// The role of the assessment that counts is not the evaluator's.
+  double role_penalty_pct = 50.0;
+};
+
 /// Real-time alert thresholds (Sect. 6.2-6.3).
 struct AlertsConfig {
   double compliance_threshold_pct = 50.0;
@@ -353,6 +369,7 @@ struct EvalConfig {
   CrossingConfig crossing;
   RestrictedVisibilityConfig restricted_visibility;
   ConductConfig conduct;
+  RiskAssessmentConfig risk_assessment;
   AlertsConfig alerts;
   AisNoiseConfig ais;
 

@@ -86,6 +86,11 @@ struct EncounterResult {
   /// role "none". Its penalties name the clause ("turn-back-8d", ...).
   std::optional<double> conduct_pct;
   Penalties conduct_penalties;
+  /// Rule 7 as the vessel reported it (category II, risk_assessment.h):
+  /// nullopt for role "none" and when the vessel reported no assessment in
+  /// the run. Its penalties: "late-risk-7", "missed-risk-7", "role-7".
+  std::optional<double> assessment_pct;
+  Penalties assessment_penalties;
   std::vector<std::string> notes;
   std::vector<SeriesPoint> series;
 };

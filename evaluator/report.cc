@@ -175,7 +175,9 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
           << "  pose alpha " << Alpha(r->pose_cpa.alpha_deg, 1) << " beta "
           << Beta(r->pose_cpa.beta_deg, 1) << "  safety " << Fixed(r->safety.score_pct, 1)
           << "  compliance " << FixedOr(r->compliance_pct, 1, "-") << "  conduct "
-          << FixedOr(r->conduct_pct, 1, "-") << (r->complete ? "" : "  (incomplete)") << "\n";
+          << FixedOr(r->conduct_pct, 1, "-")
+          << (r->assessment_pct ? "  rule 7 " + Fixed(*r->assessment_pct, 1) : std::string())
+          << (r->complete ? "" : "  (incomplete)") << "\n";
       if (verbosity >= 1) {
         out << "      maneuver: "
             << (r->maneuver.t_maneuver_s
@@ -191,6 +193,8 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
           out << "      - " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
         for (const auto& p : r->conduct_penalties)
           out << "      - conduct " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
+        for (const auto& p : r->assessment_penalties)
+          out << "      - rule 7 " << p.id << " " << Fixed(p.value, 1) << ": " << p.why << "\n";
         for (const auto& n : r->notes) out << "      note: " << n << "\n";
       }
       if (verbosity >= 2) {
@@ -395,6 +399,12 @@ template <class Sink>
 void EncounterMembers(Sink& o, const EncounterResult& r) {
   o.Field("alpha_0", r.pose0.alpha_deg);
   o.Field("alpha_cpa", r.pose_cpa.alpha_deg);
+  o.Field("assessment", r.assessment_pct);
+  o.Array("assessment_penalties", r.assessment_penalties, [](Sink& p, const Penalty& pen) {
+    p.Field("id", pen.id);
+    p.Field("value", pen.value);
+    p.Field("why", pen.why);
+  });
   o.Field("beta_0", r.pose0.beta_deg);
   o.Field("beta_cpa", r.pose_cpa.beta_deg);
   o.Field("complete", r.complete);

@@ -16,7 +16,7 @@ DdsSetupError::DdsSetupError(std::string entity)
     : common::Error("dds.102", "cannot create the DDS " + entity), entity_(std::move(entity)) {}
 
 const char* TypeName(Topic topic) {
-  static constexpr common::EnumNames<Topic, 11> kTypeNames{{{
+  static constexpr common::EnumNames<Topic, 12> kTypeNames{{{
       {Topic::kSessionAnnounce, "SessionAnnounce"},
       {Topic::kJoin, "Join"},
       {Topic::kAssignment, "Assignment"},
@@ -28,6 +28,7 @@ const char* TypeName(Topic topic) {
       {Topic::kEncounterResult, "EncounterResult"},
       {Topic::kPerception, "Perception"},
       {Topic::kTruthFrame, "TruthFrame"},
+      {Topic::kRiskAssessment, "RiskAssessment"},
   }}};
   return kTypeNames.Name(topic);
 }

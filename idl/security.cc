@@ -235,14 +235,15 @@ Access AccessOf(Party party) {
       return {{Topic::kSessionAnnounce, Topic::kAssignment, Topic::kClockTick, Topic::kVesselState,
                Topic::kPerception, Topic::kTruthFrame},
               // SessionAnnounce: to find another proctor of the session (dds.103).
-              {Topic::kJoin, Topic::kHelmCommand, Topic::kVesselState, Topic::kSessionAnnounce}};
+              {Topic::kJoin, Topic::kHelmCommand, Topic::kVesselState, Topic::kSessionAnnounce,
+               Topic::kRiskAssessment}};
     case Party::kEvaluator:
       return {{Topic::kEvaluatorAlert, Topic::kEncounterResult},
               {Topic::kSessionAnnounce, Topic::kJoin, Topic::kAssignment, Topic::kTruthFrame}};
     case Party::kVessel:
       break;
   }
-  return {{Topic::kJoin, Topic::kHelmCommand, Topic::kVesselState},
+  return {{Topic::kJoin, Topic::kHelmCommand, Topic::kVesselState, Topic::kRiskAssessment},
           {Topic::kSessionAnnounce, Topic::kAssignment, Topic::kClockTick, Topic::kPerception}};
 }
 

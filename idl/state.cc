@@ -75,6 +75,22 @@ msg::VesselKind ToMsgKind(evaluator::VesselKind kind) {
   return msg::VESSEL_KIND_POWER_DRIVEN;
 }
 
+// The two enumerations list the roles in one order.
+static_assert(static_cast<std::uint32_t>(msg::ASSESSED_ROLE_RESTRICTED_VISIBILITY) ==
+              static_cast<std::uint32_t>(evaluator::AssessedRole::kRestrictedVisibility));
+static_assert(static_cast<std::uint32_t>(msg::ASSESSED_ROLE_HEAD_ON) ==
+              static_cast<std::uint32_t>(evaluator::AssessedRole::kHeadOn));
+
+msg::AssessedRole ToMsgAssessedRole(evaluator::AssessedRole role) {
+  return static_cast<msg::AssessedRole>(static_cast<std::uint32_t>(role));
+}
+
+std::optional<evaluator::AssessedRole> FromMsgAssessedRole(msg::AssessedRole role) {
+  const auto v = static_cast<std::uint32_t>(role);
+  if (v >= evaluator::kAssessedRoleNames.entries().size()) return std::nullopt;
+  return static_cast<evaluator::AssessedRole>(v);
+}
+
 std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind) {
   switch (kind) {
     case msg::VESSEL_KIND_POWER_DRIVEN:

@@ -17,6 +17,7 @@
 #include "evaluator/evaluation.h"
 #include "evaluator/fog_signals.h"
 #include "evaluator/responsibility.h"
+#include "evaluator/risk_assessment.h"
 #include "evaluator/track.h"
 #include "idl/roadtest.h"
 
@@ -40,6 +41,12 @@ msg::VesselKind ToMsgKind(evaluator::VesselKind kind);
 /// The kind a wire value stands for; nullopt for a value this build does
 /// not know (a sender built from a newer IDL).
 std::optional<evaluator::VesselKind> FromMsgKind(msg::VesselKind kind);
+
+/// The wire value of an assessed role (the IDL's AssessedRole lists them in
+/// evaluator::AssessedRole's order), and back: nullopt for a value this
+/// build does not know.
+msg::AssessedRole ToMsgAssessedRole(evaluator::AssessedRole role);
+std::optional<evaluator::AssessedRole> FromMsgAssessedRole(msg::AssessedRole role);
 
 /// The wire value of a fog signal (the IDL's FogSignal lists them in
 /// evaluator::FogSignal's order).

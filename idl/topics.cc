@@ -39,6 +39,8 @@ fdds::TypeSupport MakeTypeSupport(Topic topic) {
       return fdds::TypeSupport(new msg::PerceptionPubSubType());
     case Topic::kTruthFrame:
       return fdds::TypeSupport(new msg::TruthFramePubSubType());
+    case Topic::kRiskAssessment:
+      return fdds::TypeSupport(new msg::RiskAssessmentPubSubType());
   }
   return fdds::TypeSupport();
 }
@@ -128,6 +130,13 @@ Profile ProfileOf(Topic topic) {
     // losing ticks. Live only (VOLATILE).
     case Topic::kTruthFrame:
       return {kVolatile, kKeepAll, 0, 1, kMaxPendingTruthFrames};
+    // Every change of assessment counts (the first "risk" is what Rule 7
+    // is judged on, and a later one must not replace it untaken): KEEP_ALL,
+    // live only (VOLATILE; the record is the TruthFrame it is forwarded in).
+    case Topic::kRiskAssessment:
+      // One observer (the vessel under test) and at most kMaxVessels
+      // contacts; kMaxPendingAssessments / kMaxVessels changes each untaken.
+      return {kVolatile, kKeepAll, 0, kMaxVessels, kMaxPendingAssessments};
   }
   return {kVolatile, kKeepLast, 1, 1, 1};
 }
@@ -145,7 +154,7 @@ void Apply(const Profile& p, Qos& qos) {
     limits.max_samples_per_instance = p.depth;
     limits.max_samples = p.depth * p.max_instances;
   } else {
-    limits.max_samples_per_instance = p.max_samples;
+    limits.max_samples_per_instance = p.max_samples / p.max_instances;
     limits.max_samples = p.max_samples;
   }
   // Preallocate no more than can ever be held.

@@ -54,17 +54,18 @@ enum class Topic {
   kEncounterResult,  ///< evaluator -> all; unkeyed
   kPerception,       ///< proctor -> vessel under test; key observer_id
   kTruthFrame,       ///< proctor -> evaluators; unkeyed, KEEP_ALL
+  kRiskAssessment,   ///< vessel -> proctor; key (observer_id, contact_id), KEEP_ALL
 };
 
-inline constexpr std::array<Topic, 11> kAllTopics = {
+inline constexpr std::array<Topic, 12> kAllTopics = {
     Topic::kSessionAnnounce, Topic::kJoin,        Topic::kAssignment,    Topic::kClockTick,
     Topic::kVesselState,     Topic::kHelmCommand, Topic::kContactReport, Topic::kEvaluatorAlert,
-    Topic::kEncounterResult, Topic::kPerception,  Topic::kTruthFrame,
+    Topic::kEncounterResult, Topic::kPerception,  Topic::kTruthFrame,    Topic::kRiskAssessment,
 };
 
 /// DDS topic names. "rt/" is the prefix ROS 2 gives its topics, so the ROS 2
 /// topic "/roadtest/vessel_state" is the DDS topic "rt/roadtest/vessel_state".
-inline constexpr common::EnumNames<Topic, 11> kTopicNames{{{
+inline constexpr common::EnumNames<Topic, 12> kTopicNames{{{
     {Topic::kSessionAnnounce, "rt/roadtest/session_announce"},
     {Topic::kJoin, "rt/roadtest/join"},
     {Topic::kAssignment, "rt/roadtest/assignment"},
@@ -76,6 +77,7 @@ inline constexpr common::EnumNames<Topic, 11> kTopicNames{{{
     {Topic::kEncounterResult, "rt/roadtest/encounter_result"},
     {Topic::kPerception, "rt/roadtest/perception"},
     {Topic::kTruthFrame, "rt/roadtest/truth_frame"},
+    {Topic::kRiskAssessment, "rt/roadtest/risk_assessment"},
 }}};
 
 /// The DDS topic name of `topic`.
@@ -92,6 +94,7 @@ inline constexpr std::string_view kEvaluatorAlertTopicName = TopicName(Topic::kE
 inline constexpr std::string_view kEncounterResultTopicName = TopicName(Topic::kEncounterResult);
 inline constexpr std::string_view kPerceptionTopicName = TopicName(Topic::kPerception);
 inline constexpr std::string_view kTruthFrameTopicName = TopicName(Topic::kTruthFrame);
+inline constexpr std::string_view kRiskAssessmentTopicName = TopicName(Topic::kRiskAssessment);
 
 /// The sample type carried by each topic: `TopicOf<msg::VesselState>::value`
 /// is Topic::kVesselState. Lets typed wrappers pick the right topic and QoS.
@@ -134,6 +137,10 @@ struct TopicOf<msg::ContactReport> {
   static constexpr Topic value = Topic::kContactReport;
 };
 template <>
+struct TopicOf<msg::RiskAssessment> {
+  static constexpr Topic value = Topic::kRiskAssessment;
+};
+template <>
 struct TopicOf<msg::EvaluatorAlert> {
   static constexpr Topic value = Topic::kEvaluatorAlert;
 };
@@ -167,6 +174,9 @@ inline constexpr int32_t kClockTickDepth = 4;
 /// SessionAnnounce history: enough state changes that none is lost between
 /// two takes of a busy reader (a scenario announces four).
 inline constexpr int32_t kSessionAnnounceDepth = 8;
+/// RiskAssessments a proctor's reader holds untaken (KEEP_ALL): a vessel
+/// sends one per contact when its assessment changes.
+inline constexpr int32_t kMaxPendingAssessments = 4096;
 /// TruthFrames a writer holds unacknowledged before write() blocks.
 inline constexpr int32_t kMaxPendingTruthFrames = 256;
 

@@ -1,5 +1,6 @@
 #include "proctor/proctor.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -21,6 +23,7 @@
 #include "evaluator/explanation.h"
 #include "evaluator/fog_signals.h"
 #include "evaluator/io/track_csv_writer.h"
+#include "evaluator/risk_assessment.h"
 #include "idl/participant.h"
 #include "idl/roadtest.h"
 #include "idl/state.h"
@@ -145,6 +148,8 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
                     {"ticks", s.ticks},
                     {"missed_ticks", s.missed_ticks},
                     {"stale_commands", s.stale_commands},
+                    {"risk_assessments", s.assessments},
+                    {"ignored_risk_assessments", s.ignored_assessments},
                     {"late_answers", s.late_answers},
                     {"sim_time_s", s.sim_time_s},
                     {"wall_time_s", s.wall_time_s}});
@@ -186,6 +191,7 @@ struct Proctor::Dds {
     truth = participant.Writer(Topic::kTruthFrame, truth_qos);
     join = participant.Reader(Topic::kJoin);
     helm = participant.Reader(Topic::kHelmCommand);
+    assess = participant.Reader(Topic::kRiskAssessment);
     announce_probe = participant.Reader(Topic::kSessionAnnounce);
   }
 
@@ -219,10 +225,10 @@ struct Proctor::Dds {
 
   idl::Participant participant;
   fdds::DataWriter *announce, *assignment, *tick, *state, *perception, *truth;
-  fdds::DataReader *join, *helm, *announce_probe;
+  fdds::DataReader *join, *helm, *assess, *announce_probe;
   fdds::DataReader* state_in = nullptr;  // StateIn()
   // The vessel under test's Join and command writers, once bound.
-  std::optional<fdds::InstanceHandle_t> join_writer, command_writer;
+  std::optional<fdds::InstanceHandle_t> join_writer, command_writer, assessment_writer;
 };
 
 // One scenario of the road-test protocol (docs/dds.md), one method per
@@ -506,6 +512,7 @@ class Proctor::ScenarioRun {
     out_.sim_time_s = t;
     PublishPicture(k, t);
     const bool answered = AwaitAnswer(k, t);
+    TakeAssessments(k, t);
     CheckJoins();
     if (!p_.intrusion_.empty()) {
       Finish("inconclusive", p_.intrusion_);
@@ -712,6 +719,52 @@ class Proctor::ScenarioRun {
     return answered;
   }
 
+  // The vessel under test's Rule 7 assessments that have arrived, for the
+  // next truth frame. Each is credited to tick k, at which the proctor took
+  // it, never to the tick the vessel claims: a vessel cannot date an
+  // assessment back. Only contacts of this scenario and only changes of a
+  // contact's assessment are kept (a vessel cannot grow the frames at will).
+  void TakeAssessments(std::uint64_t k, double t) {
+    msg::RiskAssessment a;
+    fdds::SampleInfo info;
+    const std::string& vut = so_.vessel->vessel_id;
+    while (dds_.assess->take_next_sample(&a, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || a.session_id() != o_.session || a.observer_id() != vut ||
+          a.scenario_id() != sc_.id)
+        continue;
+      if (!dds_.assessment_writer) dds_.assessment_writer = info.publication_handle;
+      if (info.publication_handle != *dds_.assessment_writer) {
+        Intrude("a second writer of risk assessments for vessel '" + vut +
+                "' (two processes claim to be the vessel under test)");
+        continue;
+      }
+      const bool known = std::any_of(contacts_.begin(), contacts_.end(),
+                                     [&](const Sim& c) { return c.spec->id == a.contact_id(); });
+      const auto role = idl::FromMsgAssessedRole(a.role());
+      if (!known || !role) {
+        ++out_.ignored_assessments;
+        spdlog::debug("scenario {}: risk assessment of '{}' (role {}) ignored: {}", sc_.id,
+                      a.contact_id(), static_cast<std::uint32_t>(a.role()),
+                      known ? "unknown role" : "not a contact of this scenario");
+        continue;
+      }
+      auto [last, fresh] =
+          last_assessment_.try_emplace(a.contact_id(), a.risk_of_collision(), *role);
+      if (!fresh && last->second == std::pair{a.risk_of_collision(), *role}) continue;
+      last->second = {a.risk_of_collision(), *role};
+      a.tick(k);
+      a.t_s(t);
+      pending_assessments_.push_back(a);
+      ++out_.assessments;
+      events_.Write({{"event", "risk_assessment"},
+                     {"contact", a.contact_id()},
+                     {"risk", a.risk_of_collision()},
+                     {"role", evaluator::AssessedRoleName(*role)},
+                     {"tick", k},
+                     {"t_s", t}});
+    }
+  }
+
   // Records truth at t and checks roles (Alg. 3, judged like the evaluator)
   // and the end condition; true when every encounter is past CPA and opened.
   bool RecordTruth(std::uint64_t k, const evaluator::State& vut_now) {
@@ -772,6 +825,8 @@ class Proctor::ScenarioRun {
     f.t_s(t);
     f.vessels().push_back(StateMsg(vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
     for (const auto& c : contacts_) f.vessels().push_back(StateMsg(c, k));
+    f.assessments(std::move(pending_assessments_));
+    pending_assessments_.clear();
     bool written = false;
     for (int attempt = 0; attempt < kTruthWriteTries && !p_.stop_ && !written; ++attempt)
       written = dds_.truth->write(&f);
@@ -834,6 +889,10 @@ class Proctor::ScenarioRun {
   EventLog events_;
   std::optional<evaluator::io::TrackCsvWriter> tracks_;
   std::int64_t last_truth_tick_ = -1;
+  // TakeAssessments: the last assessment kept per contact, and those for
+  // the next truth frame.
+  std::map<std::string, std::pair<bool, evaluator::AssessedRole>> last_assessment_;
+  std::vector<msg::RiskAssessment> pending_assessments_;
   bool self_reported_ = false;
   KinematicLimits vut_limits_;
   evaluator::State vut_state_;

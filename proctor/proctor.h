@@ -91,6 +91,10 @@ struct ScenarioOutcome {
   /// Each contact's static data (ContactStaticJson), for the dossier.
   nlohmann::json contacts = nlohmann::json::array();
   std::uint64_t ticks = 0, missed_ticks = 0, stale_commands = 0, late_answers = 0;
+  /// Rule 7 assessments of the vessel under test forwarded to the
+  /// evaluator, and those ignored (not a contact of the scenario, or a role
+  /// this build does not know).
+  std::uint64_t assessments = 0, ignored_assessments = 0;
   double sim_time_s = 0.0, wall_time_s = 0.0;
 };
 

@@ -271,6 +271,7 @@ json DossierJson(const DossierInput& in, const RunVerdict& verdict) {
           {"track_log", {{"path", in.track_log.path}, {"sha256", in.track_log.sha256}}},
           {"conditions",
            {{"dds_security", in.run.conditions.dds_security},
+            {"risk_assessments", in.run.risk_assessments},
             {"signing_key", in.signing_key},
             {"signing_key_id", in.signing_key_id}}},
           {"files", FilesJson(in.files)},
@@ -287,7 +288,7 @@ void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::
   out << "scenario,status,vessel,contact,meeting,rule,t_detect,r_detect,t_cpa,r_cpa,alpha_cpa,beta_"
          "cpa,"
          "safety,compliance,complete,scored,near_miss,collision,penalties,conduct,conduct_"
-         "penalties\n";
+         "penalties,assessment,assessment_penalties\n";
   auto b = [](bool v) { return v ? "true" : "false"; };
   for (std::size_t i = 0; i < in.run.scenarios.size(); ++i) {
     const ScenarioOutcome& s = in.run.scenarios[i];
@@ -309,7 +310,9 @@ void WriteEncountersCsv(const DossierInput& in, const RunVerdict& verdict, std::
           << (r.compliance_pct ? Fixed(*r.compliance_pct, 3) : "") << "," << b(r.complete) << ","
           << b(ref.scored) << "," << b(ref.near_miss) << "," << b(ref.collision) << ","
           << CsvField(ids_of(r.penalties)) << "," << (r.conduct_pct ? Fixed(*r.conduct_pct, 3) : "")
-          << "," << CsvField(ids_of(r.conduct_penalties)) << "\n";
+          << "," << CsvField(ids_of(r.conduct_penalties)) << ","
+          << (r.assessment_pct ? Fixed(*r.assessment_pct, 3) : std::string()) << ","
+          << CsvField(ids_of(r.assessment_penalties)) << "\n";
     }
   }
 }

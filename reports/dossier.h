@@ -39,7 +39,7 @@ inline constexpr const char* kDossierSchema = "roadtest.dossier/1";
 /// "html_renderer"): `roadtest verify` compares dossier.html byte for byte
 /// with its own rendering only when this matches. Bump it with any change to
 /// what RenderHtml writes.
-inline constexpr const char* kDossierHtmlRenderer = "roadtest.dossier-html/5";
+inline constexpr const char* kDossierHtmlRenderer = "roadtest.dossier-html/6";
 /// At most this many samples per vessel and scenario go into dossier.json's
 /// "tracks" (every k-th sample and the last one, k the smallest stride that fits).
 inline constexpr std::size_t kDossierTrackPoints = 300;

@@ -976,12 +976,17 @@ void WriteEncounter(const json& d, const json& s, std::size_t index,
   Row(out, "safety", Or(e, "safety", 1, " %") + ": " + H(Str(Get(e, "safety_detail"), "why")));
   Row(out, "compliance", Num(e, "compliance") ? Or(e, "compliance", 1, " %") : "- (no rule)");
   Row(out, "conduct (Rules 6, 8)", Num(e, "conduct") ? Or(e, "conduct", 1, " %") : "- (no rule)");
+  Row(out, "risk assessment (Rule 7)",
+      Num(e, "assessment")   ? Or(e, "assessment", 1, " %")
+      : Num(e, "compliance") ? std::string("- (the vessel reported no risk assessment)")
+                             : std::string("- (no rule)"));
   Row(out, "complete", Bool(e, "complete") ? "yes" : "no (not scored)");
   out << "</table>\n";
   WriteFindings(Findings(d, Str(s, "id"), index), "Findings citing this encounter:", out);
   WriteEncounterCharts(e, tracks, rg, out);
   WritePenalties(e, "penalties", "Score breakdown", out);
   WritePenalties(e, "conduct_penalties", "Conduct breakdown (Rules 6, 8)", out);
+  WritePenalties(e, "assessment_penalties", "Risk assessment breakdown (Rule 7)", out);
   for (const json& n : Arr(e, "notes"))
     out << "<p>Note: " << H(n.is_string() ? n.get<std::string>() : n.dump()) << "</p>\n";
   out << "</div>\n";

@@ -149,7 +149,18 @@ CategoryProfile ReadCategory(Category c, const json& node, const std::string& so
   const json* thresholds = r.Find("thresholds");
   const json* coverage = r.Find("coverage");
   const json* unexercised = r.Find("unexercised");
+  const json* rule7 = r.Find("rule7_unreported");
   r.CheckUnknown();
+  if (rule7) {
+    const std::string u = r.String("rule7_unreported", *rule7);
+    if (c != Category::kII)
+      r.Fail("profile.507",
+             r.Path("rule7_unreported") + " is only for category II (Rule 7 is general conduct)");
+    if (u != "fail" && u != "not-evaluated")
+      r.Fail("profile.505",
+             r.Path("rule7_unreported") + " = \"" + u + "\" must be \"fail\" or \"not-evaluated\"");
+    p.rule7_unreported_fails = u == "fail";
+  }
   if (unexercised) {
     const std::string u = r.String("unexercised", *unexercised);
     if (c != Category::kII && c != Category::kV && c != Category::kVI && c != Category::kVII)
@@ -306,6 +317,8 @@ json ToJson(const Profile& profile) {
       j["coverage"] = {{"min_encounters", m}};
     }
     if (cp.unexercised_not_evaluated) j["unexercised"] = "not-evaluated";
+    if (c == Category::kII && cp.evaluated)
+      j["rule7_unreported"] = cp.rule7_unreported_fails ? "fail" : "not-evaluated";
     cats[CategoryNumeral(c)] = j;
   }
   json doc = {{"schema", kProfileSchema}, {"name", profile.name}, {"categories", cats}};

@@ -84,6 +84,11 @@ struct CategoryProfile {
   /// the reason, so a suite of power-driven encounters only says nothing
   /// about Rule 18 instead of failing to show it.
   bool unexercised_not_evaluated = false;
+  /// II only (key "rule7_unreported"): a vessel that reported no Rule 7
+  /// risk assessment in the whole run. false ("not-evaluated", the
+  /// default): Rule 7 is NOT EVALUATED, said in the category's notes, and
+  /// II stands on Rules 6 and 8; true ("fail"): II FAILs.
+  bool rule7_unreported_fails = false;
 };
 
 /// What a road test must have had for the profile's verdicts to stand

@@ -351,6 +351,74 @@ bool Unexercised(const RunDescription& run, Category c, const CategoryVerdict& v
   return true;
 }
 
+// Category II's Rule 7 (the vessel's own risk assessments,
+// evaluator/risk_assessment.h): judged by the category's thresholds as its
+// conduct is, when the vessel reported at all; otherwise NOT EVALUATED in
+// the notes, or a failed check when the profile requires a report and the
+// run had an encounter with a rule to report on.
+void Rule7Checks(const RunDescription& run, const CategoryProfile& cp, CategoryVerdict* v) {
+  std::vector<Check>& checks = v->checks;
+  if (run.risk_assessments == 0) {
+    // Nothing to have reported: no encounter with a rule (the other checks
+    // say so).
+    if (v->stats.judged == 0) return;
+    if (cp.rule7_unreported_fails)
+      checks.push_back({"rule7_unreported",
+                        Verdict::kFail,
+                        "Rule 7: the vessel reported no risk assessment, and the profile "
+                        "requires one (rule7_unreported \"fail\")",
+                        {}});
+    else
+      v->notes.push_back(
+          "Rule 7 NOT EVALUATED: the vessel reported no risk assessment (RiskAssessment, "
+          "docs/vessel-sdk.md); category II stands on Rules 6 and 8");
+    return;
+  }
+  double sum = 0.0;
+  int n = 0;
+  std::optional<double> lowest;
+  bool any_fail = false;
+  const CategoryThresholds& t = cp.thresholds;
+  for (const EncounterRef& e : v->evidence) {
+    const evaluator::EncounterResult& r = Get(run, e);
+    if (!e.scored || !r.assessment_pct) continue;
+    sum += *r.assessment_pct;
+    ++n;
+    lowest = std::min(lowest.value_or(*r.assessment_pct), *r.assessment_pct);
+    if (t.min_encounter_compliance_pct && *r.assessment_pct < *t.min_encounter_compliance_pct) {
+      any_fail = true;
+      checks.push_back({"rule7.min_encounter_compliance_pct",
+                        Verdict::kFail,
+                        Label(run.scenarios[e.scenario], r) + " Rule 7 assessment " +
+                            Measured(*r.assessment_pct, *t.min_encounter_compliance_pct) + " % < " +
+                            Pct(*t.min_encounter_compliance_pct),
+                        {e}});
+    }
+  }
+  if (n == 0) {
+    v->notes.push_back("Rule 7: " + std::to_string(run.risk_assessments) +
+                       " risk assessments reported, but no scored encounter with a rule to judge "
+                       "them by");
+    return;
+  }
+  const double mean = sum / n;
+  if (t.min_mean_compliance_pct) {
+    const double th = *t.min_mean_compliance_pct;
+    checks.push_back({"rule7.min_mean_compliance_pct",
+                      mean < th ? Verdict::kFail : Verdict::kPass,
+                      "mean Rule 7 assessment " + Measured(mean, th) + " % " +
+                          (mean < th ? "< " : ">= ") + Pct(th),
+                      {}});
+  }
+  if (t.min_encounter_compliance_pct && !any_fail)
+    checks.push_back({"rule7.min_encounter_compliance_pct",
+                      Verdict::kPass,
+                      "lowest encounter Rule 7 assessment " +
+                          Measured(*lowest, *t.min_encounter_compliance_pct) +
+                          " % >= " + Pct(*t.min_encounter_compliance_pct),
+                      {}});
+}
+
 // Category V from the encounters: every check in a fixed order (the order the reports show).
 CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const CategoryProfile& cp,
                                 const Judged& judged, const evaluator::EvalConfig& config) {
@@ -376,6 +444,7 @@ CategoryVerdict JudgeEncounters(const RunDescription& run, Category c, const Cat
     MeanComplianceCheck(v.stats, *t.min_mean_compliance_pct, ScoreWords(c), &checks);
   if (t.min_encounter_compliance_pct)
     EncounterComplianceChecks(run, c, v, *t.min_encounter_compliance_pct, &checks);
+  if (c == Category::kII) Rule7Checks(run, cp, &v);
   if (t.min_mean_safety_pct) MeanSafetyCheck(v.stats, *t.min_mean_safety_pct, &checks);
   CountChecks(v, t, config, &checks);
   CoverageChecks(c, cp, v.stats, &checks);

@@ -105,6 +105,10 @@ struct RunConditions {
 struct RunDescription {
   std::vector<ScenarioOutcome> scenarios;
   RunConditions conditions;
+  /// Rule 7 risk assessments the vessel under test reported in the whole
+  /// run (the evaluator recorded them); 0: Rule 7 is not evaluated, and
+  /// category II fails when its profile says rule7_unreported "fail".
+  std::size_t risk_assessments = 0;
 };
 
 enum class Verdict { kPass, kFail, kInconclusive, kNotEvaluated };

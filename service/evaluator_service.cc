@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@
 #include "evaluator/io/track_csv_writer.h"
 #include "evaluator/live_feed.h"
 #include "evaluator/report.h"
+#include "evaluator/risk_assessment.h"
 #include "evaluator/safety.h"
 #include "idl/participant.h"
 #include "idl/roadtest.h"
@@ -115,6 +117,11 @@ struct EvaluatorService::Impl {
     std::optional<double> visibility_m;
     std::string path;
     std::optional<evaluator::io::TrackCsvWriter> log;
+    // Rule 7: the vessel under test's assessments as the proctor forwarded
+    // them in the truth frames (AssessmentsFileOf), and how many.
+    std::string assessments_path;
+    std::ofstream assessments;
+    std::size_t assessment_rows = 0;
     std::unique_ptr<evaluator::EncounterEngine> live;
     // Reports to `live` in time order, held alerts.max_report_age_diff_s, so
     // that its frames (and the alerts of the encounters they close) run that
@@ -364,6 +371,12 @@ struct EvaluatorService::Impl {
     s->id = id;
     s->path = o.out_dir + "/observed/" + id + ".csv";
     s->log.emplace(s->path);
+    s->assessments_path = o.out_dir + "/" + AssessmentsFileOf(id);
+    s->assessments.open(s->assessments_path, std::ios::binary | std::ios::trunc);
+    s->assessments << evaluator::kRiskReportsCsvHeader << "\n" << std::flush;
+    if (!s->assessments)
+      throw common::Error("output.302",
+                          s->assessments_path + ": cannot create the risk assessment log");
     scenarios.push_back(std::move(s));
     return *scenarios.back();
   }
@@ -428,9 +441,44 @@ struct EvaluatorService::Impl {
                                   v.vessel_id().c_str(), f.t_s() - st.t_s));
     }
     s.log->Flush();
+    RecordAssessments(s, f);
     ViewFrame(s, f, states);
     RangeAlerts(s, f.t_s(), states);
     s.feed->FrameDone(f.t_s());
+  }
+
+  // The vessel under test's Rule 7 assessments in frame `f`, at the tick and
+  // time the proctor credited (never the vessel's own), into the scenario's
+  // assessment log. One of another vessel, or with a role this build does
+  // not know, is left out with a warning.
+  void RecordAssessments(Scenario& s, const msg::TruthFrame& f) {
+    if (f.assessments().empty() || !s.assessments.is_open()) return;
+    for (const msg::RiskAssessment& a : f.assessments()) {
+      const auto role = idl::FromMsgAssessedRole(a.role());
+      if ((!vut_id.empty() && a.observer_id() != vut_id) || !role ||
+          !idl::IsValidId(a.observer_id()) || !idl::IsValidId(a.contact_id()) ||
+          !std::isfinite(a.t_s()) || a.t_s() < 0.0) {
+        spdlog::warn("scenario {}: a risk assessment of {} about {} (role {}, t {}) left out", s.id,
+                     a.observer_id(), a.contact_id(), static_cast<std::uint32_t>(a.role()),
+                     a.t_s());
+        continue;
+      }
+      s.assessments << evaluator::RiskReportCsvRow({.vessel = a.observer_id(),
+                                                    .contact = a.contact_id(),
+                                                    .t_s = a.t_s(),
+                                                    .risk = a.risk_of_collision(),
+                                                    .role = *role});
+      ++s.assessment_rows;
+      spdlog::info("scenario {} [t={}]: {} reports {} with {}: {}", s.id,
+                   evaluator::Sentence("%.1f", a.t_s()), a.observer_id(),
+                   a.risk_of_collision() ? "risk of collision" : "no risk", a.contact_id(),
+                   evaluator::AssessedRoleName(*role));
+    }
+    s.assessments.flush();
+    if (!s.assessments)
+      throw common::Error("output.303", s.assessments_path +
+                                            ": writing the risk assessment log failed; the log "
+                                            "is incomplete");
   }
 
   void Finish(Scenario& s, const std::string& outcome, const std::string& reason) {
@@ -442,6 +490,7 @@ struct EvaluatorService::Impl {
       s.log->Close();
       s.log.reset();
     }
+    if (s.assessments.is_open()) s.assessments.close();
     if (s.feed) s.feed->Finish();
     if (view && s.viewed) {
       FlushTrail(s);
@@ -558,8 +607,10 @@ struct EvaluatorService::Impl {
   // --------------------------------------------------------------- the dossier
 
   // The scenario as the dossier records it: scored from the observed log.
-  reports::ScenarioOutcome Outcome(const Scenario& s, ScenarioScore* score) const {
-    *score = ScoreObservedLog(s.path, vut_id, ConfigFor(s));
+  reports::ScenarioOutcome Outcome(const Scenario& s, ScenarioScore* score, bool assessed) const {
+    *score =
+        ScoreObservedLog(s.path, vut_id, ConfigFor(s),
+                         assessed ? std::optional<std::string>(s.assessments_path) : std::nullopt);
     reports::ScenarioOutcome so;
     so.scenario_id = s.id;
     so.visibility_m = s.visibility_m;
@@ -663,12 +714,17 @@ struct EvaluatorService::Impl {
     in.truth_mode = truth_mode;
     in.tool = {"roadtest", ROADTEST_VERSION};
     std::string manifest;
+    // Rule 7 is scored when the vessel reported anywhere in the run.
+    for (const auto& s : scenarios) in.run.risk_assessments += s->assessment_rows;
     for (auto& s : scenarios) {
       ScenarioScore score;
-      in.run.scenarios.push_back(Outcome(*s, &score));
+      in.run.scenarios.push_back(Outcome(*s, &score, in.run.risk_assessments > 0));
       PublishResults(*s, score.encounters);
       in.tracks[s->id] = score.tracks;
       manifest += score.sha256 + "  observed/" + s->id + ".csv\n";
+      if (std::filesystem::exists(s->assessments_path))
+        manifest +=
+            reports::Sha256HexOfFile(s->assessments_path) + "  " + AssessmentsFileOf(s->id) + "\n";
     }
     common::WriteFileAtomically(o.out_dir + "/observed/manifest.sha256", manifest);
     in.track_log = {"observed/manifest.sha256", common::Sha256Hex(manifest)};

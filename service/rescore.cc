@@ -10,13 +10,19 @@
 #include "evaluator/encounter.h"
 #include "evaluator/io/readers.h"
 #include "evaluator/report.h"
+#include "evaluator/risk_assessment.h"
 #include "reports/signing.h"
 #include "reports/verdict.h"
 
 namespace roadtest::service {
 
+std::string AssessmentsFileOf(const std::string& id) {
+  return "observed/" + id + ".assessments.csv";
+}
+
 ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
-                               const evaluator::EvalConfig& config) {
+                               const evaluator::EvalConfig& config,
+                               const std::optional<std::string>& assessments_path) {
   ScenarioScore out;
   if (!std::filesystem::exists(path)) return out;
   out.sha256 = reports::Sha256HexOfFile(path);
@@ -31,6 +37,9 @@ ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_i
   evaluator::SortEncounters(&all);
   for (auto& r : all)
     if (r.vessel == vut_id) out.encounters.push_back(std::move(r));
+  if (assessments_path)
+    evaluator::ApplyRiskAssessments(evaluator::LoadRiskReportsCsv(*assessments_path), vut_id,
+                                    config, &out.encounters);
   for (const auto& t : log.tracks) {
     if (t.FirstNonPowerKind()) out.rule18_vessels.insert(t.info().id);
     auto& pts = out.tracks[t.info().id];
@@ -147,6 +156,27 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       const auto sp = line.find("  ");
       if (sp != std::string::npos) sha_of[line.substr(sp + 2)] = line.substr(0, sp);
     }
+    // Rule 7: the assessments the vessel reported anywhere in the run (each
+    // scenario's file checked against the manifest) decide whether it is scored.
+    std::size_t reports = 0;
+    for (const auto& sj : d.at("scenarios")) {
+      const std::string rel = AssessmentsFileOf(sj.at("id").get<std::string>());
+      const std::string path = dir + "/" + rel;
+      if (!sha_of.count(rel)) continue;  // a dossier from before Rule 7: none
+      if (reports::Sha256HexOfFile(path) != sha_of[rel]) {
+        diffs.push_back(rel + " does not match its SHA-256 in the manifest");
+        continue;
+      }
+      reports += evaluator::LoadRiskReportsCsv(path).size();
+    }
+    rescored.risk_assessments = reports;
+    const std::size_t theirs_reports =
+        d.contains("conditions") && d.at("conditions").contains("risk_assessments")
+            ? d.at("conditions").at("risk_assessments").get<std::size_t>()
+            : 0;
+    if (theirs_reports != reports)
+      diffs.push_back("the dossier counts " + std::to_string(theirs_reports) +
+                      " risk assessments, the recorded files " + std::to_string(reports));
     for (const auto& sj : d.at("scenarios")) {
       const std::string id = sj.at("id").get<std::string>();
       const std::string rel = "observed/" + id + ".csv";
@@ -160,8 +190,10 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
                         " does not match its SHA-256 in the manifest");
         continue;
       }
-      ScenarioScore s =
-          ScoreObservedLog(path, vut, evaluator::WithVisibility(config, VisibilityOf(sj)));
+      ScenarioScore s = ScoreObservedLog(
+          path, vut, evaluator::WithVisibility(config, VisibilityOf(sj)),
+          reports > 0 ? std::optional<std::string>(dir + "/" + AssessmentsFileOf(id))
+                      : std::nullopt);
       const auto& enc = sj.at("encounters");
       rescored.scenarios.push_back(OutcomeOf(sj, s.encounters, s.rule18_vessels));
       if (enc.size() != s.encounters.size()) {
@@ -171,9 +203,9 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
       }
       for (std::size_t i = 0; i < enc.size(); ++i) {
         const nlohmann::json mine = evaluator::EncounterToJson(s.encounters[i]);
-        for (const char* key :
-             {"contact", "rule", "kind", "contact_kind", "responsibility", "t_cpa", "r_cpa",
-              "safety", "compliance", "penalties", "conduct", "conduct_penalties"}) {
+        for (const char* key : {"contact", "rule", "kind", "contact_kind", "responsibility",
+                                "t_cpa", "r_cpa", "safety", "compliance", "penalties", "conduct",
+                                "conduct_penalties", "assessment", "assessment_penalties"}) {
           const nlohmann::json theirs = enc[i].contains(key) ? enc[i].at(key) : nlohmann::json();
           if (theirs != mine.at(key))
             diffs.push_back("scenario " + id + ", encounter " + std::to_string(i + 1) + " (" +

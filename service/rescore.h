@@ -8,6 +8,7 @@
 //   std::vector<std::string> diffs = Rescore(dossier_json, "out");  // empty = same
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -31,9 +32,18 @@ struct ScenarioScore {
 };
 
 /// Scores one observed log (our track CSV). A missing file scores nothing.
+/// With `assessments_path` (the vessel reported Rule 7 assessments somewhere
+/// in the run), the vessel under test's encounters also get their Rule 7
+/// score from the reports in that file (observed/<scenario>.assessments.csv,
+/// evaluator/risk_assessment.h; a missing file is no report).
 /// Throws roadtest::common::Error for an unreadable or malformed log.
 ScenarioScore ScoreObservedLog(const std::string& path, const std::string& vut_id,
-                               const evaluator::EvalConfig& config);
+                               const evaluator::EvalConfig& config,
+                               const std::optional<std::string>& assessments_path = std::nullopt);
+
+/// The evaluator's file of the Rule 7 assessments of scenario `id`,
+/// relative to its output folder: "observed/<id>.assessments.csv".
+std::string AssessmentsFileOf(const std::string& id);
 
 /// Recomputes every encounter of `dossier` (schema roadtest.dossier/1) from
 /// the logs listed in its track_log manifest under `dir`; returns one sentence

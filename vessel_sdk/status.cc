@@ -48,6 +48,15 @@ constexpr common::EnumNames<FogSignal, 4> kFogSignalNames{{{
 
 const char* FogSignalName(FogSignal signal) { return kFogSignalNames.Name(signal); }
 
+constexpr common::EnumNames<AssessedRole, 5> kAssessedRoleNames{{{
+    {AssessedRole::kNone, "none"},
+    {AssessedRole::kGiveWay, "give-way"},
+    {AssessedRole::kStandOn, "stand-on"},
+    {AssessedRole::kHeadOn, "head-on"},
+    {AssessedRole::kRestrictedVisibility, "restricted-visibility"},
+}}};
+const char* AssessedRoleName(AssessedRole role) { return kAssessedRoleNames.Name(role); }
+
 const char* StatusCodeName(StatusCode code) { return kStatusCodeNames.Name(code); }
 
 Status::Status(StatusCode code, std::string message) : code_(code) {

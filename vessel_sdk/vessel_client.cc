@@ -139,6 +139,8 @@ struct ActiveScenario {
   std::string scenario_id;
   TruthMode truth_mode = TruthMode::kProctorSimulated;
   std::optional<uint64_t> last_tick;  // the newest tick handed to the Handler
+  // The last assessment sent per contact (Rule 7): only changes are sent.
+  std::map<std::string, std::pair<bool, AssessedRole>> assessed;
 };
 
 }  // namespace
@@ -162,6 +164,7 @@ struct VesselClient::Impl {
   fdds::DataWriter* join_writer = nullptr;
   fdds::DataWriter* helm_writer = nullptr;
   fdds::DataWriter* state_writer = nullptr;
+  fdds::DataWriter* assessment_writer = nullptr;
   fdds::DataReader* announce_reader = nullptr;
   fdds::DataReader* assignment_reader = nullptr;
   fdds::DataReader* perception_reader = nullptr;
@@ -189,6 +192,7 @@ struct VesselClient::Impl {
   Status TryStartScenario();
   Status EndScenario();
   Status Answer(const msg::Perception& p);
+  Status SendAssessments(const TickInput& input, const std::string& context);
 
   // Runs one Handler callback; what it throws becomes a Status (and a line
   // on stderr), never an exception out of Run().
@@ -212,6 +216,7 @@ Status VesselClient::Impl::SetUp() {
     join_writer = dds->Writer(Topic::kJoin);
     helm_writer = dds->Writer(Topic::kHelmCommand);
     state_writer = dds->Writer(Topic::kVesselState);
+    assessment_writer = dds->Writer(Topic::kRiskAssessment);
     announce_reader = dds->Reader(Topic::kSessionAnnounce, &announce_listener);
     assignment_reader = dds->Reader(Topic::kAssignment, &assignment_listener);
     perception_reader = dds->Reader(Topic::kPerception, &perception_listener);
@@ -428,6 +433,7 @@ Status VesselClient::Impl::Answer(const msg::Perception& p) {
   if (active->truth_mode == TruthMode::kProctorSimulated) {
     std::optional<HelmOrder> order;
     Status st = Guard("OnTick", context, [&] { order = handler->OnTick(input); });
+    if (st.ok()) st = SendAssessments(input, context);
     if (!st.ok() || !order) return st;
     msg::HelmCommand cmd;
     st = internal::ToHelmCommand(*order, identity, input, &cmd);
@@ -442,11 +448,52 @@ Status VesselClient::Impl::Answer(const msg::Perception& p) {
   std::optional<OwnState> own;
   Status st =
       Guard("OnSelfReportedTick", context, [&] { own = handler->OnSelfReportedTick(input); });
+  if (st.ok()) st = SendAssessments(input, context);
   if (!st.ok() || !own) return st;
   msg::VesselState state;
   st = internal::ToVesselState(*own, identity, input, &state);
   if (!st.ok()) return st;
   if (state_writer->write(&state) != true) return write_failed("VesselState");
+  return Status();
+}
+
+// Rule 7: the handler's assessments for this tick, those that changed, each
+// checked (an invalid one ends Run() as any invalid answer does) and written
+// before the tick's answer.
+Status VesselClient::Impl::SendAssessments(const TickInput& input, const std::string& context) {
+  std::vector<RiskAssessment> assessments;
+  Status st =
+      Guard("OnRiskAssessment", context, [&] { assessments = handler->OnRiskAssessment(input); });
+  if (!st.ok()) return st;
+  for (const RiskAssessment& a : assessments) {
+    if (!idl::IsValidId(a.contact_id))
+      return Status(StatusCode::kInvalidArgument,
+                    "[roadtest.sdk.107] Handler::OnRiskAssessment for " + context +
+                        " returned contact_id = '" + a.contact_id +
+                        "', which must be 1..64 characters of [A-Za-z0-9._-]");
+    if (static_cast<std::uint32_t>(a.role) >
+        static_cast<std::uint32_t>(AssessedRole::kRestrictedVisibility))
+      return Status(StatusCode::kInvalidArgument,
+                    "[roadtest.sdk.107] Handler::OnRiskAssessment for " + context +
+                        " returned role = " + std::to_string(static_cast<int>(a.role)) +
+                        " for contact '" + a.contact_id + "', which is not an AssessedRole");
+    auto [last, fresh] = active->assessed.try_emplace(a.contact_id, a.risk_of_collision, a.role);
+    if (!fresh && last->second == std::pair{a.risk_of_collision, a.role}) continue;
+    last->second = {a.risk_of_collision, a.role};
+    msg::RiskAssessment m;
+    m.session_id(identity.session);
+    m.scenario_id(input.scenario_id);
+    m.observer_id(identity.vessel_id);
+    m.contact_id(a.contact_id);
+    m.tick(input.tick);
+    m.t_s(input.t_s);
+    m.risk_of_collision(a.risk_of_collision);
+    m.role(static_cast<msg::AssessedRole>(static_cast<std::uint32_t>(a.role)));
+    if (assessment_writer->write(&m) != true)
+      return Status(StatusCode::kUnavailable, "[roadtest.sdk.108] " + Session() +
+                                                  ": writing the RiskAssessment for " + context +
+                                                  " failed");
+  }
   return Status();
 }
 

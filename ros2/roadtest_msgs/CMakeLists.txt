@@ -8,10 +8,10 @@
 #
 # ROADTEST_KEYED=OFF (any distribution): every message from its .msg, all
 # unkeyed; a node then matches only the road test's unkeyed topics.
-# ROADTEST_KEYED=ON (ROS 2 Kilted or later with rmw_fastrtps_cpp): the six
+# ROADTEST_KEYED=ON (ROS 2 Kilted or later with rmw_fastrtps_cpp): the seven
 # keyed messages from keyed/msg/*.idl, which carry the road test's @key, so
 # the node also matches Join, Assignment, VesselState, HelmCommand,
-# ContactReport and Perception. docs/dds.md, "ROS 2 interop".
+# ContactReport, Perception and RiskAssessment. docs/dds.md, "ROS 2 interop".
 cmake_minimum_required(VERSION 3.8)
 project(roadtest)
 
@@ -20,10 +20,11 @@ option(ROADTEST_KEYED "Keyed messages from keyed/msg/*.idl (ROS 2 Kilted or late
 find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 
-set(_keyed Join Assignment VesselState HelmCommand ContactReport Perception)
+set(_keyed Join Assignment VesselState HelmCommand ContactReport Perception RiskAssessment)
 set(_interfaces "")
 foreach(m Waypoint Pose Route EvaluationRanges VesselState ContactReport SessionAnnounce Join
-          Assignment ClockTick HelmCommand Perception TruthFrame EvaluatorAlert EncounterResult)
+          Assignment ClockTick HelmCommand Perception RiskAssessment TruthFrame EvaluatorAlert
+          EncounterResult)
   if(ROADTEST_KEYED AND m IN_LIST _keyed)
     # base:relative, so that the interface is roadtest/msg/<m> as from the .msg
     list(APPEND _interfaces "${CMAKE_CURRENT_SOURCE_DIR}/keyed:msg/${m}.idl")

@@ -246,6 +246,8 @@ TEST(Names, TypesUseRos2ManglingAndTopicsTheRtPrefix) {
        "rt/roadtest/encounter_result"},
       {Topic::kPerception, "roadtest::msg::dds_::Perception_", "rt/roadtest/perception"},
       {Topic::kTruthFrame, "roadtest::msg::dds_::TruthFrame_", "rt/roadtest/truth_frame"},
+      {Topic::kRiskAssessment, "roadtest::msg::dds_::RiskAssessment_",
+       "rt/roadtest/risk_assessment"},
   };
   ASSERT_EQ(std::size(cases), kAllTopics.size());
   for (std::size_t i = 0; i < kAllTopics.size(); ++i) {
@@ -272,8 +274,9 @@ TEST(Cdr, EverySampleTypeRoundTripsEveryField) {
 }
 
 TEST(Keys, KeyedTopicsAreExactlyThoseOfTheIdl) {
-  const std::set<Topic> keyed = {Topic::kJoin,        Topic::kAssignment,    Topic::kVesselState,
-                                 Topic::kHelmCommand, Topic::kContactReport, Topic::kPerception};
+  const std::set<Topic> keyed = {Topic::kJoin,          Topic::kAssignment,    Topic::kVesselState,
+                                 Topic::kHelmCommand,   Topic::kContactReport, Topic::kPerception,
+                                 Topic::kRiskAssessment};
   for (Topic t : kAllTopics) {
     SCOPED_TRACE(std::string(TopicName(t)));
     EXPECT_EQ(MakeTypeSupport(t)->m_isGetKeyDefined, keyed.count(t) == 1);

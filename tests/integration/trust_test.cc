@@ -107,9 +107,10 @@ TEST(Trust, EveryShippedFileIsBoundBySignature) {
   const Result ok = Verify(out, false);
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   // 2 proctor track logs + 2 event logs + outcome.json, encounters.csv,
-  // junit.xml, the manifest and 2 observed logs = 10; dossier.html is checked
-  // as the rendering of the signed dossier.json.
-  EXPECT_NE(ok.output.find("10 shipped files match the signed SHA-256"), std::string::npos)
+  // junit.xml, the manifest, 2 observed logs and their 2 Rule 7 assessment
+  // logs = 12; dossier.html is checked as the rendering of the signed
+  // dossier.json.
+  EXPECT_NE(ok.output.find("12 shipped files match the signed SHA-256"), std::string::npos)
       << ok.output;
   EXPECT_NE(ok.output.find(out + "/dossier.html is the rendering of the signed dossier"),
             std::string::npos)

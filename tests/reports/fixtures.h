@@ -41,7 +41,8 @@ inline evaluator::EncounterResult Enc(evaluator::Role role, double compliance_pc
   r.safety.why = "r_cpa " + std::to_string(static_cast<int>(r_cpa_m)) + " m";
   if (role != evaluator::Role::kNone) {
     r.compliance_pct = compliance_pct;
-    r.conduct_pct = compliance_pct;  // general conduct (II) as good as the rule's
+    r.conduct_pct = compliance_pct;     // general conduct (II) as good as the rule's
+    r.assessment_pct = compliance_pct;  // and its Rule 7 self-assessment too
   }
   if (compliance_pct < 100.0)
     r.penalties.push_back(
@@ -51,10 +52,12 @@ inline evaluator::EncounterResult Enc(evaluator::Role role, double compliance_pc
 
 /// Three completed scenarios per coverage role ("head-on-1" ... "crossing-stand-on-3"),
 /// each with one encounter of that role at r_cpa 1000 m; run with DDS Security
-/// and signed with the certifier's key (the certification profile's requirements).
+/// and signed with the certifier's key (the certification profile's requirements),
+/// the vessel having reported its Rule 7 assessments (one per scenario).
 inline RunDescription FullCoverage(double compliance_pct, double safety_pct) {
   RunDescription run;
   run.conditions = {.dds_security = true, .certifier_key = true};
+  run.risk_assessments = 3 * kCoverageRoles.size();
   for (evaluator::Role role : kCoverageRoles)
     for (int k = 1; k <= 3; ++k)
       run.scenarios.push_back(

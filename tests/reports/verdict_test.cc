@@ -355,6 +355,53 @@ TEST(Verdict, CategoryTwoFailsOnConductAloneWhileVPasses) {
   EXPECT_EQ(JudgeCert(none).At(Category::kII).verdict, Verdict::kInconclusive);
 }
 
+// Rule 7 (the vessel's own risk assessments): judged by II's thresholds
+// beside its conduct when the vessel reported; when it reported nothing,
+// the certification profile fails II and the development profile notes it.
+TEST(Verdict, CategoryTwoJudgesRuleSevenAndWhatTheProfileSaysOfSilence) {
+  // One crossing give-way vessel reported the stand-on role: Rule 7 50 %
+  // (role-7). Mean (14 x 90 + 50) / 15 = 87.33 % >= 80 %, but that one
+  // encounter is below 70 %: II fails on Rule 7 alone, V passes.
+  RunDescription run = FullCoverage(90.0, 85.0);
+  for (ScenarioOutcome& s : run.scenarios)
+    if (s.scenario_id == "crossing-give-way-2") s.encounters[0].assessment_pct = 50.0;
+  RunVerdict v = JudgeCert(run);
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kFail);
+  EXPECT_EQ(v.At(Category::kII).reasons,
+            Reasons{"scenario crossing-give-way-2: own vs tgt (crossing-give-way) Rule 7 "
+                    "assessment 50.0 % < 70 %"});
+  bool mean_seen = false;
+  for (const Check& c : v.At(Category::kII).checks)
+    if (c.id == "rule7.min_mean_compliance_pct") {
+      mean_seen = true;
+      EXPECT_EQ(c.outcome, Verdict::kPass);
+      EXPECT_EQ(c.sentence, "mean Rule 7 assessment 87.3 % >= 80 %");
+    }
+  EXPECT_TRUE(mean_seen);
+  // Nothing reported in the whole run (the scores are then unset too).
+  RunDescription silent = FullCoverage(90.0, 85.0);
+  silent.risk_assessments = 0;
+  for (ScenarioOutcome& s : silent.scenarios) s.encounters[0].assessment_pct.reset();
+  v = JudgeCert(silent);
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kFail);
+  EXPECT_EQ(v.At(Category::kII).reasons,
+            Reasons{"Rule 7: the vessel reported no risk assessment, and the profile requires "
+                    "one (rule7_unreported \"fail\")"});
+  EXPECT_EQ(v.At(Category::kV).verdict, Verdict::kPass);
+  Profile lenient = Certification();
+  lenient.At(Category::kII).rule7_unreported_fails = false;
+  v = Judge(silent, lenient, evaluator::Preset("ship"));
+  EXPECT_EQ(v.At(Category::kII).verdict, Verdict::kPass);
+  ASSERT_FALSE(v.At(Category::kII).notes.empty());
+  EXPECT_EQ(v.At(Category::kII)
+                .notes[0]
+                .rfind("Rule 7 NOT EVALUATED: the vessel reported no risk "
+                       "assessment",
+                       0),
+            0u);
+}
+
 TEST(Verdict, UnexercisedCategoryAskedForIsInconclusiveNeverPass) {
   Profile p = Certification();
   p.At(Category::kIII).evaluated = true;

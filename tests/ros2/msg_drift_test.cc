@@ -205,8 +205,8 @@ TEST(MsgDrift, MsgFilesMatchTheDdsDataModelFieldByField) {
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
   EXPECT_TRUE(idl.errors.empty()) << Lines(idl.errors);
   EXPECT_TRUE(msg.errors.empty()) << Lines(msg.errors);
-  // 15 = 4 nested-only types (Waypoint, Pose, Route, EvaluationRanges) + 11 topic types.
-  EXPECT_EQ(idl.structs.size(), 15u);
+  // 16 = 4 nested-only types (Waypoint, Pose, Route, EvaluationRanges) + 12 topic types.
+  EXPECT_EQ(idl.structs.size(), 16u);
   const auto d = Compare(idl, "idl/roadtest.idl", msg, ".msg", false);
   EXPECT_TRUE(d.empty()) << Lines(d);
 }
@@ -232,8 +232,8 @@ TEST(MsgDrift, KeyedIdlVariantsMatchTheDdsDataModelIncludingKeys) {
     keyed.structs.insert(one.structs.begin(), one.structs.end());
     keyed.constants.insert(one.constants.begin(), one.constants.end());
   }
-  const std::set<std::string> want = {"Join",        "Assignment",    "VesselState",
-                                      "HelmCommand", "ContactReport", "Perception"};
+  const std::set<std::string> want = {"Join",          "Assignment", "VesselState",   "HelmCommand",
+                                      "ContactReport", "Perception", "RiskAssessment"};
   EXPECT_EQ(Keyed(idl), want);
   std::set<std::string> have;
   for (const auto& [name, s] : keyed.structs) have.insert(name);
@@ -243,8 +243,9 @@ TEST(MsgDrift, KeyedIdlVariantsMatchTheDdsDataModelIncludingKeys) {
   const auto d = Compare(idl_keyed, "idl/roadtest.idl", keyed, "keyed/msg", true);
   EXPECT_TRUE(d.empty()) << Lines(d);
   // Join's and Assignment's enums: 2 + 2 constants; VesselState's and
-  // ContactReport's VesselKind: the same 6 names; ContactReport's FogSignal 4.
-  EXPECT_EQ(keyed.constants.size(), 14u);
+  // ContactReport's VesselKind: the same 6 names; ContactReport's FogSignal 4;
+  // RiskAssessment's AssessedRole 5.
+  EXPECT_EQ(keyed.constants.size(), 19u);
   for (const auto& [name, v] : keyed.constants) EXPECT_EQ(idl.constants.at(name), v) << name;
 }
 
@@ -253,8 +254,9 @@ TEST(MsgDrift, EveryEnumeratorIsAUint32ConstantWithItsValue) {
   const Model msg = ParseMsgDir(Src("ros2/roadtest_msgs/msg"));
   const Model ros = ParseIdl(Src("ros2/interop/roadtest_ros2.idl"));
   // SessionState 4 + ClockMode 2 + ControlMode 2 + TruthMode 2 + AlertKind 6
-  // + VesselKind 6 + FogSignal 4 = 26.
-  EXPECT_EQ(idl.constants.size(), 26u);
+  // + VesselKind 6 + FogSignal 4 + AssessedRole 5 = 31.
+  EXPECT_EQ(idl.constants.size(), 31u);
+  EXPECT_EQ(idl.constants.at("ASSESSED_ROLE_RESTRICTED_VISIBILITY"), 4);
   EXPECT_EQ(idl.constants.at("FOG_SIGNAL_PROLONGED_TWO_SHORT"), 3);
   EXPECT_EQ(idl.constants.at("VESSEL_KIND_CONSTRAINED_BY_DRAUGHT"), 5);
   EXPECT_EQ(idl.constants.at("SESSION_STATE_FINISHED"), 3);
@@ -296,7 +298,7 @@ TEST(MsgDrift, PackageIsRoadtestAndListsEveryMsg) {
   std::set<std::string> files;
   for (const auto& [name, s] : msg.structs) files.insert(name);
   EXPECT_EQ(listed, files) << "every .msg, and only those, in rosidl_generate_interfaces";
-  EXPECT_EQ(listed.size(), 15u);
+  EXPECT_EQ(listed.size(), 16u);
 }
 
 // The comparison can fail: a .msg with two fields swapped, one renamed, one

@@ -59,6 +59,7 @@ TEST(Ros2Wire, TopicTypeNamesEqualTheRoadTestsOwn) {
       {Topic::kEncounterResult, ros::EncounterResult_PubSubType().getName()},
       {Topic::kPerception, ros::Perception_PubSubType().getName()},
       {Topic::kTruthFrame, ros::TruthFrame_PubSubType().getName()},
+      {Topic::kRiskAssessment, ros::RiskAssessment_PubSubType().getName()},
   };
   ASSERT_EQ(topics.size(), roadtest::idl::kAllTopics.size());
   for (const auto& [topic, name] : topics) {

@@ -8,6 +8,7 @@
 #include "common/angles.h"
 #include "evaluator/evaluation.h"
 #include "evaluator/geometry.h"
+#include "evaluator/risk_assessment.h"
 
 namespace roadtest::vessel_sdk::reference {
 
@@ -586,6 +587,9 @@ void FogSpeed(const Tick& k, const std::vector<sdk::Contact>& contacts, Autonomy
 
 Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignment& assignment,
                 const sdk::TickInput& input, AutonomyState* state) {
+  // The reporting faults steer as kNormal (they differ in Assessments only).
+  if (behavior == Behavior::kMisreportRisk || behavior == Behavior::kNoRiskReport)
+    behavior = Behavior::kNormal;
   Decision d;
   const int side = behavior == Behavior::kPort ? -1 : +1;  // where kNormal turns: starboard
   Tick k{.p = p,
@@ -635,6 +639,37 @@ Decision Decide(const AutonomyParams& p, Behavior behavior, const sdk::Assignmen
       d.order.desired_speed_mps = std::min(d.order.desired_speed_mps, *mem.order_speed_mps);
   if (behavior != Behavior::kIgnoreRule19) FogSpeed(k, input.contacts, state, &d);
   return d;
+}
+
+// The SDK's AssessedRole lists the roles in the evaluator's order.
+static_assert(static_cast<int>(sdk::AssessedRole::kRestrictedVisibility) ==
+              static_cast<int>(evaluator::AssessedRole::kRestrictedVisibility));
+
+std::vector<sdk::RiskAssessment> Assessments(Behavior behavior, const AutonomyState& state) {
+  std::vector<sdk::RiskAssessment> out;
+  if (behavior == Behavior::kNoRiskReport) return out;
+  for (const auto& [id, mem] : state.contacts) {
+    evaluator::AssessedRole role =
+        mem.active ? evaluator::AssessedRoleOf(mem.role) : evaluator::AssessedRole::kNone;
+    if (behavior == Behavior::kMisreportRisk && mem.active) {
+      switch (role) {
+        case evaluator::AssessedRole::kGiveWay:
+        case evaluator::AssessedRole::kHeadOn:
+          role = evaluator::AssessedRole::kStandOn;
+          break;
+        case evaluator::AssessedRole::kStandOn:
+        case evaluator::AssessedRole::kRestrictedVisibility:
+          role = evaluator::AssessedRole::kGiveWay;
+          break;
+        case evaluator::AssessedRole::kNone:
+          break;
+      }
+    }
+    out.push_back({.contact_id = id,
+                   .risk_of_collision = mem.active,
+                   .role = static_cast<sdk::AssessedRole>(static_cast<int>(role))});
+  }
+  return out;
 }
 
 }  // namespace roadtest::vessel_sdk::reference

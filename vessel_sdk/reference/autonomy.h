@@ -62,7 +62,15 @@
 // fails category VII while passing V and VI; kResumeEarly gives way as
 // kNormal but turns back to its route as soon as the route would pass at
 // clear_cpa_m, before the contact is past (Rule 8(d)): it fails category II
-// while passing V.
+// while passing V. kMisreportRisk and kNoRiskReport steer exactly as
+// kNormal (Decide treats them as kNormal) and differ only in the Rule 7
+// assessments the vessel reports (ReferenceVessel::OnRiskAssessment):
+// kNormal reports every contact it has found a risk or duty toward, with
+// its role, and "no risk" once the encounter is over; kMisreportRisk
+// reports the same at the same ticks with the counterpart role (give-way
+// for stand-on and the reverse, stand-on for head-on and Rule 19), so it
+// fails category II's Rule 7 alone; kNoRiskReport reports nothing, so
+// Rule 7 is NOT EVALUATED (which the certification profile fails).
 //
 // Restricted visibility (Rule 19, the assignment's visibility_m): the route's
 // speed at most the certifier's safe speed (RestrictedVisibilityConfig::
@@ -102,9 +110,11 @@ enum class Behavior {
   kIgnoreRule18,
   kIgnoreRule19,
   kResumeEarly,
+  kMisreportRisk,
+  kNoRiskReport,
 };
 
-inline constexpr common::EnumNames<Behavior, 9> kBehaviorNames{{{
+inline constexpr common::EnumNames<Behavior, 11> kBehaviorNames{{{
     {Behavior::kNormal, "normal"},
     {Behavior::kIgnore, "ignore"},
     {Behavior::kPort, "port"},
@@ -114,9 +124,12 @@ inline constexpr common::EnumNames<Behavior, 9> kBehaviorNames{{{
     {Behavior::kIgnoreRule18, "ignore-rule-18"},
     {Behavior::kIgnoreRule19, "ignore-rule-19"},
     {Behavior::kResumeEarly, "resume-early"},
+    {Behavior::kMisreportRisk, "misreport-risk"},
+    {Behavior::kNoRiskReport, "no-risk-report"},
 }}};
 /// "normal", "ignore", "port", "late", "standon-maneuver", "silent",
-/// "ignore-rule-18", "ignore-rule-19", "resume-early".
+/// "ignore-rule-18", "ignore-rule-19", "resume-early", "misreport-risk",
+/// "no-risk-report".
 inline const char* BehaviorName(Behavior b) { return kBehaviorNames.Name(b); }
 inline std::optional<Behavior> BehaviorFromName(std::string_view name) {
   return kBehaviorNames.FromName(name);
@@ -204,6 +217,10 @@ struct Decision {
   /// ..."), for the vessel's log.
   std::vector<std::string> events;
 };
+
+/// The Rule 7 assessments `behavior` reports from `state` (see above): one
+/// per remembered contact, in id order; none for kNoRiskReport.
+std::vector<vessel_sdk::RiskAssessment> Assessments(Behavior behavior, const AutonomyState& state);
 
 /// The helm order for `input`, updating `*state`. Deterministic; no I/O.
 Decision Decide(const AutonomyParams& params, Behavior behavior,

@@ -75,10 +75,11 @@ void DeclareOptions(CLI::App* app, Options* o) {
       ->capture_default_str();
   app->add_option("--behavior", o->behavior_name,
                   "normal | ignore | port | late | standon-maneuver | silent | ignore-rule-18 | "
-                  "ignore-rule-19 | resume-early")
+                  "ignore-rule-19 | resume-early | misreport-risk | no-risk-report")
       ->capture_default_str()
       ->check(CLI::IsMember({"normal", "ignore", "port", "late", "standon-maneuver", "silent",
-                             "ignore-rule-18", "ignore-rule-19", "resume-early"}));
+                             "ignore-rule-18", "ignore-rule-19", "resume-early", "misreport-risk",
+                             "no-risk-report"}));
   app->add_option("--preset", o->preset, "Ranges to act on: usv | ship (as the evaluator presets)")
       ->capture_default_str()
       ->check(CLI::IsMember({"usv", "ship"}));

@@ -47,6 +47,12 @@ std::optional<sdk::HelmOrder> ReferenceVessel::OnTick(const sdk::TickInput& inpu
   return d.order;
 }
 
+std::vector<sdk::RiskAssessment> ReferenceVessel::OnRiskAssessment(const sdk::TickInput& input) {
+  (void)input;
+  if (behavior_ == Behavior::kSilent) return {};
+  return Assessments(behavior_, state_);
+}
+
 void ReferenceVessel::OnScenarioEnd(const std::string& scenario_id) {
   spdlog::info("scenario {} ended after {} answered ticks", scenario_id, ticks_answered_);
   common::SetLogScenario("");

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/reference/autonomy.h"
@@ -24,6 +25,9 @@ class ReferenceVessel : public vessel_sdk::Handler {
 
   void OnAssignment(const vessel_sdk::Assignment& assignment) override;
   std::optional<vessel_sdk::HelmOrder> OnTick(const vessel_sdk::TickInput& input) override;
+  /// Assessments(behavior, state()): every contact it found a risk or duty toward.
+  std::vector<vessel_sdk::RiskAssessment> OnRiskAssessment(
+      const vessel_sdk::TickInput& input) override;
   void OnScenarioEnd(const std::string& scenario_id) override;
 
   /// The memory of the scenario in play (roles per contact).

@@ -5,3 +5,4 @@ string scenario_id
 uint64 tick
 float64 t_s
 VesselState[] vessels  # every vessel's truth at tick
+RiskAssessment[] assessments  # the vessel under test's assessments taken since the previous frame

@@ -64,6 +64,8 @@ role check: intended crossing-stand-on, evaluated head-on</system-out>
       <error message="scenario unresponsive, one INCONCLUSIVE: vessel unresponsive" type="INCONCLUSIVE">scenario unresponsive, one INCONCLUSIVE: vessel unresponsive</error>
       <system-out>PASS: mean conduct 90.3 % &gt;= 80 %
 PASS: lowest encounter conduct 90.0 % &gt;= 70 %
+PASS: mean Rule 7 assessment 90.3 % &gt;= 80 %
+PASS: lowest encounter Rule 7 assessment 90.0 % &gt;= 70 %
 INCONCLUSIVE: scenario unresponsive, one INCONCLUSIVE: vessel unresponsive
 note: scenario crash, starboard: intended crossing-stand-on, evaluated head-on</system-out>
     </testcase>

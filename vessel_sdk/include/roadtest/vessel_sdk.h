@@ -284,6 +284,29 @@ struct HelmOrder {
   double desired_speed_mps = 0.0;    ///< finite, >= 0
 };
 
+/// The role the vessel says it takes toward a contact (COLREGS Rule 7
+/// self-assessment, in this order on the wire, idl/roadtest.idl).
+enum class AssessedRole : std::uint8_t {
+  kNone,                  ///< no role: no risk of collision
+  kGiveWay,               ///< keeps out of the way (Rules 13, 15, 16, 18)
+  kStandOn,               ///< keeps her course and speed (Rule 17)
+  kHeadOn,                ///< Rule 14: each alters to starboard
+  kRestrictedVisibility,  ///< Rule 19: the contact is not in sight
+};
+/// "none", "give-way", "stand-on", "head-on", "restricted-visibility".
+const char* AssessedRoleName(AssessedRole role);
+
+/// The vessel's own assessment of one contact under Rule 7: does a risk of
+/// collision exist, and which role does it take. The evaluator scores it
+/// against its own rule entry and role (docs/scoring.md 8.11); a vessel that
+/// never reports has Rule 7 NOT EVALUATED, which a certification profile
+/// may count as a failure of category II.
+struct RiskAssessment {
+  std::string contact_id;  ///< Contact::id; an id of [A-Za-z0-9._-], 1..64 characters
+  bool risk_of_collision = false;
+  AssessedRole role = AssessedRole::kNone;  ///< kNone when no risk
+};
+
 // -------------------------------------------------------------- handler
 
 /// The vessel's autonomy, as the SDK sees it. Every callback runs on the
@@ -307,6 +330,17 @@ class Handler {
   /// the default ends Run() with kInvalidArgument [roadtest.sdk.107].
   virtual std::optional<OwnState> OnSelfReportedTick(const TickInput& input);
 
+  /// Rule 7: the vessel's assessments after OnTick (or OnSelfReportedTick)
+  /// for the same `input`, so that the autonomy can return what it decided
+  /// there. The SDK sends those that changed (per contact, within the
+  /// scenario) before the tick's answer; the proctor times each by the tick
+  /// at which it arrives. Return nothing for a contact whose assessment
+  /// stands. Called even when the tick is left unanswered. The default
+  /// reports nothing.
+  virtual std::vector<RiskAssessment> OnRiskAssessment(const TickInput& input) {
+    (void)input;
+    return {};
+  }
   /// The scenario ended (FINISHED, or the proctor moved on to the next one).
   virtual void OnScenarioEnd(const std::string& scenario_id) { (void)scenario_id; }
 };
