@@ -143,6 +143,10 @@ add_dependencies(rule19_road_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME conduct_road_test SRCS integration/conduct_road_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(conduct_road_test roadtest roadtest-reference-vessel)
+# Category II (Rule 7): the vessel's own risk assessments over DDS, misreport-risk, no-risk-report.
+roadtest_test(NAME risk_assessment_road_test SRCS integration/risk_assessment_road_test.cc
+  DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(risk_assessment_road_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME trust_test SRCS integration/trust_test.cc
   DEPS roadtest::dossier nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(trust_test roadtest roadtest-reference-vessel)
