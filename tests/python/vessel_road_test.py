@@ -66,6 +66,8 @@ class PythonVesselRoadTest(unittest.TestCase):
         v = category(dossier, "V")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr + json.dumps(v, indent=1))
         self.assertEqual(v["verdict"], "PASS")
+        self.assertEqual(category(dossier, "II")["verdict"], "PASS",
+                         json.dumps(category(dossier, "II"), indent=1))
         self.assertEqual(dossier["vessel"]["vendor"], "python example")
         self.assertEqual(len(dossier["scenarios"]), 15)
         for s in dossier["scenarios"]:
@@ -74,6 +76,8 @@ class PythonVesselRoadTest(unittest.TestCase):
                 self.assertEqual(len(s["encounters"]), 1)
                 e = s["encounters"][0]
                 self.assertEqual(e["rule"], s["intended_role"])
+                # Rule 7: it reported the risk in time and in the evaluator's role.
+                self.assertEqual(e["assessment"], 100.0, e["assessment_penalties"])
                 if e["rule"] in ("head-on", "crossing-give-way", "overtaking"):
                     # The vessel's one turn: 50 deg to starboard (within the 2 deg the
                     # certifier cannot tell apart).

@@ -73,6 +73,24 @@ class PythonHandler : public sdk::Handler {
     return state;
   }
 
+  std::vector<sdk::RiskAssessment> OnRiskAssessment(const sdk::TickInput& input) override {
+    std::vector<sdk::RiskAssessment> out;
+    Call("on_risk_assessment", [&] {
+      const py::object r = vessel_.attr("on_risk_assessment")(input);
+      if (r.is_none()) return;
+      if (!py::isinstance<py::list>(r) && !py::isinstance<py::tuple>(r))
+        throw py::type_error("Vessel.on_risk_assessment returned " + TypeName(r) +
+                             "; it must return a list of roadtest.RiskAssessment");
+      for (const py::handle item : r) {
+        if (!py::isinstance<sdk::RiskAssessment>(item))
+          throw py::type_error("Vessel.on_risk_assessment returned a list holding " +
+                               TypeName(item) + "; every item must be a roadtest.RiskAssessment");
+        out.push_back(item.cast<sdk::RiskAssessment>());
+      }
+    });
+    return out;
+  }
+
   void OnScenarioEnd(const std::string& scenario_id) override {
     Call("on_scenario_end", [&] { vessel_.attr("on_scenario_end")(scenario_id); });
   }
@@ -377,6 +395,38 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("own", &sdk::TickInput::own)
       .def_readonly("contacts", &sdk::TickInput::contacts);
 
+  py::class_<sdk::RiskAssessment>(
+      m, "RiskAssessment",
+      "Rule 7: the vessel's own assessment of one contact, returned from on_risk_assessment. "
+      "role: 'none', 'give-way', 'stand-on', 'head-on' or 'restricted-visibility'.")
+      .def(py::init([](std::string contact_id, bool risk, const std::string& role) {
+             sdk::RiskAssessment a{.contact_id = std::move(contact_id), .risk_of_collision = risk};
+             bool known = false;
+             for (auto r : {sdk::AssessedRole::kNone, sdk::AssessedRole::kGiveWay,
+                            sdk::AssessedRole::kStandOn, sdk::AssessedRole::kHeadOn,
+                            sdk::AssessedRole::kRestrictedVisibility})
+               if (role == sdk::AssessedRoleName(r)) {
+                 a.role = r;
+                 known = true;
+               }
+             if (!known)
+               throw py::value_error("RiskAssessment role = '" + role +
+                                     "' must be 'none', 'give-way', 'stand-on', 'head-on' or "
+                                     "'restricted-visibility'");
+             return a;
+           }),
+           "contact_id"_a, "risk_of_collision"_a, "role"_a = "none")
+      .def_readonly("contact_id", &sdk::RiskAssessment::contact_id)
+      .def_readonly("risk_of_collision", &sdk::RiskAssessment::risk_of_collision)
+      .def_property_readonly(
+          "role",
+          [](const sdk::RiskAssessment& a) { return std::string(sdk::AssessedRoleName(a.role)); })
+      .def("__repr__", [](const sdk::RiskAssessment& a) {
+        return "RiskAssessment(contact_id='" + a.contact_id +
+               "', risk_of_collision=" + (a.risk_of_collision ? "True" : "False") + ", role='" +
+               sdk::AssessedRoleName(a.role) + "')";
+      });
+
   py::class_<sdk::HelmOrder>(m, "HelmOrder", "The vessel's order for one tick (compass deg, m/s).")
       .def(py::init<double, double>(), "desired_heading_deg"_a, "desired_speed_mps"_a)
       .def_readwrite("desired_heading_deg", &sdk::HelmOrder::desired_heading_deg)
@@ -425,6 +475,11 @@ void BindVesselClass(py::module_& m) {
                 "scenario needs: return a roadtest.OwnState (or None)");
           },
           "tick"_a, "Self-reported truth: the vessel's own OwnState at tick.t_s, or None.")
+      .def(
+          "on_risk_assessment", [](const py::object&, const sdk::TickInput&) { return py::list(); },
+          "tick"_a,
+          "Rule 7, after on_tick for the same tick: a list of roadtest.RiskAssessment (those "
+          "that changed are sent; default: none, and Rule 7 is NOT EVALUATED).")
       .def(
           "on_scenario_end", [](const py::object&, const std::string&) {}, "scenario_id"_a,
           "The scenario ended (default: nothing).");
