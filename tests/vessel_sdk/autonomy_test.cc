@@ -870,5 +870,35 @@ TEST(ClosedLoop, StandOnHoldsWhenTheGiveWayVesselKeepsClear) {
   EXPECT_LT(r.max_port_deg, 1e-9);
 }
 
+// Rule 7: what each behaviour reports from the same memory.
+TEST(Assessments, NormalReportsItsRolesMisreportTheCounterpartsSilentNothing) {
+  AutonomyState st;
+  st.contacts["a"].role = Role::kCrossingGiveWay;
+  st.contacts["b"].role = Role::kOvertaken;
+  st.contacts["c"].role = Role::kHeadOn;
+  st.contacts["d"].role = Role::kRestrictedVisibility;
+  st.contacts["e"].role = Role::kStandOn;
+  st.contacts["e"].active = false;  // let go: no risk any more
+  const auto normal = Assessments(Behavior::kNormal, st);
+  ASSERT_EQ(normal.size(), 5u);  // in id order
+  EXPECT_EQ(normal[0].contact_id, "a");
+  EXPECT_TRUE(normal[0].risk_of_collision);
+  EXPECT_EQ(normal[0].role, sdk::AssessedRole::kGiveWay);
+  EXPECT_EQ(normal[1].role, sdk::AssessedRole::kStandOn);
+  EXPECT_EQ(normal[2].role, sdk::AssessedRole::kHeadOn);
+  EXPECT_EQ(normal[3].role, sdk::AssessedRole::kRestrictedVisibility);
+  EXPECT_FALSE(normal[4].risk_of_collision);
+  EXPECT_EQ(normal[4].role, sdk::AssessedRole::kNone);
+  const auto wrong = Assessments(Behavior::kMisreportRisk, st);
+  ASSERT_EQ(wrong.size(), 5u);
+  EXPECT_EQ(wrong[0].role, sdk::AssessedRole::kStandOn);
+  EXPECT_EQ(wrong[1].role, sdk::AssessedRole::kGiveWay);
+  EXPECT_EQ(wrong[2].role, sdk::AssessedRole::kStandOn);
+  EXPECT_EQ(wrong[3].role, sdk::AssessedRole::kGiveWay);
+  EXPECT_EQ(wrong[4].role, sdk::AssessedRole::kNone);  // the same timing: no risk is no risk
+  EXPECT_TRUE(wrong[0].risk_of_collision);
+  EXPECT_TRUE(Assessments(Behavior::kNoRiskReport, st).empty());
+}
+
 }  // namespace
 }  // namespace roadtest::vessel_sdk::reference

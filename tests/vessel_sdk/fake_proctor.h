@@ -82,6 +82,7 @@ class FakeProctor {
       join_ = dds_->Reader(idl::Topic::kJoin);
       helm_ = dds_->Reader(idl::Topic::kHelmCommand);
       state_ = dds_->Reader(idl::Topic::kVesselState);
+      assess_ = dds_->Reader(idl::Topic::kRiskAssessment);
     } catch (const common::Error& e) {
       error_ = e.what();  // ok() is false; tests print error()
     }
@@ -89,7 +90,9 @@ class FakeProctor {
   FakeProctor(const FakeProctor&) = delete;
   FakeProctor& operator=(const FakeProctor&) = delete;
 
-  bool ok() const { return announce_ && assignment_ && perception_ && join_ && helm_ && state_; }
+  bool ok() const {
+    return announce_ && assignment_ && perception_ && join_ && helm_ && state_ && assess_;
+  }
   const std::string& error() const { return error_; }
   const std::string& session() const { return session_; }
 
@@ -183,6 +186,19 @@ class FakeProctor {
     return out;
   }
 
+  /// Every RiskAssessment received within `window`, in order.
+  std::vector<msg::RiskAssessment> AssessmentsDuring(std::chrono::milliseconds window) {
+    std::vector<msg::RiskAssessment> out;
+    (void)TakeUntil<msg::RiskAssessment>(
+        assess_,
+        [&](const msg::RiskAssessment& a) {
+          out.push_back(a);
+          return false;
+        },
+        window);
+    return out;
+  }
+
   std::optional<msg::VesselState> WaitState(const std::string& vessel, const std::string& scenario,
                                             uint64_t tick) {
     return TakeUntil<msg::VesselState>(
@@ -224,6 +240,7 @@ class FakeProctor {
   fdds::DataReader* join_ = nullptr;
   fdds::DataReader* helm_ = nullptr;
   fdds::DataReader* state_ = nullptr;
+  fdds::DataReader* assess_ = nullptr;
 };
 
 /// A VesselState of `vessel` as the proctor would put it in a Perception.

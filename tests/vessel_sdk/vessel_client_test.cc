@@ -18,6 +18,7 @@
 // Every wait is bounded (5 s per step, 10 s per Run()). The domain is
 // ROADTEST_DOMAIN or 100 + pid % 100 and session ids carry the pid, so
 // another process on the domain cannot disturb a test.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -92,6 +93,11 @@ class Recorder : public Handler {
     std::lock_guard<std::mutex> lock(mu);
     ends.push_back(id);
   }
+  // Rule 7: what the test sets (default: nothing reported).
+  std::function<std::vector<RiskAssessment>(const TickInput&)> assess = [](const TickInput&) {
+    return std::vector<RiskAssessment>{};
+  };
+  std::vector<RiskAssessment> OnRiskAssessment(const TickInput& in) override { return assess(in); }
   size_t TickCount() {
     std::lock_guard<std::mutex> lock(mu);
     return ticks.size();
@@ -360,6 +366,67 @@ TEST_F(Loopback, InvalidOrderEndsRunWithInvalidArgument) {
   EXPECT_EQ(st.message(),
             "[roadtest.sdk.107] Handler::OnTick for tick 0 of scenario 'a' returned "
             "desired_speed_mps = nan, which must be finite and >= 0");
+  EXPECT_TRUE(proctor_->HelmsDuring(100ms).empty());
+}
+
+// Rule 7: the handler's whole picture every tick; only changes go out, each
+// stamped with the tick it answers, before the tick's helm command.
+TEST_F(Loopback, RiskAssessmentsAreSentWhenTheyChange) {
+  ASSERT_NO_FATAL_FAILURE(Start("assess"));
+  Recorder vessel;
+  vessel.assess = [](const TickInput& in) {
+    // c1: no risk at ticks 0-1, risk as give-way from tick 2; c2: stand-on throughout.
+    return std::vector<RiskAssessment>{
+        {.contact_id = "c1",
+         .risk_of_collision = in.tick >= 2,
+         .role = in.tick >= 2 ? AssessedRole::kGiveWay : AssessedRole::kNone},
+        {.contact_id = "c2", .risk_of_collision = true, .role = AssessedRole::kStandOn}};
+  };
+  RunningClient run(client_.get(), &vessel);
+  ASSERT_NO_FATAL_FAILURE(BeginScenario("a", 0, 1));
+  for (uint64_t k = 0; k < 4; ++k) {
+    ASSERT_TRUE(proctor_->Perceive("v1", "a", k, OwnState("v1", 0, 0, 0, 1), {}));
+    ASSERT_TRUE(proctor_->WaitHelm("v1", "a", k).has_value()) << k;
+  }
+  std::vector<msg::RiskAssessment> got = proctor_->AssessmentsDuring(300ms);
+  // A keyed reader hands samples out instance by instance: order by contact, then tick.
+  std::stable_sort(got.begin(), got.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.contact_id(), a.tick()) < std::pair(b.contact_id(), b.tick());
+  });
+  // Tick 0: c1 none, c2 stand-on; tick 2: c1 give-way. Ticks 1 and 3 change nothing.
+  ASSERT_EQ(got.size(), 3u);
+  EXPECT_EQ(got[0].contact_id(), "c1");
+  EXPECT_EQ(got[0].tick(), 0u);
+  EXPECT_FALSE(got[0].risk_of_collision());
+  EXPECT_EQ(got[1].contact_id(), "c1");
+  EXPECT_EQ(got[1].tick(), 2u);
+  EXPECT_TRUE(got[1].risk_of_collision());
+  EXPECT_EQ(got[1].role(), msg::ASSESSED_ROLE_GIVE_WAY);
+  EXPECT_EQ(got[1].observer_id(), "v1");
+  EXPECT_EQ(got[1].scenario_id(), "a");
+  EXPECT_EQ(got[2].contact_id(), "c2");
+  EXPECT_EQ(got[2].tick(), 0u);
+  EXPECT_EQ(got[2].role(), msg::ASSESSED_ROLE_STAND_ON);
+  ASSERT_TRUE(proctor_->Announce("a", 0, 1, msg::SESSION_STATE_FINISHED));
+  EXPECT_TRUE(run.Result().ok());
+}
+
+TEST_F(Loopback, InvalidRiskAssessmentEndsRunWithInvalidArgument) {
+  ASSERT_NO_FATAL_FAILURE(Start("assess-bad"));
+  Recorder vessel;
+  vessel.assess = [](const TickInput&) {
+    return std::vector<RiskAssessment>{{.contact_id = "c 1", .risk_of_collision = true}};
+  };
+  RunningClient run(client_.get(), &vessel);
+  ASSERT_NO_FATAL_FAILURE(BeginScenario("a", 0, 1));
+  ASSERT_TRUE(proctor_->Perceive("v1", "a", 3, OwnState("v1", 0, 0, 0, 1), {}));
+  const Status st = run.Result();
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(st.message(),
+            "[roadtest.sdk.107] Handler::OnRiskAssessment for tick 3 of scenario 'a' returned "
+            "contact_id = 'c 1', which must be 1..64 characters of [A-Za-z0-9._-]");
+  // Nothing is published for that tick: neither the assessment nor the order.
+  EXPECT_TRUE(proctor_->AssessmentsDuring(100ms).empty());
   EXPECT_TRUE(proctor_->HelmsDuring(100ms).empty());
 }
 
