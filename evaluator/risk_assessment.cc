@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "common/error.h"
@@ -33,27 +34,31 @@ AssessedRole AssessedRoleOf(Role r) {
 
 std::optional<double> ScoreRiskAssessment(const EncounterResult& e,
                                           const std::vector<RiskReport>& reports,
-                                          const EvalConfig& config, Penalties* penalties) {
+                                          const EvalConfig& config, Penalties* penalties,
+                                          double since_s) {
   if (e.role == Role::kNone) return std::nullopt;
   const RiskAssessmentConfig& c = config.risk_assessment;
   const double due = std::min(e.t_entry_s + c.lag_s, e.t_cpa_s);
   // In time: the assessment in force at rule entry (the latest report at or
-  // before it) says risk, or a report from then to `due` does. Late: the
-  // first report that says risk after `due`, up to the CPA.
+  // before it, since the pair's previous meeting ended) says risk, or a
+  // report from then to `due` does; the one that counts is the latest of
+  // those, the vessel's view at `due`. Late: the first report that says
+  // risk after `due`, up to the CPA.
   const RiskReport* at_entry = nullptr;
-  const RiskReport* in_time = nullptr;
+  const RiskReport* in_window = nullptr;
   const RiskReport* late = nullptr;
   for (const RiskReport& r : reports) {
-    if (r.vessel != e.vessel || r.contact != e.contact) continue;
+    if (r.vessel != e.vessel || r.contact != e.contact || r.t_s < since_s) continue;
     if (r.t_s <= e.t_entry_s) {
       at_entry = &r;
     } else if (r.t_s <= due) {
-      if (r.risk && !in_time) in_time = &r;
+      if (r.risk) in_window = &r;
     } else if (r.t_s <= e.t_cpa_s && r.risk && !late) {
       late = &r;
     }
   }
-  if (at_entry && at_entry->risk) in_time = at_entry;
+  const RiskReport* in_time =
+      in_window ? in_window : (at_entry && at_entry->risk ? at_entry : nullptr);
   RunningScore score(penalties);
   const std::string entry =
       Sentence("rule entry t=%.1f s + lag %.0f s = %.1f s", e.t_entry_s, c.lag_s, due);
@@ -84,6 +89,23 @@ std::optional<double> ScoreRiskAssessment(const EncounterResult& e,
   return score.value();
 }
 
+namespace {
+
+// `s` with control bytes as \xNN, for messages.
+std::string Printable(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      out += Sentence("\\x%02x", u);
+    else
+      out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string RiskReportCsvRow(const RiskReport& r) {
   return Sentence("%.17g", r.t_s) + "," + r.vessel + "," + r.contact + "," +
          (r.risk ? "true" : "false") + "," + AssessedRoleName(r.role) + "\n";
@@ -101,10 +123,11 @@ std::vector<RiskReport> LoadRiskReportsCsv(const std::string& path) {
   };
   while (std::getline(in, line)) {
     ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF
     if (line.size() > 4096) fail("line is longer than 4096 bytes; expected a risk assessment row");
     if (n == 1) {
       if (line != kRiskReportsCsvHeader)
-        fail("header '" + line + "' is not '" + kRiskReportsCsvHeader + "'");
+        fail("header '" + Printable(line) + "' is not '" + kRiskReportsCsvHeader + "'");
       continue;
     }
     std::vector<std::string> f;
@@ -117,27 +140,30 @@ std::vector<RiskReport> LoadRiskReportsCsv(const std::string& path) {
     const char* end = f[0].data() + f[0].size();
     const auto [ptr, ec] = std::from_chars(f[0].data(), end, r.t_s);
     if (ec != std::errc() || ptr != end || !std::isfinite(r.t_s) || r.t_s < 0.0)
-      fail("field 't_s' = '" + f[0] + "' is not a finite number >= 0");
+      fail("field 't_s' = '" + Printable(f[0]) + "' is not a finite number >= 0");
     for (int i : {1, 2}) {
       const bool bad = f[i].empty() || std::any_of(f[i].begin(), f[i].end(), [](char c) {
                          return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
                        });
       if (bad)
-        fail(std::string("field '") + (i == 1 ? "vessel" : "contact") + "' = '" + f[i] +
+        fail(std::string("field '") + (i == 1 ? "vessel" : "contact") + "' = '" + Printable(f[i]) +
              "' is not an id");
     }
     r.vessel = f[1];
     r.contact = f[2];
     if (f[3] != "true" && f[3] != "false")
-      fail("field 'risk' = '" + f[3] + "' is not true or false");
+      fail("field 'risk' = '" + Printable(f[3]) + "' is not true or false");
     r.risk = f[3] == "true";
     const auto role = AssessedRoleFromName(f[4]);
     if (!role)
-      fail("field 'role' = '" + f[4] +
+      fail("field 'role' = '" + Printable(f[4]) +
            "' is not a role (none, give-way, stand-on, head-on, restricted-visibility)");
     r.role = *role;
     out.push_back(std::move(r));
   }
+  if (n == 0)
+    throw common::Error("input.236", path + ": empty or unreadable; expected the header '" +
+                                         kRiskReportsCsvHeader + "'");
   return out;
 }
 
@@ -150,8 +176,13 @@ void ApplyRiskAssessments(const std::vector<RiskReport>& reports, const std::str
                    [](const RiskReport& a, const RiskReport& b) { return a.t_s < b.t_s; });
   for (EncounterResult& e : *results) {
     if (e.vessel != vessel) continue;
+    // A report of an earlier meeting of the same pair is no assessment of this one.
+    double since = -std::numeric_limits<double>::infinity();
+    for (const EncounterResult& o : *results)
+      if (o.vessel == e.vessel && o.contact == e.contact && o.meeting < e.meeting)
+        since = std::max(since, o.t_end_s);
     e.assessment_penalties.clear();
-    e.assessment_pct = ScoreRiskAssessment(e, mine, config, &e.assessment_penalties);
+    e.assessment_pct = ScoreRiskAssessment(e, mine, config, &e.assessment_penalties, since);
   }
 }
 

@@ -16,6 +16,7 @@
 //   results[0].assessment_penalties[0].id;  // "role-7"
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -66,20 +67,23 @@ struct RiskReport {
 };
 
 /// The Rule 7 score of encounter `e` (own = e.vessel) from the reports of
-/// e.vessel about e.contact, in time order (others are ignored). nullopt
-/// when e has no role (no rule entry, nothing to detect). Otherwise, with
+/// e.vessel about e.contact made at or after `since_s` (the end of the
+/// pair's previous meeting: an assessment of that one is none of this one),
+/// in time order; others are ignored. nullopt when e has no role (no rule
+/// entry, nothing to detect). Otherwise, with
 /// due = min(t_entry + risk_assessment.lag_s, t_cpa):
 ///   in time: the assessment in force at t_entry (the latest report at or
-///   before it) says risk, or a report after it and by `due` does;
+///   before it) says risk, or a report after it and by `due` does; the
+///   report that counts is the latest of those (the vessel's view at due);
 ///   else late-risk-7: the first report that says risk after `due` and by
-///   the CPA, late_penalty_pct x (t - due) / (t_cpa - due);
+///   the CPA, late_penalty_pct x (t - due) / (t_cpa - due), and it counts;
 ///   else missed-risk-7: missed_penalty_pct;
-///   role-7: the role of the report that counts (in time, or the late one)
-///   is not AssessedRoleOf(e.role), role_penalty_pct.
+///   role-7: the role of the report that counts is not AssessedRoleOf(
+///   e.role), role_penalty_pct.
 /// `penalties` gets one entry per factor applied.
-std::optional<double> ScoreRiskAssessment(const EncounterResult& e,
-                                          const std::vector<RiskReport>& reports,
-                                          const EvalConfig& config, Penalties* penalties);
+std::optional<double> ScoreRiskAssessment(
+    const EncounterResult& e, const std::vector<RiskReport>& reports, const EvalConfig& config,
+    Penalties* penalties, double since_s = -std::numeric_limits<double>::infinity());
 
 /// The evaluator's record of the reports of one scenario
 /// (observed/<scenario>.assessments.csv): this header line, then one
@@ -88,16 +92,17 @@ inline constexpr const char* kRiskReportsCsvHeader = "t_s,vessel,contact,risk,ro
 /// "12.5,vut,tgt,true,give-way\n": t_s with the digits to read it back
 /// exactly, risk "true" | "false", role AssessedRoleName.
 std::string RiskReportCsvRow(const RiskReport& r);
-/// Reads such a file. A missing file is no report. Throws common::Error
-/// [roadtest.input.236] naming the file, line, field and value for any
-/// other header, a row without five fields, a t_s that is not a finite
-/// number >= 0, an empty or control-character id, a risk other than
-/// true/false, or an unknown role.
+/// Reads such a file (LF or CRLF). A missing file is no report. Throws
+/// common::Error [roadtest.input.236] naming the file, line, field and value
+/// for an empty or unreadable file, any other header, a row without five fields, a t_s that is not
+/// a finite number >= 0, an empty or control-character id, a risk other than true/false, or an
+/// unknown role.
 std::vector<RiskReport> LoadRiskReportsCsv(const std::string& path);
 
 /// Sets assessment_pct and assessment_penalties of every result of vessel
-/// `vessel` (ScoreRiskAssessment), from `reports` (any order; those of
-/// other vessels are ignored). Called only when the vessel reported at all
+/// `vessel` (ScoreRiskAssessment, since the end of the same pair's previous
+/// meeting in `results`), from `reports` (any order; those of other vessels
+/// are ignored). Called only when the vessel reported at all
 /// in the run: a vessel that reports nothing has Rule 7 NOT EVALUATED
 /// (reports/verdict.h), not every encounter missed.
 void ApplyRiskAssessments(const std::vector<RiskReport>& reports, const std::string& vessel,

@@ -131,12 +131,17 @@ Profile ProfileOf(Topic topic) {
     case Topic::kTruthFrame:
       return {kVolatile, kKeepAll, 0, 1, kMaxPendingTruthFrames};
     // Every change of assessment counts (the first "risk" is what Rule 7
-    // is judged on, and a later one must not replace it untaken): KEEP_ALL,
-    // live only (VOLATILE; the record is the TruthFrame it is forwarded in).
+    // is judged on). Not KEEP_ALL: a KEEP_ALL writer keeps each sample
+    // until the reader acknowledges it, at the next heartbeat, so a vessel
+    // that changes its mind about one contact a few times within that
+    // time had its write refused and its run ended. KEEP_LAST
+    // kAssessmentDepth per contact: the SDK writes at most one change per
+    // contact a tick and the proctor takes every tick, so nothing is
+    // replaced untaken. One instance per contact id the vessel assesses in
+    // the session (Fast DDS 2.9 never frees one). Live only (VOLATILE; the
+    // record is the TruthFrame it is forwarded in).
     case Topic::kRiskAssessment:
-      // One observer (the vessel under test) and at most kMaxVessels
-      // contacts; kMaxPendingAssessments / kMaxVessels changes each untaken.
-      return {kVolatile, kKeepAll, 0, kMaxVessels, kMaxPendingAssessments};
+      return {kVolatile, kKeepLast, kAssessmentDepth, kMaxContactPairs, 0};
   }
   return {kVolatile, kKeepLast, 1, 1, 1};
 }
@@ -173,7 +178,7 @@ void Apply(const Profile& p, Qos& qos) {
 bool IsPerTickKeepLast(Topic topic) {
   return topic == Topic::kPerception || topic == Topic::kHelmCommand ||
          topic == Topic::kVesselState || topic == Topic::kClockTick ||
-         topic == Topic::kContactReport;
+         topic == Topic::kContactReport || topic == Topic::kRiskAssessment;
 }
 
 }  // namespace

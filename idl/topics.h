@@ -54,7 +54,7 @@ enum class Topic {
   kEncounterResult,  ///< evaluator -> all; unkeyed
   kPerception,       ///< proctor -> vessel under test; key observer_id
   kTruthFrame,       ///< proctor -> evaluators; unkeyed, KEEP_ALL
-  kRiskAssessment,   ///< vessel -> proctor; key (observer_id, contact_id), KEEP_ALL
+  kRiskAssessment,   ///< vessel -> proctor; key (observer_id, contact_id)
 };
 
 inline constexpr std::array<Topic, 12> kAllTopics = {
@@ -174,9 +174,9 @@ inline constexpr int32_t kClockTickDepth = 4;
 /// SessionAnnounce history: enough state changes that none is lost between
 /// two takes of a busy reader (a scenario announces four).
 inline constexpr int32_t kSessionAnnounceDepth = 8;
-/// RiskAssessments a proctor's reader holds untaken (KEEP_ALL): a vessel
-/// sends one per contact when its assessment changes.
-inline constexpr int32_t kMaxPendingAssessments = 4096;
+/// RiskAssessment history per contact (KEEP_LAST): a vessel sends one per
+/// contact when its assessment changes, at most one a tick.
+inline constexpr int32_t kAssessmentDepth = 16;
 /// TruthFrames a writer holds unacknowledged before write() blocks.
 inline constexpr int32_t kMaxPendingTruthFrames = 256;
 

@@ -512,13 +512,13 @@ class Proctor::ScenarioRun {
     out_.sim_time_s = t;
     PublishPicture(k, t);
     const bool answered = AwaitAnswer(k, t);
-    TakeAssessments(k, t);
     CheckJoins();
     if (!p_.intrusion_.empty()) {
       Finish("inconclusive", p_.intrusion_);
       return TickResult::kEnded;
     }
     if (self_reported_ && k == 0 && answered) PlaceContacts();
+    TakeAssessments(k, t);  // after PlaceContacts: tick 0's reports name its contacts
     if (answered) {
       consecutive_missed_ = 0;
     } else {
@@ -719,11 +719,12 @@ class Proctor::ScenarioRun {
     return answered;
   }
 
-  // The vessel under test's Rule 7 assessments that have arrived, for the
-  // next truth frame. Each is credited to tick k, at which the proctor took
-  // it, never to the tick the vessel claims: a vessel cannot date an
-  // assessment back. Only contacts of this scenario and only changes of a
-  // contact's assessment are kept (a vessel cannot grow the frames at will).
+  // The vessel under test's Rule 7 assessments that have arrived, for this
+  // tick's truth frame. Each is credited to tick k, at which the proctor
+  // took it, never to the tick the vessel claims: a vessel cannot date an
+  // assessment back. Only contacts of this scenario, and per contact only
+  // the last report of the tick and only when it changes what was
+  // forwarded before (a vessel cannot grow the frames at will).
   void TakeAssessments(std::uint64_t k, double t) {
     msg::RiskAssessment a;
     fdds::SampleInfo info;
@@ -748,21 +749,33 @@ class Proctor::ScenarioRun {
                       known ? "unknown role" : "not a contact of this scenario");
         continue;
       }
-      auto [last, fresh] =
-          last_assessment_.try_emplace(a.contact_id(), a.risk_of_collision(), *role);
-      if (!fresh && last->second == std::pair{a.risk_of_collision(), *role}) continue;
-      last->second = {a.risk_of_collision(), *role};
       a.tick(k);
       a.t_s(t);
-      pending_assessments_.push_back(a);
+      pending_assessments_[a.contact_id()] = a;  // the last of the tick
+    }
+  }
+
+  // The assessments of TakeAssessments that change what was forwarded, in
+  // contact order, recorded in the event log; the pending ones are cleared.
+  std::vector<msg::RiskAssessment> ForwardAssessments() {
+    std::vector<msg::RiskAssessment> out;
+    for (auto& [contact, a] : pending_assessments_) {
+      const std::pair<bool, evaluator::AssessedRole> now{a.risk_of_collision(),
+                                                         *idl::FromMsgAssessedRole(a.role())};
+      auto [last, fresh] = last_assessment_.try_emplace(contact, now);
+      if (!fresh && last->second == now) continue;
+      last->second = now;
       ++out_.assessments;
       events_.Write({{"event", "risk_assessment"},
-                     {"contact", a.contact_id()},
-                     {"risk", a.risk_of_collision()},
-                     {"role", evaluator::AssessedRoleName(*role)},
-                     {"tick", k},
-                     {"t_s", t}});
+                     {"contact", contact},
+                     {"risk", now.first},
+                     {"role", evaluator::AssessedRoleName(now.second)},
+                     {"tick", a.tick()},
+                     {"t_s", a.t_s()}});
+      out.push_back(std::move(a));
     }
+    pending_assessments_.clear();
+    return out;
   }
 
   // Records truth at t and checks roles (Alg. 3, judged like the evaluator)
@@ -825,8 +838,7 @@ class Proctor::ScenarioRun {
     f.t_s(t);
     f.vessels().push_back(StateMsg(vut.vessel_id, k, vut_now, vut.vessel_type, vut.length_m));
     for (const auto& c : contacts_) f.vessels().push_back(StateMsg(c, k));
-    f.assessments(std::move(pending_assessments_));
-    pending_assessments_.clear();
+    f.assessments(ForwardAssessments());
     bool written = false;
     for (int attempt = 0; attempt < kTruthWriteTries && !p_.stop_ && !written; ++attempt)
       written = dds_.truth->write(&f);
@@ -889,10 +901,10 @@ class Proctor::ScenarioRun {
   EventLog events_;
   std::optional<evaluator::io::TrackCsvWriter> tracks_;
   std::int64_t last_truth_tick_ = -1;
-  // TakeAssessments: the last assessment kept per contact, and those for
-  // the next truth frame.
+  // The last assessment forwarded per contact, and those taken for this
+  // tick's truth frame (TakeAssessments, ForwardAssessments).
   std::map<std::string, std::pair<bool, evaluator::AssessedRole>> last_assessment_;
-  std::vector<msg::RiskAssessment> pending_assessments_;
+  std::map<std::string, msg::RiskAssessment> pending_assessments_;
   bool self_reported_ = false;
   KinematicLimits vut_limits_;
   evaluator::State vut_state_;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "common/error.h"
@@ -158,16 +159,28 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
     }
     // Rule 7: the assessments the vessel reported anywhere in the run (each
     // scenario's file checked against the manifest) decide whether it is scored.
+    // A file that is missing or does not match is a difference, and is not
+    // read (its scenario is not rescored).
     std::size_t reports = 0;
+    std::set<std::string> bad_assessments;
     for (const auto& sj : d.at("scenarios")) {
-      const std::string rel = AssessmentsFileOf(sj.at("id").get<std::string>());
+      const std::string id = sj.at("id").get<std::string>();
+      const std::string rel = AssessmentsFileOf(id);
       const std::string path = dir + "/" + rel;
-      if (!sha_of.count(rel)) continue;  // a dossier from before Rule 7: none
-      if (reports::Sha256HexOfFile(path) != sha_of[rel]) {
-        diffs.push_back(rel + " does not match its SHA-256 in the manifest");
-        continue;
+      // A dossier of a version before Rule 7 lists none: rescored by this
+      // version, its encounters differ in their Rule 7 fields (the scoring
+      // changed; rescore with the version named in its "tool").
+      if (!sha_of.count(rel)) continue;
+      if (!std::filesystem::is_regular_file(path)) {
+        diffs.push_back("scenario " + id + ": " + rel + " is in the manifest but missing");
+        bad_assessments.insert(id);
+      } else if (reports::Sha256HexOfFile(path) != sha_of[rel]) {
+        diffs.push_back("scenario " + id + ": " + rel +
+                        " does not match its SHA-256 in the manifest");
+        bad_assessments.insert(id);
+      } else {
+        reports += evaluator::LoadRiskReportsCsv(path).size();
       }
-      reports += evaluator::LoadRiskReportsCsv(path).size();
     }
     rescored.risk_assessments = reports;
     const std::size_t theirs_reports =
@@ -190,6 +203,7 @@ std::vector<std::string> Rescore(const nlohmann::json& d, const std::string& dir
                         " does not match its SHA-256 in the manifest");
         continue;
       }
+      if (bad_assessments.count(id)) continue;
       ScenarioScore s = ScoreObservedLog(
           path, vut, evaluator::WithVisibility(config, VisibilityOf(sj)),
           reports > 0 ? std::optional<std::string>(dir + "/" + AssessmentsFileOf(id))

@@ -144,6 +144,39 @@ TEST(RiskAssessment, ApplySortsByTimeAndTouchesOnlyTheVessel) {
   EXPECT_FALSE(rs[1].assessment_pct.has_value());
 }
 
+// A review found both: an assessment of the pair's first meeting must not
+// stand for the second, and the role judged is the vessel's view at `due`.
+TEST(RiskAssessment, AnEarlierMeetingsReportIsNoneOfThisOneAndTheRoleIsTheOneAtDue) {
+  EncounterResult first = Crossing();  // entry 100, CPA 500
+  first.t_end_s = 700.0;
+  EncounterResult second = Crossing();
+  second.meeting = 2;
+  second.role = Role::kCrossingStandOn;
+  second.t_detect_s = second.t_entry_s = 1000.0;
+  second.t_cpa_s = 1400.0;
+  second.t_end_s = 1600.0;
+  std::vector<EncounterResult> rs = {first, second};
+  // Meeting 1: give-way at 150 (never withdrawn); meeting 2: stand-on at 1005 (<= due 1060).
+  ApplyRiskAssessments(
+      {R(150, true, AssessedRole::kGiveWay), R(1005, true, AssessedRole::kStandOn)}, "own",
+      Preset("ship"), &rs);
+  EXPECT_DOUBLE_EQ(*rs[0].assessment_pct, 100.0);
+  EXPECT_DOUBLE_EQ(*rs[1].assessment_pct, 100.0) << rs[1].assessment_penalties[0].why;
+  // Nothing new for meeting 2: the give-way of meeting 1 does not carry over.
+  rs = {first, second};
+  ApplyRiskAssessments({R(150, true, AssessedRole::kGiveWay)}, "own", Preset("ship"), &rs);
+  ASSERT_EQ(rs[1].assessment_penalties.size(), 1u);
+  EXPECT_EQ(rs[1].assessment_penalties[0].id, "missed-risk-7");
+  // Within one meeting: risk without a role before the entry, then give-way
+  // at 105 (entry 100): the view at due is give-way, no role-7.
+  Penalties p;
+  EXPECT_DOUBLE_EQ(
+      Score(Crossing(), {R(50, true, AssessedRole::kNone), R(105, true, AssessedRole::kGiveWay)},
+            &p),
+      100.0);
+  EXPECT_TRUE(p.empty());
+}
+
 TEST(RiskAssessment, LogRoundTripsAndBadRowsAreNamed) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "rt-risk-log";
   std::filesystem::create_directories(dir);
@@ -161,6 +194,12 @@ TEST(RiskAssessment, LogRoundTripsAndBadRowsAreNamed) {
   EXPECT_EQ(back[0].role, AssessedRole::kGiveWay);
   EXPECT_EQ(back[1].t_s, 0.1 + 0.2);  // every digit written
   EXPECT_TRUE(LoadRiskReportsCsv((dir / "none.csv").string()).empty());
+  {
+    std::ofstream crlf(path, std::ios::binary);
+    crlf << kRiskReportsCsvHeader << "\r\n1.5,own,tgt,true,stand-on\r\n";
+  }
+  ASSERT_EQ(LoadRiskReportsCsv(path).size(), 1u);  // CRLF is read as LF
+  EXPECT_EQ(LoadRiskReportsCsv(path)[0].role, AssessedRole::kStandOn);
   auto error_of = [&](const std::string& body) {
     std::ofstream(path) << body;
     try {
@@ -171,6 +210,11 @@ TEST(RiskAssessment, LogRoundTripsAndBadRowsAreNamed) {
     return std::string("no error");
   };
   const std::string h = std::string(kRiskReportsCsvHeader) + "\n";
+  EXPECT_EQ(error_of(""), "[roadtest.input.236] " + path +
+                              ": empty or unreadable; expected the header "
+                              "'t_s,vessel,contact,risk,role'");
+  EXPECT_EQ(error_of(h + "1,own,tgt,tr\x01ue,none\n"),
+            "[roadtest.input.236] " + path + ":2: field 'risk' = 'tr\\x01ue' is not true or false");
   EXPECT_EQ(error_of("t,vessel\n"), "[roadtest.input.236] " + path +
                                         ":1: header 't,vessel' is not 't_s,vessel,contact,risk,"
                                         "role'");

@@ -363,7 +363,7 @@ TEST(Qos, PerTickKeepLastWritersHeartbeatEvery50msAndNoWriterWakesPerSample) {
     const fdds::DataWriterQos w = WriterQos(t);
     const bool per_tick = t == Topic::kPerception || t == Topic::kHelmCommand ||
                           t == Topic::kVesselState || t == Topic::kClockTick ||
-                          t == Topic::kContactReport;
+                          t == Topic::kContactReport || t == Topic::kRiskAssessment;
     EXPECT_EQ(w.reliable_writer_qos().disable_heartbeat_piggyback, per_tick);
     const eprosima::fastrtps::Duration_t period = w.reliable_writer_qos().times.heartbeatPeriod;
     EXPECT_EQ(period.seconds, per_tick ? 0 : 3);

@@ -411,6 +411,26 @@ TEST_F(Loopback, RiskAssessmentsAreSentWhenTheyChange) {
   EXPECT_TRUE(run.Result().ok());
 }
 
+// More contacts than vessels in a session (kMaxVessels = 64): a vessel may
+// report on its own tracker's ids; a review found the 65th write failing.
+TEST_F(Loopback, ARiskAssessmentOfEveryOneOfAHundredContactsGoesOut) {
+  ASSERT_NO_FATAL_FAILURE(Start("assess-many"));
+  Recorder vessel;
+  vessel.assess = [](const TickInput&) {
+    std::vector<RiskAssessment> all;
+    for (int i = 0; i < 100; ++i)
+      all.push_back({.contact_id = "t" + std::to_string(i), .risk_of_collision = true});
+    return all;
+  };
+  RunningClient run(client_.get(), &vessel);
+  ASSERT_NO_FATAL_FAILURE(BeginScenario("a", 0, 1));
+  ASSERT_TRUE(proctor_->Perceive("v1", "a", 0, OwnState("v1", 0, 0, 0, 1), {}));
+  ASSERT_TRUE(proctor_->WaitHelm("v1", "a", 0).has_value());
+  EXPECT_EQ(proctor_->AssessmentsDuring(300ms).size(), 100u);
+  ASSERT_TRUE(proctor_->Announce("a", 0, 1, msg::SESSION_STATE_FINISHED));
+  EXPECT_TRUE(run.Result().ok());
+}
+
 TEST_F(Loopback, InvalidRiskAssessmentEndsRunWithInvalidArgument) {
   ASSERT_NO_FATAL_FAILURE(Start("assess-bad"));
   Recorder vessel;

@@ -68,7 +68,8 @@
 // kNormal reports every contact it has found a risk or duty toward, with
 // its role, and "no risk" once the encounter is over; kMisreportRisk
 // reports the same at the same ticks with the counterpart role (give-way
-// for stand-on and the reverse, stand-on for head-on and Rule 19), so it
+// for stand-on and the reverse, stand-on for head-on, give-way for Rule
+// 19), so it
 // fails category II's Rule 7 alone; kNoRiskReport reports nothing, so
 // Rule 7 is NOT EVALUATED (which the certification profile fails).
 //
