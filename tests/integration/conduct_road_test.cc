@@ -4,7 +4,6 @@
 // is past (Rule 8(d)), fails II and only II; the rescore reproduces the
 // conduct scores, and a forger who edits them out cannot pass it
 // (docs/scoring.md 8.10).
-#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,16 +15,6 @@
 namespace {
 
 using namespace roadtest_it;  // NOLINT(google-build-using-namespace): test helpers
-
-// Each scenario's one encounter of the vessel under test.
-std::map<std::string, json> EncounterByScenario(const json& d) {
-  std::map<std::string, json> out;
-  for (const auto& s : d["scenarios"]) {
-    EXPECT_EQ(s["encounters"].size(), 1u) << s["id"];
-    if (!s["encounters"].empty()) out[s["id"].get<std::string>()] = s["encounters"][0];
-  }
-  return out;
-}
 
 TEST(RoadTest, ResumingTheRouteBeforeThePassFailsCategoryIIOnly) {
   const std::string good = OutDir("conduct-normal");

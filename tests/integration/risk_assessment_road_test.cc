@@ -10,7 +10,6 @@
 // development one.
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,15 +21,6 @@
 namespace {
 
 using namespace roadtest_it;  // NOLINT(google-build-using-namespace): test helpers
-
-std::map<std::string, json> EncounterByScenario(const json& d) {
-  std::map<std::string, json> out;
-  for (const auto& s : d["scenarios"]) {
-    EXPECT_EQ(s["encounters"].size(), 1u) << s["id"];
-    if (!s["encounters"].empty()) out[s["id"].get<std::string>()] = s["encounters"][0];
-  }
-  return out;
-}
 
 TEST(RoadTest, MisreportedRiskAssessmentsFailCategoryIIOnly) {
   const std::string good = OutDir("rule7-normal");

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +110,17 @@ inline const json& Category(const json& dossier, const std::string& numeral) {
       if (c["category"] == numeral) return c;
   ADD_FAILURE() << "no category " << numeral << " in the dossier";
   return kMissing;
+}
+
+// Each scenario's one encounter of the vessel under test, by scenario id
+// (a scenario with another number of encounters is a test failure).
+inline std::map<std::string, json> EncounterByScenario(const json& d) {
+  std::map<std::string, json> out;
+  for (const auto& s : d["scenarios"]) {
+    EXPECT_EQ(s["encounters"].size(), 1u) << s["id"];
+    if (!s["encounters"].empty()) out[s["id"].get<std::string>()] = s["encounters"][0];
+  }
+  return out;
 }
 
 }  // namespace roadtest_it
