@@ -181,7 +181,7 @@ TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
   const std::string key = dir + "/certifier.pem";
   ASSERT_EQ(Sh(Bin() + "/roadtest keygen --out " + key).exit_code, 0);
   for (const std::string suite :
-       {"canonical", "multi-contact", "headon-current", "responsibilities"}) {
+       {"canonical", "multi-contact", "headon-current", "responsibilities", "conduct"}) {
     for (const std::string profile : {"development", "certification"}) {
       SCOPED_TRACE(suite + " / " + profile);
       const std::string out = OutDir("ship-" + suite + "-" + profile);
@@ -193,6 +193,8 @@ TEST(RoadTest, ReferenceVesselPassesEveryShippedSuiteUnderBothProfiles) {
                           Src("reports/profiles/" + profile + ".json") + " --key " + key +
                           " --join-timeout-s 20 --tick-timeout-s 3");
       const json d = ReadJson(out + "/dossier.json");
+      // General conduct (Rules 6-8) and its Rule 7 reports, on every suite.
+      EXPECT_EQ(Category(d, "II")["verdict"], "PASS") << Category(d, "II").dump(1);
       if (suite == "responsibilities") {
         // Rule 18 encounters only: VI passes. Certification needs category
         // V's evidence in the same run (development leaves V NOT EVALUATED).
