@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -210,16 +211,29 @@ class RoadTest {
                                              "KEY (made with `roadtest keygen`)");
       key_ = UserConfigDir() + "/development-key.pem";
       development_key_ = true;
-      if (!fs::exists(key_)) {
-        common::MakePrivateDirs(UserConfigDir());
-        try {
+      common::MakePrivateDirs(UserConfigDir());
+      // Several first runs at once (a fresh host, CI): checking for the key
+      // and writing it hold an exclusive lock, so that none reads a key
+      // another is still writing (SharedDomain.FourConcurrentRoadTests...).
+      const int lock = ::open((UserConfigDir() + "/development-key.lock").c_str(),
+                              O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+      if (lock < 0 || ::flock(lock, LOCK_EX) != 0) {
+        const int err = errno;
+        if (lock >= 0) ::close(lock);
+        throw common::Error(
+            "signing.523",
+            UserConfigDir() + "/development-key.lock: cannot lock (" + std::strerror(err) + ")");
+      }
+      try {
+        if (!fs::exists(key_)) {
           reports::WriteKeyFiles(reports::GenerateKey(), key_, key_ + ".pub");
           spdlog::info("development signing key generated: {} (public half {}.pub)", key_, key_);
-        } catch (const common::Error&) {
-          // Several first runs at once: another one made it meanwhile.
-          if (!fs::exists(key_)) throw;
         }
+      } catch (...) {
+        ::close(lock);
+        throw;
       }
+      ::close(lock);  // releases the lock
     } else {
       const fs::path key = fs::weakly_canonical(key_);
       const fs::path out = fs::weakly_canonical(o_.out_dir);

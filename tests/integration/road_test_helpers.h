@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,7 +39,10 @@ struct Result {
 };
 
 inline Result Sh(const std::string& cmd) {
-  const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + ".log";
+  // One log per call: tests run commands from several threads at once.
+  static std::atomic<int> calls{0};
+  const std::string log = ::testing::TempDir() + "/rt-cmd-" + std::to_string(::getpid()) + "-" +
+                          std::to_string(calls++) + ".log";
   const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
   std::stringstream ss;
   {
