@@ -395,6 +395,18 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("own", &sdk::TickInput::own)
       .def_readonly("contacts", &sdk::TickInput::contacts);
 
+  py::class_<sdk::HelmOrder>(m, "HelmOrder", "The vessel's order for one tick (compass deg, m/s).")
+      .def(py::init<double, double>(), "desired_heading_deg"_a, "desired_speed_mps"_a)
+      .def_readwrite("desired_heading_deg", &sdk::HelmOrder::desired_heading_deg)
+      .def_readwrite("desired_speed_mps", &sdk::HelmOrder::desired_speed_mps)
+      .def("__repr__", [](const sdk::HelmOrder& o) {
+        return "HelmOrder(desired_heading_deg=" + Fmt(o.desired_heading_deg) +
+               ", desired_speed_mps=" + Fmt(o.desired_speed_mps) + ")";
+      });
+}
+
+// roadtest.RiskAssessment: what on_risk_assessment returns (Rule 7).
+void BindRiskAssessment(py::module_& m) {
   py::class_<sdk::RiskAssessment>(
       m, "RiskAssessment",
       "Rule 7: the vessel's own assessment of one contact, returned from on_risk_assessment. "
@@ -425,15 +437,6 @@ void BindScenarioData(py::module_& m) {
         return "RiskAssessment(contact_id='" + a.contact_id +
                "', risk_of_collision=" + (a.risk_of_collision ? "True" : "False") + ", role='" +
                sdk::AssessedRoleName(a.role) + "')";
-      });
-
-  py::class_<sdk::HelmOrder>(m, "HelmOrder", "The vessel's order for one tick (compass deg, m/s).")
-      .def(py::init<double, double>(), "desired_heading_deg"_a, "desired_speed_mps"_a)
-      .def_readwrite("desired_heading_deg", &sdk::HelmOrder::desired_heading_deg)
-      .def_readwrite("desired_speed_mps", &sdk::HelmOrder::desired_speed_mps)
-      .def("__repr__", [](const sdk::HelmOrder& o) {
-        return "HelmOrder(desired_heading_deg=" + Fmt(o.desired_heading_deg) +
-               ", desired_speed_mps=" + Fmt(o.desired_speed_mps) + ")";
       });
 }
 
@@ -490,6 +493,7 @@ void BindVesselClass(py::module_& m) {
 void BindVessel(py::module_& m) {
   BindSetup(m);
   BindScenarioData(m);
+  BindRiskAssessment(m);
   BindVesselClass(m);
 }
 
