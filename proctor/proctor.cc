@@ -71,6 +71,17 @@ constexpr double kTickCountSlack = 1e-9;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+// A vessel's fault text as the outcome shows it: at most 240 characters,
+// control characters as spaces (it comes from the vessel, unchecked).
+std::string PrintableFault(const std::string& s) {
+  constexpr std::size_t kMax = 240;
+  std::string out = s.substr(0, kMax);
+  for (char& ch : out)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  if (s.size() > kMax) out += "...";
+  return out;
+}
+
 Clock::duration Wall(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -167,6 +178,7 @@ nlohmann::json ToJson(const SuiteOutcome& o) {
           {"session", o.session},
           {"suite", {{"name", o.suite_name}, {"source", o.suite_source}}},
           {"clock_mode", o.clock_mode},
+          {"clock_rate", o.clock_rate},
           {"vessel", vessel},
           {"scenarios", scen},
           {"complete", o.complete}};
@@ -320,6 +332,7 @@ class Proctor::ScenarioRun {
     a.state(st);
     a.clock_mode(o_.lockstep ? msg::CLOCK_MODE_LOCK_STEP : msg::CLOCK_MODE_REAL_TIME);
     a.tick_period_s(sc_.tick_s);
+    a.clock_rate(o_.lockstep ? 0.0 : o_.clock_rate);
     a.time_limit_s(sc_.time_limit_s);
     a.suite_name(suite_.name);
     a.suite_sha256(suite_.sha256);
@@ -517,6 +530,12 @@ class Proctor::ScenarioRun {
       Finish("inconclusive", p_.intrusion_);
       return TickResult::kEnded;
     }
+    if (!vut_fault_.empty()) {
+      events_.Write({{"event", "vessel_fault"}, {"tick", k}, {"reason", vut_fault_}});
+      spdlog::warn("scenario {}: the vessel abandoned it at tick {}: {}", sc_.id, k, vut_fault_);
+      Finish("inconclusive", "vessel abandoned the scenario: " + vut_fault_);
+      return TickResult::kEnded;
+    }
     if (self_reported_ && k == 0 && answered) PlaceContacts();
     TakeAssessments(k, t);  // after PlaceContacts: tick 0's reports name its contacts
     if (answered) {
@@ -625,20 +644,30 @@ class Proctor::ScenarioRun {
     return r;
   }
 
+  // Wall time of `ticks` ticks on the real-time clock (tick_s / clock_rate each).
+  Clock::duration WallTicks(double ticks) const { return Wall(ticks * sc_.tick_s / o_.clock_rate); }
+
   // Waits for the answer to tick k (lock-step) or for the next wall-clock
-  // tick (real time); true when tick k was answered.
+  // tick (real time); true when tick k was answered. On the real-time
+  // clock, tick 0 waits for its answer like a join (join_timeout_s), and the
+  // clock starts when it arrives: a vessel that sets up its autonomy on the
+  // Assignment (a MOOS-IvP community) is not counted unresponsive for that.
   bool AwaitAnswer(std::uint64_t k, double t) {
-    const auto deadline = o_.lockstep ? Clock::now() + Wall(o_.tick_timeout_s)
-                                      : run0_ + Wall(static_cast<double>(k + 1) * sc_.tick_s);
+    const bool first_real_time = !o_.lockstep && k == 0;
+    const auto deadline = o_.lockstep       ? Clock::now() + Wall(o_.tick_timeout_s)
+                          : first_real_time ? Clock::now() + Wall(o_.join_timeout_s)
+                                            : run0_ + WallTicks(static_cast<double>(k + 1));
     fdds::DataReader* reader = self_reported_ ? dds_.StateIn() : dds_.helm;
     bool answered = false;
     while (!p_.stop_) {
       answered |= self_reported_ ? TakeStates(k, t) : TakeHelmCommands(k);
-      if (answered && o_.lockstep) break;
+      if (answered && (o_.lockstep || first_real_time)) break;
       const auto now = Clock::now();
       if (now >= deadline) break;
       reader->wait_for_unread_message(DurationOf(std::min(kPollS, Seconds(deadline - now))));
     }
+    // Tick 1 is published now and due one wall tick later.
+    if (first_real_time) run0_ = Clock::now() - WallTicks(1.0);
     return answered;
   }
 
@@ -706,6 +735,8 @@ class Proctor::ScenarioRun {
       if (!FromBoundWriter(info, "helm commands")) continue;
       const HelmOrder order{common::Wrap360(cmd.desired_heading_deg()),
                             std::max(0.0, cmd.desired_speed_mps())};
+      if (!cmd.fault().empty() && cmd.tick() <= k && vut_fault_.empty())
+        vut_fault_ = PrintableFault(cmd.fault());
       if (cmd.tick() == k) {
         vut_order_ = order;
         answered = true;
@@ -913,6 +944,7 @@ class Proctor::ScenarioRun {
   SplitMix64 noise_{sc_.noise_seed};
   double r_end_ = 0.0;
   std::uint64_t consecutive_missed_ = 0;
+  std::string vut_fault_;  // the vessel's own reason to abandon the scenario (HelmCommand.fault)
   Clock::time_point run0_;
   std::string end_reason_ = "time limit";
 };
@@ -964,6 +996,7 @@ SuiteOutcome Proctor::Run(const Suite& suite,
   out.suite_name = suite.name;
   out.suite_source = suite.source;
   out.clock_mode = options_.lockstep ? "lock-step" : "real-time";
+  out.clock_rate = options_.lockstep ? 0.0 : options_.clock_rate;
   for (std::size_t i = 0; i < suite.scenarios.size() && !stop_; ++i) {
     common::SetLogScenario(suite.scenarios[i].id);
     out.scenarios.push_back(ScenarioRun(*this, suite, i, &out).Run());

@@ -34,6 +34,10 @@ namespace roadtest::proctor {
 struct ProctorOptions {
   std::string session = "roadtest";
   bool lockstep = true;  ///< false: real time, ticks paced by the wall clock
+  /// Real time only: simulated seconds per wall-clock second (finite, > 0).
+  /// 1 is real time; 10 a paced clock ten times faster, for autonomy stacks
+  /// that run on the wall clock with a time warp (MOOS-IvP's MOOSTimeWarp).
+  double clock_rate = 1.0;
   int domain_id = 0;
   idl::NetworkOptions network;   ///< transport and discovery; loopback by default
   double join_timeout_s = 30.0;  ///< wall time to wait for the VUT's Join per scenario
@@ -100,6 +104,7 @@ struct ScenarioOutcome {
 
 struct SuiteOutcome {
   std::string session, suite_name, suite_source, clock_mode;
+  double clock_rate = 0.0;  ///< real time: simulated s per wall s; 0 in lock-step
   std::optional<VesselIdentity> vessel;
   std::vector<ScenarioOutcome> scenarios;
   /// false while the suite runs (outcome.json is rewritten after each

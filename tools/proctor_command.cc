@@ -37,7 +37,10 @@ int RunProctor(const ProctorCommandOptions& o, std::ostream& out, std::ostream& 
     std::signal(SIGTERM, OnSignal);
     out << "roadtest proctor: suite " << suite.name << " (" << suite.scenarios.size()
         << " scenarios), session " << po.session << ", "
-        << (po.lockstep ? "lock-step" : "real-time") << std::endl;
+        << (po.lockstep            ? std::string("lock-step")
+            : po.clock_rate == 1.0 ? std::string("real-time")
+                                   : "real-time paced x" + common::FormatNumber(po.clock_rate))
+        << std::endl;
     std::size_t n = 0;
     const proctor::SuiteOutcome outcome = p.Run(
         suite,

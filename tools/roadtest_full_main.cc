@@ -6,6 +6,8 @@
 // function below; the commands themselves live in tools/*_command.h.
 #include <sys/stat.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -82,6 +84,26 @@ void AddLogFlags(CLI::App* cmd, LogFlags* log, const std::string& default_file) 
                   "Log file besides the console (default " + default_file + "; '' for none)");
 }
 
+// --rate R (with --realtime): a paced clock, R simulated seconds per wall
+// second; for vessels whose autonomy runs on the wall clock with a time
+// warp (docs/vessel-sdk.md, "MOOS-IvP vessels").
+void AddClockRate(CLI::App* c, double* rate, CLI::Option* realtime) {
+  c->add_option("--rate", *rate,
+                "With --realtime: simulated seconds per wall-clock second (a paced clock; "
+                "1 = real time)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(s.c_str(), &end);
+            if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 || v > 1e6)
+              return "--rate must be a finite number in (0, 1e6], got '" + s + "'";
+            return "";
+          },
+          "RATE"))
+      ->needs(realtime);
+}
+
 CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr, NetworkFlags* net) {
   CLI::App* c =
       app.add_subcommand("proctor", "Run a scenario suite against the vessel under test over DDS");
@@ -94,7 +116,9 @@ CLI::App* AddProctor(CLI::App& app, roadtest::tools::ProctorCommandOptions* pr, 
   static bool lockstep = false;  // the default; the flag only excludes --realtime
   auto* lock =
       c->add_flag("--lockstep", lockstep, "Next tick only after the vessel answered (default)");
-  c->add_flag("--realtime", pr->realtime, "Ticks paced by the wall clock")->excludes(lock);
+  auto* rt =
+      c->add_flag("--realtime", pr->realtime, "Ticks paced by the wall clock")->excludes(lock);
+  AddClockRate(c, &pr->proctor.clock_rate, rt);
   c->add_option("--out", pr->proctor.out_dir, "Output folder (tracks, events, outcome.json)")
       ->capture_default_str();
   c->add_option("--domain", pr->proctor.domain_id, "DDS domain id")->capture_default_str();
@@ -173,7 +197,8 @@ CLI::App* AddRun(CLI::App& app, roadtest::tools::RunOptions* ro, NetworkFlags* n
   c->add_option("--session", ro->session, "Session name (default run-<pid>)");
   c->add_option("--domain", ro->domain_id,
                 "DDS domain id (default ROADTEST_DOMAIN or from the pid)");
-  c->add_flag("--realtime", ro->realtime, "Real-time clock instead of lock-step");
+  auto* rt = c->add_flag("--realtime", ro->realtime, "Real-time clock instead of lock-step");
+  AddClockRate(c, &ro->clock_rate, rt);
   c->add_option("--progress-s", ro->progress_s,
                 "While a scenario runs, print its progress and ETA this often (wall time)")
       ->capture_default_str()

@@ -377,7 +377,8 @@ class RoadTest {
                                      "1",
                                      "--log-level",
                                      o_.log.level};
-    if (o_.realtime) args.push_back("--realtime");
+    if (o_.realtime)
+      args.insert(args.end(), {"--realtime", "--rate", common::FormatExact(o_.clock_rate)});
     args.insert(args.end(), {"--progress-s", std::to_string(o_.progress_s)});
     for (auto& a : SecurityArgs(idl::Party::kProctor)) args.push_back(a);
     for (auto& a : NetworkArgs(idl::Party::kProctor)) args.push_back(a);

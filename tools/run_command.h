@@ -29,6 +29,7 @@ struct RunOptions {
   std::string session;   ///< empty: "run-<pid>"
   int domain_id = -1;    ///< -1: ROADTEST_DOMAIN or derived from the pid
   bool realtime = false;
+  double clock_rate = 1.0;  ///< --rate: with realtime, simulated s per wall s
   double progress_s = 5.0;  ///< the proctor's --progress-s: a progress line this often, s
   double join_timeout_s = 30.0;
   double tick_timeout_s = 5.0;

@@ -533,6 +533,37 @@ TEST(RoadTest, RealTimeClockIsPacedByTheWallClock) {
   EXPECT_GE(lines, 2u) << r.output;
 }
 
+TEST(RoadTest, APacedClockRunsRateTimesFasterThanRealTime) {
+  // The same 4 s scenario with --rate 8: ticks 1..8 each wait 0.5 / 8 s, so
+  // the ticking takes at least 0.5 s of wall time, and far less than the
+  // 4 s of real time. Tick 0 waits for its answer before the clock starts.
+  const std::string out = OutDir("paced");
+  const Result r = RunRoadTest("tests/data/integration/realtime-short.json", "", out,
+                               "--realtime --rate 8 --join-timeout-s 20");
+  ASSERT_NE(r.exit_code, 2) << r.output;
+  const json o = ReadJson(out + "/proctor/outcome.json");
+  EXPECT_EQ(o["clock_mode"], "real-time");
+  EXPECT_EQ(o["clock_rate"].get<double>(), 8.0);
+  ASSERT_EQ(o["scenarios"].size(), 1u);
+  EXPECT_EQ(o["scenarios"][0]["status"], "completed");
+  EXPECT_EQ(o["scenarios"][0]["ticks"].get<int>(), 9);
+  EXPECT_EQ(o["scenarios"][0]["missed_ticks"].get<int>(), 0);
+  // The proctor's wall time includes the vessel's join; the pacing alone
+  // is 8 x 0.0625 s.
+  EXPECT_GE(o["scenarios"][0]["wall_time_s"].get<double>(), 0.5);
+  // --rate needs --realtime, and must be a positive finite number.
+  const Result bad =
+      RunRoadTest("tests/data/integration/realtime-short.json", "", OutDir("paced2"), "--rate 8");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--rate requires --realtime"), std::string::npos) << bad.output;
+  const Result nan = RunRoadTest("tests/data/integration/realtime-short.json", "", OutDir("paced3"),
+                                 "--realtime --rate nan");
+  EXPECT_EQ(nan.exit_code, 2) << nan.output;
+  EXPECT_NE(nan.output.find("--rate must be a finite number in (0, 1e6], got 'nan'"),
+            std::string::npos)
+      << nan.output;
+}
+
 TEST(RoadTest, HeadOnWithCurrentRecordsCourseOverGroundApartFromHeading) {
   const std::string out = OutDir("current");
   const Result r = RunRoadTest("scenarios/headon-current.json", "", out);

@@ -219,8 +219,9 @@ TEST(Ros2Wire, HelmCommandBytesAreIdenticalAndSizedByHand) {
   EXPECT_EQ(ba, bb);
   // 4 encapsulation + CDR body (offsets from the body's start):
   //   "s1": 4 length + 3 = 7; pad to 8; "sc": 4 + 3 -> 15; pad to 16; "v": 4 + 2 -> 22;
-  //   uint64 tick: pad to 24, -> 32; two float64 -> 48. 4 + 48 = 52.
-  EXPECT_EQ(ba.size(), 52u);
+  //   uint64 tick: pad to 24, -> 32; two float64 -> 48; fault "": 4 length + 1 -> 53.
+  //   4 + 53 = 57.
+  EXPECT_EQ(ba.size(), 57u);
   ASSERT_GE(ba.size(), 4u);
   EXPECT_EQ(ba[1], 0x01);  // CDR_LE encapsulation {0x00, 0x01}
   EXPECT_EQ(Key<rt::HelmCommandPubSubType>(a), Key<ros::HelmCommand_PubSubType>(b));

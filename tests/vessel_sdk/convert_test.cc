@@ -279,6 +279,7 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
   EXPECT_EQ(got.scenario_count, 5u);
   EXPECT_EQ(got.clock_mode, ClockMode::kRealTime);
   EXPECT_EQ(got.tick_period_s, 0.5);
+  EXPECT_EQ(got.clock_rate, 1.0);  // no rate announced (an older proctor): real time
   EXPECT_EQ(got.time_limit_s, 600.0);
   EXPECT_EQ(got.start.x_m, -100.0);
   EXPECT_EQ(got.start.y_m, 20.0);
@@ -289,6 +290,18 @@ TEST(Convert, AssignmentTakesRouteFromTheSampleAndClockFromTheAnnounce) {
   EXPECT_EQ(got.waypoints[1].y_m, 2.0);
   EXPECT_EQ(got.cruise_speed_mps, 4.0);
   EXPECT_EQ(got.truth_mode, TruthMode::kSelfReported);
+}
+
+TEST(Convert, ThePacedClockRateReachesTheAssignmentAndLockStepHasNone) {
+  msg::Assignment m;
+  m.scenario_id("x");
+  msg::SessionAnnounce a;
+  a.clock_mode(msg::CLOCK_MODE_REAL_TIME);
+  a.clock_rate(20.0);  // `roadtest run --realtime --rate 20`
+  EXPECT_EQ(internal::ToAssignment(m, a).clock_rate, 20.0);
+  a.clock_mode(msg::CLOCK_MODE_LOCK_STEP);
+  a.clock_rate(0.0);
+  EXPECT_EQ(internal::ToAssignment(m, a).clock_rate, 0.0);
 }
 
 TEST(Convert, PerceptionBecomesTickInput) {
@@ -401,6 +414,23 @@ TEST(Convert, HelmCommandWrapsTheHeadingAndAnswersTheTick) {
   EXPECT_EQ(cmd.tick(), 12u);
   EXPECT_EQ(cmd.desired_heading_deg(), 350.0);
   EXPECT_EQ(cmd.desired_speed_mps(), 2.5);
+  EXPECT_EQ(cmd.fault(), "");
+}
+
+TEST(Convert, AnAbandonReasonIsSentAsTheFaultUpTo240Characters) {
+  msg::HelmCommand cmd;
+  HelmOrder order{90.0, 1.0, "MOOSDB was killed by signal 9 (Killed)"};
+  ASSERT_TRUE(internal::ToHelmCommand(order, GoodIdentity(), Tick12(), &cmd).ok());
+  EXPECT_EQ(cmd.fault(), "MOOSDB was killed by signal 9 (Killed)");
+  EXPECT_EQ(cmd.desired_heading_deg(), 90.0);  // the order still counts for the tick
+  order.abandon_reason = std::string(240, 'x');
+  EXPECT_TRUE(internal::ToHelmCommand(order, GoodIdentity(), Tick12(), &cmd).ok());
+  order.abandon_reason = std::string(241, 'x');
+  const Status st = internal::ToHelmCommand(order, GoodIdentity(), Tick12(), &cmd);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(st.message(),
+            "[roadtest.sdk.107] Handler::OnTick for tick 12 of scenario 'x' returned an "
+            "abandon_reason of 241 characters, which must be at most 240");
 }
 
 TEST(Convert, InvalidHelmOrdersAreNamed) {

@@ -184,6 +184,9 @@ Assignment ToAssignment(const msg::Assignment& assignment, const msg::SessionAnn
   a.clock_mode = announce.clock_mode() == msg::CLOCK_MODE_REAL_TIME ? ClockMode::kRealTime
                                                                     : ClockMode::kLockStep;
   a.tick_period_s = announce.tick_period_s();
+  // A proctor from before the paced clock announces no rate: real time.
+  if (a.clock_mode == ClockMode::kRealTime)
+    a.clock_rate = announce.clock_rate() > 0.0 ? announce.clock_rate() : 1.0;
   a.time_limit_s = announce.time_limit_s();
   const msg::Pose& p = assignment.start_pose();
   a.start = Pose{p.x_m(), p.y_m(), p.heading_deg(), p.speed_mps()};
@@ -244,6 +247,8 @@ std::string TickName(const TickInput& input) {
 namespace {
 
 // "Handler::OnTick for tick 3 of scenario 'x' returned desired_speed_mps = -1, which must be ..."
+constexpr std::size_t kMaxAbandonReason = 240;  // HelmOrder::abandon_reason, vessel_sdk.h
+
 Status BadAnswer(const char* callback, const TickInput& input, const char* field, double value,
                  const char* rule) {
   return Invalid("sdk.107", std::string("Handler::") + callback + " for " + TickName(input) +
@@ -268,6 +273,13 @@ Status ToHelmCommand(const HelmOrder& order, const VesselIdentity& identity, con
   out->tick(input.tick);
   out->desired_heading_deg(common::Wrap360(order.desired_heading_deg));
   out->desired_speed_mps(order.desired_speed_mps);
+  if (order.abandon_reason.size() > kMaxAbandonReason) {
+    return Invalid("sdk.107",
+                   "Handler::OnTick for " + TickName(input) + " returned an abandon_reason of " +
+                       std::to_string(order.abandon_reason.size()) +
+                       " characters, which must be at most " + std::to_string(kMaxAbandonReason));
+  }
+  out->fault(order.abandon_reason);
   return Status();
 }
 

@@ -6,3 +6,4 @@ string vessel_id             # the key
 uint64 tick                  # the ClockTick.tick / Perception.tick this command answers
 float64 desired_heading_deg  # compass, [0, 360)
 float64 desired_speed_mps    # >= 0
+string fault                 # non-empty: the vessel abandons the scenario for this reason

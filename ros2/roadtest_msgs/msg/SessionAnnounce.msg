@@ -27,3 +27,4 @@ string outcome           # FINISHED only: "completed" | "inconclusive"
 string outcome_reason    # FINISHED only
 int64 last_tick          # FINISHED only: last tick whose TruthFrame was published, -1 none
 float64 visibility_m     # the scenario's visibility (Rule 19 beyond it); 0 = not restricted
+float64 clock_rate       # real time: simulated s per wall-clock s (1 real time, 10 paced); 0 in lock-step

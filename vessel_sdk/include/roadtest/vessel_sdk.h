@@ -190,8 +190,12 @@ struct Assignment {
   std::uint32_t scenario_count = 1;  ///< scenarios in the session, >= 1
   ClockMode clock_mode = ClockMode::kLockStep;
   double tick_period_s = 0.0;  ///< simulated seconds per tick
-  double time_limit_s = 0.0;   ///< the scenario ends at t_s >= time_limit_s at the latest
-  Pose start;                  ///< the vessel's pose at t_s = 0
+  /// kRealTime: simulated seconds per wall-clock second (1 = real time; 10 =
+  /// a paced clock ten times faster, `roadtest run --realtime --rate 10`), the
+  /// time warp an autonomy on the wall clock must run at. 0 in kLockStep.
+  double clock_rate = 0.0;
+  double time_limit_s = 0.0;  ///< the scenario ends at t_s >= time_limit_s at the latest
+  Pose start;                 ///< the vessel's pose at t_s = 0
   /// Route to follow when no encounter demands otherwise, in order of visit;
   /// empty = hold the start heading.
   std::vector<Waypoint> waypoints;
@@ -282,6 +286,12 @@ struct TickInput {
 struct HelmOrder {
   double desired_heading_deg = 0.0;  ///< compass; any finite value, sent wrapped to [0, 360)
   double desired_speed_mps = 0.0;    ///< finite, >= 0
+  /// Non-empty: the vessel cannot go on with this scenario (its autonomy
+  /// failed: a process died, the helm went quiet) and says why, in at most
+  /// 240 characters. The proctor ends the scenario INCONCLUSIVE with
+  /// "vessel abandoned the scenario: <reason>" and moves on to the next one;
+  /// the heading and speed still count for this tick.
+  std::string abandon_reason;
 };
 
 /// The role the vessel says it takes toward a contact (COLREGS Rule 7
