@@ -90,6 +90,10 @@ option(ROADTEST_BUILD_PYTHON "Build the Python module when pybind11 is found" ON
 if(ROADTEST_BUILD_PYTHON)
   add_subdirectory(vessel_sdk/python)
 endif()
+# The MOOS-IvP bridge: its mission handling always, the bridge executable
+# when ROADTEST_MOOS_DIR names a MOOS-IvP build (scripts/build-moos).
+set(ROADTEST_MOOS_DIR "" CACHE PATH "A MOOS-IvP build made by scripts/build-moos (empty: no bridge)")
+add_subdirectory(vessel_sdk/moos)
 
 # The data the CLI ships (profiles, suites), copied into the build tree in
 # the layout of an install (build/share/roadtest/), so that build/bin/roadtest

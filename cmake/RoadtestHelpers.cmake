@@ -75,7 +75,13 @@ function(roadtest_executable)
 endfunction()
 
 function(roadtest_test)
-  cmake_parse_arguments(RT "" "NAME" "SRCS;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(RT "" "NAME;TIMEOUT;COST" "SRCS;DEPS;LABELS" ${ARGN})
+  if(NOT RT_TIMEOUT)
+    set(RT_TIMEOUT 300)
+  endif()
+  if(NOT RT_COST)
+    set(RT_COST 0)
+  endif()
   add_executable(${RT_NAME} ${RT_SRCS})
   _roadtest_shape(${RT_NAME})
   target_include_directories(${RT_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -87,7 +93,7 @@ function(roadtest_test)
   endforeach()
   gtest_discover_tests(${RT_NAME} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${RT_LABELS}" ENVIRONMENT "ROADTEST_BIN=${PROJECT_BINARY_DIR}/bin"
-               TIMEOUT 300)
+               TIMEOUT ${RT_TIMEOUT} COST ${RT_COST})
 endfunction()
 
 # roadtest_embed(OUTPUT file.cc NAMESPACE ns ENTRIES var1 path1 var2 path2 ...)

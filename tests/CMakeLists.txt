@@ -94,6 +94,9 @@ roadtest_test(NAME vessel_client_test SRCS vessel_sdk/vessel_client_test.cc
 roadtest_test(NAME reference_vessel_test SRCS vessel_sdk/reference_vessel_test.cc
   DEPS roadtest::idl LABELS integration)
 add_dependencies(reference_vessel_test roadtest-reference-vessel)
+# The MOOS-IvP bridge's mission files and processes (no MOOS needed).
+roadtest_test(NAME moos_mission_test SRCS vessel_sdk/moos_mission_test.cc
+  DEPS roadtest::moos_mission LABELS unit)
 
 # An install is the product: cmake --install to a temporary prefix, then an
 # evaluation, two programs built with find_package(roadtest COMPONENTS ...)
@@ -155,6 +158,19 @@ add_dependencies(trust_test roadtest roadtest-reference-vessel)
 roadtest_test(NAME road_test_shm_test SRCS integration/road_test_shm_test.cc
   DEPS nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(road_test_shm_test roadtest roadtest-reference-vessel)
+
+# A MOOS-IvP vessel (MOOSDB, pHelmIvP with BHV_AvdColregsV22, pContactMgrV20)
+# through roadtest-moos-bridge on the paced clock: the canonical suite, and
+# its faults. Built when ROADTEST_MOOS_DIR names a MOOS-IvP build
+# (scripts/build-moos; scripts/test passes it). The suite takes minutes of
+# wall time but little CPU, so it is scheduled first (COST).
+if(ROADTEST_MOOS_FOUND)
+  roadtest_test(NAME moos_bridge_test SRCS integration/moos_bridge_test.cc
+    DEPS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 900 COST 100000)
+  add_dependencies(moos_bridge_test roadtest roadtest-moos-bridge)
+  target_compile_definitions(moos_bridge_test PRIVATE
+    ROADTEST_MOOS_BIN_DIR="${ROADTEST_MOOS_BIN_DIR}")
+endif()
 
 # Several road tests on one domain at once (four concurrent `roadtest run`s).
 roadtest_test(NAME shared_domain_test SRCS integration/shared_domain_test.cc

@@ -1,0 +1,211 @@
+// roadtest-moos-bridge: a MOOS-IvP vessel (pHelmIvP and the apps of a
+// mission file) takes the road test as the vessel under test, through the
+// vessel SDK (docs/vessel-sdk.md, "MOOS-IvP vessels"). Exit codes:
+//   0    the session finished
+//   1    the session failed (the Status is logged)
+//   2    usage error, or a mission file the bridge cannot use
+//   128+N stopped by signal N (SIGINT, SIGTERM)
+//
+// This executable links MOOS-IvP (GPLv3 / LGPLv3, ../shared/vendor/moos-ivp);
+// nothing else in roadtest does.
+#include <pthread.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "common/error.h"
+#include "common/log.h"
+#include "roadtest/vessel_sdk.h"
+#include "vessel_sdk/moos/moos_bridge.h"
+
+namespace {
+
+namespace sdk = roadtest::vessel_sdk;
+namespace moos = roadtest::vessel_sdk::moos;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitSignalBase = 128;
+constexpr timespec kSignalPoll{0, 200'000'000};  // 0.2 s
+
+struct Options {
+  std::string mission;
+  std::string moos_bin = ROADTEST_MOOS_BIN_DIR;  // the MOOS-IvP build CMake found
+  std::string work_dir;
+  int moos_port = 0;
+  double startup_timeout_s = 30.0;
+  std::string session;
+  std::optional<int> domain;
+  std::optional<std::string> network_name;
+  double join_timeout_s = 60.0;
+  sdk::VesselIdentity identity;
+  std::string log_level = "info";
+  std::string log_file;
+};
+
+void DeclareOptions(CLI::App* app, Options* o) {
+  app->set_version_flag("--version", std::string(ROADTEST_VERSION));
+  app->add_option("--mission", o->mission,
+                  "MOOS mission file (plain, after nsplug) whose ANTLER block names the apps: "
+                  "pHelmIvP and its contact manager; vessel_sdk/moos/mission/roadtest.moos is one")
+      ->required();
+  app->add_option("--moos-bin", o->moos_bin, "Folder of MOOSDB, pHelmIvP, ... (empty: PATH)")
+      ->capture_default_str();
+  app->add_option("--work-dir", o->work_dir,
+                  "Folder for each scenario's mission copy and app logs (default: a new folder "
+                  "under $TMPDIR)");
+  app->add_option("--moos-port", o->moos_port,
+                  "The community's ServerPort (0: a free port for each scenario)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  app->add_option("--startup-timeout-s", o->startup_timeout_s,
+                  "Wall time for MOOSDB and pHelmIvP to come up in each scenario")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app->add_option("--session", o->session, "Session id (default ROADTEST_SESSION)");
+  app->add_option("--domain", o->domain, "DDS domain id (default ROADTEST_DOMAIN, else 0)");
+  app->add_option("--network", o->network_name, "loopback | default | udp | shm")
+      ->check(CLI::IsMember({"loopback", "default", "udp", "shm"}));
+  app->add_option("--join-timeout", o->join_timeout_s, "Seconds to wait for the proctor")
+      ->capture_default_str();
+  sdk::VesselIdentity& id = o->identity;
+  id.vessel_id = "moos-ivp";
+  id.vendor = "MOOS-IvP";
+  id.vessel_name = "pHelmIvP through roadtest-moos-bridge";
+  id.length_m = 4.0;
+  id.max_speed_mps = 5.0;
+  id.max_turn_rate_dps = 20.0;
+  app->add_option("--vessel-id", id.vessel_id, "This vessel's id")->capture_default_str();
+  app->add_option("--vessel-name", id.vessel_name, "Shown in the dossier")->capture_default_str();
+  app->add_option("--vessel-type", id.vessel_type, "usv, cargo, ...")->capture_default_str();
+  app->add_option("--length-m", id.length_m, "Overall length, m")->capture_default_str();
+  app->add_option("--max-speed-mps", id.max_speed_mps, "m/s")->capture_default_str();
+  app->add_option("--max-turn-rate-dps", id.max_turn_rate_dps, "deg/s")->capture_default_str();
+  app->add_option("--log-level", o->log_level, "trace | debug | info | warn | error | off")
+      ->capture_default_str();
+  app->add_option("--log-file", o->log_file, "Log file besides the console");
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"roadtest-moos-bridge: a MOOS-IvP vessel (pHelmIvP) takes the road test"};
+  Options o;
+  DeclareOptions(&app, &o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    roadtest::common::SetUpLogging({.component = "moos-bridge",
+                                    .level = o.log_level,
+                                    .file = o.log_file,
+                                    .session = o.session});
+  } catch (const roadtest::common::Error& e) {
+    std::cerr << "roadtest-moos-bridge: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  std::unique_ptr<moos::MoosBridge> bridge;
+  try {
+    moos::Mission mission = moos::LoadMission(o.mission);
+    if (o.work_dir.empty()) {
+      const char* tmp = getenv("TMPDIR");
+      std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/roadtest-moos-XXXXXX";
+      if (!mkdtemp(templ.data()))
+        throw roadtest::common::Error("moos.102", templ + ": cannot create the work folder");
+      o.work_dir = templ;
+    }
+    o.work_dir = std::filesystem::absolute(o.work_dir).string();
+    spdlog::info("mission {}: apps {}; work folder {}", o.mission, fmt::join(mission.apps, ", "),
+                 o.work_dir);
+    bridge = std::make_unique<moos::MoosBridge>(
+        moos::BridgeOptions{.moos_bin = o.moos_bin,
+                            .work_dir = o.work_dir,
+                            .moos_port = o.moos_port,
+                            .startup_timeout_s = o.startup_timeout_s},
+        std::move(mission));
+  } catch (const roadtest::common::Error& e) {
+    spdlog::error("{}", e.what());
+    return kExitUsage;
+  }
+
+  o.identity.session = o.session;
+  o.identity.software_version = ROADTEST_VERSION;
+  sdk::ClientOptions options;
+  options.domain_id = o.domain;
+  options.join_timeout_s = o.join_timeout_s;
+  if (o.network_name) {
+    sdk::Network network = sdk::Network::kLoopback;
+    if (sdk::Status st = sdk::ParseNetwork(*o.network_name, &network); !st.ok()) {
+      spdlog::error("{}", st.ToString());
+      return kExitUsage;
+    }
+    options.network = network;
+  }
+  // SIGINT / SIGTERM go to a watcher thread that calls Stop() (not
+  // async-signal-safe); blocked before any thread starts.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // MOOS writes to a closed MOOSDB socket when a community dies.
+  signal(SIGPIPE, SIG_IGN);
+
+  std::unique_ptr<sdk::VesselClient> client;
+  if (sdk::Status st = sdk::VesselClient::Create(o.identity, options, &client); !st.ok()) {
+    spdlog::error("{}", st.ToString());
+    return st.code() == sdk::StatusCode::kInvalidArgument ? kExitUsage : kExitFailed;
+  }
+  std::atomic<bool> done{false};
+  std::atomic<int> stopped_by{0};
+  std::thread watcher([&] {
+    while (!done.load()) {
+      const int sig = sigtimedwait(&signals, nullptr, &kSignalPoll);
+      if (sig > 0) {
+        stopped_by.store(sig);
+        client->Stop();
+        return;
+      }
+    }
+  });
+  const sdk::Status st = client->Run(*bridge);
+  done.store(true);
+  watcher.join();
+  bridge.reset();  // stops the last community
+  if (stopped_by.load() != 0 && st.code() == sdk::StatusCode::kCancelled) {
+    spdlog::warn("stopped by signal {}", stopped_by.load());
+    return kExitSignalBase + stopped_by.load();
+  }
+  if (!st.ok()) {
+    spdlog::error("{}", st.ToString());
+    return kExitFailed;
+  }
+  spdlog::info("session finished");
+  roadtest::common::FlushLogs();
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {  // a bug or exhausted memory: say so, never abort
+    std::cerr << "roadtest-moos-bridge: internal error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}

@@ -1,0 +1,147 @@
+#include "vessel_sdk/moos/mission.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/number_format.h"
+
+namespace roadtest::vessel_sdk::moos {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// A line without its // comment, trimmed.
+std::string Content(const std::string& line) {
+  const auto c = line.find("//");
+  return Trim(c == std::string::npos ? line : line.substr(0, c));
+}
+
+// "Key = value" -> {lower-case key, value}; {"", ""} when the line has no '='.
+std::pair<std::string, std::string> KeyValue(const std::string& content) {
+  const auto eq = content.find('=');
+  if (eq == std::string::npos) return {"", ""};
+  return {Lower(Trim(content.substr(0, eq))), Trim(content.substr(eq + 1))};
+}
+
+[[noreturn]] void Fail(const std::string& path, std::size_t line, const std::string& what) {
+  throw common::Error("moos.101", path + ":" + std::to_string(line) + ": " + what);
+}
+
+// Lines "key = value" that set a global (outside every block): the
+// replacement for `key` (lower case) is written instead.
+bool IsGlobal(const std::string& content, const char* key) {
+  return KeyValue(content).first == key;
+}
+
+}  // namespace
+
+Mission ParseMission(const std::string& text, const std::string& path) {
+  Mission m;
+  m.path = path;
+  m.text = text;
+  std::istringstream in(text);
+  std::string raw;
+  std::size_t n = 0;
+  std::string block;           // the ProcessConfig being read, lower case; "" outside
+  std::size_t block_line = 0;  // where it began
+  bool pending_block = false;  // "ProcessConfig = X" seen, its "{" not yet
+  bool antler_seen = false;
+  while (std::getline(in, raw)) {
+    ++n;
+    const std::string line = Content(raw);
+    if (line.empty()) continue;
+    if (line.find("$(") != std::string::npos)
+      Fail(path, n, "'" + line + "' has an nsplug macro; give the bridge the expanded file");
+    if (line.rfind("#include", 0) == 0)
+      Fail(path, n, "'" + line + "' is an #include; give the bridge the expanded file");
+    if (line[0] == '#') continue;  // #define and the like of nsplug: not for MOOS
+    if (pending_block) {
+      if (line != "{") Fail(path, n, "expected '{' after ProcessConfig, found '" + line + "'");
+      pending_block = false;
+      continue;
+    }
+    const auto [key, value] = KeyValue(line);
+    if (block.empty()) {
+      if (key == "processconfig") {
+        block = Lower(value);
+        block_line = n;
+        pending_block = true;
+        if (block == "antler") antler_seen = true;
+      } else if (key == "serverhost") {
+        m.server_host = value;
+      } else if (key == "serverport") {
+        int port = 0;
+        const auto r = std::from_chars(value.data(), value.data() + value.size(), port);
+        if (r.ec != std::errc() || r.ptr != value.data() + value.size() || port < 1 || port > 65535)
+          Fail(path, n, "ServerPort = '" + value + "' must be a port number 1..65535");
+        m.server_port = port;
+      }
+      continue;
+    }
+    if (line == "}") {
+      block.clear();
+      continue;
+    }
+    if (block == "antler" && key == "run") {
+      // Run = pHelmIvP @ NewConsole = false [~ alias]
+      std::string app = Trim(value.substr(0, value.find('@')));
+      if (app.empty()) Fail(path, n, "'" + line + "' names no app to run");
+      if (app != "MOOSDB" && app != kBridgeAppName) m.apps.push_back(app);
+    } else if (block == kBridgeAppName && !key.empty()) {
+      m.bridge_config[key] = value;
+    }
+  }
+  if (pending_block || !block.empty())
+    Fail(path, block_line, "ProcessConfig = " + block + " has no closing '}'");
+  if (!antler_seen) Fail(path, n, "no ProcessConfig = ANTLER block: which apps make the vessel?");
+  if (std::find(m.apps.begin(), m.apps.end(), "pHelmIvP") == m.apps.end())
+    Fail(path, n, "the ANTLER block runs no pHelmIvP: the bridge answers with its DESIRED_*");
+  return m;
+}
+
+Mission LoadMission(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw common::Error("moos.101", path + ": cannot read the mission file");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return ParseMission(s.str(), path);
+}
+
+std::string Mission::WithOverrides(const MissionOverrides& o) const {
+  std::ostringstream out;
+  out << "// written by " << kBridgeAppName << " from " << path << " for one scenario\n";
+  out << "MOOSTimeWarp = " << common::FormatExact(o.time_warp) << "\n";
+  if (o.server_port > 0) out << "ServerPort = " << o.server_port << "\n";
+  std::istringstream in(text);
+  std::string raw;
+  int depth = 0;
+  while (std::getline(in, raw)) {
+    const std::string line = Content(raw);
+    if (line == "{") ++depth;
+    if (line == "}") --depth;
+    if (depth == 0 &&
+        (IsGlobal(line, "moostimewarp") || (o.server_port > 0 && IsGlobal(line, "serverport")))) {
+      out << "// " << raw << "\n";
+      continue;
+    }
+    out << raw << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace roadtest::vessel_sdk::moos

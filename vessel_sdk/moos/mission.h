@@ -1,0 +1,55 @@
+// A MOOS mission file (.moos) as the MOOS-IvP bridge uses it: which apps its
+// ANTLER block launches, the settings of one ProcessConfig block, and a copy
+// with the time warp and server port of one road-test scenario. Plain text
+// handling, no MOOS code: this part builds and is tested without MOOS-IvP.
+//
+// The file must be plain MOOS (after nsplug): `$(MACRO)` and `#include` are
+// not expanded; the error names the line.
+//
+// Example:
+//   Mission m = LoadMission("vessel_sdk/moos/mission/roadtest.moos");
+//   m.apps;                              // {"pHelmIvP", "pContactMgrV20"}
+//   std::string text = m.WithOverrides({.time_warp = 20, .server_port = 9123});
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace roadtest::vessel_sdk::moos {
+
+/// The bridge's own name: its ProcessConfig block, and the ANTLER entry it
+/// skips (it is already running).
+inline constexpr const char* kBridgeAppName = "roadtest-moos-bridge";
+
+struct MissionOverrides {
+  double time_warp = 1.0;  ///< MOOSTimeWarp: simulated s per wall s, > 0
+  int server_port = 0;     ///< ServerPort; 0 keeps the file's
+};
+
+struct Mission {
+  std::string path;  ///< as loaded
+  std::string text;  ///< the whole file
+  std::string server_host = "localhost";
+  int server_port = 9000;
+  /// The apps the ANTLER block runs, in order, without MOOSDB and the bridge
+  /// (the bridge starts MOOSDB itself, first).
+  std::vector<std::string> apps;
+  /// ProcessConfig = roadtest-moos-bridge: key (lower case) -> value.
+  std::map<std::string, std::string> bridge_config;
+
+  /// The file with MOOSTimeWarp and ServerPort replaced (or added at the
+  /// top), every other line unchanged.
+  std::string WithOverrides(const MissionOverrides& o) const;
+};
+
+/// Reads and checks `path`. Throws common::Error [roadtest.moos.101] naming
+/// the file, the line and the value: unreadable, an unexpanded macro or
+/// #include, a ServerPort that is not 1..65535, a block without its closing
+/// brace, or no ANTLER block with a pHelmIvP.
+Mission LoadMission(const std::string& path);
+
+/// Parses `text` as LoadMission does (`path` only names it in errors).
+Mission ParseMission(const std::string& text, const std::string& path);
+
+}  // namespace roadtest::vessel_sdk::moos

@@ -1,0 +1,103 @@
+// roadtest-moos-bridge's vessel: a vessel SDK Handler that runs one MOOS-IvP
+// community per scenario (MOOSDB and the apps of the mission's ANTLER block,
+// pHelmIvP among them) and connects the road test to it through a MOOS
+// client (docs/vessel-sdk.md, "MOOS-IvP vessels"):
+//
+//   OnAssignment  starts the community with MOOSTimeWarp = the proctor's
+//                 clock rate, posts the start state, waits for pHelmIvP and
+//                 deploys it on the route (MOOS_MANUAL_OVERRIDE=false,
+//                 DEPLOY=true, RETURN=false, WPT_UPDATE="points=...");
+//   OnTick        posts NAV_X, NAV_Y, NAV_HEADING, NAV_SPEED (metres of the
+//                 scenario's local frame, compass degrees, m/s) and a
+//                 NODE_REPORT per perceived contact, and answers with the
+//                 helm's latest DESIRED_HEADING and DESIRED_SPEED;
+//   OnScenarioEnd stops the community.
+//
+// A community process that dies, a lost MOOSDB connection, or a helm that
+// does not drive or goes quiet abandons the scenario (HelmOrder::
+// abandon_reason), so the proctor ends it INCONCLUSIVE with the reason.
+// MOOS runs on the wall clock: on a lock-step clock every scenario is
+// abandoned with the reason.
+//
+// Links MOOS (GPLv3/LGPLv3): only this executable does.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "roadtest/vessel_sdk.h"
+#include "vessel_sdk/moos/community.h"
+#include "vessel_sdk/moos/mission.h"
+
+namespace MOOS {
+class MOOSAsyncCommClient;
+}
+
+namespace roadtest::vessel_sdk::moos {
+
+struct BridgeOptions {
+  std::string moos_bin;  ///< folder of MOOSDB, pHelmIvP, ...; empty: PATH
+  std::string work_dir;  ///< one sub-folder per scenario: its mission copy and app logs
+  int moos_port = 0;     ///< the community's ServerPort; 0: a free port per scenario
+  /// Wall time for MOOSDB to accept the bridge and for pHelmIvP to reach
+  /// DRIVE with a first decision, s.
+  double startup_timeout_s = 30.0;
+};
+
+/// Settings of the mission's `ProcessConfig = roadtest-moos-bridge` block
+/// (every key optional; docs/vessel-sdk.md).
+struct BridgeConfig {
+  std::string route_var = "WPT_UPDATE";  ///< the waypoint behaviour's `updates` variable
+  std::string contact_type = "ship";     ///< TYPE= of the contacts' NODE_REPORTs
+  double contact_length_m = 12.0;        ///< LENGTH= of the contacts' NODE_REPORTs
+  double helm_quiet_s = 10.0;            ///< simulated s without a helm iteration: quiet
+  double helm_quiet_min_wall_s = 3.0;    ///< ... and at least this much wall time
+  /// Posted, in order, once pHelmIvP is up: "VAR=value" pairs separated by
+  /// commas (values true/false/numbers as doubles or strings as MOOS does).
+  std::string deploy = "MOOS_MANUAL_OVERRIDE=false,DEPLOY=true,RETURN=false";
+};
+
+/// Reads the bridge's block of `mission`. Throws common::Error
+/// [roadtest.moos.101] naming the mission file, the key and the value.
+BridgeConfig ConfigOf(const Mission& mission);
+
+class MoosBridge : public Handler {
+ public:
+  MoosBridge(BridgeOptions options, Mission mission);
+  ~MoosBridge() override;
+  MoosBridge(const MoosBridge&) = delete;
+  MoosBridge& operator=(const MoosBridge&) = delete;
+
+  void OnAssignment(const Assignment& assignment) override;
+  std::optional<HelmOrder> OnTick(const TickInput& input) override;
+  void OnScenarioEnd(const std::string& scenario_id) override;
+
+ private:
+  using Wall = std::chrono::steady_clock;
+  void StartCommunity(const Assignment& a);
+  void Deploy(const Assignment& a);
+  void StopCommunity();
+  void PostNav(const OwnState& own);
+  void PostContacts(const TickInput& input);
+  void DrainMail();
+  bool AwaitHelmDriving();
+  void CheckHealth();
+  void Abandon(const std::string& why);
+
+  BridgeOptions options_;
+  Mission mission_;
+  BridgeConfig config_;
+  std::unique_ptr<Community> community_;
+  std::unique_ptr<MOOS::MOOSAsyncCommClient> comms_;
+  std::string fault_;  // non-empty: the scenario is abandoned with this reason
+  double rate_ = 1.0;
+  bool started_driving_ = false;
+  std::string helm_state_;
+  std::optional<double> desired_heading_, desired_speed_;
+  Wall::time_point last_helm_iteration_;
+  Pose start_;
+};
+
+}  // namespace roadtest::vessel_sdk::moos
