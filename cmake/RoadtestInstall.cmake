@@ -23,6 +23,15 @@ set(_rt_share ${CMAKE_INSTALL_DATADIR}/roadtest)
 install(TARGETS roadtest roadtest-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 install(TARGETS roadtest-reference-vessel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   COMPONENT reference_vessel)
+# The MOOS-IvP bridge (only when built: ROADTEST_MOOS_DIR) and its mission.
+# It runs the MOOS apps of the MOOS-IvP build it was configured with
+# (--moos-bin to change that).
+if(TARGET roadtest-moos-bridge)
+  install(TARGETS roadtest-moos-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    COMPONENT moos_bridge)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/vessel_sdk/moos/mission/
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/roadtest/moos COMPONENT moos_bridge)
+endif()
 
 # ------------------------------------------------------------ data
 install(FILES ${ROADTEST_PROFILE_FILES} DESTINATION ${_rt_share}/profiles COMPONENT data)

@@ -2,7 +2,8 @@
 # (ctest architecture_layers, label unit): every #include "folder/..." of a
 # project file must name its own folder or one the table below allows, and
 # the scoring core (evaluator/) and the dossier (reports/) include no DDS
-# header (<fastdds/...>, <fastrtps/...>, <fastcdr/...>, "idl/...").
+# header (<fastdds/...>, <fastrtps/...>, <fastcdr/...>, "idl/..."), and only
+# the MOOS-IvP bridge (vessel_sdk/moos/) includes a MOOS header.
 #
 # cmake -DROADTEST_SOURCE_DIR=... -P layers_test.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -20,6 +21,9 @@ set(allowed_vessel_sdk "common;idl;roadtest")
 set(allowed_vessel_sdk/reference "common;idl;roadtest;evaluator")
 # The Python module binds the SDK and the command's evaluation (docs/python.md).
 set(allowed_vessel_sdk/python "common;idl;roadtest;evaluator;reports;tools;vessel_sdk")
+# The MOOS-IvP bridge: the SDK's public header, no DDS types; the only
+# folder that may include MOOS (GPL) headers.
+set(allowed_vessel_sdk/moos "common;roadtest;vessel_sdk")
 set(allowed_proctor "common;evaluator;idl")
 set(allowed_service "common;evaluator;reports;idl")
 set(allowed_tools "common;evaluator;reports;idl;proctor;service;tools")
@@ -36,7 +40,7 @@ foreach(folder common evaluator reports idl vessel_sdk proctor service tools ben
   foreach(src ${sources})
     # The most specific table entry: "idl/state" for idl/state.cc, else the folder.
     set(key ${folder})
-    foreach(special idl/state vessel_sdk/reference vessel_sdk/python)
+    foreach(special idl/state vessel_sdk/reference vessel_sdk/python vessel_sdk/moos)
       string(FIND "${src}" "${special}" at)
       if(at EQUAL 0)
         set(key ${special})
@@ -50,6 +54,9 @@ foreach(folder common evaluator reports idl vessel_sdk proctor service tools ben
         if(NOT target IN_LIST ok)
           string(APPEND failures "  ${src}: ${line} (${key} may include only: ${ok})\n")
         endif()
+      endif()
+      if(NOT key STREQUAL "vessel_sdk/moos" AND line MATCHES "^#include [<\"]MOOS/")
+        string(APPEND failures "  ${src}: ${line} (only vessel_sdk/moos/ may include MOOS)\n")
       endif()
       if(folder IN_LIST no_dds AND line MATCHES "^#include [<\"](fastdds|fastrtps|fastcdr|idl)/")
         string(APPEND failures "  ${src}: ${line} (${folder}/ knows no DDS)\n")

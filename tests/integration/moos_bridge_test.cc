@@ -73,10 +73,11 @@ double Turn(double from, double to) {
 }
 
 // "delayed-action=25.6 ..." of an encounter's penalties.
-std::string PenaltyIds(const json& e) {
+std::string PenaltyIds(const json& e, const char* key = "penalties") {
   std::string s;
   char buf[64];
-  for (const auto& p : e["penalties"]) {
+  if (!e.contains(key)) return s;
+  for (const auto& p : e[key]) {
     std::snprintf(buf, sizeof buf, "%s=%.1f ", p["id"].get<std::string>().c_str(),
                   p["value"].get<double>());
     s += buf;
@@ -111,10 +112,18 @@ TEST(MoosBridge, TheHelmTakesTheCanonicalSuiteOnThePacedClock) {
               Rate().c_str(), sim, wall);
   for (const auto& [id, e] : by_scenario) {
     EXPECT_TRUE(e["scored"].get<bool>()) << id << ": " << e.dump(1);
-    std::printf("  %-22s %-20s safety %6.2f compliance %6.2f r_cpa %6.1f m  %s\n", id.c_str(),
-                e["rule"].get<std::string>().c_str(), e["safety"].get<double>(),
-                e["compliance"].is_number() ? e["compliance"].get<double>() : -1.0,
-                e["r_cpa"].is_number() ? e["r_cpa"].get<double>() : -1.0, PenaltyIds(e).c_str());
+    // The helm's own avoid modes reached the evaluator as Rule 7 reports.
+    EXPECT_TRUE(e["assessment"].is_number()) << id << ": no Rule 7 score";
+    const auto number = [&](const char* key) {
+      return e[key].is_number() ? e[key].get<double>() : -1.0;
+    };
+    std::printf(
+        "  %-22s %-18s safety %6.2f compliance %6.2f conduct %6.2f rule-7 %6.2f r_cpa %5.1f m  "
+        "%s\n",
+        id.c_str(), e["rule"].get<std::string>().c_str(), number("safety"), number("compliance"),
+        number("conduct"), number("assessment"), number("r_cpa"),
+        (PenaltyIds(e) + PenaltyIds(e, "conduct_penalties") + PenaltyIds(e, "assessment_penalties"))
+            .c_str());
     if (id.rfind("crossing-give-way", 0) != 0) continue;
     ++crossings;
     // The first alteration of more than 5 degrees from the start heading,
@@ -134,7 +143,12 @@ TEST(MoosBridge, TheHelmTakesTheCanonicalSuiteOnThePacedClock) {
     EXPECT_GT(*first, 0.0) << id << ": the first alteration was to port (" << *first << " deg)";
   }
   EXPECT_EQ(crossings, 3);
-  std::printf("%s", Category(d, "V").dump(1).c_str());
+  for (const char* c : {"II", "V", "XI"})
+    std::printf("category %s: %s\n", c, Category(d, c)["verdict"].get<std::string>().c_str());
+  const json& stats = Category(d, "V")["stats"];
+  std::printf("V: mean safety %.2f, mean compliance %.2f, min compliance %.2f\n",
+              stats["mean_safety"].get<double>(), stats["mean_compliance"].get<double>(),
+              stats["min_compliance"].get<double>());
 }
 
 // The pids of `app` running in `dir` (its working directory).

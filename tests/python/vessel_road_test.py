@@ -226,6 +226,10 @@ class VesselErrors(unittest.TestCase):
         o = roadtest.HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)
         self.assertEqual((o.desired_heading_deg, o.desired_speed_mps), (40.0, 2.0))
         self.assertEqual(repr(o), "HelmOrder(desired_heading_deg=40.0, desired_speed_mps=2.0)")
+        self.assertEqual(o.abandon_reason, "")
+        # A vessel whose autonomy failed abandons the scenario with its reason.
+        o = roadtest.HelmOrder(40.0, 2.0, abandon_reason="planner crashed")
+        self.assertEqual(o.abandon_reason, "planner crashed")
 
 
 class DocsExample(unittest.TestCase):

@@ -121,6 +121,28 @@ TEST(MoosMission, TheShippedMissionRunsTheHelmAndTheContactManager) {
   EXPECT_EQ(m.bridge_config.at("route_var"), "WPT_UPDATE");
 }
 
+TEST(MoosMission, TheHelmsAvoidModesAreItsRule7Assessments) {
+  using roadtest::vessel_sdk::AssessedRole;
+  struct Case {
+    const char* mode;
+    bool risk;
+    AssessedRole role;
+  };
+  for (const Case& c :
+       {Case{"headon", true, AssessedRole::kHeadOn}, Case{"giveway", true, AssessedRole::kGiveWay},
+        Case{"overtaking", true, AssessedRole::kGiveWay},  // Rule 13 keeps out
+        Case{"standon", true, AssessedRole::kStandOn},
+        Case{"standon_ot", true, AssessedRole::kStandOn},  // being overtaken
+        Case{"cpa", true, AssessedRole::kNone},            // avoiding, no COLREGS role
+        Case{"none", false, AssessedRole::kNone}, Case{"complete", false, AssessedRole::kNone},
+        Case{"", false, AssessedRole::kNone}}) {
+    const auto a = moos::ModeToAssessment("c1", c.mode);
+    EXPECT_EQ(a.contact_id, "c1");
+    EXPECT_EQ(a.risk_of_collision, c.risk) << c.mode;
+    EXPECT_EQ(a.role, c.role) << c.mode;
+  }
+}
+
 std::string Dir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/moos-community-" + name;
   std::filesystem::remove_all(d);

@@ -9,7 +9,7 @@
 roadtest_library(NAME moos_mission
   SRCS mission.cc community.cc
   HDRS mission.h community.h
-  DEPS roadtest::common)
+  PUBLIC_DEPS roadtest::vessel_sdk DEPS roadtest::common)
 
 set(ROADTEST_MOOS_FOUND OFF PARENT_SCOPE)
 if(NOT ROADTEST_MOOS_DIR)

@@ -144,4 +144,17 @@ std::string Mission::WithOverrides(const MissionOverrides& o) const {
   return out.str();
 }
 
+RiskAssessment ModeToAssessment(const std::string& contact_id, const std::string& mode) {
+  RiskAssessment a{contact_id, true, AssessedRole::kNone};
+  if (mode == "headon")
+    a.role = AssessedRole::kHeadOn;
+  else if (mode == "giveway" || mode == "overtaking")
+    a.role = AssessedRole::kGiveWay;
+  else if (mode == "standon" || mode == "standon_ot")
+    a.role = AssessedRole::kStandOn;
+  else if (mode != "cpa")
+    a.risk_of_collision = false;
+  return a;
+}
+
 }  // namespace roadtest::vessel_sdk::moos

@@ -1,7 +1,8 @@
 // A MOOS mission file (.moos) as the MOOS-IvP bridge uses it: which apps its
 // ANTLER block launches, the settings of one ProcessConfig block, and a copy
-// with the time warp and server port of one road-test scenario. Plain text
-// handling, no MOOS code: this part builds and is tested without MOOS-IvP.
+// with the time warp and server port of one road-test scenario; and what the
+// helm's COLREGS modes mean as Rule 7 assessments. Plain text handling, no
+// MOOS code: this part builds and is tested without MOOS-IvP.
 //
 // The file must be plain MOOS (after nsplug): `$(MACRO)` and `#include` are
 // not expanded; the error names the line.
@@ -15,6 +16,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include "roadtest/vessel_sdk.h"
 
 namespace roadtest::vessel_sdk::moos {
 
@@ -51,5 +54,12 @@ Mission LoadMission(const std::string& path);
 
 /// Parses `text` as LoadMission does (`path` only names it in errors).
 Mission ParseMission(const std::string& text, const std::string& path);
+
+/// The Rule 7 assessment that a BHV_AvdColregsV22 avoid mode stands for:
+/// headon -> risk, head-on; giveway and overtaking -> risk, give-way;
+/// standon and standon_ot -> risk, stand-on; cpa (avoiding without a
+/// COLREGS role) -> risk, no role; none, complete and anything else -> no
+/// risk. `contact_id` is copied.
+RiskAssessment ModeToAssessment(const std::string& contact_id, const std::string& mode);
 
 }  // namespace roadtest::vessel_sdk::moos

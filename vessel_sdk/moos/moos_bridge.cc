@@ -1,10 +1,12 @@
 #include "vessel_sdk/moos/moos_bridge.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -62,6 +64,14 @@ std::string RouteUpdate(const Assignment& a) {
   const double speed = a.cruise_speed_mps > 0 ? a.cruise_speed_mps : a.start.speed_mps;
   s << " # speed=" << common::FormatNumber(speed);
   return s.str();
+}
+
+// The prefix of BHV_AvdColregsV22's per-contact mode variable.
+constexpr std::string_view kAvoidModePrefix = "COL22_AVOID_MODE_";
+
+std::string Upper(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return s;
 }
 
 }  // namespace
@@ -147,6 +157,7 @@ void MoosBridge::StartCommunity(const Assignment& a) {
   }
   for (const char* var : {"DESIRED_HEADING", "DESIRED_SPEED", "IVPHELM_STATE", "IVPHELM_LOOP_CPU"})
     comms_->Register(var, 0.0);
+  comms_->Register(std::string(kAvoidModePrefix) + "*", "*", 0.0);
   PostNav({.x_m = a.start.x_m,
            .y_m = a.start.y_m,
            .heading_deg = a.start.heading_deg,
@@ -198,6 +209,7 @@ void MoosBridge::StopCommunity() {
   helm_state_.clear();
   desired_heading_.reset();
   desired_speed_.reset();
+  avoid_modes_.clear();
   started_driving_ = false;
 }
 
@@ -243,6 +255,8 @@ void MoosBridge::DrainMail() {
       last_helm_iteration_ = Wall::now();
     } else if (key == "IVPHELM_LOOP_CPU") {
       last_helm_iteration_ = Wall::now();
+    } else if (key.rfind(kAvoidModePrefix, 0) == 0) {
+      avoid_modes_[key.substr(kAvoidModePrefix.size())] = m.GetString();
     }
   }
 }
@@ -305,6 +319,18 @@ std::optional<HelmOrder> MoosBridge::OnTick(const TickInput& in) {
     return hold;
   }
   return HelmOrder{*desired_heading_, std::max(0.0, *desired_speed_), ""};
+}
+
+std::vector<RiskAssessment> MoosBridge::OnRiskAssessment(const TickInput& in) {
+  // Every perceived contact the helm has a mode for; the SDK sends only
+  // those that changed.
+  std::vector<RiskAssessment> out;
+  if (!fault_.empty()) return out;
+  for (const Contact& c : in.contacts) {
+    const auto it = avoid_modes_.find(Upper(c.id));
+    if (it != avoid_modes_.end()) out.push_back(ModeToAssessment(c.id, it->second));
+  }
+  return out;
 }
 
 }  // namespace roadtest::vessel_sdk::moos

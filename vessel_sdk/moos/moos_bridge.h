@@ -11,6 +11,10 @@
 //                 scenario's local frame, compass degrees, m/s) and a
 //                 NODE_REPORT per perceived contact, and answers with the
 //                 helm's latest DESIRED_HEADING and DESIRED_SPEED;
+//   OnRiskAssessment reports, per perceived contact, the mode that the
+//                 helm's BHV_AvdColregsV22 posts for it
+//                 (COL22_AVOID_MODE_<CONTACT>, with post_per_contact_info =
+//                 true) as the vessel's Rule 7 assessment (ModeToAssessment);
 //   OnScenarioEnd stops the community.
 //
 // A community process that dies, a lost MOOSDB connection, or a helm that
@@ -23,9 +27,11 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/moos/community.h"
@@ -72,6 +78,7 @@ class MoosBridge : public Handler {
 
   void OnAssignment(const Assignment& assignment) override;
   std::optional<HelmOrder> OnTick(const TickInput& input) override;
+  std::vector<RiskAssessment> OnRiskAssessment(const TickInput& input) override;
   void OnScenarioEnd(const std::string& scenario_id) override;
 
  private:
@@ -96,6 +103,7 @@ class MoosBridge : public Handler {
   bool started_driving_ = false;
   std::string helm_state_;
   std::optional<double> desired_heading_, desired_speed_;
+  std::map<std::string, std::string> avoid_modes_;  // upper-case contact name -> COL22 mode
   Wall::time_point last_helm_iteration_;
   Pose start_;
 };

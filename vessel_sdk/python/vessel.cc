@@ -340,6 +340,7 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("scenario_count", &sdk::Assignment::scenario_count)
       .def_readonly("clock_mode", &sdk::Assignment::clock_mode)
       .def_readonly("tick_period_s", &sdk::Assignment::tick_period_s)
+      .def_readonly("clock_rate", &sdk::Assignment::clock_rate)
       .def_readonly("time_limit_s", &sdk::Assignment::time_limit_s)
       .def_readonly("start", &sdk::Assignment::start)
       .def_readonly("waypoints", &sdk::Assignment::waypoints)
@@ -394,11 +395,19 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("t_s", &sdk::TickInput::t_s)
       .def_readonly("own", &sdk::TickInput::own)
       .def_readonly("contacts", &sdk::TickInput::contacts);
+}
 
+// roadtest.HelmOrder: what on_tick returns.
+void BindHelmOrder(py::module_& m) {
   py::class_<sdk::HelmOrder>(m, "HelmOrder", "The vessel's order for one tick (compass deg, m/s).")
-      .def(py::init<double, double>(), "desired_heading_deg"_a, "desired_speed_mps"_a)
+      .def(py::init([](double heading, double speed, std::string abandon_reason) {
+             return sdk::HelmOrder{heading, speed, std::move(abandon_reason)};
+           }),
+           "desired_heading_deg"_a, "desired_speed_mps"_a, "abandon_reason"_a = "")
       .def_readwrite("desired_heading_deg", &sdk::HelmOrder::desired_heading_deg)
       .def_readwrite("desired_speed_mps", &sdk::HelmOrder::desired_speed_mps)
+      .def_readwrite("abandon_reason", &sdk::HelmOrder::abandon_reason,
+                     "Non-empty: the vessel abandons the scenario for this reason (INCONCLUSIVE)")
       .def("__repr__", [](const sdk::HelmOrder& o) {
         return "HelmOrder(desired_heading_deg=" + Fmt(o.desired_heading_deg) +
                ", desired_speed_mps=" + Fmt(o.desired_speed_mps) + ")";
@@ -493,6 +502,7 @@ void BindVesselClass(py::module_& m) {
 void BindVessel(py::module_& m) {
   BindSetup(m);
   BindScenarioData(m);
+  BindHelmOrder(m);
   BindRiskAssessment(m);
   BindVesselClass(m);
 }
