@@ -72,12 +72,16 @@ constexpr double kTickCountSlack = 1e-9;
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 // A vessel's fault text as the outcome shows it: at most 240 characters,
-// control characters as spaces (it comes from the vessel, unchecked).
+// control characters as spaces, bytes beyond ASCII as '?' (it comes from
+// the vessel, unchecked; invalid UTF-8 would stop the JSON writers).
 std::string PrintableFault(const std::string& s) {
   constexpr std::size_t kMax = 240;
   std::string out = s.substr(0, kMax);
-  for (char& ch : out)
-    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
+  for (char& ch : out) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f) ch = ' ';
+    if (u >= 0x80) ch = '?';
+  }
   if (s.size() > kMax) out += "...";
   return out;
 }
@@ -470,6 +474,11 @@ class Proctor::ScenarioRun {
     a.mission(r);
     a.truth_mode(self_reported_ ? msg::TRUTH_MODE_SELF_REPORTED
                                 : msg::TRUTH_MODE_PROCTOR_SIMULATED);
+    if (sc_.origin) {
+      a.has_origin(true);
+      a.origin_lat_deg(sc_.origin->lat_deg);
+      a.origin_lon_deg(sc_.origin->lon_deg);
+    }
     dds_.assignment->write(&a);
   }
 

@@ -198,6 +198,41 @@ class PythonVesselRoadTest(unittest.TestCase):
         self.assertIn("heard c1 prolonged-two-short 37.0", self.vessel_log(out))
 
 
+    def test_a_vessel_that_abandons_a_scenario_ends_it_inconclusive_with_its_reason(self):
+        # Its autonomy "fails" at tick 4 of the first scenario: it answers with
+        # an abandon_reason (a newline and a non-ASCII letter in it, which the
+        # proctor shows as a space and '?'), and drives the second one normally.
+        script = os.path.join(self.tmp, "abandoning_vessel.py")
+        with open(script, "w", encoding="utf-8") as f:
+            f.write(
+                "import roadtest\n"
+                "class Abandoning(roadtest.Vessel):\n"
+                "    def on_assignment(self, a):\n"
+                "        self.first = a.scenario_index == 0\n"
+                "    def on_tick(self, t):\n"
+                "        o = roadtest.HelmOrder(t.own.heading_deg, t.own.speed_mps)\n"
+                "        if self.first and t.tick == 4:\n"
+                "            o.abandon_reason = 'planner died\\nexit 3 (d\u00e9j\u00e0)'\n"
+                "        return o\n"
+                "Abandoning().run(roadtest.VesselIdentity(vessel_id='py-abandon', length_m=5,\n"
+                "    max_speed_mps=5, max_turn_rate_dps=20))\n")
+        out = os.path.join(self.tmp, "abandon")
+        r = road_test("tests/data/integration/two-scenarios.json", script, out,
+                      "--tick-timeout-s", "3")
+        self.assertIn(r.returncode, (0, 1, 3), r.stdout + r.stderr)
+        with open(os.path.join(out, "proctor", "outcome.json")) as f:
+            outcome = json.load(f)
+        first, second = outcome["scenarios"]
+        self.assertEqual(first["status"], "inconclusive")
+        # "d\u00e9j\u00e0" is 6 bytes of UTF-8: d, 2 bytes, j, 2 bytes -> "d??j??".
+        self.assertEqual(first["reason"],
+                         "vessel abandoned the scenario: planner died exit 3 (d??j??)")
+        self.assertEqual(first["ticks"], 5)  # ticks 0..4: it ended at the abandoning one
+        self.assertEqual(second["status"], "completed")
+        with open(os.path.join(out, "dossier.json")) as f:
+            self.assertIn("planner died exit 3", f.read())
+
+
 class VesselErrors(unittest.TestCase):
     IDENTITY = dict(vessel_id="py-err", length_m=5, max_speed_mps=5, max_turn_rate_dps=20)
 

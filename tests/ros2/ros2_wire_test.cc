@@ -191,6 +191,9 @@ A MakeAssignment() {
   a.evaluation().minimum_m(25);
   a.evaluation().near_miss_m(10);
   a.evaluation().collision_m(5);
+  a.has_origin(true);
+  a.origin_lat_deg(63.4);
+  a.origin_lon_deg(10.4);
   return a;
 }
 

@@ -304,6 +304,19 @@ TEST(Convert, ThePacedClockRateReachesTheAssignmentAndLockStepHasNone) {
   EXPECT_EQ(internal::ToAssignment(m, a).clock_rate, 0.0);
 }
 
+TEST(Convert, TheScenariosOriginOnTheEarthReachesTheAssignment) {
+  msg::Assignment m;
+  msg::SessionAnnounce a;
+  EXPECT_FALSE(internal::ToAssignment(m, a).origin.has_value());  // a local frame only
+  m.has_origin(true);
+  m.origin_lat_deg(63.44);
+  m.origin_lon_deg(10.38);
+  const auto got = internal::ToAssignment(m, a).origin;
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->lat_deg, 63.44);
+  EXPECT_EQ(got->lon_deg, 10.38);
+}
+
 TEST(Convert, PerceptionBecomesTickInput) {
   msg::Perception p;
   p.scenario_id("x");
@@ -422,7 +435,7 @@ TEST(Convert, AnAbandonReasonIsSentAsTheFaultUpTo240Characters) {
   HelmOrder order{90.0, 1.0, "MOOSDB was killed by signal 9 (Killed)"};
   ASSERT_TRUE(internal::ToHelmCommand(order, GoodIdentity(), Tick12(), &cmd).ok());
   EXPECT_EQ(cmd.fault(), "MOOSDB was killed by signal 9 (Killed)");
-  EXPECT_EQ(cmd.desired_heading_deg(), 90.0);  // the order still counts for the tick
+  EXPECT_EQ(cmd.desired_heading_deg(), 90.0);  // the order is sent with it
   order.abandon_reason = std::string(240, 'x');
   EXPECT_TRUE(internal::ToHelmCommand(order, GoodIdentity(), Tick12(), &cmd).ok());
   order.abandon_reason = std::string(241, 'x');

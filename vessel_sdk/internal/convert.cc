@@ -184,10 +184,12 @@ Assignment ToAssignment(const msg::Assignment& assignment, const msg::SessionAnn
   a.clock_mode = announce.clock_mode() == msg::CLOCK_MODE_REAL_TIME ? ClockMode::kRealTime
                                                                     : ClockMode::kLockStep;
   a.tick_period_s = announce.tick_period_s();
-  // A proctor from before the paced clock announces no rate: real time.
+  // A real-time proctor that sets no rate (0): real time.
   if (a.clock_mode == ClockMode::kRealTime)
     a.clock_rate = announce.clock_rate() > 0.0 ? announce.clock_rate() : 1.0;
   a.time_limit_s = announce.time_limit_s();
+  if (assignment.has_origin())
+    a.origin = GeoOrigin{assignment.origin_lat_deg(), assignment.origin_lon_deg()};
   const msg::Pose& p = assignment.start_pose();
   a.start = Pose{p.x_m(), p.y_m(), p.heading_deg(), p.speed_mps()};
   a.waypoints.reserve(assignment.mission().waypoints().size());

@@ -341,6 +341,7 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("clock_mode", &sdk::Assignment::clock_mode)
       .def_readonly("tick_period_s", &sdk::Assignment::tick_period_s)
       .def_readonly("clock_rate", &sdk::Assignment::clock_rate)
+      .def_readonly("origin", &sdk::Assignment::origin)
       .def_readonly("time_limit_s", &sdk::Assignment::time_limit_s)
       .def_readonly("start", &sdk::Assignment::start)
       .def_readonly("waypoints", &sdk::Assignment::waypoints)
@@ -395,6 +396,14 @@ void BindScenarioData(py::module_& m) {
       .def_readonly("t_s", &sdk::TickInput::t_s)
       .def_readonly("own", &sdk::TickInput::own)
       .def_readonly("contacts", &sdk::TickInput::contacts);
+}
+
+// roadtest.GeoOrigin: where a scenario's local frame lies on the earth.
+void BindGeoOrigin(py::module_& m) {
+  py::class_<sdk::GeoOrigin>(m, "GeoOrigin",
+                             "WGS84 point of x_m = y_m = 0 (the tangent plane's), degrees")
+      .def_readonly("lat_deg", &sdk::GeoOrigin::lat_deg)
+      .def_readonly("lon_deg", &sdk::GeoOrigin::lon_deg);
 }
 
 // roadtest.HelmOrder: what on_tick returns.
@@ -501,6 +510,7 @@ void BindVesselClass(py::module_& m) {
 
 void BindVessel(py::module_& m) {
   BindSetup(m);
+  BindGeoOrigin(m);
   BindScenarioData(m);
   BindHelmOrder(m);
   BindRiskAssessment(m);

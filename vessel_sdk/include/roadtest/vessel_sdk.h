@@ -184,6 +184,14 @@ struct EvaluationRanges {
   double visibility_m = 0.0;
 };
 
+/// Where a scenario's local frame lies on the earth: x_m east and y_m north
+/// on the tangent plane at this point (WGS84), as in an imported traffic
+/// situation.
+struct GeoOrigin {
+  double lat_deg = 0.0;  ///< WGS84 latitude of x_m = y_m = 0, degrees north
+  double lon_deg = 0.0;  ///< WGS84 longitude, degrees east
+};
+
 struct Assignment {
   std::string scenario_id;
   std::uint32_t scenario_index = 0;  ///< 0-based position in the session
@@ -202,6 +210,9 @@ struct Assignment {
   double cruise_speed_mps = 0.0;  ///< speed along the route
   TruthMode truth_mode = TruthMode::kProctorSimulated;
   EvaluationRanges evaluation;  ///< how the vessel is judged in this scenario
+  /// The scenario's frame on the earth, when it has one (a DNV traffic
+  /// situation); unset: a local frame only.
+  std::optional<GeoOrigin> origin;
 };
 
 /// The vessel's own kinematic state.
@@ -289,8 +300,8 @@ struct HelmOrder {
   /// Non-empty: the vessel cannot go on with this scenario (its autonomy
   /// failed: a process died, the helm went quiet) and says why, in at most
   /// 240 characters. The proctor ends the scenario INCONCLUSIVE with
-  /// "vessel abandoned the scenario: <reason>" and moves on to the next one;
-  /// the heading and speed still count for this tick.
+  /// "vessel abandoned the scenario: <reason>" at this tick (its heading,
+  /// speed and risk assessments are not applied) and moves on to the next.
   std::string abandon_reason;
 };
 
