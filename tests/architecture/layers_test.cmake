@@ -19,6 +19,7 @@ set(allowed_idl "common")
 set(allowed_idl/state "common;evaluator")  # the one VesselState <-> State conversion
 set(allowed_vessel_sdk "common;idl;roadtest")
 set(allowed_vessel_sdk/reference "common;idl;roadtest;evaluator")
+set(allowed_vessel_sdk/program "common;roadtest")
 # The Python module binds the SDK and the command's evaluation (docs/python.md).
 set(allowed_vessel_sdk/python "common;idl;roadtest;evaluator;reports;tools;vessel_sdk")
 # The MOOS-IvP bridge: the SDK's public header, no DDS types; the only
@@ -40,7 +41,7 @@ foreach(folder common evaluator reports idl vessel_sdk proctor service tools ben
   foreach(src ${sources})
     # The most specific table entry: "idl/state" for idl/state.cc, else the folder.
     set(key ${folder})
-    foreach(special idl/state vessel_sdk/reference vessel_sdk/python vessel_sdk/moos)
+    foreach(special idl/state vessel_sdk/reference vessel_sdk/python vessel_sdk/moos vessel_sdk/program)
       string(FIND "${src}" "${special}" at)
       if(at EQUAL 0)
         set(key ${special})

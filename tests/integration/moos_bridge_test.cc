@@ -209,8 +209,11 @@ TEST(MoosBridge, ADeadMoosdbAndAQuietHelmEndTheirScenariosInconclusiveWithTheRea
   const json o = ReadJson(out + "/proctor/outcome.json");
   ASSERT_EQ(o["scenarios"].size(), 3u) << r.output;
   EXPECT_EQ(o["scenarios"][0]["status"], "inconclusive");
-  EXPECT_EQ(o["scenarios"][0]["reason"],
-            "vessel abandoned the scenario: MOOSDB was killed by signal 9 (Killed)");
+  // (Killed during start-up under load, the reason says so after this.)
+  EXPECT_EQ(o["scenarios"][0]["reason"].get<std::string>().rfind(
+                "vessel abandoned the scenario: MOOSDB was killed by signal 9 (Killed)", 0),
+            0u)
+      << o["scenarios"][0]["reason"];
   EXPECT_EQ(o["scenarios"][1]["status"], "inconclusive");
   EXPECT_EQ(o["scenarios"][1]["reason"].get<std::string>().rfind(
                 "vessel abandoned the scenario: pHelmIvP went quiet: no helm iteration for ", 0),
@@ -228,7 +231,7 @@ TEST(MoosBridge, ADeadMoosdbAndAQuietHelmEndTheirScenariosInconclusiveWithTheRea
       EXPECT_TRUE(PidsIn(out + "/moos/" + dir, app).empty()) << dir << " " << app;
 }
 
-TEST(MoosBridge, OnALockStepClockEveryScenarioIsAbandonedWithTheReason) {
+TEST(MoosBridge, OnALockStepClockOrARateBeyondMoosEveryScenarioIsAbandonedWithTheReason) {
   const std::string out = OutDir("moos-lockstep");
   const Result r =
       RunMoosRoadTest(Src("tests/data/integration/realtime-short.json"), out, "--tick-timeout-s 5");
@@ -240,6 +243,16 @@ TEST(MoosBridge, OnALockStepClockEveryScenarioIsAbandonedWithTheReason) {
             "vessel abandoned the scenario: MOOS-IvP runs on the wall clock and cannot follow a "
             "lock-step clock: run the road test with --realtime --rate R (R = the MOOSTimeWarp "
             "the machine sustains)");
+  // Beyond MOOS's largest time warp (400) the helm could not follow either.
+  const std::string fast = OutDir("moos-rate-500");
+  const Result r500 = RunMoosRoadTest(Src("tests/data/integration/realtime-short.json"), fast,
+                                      "--realtime --rate 500");
+  ASSERT_NE(r500.exit_code, 2) << r500.output;
+  const json o500 = ReadJson(fast + "/proctor/outcome.json");
+  ASSERT_EQ(o500["scenarios"].size(), 1u);
+  EXPECT_EQ(o500["scenarios"][0]["reason"],
+            "vessel abandoned the scenario: the clock rate 500 is beyond MOOS's largest "
+            "MOOSTimeWarp (400): run the road test with --rate 400 or less");
 }
 
 }  // namespace

@@ -551,6 +551,8 @@ TEST(RoadTest, APacedClockRunsRateTimesFasterThanRealTime) {
   // The proctor's wall time includes the vessel's join; the pacing alone
   // is 8 x 0.0625 s.
   EXPECT_GE(o["scenarios"][0]["wall_time_s"].get<double>(), 0.5);
+  // A proctor that ignored the rate would tick for 4 s after the join.
+  EXPECT_LT(o["scenarios"][0]["wall_time_s"].get<double>(), 4.0);
   // --rate needs --realtime, and must be a positive finite number.
   const Result bad =
       RunRoadTest("tests/data/integration/realtime-short.json", "", OutDir("paced2"), "--rate 8");

@@ -2,6 +2,7 @@
 // needed): which apps a mission's ANTLER block runs, the bridge's own block,
 // the per-scenario copy with the time warp and port, the errors that name
 // file, line and value, and how a community process's end is reported.
+#include <pthread.h>
 #include <signal.h>
 
 #include <chrono>
@@ -85,6 +86,40 @@ TEST(MoosMission, TheScenarioCopySetsTheGlobalWarpAndPortAndKeepsTheRest) {
   EXPECT_EQ(moos::ParseMission(m.WithOverrides({.time_warp = 2.5}), "c").server_port, 9001);
 }
 
+TEST(MoosMission, AScenarioWithAnOriginSetsLatOriginAndLongOrigin) {
+  const moos::Mission m =
+      moos::ParseMission(std::string(kMission) + "LatOrigin = 1\nLongOrigin = 2\n", "m.moos");
+  const std::string copy =
+      m.WithOverrides({.time_warp = 10.0, .origin = roadtest::vessel_sdk::GeoOrigin{63.44, 10.38}});
+  EXPECT_NE(copy.find("MOOSTimeWarp = 10\nLatOrigin = 63.44\nLongOrigin = 10.38\n"),
+            std::string::npos)
+      << copy;
+  EXPECT_NE(copy.find("// LatOrigin = 1\n// LongOrigin = 2\n"), std::string::npos) << copy;
+  // Without one, the file's stay.
+  EXPECT_NE(m.WithOverrides({}).find("\nLatOrigin = 1\n"), std::string::npos);
+}
+
+TEST(MoosMission, LocalMetresBecomeLatitudeAndLongitudeOnTheTangentPlane) {
+  const roadtest::vessel_sdk::GeoOrigin o{63.4, 10.4};
+  // 1000 m north: the meridian's radius of curvature at 63.4 deg is
+  // M = a (1 - e2) / (1 - e2 sin^2 phi)^1.5 = 6335439.3 / 0.994648^1.5 = 6386645 m
+  // (a = 6378137, e2 = 0.00669438, sin^2 63.4 = 0.799512), so
+  // dphi = 1000 / M = 1.56577e-4 rad = 0.0089712 deg.
+  const auto north = moos::GeoOf(o, 0.0, 1000.0);
+  EXPECT_NEAR(north.lat_deg, 63.4 + 0.0089712, 2e-7);
+  EXPECT_NEAR(north.lon_deg, 10.4, 1e-9);
+  // 1000 m east: the prime vertical's radius N = a / (1 - e2 sin^2 phi)^0.5
+  // = 6378137 / 0.997321 = 6395274 m, the parallel's radius N cos phi =
+  // 6395274 x 0.447759 = 2863542 m, so dlambda = 1000 / 2863542 rad = 0.0200087 deg.
+  const auto east = moos::GeoOf(o, 1000.0, 0.0);
+  EXPECT_NEAR(east.lon_deg, 10.4 + 0.0200087, 2e-7);
+  // The plane leaves the parallel: its point is dr = x^2 / (2 N cos phi) =
+  // 1e6 / 5727084 = 0.174608 m farther from the axis at the same height
+  // above the equator, which lowers the latitude by (dr / (N cos phi)) sin phi
+  // cos phi = 6.09765e-8 x 0.400366 = 2.44130e-8 rad = 1.39876e-6 deg.
+  EXPECT_NEAR(east.lat_deg, 63.4 - 1.39876e-6, 5e-9);
+}
+
 TEST(MoosMission, ErrorsNameTheFileTheLineAndTheValue) {
   EXPECT_EQ(ErrorOf("ServerPort = 70000\n"),
             "[roadtest.moos.101] m.moos:1: ServerPort = '70000' must be a port number 1..65535");
@@ -104,6 +139,11 @@ TEST(MoosMission, ErrorsNameTheFileTheLineAndTheValue) {
   EXPECT_EQ(ErrorOf("ProcessConfig = ANTLER\n{\n  Run = MOOSDB\n}\n"),
             "[roadtest.moos.101] m.moos:4: the ANTLER block runs no pHelmIvP: the bridge answers "
             "with its DESIRED_*");
+  EXPECT_EQ(
+      ErrorOf("ProcessConfig = ANTLER\n{\n  Run = pHelmIvP @ NewConsole = false ~ helm2\n}\n"),
+      "[roadtest.moos.101] m.moos:3: 'Run = pHelmIvP @ NewConsole = false ~ helm2' runs "
+      "pHelmIvP under an alias (~), which the bridge does not support: give each app its "
+      "own ProcessConfig block");
   EXPECT_EQ(ErrorOf("ProcessConfig = ANTLER\n{\n  Run = @ NewConsole = false\n}\n"),
             "[roadtest.moos.101] m.moos:3: 'Run = @ NewConsole = false' names no app to run");
   try {
@@ -171,10 +211,23 @@ TEST(MoosCommunity, AProcessThatEndsIsNamedWithItsStatusOrSignal) {
   moos::Community k(Dir("signal"), "/bin");
   k.Start("sleep", {"30"});
   EXPECT_EQ(k.FirstExited(), std::nullopt);  // still running
-  k.StopAll();                               // SIGTERM: ends at once
+  EXPECT_EQ(k.StopAll(), (std::vector<std::string>{"sleep was killed by signal 15 (Terminated)"}));
   moos::Community s(Dir("kill"), "/bin");
   s.Start("sh", {"-c", "kill -9 $$"});
   EXPECT_EQ(AwaitExit(s), "sh was killed by signal 9 (Killed)");
+}
+
+TEST(MoosCommunity, AppsEndOnSigtermThoughTheBridgeBlocksIt) {
+  // The bridge blocks SIGTERM in its threads (a watcher takes it); its apps
+  // must not inherit that, or StopAll could only SIGKILL them after 2 s.
+  sigset_t term, old;
+  sigemptyset(&term);
+  sigaddset(&term, SIGTERM);
+  ASSERT_EQ(pthread_sigmask(SIG_BLOCK, &term, &old), 0);
+  moos::Community c(Dir("blocked"), "/bin");
+  c.Start("sleep", {"30"});
+  EXPECT_EQ(c.StopAll(), (std::vector<std::string>{"sleep was killed by signal 15 (Terminated)"}));
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
 }
 
 TEST(MoosCommunity, AMissingExecutableIsAnErrorNamingIt) {

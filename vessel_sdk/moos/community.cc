@@ -41,7 +41,7 @@ Community::Community(std::string dir, std::string bin_dir)
                         dir_ + ": cannot create the community's folder: " + ec.message());
 }
 
-Community::~Community() { StopAll(); }
+Community::~Community() { (void)StopAll(); }
 
 void Community::Start(const std::string& app, const std::vector<std::string>& args) {
   const std::string exe = bin_dir_.empty() ? app : bin_dir_ + "/" + app;
@@ -67,13 +67,22 @@ void Community::Start(const std::string& app, const std::vector<std::string>& ar
     // The child: only async-signal-safe calls until exec.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the bridge died before prctl
+    // The bridge blocks SIGINT/SIGTERM (its watcher thread takes them) and
+    // ignores SIGPIPE; an exec'd app would inherit both and never end on
+    // SIGTERM, since MOOS apps do not unblock signals.
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    signal(SIGPIPE, SIG_DFL);
+    // No descriptor of the bridge (its DDS sockets) in the app.
+    close_range(3, ~0U, 0);
     if (chdir(dir_.c_str()) != 0) _exit(126);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
       dup2(fd, STDERR_FILENO);
     }
-    const int null_in = open("/dev/null", O_RDONLY);
+    const int null_in = open("/dev/null", O_RDONLY | O_CLOEXEC);
     if (null_in >= 0) dup2(null_in, STDIN_FILENO);
     if (bin_dir_.empty())
       execvp(exe.c_str(), argv.data());
@@ -99,7 +108,8 @@ std::optional<std::string> Community::FirstExited() {
   return std::nullopt;
 }
 
-void Community::StopAll() {
+std::vector<std::string> Community::StopAll() {
+  std::vector<std::string> endings;
   for (auto& c : children_)
     if (!c.ended) kill(c.pid, SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
@@ -119,8 +129,10 @@ void Community::StopAll() {
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    endings.push_back(*c.ended);
   }
   children_.clear();
+  return endings;
 }
 
 int FreeLocalPort() {

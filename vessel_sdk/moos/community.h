@@ -36,8 +36,10 @@ class Community {
   /// "MOOSDB was killed by signal 9 (Killed)"; nullopt while every one runs.
   std::optional<std::string> FirstExited();
 
-  /// SIGTERM to each process still running, SIGKILL after 2 s, and reaps them.
-  void StopAll();
+  /// SIGTERM to each process still running, SIGKILL after 2 s, and reaps
+  /// them; how each ended, in start order ("pHelmIvP was killed by signal
+  /// 15 (Terminated)").
+  std::vector<std::string> StopAll();
 
   const std::string& dir() const { return dir_; }
 

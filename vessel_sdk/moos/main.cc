@@ -1,26 +1,20 @@
 // roadtest-moos-bridge: a MOOS-IvP vessel (pHelmIvP and the apps of a
 // mission file) takes the road test as the vessel under test, through the
-// vessel SDK (docs/vessel-sdk.md, "MOOS-IvP vessels"). Exit codes:
-//   0    the session finished
-//   1    the session failed (the Status is logged)
-//   2    usage error, or a mission file the bridge cannot use
-//   128+N stopped by signal N (SIGINT, SIGTERM)
+// vessel SDK (docs/vessel-sdk.md, "MOOS-IvP vessels"). Exit codes as every
+// vessel program's (vessel_sdk/program/vessel_program.h); 2 also for a
+// mission file the bridge cannot use.
 //
 // This executable links MOOS-IvP (GPLv3 / LGPLv3, ../shared/vendor/moos-ivp);
 // nothing else in roadtest does.
-#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
 
-#include <atomic>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -29,17 +23,17 @@
 #include "common/log.h"
 #include "roadtest/vessel_sdk.h"
 #include "vessel_sdk/moos/moos_bridge.h"
+#include "vessel_sdk/program/vessel_program.h"
 
 namespace {
 
 namespace sdk = roadtest::vessel_sdk;
 namespace moos = roadtest::vessel_sdk::moos;
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitUsage = 2;
-constexpr int kExitSignalBase = 128;
-constexpr timespec kSignalPoll{0, 200'000'000};  // 0.2 s
+namespace program = roadtest::vessel_sdk::program;
+using program::kExitFailed;
+using program::kExitOk;
+using program::kExitUsage;
 
 struct Options {
   std::string mission;
@@ -145,58 +139,18 @@ int Main(int argc, char** argv) {
   o.identity.session = o.session;
   o.identity.software_version = ROADTEST_VERSION;
   sdk::ClientOptions options;
-  options.domain_id = o.domain;
-  options.join_timeout_s = o.join_timeout_s;
-  if (o.network_name) {
-    sdk::Network network = sdk::Network::kLoopback;
-    if (sdk::Status st = sdk::ParseNetwork(*o.network_name, &network); !st.ok()) {
-      spdlog::error("{}", st.ToString());
-      return kExitUsage;
-    }
-    options.network = network;
-  }
-  // SIGINT / SIGTERM go to a watcher thread that calls Stop() (not
-  // async-signal-safe); blocked before any thread starts.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  // MOOS writes to a closed MOOSDB socket when a community dies.
+  if (int code = program::ClientOptionsFrom(o.domain, o.join_timeout_s, o.network_name, &options);
+      code != kExitOk)
+    return code;
+  const sigset_t signals = program::BlockStopSignals();
+  // MOOS writes to a closed MOOSDB socket when a community dies. (The
+  // community's apps get both back: Community::Start.)
   signal(SIGPIPE, SIG_IGN);
-
   std::unique_ptr<sdk::VesselClient> client;
-  if (sdk::Status st = sdk::VesselClient::Create(o.identity, options, &client); !st.ok()) {
-    spdlog::error("{}", st.ToString());
-    return st.code() == sdk::StatusCode::kInvalidArgument ? kExitUsage : kExitFailed;
-  }
-  std::atomic<bool> done{false};
-  std::atomic<int> stopped_by{0};
-  std::thread watcher([&] {
-    while (!done.load()) {
-      const int sig = sigtimedwait(&signals, nullptr, &kSignalPoll);
-      if (sig > 0) {
-        stopped_by.store(sig);
-        client->Stop();
-        return;
-      }
-    }
-  });
-  const sdk::Status st = client->Run(*bridge);
-  done.store(true);
-  watcher.join();
+  if (int code = program::CreateClient(o.identity, options, &client); code != kExitOk) return code;
+  const int code = program::RunUntilDone(client.get(), *bridge, signals);
   bridge.reset();  // stops the last community
-  if (stopped_by.load() != 0 && st.code() == sdk::StatusCode::kCancelled) {
-    spdlog::warn("stopped by signal {}", stopped_by.load());
-    return kExitSignalBase + stopped_by.load();
-  }
-  if (!st.ok()) {
-    spdlog::error("{}", st.ToString());
-    return kExitFailed;
-  }
-  spdlog::info("session finished");
-  roadtest::common::FlushLogs();
-  return kExitOk;
+  return code;
 }
 
 }  // namespace

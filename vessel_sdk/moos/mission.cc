@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <GeographicLib/LocalCartesian.hpp>
+
 #include "common/error.h"
 #include "common/number_format.h"
 
@@ -101,6 +103,11 @@ Mission ParseMission(const std::string& text, const std::string& path) {
       // Run = pHelmIvP @ NewConsole = false [~ alias]
       std::string app = Trim(value.substr(0, value.find('@')));
       if (app.empty()) Fail(path, n, "'" + line + "' names no app to run");
+      if (value.find('~') != std::string::npos)
+        Fail(path, n,
+             "'" + line + "' runs " + app +
+                 " under an alias (~), which the bridge "
+                 "does not support: give each app its own ProcessConfig block");
       if (app != "MOOSDB" && app != kBridgeAppName) m.apps.push_back(app);
     } else if (block == kBridgeAppName && !key.empty()) {
       m.bridge_config[key] = value;
@@ -127,6 +134,10 @@ std::string Mission::WithOverrides(const MissionOverrides& o) const {
   out << "// written by " << kBridgeAppName << " from " << path << " for one scenario\n";
   out << "MOOSTimeWarp = " << common::FormatExact(o.time_warp) << "\n";
   if (o.server_port > 0) out << "ServerPort = " << o.server_port << "\n";
+  if (o.origin) {
+    out << "LatOrigin = " << common::FormatExact(o.origin->lat_deg) << "\n";
+    out << "LongOrigin = " << common::FormatExact(o.origin->lon_deg) << "\n";
+  }
   std::istringstream in(text);
   std::string raw;
   int depth = 0;
@@ -135,13 +146,22 @@ std::string Mission::WithOverrides(const MissionOverrides& o) const {
     if (line == "{") ++depth;
     if (line == "}") --depth;
     if (depth == 0 &&
-        (IsGlobal(line, "moostimewarp") || (o.server_port > 0 && IsGlobal(line, "serverport")))) {
+        (IsGlobal(line, "moostimewarp") || (o.server_port > 0 && IsGlobal(line, "serverport")) ||
+         (o.origin && (IsGlobal(line, "latorigin") || IsGlobal(line, "longorigin"))))) {
       out << "// " << raw << "\n";
       continue;
     }
     out << raw << "\n";
   }
   return out.str();
+}
+
+GeoOrigin GeoOf(const GeoOrigin& origin, double x_m, double y_m) {
+  const GeographicLib::LocalCartesian frame(origin.lat_deg, origin.lon_deg, 0.0);
+  GeoOrigin out;
+  double h = 0.0;
+  frame.Reverse(x_m, y_m, 0.0, out.lat_deg, out.lon_deg, h);
+  return out;
 }
 
 RiskAssessment ModeToAssessment(const std::string& contact_id, const std::string& mode) {

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ inline constexpr const char* kBridgeAppName = "roadtest-moos-bridge";
 struct MissionOverrides {
   double time_warp = 1.0;  ///< MOOSTimeWarp: simulated s per wall s, > 0
   int server_port = 0;     ///< ServerPort; 0 keeps the file's
+  /// LatOrigin / LongOrigin: the scenario's origin; unset keeps the file's.
+  std::optional<GeoOrigin> origin;
 };
 
 struct Mission {
@@ -41,8 +44,9 @@ struct Mission {
   /// ProcessConfig = roadtest-moos-bridge: key (lower case) -> value.
   std::map<std::string, std::string> bridge_config;
 
-  /// The file with MOOSTimeWarp and ServerPort replaced (or added at the
-  /// top), every other line unchanged.
+  /// The file with MOOSTimeWarp, ServerPort and (with an origin) LatOrigin
+  /// and LongOrigin replaced (or added at the top), every other line
+  /// unchanged.
   std::string WithOverrides(const MissionOverrides& o) const;
 };
 
@@ -54,6 +58,12 @@ Mission LoadMission(const std::string& path);
 
 /// Parses `text` as LoadMission does (`path` only names it in errors).
 Mission ParseMission(const std::string& text, const std::string& path);
+
+/// WGS84 latitude and longitude (degrees) of the point x_m east and y_m north
+/// of `origin` on its tangent plane (GeographicLib::LocalCartesian at height
+/// 0, as the evaluator's readers and the DNV import project), for NAV_LAT /
+/// NAV_LONG and a NODE_REPORT's LAT / LON.
+GeoOrigin GeoOf(const GeoOrigin& origin, double x_m, double y_m);
 
 /// The Rule 7 assessment that a BHV_AvdColregsV22 avoid mode stands for:
 /// headon -> risk, head-on; giveway and overtaking -> risk, give-way;

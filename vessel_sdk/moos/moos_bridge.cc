@@ -66,8 +66,11 @@ std::string RouteUpdate(const Assignment& a) {
   return s.str();
 }
 
-// The prefix of BHV_AvdColregsV22's per-contact mode variable.
-constexpr std::string_view kAvoidModePrefix = "COL22_AVOID_MODE_";
+// The prefix of BHV_AvdColregsV22's per-contact mode variable, posted in its
+// run and complete states as "mode[:submode]" (postStatusInfo).
+constexpr std::string_view kAvoidModePrefix = "COLREGS_AVOID_MODE_";
+// MOOS refuses a larger time warp (MAX_TIME_WARP in MOOSUtilityFunctions.cpp).
+constexpr double kMaxMoosTimeWarp = 400.0;
 
 std::string Upper(std::string s) {
   for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -106,6 +109,7 @@ void MoosBridge::OnAssignment(const Assignment& a) {
   StopCommunity();
   fault_.clear();
   start_ = a.start;
+  origin_ = a.origin;
   if (a.clock_mode != ClockMode::kRealTime) {
     Abandon(
         "MOOS-IvP runs on the wall clock and cannot follow a lock-step clock: run the road test "
@@ -113,10 +117,16 @@ void MoosBridge::OnAssignment(const Assignment& a) {
     return;
   }
   rate_ = a.clock_rate > 0 ? a.clock_rate : 1.0;
+  if (rate_ > kMaxMoosTimeWarp || !SetMOOSTimeWarp(rate_)) {
+    Abandon("the clock rate " + common::FormatNumber(rate_) +
+            " is beyond MOOS's largest MOOSTimeWarp (400): run the road test with --rate 400 or "
+            "less");
+    return;
+  }
   try {
     StartCommunity(a);
     if (fault_.empty()) Deploy(a);
-  } catch (const common::Error& e) {
+  } catch (const std::exception& e) {  // common::Error, and std::filesystem's errors
     Abandon(e.what());
   }
 }
@@ -135,10 +145,9 @@ void MoosBridge::StartCommunity(const Assignment& a) {
   const int port = options_.moos_port > 0 ? options_.moos_port : FreeLocalPort();
   {
     std::ofstream f(dir + "/mission.moos");
-    f << mission_.WithOverrides({.time_warp = rate_, .server_port = port});
+    f << mission_.WithOverrides({.time_warp = rate_, .server_port = port, .origin = a.origin});
     if (!f) throw common::Error("moos.102", dir + "/mission.moos: cannot write the mission copy");
   }
-  SetMOOSTimeWarp(rate_);
   community_->Start("MOOSDB", {"mission.moos"});
   comms_ = std::make_unique<MOOS::MOOSAsyncCommClient>();
   comms_->SetQuiet(true);
@@ -225,6 +234,11 @@ void MoosBridge::PostNav(const OwnState& own) {
   comms_->Notify("NAV_HEADING", own.heading_deg, t);
   comms_->Notify("NAV_SPEED", own.speed_mps, t);
   comms_->Notify("NAV_DEPTH", 0.0, t);
+  if (origin_) {
+    const GeoOrigin g = GeoOf(*origin_, own.x_m, own.y_m);
+    comms_->Notify("NAV_LAT", g.lat_deg, t);
+    comms_->Notify("NAV_LONG", g.lon_deg, t);
+  }
 }
 
 void MoosBridge::PostContacts(const TickInput& in) {
@@ -237,6 +251,10 @@ void MoosBridge::PostContacts(const TickInput& in) {
       << ",Y=" << common::FormatNumber(c.y_m) << ",SPD=" << common::FormatNumber(c.speed_mps)
       << ",HDG=" << common::FormatNumber(c.heading_deg)
       << ",DEPTH=0,LENGTH=" << common::FormatNumber(config_.contact_length_m);
+    if (origin_) {
+      const GeoOrigin g = GeoOf(*origin_, c.x_m, c.y_m);
+      s << std::setprecision(10) << ",LAT=" << g.lat_deg << ",LON=" << g.lon_deg;
+    }
     comms_->Notify("NODE_REPORT", s.str(), t);
   }
 }
@@ -256,7 +274,8 @@ void MoosBridge::DrainMail() {
     } else if (key == "IVPHELM_LOOP_CPU") {
       last_helm_iteration_ = Wall::now();
     } else if (key.rfind(kAvoidModePrefix, 0) == 0) {
-      avoid_modes_[key.substr(kAvoidModePrefix.size())] = m.GetString();
+      const std::string& full = m.GetString();
+      avoid_modes_[key.substr(kAvoidModePrefix.size())] = full.substr(0, full.find(':'));
     }
   }
 }
@@ -265,8 +284,8 @@ bool MoosBridge::AwaitHelmDriving() {
   const auto deadline =
       Wall::now() + std::chrono::duration_cast<Wall::duration>(
                         std::chrono::duration<double>(options_.startup_timeout_s));
-  desired_heading_.reset();
-  desired_speed_.reset();
+  // Any decision counts: the community is this scenario's own, and a helm in
+  // all-stop posts its DESIRED_* once.
   while (helm_state_ != "DRIVE" || !desired_heading_ || !desired_speed_) {
     if (auto dead = community_->FirstExited()) {
       Abandon(*dead + " before the helm drove");
@@ -315,7 +334,7 @@ std::optional<HelmOrder> MoosBridge::OnTick(const TickInput& in) {
   }
   if (fault_.empty()) CheckHealth();
   if (!fault_.empty()) {
-    hold.abandon_reason = fault_.substr(0, 240);
+    hold.abandon_reason = fault_.substr(0, 240);  // the proctor makes it printable ASCII
     return hold;
   }
   return HelmOrder{*desired_heading_, std::max(0.0, *desired_speed_), ""};

@@ -106,6 +106,7 @@ class MoosBridge : public Handler {
   std::map<std::string, std::string> avoid_modes_;  // upper-case contact name -> COL22 mode
   Wall::time_point last_helm_iteration_;
   Pose start_;
+  std::optional<GeoOrigin> origin_;  // the scenario's, for NAV_LAT / NAV_LONG
 };
 
 }  // namespace roadtest::vessel_sdk::moos

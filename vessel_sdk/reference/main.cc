@@ -5,16 +5,12 @@
 //   1    the session failed (the Status is printed on stderr)
 //   2    usage error or invalid option
 //   128+N stopped by signal N (SIGINT, SIGTERM)
-#include <pthread.h>
 #include <signal.h>
 
-#include <atomic>
-#include <ctime>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -22,6 +18,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "roadtest/vessel_sdk.h"
+#include "vessel_sdk/program/vessel_program.h"
 #include "vessel_sdk/reference/autonomy.h"
 #include "vessel_sdk/reference/reference_vessel.h"
 
@@ -29,6 +26,7 @@ namespace {
 
 namespace sdk = roadtest::vessel_sdk;
 namespace ref = roadtest::vessel_sdk::reference;
+namespace program = roadtest::vessel_sdk::program;
 
 // Vessel particulars sent in the Join, per preset.
 struct Particulars {
@@ -42,15 +40,9 @@ Particulars ParticularsFor(const std::string& preset) {
   return {"usv", 5.0, 5.0, 20.0};
 }
 
-// Exit codes (the list at the top of this file).
-constexpr int kExitOk = 0;            // the session finished (or --help / --version)
-constexpr int kExitFailed = 1;        // the session failed (the Status is logged)
-constexpr int kExitUsage = 2;         // usage error or invalid option
-constexpr int kExitSignalBase = 128;  // + the signal's number, as shells report a signal's death
-
-// How often the signal watcher looks whether the session has ended: the delay it adds to the
-// exit after Run() returns.
-constexpr timespec kSignalPoll{0, 200'000'000};  // 0.2 s
+using program::kExitFailed;
+using program::kExitOk;
+using program::kExitUsage;
 
 // The command-line options, with their defaults.
 struct Options {
@@ -113,66 +105,6 @@ sdk::VesselIdentity IdentityFor(const Options& o, ref::Behavior behavior) {
   return identity;
 }
 
-// SIGINT / SIGTERM are taken by a thread (sigtimedwait), which calls
-// Stop(): Stop() is not async-signal-safe. Blocked before any thread
-// starts, so Fast DDS's threads inherit the mask.
-sigset_t BlockStopSignals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  return signals;
-}
-
-// How the session ended: Run()'s status, and the signal that stopped it (0: none).
-struct RunOutcome {
-  sdk::Status status;
-  int stopped_by = 0;
-};
-
-// Runs the session with the reference vessel while a thread waits for `signals` and stops the
-// client on the first one.
-RunOutcome RunWithSignalWatcher(sdk::VesselClient* client, const sigset_t& signals,
-                                const ref::AutonomyParams& params, ref::Behavior behavior) {
-  std::atomic<bool> done{false};
-  std::atomic<int> stopped_by{0};
-  std::thread watcher([&] {
-    while (!done.load()) {
-      const int sig = sigtimedwait(&signals, nullptr, &kSignalPoll);
-      if (sig > 0) {
-        stopped_by.store(sig);
-        client->Stop();
-        return;
-      }
-    }
-  });
-
-  ref::ReferenceVessel vessel(params, behavior);
-  RunOutcome outcome;
-  outcome.status = client->Run(vessel);
-  done.store(true);
-  watcher.join();
-  outcome.stopped_by = stopped_by.load();
-  return outcome;
-}
-
-// The exit code of a session that ran, logging how it ended.
-int ExitCodeOf(const RunOutcome& outcome) {
-  const sdk::Status& st = outcome.status;
-  if (outcome.stopped_by != 0 && st.code() == sdk::StatusCode::kCancelled) {
-    spdlog::warn("stopped by signal {}", outcome.stopped_by);
-    return kExitSignalBase + outcome.stopped_by;
-  }
-  if (!st.ok()) {
-    spdlog::error("{}", st.ToString());
-    return kExitFailed;
-  }
-  spdlog::info("session finished");
-  roadtest::common::FlushLogs();
-  return kExitOk;
-}
-
 int Main(int argc, char** argv) {
   CLI::App app{
       "roadtest-reference-vessel: a simple COLREGS-aware vessel under test (and faulty variants) "
@@ -206,26 +138,16 @@ int Main(int argc, char** argv) {
   const sdk::VesselIdentity identity = IdentityFor(o, behavior);
 
   sdk::ClientOptions options;
-  options.domain_id = o.domain;
-  options.join_timeout_s = o.join_timeout_s;
-  if (o.network_name) {
-    sdk::Network network = sdk::Network::kLoopback;
-    if (sdk::Status st = sdk::ParseNetwork(*o.network_name, &network); !st.ok()) {
-      spdlog::error("{}", st.ToString());
-      return kExitUsage;
-    }
-    options.network = network;
-  }
-
-  const sigset_t signals = BlockStopSignals();
+  if (int code = program::ClientOptionsFrom(o.domain, o.join_timeout_s, o.network_name, &options);
+      code != kExitOk)
+    return code;
+  const sigset_t signals = program::BlockStopSignals();
   std::unique_ptr<sdk::VesselClient> client;
-  if (sdk::Status st = sdk::VesselClient::Create(identity, options, &client); !st.ok()) {
-    spdlog::error("{}", st.ToString());
-    return st.code() == sdk::StatusCode::kInvalidArgument ? kExitUsage : kExitFailed;
-  }
+  if (int code = program::CreateClient(identity, options, &client); code != kExitOk) return code;
   spdlog::info("vessel {} joining on domain {} ({}), behaviour {}, preset {}", o.vessel_id,
                client->domain_id(), client->network(), ref::BehaviorName(behavior), o.preset);
-  return ExitCodeOf(RunWithSignalWatcher(client.get(), signals, params, behavior));
+  ref::ReferenceVessel vessel(params, behavior);
+  return program::RunUntilDone(client.get(), vessel, signals);
 }
 
 }  // namespace
