@@ -36,14 +36,15 @@ std::string Rate() {
   return r && *r ? r : "20";
 }
 
-std::string BridgeCommand(const std::string& out) {
-  return Bin() + "/roadtest-moos-bridge --mission " + Src("vessel_sdk/moos/mission/roadtest.moos") +
+std::string BridgeCommand(const std::string& out, const std::string& mission) {
+  return Bin() + "/roadtest-moos-bridge --mission " + mission +
          " --moos-bin " ROADTEST_MOOS_BIN_DIR " --work-dir " + out +
          "/moos --session $ROADTEST_SESSION --domain $ROADTEST_DOMAIN";
 }
 
-Result RunMoosRoadTest(const std::string& suite, const std::string& out, const std::string& clock) {
-  return Sh(Bin() + "/roadtest run --suite " + suite + " --vessel '" + BridgeCommand(out) +
+Result RunMoosRoadTest(const std::string& suite, const std::string& out, const std::string& clock,
+                       const std::string& mission = Src("vessel_sdk/moos/mission/roadtest.moos")) {
+  return Sh(Bin() + "/roadtest run --suite " + suite + " --vessel '" + BridgeCommand(out, mission) +
             "' --out " + out + " --profile " + Src("reports/profiles/development.json") +
             " --join-timeout-s 60 " + clock);
 }
@@ -199,8 +200,26 @@ TEST(MoosBridge, ADeadMoosdbAndAQuietHelmEndTheirScenariosInconclusiveWithTheRea
     {"id": "after-the-faults", "time_limit_s": 20, "contacts": [{"id": "c1",
       "placement": {"cpa_m": 0, "tcpa_s": 150, "relative_course_deg": 180}}]}]})";
   }
+  // A vehicle's mission with its simulator and controller in the ANTLER
+  // block: the bridge does not start them (skip_apps; they are not even
+  // built here, so starting one would abandon every scenario).
+  fs::create_directories(out + "-mission");
+  OutDirs().push_back(out + "-mission");
+  const std::string mission = out + "-mission/vehicle.moos";
+  {
+    std::ifstream in(Src("vessel_sdk/moos/mission/roadtest.moos"));
+    std::ofstream f(mission);
+    for (std::string line; std::getline(in, line);) {
+      f << line << "\n";
+      if (line.find("Run = pHelmIvP") != std::string::npos)
+        f << "  Run = uSimMarineV22 @ NewConsole = false\n"
+          << "  Run = pMarinePIDV22 @ NewConsole = false\n";
+    }
+  }
+  fs::copy_file(Src("vessel_sdk/moos/mission/roadtest.bhv"), out + "-mission/roadtest.bhv",
+                fs::copy_options::overwrite_existing);
   Result r;
-  std::thread run([&] { r = RunMoosRoadTest(suite, out, "--realtime --rate 10"); });
+  std::thread run([&] { r = RunMoosRoadTest(suite, out, "--realtime --rate 10", mission); });
   const bool killed = SignalWhenRunning(out + "/moos/0-moosdb-dies", "MOOSDB", SIGKILL);
   const bool stopped = SignalWhenRunning(out + "/moos/1-helm-stops", "pHelmIvP", SIGSTOP);
   run.join();

@@ -154,6 +154,34 @@ TEST(MoosMission, ErrorsNameTheFileTheLineAndTheValue) {
   }
 }
 
+TEST(MoosMission, TheBridgesBlockSetsItsOptionsAndBadValuesAreNamed) {
+  // kMission's block: route_var and helm_quiet_s; the rest default.
+  const moos::BridgeConfig c = moos::ConfigOf(moos::ParseMission(kMission, "m.moos"));
+  EXPECT_EQ(c.route_var, "MY_ROUTE");
+  EXPECT_EQ(c.helm_quiet_s, 5.0);
+  EXPECT_EQ(c.contact_type, "ship");
+  EXPECT_EQ(c.skip_apps, (std::vector<std::string>{"uSimMarine", "uSimMarineV22", "pMarinePID",
+                                                   "pMarinePIDV22", "iM300"}));
+  const auto with = [](const std::string& lines) {
+    return moos::ParseMission(
+        "ProcessConfig = ANTLER\n{\n  Run = pHelmIvP\n}\nProcessConfig = "
+        "roadtest-moos-bridge\n{\n" +
+            lines + "}\n",
+        "b.moos");
+  };
+  EXPECT_EQ(moos::ConfigOf(with("  skip_apps = uSimMarineV22 , pLogger\n")).skip_apps,
+            (std::vector<std::string>{"uSimMarineV22", "pLogger"}));
+  EXPECT_TRUE(moos::ConfigOf(with("  skip_apps =\n")).skip_apps.empty());  // start every app
+  try {
+    moos::ConfigOf(with("  helm_quiet_s = soon\n"));
+    ADD_FAILURE() << "no error";
+  } catch (const roadtest::common::Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "[roadtest.moos.101] b.moos: ProcessConfig = roadtest-moos-bridge: "
+                 "helm_quiet_s = 'soon' must be a number >= 0.1");
+  }
+}
+
 TEST(MoosMission, TheShippedMissionRunsTheHelmAndTheContactManager) {
   const moos::Mission m =
       moos::LoadMission(ROADTEST_SOURCE_DIR "/vessel_sdk/moos/mission/roadtest.moos");

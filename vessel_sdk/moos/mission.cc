@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +50,23 @@ std::pair<std::string, std::string> KeyValue(const std::string& content) {
 // replacement for `key` (lower case) is written instead.
 bool IsGlobal(const std::string& content, const char* key) {
   return KeyValue(content).first == key;
+}
+
+double NumberOf(const Mission& m, const std::string& key, double fallback, double min) {
+  const auto it = m.bridge_config.find(key);
+  if (it == m.bridge_config.end()) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v < min)
+    throw common::Error("moos.101", m.path + ": ProcessConfig = " + kBridgeAppName + ": " + key +
+                                        " = '" + it->second +
+                                        "' must be a number >= " + common::FormatNumber(min));
+  return v;
+}
+
+std::string TextOf(const Mission& m, const std::string& key, const std::string& fallback) {
+  const auto it = m.bridge_config.find(key);
+  return it == m.bridge_config.end() ? fallback : it->second;
 }
 
 }  // namespace
@@ -154,6 +173,29 @@ std::string Mission::WithOverrides(const MissionOverrides& o) const {
     out << raw << "\n";
   }
   return out.str();
+}
+
+BridgeConfig ConfigOf(const Mission& m) {
+  BridgeConfig c;
+  c.route_var = TextOf(m, "route_var", c.route_var);
+  c.contact_type = TextOf(m, "contact_type", c.contact_type);
+  c.contact_length_m = NumberOf(m, "contact_length_m", c.contact_length_m, 0.0);
+  c.helm_quiet_s = NumberOf(m, "helm_quiet_s", c.helm_quiet_s, 0.1);
+  c.helm_quiet_min_wall_s = NumberOf(m, "helm_quiet_min_wall_s", c.helm_quiet_min_wall_s, 0.1);
+  c.deploy = TextOf(m, "deploy", c.deploy);
+  if (const auto it = m.bridge_config.find("skip_apps"); it != m.bridge_config.end()) {
+    c.skip_apps.clear();
+    std::istringstream apps(it->second);
+    for (std::string app; std::getline(apps, app, ',');) {
+      const auto b = app.find_first_not_of(" \t"), e = app.find_last_not_of(" \t");
+      if (b != std::string::npos) c.skip_apps.push_back(app.substr(b, e - b + 1));
+    }
+  }
+  for (const std::string& key : {std::string("route_var"), std::string("contact_type")})
+    if (TextOf(m, key, "x").empty())
+      throw common::Error("moos.101", m.path + ": ProcessConfig = " + kBridgeAppName + ": " + key +
+                                          " must not be empty");
+  return c;
 }
 
 GeoOrigin GeoOf(const GeoOrigin& origin, double x_m, double y_m) {

@@ -50,6 +50,28 @@ struct Mission {
   std::string WithOverrides(const MissionOverrides& o) const;
 };
 
+/// Settings of the mission's `ProcessConfig = roadtest-moos-bridge` block
+/// (every key optional; docs/vessel-sdk.md).
+struct BridgeConfig {
+  std::string route_var = "WPT_UPDATE";  ///< the waypoint behaviour's `updates` variable
+  std::string contact_type = "ship";     ///< TYPE= of the contacts' NODE_REPORTs
+  double contact_length_m = 12.0;        ///< LENGTH= of the contacts' NODE_REPORTs
+  double helm_quiet_s = 10.0;            ///< simulated s without a helm iteration: quiet
+  double helm_quiet_min_wall_s = 3.0;    ///< ... and at least this much wall time
+  /// Posted, in order, once pHelmIvP is up: "VAR=value" pairs separated by
+  /// commas (values true/false/numbers as doubles or strings as MOOS does).
+  std::string deploy = "MOOS_MANUAL_OVERRIDE=false,DEPLOY=true,RETURN=false";
+  /// Apps of the ANTLER block not started (comma-separated): the proctor
+  /// is the vessel's simulator and the bridge its navigation, so a standard
+  /// mission's simulator and PID controller would fight them.
+  std::vector<std::string> skip_apps = {"uSimMarine", "uSimMarineV22", "pMarinePID",
+                                        "pMarinePIDV22", "iM300"};
+};
+
+/// Reads the bridge's block of `mission`. Throws common::Error
+/// [roadtest.moos.101] naming the mission file, the key and the value.
+BridgeConfig ConfigOf(const Mission& mission);
+
 /// Reads and checks `path`. Throws common::Error [roadtest.moos.101] naming
 /// the file, the line and the value: unreadable, an unexpanded macro or
 /// #include, a ServerPort that is not 1..65535, a block without its closing

@@ -1,5 +1,6 @@
 #include "vessel_sdk/moos/moos_bridge.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -29,23 +30,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 double Seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
-}
-
-double NumberOf(const Mission& m, const std::string& key, double fallback, double min) {
-  const auto it = m.bridge_config.find(key);
-  if (it == m.bridge_config.end()) return fallback;
-  char* end = nullptr;
-  const double v = std::strtod(it->second.c_str(), &end);
-  if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v < min)
-    throw common::Error("moos.101", m.path + ": ProcessConfig = " + kBridgeAppName + ": " + key +
-                                        " = '" + it->second +
-                                        "' must be a number >= " + common::FormatNumber(min));
-  return v;
-}
-
-std::string TextOf(const Mission& m, const std::string& key, const std::string& fallback) {
-  const auto it = m.bridge_config.find(key);
-  return it == m.bridge_config.end() ? fallback : it->second;
 }
 
 // "points=x1,y1:x2,y2 # speed=S" for BHV_Waypoint's updates variable.
@@ -78,21 +62,6 @@ std::string Upper(std::string s) {
 }
 
 }  // namespace
-
-BridgeConfig ConfigOf(const Mission& m) {
-  BridgeConfig c;
-  c.route_var = TextOf(m, "route_var", c.route_var);
-  c.contact_type = TextOf(m, "contact_type", c.contact_type);
-  c.contact_length_m = NumberOf(m, "contact_length_m", c.contact_length_m, 0.0);
-  c.helm_quiet_s = NumberOf(m, "helm_quiet_s", c.helm_quiet_s, 0.1);
-  c.helm_quiet_min_wall_s = NumberOf(m, "helm_quiet_min_wall_s", c.helm_quiet_min_wall_s, 0.1);
-  c.deploy = TextOf(m, "deploy", c.deploy);
-  for (const std::string& key : {std::string("route_var"), std::string("contact_type")})
-    if (TextOf(m, key, "x").empty())
-      throw common::Error("moos.101", m.path + ": ProcessConfig = " + kBridgeAppName + ": " + key +
-                                          " must not be empty");
-  return c;
-}
 
 MoosBridge::MoosBridge(BridgeOptions options, Mission mission)
     : options_(std::move(options)), mission_(std::move(mission)), config_(ConfigOf(mission_)) {}
@@ -172,6 +141,11 @@ void MoosBridge::StartCommunity(const Assignment& a) {
            .heading_deg = a.start.heading_deg,
            .speed_mps = a.start.speed_mps});
   for (const std::string& app : mission_.apps) {
+    if (std::find(config_.skip_apps.begin(), config_.skip_apps.end(), app) !=
+        config_.skip_apps.end()) {
+      spdlog::debug("not starting {}: the proctor simulates the vessel (skip_apps)", app);
+      continue;
+    }
     std::this_thread::sleep_for(kBetweenLaunches);
     community_->Start(app, {"mission.moos"});
   }

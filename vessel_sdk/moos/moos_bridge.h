@@ -52,23 +52,6 @@ struct BridgeOptions {
   double startup_timeout_s = 30.0;
 };
 
-/// Settings of the mission's `ProcessConfig = roadtest-moos-bridge` block
-/// (every key optional; docs/vessel-sdk.md).
-struct BridgeConfig {
-  std::string route_var = "WPT_UPDATE";  ///< the waypoint behaviour's `updates` variable
-  std::string contact_type = "ship";     ///< TYPE= of the contacts' NODE_REPORTs
-  double contact_length_m = 12.0;        ///< LENGTH= of the contacts' NODE_REPORTs
-  double helm_quiet_s = 10.0;            ///< simulated s without a helm iteration: quiet
-  double helm_quiet_min_wall_s = 3.0;    ///< ... and at least this much wall time
-  /// Posted, in order, once pHelmIvP is up: "VAR=value" pairs separated by
-  /// commas (values true/false/numbers as doubles or strings as MOOS does).
-  std::string deploy = "MOOS_MANUAL_OVERRIDE=false,DEPLOY=true,RETURN=false";
-};
-
-/// Reads the bridge's block of `mission`. Throws common::Error
-/// [roadtest.moos.101] naming the mission file, the key and the value.
-BridgeConfig ConfigOf(const Mission& mission);
-
 class MoosBridge : public Handler {
  public:
   MoosBridge(BridgeOptions options, Mission mission);
