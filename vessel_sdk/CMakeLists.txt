@@ -20,7 +20,7 @@ set_target_properties(roadtest_vessel_sdk PROPERTIES EXPORT_NAME vessel_sdk)
 # roadtest-moos-bridge).
 roadtest_library(NAME vessel_program
   SRCS program/vessel_program.cc HDRS program/vessel_program.h
-  PUBLIC_DEPS roadtest::vessel_sdk DEPS roadtest::log)
+  PUBLIC_DEPS roadtest::vessel_sdk DEPS roadtest::log CLI11::CLI11)
 
 # The reference vessel: autonomy (pure decision function) + Handler, and a
 # thin main. It reuses the certifier's entry criteria (roadtest::eval).

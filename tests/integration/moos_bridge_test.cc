@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/angles.h"
 #include "tests/integration/road_test_helpers.h"
 
 namespace {
@@ -62,15 +63,6 @@ std::vector<std::pair<double, double>> Headings(const std::string& csv, const st
     if (c.size() > 4 && c[1] == vessel) out.emplace_back(std::stod(c[0]), std::stod(c[4]));
   }
   return out;
-}
-
-// Signed heading change from `from` to `to`, degrees in (-180, 180]:
-// positive is to starboard (clockwise).
-double Turn(double from, double to) {
-  double d = std::fmod(to - from, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
 }
 
 // "delayed-action=25.6 ..." of an encounter's penalties.
@@ -135,8 +127,8 @@ TEST(MoosBridge, TheHelmTakesTheCanonicalSuiteOnThePacedClock) {
     std::optional<double> first;
     for (const auto& [t, h] : track) {
       if (t > e["t_cpa"].get<double>()) break;
-      if (std::abs(Turn(h0, h)) > 5.0) {
-        first = Turn(h0, h);
+      if (std::abs(roadtest::common::AngleDiff(h, h0)) > 5.0) {
+        first = roadtest::common::AngleDiff(h, h0);  // > 0: to starboard
         break;
       }
     }

@@ -41,13 +41,8 @@ struct Options {
   std::string work_dir;
   int moos_port = 0;
   double startup_timeout_s = 30.0;
-  std::string session;
-  std::optional<int> domain;
-  std::optional<std::string> network_name;
-  double join_timeout_s = 60.0;
+  program::CommonFlags common;  // --session, --domain, --network, --join-timeout, --log-*
   sdk::VesselIdentity identity;
-  std::string log_level = "info";
-  std::string log_file;
 };
 
 void DeclareOptions(CLI::App* app, Options* o) {
@@ -69,12 +64,7 @@ void DeclareOptions(CLI::App* app, Options* o) {
                   "Wall time for MOOSDB and pHelmIvP to come up in each scenario")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app->add_option("--session", o->session, "Session id (default ROADTEST_SESSION)");
-  app->add_option("--domain", o->domain, "DDS domain id (default ROADTEST_DOMAIN, else 0)");
-  app->add_option("--network", o->network_name, "loopback | default | udp | shm")
-      ->check(CLI::IsMember({"loopback", "default", "udp", "shm"}));
-  app->add_option("--join-timeout", o->join_timeout_s, "Seconds to wait for the proctor")
-      ->capture_default_str();
+  program::DeclareCommonFlags(app, &o->common);
   sdk::VesselIdentity& id = o->identity;
   id.vessel_id = "moos-ivp";
   id.vendor = "MOOS-IvP";
@@ -88,30 +78,16 @@ void DeclareOptions(CLI::App* app, Options* o) {
   app->add_option("--length-m", id.length_m, "Overall length, m")->capture_default_str();
   app->add_option("--max-speed-mps", id.max_speed_mps, "m/s")->capture_default_str();
   app->add_option("--max-turn-rate-dps", id.max_turn_rate_dps, "deg/s")->capture_default_str();
-  app->add_option("--log-level", o->log_level, "trace | debug | info | warn | error | off")
-      ->capture_default_str();
-  app->add_option("--log-file", o->log_file, "Log file besides the console");
 }
 
 int Main(int argc, char** argv) {
   CLI::App app{"roadtest-moos-bridge: a MOOS-IvP vessel (pHelmIvP) takes the road test"};
   Options o;
   DeclareOptions(&app, &o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
-  }
-  try {
-    roadtest::common::SetUpLogging({.component = "moos-bridge",
-                                    .level = o.log_level,
-                                    .file = o.log_file,
-                                    .session = o.session});
-  } catch (const roadtest::common::Error& e) {
-    std::cerr << "roadtest-moos-bridge: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  if (auto code = program::Parse(app, argc, argv)) return *code;
+  if (int code = program::SetUpLogging("roadtest-moos-bridge", "moos-bridge", o.common);
+      code != kExitOk)
+    return code;
   std::unique_ptr<moos::MoosBridge> bridge;
   try {
     moos::Mission mission = moos::LoadMission(o.mission);
@@ -136,12 +112,10 @@ int Main(int argc, char** argv) {
     return kExitUsage;
   }
 
-  o.identity.session = o.session;
+  o.identity.session = o.common.session;
   o.identity.software_version = ROADTEST_VERSION;
   sdk::ClientOptions options;
-  if (int code = program::ClientOptionsFrom(o.domain, o.join_timeout_s, o.network_name, &options);
-      code != kExitOk)
-    return code;
+  if (int code = program::ClientOptionsFrom(o.common, &options); code != kExitOk) return code;
   const sigset_t signals = program::BlockStopSignals();
   // MOOS writes to a closed MOOSDB socket when a community dies. (The
   // community's apps get both back: Community::Start.)

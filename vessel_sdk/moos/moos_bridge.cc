@@ -14,6 +14,7 @@
 
 #include "MOOS/libMOOS/Comms/MOOSAsyncCommClient.h"
 #include "MOOS/libMOOS/Utils/MOOSUtilityFunctions.h"
+#include "common/angles.h"
 #include "common/error.h"
 #include "common/number_format.h"
 
@@ -26,7 +27,6 @@ namespace fs = std::filesystem;
 constexpr double kHoldCourseLegM = 100000.0;
 constexpr auto kPoll = std::chrono::milliseconds(2);
 constexpr auto kBetweenLaunches = std::chrono::milliseconds(50);
-constexpr double kPi = 3.14159265358979323846;
 
 double Seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
@@ -37,7 +37,7 @@ std::string RouteUpdate(const Assignment& a) {
   std::ostringstream s;
   s << "points=";
   if (a.waypoints.empty()) {
-    const double h = a.start.heading_deg * kPi / 180.0;
+    const double h = common::DegToRad(a.start.heading_deg);
     s << common::FormatNumber(a.start.x_m + kHoldCourseLegM * std::sin(h)) << ","
       << common::FormatNumber(a.start.y_m + kHoldCourseLegM * std::cos(h));
   } else {
@@ -67,6 +67,11 @@ MoosBridge::MoosBridge(BridgeOptions options, Mission mission)
     : options_(std::move(options)), mission_(std::move(mission)), config_(ConfigOf(mission_)) {}
 
 MoosBridge::~MoosBridge() { StopCommunity(); }
+
+MoosBridge::Wall::time_point MoosBridge::StartupDeadline() const {
+  return Wall::now() + std::chrono::duration_cast<Wall::duration>(
+                           std::chrono::duration<double>(options_.startup_timeout_s));
+}
 
 void MoosBridge::Abandon(const std::string& why) {
   if (!fault_.empty()) return;
@@ -121,9 +126,7 @@ void MoosBridge::StartCommunity(const Assignment& a) {
   comms_ = std::make_unique<MOOS::MOOSAsyncCommClient>();
   comms_->SetQuiet(true);
   comms_->Run(mission_.server_host, port, kBridgeAppName);
-  const auto deadline =
-      Wall::now() + std::chrono::duration_cast<Wall::duration>(
-                        std::chrono::duration<double>(options_.startup_timeout_s));
+  const auto deadline = StartupDeadline();
   while (!comms_->IsConnected()) {
     if (auto dead = community_->FirstExited())
       return Abandon(*dead + " before the bridge connected");
@@ -156,9 +159,7 @@ void MoosBridge::StartCommunity(const Assignment& a) {
 void MoosBridge::Deploy(const Assignment& a) {
   // The helm posts IVPHELM_STATE once it runs (after its `initialize`
   // posts): deploying before that would be overwritten.
-  const auto deadline =
-      Wall::now() + std::chrono::duration_cast<Wall::duration>(
-                        std::chrono::duration<double>(options_.startup_timeout_s));
+  const auto deadline = StartupDeadline();
   while (helm_state_.empty()) {
     DrainMail();
     if (auto dead = community_->FirstExited()) return Abandon(*dead + " while starting up");
@@ -255,9 +256,7 @@ void MoosBridge::DrainMail() {
 }
 
 bool MoosBridge::AwaitHelmDriving() {
-  const auto deadline =
-      Wall::now() + std::chrono::duration_cast<Wall::duration>(
-                        std::chrono::duration<double>(options_.startup_timeout_s));
+  const auto deadline = StartupDeadline();
   // Any decision counts: the community is this scenario's own, and a helm in
   // all-stop posts its DESIRED_* once.
   while (helm_state_ != "DRIVE" || !desired_heading_ || !desired_speed_) {

@@ -75,6 +75,7 @@ class MoosBridge : public Handler {
   bool AwaitHelmDriving();
   void CheckHealth();
   void Abandon(const std::string& why);
+  Wall::time_point StartupDeadline() const;  // now + startup_timeout_s
 
   BridgeOptions options_;
   Mission mission_;

@@ -4,10 +4,13 @@
 
 #include <atomic>
 #include <ctime>
+#include <iostream>
 #include <thread>
 
+#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/error.h"
 #include "common/log.h"
 
 namespace roadtest::vessel_sdk::program {
@@ -28,13 +31,50 @@ sigset_t BlockStopSignals() {
   return signals;
 }
 
-int ClientOptionsFrom(std::optional<int> domain, double join_timeout_s,
-                      const std::optional<std::string>& network_name, ClientOptions* out) {
-  out->domain_id = domain;
-  out->join_timeout_s = join_timeout_s;
-  if (network_name) {
+void DeclareCommonFlags(CLI::App* app, CommonFlags* f) {
+  app->add_option("--session", f->session,
+                  "Session id to join (the proctor's; default ROADTEST_SESSION, which roadtest "
+                  "run sets)");
+  app->add_option("--domain", f->domain, "DDS domain id (default: ROADTEST_DOMAIN, else 0)");
+  app->add_option(
+         "--network", f->network_name,
+         "loopback | default | udp | shm (default: ROADTEST_NETWORK, else loopback; with udp "
+         "also ROADTEST_PEERS and ROADTEST_DISCOVERY_SERVER, docs/dds.md)")
+      ->check(CLI::IsMember({"loopback", "default", "udp", "shm"}));
+  app->add_option("--join-timeout", f->join_timeout_s, "Seconds to wait for the proctor")
+      ->capture_default_str();
+  app->add_option("--log-level", f->log_level, "trace | debug | info | warn | error | off")
+      ->capture_default_str();
+  app->add_option("--log-file", f->log_file, "Log file besides the console (default: none)");
+}
+
+std::optional<int> Parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  return std::nullopt;
+}
+
+int SetUpLogging(const std::string& program, const std::string& component, const CommonFlags& f) {
+  try {
+    common::SetUpLogging(
+        {.component = component, .level = f.log_level, .file = f.log_file, .session = f.session});
+  } catch (const common::Error& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+int ClientOptionsFrom(const CommonFlags& f, ClientOptions* out) {
+  out->domain_id = f.domain;
+  out->join_timeout_s = f.join_timeout_s;
+  if (f.network_name) {
     Network network = Network::kLoopback;
-    if (Status st = ParseNetwork(*network_name, &network); !st.ok()) {
+    if (Status st = ParseNetwork(*f.network_name, &network); !st.ok()) {
       spdlog::error("{}", st.ToString());
       return kExitUsage;
     }

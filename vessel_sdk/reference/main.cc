@@ -46,23 +46,16 @@ using program::kExitUsage;
 
 // The command-line options, with their defaults.
 struct Options {
-  std::string session;
+  program::CommonFlags common;  // --session, --domain, --network, --join-timeout, --log-*
   std::string vessel_id = "reference-vessel";
   std::string behavior_name = "normal";
   std::string preset = "usv";
-  std::optional<std::string> network_name;  // unset: ROADTEST_NETWORK, else loopback
-  std::optional<int> domain;
-  double join_timeout_s = 60.0;  // seconds to wait for the proctor (--join-timeout)
-  std::string log_level = "info";
-  std::string log_file;
 };
 
 // Declares every option of `app`, each parsed into its field of `o`.
 void DeclareOptions(CLI::App* app, Options* o) {
   app->set_version_flag("--version", std::string(ROADTEST_VERSION));
-  app->add_option("--session", o->session,
-                  "Session id to join (the proctor's; default ROADTEST_SESSION, which roadtest "
-                  "run sets)");
+  program::DeclareCommonFlags(app, &o->common);
   app->add_option("--vessel-id", o->vessel_id, "This vessel's id in the session")
       ->capture_default_str();
   app->add_option("--behavior", o->behavior_name,
@@ -75,17 +68,6 @@ void DeclareOptions(CLI::App* app, Options* o) {
   app->add_option("--preset", o->preset, "Ranges to act on: usv | ship (as the evaluator presets)")
       ->capture_default_str()
       ->check(CLI::IsMember({"usv", "ship"}));
-  app->add_option("--domain", o->domain, "DDS domain id (default: ROADTEST_DOMAIN, else 0)");
-  app->add_option(
-         "--network", o->network_name,
-         "loopback | default | udp | shm (default: ROADTEST_NETWORK, else loopback; with udp "
-         "also ROADTEST_PEERS and ROADTEST_DISCOVERY_SERVER, docs/dds.md)")
-      ->check(CLI::IsMember({"loopback", "default", "udp", "shm"}));
-  app->add_option("--join-timeout", o->join_timeout_s, "Seconds to wait for the proctor")
-      ->capture_default_str();
-  app->add_option("--log-level", o->log_level, "trace | debug | info | warn | error | off")
-      ->capture_default_str();
-  app->add_option("--log-file", o->log_file, "Log file besides the console (default: none)");
 }
 
 // The identity sent in the Join: the options' ids, the behaviour in the name, and the
@@ -93,7 +75,7 @@ void DeclareOptions(CLI::App* app, Options* o) {
 sdk::VesselIdentity IdentityFor(const Options& o, ref::Behavior behavior) {
   const Particulars particulars = ParticularsFor(o.preset);
   sdk::VesselIdentity identity;
-  identity.session = o.session;
+  identity.session = o.common.session;
   identity.vessel_id = o.vessel_id;
   identity.vendor = "roadtest";
   identity.vessel_name = std::string("reference vessel (") + ref::BehaviorName(behavior) + ")";
@@ -111,21 +93,10 @@ int Main(int argc, char** argv) {
       "speaking the road-test protocol through the vessel SDK"};
   Options o;
   DeclareOptions(&app, &o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
-  }
-  try {
-    roadtest::common::SetUpLogging({.component = "reference-vessel",
-                                    .level = o.log_level,
-                                    .file = o.log_file,
-                                    .session = o.session});
-  } catch (const roadtest::common::Error& e) {
-    std::cerr << "roadtest-reference-vessel: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  if (auto code = program::Parse(app, argc, argv)) return *code;
+  if (int code = program::SetUpLogging("roadtest-reference-vessel", "reference-vessel", o.common);
+      code != kExitOk)
+    return code;
 
   const ref::Behavior behavior = *ref::BehaviorFromName(o.behavior_name);
   ref::AutonomyParams params;
@@ -138,9 +109,7 @@ int Main(int argc, char** argv) {
   const sdk::VesselIdentity identity = IdentityFor(o, behavior);
 
   sdk::ClientOptions options;
-  if (int code = program::ClientOptionsFrom(o.domain, o.join_timeout_s, o.network_name, &options);
-      code != kExitOk)
-    return code;
+  if (int code = program::ClientOptionsFrom(o.common, &options); code != kExitOk) return code;
   const sigset_t signals = program::BlockStopSignals();
   std::unique_ptr<sdk::VesselClient> client;
   if (int code = program::CreateClient(identity, options, &client); code != kExitOk) return code;
