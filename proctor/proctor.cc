@@ -958,8 +958,25 @@ class Proctor::ScenarioRun {
   std::string end_reason_ = "time limit";
 };
 
+namespace {
+
+// The options a program may get wrong that the CLI checks itself (--rate):
+// checked before any DDS entity exists, so that a Proctor built in code
+// fails with the value named instead of dividing by it.
+ProctorOptions Checked(ProctorOptions o) {
+  if (!o.lockstep &&
+      !(std::isfinite(o.clock_rate) && o.clock_rate > 0.0 && o.clock_rate <= kMaxClockRate))
+    throw common::Error("usage.416", "ProctorOptions::clock_rate " +
+                                         common::FormatNumber(o.clock_rate) +
+                                         " must be a finite number in (0, 1e6] on the "
+                                         "real-time clock");
+  return o;
+}
+
+}  // namespace
+
 Proctor::Proctor(ProctorOptions options)
-    : options_(std::move(options)), dds_(std::make_unique<Dds>(options_)) {
+    : options_(Checked(std::move(options))), dds_(std::make_unique<Dds>(options_)) {
   common::MakePrivateDirs(options_.out_dir + "/tracks");
 }
 

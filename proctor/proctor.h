@@ -31,12 +31,16 @@
 
 namespace roadtest::proctor {
 
+/// The largest real-time clock rate (ProctorOptions::clock_rate, --rate).
+inline constexpr double kMaxClockRate = 1e6;
+
 struct ProctorOptions {
   std::string session = "roadtest";
   bool lockstep = true;  ///< false: real time, ticks paced by the wall clock
   /// Real time only: simulated seconds per wall-clock second (finite, > 0).
   /// 1 is real time; 10 a paced clock ten times faster, for autonomy stacks
   /// that run on the wall clock with a time warp (MOOS-IvP's MOOSTimeWarp).
+  /// Checked by the constructor (usage.416) when lockstep is false.
   double clock_rate = 1.0;
   int domain_id = 0;
   idl::NetworkOptions network;   ///< transport and discovery; loopback by default

@@ -66,6 +66,10 @@ roadtest_test(NAME scenario_test SRCS proctor/scenario_test.cc DEPS roadtest::sc
 # Rule 18 kinds in suites and scenarios/responsibilities.json, dnv-responsibilities/.
 roadtest_test(NAME kinds_suite_test SRCS proctor/kinds_suite_test.cc DEPS roadtest::scenario
   LABELS unit)
+# ProctorOptions checked by the Proctor's constructor (usage.416); creates a
+# loopback participant when the options are valid (hence integration).
+roadtest_test(NAME proctor_options_test SRCS proctor/proctor_options_test.cc
+  DEPS roadtest::proctor LABELS integration)
 # DNV traffic situations (tests/data/dnv/, MIT) imported as suites.
 roadtest_test(NAME traffic_situation_test SRCS proctor/traffic_situation_test.cc
   DEPS roadtest::scenario roadtest::sha256 LABELS unit)

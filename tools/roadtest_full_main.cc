@@ -96,7 +96,8 @@ void AddClockRate(CLI::App* c, double* rate, CLI::Option* realtime) {
           [](std::string& s) -> std::string {
             char* end = nullptr;
             const double v = std::strtod(s.c_str(), &end);
-            if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 || v > 1e6)
+            if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0 ||
+                v > roadtest::proctor::kMaxClockRate)
               return "--rate must be a finite number in (0, 1e6], got '" + s + "'";
             return "";
           },

@@ -182,6 +182,22 @@ TEST(MoosMission, TheBridgesBlockSetsItsOptionsAndBadValuesAreNamed) {
   }
 }
 
+TEST(MoosMission, QuotesKeepADoubleSlashAndAreRemovedAsMoosRemovesThem) {
+  const moos::Mission m = moos::ParseMission(
+      "ProcessConfig = ANTLER\n{\n  Run = pHelmIvP\n}\nProcessConfig = roadtest-moos-bridge\n{\n"
+      "  route_var = \"MY//ROUTE\"  // a comment after the quotes\n"
+      "  contact_type = \"a b\"\n"
+      "  deploy = DEPLOY=true // \"quoted in a comment\"\n"
+      "}\n",
+      "q.moos");
+  // MOOS's CMOOSFileReader: the first "..." section loses its quotes, a //
+  // inside it is text, the first // after it is the comment; a // before
+  // the first quote is the comment as usual.
+  EXPECT_EQ(m.bridge_config.at("route_var"), "MY//ROUTE");
+  EXPECT_EQ(m.bridge_config.at("contact_type"), "a b");
+  EXPECT_EQ(m.bridge_config.at("deploy"), "DEPLOY=true");
+}
+
 TEST(MoosMission, TheShippedMissionRunsTheHelmAndTheContactManager) {
   const moos::Mission m =
       moos::LoadMission(ROADTEST_SOURCE_DIR "/vessel_sdk/moos/mission/roadtest.moos");

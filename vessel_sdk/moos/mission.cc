@@ -29,9 +29,20 @@ std::string Lower(std::string s) {
   return s;
 }
 
-// A line without its // comment, trimmed.
-std::string Content(const std::string& line) {
-  const auto c = line.find("//");
+// A line as MOOS's own reader (CMOOSFileReader::GetNextValidLine) sees it,
+// trimmed: the first "..." section loses its quotes and keeps any // inside
+// it; any other // starts a comment.
+std::string Content(std::string line) {
+  auto c = line.find("//");
+  if (const auto q1 = line.find('"'); q1 != std::string::npos) {
+    if (const auto q2 = line.find('"', q1 + 1); q2 != std::string::npos) {
+      line.erase(q2, 1);
+      line.erase(q1, 1);
+      // A // that began after the opening quote: the first one past the
+      // quoted text (now at q2 - 1) is the comment.
+      if (c != std::string::npos && c > q1) c = line.find("//", q2 - 1);
+    }
+  }
   return Trim(c == std::string::npos ? line : line.substr(0, c));
 }
 
