@@ -10,6 +10,7 @@
 #include <set>
 #include <string_view>
 #include <tuple>
+#include <unordered_map>
 
 #include "common/json_writer.h"
 #include "common/number_format.h"
@@ -151,11 +152,14 @@ void WriteText(const EvaluationRun& run, int verbosity, std::ostream& out) {
         << common::FormatNumber(run.config.encounter.stationary_speed_mps)
         << " m/s throughout): counted, not scored\n";
 
+  // Each vessel's perspectives in the order of run.encounters, gathered in
+  // one pass (a scan per vessel was vessels x perspectives comparisons).
+  std::unordered_map<std::string_view, std::vector<const EncounterResult*>> by_vessel;
+  for (const auto& r : run.encounters) by_vessel[r.vessel].push_back(&r);
   std::vector<const EncounterResult*> all;
   for (const VesselReport& v : run.vessels) {
     std::vector<const EncounterResult*> mine;
-    for (const auto& r : run.encounters)
-      if (r.vessel == v.info.id) mine.push_back(&r);
+    if (auto it = by_vessel.find(v.info.id); it != by_vessel.end()) mine = it->second;
     out << "\nvessel " << v.info.id;
     if (!v.info.name.empty() && v.info.name != v.info.id) out << " \"" << v.info.name << "\"";
     out << " (type " << (v.info.type.empty() ? "unknown" : v.info.type) << ", length "

@@ -41,6 +41,8 @@ roadtest_executable(NAME roadtest-make-canonical-log SRCS eval/make_canonical_lo
 # (those cases skip, saying so, when the folder is absent).
 roadtest_test(NAME io_test SRCS io/io_test.cc DEPS roadtest::io LABELS unit)
 roadtest_test(NAME number_test SRCS io/number_test.cc DEPS roadtest::io LABELS unit)
+# The CSV field splitter: its one-pass path against a plain scan.
+roadtest_test(NAME split_test SRCS io/split_test.cc DEPS roadtest::io LABELS unit)
 # AIS report gaps, and the certifier's close-approach check over every AIS
 # file in tests/data, the shared samples and $ROADTEST_AIS_CHECK_DIR.
 roadtest_test(NAME ais_gaps_test SRCS io/ais_gaps_test.cc DEPS roadtest::io roadtest::eval

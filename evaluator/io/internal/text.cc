@@ -2,7 +2,12 @@
 
 #include <sys/stat.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -198,22 +203,57 @@ std::string_view TrimField(std::string_view s) {
 }
 }  // namespace
 
+namespace {
+
+// SplitFields for a line without quotes, in one pass: the delimiters of each
+// 16 bytes are found at once (SSE2, on every x86-64), the rest byte by byte.
+// Returns false, with `fields` partly filled, at the first quote.
+// (A find for the quote and one per field cost about 300 instructions a
+// track CSV row, this about 120: docs/performance.md.)
+bool SplitUnquoted(std::string_view line, char delim, std::vector<std::string_view>* fields) {
+  const char* const base = line.data();
+  const std::size_t n = line.size();
+  std::size_t start = 0, i = 0;
+  auto field_to = [&](std::size_t end) {
+    fields->push_back(TrimField(std::string_view(base + start, end - start)));
+    start = end + 1;
+  };
+#if defined(__SSE2__)
+  const __m128i delims = _mm_set1_epi8(delim), quotes = _mm_set1_epi8('"');
+  // The 16 bytes at `from`, of which those before `i` were seen already.
+  auto block = [&](std::size_t from) {
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(base + from));
+    const unsigned seen = ~0u << (i - from);
+    if ((static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(c, quotes))) & seen) != 0)
+      return false;
+    for (auto at = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(c, delims))) & seen;
+         at != 0; at &= at - 1)
+      field_to(from + static_cast<std::size_t>(std::countr_zero(at)));
+    return true;
+  };
+  for (; i + 16 <= n; i += 16)
+    if (!block(i)) return false;
+  // The rest of a line of 16 bytes or more: its last 16 bytes.
+  if (i < n && n >= 16) {
+    if (!block(n - 16)) return false;
+    i = n;
+  }
+#endif
+  for (; i < n; ++i) {
+    if (base[i] == '"') return false;
+    if (base[i] == delim) field_to(i);
+  }
+  fields->push_back(TrimField(std::string_view(base + start, n - start)));
+  return true;
+}
+
+}  // namespace
+
 bool SplitFields(std::string_view line, char delim, std::vector<std::string_view>* fields,
                  std::vector<std::string>* scratch) {
   fields->clear();
-  if (line.find('"') == std::string_view::npos) {
-    // Fast path: no quotes anywhere in the line.
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t pos = line.find(delim, start);
-      if (pos == std::string_view::npos) {
-        fields->push_back(TrimField(line.substr(start)));
-        return true;
-      }
-      fields->push_back(TrimField(line.substr(start, pos - start)));
-      start = pos + 1;
-    }
-  }
+  if (SplitUnquoted(line, delim, fields)) return true;
+  fields->clear();
   // Quoted fields. Reserving one scratch string per possible field up front
   // keeps views into `scratch` valid (no reallocation while splitting).
   scratch->clear();
