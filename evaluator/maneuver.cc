@@ -25,26 +25,19 @@ double CrossingTime(double t0, double f0, double t1, double f1, double limit) {
   return t0 + u * (t1 - t0);
 }
 
-// The measurement points of a window, as a view: the state at its start, the
-// samples inside it, and the interpolated end when that is not a sample.
-struct Points {
-  const State& first;
-  const Track& own;
-  Track::Range in;
-  const std::optional<State>& last;
-  std::size_t size() const { return 1 + in.size() + (last ? 1 : 0); }
-  const State& operator[](std::size_t k) const {
-    if (k == 0) return first;
-    if (k <= in.size()) return own[in.first + k - 1];
-    return *last;
-  }
+// What the measurement reads of each point of a window (the state at its
+// start, the samples inside it, the interpolated end when that is not a
+// sample), copied once so that every pass below reads contiguous values.
+struct Point {
+  double t_s, heading_deg, speed_mps;
 };
 
 // The part of a change f (deviation or speed change) that persists
 // (maneuver.persist_s) at each point: the value of smallest magnitude over
 // [t_k, t_k + persist], 0 when the sign changes there. The window is cut at
 // the last point (CPA), so a change just before CPA still counts.
-std::vector<double> Held(const Points& pts, const std::vector<double>& f, double persist) {
+std::vector<double> Held(const std::vector<Point>& pts, const std::vector<double>& f,
+                         double persist) {
   std::vector<double> out(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) {
     double v = f[k];
@@ -63,8 +56,9 @@ std::vector<double> Held(const Points& pts, const std::vector<double>& f, double
 // Turn segmentation of `heading` (one value per point): runs of heading rate
 // above turn_rate_min_dps, merged across steady pauses shorter than
 // turn_settle_s; runs smaller than turn_min_step_deg are noise.
-void SegmentTurns(const Points& pts, const std::vector<double>& heading, const Track& own,
-                  const Track& contact, const ManeuverConfig& mc, ManeuverSummary* m) {
+void SegmentTurns(const std::vector<Point>& pts, const std::vector<double>& heading,
+                  const Track& own, const Track& contact, const ManeuverConfig& mc,
+                  ManeuverSummary* m) {
   struct Run {
     std::size_t i0, i1;
   };
@@ -114,7 +108,12 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   const double last_t = in.size() > 0 ? own[in.end - 1].t_s : s0->t_s;
   std::optional<State> end;
   if (last_t < t_cpa_s) end = own.At(t_cpa_s);
-  const Points pts{*s0, own, in, end};
+  std::vector<Point> pts;
+  pts.reserve(1 + in.size() + (end ? 1 : 0));
+  auto add = [&pts](const State& x) { pts.push_back({x.t_s, x.heading_deg, x.speed_mps}); };
+  add(*s0);
+  for (std::size_t i = in.first; i < in.end; ++i) add(own[i]);
+  if (end) add(*end);
 
   // Deviation and speed change at every point.
   const std::size_t n = pts.size();
@@ -127,14 +126,19 @@ ManeuverSummary MeasureManeuver(const Track& own, const Track& contact, double t
   // and the headings segmentation sees: course0 plus the held deviation, so
   // a spike and its return are no turns.
   const double persist = mc.persist_s;
-  const std::vector<double> hdev = persist > 0.0 ? Held(pts, dev, persist) : dev;
-  const std::vector<double> hdv = persist > 0.0 ? Held(pts, dv, persist) : dv;
+  std::vector<double> held_dev, held_dv;
+  if (persist > 0.0) {
+    held_dev = Held(pts, dev, persist);
+    held_dv = Held(pts, dv, persist);
+  }
+  const std::vector<double>& hdev = persist > 0.0 ? held_dev : dev;
+  const std::vector<double>& hdv = persist > 0.0 ? held_dv : dv;
   std::vector<double> heading(n);
   for (std::size_t k = 0; k < n; ++k)
     heading[k] =
         persist > 0.0 && k > 0 ? common::Wrap360(m.course0_deg + hdev[k]) : pts[k].heading_deg;
   for (std::size_t k = 1; k < n; ++k) {
-    const State& s = pts[k];
+    const Point& s = pts[k];
     const double sdev = hdev[k], sdv = hdv[k];
     const double speed = persist > 0.0 ? m.v0_mps + sdv : s.speed_mps;
     m.v_min_mps = std::min(m.v_min_mps, speed);

@@ -375,6 +375,28 @@ std::optional<Cpa> ActualCpa(const Track& a, const Track& b, double t0_s, double
   bool have_p = ca.PosAt(t, &pa) && cb.PosAt(t, &pb);
   if (have_p) consider({t, (pb - pa).norm()});
   while (t < t1_s) {
+    // The usual case, both tracks sampled at t and next at the same time
+    // within the window: that interval without seeking or interpolating.
+    // The same values as the general step below, which this skips (its
+    // NextAfter and PosAt land exactly on the two following samples).
+    if (const State* na = ca.following(), *nb = cb.following();
+        have_p && na != nullptr && nb != nullptr && na->t_s == nb->t_s && na->t_s <= t1_s &&
+        ca.current()->t_s == t && cb.current()->t_s == t) {
+      const double next = na->t_s;
+      qa = na->pos_m;
+      qb = nb->pos_m;
+      if (next - t <= ca.max_gap_s() && next - t <= cb.max_gap_s()) {
+        consider(SegmentCpa(t, pb - pa, next, qb - qa));
+      } else {
+        consider({next, (qb - qa).norm()});
+      }
+      ca.Advance();
+      cb.Advance();
+      pa = qa;
+      pb = qb;
+      t = next;
+      continue;
+    }
     const double next = std::min({ca.NextAfter(t), cb.NextAfter(t), t1_s});
     // Both must be defined at both ends and the interval must not be a gap
     // in either track (no sample lies strictly inside (t, next)).

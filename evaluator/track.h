@@ -235,6 +235,14 @@ class TrackCursor {
     Seek(t_s);
     return next_ != nullptr ? next_->t_s : std::numeric_limits<double>::infinity();
   }
+  /// The current sample and the one after it (nullptr past the ends), for
+  /// loops that walk two tracks sample by sample (ActualCpa).
+  const State* current() const { return cur_; }
+  const State* following() const { return next_; }
+  /// Moves to the following sample. Precondition: following() != nullptr.
+  void Advance() { Step(); }
+  /// The gap limit: an interval longer than this is a gap.
+  double max_gap_s() const { return max_gap_s_; }
 
  private:
   void Step() {

@@ -100,9 +100,12 @@ struct TrackCsvReader::Impl {
 
   Interned Intern(std::string_view id, std::size_t field) {
     if (last.info != nullptr) {
-      if (SameId(last.info->id, id)) return last;
+      // The successor first: in a file sorted by time the same vessel
+      // rarely comes twice in a row, and in one sorted by vessel the
+      // successor of a vessel is itself.
       const std::size_t guess = successor[last.index];
       if (guess != kNone && SameId(by_index[guess].info->id, id)) return last = by_index[guess];
+      if (SameId(last.info->id, id)) return last;
     }
     auto it = index.find(id);
     if (it == index.end()) {

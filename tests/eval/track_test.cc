@@ -244,6 +244,46 @@ TEST(Track, ActualCpaDoesNotBridgeAGapWithNoOtherSampleInside) {
   EXPECT_NEAR(c->r_m, 223.60679774997897, 1e-9);
 }
 
+TEST(Track, ActualCpaOfTracksSampledAtTheSameTimes) {
+  // Confirms the step ActualCpa takes when both tracks have samples at the same times (its
+  // usual case) finds the same minimum between samples, honours gaps common to both, and
+  // hands the window's end to the general step. Geometry as above: d(t) = (1000 - 10 t,
+  // 1100 - 10 t), minimum at t = 105 (between the samples 100 and 110): r = 50 sqrt 2.
+  Track a(VesselInfo{.id = "north"}, 20.0);
+  Track b(VesselInfo{.id = "west"}, 20.0);
+  for (int k = 0; k <= 20; ++k) a.Append(NorthBound(10.0 * k));  // t = 0, 10, ..., 200
+  for (int k = 0; k <= 20; ++k) b.Append(WestBound(10.0 * k));   // the same times
+  auto c = ActualCpa(a, b, 0.0, 1000.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 105.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 70.71067811865476, 1e-9);
+  // A window that ends between samples, at t = 104 (still closing): d(104) = (-40, 60),
+  // r = sqrt(1600 + 3600) = sqrt(5200) = 72.111026.
+  c = ActualCpa(a, b, 0.0, 104.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 104.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 72.11102550927978, 1e-9);
+
+  // Both tracks with the same 40 s gap, 90 -> 130 (> 20 s): not bridged, so the CPA is at
+  // the gap's edge, d(90) = (100, 200), r = sqrt(50000) = 223.606798.
+  Track ga(VesselInfo{.id = "north"}, 20.0);
+  Track gb(VesselInfo{.id = "west"}, 20.0);
+  for (int k = 0; k <= 20; ++k) {
+    if (k >= 10 && k <= 12) continue;  // no samples at 100, 110, 120
+    ga.Append(NorthBound(10.0 * k));
+    gb.Append(WestBound(10.0 * k));
+  }
+  c = ActualCpa(ga, gb, 0.0, 1000.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 90.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 223.60679774997897, 1e-9);
+  // The same gap bridged (a limit of 60 s for both): the minimum at t = 105 again.
+  c = ActualCpa(ga, gb, 0.0, 1000.0, 60.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 105.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 70.71067811865476, 1e-9);
+}
+
 TEST(Track, ActualCpaOfTracksThatNeverOverlapIsNullopt) {
   // Confirms no CPA when the tracks share no time (or one is empty).
   Track a(VesselInfo{.id = "a"}, 20.0);
