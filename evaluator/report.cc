@@ -27,9 +27,7 @@ json OrNull(const std::optional<double>& v) { return v ? json(*v) : json(nullptr
 // reports of a large file format millions of numbers.
 std::string Fixed(double v, int decimals) {
   char buf[64];
-  const auto [end, ec] =
-      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  if (ec == std::errc()) return std::string(buf, end);
+  if (char* end = common::AppendFixed(buf, buf + sizeof buf, v, decimals)) return {buf, end};
   std::snprintf(buf, sizeof buf, "%.*f", decimals,
                 v);  // huge values: printf's truncation as before
   return buf;

@@ -27,7 +27,7 @@ roadtest_test(NAME json_schema_test SRCS common/json_schema_test.cc DEPS roadtes
 # ------------------------------------------------------------ scoring core
 foreach(unit geometry track track_storage config functions safety entry_criteria responsibility
              maneuver rules restricted_visibility conduct risk_assessment fidelity
-             encounter engine_options evaluation)
+             encounter engine_options evaluation explanation)
   roadtest_test(NAME ${unit}_test SRCS eval/${unit}_test.cc DEPS roadtest::eval LABELS unit)
 endforeach()
 roadtest_test(NAME report_test SRCS eval/report_test.cc DEPS roadtest::evaluation_report

@@ -6,9 +6,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -89,6 +91,56 @@ TEST(NumberFormat, FormatExactRoundTrips) {
     EXPECT_EQ(back, v);
     EXPECT_LE(FormatExact(v).size(), kMaxExactChars);
   }
+}
+
+TEST(NumberFormat, AppendFixedIsPrintfsFixed) {
+  // Confirms AppendFixed writes exactly printf's "%.*f" for 0-8 decimals: by hand for ties
+  // (exact binary halves round to even, 2.675 is below its half), signs and zeros, then for
+  // random values of every magnitude, values one ulp around ties, and huge values.
+  auto fixed = [](double v, int d) {
+    char buf[400];
+    char* end = roadtest::common::AppendFixed(buf, buf + sizeof buf, v, d);
+    return end ? std::string(buf, end) : std::string("(no room)");
+  };
+  auto printf_fixed = [](double v, int d) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "%.*f", d, v);
+    return std::string(buf);
+  };
+  EXPECT_EQ(fixed(0.125, 2), "0.12");  // exact tie: to even
+  EXPECT_EQ(fixed(0.375, 2), "0.38");  // exact tie: to even
+  EXPECT_EQ(fixed(2.675, 2), "2.67");  // 2.67499999999999982236431605997495353221893310546875
+  EXPECT_EQ(fixed(2.5, 0), "2");       // tie to even
+  EXPECT_EQ(fixed(-0.04, 1), "-0.0");  // a negative value keeps its sign
+  EXPECT_EQ(fixed(-0.0, 2), "-0.00");
+  EXPECT_EQ(fixed(0.05, 2), "0.05");  // leading zeros of the fraction
+  EXPECT_EQ(fixed(1852.0, 0), "1852");
+  EXPECT_EQ(fixed(99.96, 1), "100.0");  // the carry into a new digit
+  EXPECT_EQ(fixed(12.3456, 3), "12.346");
+  char tiny[3];
+  EXPECT_EQ(roadtest::common::AppendFixed(tiny, tiny + sizeof tiny, 123.4, 1), nullptr);
+
+  std::mt19937_64 rng(20261225);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int mismatches = 0;
+  for (int i = 0; i < 300000 && mismatches < 10; ++i) {
+    const int d = static_cast<int>(rng() % 9);
+    // Magnitudes 1e-6 .. 1e14: both sides of the 2^40 limit once scaled.
+    double v = std::pow(10.0, -6.0 + 20.0 * unit(rng)) * (rng() % 2 ? 1 : -1);
+    if (i % 3 == 0) {  // a tie at d decimals, or one ulp beside it
+      const double tie = (std::floor(v * std::pow(10.0, d)) + 0.5) / std::pow(10.0, d);
+      v = i % 2 ? tie : std::nextafter(tie, (rng() % 2) ? 1e300 : -1e300);
+    }
+    if (fixed(v, d) != printf_fixed(v, d)) {
+      ++mismatches;
+      ADD_FAILURE() << std::hexfloat << v << " at " << d << ": " << fixed(v, d) << " vs "
+                    << printf_fixed(v, d);
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(fixed(1e300, 1), printf_fixed(1e300, 1));  // through std::to_chars
+  EXPECT_EQ(fixed(std::numeric_limits<double>::infinity(), 1),
+            printf_fixed(std::numeric_limits<double>::infinity(), 1));
 }
 
 TEST(Sha256, KnownVectors) {
