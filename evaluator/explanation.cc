@@ -1,6 +1,7 @@
 #include "evaluator/explanation.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "common/number_format.h"
 
@@ -34,10 +35,16 @@ bool Supported(const char* f) {
 // largest cost of writing explanations (docs/performance.md).
 std::string Format(const char* f, va_list args) {
   std::string out;
+  out.reserve(128);
   for (; *f != '\0'; ++f) {
-    if (*f != '%') {
-      out.push_back(*f);
-      continue;
+    if (*f != '%') {  // the text up to the next conversion in one piece
+      const char* pct = std::strchr(f, '%');
+      if (pct == nullptr) {
+        out.append(f);
+        break;
+      }
+      out.append(f, pct);
+      f = pct;
     }
     switch (*++f) {
       case '%':

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string_view>
 #include <tuple>
@@ -112,11 +113,21 @@ VesselSummary Summarize(const std::vector<const EncounterResult*>& rs) {
 }
 
 void SortEncounters(std::vector<EncounterResult>* rs) {
-  std::stable_sort(rs->begin(), rs->end(), [](const EncounterResult& a, const EncounterResult& b) {
+  // The order of a stable sort, found on indices so that each result (about
+  // a kilobyte with its strings and penalties) moves once, not log n times.
+  std::vector<std::size_t> order(rs->size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [rs](std::size_t i, std::size_t j) {
+    const EncounterResult& a = (*rs)[i];
+    const EncounterResult& b = (*rs)[j];
     if (a.vessel != b.vessel) return a.vessel < b.vessel;
     if (a.t_detect_s != b.t_detect_s) return a.t_detect_s < b.t_detect_s;
     return a.contact < b.contact;
   });
+  std::vector<EncounterResult> sorted;
+  sorted.reserve(rs->size());
+  for (const std::size_t i : order) sorted.push_back(std::move((*rs)[i]));
+  *rs = std::move(sorted);
 }
 
 std::size_t CountEncounters(const std::vector<EncounterResult>& rs) {

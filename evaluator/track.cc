@@ -296,8 +296,11 @@ double Track::LongestInterval(double t0_s, double t1_s) const {
   // sample at or before t0 (or the first) to the first sample at or after t1.
   std::size_t k = IndexAtOrBefore(t0_s).value_or(0);
   double longest = 0.0;
-  for (; k + 1 < size_ && (*this)[k].t_s < t1_s; ++k)
-    longest = std::max(longest, (*this)[k + 1].t_s - (*this)[k].t_s);
+  for (double t = (*this)[k].t_s; k + 1 < size_ && t < t1_s; ++k) {
+    const double next = (*this)[k + 1].t_s;  // each sample read once
+    longest = std::max(longest, next - t);
+    t = next;
+  }
   return longest;
 }
 
