@@ -124,10 +124,21 @@ void SortEncounters(std::vector<EncounterResult>* rs) {
     if (a.t_detect_s != b.t_detect_s) return a.t_detect_s < b.t_detect_s;
     return a.contact < b.contact;
   });
-  std::vector<EncounterResult> sorted;
-  sorted.reserve(rs->size());
-  for (const std::size_t i : order) sorted.push_back(std::move((*rs)[i]));
-  *rs = std::move(sorted);
+  // Applied in place, cycle by cycle (no second vector of results): position
+  // k takes the result at order[k]; order[k] = k marks it done.
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (order[k] == k) continue;
+    EncounterResult first = std::move((*rs)[k]);
+    std::size_t j = k;
+    while (order[j] != k) {
+      const std::size_t from = order[j];
+      (*rs)[j] = std::move((*rs)[from]);
+      order[j] = j;
+      j = from;
+    }
+    (*rs)[j] = std::move(first);
+    order[j] = j;
+  }
 }
 
 std::size_t CountEncounters(const std::vector<EncounterResult>& rs) {

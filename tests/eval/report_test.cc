@@ -5,6 +5,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +43,30 @@ TEST(ReportAngles, RoundedAnglesStayInTheirRanges) {
   WriteCsv(run, csv);
   // alpha_0, beta_0, t_cpa, r_cpa, alpha_cpa, beta_cpa
   EXPECT_TRUE(Contains(csv.str(), ",-12.340,359.999,0.000,0.00,-180.000,0.000,")) << csv.str();
+}
+
+TEST(ReportOrder, SortEncountersIsAStableSortByVesselTimeAndContact) {
+  // Confirms the order by (vessel, t_detect, contact), ties kept in their input order (the
+  // meeting numbers tell them apart), for inputs whose permutation has cycles of every length.
+  auto result = [](const char* vessel, double t, const char* contact, int meeting) {
+    EncounterResult r;
+    r.vessel = vessel;
+    r.t_detect_s = t;
+    r.contact = contact;
+    r.meeting = meeting;
+    return r;
+  };
+  std::vector<EncounterResult> rs = {
+      result("b", 5, "x", 1), result("a", 9, "y", 2), result("a", 1, "z", 3),
+      result("b", 5, "x", 4),  // ties with the first
+      result("a", 1, "y", 5), result("c", 0, "a", 6), result("a", 9, "y", 7)};
+  SortEncounters(&rs);
+  // By hand: a@1 y(5), a@1 z(3), a@9 y(2), a@9 y(7), b@5 x(1), b@5 x(4), c@0 a(6).
+  std::vector<int> meetings;
+  for (const auto& r : rs) meetings.push_back(r.meeting);
+  EXPECT_EQ(meetings, (std::vector<int>{5, 3, 2, 7, 1, 4, 6}));
+  EXPECT_EQ(rs[0].contact, "y");
+  EXPECT_EQ(rs[6].vessel, "c");
 }
 
 TEST(ReportCounts, HeaderCountsEncountersNotHalfThePerspectives) {
