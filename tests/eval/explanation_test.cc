@@ -4,6 +4,7 @@
 // limit of 511 characters.
 #include "evaluator/explanation.h"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>

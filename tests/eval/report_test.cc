@@ -47,7 +47,8 @@ TEST(ReportAngles, RoundedAnglesStayInTheirRanges) {
 
 TEST(ReportOrder, SortEncountersIsAStableSortByVesselTimeAndContact) {
   // Confirms the order by (vessel, t_detect, contact), ties kept in their input order (the
-  // meeting numbers tell them apart), for inputs whose permutation has cycles of every length.
+  // meeting numbers tell them apart). The permutation applied in place has two cycles of
+  // length 2 (positions 0-4, 1-2), one of length 3 (3-6-5) and a fixed point (7).
   auto result = [](const char* vessel, double t, const char* contact, int meeting) {
     EncounterResult r;
     r.vessel = vessel;
@@ -57,14 +58,15 @@ TEST(ReportOrder, SortEncountersIsAStableSortByVesselTimeAndContact) {
     return r;
   };
   std::vector<EncounterResult> rs = {
-      result("b", 5, "x", 1), result("a", 9, "y", 2), result("a", 1, "z", 3),
-      result("b", 5, "x", 4),  // ties with the first
-      result("a", 1, "y", 5), result("c", 0, "a", 6), result("a", 9, "y", 7)};
+      result("b", 5, "x", 1), result("a", 9, "y", 2),
+      result("a", 1, "z", 3), result("b", 5, "x", 4),  // ties with the first
+      result("a", 1, "y", 5), result("c", 0, "a", 6),
+      result("a", 9, "y", 7), result("d", 0, "a", 8)};
   SortEncounters(&rs);
-  // By hand: a@1 y(5), a@1 z(3), a@9 y(2), a@9 y(7), b@5 x(1), b@5 x(4), c@0 a(6).
+  // By hand: a@1 y(5), a@1 z(3), a@9 y(2), a@9 y(7), b@5 x(1), b@5 x(4), c@0 a(6), d@0 a(8).
   std::vector<int> meetings;
   for (const auto& r : rs) meetings.push_back(r.meeting);
-  EXPECT_EQ(meetings, (std::vector<int>{5, 3, 2, 7, 1, 4, 6}));
+  EXPECT_EQ(meetings, (std::vector<int>{5, 3, 2, 7, 1, 4, 6, 8}));
   EXPECT_EQ(rs[0].contact, "y");
   EXPECT_EQ(rs[6].vessel, "c");
 }

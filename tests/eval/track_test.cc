@@ -282,6 +282,18 @@ TEST(Track, ActualCpaOfTracksSampledAtTheSameTimes) {
   ASSERT_TRUE(c.has_value());
   EXPECT_NEAR(c->t_s, 105.0, 1e-9);
   EXPECT_NEAR(c->r_m, 70.71067811865476, 1e-9);
+  // Each track with its own limit: the gap is one for the first (20 s) though not for the
+  // second (60 s), so it is not bridged: 223.606798 at t = 90 again.
+  Track wide(VesselInfo{.id = "west"}, 60.0);
+  for (int k = 0; k <= 20; ++k)
+    if (k < 10 || k > 12) wide.Append(WestBound(10.0 * k));
+  c = ActualCpa(ga, wide, 0.0, 1000.0);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 90.0, 1e-9);
+  EXPECT_NEAR(c->r_m, 223.60679774997897, 1e-9);
+  c = ActualCpa(wide, ga, 0.0, 1000.0);  // in either order
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->t_s, 90.0, 1e-9);
 }
 
 TEST(Track, ActualCpaOfTracksThatNeverOverlapIsNullopt) {

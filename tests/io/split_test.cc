@@ -64,12 +64,14 @@ TEST(SplitFields, ATrackRowSplitsIntoItsTrimmedFields) {
 }
 
 TEST(SplitFields, AQuoteAnywhereTakesTheQuotedPath) {
-  // The quote in the first block, after it, and as the 16th byte: the
+  // The quote in the first block, after it, as the 16th byte (index 15, the
+  // last of the first block) and as the 17th (the first after it): the
   // one-pass path gives up and RFC 4180 rules apply ("" is one quote, the
   // delimiter inside quotes is text).
   EXPECT_EQ(Split(R"(1,"a,b",2)"), (Fields{"1", "a,b", "2"}));
   EXPECT_EQ(Split(R"(0123456789abcdefghij,"x ""y""",z)"),
             (Fields{"0123456789abcdefghij", R"(x "y")", "z"}));
+  EXPECT_EQ(Split(R"(01234567890123,"q",r)"), (Fields{"01234567890123", "q", "r"}));
   EXPECT_EQ(Split(R"(012345678901234,"q")"), (Fields{"012345678901234", "q"}));
   std::vector<std::string_view> fields;
   std::vector<std::string> scratch;
