@@ -208,8 +208,9 @@ namespace {
 // SplitFields for a line without quotes, in one pass: the delimiters of each
 // 16 bytes are found at once (SSE2, on every x86-64), the rest byte by byte.
 // Returns false, with `fields` partly filled, at the first quote.
-// (A find for the quote and one per field cost about 300 instructions a
-// track CSV row, this about 120: docs/performance.md.)
+// (A find for the quote and one per field cost 419 instructions a row of the
+// 10^6-row benchmark file, this 255 with the pushes and trims: callgrind,
+// docs/performance.md.)
 bool SplitUnquoted(std::string_view line, char delim, std::vector<std::string_view>* fields) {
   const char* const base = line.data();
   const std::size_t n = line.size();
