@@ -69,8 +69,11 @@ std::array<EncounterResult, 2> ScoreBoth(const Track& a, const Track& b, Encount
 // (the engine's thread) submits a Task holding views of every track the
 // scoring reads; Deliver hands finished tasks to the sink in submission
 // order; Drain scores what is left (on the engine's thread too) and delivers
-// all, before the engine changes a sample a view may hold (Trim,
-// InsertSorted) and at Finish.
+// all, before the engine moves a sample a view may hold (InsertSorted), at
+// Finish, and at a Trim when more than kMaxBacklog tasks wait (which bounds
+// the memory they hold). Storage a Trim drops is retired until the tasks
+// submitted before it are delivered, so that the engine's thread goes on
+// with the frames while the workers score.
 class EncounterEngine::Scorers {
  public:
   struct Task {
@@ -96,16 +99,32 @@ class EncounterEngine::Scorers {
   Scorers(const Scorers&) = delete;
   Scorers& operator=(const Scorers&) = delete;
 
+  static constexpr std::size_t kMaxBacklog = 256;
+
   bool idle() const { return fifo_.empty(); }
+  std::size_t backlog() const { return fifo_.size(); }
 
   void Submit(std::unique_ptr<Task> task) {
     Task* t = task.get();
     fifo_.push_back(std::move(task));
+    ++submitted_;
     {
       std::lock_guard<std::mutex> lock(mu_);
       queue_.push_back(t);
     }
     work_cv_.notify_one();
+  }
+
+  // Storage the engine trimmed, which the tasks submitted so far may still
+  // read through their views: handed back for reuse once they are
+  // delivered, so that a trim need not wait for them.
+  void Retire(Track::Retired&& r) {
+    if (r.empty()) return;
+    if (fifo_.empty()) {
+      r.Release();
+      return;
+    }
+    retired_.emplace_back(submitted_, std::move(r));
   }
 
   // Hands the finished tasks at the head of the queue to the sink.
@@ -138,6 +157,8 @@ class EncounterEngine::Scorers {
   void Pop(const Sink& sink) {
     std::unique_ptr<Task> t = std::move(fifo_.front());
     fifo_.pop_front();
+    ++delivered_;
+    while (!retired_.empty() && retired_.front().first <= delivered_) retired_.pop_front();
     if (t->error) std::rethrow_exception(t->error);
     sink(std::move(t->out[0]));
     sink(std::move(t->out[1]));
@@ -180,7 +201,14 @@ class EncounterEngine::Scorers {
   }
 
   const EvalConfig& config_;
-  std::deque<std::unique_ptr<Task>> fifo_;  // the engine's thread only, in submission order
+  // The engine's thread appends every sample: the page faults of fresh
+  // sample storage are taken on a helper thread instead (track.h).
+  Track::PrefaultAhead prefault_;
+  std::deque<std::unique_ptr<Task>> fifo_;       // the engine's thread only, in submission order
+  std::uint64_t submitted_ = 0, delivered_ = 0;  // the engine's thread only
+  // Retired storage, each with the number of tasks submitted before it was
+  // trimmed (the engine's thread only).
+  std::deque<std::pair<std::uint64_t, Track::Retired>> retired_;
   std::mutex mu_;
   std::condition_variable work_cv_, done_cv_;
   std::deque<Task*> queue_;  // submitted, not started (under mu_)
@@ -802,8 +830,10 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
 }
 
 void EncounterEngine::Trim(double t) {
-  // TrimBefore hands storage back that a scorer's view may still read.
-  if (scorers_) scorers_->Drain(sink_);
+  // Storage a scorer's view may still read is retired, not handed back, until
+  // the tasks submitted so far are delivered (Scorers::Retire).
+  if (scorers_ && scorers_->backlog() > Scorers::kMaxBacklog) scorers_->Drain(sink_);
+  Track::Retired retired;
   std::vector<double> keep(vessels_.size(), t);
   for (const Active& a : active_) {
     keep[static_cast<std::size_t>(a.a)] = std::min(keep[static_cast<std::size_t>(a.a)], a.t_detect);
@@ -813,7 +843,7 @@ void EncounterEngine::Trim(double t) {
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     Vessel& v = vessels_[i];
     const std::size_t before = v.track.size();
-    v.track.TrimBefore(keep[i]);
+    v.track.TrimBefore(keep[i], scorers_ ? &retired : nullptr);
     const std::size_t removed = before - v.track.size();
     FrameCursor& c = cursors_[i];
     if (c.index >= removed) {
@@ -826,6 +856,7 @@ void EncounterEngine::Trim(double t) {
     held_samples_ += v.track.size();
     std::erase_if(v.obligations, [&](const Vessel::Obligation& ob) { return ob.t_end < keep[i]; });
   }
+  if (scorers_) scorers_->Retire(std::move(retired));
 }
 
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <condition_variable>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <new>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -26,13 +29,15 @@ static_assert(std::is_trivially_destructible_v<State>);
 
 // Process-wide free list of sample chunks, carved from large slabs that are
 // advised as transparent huge pages (one page fault per 2 MiB instead of per
-// 4 KiB). Slabs are never returned to the system; chunks are reused.
+// 4 KiB). Slabs are never returned to the system; chunks are reused. While
+// Track::PrefaultAhead is held, a helper thread keeps the next slab mapped
+// and touched (`spare_`), so that Refill finds it ready.
 class ChunkPool {
  public:
   static constexpr std::size_t kChunkBytes = sizeof(State) << 6;  // Track::kChunk samples
   State* Get() {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (free_.empty()) Refill();
+    std::unique_lock<std::mutex> lock(mu_);
+    if (free_.empty()) Refill(lock);
     State* c = free_.back();
     free_.pop_back();
     return c;
@@ -42,11 +47,40 @@ class ChunkPool {
     free_.push_back(c);
   }
 
+  void StartAhead() {
+    std::lock_guard<std::mutex> control(control_mu_);
+    if (ahead_users_++ > 0) return;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = false;
+      helper_failed_ = false;
+      helper_running_ = true;
+    }
+    try {
+      helper_ = std::thread([this] { Prepare(); });
+    } catch (...) {  // no thread: the pool maps slabs itself, as without
+      std::lock_guard<std::mutex> lock(mu_);
+      helper_running_ = false;
+    }
+  }
+  void StopAhead() {
+    std::lock_guard<std::mutex> control(control_mu_);
+    if (--ahead_users_ > 0) return;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    if (helper_.joinable()) helper_.join();
+    // A slab prepared and not yet taken stays in spare_ for the next Refill.
+  }
+
  private:
   static constexpr std::size_t kHuge = std::size_t{2} << 20;
   static constexpr std::size_t kSlab = std::size_t{8} << 20;
-  void Refill() {
-    std::byte* base = nullptr;
+  static constexpr std::size_t kPage = 4096;
+
+  static std::byte* MapSlab() {
 #ifdef __linux__
     void* p =
         ::mmap(nullptr, kSlab + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -54,17 +88,67 @@ class ChunkPool {
     const auto aligned = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
     // The huge-page boundary inside the mapping: arithmetic on the address is
     // the point here, so the cast back is intended.
-    base = reinterpret_cast<std::byte*>(aligned);  // NOLINT(performance-no-int-to-ptr)
-    (void)::madvise(base, kSlab, MADV_HUGEPAGE);   // best effort: THP may be off
+    auto* base = reinterpret_cast<std::byte*>(aligned);  // NOLINT(performance-no-int-to-ptr)
+    (void)::madvise(base, kSlab, MADV_HUGEPAGE);         // best effort: THP may be off
+    return base;
 #else
-    base = static_cast<std::byte*>(::operator new(kSlab));
+    return static_cast<std::byte*>(::operator new(kSlab));
 #endif
+  }
+
+  // Under mu_ (held by `lock`, which may be released while waiting).
+  void Refill(std::unique_lock<std::mutex>& lock) {
+    cv_.wait(lock, [&] { return spare_ != nullptr || !helper_running_ || helper_failed_; });
+    std::byte* base = spare_;
+    if (base != nullptr) {
+      spare_ = nullptr;
+      cv_.notify_all();  // the helper prepares the next
+    } else {
+      base = MapSlab();  // no helper, or it could not map: the error is ours
+    }
     for (std::size_t off = 0; off + kChunkBytes <= kSlab; off += kChunkBytes)
       free_.push_back(reinterpret_cast<State*>(base + off));
     std::reverse(free_.begin(), free_.end());  // hand out in address order
   }
+
+  // The helper thread: keeps one slab mapped and touched in spare_.
+  void Prepare() {
+    std::unique_lock<std::mutex> lock(mu_);
+    for (;;) {
+      cv_.wait(lock, [&] { return stop_ || spare_ == nullptr; });
+      if (stop_) break;
+      lock.unlock();
+      std::byte* base = nullptr;
+      try {
+        base = MapSlab();
+        // One write a page makes the kernel back (and zero) all of it now;
+        // under THP the first write of each 2 MiB does.
+        for (std::size_t off = 0; off < kSlab; off += kPage)
+          *reinterpret_cast<volatile std::byte*>(base + off) = std::byte{0};
+      } catch (const std::bad_alloc&) {
+        lock.lock();
+        helper_failed_ = true;  // Refill maps (and reports) it itself
+        break;
+      }
+      lock.lock();
+      spare_ = base;
+      cv_.notify_all();
+    }
+    helper_running_ = false;
+    lock.unlock();
+    cv_.notify_all();
+  }
+
   std::mutex mu_;
-  std::vector<State*> free_;
+  std::condition_variable cv_;
+  std::vector<State*> free_;     // under mu_
+  std::byte* spare_ = nullptr;   // under mu_: a prepared slab, not carved yet
+  bool stop_ = false;            // under mu_
+  bool helper_running_ = false;  // under mu_
+  bool helper_failed_ = false;   // under mu_
+  std::mutex control_mu_;        // serialises StartAhead and StopAhead
+  int ahead_users_ = 0;          // under control_mu_
+  std::thread helper_;           // under control_mu_
 };
 
 ChunkPool& Pool() {
@@ -77,6 +161,9 @@ ChunkPool& Pool() {
 Track::Track(VesselInfo info, double max_gap_s) : info_(std::move(info)), max_gap_s_(max_gap_s) {}
 
 Track::~Track() { Release(); }
+
+Track::PrefaultAhead::PrefaultAhead() { Pool().StartAhead(); }
+Track::PrefaultAhead::~PrefaultAhead() { Pool().StopAhead(); }
 
 void Track::Release() {
   if (owns_)
@@ -304,7 +391,27 @@ double Track::LongestInterval(double t0_s, double t1_s) const {
   return longest;
 }
 
-void Track::TrimBefore(double t_s) {
+void Track::TrimBefore(double t_s) { TrimBefore(t_s, nullptr); }
+
+Track::Retired::Retired(Retired&& other) noexcept : chunks_(std::move(other.chunks_)) {
+  other.chunks_.clear();
+}
+
+Track::Retired& Track::Retired::operator=(Retired&& other) noexcept {
+  if (this != &other) {
+    Release();
+    chunks_ = std::move(other.chunks_);
+    other.chunks_.clear();
+  }
+  return *this;
+}
+
+void Track::Retired::Release() {
+  for (State* c : chunks_) Pool().Put(c);
+  chunks_.clear();
+}
+
+void Track::TrimBefore(double t_s, Retired* retired) {
   assert(owns_);
   const auto i = IndexAtOrBefore(t_s);
   if (!i || *i == 0) return;
@@ -318,7 +425,12 @@ void Track::TrimBefore(double t_s) {
   size_ -= *i;
   std::size_t drop = head_ >> kChunkBits;
   if (drop == 0) return;
-  for (std::size_t c = 0; c < drop; ++c) Pool().Put(chunks_[c]);
+  for (std::size_t c = 0; c < drop; ++c) {
+    if (retired != nullptr)
+      retired->chunks_.push_back(chunks_[c]);
+    else
+      Pool().Put(chunks_[c]);
+  }
   chunks_.erase(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(drop));
   head_ &= kChunk - 1;
 }

@@ -136,9 +136,34 @@ class Track {
   /// (keeps the last sample at or before t_s). Used to bound streaming memory.
   void TrimBefore(double t_s);
 
+  /// Storage that tracks dropped while views made before may still read it.
+  /// It is handed back for reuse when the Retired is destroyed or released:
+  /// until then every sample in it stays as it was.
+  class Retired {
+   public:
+    Retired() = default;
+    ~Retired() { Release(); }
+    Retired(Retired&& other) noexcept;
+    Retired& operator=(Retired&& other) noexcept;
+    Retired(const Retired&) = delete;
+    Retired& operator=(const Retired&) = delete;
+    bool empty() const { return chunks_.empty(); }
+    void Release();
+
+   private:
+    friend class Track;
+    std::vector<State*> chunks_;
+  };
+  /// TrimBefore(t_s), except that the storage dropped goes to *retired
+  /// instead of back for reuse: a view made before stays valid until
+  /// *retired is released (EncounterEngine trims while closed encounters are
+  /// being scored from views).
+  void TrimBefore(double t_s, Retired* retired);
+
   /// A read-only view of the samples held now, without copying them: it
   /// shares this track's storage and reads exactly what this track reads
-  /// today. Valid while this track neither releases storage (TrimBefore,
+  /// today. Valid while this track neither releases storage (TrimBefore
+  /// without a Retired, or before that Retired is released,
   /// assignment, destruction) nor moves a sample the view holds
   /// (InsertSorted before the view's last sample); Append, which writes past
   /// the view's samples, is allowed. EncounterEngine hands views to the
@@ -147,6 +172,21 @@ class Track {
   /// view is an ordinary track with its own samples.
   Track View() const;
   bool is_view() const { return !owns_; }
+
+  /// While at least one PrefaultAhead lives, a thread of its own maps and
+  /// touches the next slab of the process-wide sample storage before any
+  /// track needs it, so that the first-touch page faults (the kernel zeroing
+  /// fresh memory) are paid on that thread, not on the one that appends.
+  /// EncounterEngine holds one when Options::threads > 1; with one thread
+  /// there is no helper and a track faults its storage in itself. At most one
+  /// slab (8 MiB) is prepared ahead of need, and none is ever returned.
+  class PrefaultAhead {
+   public:
+    PrefaultAhead();
+    ~PrefaultAhead();
+    PrefaultAhead(const PrefaultAhead&) = delete;
+    PrefaultAhead& operator=(const PrefaultAhead&) = delete;
+  };
 
   /// What the vessel is under Rule 18 (responsibility.h), as it changes over
   /// the track: each change holds from its time to the next. Before the first

@@ -241,6 +241,89 @@ TEST(TrackStorage, ViewSharesTheSamplesAndIgnoresLaterAppends) {
   ExpectSamples(source, 135, 10.0, 650.0);
 }
 
+TEST(TrackStorage, RetiredStorageKeepsAnEarlierViewValidUntilReleased) {
+  // Confirms TrimBefore(t, &retired) drops the samples from the track as
+  // TrimBefore(t) does, but keeps the dropped chunks out of the pool while
+  // `retired` lives: a view made before the trim still reads its samples
+  // after other tracks have drawn many chunks from the pool. (The pool hands
+  // out the chunk returned last first, so a trim that returned them at once
+  // would have them overwritten by the first of the other tracks.)
+  Track source = MakeTrack(200);  // t = 0 .. 1990: chunks 0..63, 64..127, 128..191, 192..199
+  const Track view = source.View();
+  Track::Retired retired;
+  EXPECT_TRUE(retired.empty());
+  // t = 1285 keeps t = 1280 (index 128): 128 samples and two whole chunks dropped.
+  source.TrimBefore(1285.0, &retired);
+  EXPECT_FALSE(retired.empty());
+  ExpectSamples(source, 72, 10.0, 1280.0);
+  {
+    std::vector<Track> others(8);
+    for (Track& t : others) t = MakeTrack(200, 1.0, 1e6);  // 8 x 4 chunks drawn
+    ExpectSamples(view, 200, 10.0, 0.0);
+  }
+  // Moved, the retired storage still stays out of the pool.
+  Track::Retired moved = std::move(retired);
+  EXPECT_TRUE(retired.empty());  // NOLINT(bugprone-use-after-move): the moved-from state
+  {
+    std::vector<Track> others(8);
+    for (Track& t : others) t = MakeTrack(200, 1.0, 2e6);
+    ExpectSamples(view, 200, 10.0, 0.0);
+  }
+  moved.Release();
+  EXPECT_TRUE(moved.empty());
+  // Released, the two chunks are back in the pool: two fresh chunk-sized
+  // tracks get them, and the source, which no longer holds them, is intact.
+  const Track a = MakeTrack(64, 1.0, 3e6), b = MakeTrack(64, 1.0, 4e6);
+  ExpectSamples(source, 72, 10.0, 1280.0);
+  ExpectSamples(a, 64, 1.0, 3e6);
+  ExpectSamples(b, 64, 1.0, 4e6);
+}
+
+TEST(TrackStorage, PrefaultAheadServesTracksFromPreparedStorage) {
+  // Confirms tracks fill and refill correctly while a PrefaultAhead is held
+  // (its helper thread maps and touches the pool's next slab), with two
+  // holders nested and after both are gone. 3 x 100 000 samples of 88 bytes
+  // = 26 MB: more than three 8 MiB slabs, so Refill takes prepared slabs.
+  auto fill = [](double t0_s) {
+    std::vector<Track> tracks(3);
+    for (std::size_t k = 0; k < 100000; ++k)
+      for (Track& t : tracks) t.Append(Sample(t0_s + static_cast<double>(k)));
+    return tracks;
+  };
+  // ExpectSamples without a trace per sample (1.5 M samples are checked).
+  auto expect = [](const std::vector<Track>& tracks, std::size_t n, double t0_s) {
+    for (const Track& t : tracks) {
+      ASSERT_EQ(t.size(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const State want = Sample(t0_s + static_cast<double>(i));
+        if (t[i].t_s != want.t_s || t[i].pos_m != want.pos_m ||
+            t[i].heading_deg != want.heading_deg)
+          FAIL() << "sample " << i << " of a track from t0 = " << t0_s << ": t = " << t[i].t_s;
+      }
+    }
+  };
+  std::vector<Track> first, second;
+  {
+    const Track::PrefaultAhead outer;
+    first = fill(0.0);
+    {
+      const Track::PrefaultAhead inner;  // nested: one helper serves both
+      second = fill(1e6);
+    }
+    // The inner holder is gone, the outer one still holds the helper.
+    for (Track& t : first) t.TrimBefore(50000.0);  // keeps t = 50000: 50 000 samples left
+  }
+  const std::vector<Track> third = fill(2e6);  // no helper: the pool maps slabs itself
+  expect(first, 50000, 50000.0);
+  expect(second, 100000, 1e6);
+  expect(third, 100000, 2e6);
+  {
+    const Track::PrefaultAhead again;  // a new helper after the last one stopped
+    const std::vector<Track> fourth = fill(3e6);
+    expect(fourth, 100000, 3e6);
+  }
+}
+
 TEST(TrackStorage, TrimBeforeAcrossChunkBoundaries) {
   // Confirms TrimBefore drops whole chunks, keeps the last sample at or before t,
   // and leaves At() unchanged at every later time.
