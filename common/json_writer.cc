@@ -18,8 +18,28 @@ constexpr std::size_t kBufferBytes = 1 << 16;
 JsonWriter::JsonWriter(std::ostream& out, int indent)
     : out_(out), indent_(indent), buf_(kBufferBytes) {}
 
+JsonWriter::JsonWriter(std::ostream& out, int indent, ContinuingArray at)
+    : JsonWriter(out, indent) {
+  assert(at.depth >= 1);
+  // Only the depth of the enclosing levels matters to the layout.
+  levels_.assign(at.depth - 1, Level{.object = true, .count = 1});
+  levels_.push_back({.object = false, .count = 1});
+  base_depth_ = levels_.size();
+}
+
+void JsonWriter::Elements(std::string_view text, std::size_t n) {
+  assert(!levels_.empty() && !levels_.back().object && levels_.back().count > 0 && !after_key_);
+  Put(text);
+  levels_.back().count += n;
+}
+
 JsonWriter::~JsonWriter() {
-  if (used_ > 0) out_.write(buf_.data(), static_cast<std::streamsize>(used_));
+  // A stream with exceptions enabled may throw here: the error is Finish's
+  // to report, and a destructor must not throw.
+  try {
+    if (used_ > 0) out_.write(buf_.data(), static_cast<std::streamsize>(used_));
+  } catch (const std::ios_base::failure&) {  // NOLINT(bugprone-empty-catch)
+  }
 }
 
 void JsonWriter::Flush() {
@@ -261,7 +281,7 @@ void JsonWriter::Value(const nlohmann::json& j) {
 }
 
 void JsonWriter::Finish() {
-  assert(levels_.empty() && !after_key_);
+  assert(levels_.size() == base_depth_ && !after_key_);
   Flush();
   out_.flush();
   if (!out_) throw std::ios_base::failure("the JSON output could not be written");

@@ -42,6 +42,21 @@ class JsonWriter {
   JsonWriter(const JsonWriter&) = delete;
   JsonWriter& operator=(const JsonWriter&) = delete;
 
+  /// Where a writer of the later elements of another writer's array starts:
+  /// inside an array `depth` levels deep (1: the document itself is the
+  /// array; 2: a member of the top object), after at least one element.
+  /// What it writes (each element with its separator) can be handed to that
+  /// other writer's Elements, which lets several threads render parts of one
+  /// long array.
+  struct ContinuingArray {
+    std::size_t depth;
+  };
+  JsonWriter(std::ostream& out, int indent, ContinuingArray at);
+  /// Appends `text`, `n` elements written by a ContinuingArray writer of
+  /// this writer's indent and depth, to the innermost array, which already
+  /// holds an element.
+  void Elements(std::string_view text, std::size_t n);
+
   void BeginObject();
   void EndObject();
   void BeginArray();
@@ -59,6 +74,10 @@ class JsonWriter {
   void StringArray(const std::vector<std::string>& v);
   /// A whole nlohmann value, laid out as if written member by member.
   void Value(const nlohmann::json& j);
+
+  int indent() const { return indent_; }
+  /// How many objects and arrays are open.
+  std::size_t depth() const { return levels_.size(); }
 
   /// Flushes the buffer; throws std::ios_base::failure when `out` failed.
   void Finish();
@@ -80,6 +99,7 @@ class JsonWriter {
   int indent_;
   bool after_key_ = false;
   std::vector<Level> levels_;
+  std::size_t base_depth_ = 0;  // levels open at the start (ContinuingArray)
   std::vector<char> buf_;
   std::size_t used_ = 0;
 };

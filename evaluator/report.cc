@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <ctime>
+#include <deque>
+#include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <set>
+#include <sstream>
 #include <string_view>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 
@@ -344,6 +350,10 @@ class JsonBuilder {
     }
     cur_ = parent;
   }
+  template <class Items, class F>
+  void LargeArray(std::string_view key, const Items& items, F&& members) {
+    Array(key, items, members);
+  }
 
  private:
   json* cur_;
@@ -351,7 +361,9 @@ class JsonBuilder {
 
 class JsonStreamer {
  public:
-  explicit JsonStreamer(common::JsonWriter* w) : w_(*w) {}
+  /// `parallel`: LargeArray renders half of its blocks on a helper thread.
+  explicit JsonStreamer(common::JsonWriter* w, bool parallel = false)
+      : w_(*w), parallel_(parallel) {}
   void Field(std::string_view key, double v) {
     w_.Key(key);
     w_.Number(v);
@@ -414,9 +426,98 @@ class JsonStreamer {
     }
     w_.EndArray();
   }
+  // Array(key, items, members), the same bytes. When parallel, in blocks of
+  // kBlock elements: the even blocks are written here, the odd ones rendered
+  // meanwhile by a helper into text (at most two blocks ahead, so memory
+  // stays bounded) and appended in their turn.
+  template <class Items, class F>
+  void LargeArray(std::string_view key, const Items& items, F&& members) {
+    constexpr std::size_t kBlock = 256;
+    const std::size_t n = items.size();
+    if (!parallel_ || n < 2 * kBlock) {
+      Array(key, items, members);
+      return;
+    }
+    w_.Key(key);
+    w_.BeginArray();
+    const std::size_t blocks = (n + kBlock - 1) / kBlock;
+    auto render = [&](JsonStreamer& s, std::size_t b) {
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        s.w_.BeginObject();
+        members(s, items[i]);
+        s.w_.EndObject();
+      }
+    };
+    struct Rendered {
+      std::string text;
+      std::size_t n;
+    };
+    struct Shared {
+      std::mutex mu;
+      std::condition_variable cv;
+      std::deque<Rendered> ready;  // under mu, in block order
+      std::exception_ptr error;    // under mu: the helper failed
+      bool cancel = false;         // under mu: this side stopped early
+    } sh;
+    const int indent = w_.indent();
+    const std::size_t depth = w_.depth();
+    std::thread helper([&] {
+      try {
+        for (std::size_t b = 1; b < blocks; b += 2) {
+          std::ostringstream text;
+          {
+            common::JsonWriter fw(text, indent, common::JsonWriter::ContinuingArray{depth});
+            JsonStreamer fs(&fw);
+            render(fs, b);
+            fw.Finish();
+          }
+          std::unique_lock<std::mutex> lock(sh.mu);
+          sh.cv.wait(lock, [&] { return sh.cancel || sh.ready.size() < 2; });
+          if (sh.cancel) return;
+          sh.ready.push_back({std::move(text).str(), std::min(n, (b + 1) * kBlock) - b * kBlock});
+          sh.cv.notify_all();
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(sh.mu);
+        sh.error = std::current_exception();
+        sh.cv.notify_all();
+      }
+    });
+    // Whatever way this side leaves, the helper stops and is joined.
+    struct Join {
+      Shared& sh;
+      std::thread& t;
+      ~Join() {
+        {
+          const std::lock_guard<std::mutex> lock(sh.mu);
+          sh.cancel = true;
+        }
+        sh.cv.notify_all();
+        t.join();
+      }
+    } join{sh, helper};
+    for (std::size_t b = 0; b < blocks; ++b) {
+      if (b % 2 == 0) {
+        render(*this, b);
+        continue;
+      }
+      Rendered r;
+      {
+        std::unique_lock<std::mutex> lock(sh.mu);
+        sh.cv.wait(lock, [&] { return !sh.ready.empty() || sh.error; });
+        if (sh.ready.empty()) std::rethrow_exception(sh.error);
+        r = std::move(sh.ready.front());
+        sh.ready.pop_front();
+        sh.cv.notify_all();
+      }
+      w_.Elements(r.text, r.n);
+    }
+    w_.EndArray();
+  }
 
  private:
   common::JsonWriter& w_;
+  bool parallel_;
 };
 
 template <class Sink>
@@ -512,7 +613,7 @@ std::vector<std::vector<const EncounterResult*>> EncountersByVessel(const Evalua
 template <class Sink>
 void RunMembers(Sink& o, const EvaluationRun& run) {
   o.Field("config", ToJson(run.config));
-  o.Array("encounters", run.encounters, EncounterMembers<Sink>);
+  o.LargeArray("encounters", run.encounters, EncounterMembers<Sink>);
   o.Array("inputs", run.inputs, [](Sink& i, const InputFile& f) {
     i.Field("file", f.path);
     i.Field("format", f.format);
@@ -565,10 +666,10 @@ json ToJson(const EvaluationRun& run) {
   return j;
 }
 
-void WriteJson(const EvaluationRun& run, std::ostream& out) {
+void WriteJson(const EvaluationRun& run, std::ostream& out, int threads) {
   common::JsonWriter w(out, 2);
   w.BeginObject();
-  JsonStreamer s(&w);
+  JsonStreamer s(&w, threads > 1);
   RunMembers(s, run);
   w.EndObject();
   w.Finish();

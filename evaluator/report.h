@@ -82,7 +82,9 @@ nlohmann::json EncounterToJson(const EncounterResult& r);
 nlohmann::json ToJson(const EvaluationRun& run);
 /// The same document written to `out` as it is produced, in bounded memory:
 /// byte for byte ToJson(run).dump(2) followed by a newline. Throws
-/// std::ios_base::failure when `out` fails.
-void WriteJson(const EvaluationRun& run, std::ostream& out);
+/// std::ios_base::failure when `out` fails. `threads` > 1: the encounters
+/// are rendered on this thread and one helper, alternately in blocks of 256
+/// (the same bytes).
+void WriteJson(const EvaluationRun& run, std::ostream& out, int threads = 1);
 
 }  // namespace roadtest::evaluator

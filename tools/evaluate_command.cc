@@ -223,7 +223,8 @@ void Finalize(const EvaluateOptions& o, EvaluationRun* run) {
 void WriteReports(const EvaluateOptions& o, const EvaluationRun& run, std::ostream& out) {
   std::optional<StagedOutput> csv_out, json_out;
   auto stage_json = [&] {
-    json_out.emplace(o.json_path, [&](std::ostream& f) { evaluator::WriteJson(run, f); });
+    json_out.emplace(o.json_path,
+                     [&](std::ostream& f) { evaluator::WriteJson(run, f, ThreadsOf(o)); });
   };
   const bool parallel = ThreadsOf(o) > 1 && !o.json_path.empty();
   std::exception_ptr json_error;

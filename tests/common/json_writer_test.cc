@@ -106,5 +106,40 @@ TEST(JsonWriter, FinishThrowsWhenTheStreamFails) {
   EXPECT_THROW(w.Finish(), std::ios_base::failure);
 }
 
+TEST(JsonWriter, ElementsOfAContinuingArrayWriterJoinTheArray) {
+  // Confirms an array written in two parts, its first 3 elements by one
+  // writer and the other 7 by a ContinuingArray writer whose text is handed
+  // to the first's Elements, is the bytes of the whole array written by one
+  // writer: as the document itself (depth 1) and as a member of the top
+  // object (depth 2), indented by 2 and 4 and on one line.
+  json elements = json::array();
+  for (int i = 0; i < 10; ++i) elements.push_back({{"i", i}, {"s", std::string(i, 'x')}});
+  for (int indent : {2, 4, -1})
+    for (bool in_object : {false, true}) {
+      SCOPED_TRACE("indent " + std::to_string(indent) + (in_object ? ", in an object" : ""));
+      std::ostringstream rest;
+      {
+        JsonWriter w(rest, indent, JsonWriter::ContinuingArray{in_object ? 2u : 1u});
+        for (int i = 3; i < 10; ++i) w.Value(elements[static_cast<std::size_t>(i)]);
+        w.Finish();
+      }
+      std::ostringstream out;
+      JsonWriter w(out, indent);
+      if (in_object) {
+        w.BeginObject();
+        w.Key("list");
+      }
+      w.BeginArray();
+      for (int i = 0; i < 3; ++i) w.Value(elements[static_cast<std::size_t>(i)]);
+      EXPECT_EQ(w.depth(), in_object ? 2u : 1u);
+      w.Elements(rest.str(), 7);
+      w.EndArray();
+      if (in_object) w.EndObject();
+      w.Finish();
+      const json whole = in_object ? json{{"list", elements}} : elements;
+      EXPECT_EQ(out.str(), whole.dump(indent));
+    }
+}
+
 }  // namespace
 }  // namespace roadtest::common

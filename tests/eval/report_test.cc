@@ -3,11 +3,16 @@
 // when a --vessel filter kept only one perspective of an encounter.
 #include "evaluator/report.h"
 
+#include <algorithm>
+#include <ios>
+#include <ostream>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace roadtest::evaluator {
 namespace {
@@ -166,6 +171,78 @@ TEST(ReportGaps, EveryWriterCarriesTheGapFields) {
   EXPECT_EQ(json.at("cpa_interpolated"), true);
   EXPECT_EQ(json.at("cpa_estimate"), true);
   EXPECT_EQ(EncounterToJson(plain).at("cpa_interpolated"), false);
+}
+
+// A run of n perspectives whose fields all differ (so that a block written
+// twice, dropped or out of order changes the text).
+EvaluationRun RunOf(std::size_t n) {
+  EvaluationRun run;
+  run.vessels.push_back({VesselInfo{.id = "a"}, {"a note"}, 10});
+  for (std::size_t i = 0; i < n; ++i) {
+    EncounterResult r = Perspective("a", "c" + std::to_string(i), static_cast<int>(i % 3) + 1);
+    r.t_detect_s = 10.0 * static_cast<double>(i);
+    r.r_cpa_m = 100.0 + 0.25 * static_cast<double>(i);
+    if (i % 2 == 0) r.compliance_pct = 50.0 + static_cast<double>(i % 50);
+    r.penalties.push_back({.id = "late", .value = 0.5, .why = "p" + std::to_string(i)});
+    run.encounters.push_back(r);
+  }
+  return run;
+}
+
+TEST(ReportJson, TwoThreadsWriteTheBytesOfOne) {
+  // Confirms WriteJson with threads = 2 (the encounters rendered alternately
+  // here and on a helper, in blocks of 256) writes the bytes of threads = 1
+  // and of ToJson's dump: below 2 blocks (no helper), exactly 2 and 3
+  // blocks, one element past a block, and an odd number of blocks with a
+  // short last one (1300 = 5 x 256 + 20).
+  for (std::size_t n : {0u, 1u, 511u, 512u, 513u, 768u, 1300u}) {
+    SCOPED_TRACE("n = " + std::to_string(n));
+    const EvaluationRun run = RunOf(n);
+    std::ostringstream one, two;
+    WriteJson(run, one, 1);
+    WriteJson(run, two, 2);
+    ASSERT_EQ(two.str(), one.str());
+    EXPECT_EQ(one.str(), ToJson(run).dump(2) + "\n");
+    EXPECT_EQ(nlohmann::json::parse(two.str())["encounters"].size(), n);
+  }
+}
+
+// A stream buffer that accepts `limit` bytes and then fails.
+class FailingAfter : public std::streambuf {
+ public:
+  explicit FailingAfter(std::size_t limit) : left_(limit) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (left_ == 0) return traits_type::eof();
+    --left_;
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* /*s*/, std::streamsize n) override {
+    const auto k = std::min(left_, static_cast<std::size_t>(n));
+    left_ -= k;
+    return static_cast<std::streamsize>(k);
+  }
+
+ private:
+  std::size_t left_;
+};
+
+TEST(ReportJson, AStreamThatFailsMidwayThrowsWithTwoThreads) {
+  // Confirms a write error in the middle of the encounters (after 100 kB of
+  // a ~1 MB document) throws std::ios_base::failure with either thread
+  // count, whether the stream throws at once (exceptions enabled: the
+  // helper is stopped and joined, not left waiting) or only records the
+  // error (Finish reports it).
+  const EvaluationRun run = RunOf(3000);
+  for (bool throwing : {true, false})
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE("threads = " + std::to_string(threads) + (throwing ? ", throwing" : ""));
+      FailingAfter buf(100000);
+      std::ostream out(&buf);
+      if (throwing) out.exceptions(std::ios::badbit | std::ios::failbit);
+      EXPECT_THROW(WriteJson(run, out, threads), std::ios_base::failure);
+    }
 }
 
 }  // namespace
