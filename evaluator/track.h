@@ -162,9 +162,9 @@ class Track {
 
   /// A read-only view of the samples held now, without copying them: it
   /// shares this track's storage and reads exactly what this track reads
-  /// today. Valid while this track neither releases storage (TrimBefore
-  /// without a Retired, or before that Retired is released,
-  /// assignment, destruction) nor moves a sample the view holds
+  /// today. Valid until storage of this track is handed back for reuse
+  /// (TrimBefore without a Retired, the release of the Retired given to
+  /// TrimBefore, assignment, destruction) or a sample the view holds moves
   /// (InsertSorted before the view's last sample); Append, which writes past
   /// the view's samples, is allowed. EncounterEngine hands views to the
   /// threads that evaluate closed encounters (Options::threads). The view's
