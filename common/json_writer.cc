@@ -22,7 +22,7 @@ JsonWriter::JsonWriter(std::ostream& out, int indent, ContinuingArray at)
     : JsonWriter(out, indent) {
   assert(at.depth >= 1);
   // Only the depth of the enclosing levels matters to the layout.
-  levels_.assign(at.depth - 1, Level{.object = true, .count = 1});
+  levels_.assign(at.depth > 0 ? at.depth - 1 : 0, Level{.object = true, .count = 1});
   levels_.push_back({.object = false, .count = 1});
   base_depth_ = levels_.size();
 }
@@ -38,7 +38,7 @@ JsonWriter::~JsonWriter() {
   // to report, and a destructor must not throw.
   try {
     if (used_ > 0) out_.write(buf_.data(), static_cast<std::streamsize>(used_));
-  } catch (const std::ios_base::failure&) {  // NOLINT(bugprone-empty-catch)
+  } catch (...) {  // NOLINT(bugprone-empty-catch): whatever the stream throws
   }
 }
 
@@ -116,7 +116,7 @@ void JsonWriter::BeginArray() {
 }
 
 void JsonWriter::EndObject() {
-  assert(!levels_.empty() && levels_.back().object && !after_key_);
+  assert(levels_.size() > base_depth_ && levels_.back().object && !after_key_);
   const bool empty = levels_.back().count == 0;
   levels_.pop_back();
   if (!empty) Newline(levels_.size());
@@ -124,7 +124,7 @@ void JsonWriter::EndObject() {
 }
 
 void JsonWriter::EndArray() {
-  assert(!levels_.empty() && !levels_.back().object);
+  assert(levels_.size() > base_depth_ && !levels_.back().object);
   const bool empty = levels_.back().count == 0;
   levels_.pop_back();
   if (!empty) Newline(levels_.size());

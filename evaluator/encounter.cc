@@ -70,10 +70,11 @@ std::array<EncounterResult, 2> ScoreBoth(const Track& a, const Track& b, Encount
 // scoring reads; Deliver hands finished tasks to the sink in submission
 // order; Drain scores what is left (on the engine's thread too) and delivers
 // all, before the engine moves a sample a view may hold (InsertSorted), at
-// Finish, and at a Trim when more than kMaxBacklog tasks wait (which bounds
-// the memory they hold). Storage a Trim drops is retired until the tasks
-// submitted before it are delivered, so that the engine's thread goes on
-// with the frames while the workers score.
+// Finish, and at a Trim when more than kMaxBacklog tasks wait or more than
+// kMaxRetiredChunks chunks are retired (which bounds the memory both hold).
+// Storage a Trim drops is retired until the tasks submitted before it are
+// delivered, so that the engine's thread goes on with the frames while the
+// workers score.
 class EncounterEngine::Scorers {
  public:
   struct Task {
@@ -100,9 +101,12 @@ class EncounterEngine::Scorers {
   Scorers& operator=(const Scorers&) = delete;
 
   static constexpr std::size_t kMaxBacklog = 256;
+  // 8192 chunks of 64 samples of sizeof(State) = 72 bytes: 36 MiB.
+  static constexpr std::size_t kMaxRetiredChunks = 8192;
 
   bool idle() const { return fifo_.empty(); }
-  std::size_t backlog() const { return fifo_.size(); }
+  // Whether the engine should Drain before it trims again.
+  bool behind() const { return fifo_.size() > kMaxBacklog || retired_chunks_ > kMaxRetiredChunks; }
 
   void Submit(std::unique_ptr<Task> task) {
     Task* t = task.get();
@@ -115,16 +119,21 @@ class EncounterEngine::Scorers {
     work_cv_.notify_one();
   }
 
-  // Storage the engine trimmed, which the tasks submitted so far may still
-  // read through their views: handed back for reuse once they are
-  // delivered, so that a trim need not wait for them.
-  void Retire(Track::Retired&& r) {
-    if (r.empty()) return;
+  // Where a Trim puts the storage it drops, which the tasks submitted so far
+  // may still read through their views. Owned here, so that whatever way the
+  // trim ends (an exception included) the storage outlives those tasks.
+  Track::Retired* trimmed() { return &trimmed_; }
+  // After a Trim: its storage is handed back for reuse once the tasks
+  // submitted so far are delivered, so that the trim need not wait for them.
+  void SealTrimmed() {
+    if (trimmed_.empty()) return;
     if (fifo_.empty()) {
-      r.Release();
+      trimmed_.Release();
       return;
     }
-    retired_.emplace_back(submitted_, std::move(r));
+    const std::size_t n = trimmed_.chunks();
+    retired_.emplace_back(submitted_, std::move(trimmed_));  // on bad_alloc, kept in trimmed_
+    retired_chunks_ += n;
   }
 
   // Hands the finished tasks at the head of the queue to the sink.
@@ -158,7 +167,10 @@ class EncounterEngine::Scorers {
     std::unique_ptr<Task> t = std::move(fifo_.front());
     fifo_.pop_front();
     ++delivered_;
-    while (!retired_.empty() && retired_.front().first <= delivered_) retired_.pop_front();
+    while (!retired_.empty() && retired_.front().first <= delivered_) {
+      retired_chunks_ -= retired_.front().second.chunks();
+      retired_.pop_front();
+    }
     if (t->error) std::rethrow_exception(t->error);
     sink(std::move(t->out[0]));
     sink(std::move(t->out[1]));
@@ -207,8 +219,11 @@ class EncounterEngine::Scorers {
   std::deque<std::unique_ptr<Task>> fifo_;       // the engine's thread only, in submission order
   std::uint64_t submitted_ = 0, delivered_ = 0;  // the engine's thread only
   // Retired storage, each with the number of tasks submitted before it was
-  // trimmed (the engine's thread only).
+  // trimmed, and their chunks in all (the engine's thread only). Destroyed
+  // after Stop joined the workers.
   std::deque<std::pair<std::uint64_t, Track::Retired>> retired_;
+  std::size_t retired_chunks_ = 0;
+  Track::Retired trimmed_;  // by a Trim not sealed yet (the engine's thread only)
   std::mutex mu_;
   std::condition_variable work_cv_, done_cv_;
   std::deque<Task*> queue_;  // submitted, not started (under mu_)
@@ -831,9 +846,8 @@ void EncounterEngine::Close(Active& a, double t_end, bool complete, const std::s
 
 void EncounterEngine::Trim(double t) {
   // Storage a scorer's view may still read is retired, not handed back, until
-  // the tasks submitted so far are delivered (Scorers::Retire).
-  if (scorers_ && scorers_->backlog() > Scorers::kMaxBacklog) scorers_->Drain(sink_);
-  Track::Retired retired;
+  // the tasks submitted so far are delivered (Scorers::SealTrimmed).
+  if (scorers_ && scorers_->behind()) scorers_->Drain(sink_);
   std::vector<double> keep(vessels_.size(), t);
   for (const Active& a : active_) {
     keep[static_cast<std::size_t>(a.a)] = std::min(keep[static_cast<std::size_t>(a.a)], a.t_detect);
@@ -843,7 +857,7 @@ void EncounterEngine::Trim(double t) {
   for (std::size_t i = 0; i < vessels_.size(); ++i) {
     Vessel& v = vessels_[i];
     const std::size_t before = v.track.size();
-    v.track.TrimBefore(keep[i], scorers_ ? &retired : nullptr);
+    v.track.TrimBefore(keep[i], scorers_ ? scorers_->trimmed() : nullptr);
     const std::size_t removed = before - v.track.size();
     FrameCursor& c = cursors_[i];
     if (c.index >= removed) {
@@ -856,7 +870,7 @@ void EncounterEngine::Trim(double t) {
     held_samples_ += v.track.size();
     std::erase_if(v.obligations, [&](const Vessel::Obligation& ob) { return ob.t_end < keep[i]; });
   }
-  if (scorers_) scorers_->Retire(std::move(retired));
+  if (scorers_) scorers_->SealTrimmed();
 }
 
 std::vector<EncounterResult> EvaluateTracks(const std::vector<Track>& tracks,

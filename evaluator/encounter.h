@@ -79,7 +79,9 @@ class EncounterEngine {
     /// called on the calling thread, in the order the encounters closed, so
     /// the results are the same, in the same order, for every N. A sink call
     /// may come later than the Add, AdvanceTo or Finish that closed it;
-    /// Finish delivers every result. >= 1.
+    /// Finish delivers every result. N > 1 also holds a
+    /// Track::PrefaultAhead (one more thread, which faults in sample storage
+    /// ahead of need). >= 1.
     int threads = 1;
   };
   EncounterEngine(const EvalConfig& config, Sink sink, Options options);

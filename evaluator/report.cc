@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <system_error>
 #include <thread>
 #include <tuple>
 #include <unordered_map>
@@ -428,8 +429,9 @@ class JsonStreamer {
   }
   // Array(key, items, members), the same bytes. When parallel, in blocks of
   // kBlock elements: the even blocks are written here, the odd ones rendered
-  // meanwhile by a helper into text (at most two blocks ahead, so memory
-  // stays bounded) and appended in their turn.
+  // meanwhile by a helper into text and appended in their turn. At most
+  // three blocks of text exist at once (two queued, one being rendered), so
+  // memory stays bounded. Without a thread to be had, as Array.
   template <class Items, class F>
   void LargeArray(std::string_view key, const Items& items, F&& members) {
     constexpr std::size_t kBlock = 256;
@@ -438,8 +440,6 @@ class JsonStreamer {
       Array(key, items, members);
       return;
     }
-    w_.Key(key);
-    w_.BeginArray();
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
     auto render = [&](JsonStreamer& s, std::size_t b) {
       for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
@@ -460,29 +460,37 @@ class JsonStreamer {
       bool cancel = false;         // under mu: this side stopped early
     } sh;
     const int indent = w_.indent();
-    const std::size_t depth = w_.depth();
-    std::thread helper([&] {
-      try {
-        for (std::size_t b = 1; b < blocks; b += 2) {
-          std::ostringstream text;
-          {
-            common::JsonWriter fw(text, indent, common::JsonWriter::ContinuingArray{depth});
-            JsonStreamer fs(&fw);
-            render(fs, b);
-            fw.Finish();
+    const std::size_t depth = w_.depth() + 1;  // inside the array, once begun
+    std::thread helper;
+    try {
+      helper = std::thread([&] {
+        try {
+          for (std::size_t b = 1; b < blocks; b += 2) {
+            std::ostringstream text;
+            {
+              common::JsonWriter fw(text, indent, common::JsonWriter::ContinuingArray{depth});
+              JsonStreamer fs(&fw);
+              render(fs, b);
+              fw.Finish();
+            }
+            std::unique_lock<std::mutex> lock(sh.mu);
+            sh.cv.wait(lock, [&] { return sh.cancel || sh.ready.size() < 2; });
+            if (sh.cancel) return;
+            sh.ready.push_back({std::move(text).str(), std::min(n, (b + 1) * kBlock) - b * kBlock});
+            sh.cv.notify_all();
           }
-          std::unique_lock<std::mutex> lock(sh.mu);
-          sh.cv.wait(lock, [&] { return sh.cancel || sh.ready.size() < 2; });
-          if (sh.cancel) return;
-          sh.ready.push_back({std::move(text).str(), std::min(n, (b + 1) * kBlock) - b * kBlock});
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(sh.mu);
+          sh.error = std::current_exception();
           sh.cv.notify_all();
         }
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(sh.mu);
-        sh.error = std::current_exception();
-        sh.cv.notify_all();
-      }
-    });
+      });
+    } catch (const std::system_error&) {  // no thread: all on this one
+      Array(key, items, members);
+      return;
+    }
+    w_.Key(key);
+    w_.BeginArray();
     // Whatever way this side leaves, the helper stops and is joined.
     struct Join {
       Shared& sh;

@@ -47,6 +47,11 @@ class ChunkPool {
     free_.push_back(c);
   }
 
+  Track::StorageStats stats() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return stats_;
+  }
+
   void StartAhead() {
     std::lock_guard<std::mutex> control(control_mu_);
     if (ahead_users_++ > 0) return;
@@ -59,8 +64,11 @@ class ChunkPool {
     try {
       helper_ = std::thread([this] { Prepare(); });
     } catch (...) {  // no thread: the pool maps slabs itself, as without
-      std::lock_guard<std::mutex> lock(mu_);
-      helper_running_ = false;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        helper_running_ = false;
+      }
+      cv_.notify_all();  // a Refill may be waiting for the helper
     }
   }
   void StopAhead() {
@@ -98,7 +106,10 @@ class ChunkPool {
 
   // Under mu_ (held by `lock`, which may be released while waiting).
   void Refill(std::unique_lock<std::mutex>& lock) {
-    cv_.wait(lock, [&] { return spare_ != nullptr || !helper_running_ || helper_failed_; });
+    cv_.wait(lock, [&] {
+      return !free_.empty() || spare_ != nullptr || !helper_running_ || helper_failed_;
+    });
+    if (!free_.empty()) return;  // chunks came back meanwhile
     std::byte* base = spare_;
     if (base != nullptr) {
       spare_ = nullptr;
@@ -106,9 +117,12 @@ class ChunkPool {
     } else {
       base = MapSlab();  // no helper, or it could not map: the error is ours
     }
-    for (std::size_t off = 0; off + kChunkBytes <= kSlab; off += kChunkBytes)
+    ++stats_.slabs;
+    // Pushed from the top down, so that they are handed out in address order.
+    for (std::size_t off = kSlab / kChunkBytes * kChunkBytes; off >= kChunkBytes;) {
+      off -= kChunkBytes;
       free_.push_back(reinterpret_cast<State*>(base + off));
-    std::reverse(free_.begin(), free_.end());  // hand out in address order
+    }
   }
 
   // The helper thread: keeps one slab mapped and touched in spare_.
@@ -132,6 +146,7 @@ class ChunkPool {
       }
       lock.lock();
       spare_ = base;
+      ++stats_.prefaulted;
       cv_.notify_all();
     }
     helper_running_ = false;
@@ -141,6 +156,7 @@ class ChunkPool {
 
   std::mutex mu_;
   std::condition_variable cv_;
+  Track::StorageStats stats_;    // under mu_
   std::vector<State*> free_;     // under mu_
   std::byte* spare_ = nullptr;   // under mu_: a prepared slab, not carved yet
   bool stop_ = false;            // under mu_
@@ -161,6 +177,8 @@ ChunkPool& Pool() {
 Track::Track(VesselInfo info, double max_gap_s) : info_(std::move(info)), max_gap_s_(max_gap_s) {}
 
 Track::~Track() { Release(); }
+
+Track::StorageStats Track::storage_stats() { return Pool().stats(); }
 
 Track::PrefaultAhead::PrefaultAhead() { Pool().StartAhead(); }
 Track::PrefaultAhead::~PrefaultAhead() { Pool().StopAhead(); }
@@ -415,6 +433,12 @@ void Track::TrimBefore(double t_s, Retired* retired) {
   assert(owns_);
   const auto i = IndexAtOrBefore(t_s);
   if (!i || *i == 0) return;
+  const std::size_t drop = (head_ + *i) >> kChunkBits;
+  // The one step that can throw (bad_alloc) comes first, before the track
+  // changes: a chunk is never owned by both the track and *retired.
+  if (retired != nullptr)
+    retired->chunks_.insert(retired->chunks_.end(), chunks_.begin(),
+                            chunks_.begin() + static_cast<std::ptrdiff_t>(drop));
   // Changes before the new first sample: the last of them still holds there.
   const double t_front = (*this)[*i].t_s;
   std::size_t before = 0;
@@ -423,14 +447,9 @@ void Track::TrimBefore(double t_s, Retired* retired) {
     kinds_.erase(kinds_.begin(), kinds_.begin() + static_cast<std::ptrdiff_t>(before - 1));
   head_ += *i;
   size_ -= *i;
-  std::size_t drop = head_ >> kChunkBits;
   if (drop == 0) return;
-  for (std::size_t c = 0; c < drop; ++c) {
-    if (retired != nullptr)
-      retired->chunks_.push_back(chunks_[c]);
-    else
-      Pool().Put(chunks_[c]);
-  }
+  if (retired == nullptr)
+    for (std::size_t c = 0; c < drop; ++c) Pool().Put(chunks_[c]);
   chunks_.erase(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(drop));
   head_ &= kChunk - 1;
 }

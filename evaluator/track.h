@@ -148,6 +148,8 @@ class Track {
     Retired(const Retired&) = delete;
     Retired& operator=(const Retired&) = delete;
     bool empty() const { return chunks_.empty(); }
+    /// Chunks of kSamplesPerChunk samples held.
+    std::size_t chunks() const { return chunks_.size(); }
     void Release();
 
    private:
@@ -173,12 +175,12 @@ class Track {
   Track View() const;
   bool is_view() const { return !owns_; }
 
-  /// While at least one PrefaultAhead lives, a thread of its own maps and
-  /// touches the next slab of the process-wide sample storage before any
-  /// track needs it, so that the first-touch page faults (the kernel zeroing
-  /// fresh memory) are paid on that thread, not on the one that appends.
-  /// EncounterEngine holds one when Options::threads > 1; with one thread
-  /// there is no helper and a track faults its storage in itself. At most one
+  /// While at least one PrefaultAhead lives (in the whole process), a thread
+  /// of its own maps and touches the next slab of the process-wide sample
+  /// storage before any track needs it, so that the first-touch page faults
+  /// (the kernel zeroing fresh memory) are paid on that thread, not on the
+  /// one that appends. EncounterEngine holds one when Options::threads > 1;
+  /// while none is held, a track faults its storage in itself. At most one
   /// slab (8 MiB) is prepared ahead of need, and none is ever returned.
   class PrefaultAhead {
    public:
@@ -187,6 +189,12 @@ class Track {
     PrefaultAhead(const PrefaultAhead&) = delete;
     PrefaultAhead& operator=(const PrefaultAhead&) = delete;
   };
+  /// The process-wide sample storage so far: 8 MiB slabs carved into chunks,
+  /// and how many of them a PrefaultAhead helper prepared.
+  struct StorageStats {
+    std::size_t slabs = 0, prefaulted = 0;
+  };
+  static StorageStats storage_stats();
 
   /// What the vessel is under Rule 18 (responsibility.h), as it changes over
   /// the track: each change holds from its time to the next. Before the first

@@ -193,9 +193,10 @@ TEST(ReportJson, TwoThreadsWriteTheBytesOfOne) {
   // Confirms WriteJson with threads = 2 (the encounters rendered alternately
   // here and on a helper, in blocks of 256) writes the bytes of threads = 1
   // and of ToJson's dump: below 2 blocks (no helper), exactly 2 and 3
-  // blocks, one element past a block, and an odd number of blocks with a
-  // short last one (1300 = 5 x 256 + 20).
-  for (std::size_t n : {0u, 1u, 511u, 512u, 513u, 768u, 1300u}) {
+  // blocks, one element past a block, and a short last block written here
+  // (1100 = 4 x 256 + 76: 5 blocks, the last even) and by the helper
+  // (1300 = 5 x 256 + 20: 6 blocks, the last odd).
+  for (std::size_t n : {0u, 1u, 511u, 512u, 513u, 768u, 1100u, 1300u}) {
     SCOPED_TRACE("n = " + std::to_string(n));
     const EvaluationRun run = RunOf(n);
     std::ostringstream one, two;
@@ -229,16 +230,20 @@ class FailingAfter : public std::streambuf {
 };
 
 TEST(ReportJson, AStreamThatFailsMidwayThrowsWithTwoThreads) {
-  // Confirms a write error in the middle of the encounters (after 100 kB of
-  // a ~1 MB document) throws std::ios_base::failure with either thread
-  // count, whether the stream throws at once (exceptions enabled: the
-  // helper is stopped and joined, not left waiting) or only records the
-  // error (Finish reports it).
+  // Confirms a write error in the middle of the encounters throws std::ios_base::failure with
+  // either thread count, whether the stream throws at once (exceptions enabled: the helper is
+  // stopped and joined, not left waiting) or only records the error (Finish reports it).
   const EvaluationRun run = RunOf(3000);
+  // Half way through the document: the helper has rendered blocks ahead and
+  // may be waiting for room when this side fails.
+  std::ostringstream whole;
+  WriteJson(run, whole);
+  const std::size_t limit = whole.str().size() / 2;
+  ASSERT_GT(limit, 256u * 1024u);  // beyond the first blocks
   for (bool throwing : {true, false})
     for (int threads : {1, 2}) {
       SCOPED_TRACE("threads = " + std::to_string(threads) + (throwing ? ", throwing" : ""));
-      FailingAfter buf(100000);
+      FailingAfter buf(limit);
       std::ostream out(&buf);
       if (throwing) out.exceptions(std::ios::badbit | std::ios::failbit);
       EXPECT_THROW(WriteJson(run, out, threads), std::ios_base::failure);

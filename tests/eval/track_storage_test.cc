@@ -250,6 +250,8 @@ TEST(TrackStorage, RetiredStorageKeepsAnEarlierViewValidUntilReleased) {
   // would have them overwritten by the first of the other tracks.)
   Track source = MakeTrack(200);  // t = 0 .. 1990: chunks 0..63, 64..127, 128..191, 192..199
   const Track view = source.View();
+  const State* const chunk0 = &view[0];  // the two chunks the trim drops
+  const State* const chunk1 = &view[64];
   Track::Retired retired;
   EXPECT_TRUE(retired.empty());
   // t = 1285 keeps t = 1280 (index 128): 128 samples and two whole chunks dropped.
@@ -269,28 +271,38 @@ TEST(TrackStorage, RetiredStorageKeepsAnEarlierViewValidUntilReleased) {
     for (Track& t : others) t = MakeTrack(200, 1.0, 2e6);
     ExpectSamples(view, 200, 10.0, 0.0);
   }
-  moved.Release();
-  EXPECT_TRUE(moved.empty());
-  // Released, the two chunks are back in the pool: two fresh chunk-sized
-  // tracks get them, and the source, which no longer holds them, is intact.
+  // Move-assigned as well.
+  Track::Retired assigned;
+  assigned = std::move(moved);
+  EXPECT_TRUE(moved.empty());  // NOLINT(bugprone-use-after-move): the moved-from state
+  EXPECT_EQ(assigned.chunks(), 2u);
+  assigned.Release();
+  EXPECT_TRUE(assigned.empty());
+  // Released, the two chunks are back on top of the pool: the next two
+  // chunk-sized tracks get them (the second chunk, put back last, first),
+  // and the source, which no longer holds them, is intact.
   const Track a = MakeTrack(64, 1.0, 3e6), b = MakeTrack(64, 1.0, 4e6);
+  EXPECT_EQ(&a[0], chunk1);
+  EXPECT_EQ(&b[0], chunk0);
   ExpectSamples(source, 72, 10.0, 1280.0);
   ExpectSamples(a, 64, 1.0, 3e6);
   ExpectSamples(b, 64, 1.0, 4e6);
 }
 
 TEST(TrackStorage, PrefaultAheadServesTracksFromPreparedStorage) {
-  // Confirms tracks fill and refill correctly while a PrefaultAhead is held
-  // (its helper thread maps and touches the pool's next slab), with two
-  // holders nested and after both are gone. 3 x 100 000 samples of 88 bytes
-  // = 26 MB: more than three 8 MiB slabs, so Refill takes prepared slabs.
+  // Confirms tracks fill and refill correctly while a PrefaultAhead is held,
+  // that its helper prepares slabs (Track::storage_stats) while any holder
+  // lives, nested ones included, and none once the last is gone. One fill is
+  // 3 x 100 000 samples of 72 bytes = 21.6 MB, 2.6 slabs of 8 MiB; the fills
+  // stay alive, so each needs fresh slabs once the free chunks left by
+  // earlier tests (at most a few slabs' worth) are used up.
   auto fill = [](double t0_s) {
     std::vector<Track> tracks(3);
     for (std::size_t k = 0; k < 100000; ++k)
       for (Track& t : tracks) t.Append(Sample(t0_s + static_cast<double>(k)));
     return tracks;
   };
-  // ExpectSamples without a trace per sample (1.5 M samples are checked).
+  // ExpectSamples without a trace per sample (1.1 M samples are checked).
   auto expect = [](const std::vector<Track>& tracks, std::size_t n, double t0_s) {
     for (const Track& t : tracks) {
       ASSERT_EQ(t.size(), n);
@@ -302,7 +314,8 @@ TEST(TrackStorage, PrefaultAheadServesTracksFromPreparedStorage) {
       }
     }
   };
-  std::vector<Track> first, second;
+  std::vector<Track> first, second, third, fourth;
+  const Track::StorageStats s0 = Track::storage_stats();
   {
     const Track::PrefaultAhead outer;
     first = fill(0.0);
@@ -310,17 +323,26 @@ TEST(TrackStorage, PrefaultAheadServesTracksFromPreparedStorage) {
       const Track::PrefaultAhead inner;  // nested: one helper serves both
       second = fill(1e6);
     }
-    // The inner holder is gone, the outer one still holds the helper.
+    const Track::StorageStats s1 = Track::storage_stats();
+    EXPECT_GT(s1.prefaulted, s0.prefaulted);
+    // The inner holder is gone; the outer one still holds the helper.
+    third = fill(2e6);
+    const Track::StorageStats s2 = Track::storage_stats();
+    EXPECT_GT(s2.slabs, s1.slabs);
+    EXPECT_GT(s2.prefaulted, s1.prefaulted);
     for (Track& t : first) t.TrimBefore(50000.0);  // keeps t = 50000: 50 000 samples left
   }
-  const std::vector<Track> third = fill(2e6);  // no helper: the pool maps slabs itself
+  const Track::StorageStats s3 = Track::storage_stats();
+  fourth = fill(3e6);  // no helper: the pool maps what it needs itself
+  EXPECT_EQ(Track::storage_stats().prefaulted, s3.prefaulted);
   expect(first, 50000, 50000.0);
   expect(second, 100000, 1e6);
   expect(third, 100000, 2e6);
+  expect(fourth, 100000, 3e6);
   {
     const Track::PrefaultAhead again;  // a new helper after the last one stopped
-    const std::vector<Track> fourth = fill(3e6);
-    expect(fourth, 100000, 3e6);
+    const std::vector<Track> fifth = fill(4e6);
+    expect(fifth, 100000, 4e6);
   }
 }
 
