@@ -15,7 +15,6 @@
 #include <set>
 #include <sstream>
 #include <string_view>
-#include <system_error>
 #include <thread>
 #include <tuple>
 #include <unordered_map>
@@ -485,13 +484,12 @@ class JsonStreamer {
           sh.cv.notify_all();
         }
       });
-    } catch (const std::system_error&) {  // no thread: all on this one
+    } catch (...) {  // no thread (system_error, bad_alloc): all on this one
       Array(key, items, members);
       return;
     }
-    w_.Key(key);
-    w_.BeginArray();
-    // Whatever way this side leaves, the helper stops and is joined.
+    // Whatever way this side leaves (a stream that throws included, from
+    // the key on), the helper stops and is joined.
     struct Join {
       Shared& sh;
       std::thread& t;
@@ -504,6 +502,8 @@ class JsonStreamer {
         t.join();
       }
     } join{sh, helper};
+    w_.Key(key);
+    w_.BeginArray();
     for (std::size_t b = 0; b < blocks; ++b) {
       if (b % 2 == 0) {
         render(*this, b);
