@@ -42,9 +42,10 @@ class ChunkPool {
     free_.pop_back();
     return c;
   }
-  void Put(State* c) {
+  // Hands chunks back for reuse, under one lock.
+  void Put(const std::vector<State*>& chunks, std::size_t n) {
     std::lock_guard<std::mutex> lock(mu_);
-    free_.push_back(c);
+    free_.insert(free_.end(), chunks.begin(), chunks.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
   Track::StorageStats stats() {
@@ -58,7 +59,6 @@ class ChunkPool {
     {
       std::lock_guard<std::mutex> lock(mu_);
       stop_ = false;
-      helper_failed_ = false;
       helper_running_ = true;
     }
     try {
@@ -106,9 +106,7 @@ class ChunkPool {
 
   // Under mu_ (held by `lock`, which may be released while waiting).
   void Refill(std::unique_lock<std::mutex>& lock) {
-    cv_.wait(lock, [&] {
-      return !free_.empty() || spare_ != nullptr || !helper_running_ || helper_failed_;
-    });
+    cv_.wait(lock, [&] { return !free_.empty() || spare_ != nullptr || !helper_running_; });
     if (!free_.empty()) return;  // chunks came back meanwhile
     std::byte* base = spare_;
     if (base != nullptr) {
@@ -141,8 +139,7 @@ class ChunkPool {
           *reinterpret_cast<volatile std::byte*>(base + off) = std::byte{0};
       } catch (const std::bad_alloc&) {
         lock.lock();
-        helper_failed_ = true;  // Refill maps (and reports) it itself
-        break;
+        break;  // stopped: Refill maps (and reports) it itself
       }
       lock.lock();
       spare_ = base;
@@ -161,7 +158,6 @@ class ChunkPool {
   std::byte* spare_ = nullptr;   // under mu_: a prepared slab, not carved yet
   bool stop_ = false;            // under mu_
   bool helper_running_ = false;  // under mu_
-  bool helper_failed_ = false;   // under mu_
   std::mutex control_mu_;        // serialises StartAhead and StopAhead
   int ahead_users_ = 0;          // under control_mu_
   std::thread helper_;           // under control_mu_
@@ -184,8 +180,7 @@ Track::PrefaultAhead::PrefaultAhead() { Pool().StartAhead(); }
 Track::PrefaultAhead::~PrefaultAhead() { Pool().StopAhead(); }
 
 void Track::Release() {
-  if (owns_)
-    for (State* c : chunks_) Pool().Put(c);
+  if (owns_) Pool().Put(chunks_, chunks_.size());
   owns_ = true;
   chunks_.clear();
   tail_ = nullptr;
@@ -425,7 +420,7 @@ Track::Retired& Track::Retired::operator=(Retired&& other) noexcept {
 }
 
 void Track::Retired::Release() {
-  for (State* c : chunks_) Pool().Put(c);
+  Pool().Put(chunks_, chunks_.size());
   chunks_.clear();
 }
 
@@ -448,8 +443,7 @@ void Track::TrimBefore(double t_s, Retired* retired) {
   head_ += *i;
   size_ -= *i;
   if (drop == 0) return;
-  if (retired == nullptr)
-    for (std::size_t c = 0; c < drop; ++c) Pool().Put(chunks_[c]);
+  if (retired == nullptr) Pool().Put(chunks_, drop);
   chunks_.erase(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(drop));
   head_ &= kChunk - 1;
 }
