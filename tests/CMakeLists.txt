@@ -188,6 +188,7 @@ add_dependencies(shared_domain_test roadtest roadtest-reference-vessel)
 add_executable(hil_netns_test integration/hil_netns_test.cc)
 _roadtest_shape(hil_netns_test)
 target_link_libraries(hil_netns_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest)
+target_include_directories(hil_netns_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hil_netns_test PRIVATE
   ROADTEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROADTEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(hil_netns_test roadtest roadtest-reference-vessel)

@@ -160,7 +160,8 @@ TEST(Hil, SecureUdpAcrossTwoNamespacesWithMulticastDiscovery) {
 // Returns the file holding its pid; its console goes to `log`.
 std::string StartVessel(const std::string& env, const std::string& vessel_id,
                         const std::string& log) {
-  std::string pid_file = log + ".pid";
+  roadtest_test::Scratch(log);
+  std::string pid_file = roadtest_test::Scratch(log + ".pid");
   const int rc = std::system(
       (InNs(kNsVessel, "env " + env + " " + Bin() + "/roadtest-reference-vessel --vessel-id " +
                            vessel_id + " --join-timeout 60") +

@@ -178,7 +178,7 @@ bool SignalWhenRunning(const std::string& dir, const std::string& app, int sig) 
 
 TEST(MoosBridge, ADeadMoosdbAndAQuietHelmEndTheirScenariosInconclusiveWithTheReason) {
   const std::string out = OutDir("moos-faults");
-  const std::string suite = out + "-suite.json";
+  const std::string suite = roadtest_test::Scratch(out + "-suite.json");
   {
     std::ofstream f(suite);
     f << R"({"schema": "roadtest.suite/1", "name": "moos-faults", "evaluation": {"preset": "usv"},
@@ -196,7 +196,7 @@ TEST(MoosBridge, ADeadMoosdbAndAQuietHelmEndTheirScenariosInconclusiveWithTheRea
   // block: the bridge does not start them (skip_apps; they are not even
   // built here, so starting one would abandon every scenario).
   fs::create_directories(out + "-mission");
-  OutDirs().push_back(out + "-mission");
+  roadtest_test::Scratch(out + "-mission");
   const std::string mission = out + "-mission/vehicle.moos";
   {
     std::ifstream in(Src("vessel_sdk/moos/mission/roadtest.moos"));

@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/scratch.h"
+
 namespace roadtest_it {
 
 using nlohmann::json;
@@ -53,32 +55,25 @@ inline Result Sh(const std::string& cmd) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
 }
 
-// Output folders of the runs; removed at the end unless a test failed (then
-// they are the evidence).
-inline std::vector<std::string>& OutDirs() {
-  static std::vector<std::string> dirs;
-  return dirs;
-}
 inline std::string ConfigHome() {
   return ::testing::TempDir() + "/rt-xdg-" + std::to_string(::getpid());
 }
 class RunEnvironment : public ::testing::Environment {
  public:
-  void SetUp() override { ::setenv("XDG_CONFIG_HOME", ConfigHome().c_str(), 1); }
-  void TearDown() override {
-    if (::testing::UnitTest::GetInstance()->Failed()) return;
-    for (const auto& d : OutDirs()) fs::remove_all(d);
-    fs::remove_all(ConfigHome());
+  void SetUp() override {
+    ::setenv("XDG_CONFIG_HOME", roadtest_test::Scratch(ConfigHome()).c_str(), 1);
   }
 };
 [[maybe_unused]] inline ::testing::Environment* const kRunEnvironment =
     ::testing::AddGlobalTestEnvironment(new RunEnvironment);
 
+// The output folder of a run, removed at the end unless a test failed (then
+// it is the evidence), as is every file named `OutDir(...) + "-..."` that a
+// test registers with roadtest_test::Scratch.
 inline std::string OutDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/rt-" + name + "-" + std::to_string(::getpid());
   fs::remove_all(d);
-  OutDirs().push_back(d);
-  return d;
+  return roadtest_test::Scratch(d);
 }
 
 inline Result RunRoadTest(const std::string& suite, const std::string& behavior,

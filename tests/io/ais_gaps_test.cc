@@ -45,6 +45,7 @@
 #include "evaluator/encounter.h"
 #include "evaluator/io/driver.h"
 #include "evaluator/io/readers.h"
+#include "tests/common/scratch.h"
 
 namespace roadtest::evaluator::io {
 namespace {
@@ -56,7 +57,7 @@ constexpr double kNorthPerDeg = 110574.27;  // m per degree of latitude at the e
 constexpr double kOffsetLatDeg = 0.0009;    // B's track: 0.0009 * 110574.27 = 99.517 m north
 
 std::string TempPath(const std::string& name) {
-  return ::testing::TempDir() + "roadtest_gaps_" + std::to_string(::getpid()) + "_" + name;
+  return roadtest_test::ScratchPath("roadtest_gaps_", name);
 }
 
 std::string WriteTemp(const std::string& name, const std::string& content) {

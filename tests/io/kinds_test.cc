@@ -11,13 +11,13 @@
 
 #include "common/error.h"
 #include "evaluator/io/readers.h"
+#include "tests/common/scratch.h"
 
 namespace roadtest::evaluator::io {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  std::string path =
-      ::testing::TempDir() + "roadtest_kinds_" + std::to_string(::getpid()) + "_" + name;
+  std::string path = roadtest_test::ScratchPath("roadtest_kinds_", name);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
   return path;
 }

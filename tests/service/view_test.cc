@@ -16,6 +16,7 @@
 #include "evaluator/config.h"
 #include "service/view_replay.h"
 #include "service/view_server.h"
+#include "tests/common/scratch.h"
 
 // Last: <resolv.h>, which cpp-httplib includes, defines _res, a parameter
 // name in Eigen's headers.
@@ -28,7 +29,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / ("view-" + name + "-" + std::to_string(::getpid()));
+  fs::path d = roadtest_test::Scratch(::testing::TempDir() + "view-" + name + "-" +
+                                      std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
