@@ -419,11 +419,7 @@ class JsonStreamer {
   void Array(std::string_view key, const Items& items, F&& members) {
     w_.Key(key);
     w_.BeginArray();
-    for (const auto& item : items) {
-      w_.BeginObject();
-      members(*this, item);
-      w_.EndObject();
-    }
+    for (const auto& item : items) Element(item, members);
     w_.EndArray();
   }
   // Array(key, items, members), the same bytes. When parallel, in blocks of
@@ -441,11 +437,8 @@ class JsonStreamer {
     }
     const std::size_t blocks = (n + kBlock - 1) / kBlock;
     auto render = [&](JsonStreamer& s, std::size_t b) {
-      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-        s.w_.BeginObject();
-        members(s, items[i]);
-        s.w_.EndObject();
-      }
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
+        s.Element(items[i], members);
     };
     struct Rendered {
       std::string text;
@@ -475,7 +468,9 @@ class JsonStreamer {
             std::unique_lock<std::mutex> lock(sh.mu);
             sh.cv.wait(lock, [&] { return sh.cancel || sh.ready.size() < 2; });
             if (sh.cancel) return;
-            sh.ready.push_back({std::move(text).str(), std::min(n, (b + 1) * kBlock) - b * kBlock});
+            const std::size_t k = std::min(n, (b + 1) * kBlock) - b * kBlock;
+            sh.ready.push_back({std::move(text).str(), k});
+            helper_elements_ += k;
             sh.cv.notify_all();
           }
         } catch (...) {
@@ -523,9 +518,21 @@ class JsonStreamer {
     w_.EndArray();
   }
 
+  /// Elements of LargeArrays that the helper rendered (0 unless parallel).
+  /// Read once every LargeArray has returned.
+  std::size_t helper_elements() const { return helper_elements_; }
+
  private:
+  template <class Item, class F>
+  void Element(const Item& item, F& members) {
+    w_.BeginObject();
+    members(*this, item);
+    w_.EndObject();
+  }
+
   common::JsonWriter& w_;
   bool parallel_;
+  std::size_t helper_elements_ = 0;  // written by the helper, read after its join
 };
 
 template <class Sink>
@@ -674,7 +681,7 @@ json ToJson(const EvaluationRun& run) {
   return j;
 }
 
-void WriteJson(const EvaluationRun& run, std::ostream& out, int threads) {
+std::size_t WriteJson(const EvaluationRun& run, std::ostream& out, int threads) {
   common::JsonWriter w(out, 2);
   w.BeginObject();
   JsonStreamer s(&w, threads > 1);
@@ -682,6 +689,7 @@ void WriteJson(const EvaluationRun& run, std::ostream& out, int threads) {
   w.EndObject();
   w.Finish();
   out << "\n";
+  return s.helper_elements();
 }
 
 }  // namespace roadtest::evaluator

@@ -84,7 +84,8 @@ nlohmann::json ToJson(const EvaluationRun& run);
 /// byte for byte ToJson(run).dump(2) followed by a newline. Throws
 /// std::ios_base::failure when `out` fails. `threads` > 1: the encounters
 /// are rendered on this thread and one helper, alternately in blocks of 256
-/// (the same bytes).
-void WriteJson(const EvaluationRun& run, std::ostream& out, int threads = 1);
+/// (the same bytes). Returns how many encounters the helper rendered: 0 with
+/// one thread, with fewer than 512 encounters, or when no thread could start.
+std::size_t WriteJson(const EvaluationRun& run, std::ostream& out, int threads = 1);
 
 }  // namespace roadtest::evaluator

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <ios>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <streambuf>
@@ -196,12 +197,17 @@ TEST(ReportJson, TwoThreadsWriteTheBytesOfOne) {
   // blocks, one element past a block, and a short last block written here
   // (1100 = 4 x 256 + 76: 5 blocks, the last even) and by the helper
   // (1300 = 5 x 256 + 20: 6 blocks, the last odd).
-  for (std::size_t n : {0u, 1u, 511u, 512u, 513u, 768u, 1100u, 1300u}) {
+  // The helper renders the odd blocks, which proves the two-thread path
+  // ran: 512 and 513 and 768 -> block 1 (256); 1100 -> blocks 1 and 3
+  // (2 x 256 = 512); 1300 -> blocks 1, 3 and 5 (2 x 256 + 20 = 532).
+  const std::map<std::size_t, std::size_t> on_helper = {
+      {0, 0}, {1, 0}, {511, 0}, {512, 256}, {513, 256}, {768, 256}, {1100, 512}, {1300, 532}};
+  for (const auto& [n, helper] : on_helper) {
     SCOPED_TRACE("n = " + std::to_string(n));
     const EvaluationRun run = RunOf(n);
     std::ostringstream one, two;
-    WriteJson(run, one, 1);
-    WriteJson(run, two, 2);
+    EXPECT_EQ(WriteJson(run, one, 1), 0u);
+    EXPECT_EQ(WriteJson(run, two, 2), helper);
     ASSERT_EQ(two.str(), one.str());
     EXPECT_EQ(one.str(), ToJson(run).dump(2) + "\n");
     EXPECT_EQ(nlohmann::json::parse(two.str())["encounters"].size(), n);
