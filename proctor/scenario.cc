@@ -1,7 +1,9 @@
 #include "proctor/scenario.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -17,6 +19,13 @@ namespace roadtest::proctor {
 namespace {
 
 using nlohmann::json;
+
+constexpr double kMaxSpeedMps = 100.0;
+constexpr double kMaxLengthM = 1e7;
+constexpr double kMaxTimeS = 1e7;
+constexpr double kMaxAngleDeg = 1e6;
+// Below this relative speed (m/s) a cpa/tcpa placement has no direction.
+constexpr double kNoRelativeMotionMps = 1e-9;
 
 // Strict view of one JSON object: every key must be read, types are checked,
 // errors name the scenario, the key path and the value.
@@ -55,30 +64,34 @@ class Obj {
   std::optional<double> Num(const std::string& k) {
     const std::optional<double> si = Plain(k);
     const std::optional<std::pair<std::string, double>> alt = NauticalOf(k);
-    if (!alt) return si;
+    if (!alt) return Bounded(k, si);
     const std::optional<double> n = Plain(alt->first);
-    if (!n) return si;
+    if (!n) return Bounded(k, si);
     if (si)
       Fail("scenario.614", "both " + Key(k) + " and " + Key(alt->first) + " are given; give one");
     given_[k] = {alt->first, *n};
-    return *n * alt->second;
+    return Bounded(k, *n * alt->second);
   }
   double Num(const std::string& k, double def) { return Num(k).value_or(def); }
   double NumReq(const std::string& k) {
     auto v = Num(k);
-    if (!v) Fail("scenario.605", "missing required key " + Key(k));
+    if (!v) Missing(k);
     return *v;
   }
+  // scenario.605 for required key k (`what` says more of it), naming any key
+  // of this object not read so far that looks like k misspelled.
+  [[noreturn]] void Missing(const std::string& k, const std::string& what = "") const {
+    std::string hint;
+    for (const auto& item : j_.items())
+      if (!used_.count(item.key()) && item.key() != k && LooksLike(item.key(), k))
+        hint += (hint.empty() ? "" : ", ") + Key(item.key());
+    Fail("scenario.605", "missing required key " + Key(k) + what +
+                             (hint.empty() ? "" : "; is " + hint + " a misspelling of it?"));
+  }
   double Min(const std::string& k, double v, double lo, bool strict) {
-    if (strict ? !(v > lo) : !(v >= lo)) {
-      auto g = given_.find(k);
-      const std::string what = g == given_.end()
-                                   ? Key(k) + " = " + common::FormatNumber(v)
-                                   : Key(g->second.first) + " = " +
-                                         common::FormatNumber(g->second.second) + " (" + Key(k) +
-                                         " = " + common::FormatNumber(v) + ")";
-      Fail("scenario.604", what + " must be " + (strict ? "> " : ">= ") + common::FormatNumber(lo));
-    }
+    if (strict ? !(v > lo) : !(v >= lo))
+      Fail("scenario.604",
+           As(k, v) + " must be " + (strict ? "> " : ">= ") + common::FormatNumber(lo));
     return v;
   }
   std::optional<std::string> Str(const std::string& k) {
@@ -94,6 +107,55 @@ class Obj {
   }
 
  private:
+  // "key = value" as the suite wrote it (nautical units with the SI value).
+  std::string As(const std::string& k, double v) const {
+    auto g = given_.find(k);
+    return g == given_.end()
+               ? Key(k) + " = " + common::FormatNumber(v)
+               : Key(g->second.first) + " = " + common::FormatNumber(g->second.second) + " (" +
+                     Key(k) + " = " + common::FormatNumber(v) + ")";
+  }
+  // The largest magnitude of a value by its unit (docs/scenarios.md, "Units"):
+  // beyond these a simulation loses its precision or overflows, and no
+  // scenario needs them. A speed above 100 m/s (194 kn) is no vessel's.
+  std::optional<double> Bounded(const std::string& k, std::optional<double> v) const {
+    if (!v) return v;
+    auto ends = [&](const char* suffix) {
+      const std::size_t n = std::char_traits<char>::length(suffix);
+      return k.size() > n && k.compare(k.size() - n, n, suffix) == 0;
+    };
+    const double max = ends("_mps")   ? kMaxSpeedMps
+                       : ends("_m")   ? kMaxLengthM
+                       : ends("_s")   ? kMaxTimeS
+                       : ends("_deg") ? kMaxAngleDeg
+                                      : std::numeric_limits<double>::infinity();
+    if (std::abs(*v) > max)
+      Fail("scenario.604", As(k, *v) + " must be within +-" + common::FormatNumber(max));
+    return v;
+  }
+  // Whether `a` could be `b` misspelled: the same but for case, or one edit
+  // (a letter more, less, changed, or two neighbours swapped) apart.
+  static bool LooksLike(const std::string& a, const std::string& b) {
+    auto lower = [](std::string x) {
+      for (char& c : x) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return x;
+    };
+    const std::string x = lower(a), y = lower(b);
+    if (x == y) return true;
+    if (x.size() == y.size()) {
+      std::size_t i = 0;
+      while (x[i] == y[i]) ++i;
+      if (x.compare(i + 1, std::string::npos, y, i + 1) == 0) return true;  // changed
+      return i + 1 < x.size() && x[i] == y[i + 1] && x[i + 1] == y[i] &&
+             x.compare(i + 2, std::string::npos, y, i + 2) == 0;  // swapped
+    }
+    const std::string& longer = x.size() > y.size() ? x : y;
+    const std::string& shorter = x.size() > y.size() ? y : x;
+    if (longer.size() != shorter.size() + 1) return false;
+    std::size_t i = 0;
+    while (i < shorter.size() && longer[i] == shorter[i]) ++i;
+    return longer.compare(i + 1, std::string::npos, shorter, i) == 0;  // one more
+  }
   std::optional<double> Plain(const std::string& k) {
     const json* v = Raw(k);
     if (!v) return std::nullopt;
@@ -121,8 +183,10 @@ class Obj {
   bool done_ = false;
 };
 
+// 1-64 of [A-Za-z0-9._-], not beginning with a dot: ids name files of the
+// output folder (tracks, events), which "." and ".." must not be, nor hidden.
 bool ValidId(const std::string& id) {
-  if (id.empty() || id.size() > 64) return false;
+  if (id.empty() || id.size() > 64 || id.front() == '.') return false;
   for (char c : id)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
       return false;
@@ -225,7 +289,7 @@ Behavior ParseBehavior(const json& j, const std::string& where, const std::strin
   b.kind = it->second;
   if (b.kind == Behavior::Kind::kWaypoints) {
     b.waypoints_m = Points(o, "waypoints", &b.waypoint_speeds_mps);
-    if (b.waypoints_m.empty()) o.Fail("scenario.605", "missing required key " + o.Key("waypoints"));
+    if (b.waypoints_m.empty()) o.Missing("waypoints");
   }
   if (b.kind == Behavior::Kind::kManeuver) {
     b.at_s = o.Num("at_s");
@@ -256,8 +320,7 @@ Placement ParsePlacement(const json& j, const std::string& where, const std::str
     p.mode = Placement::Mode::kCpa;
     p.cpa_m = o.NumReq("cpa_m");
     p.tcpa_s = o.Min("tcpa_s", o.NumReq("tcpa_s"), 0.0, true);
-    if (!p.relative_course_deg)
-      o.Fail("scenario.605", "missing required key " + o.Key("relative_course_deg"));
+    if (!p.relative_course_deg) o.Missing("relative_course_deg");
     if (p.contact_angle_deg)
       o.Fail("scenario.607",
              o.Key("contact_angle_deg") + " cannot be used with cpa_m (give relative_course_deg)");
@@ -291,7 +354,8 @@ ContactSpec ParseContact(const json& j, const std::string& where, const std::str
   c.id = co.Str("id").value_or("");
   if (!ValidId(c.id))
     co.Fail("scenario.608",
-            co.Key("id") + " = \"" + c.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+            co.Key("id") + " = \"" + c.id +
+                "\" must be 1-64 characters of [A-Za-z0-9._-], not beginning with '.'");
   if (!ids.insert(c.id).second || c.id == "vut")
     co.Fail("scenario.608", co.Key("id") + " = \"" + c.id +
                                 "\" is not unique in the scenario (\"vut\" is reserved)");
@@ -304,13 +368,32 @@ ContactSpec ParseContact(const json& j, const std::string& where, const std::str
   c.ship_type = co.Str("ship_type").value_or("");
   ParseKind(co, &c);
   const json* pl = co.Raw("placement");
-  if (!pl) co.Fail("scenario.605", "missing required key " + co.Key("placement"));
+  if (!pl) co.Missing("placement");
   c.placement = ParsePlacement(*pl, where, path + ".placement");
   c.speed_mps = co.Num("speed_mps");
   if (c.speed_mps) co.Min("speed_mps", *c.speed_mps, 0.0, false);
   c.speed_ratio = co.Min("speed_ratio", co.Num("speed_ratio", 1.0), 0.0, false);
+  const double speed = c.speed_mps.value_or(c.speed_ratio * s.start.speed_mps);
+  if (!c.speed_mps && speed > kMaxSpeedMps)
+    co.Fail("scenario.604", co.Key("speed_ratio") + " = " + common::FormatNumber(c.speed_ratio) +
+                                " gives the contact " + common::FormatNumber(speed) +
+                                " m/s, beyond " + common::FormatNumber(kMaxSpeedMps));
+  if (c.placement.mode == Placement::Mode::kCpa) {
+    // The same velocities as PlaceContact: with none relative to the vessel
+    // the range never changes, and no start meets the vessel at tcpa_s.
+    const evaluator::Vec2 w =
+        evaluator::VelocityOf(s.start.heading_deg + *c.placement.relative_course_deg, speed) -
+        evaluator::VelocityOf(s.start.heading_deg, s.start.speed_mps);
+    if (w.norm() <= kNoRelativeMotionMps)
+      co.Fail("scenario.607",
+              co.Key("placement") + ": cpa_m/tcpa_s needs motion relative to the vessel, and " +
+                  co.Key("placement.relative_course_deg") + " = " +
+                  common::FormatNumber(*c.placement.relative_course_deg) + " at " +
+                  common::FormatNumber(speed) + " m/s matches the vessel's " +
+                  common::FormatNumber(s.start.speed_mps) +
+                  " m/s: the range would never change; place it by bearing_deg and range_m");
+  }
   if (c.placement.collision_course) {
-    const double speed = c.speed_mps.value_or(c.speed_ratio * s.start.speed_mps);
     const evaluator::Vec2 at =
         s.start.pos_m +
         c.placement.range_m *
@@ -370,7 +453,9 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   Scenario s;
   s.id = o.Str("id").value_or("");
   if (!ValidId(s.id))
-    o.Fail("scenario.608", "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+    o.Fail(
+        "scenario.608",
+        "id = \"" + s.id + "\" must be 1-64 characters of [A-Za-z0-9._-], not beginning with '.'");
   s.description = o.Str("description").value_or("");
   s.tick_s = o.Min("tick_s", o.Num("tick_s", 1.0), 0.0, true);
   if (s.tick_s > 10.0)
@@ -378,14 +463,16 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
   if (s.time_limit_s / s.tick_s > 1e6)
     o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
-  s.detection_range_m = o.Min("detection_range_m", o.Num("detection_range_m", 0.0), 0.0, false);
+  // Not given: 0 here, the suite's default below (ParseSuite).
+  if (const auto d = o.Num("detection_range_m"))
+    s.detection_range_m = o.Min("detection_range_m", *d, 0.0, true);
   ParseConditions(o, where, &s);
   {
     const json* v = o.Raw("vessel");
-    if (!v) o.Fail("scenario.605", "missing required key vessel");
+    if (!v) o.Missing("vessel");
     Obj vo(*v, where, "vessel");
     const json* st = vo.Raw("start");
-    if (!st) vo.Fail("scenario.605", "missing required key vessel.start");
+    if (!st) vo.Missing("start");
     Obj so(*st, where, "vessel.start");
     s.start.pos_m = {so.Num("x_m", 0.0), so.Num("y_m", 0.0)};
     s.start.heading_deg = common::Wrap360(so.Num("heading_deg", 0.0));
@@ -396,9 +483,9 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   std::optional<evaluator::Role> scenario_role;
   if (auto r = o.Str("intended_role")) scenario_role = RoleOf(o, "intended_role", *r);
   const json* cs = o.Raw("contacts");
-  if (!cs || !cs->is_array() || cs->empty())
-    o.Fail("scenario.605", "contacts must be a non-empty list (got " +
-                               (cs ? cs->dump() : std::string("nothing")) + ")");
+  if (!cs) o.Missing("contacts", " (a non-empty list)");
+  if (!cs->is_array() || cs->empty())
+    o.Fail("scenario.605", "contacts must be a non-empty list (got " + cs->dump() + ")");
   std::set<std::string> ids;
   for (std::size_t i = 0; i < cs->size(); ++i) {
     const std::string path = "contacts[" + std::to_string(i) + "]";
@@ -437,7 +524,9 @@ std::vector<json> ExpandFamily(const json& fam, const std::string& source) {
   Obj o(fam, where, "family");
   o.Str("id");
   if (!ValidId(fid))
-    o.Fail("scenario.608", "family.id = \"" + fid + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+    o.Fail("scenario.608",
+           "family.id = \"" + fid +
+               "\" must be 1-64 characters of [A-Za-z0-9._-], not beginning with '.'");
   const json* tmpl = o.Raw("template");
   if (!tmpl || !tmpl->is_object())
     o.Fail("scenario.605", "missing required key family.template (an object)");
@@ -514,7 +603,8 @@ Suite ParseSuite(const json& doc, const std::string& source) {
   suite.name = o.Str("name").value_or("");
   if (!ValidId(suite.name))
     o.Fail("scenario.608",
-           "name = \"" + suite.name + "\" must be 1-64 characters of [A-Za-z0-9._-]");
+           "name = \"" + suite.name +
+               "\" must be 1-64 characters of [A-Za-z0-9._-], not beginning with '.'");
   suite.evaluation = json::object();
   if (const json* ev = o.Raw("evaluation")) suite.evaluation = *ev;
   suite.config = evaluator::LoadConfig(suite.evaluation, source + ": evaluation");
@@ -524,7 +614,8 @@ Suite ParseSuite(const json& doc, const std::string& source) {
     defaults = *d;
   }
   const json* list = o.Raw("scenarios");
-  if (!list || !list->is_array() || list->empty())
+  if (!list) o.Missing("scenarios", " (a non-empty list)");
+  if (!list->is_array() || list->empty())
     o.Fail("scenario.605", "scenarios must be a non-empty list");
   std::set<std::string> ids;
   for (const json& entry : *list) {
@@ -720,7 +811,7 @@ evaluator::State PlaceContact(const ContactSpec& c, const evaluator::State& vut)
   const evaluator::Vec2 v_c = evaluator::VelocityOf(s.heading_deg, speed);
   const evaluator::Vec2 w = v_c - v_own;
   evaluator::Vec2 n{0.0, 0.0};
-  if (w.norm() > 1e-9) {
+  if (w.norm() > kNoRelativeMotionMps) {
     n = evaluator::Vec2{w.y(), -w.x()} / w.norm();  // perpendicular to w
     // Sign: + puts the contact on the VUT's starboard side at CPA (ahead when
     // the relative track runs along the VUT's beam).

@@ -137,6 +137,133 @@ TEST(Scenario, BadRoleAndMissingKeysAreErrors) {
             "[roadtest.scenario.610] suite.json: schema = \"x\" must be \"roadtest.suite/1\"");
 }
 
+TEST(Scenario, AMissingKeyNamesTheKeyThatLooksLikeItMisspelled) {
+  // One letter dropped, one swapped, and the case changed: each is named;
+  // a key that is no near spelling (tcpa_s against "placement") is not.
+  json d = Minimal();
+  d["scenarios"][0]["contcts"] = d["scenarios"][0]["contacts"];
+  d["scenarios"][0].erase("contacts");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key contacts (a "
+            "non-empty list); is contcts a misspelling of it?");
+  d = Minimal();
+  d["scenarios"][0]["vessel"]["strat"] = d["scenarios"][0]["vessel"]["start"];
+  d["scenarios"][0]["vessel"].erase("start");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key "
+            "vessel.start; is vessel.strat a misspelling of it?");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["TCPA_S"] = 100;
+  d["scenarios"][0]["contacts"][0]["placement"].erase("tcpa_s");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key "
+            "contacts[0].placement.tcpa_s; is contacts[0].placement.TCPA_S a misspelling of it?");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["plcmnt"] = d["scenarios"][0]["contacts"][0]["placement"];
+  d["scenarios"][0]["contacts"][0].erase("placement");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key "
+            "contacts[0].placement");
+}
+
+TEST(Scenario, ACpaPlacementWithoutRelativeMotionIsRefused) {
+  // Course 0 at the vessel's speed (ratio 1), or both at rest: the relative
+  // velocity is 0, so no start meets the vessel at tcpa_s (PlaceContact would
+  // put the contact on the vessel itself).
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["relative_course_deg"] = 0;
+  d["scenarios"][0]["contacts"][0]["placement"]["cpa_m"] = 20;
+  const std::string same =
+      "[roadtest.scenario.607] suite.json: scenario 's1': contacts[0].placement: cpa_m/tcpa_s "
+      "needs motion relative to the vessel, and contacts[0].placement.relative_course_deg = 0 at "
+      "2 m/s matches the vessel's 2 m/s: the range would never change; place it by bearing_deg "
+      "and range_m";
+  EXPECT_EQ(ErrorOf(d), same);
+  d["scenarios"][0]["contacts"][0]["placement"]["relative_course_deg"] = 360;  // the same course
+  EXPECT_EQ(ErrorOf(d).substr(0, 40), same.substr(0, 40));
+  d = Minimal();
+  d["scenarios"][0]["vessel"]["start"]["speed_mps"] = 0;
+  EXPECT_NE(ErrorOf(d).find("relative_course_deg = 180 at 0 m/s matches the vessel's 0 m/s"),
+            std::string::npos);
+  // A contact slightly faster than the vessel on its course is a real
+  // (slow) overtaking: accepted.
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["relative_course_deg"] = 0;
+  d["scenarios"][0]["contacts"][0]["speed_ratio"] = 1.5;
+  EXPECT_EQ(ErrorOf(d), "no error");
+}
+
+TEST(Scenario, ValuesBeyondThePhysicalBoundsAreScenario604) {
+  // 1e300 m/s overflowed to inf in the simulated states, and the evaluator
+  // refused its own observed log; a speed is at most 100 m/s, a length or
+  // position 1e7 m, a time 1e7 s, an angle 1e6 deg.
+  json d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_mps"] = 1e300;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_mps = 1e+300 "
+            "must be within +-100");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_kn"] = 200;  // 200 x 1852 / 3600 = 102.9 m/s
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_kn = 200 "
+            "(contacts[0].speed_mps = 102.888888888889) must be within +-100");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_ratio"] = 60;  // 60 x 2 m/s = 120 m/s
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': contacts[0].speed_ratio = 60 gives "
+            "the contact 120 m/s, beyond 100");
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["placement"]["tcpa_s"] = 1e300;
+  EXPECT_NE(ErrorOf(d).find("contacts[0].placement.tcpa_s = 1e+300 must be within +-10000000"),
+            std::string::npos);
+  d = Minimal();
+  d["scenarios"][0]["vessel"]["start"]["x_m"] = -2e7;
+  EXPECT_NE(ErrorOf(d).find("vessel.start.x_m = -20000000 must be within +-10000000"),
+            std::string::npos);
+  d = Minimal();
+  d["scenarios"][0]["current"] = {{"set_deg", 90}, {"drift_mps", 1e300}};
+  EXPECT_NE(ErrorOf(d).find("current.drift_mps = 1e+300 must be within +-100"), std::string::npos);
+  // At the bounds: accepted.
+  d = Minimal();
+  d["scenarios"][0]["contacts"][0]["speed_mps"] = 100;
+  d["scenarios"][0]["vessel"]["start"]["x_m"] = 1e7;
+  EXPECT_EQ(ErrorOf(d), "no error");
+}
+
+TEST(Scenario, DetectionRangeGivenMustBePositiveAndAbsentIsTheDefault) {
+  // It was read as "not given" at 0, silently the default.
+  json d = Minimal();
+  d["scenarios"][0]["detection_range_m"] = 0;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': detection_range_m = 0 must be > 0");
+  d["scenarios"][0]["detection_range_m"] = 1;
+  EXPECT_DOUBLE_EQ(ParseSuite(d, "suite.json").scenarios[0].detection_range_m, 1.0);
+  d = Minimal();  // usv: R_detect 300 m + hysteresis (docs/configuration.md)
+  const Suite suite = ParseSuite(d, "suite.json");
+  EXPECT_DOUBLE_EQ(suite.scenarios[0].detection_range_m,
+                   suite.config.ranges_m.detect + suite.config.encounter.hysteresis_m);
+}
+
+TEST(Scenario, IdsBeginningWithADotAreRefused) {
+  // "." and ".." became hidden files of the output folder (tracks/..csv).
+  for (const char* id : {".", "..", ".hidden"}) {
+    SCOPED_TRACE(id);
+    json d = Minimal();
+    d["scenarios"][0]["id"] = id;
+    EXPECT_NE(ErrorOf(d).find("[roadtest.scenario.608]"), std::string::npos);
+    d = Minimal();
+    d["scenarios"][0]["contacts"][0]["id"] = id;
+    EXPECT_EQ(ErrorOf(d), std::string("[roadtest.scenario.608] suite.json: scenario 's1': "
+                                      "contacts[0].id = \"") +
+                              id +
+                              "\" must be 1-64 characters of [A-Za-z0-9._-], not beginning "
+                              "with '.'");
+  }
+  json d = Minimal();
+  d["scenarios"][0]["id"] = "a.b..c";  // dots inside: still fine
+  EXPECT_EQ(ErrorOf(d), "no error");
+}
+
 TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
   const std::string path =
       ::testing::TempDir() + "/bad-suite-" + std::to_string(::getpid()) + ".json";
