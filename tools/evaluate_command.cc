@@ -142,9 +142,12 @@ Inputs InputsOf(const EvaluateOptions& o, const EvalConfig& config) {
   const auto forced = evaluator::io::FormatFromName(o.format);
   if (!forced)
     throw common::Error("usage.403", "--format " + o.format + " must be auto, csv, ais or alog");
-  if (!(o.resample_s >= 0.0 && o.resample_s <= config.encounter.max_gap_s))
+  constexpr double kMin = evaluator::io::LoadOptions::kMinResamplePeriodS;
+  if (!(o.resample_s == 0.0 ||
+        (o.resample_s >= kMin && o.resample_s <= config.encounter.max_gap_s)))
     throw common::Error("usage.404", "--resample-s " + common::FormatNumber(o.resample_s) +
-                                         " must be within [0, encounter.max_gap_s = " +
+                                         " must be 0 (keep every report) or within [" +
+                                         common::FormatNumber(kMin) + ", encounter.max_gap_s = " +
                                          common::FormatNumber(config.encounter.max_gap_s) + "]");
   if (o.threads < 0 || o.threads > kMaxThreads)
     throw common::Error("usage.415", "--threads " + std::to_string(o.threads) +

@@ -157,9 +157,12 @@ class TrackCsvReader {
 /// Options of the whole-file loaders.
 struct LoadOptions {
   /// AIS only: per-vessel resampling grid period, s, on the common grid
-  /// t = k * period. 0 = keep the raw reports. Precondition: 0 <= period <=
-  /// max_gap_s.
+  /// t = k * period. 0 = keep the raw reports. Precondition: 0, or
+  /// kMinResamplePeriodS <= period <= max_gap_s.
   double resample_period_s = 10.0;
+  /// The shortest resampling period, s: AIS reports come at most every 2 s,
+  /// and a shorter grid only multiplies the samples (1e-9 s exhausted memory).
+  static constexpr double kMinResamplePeriodS = 0.1;
   /// Samples further apart than this are a gap (Track::max_gap_s); AIS
   /// resampling never interpolates across a gap. s, > 0.
   double max_gap_s = 60.0;

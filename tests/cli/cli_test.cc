@@ -780,6 +780,19 @@ TEST_F(CliTest, UnknownFormatExitsTwo) {
   EXPECT_EQ(r.err, "[roadtest.usage.403] --format xml must be auto, csv, ais or alog\n");
 }
 
+TEST_F(CliTest, ResamplingPeriodBelowATenthOfASecondIsAUsageError) {
+  // --resample-s 1e-9 ran until memory was gone; 0 (keep every report) and
+  // 0.1 to encounter.max_gap_s (60 s by default) are accepted.
+  const std::string ais = std::string(ROADTEST_SOURCE_DIR) + "/tests/data/ais_marinecadastre.csv";
+  const Result r = Roadtest({"evaluate", ais, "--resample-s", "1e-9"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "[roadtest.usage.404] --resample-s 1e-09 must be 0 (keep every report) or within "
+            "[0.1, encounter.max_gap_s = 60]\n");
+  EXPECT_NE(Roadtest({"evaluate", ais, "--resample-s", "0.1"}).exit_code, 2);
+  EXPECT_NE(Roadtest({"evaluate", ais, "--resample-s", "0"}).exit_code, 2);
+}
+
 TEST_F(CliTest, ThreadCountOutOfRangeIsAUsageError) {
   for (const char* n : {"-1", "257"}) {
     const Result r = Roadtest({"evaluate", "--threads", n, DataPath("head_on.csv")});

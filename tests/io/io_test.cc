@@ -682,7 +682,15 @@ TEST(Ais, RejectsBadShipsRegisterAndOptions) {
   LoadOptions negative;
   negative.resample_period_s = -1.0;
   ExpectError([&] { LoadAis(DataPath("ais_marinecadastre.csv"), negative); }, "input.216",
-              "load options: resample_period_s = -1 must be >= 0 (0 = no resampling)");
+              "load options: resample_period_s = -1 must be 0 (no resampling) or >= 0.1");
+  // 1e-9 s made ~10^12 samples a vessel-hour: memory ran out. 0.1 s is the
+  // shortest grid; 0 keeps the reports.
+  LoadOptions tiny;
+  tiny.resample_period_s = 1e-9;
+  ExpectError([&] { LoadAis(DataPath("ais_marinecadastre.csv"), tiny); }, "input.216",
+              "load options: resample_period_s = 1e-09 must be 0 (no resampling) or >= 0.1");
+  tiny.resample_period_s = 0.1;
+  EXPECT_FALSE(LoadAis(DataPath("ais_marinecadastre.csv"), tiny).tracks.empty());
 }
 
 // ---------------------------------------------------------------- real Kystverket data

@@ -18,6 +18,7 @@
 #include "common/error.h"
 #include "common/number_format.h"
 #include "common/utf8.h"
+#include "evaluator/io/readers.h"
 
 namespace roadtest::evaluator::io::internal {
 
@@ -554,10 +555,13 @@ void CheckOptions(double resample_period_s, double max_gap_s) {
     throw common::Error("input.216", "load options: max_gap_s = " +
                                          common::FormatNumber(max_gap_s) + " must be > 0");
   }
-  if (!std::isfinite(resample_period_s) || resample_period_s < 0.0) {
+  if (!std::isfinite(resample_period_s) || resample_period_s < 0.0 ||
+      (resample_period_s > 0.0 && resample_period_s < LoadOptions::kMinResamplePeriodS)) {
     throw common::Error("input.216", "load options: resample_period_s = " +
                                          common::FormatNumber(resample_period_s) +
-                                         " must be >= 0 (0 = no resampling)");
+                                         " must be 0 (no "
+                                         "resampling) or >= " +
+                                         common::FormatNumber(LoadOptions::kMinResamplePeriodS));
   }
   if (resample_period_s > max_gap_s) {
     throw common::Error(
