@@ -221,8 +221,9 @@ struct AisVessel {
   VesselInfo info;
   std::vector<Report> reports;
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
-  std::size_t status_invalid = 0;    // navigational status present but not 0..15
-  std::string status_invalid_first;  // where the first was, and its value
+  std::size_t null_position_dropped = 0;  // at exactly 0 N 0 E
+  std::size_t status_invalid = 0;         // navigational status present but not 0..15
+  std::string status_invalid_first;       // where the first was, and its value
   // Reports earlier than an earlier report of this vessel in the same file
   // (SortAndDedupe's count, per file: several files may come in any order).
   std::size_t out_of_order = 0;
@@ -368,6 +369,11 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
       ++v.position_dropped;  // includes the not-available values 91 / 181
       continue;
     }
+    // Exactly 0 N 0 E is what a transponder without a position fix sends.
+    if (*lat == 0.0 && *lon == 0.0) {
+      ++v.null_position_dropped;
+      continue;
+    }
     r.lat_deg = *lat;
     r.lon_deg = *lon;
     if (sog && *sog >= 0.0 && *sog <= kMaxValidSogKn) {
@@ -473,6 +479,9 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
   if (v.position_dropped > 0)
     notes->push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
+  if (v.null_position_dropped > 0)
+    notes->push_back(Plural(v.null_position_dropped, "report") +
+                     " at exactly 0 N 0 E (no position fix) dropped");
   if (v.no_speed_dropped > 0)
     notes->push_back(Plural(v.no_speed_dropped, "report") + " without SOG or calc_speed dropped");
   if (v.sog_from_calc > 0)
@@ -545,6 +554,40 @@ void FillHeadings(internal::VesselSamples* s) {
 }
 
 // One vessel's samples, ready for BuildTracks, appended to *out with their notes.
+// A position spike (a decoding error, a second transponder on the MMSI): a
+// report that the vessel could not have reached from its previous kept
+// report nor left for its next one at kMaxValidSogKn (plus kSpikeSlackM for
+// the timing and position noise of AIS), where those two could reach each
+// other. The first and last reports are judged by the two after or before
+// them. Returns how many were dropped; states sorted by time.
+std::size_t DropPositionSpikes(std::vector<State>* states) {
+  constexpr double kSpikeSlackM = 500.0;
+  auto reach = [](const State& a, const State& b) {
+    return (b.pos_m - a.pos_m).norm() <=
+           kSpikeSlackM + kMaxValidSogKn * kMpsPerKnot * std::abs(b.t_s - a.t_s);
+  };
+  std::vector<State>& in = *states;
+  const std::size_t n = in.size();
+  if (n < 3) return 0;
+  std::vector<State> kept;
+  kept.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bool spike = false;
+    if (kept.empty())  // the first (or all before it were spikes)
+      spike = i + 2 < n && !reach(in[i], in[i + 1]) && reach(in[i + 1], in[i + 2]);
+    else if (i + 1 < n)
+      spike =
+          !reach(kept.back(), in[i]) && !reach(in[i], in[i + 1]) && reach(kept.back(), in[i + 1]);
+    else  // the last
+      spike = kept.size() >= 2 && !reach(kept.back(), in[i]) &&
+              reach(kept[kept.size() - 2], kept.back());
+    if (!spike) kept.push_back(in[i]);
+  }
+  const std::size_t dropped = n - kept.size();
+  in = std::move(kept);
+  return dropped;
+}
+
 void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& frame,
                  const LoadOptions& options, internal::VesselSamples* out) {
   internal::VesselSamples& s = *out;
@@ -560,6 +603,11 @@ void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& fram
   order.out_of_order = v.out_of_order;
   internal::AddOrderNotes(order, "report", "duplicate reception",
                           " (same MMSI and time, first kept)", &s.notes);
+  if (const std::size_t spikes = DropPositionSpikes(&s.states); spikes > 0) {
+    s.notes.push_back(Plural(spikes, "report") + " off the vessel's track dropped (neither the " +
+                      "report before nor the one after is within reach at 102.2 kn: a bad " +
+                      "position, or another transponder on the MMSI)");
+  }
   if (from_cog > 0) {
     s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
                       Plural(reports, "report"));

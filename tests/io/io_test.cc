@@ -600,6 +600,57 @@ TEST(Ais, StationaryVesselWithoutHeadingKeepsItsReports) {
                    "no heading and no usable COG in 1 report: nearest reported heading used"}));
 }
 
+TEST(Ais, PositionSpikesAndNoFixPositionsAreDroppedWithANote) {
+  // Vessel 1 runs north 0.0005 deg (55.7 m) every 10 s. Its report at 20 s
+  // is 1 deg (111 km) off: neither 10 s neighbour reaches it at 102.2 kn
+  // (500 m + 52.6 m/s x 10 s = 1026 m), while they reach each other (111 m in
+  // 20 s), so it is dropped. Its report at 40 s is exactly 0 N 0 E (no fix).
+  // Vessel 2's first and vessel 3's last report are such spikes too, judged
+  // by the two reports after or before them. Vessel 4 crosses 0.9 deg (100
+  // km) in an hour (27.8 m/s, within reach: 500 m + 52.6 x 3600 s) and keeps
+  // it; vessel 5's two reports cannot tell which of them is wrong: both kept.
+  const std::string path = WriteTemp("spikes.csv",
+                                     "mmsi;date_time_utc;sog;cog;true_heading;lon;lat\n"
+                                     "1;2020-01-01 00:00:00;11;0;0;10.0;63.0000\n"
+                                     "1;2020-01-01 00:00:10;11;0;0;10.0;63.0005\n"
+                                     "1;2020-01-01 00:00:20;11;0;0;10.0;64.0000\n"
+                                     "1;2020-01-01 00:00:30;11;0;0;10.0;63.0015\n"
+                                     "1;2020-01-01 00:00:40;11;0;0;0;0\n"
+                                     "1;2020-01-01 00:00:50;11;0;0;10.0;63.0025\n"
+                                     "2;2020-01-01 00:00:00;11;0;0;11.0;64.0000\n"
+                                     "2;2020-01-01 00:00:10;11;0;0;11.0;63.0000\n"
+                                     "2;2020-01-01 00:00:20;11;0;0;11.0;63.0005\n"
+                                     "3;2020-01-01 00:00:00;11;0;0;12.0;63.0000\n"
+                                     "3;2020-01-01 00:00:10;11;0;0;12.0;63.0005\n"
+                                     "3;2020-01-01 00:00:20;11;0;0;12.0;62.0000\n"
+                                     "4;2020-01-01 00:00:00;54;0;0;13.0;63.0000\n"
+                                     "4;2020-01-01 01:00:00;54;0;0;13.0;63.9000\n"
+                                     "4;2020-01-01 01:00:10;54;0;0;13.0;63.9025\n"
+                                     "5;2020-01-01 00:00:00;11;0;0;14.0;63.0000\n"
+                                     "5;2020-01-01 00:00:10;11;0;0;14.0;64.0000\n");
+  LoadOptions o;
+  o.resample_period_s = 0.0;
+  const LoadedLog log = LoadAis(path, o);
+  const std::string spike =
+      "1 report off the vessel's track dropped (neither the report before nor the one after is "
+      "within reach at 102.2 kn: a bad position, or another transponder on the MMSI)";
+  auto times = [&](const std::string& id) {
+    std::vector<double> t;
+    const Track& track = TrackOf(log, id);
+    for (std::size_t i = 0; i < track.size(); ++i) t.push_back(track[i].t_s);
+    return t;
+  };
+  EXPECT_EQ(times("1"), (std::vector<double>{0, 10, 30, 50}));
+  EXPECT_EQ(log.vessel_notes.at("1"),
+            (Notes{"1 report at exactly 0 N 0 E (no position fix) dropped", spike}));
+  EXPECT_EQ(times("2"), (std::vector<double>{10, 20}));
+  EXPECT_EQ(log.vessel_notes.at("2"), Notes{spike});
+  EXPECT_EQ(times("3"), (std::vector<double>{0, 10}));
+  EXPECT_EQ(times("4"), (std::vector<double>{0, 3600, 3610}));
+  EXPECT_EQ(log.vessel_notes.count("4"), 0u);
+  EXPECT_EQ(times("5"), (std::vector<double>{0, 10}));
+}
+
 TEST(Ais, IsolatedReportsBetweenGapsAreKeptOffGrid) {
   // Confirms a gap-free stretch too short to hold a grid time (reports at 3 s
   // and 7 s with a 10 s grid) keeps its raw reports instead of vanishing.
