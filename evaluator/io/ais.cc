@@ -299,6 +299,21 @@ struct ParsedAis {
   std::unordered_map<std::string, std::size_t, internal::StringHash, std::equal_to<>> index;
   std::size_t files = 0;
 };
+// Whether (lat, lon) is a position; if not, it is counted in `v`'s drops.
+bool UsablePosition(const std::optional<double>& lat, const std::optional<double>& lon,
+                    AisVessel* v) {
+  if (!lat || !lon || std::abs(*lat) > 90.0 || std::abs(*lon) > 180.0) {
+    ++v->position_dropped;  // includes the not-available values 91 / 181
+    return false;
+  }
+  // Exactly 0 N 0 E is what a transponder without a position fix sends.
+  if (*lat == 0.0 && *lon == 0.0) {
+    ++v->null_position_dropped;
+    return false;
+  }
+  return true;
+}
+
 void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   const std::size_t file = ++parsed->files;
   HeaderCsv csv(path);
@@ -365,15 +380,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
     if (c_length) {
       if (auto l = csv.Number(*c_length); l && *l > 0.0 && !v.info.length_m) v.info.length_m = *l;
     }
-    if (!lat || !lon || std::abs(*lat) > 90.0 || std::abs(*lon) > 180.0) {
-      ++v.position_dropped;  // includes the not-available values 91 / 181
-      continue;
-    }
-    // Exactly 0 N 0 E is what a transponder without a position fix sends.
-    if (*lat == 0.0 && *lon == 0.0) {
-      ++v.null_position_dropped;
-      continue;
-    }
+    if (!UsablePosition(lat, lon, &v)) continue;
     r.lat_deg = *lat;
     r.lon_deg = *lon;
     if (sog && *sog >= 0.0 && *sog <= kMaxValidSogKn) {
