@@ -500,13 +500,23 @@ void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
 // The reports as states in the local frame, sorted. Heading: the true
 // heading, else COG when moving, else NaN (filled by FillHeadings); counts
 // in *from_cog the reports whose heading is their COG.
+// The report farthest from the projection origin so far (the lowest below
+// its tangent plane).
+struct Farthest {
+  double up_m = 0.0;
+  const AisVessel* vessel = nullptr;
+  const Report* report = nullptr;
+};
+
 std::vector<State> StatesOf(const AisVessel& v, double t0, const internal::LocalFrame& frame,
-                            std::size_t* from_cog) {
+                            std::size_t* from_cog, Farthest* farthest) {
   std::vector<State> states;
   for (const Report& r : v.reports) {
     State st;
     st.t_s = r.t_epoch_s - t0;
-    st.pos_m = frame.ToLocal(r.lat_deg, r.lon_deg);
+    double up_m = 0.0;
+    st.pos_m = frame.ToLocal(r.lat_deg, r.lon_deg, &up_m);
+    if (up_m < farthest->up_m) *farthest = {up_m, &v, &r};
     st.speed_mps = r.speed_kn * kMpsPerKnot;
     if (r.sog_valid) st.sog_mps = st.speed_mps;
     st.cog_deg = r.cog_deg;
@@ -596,10 +606,10 @@ std::size_t DropPositionSpikes(std::vector<State>* states) {
 }
 
 void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& frame,
-                 const LoadOptions& options, internal::VesselSamples* out) {
+                 const LoadOptions& options, internal::VesselSamples* out, Farthest* farthest) {
   internal::VesselSamples& s = *out;
   std::size_t from_cog = 0;
-  s.states = StatesOf(v, t0, frame, &from_cog);
+  s.states = StatesOf(v, t0, frame, &from_cog, farthest);
   const std::size_t reports = s.states.size();
   // Sorted first, so that only disorder inside a file is reported (its
   // count is the same as SortAndDedupe's for a single file); a report in two
@@ -632,6 +642,32 @@ void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& fram
                         common::FormatNumber(options.max_gap_s) + " s spanning no grid time)");
     }
   }
+}
+
+// The reports must lie close enough to the projection origin for the
+// tangent plane to keep their ranges (docs/formats-input.md, "Projection"):
+// a warning beyond kWarnShortening, input.237 beyond kMaxShortening.
+void CheckExtent(const Farthest& f, const Report& origin, double t0, const std::string& path,
+                 LoadedLog* log) {
+  constexpr double kWarnShortening = 0.001, kMaxShortening = 0.1;
+  const double shortening = internal::PlaneShortening(f.up_m);
+  if (shortening <= kWarnShortening) return;
+  const double km = std::acos(std::max(-1.0, 1.0 - shortening)) * 6371.0088;
+  const std::string what =
+      "vessel " + f.vessel->info.id + " at t = " + common::FormatNumber(f.report->t_epoch_s - t0) +
+      " s (" + common::FormatNumber(f.report->lat_deg) + ", " +
+      common::FormatNumber(f.report->lon_deg) + ") is " + std::to_string(std::lround(km)) +
+      " km from the projection origin (" + common::FormatNumber(origin.lat_deg) + ", " +
+      common::FormatNumber(origin.lon_deg) + ", the earliest report), where the tangent plane " +
+      "shortens ranges by up to " +
+      common::FormatNumber(std::round(1000.0 * std::min(1.0, shortening)) / 10.0) + " %";
+  if (shortening > kMaxShortening)
+    throw common::Error("input.237", path + ": " + what + " (at most " +
+                                         common::FormatNumber(100.0 * kMaxShortening) +
+                                         " % allowed); evaluate regions this far apart as "
+                                         "separate files");
+  log->warnings.push_back(what + "; evaluate regions this far apart as separate files for " +
+                          "exact ranges");
 }
 
 }  // namespace
@@ -669,6 +705,7 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   log.origin_lat_lon = std::make_pair(first->lat_deg, first->lon_deg);
   std::vector<internal::VesselSamples> samples;
   std::size_t out_of_order = 0;
+  Farthest farthest;
   for (const AisVessel& v : vessels) {
     internal::VesselSamples s;
     s.info = v.info;
@@ -680,11 +717,12 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
       log.vessel_notes[v.info.id] = std::move(s.notes);
       continue;
     }
-    FillSamples(v, t0, frame, options, &s);
+    FillSamples(v, t0, frame, options, &s, &farthest);
     FillKinds(v, t0, &s);
     out_of_order += v.out_of_order;
     samples.push_back(std::move(s));
   }
+  CheckExtent(farthest, *first, t0, path, &log);
   if (out_of_order > 0) {
     log.warnings.push_back(Plural(out_of_order, "report") +
                            " out of time order within a vessel, sorted");

@@ -52,7 +52,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kEastPerDeg = 111319.49;   // m per degree of longitude at the equator
+constexpr double kEastPerDeg = 111319.49;  // m per degree of longitude at the equator
+// Longitude of x = 0: the tracks lie east of 0 N 0 E, the position a
+// transponder without a fix reports (dropped). On the equator a shift in
+// longitude changes no distance: the ellipsoid is symmetric about its axis.
+constexpr double kLon0Deg = 1.0;
 constexpr double kNorthPerDeg = 110574.27;  // m per degree of latitude at the equator
 constexpr double kOffsetLatDeg = 0.0009;    // B's track: 0.0009 * 110574.27 = 99.517 m north
 
@@ -87,11 +91,11 @@ std::string MeetingAis(int gap_from_s, int gap_to_s) {
   char buf[160];
   for (int t = 0; t <= 2200; t += 10) {
     std::snprintf(buf, sizeof buf, "111111111;%s;9.7;90.0;90;0;;%.6f;0.000000\n", Time(t).c_str(),
-                  (-5500.0 + 5.0 * t) / kEastPerDeg);
+                  kLon0Deg + (-5500.0 + 5.0 * t) / kEastPerDeg);
     out << buf;
     if (t > gap_from_s && t < gap_to_s) continue;
     std::snprintf(buf, sizeof buf, "222222222;%s;9.7;270.0;270;0;;%.6f;%.6f\n", Time(t).c_str(),
-                  (5500.0 - 5.0 * t) / kEastPerDeg, kOffsetLatDeg);
+                  kLon0Deg + (5500.0 - 5.0 * t) / kEastPerDeg, kOffsetLatDeg);
     out << buf;
   }
   return out.str();
@@ -250,11 +254,11 @@ TEST(AisGaps, ResamplingKeepsTheReportsAtABridgedGap) {
   // with nothing between; its gap limit is the bridging limit.
   std::ostringstream csv;
   csv << "mmsi;date_time_utc;sog;cog;true_heading;nav_status;calc_speed;lon;lat\n";
-  csv << "111111111;" << Time(0) << ";9.7;90.0;90;0;;0.000000;0.000000\n";
+  csv << "111111111;" << Time(0) << ";9.7;90.0;90;0;;1.000000;0.000000\n";  // kLon0Deg
   for (int t = 5; t <= 1405; t += 10) {
     if (t > 995 && t < 1195) continue;
-    csv << "222222222;" << Time(t) << ";9.7;90.0;90;0;;" << std::to_string(5.0 * t / kEastPerDeg)
-        << ";0.000000\n";
+    csv << "222222222;" << Time(t) << ";9.7;90.0;90;0;;"
+        << std::to_string(kLon0Deg + 5.0 * t / kEastPerDeg) << ";0.000000\n";
   }
   LoadOptions lo;
   lo.bridge_max_gap_s = 600.0;

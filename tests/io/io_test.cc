@@ -651,6 +651,47 @@ TEST(Ais, PositionSpikesAndNoFixPositionsAreDroppedWithANote) {
   EXPECT_EQ(times("5"), (std::vector<double>{0, 10}));
 }
 
+TEST(Ais, ReportsFarFromTheProjectionOriginWarnAndBeyondTenPercentAreRefused) {
+  // The tangent plane at the earliest report shortens ranges along the line
+  // to it by 1 - cos(angle). Vessel 2, 4.5 deg of latitude north (4.5 x
+  // ~111.3 km = ~501 km), is shortened by 1 - cos(4.5 deg) = 0.31 %: a
+  // warning (beyond 0.1 %). 30 deg north (~3340 km): 1 - cos(30 deg) = 13.4 %,
+  // beyond 10 %: input.237. 2 deg north (~222 km, 0.06 %): nothing.
+  auto file = [&](const std::string& name, double lat2) {
+    std::ostringstream f;
+    f << "mmsi;date_time_utc;sog;cog;true_heading;lon;lat\n"
+      << "1;2020-01-01 00:00:00;5;0;0;10.0;60.0\n"
+      << "1;2020-01-01 00:00:10;5;0;0;10.0;60.0005\n"
+      << "2;2020-01-01 00:00:10;5;0;0;10.0;" << lat2 << "\n"
+      << "2;2020-01-01 00:00:20;5;0;0;10.0;" << lat2 + 0.0005 << "\n";
+    return WriteTemp(name, f.str());
+  };
+  EXPECT_TRUE(LoadAis(file("near.csv", 62.0), LoadOptions{}).warnings.empty());
+  const LoadedLog log = LoadAis(file("far.csv", 64.5), LoadOptions{});
+  ASSERT_EQ(log.warnings.size(), 1u);
+  const std::string& w = log.warnings[0];
+  const std::string head = "vessel 2 at t = 20 s (64.5005, 10) is ";
+  ASSERT_EQ(w.substr(0, head.size()), head) << w;
+  const int km = std::stoi(w.substr(head.size()));
+  EXPECT_GE(km, 495) << w;
+  EXPECT_LE(km, 505) << w;
+  EXPECT_NE(w.find(" km from the projection origin (60, 10, the earliest report), where the "
+                   "tangent plane shortens ranges by up to 0.3 %; evaluate regions this far apart "
+                   "as separate files for exact ranges"),
+            std::string::npos)
+      << w;
+  const std::string too_far = file("too_far.csv", 90.0 - 0.001);
+  const std::optional<common::Error> e = Catch([&] { LoadAis(too_far, LoadOptions{}); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->id(), "roadtest.input.237");
+  EXPECT_NE(std::string(e->what()).find("(at most 10 % allowed); evaluate regions this far apart "
+                                        "as separate files"),
+            std::string::npos)
+      << e->what();
+  EXPECT_NE(std::string(e->what()).find(too_far + ": vessel 2 at t = 20 s"), std::string::npos)
+      << e->what();
+}
+
 TEST(Ais, IsolatedReportsBetweenGapsAreKeptOffGrid) {
   // Confirms a gap-free stretch too short to hold a grid time (reports at 3 s
   // and 7 s with a 10 s grid) keeps its raw reports instead of vanishing.
