@@ -74,7 +74,7 @@ class HeaderCsv {
                                          ": header misses required column '" + std::string(name) +
                                          "'" +
                                          (also.empty() ? "" : " (or '" + std::string(also) + "')") +
-                                         " (header '" + header_ + "')");
+                                         " (header " + ShownHeader() + ")");
   }
 
   // Next non-blank row split into fields(); false at end of file.
@@ -89,11 +89,22 @@ class HeaderCsv {
         throw common::Error("input.207",
                             Where(path_, reader_.line()) + ": row has " +
                                 std::to_string(fields_.size()) + " fields, header has " +
-                                std::to_string(names_.size()) + " ('" + header_ + "')");
+                                std::to_string(names_.size()) + " (" + ShownHeader() + ")");
       }
       return true;
     }
     return false;
+  }
+
+  // The header for a message: at most 200 characters, control bytes as
+  // \xNN, and what a header that holds none of the columns usually means.
+  std::string ShownHeader() const {
+    std::string shown = internal::Quoted(header_, 200);
+    if (header_.find('\r') != std::string::npos)
+      shown += "; its lines end in a carriage return alone: convert them to LF or CRLF";
+    else if (header_.find('\t') != std::string::npos)
+      shown += "; it holds tabs, and fields are separated by ';' or ','";
+    return shown;
   }
 
   std::string_view field(std::size_t i) const { return fields_[i]; }

@@ -159,7 +159,8 @@ void TrackCsvReader::Impl::ReadHeader() {
     const std::string name = internal::Lower(fields[i]);
     const std::string where = Where(path, reader.line(), i + 1);
     if (name.empty())
-      throw common::Error("input.206", where + ": empty column name in header '" + header + "'");
+      throw common::Error("input.206",
+                          where + ": empty column name in header " + internal::Quoted(header, 200));
     std::optional<std::size_t> k;
     for (std::size_t c = 0; c < std::size(kColumns); ++c) {
       if (kColumns[c].name == name) k = c;
@@ -191,8 +192,8 @@ void TrackCsvReader::Impl::ReadHeader() {
     throw common::Error("input.206",
                         Where(path, reader.line()) +
                             ": header has both x/y and lat/lon columns; give one position "
-                            "pair (header '" +
-                            header + "')");
+                            "pair (header " +
+                            internal::Quoted(header, 200) + ")");
   }
   geodetic = ll;
   has_static = has(Col::kType) || has(Col::kName) || has(Col::kLength);
@@ -209,7 +210,7 @@ void TrackCsvReader::Impl::ReadHeader() {
     if (!found) {
       throw common::Error("input.205", Where(path, reader.line()) +
                                            ": header misses required column '" + std::string(r) +
-                                           "' (header '" + header + "'; " +
+                                           "' (header " + internal::Quoted(header, 200) + "; " +
                                            std::string(kColumnList) + ")");
     }
   }
@@ -222,7 +223,8 @@ void TrackCsvReader::Impl::ParseRow(std::string_view line, Row* row) {
   if (fields.size() != roles.size()) {
     throw common::Error("input.207", Where(path, reader.line()) + ": row has " +
                                          std::to_string(fields.size()) + " fields, header has " +
-                                         std::to_string(roles.size()) + " ('" + header + "')");
+                                         std::to_string(roles.size()) + " (" +
+                                         internal::Quoted(header, 200) + ")");
   }
   State& s = row->state;
   s = State{};

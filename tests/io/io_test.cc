@@ -692,6 +692,32 @@ TEST(Ais, ReportsFarFromTheProjectionOriginWarnAndBeyondTenPercentAreRefused) {
       << e->what();
 }
 
+TEST(Ais, AHeaderWithoutTheColumnsIsShownShortAndSaysWhy) {
+  // Line ends of a carriage return alone make the whole file the header: it
+  // was printed whole (116 KB for a real file). Now at most 200 characters,
+  // CR as \x0d, and the reason; a tab-separated header says so.
+  std::string rows = "mmsi;date_time_utc;sog;cog;true_heading;lon;lat";
+  for (int i = 0; i < 1000; ++i) rows += "\r1;2020-01-01 00:00:00;5;0;0;10.0;60.0";
+  const std::string cr = WriteTemp("cr_only.csv", rows + "\r");
+  const std::optional<common::Error> e = Catch([&] { LoadAis(cr, LoadOptions{}); });
+  ASSERT_TRUE(e.has_value());
+  const std::string what = e->what();
+  const std::string head = "[roadtest.input.205] " + cr +
+                           ":1: header misses required column 'lat' (or 'latitude') (header "
+                           "'mmsi;date_time_utc;sog;cog;true_heading;lon;lat\\x0d1;2020";
+  EXPECT_EQ(what.rfind(head, 0), 0u) << what;
+  EXPECT_LT(what.size(), 21 + cr.size() + 400) << what;
+  EXPECT_EQ(what.substr(what.size() - 75),
+            "...'; its lines end in a carriage return alone: convert them to LF or CRLF)");
+  const std::string tab = WriteTemp(
+      "tab.csv", "mmsi\tdate_time_utc\tsog\tcog\tlon\tlat\n1\t2020-01-01 00:00:00\t5\t0\t10\t60\n");
+  ExpectError([&] { LoadAis(tab, LoadOptions{}); }, "input.205",
+              tab +
+                  ":1: header misses required column 'mmsi' (header "
+                  "'mmsi\\x09date_time_utc\\x09sog\\x09cog\\x09lon\\x09lat'; it holds tabs, and "
+                  "fields are separated by ';' or ',')");
+}
+
 TEST(Ais, IsolatedReportsBetweenGapsAreKeptOffGrid) {
   // Confirms a gap-free stretch too short to hold a grid time (reports at 3 s
   // and 7 s with a 10 s grid) keeps its raw reports instead of vanishing.

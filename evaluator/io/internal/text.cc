@@ -439,11 +439,10 @@ std::string Where(const std::string& path, std::size_t line, std::string_view co
   return Where(path, line) + ":" + std::string(column);
 }
 
-std::string Quoted(std::string_view value) {
-  constexpr std::size_t kMax = 40;
+std::string Quoted(std::string_view value, std::size_t max) {
   std::string out = "'";
-  const bool shorten = value.size() > kMax;
-  for (char c : shorten ? value.substr(0, kMax - 3) : value) {
+  const bool shorten = value.size() > max;
+  for (char c : shorten ? value.substr(0, max - 3) : value) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u == 0x7f) {
       char hex[8];

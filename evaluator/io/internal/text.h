@@ -93,7 +93,9 @@ std::string FormatUtc(double epoch_s);
 std::string Where(const std::string& path, std::size_t line);
 std::string Where(const std::string& path, std::size_t line, std::size_t column);
 std::string Where(const std::string& path, std::size_t line, std::string_view column);
-std::string Quoted(std::string_view value);  ///< 'value', shortened when long
+/// 'value', shortened to `max` characters ("..." ending) when longer, with
+/// control bytes written \xNN.
+std::string Quoted(std::string_view value, std::size_t max = 40);
 
 /// Throws input.217 ("WHERE: field 'NAME' contains control byte 0x00; ...")
 /// when a text field (vessel id, name, type) holds a byte below 0x20 other
