@@ -295,9 +295,13 @@ class Proctor::ScenarioRun {
         break;
       }
     }
+    // Not checked: within R_detect but never at risk (no role), or never
+    // within it (nullopt: never met).
     for (const auto& c : contacts_)
       if (!c.checked)
-        out_.role_checks.push_back({c.spec->id, c.spec->intended_role, std::nullopt, 0.0});
+        out_.role_checks.push_back({c.spec->id, c.spec->intended_role,
+                                    c.met ? std::optional(evaluator::Role::kNone) : std::nullopt,
+                                    0.0});
     if (p_.stop_) return Finish("inconclusive", "stopped");
     return Finish("completed", end_reason_);
   }

@@ -84,9 +84,15 @@ struct VesselIdentity {
 struct RoleCheck {
   std::string contact;
   std::optional<evaluator::Role> intended;
-  std::optional<evaluator::Role> produced;  ///< nullopt: never came within detection range
+  /// The role at the first approach within R_detect that had one, else
+  /// kNone (came within R_detect, never at risk); nullopt: never within R_detect.
+  std::optional<evaluator::Role> produced;
   double t_s = 0.0;
-  bool ok() const { return !intended || (produced && *produced == *intended); }
+  /// No role intended; or the one produced; or, never met, none intended.
+  bool ok() const {
+    if (!intended) return true;
+    return produced ? *produced == *intended : *intended == evaluator::Role::kNone;
+  }
 };
 
 struct ScenarioOutcome {
