@@ -463,6 +463,10 @@ Scenario ParseScenario(const json& j, const std::string& source) {
   s.time_limit_s = o.Min("time_limit_s", o.Num("time_limit_s", 600.0), 0.0, true);
   if (s.time_limit_s / s.tick_s > 1e6)
     o.Fail("scenario.604", "time_limit_s / tick_s must be <= 1e6 ticks");
+  if (s.time_limit_s < s.tick_s)
+    o.Fail("scenario.604",
+           "time_limit_s = " + common::FormatNumber(s.time_limit_s) +
+               " must be at least one tick (tick_s = " + common::FormatNumber(s.tick_s) + ")");
   // Not given: 0 here, the suite's default below (ParseSuite).
   if (const auto d = o.Num("detection_range_m"))
     s.detection_range_m = o.Min("detection_range_m", *d, 0.0, true);
@@ -597,7 +601,9 @@ Suite ParseSuite(const json& doc, const std::string& source) {
   Obj o(doc, source, "");
   Suite suite;
   suite.source = source;
-  const std::string schema = o.Str("schema").value_or("");
+  const std::optional<std::string> given = o.Str("schema");
+  if (!given) o.Missing("schema", " (\"roadtest.suite/1\")");
+  const std::string& schema = *given;
   if (schema != "roadtest.suite/1")
     o.Fail("scenario.610", "schema = \"" + schema + "\" must be \"roadtest.suite/1\"");
   suite.name = o.Str("name").value_or("");

@@ -264,6 +264,23 @@ TEST(Scenario, IdsBeginningWithADotAreRefused) {
   EXPECT_EQ(ErrorOf(d), "no error");
 }
 
+TEST(Scenario, NoSchemaIsAMissingKeyAndATimeLimitBelowOneTickIsRefused) {
+  json d = Minimal();
+  d.erase("schema");
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: missing required key schema "
+            "(\"roadtest.suite/1\")");
+  // 10 s ticks in a 5 s scenario simulated nothing and said "completed".
+  d = Minimal();
+  d["scenarios"][0]["tick_s"] = 10;
+  d["scenarios"][0]["time_limit_s"] = 5;
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.604] suite.json: scenario 's1': time_limit_s = 5 must be at least "
+            "one tick (tick_s = 10)");
+  d["scenarios"][0]["time_limit_s"] = 10;
+  EXPECT_EQ(ErrorOf(d), "no error");
+}
+
 TEST(Scenario, SyntaxErrorNamesLineAndColumn) {
   const std::string path =
       ::testing::TempDir() + "/bad-suite-" + std::to_string(::getpid()) + ".json";
