@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -43,6 +44,12 @@ class HeaderCsv {
   explicit HeaderCsv(const std::string& path) : path_(path), reader_(Sniffed(path)) {
     const std::string_view line = internal::ReadHeaderLine(reader_, path);
     header_ = std::string(line);
+    // CR-only line ends make the whole file one line.
+    if (header_.find('\r') != std::string::npos)
+      throw common::Error("input.206", Where(path, reader_.line()) +
+                                           ": the header holds a carriage return: are the line "
+                                           "ends a CR alone? Convert them to LF or CRLF (header " +
+                                           internal::Quoted(header_, 200) + ")");
     delim_ = std::count(line.begin(), line.end(), ';') > std::count(line.begin(), line.end(), ',')
                  ? ';'
                  : ',';
@@ -52,6 +59,13 @@ class HeaderCsv {
     }
     for (std::string_view f : fields_) names_.push_back(internal::Lower(f));
     header_line_ = reader_.line();
+    // A column given twice would be read from its first copy only.
+    for (std::size_t i = 0; i < names_.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (names_[i] == names_[j] && !names_[i].empty())
+          throw common::Error("input.206", Where(path, header_line_, i + 1) +
+                                               ": duplicate column '" + names_[i] +
+                                               "' (also column " + std::to_string(j + 1) + ")");
   }
 
   std::optional<std::size_t> Find(std::string_view name) const {
@@ -60,12 +74,18 @@ class HeaderCsv {
     }
     return std::nullopt;
   }
-  // The column `name`, else `also`.
+  // The column `name`, else `also`; both are input.206.
   std::optional<std::size_t> Find(std::string_view name, std::string_view also) const {
-    if (auto i = Find(name)) return i;
-    return Find(also);
+    const auto a = Find(name), b = Find(also);
+    if (a && b)
+      throw common::Error("input.206", Where(path_, header_line_, *b + 1) + ": columns '" +
+                                           std::string(name) + "' (column " +
+                                           std::to_string(*a + 1) + ") and '" + std::string(also) +
+                                           "' are the same field; give one");
+    return a ? a : b;
   }
   std::size_t Require(std::string_view name, std::string_view also = {}) const {
+    if (!also.empty()) Find(name, also);  // both given: input.206
     if (auto i = Find(name)) return *i;
     if (!also.empty()) {
       if (auto i = Find(also)) return *i;
@@ -100,9 +120,7 @@ class HeaderCsv {
   // \xNN, and what a header that holds none of the columns usually means.
   std::string ShownHeader() const {
     std::string shown = internal::Quoted(header_, 200);
-    if (header_.find('\r') != std::string::npos)
-      shown += "; its lines end in a carriage return alone: convert them to LF or CRLF";
-    else if (header_.find('\t') != std::string::npos)
+    if (header_.find('\t') != std::string::npos)
       shown += "; it holds tabs, and fields are separated by ';' or ','";
     return shown;
   }
@@ -194,16 +212,31 @@ struct ShipEntry {
 
 // full_shipdata.csv: mmsi;imo;name;callsign;length;width;type;date_min;date_max.
 // Several rows per MMSI: the last non-missing value of each field wins.
+// An MMSI as a register may write it: "257062170.0" (a spreadsheet's
+// number) is "257062170".
+std::string_view RegisterMmsi(std::string_view m) {
+  const std::size_t dot = m.find('.');
+  if (dot == std::string_view::npos || dot == 0) return m;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (i != dot && (i < dot ? !std::isdigit(static_cast<unsigned char>(m[i])) : m[i] != '0'))
+      return m;
+  return m.substr(0, dot);
+}
+
+// The register's entries of the `wanted` MMSIs; `rows`: its data rows.
 std::unordered_map<std::string, ShipEntry> LoadShips(const std::string& path,
-                                                     const std::set<std::string>& wanted) {
+                                                     const std::set<std::string>& wanted,
+                                                     std::size_t* rows) {
   HeaderCsv csv(path);
   const std::size_t c_mmsi = csv.Require("mmsi");
   const std::size_t c_name = csv.Require("name");
   const std::size_t c_length = csv.Require("length");
   const std::size_t c_type = csv.Require("type");
   std::unordered_map<std::string, ShipEntry> ships;
+  *rows = 0;
   while (csv.Next()) {
-    const std::string mmsi(csv.field(c_mmsi));
+    ++*rows;
+    const std::string mmsi(RegisterMmsi(csv.field(c_mmsi)));
     if (wanted.count(mmsi) == 0) continue;
     ShipEntry& e = ships[mmsi];
     if (!Missing(csv.field(c_name))) {
@@ -704,14 +737,18 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   const double t0 = first->t_epoch_s;
   const internal::LocalFrame frame(first->lat_deg, first->lon_deg);
 
+  LoadedLog log;
   std::unordered_map<std::string, ShipEntry> ships;
   if (!options.ships_path.empty()) {
     std::set<std::string> wanted;
     for (const AisVessel& v : vessels) wanted.insert(v.info.id);
-    ships = LoadShips(options.ships_path, wanted);
+    std::size_t rows = 0;
+    ships = LoadShips(options.ships_path, wanted, &rows);
+    if (rows == 0)
+      log.warnings.push_back("ships register " + options.ships_path +
+                             ": no data rows, so no vessel's name, type or length from it");
   }
 
-  LoadedLog log;
   log.utc_start = internal::FormatUtc(t0);
   log.origin_lat_lon = std::make_pair(first->lat_deg, first->lon_deg);
   std::vector<internal::VesselSamples> samples;

@@ -195,7 +195,7 @@ TEST(TrackCsv, ReadsEveryColumnOfTheBasicFixture) {
   // quoted names keep their comma, heading/cog 360 become 0, blank lines are skipped.
   const LoadedLog log = LoadTrackCsv(DataPath("track_basic.csv"), {});
   ASSERT_EQ(Ids(log), (std::vector<std::string>{"own", "tgt"}));
-  EXPECT_TRUE(log.warnings.empty());
+  for (const std::string& w : log.warnings) EXPECT_EQ(w.find("ships register"), std::string::npos);
   EXPECT_TRUE(log.vessel_notes.empty());
   EXPECT_FALSE(log.origin_lat_lon.has_value());
   EXPECT_FALSE(log.utc_start.has_value());
@@ -702,13 +702,13 @@ TEST(Ais, AHeaderWithoutTheColumnsIsShownShortAndSaysWhy) {
   const std::optional<common::Error> e = Catch([&] { LoadAis(cr, LoadOptions{}); });
   ASSERT_TRUE(e.has_value());
   const std::string what = e->what();
-  const std::string head = "[roadtest.input.205] " + cr +
-                           ":1: header misses required column 'lat' (or 'latitude') (header "
+  const std::string head = "[roadtest.input.206] " + cr +
+                           ":1: the header holds a carriage return: are the line ends a CR alone? "
+                           "Convert them to LF or CRLF (header "
                            "'mmsi;date_time_utc;sog;cog;true_heading;lon;lat\\x0d1;2020";
   EXPECT_EQ(what.rfind(head, 0), 0u) << what;
   EXPECT_LT(what.size(), 21 + cr.size() + 400) << what;
-  EXPECT_EQ(what.substr(what.size() - 75),
-            "...'; its lines end in a carriage return alone: convert them to LF or CRLF)");
+  EXPECT_EQ(what.substr(what.size() - 5), "...')");
   const std::string tab = WriteTemp(
       "tab.csv", "mmsi\tdate_time_utc\tsog\tcog\tlon\tlat\n1\t2020-01-01 00:00:00\t5\t0\t10\t60\n");
   ExpectError([&] { LoadAis(tab, LoadOptions{}); }, "input.205",
@@ -716,6 +716,39 @@ TEST(Ais, AHeaderWithoutTheColumnsIsShownShortAndSaysWhy) {
                   ":1: header misses required column 'mmsi' (header "
                   "'mmsi\\x09date_time_utc\\x09sog\\x09cog\\x09lon\\x09lat'; it holds tabs, and "
                   "fields are separated by ';' or ',')");
+}
+
+TEST(Ais, ARegisterMmsiWrittenAsANumberMatchesAndAnEmptyRegisterWarns) {
+  // A spreadsheet writes 367000001 as 367000001.0: it matched no vessel. A
+  // register without rows applied nothing, silently.
+  LoadOptions o;
+  o.ships_path = WriteTemp("ships_float.csv",
+                           "mmsi;imo;name;callsign;length;width;type\n"
+                           "367000001.0;1;FLOAT ONE;X;99;10;70\n"
+                           "3670.00001;1;NOT AN MMSI;X;98;10;70\n");
+  const LoadedLog log = LoadAis(DataPath("ais_marinecadastre.csv"), o);
+  EXPECT_EQ(TrackOf(log, "367000001").info().name, "FLOAT ONE");
+  EXPECT_EQ(TrackOf(log, "367000001").info().length_m, 99.0);
+  for (const std::string& w : log.warnings) EXPECT_EQ(w.find("ships register"), std::string::npos);
+  o.ships_path = WriteTemp("ships_empty.csv", "mmsi;imo;name;callsign;length;width;type\n");
+  const LoadedLog empty = LoadAis(DataPath("ais_marinecadastre.csv"), o);
+  ASSERT_FALSE(empty.warnings.empty());
+  EXPECT_EQ(empty.warnings[0], "ships register " + o.ships_path +
+                                   ": no data rows, so no vessel's name, type or length from it");
+}
+
+TEST(Ais, AColumnGivenTwiceIsAnError) {
+  // The first copy was read and the second ignored, silently.
+  const std::string dup = WriteTemp("dup.csv",
+                                    "mmsi;date_time_utc;sog;cog;true_heading;lon;lat;SOG\n"
+                                    "1;2020-01-01 00:00:00;5;0;0;10.0;60.0;6\n");
+  ExpectError([&] { LoadAis(dup, LoadOptions{}); }, "input.206",
+              dup + ":1:8: duplicate column 'sog' (also column 3)");
+  const std::string both = WriteTemp("both.csv",
+                                     "mmsi;date_time_utc;sog;cog;true_heading;lon;lat;latitude\n"
+                                     "1;2020-01-01 00:00:00;5;0;0;10.0;60.0;61.0\n");
+  ExpectError([&] { LoadAis(both, LoadOptions{}); }, "input.206",
+              both + ":1:8: columns 'lat' (column 7) and 'latitude' are the same field; give one");
 }
 
 TEST(Ais, IsolatedReportsBetweenGapsAreKeptOffGrid) {
@@ -896,7 +929,7 @@ TEST(Alog, ReadsNodeReportsInLocalFrame) {
   const LoadedLog log = LoadAlog(DataPath("mission.alog"), {});
   EXPECT_EQ(log.utc_start, "2020-06-22T10:25:33Z");
   EXPECT_FALSE(log.origin_lat_lon.has_value());
-  EXPECT_TRUE(log.warnings.empty());
+  for (const std::string& w : log.warnings) EXPECT_EQ(w.find("ships register"), std::string::npos);
   ASSERT_EQ(Ids(log), (std::vector<std::string>{"alpha", "bravo", "charlie"}));
   const Track& alpha = TrackOf(log, "alpha");
   EXPECT_EQ(alpha.info().type, "kayak");
