@@ -179,8 +179,10 @@ class RoadTest {
       throw common::Error("usage.406", "--suite " + o_.suite_path + ": no such file");
     if (!std::filesystem::exists(o_.profile_path))
       throw common::Error("usage.406", "--profile " + o_.profile_path + ": no such file");
+    // A bad profile or suite: exit 2 before anything runs or is written.
+    profile_ = reports::LoadProfileFile(o_.profile_path);
+    suite_ = proctor::LoadSuiteFile(o_.suite_path);
     common::MakePrivateDirs(o_.out_dir);
-    profile_ = reports::LoadProfileFile(o_.profile_path);  // a bad one: exit 2 before anything runs
     session_ = o_.session.empty() ? "run-" + std::to_string(::getpid()) : o_.session;
     common::SetUpLogging(o_.log.For("run", session_, o_.out_dir + "/run.log"));
     domain_ = o_.domain_id;
@@ -299,9 +301,9 @@ class RoadTest {
   // The suite's "evaluation" block is the base configuration; the
   // certification profile overrides it.
   void WriteBaseConfig() {
-    // The whole suite is checked here, before anything starts; the
+    // The whole suite was checked in Prepare, before anything started; the
     // evaluator is told every scenario id, so those never run are listed.
-    const proctor::Suite suite = proctor::LoadSuiteFile(o_.suite_path);
+    const proctor::Suite& suite = suite_;
     std::string ids;
     for (const auto& sc : suite.scenarios) ids += sc.id + "\n";
     scenario_list_ = o_.out_dir + "/scenarios.txt";
@@ -509,6 +511,7 @@ class RoadTest {
   std::ostream& err_;
   std::string session_, key_, key_id_, base_config_, security_dir_, scenario_list_;
   reports::Profile profile_;
+  proctor::Suite suite_;  // loaded and checked by Prepare
   bool development_key_ = false;
   int domain_ = 0;
   pid_t evaluator_ = -1, vessel_ = -1, proctor_ = -1;

@@ -35,6 +35,28 @@ std::vector<std::tuple<std::string, std::string, double>> Scores(const json& d) 
   return out;
 }
 
+TEST(RoadTest, ARefusedSuiteWritesNoOutputFolder) {
+  // Checked before anything is written: the output folder was created with
+  // a run.log and the signing key for a suite that never ran.
+  const std::string out = OutDir("refused");
+  const std::string suite = roadtest_test::Scratch(out + "-suite.json");
+  {
+    std::ofstream f(suite);
+    f << R"({"schema": "roadtest.suite/1", "name": "r", "evaluation": {"preset": "usv"},
+  "scenarios": [{"id": "s", "detection_range_m": 0, "vessel": {"start": {"speed_mps": 2}},
+    "contacts": [{"id": "c", "placement": {"cpa_m": 0, "tcpa_s": 100,
+                                           "relative_course_deg": 180}}]}]})";
+  }
+  const Result r =
+      Sh(Bin() + "/roadtest run --suite " + suite + " --vessel true --out " + out + " --insecure");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("[roadtest.scenario.604] " + suite +
+                          ": scenario 's': detection_range_m = 0 must be > 0"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(RoadTest, ReferenceVesselPassesCategoryVAndTheDossierVerifies) {
   const std::string out = OutDir("reference");
   const Result r = RunRoadTest("scenarios/canonical.json", "", out);
