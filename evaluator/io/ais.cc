@@ -212,15 +212,23 @@ struct ShipEntry {
 
 // full_shipdata.csv: mmsi;imo;name;callsign;length;width;type;date_min;date_max.
 // Several rows per MMSI: the last non-missing value of each field wins.
+// An MMSI has 9 digits, and leading zeros of its own (00 a coast station,
+// 0 a group): zeros that pad it beyond 9 digits ("0257062170", an export
+// of another source) are dropped, so that both spellings are one vessel.
+std::string_view UnpaddedMmsi(std::string_view digits) {
+  while (digits.size() > 9 && digits.front() == '0') digits.remove_prefix(1);
+  return digits;
+}
+
 // An MMSI as a register may write it: "257062170.0" (a spreadsheet's
-// number) is "257062170".
+// number) is "257062170"; padded, as UnpaddedMmsi.
 std::string_view RegisterMmsi(std::string_view m) {
   const std::size_t dot = m.find('.');
-  if (dot == std::string_view::npos || dot == 0) return m;
+  if (dot == std::string_view::npos || dot == 0) return UnpaddedMmsi(m);
   for (std::size_t i = 0; i < m.size(); ++i)
     if (i != dot && (i < dot ? !std::isdigit(static_cast<unsigned char>(m[i])) : m[i] != '0'))
       return m;
-  return m.substr(0, dot);
+  return UnpaddedMmsi(m.substr(0, dot));
 }
 
 // The register's entries of the `wanted` MMSIs; `rows`: its data rows.
@@ -266,6 +274,7 @@ struct AisVessel {
   std::vector<Report> reports;
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
   std::size_t null_position_dropped = 0;  // at exactly 0 N 0 E
+  std::string padded_as;                  // the MMSI as first written with padding zeros
   std::size_t status_invalid = 0;         // navigational status present but not 0..15
   std::string status_invalid_first;       // where the first was, and its value
   // Reports earlier than an earlier report of this vessel in the same file
@@ -378,11 +387,15 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   std::size_t rows = 0;
   while (csv.Next()) {
     ++rows;
-    const std::string_view mmsi = csv.field(c_mmsi);
-    if (mmsi.empty()) internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c_mmsi), "mmsi", "");
-    if (!std::all_of(mmsi.begin(), mmsi.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
-      internal::ThrowNumberError(NumberStatus::kNotNumber, csv.At(c_mmsi), csv.name(c_mmsi), mmsi);
+    const std::string_view written = csv.field(c_mmsi);
+    if (written.empty())
+      internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c_mmsi), "mmsi", "");
+    if (!std::all_of(written.begin(), written.end(),
+                     [](char ch) { return ch >= '0' && ch <= '9'; })) {
+      internal::ThrowNumberError(NumberStatus::kNotNumber, csv.At(c_mmsi), csv.name(c_mmsi),
+                                 written);
     }
+    const std::string_view mmsi = UnpaddedMmsi(written);
     if (vessels.empty() || vessels[last].info.id != mmsi) {
       auto it = index.find(mmsi);
       if (it == index.end()) {
@@ -392,6 +405,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
       last = it->second;
     }
     AisVessel& v = vessels[last];
+    if (mmsi.size() != written.size() && v.padded_as.empty()) v.padded_as = std::string(written);
 
     const std::string_view time_text = csv.field(c_time);
     if (time_text.empty()) {
@@ -528,6 +542,8 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
 }
 
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
+  if (!v.padded_as.empty())
+    notes->push_back("MMSI also written " + v.padded_as + ", with zeros beyond its 9 digits");
   if (v.position_dropped > 0)
     notes->push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
   if (v.null_position_dropped > 0)

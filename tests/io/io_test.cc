@@ -751,6 +751,30 @@ TEST(Ais, AColumnGivenTwiceIsAnError) {
               both + ":1:8: columns 'lat' (column 7) and 'latitude' are the same field; give one");
 }
 
+TEST(Ais, AnMmsiPaddedBeyondNineDigitsIsTheSameVessel) {
+  // 0257000001 (one source's export) and 257000001 were two vessels that met
+  // at 0 m. Zeros within 9 digits are the MMSI's own (002570001, a coast
+  // station's): kept.
+  const std::string path = WriteTemp("padded.csv",
+                                     "mmsi;date_time_utc;sog;cog;true_heading;lon;lat\n"
+                                     "257000001;2020-01-01 00:00:00;5;0;0;10.0;60.0\n"
+                                     "0257000001;2020-01-01 00:00:10;5;0;0;10.0;60.0005\n"
+                                     "002570001;2020-01-01 00:00:00;0;0;0;10.01;60.0\n"
+                                     "002570001;2020-01-01 00:00:10;0;0;0;10.01;60.0\n");
+  LoadOptions o;
+  o.resample_period_s = 0.0;
+  o.ships_path = WriteTemp("ships_padded.csv",
+                           "mmsi;imo;name;callsign;length;width;type\n"
+                           "00257000001;1;PADDED;X;50;10;70\n");
+  const LoadedLog log = LoadAis(path, o);
+  ASSERT_EQ(log.tracks.size(), 2u);
+  EXPECT_EQ(TrackOf(log, "257000001").size(), 2u);
+  EXPECT_EQ(TrackOf(log, "257000001").info().name, "PADDED");
+  EXPECT_EQ(log.vessel_notes.at("257000001"),
+            Notes{"MMSI also written 0257000001, with zeros beyond its 9 digits"});
+  EXPECT_EQ(TrackOf(log, "002570001").size(), 2u);
+}
+
 TEST(Ais, IsolatedReportsBetweenGapsAreKeptOffGrid) {
   // Confirms a gap-free stretch too short to hold a grid time (reports at 3 s
   // and 7 s with a 10 s grid) keeps its raw reports instead of vanishing.
