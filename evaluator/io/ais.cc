@@ -367,6 +367,15 @@ bool UsablePosition(const std::optional<double>& lat, const std::optional<double
   return true;
 }
 
+// Field `c` of the row, which must be digits (an MMSI): else 208/209.
+std::string_view Digits(const HeaderCsv& csv, std::size_t c) {
+  const std::string_view f = csv.field(c);
+  if (f.empty()) internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c), csv.name(c), "");
+  if (!std::all_of(f.begin(), f.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+    internal::ThrowNumberError(NumberStatus::kNotNumber, csv.At(c), csv.name(c), f);
+  return f;
+}
+
 void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   const std::size_t file = ++parsed->files;
   HeaderCsv csv(path);
@@ -387,14 +396,7 @@ void ParseAisFile(const std::string& path, ParsedAis* parsed) {
   std::size_t rows = 0;
   while (csv.Next()) {
     ++rows;
-    const std::string_view written = csv.field(c_mmsi);
-    if (written.empty())
-      internal::ThrowNumberError(NumberStatus::kEmpty, csv.At(c_mmsi), "mmsi", "");
-    if (!std::all_of(written.begin(), written.end(),
-                     [](char ch) { return ch >= '0' && ch <= '9'; })) {
-      internal::ThrowNumberError(NumberStatus::kNotNumber, csv.At(c_mmsi), csv.name(c_mmsi),
-                                 written);
-    }
+    const std::string_view written = Digits(csv, c_mmsi);
     const std::string_view mmsi = UnpaddedMmsi(written);
     if (vessels.empty() || vessels[last].info.id != mmsi) {
       auto it = index.find(mmsi);
