@@ -88,11 +88,10 @@ struct RoleCheck {
   /// kNone (came within R_detect, never at risk); nullopt: never within R_detect.
   std::optional<evaluator::Role> produced;
   double t_s = 0.0;
-  /// No role intended; or the one produced; or, never met, none intended.
-  bool ok() const {
-    if (!intended) return true;
-    return produced ? *produced == *intended : *intended == evaluator::Role::kNone;
-  }
+  /// No role intended, or the one produced. Never met is no pass, not even
+  /// for an intended none: the scenario did not produce its situation (as
+  /// the dossier and `roadtest scenario check` judge it).
+  bool ok() const { return !intended || (produced && *produced == *intended); }
 };
 
 struct ScenarioOutcome {

@@ -133,8 +133,9 @@ class Obj {
       Fail("scenario.604", As(k, *v) + " must be within +-" + common::FormatNumber(max));
     return v;
   }
-  // Whether `a` could be `b` misspelled: the same but for case, or one edit
-  // (a letter more, less, changed, or two neighbours swapped) apart.
+  // Whether `a` could be `b` misspelled: the same but for case, or, for
+  // keys longer than 3 characters, one edit (a letter more, less, changed,
+  // or two neighbours swapped) apart (x_m and y_m are two keys, not one).
   static bool LooksLike(const std::string& a, const std::string& b) {
     auto lower = [](std::string x) {
       for (char& c : x) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -142,6 +143,7 @@ class Obj {
     };
     const std::string x = lower(a), y = lower(b);
     if (x == y) return true;
+    if (std::min(x.size(), y.size()) <= 3) return false;
     if (x.size() == y.size()) {
       std::size_t i = 0;
       while (x[i] == y[i]) ++i;
@@ -204,7 +206,8 @@ std::vector<evaluator::Vec2> Points(Obj& o, const std::string& key,
     o.Fail("scenario.602", o.Key(key) + " = " + v->dump() + " must be a list of {x_m, y_m}");
   for (std::size_t i = 0; i < v->size(); ++i) {
     Obj p((*v)[i], o.where(), o.Key(key) + "[" + std::to_string(i) + "]");
-    pts.emplace_back(p.NumReq("x_m"), p.NumReq("y_m"));
+    const double x = p.NumReq("x_m");  // x first: a missing key is named in order
+    pts.emplace_back(x, p.NumReq("y_m"));
     if (speeds) {
       std::optional<double> sp = p.Num("speed_mps");
       if (sp) p.Min("speed_mps", *sp, 0.0, false);

@@ -545,7 +545,8 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
 
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
   if (!v.padded_as.empty())
-    notes->push_back("MMSI also written " + v.padded_as + ", with zeros beyond its 9 digits");
+    notes->push_back("MMSI written " + v.padded_as +
+                     " (zeros beyond its 9 digits) in one or more reports");
   if (v.position_dropped > 0)
     notes->push_back(Plural(v.position_dropped, "report") + " without a valid position dropped");
   if (v.null_position_dropped > 0)

@@ -195,7 +195,7 @@ TEST(TrackCsv, ReadsEveryColumnOfTheBasicFixture) {
   // quoted names keep their comma, heading/cog 360 become 0, blank lines are skipped.
   const LoadedLog log = LoadTrackCsv(DataPath("track_basic.csv"), {});
   ASSERT_EQ(Ids(log), (std::vector<std::string>{"own", "tgt"}));
-  for (const std::string& w : log.warnings) EXPECT_EQ(w.find("ships register"), std::string::npos);
+  EXPECT_TRUE(log.warnings.empty());
   EXPECT_TRUE(log.vessel_notes.empty());
   EXPECT_FALSE(log.origin_lat_lon.has_value());
   EXPECT_FALSE(log.utc_start.has_value());
@@ -771,7 +771,7 @@ TEST(Ais, AnMmsiPaddedBeyondNineDigitsIsTheSameVessel) {
   EXPECT_EQ(TrackOf(log, "257000001").size(), 2u);
   EXPECT_EQ(TrackOf(log, "257000001").info().name, "PADDED");
   EXPECT_EQ(log.vessel_notes.at("257000001"),
-            Notes{"MMSI also written 0257000001, with zeros beyond its 9 digits"});
+            Notes{"MMSI written 0257000001 (zeros beyond its 9 digits) in one or more reports"});
   EXPECT_EQ(TrackOf(log, "002570001").size(), 2u);
 }
 
@@ -953,7 +953,7 @@ TEST(Alog, ReadsNodeReportsInLocalFrame) {
   const LoadedLog log = LoadAlog(DataPath("mission.alog"), {});
   EXPECT_EQ(log.utc_start, "2020-06-22T10:25:33Z");
   EXPECT_FALSE(log.origin_lat_lon.has_value());
-  for (const std::string& w : log.warnings) EXPECT_EQ(w.find("ships register"), std::string::npos);
+  EXPECT_TRUE(log.warnings.empty());
   ASSERT_EQ(Ids(log), (std::vector<std::string>{"alpha", "bravo", "charlie"}));
   const Track& alpha = TrackOf(log, "alpha");
   EXPECT_EQ(alpha.info().type, "kayak");

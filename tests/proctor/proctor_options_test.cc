@@ -50,11 +50,13 @@ TEST(ProctorOptions, TheLargestRateAndAnyRateInLockStepAreAccepted) {
   EXPECT_EQ(ErrorFor(0.0, /*lockstep=*/true), "");
 }
 
-TEST(RoleCheck, NeverMetIsTheIntendedRoleNoneAndNoOther) {
-  // outcome.json said ok = false for a contact meant to produce no role that
-  // never came within the detection range, while the dossier said true.
+TEST(RoleCheck, NeverMetPassesNoIntendedRole) {
+  // As the dossier and `roadtest scenario check` judge it: a contact that
+  // never came within R_detect did not produce the intended situation, not
+  // even an intended none (a contact met without risk produces kNone).
   using evaluator::Role;
-  EXPECT_TRUE((RoleCheck{"c", Role::kNone, std::nullopt, 0.0}.ok()));
+  EXPECT_FALSE((RoleCheck{"c", Role::kNone, std::nullopt, 0.0}.ok()));
+  EXPECT_TRUE((RoleCheck{"c", Role::kNone, Role::kNone, 0.0}.ok()));
   EXPECT_FALSE((RoleCheck{"c", Role::kHeadOn, std::nullopt, 0.0}.ok()));
   EXPECT_TRUE((RoleCheck{"c", Role::kHeadOn, Role::kHeadOn, 10.0}.ok()));
   EXPECT_FALSE((RoleCheck{"c", Role::kNone, Role::kHeadOn, 10.0}.ok()));

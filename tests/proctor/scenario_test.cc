@@ -158,6 +158,12 @@ TEST(Scenario, AMissingKeyNamesTheKeyThatLooksLikeItMisspelled) {
   EXPECT_EQ(ErrorOf(d),
             "[roadtest.scenario.605] suite.json: scenario 's1': missing required key "
             "contacts[0].placement.tcpa_s; is contacts[0].placement.TCPA_S a misspelling of it?");
+  // Short keys one letter apart are other keys: no hint.
+  d = Minimal();
+  d["scenarios"][0]["vessel"]["route"] = json::array({{{"y_m", 5}}});
+  EXPECT_EQ(ErrorOf(d),
+            "[roadtest.scenario.605] suite.json: scenario 's1': missing required key "
+            "vessel.route[0].x_m");
   d = Minimal();
   d["scenarios"][0]["contacts"][0]["plcmnt"] = d["scenarios"][0]["contacts"][0]["placement"];
   d["scenarios"][0]["contacts"][0].erase("placement");
