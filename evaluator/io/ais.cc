@@ -275,6 +275,7 @@ struct AisVessel {
   std::size_t sog_from_calc = 0, no_speed_dropped = 0, position_dropped = 0, cog_na = 0;
   std::size_t null_position_dropped = 0;  // at exactly 0 N 0 E
   std::string padded_as;                  // the MMSI as first written with padding zeros
+  std::size_t spikes_dropped = 0;         // DropPositionSpikes
   std::size_t status_invalid = 0;         // navigational status present but not 0..15
   std::string status_invalid_first;       // where the first was, and its value
   // Reports earlier than an earlier report of this vessel in the same file
@@ -543,6 +544,60 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
                        "): taken as not available");
 }
 
+// Distance between two reports, m: equirectangular on the mean latitude,
+// close enough at the ranges where a spike is told from a track.
+double ApproxDistanceM(const Report& a, const Report& b) {
+  constexpr double kRad = 3.14159265358979323846 / 180.0;
+  const double x = std::remainder(b.lon_deg - a.lon_deg, 360.0) * kRad *
+                   std::cos(0.5 * (a.lat_deg + b.lat_deg) * kRad);
+  const double y = (b.lat_deg - a.lat_deg) * kRad;
+  return 6371008.8 * std::hypot(x, y);
+}
+
+// Drops the position spikes of one vessel's reports (a decoding error, a
+// second transponder on the MMSI): in time order, a report that the vessel
+// could not have reached from its previous kept report nor left for its
+// next one at kMaxValidSogKn (plus kSpikeSlackM for AIS's timing and
+// position noise), where those two could reach each other. The first and
+// the last are judged by the two after or before them; fewer than three
+// reports are kept (nothing says which is wrong). Before time 0 and the
+// origin are taken, so that a spike is neither. Keeps the file order of the
+// rest; returns how many were dropped.
+std::size_t DropPositionSpikes(std::vector<Report>* reports) {
+  constexpr double kSpikeSlackM = 500.0;
+  std::vector<Report>& r = *reports;
+  const std::size_t n = r.size();
+  if (n < 3) return 0;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return r[a].t_epoch_s < r[b].t_epoch_s; });
+  auto reach = [&](std::size_t a, std::size_t b) {
+    return ApproxDistanceM(r[a], r[b]) <=
+           kSpikeSlackM + kMaxValidSogKn * kMpsPerKnot * std::abs(r[b].t_epoch_s - r[a].t_epoch_s);
+  };
+  std::vector<bool> spike(n, false);
+  std::vector<std::size_t> kept;
+  kept.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    if (kept.empty())  // the first (or every one before it was a spike)
+      spike[i] = k + 2 < n && !reach(i, order[k + 1]) && reach(order[k + 1], order[k + 2]);
+    else if (k + 1 < n)
+      spike[i] =
+          !reach(kept.back(), i) && !reach(i, order[k + 1]) && reach(kept.back(), order[k + 1]);
+    else  // the last
+      spike[i] =
+          kept.size() >= 2 && !reach(kept.back(), i) && reach(kept[kept.size() - 2], kept.back());
+    if (!spike[i]) kept.push_back(i);
+  }
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!spike[i]) r[out++] = r[i];
+  r.resize(out);
+  return n - out;
+}
+
 void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
   if (!v.padded_as.empty())
     notes->push_back("MMSI written " + v.padded_as +
@@ -552,6 +607,11 @@ void AddDropNotes(const AisVessel& v, std::vector<std::string>* notes) {
   if (v.null_position_dropped > 0)
     notes->push_back(Plural(v.null_position_dropped, "report") +
                      " at exactly 0 N 0 E (no position fix) dropped");
+  if (v.spikes_dropped > 0)
+    notes->push_back(Plural(v.spikes_dropped, "report") +
+                     " off the vessel's track dropped (neither the report before nor the one "
+                     "after is within reach at 102.2 kn: a bad position, or another transponder "
+                     "on the MMSI)");
   if (v.no_speed_dropped > 0)
     notes->push_back(Plural(v.no_speed_dropped, "report") + " without SOG or calc_speed dropped");
   if (v.sog_from_calc > 0)
@@ -634,40 +694,6 @@ void FillHeadings(internal::VesselSamples* s) {
 }
 
 // One vessel's samples, ready for BuildTracks, appended to *out with their notes.
-// A position spike (a decoding error, a second transponder on the MMSI): a
-// report that the vessel could not have reached from its previous kept
-// report nor left for its next one at kMaxValidSogKn (plus kSpikeSlackM for
-// the timing and position noise of AIS), where those two could reach each
-// other. The first and last reports are judged by the two after or before
-// them. Returns how many were dropped; states sorted by time.
-std::size_t DropPositionSpikes(std::vector<State>* states) {
-  constexpr double kSpikeSlackM = 500.0;
-  auto reach = [](const State& a, const State& b) {
-    return (b.pos_m - a.pos_m).norm() <=
-           kSpikeSlackM + kMaxValidSogKn * kMpsPerKnot * std::abs(b.t_s - a.t_s);
-  };
-  std::vector<State>& in = *states;
-  const std::size_t n = in.size();
-  if (n < 3) return 0;
-  std::vector<State> kept;
-  kept.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    bool spike = false;
-    if (kept.empty())  // the first (or all before it were spikes)
-      spike = i + 2 < n && !reach(in[i], in[i + 1]) && reach(in[i + 1], in[i + 2]);
-    else if (i + 1 < n)
-      spike =
-          !reach(kept.back(), in[i]) && !reach(in[i], in[i + 1]) && reach(kept.back(), in[i + 1]);
-    else  // the last
-      spike = kept.size() >= 2 && !reach(kept.back(), in[i]) &&
-              reach(kept[kept.size() - 2], kept.back());
-    if (!spike) kept.push_back(in[i]);
-  }
-  const std::size_t dropped = n - kept.size();
-  in = std::move(kept);
-  return dropped;
-}
-
 void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& frame,
                  const LoadOptions& options, internal::VesselSamples* out, Farthest* farthest) {
   internal::VesselSamples& s = *out;
@@ -683,11 +709,6 @@ void FillSamples(const AisVessel& v, double t0, const internal::LocalFrame& fram
   order.out_of_order = v.out_of_order;
   internal::AddOrderNotes(order, "report", "duplicate reception",
                           " (same MMSI and time, first kept)", &s.notes);
-  if (const std::size_t spikes = DropPositionSpikes(&s.states); spikes > 0) {
-    s.notes.push_back(Plural(spikes, "report") + " off the vessel's track dropped (neither the " +
-                      "report before nor the one after is within reach at 102.2 kn: a bad " +
-                      "position, or another transponder on the MMSI)");
-  }
   if (from_cog > 0) {
     s.notes.push_back("heading from COG in " + std::to_string(from_cog) + " of " +
                       Plural(reports, "report"));
@@ -748,6 +769,7 @@ LoadedLog LoadAis(const std::vector<std::string>& paths, const LoadOptions& opti
   std::string path;  // for messages: the file, or every file
   for (const std::string& p : paths) path += (path.empty() ? "" : ", ") + p;
 
+  for (AisVessel& v : vessels) v.spikes_dropped = DropPositionSpikes(&v.reports);
   const Report* first = EarliestReport(vessels);
   if (first == nullptr) {
     throw common::Error(

@@ -692,6 +692,27 @@ TEST(Ais, ReportsFarFromTheProjectionOriginWarnAndBeyondTenPercentAreRefused) {
       << e->what();
 }
 
+TEST(Ais, ASpikeIsNeitherTheOriginNorTooFar) {
+  // The earliest report, 30 deg away (beyond the 10 % of input.237), is a
+  // spike: dropped before time 0 and the origin are taken, so the file loads
+  // with time 0 and origin at the next report and no extent warning.
+  const std::string path = WriteTemp("far_spike.csv",
+                                     "mmsi;date_time_utc;sog;cog;true_heading;lon;lat\n"
+                                     "1;2020-01-01 00:00:00;11;0;0;10.0;30.0000\n"
+                                     "1;2020-01-01 00:00:10;11;0;0;10.0;60.0000\n"
+                                     "1;2020-01-01 00:00:20;11;0;0;10.0;60.0005\n"
+                                     "1;2020-01-01 00:00:30;11;0;0;10.0;60.0010\n");
+  LoadOptions o;
+  o.resample_period_s = 0.0;
+  const LoadedLog log = LoadAis(path, o);
+  EXPECT_TRUE(log.warnings.empty());
+  ASSERT_TRUE(log.origin_lat_lon.has_value());
+  EXPECT_EQ(log.origin_lat_lon->first, 60.0);
+  EXPECT_EQ(log.utc_start, "2020-01-01T00:00:10Z");
+  EXPECT_EQ(TrackOf(log, "1").size(), 3u);
+  EXPECT_EQ(TrackOf(log, "1")[0].t_s, 0.0);
+}
+
 TEST(Ais, AHeaderWithoutTheColumnsIsShownShortAndSaysWhy) {
   // Line ends of a carriage return alone make the whole file the header: it
   // was printed whole (116 KB for a real file). Now at most 200 characters,

@@ -124,6 +124,45 @@ class DaskArchive(unittest.TestCase):
                                              overlap_s=OVERLAP_S)
         self.assertEqual(canonical(doc["encounters"]), canonical(single))
 
+    def test_no_fix_positions_and_padded_mmsis_are_read_as_one_process_reads_them(self):
+        # An archive whose earliest report is at exactly 0 N 0 E (no fix, dropped) and whose
+        # first file pads every MMSI to 10 digits (0257... is 257...) gives the encounters of
+        # one process, which are those of the plain files. (On this archive the windows agree
+        # with one process even without the scan's own no-fix and unpadding rules, which
+        # mirror ais.cc's for time 0, the origin and the vessel order; this pins the result.)
+        odd = os.path.join(self.tmp.name, "odd", "ais-odd.csv")
+        os.makedirs(os.path.dirname(odd), exist_ok=True)
+        with open(odd, "w") as f:
+            f.write("mmsi;date_time_utc;sog;cog;true_heading;nav_status;calc_speed;lon;lat\n")
+            f.write("257300000;2021-05-31 23:59:03;5.0;0.0;0;0;5.0;0;0\n")
+        with open(self.paths[0]) as f:
+            rows = f.read().splitlines()
+        padded = os.path.join(self.tmp.name, "odd", "ais-padded.csv")
+        with open(padded, "w") as f:  # the first file with every MMSI padded to 10 digits
+            f.write("\n".join([rows[0]] + ["0" + r for r in rows[1:]]) + "\n")
+        files = [odd, padded, self.paths[1]]
+        single = roadtest.evaluate(files, format="ais")
+        self.assertTrue(single["encounters"])
+        doc = roadtest_dask.evaluate_archive(files, self.client, window_s=WINDOW_S,
+                                             overlap_s=OVERLAP_S)
+        self.assertEqual(canonical(doc["encounters"]), canonical(single["encounters"]))
+        unpadded = roadtest.evaluate(self.paths[:2], format="ais")
+        self.assertEqual(canonical(single["encounters"]), canonical(unpadded["encounters"]))
+
+    def test_headers_one_process_refuses_are_refused(self):
+        for header in ("mmsi;date_time_utc;sog;sog;cog;true_heading;lon;lat\n",
+                       "mmsi;date_time_utc;sog;cog;true_heading;lon;lat;latitude\n"):
+            with self.subTest(header=header):
+                path = os.path.join(self.tmp.name, "bad-header.csv")
+                with open(path, "w") as f:
+                    f.write(header)
+                    f.write(";".join(["257"] + ["2021-06-01 00:00:00"] +
+                                     ["1"] * (header.count(";") - 1)) + "\n")
+                with self.assertRaises(roadtest.Error) as cm:
+                    roadtest_dask.evaluate_archive([path], None)
+                self.assertTrue(str(cm.exception).startswith("[roadtest.input.206] " + path),
+                                str(cm.exception))
+
     def test_in_process_without_a_cluster_gives_the_same(self):
         doc = roadtest_dask.evaluate_archive(self.paths, None, window_s=WINDOW_S,
                                              overlap_s=OVERLAP_S)

@@ -173,6 +173,14 @@ def _read(index, path, check=False):
                                f"{path}: header misses required AIS column '{accepted[0]}' "
                                f"(header '{header.strip()}'): not an AIS CSV")
     if check:
+        # Headers the C++ reader refuses (input.206): a column twice, both spellings of one
+        # field, line ends of a CR alone (the whole file one line there).
+        both = any(sum(a in names for a in accepted) > 1
+                   for accepted in list(_REQUIRED.values()) + list(_OPTIONAL.values()))
+        cr_only = header.endswith("\r") and not header.endswith("\r\n")
+        if len(set(n for n in names if n)) != len([n for n in names if n]) or both or cr_only:
+            _cxx_error(path, f"header '{header.strip()}' has a column twice, both spellings of "
+                             "one field, or line ends of a CR alone")
         _check_fields(path, delim, len(names), skip)
     try:
         raw = pd.read_csv(path, sep=delim, header=None, skiprows=skip + 1, dtype=str,
@@ -187,6 +195,8 @@ def _read(index, path, check=False):
     trim = ("mmsi", "name", "type", "length")
     df = pd.DataFrame({k: (raw[cols[k]].str.strip() if k in trim else raw[cols[k]])
                        if k in cols else "" for k in _KEYS}, index=raw.index)
+    # Zeros that pad an MMSI beyond its 9 digits are dropped, as ais.cc's UnpaddedMmsi does.
+    df["mmsi"] = df["mmsi"].str.replace(r"^0+(?=\d{9})", "", regex=True)
     df["t"] = _times(df["time"])
     if df["t"].isna().any():
         _cxx_error(path, f"time '{df['time'][df['t'].isna()].iloc[0]}' is not a UTC date-time")
@@ -200,7 +210,9 @@ def _read(index, path, check=False):
     sog, calc = _number(df["sog"]), _number(df["calc_speed"])
     speed = sog.where((sog >= 0) & (sog <= _MAX_VALID_SOG_KN),
                       calc.where((calc >= 0) & (calc <= _MAX_VALID_SOG_KN)))
-    df["ok"] = (lat.abs() <= 90) & (lon.abs() <= 180) & speed.notna()
+    # Exactly 0 N 0 E is no fix (ais.cc UsablePosition).
+    df["ok"] = ((lat.abs() <= 90) & (lon.abs() <= 180) & ~((lat == 0) & (lon == 0))
+                & speed.notna())
     hd, cog = _number(df["heading"]), _number(df["cog"])
     h = hd.where((hd >= 0) & (hd < 360),
                  cog.where((cog >= 0) & (cog < 360) & (speed >= _MIN_SOG_FOR_COG_KN)))
