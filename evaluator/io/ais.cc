@@ -9,6 +9,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "common/angles.h"
 #include "common/error.h"
 #include "common/number_format.h"
 #include "evaluator/io/internal/local_frame.h"
@@ -85,11 +86,7 @@ class HeaderCsv {
     return a ? a : b;
   }
   std::size_t Require(std::string_view name, std::string_view also = {}) const {
-    if (!also.empty()) Find(name, also);  // both given: input.206
-    if (auto i = Find(name)) return *i;
-    if (!also.empty()) {
-      if (auto i = Find(also)) return *i;
-    }
+    if (auto i = also.empty() ? Find(name) : Find(name, also)) return *i;  // both: input.206
     throw common::Error("input.205", Where(path_, header_line_) +
                                          ": header misses required column '" + std::string(name) +
                                          "'" +
@@ -547,11 +544,10 @@ void FillKinds(const AisVessel& v, double t0, internal::VesselSamples* s) {
 // Distance between two reports, m: equirectangular on the mean latitude,
 // close enough at the ranges where a spike is told from a track.
 double ApproxDistanceM(const Report& a, const Report& b) {
-  constexpr double kRad = 3.14159265358979323846 / 180.0;
-  const double x = std::remainder(b.lon_deg - a.lon_deg, 360.0) * kRad *
-                   std::cos(0.5 * (a.lat_deg + b.lat_deg) * kRad);
-  const double y = (b.lat_deg - a.lat_deg) * kRad;
-  return 6371008.8 * std::hypot(x, y);
+  const double x = common::DegToRad(std::remainder(b.lon_deg - a.lon_deg, 360.0)) *
+                   std::cos(common::DegToRad(0.5 * (a.lat_deg + b.lat_deg)));
+  const double y = common::DegToRad(b.lat_deg - a.lat_deg);
+  return internal::kMeanEarthRadiusM * std::hypot(x, y);
 }
 
 // Drops the position spikes of one vessel's reports (a decoding error, a
@@ -736,7 +732,8 @@ void CheckExtent(const Farthest& f, const Report& origin, double t0, const std::
   constexpr double kWarnShortening = 0.001, kMaxShortening = 0.1;
   const double shortening = internal::PlaneShortening(f.up_m);
   if (shortening <= kWarnShortening) return;
-  const double km = std::acos(std::max(-1.0, 1.0 - shortening)) * 6371.0088;
+  const double km =
+      std::acos(std::max(-1.0, 1.0 - shortening)) * internal::kMeanEarthRadiusM / 1000.0;
   const std::string what =
       "vessel " + f.vessel->info.id + " at t = " + common::FormatNumber(f.report->t_epoch_s - t0) +
       " s (" + common::FormatNumber(f.report->lat_deg) + ", " +

@@ -30,11 +30,15 @@ class LocalFrame {
   GeographicLib::LocalCartesian lc_;
 };
 
+/// The earth's mean radius (IUGG), m: for the extent of a projection and
+/// the spikes of a track, where the ellipsoid's detail does not matter.
+inline constexpr double kMeanEarthRadiusM = 6371008.8;
+
 /// The fraction by which the tangent plane shortens a range near a point
 /// `up_m` above it (ToLocal), at worst (along the line to the origin): the
 /// plane keeps x and y and drops the height, which scales the radial
 /// direction by cos(angle from the origin) = 1 + up_m / R on a sphere of
 /// the earth's mean radius R. 0 at the origin, 0.001 at ~285 km, 1 at 90 deg.
-inline double PlaneShortening(double up_m) { return -up_m / 6371008.8; }
+inline double PlaneShortening(double up_m) { return -up_m / kMeanEarthRadiusM; }
 
 }  // namespace roadtest::evaluator::io::internal
